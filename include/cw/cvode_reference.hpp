@@ -1,0 +1,131 @@
+#pragma once
+/// @file cvode_reference.hpp
+/// Numerical reference ("truth") for the closed-form Clohessy-Wiltshire solutions: the CW equations
+/// integrated with SUNDIALS CVODE at tight tolerances.
+///
+/// Frame: RSW / Hill (x radial outward, y along-track, z orbit normal), origin on the circular
+/// reference orbit of mean motion n.
+/// State order: [x, y, z, vx, vy, vz] (km, km/s), plus the mass m (kg) as a 7th integrated state.
+/// Units: km, s, kg. Time t in s, on the caller's own axis (t0 need not be 0).
+///
+/// Equations (Model::kClohessyWiltshire):
+///   x'' - 2 n y' - 3 n^2 x = ax,   y'' + 2 n x' = ay,   z'' + n^2 z = az,   m' = -mass_flow(t, m),
+/// with (ax, ay, az, mass_flow) supplied by a Forcing (nullptr = coast, m constant).
+///
+/// Compiled, not header-only: link the CMake target `cw::reference` (built only when SUNDIALS >= 6 is
+/// found; CMake variable CW_HAS_CVODE). Everything here is thread-safe: each call owns its own
+/// SUNDIALS context and solver memory. No function throws.
+
+#include <cstddef>
+#include <vector>
+
+#include "cw/status.hpp"
+#include "cw/types.hpp"
+
+namespace cw::reference {
+
+/// Dynamics integrated. Only the linear CW model exists now; the full nonlinear two-body relative
+/// motion will be added here (it will need the reference-orbit radius as an extra input).
+enum class Model {
+  kClohessyWiltshire = 0,  ///< linear CW (Hill) equations in RSW
+};
+
+/// CVODE linear multistep family. Both use a Newton iteration with a dense linear solver and the
+/// analytic Jacobian. kAdams (non-stiff, orders 1-12) is the measured choice for this non-stiff
+/// problem: at the default tolerances its worst global error over 5 periods is 1.1e-11 against
+/// 3.8e-10 for kBdf (orders 1-5), with 6x fewer steps. kBdf is kept for cross-checks.
+enum class Method {
+  kAdams = 0,
+  kBdf = 1,
+};
+
+/// Error control. CVODE keeps the local error of component i below rtol * |y_i| + atol_i, with one
+/// absolute tolerance per unit (positions, velocities, mass): a single atol shared by km and km/s
+/// would be 1e3-1e6 times too loose for the velocities (|v| ~ n |r| ~ 1e-3 |r| per second).
+/// Defaults: measured global error of the homogeneous CW solution <= ~1e-11 (relative, normwise per
+/// block) over 5 periods for LEO and GEO mean motions (see tests/reference).
+struct Tolerances {
+  double rtol = 1e-13;            ///< relative tolerance, finite and > 0
+  double atol_position = 1e-15;   ///< absolute tolerance on x, y, z (km), finite and > 0
+  double atol_velocity = 1e-18;   ///< absolute tolerance on vx, vy, vz (km/s), finite and > 0
+  double atol_mass = 1e-12;       ///< absolute tolerance on m (kg), finite and > 0
+  long max_steps = 10'000'000;    ///< max internal steps between two consecutive stops, > 0
+};
+
+/// Everything that selects how the reference is computed.
+struct Options {
+  Tolerances tol{};
+  Method method = Method::kAdams;
+  Model model = Model::kClohessyWiltshire;
+  double max_step = 0.0;  ///< largest internal step (s), finite and >= 0; 0 = no limit
+};
+
+/// Thrust and mass flow acting on the relative state. Implemented by burn plans.
+class Forcing {
+ public:
+  virtual ~Forcing() = default;
+
+  /// Acceleration on the relative state (km/s^2, RSW) and mass flow (kg/s, finite and >= 0; the
+  /// mass obeys m' = -mass_flow) at time t with current mass m (> 0).
+  /// The integrator only calls this with t strictly between two consecutive breakpoints (times on
+  /// a breakpoint are nudged one ulp into the arc being integrated), so the value a piecewise
+  /// forcing returns exactly at a breakpoint never matters.
+  virtual void evaluate(double t, double mass, double accel[3], double* mass_flow) const noexcept = 0;
+
+  /// Times (s, finite, any order, duplicates allowed) where evaluate() is discontinuous in t: arc
+  /// starts and ends. The integrator stops exactly at each one inside the integration span and
+  /// restarts there (CVodeReInit). An empty list means evaluate() is smooth in t.
+  [[nodiscard]] virtual std::vector<double> breakpoints() const = 0;
+};
+
+/// Solver statistics of one integrate_cw() call, summed over all restarts.
+struct Stats {
+  long steps = 0;              ///< internal CVODE steps
+  long rhs_evals = 0;          ///< right-hand-side evaluations (excluding Jacobian finite differences)
+  long jac_evals = 0;          ///< Jacobian evaluations
+  long error_test_fails = 0;   ///< local-error test failures
+  long nonlinear_conv_fails = 0;
+  long restarts = 0;           ///< CVodeReInit calls (after breakpoints and bridged tiny intervals)
+};
+
+/// States sampled at the requested times.
+struct Trajectory {
+  std::vector<double> times;          ///< the requested times (s)
+  std::vector<Vec6<double>> states;   ///< [x y z vx vy vz] at each time (km, km/s)
+  std::vector<double> masses;         ///< m at each time (kg)
+  Stats stats{};
+};
+
+/// Integrates from (t0, x0, mass0) and writes the state at each requested time.
+///
+/// @param x0, mass0   initial relative state (km, km/s; finite) and mass (kg; finite, > 0) at t0
+/// @param t0          initial time (s, finite)
+/// @param times       `count` output times (s, finite), sorted in the direction of integration:
+///                    non-decreasing and all >= t0 (forward) or non-increasing and all <= t0
+///                    (backward). Repeats and times equal to t0 are allowed.
+/// @param n           mean motion of the reference orbit (rad/s, finite, > 0)
+/// @param forcing     thrust and mass flow, or nullptr for a coast (the mass then stays mass0)
+/// @param states_out  count x 6 doubles, row-major: states_out[6*i + k] = component k at times[i]
+/// @param masses_out  count doubles (m at times[i]), or nullptr if not wanted
+/// @return solver statistics, or kInvalidArgument (bad input; nothing written) or
+///         kIntegratorFailure (CVODE failed; outputs before the failing time are written).
+///
+/// The result at each requested time is the integrator's own solution there, not an interpolant:
+/// CVODE is stopped exactly (CVodeSetStopTime) at every output time and breakpoint. Intervals too
+/// short for CVODE (|dt| <= 8 eps max(|t|, 1)) are bridged by one explicit Euler step, whose error
+/// O(dt^2) is far below any tolerance. Jacobian: the CW block is analytic (the model is linear);
+/// the mass column (d f / d m) is a one-sided finite difference of the forcing; the Jacobian only
+/// drives the Newton iteration, never the accuracy.
+[[nodiscard]] Result<Stats> integrate_cw(const Vec6<double>& x0, double mass0, double t0,
+                                         const double* times, std::size_t count, double n,
+                                         const Forcing* forcing, const Options& options,
+                                         double* states_out, double* masses_out) noexcept;
+
+/// Convenience overload: same rules, results returned in a Trajectory (allocation failure is
+/// reported as kIntegratorFailure "integrate_cw: out of memory").
+[[nodiscard]] Result<Trajectory> integrate_cw(const Vec6<double>& x0, double mass0, double t0,
+                                              const std::vector<double>& times, double n,
+                                              const Forcing* forcing = nullptr,
+                                              const Options& options = Options{}) noexcept;
+
+}  // namespace cw::reference

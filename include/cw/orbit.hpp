@@ -1,0 +1,74 @@
+#pragma once
+/// @file orbit.hpp
+/// Circular reference orbit: mean motion from the semi-major axis or the period, and the input
+/// checks shared by every entry point that takes a mean motion or a time.
+///
+/// Units: km, s, rad/s; mu in km^3/s^2 (default: Earth, `kMuEarth`).
+
+#include <cmath>
+
+#include "cw/constants.hpp"
+#include "cw/status.hpp"
+
+namespace cw {
+
+/// Checks a mean motion: finite and > 0.
+template <typename Scalar>
+Error check_mean_motion(Scalar n) noexcept {
+  using std::isfinite;
+  if (!(isfinite(n) && n > Scalar(0))) {
+    return {Status::kInvalidArgument, "n: mean motion must be finite and > 0 (rad/s)"};
+  }
+  return {};
+}
+
+/// Checks a time: finite.
+template <typename Scalar>
+Error check_time(Scalar t) noexcept {
+  using std::isfinite;
+  if (!isfinite(t)) return {Status::kInvalidArgument, "t: time must be finite (s)"};
+  return {};
+}
+
+/// Mean motion n = sqrt(mu / a^3) of a circular orbit of radius a (Kepler's third law).
+template <typename Scalar>
+Result<Scalar> mean_motion(Scalar a, Scalar mu = Scalar(kMuEarth)) noexcept {
+  using std::isfinite;
+  using std::sqrt;
+  if (!(isfinite(a) && a > Scalar(0))) {
+    return Result<Scalar>::failure(Status::kInvalidArgument,
+                                   "a: semi-major axis must be finite and > 0 (km)");
+  }
+  if (!(isfinite(mu) && mu > Scalar(0))) {
+    return Result<Scalar>::failure(Status::kInvalidArgument,
+                                   "mu: gravitational parameter must be finite and > 0 (km^3/s^2)");
+  }
+  // sqrt(mu / a) / a instead of sqrt(mu / a^3): a^3 overflows float for a > 7e12 km.
+  return Result<Scalar>::success(sqrt(mu / a) / a);
+}
+
+/// Mean motion n = 2 pi / T from the orbital period T.
+template <typename Scalar>
+Result<Scalar> mean_motion_from_period(Scalar period) noexcept {
+  using std::isfinite;
+  if (!(isfinite(period) && period > Scalar(0))) {
+    return Result<Scalar>::failure(Status::kInvalidArgument,
+                                   "period: orbital period must be finite and > 0 (s)");
+  }
+  return Result<Scalar>::success(Scalar(2 * kPi) / period);
+}
+
+/// Semi-major axis a = (mu T^2 / (4 pi^2))^(1/3) of the orbit with period T (homework, sec. 1).
+template <typename Scalar>
+Result<Scalar> semi_major_axis_from_period(Scalar period, Scalar mu = Scalar(kMuEarth)) noexcept {
+  using std::cbrt;
+  const auto n = mean_motion_from_period(period);
+  if (!n) return n;
+  if (!(std::isfinite(mu) && mu > Scalar(0))) {
+    return Result<Scalar>::failure(Status::kInvalidArgument,
+                                   "mu: gravitational parameter must be finite and > 0 (km^3/s^2)");
+  }
+  return Result<Scalar>::success(cbrt(mu / (n.value * n.value)));
+}
+
+}  // namespace cw

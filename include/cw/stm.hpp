@@ -1,0 +1,130 @@
+#pragma once
+/// @file stm.hpp
+/// Clohessy-Wiltshire state-transition matrix for a circular reference orbit.
+///
+/// Frame: RSW (x radial outward, y along-track, z along the orbit normal).
+/// State order: [x, y, z, vx, vy, vz]. Units: km, s, km/s; mean motion n in rad/s.
+///
+/// Equations of motion (homework eq. (1), f = 0):
+///   x'' - 2 n y' - 3 n^2 x = 0,   y'' + 2 n x' = 0,   z'' + n^2 z = 0.
+/// Solution (homework eq. (3) and (11); dissertation (28)-(30) in its CW1960 frame):
+///   x(t) = Phi(t) x(0),  Phi = [[Phi_rr, Phi_rv], [Phi_vr, Phi_vv]].
+/// Every entry is formed from 1 - cos(nt) and nt - sin(nt) computed without cancellation, so each
+/// entry keeps full relative precision even for n t -> 0.
+///
+/// Preconditions (not checked here, see `check_mean_motion` and `check_time`): n finite and > 0,
+/// t finite. Any sign of t is valid: Phi(-t) = Phi(t)^-1.
+
+#include <cmath>
+
+#include "cw/detail/trig.hpp"
+#include "cw/status.hpp"
+#include "cw/types.hpp"
+
+namespace cw {
+
+/// The four 3x3 blocks of the CW state-transition matrix.
+template <typename Scalar>
+struct StmBlocks {
+  Mat3<Scalar> rr;  ///< d r(t) / d r(0)
+  Mat3<Scalar> rv;  ///< d r(t) / d v(0)  (s)
+  Mat3<Scalar> vr;  ///< d v(t) / d r(0)  (1/s)
+  Mat3<Scalar> vv;  ///< d v(t) / d v(0)
+};
+
+namespace detail {
+
+/// Trigonometric ingredients of Phi at phase x = n t.
+template <typename Scalar>
+struct StmTerms {
+  Scalar s;    ///< sin x
+  Scalar c;    ///< cos x
+  Scalar omc;  ///< 1 - cos x
+  Scalar xms;  ///< x - sin x
+  Scalar x;    ///< the phase itself
+};
+
+template <typename Scalar>
+StmTerms<Scalar> stm_terms(Scalar n, Scalar t) noexcept {
+  using std::cos;
+  using std::sin;
+  const Scalar x = n * t;
+  return {sin(x), cos(x), one_minus_cos(x), x_minus_sin(x), x};
+}
+
+}  // namespace detail
+
+/// Blocks of the CW state-transition matrix Phi(t) (homework eq. (3) differentiated, RSW).
+template <typename Scalar>
+StmBlocks<Scalar> stm_blocks(Scalar n, Scalar t) noexcept {
+  const auto k = detail::stm_terms(n, t);
+  const Scalar z = Scalar(0);
+  StmBlocks<Scalar> b;
+  // 4 - 3 cos x = 1 + 3 (1 - cos x);  6 (sin x - x) = -6 (x - sin x);  4 sin x - 3 x = x - 4 (x - sin x)
+  b.rr << Scalar(1) + Scalar(3) * k.omc, z, z,  //
+      -Scalar(6) * k.xms, Scalar(1), z,          //
+      z, z, k.c;
+  b.rv << k.s / n, Scalar(2) * k.omc / n, z,              //
+      -Scalar(2) * k.omc / n, (k.x - Scalar(4) * k.xms) / n, z,  //
+      z, z, k.s / n;
+  b.vr << Scalar(3) * n * k.s, z, z,  //
+      -Scalar(6) * n * k.omc, z, z,   //
+      z, z, -n * k.s;
+  // 4 cos x - 3 = 1 - 4 (1 - cos x)
+  b.vv << k.c, Scalar(2) * k.s, z,                    //
+      -Scalar(2) * k.s, Scalar(1) - Scalar(4) * k.omc, z,  //
+      z, z, k.c;
+  return b;
+}
+
+/// The 6x6 CW state-transition matrix Phi(t), RSW, state [r; v].
+template <typename Scalar>
+Mat6<Scalar> stm(Scalar n, Scalar t) noexcept {
+  const auto b = stm_blocks(n, t);
+  Mat6<Scalar> phi;
+  phi << b.rr, b.rv, b.vr, b.vv;
+  return phi;
+}
+
+/// In-plane 4x4 block for the state [x, y, vx, vy] (homework's Phi11..Phi22 layout, eq. (10)).
+template <typename Scalar>
+Mat4<Scalar> stm_in_plane(Scalar n, Scalar t) noexcept {
+  const auto b = stm_blocks(n, t);
+  Mat4<Scalar> phi;
+  phi << b.rr.template topLeftCorner<2, 2>(), b.rv.template topLeftCorner<2, 2>(),
+      b.vr.template topLeftCorner<2, 2>(), b.vv.template topLeftCorner<2, 2>();
+  return phi;
+}
+
+/// Out-of-plane 2x2 block for the state [z, vz] (homework eq. (11)).
+template <typename Scalar>
+Mat2<Scalar> stm_out_of_plane(Scalar n, Scalar t) noexcept {
+  using std::cos;
+  using std::sin;
+  const Scalar x = n * t;
+  const Scalar s = sin(x);
+  const Scalar c = cos(x);
+  Mat2<Scalar> phi;
+  phi << c, s / n, -n * s, c;
+  return phi;
+}
+
+/// Propagate a relative state by t (forward for t > 0, backward for t < 0) on a coast arc.
+template <typename Scalar>
+Vec6<Scalar> propagate(const Vec6<Scalar>& x0, Scalar n, Scalar t) noexcept {
+  const auto b = stm_blocks(n, t);
+  const Vec3<Scalar> r0 = x0.template head<3>();
+  const Vec3<Scalar> v0 = x0.template tail<3>();
+  Vec6<Scalar> x;
+  x << b.rr * r0 + b.rv * v0, b.vr * r0 + b.vv * v0;
+  return x;
+}
+
+/// Covariance propagation P(t) = Phi(t) P0 Phi(t)^T (linear dynamics, exact).
+template <typename Scalar>
+Mat6<Scalar> propagate_covariance(const Mat6<Scalar>& p0, Scalar n, Scalar t) noexcept {
+  const Mat6<Scalar> phi = stm(n, t);
+  return phi * p0 * phi.transpose();
+}
+
+}  // namespace cw

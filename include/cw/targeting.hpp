@@ -1,0 +1,246 @@
+#pragma once
+/// @file targeting.hpp
+/// Impulsive targeting on a coast arc: the initial velocity that brings the relative position to a
+/// target at time t (collision when the target is the origin), and two-impulse rendezvous.
+///
+/// Frame: RSW (x radial, y along-track, z orbit normal). State [r; v]. Units: km, s, km/s, rad/s.
+///
+/// From r(t) = Phi_rr r0 + Phi_rv v0 (stm.hpp):  v0 = Phi_rv^-1 (r_f - Phi_rr r0).
+/// With r_f = 0 this is the dissertation's collision velocity, eqs. (32)-(34), in general form.
+/// Phi_rv splits into an in-plane 2x2 block and the out-of-plane scalar sin(nt)/n; either can be
+/// singular: sin(nt) = 0 out of plane, det = (8 (1 - cos nt) - 3 nt sin nt) / n^2 = 0 in plane,
+/// i.e. at whole periods nt = 2 pi k and where tan(nt/2) = 3 nt / 8 (first at nt = 8.9868...).
+/// Near those times the answer is ill-conditioned; instead of huge or NaN velocities the functions
+/// return a failure that names the singular block. A target that coasting already reaches (the
+/// right-hand side is exactly zero) is met with zero velocity even there.
+
+#include <cmath>
+#include <limits>
+
+#include "cw/orbit.hpp"
+#include "cw/status.hpp"
+#include "cw/stm.hpp"
+#include "cw/types.hpp"
+
+namespace cw {
+
+/// Knobs of the singularity test.
+template <typename Scalar>
+struct TargetingOptions {
+  /// Smallest accepted reciprocal condition number (sigma_min / sigma_max) of each Phi_rv block.
+  /// The default sqrt(eps) keeps at least half of the working digits in the velocity.
+  Scalar min_rcond = std::sqrt(std::numeric_limits<Scalar>::epsilon());
+};
+
+/// The two impulses of a rendezvous: at departure and at arrival (km/s, RSW).
+template <typename Scalar>
+struct TwoImpulse {
+  Vec3<Scalar> depart = Vec3<Scalar>::Zero();
+  Vec3<Scalar> arrive = Vec3<Scalar>::Zero();
+};
+
+namespace detail {
+
+/// sigma_min / sigma_max of a 2x2 matrix (closed form: sigma1 sigma2 = |det|, sum of squares = |A|_F^2).
+template <typename Scalar>
+Scalar rcond_2x2(const Mat2<Scalar>& a) noexcept {
+  using std::abs;
+  using std::sqrt;
+  const Scalar scale = a.cwiseAbs().maxCoeff();
+  if (!(scale > Scalar(0))) return Scalar(0);
+  const Mat2<Scalar> b = a / scale;  // avoid under/overflow in the squares
+  const Scalar det = abs(b(0, 0) * b(1, 1) - b(0, 1) * b(1, 0));
+  const Scalar fro2 = b.squaredNorm();
+  const Scalar disc = sqrt((fro2 - Scalar(2) * det) * (fro2 + Scalar(2) * det));
+  const Scalar smax2 = (fro2 + disc) / Scalar(2);
+  return det / smax2;  // sigma_min / sigma_max = |det| / sigma_max^2
+}
+
+/// Solves the in-plane rows of Phi_rv v = b for (vx, vy); returns false when singular.
+template <typename Scalar>
+Result<Vec2<Scalar>> solve_in_plane(const Mat3<Scalar>& rv, const Vec2<Scalar>& b,
+                                    Scalar min_rcond) noexcept {
+  if (b.isZero(Scalar(0))) return Result<Vec2<Scalar>>::success(Vec2<Scalar>::Zero());
+  const Mat2<Scalar> a = rv.template topLeftCorner<2, 2>();
+  if (!(rcond_2x2(a) >= min_rcond)) {
+    return Result<Vec2<Scalar>>::failure(
+        Status::kSingularInPlane,
+        "t: the in-plane block of Phi_rv is singular at this time (n t = 2 pi k, or tan(n t / 2) = "
+        "3 n t / 8); use the along-track solution (no radial impulse) or another time");
+  }
+  const Scalar det = a(0, 0) * a(1, 1) - a(0, 1) * a(1, 0);
+  Vec2<Scalar> v;
+  v << (a(1, 1) * b(0) - a(0, 1) * b(1)) / det, (a(0, 0) * b(1) - a(1, 0) * b(0)) / det;
+  return Result<Vec2<Scalar>>::success(v);
+}
+
+/// Solves sin(nt)/n vz = b; returns false when sin(nt) is (numerically) zero.
+template <typename Scalar>
+Result<Scalar> solve_out_of_plane(Scalar n, Scalar t, Scalar b, Scalar min_rcond) noexcept {
+  using std::abs;
+  using std::sin;
+  if (b == Scalar(0)) return Result<Scalar>::success(Scalar(0));
+  const Scalar s = sin(n * t);
+  if (!(abs(s) >= min_rcond)) {
+    return Result<Scalar>::failure(
+        Status::kSingularOutOfPlane,
+        "t: sin(n t) = 0, the out-of-plane motion cannot be targeted at this time; coast to z = 0 "
+        "and null it (null_out_of_plane) or choose another time");
+  }
+  return Result<Scalar>::success(b * n / s);
+}
+
+template <typename Scalar>
+Error check_targeting_inputs(const Vec3<Scalar>& r0, const Vec3<Scalar>& rf, Scalar t,
+                             Scalar n) noexcept {
+  if (const Error e = check_mean_motion(n); !e.ok()) return e;
+  if (!(std::isfinite(t) && t != Scalar(0))) {
+    return {Status::kInvalidArgument, "t: transfer time must be finite and non-zero (s)"};
+  }
+  if (!r0.allFinite()) return {Status::kInvalidArgument, "r0: initial position must be finite (km)"};
+  if (!rf.allFinite()) return {Status::kInvalidArgument, "rf: target position must be finite (km)"};
+  return {};
+}
+
+}  // namespace detail
+
+/// Initial velocity v0 with r(t) = rf on a coast arc from r0: v0 = Phi_rv^-1 (rf - Phi_rr r0).
+/// t may be negative (the velocity at the end of an arc that started at rf). Dissertation (32)-(34)
+/// for rf = 0.
+template <typename Scalar>
+Result<Vec3<Scalar>> targeting_velocity(const Vec3<Scalar>& r0, const Vec3<Scalar>& rf, Scalar t,
+                                        Scalar n,
+                                        const TargetingOptions<Scalar>& opt = {}) noexcept {
+  using R = Result<Vec3<Scalar>>;
+  if (const Error e = detail::check_targeting_inputs(r0, rf, t, n); !e.ok()) {
+    return R::failure(e.status, e.message);
+  }
+  const auto blk = stm_blocks(n, t);
+  const Vec3<Scalar> b = rf - blk.rr * r0;
+  const auto in_plane = detail::solve_in_plane(blk.rv, Vec2<Scalar>(b.template head<2>()),
+                                               opt.min_rcond);
+  if (!in_plane) return R::failure(in_plane.status, in_plane.message);
+  const auto out_of_plane = detail::solve_out_of_plane(n, t, b(2), opt.min_rcond);
+  if (!out_of_plane) return R::failure(out_of_plane.status, out_of_plane.message);
+  return R::success(Vec3<Scalar>(in_plane.value(0), in_plane.value(1), out_of_plane.value));
+}
+
+/// Collision velocity: the v0 that brings the relative position r0 to the origin at t_c
+/// (dissertation (32)-(34), here in RSW). V0 = |v0| is its eq. (35).
+template <typename Scalar>
+Result<Vec3<Scalar>> collision_velocity(const Vec3<Scalar>& r0, Scalar tc, Scalar n,
+                                        const TargetingOptions<Scalar>& opt = {}) noexcept {
+  return targeting_velocity(r0, Vec3<Scalar>::Zero(), tc, n, opt);
+}
+
+/// Along-track targeting with no radial impulse (homework sec. 3.1): keeps vx = v0x and solves the
+/// along-track row of r(t) = rf for vy; fails with kUnreachable unless the radial row is then met
+/// to `rel_tol` of its terms. The only in-plane way out at a whole period, where Phi_rv is singular.
+/// Returns (vx, vy) = (v0x, vy).
+template <typename Scalar>
+Result<Vec2<Scalar>> along_track_velocity(const Vec3<Scalar>& r0, Scalar v0x,
+                                          const Vec3<Scalar>& rf, Scalar t, Scalar n,
+                                          const TargetingOptions<Scalar>& opt = {}) noexcept {
+  using std::abs;
+  using R = Result<Vec2<Scalar>>;
+  if (const Error e = detail::check_targeting_inputs(r0, rf, t, n); !e.ok()) {
+    return R::failure(e.status, e.message);
+  }
+  if (!std::isfinite(v0x)) return R::failure(Status::kInvalidArgument, "v0: initial velocity must be finite (km/s)");
+  const auto blk = stm_blocks(n, t);
+  const Vec3<Scalar> free_r = blk.rr * r0;
+  const Scalar a = blk.rv(1, 1);  // (4 sin nt - 3 nt) / n
+  const Scalar x = n * t;
+  // a n = nt - 4 (nt - sin nt) has magnitude ~3 |nt|; it vanishes at nt = 0 and 4 sin nt = 3 nt.
+  if (!(abs(a * n) >= opt.min_rcond * (Scalar(1) + Scalar(3) * abs(x)))) {
+    return R::failure(Status::kSingularInPlane,
+                      "t: the along-track coefficient (4 sin nt - 3 nt) / n vanishes at this time");
+  }
+  const Scalar vy = (rf(1) - free_r(1) - blk.rv(1, 0) * v0x) / a;
+  const Scalar radial_miss = rf(0) - free_r(0) - blk.rv(0, 0) * v0x - blk.rv(0, 1) * vy;
+  const Scalar radial_scale = abs(rf(0)) + abs(free_r(0)) + abs(blk.rv(0, 0) * v0x) +
+                              abs(blk.rv(0, 1) * vy);
+  if (abs(radial_miss) > opt.min_rcond * radial_scale) {
+    return R::failure(Status::kUnreachable,
+                      "rf: the radial target cannot be reached at this time without a radial impulse");
+  }
+  return R::success(Vec2<Scalar>(v0x, vy));
+}
+
+/// Two-impulse rendezvous from x0 to the target state xf (default: the chief, the origin at rest)
+/// in time t: depart = v_req - v0, arrive = vf - v(t). With `radial_impulse == false` the departure
+/// impulse has no radial component (along_track_velocity); with `out_of_plane == false` z is left
+/// alone (no z impulses), for a separate coast-then-burn (null_out_of_plane).
+template <typename Scalar>
+Result<TwoImpulse<Scalar>> rendezvous(const Vec6<Scalar>& x0, const Vec6<Scalar>& xf, Scalar t,
+                                      Scalar n, bool radial_impulse = true,
+                                      bool out_of_plane = true,
+                                      const TargetingOptions<Scalar>& opt = {}) noexcept {
+  using R = Result<TwoImpulse<Scalar>>;
+  if (!x0.allFinite()) return R::failure(Status::kInvalidArgument, "x0: initial state must be finite");
+  if (!xf.allFinite()) return R::failure(Status::kInvalidArgument, "target: target state must be finite");
+  const Vec3<Scalar> r0 = x0.template head<3>();
+  const Vec3<Scalar> v0 = x0.template tail<3>();
+  const Vec3<Scalar> rf = xf.template head<3>();
+  if (const Error e = detail::check_targeting_inputs(r0, rf, t, n); !e.ok()) {
+    return R::failure(e.status, e.message);
+  }
+  const auto blk = stm_blocks(n, t);
+  const Vec3<Scalar> b = rf - blk.rr * r0;  // what Phi_rv v_req must supply
+  Vec3<Scalar> v_req = v0;
+  if (radial_impulse) {
+    const auto v = detail::solve_in_plane(blk.rv, Vec2<Scalar>(b.template head<2>()), opt.min_rcond);
+    if (!v) return R::failure(v.status, v.message);
+    v_req.template head<2>() = v.value;
+  } else {
+    const auto v = along_track_velocity(r0, v0(0), rf, t, n, opt);
+    if (!v) return R::failure(v.status, v.message);
+    v_req(1) = v.value(1);
+  }
+  if (out_of_plane) {
+    const auto vz = detail::solve_out_of_plane(n, t, b(2), opt.min_rcond);
+    if (!vz) return R::failure(vz.status, vz.message);
+    v_req(2) = vz.value;
+  }
+  TwoImpulse<Scalar> dv;
+  dv.depart = v_req - v0;
+  const Vec3<Scalar> v_end = blk.vr * r0 + blk.vv * v_req;
+  dv.arrive = xf.template tail<3>() - v_end;
+  if (!out_of_plane) dv.arrive(2) = Scalar(0);
+  return R::success(dv);
+}
+
+/// Coast until the out-of-plane motion crosses z = 0, then cancel vz (homework sec. 3.2).
+template <typename Scalar>
+struct OutOfPlaneNull {
+  Scalar t = Scalar(0);   ///< first time >= 0 with z(t) = 0 (s)
+  Scalar dvz = Scalar(0); ///< impulse that cancels vz there (km/s)
+};
+
+/// z(t) = rho sin(nt + psi) with rho = hypot(z0, vz0 / n), psi = atan2(z0, vz0 / n); the first zero
+/// at or after t = 0 is nt = k pi - psi, where vz = rho n cos(k pi) is cancelled by dvz = -vz.
+template <typename Scalar>
+Result<OutOfPlaneNull<Scalar>> null_out_of_plane(Scalar z0, Scalar vz0, Scalar n) noexcept {
+  using std::atan2;
+  using std::hypot;
+  using R = Result<OutOfPlaneNull<Scalar>>;
+  if (const Error e = check_mean_motion(n); !e.ok()) return R::failure(e.status, e.message);
+  if (!(std::isfinite(z0) && std::isfinite(vz0))) {
+    return R::failure(Status::kInvalidArgument, "z0, vz0: out-of-plane state must be finite");
+  }
+  OutOfPlaneNull<Scalar> out;
+  if (z0 == Scalar(0)) {  // already at the node
+    out.dvz = -vz0;
+    return R::success(out);
+  }
+  const Scalar u = vz0 / n;
+  const Scalar psi = atan2(z0, u);  // in (-pi, pi], non-zero here
+  const bool second_node = psi > Scalar(0);  // k = 1, else k = 0
+  out.t = (second_node ? Scalar(kPi) - psi : -psi) / n;
+  // At the node, vz = rho n cos(k pi).
+  const Scalar rho_n = hypot(z0, u) * n;
+  out.dvz = second_node ? rho_n : -rho_n;
+  return R::success(out);
+}
+
+}  // namespace cw
