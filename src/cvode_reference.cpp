@@ -1,0 +1,465 @@
+/// @file cvode_reference.cpp
+/// CVODE reference integrator for the CW equations (see include/cw/cvode_reference.hpp).
+
+#include "cw/cvode_reference.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <new>
+#include <utility>
+
+#include <cvode/cvode.h>
+#include <cvode/cvode_ls.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+
+namespace cw::reference {
+namespace {
+
+constexpr sunindextype kDim = 7;  // x y z vx vy vz m
+constexpr double kEps = std::numeric_limits<double>::epsilon();
+
+// ---- RAII owners for the SUNDIALS C objects --------------------------------------------------
+
+struct Context {
+  SUNContext ctx = nullptr;
+  Context() noexcept {
+    if (SUNContext_Create(nullptr, &ctx) != 0) ctx = nullptr;
+  }
+  ~Context() {
+    if (ctx != nullptr) SUNContext_Free(&ctx);
+  }
+  Context(const Context&) = delete;
+  Context& operator=(const Context&) = delete;
+};
+
+struct Vector {
+  N_Vector v = nullptr;
+  explicit Vector(SUNContext ctx) noexcept : v(N_VNew_Serial(kDim, ctx)) {}
+  ~Vector() {
+    if (v != nullptr) N_VDestroy(v);
+  }
+  Vector(const Vector&) = delete;
+  Vector& operator=(const Vector&) = delete;
+};
+
+struct Matrix {
+  SUNMatrix a = nullptr;
+  explicit Matrix(SUNContext ctx) noexcept : a(SUNDenseMatrix(kDim, kDim, ctx)) {}
+  ~Matrix() {
+    if (a != nullptr) SUNMatDestroy(a);
+  }
+  Matrix(const Matrix&) = delete;
+  Matrix& operator=(const Matrix&) = delete;
+};
+
+struct LinearSolver {
+  SUNLinearSolver ls = nullptr;
+  LinearSolver(N_Vector y, SUNMatrix a, SUNContext ctx) noexcept : ls(SUNLinSol_Dense(y, a, ctx)) {}
+  ~LinearSolver() {
+    if (ls != nullptr) SUNLinSolFree(ls);
+  }
+  LinearSolver(const LinearSolver&) = delete;
+  LinearSolver& operator=(const LinearSolver&) = delete;
+};
+
+struct Solver {
+  void* mem = nullptr;
+  Solver(int lmm, SUNContext ctx) noexcept : mem(CVodeCreate(lmm, ctx)) {}
+  ~Solver() {
+    if (mem != nullptr) CVodeFree(&mem);
+  }
+  Solver(const Solver&) = delete;
+  Solver& operator=(const Solver&) = delete;
+};
+
+// ---- the right-hand side ---------------------------------------------------------------------
+
+enum class RhsFault { kNone, kForcing, kMass };
+
+struct Problem {
+  double n = 0.0;
+  const Forcing* forcing = nullptr;
+  // The arc being integrated: forcing is evaluated only strictly inside (lo, hi).
+  double lo = 0.0;
+  double hi = 0.0;
+  mutable RhsFault fault = RhsFault::kNone;
+
+  /// t moved strictly inside the current arc, so the forcing's value on a breakpoint is never used.
+  [[nodiscard]] double arc_time(double t) const noexcept {
+    if (t <= lo) return std::nextafter(lo, hi);
+    if (t >= hi) return std::nextafter(hi, lo);
+    return t;
+  }
+
+  /// accel and mdot (m' = mdot = -mass_flow). Returns 0, or 1 (recoverable) / -1 (fatal) as CVODE wants.
+  int forcing_terms(double t, double m, double accel[3], double* mdot) const noexcept {
+    accel[0] = accel[1] = accel[2] = 0.0;
+    *mdot = 0.0;
+    if (forcing == nullptr) return 0;
+    if (!(m > 0.0)) {
+      fault = RhsFault::kMass;
+      return 1;  // let CVODE retry with a smaller step; it reports a failure if it cannot recover
+    }
+    double flow = 0.0;
+    forcing->evaluate(arc_time(t), m, accel, &flow);
+    if (!std::isfinite(accel[0]) || !std::isfinite(accel[1]) || !std::isfinite(accel[2]) ||
+        !std::isfinite(flow) || flow < 0.0) {
+      fault = RhsFault::kForcing;
+      return -1;
+    }
+    *mdot = -flow;
+    return 0;
+  }
+
+  int rhs(double t, const double* y, double* yd) const noexcept {
+    double a[3];
+    double mdot = 0.0;
+    const int rc = forcing_terms(t, y[6], a, &mdot);
+    if (rc != 0) return rc;
+    const double n2 = n * n;
+    yd[0] = y[3];
+    yd[1] = y[4];
+    yd[2] = y[5];
+    yd[3] = 2.0 * n * y[4] + 3.0 * n2 * y[0] + a[0];
+    yd[4] = -2.0 * n * y[3] + a[1];
+    yd[5] = -n2 * y[2] + a[2];
+    yd[6] = mdot;
+    return 0;
+  }
+};
+
+int rhs_callback(double t, N_Vector y, N_Vector ydot, void* user_data) {
+  const auto* p = static_cast<const Problem*>(user_data);
+  return p->rhs(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
+}
+
+// Jacobian d f / d y (7x7, column-major dense). The CW block is exact; the mass column is a forward
+// difference of the forcing (the mass only enters through the forcing).
+int jac_callback(double t, N_Vector y, N_Vector /*fy*/, SUNMatrix jac, void* user_data,
+                 N_Vector /*tmp1*/, N_Vector /*tmp2*/, N_Vector /*tmp3*/) {
+  const auto* p = static_cast<const Problem*>(user_data);
+  const double* yv = N_VGetArrayPointer(y);
+  SUNMatZero(jac);
+  const double n = p->n;
+  SM_ELEMENT_D(jac, 0, 3) = 1.0;
+  SM_ELEMENT_D(jac, 1, 4) = 1.0;
+  SM_ELEMENT_D(jac, 2, 5) = 1.0;
+  SM_ELEMENT_D(jac, 3, 0) = 3.0 * n * n;
+  SM_ELEMENT_D(jac, 3, 4) = 2.0 * n;
+  SM_ELEMENT_D(jac, 4, 3) = -2.0 * n;
+  SM_ELEMENT_D(jac, 5, 2) = -n * n;
+  if (p->forcing != nullptr) {
+    const double m = yv[6];
+    const double dm = std::sqrt(kEps) * std::max(std::fabs(m), 1.0);
+    double a0[3];
+    double a1[3];
+    double md0 = 0.0;
+    double md1 = 0.0;
+    int rc = p->forcing_terms(t, m, a0, &md0);
+    if (rc != 0) return rc;
+    rc = p->forcing_terms(t, m + dm, a1, &md1);
+    if (rc != 0) return rc;
+    const double inv = 1.0 / ((m + dm) - m);
+    for (sunindextype k = 0; k < 3; ++k) {
+      SM_ELEMENT_D(jac, 3 + k, 6) = (a1[k] - a0[k]) * inv;
+    }
+    SM_ELEMENT_D(jac, 6, 6) = (md1 - md0) * inv;
+  }
+  return 0;
+}
+
+void silent_error_handler(int /*code*/, const char* /*module*/, const char* /*function*/,
+                          char* /*msg*/, void* /*data*/) {}
+
+// ---- input validation ------------------------------------------------------------------------
+
+bool finite_positive(double v) noexcept { return std::isfinite(v) && v > 0.0; }
+
+const char* validate(const Vec6<double>& x0, double mass0, double t0, const double* times,
+                     std::size_t count, double n, const Options& o, const double* states_out,
+                     int* direction) noexcept {
+  if (!finite_positive(n)) return "n: mean motion must be finite and > 0";
+  if (!x0.allFinite()) return "x0: must be finite";
+  if (!finite_positive(mass0)) return "mass0: must be finite and > 0";
+  if (!std::isfinite(t0)) return "t0: must be finite";
+  if (!finite_positive(o.tol.rtol)) return "tolerances: rtol must be finite and > 0";
+  if (!finite_positive(o.tol.atol_position)) {
+    return "tolerances: atol_position must be finite and > 0";
+  }
+  if (!finite_positive(o.tol.atol_velocity)) {
+    return "tolerances: atol_velocity must be finite and > 0";
+  }
+  if (!finite_positive(o.tol.atol_mass)) return "tolerances: atol_mass must be finite and > 0";
+  if (o.tol.max_steps <= 0) return "tolerances: max_steps must be > 0";
+  if (!std::isfinite(o.max_step) || o.max_step < 0.0) return "max_step: must be finite and >= 0";
+  if (o.method != Method::kAdams && o.method != Method::kBdf) return "method: unknown method";
+  if (o.model != Model::kClohessyWiltshire) return "model: unknown or unimplemented model";
+  if (count > 0 && times == nullptr) return "times: null pointer with count > 0";
+  if (count > 0 && states_out == nullptr) return "states_out: null pointer with count > 0";
+  int dir = 0;
+  for (std::size_t i = 0; i < count; ++i) {
+    if (!std::isfinite(times[i])) return "times: must be finite";
+    const int d = times[i] > t0 ? 1 : (times[i] < t0 ? -1 : 0);
+    if (d != 0) {
+      if (dir != 0 && d != dir) return "times: must all be >= t0 or all be <= t0";
+      dir = d;
+    }
+  }
+  for (std::size_t i = 1; i < count; ++i) {
+    if ((times[i] - times[i - 1]) * dir < 0.0) {
+      return "times: must be sorted in the direction of integration";
+    }
+  }
+  *direction = dir == 0 ? 1 : dir;
+  return nullptr;
+}
+
+// ---- the integration -------------------------------------------------------------------------
+
+const char* cvode_message(int flag) noexcept {
+  switch (flag) {
+    case CV_TOO_MUCH_WORK: return "integrator: max_steps reached before the requested time";
+    case CV_TOO_MUCH_ACC: return "integrator: tolerances too tight for double precision";
+    case CV_ERR_FAILURE: return "integrator: repeated local-error test failures (or |h| = hmin)";
+    case CV_CONV_FAILURE: return "integrator: repeated nonlinear-solver convergence failures";
+    case CV_LSETUP_FAIL: return "integrator: linear solver setup failed";
+    case CV_LSOLVE_FAIL: return "integrator: linear solver failed";
+    case CV_RHSFUNC_FAIL: return "integrator: right-hand side failed";
+    case CV_REPTD_RHSFUNC_ERR: return "integrator: repeated recoverable right-hand-side errors";
+    case CV_UNREC_RHSFUNC_ERR: return "integrator: unrecoverable right-hand-side error";
+    case CV_TOO_CLOSE: return "integrator: output time too close to the current time";
+    case CV_MEM_FAIL: return "integrator: CVODE out of memory";
+    default: return "integrator: CVODE call failed";
+  }
+}
+
+const char* fault_message(RhsFault f, int flag) noexcept {
+  switch (f) {
+    case RhsFault::kForcing: return "forcing: accel and mass_flow must be finite, mass_flow >= 0";
+    case RhsFault::kMass: return "mass: became <= 0 during integration (mass flow exhausted it)";
+    case RhsFault::kNone: break;
+  }
+  return cvode_message(flag);
+}
+
+class Integrator {
+ public:
+  Integrator(double n, const Forcing* forcing, const Options& o)
+      : opt_(o), y_(ctx_.ctx), atol_(ctx_.ctx), a_(ctx_.ctx), ls_(y_.v, a_.a, ctx_.ctx),
+        cv_(o.method == Method::kBdf ? CV_BDF : CV_ADAMS, ctx_.ctx) {
+    p_.n = n;
+    p_.forcing = forcing;
+  }
+
+  // Returns nullptr on success or a static message.
+  const char* setup(const Vec6<double>& x0, double mass0, double t0) noexcept {
+    if (ctx_.ctx == nullptr || y_.v == nullptr || atol_.v == nullptr || a_.a == nullptr ||
+        ls_.ls == nullptr || cv_.mem == nullptr) {
+      return "integrator: could not allocate CVODE objects";
+    }
+    double* y = N_VGetArrayPointer(y_.v);
+    for (int k = 0; k < 6; ++k) y[k] = x0[k];
+    y[6] = mass0;
+    double* at = N_VGetArrayPointer(atol_.v);
+    for (int k = 0; k < 3; ++k) {
+      at[k] = opt_.tol.atol_position;
+      at[3 + k] = opt_.tol.atol_velocity;
+    }
+    at[6] = opt_.tol.atol_mass;
+    t_ = t0;
+    void* m = cv_.mem;
+    if (CVodeInit(m, rhs_callback, t0, y_.v) != CV_SUCCESS ||
+        CVodeSetErrHandlerFn(m, silent_error_handler, nullptr) != CV_SUCCESS ||
+        CVodeSetUserData(m, &p_) != CV_SUCCESS ||
+        CVodeSVtolerances(m, opt_.tol.rtol, atol_.v) != CV_SUCCESS ||
+        CVodeSetMaxNumSteps(m, opt_.tol.max_steps) != CV_SUCCESS ||
+        CVodeSetMaxHnilWarns(m, -1) != CV_SUCCESS ||
+        CVodeSetLinearSolver(m, ls_.ls, a_.a) != CV_SUCCESS ||
+        CVodeSetJacFn(m, jac_callback) != CV_SUCCESS) {
+      return "integrator: CVODE setup failed";
+    }
+    if (opt_.max_step > 0.0 && CVodeSetMaxStep(m, opt_.max_step) != CV_SUCCESS) {
+      return "integrator: CVODE setup failed";
+    }
+    return nullptr;
+  }
+
+  void set_arc(double lo, double hi) noexcept {
+    p_.lo = std::min(lo, hi);
+    p_.hi = std::max(lo, hi);
+  }
+
+  // Advance exactly to `target`. Returns nullptr or a static failure message.
+  const char* advance(double target) noexcept {
+    const double dt = target - t_;
+    if (dt == 0.0) return nullptr;
+    double* y = N_VGetArrayPointer(y_.v);
+    if (std::fabs(dt) <= 8.0 * kEps * std::max({std::fabs(t_), std::fabs(target), 1.0})) {
+      // Too short for CVODE: one explicit Euler step (error O(dt^2), far below tolerance).
+      double yd[kDim];
+      p_.fault = RhsFault::kNone;
+      if (p_.rhs(t_ + 0.5 * dt, y, yd) != 0) return fault_message(p_.fault, CV_RHSFUNC_FAIL);
+      for (sunindextype k = 0; k < kDim; ++k) y[k] += dt * yd[k];
+      t_ = target;
+      need_reinit_ = true;
+      return nullptr;
+    }
+    if (need_reinit_) {
+      if (const char* e = reinit()) return e;
+    }
+    if (CVodeSetStopTime(cv_.mem, target) != CV_SUCCESS) return "integrator: CVodeSetStopTime failed";
+    double t_reached = t_;
+    p_.fault = RhsFault::kNone;
+    const int flag = CVode(cv_.mem, target, y_.v, &t_reached, CV_NORMAL);
+    if (flag < 0) return fault_message(p_.fault, flag);
+    if (t_reached != target) return "integrator: CVODE did not stop at the requested time";
+    t_ = target;
+    return nullptr;
+  }
+
+  // Restart the multistep history at the current (t, y): called after a breakpoint.
+  const char* reinit() noexcept {
+    accumulate_stats();
+    if (CVodeReInit(cv_.mem, t_, y_.v) != CV_SUCCESS) return "integrator: CVodeReInit failed";
+    ++stats_.restarts;
+    need_reinit_ = false;
+    return nullptr;
+  }
+
+  void request_reinit() noexcept { need_reinit_ = true; }
+
+  [[nodiscard]] const double* y() const noexcept { return N_VGetArrayPointer(y_.v); }
+
+  Stats finish() noexcept {
+    accumulate_stats();
+    return stats_;
+  }
+
+ private:
+  void accumulate_stats() noexcept {
+    long v = 0;
+    if (CVodeGetNumSteps(cv_.mem, &v) == CV_SUCCESS) stats_.steps += v;
+    if (CVodeGetNumRhsEvals(cv_.mem, &v) == CV_SUCCESS) stats_.rhs_evals += v;
+    if (CVodeGetNumJacEvals(cv_.mem, &v) == CV_SUCCESS) stats_.jac_evals += v;
+    if (CVodeGetNumErrTestFails(cv_.mem, &v) == CV_SUCCESS) stats_.error_test_fails += v;
+    if (CVodeGetNumNonlinSolvConvFails(cv_.mem, &v) == CV_SUCCESS) stats_.nonlinear_conv_fails += v;
+  }
+
+  Options opt_;
+  Problem p_{};
+  // Declaration order = construction order; destruction runs in reverse (solver memory first).
+  Context ctx_;
+  Vector y_;
+  Vector atol_;
+  Matrix a_;
+  LinearSolver ls_;
+  Solver cv_;
+  double t_ = 0.0;
+  bool need_reinit_ = false;
+  Stats stats_{};
+};
+
+void store(const double* y, std::size_t i, double* states_out, double* masses_out) noexcept {
+  for (std::size_t k = 0; k < 6; ++k) states_out[6 * i + k] = y[k];
+  if (masses_out != nullptr) masses_out[i] = y[6];
+}
+
+}  // namespace
+
+Result<Stats> integrate_cw(const Vec6<double>& x0, double mass0, double t0, const double* times,
+                           std::size_t count, double n, const Forcing* forcing,
+                           const Options& options, double* states_out,
+                           double* masses_out) noexcept {
+  using R = Result<Stats>;
+  int dir = 1;
+  if (const char* e = validate(x0, mass0, t0, times, count, n, options, states_out, &dir)) {
+    return R::failure(Status::kInvalidArgument, e);
+  }
+  if (count == 0) return R::success(Stats{});
+  const double t_end = times[count - 1];
+
+  // Breakpoints strictly inside (t0, t_end] in the direction of integration, in that order.
+  std::vector<double> breaks;
+  try {
+    if (forcing != nullptr) {
+      std::vector<double> raw = forcing->breakpoints();
+      for (double b : raw) {
+        if (!std::isfinite(b)) {
+          return R::failure(Status::kInvalidArgument, "forcing: breakpoints must be finite");
+        }
+        if ((b - t0) * dir > 0.0 && (t_end - b) * dir >= 0.0) breaks.push_back(b);
+      }
+      if (dir > 0) {
+        std::sort(breaks.begin(), breaks.end());
+      } else {
+        std::sort(breaks.begin(), breaks.end(), [](double a, double b) { return a > b; });
+      }
+      breaks.erase(std::unique(breaks.begin(), breaks.end()), breaks.end());
+    }
+  } catch (const std::bad_alloc&) {
+    return R::failure(Status::kIntegratorFailure, "integrate_cw: out of memory");
+  } catch (...) {
+    return R::failure(Status::kIntegratorFailure, "forcing: breakpoints() threw an exception");
+  }
+
+  Integrator integ(n, forcing, options);
+  if (const char* e = integ.setup(x0, mass0, t0)) return R::failure(Status::kIntegratorFailure, e);
+
+  // The arc [arc_start, next breakpoint (or +/-inf)] is the forcing's current continuity interval.
+  // It starts at t0, not at -/+inf: if t0 is itself a breakpoint (a burn starting at t0 forward, or
+  // ending at t0 backward), the forcing must be sampled on the side being integrated.
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  std::size_t ib = 0;
+  double arc_start = t0;
+  auto arc_end = [&]() { return ib < breaks.size() ? breaks[ib] : dir * kInf; };
+  integ.set_arc(arc_start, arc_end());
+
+  for (std::size_t i = 0; i < count; ++i) {
+    const double target = times[i];
+    // Cross every breakpoint up to and including target.
+    while (ib < breaks.size() && (target - breaks[ib]) * dir >= 0.0) {
+      if (const char* e = integ.advance(breaks[ib])) {
+        return R::failure(Status::kIntegratorFailure, e);
+      }
+      arc_start = breaks[ib];
+      ++ib;
+      integ.set_arc(arc_start, arc_end());
+      integ.request_reinit();
+    }
+    if (const char* e = integ.advance(target)) return R::failure(Status::kIntegratorFailure, e);
+    store(integ.y(), i, states_out, masses_out);
+  }
+  return R::success(integ.finish());
+}
+
+Result<Trajectory> integrate_cw(const Vec6<double>& x0, double mass0, double t0,
+                                const std::vector<double>& times, double n,
+                                const Forcing* forcing, const Options& options) noexcept {
+  using R = Result<Trajectory>;
+  try {
+    Trajectory tr;
+    tr.times = times;
+    std::vector<double> flat(6 * times.size());
+    tr.masses.resize(times.size());
+    const Result<Stats> r = integrate_cw(x0, mass0, t0, times.data(), times.size(), n, forcing,
+                                         options, flat.data(), tr.masses.data());
+    if (!r.ok()) return R::failure(r.status, r.message);
+    tr.states.resize(times.size());
+    for (std::size_t i = 0; i < times.size(); ++i) {
+      for (Eigen::Index k = 0; k < 6; ++k) {
+        tr.states[i][k] = flat[6 * i + static_cast<std::size_t>(k)];
+      }
+    }
+    tr.stats = r.value;
+    return R::success(tr);
+  } catch (const std::bad_alloc&) {
+    return R::failure(Status::kIntegratorFailure, "integrate_cw: out of memory");
+  }
+}
+
+}  // namespace cw::reference
