@@ -34,30 +34,33 @@ struct StmBlocks {
 
 namespace detail {
 
-/// Trigonometric ingredients of Phi at phase x = n t.
+/// Trigonometric ingredients of Phi at the exact phase x = n t.
 template <typename Scalar>
 struct StmTerms {
   Scalar s;    ///< sin x
   Scalar c;    ///< cos x
   Scalar omc;  ///< 1 - cos x
   Scalar xms;  ///< x - sin x
-  Scalar x;    ///< the phase itself
+  Scalar x;    ///< the phase n t (rounded value plus its rounding error)
 };
 
+/// The phase is x = fl(n t) + dx with dx the exact rounding error; each function is corrected to
+/// first order in dx (dx^2 ~ eps^2 x^2 is below the working precision for |x| < 1/sqrt(eps)).
+/// Near sin x = 0 this matters: the relative error of 1 / sin x is |x cot x| eps without it.
 template <typename Scalar>
 StmTerms<Scalar> stm_terms(Scalar n, Scalar t) noexcept {
   using std::cos;
   using std::sin;
   const Scalar x = n * t;
-  return {sin(x), cos(x), one_minus_cos(x), x_minus_sin(x), x};
+  const Scalar dx = product_error(n, t, x);
+  const Scalar s = sin(x), c = cos(x);
+  const Scalar omc = one_minus_cos(x);
+  return {s + dx * c, c - dx * s, omc + dx * s, x_minus_sin(x) + dx * omc, x + dx};
 }
 
-}  // namespace detail
 
-/// Blocks of the CW state-transition matrix Phi(t) (homework eq. (3) differentiated, RSW).
 template <typename Scalar>
-StmBlocks<Scalar> stm_blocks(Scalar n, Scalar t) noexcept {
-  const auto k = detail::stm_terms(n, t);
+StmBlocks<Scalar> blocks_from_terms(const StmTerms<Scalar>& k, Scalar n) noexcept {
   const Scalar z = Scalar(0);
   StmBlocks<Scalar> b;
   // 4 - 3 cos x = 1 + 3 (1 - cos x);  6 (sin x - x) = -6 (x - sin x);  4 sin x - 3 x = x - 4 (x - sin x)
@@ -75,6 +78,14 @@ StmBlocks<Scalar> stm_blocks(Scalar n, Scalar t) noexcept {
       -Scalar(2) * k.s, Scalar(1) - Scalar(4) * k.omc, z,  //
       z, z, k.c;
   return b;
+}
+
+}  // namespace detail
+
+/// Blocks of the CW state-transition matrix Phi(t) (homework eq. (3) differentiated, RSW).
+template <typename Scalar>
+StmBlocks<Scalar> stm_blocks(Scalar n, Scalar t) noexcept {
+  return detail::blocks_from_terms(detail::stm_terms(n, t), n);
 }
 
 /// The 6x6 CW state-transition matrix Phi(t), RSW, state [r; v].
@@ -99,13 +110,9 @@ Mat4<Scalar> stm_in_plane(Scalar n, Scalar t) noexcept {
 /// Out-of-plane 2x2 block for the state [z, vz] (homework eq. (11)).
 template <typename Scalar>
 Mat2<Scalar> stm_out_of_plane(Scalar n, Scalar t) noexcept {
-  using std::cos;
-  using std::sin;
-  const Scalar x = n * t;
-  const Scalar s = sin(x);
-  const Scalar c = cos(x);
+  const auto k = detail::stm_terms(n, t);
   Mat2<Scalar> phi;
-  phi << c, s / n, -n * s, c;
+  phi << k.c, k.s / n, -n * k.s, k.c;
   return phi;
 }
 

@@ -74,14 +74,16 @@ Result<Vec2<Scalar>> solve_in_plane(const Mat3<Scalar>& rv, const Vec2<Scalar>& 
   return Result<Vec2<Scalar>>::success(v);
 }
 
-/// Solves sin(nt)/n vz = b; returns false when sin(nt) is (numerically) zero.
+/// Solves sin(nt)/n vz = b; fails when sin(nt) is (numerically) zero. The relative condition
+/// number of vz with respect to the phase is |nt cot nt|, so the test is |sin nt| >= min_rcond |nt|
+/// (always true for small nt, where sin(nt)/n -> t).
 template <typename Scalar>
-Result<Scalar> solve_out_of_plane(Scalar n, Scalar t, Scalar b, Scalar min_rcond) noexcept {
+Result<Scalar> solve_out_of_plane(const StmTerms<Scalar>& k, Scalar n, Scalar b,
+                                  Scalar min_rcond) noexcept {
   using std::abs;
-  using std::sin;
   if (b == Scalar(0)) return Result<Scalar>::success(Scalar(0));
-  const Scalar s = sin(n * t);
-  if (!(abs(s) >= min_rcond)) {
+  const Scalar s = k.s;
+  if (!(abs(s) >= min_rcond * abs(k.x))) {
     return Result<Scalar>::failure(
         Status::kSingularOutOfPlane,
         "t: sin(n t) = 0, the out-of-plane motion cannot be targeted at this time; coast to z = 0 "
@@ -115,12 +117,13 @@ Result<Vec3<Scalar>> targeting_velocity(const Vec3<Scalar>& r0, const Vec3<Scala
   if (const Error e = detail::check_targeting_inputs(r0, rf, t, n); !e.ok()) {
     return R::failure(e.status, e.message);
   }
-  const auto blk = stm_blocks(n, t);
+  const auto terms = detail::stm_terms(n, t);
+  const auto blk = detail::blocks_from_terms(terms, n);
   const Vec3<Scalar> b = rf - blk.rr * r0;
   const auto in_plane = detail::solve_in_plane(blk.rv, Vec2<Scalar>(b.template head<2>()),
                                                opt.min_rcond);
   if (!in_plane) return R::failure(in_plane.status, in_plane.message);
-  const auto out_of_plane = detail::solve_out_of_plane(n, t, b(2), opt.min_rcond);
+  const auto out_of_plane = detail::solve_out_of_plane(terms, n, b(2), opt.min_rcond);
   if (!out_of_plane) return R::failure(out_of_plane.status, out_of_plane.message);
   return R::success(Vec3<Scalar>(in_plane.value(0), in_plane.value(1), out_of_plane.value));
 }
@@ -130,7 +133,7 @@ Result<Vec3<Scalar>> targeting_velocity(const Vec3<Scalar>& r0, const Vec3<Scala
 template <typename Scalar>
 Result<Vec3<Scalar>> collision_velocity(const Vec3<Scalar>& r0, Scalar tc, Scalar n,
                                         const TargetingOptions<Scalar>& opt = {}) noexcept {
-  return targeting_velocity(r0, Vec3<Scalar>::Zero(), tc, n, opt);
+  return targeting_velocity<Scalar>(r0, Vec3<Scalar>::Zero(), tc, n, opt);
 }
 
 /// Along-track targeting with no radial impulse (homework sec. 3.1): keeps vx = v0x and solves the
@@ -158,8 +161,10 @@ Result<Vec2<Scalar>> along_track_velocity(const Vec3<Scalar>& r0, Scalar v0x,
   }
   const Scalar vy = (rf(1) - free_r(1) - blk.rv(1, 0) * v0x) / a;
   const Scalar radial_miss = rf(0) - free_r(0) - blk.rv(0, 0) * v0x - blk.rv(0, 1) * vy;
-  const Scalar radial_scale = abs(rf(0)) + abs(free_r(0)) + abs(blk.rv(0, 0) * v0x) +
-                              abs(blk.rv(0, 1) * vy);
+  // Judge the radial miss against the size of the in-plane problem, not of the radial terms alone
+  // (at a whole period those all vanish).
+  const Scalar radial_scale = abs(rf(0)) + abs(rf(1)) + abs(free_r(0)) + abs(free_r(1)) +
+                              abs(blk.rv(1, 0) * v0x) + abs(a * vy);
   if (abs(radial_miss) > opt.min_rcond * radial_scale) {
     return R::failure(Status::kUnreachable,
                       "rf: the radial target cannot be reached at this time without a radial impulse");
@@ -185,7 +190,8 @@ Result<TwoImpulse<Scalar>> rendezvous(const Vec6<Scalar>& x0, const Vec6<Scalar>
   if (const Error e = detail::check_targeting_inputs(r0, rf, t, n); !e.ok()) {
     return R::failure(e.status, e.message);
   }
-  const auto blk = stm_blocks(n, t);
+  const auto terms = detail::stm_terms(n, t);
+  const auto blk = detail::blocks_from_terms(terms, n);
   const Vec3<Scalar> b = rf - blk.rr * r0;  // what Phi_rv v_req must supply
   Vec3<Scalar> v_req = v0;
   if (radial_impulse) {
@@ -198,7 +204,7 @@ Result<TwoImpulse<Scalar>> rendezvous(const Vec6<Scalar>& x0, const Vec6<Scalar>
     v_req(1) = v.value(1);
   }
   if (out_of_plane) {
-    const auto vz = detail::solve_out_of_plane(n, t, b(2), opt.min_rcond);
+    const auto vz = detail::solve_out_of_plane(terms, n, b(2), opt.min_rcond);
     if (!vz) return R::failure(vz.status, vz.message);
     v_req(2) = vz.value;
   }

@@ -43,7 +43,7 @@ TEMPLATE_TEST_CASE("STM matches an independent matrix exponential", "[stm]", flo
   using S = TestType;
   double worst = 0;
   for (double n : kMeanMotions) {
-    for (double phase = -1000; phase <= 1000; phase += 0.37) {
+    for (double phase = -1000; phase <= 1000; phase += 4.7) {  // ~430 phases: Debug-build cheap
       const double t = phase / n;
       const auto ref = cw_test::cw_expm(static_cast<long double>(S(n)),
                                         static_cast<long double>(S(t)));

@@ -37,4 +37,24 @@ Scalar x_minus_sin(Scalar x) noexcept {
   return sum;
 }
 
+/// Exact rounding error of a product: a * b = p + e exactly, with p = fl(a * b) (Dekker 1971;
+/// an fma where the hardware has one). Lets the phase n t be carried to twice the working precision,
+/// so results near sin(n t) = 0 are correct for the given n and t, not for fl(n t).
+template <typename Scalar>
+Scalar product_error(Scalar a, Scalar b, Scalar p) noexcept {
+#if defined(FP_FAST_FMA) && defined(FP_FAST_FMAF)
+  return std::fma(a, b, -p);
+#else
+  // Veltkamp splitting into halves of ceil(digits / 2) bits.
+  constexpr int kShift = (std::numeric_limits<Scalar>::digits + 1) / 2;
+  const Scalar split = Scalar((1 << kShift) + 1);
+  auto hi = [split](Scalar v) {
+    const Scalar c = split * v;
+    return c - (c - v);
+  };
+  const Scalar ah = hi(a), al = a - ah, bh = hi(b), bl = b - bh;
+  return ((ah * bh - p) + ah * bl + al * bh) + al * bl;
+#endif
+}
+
 }  // namespace cw::detail
