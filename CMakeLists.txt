@@ -15,6 +15,12 @@ option(CW_INSTALL "Install the headers and the CMake package" ${CW_IS_TOP_LEVEL}
 option(CW_WITH_CVODE "Build the SUNDIALS CVODE reference integrator when SUNDIALS is found" ON)
 option(CW_SANITIZE "Build our targets with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 
+# The extension's Python comes first: under scikit-build-core it is the build's interpreter, and the
+# Eigen fallback (cmeel-eigen in that interpreter's site-packages) and pybind11 both use it.
+if(CW_BUILD_PYTHON)
+  find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+endif()
+
 list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
 include(CwEigen)
 cw_find_eigen()
@@ -41,11 +47,15 @@ endif()
 set(CW_HAS_CVODE OFF)
 if(CW_WITH_CVODE)
   find_package(SUNDIALS 6 QUIET COMPONENTS cvode nvecserial)
-  if(SUNDIALS_FOUND)
+  # src/ links SUNDIALS statically (no runtime libsundials dependency in the extension), so a
+  # SUNDIALS built without its static libraries counts as not found.
+  if(SUNDIALS_FOUND AND TARGET SUNDIALS::cvode_static AND TARGET SUNDIALS::nvecserial_static
+     AND TARGET SUNDIALS::sunmatrixdense_static)
     set(CW_HAS_CVODE ON)
     add_subdirectory(src)
   else()
-    message(STATUS "cw: SUNDIALS CVODE not found; the reference integrator is not built")
+    message(STATUS "cw: SUNDIALS CVODE (with static libraries) not found; "
+                   "the reference integrator is not built")
   endif()
 endif()
 

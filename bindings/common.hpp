@@ -1,0 +1,87 @@
+#pragma once
+// Shared helpers of the cwpy._core bindings: error translation and numpy array plumbing.
+// Arrays come in as C-contiguous float64 (forcecast converts other dtypes and strides on entry,
+// so the kernels never read out of bounds); shapes are checked here with TypeError/ValueError
+// messages that name the parameter.
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+
+#include <string>
+
+#include "cw/status.hpp"
+#include "cw/types.hpp"
+
+namespace cwpy {
+
+namespace py = pybind11;
+using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
+// Arrays are always built from an explicit shape vector: with Debian's pybind11 2.10, array_t(count)
+// of this flavour produced a zero-stride array (every element aliasing the first).
+
+/// Raises ValueError with the core's message when `e` is a failure.
+inline void raise_if(const cw::Error& e) {
+  if (!e.ok()) throw py::value_error(e.message);
+}
+
+template <typename T>
+const T& value_or_raise(const cw::Result<T>& r) {
+  if (!r.ok()) throw py::value_error(r.message);
+  return r.value;
+}
+
+/// Requires `a` to have exactly `ndim` dimensions with trailing size `last` (or any when < 0).
+inline void require_shape(const Array& a, const char* name, py::ssize_t ndim, py::ssize_t last) {
+  if (a.ndim() != ndim || (last >= 0 && a.shape(ndim - 1) != last)) {
+    std::string want = ndim == 1 ? "(N,)" : "(N, " + std::to_string(last) + ")";
+    if (ndim == 1 && last >= 0) want = "(" + std::to_string(last) + ",)";
+    throw py::type_error(std::string(name) + ": expected an array of shape " + want);
+  }
+}
+
+inline cw::Vec3<double> vec3(const Array& a, const char* name) {
+  require_shape(a, name, 1, 3);
+  const double* p = a.data();
+  return {p[0], p[1], p[2]};
+}
+
+inline cw::Vec6<double> vec6(const Array& a, const char* name) {
+  require_shape(a, name, 1, 6);
+  cw::Vec6<double> v;
+  for (int i = 0; i < 6; ++i) v(i) = a.data()[i];
+  return v;
+}
+
+inline cw::Mat6<double> mat6(const Array& a, const char* name) {
+  if (a.ndim() != 2 || a.shape(0) != 6 || a.shape(1) != 6) {
+    throw py::type_error(std::string(name) + ": expected an array of shape (6, 6)");
+  }
+  cw::Mat6<double> m;
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j) m(i, j) = a.data()[6 * i + j];
+  return m;
+}
+
+inline Array to_array(const cw::Vec3<double>& v) {
+  Array a(std::vector<py::ssize_t>{3});
+  for (int i = 0; i < 3; ++i) a.mutable_data()[i] = v(i);
+  return a;
+}
+
+inline Array to_array(const cw::Mat6<double>& m) {
+  Array a({6, 6});
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j) a.mutable_data()[6 * i + j] = m(i, j);
+  return a;
+}
+
+// One wrap function per concept (bindings/wrap_*.cpp).
+void wrap_orbit(py::module_& m);
+void wrap_stm(py::module_& m);
+void wrap_frames(py::module_& m);
+void wrap_targeting(py::module_& m);
+void wrap_uncertainty(py::module_& m);
+void wrap_sici(py::module_& m);
+void wrap_reference(py::module_& m);
+
+}  // namespace cwpy

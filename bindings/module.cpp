@@ -1,0 +1,20 @@
+// cwpy._core: the compiled half of the cwpy package. The Python layer (python/cwpy) broadcasts,
+// documents and re-exports; everything numerical happens here.
+#include "common.hpp"
+#include "cw/constants.hpp"
+
+PYBIND11_MODULE(_core, m) {
+  m.doc() = "Compiled core of cwpy (C++ library cw). Use the cwpy package, not this module.";
+  m.attr("MU_EARTH") = cw::kMuEarth;
+  m.attr("R_EARTH") = cw::kEarthRadiusWgs84;
+  m.attr("R_EARTH_DISSERTATION") = cw::kEarthRadiusDissertation;
+  m.attr("G0") = cw::kStandardGravity;
+  m.attr("HAS_CVODE") = bool(CW_HAS_CVODE);
+  cwpy::wrap_orbit(m);
+  cwpy::wrap_stm(m);
+  cwpy::wrap_frames(m);
+  cwpy::wrap_targeting(m);
+  cwpy::wrap_uncertainty(m);
+  cwpy::wrap_sici(m);
+  cwpy::wrap_reference(m);
+}

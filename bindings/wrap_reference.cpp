@@ -1,0 +1,55 @@
+// The CVODE reference integrator, when the extension was built with SUNDIALS.
+#include "common.hpp"
+
+#if CW_HAS_CVODE
+#include <string>
+
+#include "cw/cvode_reference.hpp"
+#endif
+
+namespace cwpy {
+
+#if CW_HAS_CVODE
+namespace {
+
+cw::reference::Method parse_method(const std::string& name) {
+  if (name == "adams") return cw::reference::Method::kAdams;
+  if (name == "bdf") return cw::reference::Method::kBdf;
+  throw py::value_error("method: unknown method '" + name + "' (expected 'adams' or 'bdf')");
+}
+
+/// Coasting CW motion (the thrust models arrive with the burn plans): (6,) state, (N,) times.
+Array integrate(const Array& x0, const Array& times, double n, double t0, double rtol,
+                double atol_position, double atol_velocity, const std::string& method) {
+  const cw::Vec6<double> x = vec6(x0, "x0");
+  require_shape(times, "times", 1, -1);
+  cw::reference::Options opt;
+  opt.tol.rtol = rtol;
+  opt.tol.atol_position = atol_position;
+  opt.tol.atol_velocity = atol_velocity;
+  opt.method = parse_method(method);
+  const auto count = static_cast<std::size_t>(times.shape(0));
+  Array out({static_cast<py::ssize_t>(count), py::ssize_t(6)});
+  cw::Result<cw::reference::Stats> r;
+  {
+    py::gil_scoped_release release;
+    r = cw::reference::integrate_cw(x, 1.0, t0, times.data(), count, n, nullptr, opt,
+                                    out.mutable_data(), nullptr);
+  }
+  value_or_raise(r);
+  return out;
+}
+
+}  // namespace
+#endif
+
+void wrap_reference(py::module_& m) {
+#if CW_HAS_CVODE
+  m.def("integrate", &integrate, py::arg("x0"), py::arg("times"), py::arg("n"), py::arg("t0"),
+        py::arg("rtol"), py::arg("atol_position"), py::arg("atol_velocity"), py::arg("method"));
+#else
+  (void)m;
+#endif
+}
+
+}  // namespace cwpy
