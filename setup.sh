@@ -1,0 +1,47 @@
+#!/usr/bin/env bash
+# One-command set-up for a fresh Debian 12 machine (idempotent):
+#   bash setup.sh demo   installs everything, then runs the main job (`cwpy demo`)
+#   bash setup.sh test   installs everything, then runs all tests: C++ (ctest: unit tests, CVODE
+#                        reference, consumer builds, -fno-exceptions check, pytest) and the same
+#                        C++ tests again under AddressSanitizer + UndefinedBehaviorSanitizer
+set -euo pipefail
+mode=${1:-demo}
+case "$mode" in demo | test) ;; *) echo "usage: bash setup.sh demo|test" >&2; exit 2 ;; esac
+cd "$(dirname "$0")"
+root=$PWD
+jobs=$(nproc)
+
+# --- system packages ---------------------------------------------------------------------------
+packages=(g++ cmake ninja-build libeigen3-dev libsundials-dev pybind11-dev catch2 libbenchmark-dev
+          python3 python3-venv python3-dev)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  sudo=""
+  [ "$(id -u)" -eq 0 ] || sudo=sudo
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq "${missing[@]}"
+fi
+
+# --- the Python package, in a project venv -----------------------------------------------------
+python=${PYTHON:-python3}
+[ -x .venv/bin/python ] || "$python" -m venv .venv
+venv_python=$root/.venv/bin/python
+"$venv_python" -m pip install -q --upgrade pip
+# A persistent build dir makes re-runs incremental.
+"$venv_python" -m pip install -q --config-settings=build-dir=build/wheel ".[test,plot]"
+
+if [ "$mode" = demo ]; then
+  exec "$root/.venv/bin/cwpy" demo
+fi
+
+# --- all tests ---------------------------------------------------------------------------------
+cmake -S . -B build/test -G Ninja -DCW_PYTEST_PYTHON="$venv_python" >/dev/null
+cmake --build build/test -j "$jobs"
+(cd build/test && ctest --output-on-failure -j "$jobs")
+
+cmake -S . -B build/sanitize -G Ninja -DCW_SANITIZE=ON >/dev/null
+cmake --build build/sanitize -j "$jobs"
+(cd build/sanitize && ctest --output-on-failure -j "$jobs" -E "^consumer:")

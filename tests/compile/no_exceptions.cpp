@@ -1,0 +1,25 @@
+// Compiled with -fno-exceptions -fno-rtti: the whole header-only core must build like flight
+// software does. Instantiates every entry point for float and double.
+#include <cw/cw.hpp>
+#include <cw/sici.hpp>
+
+template <typename S>
+S exercise() {
+  const S n = cw::mean_motion<S>(S(7000)).value;
+  const cw::Vec3<S> r0(S(1), S(2), S(3));
+  cw::Vec6<S> x0;
+  x0 << r0, cw::Vec3<S>::Zero();
+  S acc = cw::stm<S>(n, S(10)).sum() + cw::propagate<S>(x0, n, S(5)).sum();
+  acc += cw::collision_velocity<S>(r0, S(100), n).value.sum();
+  acc += cw::rendezvous<S>(x0, cw::Vec6<S>::Zero(), S(100), n).value.depart.sum();
+  acc += cw::along_track_velocity<S>(r0, S(0), cw::Vec3<S>::Zero(), S(100), n).value.sum();
+  acc += cw::null_out_of_plane<S>(S(1), S(0), n).value.t;
+  acc += cw::worst_case_miss<S>(S(10), n, r0, r0).sum();
+  acc += cw::propagate_covariance<S>(cw::Mat6<S>::Identity(), n, S(1)).sum();
+  acc += cw::convert_state<S>(x0, cw::Frame::kRsw, cw::Frame::kLvlh).sum();
+  acc += cw::sici<S>(S(2)).si + cw::sici_aux<S>(S(2)).f;
+  return acc;
+}
+
+float exercise_float() { return exercise<float>(); }
+double exercise_double() { return exercise<double>(); }

@@ -1,0 +1,5 @@
+cmake_minimum_required(VERSION 3.18)
+project(cw_consumer_find_package LANGUAGES CXX)
+find_package(cw 0.1 REQUIRED)
+add_executable(consumer ../main.cpp)
+target_link_libraries(consumer PRIVATE cw::cw)
