@@ -38,6 +38,11 @@ target_link_libraries(cw INTERFACE Eigen3::Eigen)
 # Warnings as errors, and optional sanitizers, on our own targets only.
 add_library(cw_warnings INTERFACE)
 target_compile_options(cw_warnings INTERFACE -Wall -Wextra -Wshadow -Wconversion -Werror)
+# GCC 12 at -O2/-O3 reports Eigen's unaligned 4-float packet loads of 3-vectors as -Warray-bounds
+# (a known false positive of that compiler with Eigen 3.4); keep it visible, not fatal.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 12)
+  target_compile_options(cw_warnings INTERFACE -Wno-error=array-bounds)
+endif()
 if(CW_SANITIZE)
   target_compile_options(cw_warnings INTERFACE -fsanitize=address,undefined -fno-sanitize-recover=all
                                                -fno-omit-frame-pointer)
