@@ -4,9 +4,12 @@
 /// The CVODE reference integrator (cw/cvode_reference.hpp, target cw::reference) is not included:
 /// it is compiled and needs SUNDIALS.
 
+#include "cw/constant_acceleration.hpp"
 #include "cw/constants.hpp"
 #include "cw/frames.hpp"
+#include "cw/linear_mass.hpp"
 #include "cw/orbit.hpp"
+#include "cw/sici.hpp"
 #include "cw/status.hpp"
 #include "cw/stm.hpp"
 #include "cw/targeting.hpp"

@@ -1,7 +1,6 @@
 // Compiled with -fno-exceptions -fno-rtti: the whole header-only core must build like flight
 // software does. Instantiates every entry point for float and double.
 #include <cw/cw.hpp>
-#include <cw/sici.hpp>
 
 template <typename S>
 S exercise() {
@@ -18,6 +17,8 @@ S exercise() {
   acc += cw::propagate_covariance<S>(cw::Mat6<S>::Identity(), n, S(1)).sum();
   acc += cw::convert_state<S>(x0, cw::Frame::kRsw, cw::Frame::kLvlh).sum();
   acc += cw::sici<S>(S(2)).si + cw::sici_aux<S>(S(2)).f;
+  acc += cw::linear_mass_propagate<S>(x0, n, S(100), S(1000), S(1), r0).sum();
+  acc += cw::constant_acceleration_particular<S>(n, S(100), r0).sum();
   return acc;
 }
 
