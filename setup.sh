@@ -3,7 +3,8 @@
 #   bash setup.sh demo   installs everything, then runs the main job (`cwpy demo`)
 #   bash setup.sh test   installs everything, then runs all tests: C++ (ctest: unit tests, CVODE
 #                        reference, consumer builds, -fno-exceptions check, pytest) and the same
-#                        C++ tests again under AddressSanitizer + UndefinedBehaviorSanitizer
+#                        C++ tests again under AddressSanitizer + UndefinedBehaviorSanitizer,
+#                        then `pip install` into a fresh venv as on a compiler-only machine
 set -euo pipefail
 mode=${1:-demo}
 case "$mode" in demo | test) ;; *) echo "usage: bash setup.sh demo|test" >&2; exit 2 ;; esac
@@ -45,3 +46,6 @@ cmake --build build/test -j "$jobs"
 cmake -S . -B build/sanitize -G Ninja -DCW_SANITIZE=ON >/dev/null
 cmake --build build/sanitize -j "$jobs"
 (cd build/sanitize && ctest --output-on-failure -j "$jobs" -E "^consumer:")
+
+# The package on a machine with only a compiler: fresh venv, Eigen from cmeel-eigen, no SUNDIALS.
+bash tests/packaging/check_fresh_venv.sh
