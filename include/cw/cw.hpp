@@ -6,6 +6,7 @@
 
 #include "cw/constant_acceleration.hpp"
 #include "cw/constants.hpp"
+#include "cw/exponential_mass.hpp"
 #include "cw/frames.hpp"
 #include "cw/linear_mass.hpp"
 #include "cw/orbit.hpp"

@@ -19,6 +19,7 @@ S exercise() {
   acc += cw::sici<S>(S(2)).si + cw::sici_aux<S>(S(2)).f;
   acc += cw::linear_mass_propagate<S>(x0, n, S(100), S(1000), S(1), r0).sum();
   acc += cw::constant_acceleration_particular<S>(n, S(100), r0).sum();
+  acc += cw::exponential_mass_propagate<S>(x0, n, S(100), S(5), S(1e-3), r0).sum();
   return acc;
 }
 
