@@ -5,7 +5,7 @@
 # serial N_Vector, the dense SUNMatrix/SUNLinearSolver and the nonlinear solvers. We do not link
 # SUNDIALS::sunlinsoldense_static: its Debian export drags in SUNDIALS::sunmatrixdense_shared (a
 # runtime dependency on libsundials_sunmatrixdense.so), and cvode_static already provides it.
-add_library(cw_reference STATIC cvode_reference.cpp)
+add_library(cw_reference STATIC cvode_reference.cpp burn_forcing.cpp)
 add_library(cw::reference ALIAS cw_reference)
 set_target_properties(cw_reference PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(cw_reference

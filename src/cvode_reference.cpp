@@ -20,7 +20,9 @@
 namespace cw::reference {
 namespace {
 
-constexpr sunindextype kDim = 7;  // x y z vx vy vz m
+constexpr sunindextype kDimCw = 7;   // x y z vx vy vz m
+constexpr sunindextype kDimNl = 13;  // rho (6), m, chief deviation dc (6): Model::kNonlinear
+constexpr sunindextype kDimMax = kDimNl;
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 
 // ---- RAII owners for the SUNDIALS C objects --------------------------------------------------
@@ -39,7 +41,7 @@ struct Context {
 
 struct Vector {
   N_Vector v = nullptr;
-  explicit Vector(SUNContext ctx) noexcept : v(N_VNew_Serial(kDim, ctx)) {}
+  Vector(sunindextype dim, SUNContext ctx) noexcept : v(N_VNew_Serial(dim, ctx)) {}
   ~Vector() {
     if (v != nullptr) N_VDestroy(v);
   }
@@ -49,7 +51,7 @@ struct Vector {
 
 struct Matrix {
   SUNMatrix a = nullptr;
-  explicit Matrix(SUNContext ctx) noexcept : a(SUNDenseMatrix(kDim, kDim, ctx)) {}
+  Matrix(sunindextype dim, SUNContext ctx) noexcept : a(SUNDenseMatrix(dim, dim, ctx)) {}
   ~Matrix() {
     if (a != nullptr) SUNMatDestroy(a);
   }
@@ -81,9 +83,38 @@ struct Solver {
 
 enum class RhsFault { kNone, kForcing, kMass };
 
+/// Battin's F(q) = 1 - (1 + q)^(3/2) negated: q (3 + 3 q + q^2) / (1 + (1 + q)^(3/2)).
+double battin_f(double q) noexcept {
+  return q * (3.0 + q * (3.0 + q)) / (1.0 + std::pow(1.0 + q, 1.5));
+}
+
+/// g(r + d) - g(r) for g(P) = -mu P / |P|^3, without cancellation for |d| << |r| (Battin).
+void gravity_difference(double mu, const double r[3], const double d[3], double out[3]) noexcept {
+  const double r2 = r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
+  const double q = (d[0] * (2.0 * r[0] + d[0]) + d[1] * (2.0 * r[1] + d[1]) +
+                    d[2] * (2.0 * r[2] + d[2])) / r2;
+  const double p[3] = {r[0] + d[0], r[1] + d[1], r[2] + d[2]};
+  const double pn = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+  const double k = -mu / (pn * pn * pn);
+  const double f = battin_f(q);
+  for (int i = 0; i < 3; ++i) out[i] = k * (d[i] - f * r[i]);
+}
+
+/// Gravity gradient d g / d P at P (3x3, row-major): mu / |P|^3 (3 P P^T / |P|^2 - I).
+void gravity_gradient(double mu, const double p[3], double out[9]) noexcept {
+  const double p2 = p[0] * p[0] + p[1] * p[1] + p[2] * p[2];
+  const double k = mu / (p2 * std::sqrt(p2));
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) out[3 * i + j] = k * (3.0 * p[i] * p[j] / p2 - (i == j ? 1.0 : 0.0));
+  }
+}
+
 struct Problem {
   double n = 0.0;
   const Forcing* forcing = nullptr;
+  Model model = Model::kClohessyWiltshire;
+  double mu = 0.0;      // kNonlinear
+  double radius = 0.0;  // kNonlinear
   // The arc being integrated: forcing is evaluated only strictly inside (lo, hi).
   double lo = 0.0;
   double hi = 0.0;
@@ -116,7 +147,67 @@ struct Problem {
     return 0;
   }
 
+  /// Each object's thrust (kNonlinear). Same return convention as forcing_terms.
+  int object_terms(double t, double m, double ac[3], double ad[3], double* mdot) const noexcept {
+    ac[0] = ac[1] = ac[2] = 0.0;
+    ad[0] = ad[1] = ad[2] = 0.0;
+    *mdot = 0.0;
+    if (forcing == nullptr) return 0;
+    if (!(m > 0.0)) {
+      fault = RhsFault::kMass;
+      return 1;
+    }
+    double flow = 0.0;
+    forcing->evaluate_objects(arc_time(t), m, ac, ad, &flow);
+    for (int k = 0; k < 3; ++k) {
+      if (!std::isfinite(ac[k]) || !std::isfinite(ad[k])) flow = -1.0;
+    }
+    if (!std::isfinite(flow) || flow < 0.0) {
+      fault = RhsFault::kForcing;
+      return -1;
+    }
+    *mdot = -flow;
+    return 0;
+  }
+
+  [[nodiscard]] sunindextype dim() const noexcept {
+    return model == Model::kNonlinear ? kDimNl : kDimCw;
+  }
+
+  // Model::kNonlinear: y = [rho (6), m, dc (6)], see the header.
+  int rhs_nonlinear(double t, const double* y, double* yd) const noexcept {
+    double ac[3];
+    double ad[3];
+    double mdot = 0.0;
+    const int rc = object_terms(t, y[6], ac, ad, &mdot);
+    if (rc != 0) return rc;
+    const double n2 = n * n;
+    const double* rho = y;
+    const double* dc = y + 7;
+    const double ref[3] = {radius, 0.0, 0.0};
+    const double pc[3] = {radius + dc[0], dc[1], dc[2]};
+    double gc[3];
+    double gr[3];
+    gravity_difference(mu, ref, dc, gc);   // g(P_c) - g(R e_x)
+    gravity_difference(mu, pc, rho, gr);   // g(P_d) - g(P_c)
+    yd[0] = rho[3];
+    yd[1] = rho[4];
+    yd[2] = rho[5];
+    yd[3] = 2.0 * n * rho[4] + n2 * rho[0] + gr[0] + (ad[0] - ac[0]);
+    yd[4] = -2.0 * n * rho[3] + n2 * rho[1] + gr[1] + (ad[1] - ac[1]);
+    yd[5] = gr[2] + (ad[2] - ac[2]);
+    yd[6] = mdot;
+    yd[7] = dc[3];
+    yd[8] = dc[4];
+    yd[9] = dc[5];
+    yd[10] = 2.0 * n * dc[4] + n2 * dc[0] + gc[0] + ac[0];
+    yd[11] = -2.0 * n * dc[3] + n2 * dc[1] + gc[1] + ac[1];
+    yd[12] = gc[2] + ac[2];
+    return 0;
+  }
+
   int rhs(double t, const double* y, double* yd) const noexcept {
+    if (model == Model::kNonlinear) return rhs_nonlinear(t, y, yd);
     double a[3];
     double mdot = 0.0;
     const int rc = forcing_terms(t, y[6], a, &mdot);
@@ -138,6 +229,58 @@ int rhs_callback(double t, N_Vector y, N_Vector ydot, void* user_data) {
   return p->rhs(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
 }
 
+// Model::kNonlinear Jacobian (13x13): rotating-frame terms and the exact gravity gradients; the
+// mass column by a forward difference of the forcing, as for the CW model.
+int jac_nonlinear(const Problem& p, double t, const double* yv, SUNMatrix jac) noexcept {
+  const double n = p.n;
+  const double n2 = n * n;
+  const double* rho = yv;
+  const double* dc = yv + 7;
+  const double pc[3] = {p.radius + dc[0], dc[1], dc[2]};
+  const double pd[3] = {pc[0] + rho[0], pc[1] + rho[1], pc[2] + rho[2]};
+  double gd[9];
+  double gcg[9];
+  gravity_gradient(p.mu, pd, gd);
+  gravity_gradient(p.mu, pc, gcg);
+  for (sunindextype base : {sunindextype(0), sunindextype(7)}) {
+    SM_ELEMENT_D(jac, base + 0, base + 3) = 1.0;
+    SM_ELEMENT_D(jac, base + 1, base + 4) = 1.0;
+    SM_ELEMENT_D(jac, base + 2, base + 5) = 1.0;
+    SM_ELEMENT_D(jac, base + 3, base + 4) = 2.0 * n;
+    SM_ELEMENT_D(jac, base + 4, base + 3) = -2.0 * n;
+    SM_ELEMENT_D(jac, base + 3, base + 0) = n2;
+    SM_ELEMENT_D(jac, base + 4, base + 1) = n2;
+  }
+  for (sunindextype i = 0; i < 3; ++i) {
+    for (sunindextype j = 0; j < 3; ++j) {
+      const auto ij = static_cast<std::size_t>(3 * i + j);
+      // rho'' = ... + g(P_c + rho) - g(P_c): d/d rho = G(P_d), d/d dc = G(P_d) - G(P_c)
+      SM_ELEMENT_D(jac, 3 + i, j) += gd[ij];
+      SM_ELEMENT_D(jac, 3 + i, 7 + j) += gd[ij] - gcg[ij];
+      // dc'' = ... + g(P_c) - g(R e_x): d/d dc = G(P_c)
+      SM_ELEMENT_D(jac, 10 + i, 7 + j) += gcg[ij];
+    }
+  }
+  if (p.forcing != nullptr) {
+    const double m = yv[6];
+    const double dm = std::sqrt(kEps) * std::max(std::fabs(m), 1.0);
+    double ac0[3], ad0[3], ac1[3], ad1[3];
+    double md0 = 0.0;
+    double md1 = 0.0;
+    int rc = p.object_terms(t, m, ac0, ad0, &md0);
+    if (rc != 0) return rc;
+    rc = p.object_terms(t, m + dm, ac1, ad1, &md1);
+    if (rc != 0) return rc;
+    const double inv = 1.0 / ((m + dm) - m);
+    for (sunindextype k = 0; k < 3; ++k) {
+      SM_ELEMENT_D(jac, 3 + k, 6) = ((ad1[k] - ac1[k]) - (ad0[k] - ac0[k])) * inv;
+      SM_ELEMENT_D(jac, 10 + k, 6) = (ac1[k] - ac0[k]) * inv;
+    }
+    SM_ELEMENT_D(jac, 6, 6) = (md1 - md0) * inv;
+  }
+  return 0;
+}
+
 // Jacobian d f / d y (7x7, column-major dense). The CW block is exact; the mass column is a forward
 // difference of the forcing (the mass only enters through the forcing).
 int jac_callback(double t, N_Vector y, N_Vector /*fy*/, SUNMatrix jac, void* user_data,
@@ -146,6 +289,7 @@ int jac_callback(double t, N_Vector y, N_Vector /*fy*/, SUNMatrix jac, void* use
   const double* yv = N_VGetArrayPointer(y);
   SUNMatZero(jac);
   const double n = p->n;
+  if (p->model == Model::kNonlinear) return jac_nonlinear(*p, t, yv, jac);
   SM_ELEMENT_D(jac, 0, 3) = 1.0;
   SM_ELEMENT_D(jac, 1, 4) = 1.0;
   SM_ELEMENT_D(jac, 2, 5) = 1.0;
@@ -198,7 +342,18 @@ const char* validate(const Vec6<double>& x0, double mass0, double t0, const doub
   if (o.tol.max_steps <= 0) return "tolerances: max_steps must be > 0";
   if (!std::isfinite(o.max_step) || o.max_step < 0.0) return "max_step: must be finite and >= 0";
   if (o.method != Method::kAdams && o.method != Method::kBdf) return "method: unknown method";
-  if (o.model != Model::kClohessyWiltshire) return "model: unknown or unimplemented model";
+  if (o.model != Model::kClohessyWiltshire && o.model != Model::kNonlinear) {
+    return "model: unknown or unimplemented model";
+  }
+  if (o.model == Model::kNonlinear) {
+    if (!finite_positive(o.mu)) return "mu: gravitational parameter must be finite and > 0 (km^3/s^2)";
+    if (!(std::isfinite(o.radius) && o.radius >= 0.0)) {
+      return "R: reference-orbit radius must be finite and > 0 (km), or 0 to derive it from n and mu";
+    }
+    if (o.radius > 0.0 && !(std::fabs(n * n * o.radius * o.radius * o.radius / o.mu - 1.0) <= 1e-9)) {
+      return "R: reference-orbit radius inconsistent with n and mu (n^2 R^3 = mu required to 1e-9)";
+    }
+  }
   if (count > 0 && times == nullptr) return "times: null pointer with count > 0";
   if (count > 0 && states_out == nullptr) return "states_out: null pointer with count > 0";
   int dir = 0;
@@ -250,10 +405,14 @@ const char* fault_message(RhsFault f, int flag) noexcept {
 class Integrator {
  public:
   Integrator(double n, const Forcing* forcing, const Options& o)
-      : opt_(o), y_(ctx_.ctx), atol_(ctx_.ctx), a_(ctx_.ctx), ls_(y_.v, a_.a, ctx_.ctx),
+      : opt_(o), dim_(o.model == Model::kNonlinear ? kDimNl : kDimCw), y_(dim_, ctx_.ctx),
+        atol_(dim_, ctx_.ctx), a_(dim_, ctx_.ctx), ls_(y_.v, a_.a, ctx_.ctx),
         cv_(o.method == Method::kBdf ? CV_BDF : CV_ADAMS, ctx_.ctx) {
     p_.n = n;
     p_.forcing = forcing;
+    p_.model = o.model;
+    p_.mu = o.mu;
+    p_.radius = o.radius > 0.0 ? o.radius : std::cbrt(o.mu / (n * n));
   }
 
   // Returns nullptr on success or a static message.
@@ -271,6 +430,10 @@ class Integrator {
       at[3 + k] = opt_.tol.atol_velocity;
     }
     at[6] = opt_.tol.atol_mass;
+    for (sunindextype k = 7; k < dim_; ++k) {
+      y[k] = 0.0;  // kNonlinear: the chief starts on the reference orbit
+      at[k] = k < 10 ? opt_.tol.atol_position : opt_.tol.atol_velocity;
+    }
     t_ = t0;
     void* m = cv_.mem;
     if (CVodeInit(m, rhs_callback, t0, y_.v) != CV_SUCCESS ||
@@ -301,10 +464,10 @@ class Integrator {
     double* y = N_VGetArrayPointer(y_.v);
     if (std::fabs(dt) <= 8.0 * kEps * std::max({std::fabs(t_), std::fabs(target), 1.0})) {
       // Too short for CVODE: one explicit Euler step (error O(dt^2), far below tolerance).
-      double yd[kDim];
+      double yd[kDimMax];
       p_.fault = RhsFault::kNone;
       if (p_.rhs(t_ + 0.5 * dt, y, yd) != 0) return fault_message(p_.fault, CV_RHSFUNC_FAIL);
-      for (sunindextype k = 0; k < kDim; ++k) y[k] += dt * yd[k];
+      for (sunindextype k = 0; k < dim_; ++k) y[k] += dt * yd[k];
       t_ = target;
       need_reinit_ = true;
       return nullptr;
@@ -351,6 +514,7 @@ class Integrator {
   }
 
   Options opt_;
+  sunindextype dim_;
   Problem p_{};
   // Declaration order = construction order; destruction runs in reverse (solver memory first).
   Context ctx_;

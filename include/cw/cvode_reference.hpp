@@ -12,6 +12,27 @@
 ///   x'' - 2 n y' - 3 n^2 x = ax,   y'' + 2 n x' = ay,   z'' + n^2 z = az,   m' = -mass_flow(t, m),
 /// with (ax, ay, az, mass_flow) supplied by a Forcing (nullptr = coast, m constant).
 ///
+/// Model::kNonlinear ("nonlinear truth", the model the CW equations linearize): the chief and the
+/// deputy are point masses moving under full (Keplerian, point-mass) two-body gravity mu, each with
+/// its own thrust acceleration (Forcing::evaluate_objects). They are described in the frame that
+/// rotates uniformly at n about the orbit normal with the *unperturbed* circular reference orbit of
+/// radius R (n^2 R^3 = mu): origin at the reference point (R, 0, 0) from the attracting centre, axes
+/// RSW of that point. The chief starts on the reference point at rest (its deviation dc(t0) = 0)
+/// and stays there while it does not thrust; a thrusting chief leaves it, so the frame is not
+/// re-centred on the chief. The output is the deputy minus the chief in this frame,
+/// rho = P_d - P_c, the same quantity the CW state approximates. With P = (R, 0, 0) + d,
+///   d'' = -2 n z_hat x d' + n^2 (d_x, d_y, 0) + [g(R e_x + d) - g(R e_x)] + a,
+///   g(P) = -mu P / |P|^3
+/// (the centrifugal term on (R, 0, 0) cancels g(R e_x) exactly since n^2 R = mu / R^2). The
+/// integrated state is [rho, m, dc] (13 components): rho'' has the same rotating-frame terms plus
+/// g(P_c + rho) - g(P_c) and the relative thrust a_d - a_c; dc'' has g(P_c) - g(R e_x) and a_c.
+/// Both gravity differences are evaluated with Battin's form (no cancellation for |rho| << R):
+///   g(r + rho) - g(r) = -mu / |r + rho|^3 [rho - F(q) r],  q = rho.(2 r + rho) / |r|^2,
+///   F(q) = q (3 + 3 q + q^2) / (1 + (1 + q)^(3/2)).
+/// Linearized in rho and dc this is exactly the CW model; the difference is O(|rho|^2 / R) per unit
+/// n^2 (tests/python/test_burns.py checks that scaling). Not modelled: J2 and other perturbations,
+/// a chief orbit that is not the circular reference orbit at t0.
+///
 /// Compiled, not header-only: link the CMake target `cw::reference` (built only when SUNDIALS >= 6 is
 /// found; CMake variable CW_HAS_CVODE). Everything here is thread-safe: each call owns its own
 /// SUNDIALS context and solver memory. No function throws.
@@ -24,10 +45,10 @@
 
 namespace cw::reference {
 
-/// Dynamics integrated. Only the linear CW model exists now; the full nonlinear two-body relative
-/// motion will be added here (it will need the reference-orbit radius as an extra input).
+/// Dynamics integrated (see the file comment).
 enum class Model {
   kClohessyWiltshire = 0,  ///< linear CW (Hill) equations in RSW
+  kNonlinear = 1,          ///< two-body motion of both objects, relative state in the rotating frame
 };
 
 /// CVODE linear multistep family. Both use a Newton iteration with a dense linear solver and the
@@ -58,6 +79,10 @@ struct Options {
   Method method = Method::kAdams;
   Model model = Model::kClohessyWiltshire;
   double max_step = 0.0;  ///< largest internal step (s), finite and >= 0; 0 = no limit
+  /// kNonlinear only: radius R of the circular reference orbit (km). 0 = derived from n and mu,
+  /// R = (mu / n^2)^(1/3); otherwise finite, > 0 and consistent with n: |n^2 R^3 / mu - 1| <= 1e-9.
+  double radius = 0.0;
+  double mu = 398600.4418;  ///< kNonlinear only: gravitational parameter (km^3/s^2), finite, > 0
 };
 
 /// Thrust and mass flow acting on the relative state. Implemented by burn plans.
@@ -71,6 +96,15 @@ class Forcing {
   /// a breakpoint are nudged one ulp into the arc being integrated), so the value a piecewise
   /// forcing returns exactly at a breakpoint never matters.
   virtual void evaluate(double t, double mass, double accel[3], double* mass_flow) const noexcept = 0;
+
+  /// Model::kNonlinear: each object's own thrust acceleration (km/s^2, RSW), whose difference
+  /// deputy - chief is evaluate()'s relative acceleration. Default: everything on the deputy
+  /// (chief = 0, deputy = evaluate()'s accel), which leaves the CW model's meaning unchanged.
+  virtual void evaluate_objects(double t, double mass, double chief[3], double deputy[3],
+                                double* mass_flow) const noexcept {
+    evaluate(t, mass, deputy, mass_flow);
+    chief[0] = chief[1] = chief[2] = 0.0;
+  }
 
   /// Times (s, finite, any order, duplicates allowed) where evaluate() is discontinuous in t: arc
   /// starts and ends. The integrator stops exactly at each one inside the integration span and
@@ -114,8 +148,11 @@ struct Trajectory {
 /// CVODE is stopped exactly (CVodeSetStopTime) at every output time and breakpoint. Intervals too
 /// short for CVODE (|dt| <= 8 eps max(|t|, 1)) are bridged by one explicit Euler step, whose error
 /// O(dt^2) is far below any tolerance. Jacobian: the CW block is analytic (the model is linear);
-/// the mass column (d f / d m) is a one-sided finite difference of the forcing; the Jacobian only
-/// drives the Newton iteration, never the accuracy.
+/// for kNonlinear, the rotating-frame terms plus the exact gravity gradients mu/|P|^3 (3 P^ P^T - I)
+/// at the chief and the deputy; the mass column (d f / d m) is a one-sided finite difference of the
+/// forcing; the Jacobian only drives the Newton iteration, never the accuracy.
+/// Model::kNonlinear: x0 is rho(t0) = deputy minus chief, the chief starts on the reference orbit
+/// (see the file comment); the outputs are rho at each time.
 [[nodiscard]] Result<Stats> integrate_cw(const Vec6<double>& x0, double mass0, double t0,
                                          const double* times, std::size_t count, double n,
                                          const Forcing* forcing, const Options& options,

@@ -1,15 +1,21 @@
 #pragma once
 /// @file cw.hpp
 /// Umbrella header of the header-only cw library (link target cw::cw).
-/// The CVODE reference integrator (cw/cvode_reference.hpp, target cw::reference) is not included:
-/// it is compiled and needs SUNDIALS.
+/// Not included: the CVODE reference integrator (cw/cvode_reference.hpp, cw/cvode_burns.hpp,
+/// target cw::reference: compiled, needs SUNDIALS) and the multi-threaded collision-map engine
+/// (cw/collision_batch.hpp: pulls in std::thread).
 
+#include "cw/burn.hpp"
+#include "cw/collision.hpp"
 #include "cw/constant_acceleration.hpp"
 #include "cw/constants.hpp"
 #include "cw/exponential_mass.hpp"
 #include "cw/frames.hpp"
+#include "cw/inertial.hpp"
 #include "cw/linear_mass.hpp"
 #include "cw/orbit.hpp"
+#include "cw/orbit_determination.hpp"
+#include "cw/rocket.hpp"
 #include "cw/sici.hpp"
 #include "cw/status.hpp"
 #include "cw/stm.hpp"

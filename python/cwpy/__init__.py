@@ -17,6 +17,13 @@ import numpy as np
 
 from . import _core
 from ._core import G0, HAS_CVODE, MU_EARTH, R_EARTH, R_EARTH_DISSERTATION
+from .burns import (ConstantAccelerationBurn, ExponentialMassBurn, LinearMassBurn,
+                    check_log_existence, delta_v, exhaust_velocity_from_isp,
+                    isp_from_exhaust_velocity, plan_rows as _plan_rows, propellant_used, thrust,
+                    time_to_depletion, vehicle_mass)
+from .study import (CollisionMap, closest_approach, collision_map, gibbs, inertial_from_relative,
+                    inertial_state_from_relative, max_radial, max_range, orbital_elements,
+                    relative_from_inertial, relative_state_from_inertial)
 
 __all__ = [
     "MU_EARTH", "R_EARTH", "R_EARTH_DISSERTATION", "G0", "HAS_CVODE",
@@ -24,6 +31,12 @@ __all__ = [
     "stm", "propagate", "propagate_covariance", "convert_frame", "FRAMES",
     "collision_velocity", "targeting_velocity", "rendezvous", "null_out_of_plane",
     "worst_case_miss", "worst_case_deviation", "sici", "integrate",
+    "LinearMassBurn", "ExponentialMassBurn", "ConstantAccelerationBurn", "vehicle_mass",
+    "delta_v", "exhaust_velocity_from_isp", "isp_from_exhaust_velocity", "thrust",
+    "time_to_depletion", "propellant_used", "check_log_existence",
+    "CollisionMap", "collision_map", "closest_approach", "max_range", "max_radial", "gibbs",
+    "orbital_elements", "inertial_from_relative", "relative_from_inertial",
+    "relative_state_from_inertial", "inertial_state_from_relative",
 ]
 
 __version__ = "0.1.0"
@@ -97,21 +110,32 @@ def stm(n, t) -> np.ndarray:
     return out.reshape(tt.shape + (6, 6))
 
 
-def propagate(x0, t, n) -> np.ndarray:
-    """Propagate relative states on a coast arc (closed form, exact for CW).
+def propagate(x0, t, n, burns=None) -> np.ndarray:
+    """Propagate relative states in closed form: a coast, or a sequence of thrust arcs.
 
     Parameters
     ----------
     x0 : array_like, shape (..., 6)
-        Initial states ``[x, y, z, vx, vy, vz]``, km and km/s.
+        Initial states ``[x, y, z, vx, vy, vz]`` (deputy minus chief), km and km/s, at ``t = 0``.
     t : float or array_like, shape (...)
-        Times since ``x0``, s. Broadcast against ``x0.shape[:-1]``.
+        Times since ``x0``, s. Broadcast against ``x0.shape[:-1]``. With burns, the burns'
+        ``start`` times are on this same axis; times before 0 coast backward.
     n : float
         Mean motion, rad/s.
+    burns : burn or sequence of burns, optional
+        :class:`LinearMassBurn`, :class:`ExponentialMassBurn`, :class:`ConstantAccelerationBurn`
+        objects (sorted by start; they must not overlap). Between and after them the states coast;
+        a time inside a burn gives the state part-way through it. ``None``: coast only.
 
     Returns
     -------
     ndarray, shape (broadcast(...), 6)
+
+    Examples
+    --------
+    >>> burn = cwpy.LinearMassBurn(m0=780.0, mdot=0.05, ve=[0.0, 0.0, 1.0], on="chief",
+    ...                            start=100.0, duration=600.0, dry_mass=650.0)
+    >>> x = cwpy.propagate(x0, np.linspace(0.0, 3000.0, 301), n, burns=[burn])
     """
     x = _f64(x0, "x0")
     if x.ndim == 0 or x.shape[-1] != 6:
@@ -123,6 +147,10 @@ def propagate(x0, t, n) -> np.ndarray:
         raise ValueError(f"t: shape {tt.shape} does not broadcast with x0 {x.shape}") from exc
     xb = np.ascontiguousarray(np.broadcast_to(x, shape + (6,))).reshape(-1, 6)
     tb = np.ascontiguousarray(np.broadcast_to(tt, shape)).reshape(-1)
+    if burns is not None:
+        rows = _plan_rows(burns)
+        if len(rows):
+            return _core.propagate_burns_batch(xb, tb, _scalar(n, "n"), rows).reshape(shape + (6,))
     return _core.propagate_batch(xb, tb, _scalar(n, "n")).reshape(shape + (6,))
 
 
@@ -314,23 +342,44 @@ def sici(x) -> Tuple[np.ndarray, np.ndarray]:
 
 
 def integrate(x0, times, n, t0: float = 0.0, rtol: float = 1e-13, atol_position: float = 1e-15,
-              atol_velocity: float = 1e-18, method: str = "adams") -> np.ndarray:
-    """Numerical reference: integrate the CW equations with SUNDIALS CVODE.
+              atol_velocity: float = 1e-18, method: str = "adams", burns=None, model: str = "cw",
+              R: Optional[float] = None, mu: float = MU_EARTH,
+              atol_mass: float = 1e-12) -> np.ndarray:
+    """Numerical reference: integrate the relative motion with SUNDIALS CVODE.
 
     Parameters
     ----------
     x0 : array_like, shape (6,)
-        State at ``t0``, km and km/s.
+        State at ``t0`` (deputy minus chief), km and km/s.
     times : array_like, shape (N,)
-        Output times, s, sorted in the direction of integration (all >= t0 or all <= t0).
+        Output times, s, sorted in the direction of integration (all >= t0 or all <= t0). The
+        result at each time is the integrator's own solution there (dense output at exactly
+        these times, not an interpolant).
     n : float
         Mean motion, rad/s.
     t0 : float, optional
-        Initial time, s.
+        Initial time, s, on the burns' time axis.
     rtol, atol_position, atol_velocity : float, optional
         CVODE tolerances (relative; absolute in km and km/s).
     method : {"adams", "bdf"}, optional
         Linear multistep family.
+    burns : burn or sequence of burns, optional
+        Thrust arcs, as for :func:`propagate`. The integrator carries the mass as a state and
+        applies ``sgn ve mdot / m`` with the *integrated* mass (burnout when it reaches the dry
+        mass), so it checks the closed forms independently.
+    model : {"cw", "nonlinear"}, optional
+        ``"cw"``: the linear Clohessy-Wiltshire equations. ``"nonlinear"``: both objects move under
+        full two-body gravity ``mu`` (each with its own thrust), described in the frame rotating
+        uniformly with the unperturbed circular reference orbit of radius ``R``; the chief starts
+        on that orbit at ``t0``; the result is deputy minus chief in that frame (the "truth" the
+        CW model linearizes; differences scale like ``|r|^2 / R``).
+    R : float, optional
+        Reference-orbit radius, km (``"nonlinear"`` only). Default ``(mu / n^2)^(1/3)``; if
+        given it must satisfy ``n^2 R^3 = mu`` to 1e-9.
+    mu : float, optional
+        Gravitational parameter, km^3/s^2 (``"nonlinear"`` only).
+    atol_mass : float, optional
+        Absolute tolerance on the integrated mass, kg.
 
     Returns
     -------
@@ -346,6 +395,15 @@ def integrate(x0, times, n, t0: float = 0.0, rtol: float = 1e-13, atol_position:
     tt = _f64(times, "times")
     if tt.ndim == 0:
         tt = tt.reshape(1)
+    model = str(model)
+    if burns is not None or model != "cw":
+        rows = _plan_rows(burns)
+        states, _ = _core.integrate_burns(
+            _f64(x0, "x0"), tt, _scalar(n, "n"), _scalar(t0, "t0"), rows, _scalar(rtol, "rtol"),
+            _scalar(atol_position, "atol_position"), _scalar(atol_velocity, "atol_velocity"),
+            _scalar(atol_mass, "atol_mass"), str(method), model,
+            0.0 if R is None else _scalar(R, "R"), _scalar(mu, "mu"))
+        return states
     return _core.integrate(_f64(x0, "x0"), tt, _scalar(n, "n"), _scalar(t0, "t0"),
                            _scalar(rtol, "rtol"), _scalar(atol_position, "atol_position"),
                            _scalar(atol_velocity, "atol_velocity"), str(method))

@@ -20,6 +20,18 @@ S exercise() {
   acc += cw::linear_mass_propagate<S>(x0, n, S(100), S(1000), S(1), r0).sum();
   acc += cw::constant_acceleration_particular<S>(n, S(100), r0).sum();
   acc += cw::exponential_mass_propagate<S>(x0, n, S(100), S(5), S(1e-3), r0).sum();
+  acc += cw::delta_v<S>(S(0.5), S(780), S(700)).value + cw::time_to_depletion<S>(S(780), S(650), S(0.03)).value;
+  cw::LinearMassArc<S> arc;
+  arc.start = S(0);
+  arc.duration = S(100);
+  arc.m0 = S(780);
+  arc.mdot = S(0.03);
+  arc.ve = r0;
+  arc.thruster = cw::Thruster::kChief;
+  arc.dry_mass = S(650);
+  cw::BurnPlan<S> plan;
+  acc += S(plan.add(arc).ok());
+  acc += cw::propagate_checked<S>(x0, n, S(50), plan).value.sum();
   return acc;
 }
 

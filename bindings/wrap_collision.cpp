@@ -1,0 +1,119 @@
+// Collision conditions (Strategy II grid), extrema of the range on a coast arc, counts/histograms.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "common.hpp"
+#include "cw/collision.hpp"
+#include "cw/collision_batch.hpp"
+
+namespace cwpy {
+
+namespace {
+
+Array empty(std::vector<py::ssize_t> shape) { return Array(shape); }
+
+/// Grid (theta_deg, phi_deg, tc) -> dict of arrays of shape (n_theta, n_phi, n_tc) (v0: + (3,)).
+/// The GIL is released during the scan.
+py::dict collision_map(double r0, const Array& theta, const Array& phi, const Array& tc, double n,
+                       unsigned threads) {
+  require_shape(theta, "theta_deg", 1, -1);
+  require_shape(phi, "phi_deg", 1, -1);
+  require_shape(tc, "tc", 1, -1);
+  const py::ssize_t nt = theta.shape(0), np_ = phi.shape(0), nc = tc.shape(0);
+  Array v0 = empty({nt, np_, nc, 3}), speed = empty({nt, np_, nc}), r_max = empty({nt, np_, nc}),
+        t_r_max = empty({nt, np_, nc}), y_max = empty({nt, np_, nc});
+  py::array_t<std::uint8_t> status(std::vector<py::ssize_t>{nt, np_, nc});
+  cw::CollisionGrid<double> grid{theta.data(), std::size_t(nt), phi.data(), std::size_t(np_),
+                                 tc.data(),    std::size_t(nc), r0,          n};
+  cw::CollisionMapOutput<double> out{v0.mutable_data(),  speed.mutable_data(),
+                                     r_max.mutable_data(), t_r_max.mutable_data(),
+                                     y_max.mutable_data(), status.mutable_data()};
+  cw::Error e;
+  {
+    py::gil_scoped_release release;
+    e = cw::collision_map(grid, out, threads);
+  }
+  raise_if(e);
+  py::dict d;
+  d["v0"] = v0;
+  d["speed"] = speed;
+  d["r_max"] = r_max;
+  d["t_r_max"] = t_r_max;
+  d["y_max"] = y_max;
+  d["status"] = status;
+  return d;
+}
+
+py::tuple collision_case(const Array& r0, double tc, double n) {
+  const auto c = value_or_raise(cw::collision_case<double>(vec3(r0, "r0"), tc, n));
+  return py::make_tuple(to_array(c.v0), c.speed, c.r_max, c.t_r_max, c.y_max, c.t_y_max);
+}
+
+py::tuple range_extremum(const Array& x0, double n, double t0, double t1, bool want_max) {
+  const cw::Vec6<double> x = vec6(x0, "x0");
+  const auto r = value_or_raise(want_max ? cw::max_range<double>(x, n, t0, t1)
+                                         : cw::closest_approach<double>(x, n, t0, t1));
+  return py::make_tuple(r.t, r.value);
+}
+
+py::tuple max_radial(const Array& x0, double n, double t0, double t1) {
+  const auto r = value_or_raise(cw::max_radial<double>(vec6(x0, "x0"), n, t0, t1));
+  return py::make_tuple(r.t, r.value);
+}
+
+
+/// (count r_max <= limit, count also V0 >= threshold) over flattened arrays.
+py::tuple collision_counts(const Array& r_max, const Array& speed,
+                           const py::array_t<std::uint8_t, py::array::c_style | py::array::forcecast>& status,
+                           double limit, double threshold) {
+  const auto count = std::size_t(r_max.size());
+  if (std::size_t(speed.size()) != count || std::size_t(status.size()) != count) {
+    throw py::value_error("speed, status: must have as many entries as r_max");
+  }
+  std::size_t within = 0, fast = 0;
+  {
+    py::gil_scoped_release release;
+    within = cw::count_within(r_max.data(), status.data(), count, limit);
+    fast = cw::count_fast(r_max.data(), speed.data(), status.data(), count, limit, threshold);
+  }
+  return py::make_tuple(within, fast);
+}
+
+py::array_t<std::int64_t> speed_histogram(
+    const Array& speed, const Array& r_max,
+    const py::array_t<std::uint8_t, py::array::c_style | py::array::forcecast>& status, double limit,
+    const Array& edges) {
+  require_shape(edges, "edges", 1, -1);
+  const auto count = std::size_t(r_max.size());
+  if (std::size_t(speed.size()) != count || std::size_t(status.size()) != count) {
+    throw py::value_error("speed, status: must have as many entries as r_max");
+  }
+  const auto ne = std::size_t(edges.shape(0));
+  std::vector<std::size_t> bins(ne > 1 ? ne - 1 : 0);
+  raise_if(cw::speed_histogram(speed.data(), r_max.data(), status.data(), count, limit,
+                               edges.data(), ne, bins.data()));
+  py::array_t<std::int64_t> out(std::vector<py::ssize_t>{py::ssize_t(bins.size())});
+  for (std::size_t j = 0; j < bins.size(); ++j) out.mutable_data()[j] = std::int64_t(bins[j]);
+  return out;
+}
+
+}  // namespace
+
+void wrap_collision(py::module_& m) {
+  m.def("collision_map", &collision_map, py::arg("r0"), py::arg("theta_deg"), py::arg("phi_deg"),
+        py::arg("tc"), py::arg("n"), py::arg("threads"));
+  m.def("collision_case", &collision_case, py::arg("r0"), py::arg("tc"), py::arg("n"));
+  m.def("range_extremum", &range_extremum, py::arg("x0"), py::arg("n"), py::arg("t0"),
+        py::arg("t1"), py::arg("want_max"));
+  m.def("max_radial", &max_radial, py::arg("x0"), py::arg("n"), py::arg("t0"), py::arg("t1"));
+  m.def("collision_counts", &collision_counts, py::arg("r_max"), py::arg("speed"),
+        py::arg("status"), py::arg("limit"), py::arg("threshold"));
+  m.def("speed_histogram", &speed_histogram, py::arg("speed"), py::arg("r_max"), py::arg("status"),
+        py::arg("limit"), py::arg("edges"));
+  m.def("sphere_point_rsw", [](double r0, double theta_deg, double phi_deg) {
+    return to_array(cw::sphere_point_rsw(r0, theta_deg, phi_deg));
+  }, py::arg("r0"), py::arg("theta_deg"), py::arg("phi_deg"));
+}
+
+}  // namespace cwpy

@@ -1,0 +1,510 @@
+#pragma once
+/// @file collision.hpp
+/// Collision conditions on a coast arc (dissertation sec. 4.3 and 6.1, "Strategy II"): the
+/// collision velocity of a debris placed on the sphere (109), the true continuous maximum of the
+/// range |r(t)| and of the radial coordinate over [0, t_c], the linearization checks (110) and
+/// 2 y_max / R (Tables 3, 4), the closest approach of a coasting pair, and the counts/histograms of
+/// Figs 9-12. The multi-threaded grid engine is in cw/collision_batch.hpp.
+///
+/// Frame: RSW (x radial outward, y along-track, z orbit normal); the dissertation's radial
+/// coordinate "y" is RSW x. Units: km, s, km/s, rad/s; angles of the sphere in degrees.
+///
+/// Extrema of the range. On a coast arc, in the phase tau = n t (stm.hpp, homework eq. (3)),
+///   r(tau) = p + q tau + a cos tau + b sin tau,      q = (0, q_y, 0)   (the along-track drift),
+/// so F = |r|^2 and g = F'/2 = r . r' are known in closed form, and so are bounds on their
+/// derivatives over the arc: with componentwise bounds |r_k| <= |p_k| + |q_k| T + A_k,
+/// |r'_k| <= |q_k| + A_k and |r''_k|, |r'''_k|, |r''''_k| <= A_k = hypot(a_k, b_k) (T = max |tau|),
+///   |g''|  = |3 r'.r'' + r.r'''|                 <= M2 = (3 B1 + B0) B2,
+///   |g'''| = |r.r'''' + 4 r'.r''' + 3 r''.r''|   <= M3 = (B0 + 4 B1 + 3 B2) B2,
+/// B_j the Euclidean norms of the componentwise bounds. On a sub-interval [u, w] of width h, the
+/// linear interpolant of g is within M2 h^2 / 8 of g, so if g(u), g(w) have the same sign and
+/// min(|g(u)|, |g(w)|) > M2 h^2 / 8 (+ a rounding margin), g has NO root in [u, w]; likewise with g'
+/// and M3: then g is strictly monotone and has at most one root, present iff g changes sign.
+/// The scan samples tau at a fixed step (pi/16: g has harmonics up to 2, so at most a 1/32 of the
+/// shortest period per step) and bisects every sub-interval that passes neither test (down to a
+/// width of 2^-40 of the step, where F differs from its value at the end points by a relative
+/// ~1e-13 of |r| |r'| h, below any use). Each certified single root of the wanted kind (a maximum:
+/// g from + to -; a minimum: - to +) is refined with a safeguarded Newton iteration (bisection
+/// whenever a step leaves the bracket). Candidates are the end points, every sample, and every
+/// refined root, so no interior extremum can be missed: every extremum of F is a root of g, and
+/// every root of g lies in a certified interval or in a final (negligible) one.
+///
+/// The maximum of a single component c(tau) = c0 + c1 tau + cc cos tau + cs sin tau is in closed
+/// form: c' = c1 + rho cos(tau + alpha) with rho = hypot(cc, cs), alpha = atan2(cc, cs), so the
+/// interior maxima are tau = acos(-c1 / rho) - alpha + 2 pi k.
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+
+#include "cw/constants.hpp"
+#include "cw/frames.hpp"
+#include "cw/orbit.hpp"
+#include "cw/status.hpp"
+#include "cw/stm.hpp"
+#include "cw/targeting.hpp"
+#include "cw/types.hpp"
+
+namespace cw {
+
+/// An extremum on an arc: where (s, from the epoch of the initial state) and how much (km).
+template <typename Scalar>
+struct ArcExtremum {
+  Scalar t = Scalar(0);
+  Scalar value = Scalar(0);
+};
+
+/// Coast arc in harmonic form, r(tau) = p + q tau + a cos tau + b sin tau (km), tau = n t.
+template <typename Scalar>
+struct HarmonicArc {
+  Vec3<Scalar> p, q, a, b;
+};
+
+/// Harmonic form of the coast arc from x0 (RSW, km and km/s) with mean motion n (homework eq. (3)
+/// regrouped; dissertation (28)-(30) in RSW). With u = v0 / n:
+///   x = (4 x0 + 2 u_y) - (3 x0 + 2 u_y) cos tau + u_x sin tau,
+///   y = (y0 - 2 u_x) - (6 x0 + 3 u_y) tau + 2 u_x cos tau + (6 x0 + 4 u_y) sin tau,
+///   z = z0 cos tau + u_z sin tau.
+template <typename Scalar>
+HarmonicArc<Scalar> harmonic_arc(const Vec6<Scalar>& x0, Scalar n) noexcept {
+  const Scalar x = x0(0), y = x0(1), z = x0(2);
+  const Scalar ux = x0(3) / n, uy = x0(4) / n, uz = x0(5) / n;
+  HarmonicArc<Scalar> h;
+  h.p << Scalar(4) * x + Scalar(2) * uy, y - Scalar(2) * ux, Scalar(0);
+  h.q << Scalar(0), -(Scalar(6) * x + Scalar(3) * uy), Scalar(0);
+  h.a << -(Scalar(3) * x + Scalar(2) * uy), Scalar(2) * ux, z;
+  h.b << ux, Scalar(6) * x + Scalar(4) * uy, uz;
+  return h;
+}
+
+namespace detail {
+
+/// F = |r|^2, g = r . r', dg = g' at one phase (derivatives with respect to tau).
+template <typename Scalar>
+struct ArcSample {
+  Scalar tau, c, s, f, g, dg;
+};
+
+template <typename Scalar>
+ArcSample<Scalar> arc_sample(const HarmonicArc<Scalar>& h, Scalar tau, Scalar c, Scalar s) noexcept {
+  const Vec3<Scalar> osc = h.a * c + h.b * s;
+  const Vec3<Scalar> r = h.p + h.q * tau + osc;
+  const Vec3<Scalar> r1 = h.q - h.a * s + h.b * c;
+  // r'' = -osc
+  return {tau, c, s, r.squaredNorm(), r.dot(r1), r1.squaredNorm() - r.dot(osc)};
+}
+
+template <typename Scalar>
+ArcSample<Scalar> arc_sample(const HarmonicArc<Scalar>& h, Scalar tau) noexcept {
+  using std::cos;
+  using std::sin;
+  return arc_sample(h, tau, cos(tau), sin(tau));
+}
+
+/// Derivative bounds of g over |tau| <= tmax (file comment) and rounding margins.
+template <typename Scalar>
+struct ArcBounds {
+  Scalar m2, m3, eg, edg;
+  Scalar ef;  ///< rounding level of F = |r|^2 over the arc
+};
+
+template <typename Scalar>
+ArcBounds<Scalar> arc_bounds(const HarmonicArc<Scalar>& h, Scalar tmax) noexcept {
+  using std::hypot;
+  using std::sqrt;
+  Vec3<Scalar> b0, b1, b2;
+  for (int k = 0; k < 3; ++k) {
+    const Scalar amp = hypot(h.a(k), h.b(k));
+    b0(k) = std::abs(h.p(k)) + std::abs(h.q(k)) * tmax + amp;
+    b1(k) = std::abs(h.q(k)) + amp;
+    b2(k) = amp;
+  }
+  const Scalar n0 = b0.norm(), n1 = b1.norm(), n2 = b2.norm();
+  // Rounding: every term of g, g' is a sum of a few dozen products of the bounded quantities,
+  // with cos/sin carried by rotation over at most kAnchor steps (a few ulp each).
+  const Scalar eps = std::numeric_limits<Scalar>::epsilon();
+  const Scalar k = Scalar(256) * eps;
+  return {(Scalar(3) * n1 + n0) * n2, (n0 + Scalar(4) * n1 + Scalar(3) * n2) * n2,
+          k * (n0 * n1 + n0 * n2 + n1 * n1), k * (n1 * n1 + n0 * n2 + n1 * n2 + n2 * n2),
+          Scalar(16) * eps * n0 * n0};
+}
+
+/// True when v(u), v(w) have the same strict sign and cannot reach zero in between.
+template <typename Scalar>
+bool certified_nonzero(Scalar vu, Scalar vw, Scalar bound) noexcept {
+  if (vu > Scalar(0) && vw > Scalar(0)) return (vu < vw ? vu : vw) > bound;
+  if (vu < Scalar(0) && vw < Scalar(0)) return (vu > vw ? -vu : -vw) > bound;
+  return false;
+}
+
+/// Safeguarded Newton for the single root of g in [lo, hi] (g(lo), g(hi) of opposite signs).
+template <typename Scalar>
+ArcSample<Scalar> refine_root(const HarmonicArc<Scalar>& h, ArcSample<Scalar> lo,
+                              ArcSample<Scalar> hi) noexcept {
+  using std::abs;
+  const Scalar eps = std::numeric_limits<Scalar>::epsilon();
+  // Secant start, then Newton from the best point.
+  Scalar x = lo.tau + (hi.tau - lo.tau) * (lo.g / (lo.g - hi.g));
+  if (!(x > lo.tau && x < hi.tau)) x = (lo.tau + hi.tau) / Scalar(2);
+  ArcSample<Scalar> cur = arc_sample(h, x);
+  const bool lo_positive = lo.g > Scalar(0);
+  // Newton converges quadratically (error ~ C e^2 with C = |g'' / 2 g'| = O(1) here), so once a
+  // step is below sqrt(eps) one more step reaches the working precision; iterating further would
+  // only chase the rounding noise of g.
+  const Scalar small = std::sqrt(eps);
+  bool last = false;
+  for (int it = 0; it < 60; ++it) {
+    if (cur.g == Scalar(0)) break;
+    if ((cur.g > Scalar(0)) == lo_positive) lo = cur; else hi = cur;
+    const Scalar width = hi.tau - lo.tau;
+    const Scalar scale = abs(cur.tau) > Scalar(1) ? abs(cur.tau) : Scalar(1);
+    if (!(width > Scalar(4) * eps * scale)) break;
+    Scalar next = cur.dg != Scalar(0) ? cur.tau - cur.g / cur.dg : lo.tau - Scalar(1);
+    if (next == cur.tau) break;  // converged to the last bit
+    bool newton = true;
+    if (!(next > lo.tau && next < hi.tau)) {
+      next = lo.tau + width / Scalar(2);
+      newton = false;
+    }
+    const Scalar step = abs(next - cur.tau);
+    const ArcSample<Scalar> prev = cur;
+    cur = arc_sample(h, next);
+    if (last) {
+      if (abs(prev.g) < abs(cur.g)) cur = prev;  // keep the better of the final two
+      break;
+    }
+    if (newton && step <= small * scale) last = true;
+  }
+  return cur;
+}
+
+/// Extremum of F = |r|^2 over tau in [tau0, tau1]: the maximum when `want_max`, else the minimum.
+/// Returns the sample (tau, F) of the extremum. Fixed-size work space, no heap.
+template <typename Scalar>
+ArcSample<Scalar> range_extremum(const HarmonicArc<Scalar>& h, Scalar tau0, Scalar tau1,
+                                 bool want_max) noexcept {
+  using std::abs;
+  using std::ceil;
+  using std::cos;
+  using std::sin;
+  constexpr int kAnchor = 16;     // exact cos/sin every kAnchor uniform samples, rotation between
+  constexpr int kMaxDepth = 40;   // bisection depth below the uniform step
+  const Scalar tmax = abs(tau0) > abs(tau1) ? abs(tau0) : abs(tau1);
+  const ArcBounds<Scalar> bd = arc_bounds(h, tmax);
+  // Non-finite bounds (an overflowing arc; the checked entry points reject those first) would
+  // make every certificate fail and the bisection run to full depth: sample uniformly only.
+  const bool can_bisect = std::isfinite(bd.m2) && std::isfinite(bd.m3) && std::isfinite(bd.eg) &&
+                          std::isfinite(bd.edg) && std::isfinite(bd.ef);
+  const Scalar span = tau1 - tau0;
+  const Scalar target_step = Scalar(kPi / 16);
+  const Scalar steps_real = ceil(span / target_step);
+  const long steps = steps_real < Scalar(1) ? 1L : static_cast<long>(steps_real);
+  const Scalar step = span / static_cast<Scalar>(steps);
+  const Scalar cstep = cos(step), sstep = sin(step);
+
+  ArcSample<Scalar> best = arc_sample(h, tau0);
+  auto consider = [&](const ArcSample<Scalar>& p) {
+    if (want_max ? p.f > best.f : p.f < best.f) best = p;
+  };
+  // Work stack of sub-intervals for the bisection (depth-first: at most kMaxDepth + 1 entries).
+  struct Node {
+    ArcSample<Scalar> u, w;
+    int depth;
+  };
+  Node stack[kMaxDepth + 2];
+
+  ArcSample<Scalar> left = best;
+  for (long k = 1; k <= steps; ++k) {
+    ArcSample<Scalar> right;
+    if (k == steps) {
+      right = arc_sample(h, tau1);
+    } else {
+      const Scalar tau = tau0 + static_cast<Scalar>(k) * step;
+      if (k % kAnchor == 0) {
+        right = arc_sample(h, tau);
+      } else {
+        right = arc_sample(h, tau, left.c * cstep - left.s * sstep, left.s * cstep + left.c * sstep);
+      }
+    }
+    consider(right);
+    int top = 0;
+    if (can_bisect) stack[top++] = Node{left, right, 0};
+    while (top > 0) {
+      const Node nd = stack[--top];
+      const Scalar w = nd.w.tau - nd.u.tau;
+      const Scalar w2 = w * w / Scalar(8);
+      if (certified_nonzero(nd.u.g, nd.w.g, bd.m2 * w2 + bd.eg)) continue;  // no root of g
+      if (certified_nonzero(nd.u.dg, nd.w.dg, bd.m3 * w2 + bd.edg)) {      // at most one root
+        const bool up_down = nd.u.g > Scalar(0) && nd.w.g < Scalar(0);
+        const bool down_up = nd.u.g < Scalar(0) && nd.w.g > Scalar(0);
+        if (want_max ? up_down : down_up) consider(refine_root(h, nd.u, nd.w));
+        continue;
+      }
+      // Negligible: |g| <= G on the interval, so F changes by at most 2 G w there; below the
+      // rounding of F itself the end points (already considered) represent it. Without this a
+      // range that is constant to rounding (x0 = 0, or a stationary along-track offset: g = 0
+      // identically) was bisected to full depth on every step (2^41 samples per step).
+      {
+        const Scalar gu = abs(nd.u.g), gw = abs(nd.w.g);
+        const Scalar gmax = (gu > gw ? gu : gw) + bd.m2 * w2 + bd.eg;
+        if (Scalar(2) * gmax * w <= bd.ef) continue;
+      }
+      if (nd.depth >= kMaxDepth) continue;  // end points already considered
+      if (!(std::isfinite(nd.u.g) && std::isfinite(nd.w.g))) continue;  // overflowed samples
+      const ArcSample<Scalar> mid = arc_sample(h, nd.u.tau + w / Scalar(2));
+      consider(mid);
+      stack[top++] = Node{mid, nd.w, nd.depth + 1};
+      stack[top++] = Node{nd.u, mid, nd.depth + 1};
+    }
+    left = right;
+  }
+  return best;
+}
+
+/// Maximum of c(tau) = c0 + c1 tau + cc cos tau + cs sin tau over [tau0, tau1] (closed form).
+/// Returns (tau, c).
+template <typename Scalar>
+Vec2<Scalar> component_max(Scalar c0, Scalar c1, Scalar cc, Scalar cs, Scalar tau0,
+                           Scalar tau1) noexcept {
+  using std::acos;
+  using std::atan2;
+  using std::ceil;
+  using std::cos;
+  using std::floor;
+  using std::hypot;
+  using std::sin;
+  auto value = [&](Scalar tau) { return c0 + c1 * tau + cc * cos(tau) + cs * sin(tau); };
+  Vec2<Scalar> best(tau0, value(tau0));
+  const Scalar v1 = value(tau1);
+  if (v1 > best(1)) best << tau1, v1;
+  const Scalar rho = hypot(cc, cs);
+  if (!(rho > Scalar(0)) || !(std::abs(c1) <= rho)) return best;  // monotone
+  const Scalar beta = acos(-c1 / rho);
+  const Scalar base = beta - atan2(cc, cs);  // maxima at base + 2 pi k
+  const Scalar two_pi = Scalar(2 * kPi);
+  const Scalar kmin = ceil((tau0 - base) / two_pi), kmax = floor((tau1 - base) / two_pi);
+  for (Scalar k = kmin; k <= kmax; k += Scalar(1)) {
+    const Scalar tau = base + k * two_pi;
+    if (!(tau > tau0 && tau < tau1)) continue;
+    const Scalar v = value(tau);
+    if (v > best(1)) best << tau, v;
+  }
+  return best;
+}
+
+/// Longest arc the certified scan accepts, in phase n (t1 - t0) (rad): ~1.6e4 orbits, 5e5 uniform
+/// steps. The scan's work grows linearly with the phase span; without a bound a huge span (e.g.
+/// n t = 1e18) was an effectively endless loop and the step count overflowed `long` (UB).
+inline constexpr double kMaxArcPhase = 1e5;
+
+template <typename Scalar>
+Error check_arc_phase(Scalar n, Scalar t0, Scalar t1) noexcept {
+  if (!(n * t1 - n * t0 <= Scalar(kMaxArcPhase) && std::abs(n * t0) <= Scalar(1e15) &&
+        std::abs(n * t1) <= Scalar(1e15))) {
+    return {Status::kInvalidArgument,
+            "t0, t1: arc too long for the certified scan: n (t1 - t0) must be <= 1e5 rad "
+            "(|n t| <= 1e15)"};
+  }
+  return {};
+}
+
+template <typename Scalar>
+bool harmonic_finite(const HarmonicArc<Scalar>& h, Scalar tmax) noexcept {
+  if (!(h.p.allFinite() && h.q.allFinite() && h.a.allFinite() && h.b.allFinite())) return false;
+  const ArcBounds<Scalar> bd = arc_bounds(h, tmax);
+  return std::isfinite(bd.m2) && std::isfinite(bd.m3) && std::isfinite(bd.eg) &&
+         std::isfinite(bd.edg) && std::isfinite(bd.ef);
+}
+
+inline constexpr const char* kArcOverflow =
+    "x0: state too large for the scan (|r| + |v| / n overflows the working precision)";
+
+template <typename Scalar>
+Error check_arc(const Vec6<Scalar>& x0, Scalar n, Scalar t0, Scalar t1) noexcept {
+  if (const Error e = check_mean_motion(n); !e.ok()) return e;
+  if (!x0.allFinite()) return {Status::kInvalidArgument, "x0: initial state must be finite"};
+  if (!(std::isfinite(t0) && std::isfinite(t1) && t0 <= t1)) {
+    return {Status::kInvalidArgument, "t0, t1: arc bounds must be finite with t0 <= t1 (s)"};
+  }
+  return check_arc_phase(n, t0, t1);
+}
+
+template <typename Scalar>
+Result<ArcExtremum<Scalar>> range_extremum_checked(const Vec6<Scalar>& x0, Scalar n, Scalar t0,
+                                                   Scalar t1, bool want_max) noexcept {
+  using std::sqrt;
+  using R = Result<ArcExtremum<Scalar>>;
+  if (const Error e = check_arc(x0, n, t0, t1); !e.ok()) return R::failure(e.status, e.message);
+  const HarmonicArc<Scalar> h = harmonic_arc(x0, n);
+  if (!harmonic_finite(h, std::abs(n * t0) > std::abs(n * t1) ? std::abs(n * t0) : std::abs(n * t1))) return R::failure(Status::kInvalidArgument, kArcOverflow);
+  const ArcSample<Scalar> best = range_extremum(h, n * t0, n * t1, want_max);
+  ArcExtremum<Scalar> out;
+  // t0 and t1 exactly when the extremum is an end point.
+  out.t = best.tau == n * t0 ? t0 : (best.tau == n * t1 ? t1 : best.tau / n);
+  // The value from the STM (stm.hpp: no cancellation in 1 - cos, x - sin), not the harmonic form.
+  out.value = propagate(x0, n, out.t).template head<3>().norm();
+  return R::success(out);
+}
+
+}  // namespace detail
+
+/// Maximum range max |r(t)| over t in [t0, t1] on the coast arc from x0 (state at t = 0; RSW,
+/// km, km/s). The true continuous maximum (file comment); `t` is where it is reached.
+template <typename Scalar>
+Result<ArcExtremum<Scalar>> max_range(const Vec6<Scalar>& x0, Scalar n, Scalar t0,
+                                      Scalar t1) noexcept {
+  return detail::range_extremum_checked(x0, n, t0, t1, true);
+}
+
+/// Closest approach min |r(t)| over t in [t0, t1] on the coast arc from x0 (state at t = 0).
+/// Same certified root finding as `max_range`. The distance is evaluated with the STM, so it is
+/// accurate to rounding of the state itself, ~eps |x0| (km), even for a near-collision.
+template <typename Scalar>
+Result<ArcExtremum<Scalar>> closest_approach(const Vec6<Scalar>& x0, Scalar n, Scalar t0,
+                                             Scalar t1) noexcept {
+  return detail::range_extremum_checked(x0, n, t0, t1, false);
+}
+
+/// Maximum of the radial coordinate (RSW x; the dissertation's y, eq. (29)) over [t0, t1] on the
+/// coast arc from x0 (closed form, file comment).
+template <typename Scalar>
+Result<ArcExtremum<Scalar>> max_radial(const Vec6<Scalar>& x0, Scalar n, Scalar t0,
+                                       Scalar t1) noexcept {
+  using R = Result<ArcExtremum<Scalar>>;
+  if (const Error e = detail::check_arc(x0, n, t0, t1); !e.ok()) return R::failure(e.status, e.message);
+  const HarmonicArc<Scalar> h = harmonic_arc(x0, n);
+  if (!detail::harmonic_finite(h, Scalar(0))) return R::failure(Status::kInvalidArgument, detail::kArcOverflow);
+  const Vec2<Scalar> m = detail::component_max(h.p(0), h.q(0), h.a(0), h.b(0), n * t0, n * t1);
+  ArcExtremum<Scalar> out;
+  out.t = m(0) == n * t0 ? t0 : (m(0) == n * t1 ? t1 : m(0) / n);
+  out.value = m(1);
+  return R::success(out);
+}
+
+/// Point of the dissertation's sphere (109) in its CW1960 frame, converted to RSW:
+/// (x_d, y_d, z_d) = r0 (sin phi cos theta, sin phi sin theta, cos phi); angles in degrees.
+template <typename Scalar>
+Vec3<Scalar> sphere_point_rsw(Scalar r0, Scalar theta_deg, Scalar phi_deg) noexcept {
+  using std::cos;
+  using std::sin;
+  const Scalar deg = Scalar(kPi) / Scalar(180);
+  const Scalar th = theta_deg * deg, ph = phi_deg * deg;
+  const Vec3<Scalar> d(r0 * sin(ph) * cos(th), r0 * sin(ph) * sin(th), r0 * cos(ph));
+  return convert_vector<Scalar>(d, Frame::kCw1960, Frame::kRsw);
+}
+
+/// One collision condition (Strategy II, one grid point).
+template <typename Scalar>
+struct CollisionCase {
+  Vec3<Scalar> v0 = Vec3<Scalar>::Zero();  ///< collision velocity, eqs. (32)-(34) (km/s, RSW)
+  Scalar speed = Scalar(0);                ///< V0 = |v0|, eq. (35) (km/s)
+  Scalar r_max = Scalar(0);                ///< max |r(t)| on [0, t_c] (km)
+  Scalar t_r_max = Scalar(0);              ///< where (s)
+  Scalar y_max = Scalar(0);                ///< max radial coordinate on [0, t_c] (km)
+  Scalar t_y_max = Scalar(0);              ///< where (s)
+};
+
+/// Collision velocity and extrema for a debris at r0 (RSW, km) that collides at t_c (s). Fails
+/// (kSingularOutOfPlane / kSingularInPlane / kInvalidArgument, message naming the parameter) where
+/// collision_velocity does. The extrema come from the harmonic form (cancellation ~eps |v0| / n in
+/// absolute terms, far below any r_max).
+template <typename Scalar>
+Result<CollisionCase<Scalar>> collision_case(const Vec3<Scalar>& r0, Scalar tc, Scalar n,
+                                             const TargetingOptions<Scalar>& opt = {}) noexcept {
+  using R = Result<CollisionCase<Scalar>>;
+  using std::sqrt;
+  if (!(tc > Scalar(0))) {
+    return R::failure(Status::kInvalidArgument, "tc: collision time must be finite and > 0 (s)");
+  }
+  const auto v = collision_velocity<Scalar>(r0, tc, n, opt);
+  if (!v) return R::failure(v.status, v.message);
+  if (!(n * tc <= Scalar(detail::kMaxArcPhase))) {
+    return R::failure(Status::kInvalidArgument,
+                      "tc: collision time too long for the certified scan: n tc must be <= 1e5 rad");
+  }
+  CollisionCase<Scalar> c;
+  c.v0 = v.value;
+  c.speed = v.value.norm();
+  Vec6<Scalar> x0;
+  x0 << r0, v.value;
+  const HarmonicArc<Scalar> h = harmonic_arc(x0, n);
+  if (!detail::harmonic_finite(h, n * tc)) {
+    return R::failure(Status::kInvalidArgument,
+                      "r0: position too large for the scan (|r0| + |v0| / n overflows)");
+  }
+  const Scalar tau1 = n * tc;
+  const auto m = detail::range_extremum(h, Scalar(0), tau1, true);
+  c.r_max = sqrt(m.f);
+  c.t_r_max = m.tau == tau1 ? tc : m.tau / n;
+  const Vec2<Scalar> y = detail::component_max(h.p(0), h.q(0), h.a(0), h.b(0), Scalar(0), tau1);
+  c.y_max = y(1);
+  c.t_y_max = y(0) == tau1 ? tc : y(0) / n;
+  return R::success(c);
+}
+
+/// Linearization check (110): (r_max / R)^2, R = R_E + h the chief's orbit radius (km).
+template <typename Scalar>
+Scalar range_ratio_squared(Scalar r_max, Scalar R) noexcept {
+  const Scalar q = r_max / R;
+  return q * q;
+}
+
+/// Expansion check of Tables 3-4: 2 y_max / R.
+template <typename Scalar>
+Scalar radial_ratio(Scalar y_max, Scalar R) noexcept {
+  return Scalar(2) * y_max / R;
+}
+
+/// Status codes of a batch, one byte per case (static_cast of cw::Status; 0 = ok).
+using StatusCode = std::uint8_t;
+
+/// Number of valid cases with r_max <= limit (km): the dissertation's "condicoes iniciais" counts.
+template <typename Scalar>
+std::size_t count_within(const Scalar* r_max, const StatusCode* status, std::size_t count,
+                         Scalar limit) noexcept {
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < count; ++i) k += (status[i] == 0 && r_max[i] <= limit) ? 1u : 0u;
+  return k;
+}
+
+/// Number of valid cases with r_max <= limit (km) AND V0 >= threshold (km/s).
+template <typename Scalar>
+std::size_t count_fast(const Scalar* r_max, const Scalar* speed, const StatusCode* status,
+                       std::size_t count, Scalar limit, Scalar threshold) noexcept {
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < count; ++i) {
+    k += (status[i] == 0 && r_max[i] <= limit && speed[i] >= threshold) ? 1u : 0u;
+  }
+  return k;
+}
+
+/// Histogram of V0 over the valid cases with r_max <= limit (Figs 9-12). `edges` (km/s, strictly
+/// increasing, n_edges >= 2) delimit n_edges - 1 bins [e_i, e_{i+1}), the last one closed (like
+/// numpy.histogram); speeds outside [e_0, e_last] are not counted. Writes n_edges - 1 counts.
+template <typename Scalar>
+Error speed_histogram(const Scalar* speed, const Scalar* r_max, const StatusCode* status,
+                      std::size_t count, Scalar limit, const Scalar* edges, std::size_t n_edges,
+                      std::size_t* bins) noexcept {
+  if (n_edges < 2) return {Status::kInvalidArgument, "edges: need at least two bin edges"};
+  for (std::size_t j = 0; j + 1 < n_edges; ++j) {
+    if (!(edges[j] < edges[j + 1])) {
+      return {Status::kInvalidArgument, "edges: bin edges must be finite and strictly increasing"};
+    }
+  }
+  for (std::size_t j = 0; j + 1 < n_edges; ++j) bins[j] = 0;
+  for (std::size_t i = 0; i < count; ++i) {
+    if (status[i] != 0 || !(r_max[i] <= limit)) continue;
+    const Scalar v = speed[i];
+    if (!(v >= edges[0] && v <= edges[n_edges - 1])) continue;
+    std::size_t lo = 0, hi = n_edges - 1;  // edges[lo] <= v, find the last such lo
+    while (hi - lo > 1) {
+      const std::size_t mid = (lo + hi) / 2;
+      if (edges[mid] <= v) lo = mid; else hi = mid;
+    }
+    ++bins[lo];
+  }
+  return {};
+}
+
+}  // namespace cw

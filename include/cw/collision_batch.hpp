@@ -1,0 +1,119 @@
+#pragma once
+/// @file collision_batch.hpp
+/// Strategy II over a whole grid (dissertation sec. 6.1): every (theta, phi, t_c) of the sphere
+/// (109) of radius r0, multi-threaded with std::thread, into caller-provided arrays.
+///
+/// Layout: case index k = (i_theta * n_phi + i_phi) * n_tc + i_tc (t_c fastest; C order of an
+/// array of shape (n_theta, n_phi, n_tc)). Each case is computed by `collision_case`
+/// (collision.hpp) from its own inputs only, with no shared accumulator, so the results are
+/// bit-identical for any thread count. No heap in the per-case math.
+///
+/// A singular case (sin(n t_c) = 0 with z0 != 0, a singular in-plane block, t_c <= 0) gets its
+/// status code (static_cast<StatusCode>(cw::Status)) and NaN in every output; the others 0.
+/// This header (only) uses std::thread; thread creation failures end the program (there are no
+/// exceptions to report them with in the core).
+
+#include <cstddef>
+#include <functional>
+#include <limits>
+#include <thread>
+
+#include "cw/collision.hpp"
+
+namespace cw {
+
+/// The grid: angles of the sphere (109) in degrees, collision times in s, r0 in km, n in rad/s.
+template <typename Scalar>
+struct CollisionGrid {
+  const Scalar* theta_deg = nullptr;
+  std::size_t n_theta = 0;
+  const Scalar* phi_deg = nullptr;
+  std::size_t n_phi = 0;
+  const Scalar* tc = nullptr;
+  std::size_t n_tc = 0;
+  Scalar r0 = Scalar(0);
+  Scalar n = Scalar(0);
+
+  [[nodiscard]] std::size_t size() const noexcept { return n_theta * n_phi * n_tc; }
+};
+
+/// Output arrays, each of size() entries (v0: 3 per case, RSW). Null pointers are skipped, except
+/// `status`, which is required.
+template <typename Scalar>
+struct CollisionMapOutput {
+  Scalar* v0 = nullptr;       ///< collision velocity (km/s), 3 per case
+  Scalar* speed = nullptr;    ///< V0 (km/s)
+  Scalar* r_max = nullptr;    ///< max |r| on [0, t_c] (km)
+  Scalar* t_r_max = nullptr;  ///< where (s)
+  Scalar* y_max = nullptr;    ///< max radial coordinate on [0, t_c] (km)
+  StatusCode* status = nullptr;
+};
+
+namespace detail {
+
+template <typename Scalar>
+void collision_map_range(const CollisionGrid<Scalar>& g, const CollisionMapOutput<Scalar>& out,
+                         std::size_t begin, std::size_t end) noexcept {
+  const Scalar nan = std::numeric_limits<Scalar>::quiet_NaN();
+  std::size_t pair = std::numeric_limits<std::size_t>::max();
+  Vec3<Scalar> r0 = Vec3<Scalar>::Zero();
+  for (std::size_t k = begin; k < end; ++k) {
+    const std::size_t this_pair = k / g.n_tc;
+    if (this_pair != pair) {
+      pair = this_pair;
+      r0 = sphere_point_rsw(g.r0, g.theta_deg[pair / g.n_phi], g.phi_deg[pair % g.n_phi]);
+    }
+    const auto c = collision_case<Scalar>(r0, g.tc[k % g.n_tc], g.n);
+    out.status[k] = static_cast<StatusCode>(c.status);
+    const bool ok = c.ok();
+    if (out.v0) {
+      for (int j = 0; j < 3; ++j) out.v0[3 * k + std::size_t(j)] = ok ? c.value.v0(j) : nan;
+    }
+    if (out.speed) out.speed[k] = ok ? c.value.speed : nan;
+    if (out.r_max) out.r_max[k] = ok ? c.value.r_max : nan;
+    if (out.t_r_max) out.t_r_max[k] = ok ? c.value.t_r_max : nan;
+    if (out.y_max) out.y_max[k] = ok ? c.value.y_max : nan;
+  }
+}
+
+}  // namespace detail
+
+/// Fills `out` for every case of `grid` with `threads` threads (0: hardware concurrency; the
+/// calling thread does one share). Fails only on invalid arguments (n, r0, null status array).
+template <typename Scalar>
+Error collision_map(const CollisionGrid<Scalar>& grid, const CollisionMapOutput<Scalar>& out,
+                    unsigned threads = 1) {
+  if (const Error e = check_mean_motion(grid.n); !e.ok()) return e;
+  if (!(std::isfinite(grid.r0) && grid.r0 >= Scalar(0))) {
+    return {Status::kInvalidArgument, "r0: sphere radius must be finite and >= 0 (km)"};
+  }
+  if (out.status == nullptr) return {Status::kInvalidArgument, "status: output array is required"};
+  const std::size_t total = grid.size();
+  if (total == 0) return {};
+  if (!grid.theta_deg || !grid.phi_deg || !grid.tc) {
+    return {Status::kInvalidArgument, "grid: theta, phi and tc arrays are required"};
+  }
+  if (threads == 0) threads = std::thread::hardware_concurrency();
+  if (threads == 0) threads = 1;
+  if (threads > 64) threads = 64;
+  if (std::size_t(threads) > total) threads = unsigned(total);
+  std::thread pool[64];
+  const std::size_t chunk = total / threads, extra = total % threads;
+  std::size_t begin = 0;
+  std::size_t first_end = 0;
+  for (unsigned t = 0; t < threads; ++t) {
+    const std::size_t end = begin + chunk + (t < extra ? 1u : 0u);
+    if (t == 0) {
+      first_end = end;
+    } else {
+      pool[t] = std::thread(detail::collision_map_range<Scalar>, std::cref(grid), std::cref(out),
+                            begin, end);
+    }
+    begin = end;
+  }
+  detail::collision_map_range<Scalar>(grid, out, 0, first_end);
+  for (unsigned t = 1; t < threads; ++t) pool[t].join();
+  return {};
+}
+
+}  // namespace cw

@@ -1,0 +1,373 @@
+"""The evasive-maneuver study (dissertation sec. 4.3, 6.1, 6.2.1): collision conditions over the
+Strategy II grid, extrema and closest approach of a coast arc, relative <-> inertial states, and
+the Gibbs method / orbital elements used for the debris of Figs 19 and 25-27.
+
+Frame of relative states: RSW (x radial, y along-track, z orbit normal); the dissertation's
+radial coordinate ``y`` is RSW ``x``. Units: km, s, km/s, rad/s; angles in degrees unless the
+parameter name says otherwise.
+"""
+
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass
+from typing import NamedTuple, Optional, Sequence, Tuple
+
+import numpy as np
+
+from . import _core
+from ._core import MU_EARTH
+
+__all__ = [
+    "CollisionMap", "collision_map", "collision_case", "sphere_point", "max_range", "max_radial",
+    "closest_approach", "gibbs", "OrbitalElements", "orbital_elements",
+    "inertial_from_relative", "relative_from_inertial", "relative_state_from_inertial",
+    "inertial_state_from_relative",
+]
+
+#: Status codes of :attr:`CollisionMap.status` (``cw::Status``).
+STATUS_NAMES = {0: "ok", 1: "invalid argument", 2: "singular in plane", 3: "singular out of plane"}
+
+
+def _f64(a, name: str) -> np.ndarray:
+    try:
+        return np.asarray(a, dtype=np.float64, order="C")
+    except (TypeError, ValueError) as exc:
+        raise TypeError(f"{name}: expected a real number or array of real numbers") from exc
+
+
+def _vec(a, name: str, size: int) -> np.ndarray:
+    v = _f64(a, name)
+    if v.shape != (size,):
+        raise TypeError(f"{name}: expected an array of shape ({size},)")
+    return v
+
+
+def _axis(a, name: str) -> np.ndarray:
+    v = _f64(a, name)
+    return v.reshape(1) if v.ndim == 0 else v.reshape(-1)
+
+
+@dataclass(frozen=True)
+class CollisionMap:
+    """Strategy II results over a grid; arrays of shape ``(len(theta), len(phi), len(tc))``.
+
+    Attributes
+    ----------
+    theta, phi : ndarray
+        Grid angles of the sphere (109), degrees (dissertation's CW1960 frame).
+    tc : ndarray
+        Collision times, s.
+    r0 : float
+        Sphere radius, km.
+    R : float
+        Chief orbit radius ``R_E + h`` used by the linearization checks, km.
+    v0 : ndarray
+        Collision speed ``V0 = |v0|`` (eq. (35)), km/s.
+    v0_vec : ndarray, shape (..., 3)
+        Collision velocity (eqs. (32)-(34)) in RSW, km/s.
+    r_max : ndarray
+        True continuous ``max |r(t)|`` over ``[0, tc]``, km.
+    t_r_max : ndarray
+        Time of ``r_max``, s.
+    y_max : ndarray
+        Maximum of the radial coordinate over ``[0, tc]``, km (Tables 3-4).
+    status : ndarray of uint8
+        0 where the case is valid; else a ``cw::Status`` code (:data:`STATUS_NAMES`), with NaN in
+        every float output (e.g. ``sin(n tc) = 0`` with ``z0 != 0``).
+    """
+
+    theta: np.ndarray
+    phi: np.ndarray
+    tc: np.ndarray
+    r0: float
+    R: float
+    v0: np.ndarray
+    v0_vec: np.ndarray
+    r_max: np.ndarray
+    t_r_max: np.ndarray
+    y_max: np.ndarray
+    status: np.ndarray
+
+    @property
+    def range_ratio(self) -> np.ndarray:
+        """Linearization check (110), ``(r_max / R)**2`` (dimensionless)."""
+        return (self.r_max / self.R) ** 2
+
+    @property
+    def radial_ratio(self) -> np.ndarray:
+        """Expansion check of Tables 3-4, ``2 y_max / R`` (dimensionless)."""
+        return 2.0 * self.y_max / self.R
+
+    @property
+    def valid(self) -> np.ndarray:
+        """Boolean mask of the non-singular cases."""
+        return self.status == 0
+
+    def count(self, r_max_limit: float = 2000.0) -> int:
+        """Number of valid cases with ``r_max <= r_max_limit`` (km)."""
+        return int(_core.collision_counts(self.r_max, self.v0, self.status, float(r_max_limit), 0.0)[0])
+
+    def count_fast(self, threshold: float = 1.0, r_max_limit: float = 2000.0) -> int:
+        """Number of valid cases with ``r_max <= r_max_limit`` (km) and ``V0 >= threshold`` (km/s)."""
+        return int(_core.collision_counts(self.r_max, self.v0, self.status, float(r_max_limit),
+                                          float(threshold))[1])
+
+    def histogram(self, edges, r_max_limit: float = 2000.0) -> np.ndarray:
+        """Histogram of ``V0`` (Figs 9-12) over the valid cases with ``r_max <= r_max_limit``.
+
+        Parameters
+        ----------
+        edges : array_like
+            Strictly increasing bin edges, km/s; bins ``[e_i, e_{i+1})``, the last one closed
+            (as ``numpy.histogram``).
+        r_max_limit : float, optional
+            km.
+
+        Returns
+        -------
+        ndarray of int64, shape (len(edges) - 1,)
+        """
+        return _core.speed_histogram(self.v0, self.r_max, self.status, float(r_max_limit),
+                                     _f64(edges, "edges").reshape(-1))
+
+
+def collision_map(r0, theta_deg, phi_deg, tc, n, R, threads: Optional[int] = None) -> CollisionMap:
+    """Collision conditions (Strategy II, dissertation sec. 6.1) over a grid.
+
+    For every ``(theta, phi, tc)``: the debris at ``r0 (sin phi cos theta, sin phi sin theta,
+    cos phi)`` (eq. (109), CW1960 frame, converted to RSW), its collision velocity, ``V0``, the
+    true continuous ``r_max`` and ``y_max`` over ``[0, tc]``. The scan runs in C++ without the
+    GIL, on ``threads`` threads; the results do not depend on the thread count.
+
+    Parameters
+    ----------
+    r0 : float
+        Sphere radius, km (>= 0).
+    theta_deg, phi_deg : array_like, 1-D
+        Angles of (109), degrees.
+    tc : array_like, 1-D
+        Collision times, s (> 0).
+    n : float
+        Mean motion of the chief, rad/s.
+    R : float
+        Chief orbit radius ``R_E + h``, km, for :attr:`CollisionMap.range_ratio` and
+        :attr:`CollisionMap.radial_ratio`.
+    threads : int, optional
+        Number of threads (default: ``os.cpu_count()``).
+
+    Returns
+    -------
+    CollisionMap
+    """
+    th, ph, tt = _axis(theta_deg, "theta_deg"), _axis(phi_deg, "phi_deg"), _axis(tc, "tc")
+    nthreads = (os.cpu_count() or 1) if threads is None else int(threads)
+    if nthreads < 1:
+        raise ValueError("threads: must be >= 1")
+    d = _core.collision_map(float(r0), th, ph, tt, float(n), nthreads)
+    return CollisionMap(theta=th, phi=ph, tc=tt, r0=float(r0), R=float(R), v0=d["speed"],
+                        v0_vec=d["v0"], r_max=d["r_max"], t_r_max=d["t_r_max"],
+                        y_max=d["y_max"], status=d["status"])
+
+
+class CollisionCase(NamedTuple):
+    """One collision condition: velocity (km/s, RSW), speed (km/s), r_max (km) and its time (s),
+    y_max (km) and its time (s)."""
+
+    v0: np.ndarray
+    speed: float
+    r_max: float
+    t_r_max: float
+    y_max: float
+    t_y_max: float
+
+
+def collision_case(r0, tc, n) -> CollisionCase:
+    """Collision velocity and the extrema over ``[0, tc]`` for a debris at ``r0`` (RSW, km).
+
+    Raises ``ValueError`` at singular geometry (see :func:`cwpy.collision_velocity`).
+    """
+    return CollisionCase(*_core.collision_case(_vec(r0, "r0", 3), float(tc), float(n)))
+
+
+def sphere_point(r0, theta_deg, phi_deg) -> np.ndarray:
+    """Point of the sphere (109) (CW1960 angles, degrees) in RSW, km."""
+    return _core.sphere_point_rsw(float(r0), float(theta_deg), float(phi_deg))
+
+
+def max_range(x0, n, t0, t1) -> Tuple[float, float]:
+    """True continuous maximum of ``|r(t)|`` on a coast arc.
+
+    Parameters
+    ----------
+    x0 : array_like, shape (6,)
+        Relative state at ``t = 0`` (RSW), km and km/s.
+    n : float
+        Mean motion, rad/s.
+    t0, t1 : float
+        Interval, s, ``t0 <= t1`` (times from the epoch of ``x0``).
+
+    Returns
+    -------
+    (t, r) : tuple of float
+        Time of the maximum (s) and the maximum range (km).
+    """
+    return _core.range_extremum(_vec(x0, "x0", 6), float(n), float(t0), float(t1), True)
+
+
+def max_radial(x0, n, t0, t1) -> Tuple[float, float]:
+    """Maximum of the radial coordinate (RSW x) on a coast arc: ``(t, x)`` in s and km."""
+    return _core.max_radial(_vec(x0, "x0", 6), float(n), float(t0), float(t1))
+
+
+def closest_approach(x0, n, t0, t1, burns: Sequence = ()) -> Tuple[float, float]:
+    """Closest approach ``min |r(t)|`` over ``[t0, t1]``.
+
+    Exact for a coast arc: the roots of ``d|r|^2/dt`` are bracketed by a certified scan (no
+    minimum can be missed) and refined by safeguarded Newton iteration.
+
+    Parameters
+    ----------
+    x0 : array_like, shape (6,)
+        Relative state at ``t = 0`` (RSW), km and km/s.
+    n : float
+        Mean motion, rad/s.
+    t0, t1 : float
+        Interval, s, ``t0 <= t1``.
+    burns : sequence, optional
+        Thrust arcs; not supported yet (the coast arc only).
+
+    Returns
+    -------
+    (t, distance) : tuple of float
+        Time of closest approach (s) and the miss distance (km).
+
+    Raises
+    ------
+    NotImplementedError
+        For a non-empty ``burns``.
+    """
+    if burns is not None and len(burns) > 0:
+        raise NotImplementedError("closest_approach: burns are not supported yet (coast arcs only)")
+    return _core.range_extremum(_vec(x0, "x0", 6), float(n), float(t0), float(t1), False)
+
+
+def gibbs(r1, r2, r3, mu: float = MU_EARTH, coplanar_tol: float = 1e-6) -> np.ndarray:
+    """Gibbs method (Curtis 2013, Alg. 5.1): velocity at ``r2`` from three positions of one orbit.
+
+    Parameters
+    ----------
+    r1, r2, r3 : array_like, shape (3,)
+        Geocentric inertial positions, km, in time order.
+    mu : float, optional
+        Gravitational parameter, km^3/s^2.
+    coplanar_tol : float, optional
+        Largest accepted ``|u_r1 . u_(r2 x r3)|``.
+
+    Returns
+    -------
+    ndarray, shape (3,)
+        Velocity at ``r2``, km/s.
+
+    Raises
+    ------
+    ValueError
+        Positions not coplanar with the centre, collinear, or not on one conic.
+    """
+    return _core.gibbs(_vec(r1, "r1", 3), _vec(r2, "r2", 3), _vec(r3, "r3", 3), float(mu),
+                       float(coplanar_tol))
+
+
+class OrbitalElements(NamedTuple):
+    """Classical elements: a (km), e, i, raan, argp, nu (degrees), p (km) and the convention flags.
+
+    Equatorial orbits: raan = 0 and argp is the longitude of periapsis from X. Circular orbits:
+    argp = 0 and nu is the argument of latitude (true longitude if also equatorial).
+    """
+
+    a: float
+    e: float
+    i: float
+    raan: float
+    argp: float
+    nu: float
+    p: float
+    equatorial: bool
+    circular: bool
+
+
+def orbital_elements(r, v, mu: float = MU_EARTH, arccos_principal: bool = False) -> OrbitalElements:
+    """Classical orbital elements from an inertial state, angles in degrees in their quadrants.
+
+    Parameters
+    ----------
+    r, v : array_like, shape (3,)
+        Position (km) and velocity (km/s).
+    mu : float, optional
+        km^3/s^2.
+    arccos_principal : bool, optional
+        Report raan, argp and nu as bare arccos principal values in ``[0, 180]`` (the
+        dissertation's printed convention, without quadrant checks).
+
+    Returns
+    -------
+    OrbitalElements
+    """
+    a, e, i, raan, argp, nu, p, eq, circ = _core.orbital_elements(_vec(r, "r", 3), _vec(v, "v", 3),
+                                                                  float(mu))
+    ang = [np.degrees(x) for x in (raan, argp, nu)]
+    if arccos_principal:
+        ang = [x if x <= 180.0 else 360.0 - x for x in ang]
+    return OrbitalElements(a, e, float(np.degrees(i)), float(ang[0]), float(ang[1]), float(ang[2]),
+                           p, bool(eq), bool(circ))
+
+
+def inertial_from_relative(rel, a, t, inc: float = 0.0, raan: float = 0.0, u0: float = 0.0,
+                           mu: float = MU_EARTH) -> Tuple[np.ndarray, np.ndarray]:
+    """Inertial states of the chief (circular orbit) and the deputy from the relative RSW state.
+
+    Exact, with the transport term ``omega x rho`` in the velocity. The defaults are the
+    dissertation's (118)-(119): equatorial chief with ``Phi0 = 0``.
+
+    Parameters
+    ----------
+    rel : array_like, shape (6,)
+        Relative state at time ``t`` (RSW), km and km/s.
+    a : float
+        Chief orbit radius, km.
+    t : float
+        Time, s (argument of latitude ``u0 + n t``).
+    inc, raan, u0 : float, optional
+        Inclination, node, argument of latitude at ``t = 0``, degrees.
+    mu : float, optional
+        km^3/s^2.
+
+    Returns
+    -------
+    (chief, deputy) : tuple of ndarray, shape (6,)
+        Inertial ``[r; v]``, km and km/s.
+    """
+    return _core.inertial_from_relative(_vec(rel, "rel", 6), float(a), np.radians(float(inc)),
+                                        np.radians(float(raan)), np.radians(float(u0)), float(t),
+                                        float(mu))
+
+
+def relative_from_inertial(deputy, a, t, inc: float = 0.0, raan: float = 0.0, u0: float = 0.0,
+                           mu: float = MU_EARTH) -> np.ndarray:
+    """Relative RSW state (km, km/s) from the deputy's inertial state, chief on a circular orbit
+    (inverse of :func:`inertial_from_relative`; angles in degrees)."""
+    return _core.relative_from_inertial(_vec(deputy, "deputy", 6), float(a), np.radians(float(inc)),
+                                        np.radians(float(raan)), np.radians(float(u0)), float(t),
+                                        float(mu))
+
+
+def relative_state_from_inertial(chief, deputy) -> np.ndarray:
+    """Exact nonlinear relative RSW state (km, km/s) from two inertial states ``[r; v]``
+    (real ephemerides; the chief's frame rotates at ``h / r^2``)."""
+    return _core.relative_state_from_inertial(_vec(chief, "chief", 6), _vec(deputy, "deputy", 6))
+
+
+def inertial_state_from_relative(chief, rel) -> np.ndarray:
+    """The deputy's inertial state (km, km/s) from the chief's inertial state and the relative
+    RSW state (inverse of :func:`relative_state_from_inertial`)."""
+    return _core.inertial_state_from_relative(_vec(chief, "chief", 6), _vec(rel, "rel", 6))

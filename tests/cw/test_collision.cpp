@@ -1,0 +1,172 @@
+#include <catch2/catch.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <random>
+#include <vector>
+
+#include "cw/collision.hpp"
+#include "cw/collision_batch.hpp"
+
+namespace {
+
+// Independent maximum of |r| (or -|r| for the minimum): dense sampling with the STM, then a
+// golden-section refinement around the best sample.
+double dense_extremum(const cw::Vec6<double>& x0, double n, double t0, double t1, bool want_max,
+                      int samples = 20000) {
+  auto f = [&](double t) {
+    const double r = cw::propagate(x0, n, t).head<3>().norm();
+    return want_max ? r : -r;
+  };
+  double best_t = t0, best = f(t0);
+  const double dt = (t1 - t0) / samples;
+  for (int k = 1; k <= samples; ++k) {
+    const double t = t0 + k * dt;
+    if (f(t) > best) best = f(t), best_t = t;
+  }
+  double a = std::max(t0, best_t - dt), b = std::min(t1, best_t + dt);
+  const double g = (std::sqrt(5.0) - 1.0) / 2.0;
+  for (int it = 0; it < 80; ++it) {
+    const double c = b - g * (b - a), d = a + g * (b - a);
+    if (f(c) > f(d)) b = d; else a = c;
+  }
+  return std::abs(std::max(best, f(0.5 * (a + b))));
+}
+
+std::vector<double> grid(double lo, double step, int count) {
+  std::vector<double> v;
+  for (int i = 0; i < count; ++i) v.push_back(lo + step * i);
+  return v;
+}
+
+}  // namespace
+
+TEST_CASE("r_max and closest approach against dense sampling", "[collision]") {
+  std::mt19937_64 gen(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const double n = cw::mean_motion(6378.0 + 700.0).value;
+  double worst_max = 0, worst_min = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    cw::Vec6<double> x0;
+    x0 << 100 * u(gen), 100 * u(gen), 100 * u(gen), 0.2 * u(gen), 0.2 * u(gen), 0.2 * u(gen);
+    const double t1 = 500.0 + 6000.0 * (0.5 + 0.5 * u(gen));
+    const auto mx = cw::max_range(x0, n, 0.0, t1);
+    const auto mn = cw::closest_approach(x0, n, 0.0, t1);
+    REQUIRE(mx.ok());
+    REQUIRE(mn.ok());
+    const double dmx = dense_extremum(x0, n, 0.0, t1, true);
+    const double dmn = dense_extremum(x0, n, 0.0, t1, false);
+    // never below the dense maximum (it cannot be missed), never above the truth
+    worst_max = std::max(worst_max, (dmx - mx.value.value) / dmx);
+    CHECK(mx.value.value >= dmx * (1 - 1e-13));
+    CHECK(mx.value.value <= dmx * (1 + 1e-12));
+    CHECK(mn.value.value <= dmn + 1e-12 * dmx);
+    worst_min = std::max(worst_min, std::abs(mn.value.value - dmn) / dmx);
+    CHECK(cw::propagate(x0, n, mx.value.t).head<3>().norm() == Approx(mx.value.value).epsilon(1e-14));
+  }
+  CHECK(worst_min < 1e-12);
+}
+
+TEST_CASE("collision case: r_max, y_max on random sphere points", "[collision]") {
+  std::mt19937_64 gen(11);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const double n = cw::mean_motion(6378.0 + 220.0).value;
+  for (int trial = 0; trial < 100; ++trial) {
+    const cw::Vec3<double> r0 = cw::sphere_point_rsw(3.0, 360 * u(gen), 180 * u(gen));
+    const double tc = 1200 + 1800 * u(gen);
+    const auto c = cw::collision_case(r0, tc, n);
+    REQUIRE(c.ok());
+    cw::Vec6<double> x0;
+    x0 << r0, c.value.v0;
+    CHECK(c.value.r_max == Approx(dense_extremum(x0, n, 0.0, tc, true)).epsilon(1e-12));
+    // y_max: dense sampling of the radial coordinate never exceeds it
+    double ymax = -1e300;
+    for (int k = 0; k <= 20000; ++k) ymax = std::max(ymax, cw::propagate(x0, n, tc * k / 20000.0)(0));
+    CHECK(c.value.y_max >= ymax - 1e-12);
+    CHECK(c.value.y_max <= ymax + 1e-6 * std::abs(ymax) + 1e-9);
+    CHECK(cw::propagate(x0, n, c.value.t_y_max)(0) == Approx(c.value.y_max).epsilon(1e-13).margin(1e-12));
+  }
+}
+
+TEST_CASE("Tables 3 and 4: y_max and 2 y_max / R", "[collision]") {
+  struct Row { double h, r0, th, ph, tc, y_printed; };
+  // The printed y_max are per-second samples or truncations: agree to 2e-5 km.
+  for (const Row& w : {Row{220, 3, 27, 84, 2667, 1.35451}, Row{700, 100, 50, 80, 2980, 75.44065},
+                       Row{700, 300, 300, 96, 2980, 44.50896}, Row{700, 500, 108, 86, 2980, 474.36989}}) {
+    const double R = 6378.0 + w.h, n = cw::mean_motion(R).value;
+    const auto c = cw::collision_case(cw::sphere_point_rsw(w.r0, w.th, w.ph), w.tc, n);
+    REQUIRE(c.ok());
+    CHECK(std::abs(c.value.y_max - w.y_printed) < 2e-5);
+    CHECK(cw::radial_ratio(c.value.y_max, R) < 0.135);
+  }
+}
+
+TEST_CASE("singular collision times are reported per case", "[collision]") {
+  const double n = cw::mean_motion(7000.0).value;
+  const double half = cw::kPi / n;
+  const double th[] = {0.0, 90.0}, ph[] = {0.0, 90.0}, tc[] = {half, 1000.0};
+  cw::CollisionGrid<double> g{th, 2, ph, 2, tc, 2, 10.0, n};
+  double sp[8], rm[8], ym[8];
+  cw::StatusCode st[8];
+  cw::CollisionMapOutput<double> out{nullptr, sp, rm, nullptr, ym, st};
+  REQUIRE(cw::collision_map(g, out, 2).ok());
+  // phi = 0: z0 = r0, singular at half a period; phi = 90 deg: cos(pi/2) ~ 6e-17, also flagged
+  CHECK(st[0] == static_cast<cw::StatusCode>(cw::Status::kSingularOutOfPlane));
+  CHECK(std::isnan(rm[0]));
+  CHECK(st[1] == 0);
+  CHECK(std::isfinite(rm[1]));
+  CHECK(cw::count_within(rm, st, 8, 1e9) == std::size_t(std::count(st, st + 8, 0)));
+  const auto bad = cw::collision_case<double>(cw::Vec3<double>(1, 2, 3), 0.0, n);
+  CHECK(bad.status == cw::Status::kInvalidArgument);
+  CHECK(std::strncmp(bad.message, "tc:", 3) == 0);
+}
+
+TEST_CASE("batch: bit-identical for any thread count; histogram", "[collision]") {
+  const auto th = grid(0, 30, 13), ph = grid(0, 30, 7), tc = grid(1200, 50, 37);
+  const double n = cw::mean_motion(6378.0 + 700.0).value;
+  cw::CollisionGrid<double> g{th.data(), th.size(), ph.data(), ph.size(), tc.data(), tc.size(), 300.0, n};
+  const std::size_t N = g.size();
+  std::vector<double> v1(3 * N), s1(N), r1(N), y1(N), v2(3 * N), s2(N), r2(N), y2(N);
+  std::vector<cw::StatusCode> st1(N), st2(N);
+  REQUIRE(cw::collision_map(g, {v1.data(), s1.data(), r1.data(), nullptr, y1.data(), st1.data()}, 1).ok());
+  REQUIRE(cw::collision_map(g, {v2.data(), s2.data(), r2.data(), nullptr, y2.data(), st2.data()}, 3).ok());
+  CHECK(std::memcmp(r1.data(), r2.data(), N * sizeof(double)) == 0);
+  CHECK(std::memcmp(v1.data(), v2.data(), 3 * N * sizeof(double)) == 0);
+  CHECK(std::memcmp(y1.data(), y2.data(), N * sizeof(double)) == 0);
+  CHECK(st1 == st2);
+  // layout: (i_theta, i_phi, i_tc), tc fastest
+  const std::size_t k = (4 * ph.size() + 3) * tc.size() + 17;
+  const auto c = cw::collision_case(cw::sphere_point_rsw(300.0, th[4], ph[3]), tc[17], n);
+  CHECK(r1[k] == c.value.r_max);
+  const double edges[] = {0.0, 0.5, 1.0, 2.0, 100.0};
+  std::size_t bins[4];
+  REQUIRE(cw::speed_histogram(s1.data(), r1.data(), st1.data(), N, 2000.0, edges, 5, bins).ok());
+  CHECK(bins[0] + bins[1] + bins[2] + bins[3] == cw::count_within(r1.data(), st1.data(), N, 2000.0));
+  CHECK(bins[2] + bins[3] == cw::count_fast(r1.data(), s1.data(), st1.data(), N, 2000.0, 1.0));
+  const double bad_edges[] = {1.0, 1.0};
+  CHECK_FALSE(cw::speed_histogram(s1.data(), r1.data(), st1.data(), N, 2000.0, bad_edges, 2, bins).ok());
+}
+
+// The full 975061-case grids: every count the dissertation prints (seed notes, sec. 2).
+// Run in Release (about 1 s per grid); hidden by default in the Debug test run, see the report;
+// the Python test (Release extension) always runs them.
+TEST_CASE("Strategy II: the dissertation's printed counts", "[collision][full_grid][.]") {
+  const auto th = grid(0, 5, 73), ph = grid(0, 5, 37), tc = grid(1200, 5, 361);
+  struct Sc { double h, r0, limit; std::size_t within, fast; };
+  for (const Sc& s : {Sc{220, 3, 610, 971849, 0}, Sc{220, 3, 2000, 975061, 1606},
+                      Sc{700, 100, 2000, 943087, 21608}, Sc{700, 300, 2000, 906009, 56886},
+                      Sc{700, 500, 2000, 871529, 103376}}) {
+    cw::CollisionGrid<double> g{th.data(), th.size(), ph.data(), ph.size(), tc.data(), tc.size(),
+                                s.r0, cw::mean_motion(cw::kEarthRadiusDissertation + s.h).value};
+    REQUIRE(g.size() == 975061u);
+    std::vector<double> sp(g.size()), rm(g.size());
+    std::vector<cw::StatusCode> st(g.size());
+    const auto t0 = std::chrono::steady_clock::now();
+    REQUIRE(cw::collision_map(g, {nullptr, sp.data(), rm.data(), nullptr, nullptr, st.data()}, 2).ok());
+    WARN("h = " << s.h << " r0 = " << s.r0 << ": "
+                << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() << " s");
+    CHECK(cw::count_within(rm.data(), st.data(), rm.size(), s.limit) == s.within);
+    if (s.fast) CHECK(cw::count_fast(rm.data(), sp.data(), st.data(), rm.size(), s.limit, 1.0) == s.fast);
+  }
+}
