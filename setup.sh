@@ -4,7 +4,8 @@
 #   bash setup.sh test   installs everything, then runs all tests: C++ (ctest: unit tests, CVODE
 #                        reference, consumer builds, -fno-exceptions check, pytest) and the same
 #                        C++ tests again under AddressSanitizer + UndefinedBehaviorSanitizer,
-#                        then `pip install` into a fresh venv as on a compiler-only machine
+#                        a 60 s libFuzzer run over the entry points, then `pip install` into a
+#                        fresh venv as on a compiler-only machine
 set -euo pipefail
 mode=${1:-demo}
 case "$mode" in demo | test) ;; *) echo "usage: bash setup.sh demo|test" >&2; exit 2 ;; esac
@@ -14,7 +15,7 @@ jobs=$(nproc)
 
 # --- system packages ---------------------------------------------------------------------------
 packages=(g++ cmake ninja-build libeigen3-dev libsundials-dev pybind11-dev catch2 libbenchmark-dev
-          python3 python3-venv python3-dev)
+          python3 python3-venv python3-dev clang)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -39,13 +40,17 @@ if [ "$mode" = demo ]; then
 fi
 
 # --- all tests ---------------------------------------------------------------------------------
-cmake -S . -B build/test -G Ninja -DCW_PYTEST_PYTHON="$venv_python" >/dev/null
+# -O2 with assertions (no NDEBUG) and debug info: the accuracy tests sweep large grids.
+cmake -S . -B build/test -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g" -DCW_PYTEST_PYTHON="$venv_python" >/dev/null
 cmake --build build/test -j "$jobs"
 (cd build/test && ctest --output-on-failure -j "$jobs")
 
-cmake -S . -B build/sanitize -G Ninja -DCW_SANITIZE=ON >/dev/null
+cmake -S . -B build/sanitize -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g" -DCW_SANITIZE=ON >/dev/null
 cmake --build build/sanitize -j "$jobs"
 (cd build/sanitize && ctest --output-on-failure -j "$jobs" -E "^consumer:")
+
+# libFuzzer over the header-only entry points (ASan + UBSan), bounded; non-zero exit on any finding.
+FUZZ_BUILD_DIR="$root/build/fuzz" bash tests/fuzz/run.sh 60
 
 # The package on a machine with only a compiler: fresh venv, Eigen from cmeel-eigen, no SUNDIALS.
 bash tests/packaging/check_fresh_venv.sh

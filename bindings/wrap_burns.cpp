@@ -185,23 +185,24 @@ void wrap_burns(py::module_& m) {
 #endif
   m.def("rocket_delta_v", [](double ve, double m0, double m1) {
     return value_or_raise(cw::delta_v(ve, m0, m1));
-  });
+  }, py::arg("ve"), py::arg("m0"), py::arg("m1"));
   m.def("rocket_exhaust_velocity_from_isp", [](double isp, double g0) {
     return value_or_raise(cw::exhaust_velocity_from_isp(isp, g0));
-  });
+  }, py::arg("isp"), py::arg("g0"));
   m.def("rocket_isp_from_exhaust_velocity", [](double ve, double g0) {
     return value_or_raise(cw::isp_from_exhaust_velocity(ve, g0));
-  });
-  m.def("rocket_thrust", [](double mdot, double ve) { return value_or_raise(cw::thrust(mdot, ve)); });
+  }, py::arg("ve"), py::arg("g0"));
+  m.def("rocket_thrust", [](double mdot, double ve) { return value_or_raise(cw::thrust(mdot, ve)); },
+        py::arg("mdot"), py::arg("ve"));
   m.def("rocket_time_to_depletion", [](double m0, double dry, double mdot) {
     return value_or_raise(cw::time_to_depletion(m0, dry, mdot));
-  });
+  }, py::arg("m0"), py::arg("dry_mass"), py::arg("mdot"));
   m.def("rocket_propellant_used", [](double m0, double dry, double mdot, double duration) {
     return value_or_raise(cw::propellant_used(m0, dry, mdot, duration));
-  });
+  }, py::arg("m0"), py::arg("dry_mass"), py::arg("mdot"), py::arg("duration"));
   m.def("rocket_check_log_existence", [](double M0, double mdot, double t) {
     raise_if(cw::check_log_existence(M0, mdot, t));
-  });
+  }, py::arg("M0"), py::arg("mdot"), py::arg("t"));
 }
 
 }  // namespace cwpy

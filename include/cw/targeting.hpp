@@ -9,7 +9,7 @@
 /// With r_f = 0 this is the dissertation's collision velocity, eqs. (32)-(34), in general form.
 /// Phi_rv splits into an in-plane 2x2 block and the out-of-plane scalar sin(nt)/n; either can be
 /// singular: sin(nt) = 0 out of plane, det = (8 (1 - cos nt) - 3 nt sin nt) / n^2 = 0 in plane,
-/// i.e. at whole periods nt = 2 pi k and where tan(nt/2) = 3 nt / 8 (first at nt = 8.9868...).
+/// i.e. at whole periods nt = 2 pi k and where tan(nt/2) = 3 nt / 8 (first at nt = 8.83874284...; 8.9868 is the root of tan(nt/2) = nt/2, not of this).
 /// Near those times the answer is ill-conditioned; instead of huge or NaN velocities the functions
 /// return a failure that names the singular block. A target that coasting already reaches (the
 /// right-hand side is exactly zero) is met with zero velocity even there.
@@ -92,6 +92,11 @@ Result<Scalar> solve_out_of_plane(const StmTerms<Scalar>& k, Scalar n, Scalar b,
   return Result<Scalar>::success(b * n / s);
 }
 
+/// A velocity too large for the working precision (|r| / t overflows, e.g. t = 1e-310 s).
+inline constexpr const char* kVelocityOverflow =
+    "t: the required velocity is not representable (overflow): the transfer time is too short for "
+    "these distances";
+
 template <typename Scalar>
 Error check_targeting_inputs(const Vec3<Scalar>& r0, const Vec3<Scalar>& rf, Scalar t,
                              Scalar n) noexcept {
@@ -125,7 +130,9 @@ Result<Vec3<Scalar>> targeting_velocity(const Vec3<Scalar>& r0, const Vec3<Scala
   if (!in_plane) return R::failure(in_plane.status, in_plane.message);
   const auto out_of_plane = detail::solve_out_of_plane(terms, n, b(2), opt.min_rcond);
   if (!out_of_plane) return R::failure(out_of_plane.status, out_of_plane.message);
-  return R::success(Vec3<Scalar>(in_plane.value(0), in_plane.value(1), out_of_plane.value));
+  const Vec3<Scalar> v0(in_plane.value(0), in_plane.value(1), out_of_plane.value);
+  if (!v0.allFinite()) return R::failure(Status::kInvalidArgument, detail::kVelocityOverflow);
+  return R::success(v0);
 }
 
 /// Collision velocity: the v0 that brings the relative position r0 to the origin at t_c
@@ -169,6 +176,7 @@ Result<Vec2<Scalar>> along_track_velocity(const Vec3<Scalar>& r0, Scalar v0x,
     return R::failure(Status::kUnreachable,
                       "rf: the radial target cannot be reached at this time without a radial impulse");
   }
+  if (!std::isfinite(vy)) return R::failure(Status::kInvalidArgument, detail::kVelocityOverflow);
   return R::success(Vec2<Scalar>(v0x, vy));
 }
 
@@ -213,6 +221,9 @@ Result<TwoImpulse<Scalar>> rendezvous(const Vec6<Scalar>& x0, const Vec6<Scalar>
   const Vec3<Scalar> v_end = blk.vr * r0 + blk.vv * v_req;
   dv.arrive = xf.template tail<3>() - v_end;
   if (!out_of_plane) dv.arrive(2) = Scalar(0);
+  if (!(dv.depart.allFinite() && dv.arrive.allFinite())) {
+    return R::failure(Status::kInvalidArgument, detail::kVelocityOverflow);
+  }
   return R::success(dv);
 }
 

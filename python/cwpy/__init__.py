@@ -45,6 +45,8 @@ FRAMES = ("rsw", "cw1960", "lvlh")
 
 
 def _f64(a, name: str) -> np.ndarray:
+    if np.iscomplexobj(a):
+        raise TypeError(f"{name}: expected real numbers, got complex")
     try:
         # order="C" copies only when needed and, unlike ascontiguousarray, keeps 0-d arrays 0-d
         return np.asarray(a, dtype=np.float64, order="C")
@@ -53,6 +55,8 @@ def _f64(a, name: str) -> np.ndarray:
 
 
 def _scalar(v, name: str) -> float:
+    if isinstance(v, (str, bytes)) or np.iscomplexobj(v):
+        raise TypeError(f"{name}: expected a real number")
     a = np.asarray(v)
     if a.ndim != 0:
         raise TypeError(f"{name}: expected a scalar")

@@ -9,6 +9,7 @@ parameter name says otherwise.
 
 from __future__ import annotations
 
+import math
 import os
 from dataclasses import dataclass
 from typing import NamedTuple, Optional, Sequence, Tuple
@@ -30,10 +31,25 @@ STATUS_NAMES = {0: "ok", 1: "invalid argument", 2: "singular in plane", 3: "sing
 
 
 def _f64(a, name: str) -> np.ndarray:
+    if np.iscomplexobj(a):  # numpy would drop the imaginary part with only a warning
+        raise TypeError(f"{name}: expected a real number or array of real numbers")
     try:
         return np.asarray(a, dtype=np.float64, order="C")
     except (TypeError, ValueError) as exc:
         raise TypeError(f"{name}: expected a real number or array of real numbers") from exc
+
+
+def _scalar(v, name: str) -> float:
+    """A real scalar parameter; TypeError naming it otherwise (no silent float() of arrays)."""
+    if isinstance(v, (str, bytes)) or np.iscomplexobj(v):
+        raise TypeError(f"{name}: expected a real number")
+    a = np.asarray(v)
+    if a.ndim != 0:
+        raise TypeError(f"{name}: expected a scalar")
+    try:
+        return float(a)
+    except (TypeError, ValueError) as exc:
+        raise TypeError(f"{name}: expected a real number") from exc
 
 
 def _vec(a, name: str, size: int) -> np.ndarray:
@@ -106,12 +122,14 @@ class CollisionMap:
 
     def count(self, r_max_limit: float = 2000.0) -> int:
         """Number of valid cases with ``r_max <= r_max_limit`` (km)."""
-        return int(_core.collision_counts(self.r_max, self.v0, self.status, float(r_max_limit), 0.0)[0])
+        return int(_core.collision_counts(self.r_max, self.v0, self.status,
+                                          _scalar(r_max_limit, "r_max_limit"), 0.0)[0])
 
     def count_fast(self, threshold: float = 1.0, r_max_limit: float = 2000.0) -> int:
         """Number of valid cases with ``r_max <= r_max_limit`` (km) and ``V0 >= threshold`` (km/s)."""
-        return int(_core.collision_counts(self.r_max, self.v0, self.status, float(r_max_limit),
-                                          float(threshold))[1])
+        return int(_core.collision_counts(self.r_max, self.v0, self.status,
+                                          _scalar(r_max_limit, "r_max_limit"),
+                                          _scalar(threshold, "threshold"))[1])
 
     def histogram(self, edges, r_max_limit: float = 2000.0) -> np.ndarray:
         """Histogram of ``V0`` (Figs 9-12) over the valid cases with ``r_max <= r_max_limit``.
@@ -128,7 +146,7 @@ class CollisionMap:
         -------
         ndarray of int64, shape (len(edges) - 1,)
         """
-        return _core.speed_histogram(self.v0, self.r_max, self.status, float(r_max_limit),
+        return _core.speed_histogram(self.v0, self.r_max, self.status, _scalar(r_max_limit, "r_max_limit"),
                                      _f64(edges, "edges").reshape(-1))
 
 
@@ -161,11 +179,18 @@ def collision_map(r0, theta_deg, phi_deg, tc, n, R, threads: Optional[int] = Non
     CollisionMap
     """
     th, ph, tt = _axis(theta_deg, "theta_deg"), _axis(phi_deg, "phi_deg"), _axis(tc, "tc")
-    nthreads = (os.cpu_count() or 1) if threads is None else int(threads)
+    if threads is None:
+        nthreads = os.cpu_count() or 1
+    elif isinstance(threads, (bool, np.bool_)) or not isinstance(threads, (int, np.integer)):
+        raise TypeError("threads: expected an integer >= 1")
+    else:
+        nthreads = int(threads)
     if nthreads < 1:
         raise ValueError("threads: must be >= 1")
-    d = _core.collision_map(float(r0), th, ph, tt, float(n), nthreads)
-    return CollisionMap(theta=th, phi=ph, tc=tt, r0=float(r0), R=float(R), v0=d["speed"],
+    nthreads = min(nthreads, 64)  # the C++ engine caps at 64 (and at the number of cases)
+    r0f, nf, Rf = _scalar(r0, "r0"), _scalar(n, "n"), _scalar(R, "R")
+    d = _core.collision_map(r0f, th, ph, tt, nf, nthreads)
+    return CollisionMap(theta=th, phi=ph, tc=tt, r0=r0f, R=Rf, v0=d["speed"],
                         v0_vec=d["v0"], r_max=d["r_max"], t_r_max=d["t_r_max"],
                         y_max=d["y_max"], status=d["status"])
 
@@ -187,12 +212,13 @@ def collision_case(r0, tc, n) -> CollisionCase:
 
     Raises ``ValueError`` at singular geometry (see :func:`cwpy.collision_velocity`).
     """
-    return CollisionCase(*_core.collision_case(_vec(r0, "r0", 3), float(tc), float(n)))
+    return CollisionCase(*_core.collision_case(_vec(r0, "r0", 3), _scalar(tc, "tc"), _scalar(n, "n")))
 
 
 def sphere_point(r0, theta_deg, phi_deg) -> np.ndarray:
     """Point of the sphere (109) (CW1960 angles, degrees) in RSW, km."""
-    return _core.sphere_point_rsw(float(r0), float(theta_deg), float(phi_deg))
+    return _core.sphere_point_rsw(_scalar(r0, "r0"), _scalar(theta_deg, "theta_deg"),
+                                  _scalar(phi_deg, "phi_deg"))
 
 
 def max_range(x0, n, t0, t1) -> Tuple[float, float]:
@@ -212,12 +238,13 @@ def max_range(x0, n, t0, t1) -> Tuple[float, float]:
     (t, r) : tuple of float
         Time of the maximum (s) and the maximum range (km).
     """
-    return _core.range_extremum(_vec(x0, "x0", 6), float(n), float(t0), float(t1), True)
+    return _core.range_extremum(_vec(x0, "x0", 6), _scalar(n, "n"), _scalar(t0, "t0"),
+                                _scalar(t1, "t1"), True)
 
 
 def max_radial(x0, n, t0, t1) -> Tuple[float, float]:
     """Maximum of the radial coordinate (RSW x) on a coast arc: ``(t, x)`` in s and km."""
-    return _core.max_radial(_vec(x0, "x0", 6), float(n), float(t0), float(t1))
+    return _core.max_radial(_vec(x0, "x0", 6), _scalar(n, "n"), _scalar(t0, "t0"), _scalar(t1, "t1"))
 
 
 def closest_approach(x0, n, t0, t1, burns: Sequence = ()) -> Tuple[float, float]:
@@ -234,22 +261,21 @@ def closest_approach(x0, n, t0, t1, burns: Sequence = ()) -> Tuple[float, float]
         Mean motion, rad/s.
     t0, t1 : float
         Interval, s, ``t0 <= t1``.
-    burns : sequence, optional
-        Thrust arcs; not supported yet (the coast arc only).
+    burns : burn or sequence of burns, optional
+        Thrust arcs (times on the axis of ``x0``): the window is split at their starts and ends,
+        coast segments solved exactly, thrust segments sampled densely and refined
+        (:func:`cwpy.evasion.closest_approach`).
 
     Returns
     -------
     (t, distance) : tuple of float
         Time of closest approach (s) and the miss distance (km).
-
-    Raises
-    ------
-    NotImplementedError
-        For a non-empty ``burns``.
     """
-    if burns is not None and len(burns) > 0:
-        raise NotImplementedError("closest_approach: burns are not supported yet (coast arcs only)")
-    return _core.range_extremum(_vec(x0, "x0", 6), float(n), float(t0), float(t1), False)
+    if burns is not None and (not hasattr(burns, "__len__") or len(burns) > 0):
+        from .evasion import closest_approach as _with_burns
+        return _with_burns(x0, n, t0, t1, burns)
+    return _core.range_extremum(_vec(x0, "x0", 6), _scalar(n, "n"), _scalar(t0, "t0"),
+                                _scalar(t1, "t1"), False)
 
 
 def gibbs(r1, r2, r3, mu: float = MU_EARTH, coplanar_tol: float = 1e-6) -> np.ndarray:
@@ -274,8 +300,8 @@ def gibbs(r1, r2, r3, mu: float = MU_EARTH, coplanar_tol: float = 1e-6) -> np.nd
     ValueError
         Positions not coplanar with the centre, collinear, or not on one conic.
     """
-    return _core.gibbs(_vec(r1, "r1", 3), _vec(r2, "r2", 3), _vec(r3, "r3", 3), float(mu),
-                       float(coplanar_tol))
+    return _core.gibbs(_vec(r1, "r1", 3), _vec(r2, "r2", 3), _vec(r3, "r3", 3), _scalar(mu, "mu"),
+                       _scalar(coplanar_tol, "coplanar_tol"))
 
 
 class OrbitalElements(NamedTuple):
@@ -314,12 +340,18 @@ def orbital_elements(r, v, mu: float = MU_EARTH, arccos_principal: bool = False)
     OrbitalElements
     """
     a, e, i, raan, argp, nu, p, eq, circ = _core.orbital_elements(_vec(r, "r", 3), _vec(v, "v", 3),
-                                                                  float(mu))
+                                                                  _scalar(mu, "mu"))
     ang = [np.degrees(x) for x in (raan, argp, nu)]
     if arccos_principal:
         ang = [x if x <= 180.0 else 360.0 - x for x in ang]
     return OrbitalElements(a, e, float(np.degrees(i)), float(ang[0]), float(ang[1]), float(ang[2]),
                            p, bool(eq), bool(circ))
+
+
+def _orbit_args(a, t, inc, raan, u0, mu):
+    """(a, inc, raan, u0, t, mu) for the core, angles converted from degrees to radians."""
+    return (_scalar(a, "a"), math.radians(_scalar(inc, "inc")), math.radians(_scalar(raan, "raan")),
+            math.radians(_scalar(u0, "u0")), _scalar(t, "t"), _scalar(mu, "mu"))
 
 
 def inertial_from_relative(rel, a, t, inc: float = 0.0, raan: float = 0.0, u0: float = 0.0,
@@ -347,18 +379,15 @@ def inertial_from_relative(rel, a, t, inc: float = 0.0, raan: float = 0.0, u0: f
     (chief, deputy) : tuple of ndarray, shape (6,)
         Inertial ``[r; v]``, km and km/s.
     """
-    return _core.inertial_from_relative(_vec(rel, "rel", 6), float(a), np.radians(float(inc)),
-                                        np.radians(float(raan)), np.radians(float(u0)), float(t),
-                                        float(mu))
+    return _core.inertial_from_relative(_vec(rel, "rel", 6), *_orbit_args(a, t, inc, raan, u0, mu))
 
 
 def relative_from_inertial(deputy, a, t, inc: float = 0.0, raan: float = 0.0, u0: float = 0.0,
                            mu: float = MU_EARTH) -> np.ndarray:
     """Relative RSW state (km, km/s) from the deputy's inertial state, chief on a circular orbit
     (inverse of :func:`inertial_from_relative`; angles in degrees)."""
-    return _core.relative_from_inertial(_vec(deputy, "deputy", 6), float(a), np.radians(float(inc)),
-                                        np.radians(float(raan)), np.radians(float(u0)), float(t),
-                                        float(mu))
+    return _core.relative_from_inertial(_vec(deputy, "deputy", 6),
+                                        *_orbit_args(a, t, inc, raan, u0, mu))
 
 
 def relative_state_from_inertial(chief, deputy) -> np.ndarray:

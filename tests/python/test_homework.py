@@ -38,8 +38,8 @@ def test_rendezvous_lands_on_target(rng):
     np.testing.assert_allclose(x, target, rtol=0, atol=1e-12)
 
 
-def test_cli_demo_and_json(capsys):
-    assert main(["demo"]) == 0
+def test_cli_rendezvous_and_json(capsys):
+    assert main(["rendezvous"]) == 0
     out = capsys.readouterr().out
     assert "0.218699" in out and "1.30437e-03" in out
     assert main(["rendezvous", "--json"]) == 0

@@ -129,8 +129,9 @@ def test_collision_is_closest_approach():
     assert d < 1e-9 and t == pytest.approx(2667.0, abs=1e-3)
 
 
-def test_closest_approach_burns_not_yet():
-    with pytest.raises(NotImplementedError):
+def test_closest_approach_rejects_non_burns():
+    # burns are supported (cwpy.evasion; tests/python/test_evasion.py); non-burn objects are not
+    with pytest.raises(TypeError, match="burns"):
         cwpy.closest_approach(np.zeros(6) + 1.0, 1e-3, 0.0, 10.0, burns=[object()])
 
 

@@ -1,0 +1,426 @@
+"""Evaluate an evasive maneuver (dissertation sec. 6.3, Fig 34): given the collision geometry and a
+burn plan, the miss distance at ``t_c``, the time and distance of closest approach over any window,
+the hard-body success test, the propellant used and left, and the linearization checks along the
+thrusting trajectory.
+
+Frame RSW (x radial outward, y along-track, z orbit normal); units km, s, kg, km/s, rad/s. Times
+are on the axis of the initial state ``x0`` (``t = 0``), the same axis as the burns' ``start``.
+
+Method of the extrema over a window with burns: the window is split at every burn start and
+effective end (cut-off or burnout). On a coast segment the motion is the homogeneous CW solution
+from the state at the segment start, and the extremum is exact (the core's certified scan of
+``d|r|^2/dt`` plus safeguarded Newton, :func:`cwpy.study.closest_approach`). On a thrust segment
+the closed form is sampled densely (step <= ``max_step``), every sign change of ``r . v`` (of
+``vx`` for the radial maximum) brackets a stationary point, and Brent's method refines it on the
+closed form; the segment ends are candidates too.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import asdict, dataclass
+from typing import Callable, List, Optional, Sequence, Tuple
+
+import numpy as np
+
+from . import _core
+from .burns import (ConstantAccelerationBurn, ExponentialMassBurn, LinearMassBurn, _BURN_TYPES,
+                    plan_rows)
+
+__all__ = ["closest_approach", "max_range", "max_radial", "segments", "Evasion", "evaluate",
+           "miss_distance", "propellant"]
+
+_KINDS = ("min_range", "max_range", "max_radial")
+
+
+def _burn_list(burns) -> List:
+    if burns is None:
+        return []
+    if isinstance(burns, _BURN_TYPES):
+        return [burns]
+    items = list(burns)
+    plan_rows(items)  # validates types, overlap and mass bookkeeping (raises TypeError/ValueError)
+    return sorted(items, key=lambda b: b.start)
+
+
+def _x0(x0) -> np.ndarray:
+    try:
+        v = np.asarray(x0, dtype=np.float64)
+    except (TypeError, ValueError) as exc:
+        raise TypeError("x0: expected an array of shape (6,)") from exc
+    if v.shape != (6,):
+        raise TypeError("x0: expected an array of shape (6,)")
+    return v
+
+
+def _window(t0, t1) -> Tuple[float, float]:
+    a, b = float(t0), float(t1)
+    if not (math.isfinite(a) and math.isfinite(b)):
+        raise ValueError("t0, t1: the window must be finite")
+    if b < a:
+        raise ValueError(f"t1: must be >= t0 (got t0 = {a}, t1 = {b})")
+    return a, b
+
+
+def segments(burns, t0: float, t1: float) -> List[Tuple[float, float, bool]]:
+    """Split ``[t0, t1]`` at the burns' starts and effective ends.
+
+    Returns
+    -------
+    list of (a, b, thrusting)
+        Consecutive segments covering the window; ``thrusting`` is True inside a burn.
+    """
+    t0, t1 = _window(t0, t1)
+    cuts = {t0, t1}
+    arcs = []
+    for b in _burn_list(burns):
+        s, e = float(b.start), float(b.end)
+        arcs.append((s, e))
+        for c in (s, e):
+            if t0 < c < t1:
+                cuts.add(c)
+    pts = sorted(cuts)
+    if len(pts) == 1:
+        pts = [t0, t1]
+    out = []
+    for a, b in zip(pts[:-1], pts[1:]):
+        mid = 0.5 * (a + b)
+        out.append((a, b, any(s <= mid < e for s, e in arcs)))
+    return out
+
+
+def _brent_root(g: Callable[[float], float], a: float, b: float, ga: float, gb: float,
+                xtol: float = 1e-10, maxiter: int = 100) -> float:
+    """Brent's root finder on a bracket ``g(a) g(b) <= 0`` (Brent 1973, ch. 4)."""
+    if ga == 0.0:
+        return a
+    if gb == 0.0:
+        return b
+    c, gc = a, ga
+    d = e = b - a
+    for _ in range(maxiter):
+        if gb * gc > 0.0:
+            c, gc = a, ga
+            d = e = b - a
+        if abs(gc) < abs(gb):
+            a, b, c = b, c, b
+            ga, gb, gc = gb, gc, gb
+        tol = 2.0 * np.finfo(float).eps * abs(b) + 0.5 * xtol
+        m = 0.5 * (c - b)
+        if abs(m) <= tol or gb == 0.0:
+            return b
+        if abs(e) >= tol and abs(ga) > abs(gb):
+            s = gb / ga
+            if a == c:
+                p, q = 2.0 * m * s, 1.0 - s
+            else:
+                q, r = ga / gc, gb / gc
+                p = s * (2.0 * m * q * (q - r) - (b - a) * (r - 1.0))
+                q = (q - 1.0) * (r - 1.0) * (s - 1.0)
+            if p > 0.0:
+                q = -q
+            p = abs(p)
+            if 2.0 * p < min(3.0 * m * q - abs(tol * q), abs(e * q)):
+                e, d = d, p / q
+            else:
+                d = e = m
+        else:
+            d = e = m
+        a, ga = b, gb
+        b += d if abs(d) > tol else math.copysign(tol, m)
+        gb = g(b)
+    return b
+
+
+def _objective(kind: str, states: np.ndarray) -> np.ndarray:
+    if kind == "max_radial":
+        return states[..., 0]
+    return np.linalg.norm(states[..., :3], axis=-1)
+
+
+def _slope(kind: str, states: np.ndarray) -> np.ndarray:
+    """Sign-carrying derivative of the objective: ``r . v`` for ranges, ``vx`` for radial."""
+    if kind == "max_radial":
+        return states[..., 3]
+    return np.einsum("...i,...i->...", states[..., :3], states[..., 3:])
+
+
+def _thrust_extremum(kind: str, x0: np.ndarray, n: float, rows: np.ndarray, a: float, b: float,
+                     max_step: float) -> Tuple[float, float]:
+    maximize = kind != "min_range"
+    m = max(64, int(math.ceil((b - a) / max_step)))
+    ts = np.linspace(a, b, m + 1)
+    st = _core.propagate_burns_batch(np.ascontiguousarray(np.broadcast_to(x0, (m + 1, 6))), ts,
+                                     n, rows)
+    f = _objective(kind, st)
+    g = _slope(kind, st)
+    cand_t = [a, b]
+    cand_f = [f[0], f[-1]]
+    # a minimum of |r| (maximum of |r| or x) where the slope goes - to + (+ to -)
+    sgn = -1.0 if maximize else 1.0
+    idx = np.nonzero((sgn * g[:-1] < 0.0) & (sgn * g[1:] >= 0.0))[0]
+
+    def state(t: float) -> np.ndarray:
+        return _core.propagate_burns_batch(x0[None, :], np.array([t]), n, rows)[0]
+
+    def slope(t: float) -> float:
+        return float(_slope(kind, state(t)))
+
+    for k in idx:
+        t = _brent_root(slope, ts[k], ts[k + 1], float(g[k]), float(g[k + 1]))
+        cand_t.append(t)
+        cand_f.append(float(_objective(kind, state(t))))
+    # sampled extremum as a safety net (never worse than the dense samples)
+    k = int(np.argmax(f) if maximize else np.argmin(f))
+    cand_t.append(ts[k])
+    cand_f.append(f[k])
+    j = int(np.argmax(cand_f) if maximize else np.argmin(cand_f))
+    return float(cand_t[j]), float(cand_f[j])
+
+
+def _extremum(kind: str, x0, n, t0, t1, burns, max_step: float) -> Tuple[float, float]:
+    if kind not in _KINDS:
+        raise ValueError(f"kind: expected one of {_KINDS}")
+    x = _x0(x0)
+    n = float(n)
+    if not (max_step > 0.0):
+        raise ValueError("max_step: must be > 0")
+    items = _burn_list(burns)
+    t0, t1 = _window(t0, t1)
+    if not items:
+        return _coast_extremum(kind, x, n, t0, t1)
+    rows = plan_rows(items)
+    maximize = kind != "min_range"
+    best: Optional[Tuple[float, float]] = None
+    for a, b, thrusting in segments(items, t0, t1):
+        if thrusting:
+            t, v = _thrust_extremum(kind, x, n, rows, a, b, max_step)
+        else:
+            xa = _core.propagate_burns_batch(x[None, :], np.array([a]), n, rows)[0]
+            t, v = _coast_extremum(kind, xa, n, 0.0, b - a)
+            t += a
+        if best is None or (v > best[1] if maximize else v < best[1]):
+            best = (t, v)
+    assert best is not None
+    return best
+
+
+def _coast_extremum(kind: str, x: np.ndarray, n: float, t0: float, t1: float) -> Tuple[float, float]:
+    if kind == "max_radial":
+        t, v = _core.max_radial(x, n, t0, t1)
+    else:
+        t, v = _core.range_extremum(x, n, t0, t1, kind == "max_range")
+    return float(t), float(v)
+
+
+def closest_approach(x0, n, t0, t1, burns=None, max_step: float = 1.0) -> Tuple[float, float]:
+    """Closest approach ``min |r(t)|`` over ``[t0, t1]``, with or without burns.
+
+    Parameters
+    ----------
+    x0 : array_like, shape (6,)
+        Relative state at ``t = 0`` (RSW), km and km/s.
+    n : float
+        Mean motion, rad/s.
+    t0, t1 : float
+        Window, s, ``t0 <= t1``, on the axis of ``x0`` (and of the burns' ``start``).
+    burns : burn or sequence of burns, optional
+        Thrust arcs as for :func:`cwpy.propagate`. The window is split at their starts and
+        effective ends; coast segments are solved exactly, thrust segments by dense sampling
+        (step <= ``max_step``) and Brent refinement of ``r . v = 0`` on the closed form.
+    max_step : float, optional
+        Largest sampling step on thrust segments, s (at least 64 samples per segment).
+
+    Returns
+    -------
+    (t, distance) : tuple of float
+        Time of closest approach (s) and the distance there (km).
+    """
+    return _extremum("min_range", x0, n, t0, t1, burns, max_step)
+
+
+def max_range(x0, n, t0, t1, burns=None, max_step: float = 1.0) -> Tuple[float, float]:
+    """Maximum ``|r(t)|`` over ``[t0, t1]`` with burns: ``(t, r_max)`` in s and km."""
+    return _extremum("max_range", x0, n, t0, t1, burns, max_step)
+
+
+def max_radial(x0, n, t0, t1, burns=None, max_step: float = 1.0) -> Tuple[float, float]:
+    """Maximum of the radial coordinate (RSW x; the dissertation's y) over ``[t0, t1]`` with
+    burns: ``(t, y_max)`` in s and km."""
+    return _extremum("max_radial", x0, n, t0, t1, burns, max_step)
+
+
+def miss_distance(x0, n, t, burns=None) -> float:
+    """``|r(t)|`` (km) at time ``t`` (s) with the burn plan (the dissertation's r(t_c))."""
+    from . import propagate
+    return float(np.linalg.norm(propagate(_x0(x0), float(t), n, burns=burns)[:3]))
+
+
+def _initial_mass(b) -> Optional[float]:
+    if isinstance(b, LinearMassBurn):
+        return b.m0
+    if isinstance(b, ExponentialMassBurn) and b.m0:
+        return b.m0 * (b.chi + 1.0)
+    return None
+
+
+def _dry_mass(b) -> Optional[float]:
+    if isinstance(b, LinearMassBurn):
+        return b.dry_mass if b.dry_mass else None
+    if isinstance(b, ExponentialMassBurn) and b.m0:
+        return b.m0 * b.chi
+    return None
+
+
+def propellant(burns, t: float, on: str = "chief") -> Tuple[Optional[float], Optional[float],
+                                                              Optional[float]]:
+    """Propellant of one vehicle under a burn plan at time ``t``.
+
+    Returns
+    -------
+    (used, left, mass) : tuple of float or None
+        Propellant burnt since the start of its first mass-flow burn and propellant still aboard
+        (kg; ``left`` is None without a dry mass), and the vehicle's mass at ``t`` (kg). All None
+        when the vehicle has no mass-flow burn (constant-acceleration burns carry no mass).
+    """
+    items = [b for b in _burn_list(burns) if b.on == on and not isinstance(b, ConstantAccelerationBurn)]
+    if not items or _initial_mass(items[0]) is None:
+        return None, None, None
+    mass = float(np.asarray(_vehicle_mass(items, t, on)))
+    m0 = _initial_mass(items[0])
+    dry = _dry_mass(items[-1])
+    return m0 - mass, (None if dry is None else mass - dry), mass
+
+
+def _vehicle_mass(items, t, on):
+    from .burns import vehicle_mass
+    return vehicle_mass(items, t, on)
+
+
+@dataclass(frozen=True)
+class Evasion:
+    """The evaluation of one maneuver (:func:`evaluate`). Distances km, times s, masses kg.
+
+    Attributes
+    ----------
+    tc : float
+        Predicted collision time (the coast arc reaches the origin there).
+    miss_tc : float
+        ``|r(t_c)|`` with the burn plan (the dissertation's r(t_c)).
+    miss_tc_coast : float
+        ``|r(t_c)|`` without thrust (0 for a true collision geometry).
+    t0, t1 : float
+        Window of the closest-approach search.
+    t_closest, d_closest : float
+        Time and distance of closest approach over the window, with the burns.
+    t_closest_coast, d_closest_coast : float
+        The same without thrust.
+    radii : (float, float)
+        Hard-body radii of the vehicle and the debris (Fig 34).
+    margin : float
+        ``d_closest - sum(radii)``: the clearance between the two surfaces.
+    success : bool
+        ``margin > 0``.
+    propellant_used, propellant_left, mass_end : float or None
+        The thrusting vehicle's propellant burnt and left and its mass at ``t1``.
+    r_max, t_r_max : float
+        Maximum range with the burns over the check window (default ``[0, tc]``) and its time.
+    range_ratio : float
+        Linearization check (110), ``(r_max / R)^2``.
+    y_max, t_y_max : float
+        Maximum radial coordinate over the check window (and its time).
+    radial_ratio : float
+        Expansion check of Tables 3-4, ``2 y_max / R``.
+    R : float
+        Chief orbit radius used by the checks.
+    """
+
+    tc: float
+    miss_tc: float
+    miss_tc_coast: float
+    t0: float
+    t1: float
+    t_closest: float
+    d_closest: float
+    t_closest_coast: float
+    d_closest_coast: float
+    radii: Tuple[float, float]
+    margin: float
+    success: bool
+    propellant_used: Optional[float]
+    propellant_left: Optional[float]
+    mass_end: Optional[float]
+    r_max: float
+    t_r_max: float
+    range_ratio: float
+    y_max: float
+    t_y_max: float
+    radial_ratio: float
+    R: float
+
+    def to_dict(self) -> dict:
+        """Plain-Python dictionary (JSON-serialisable)."""
+        d = asdict(self)
+        d["radii"] = list(self.radii)
+        return d
+
+
+def evaluate(x0, n, burns, tc, R, window: Optional[Sequence[float]] = None,
+             radii: Sequence[float] = (0.0, 0.0), on: str = "chief",
+             max_step: float = 1.0, check_window: Optional[Sequence[float]] = None) -> Evasion:
+    """Evaluate an evasive maneuver.
+
+    Parameters
+    ----------
+    x0 : array_like, shape (6,)
+        Debris relative to the vehicle at ``t = 0`` (RSW), km and km/s (usually a collision
+        geometry: the coast arc reaches the origin at ``tc``).
+    n : float
+        Mean motion of the vehicle's circular orbit, rad/s.
+    burns : burn or sequence of burns
+        The maneuver (may be empty: no maneuver).
+    tc : float
+        Predicted collision time, s.
+    R : float
+        Orbit radius of the vehicle, km (linearization checks).
+    window : (t0, t1), optional
+        Closest-approach window, s (default ``[0, tc]``).
+    radii : (r_vehicle, r_debris), optional
+        Hard-body radii, km (>= 0); success when the closest approach exceeds their sum.
+    on : {"chief", "deputy"}, optional
+        Whose propellant is reported.
+    max_step : float, optional
+        Sampling step on thrust segments, s.
+    check_window : (t0, t1), optional
+        Interval of the linearization checks r_max, y_max (default ``[0, tc]``, the
+        dissertation's).
+
+    Returns
+    -------
+    Evasion
+    """
+    x = _x0(x0)
+    tc = float(tc)
+    if not (math.isfinite(tc) and tc > 0.0):
+        raise ValueError("tc: must be finite and > 0")
+    if not (float(R) > 0.0):
+        raise ValueError("R: must be > 0")
+    t0, t1 = _window(*(window if window is not None else (0.0, tc)))
+    rv, rd = (float(r) for r in radii)
+    if not (rv >= 0.0 and rd >= 0.0):
+        raise ValueError("radii: hard-body radii must be >= 0")
+    items = _burn_list(burns)
+    tca, dca = closest_approach(x, n, t0, t1, items, max_step)
+    tcc, dcc = closest_approach(x, n, t0, t1, None)
+    c0, c1 = _window(*(check_window if check_window is not None else (0.0, tc)))
+    trm, rm = max_range(x, n, c0, c1, items, max_step)
+    tym, ym = max_radial(x, n, c0, c1, items, max_step)
+    used, left, mass = propellant(items, t1, on)
+    margin = dca - (rv + rd)
+    return Evasion(tc=tc, miss_tc=miss_distance(x, n, tc, items),
+                   miss_tc_coast=miss_distance(x, n, tc, None), t0=t0, t1=t1, t_closest=tca,
+                   d_closest=dca, t_closest_coast=tcc, d_closest_coast=dcc, radii=(rv, rd),
+                   margin=margin, success=bool(margin > 0.0), propellant_used=used,
+                   propellant_left=left, mass_end=mass, r_max=rm, t_r_max=trm,
+                   range_ratio=(rm / float(R)) ** 2, y_max=ym, t_y_max=tym,
+                   radial_ratio=2.0 * ym / float(R), R=float(R))

@@ -1,0 +1,249 @@
+"""Figures of the evasive-maneuver study and the homework, as PNG files (matplotlib, Agg backend).
+
+matplotlib is imported only when a function here is called (``import cwpy`` stays light); install
+it with the ``plot`` extra (``pip install cwpy[plot]``). Every function writes one PNG and returns
+its path. Units: km, s, km/s; angles in degrees.
+"""
+
+from __future__ import annotations
+
+import os
+from typing import Dict, Mapping, Optional, Sequence, Tuple
+
+import numpy as np
+
+__all__ = ["relative_distance", "speed_histogram", "theta_phi_map", "inertial_trajectories"]
+
+_DPI = 120
+
+
+def _plt():
+    try:
+        import matplotlib
+    except ImportError as exc:  # pragma: no cover - depends on the environment
+        raise RuntimeError("plotting needs matplotlib: pip install 'cwpy[plot]'") from exc
+    matplotlib.use("Agg", force=True)
+    import matplotlib.pyplot as plt
+    return plt
+
+
+def _save(fig, path: str) -> str:
+    d = os.path.dirname(os.path.abspath(path))
+    os.makedirs(d, exist_ok=True)
+    fig.savefig(path, dpi=_DPI)
+    import matplotlib.pyplot as plt
+    plt.close(fig)
+    return path
+
+
+def relative_distance(path: str, t: np.ndarray, curves: Mapping[str, np.ndarray],
+                      tc: Optional[float] = None, log: bool = False,
+                      title: str = "Relative distance", reference: Optional[str] = None,
+                      inset: Optional[Tuple[float, float]] = None) -> str:
+    """Relative distance ``|r(t)|`` against time (dissertation Figs 20-24).
+
+    Parameters
+    ----------
+    path : str
+        Output PNG file.
+    t : ndarray, shape (N,)
+        Times, s.
+    curves : mapping of str to ndarray, shape (N,)
+        Label -> distance (km), one line each.
+    tc : float, optional
+        Collision time, s, drawn as a vertical dotted line.
+    log : bool, optional
+        Logarithmic distance axis.
+    title : str, optional
+        Figure title.
+    reference : str, optional
+        Label of the coasting (no-thrust) curve, drawn in red like the dissertation's.
+    inset : (t0, t1), optional
+        Time range of a zoomed inset (linear axes), e.g. the last minutes before ``tc``.
+
+    Returns
+    -------
+    str
+        ``path``.
+    """
+    plt = _plt()
+    fig, ax = plt.subplots(figsize=(8.0, 5.0))
+    for label, r in curves.items():
+        kw = dict(color="red", lw=1.6, ls="--") if label == reference else dict(lw=1.2)
+        ax.plot(t, r, label=label, **kw)
+    if tc is not None:
+        ax.axvline(tc, color="gray", ls=":", lw=1.0, label=f"t_c = {tc:g} s")
+    if log:
+        ax.set_yscale("log")
+    ax.set_xlabel("time t (s)")
+    ax.set_ylabel("relative distance |r| (km)")
+    ax.set_title(title)
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(loc="upper right", fontsize=8)
+    ax.set_xlim(t[0], t[-1])
+    if inset is not None:
+        sel = (t >= inset[0]) & (t <= inset[1])
+        ins = ax.inset_axes([0.08, 0.08, 0.36, 0.36] if not log else [0.56, 0.1, 0.36, 0.32])
+        for label, r in curves.items():
+            kw = dict(color="red", lw=1.4, ls="--") if label == reference else dict(lw=1.0)
+            ins.plot(t[sel], r[sel], **kw)
+        if tc is not None:
+            ins.axvline(tc, color="gray", ls=":", lw=1.0)
+        ins.set_xlim(*inset)
+        ins.set_ylim(bottom=0.0)
+        ins.tick_params(labelsize=7)
+        ins.set_title("zoom (km vs s)", fontsize=7)
+        ins.grid(True, alpha=0.3)
+    fig.tight_layout()
+    return _save(fig, path)
+
+
+def speed_histogram(path: str, edges: np.ndarray, counts: np.ndarray,
+                    title: str = "Collision speeds", note: str = "", log: bool = False,
+                    threshold: Optional[float] = None) -> str:
+    """Histogram of the collision speed ``V0`` (dissertation Figs 9-12).
+
+    Parameters
+    ----------
+    path : str
+        Output PNG file.
+    edges : ndarray, shape (B + 1,)
+        Bin edges, km/s.
+    counts : ndarray, shape (B,)
+        Number of initial conditions per bin.
+    title : str, optional
+        Figure title.
+    note : str, optional
+        Text drawn in the upper right corner (e.g. the totals).
+    log : bool, optional
+        Logarithmic count axis (empty bins are not drawn).
+    threshold : float, optional
+        Speed (km/s) marked by a vertical dashed line (e.g. the 1 km/s of the text).
+
+    Returns
+    -------
+    str
+        ``path``.
+    """
+    plt = _plt()
+    fig, ax = plt.subplots(figsize=(8.0, 5.0))
+    edges = np.asarray(edges, dtype=float)
+    ax.bar(edges[:-1], counts, width=np.diff(edges), align="edge", color="tab:blue",
+           edgecolor="black", lw=0.4)
+    ax.set_xlabel("collision speed V0 (km/s)")
+    ax.set_ylabel("number of initial conditions")
+    ax.set_title(title)
+    ax.set_xlim(edges[0], edges[-1])
+    if log:
+        ax.set_yscale("log")
+    if threshold is not None:
+        ax.axvline(threshold, color="red", ls="--", lw=1.0, label=f"V0 = {threshold:g} km/s")
+        ax.legend(loc="upper center", fontsize=8)
+    ax.grid(True, axis="y", which="both", alpha=0.3)
+    if note:
+        ax.text(0.98, 0.96, note, transform=ax.transAxes, ha="right", va="top", fontsize=9,
+                bbox=dict(boxstyle="round", fc="white", alpha=0.8))
+    fig.tight_layout()
+    return _save(fig, path)
+
+
+def theta_phi_map(path: str, theta: np.ndarray, phi: np.ndarray, values: np.ndarray,
+                  title: str = "Initial conditions on the sphere (109)",
+                  label: str = "max V0 over t_c (km/s)") -> str:
+    """Colour map over the sphere angles ``theta`` x ``phi`` (dissertation Figs 13-16).
+
+    Parameters
+    ----------
+    path : str
+        Output PNG file.
+    theta, phi : ndarray, shapes (A,), (B,)
+        Grid angles of (109), degrees.
+    values : ndarray, shape (A, B)
+        Value per direction (NaN: no admissible case, drawn blank).
+    title, label : str, optional
+        Figure title and colour-bar label.
+
+    Returns
+    -------
+    str
+        ``path``.
+    """
+    plt = _plt()
+    fig, ax = plt.subplots(figsize=(8.5, 4.8))
+    v = np.ma.masked_invalid(np.asarray(values, dtype=float).T)
+    m = ax.pcolormesh(theta, phi, v, shading="nearest", cmap="viridis")
+    fig.colorbar(m, ax=ax, label=label)
+    ax.set_xlabel("theta (deg)")
+    ax.set_ylabel("phi (deg)")
+    ax.set_title(title)
+    ax.set_xlim(theta[0] - 2.5, theta[-1] + 2.5)
+    ax.set_ylim(phi[-1] + 2.5, phi[0] - 2.5)  # phi = 0 at the top (the +z pole)
+    fig.tight_layout()
+    return _save(fig, path)
+
+
+def inertial_trajectories(path: str, trajectories: Mapping[str, np.ndarray],
+                          earth_radius: float = 6378.0, title: str = "Inertial trajectories",
+                          points: Optional[Mapping[str, Sequence[float]]] = None,
+                          zoom: Optional[Tuple[Sequence[float], float]] = None) -> str:
+    """3D geocentric inertial trajectories with the Earth drawn to scale (Fig 19, homework Fig 1).
+
+    Parameters
+    ----------
+    path : str
+        Output PNG file.
+    trajectories : mapping of str to ndarray, shape (N, 3)
+        Label -> positions (km), one line each.
+    earth_radius : float, optional
+        Radius of the sphere drawn at the origin, km.
+    title : str, optional
+        Figure title.
+    points : mapping of str to (3,), optional
+        Labelled markers (e.g. the collision point).
+    zoom : (centre, half_width), optional
+        Adds a second panel: the same trajectories in a cube of ``half_width`` km around
+        ``centre`` (km), where separations of a few km are visible.
+
+    Returns
+    -------
+    str
+        ``path``.
+    """
+    plt = _plt()
+    panels = 2 if zoom is not None else 1
+    fig = plt.figure(figsize=(6.5 * panels, 6.2))
+    u, w = np.mgrid[0.0:2.0 * np.pi:48j, 0.0:np.pi:24j]
+    for k in range(panels):
+        ax = fig.add_subplot(1, panels, k + 1, projection="3d")
+        if k == 0:
+            ax.plot_surface(earth_radius * np.cos(u) * np.sin(w), earth_radius * np.sin(u) * np.sin(w),
+                            earth_radius * np.cos(w), color="tab:blue", alpha=0.18, lw=0,
+                            rstride=1, cstride=1, shade=False)
+            ax.plot_wireframe(earth_radius * np.cos(u) * np.sin(w),
+                              earth_radius * np.sin(u) * np.sin(w), earth_radius * np.cos(w),
+                              color="tab:blue", lw=0.2, alpha=0.4, rstride=4, cstride=4)
+        for (label, r), style in zip(trajectories.items(), ("-", "--", "-.", ":")):
+            r = np.array(r, dtype=float)
+            if k == 1:  # matplotlib does not clip 3D lines: blank what lies outside the cube
+                out = np.any(np.abs(r - np.asarray(zoom[0], dtype=float)) > float(zoom[1]), axis=1)
+                r[out] = np.nan
+            ax.plot(r[:, 0], r[:, 1], r[:, 2], style, lw=1.5, label=label)
+        for label, p in (points or {}).items():
+            ax.scatter([p[0]], [p[1]], [p[2]], color="black", s=25, depthshade=False)
+            ax.text(p[0], p[1], p[2], "  " + label, fontsize=8)
+        if k == 0:
+            lim = max(earth_radius, max(float(np.abs(np.asarray(r)).max())
+                                        for r in trajectories.values())) * 1.05
+            ax.set_xlim(-lim, lim), ax.set_ylim(-lim, lim), ax.set_zlim(-lim, lim)
+            ax.set_title(title, fontsize=10)
+            ax.legend(loc="upper left", fontsize=8)
+        else:
+            c, h = np.asarray(zoom[0], dtype=float), float(zoom[1])
+            ax.set_xlim(c[0] - h, c[0] + h), ax.set_ylim(c[1] - h, c[1] + h)
+            ax.set_zlim(c[2] - h, c[2] + h)
+            ax.set_title(f"zoom: cube of {2 * h:g} km around the marked point", fontsize=10)
+        ax.set_box_aspect((1.0, 1.0, 1.0))
+        ax.set_xlabel("X (km)"), ax.set_ylabel("Y (km)"), ax.set_zlabel("Z (km)")
+        ax.tick_params(labelsize=7)
+    fig.tight_layout()
+    return _save(fig, path)

@@ -1,0 +1,341 @@
+// libFuzzer target over the header-only entry points of cw, with fuzzed doubles (raw bit patterns,
+// so NaN, +-inf, subnormals, huge and tiny values all occur, plus a table of special values and
+// plain ranges). Built with -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all by
+// tests/fuzz/run.sh; any sanitizer report or failed check aborts the run.
+//
+// Checks (docs/contract.md):
+//  - no crash, no UB, no hang (every entry point's work is bounded);
+//  - a non-finite input that the contract says is rejected gives a failure Result whose message
+//    starts with the parameter's name ("n: ", "t: ", ...);
+//  - inside the "physical box" of the contract (|n t| <= 1e9, n in [1e-6, 1e-1] rad/s, positions
+//    <= 1e6 km, velocities <= 1e2 km/s, every non-zero magnitude >= 1e-6) every successful result
+//    is finite (and in its documented range).
+#include <fuzzer/FuzzedDataProvider.h>
+
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <limits>
+
+#include "cw/collision.hpp"
+#include "cw/constant_acceleration.hpp"
+#include "cw/frames.hpp"
+#include "cw/inertial.hpp"
+#include "cw/linear_mass.hpp"
+#include "cw/orbit.hpp"
+#include "cw/orbit_determination.hpp"
+#include "cw/sici.hpp"
+#include "cw/stm.hpp"
+#include "cw/targeting.hpp"
+#include "cw/uncertainty.hpp"
+
+namespace {
+
+using V3 = cw::Vec3<double>;
+using V6 = cw::Vec6<double>;
+
+[[noreturn]] void fail(const char* what, int line) {
+  std::fprintf(stderr, "contract violation at line %d: %s\n", line, what);
+  std::abort();
+}
+#define CHECK(cond)                   \
+  do {                                \
+    if (!(cond)) fail(#cond, __LINE__); \
+  } while (0)
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+const double kSpecial[] = {0.0, -0.0, 1.0, -1.0, kNaN, kInf, -kInf, 1e308, -1e308, 5e-324,
+                           -5e-324, 1e-300, 2.2250738585072014e-308, 1e9, -1e9, 1e15, 1e-3,
+                           2 * cw::kPi, cw::kPi, 8.83874284415204, 1.1e-3, 6600.0, 398600.4418, 1e6};
+
+double dbl(FuzzedDataProvider& f) {
+  switch (f.ConsumeIntegralInRange<int>(0, 3)) {
+    case 0: {  // raw bits
+      const auto bits = f.ConsumeIntegral<std::uint64_t>();
+      double d;
+      std::memcpy(&d, &bits, sizeof d);
+      return d;
+    }
+    case 1:
+      return kSpecial[f.ConsumeIntegralInRange<std::size_t>(0, sizeof kSpecial / sizeof kSpecial[0] - 1)];
+    case 2:
+      return f.ConsumeFloatingPointInRange<double>(-1e4, 1e4);
+    default:
+      return f.ConsumeFloatingPointInRange<double>(-10.0, 10.0);
+  }
+}
+V3 v3(FuzzedDataProvider& f) { return V3(dbl(f), dbl(f), dbl(f)); }
+V6 v6(FuzzedDataProvider& f) {
+  V6 x;
+  for (int i = 0; i < 6; ++i) x(i) = dbl(f);
+  return x;
+}
+
+/// A finite magnitude inside the box: 0 or within [1e-6, hi].
+bool mag_ok(double v, double hi) { return v == 0.0 || (std::abs(v) >= 1e-6 && std::abs(v) <= hi); }
+bool box3(const V3& v, double hi) { return mag_ok(v(0), hi) && mag_ok(v(1), hi) && mag_ok(v(2), hi); }
+bool box6(const V6& x) {
+  return box3(x.head<3>(), 1e6) && box3(x.tail<3>(), 1e2);
+}
+bool n_ok(double n) { return n >= 1e-6 && n <= 1e-1; }
+bool nt_ok(double n, double t) { return mag_ok(t, 1e15) && std::abs(n * t) <= 1e9; }
+bool finite_input(double v) { return std::isfinite(v); }
+
+bool starts_with(const char* msg, const char* prefix) {
+  return std::strncmp(msg, prefix, std::strlen(prefix)) == 0;
+}
+/// A failure's message names a parameter: "<name>: rule" with a non-empty rule.
+bool names_parameter(const char* msg) {
+  const char* colon = std::strchr(msg, ':');
+  return msg[0] != '\0' && colon != nullptr && colon != msg && colon[1] == ' ' && colon[2] != '\0';
+}
+template <typename T>
+void check_failure_shape(const cw::Result<T>& r) {
+  if (!r.ok()) {
+    CHECK(r.message != nullptr);
+    CHECK(names_parameter(r.message));
+  }
+}
+
+void fuzz_stm(FuzzedDataProvider& f) {
+  const double n = dbl(f), t = dbl(f);
+  const V6 x0 = v6(f);
+  const cw::Mat6<double> phi = cw::stm(n, t);
+  const V6 x = cw::propagate(x0, n, t);
+  const cw::Mat6<double> p = cw::propagate_covariance(cw::Mat6<double>::Identity().eval(), n, t);
+  const cw::Mat4<double> ip = cw::stm_in_plane(n, t);
+  const cw::Mat2<double> op = cw::stm_out_of_plane(n, t);
+  if (n_ok(n) && nt_ok(n, t)) {
+    CHECK(phi.allFinite());
+    CHECK(ip.allFinite());
+    CHECK(op.allFinite());
+    CHECK(p.allFinite() || std::abs(n * t) > 1e7);  // Phi Phi^T entries ~ (n t / n)^2 may overflow
+    if (box6(x0)) CHECK(x.allFinite());
+  }
+}
+
+void fuzz_targeting(FuzzedDataProvider& f) {
+  const V3 r0 = v3(f), rf = v3(f);
+  const double t = dbl(f), n = dbl(f);
+  const bool radial = f.ConsumeBool(), oop = f.ConsumeBool();
+  const auto v = cw::targeting_velocity(r0, rf, t, n);
+  const auto c = cw::collision_velocity(r0, t, n);
+  const auto a = cw::along_track_velocity(r0, dbl(f), rf, t, n);
+  V6 x0, xf;
+  x0 << r0, v3(f);
+  xf << rf, v3(f);
+  const auto rv = cw::rendezvous(x0, xf, t, n, radial, oop);
+  check_failure_shape(v);
+  check_failure_shape(c);
+  check_failure_shape(a);
+  check_failure_shape(rv);
+  if (!std::isfinite(n) || !(n > 0)) {
+    CHECK(!v.ok() && starts_with(v.message, "n: "));
+    CHECK(!c.ok() && starts_with(c.message, "n: "));
+  }
+  if (!std::isfinite(t) || t == 0.0) CHECK(!v.ok() && !c.ok() && !rv.ok());
+  if (!r0.allFinite()) CHECK(!v.ok() && !c.ok() && !rv.ok());
+  if (!xf.allFinite() || !x0.allFinite()) CHECK(!rv.ok());
+  for (const auto* s : {&v.status, &c.status}) {
+    CHECK(*s == cw::Status::kOk || *s == cw::Status::kInvalidArgument ||
+          *s == cw::Status::kSingularInPlane || *s == cw::Status::kSingularOutOfPlane);
+  }
+  if (n_ok(n) && nt_ok(n, t) && box3(r0, 1e6) && box3(rf, 1e6)) {
+    if (v.ok()) CHECK(v.value.allFinite());
+    if (c.ok()) CHECK(c.value.allFinite());
+    if (a.ok()) CHECK(a.value.allFinite());
+    if (rv.ok() && box6(x0) && box6(xf)) CHECK(rv.value.depart.allFinite() && rv.value.arrive.allFinite());
+  }
+  const double z0 = dbl(f), vz0 = dbl(f);
+  const auto nu = cw::null_out_of_plane(z0, vz0, n);
+  check_failure_shape(nu);
+  if (!(std::isfinite(z0) && std::isfinite(vz0) && std::isfinite(n) && n > 0)) CHECK(!nu.ok());
+  if (n_ok(n) && mag_ok(z0, 1e6) && mag_ok(vz0, 1e2)) {
+    CHECK(nu.ok());
+    CHECK(std::isfinite(nu.value.t) && std::isfinite(nu.value.dvz));
+    CHECK(nu.value.t >= 0.0 && nu.value.t <= cw::kPi / n * (1 + 1e-12));
+  }
+}
+
+void fuzz_uncertainty_sici(FuzzedDataProvider& f) {
+  const double t = dbl(f), n = dbl(f);
+  const V3 dr = v3(f), dv = v3(f);
+  const V6 d = cw::worst_case_deviation(t, n, dr, dv);
+  const V3 m = cw::worst_case_miss(t, n, dr, dv);
+  if (n_ok(n) && nt_ok(n, t) && box3(dr, 1e6) && box3(dv, 1e2)) {
+    CHECK(d.allFinite() && (d.array() >= 0).all());
+    CHECK(m.allFinite());
+  }
+  const double x = dbl(f);
+  const auto sc = cw::sici(x);
+  const auto sf = cw::sici(static_cast<float>(x));
+  (void)sf;
+  if (std::isnan(x)) {
+    CHECK(std::isnan(sc.si) && std::isnan(sc.ci));
+  } else if (x == 0.0) {
+    CHECK(sc.si == 0.0 && sc.ci == -kInf);
+  } else {
+    CHECK(std::isfinite(sc.si) && std::isfinite(sc.ci));
+    CHECK(std::abs(sc.si) <= 1.8519370519824663);  // |Si| <= Si(pi)
+  }
+  const auto fg = cw::sici_aux(x);
+  if (x > 0.0 && std::isfinite(x)) CHECK(std::isfinite(fg.f) && std::isfinite(fg.g) && fg.f > 0.0);
+  if (x < 0.0 || std::isnan(x)) CHECK(std::isnan(fg.f) && std::isnan(fg.g));
+}
+
+void fuzz_thrust(FuzzedDataProvider& f) {
+  const double n = dbl(f), m0 = dbl(f), mdot = dbl(f);
+  const double frac = f.ConsumeProbability<double>();  // burnt fraction mdot t / m0 in [0, 1]
+  const V3 ve = v3(f), acc = v3(f);
+  const V6 x0 = v6(f);
+  const double tc = dbl(f);
+  const V6 ca = cw::constant_acceleration_particular(n, tc, acc);
+  if (n_ok(n) && nt_ok(n, tc) && box3(acc, 1e-1)) CHECK(ca.allFinite());
+  // linear_mass_propagate: preconditions unchecked (contract): call it inside its domain only.
+  if (std::isfinite(n) && n > 0 && std::isfinite(m0) && m0 > 0 && std::isfinite(mdot) && mdot > 0 &&
+      ve.allFinite() && x0.allFinite()) {
+    const double t = frac * (1.0 - 1e-9) * (m0 / mdot);
+    if (std::isfinite(t)) {
+      const V6 x = cw::linear_mass_propagate(x0, n, t, m0, mdot, ve);
+      if (n_ok(n) && nt_ok(n, t) && box3(ve, 1e2) && box6(x0) && m0 <= 1e9 && mdot >= 1e-6 &&
+          m0 >= 1e-6 && mdot <= 1e6) {
+        CHECK(x.allFinite());
+      }
+    }
+  }
+}
+
+void fuzz_collision(FuzzedDataProvider& f) {
+  const V3 r0 = v3(f);
+  const double n = dbl(f);
+  // Times: mostly modest phases so the certified scan stays cheap, sometimes raw.
+  const bool raw = f.ConsumeBool();
+  const double tc = raw ? dbl(f) : f.ConsumeFloatingPointInRange<double>(-1e3, 1e4);
+  const auto c = cw::collision_case(r0, tc, n);
+  check_failure_shape(c);
+  if (!(tc > 0.0) || !std::isfinite(tc) || !std::isfinite(n) || !(n > 0) || !r0.allFinite()) {
+    CHECK(!c.ok());
+  }
+  if (c.ok() && n_ok(n) && box3(r0, 1e6)) {
+    CHECK(c.value.v0.allFinite() && std::isfinite(c.value.speed) && std::isfinite(c.value.r_max) &&
+          std::isfinite(c.value.t_r_max) && std::isfinite(c.value.y_max) &&
+          std::isfinite(c.value.t_y_max));
+    CHECK(c.value.r_max >= r0.norm() * (1 - 1e-12));
+    CHECK(c.value.t_r_max >= 0.0 && c.value.t_r_max <= tc);
+  }
+  const V6 x0 = v6(f);
+  double t0 = raw ? dbl(f) : f.ConsumeFloatingPointInRange<double>(-1e4, 1e4);
+  double t1 = raw ? dbl(f) : f.ConsumeFloatingPointInRange<double>(-1e4, 1e4);
+  if (f.ConsumeBool() && t0 > t1) std::swap(t0, t1);
+  const auto mx = cw::max_range(x0, n, t0, t1);
+  const auto mn = cw::closest_approach(x0, n, t0, t1);
+  const auto mr = cw::max_radial(x0, n, t0, t1);
+  check_failure_shape(mx);
+  check_failure_shape(mn);
+  check_failure_shape(mr);
+  if (!(t0 <= t1) || !x0.allFinite() || !std::isfinite(n) || !(n > 0)) {
+    CHECK(!mx.ok() && !mn.ok() && !mr.ok());
+  }
+  if (n_ok(n) && box6(x0) && mx.ok()) {
+    CHECK(std::isfinite(mx.value.t) && std::isfinite(mx.value.value));
+    CHECK(std::isfinite(mn.value.t) && std::isfinite(mn.value.value));
+    CHECK(mx.value.t >= t0 && mx.value.t <= t1 && mn.value.t >= t0 && mn.value.t <= t1);
+    CHECK(mn.value.value <= mx.value.value * (1 + 1e-9) + 1e-12);
+    CHECK(mr.ok() && std::isfinite(mr.value.value));
+  }
+  const V3 p = cw::sphere_point_rsw(dbl(f), dbl(f), dbl(f));
+  (void)p;
+}
+
+void fuzz_frames_inertial(FuzzedDataProvider& f) {
+  const V6 x = v6(f);
+  const auto fr = static_cast<cw::Frame>(f.ConsumeIntegralInRange<int>(0, 2));
+  const auto to = static_cast<cw::Frame>(f.ConsumeIntegralInRange<int>(0, 2));
+  const V6 y = cw::convert_state(x, fr, to);
+  const V6 back = cw::convert_state(y, to, fr);
+  if (x.allFinite()) {
+    for (int i = 0; i < 6; ++i) CHECK(back(i) == x(i));  // signed permutation: exact
+  }
+  cw::CircularOrbit<double> o;
+  o.a = dbl(f);
+  o.inc = dbl(f);
+  o.raan = dbl(f);
+  o.u0 = dbl(f);
+  if (f.ConsumeBool()) o.mu = dbl(f);
+  const double t = dbl(f);
+  const auto ir = cw::inertial_from_relative(x, o, t);
+  const auto ri = cw::relative_from_inertial(x, o, t);
+  check_failure_shape(ir);
+  check_failure_shape(ri);
+  const bool orbit_finite = std::isfinite(o.a) && o.a > 0 && std::isfinite(o.inc) &&
+                            std::isfinite(o.raan) && std::isfinite(o.u0) && std::isfinite(o.mu) && o.mu > 0;
+  if (!orbit_finite || !x.allFinite() || !std::isfinite(t)) CHECK(!ir.ok() && !ri.ok());
+  const bool orbit_box = o.a >= 1e2 && o.a <= 1e6 && std::abs(o.inc) <= 1e3 && std::abs(o.raan) <= 1e3 &&
+                         std::abs(o.u0) <= 1e3 && o.mu >= 1e-3 && o.mu <= 1e7 && mag_ok(t, 1e12);
+  if (orbit_box && box6(x)) {
+    CHECK(ir.ok() && ir.value.chief.allFinite() && ir.value.deputy.allFinite());
+    CHECK(ri.ok() && ri.value.allFinite());
+  }
+  const V6 chief = v6(f);
+  const auto rs = cw::relative_state_from_inertial(chief, x);
+  const auto is = cw::inertial_state_from_relative(chief, x);
+  check_failure_shape(rs);
+  check_failure_shape(is);
+  if (!chief.allFinite() || !x.allFinite()) CHECK(!rs.ok() && !is.ok());
+  if (box6(chief) && box6(x) && chief.head<3>().norm() >= 1.0 && rs.ok()) {
+    CHECK(rs.value.allFinite() || chief.head<3>().cross(chief.tail<3>()).norm() < 1e-6);
+  }
+}
+
+void fuzz_orbit_determination(FuzzedDataProvider& f) {
+  const V3 r1 = v3(f), r2 = v3(f), r3 = v3(f);
+  const double mu = f.ConsumeBool() ? dbl(f) : cw::kMuEarth;
+  const auto g = cw::gibbs(r1, r2, r3, mu);
+  check_failure_shape(g);
+  if (!(r1.allFinite() && r2.allFinite() && r3.allFinite()) || !std::isfinite(mu) || !(mu > 0)) {
+    CHECK(!g.ok());
+  }
+  if (g.ok() && box3(r1, 1e6) && box3(r2, 1e6) && box3(r3, 1e6) && mu >= 1e-3 && mu <= 1e7) {
+    CHECK(g.value.allFinite());
+  }
+  const V3 v = v3(f);
+  const auto el = cw::orbital_elements(r1, v, mu);
+  check_failure_shape(el);
+  if (!(r1.allFinite() && v.allFinite()) || !std::isfinite(mu) || !(mu > 0)) CHECK(!el.ok());
+  if (el.ok()) {
+    const auto& e = el.value;
+    CHECK(!std::isnan(e.a) && std::isfinite(e.e) && std::isfinite(e.p));
+    CHECK(e.inc >= 0.0 && e.inc <= cw::kPi);
+    for (double ang : {e.raan, e.argp, e.nu}) CHECK(ang >= 0.0 && ang < 2 * cw::kPi);
+  }
+  const double a = dbl(f), period = dbl(f);
+  const auto nm = cw::mean_motion(a, mu);
+  const auto np = cw::mean_motion_from_period(period);
+  const auto sa = cw::semi_major_axis_from_period(period, mu);
+  check_failure_shape(nm);
+  check_failure_shape(np);
+  check_failure_shape(sa);
+  if (nm.ok()) CHECK(std::isfinite(nm.value) && nm.value >= 0.0);
+  if (np.ok()) CHECK(std::isfinite(np.value) && np.value > 0.0);
+  if (sa.ok()) CHECK(std::isfinite(sa.value) && sa.value >= 0.0);
+  if (!(std::isfinite(a) && a > 0)) CHECK(!nm.ok() && starts_with(nm.message, "a: "));
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  FuzzedDataProvider f(data, size);
+  switch (f.ConsumeIntegralInRange<int>(0, 6)) {
+    case 0: fuzz_stm(f); break;
+    case 1: fuzz_targeting(f); break;
+    case 2: fuzz_uncertainty_sici(f); break;
+    case 3: fuzz_thrust(f); break;
+    case 4: fuzz_collision(f); break;
+    case 5: fuzz_frames_inertial(f); break;
+    default: fuzz_orbit_determination(f); break;
+  }
+  return 0;
+}
