@@ -1,0 +1,77 @@
+// Thrust arcs in closed form: linear-mass and exponential-mass burn propagation (one state per
+// call at times spread over the burn), and through a BurnPlan (what cwpy.propagate(burns=) runs).
+#include <benchmark/benchmark.h>
+
+#include <cw/burn.hpp>
+#include <cw/exponential_mass.hpp>
+#include <cw/linear_mass.hpp>
+#include <vector>
+
+#include "bench_common.hpp"
+
+template <typename S>
+static void BM_LinearMassPropagate(benchmark::State& state) {
+  const std::vector<double> td = bench::spread(4096, 1.0, bench::kT);
+  std::vector<S> t(td.begin(), td.end());
+  const cw::Vec6<S> x0 = bench::x0().cast<S>();
+  const cw::Vec3<S> ve = bench::ve().cast<S>();
+  const S n = static_cast<S>(bench::kN), m0 = S(bench::kM0), mdot = S(bench::kMdot);
+  for (auto _ : state) {
+    for (const S ti : t) benchmark::DoNotOptimize(cw::linear_mass_propagate<S>(x0, n, ti, m0, mdot, ve));
+  }
+  state.SetItemsProcessed(state.iterations() * std::int64_t(t.size()));
+}
+BENCHMARK_TEMPLATE(BM_LinearMassPropagate, float);
+BENCHMARK_TEMPLATE(BM_LinearMassPropagate, double);
+
+// The final state of the standard burn only: the closed-form peer of one CVODE / odeint trajectory.
+static void BM_LinearMassFinal(benchmark::State& state) {
+  cw::Vec6<double> x0 = bench::x0();
+  const cw::Vec3<double> ve = bench::ve();
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(x0);
+    benchmark::DoNotOptimize(
+        cw::linear_mass_propagate<double>(x0, bench::kN, bench::kT, bench::kM0, bench::kMdot, ve));
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_LinearMassFinal);
+
+static void BM_ExponentialMassPropagate(benchmark::State& state) {
+  const std::vector<double> t = bench::spread(1024, 1.0, bench::kT);
+  const cw::Vec6<double> x0 = bench::x0();
+  const cw::Vec3<double> ve = bench::ve();
+  for (auto _ : state) {
+    for (const double ti : t) {
+      benchmark::DoNotOptimize(
+          cw::exponential_mass_propagate<double>(x0, bench::kN, ti, bench::kChi, bench::kGamma, ve));
+    }
+  }
+  state.SetItemsProcessed(state.iterations() * std::int64_t(t.size()));
+}
+BENCHMARK(BM_ExponentialMassPropagate);
+
+static void BM_ExponentialMassFinal(benchmark::State& state) {
+  cw::Vec6<double> x0 = bench::x0();
+  const cw::Vec3<double> ve = bench::ve();
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(x0);
+    benchmark::DoNotOptimize(cw::exponential_mass_propagate<double>(x0, bench::kN, bench::kT,
+                                                                    bench::kChi, bench::kGamma, ve));
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_ExponentialMassFinal);
+
+// Through the plan machinery (arc lookup, sign, burnout bookkeeping), times over the burn and the
+// coast after it.
+static void BM_PlanPropagate(benchmark::State& state) {
+  const cw::BurnPlan<double> plan = bench::linear_plan();
+  const std::vector<double> t = bench::spread(4096, 1.0, 2.0 * bench::kT);
+  const cw::Vec6<double> x0 = bench::x0();
+  for (auto _ : state) {
+    for (const double ti : t) benchmark::DoNotOptimize(cw::propagate<double>(x0, bench::kN, ti, plan));
+  }
+  state.SetItemsProcessed(state.iterations() * std::int64_t(t.size()));
+}
+BENCHMARK(BM_PlanPropagate);

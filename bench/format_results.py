@@ -1,0 +1,218 @@
+#!/usr/bin/env python3
+"""Merge the C++ (Google Benchmark JSON) and Python (bench_python.py JSON) results into one table:
+case | time/item | peer | cw speed-up | accuracy, followed by the issue's targets, met or missed.
+
+usage: format_results.py CPP_JSON PY_JSON [--meta KEY=VALUE ...]   (markdown on stdout)
+
+Time per item: C++ single-threaded cases use CPU time (less sensitive to a shared machine), the
+threaded Strategy II scan wall time; Python cases as recorded by bench_python.py.
+"cw speed-up" is always (time of the non-cw side) / (time of the cw side), so > 1 means cw is
+faster: for a cw row, peer time / its time; for a peer row (CVODE, odeint, numpy, scipy), its
+time / the cw case's time.
+"""
+import json
+import math
+import sys
+
+# C++ case -> (peer case, description, accuracy note when the case has no `err` counter)
+CF = "closed form"
+CPP = {
+    "BM_Stm<float>": (None, "STM 6x6 build, float", CF),
+    "BM_Stm<double>": (None, "STM 6x6 build, double", CF),
+    "BM_Propagate<float>": (None, "homogeneous propagate, float, 1 state", CF),
+    "BM_Propagate<double>": (None, "homogeneous propagate, double, 1 state", CF),
+    "BM_PropagateBatch<float>": (None, "homogeneous propagate, float, batch 1e6", CF),
+    "BM_PropagateBatch<double>": ("py.numpy.propagate.batch_1e6",
+                                  "homogeneous propagate, double, batch 1e6", CF),
+    "BM_Sici<float>": (None, "Si/Ci, float", "few ulp (tests)"),
+    "BM_Sici<double>": ("py.scipy.sici.batch_1e6", "Si/Ci, double", "py.sici.batch_1e6"),
+    "BM_SiciAux": (None, "auxiliary f, g", "few ulp (tests)"),
+    "BM_LinearMassPropagate<float>": (None, "linear-mass burn propagate, float", "<=1.4e-6 (tests)"),
+    "BM_LinearMassPropagate<double>": ("py.numpy.linear_mass.batch_1e6",
+                                       "linear-mass burn propagate, double", "py.linear_mass.batch_1e6"),
+    "BM_LinearMassFinal": ("BM_CvodeLinear/12", "linear-mass burn, final state t=2667 s",
+                           "py.linear_mass.scalar"),
+    "BM_ExponentialMassPropagate": (None, "exponential-mass burn propagate", "<=4.2e-15 (tests)"),
+    "BM_ExponentialMassFinal": ("BM_CvodeExponential/12", "exponential-mass burn, final state",
+                                "<=4.2e-15 (tests)"),
+    "BM_PlanPropagate": (None, "BurnPlan propagate (burn + coast)", CF),
+    "BM_CollisionVelocity": (None, "collision velocity (32)-(34)", CF),
+    "BM_CollisionCase": (None, "one Strategy II case, exact r_max", "exact r_max"),
+    "BM_StrategyIIScan/1/iterations:3/real_time": ("py.numpy.scan_1s.grid",
+                                                   "Strategy II grid 975061 cases, 1 thread",
+                                                   "exact r_max"),
+    "BM_StrategyIIScan/0/iterations:3/real_time": ("py.numpy.scan_1s.grid",
+                                                   "Strategy II grid 975061 cases, all threads",
+                                                   "exact r_max"),
+}
+for tol in ("10", "12"):
+    CPP[f"BM_CvodeLinear/{tol}"] = ("BM_LinearMassFinal", f"CVODE Adams, linear burn, rtol 1e-{tol}", None)
+    CPP[f"BM_CvodeExponential/{tol}"] = ("BM_ExponentialMassFinal",
+                                         f"CVODE Adams, exponential burn, rtol 1e-{tol}", None)
+    for st in ("Dopri5", "Fehlberg78"):
+        CPP[f"BM_Odeint{st}Linear/{tol}"] = ("BM_LinearMassFinal",
+                                            f"odeint {st.lower()}, linear burn, rtol 1e-{tol}", None)
+        CPP[f"BM_Odeint{st}Exponential/{tol}"] = ("BM_ExponentialMassFinal",
+                                                 f"odeint {st.lower()}, exponential burn, rtol 1e-{tol}",
+                                                 None)
+PEER_SIDE = ("BM_Cvode", "BM_Odeint", "py.numpy", "py.scipy", "py.solve_ivp")
+GRID_CASES = 975061
+SCAN_PER_GRID = ("BM_StrategyIIScan",)  # reported per grid, not per case
+
+
+def fmt_time(s):
+    if s is None or not math.isfinite(s):
+        return "-"
+    for unit, k in (("s", 1.0), ("ms", 1e-3), ("us", 1e-6), ("ns", 1e-9)):
+        if s >= k:
+            return f"{s / k:.3g} {unit}"
+    return f"{s / 1e-9:.3g} ns"
+
+
+def load(cpp_path, py_path):
+    rows = {}
+    with open(cpp_path) as f:
+        cpp = json.load(f)
+    scale = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}
+    for b in cpp["benchmarks"]:
+        name = b["name"]
+        if b.get("run_type") == "aggregate" or b.get("error_occurred"):
+            continue
+        per_iter = (b["real_time"] if "real_time" in name else b["cpu_time"]) * scale[b["time_unit"]]
+        ips = b.get("items_per_second")
+        items_per_iter = 1.0
+        if ips:
+            # items_per_second is computed from the same clock as the time above
+            items_per_iter = max(1.0, round(ips * per_iter))
+        per_item = per_iter / items_per_iter
+        if name.startswith(SCAN_PER_GRID):
+            per_item = per_iter  # one item = the whole grid
+        peer, desc, acc = CPP.get(name, (None, name, None))
+        rows[name] = {"name": name, "desc": desc, "t": per_item, "peer": peer,
+                      "err": b.get("err"), "acc_note": acc, "extra": b}
+    with open(py_path) as f:
+        py = json.load(f)
+    for r in py["records"]:
+        rows[r["name"]] = {"name": r["name"], "desc": r["note"], "t": r["seconds_per_item"],
+                           "peer": r["peer"], "err": r["accuracy"], "acc_note": None, "extra": r}
+    for name, peer_name in (("py.numpy.propagate.batch_1e6", "py.propagate.batch_1e6"),
+                            ("py.numpy.linear_mass.batch_1e6", "py.linear_mass.batch_1e6"),
+                            ("py.scipy.sici.batch_1e6", "py.sici.batch_1e6"),
+                            ("py.numpy.scan_1s.grid", "py.collision_map.grid_975061.threads1")):
+        if name in rows and rows[name]["peer"] is None:
+            rows[name]["peer"] = peer_name
+    return cpp.get("context", {}), rows
+
+
+def accuracy(rows, r):
+    if r["err"] is not None:
+        if r["name"].startswith(("py.collision_map", "BM_StrategyII")):
+            return "exact r_max"
+        if r["name"] == "py.numpy.scan_1s.grid":
+            return f"{r['err']:.1e} rel. (sampled)"
+        return f"{r['err']:.1e}"
+    note = r["acc_note"]
+    if note in rows and rows[note]["err"] is not None:
+        return f"{rows[note]['err']:.1e} (mpmath)"
+    if note:
+        return note
+    return ""
+
+
+def speedup(rows, r):
+    p = rows.get(r["peer"]) if r["peer"] else None
+    if p is None or r["t"] is None or p["t"] is None:
+        return None
+    if r["name"].startswith(PEER_SIDE):
+        return r["t"] / p["t"]
+    return p["t"] / r["t"]
+
+
+def table(rows):
+    out = ["| case | what | time/item | peer | cw speed-up | accuracy |",
+           "|---|---|---:|---|---:|---|"]
+    for name, r in rows.items():
+        if r["t"] is None:
+            continue
+        sp = speedup(rows, r)
+        out.append(f"| `{name}` | {r['desc']} | {fmt_time(r['t'])} | "
+                   f"{'`' + r['peer'] + '`' if r['peer'] else ''} | "
+                   f"{'' if sp is None else f'{sp:,.3g}x'} | {accuracy(rows, r)} |")
+    notes = [r for r in rows.values() if r["t"] is None]
+    for r in notes:
+        out.append(f"| `{r['name']}` | {r['desc']} | - | | | {r['err']:.1e} |")
+    return "\n".join(out)
+
+
+def targets(rows):
+    def t(name):
+        return rows[name]["t"] if name in rows else None
+
+    lines = []
+
+    def check(label, value, goal, unit, higher_is_better, why=""):
+        if value is None:
+            lines.append(f"- {label}: not measured")
+            return
+        ok = value >= goal if higher_is_better else value <= goal
+        factor = (goal / value) if higher_is_better else (value / goal)
+        verdict = "MET" if ok else f"MISSED by {factor:.2f}x"
+        lines.append(f"- {label}: {value:,.4g} {unit} (target {'>=' if higher_is_better else '<='} "
+                     f"{goal:,.4g}) -> {verdict}{why}")
+
+    ns = 1e9
+    v = t("BM_Propagate<double>")
+    check("homogeneous propagate, double, 1 state (C++)", v and v * ns, 20, "ns/state", False)
+    v = t("BM_PropagateBatch<double>")
+    check("homogeneous propagate, double, batch 1e6 (C++)", v and v * ns, 20, "ns/state", False)
+    v = t("BM_LinearMassPropagate<double>")
+    check("linear-mass burn propagate, double (C++)", v and v * ns, 250, "ns/state", False)
+    a, b = t("BM_CvodeLinear/12"), t("BM_LinearMassFinal")
+    check("closed form vs CVODE at its tightest (rtol 1e-12), same burn", a and b and a / b, 1000, "x",
+          True, f" (CVODE err {rows['BM_CvodeLinear/12']['err']:.1e}; closed form "
+                f"{rows.get('py.linear_mass.scalar', {}).get('err', float('nan')):.1e})"
+          if "BM_CvodeLinear/12" in rows else "")
+    a, b = t("py.propagate.scalar"), t("BM_Propagate<double>")
+    check("Python scalar call overhead (cwpy.propagate minus the C++ kernel)", a and b and (a - b) * 1e6,
+          2, "us", False)
+    v = t("py.propagate.batch_1e6")
+    check("Python batch homogeneous propagate", v and 1 / v / 1e6, 20, "M states/s", True)
+    v = t("py.linear_mass.batch_1e6")
+    check("Python batch linear-mass propagate", v and 1 / v / 1e6, 3, "M states/s", True)
+    a, b = t("py.solve_ivp.DOP853.rtol1e-10"), t("py.linear_mass.scalar")
+    check("cwpy scalar call vs solve_ivp DOP853 rtol 1e-10, per forced trajectory", a and b and a / b,
+          1e4, "x", True)
+    b2 = t("py.linear_mass.batch_1e6")
+    check("  same, per state inside a cwpy batch (overhead amortized)", a and b2 and a / b2, 1e4, "x",
+          True)
+    for name, label in (("py.collision_map.grid_975061.threads2", "wall, 2 threads, via cwpy"),
+                        ("BM_StrategyIIScan/0/iterations:3/real_time", "wall, all threads, C++"),
+                        ("BM_StrategyIIScan/1/iterations:3/real_time", "wall, 1 thread, C++")):
+        check(f"Strategy II scan, exact r_max ({label})", t(name), 1.0, "s", False)
+    a, b = t("py.numpy.scan_1s.grid"), t("py.collision_map.grid_975061.threads1")
+    check("Strategy II: cwpy (1 thread, CPU) vs numpy 1-s sampling (CPU)", a and b and a / b, 20, "x", True)
+    return "\n".join(lines)
+
+
+def main(argv):
+    cpp_path, py_path = argv[1], argv[2]
+    meta = dict(a.split("=", 1) for a in argv[3:] if "=" in a)
+    ctx, rows = load(cpp_path, py_path)
+    print("# cw benchmark results\n")
+    for k, v in meta.items():
+        print(f"- {k}: {v}")
+    if ctx:
+        print(f"- Google Benchmark context: {ctx.get('num_cpus')} CPUs at {ctx.get('mhz_per_cpu')} MHz, "
+              f"load average during the C++ run {ctx.get('load_avg')}, "
+              f"library_build_type {ctx.get('library_build_type')}")
+    print("\n" + table(rows) + "\n")
+    print("Targets:\n")
+    print(targets(rows))
+    scan = rows.get("BM_StrategyIIScan/0/iterations:3/real_time")
+    if scan:
+        print(f"\nStrategy II check: count(r_max <= 610 km) = {scan['extra'].get('count_610'):.0f} "
+              "(README/dissertation: 971849)")
+
+
+if __name__ == "__main__":
+    main(sys.argv)
