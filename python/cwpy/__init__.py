@@ -45,25 +45,32 @@ FRAMES = ("rsw", "cw1960", "lvlh")
 
 
 def _f64(a, name: str) -> np.ndarray:
-    if np.iscomplexobj(a):
-        raise TypeError(f"{name}: expected real numbers, got complex")
+    """C-contiguous float64 view or copy of ``a``; complex input is a TypeError, not a cast."""
+    if type(a) is float:  # the scalar-call fast path
+        return np.array(a)
     try:
-        # order="C" copies only when needed and, unlike ascontiguousarray, keeps 0-d arrays 0-d
-        return np.asarray(a, dtype=np.float64, order="C")
+        arr = np.asarray(a)
     except (TypeError, ValueError) as exc:
         raise TypeError(f"{name}: expected a real number or array of real numbers") from exc
+    if arr.dtype.kind == "c":
+        raise TypeError(f"{name}: expected real numbers, got complex")
+    if arr.dtype.kind not in "fiub":
+        raise TypeError(f"{name}: expected a real number or array of real numbers")
+    # order="C" copies only when needed and, unlike ascontiguousarray, keeps 0-d arrays 0-d
+    return np.asarray(arr, dtype=np.float64, order="C")
 
 
 def _scalar(v, name: str) -> float:
-    if isinstance(v, (str, bytes)) or np.iscomplexobj(v):
+    if type(v) is float:  # the scalar-call fast path
+        return v
+    if isinstance(v, (str, bytes)):
         raise TypeError(f"{name}: expected a real number")
     a = np.asarray(v)
     if a.ndim != 0:
         raise TypeError(f"{name}: expected a scalar")
-    try:
-        return float(a)
-    except (TypeError, ValueError) as exc:
-        raise TypeError(f"{name}: expected a real number") from exc
+    if a.dtype.kind not in "fiub":
+        raise TypeError(f"{name}: expected a real number")
+    return float(a)
 
 
 def mean_motion(a, mu: float = MU_EARTH) -> float:
@@ -114,6 +121,26 @@ def stm(n, t) -> np.ndarray:
     return out.reshape(tt.shape + (6, 6))
 
 
+def _broadcast_rows(x: np.ndarray, tt: np.ndarray, tname: str, xname: str):
+    """Broadcast (..., k) rows against (...) times; returns (shape, rows (N, k), times (N,)).
+
+    The common cases (one row, or one time per row) skip numpy's general broadcasting, which
+    dominates the cost of a scalar call.
+    """
+    k = x.shape[-1]
+    if x.ndim == 1 and tt.ndim == 0:
+        return (), x.reshape(1, k), tt.reshape(1)
+    if x.ndim == 2 and tt.ndim == 1 and tt.shape[0] == x.shape[0]:
+        return tt.shape, x, tt
+    try:
+        shape = np.broadcast_shapes(x.shape[:-1], tt.shape)
+    except ValueError as exc:
+        raise ValueError(f"{tname}: shape {tt.shape} does not broadcast with {xname} {x.shape}") from exc
+    xb = np.ascontiguousarray(np.broadcast_to(x, shape + (k,))).reshape(-1, k)
+    tb = np.ascontiguousarray(np.broadcast_to(tt, shape)).reshape(-1)
+    return shape, xb, tb
+
+
 def propagate(x0, t, n, burns=None) -> np.ndarray:
     """Propagate relative states in closed form: a coast, or a sequence of thrust arcs.
 
@@ -145,12 +172,7 @@ def propagate(x0, t, n, burns=None) -> np.ndarray:
     if x.ndim == 0 or x.shape[-1] != 6:
         raise TypeError("x0: expected an array of shape (..., 6)")
     tt = _f64(t, "t")
-    try:
-        shape = np.broadcast_shapes(x.shape[:-1], tt.shape)
-    except ValueError as exc:
-        raise ValueError(f"t: shape {tt.shape} does not broadcast with x0 {x.shape}") from exc
-    xb = np.ascontiguousarray(np.broadcast_to(x, shape + (6,))).reshape(-1, 6)
-    tb = np.ascontiguousarray(np.broadcast_to(tt, shape)).reshape(-1)
+    shape, xb, tb = _broadcast_rows(x, tt, "t", "x0")
     if burns is not None:
         rows = _plan_rows(burns)
         if len(rows):
@@ -241,12 +263,7 @@ def collision_velocity(r0, tc, n) -> np.ndarray:
     if r.ndim == 0 or r.shape[-1] != 3:
         raise TypeError("r0: expected an array of shape (..., 3)")
     tt = _f64(tc, "tc")
-    try:
-        shape = np.broadcast_shapes(r.shape[:-1], tt.shape)
-    except ValueError as exc:
-        raise ValueError(f"tc: shape {tt.shape} does not broadcast with r0 {r.shape}") from exc
-    rb = np.ascontiguousarray(np.broadcast_to(r, shape + (3,))).reshape(-1, 3)
-    tb = np.ascontiguousarray(np.broadcast_to(tt, shape)).reshape(-1)
+    shape, rb, tb = _broadcast_rows(r, tt, "tc", "r0")
     return _core.collision_velocity_batch(rb, tb, _scalar(n, "n")).reshape(shape + (3,))
 
 
