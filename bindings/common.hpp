@@ -7,6 +7,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
+#include <cmath>
 #include <string>
 
 #include "cw/status.hpp"
@@ -38,6 +39,17 @@ inline void require_shape(const Array& a, const char* name, py::ssize_t ndim, py
     throw py::type_error(std::string(name) + ": expected an array of shape " + want);
   }
 }
+
+/// Raises ValueError(`rule`) unless every element of `a` is finite; `rule` names the parameter.
+inline void require_finite(const Array& a, const char* rule) {
+  const double* p = a.data();
+  for (py::ssize_t i = 0; i < a.size(); ++i) {
+    if (!std::isfinite(p[i])) throw py::value_error(rule);
+  }
+}
+
+inline constexpr const char* kTimeFinite = "t: time must be finite (s)";
+inline constexpr const char* kStateFinite = "x0: state must be finite";
 
 inline cw::Vec3<double> vec3(const Array& a, const char* name) {
   require_shape(a, name, 1, 3);

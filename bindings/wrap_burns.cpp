@@ -92,12 +92,8 @@ Array propagate_burns_batch(const Array& x0, const Array& t, double n, const Arr
   require_shape(t, "t", 1, -1);
   const py::ssize_t count = x0.shape(0);
   if (t.shape(0) != count) throw py::value_error("t: must have one time per state in x0");
-  for (py::ssize_t i = 0; i < count; ++i) {
-    if (!std::isfinite(t.data()[i])) throw py::value_error("t: time must be finite (s)");
-  }
-  for (py::ssize_t i = 0; i < 6 * count; ++i) {
-    if (!std::isfinite(x0.data()[i])) throw py::value_error("x0: state must be finite");
-  }
+  require_finite(t, kTimeFinite);
+  require_finite(x0, kStateFinite);
   const cw::BurnPlan<double> plan = plan_from_rows(rows);
   Array out({count, py::ssize_t(6)});
   const double* xp = x0.data();
@@ -118,9 +114,9 @@ Array vehicle_mass_batch(const Array& rows, const Array& t, int who) {
   const cw::BurnPlan<double> plan = plan_from_rows(rows);
   require_shape(t, "t", 1, -1);
   const cw::Thruster th = who == 1 ? cw::Thruster::kDeputy : cw::Thruster::kChief;
+  require_finite(t, kTimeFinite);
   Array out(std::vector<py::ssize_t>{t.shape(0)});
   for (py::ssize_t i = 0; i < t.shape(0); ++i) {
-    if (!std::isfinite(t.data()[i])) throw py::value_error("t: time must be finite (s)");
     out.mutable_data()[i] = value_or_raise(cw::vehicle_mass(plan, th, t.data()[i]));
   }
   return out;

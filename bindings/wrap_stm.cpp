@@ -1,5 +1,3 @@
-#include <cmath>
-
 #include "common.hpp"
 #include "cw/orbit.hpp"
 #include "cw/stm.hpp"
@@ -8,18 +6,12 @@ namespace cwpy {
 
 namespace {
 
-void check_times(const double* t, py::ssize_t count) {
-  for (py::ssize_t i = 0; i < count; ++i) {
-    if (!std::isfinite(t[i])) throw py::value_error("t: time must be finite (s)");
-  }
-}
-
 /// (N,) times -> (N, 6, 6) matrices.
 Array stm_batch(double n, const Array& t) {
   raise_if(cw::check_mean_motion(n));
   require_shape(t, "t", 1, -1);
   const py::ssize_t count = t.shape(0);
-  check_times(t.data(), count);
+  require_finite(t, kTimeFinite);
   Array out({count, py::ssize_t(6), py::ssize_t(6)});
   const double* tp = t.data();
   double* op = out.mutable_data();
@@ -40,10 +32,8 @@ Array propagate_batch(const Array& x0, const Array& t, double n) {
   require_shape(t, "t", 1, -1);
   const py::ssize_t count = x0.shape(0);
   if (t.shape(0) != count) throw py::value_error("t: must have one time per state in x0");
-  check_times(t.data(), count);
-  for (py::ssize_t i = 0; i < 6 * count; ++i) {
-    if (!std::isfinite(x0.data()[i])) throw py::value_error("x0: state must be finite");
-  }
+  require_finite(t, kTimeFinite);
+  require_finite(x0, kStateFinite);
   Array out({count, py::ssize_t(6)});
   const double* xp = x0.data();
   const double* tp = t.data();
@@ -68,7 +58,7 @@ Array covariance_batch(const Array& p0, const Array& t, double n) {
   }
   require_shape(t, "t", 1, -1);
   const py::ssize_t count = t.shape(0);
-  check_times(t.data(), count);
+  require_finite(t, kTimeFinite);
   Array out({count, py::ssize_t(6), py::ssize_t(6)});
   const double* tp = t.data();
   double* op = out.mutable_data();

@@ -16,6 +16,7 @@ from typing import Optional, Tuple
 import numpy as np
 
 from . import _core
+from ._checks import f64 as _f64, scalar as _scalar
 from ._core import G0, HAS_CVODE, MU_EARTH, R_EARTH, R_EARTH_DISSERTATION
 from .burns import (ConstantAccelerationBurn, ExponentialMassBurn, LinearMassBurn,
                     check_log_existence, delta_v, exhaust_velocity_from_isp,
@@ -42,35 +43,6 @@ __all__ = [
 __version__ = "0.1.0"
 
 FRAMES = ("rsw", "cw1960", "lvlh")
-
-
-def _f64(a, name: str) -> np.ndarray:
-    """C-contiguous float64 view or copy of ``a``; complex input is a TypeError, not a cast."""
-    if type(a) is float:  # the scalar-call fast path
-        return np.array(a)
-    try:
-        arr = np.asarray(a)
-    except (TypeError, ValueError) as exc:
-        raise TypeError(f"{name}: expected a real number or array of real numbers") from exc
-    if arr.dtype.kind == "c":
-        raise TypeError(f"{name}: expected real numbers, got complex")
-    if arr.dtype.kind not in "fiub":
-        raise TypeError(f"{name}: expected a real number or array of real numbers")
-    # order="C" copies only when needed and, unlike ascontiguousarray, keeps 0-d arrays 0-d
-    return np.asarray(arr, dtype=np.float64, order="C")
-
-
-def _scalar(v, name: str) -> float:
-    if type(v) is float:  # the scalar-call fast path
-        return v
-    if isinstance(v, (str, bytes)):
-        raise TypeError(f"{name}: expected a real number")
-    a = np.asarray(v)
-    if a.ndim != 0:
-        raise TypeError(f"{name}: expected a scalar")
-    if a.dtype.kind not in "fiub":
-        raise TypeError(f"{name}: expected a real number")
-    return float(a)
 
 
 def mean_motion(a, mu: float = MU_EARTH) -> float:

@@ -21,6 +21,7 @@ from typing import Iterable, List, Optional, Sequence
 import numpy as np
 
 from . import _core
+from ._checks import scalar as _num, vec as _vec
 
 __all__ = [
     "LinearMassBurn", "ExponentialMassBurn", "ConstantAccelerationBurn",
@@ -32,24 +33,8 @@ _ON = {"chief": 0.0, "deputy": 1.0}
 _ROW = 12  # [kind, thruster, start, duration, m0, mdot, dry_mass, chi, gamma, v0, v1, v2]
 
 
-def _num(v, name: str) -> float:
-    a = np.asarray(v)
-    if a.ndim != 0:
-        raise TypeError(f"{name}: expected a scalar")
-    try:
-        return float(a)
-    except (TypeError, ValueError) as exc:
-        raise TypeError(f"{name}: expected a real number") from exc
-
-
 def _vec3(v, name: str) -> np.ndarray:
-    try:
-        a = np.asarray(v, dtype=np.float64)
-    except (TypeError, ValueError) as exc:
-        raise TypeError(f"{name}: expected an array of shape (3,)") from exc
-    if a.shape != (3,):
-        raise TypeError(f"{name}: expected an array of shape (3,)")
-    return a.copy()
+    return _vec(v, name, 3).copy()
 
 
 def _on(on) -> float:

@@ -17,6 +17,7 @@ from typing import NamedTuple, Optional, Sequence, Tuple
 import numpy as np
 
 from . import _core
+from ._checks import f64 as _f64, scalar as _scalar, vec as _vec
 from ._core import MU_EARTH
 
 __all__ = [
@@ -28,35 +29,6 @@ __all__ = [
 
 #: Status codes of :attr:`CollisionMap.status` (``cw::Status``).
 STATUS_NAMES = {0: "ok", 1: "invalid argument", 2: "singular in plane", 3: "singular out of plane"}
-
-
-def _f64(a, name: str) -> np.ndarray:
-    if np.iscomplexobj(a):  # numpy would drop the imaginary part with only a warning
-        raise TypeError(f"{name}: expected a real number or array of real numbers")
-    try:
-        return np.asarray(a, dtype=np.float64, order="C")
-    except (TypeError, ValueError) as exc:
-        raise TypeError(f"{name}: expected a real number or array of real numbers") from exc
-
-
-def _scalar(v, name: str) -> float:
-    """A real scalar parameter; TypeError naming it otherwise (no silent float() of arrays)."""
-    if isinstance(v, (str, bytes)) or np.iscomplexobj(v):
-        raise TypeError(f"{name}: expected a real number")
-    a = np.asarray(v)
-    if a.ndim != 0:
-        raise TypeError(f"{name}: expected a scalar")
-    try:
-        return float(a)
-    except (TypeError, ValueError) as exc:
-        raise TypeError(f"{name}: expected a real number") from exc
-
-
-def _vec(a, name: str, size: int) -> np.ndarray:
-    v = _f64(a, name)
-    if v.shape != (size,):
-        raise TypeError(f"{name}: expected an array of shape ({size},)")
-    return v
 
 
 def _axis(a, name: str) -> np.ndarray:
