@@ -68,9 +68,14 @@ Result<Vec2<Scalar>> solve_in_plane(const Mat3<Scalar>& rv, const Vec2<Scalar>& 
         "t: the in-plane block of Phi_rv is singular at this time (n t = 2 pi k, or tan(n t / 2) = "
         "3 n t / 8); use the along-track solution (no radial impulse) or another time");
   }
-  const Scalar det = a(0, 0) * a(1, 1) - a(0, 1) * a(1, 0);
+  // Cramer's rule on A / max|a_ij|: Phi_rv ~ t I for short transfers, and det ~ t^2 would
+  // underflow into the subnormals (t = 3e-162 s lost 6 % of the answer) without the scaling.
+  const Scalar scale = a.cwiseAbs().maxCoeff();
+  const Mat2<Scalar> u = a / scale;
+  const Scalar det = u(0, 0) * u(1, 1) - u(0, 1) * u(1, 0);
   Vec2<Scalar> v;
-  v << (a(1, 1) * b(0) - a(0, 1) * b(1)) / det, (a(0, 0) * b(1) - a(1, 0) * b(0)) / det;
+  v << (u(1, 1) * b(0) - u(0, 1) * b(1)) / det, (u(0, 0) * b(1) - u(1, 0) * b(0)) / det;
+  v /= scale;
   return Result<Vec2<Scalar>>::success(v);
 }
 
@@ -103,6 +108,13 @@ Error check_targeting_inputs(const Vec3<Scalar>& r0, const Vec3<Scalar>& rf, Sca
   if (const Error e = check_mean_motion(n); !e.ok()) return e;
   if (!(std::isfinite(t) && t != Scalar(0))) {
     return {Status::kInvalidArgument, "t: transfer time must be finite and non-zero (s)"};
+  }
+  // A subnormal phase carries only a few bits (and its rounding error is not representable), so
+  // no velocity computed from it would be accurate.
+  if (!(std::abs(n * t) >= std::numeric_limits<Scalar>::min())) {
+    return {Status::kInvalidArgument,
+            "t: transfer too short, the required velocity is not representable (n t is below the "
+            "smallest normal number)"};
   }
   if (!r0.allFinite()) return {Status::kInvalidArgument, "r0: initial position must be finite (km)"};
   if (!rf.allFinite()) return {Status::kInvalidArgument, "rf: target position must be finite (km)"};

@@ -167,6 +167,18 @@ TEMPLATE_TEST_CASE("targeting: singular geometry is reported, not returned as hu
     const auto v = cw::collision_velocity<S>(r0, S(2 * u) / n, n);
     CHECK(v.status == cw::Status::kSingularInPlane);
   }
+  SECTION("extremely short transfers: det Phi_rv ~ t^2 would be subnormal") {
+    // found by hypothesis: t = 3.2e-162 s lost 6 % of v0 to the underflow of an unscaled det
+    if (sizeof(S) == 8) {
+      const S nn = S(1e-5), t = S(3.2410330984688006e-162);
+      const cw::Vec3<S> r(S(0), S(1), S(0));
+      const auto v = cw::collision_velocity<S>(r, t, nn);
+      REQUIRE(v.ok());
+      cw::Vec6<S> x0;
+      x0 << r, v.value;
+      CHECK(cw::propagate<S>(x0, nn, t).template head<3>().cwiseAbs().maxCoeff() <= S(1e-15));
+    }
+  }
   SECTION("short transfers are well conditioned: v0 -> -r0 / t") {
     const S t = S(1e-3);
     const auto v = cw::collision_velocity<S>(r0, t, n);
