@@ -9,7 +9,7 @@
 /// With r_f = 0 this is the dissertation's collision velocity, eqs. (32)-(34), in general form.
 /// Phi_rv splits into an in-plane 2x2 block and the out-of-plane scalar sin(nt)/n; either can be
 /// singular: sin(nt) = 0 out of plane, det = (8 (1 - cos nt) - 3 nt sin nt) / n^2 = 0 in plane,
-/// i.e. at whole periods nt = 2 pi k and where tan(nt/2) = 3 nt / 8 (first at nt = 8.83874284...; 8.9868 is the root of tan(nt/2) = nt/2, not of this).
+/// i.e. at whole periods nt = 2 pi k and where tan(nt/2) = 3 nt / 8 (first at nt = 8.83874284...).
 /// Near those times the answer is ill-conditioned; instead of huge or NaN velocities the functions
 /// return a failure that names the singular block. A target that coasting already reaches (the
 /// right-hand side is exactly zero) is met with zero velocity even there.

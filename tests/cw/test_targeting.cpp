@@ -156,7 +156,7 @@ TEMPLATE_TEST_CASE("targeting: singular geometry is reported, not returned as hu
     CHECK(w.ok());
     CHECK(w.value(2) == S(0));
   }
-  SECTION("second in-plane root, tan(nt/2) = 3 nt / 8 at nt = 8.98681892...") {
+  SECTION("second in-plane root, tan(nt/2) = 3 nt / 8 at nt = 8.83874284...") {
     // root of 8 sin(u) - 6 u cos(u) (u = nt/2), computed by Newton in long double here
     long double u = 4.49L;
     for (int i = 0; i < 50; ++i) {
