@@ -52,21 +52,12 @@
 #include <limits>
 
 #include "cw/constant_acceleration.hpp"
+#include "cw/exponential_mass.hpp"
 #include "cw/linear_mass.hpp"
 #include "cw/orbit.hpp"
 #include "cw/status.hpp"
 #include "cw/stm.hpp"
 #include "cw/types.hpp"
-
-#if defined(__has_include)
-#if __has_include("cw/exponential_mass.hpp")
-#include "cw/exponential_mass.hpp"
-#define CW_HAS_EXPONENTIAL_MASS 1
-#endif
-#endif
-#ifndef CW_HAS_EXPONENTIAL_MASS
-#define CW_HAS_EXPONENTIAL_MASS 0
-#endif
 
 namespace cw {
 
@@ -297,12 +288,7 @@ Error validate_arc(const BurnArc<Scalar>& arc) noexcept {
         return {kBad, "on: who thrusts must be given explicitly (chief or deputy)"};
       }
       if (!isfinite(a.start + a.duration)) return {kBad, "duration: the arc's end time must be finite (s)"};
-#if !CW_HAS_EXPONENTIAL_MASS
-      return {Status::kUnavailable,
-              "ExponentialMassBurn: not available in this build (cw/exponential_mass.hpp missing)"};
-#else
       return {};
-#endif
     }
     case ArcKind::kConstantAcceleration: {
       const ConstantAccelerationArc<Scalar>& a = arc.constant;
@@ -412,14 +398,10 @@ Vec6<Scalar> arc_propagate(const Vec6<Scalar>& x, Scalar n, Scalar s,
       return linear_mass_propagate(x, n, s, a.m0, a.mdot, Vec3<Scalar>(sgn * a.ve));
     }
     case ArcKind::kExponentialMass: {
-#if CW_HAS_EXPONENTIAL_MASS
       const ExponentialMassArc<Scalar>& a = arc.exponential;
       const Vec6<Scalar> xp =
           exponential_mass_particular(n, s, a.chi, a.gamma, Vec3<Scalar>(sgn * a.ve));
       return propagate(x, n, s) + xp;
-#else
-      return Vec6<Scalar>::Constant(detail::kNaN<Scalar>);
-#endif
     }
     case ArcKind::kConstantAcceleration: break;
   }

@@ -345,7 +345,6 @@ TEMPLATE_TEST_CASE("plan validation names the parameter", "[burn]", float, doubl
   }
 }
 
-#if CW_HAS_EXPONENTIAL_MASS
 TEMPLATE_TEST_CASE("a split exponential arc equals the composition of its halves", "[burn]", float,
                    double) {
   using S = TestType;
@@ -378,4 +377,3 @@ TEMPLATE_TEST_CASE("a split exponential arc equals the composition of its halves
   cw_test::report<S>("split exponential arc vs whole arc", worst);
   CHECK(worst <= (sizeof(S) == 4 ? 5e-5 : 1e-11));
 }
-#endif

@@ -142,7 +142,6 @@ std::vector<Case> cases() {
   add("GEO long burn to burnout, 3 periods", geo, xb, 2.6e5,
       {L(linear(1000.0, 2.0e5, 2000.0, 0.004, Vec3<double>(1.1, 0.2, -0.6), Thruster::kDeputy,
                 1400.0))});
-#if CW_HAS_EXPONENTIAL_MASS
   add("LEO linear + exponential (chi = 5) + constant", leo, xa, 9000.0,
       {L(linear(0.0, 800.0, 780.0, 0.05, eq, Thruster::kChief, 650.0)),
        E(exponential(1500.0, 2000.0, 5.0, 1e-3, Vec3<double>(0.2, -0.9, 0.4), Thruster::kDeputy,
@@ -150,7 +149,6 @@ std::vector<Case> cases() {
        C(constant(4000.0, 500.0, Vec3<double>(0.0, 3e-6, 0.0), Thruster::kChief))});
   add("h=220 exponential, chief, whole t_c", n220, xb, 4000.0,
       {E(exponential(0.0, 2667.0, 5.0, 2e-4, eq, Thruster::kChief, 130.0))});
-#endif
   return out;
 }
 
