@@ -117,6 +117,36 @@ Result<Vec6<Scalar>> relative_from_inertial(const Vec6<Scalar>& deputy,
   return R::success(rel);
 }
 
+namespace detail {
+
+/// The exact RSW axes of a chief given by its inertial state (columns R, S, W) and the frame's
+/// rotation rate |h| / r^2 (along W); fails when r = 0 or r is parallel to v.
+template <typename Scalar>
+struct ChiefFrame {
+  Mat3<Scalar> axes = Mat3<Scalar>::Identity();
+  Scalar rate = Scalar(0);
+};
+
+template <typename Scalar>
+Result<ChiefFrame<Scalar>> chief_rsw_frame(const Vec6<Scalar>& chief) noexcept {
+  const Vec3<Scalar> rc = chief.template head<3>(), vc = chief.template tail<3>();
+  const Vec3<Scalar> h = rc.cross(vc);
+  const Scalar r2 = rc.squaredNorm(), hn = h.norm();
+  if (!(r2 > Scalar(0) && hn > Scalar(0))) {
+    return Result<ChiefFrame<Scalar>>::failure(
+        Status::kInvalidArgument,
+        "chief: position and velocity must be non-zero and not parallel (no RSW frame)");
+  }
+  ChiefFrame<Scalar> f;
+  f.axes.col(0) = rc / std::sqrt(r2);
+  f.axes.col(2) = h / hn;
+  f.axes.col(1) = f.axes.col(2).cross(f.axes.col(0));
+  f.rate = hn / r2;
+  return Result<ChiefFrame<Scalar>>::success(f);
+}
+
+}  // namespace detail
+
 /// Exact nonlinear relative state (RSW of the chief, km and km/s) of `deputy` with respect to
 /// `chief`, both inertial [r; v] (file comment). Fails when the chief's angular momentum vanishes.
 template <typename Scalar>
@@ -126,17 +156,10 @@ Result<Vec6<Scalar>> relative_state_from_inertial(const Vec6<Scalar>& chief,
   if (!chief.allFinite()) return R::failure(Status::kInvalidArgument, "chief: inertial state must be finite");
   if (!deputy.allFinite()) return R::failure(Status::kInvalidArgument, "deputy: inertial state must be finite");
   const Vec3<Scalar> rc = chief.template head<3>(), vc = chief.template tail<3>();
-  const Vec3<Scalar> h = rc.cross(vc);
-  const Scalar r2 = rc.squaredNorm(), hn = h.norm();
-  if (!(r2 > Scalar(0) && hn > Scalar(0))) {
-    return R::failure(Status::kInvalidArgument,
-                      "chief: position and velocity must be non-zero and not parallel (no RSW frame)");
-  }
-  Mat3<Scalar> c;
-  c.col(0) = rc / std::sqrt(r2);
-  c.col(2) = h / hn;
-  c.col(1) = c.col(2).cross(c.col(0));
-  const Scalar w = hn / r2;  // |omega|, along W
+  const auto frame = detail::chief_rsw_frame(chief);
+  if (!frame) return R::failure(frame.status, frame.message);
+  const Mat3<Scalar>& c = frame.value.axes;
+  const Scalar w = frame.value.rate;
   const Vec3<Scalar> rho = c.transpose() * (deputy.template head<3>() - rc);
   const Vec3<Scalar> dv = c.transpose() * (deputy.template tail<3>() - vc);
   Vec6<Scalar> rel;
@@ -153,17 +176,10 @@ Result<Vec6<Scalar>> inertial_state_from_relative(const Vec6<Scalar>& chief,
   if (!chief.allFinite()) return R::failure(Status::kInvalidArgument, "chief: inertial state must be finite");
   if (!rel.allFinite()) return R::failure(Status::kInvalidArgument, "rel: relative state must be finite");
   const Vec3<Scalar> rc = chief.template head<3>(), vc = chief.template tail<3>();
-  const Vec3<Scalar> h = rc.cross(vc);
-  const Scalar r2 = rc.squaredNorm(), hn = h.norm();
-  if (!(r2 > Scalar(0) && hn > Scalar(0))) {
-    return R::failure(Status::kInvalidArgument,
-                      "chief: position and velocity must be non-zero and not parallel (no RSW frame)");
-  }
-  Mat3<Scalar> c;
-  c.col(0) = rc / std::sqrt(r2);
-  c.col(2) = h / hn;
-  c.col(1) = c.col(2).cross(c.col(0));
-  const Scalar w = hn / r2;
+  const auto frame = detail::chief_rsw_frame(chief);
+  if (!frame) return R::failure(frame.status, frame.message);
+  const Mat3<Scalar>& c = frame.value.axes;
+  const Scalar w = frame.value.rate;
   const Vec3<Scalar> rho = rel.template head<3>();
   const Vec3<Scalar> transport(-w * rho(1), w * rho(0), Scalar(0));
   Vec6<Scalar> out;
