@@ -22,7 +22,9 @@ namespace {
 
 constexpr sunindextype kDimCw = 7;   // x y z vx vy vz m
 constexpr sunindextype kDimNl = 13;  // rho (6), m, chief deviation dc (6): Model::kNonlinear
-constexpr sunindextype kDimMax = kDimNl;
+constexpr sunindextype kDimEl = 9;   // x..vz, m, chief r, r': Model::kEccentricLinear
+constexpr sunindextype kDimEn = 19;  // rho_I (6), m, chief (6), reference chief (6): kEccentricNonlinear
+constexpr sunindextype kDimMax = kDimEn;
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 
 // ---- RAII owners for the SUNDIALS C objects --------------------------------------------------
@@ -109,12 +111,49 @@ void gravity_gradient(double mu, const double p[3], double out[9]) noexcept {
   }
 }
 
+/// g(P) = -mu P / |P|^3.
+void gravity(double mu, const double p[3], double out[3]) noexcept {
+  const double pn = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+  const double k = -mu / (pn * pn * pn);
+  for (int i = 0; i < 3; ++i) out[i] = k * p[i];
+}
+
+void cross(const double a[3], const double b[3], double out[3]) noexcept {
+  out[0] = a[1] * b[2] - a[2] * b[1];
+  out[1] = a[2] * b[0] - a[0] * b[2];
+  out[2] = a[0] * b[1] - a[1] * b[0];
+}
+
+/// RSW axes of an inertial state (R, V): columns r^ = R / |R|, s^ = w^ x r^, w^ = R x V / |R x V|
+/// (row-major 3x3, c[3 i + j] = component i of axis j), and the frame's angular velocity
+/// omega = R x V / |R|^2 (exact for a Keplerian orbit: the frame turns with the true anomaly).
+void rsw_frame(const double r[3], const double v[3], double c[9], double omega[3]) noexcept {
+  double h[3];
+  cross(r, v, h);
+  const double r2 = r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
+  const double rn = std::sqrt(r2);
+  const double hn = std::sqrt(h[0] * h[0] + h[1] * h[1] + h[2] * h[2]);
+  const double rh[3] = {r[0] / rn, r[1] / rn, r[2] / rn};
+  const double wh[3] = {h[0] / hn, h[1] / hn, h[2] / hn};
+  double sh[3];
+  cross(wh, rh, sh);
+  for (int i = 0; i < 3; ++i) {
+    c[3 * i + 0] = rh[i];
+    c[3 * i + 1] = sh[i];
+    c[3 * i + 2] = wh[i];
+    omega[i] = h[i] / r2;
+  }
+}
+
 struct Problem {
   double n = 0.0;
   const Forcing* forcing = nullptr;
   Model model = Model::kClohessyWiltshire;
   double mu = 0.0;      // kNonlinear
-  double radius = 0.0;  // kNonlinear
+  double radius = 0.0;  // kNonlinear: reference radius; kEccentric*: semi-major axis
+  double ecc = 0.0;     // kEccentric*
+  double nu0 = 0.0;     // kEccentric*: true anomaly at t0
+  double h = 0.0;       // kEccentric*: specific angular momentum sqrt(mu a (1 - e^2)) (km^2/s)
   // The arc being integrated: forcing is evaluated only strictly inside (lo, hi).
   double lo = 0.0;
   double hi = 0.0;
@@ -171,7 +210,122 @@ struct Problem {
   }
 
   [[nodiscard]] sunindextype dim() const noexcept {
-    return model == Model::kNonlinear ? kDimNl : kDimCw;
+    switch (model) {
+      case Model::kNonlinear: return kDimNl;
+      case Model::kEccentricLinear: return kDimEl;
+      case Model::kEccentricNonlinear: return kDimEn;
+      case Model::kClohessyWiltshire: break;
+    }
+    return kDimCw;
+  }
+
+  /// Keplerian chief at t0 in the perifocal frame: position and velocity (kEccentric*).
+  void chief_at_epoch(double r[3], double v[3]) const noexcept {
+    const double p = radius * (1.0 - ecc) * (1.0 + ecc);
+    const double c = std::cos(nu0), sn = std::sin(nu0);
+    const double rn = p / (1.0 + ecc * c);
+    const double vk = std::sqrt(mu / p);
+    r[0] = rn * c;
+    r[1] = rn * sn;
+    r[2] = 0.0;
+    v[0] = -vk * sn;
+    v[1] = vk * (ecc + c);
+    v[2] = 0.0;
+  }
+
+  /// Integrated state at t0 from the relative state x0 (RSW) and the mass.
+  void initial_state(const Vec6<double>& x0, double mass0, double* y) const noexcept {
+    for (int k = 0; k < 6; ++k) y[k] = x0[k];
+    y[6] = mass0;
+    for (sunindextype k = 7; k < dim(); ++k) y[k] = 0.0;  // kNonlinear: the chief starts on the reference orbit
+    if (model == Model::kEccentricLinear) {
+      const double p = radius * (1.0 - ecc) * (1.0 + ecc);
+      y[7] = p / (1.0 + ecc * std::cos(nu0));
+      y[8] = std::sqrt(mu / p) * ecc * std::sin(nu0);
+    } else if (model == Model::kEccentricNonlinear) {
+      double r[3], v[3], c[9], om[3];
+      chief_at_epoch(r, v);
+      rsw_frame(r, v, c, om);
+      double rho[3];
+      for (int i = 0; i < 3; ++i) {
+        rho[i] = c[3 * i] * x0[0] + c[3 * i + 1] * x0[1] + c[3 * i + 2] * x0[2];
+      }
+      double wr[3];
+      cross(om, rho, wr);
+      for (int i = 0; i < 3; ++i) {
+        y[i] = rho[i];
+        y[3 + i] = c[3 * i] * x0[3] + c[3 * i + 1] * x0[4] + c[3 * i + 2] * x0[5] + wr[i];
+        y[7 + i] = y[13 + i] = r[i];
+        y[10 + i] = y[16 + i] = v[i];
+      }
+    }
+  }
+
+  /// Relative state [x..vz] (RSW) from the integrated state.
+  void output_state(const double* y, double out[6]) const noexcept {
+    if (model != Model::kEccentricNonlinear) {
+      for (int k = 0; k < 6; ++k) out[k] = y[k];
+      return;
+    }
+    double c[9], om[3], wr[3];
+    rsw_frame(y + 13, y + 16, c, om);
+    cross(om, y, wr);
+    const double dv[3] = {y[3] - wr[0], y[4] - wr[1], y[5] - wr[2]};
+    for (int j = 0; j < 3; ++j) {
+      out[j] = c[j] * y[0] + c[3 + j] * y[1] + c[6 + j] * y[2];
+      out[3 + j] = c[j] * dv[0] + c[3 + j] * dv[1] + c[6 + j] * dv[2];
+    }
+  }
+
+  // Model::kEccentricLinear: y = [x..vz, m, r, r'].
+  int rhs_eccentric_linear(double t, const double* y, double* yd) const noexcept {
+    double a[3];
+    double mdot = 0.0;
+    const int rc = forcing_terms(t, y[6], a, &mdot);
+    if (rc != 0) return rc;
+    const double r = y[7], rdot = y[8];
+    const double w = h / (r * r);
+    const double wdot = -2.0 * w * rdot / r;
+    const double mu_r3 = mu / (r * r * r);
+    yd[0] = y[3];
+    yd[1] = y[4];
+    yd[2] = y[5];
+    yd[3] = 2.0 * w * y[4] + wdot * y[1] + (w * w + 2.0 * mu_r3) * y[0] + a[0];
+    yd[4] = -2.0 * w * y[3] - wdot * y[0] + (w * w - mu_r3) * y[1] + a[1];
+    yd[5] = -mu_r3 * y[2] + a[2];
+    yd[6] = mdot;
+    yd[7] = rdot;
+    yd[8] = (h * h / r - mu) / (r * r);
+    return 0;
+  }
+
+  // Model::kEccentricNonlinear: y = [rho_I, rho_I', m, R_c, V_c, R_ref, V_ref] (inertial).
+  int rhs_eccentric_nonlinear(double t, const double* y, double* yd) const noexcept {
+    double ac[3], ad[3];
+    double mdot = 0.0;
+    const int rc = object_terms(t, y[6], ac, ad, &mdot);
+    if (rc != 0) return rc;
+    double c[9], om[3];
+    rsw_frame(y + 13, y + 16, c, om);
+    double gr[3], gc[3], gf[3];
+    gravity_difference(mu, y + 7, y, gr);  // g(R_c + rho) - g(R_c)
+    gravity(mu, y + 7, gc);
+    gravity(mu, y + 13, gf);
+    for (int i = 0; i < 3; ++i) {
+      double arel = 0.0, achief = 0.0;
+      for (int j = 0; j < 3; ++j) {
+        arel += c[3 * i + j] * (ad[j] - ac[j]);
+        achief += c[3 * i + j] * ac[j];
+      }
+      yd[i] = y[3 + i];
+      yd[3 + i] = gr[i] + arel;
+      yd[7 + i] = y[10 + i];
+      yd[10 + i] = gc[i] + achief;
+      yd[13 + i] = y[16 + i];
+      yd[16 + i] = gf[i];
+    }
+    yd[6] = mdot;
+    return 0;
   }
 
   // Model::kNonlinear: y = [rho (6), m, dc (6)], see the header.
@@ -208,6 +362,8 @@ struct Problem {
 
   int rhs(double t, const double* y, double* yd) const noexcept {
     if (model == Model::kNonlinear) return rhs_nonlinear(t, y, yd);
+    if (model == Model::kEccentricLinear) return rhs_eccentric_linear(t, y, yd);
+    if (model == Model::kEccentricNonlinear) return rhs_eccentric_nonlinear(t, y, yd);
     double a[3];
     double mdot = 0.0;
     const int rc = forcing_terms(t, y[6], a, &mdot);
@@ -281,6 +437,89 @@ int jac_nonlinear(const Problem& p, double t, const double* yv, SUNMatrix jac) n
   return 0;
 }
 
+// Model::kEccentricLinear Jacobian (9x9): the relative block at the current chief radius and the
+// chief's radial equation; the coupling of the relative block to (r, r') is left out (it only
+// slows the Newton iteration, it never changes the solution).
+int jac_eccentric_linear(const Problem& p, double t, const double* yv, SUNMatrix jac) noexcept {
+  const double r = yv[7], rdot = yv[8];
+  const double w = p.h / (r * r);
+  const double wdot = -2.0 * w * rdot / r;
+  const double mu_r3 = p.mu / (r * r * r);
+  SM_ELEMENT_D(jac, 0, 3) = 1.0;
+  SM_ELEMENT_D(jac, 1, 4) = 1.0;
+  SM_ELEMENT_D(jac, 2, 5) = 1.0;
+  SM_ELEMENT_D(jac, 3, 0) = w * w + 2.0 * mu_r3;
+  SM_ELEMENT_D(jac, 3, 1) = wdot;
+  SM_ELEMENT_D(jac, 3, 4) = 2.0 * w;
+  SM_ELEMENT_D(jac, 4, 0) = -wdot;
+  SM_ELEMENT_D(jac, 4, 1) = w * w - mu_r3;
+  SM_ELEMENT_D(jac, 4, 3) = -2.0 * w;
+  SM_ELEMENT_D(jac, 5, 2) = -mu_r3;
+  SM_ELEMENT_D(jac, 7, 8) = 1.0;
+  SM_ELEMENT_D(jac, 8, 7) = (-3.0 * p.h * p.h / r + 2.0 * p.mu) / (r * r * r);
+  if (p.forcing != nullptr) {
+    const double m = yv[6];
+    const double dm = std::sqrt(kEps) * std::max(std::fabs(m), 1.0);
+    double a0[3], a1[3];
+    double md0 = 0.0, md1 = 0.0;
+    int rc = p.forcing_terms(t, m, a0, &md0);
+    if (rc != 0) return rc;
+    rc = p.forcing_terms(t, m + dm, a1, &md1);
+    if (rc != 0) return rc;
+    const double inv = 1.0 / ((m + dm) - m);
+    for (sunindextype k = 0; k < 3; ++k) SM_ELEMENT_D(jac, 3 + k, 6) = (a1[k] - a0[k]) * inv;
+    SM_ELEMENT_D(jac, 6, 6) = (md1 - md0) * inv;
+  }
+  return 0;
+}
+
+// Model::kEccentricNonlinear Jacobian (19x19): exact gravity gradients; the thrust's dependence on
+// the reference frame is left out; the mass column by a forward difference of the forcing.
+int jac_eccentric_nonlinear(const Problem& p, double t, const double* yv, SUNMatrix jac) noexcept {
+  const double pd[3] = {yv[7] + yv[0], yv[8] + yv[1], yv[9] + yv[2]};
+  double gd[9], gc[9], gf[9];
+  gravity_gradient(p.mu, pd, gd);
+  gravity_gradient(p.mu, yv + 7, gc);
+  gravity_gradient(p.mu, yv + 13, gf);
+  for (sunindextype i = 0; i < 3; ++i) {
+    SM_ELEMENT_D(jac, i, 3 + i) = 1.0;
+    SM_ELEMENT_D(jac, 7 + i, 10 + i) = 1.0;
+    SM_ELEMENT_D(jac, 13 + i, 16 + i) = 1.0;
+    for (sunindextype j = 0; j < 3; ++j) {
+      const auto ij = static_cast<std::size_t>(3 * i + j);
+      SM_ELEMENT_D(jac, 3 + i, j) = gd[ij];
+      SM_ELEMENT_D(jac, 3 + i, 7 + j) = gd[ij] - gc[ij];
+      SM_ELEMENT_D(jac, 10 + i, 7 + j) = gc[ij];
+      SM_ELEMENT_D(jac, 16 + i, 13 + j) = gf[ij];
+    }
+  }
+  if (p.forcing != nullptr) {
+    const double m = yv[6];
+    const double dm = std::sqrt(kEps) * std::max(std::fabs(m), 1.0);
+    double ac0[3], ad0[3], ac1[3], ad1[3];
+    double md0 = 0.0, md1 = 0.0;
+    int rc = p.object_terms(t, m, ac0, ad0, &md0);
+    if (rc != 0) return rc;
+    rc = p.object_terms(t, m + dm, ac1, ad1, &md1);
+    if (rc != 0) return rc;
+    double c[9], om[3];
+    rsw_frame(yv + 13, yv + 16, c, om);
+    const double inv = 1.0 / ((m + dm) - m);
+    for (sunindextype i = 0; i < 3; ++i) {
+      double drel = 0.0, dchief = 0.0;
+      for (sunindextype j = 0; j < 3; ++j) {
+        const double cij = c[3 * i + j];
+        drel += cij * ((ad1[j] - ac1[j]) - (ad0[j] - ac0[j]));
+        dchief += cij * (ac1[j] - ac0[j]);
+      }
+      SM_ELEMENT_D(jac, 3 + i, 6) = drel * inv;
+      SM_ELEMENT_D(jac, 10 + i, 6) = dchief * inv;
+    }
+    SM_ELEMENT_D(jac, 6, 6) = (md1 - md0) * inv;
+  }
+  return 0;
+}
+
 // Jacobian d f / d y (7x7, column-major dense). The CW block is exact; the mass column is a forward
 // difference of the forcing (the mass only enters through the forcing).
 int jac_callback(double t, N_Vector y, N_Vector /*fy*/, SUNMatrix jac, void* user_data,
@@ -290,6 +529,8 @@ int jac_callback(double t, N_Vector y, N_Vector /*fy*/, SUNMatrix jac, void* use
   SUNMatZero(jac);
   const double n = p->n;
   if (p->model == Model::kNonlinear) return jac_nonlinear(*p, t, yv, jac);
+  if (p->model == Model::kEccentricLinear) return jac_eccentric_linear(*p, t, yv, jac);
+  if (p->model == Model::kEccentricNonlinear) return jac_eccentric_nonlinear(*p, t, yv, jac);
   SM_ELEMENT_D(jac, 0, 3) = 1.0;
   SM_ELEMENT_D(jac, 1, 4) = 1.0;
   SM_ELEMENT_D(jac, 2, 5) = 1.0;
@@ -342,10 +583,18 @@ const char* validate(const Vec6<double>& x0, double mass0, double t0, const doub
   if (o.tol.max_steps <= 0) return "tolerances: max_steps must be > 0";
   if (!std::isfinite(o.max_step) || o.max_step < 0.0) return "max_step: must be finite and >= 0";
   if (o.method != Method::kAdams && o.method != Method::kBdf) return "method: unknown method";
-  if (o.model != Model::kClohessyWiltshire && o.model != Model::kNonlinear) {
+  if (o.model != Model::kClohessyWiltshire && o.model != Model::kNonlinear &&
+      o.model != Model::kEccentricLinear && o.model != Model::kEccentricNonlinear) {
     return "model: unknown or unimplemented model";
   }
-  if (o.model == Model::kNonlinear) {
+  const bool eccentric = o.model == Model::kEccentricLinear || o.model == Model::kEccentricNonlinear;
+  if (eccentric) {
+    if (!(o.eccentricity >= 0.0 && o.eccentricity < 1.0)) {
+      return "e: eccentricity must be finite and in [0, 1)";
+    }
+    if (!std::isfinite(o.true_anomaly)) return "nu0: true anomaly must be finite (rad)";
+  }
+  if (o.model == Model::kNonlinear || eccentric) {
     if (!finite_positive(o.mu)) return "mu: gravitational parameter must be finite and > 0 (km^3/s^2)";
     if (!(std::isfinite(o.radius) && o.radius >= 0.0)) {
       return "R: reference-orbit radius must be finite and > 0 (km), or 0 to derive it from n and mu";
@@ -405,7 +654,7 @@ const char* fault_message(RhsFault f, int flag) noexcept {
 class Integrator {
  public:
   Integrator(double n, const Forcing* forcing, const Options& o)
-      : opt_(o), dim_(o.model == Model::kNonlinear ? kDimNl : kDimCw), y_(dim_, ctx_.ctx),
+      : opt_(o), dim_(dimension(o.model)), y_(dim_, ctx_.ctx),
         atol_(dim_, ctx_.ctx), a_(dim_, ctx_.ctx), ls_(y_.v, a_.a, ctx_.ctx),
         cv_(o.method == Method::kBdf ? CV_BDF : CV_ADAMS, ctx_.ctx) {
     p_.n = n;
@@ -413,6 +662,15 @@ class Integrator {
     p_.model = o.model;
     p_.mu = o.mu;
     p_.radius = o.radius > 0.0 ? o.radius : std::cbrt(o.mu / (n * n));
+    p_.ecc = o.eccentricity;
+    p_.nu0 = o.true_anomaly;
+    p_.h = std::sqrt(o.mu * p_.radius * (1.0 - o.eccentricity) * (1.0 + o.eccentricity));
+  }
+
+  static sunindextype dimension(Model model) noexcept {
+    Problem p;
+    p.model = model;
+    return p.dim();
   }
 
   // Returns nullptr on success or a static message.
@@ -422,17 +680,19 @@ class Integrator {
       return "integrator: could not allocate CVODE objects";
     }
     double* y = N_VGetArrayPointer(y_.v);
-    for (int k = 0; k < 6; ++k) y[k] = x0[k];
-    y[6] = mass0;
+    p_.initial_state(x0, mass0, y);
     double* at = N_VGetArrayPointer(atol_.v);
     for (int k = 0; k < 3; ++k) {
       at[k] = opt_.tol.atol_position;
       at[3 + k] = opt_.tol.atol_velocity;
     }
     at[6] = opt_.tol.atol_mass;
-    for (sunindextype k = 7; k < dim_; ++k) {
-      y[k] = 0.0;  // kNonlinear: the chief starts on the reference orbit
-      at[k] = k < 10 ? opt_.tol.atol_position : opt_.tol.atol_velocity;
+    for (sunindextype k = 7; k < dim_; ++k) {  // the chief: positions then velocities, by 3
+      at[k] = ((k - 7) / 3) % 2 == 0 ? opt_.tol.atol_position : opt_.tol.atol_velocity;
+    }
+    if (opt_.model == Model::kEccentricLinear) {
+      at[7] = opt_.tol.atol_position;
+      at[8] = opt_.tol.atol_velocity;
     }
     t_ = t0;
     void* m = cv_.mem;
@@ -497,6 +757,7 @@ class Integrator {
   void request_reinit() noexcept { need_reinit_ = true; }
 
   [[nodiscard]] const double* y() const noexcept { return N_VGetArrayPointer(y_.v); }
+  [[nodiscard]] const Problem& problem() const noexcept { return p_; }
 
   Stats finish() noexcept {
     accumulate_stats();
@@ -528,8 +789,9 @@ class Integrator {
   Stats stats_{};
 };
 
-void store(const double* y, std::size_t i, double* states_out, double* masses_out) noexcept {
-  for (std::size_t k = 0; k < 6; ++k) states_out[6 * i + k] = y[k];
+void store(const Problem& p, const double* y, std::size_t i, double* states_out,
+           double* masses_out) noexcept {
+  p.output_state(y, states_out + 6 * i);
   if (masses_out != nullptr) masses_out[i] = y[6];
 }
 
@@ -596,7 +858,7 @@ Result<Stats> integrate_cw(const Vec6<double>& x0, double mass0, double t0, cons
       integ.request_reinit();
     }
     if (const char* e = integ.advance(target)) return R::failure(Status::kIntegratorFailure, e);
-    store(integ.y(), i, states_out, masses_out);
+    store(integ.problem(), integ.y(), i, states_out, masses_out);
   }
   return R::success(integ.finish());
 }

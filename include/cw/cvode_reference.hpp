@@ -33,6 +33,26 @@
 /// n^2 (tests/python/test_burns.py checks that scaling). Not modelled: J2 and other perturbations,
 /// a chief orbit that is not the circular reference orbit at t0.
 ///
+/// Eccentric chief orbits (options.eccentricity e in [0, 1), options.true_anomaly nu0 at t0; the
+/// chief's mean motion is n, its semi-major axis a = (mu / n^2)^(1/3) or options.radius). The frame
+/// is the RSW frame of the *unperturbed Keplerian* chief orbit through the chief's state at t0
+/// (x radial, y along-track, z normal, rotating with the true anomaly), the state is deputy minus
+/// chief, velocities relative to that rotating frame: the frame and state of cw/yamanaka_ankersen.hpp.
+/// Model::kEccentricLinear: the linearized equations about the Keplerian chief (r = |r_chief|,
+/// w = h / r^2, w' = -2 w r' / r, h = sqrt(mu a (1 - e^2))),
+///   x'' = 2 w y' + w' y + (w^2 + 2 mu / r^3) x + ax,   y'' = -2 w x' - w' x + (w^2 - mu / r^3) y + ay,
+///   z'' = -mu / r^3 z + az,
+/// with the chief's radius integrated alongside, r'' = h^2 / r^3 - mu / r^2 (state [x..vz, m, r, r'],
+/// 9 components), so the truth does not use the Kepler solver of cw/kepler.hpp. At e = 0 this is the
+/// CW model. Model::kEccentricNonlinear: both objects under full two-body gravity, integrated in
+/// the inertial (perifocal) frame: rho_I'' = g(R_c + rho_I) - g(R_c) + C (a_d - a_c) with Battin's
+/// difference (above), the chief R_c'' = g(R_c) + C a_c, and the unperturbed reference chief
+/// R_ref'' = g(R_ref) (state [rho_I, rho_I', m, R_c, R_c', R_ref, R_ref'], 19 components), C = the
+/// RSW axes of R_ref (thrust is given in RSW). Input and output go through the exact rotating-frame
+/// map of R_ref, rho = C^T rho_I, v = C^T (rho_I' - omega x rho_I), omega = R_ref x V_ref / |R_ref|^2.
+/// Linearized in rho this is kEccentricLinear; the difference is O(|rho|^2 / a) per unit n^2
+/// (tests/reference/test_eccentric_cvode.cpp measures the scaling).
+///
 /// Compiled, not header-only: link the CMake target `cw::reference` (built only when SUNDIALS >= 6 is
 /// found; CMake variable CW_HAS_CVODE). Everything here is thread-safe: each call owns its own
 /// SUNDIALS context and solver memory. No function throws.
@@ -49,6 +69,8 @@ namespace cw::reference {
 enum class Model {
   kClohessyWiltshire = 0,  ///< linear CW (Hill) equations in RSW
   kNonlinear = 1,          ///< two-body motion of both objects, relative state in the rotating frame
+  kEccentricLinear = 2,    ///< linearized motion about an eccentric Keplerian chief (see above)
+  kEccentricNonlinear = 3, ///< two-body motion of both objects about an eccentric chief orbit
 };
 
 /// CVODE linear multistep family. Both use a Newton iteration with a dense linear solver and the
@@ -82,7 +104,11 @@ struct Options {
   /// kNonlinear only: radius R of the circular reference orbit (km). 0 = derived from n and mu,
   /// R = (mu / n^2)^(1/3); otherwise finite, > 0 and consistent with n: |n^2 R^3 / mu - 1| <= 1e-9.
   double radius = 0.0;
-  double mu = 398600.4418;  ///< kNonlinear only: gravitational parameter (km^3/s^2), finite, > 0
+  double mu = 398600.4418;  ///< kNonlinear, kEccentric*: gravitational parameter (km^3/s^2), finite, > 0
+  /// kEccentric* only: chief eccentricity, finite and in [0, 1). (radius is then the chief's
+  /// semi-major axis a, same rule as R above.)
+  double eccentricity = 0.0;
+  double true_anomaly = 0.0;  ///< kEccentric* only: chief true anomaly at t0 (rad), finite
 };
 
 /// Thrust and mass flow acting on the relative state. Implemented by burn plans.
