@@ -20,9 +20,10 @@
 namespace cwpy {
 
 namespace {
-
 constexpr py::ssize_t kRowWidth = 12;
+}  // namespace
 
+/// Also used by wrap_eccentric.cpp (the eccentric CVODE reference takes the same burn rows).
 cw::BurnPlan<double> plan_from_rows(const Array& rows) {
   if (rows.ndim() != 2 || rows.shape(1) != kRowWidth) {
     throw py::type_error("burns: expected an array of shape (K, 12) (use cwpy burn objects)");
@@ -70,6 +71,8 @@ cw::BurnPlan<double> plan_from_rows(const Array& rows) {
   raise_if(plan.validate());
   return plan;
 }
+
+namespace {
 
 /// Validates a plan; returns per arc [effective duration, burns out (0/1), end mass (NaN if none)].
 Array burn_plan_check(const Array& rows) {

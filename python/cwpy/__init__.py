@@ -25,6 +25,10 @@ from .burns import (ConstantAccelerationBurn, ExponentialMassBurn, LinearMassBur
 from .study import (CollisionMap, closest_approach, collision_map, gibbs, inertial_from_relative,
                     inertial_state_from_relative, max_radial, max_range, orbital_elements,
                     relative_from_inertial, relative_state_from_inertial)
+from .eccentric import (eccentric_from_mean, eccentric_from_true, integrate_eccentric,
+                        mean_from_eccentric, mean_from_true, propagate_eccentric, true_anomaly_at,
+                        true_from_eccentric, true_from_mean, ya_stm)
+from .eccentric import __all__ as _eccentric_all
 
 __all__ = [
     "MU_EARTH", "R_EARTH", "R_EARTH_DISSERTATION", "G0", "HAS_CVODE",
@@ -39,6 +43,7 @@ __all__ = [
     "orbital_elements", "inertial_from_relative", "relative_from_inertial",
     "relative_state_from_inertial", "inertial_state_from_relative",
 ]
+__all__ += _eccentric_all  # eccentric chief orbits (cwpy.eccentric)
 
 __version__ = "0.1.0"
 

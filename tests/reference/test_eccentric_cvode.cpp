@@ -8,7 +8,7 @@
 // with a constant C that grows steeply with e (measured over two orbits: C = 19 at e = 0.1, 178 at
 // e = 0.5, 1160 at e = 0.7; the perigee radius is a (1 - e) and the along-track drift error is
 // secular). The scaling test measures C over three decades of |rho|; the 1e-9 comparison with the
-// nonlinear truth is then made at |rho| = 1.2e-9 km, where C |rho| / a <= 1e-10: the remaining
+// nonlinear truth is then made at |rho| = 1.2e-9 km, where C |rho| / a <= 2e-10: the remaining
 // difference is integration error. At practical separations the linear model is far less accurate
 // than 1e-9 (e = 0.7, |rho| = 1 km: ~20% after two orbits); that is the physics it leaves out, not a defect.
 
