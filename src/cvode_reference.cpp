@@ -597,10 +597,12 @@ const char* validate(const Vec6<double>& x0, double mass0, double t0, const doub
   if (o.model == Model::kNonlinear || eccentric) {
     if (!finite_positive(o.mu)) return "mu: gravitational parameter must be finite and > 0 (km^3/s^2)";
     if (!(std::isfinite(o.radius) && o.radius >= 0.0)) {
-      return "R: reference-orbit radius must be finite and > 0 (km), or 0 to derive it from n and mu";
+      return eccentric ? "a: semi-major axis must be finite and > 0 (km), or 0 to derive it from n and mu"
+                       : "R: reference-orbit radius must be finite and > 0 (km), or 0 to derive it from n and mu";
     }
     if (o.radius > 0.0 && !(std::fabs(n * n * o.radius * o.radius * o.radius / o.mu - 1.0) <= 1e-9)) {
-      return "R: reference-orbit radius inconsistent with n and mu (n^2 R^3 = mu required to 1e-9)";
+      return eccentric ? "a: semi-major axis inconsistent with n and mu (n^2 a^3 = mu required to 1e-9)"
+                       : "R: reference-orbit radius inconsistent with n and mu (n^2 R^3 = mu required to 1e-9)";
     }
   }
   if (count > 0 && times == nullptr) return "times: null pointer with count > 0";

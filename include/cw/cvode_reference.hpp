@@ -106,7 +106,7 @@ struct Options {
   double radius = 0.0;
   double mu = 398600.4418;  ///< kNonlinear, kEccentric*: gravitational parameter (km^3/s^2), finite, > 0
   /// kEccentric* only: chief eccentricity, finite and in [0, 1). (radius is then the chief's
-  /// semi-major axis a, same rule as R above.)
+  /// semi-major axis a, same rule as R above, reported as "a: ...".)
   double eccentricity = 0.0;
   double true_anomaly = 0.0;  ///< kEccentric* only: chief true anomaly at t0 (rad), finite
 };

@@ -12,6 +12,7 @@
 #include "cw/exponential_mass.hpp"
 #include "cw/frames.hpp"
 #include "cw/inertial.hpp"
+#include "cw/kepler.hpp"
 #include "cw/linear_mass.hpp"
 #include "cw/orbit.hpp"
 #include "cw/orbit_determination.hpp"
@@ -22,3 +23,4 @@
 #include "cw/targeting.hpp"
 #include "cw/types.hpp"
 #include "cw/uncertainty.hpp"
+#include "cw/yamanaka_ankersen.hpp"

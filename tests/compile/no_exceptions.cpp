@@ -32,6 +32,11 @@ S exercise() {
   cw::BurnPlan<S> plan;
   acc += S(plan.add(arc).ok());
   acc += cw::propagate_checked<S>(x0, n, S(50), plan).value.sum();
+  // eccentric chief orbits (kepler.hpp, yamanaka_ankersen.hpp)
+  acc += cw::eccentric_from_mean<S>(S(1), S(0.5)).value + cw::true_from_mean<S>(S(1), S(0.5)).value;
+  acc += cw::mean_from_true<S>(S(1), S(0.5)).value + cw::true_anomaly_at<S>(n, S(0.5), S(0), S(9)).value;
+  acc += cw::ya_stm<S>(n, S(0.3), S(1), S(100)).value.sum();
+  acc += cw::propagate_eccentric<S>(x0, n, S(0.3), S(1), S(100)).value.sum();
   return acc;
 }
 

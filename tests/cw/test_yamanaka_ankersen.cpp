@@ -160,3 +160,35 @@ TEST_CASE("ya: bad input names the parameter", "[ya]") {
   CHECK(cw::propagate_eccentric(cw::Vec6<double>::Ones().eval(), 1e-3, 0.1, 0.0, 0.0).value.isApprox(
       cw::Vec6<double>::Ones()));
 }
+
+TEST_CASE("ya: float against double, e up to 0.7", "[ya]") {
+  double worst = 0.0;
+  for (double e : {0.0, 0.1, 0.5, 0.7}) {
+    for (double nt = 0.1; nt < 20.0; nt *= 2.3) {
+      const auto pf = cw::ya_stm<float>(float(kN), float(e), 0.6f, float(nt / kN)).value;
+      const auto pd = cw::ya_stm<double>(double(float(kN)), double(float(e)), double(0.6f),
+                                         double(float(nt / kN))).value;
+      worst = std::max(worst, scaled_err(pf, pd, kN));
+    }
+  }
+  cw_test::report<float>("ya float vs double (same rounded inputs)", worst);
+  CHECK(worst <= 2e-5);  // measured 3.0e-6
+}
+
+TEST_CASE("ya: tiny n t, small entries lose relative precision, states do not", "[ya]") {
+  // Documented limit (file comment): Phi_rv ~ t is a difference of O(1) terms. Entrywise relative
+  // error against cw::stm at e = 0 grows like eps / (n t); the propagated state stays at eps.
+  double worst_entry = 0.0, worst_state = 0.0;
+  cw::Vec6<double> x0;
+  x0 << 1.0, -2.0, 0.5, 1e-3, -2e-3, 5e-4;
+  for (double nt = 1e-8; nt < 1e-2; nt *= 10.0) {
+    const auto ya = cw::ya_stm(kN, 0.0, 0.3, nt / kN).value;
+    const auto cw_phi = cw::stm(kN, nt / kN);
+    worst_entry = std::max(worst_entry, std::fabs(ya(0, 3) - cw_phi(0, 3)) / std::fabs(cw_phi(0, 3)) * nt);
+    worst_state = std::max(worst_state, (ya * x0 - cw_phi * x0).norm() / (cw_phi * x0).norm());
+  }
+  cw_test::report<double>("ya tiny nt: |dPhi_rv| / |Phi_rv| * n t", worst_entry);
+  cw_test::report<double>("ya tiny nt: state relative error", worst_state);
+  CHECK(worst_entry <= 5e-16);  // measured 6.6e-17: relative error ~ 7e-17 / (n t)
+  CHECK(worst_state <= 2e-15);  // measured 1.9e-16
+}

@@ -169,3 +169,13 @@ def test_bad_input_names_the_parameter():
             cwpy.integrate_eccentric(np.ones(6), [1.0], N, 0.1, 0.0, model="cw")
         with pytest.raises(ValueError, match=r"^e: eccentricity must be finite and in \[0, 1\)$"):
             cwpy.integrate_eccentric(np.ones(6), [1.0], N, 1.5, 0.0)
+
+
+@pytest.mark.skipif(not cwpy.HAS_CVODE, reason="built without SUNDIALS")
+def test_integrate_eccentric_checks_semi_major_axis():
+    with pytest.raises(ValueError, match=r"^a: semi-major axis inconsistent with n and mu"):
+        cwpy.integrate_eccentric(np.ones(6), [1.0], N, 0.1, 0.0, a=8000.0)
+    x0 = np.array([0.1, 0.2, 0.0, 0.0, 0.0, 0.0])
+    same = cwpy.integrate_eccentric(x0, [100.0], N, 0.2, 0.0, model="nonlinear", a=A)
+    np.testing.assert_allclose(same, cwpy.integrate_eccentric(x0, [100.0], N, 0.2, 0.0, model="nonlinear"),
+                               rtol=1e-12, atol=1e-15)

@@ -182,10 +182,11 @@ cw::BurnPlan<double> constant_arc_plan(double start, double duration, const Vec3
   return plan;
 }
 
-/// x(t) = Phi(t, 0) x0 + integral over the arc of Phi(t, tau) [0; a] dtau, Phi from the YA closed
-/// form and the integral by composite 16-point Gauss-Legendre: independent of CVODE.
-Vec6<double> ya_with_constant_arc(const Vec6<double>& x0, double e, double nu0, double start,
-                                  double duration, const Vec3<double>& acc, double t) {
+/// x(t) = Phi(t, 0) x0 + integral over the arc of Phi(t, tau) [0; a(tau)] dtau, Phi from the YA
+/// closed form and the integral by composite 16-point Gauss-Legendre: independent of CVODE.
+template <typename Accel>
+Vec6<double> ya_with_arc(const Vec6<double>& x0, double e, double nu0, double start,
+                         double duration, const Accel& accel, double t) {
   static const double x16[8] = {0.0950125098376374, 0.2816035507792589, 0.4580167776572274,
                                 0.6178762444026438, 0.7554044083550030, 0.8656312023878318,
                                 0.9445750230732326, 0.9894009349916499};
@@ -196,7 +197,6 @@ Vec6<double> ya_with_constant_arc(const Vec6<double>& x0, double e, double nu0, 
   const double end = std::min(start + duration, t);
   if (end <= start) return x;
   Vec6<double> b = Vec6<double>::Zero();
-  b.tail<3>() = acc;
   const int panels = 64;
   const double hp = (end - start) / panels;
   for (int p = 0; p < panels; ++p) {
@@ -205,6 +205,7 @@ Vec6<double> ya_with_constant_arc(const Vec6<double>& x0, double e, double nu0, 
       for (double sg : {-1.0, 1.0}) {
         const double tau = mid + sg * x16[k] * hp / 2;
         const double nu_tau = cw::detail::true_anomaly_at(kN, e, nu0, tau);
+        b.tail<3>() = accel(tau);
         x += (w16[k] * hp / 2) * (cw::ya_stm(kN, e, nu_tau, t - tau).value * b);
       }
     }
@@ -235,7 +236,8 @@ TEST_CASE("eccentric: constant-acceleration arc, CVODE vs YA convolution", "[ecc
       REQUIRE(ref::integrate_burns(x0, 0.0, times.data(), times.size(), kN, plan, o, out.data()).ok());
       for (std::size_t i = 0; i < times.size(); ++i) {
         const Vec6<double> cv = Eigen::Map<const Vec6<double>>(out.data() + 6 * i);
-        const double d = scaled_rel(cv, ya_with_constant_arc(x0, e, 1.0, start, duration, acc, times[i]));
+        const auto constant_accel = [&](double) { return acc; };
+        const double d = scaled_rel(cv, ya_with_arc(x0, e, 1.0, start, duration, constant_accel, times[i]));
         (model == ref::Model::kEccentricLinear ? worst_lin : worst_nl) =
             std::max(model == ref::Model::kEccentricLinear ? worst_lin : worst_nl, d);
       }
@@ -245,6 +247,39 @@ TEST_CASE("eccentric: constant-acceleration arc, CVODE vs YA convolution", "[ecc
   report("constant arc: CVODE nonlinear (|rho| ~ 1e-9 km) vs YA convolution", worst_nl);
   CHECK(worst_lin <= 1e-9);  // measured 2.6e-11
   CHECK(worst_nl <= 1e-9);   // measured 1.4e-10
+}
+
+TEST_CASE("eccentric: linear-mass arc on an eccentric orbit, CVODE (integrated mass) vs YA convolution", "[eccentric][reference]") {
+  // The deputy burns: the relative state is pushed along -ve with |a| = ve mdot / (m0 - mdot s);
+  // the convolution uses that closed-form mass law, CVODE integrates the mass.
+  Vec6<double> x0;
+  x0 << 0.2, -0.5, 0.1, 1e-4, -2e-4, 5e-5;
+  cw::LinearMassArc<double> arc;
+  arc.start = 0.2 * kPeriod;
+  arc.duration = 0.3 * kPeriod;
+  arc.m0 = 780.0;
+  arc.mdot = 0.05;
+  arc.ve = Vec3<double>(-1.0, 2.0, 0.5);
+  arc.thruster = cw::Thruster::kDeputy;
+  cw::BurnPlan<double> plan;
+  REQUIRE(plan.add(arc).ok());
+  const auto accel = [&](double tau) -> Vec3<double> {
+    return -arc.ve * arc.mdot / (arc.m0 - arc.mdot * (tau - arc.start));
+  };
+  const std::vector<double> times = {0.1 * kPeriod, 0.35 * kPeriod, 0.5 * kPeriod, 1.5 * kPeriod};
+  double worst = 0.0;
+  for (double e : {0.3, 0.7}) {
+    ref::Options o = eccentric_options(ref::Model::kEccentricLinear, e, -0.4);
+    o.tol.rtol = 3e-14;
+    std::vector<double> out(6 * times.size());
+    REQUIRE(ref::integrate_burns(x0, 0.0, times.data(), times.size(), kN, plan, o, out.data()).ok());
+    for (std::size_t i = 0; i < times.size(); ++i) {
+      const Vec6<double> cv = Eigen::Map<const Vec6<double>>(out.data() + 6 * i);
+      worst = std::max(worst, scaled_rel(cv, ya_with_arc(x0, e, -0.4, arc.start, arc.duration, accel, times[i])));
+    }
+  }
+  report("linear-mass arc: CVODE linearized vs YA convolution", worst);
+  CHECK(worst <= 1e-9);  // measured 2.4e-12
 }
 
 TEST_CASE("eccentric: at e = 0, burns through kEccentricLinear match the circular closed forms", "[eccentric][reference]") {
@@ -289,5 +324,5 @@ TEST_CASE("eccentric: bad options name the parameter", "[eccentric][reference]")
   CHECK(msg(eccentric_options(ref::Model::kEccentricLinear, 0.1, NAN)) == "nu0: true anomaly must be finite (rad)");
   ref::Options o = eccentric_options(ref::Model::kEccentricLinear, 0.1, 0.0);
   o.radius = 8000.0;
-  CHECK(msg(o) == "R: reference-orbit radius inconsistent with n and mu (n^2 R^3 = mu required to 1e-9)");
+  CHECK(msg(o) == "a: semi-major axis inconsistent with n and mu (n^2 a^3 = mu required to 1e-9)");
 }
