@@ -3,6 +3,10 @@
 #include "common.hpp"
 #include "cw/constants.hpp"
 
+namespace cwpy {
+void wrap_maneuver(py::module_& m);  // bindings/wrap_maneuver.cpp
+}  // namespace cwpy
+
 PYBIND11_MODULE(_core, m) {
   m.doc() = "Compiled core of cwpy (C++ library cw). Use the cwpy package, not this module.";
   m.attr("MU_EARTH") = cw::kMuEarth;
@@ -20,4 +24,5 @@ PYBIND11_MODULE(_core, m) {
   cwpy::wrap_burns(m);
   cwpy::wrap_collision(m);
   cwpy::wrap_inertial(m);
+  cwpy::wrap_maneuver(m);
 }

@@ -12,7 +12,8 @@ from typing import Dict, Mapping, Optional, Sequence, Tuple
 
 import numpy as np
 
-__all__ = ["relative_distance", "speed_histogram", "theta_phi_map", "inertial_trajectories"]
+__all__ = ["relative_distance", "speed_histogram", "theta_phi_map", "inertial_trajectories",
+           "miss_vs_propellant"]
 
 _DPI = 120
 
@@ -245,5 +246,52 @@ def inertial_trajectories(path: str, trajectories: Mapping[str, np.ndarray],
         ax.set_box_aspect((1.0, 1.0, 1.0))
         ax.set_xlabel("X (km)"), ax.set_ylabel("Y (km)"), ax.set_zlabel("Z (km)")
         ax.tick_params(labelsize=7)
+    fig.tight_layout()
+    return _save(fig, path)
+
+
+# ---- maneuver design (cwpy.design, `cwpy design`) -----------------------------------------------
+
+def miss_vs_propellant(path: str, fronts: Mapping[str, Tuple[np.ndarray, np.ndarray]],
+                       points: Optional[Mapping[str, Tuple[float, float]]] = None,
+                       required: Optional[float] = None,
+                       title: str = "Minimum propellant against required miss") -> str:
+    """Pareto fronts: the least propellant that reaches each miss distance at ``t_c``.
+
+    Parameters
+    ----------
+    path : str
+        Output PNG file.
+    fronts : mapping of str to (misses, propellant)
+        Label -> required miss (km) and minimum propellant (kg; NaN where unreachable), one line
+        each (e.g. free direction, best single axis, equal components).
+    points : mapping of str to (propellant, miss), optional
+        Labelled markers (e.g. the dissertation's always-on burn, the designed burn).
+    required : float, optional
+        Required miss (km), drawn as a horizontal dotted line.
+    title : str, optional
+        Figure title.
+
+    Returns
+    -------
+    str
+        ``path``.
+    """
+    plt = _plt()
+    fig, ax = plt.subplots(figsize=(7.5, 5.0))
+    for (label, (miss, prop)), style in zip(fronts.items(), ("-", "--", "-.", ":")):
+        ax.plot(np.asarray(prop, dtype=float), np.asarray(miss, dtype=float), style, lw=1.6,
+                marker=".", label=label)
+    for (label, (p, m)), mk in zip((points or {}).items(), ("o", "s", "^", "D", "v")):
+        ax.plot([p], [m], mk, ms=7, label=label)
+    if required is not None:
+        ax.axhline(required, color="grey", ls=":", lw=1.0, label=f"required miss {required:g} km")
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("propellant (kg)")
+    ax.set_ylabel("miss distance at t_c (km)")
+    ax.set_title(title, fontsize=10)
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=8)
     fig.tight_layout()
     return _save(fig, path)

@@ -1,0 +1,165 @@
+// Maneuver design (cw/maneuver.hpp): burn response and derivatives, optimal thrust direction,
+// max-min direction over a window, minimum-propellant burn. The searches release the GIL.
+#include <vector>
+
+#include "common.hpp"
+#include "cw/maneuver.hpp"
+
+namespace cwpy {
+
+namespace {
+
+Array mat63(const cw::Mat63<double>& m) {
+  Array a(std::vector<py::ssize_t>{6, 3});
+  double* p = a.mutable_data();
+  for (int i = 0; i < 6; ++i) {
+    for (int j = 0; j < 3; ++j) p[3 * i + j] = m(i, j);
+  }
+  return a;
+}
+
+cw::Thruster thruster(const std::string& on) {
+  if (on == "chief") return cw::Thruster::kChief;
+  if (on == "deputy") return cw::Thruster::kDeputy;
+  throw py::value_error("on: who thrusts must be given explicitly: 'chief' or 'deputy'");
+}
+
+cw::DirectionMode mode_of(int mode) {
+  if (mode < 0 || mode > 5) throw py::value_error("mode: unknown direction mode");
+  return static_cast<cw::DirectionMode>(mode);
+}
+
+cw::Mat3<double> mat3(const Array& a, const char* name) {
+  if (a.ndim() != 2 || a.shape(0) != 3 || a.shape(1) != 3) {
+    throw py::type_error(std::string(name) + ": expected an array of shape (3, 3)");
+  }
+  cw::Mat3<double> m;
+  const double* p = a.data();
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) m(i, j) = p[3 * i + j];
+  }
+  return m;
+}
+
+py::dict design_dict(const cw::BurnDesign<double>& d) {
+  py::dict out;
+  out["start"] = d.start;
+  out["duration"] = d.duration;
+  out["mdot"] = d.mdot;
+  out["propellant"] = d.propellant;
+  out["u"] = to_array(d.u);
+  out["miss"] = d.miss;
+  out["coast_miss"] = d.coast_miss;
+  out["dmiss_dstart"] = d.dmiss_dstart;
+  out["dmiss_dduration"] = d.dmiss_dduration;
+  out["dmiss_dmdot"] = d.dmiss_dmdot;
+  out["depletes"] = d.depletes;
+  return out;
+}
+
+struct Inputs {
+  cw::Encounter<double> enc;
+  cw::ManeuverVehicle<double> veh;
+  cw::DesignOptions<double> opt;
+};
+
+Inputs inputs(const Array& x0, double n, double tc, double m0, double dry, double mdot_min,
+              double mdot_max, double ve, const std::string& on, int mode, const Array& fixed) {
+  Inputs in;
+  in.enc.x0 = vec6(x0, "x0");
+  in.enc.n = n;
+  in.enc.tc = tc;
+  in.veh = {m0, dry, mdot_min, mdot_max, ve, thruster(on)};
+  in.opt.mode = mode_of(mode);
+  in.opt.fixed = vec3(fixed, "fixed");
+  return in;
+}
+
+py::tuple burn_response(double n, double tc, double start, double duration, double m0, double mdot,
+                        const std::string& on) {
+  const cw::Thruster who = thruster(on);
+  if (!(n > 0.0) || !(start >= 0.0) || !(duration >= 0.0) || !(start + duration <= tc) ||
+      !(m0 > 0.0) || !(mdot > 0.0) || !(m0 - mdot * duration > 0.0)) {
+    throw py::value_error(
+        "burn_response: needs n > 0, start >= 0, duration >= 0, start + duration <= tc, m0 > 0, "
+        "mdot > 0 and m0 - mdot duration > 0");
+  }
+  const auto r = cw::burn_response<double>(n, tc, start, duration, m0, mdot, who);
+  return py::make_tuple(mat63(r.m), mat63(r.d_start), mat63(r.d_duration), mat63(r.d_mdot));
+}
+
+py::tuple best_direction(const Array& c, const Array& g, int mode, const Array& fixed) {
+  const auto r = value_or_raise(
+      cw::best_direction<double>(vec3(c, "c"), mat3(g, "G"), mode_of(mode), vec3(fixed, "fixed")));
+  return py::make_tuple(to_array(r.u), r.miss);
+}
+
+py::dict evaluate_burn(const Array& x0, double n, double tc, double m0, double dry, double ve,
+                       const std::string& on, double start, double duration, double mdot, int mode,
+                       const Array& fixed) {
+  const Inputs in = inputs(x0, n, tc, m0, dry, mdot, mdot, ve, on, mode, fixed);
+  return design_dict(
+      value_or_raise(cw::evaluate_burn<double>(in.enc, in.veh, start, duration, mdot, in.opt)));
+}
+
+py::dict design_min_propellant(const Array& x0, double n, double tc, double m0, double dry,
+                               double mdot_min, double mdot_max, double ve, const std::string& on,
+                               double required, int mode, const Array& fixed, double start_min,
+                               double end_max, int start_samples, int mdot_samples,
+                               int duration_samples) {
+  Inputs in = inputs(x0, n, tc, m0, dry, mdot_min, mdot_max, ve, on, mode, fixed);
+  in.opt.start_min = start_min;
+  in.opt.end_max = end_max;
+  in.opt.start_samples = start_samples;
+  in.opt.mdot_samples = mdot_samples;
+  in.opt.duration_samples = duration_samples;
+  cw::Result<cw::BurnDesign<double>> r;
+  {
+    py::gil_scoped_release release;
+    r = cw::design_min_propellant<double>(in.enc, in.veh, required, in.opt);
+  }
+  return design_dict(value_or_raise(r));
+}
+
+py::tuple max_min_direction(const Array& x0, double n, double m0, double dry, double ve,
+                            const std::string& on, double start, double duration, double mdot,
+                            double t_a, double t_b, int starts) {
+  cw::Encounter<double> enc;
+  enc.x0 = vec6(x0, "x0");
+  enc.n = n;
+  enc.tc = t_b;
+  const cw::ManeuverVehicle<double> veh{m0, dry, mdot, mdot, ve, thruster(on)};
+  cw::Result<cw::MaxMinDirection<double>> r;
+  {
+    py::gil_scoped_release release;
+    r = cw::max_min_direction<double>(enc, veh, start, duration, mdot, t_a, t_b, starts);
+  }
+  const auto& v = value_or_raise(r);
+  return py::make_tuple(to_array(v.u), v.distance, v.t);
+}
+
+}  // namespace
+
+void wrap_maneuver(py::module_& m) {
+  m.def("burn_response", &burn_response, py::arg("n"), py::arg("tc"), py::arg("start"),
+        py::arg("duration"), py::arg("m0"), py::arg("mdot"), py::arg("on"),
+        "(M, dM/dstart, dM/dduration, dM/dmdot), each (6, 3): x(tc) = Phi(tc) x0 + M ve.");
+  m.def("best_direction", &best_direction, py::arg("c"), py::arg("G"), py::arg("mode"),
+        py::arg("fixed"), "(u, miss): the unit u maximizing |c + G u| under mode.");
+  m.def("evaluate_burn", &evaluate_burn, py::arg("x0"), py::arg("n"), py::arg("tc"), py::arg("m0"),
+        py::arg("dry_mass"), py::arg("ve"), py::arg("on"), py::arg("start"), py::arg("duration"),
+        py::arg("mdot"), py::arg("mode"), py::arg("fixed"),
+        "Miss at tc of one burn with the direction chosen by mode, and its gradient (dict).");
+  m.def("design_min_propellant", &design_min_propellant, py::arg("x0"), py::arg("n"),
+        py::arg("tc"), py::arg("m0"), py::arg("dry_mass"), py::arg("mdot_min"),
+        py::arg("mdot_max"), py::arg("ve"), py::arg("on"), py::arg("required"), py::arg("mode"),
+        py::arg("fixed"), py::arg("start_min"), py::arg("end_max"), py::arg("start_samples"),
+        py::arg("mdot_samples"), py::arg("duration_samples"),
+        "Minimum-propellant burn-then-coast reaching |r(tc)| >= required (dict).");
+  m.def("max_min_direction", &max_min_direction, py::arg("x0"), py::arg("n"), py::arg("m0"),
+        py::arg("dry_mass"), py::arg("ve"), py::arg("on"), py::arg("start"), py::arg("duration"),
+        py::arg("mdot"), py::arg("t_a"), py::arg("t_b"), py::arg("starts"),
+        "(u, distance, t): the direction maximizing min |r(t)| over [t_a, t_b] after the burn.");
+}
+
+}  // namespace cwpy
