@@ -7,6 +7,7 @@ demo        the main job: the 220-km evasive-maneuver study over the vehicle cat
 map         a Strategy II scan: counts, V0 histogram and theta-phi map
 evade       one maneuver: r(t) with and without thrust, closest approach, propellant, checks
 rendezvous  the homework's two-impulse rendezvous (seed 001)
+design      the minimum-propellant evasive burn (burn, then coast) and the Pareto front
 
 Frame RSW, units km, s, kg, km/s. Text tables go to stdout (``--json`` / ``--csv`` instead);
 figures (PNG) to ``--out DIR``; progress on stderr when it is a terminal (``--quiet``: never).
@@ -722,6 +723,203 @@ def _cmd_rendezvous(args: argparse.Namespace) -> int:
     return 0
 
 
+# ---- design (maneuver design beyond the dissertation: cwpy.design) ------------------------------
+
+_DESIGN_DIRECTIONS = ("free", "radial", "along-track", "normal", "best-axis", "equal")
+
+
+def design_maneuver(sc: catalog.Scenario, v: catalog.Vehicle, required: float, radii,
+                    direction: str = "free", mdot_range=None, ve: Optional[float] = None,
+                    tc: Optional[float] = None, x0: Optional[np.ndarray] = None,
+                    window=None, pareto: int = 12) -> dict:
+    """The minimum-propellant maneuver of ``cwpy design`` and its comparisons: the dissertation's
+    always-on burn over [0, t_c] (equal components, and the same burn with the optimal
+    direction), the same requirement with a single axis and with equal components, the least
+    propellant that reproduces the always-on miss, and the Pareto fronts."""
+    from cwpy import design as dz
+    R, n = _setup(sc)
+    tc = sc.tc if tc is None else tc
+    x0 = _initial_state(sc, tc=tc) if x0 is None else x0
+    ve = sc.ve if ve is None else ve
+    mdot0 = sc.mdot[v.name]
+    lo, hi = (mdot0, mdot0) if mdot_range is None else mdot_range
+    w = encounter_window(tc, n) if window is None else window
+    common = dict(window=w)
+    best = dz.min_propellant_burn(x0, n, tc, v.m0, v.dry_mass, ve, (lo, hi), required, radii=radii,
+                                  direction=direction, **common)
+    need = required + sum(radii)
+    # the dissertation's maneuver: thrust on over [0, t_c] (burnout ends it earlier)
+    d_on = min(tc, (v.m0 - v.dry_mass) / mdot0)
+    always_eq = dz.evaluate_burn(x0, n, tc, v.m0, v.dry_mass, ve, 0.0, d_on, mdot0, "equal", **common)
+    always_free = dz.evaluate_burn(x0, n, tc, v.m0, v.dry_mass, ve, 0.0, d_on, mdot0, "free", **common)
+    alt = {}
+    for name in ("best-axis", "equal"):
+        try:
+            alt[name] = dz.min_propellant_burn(x0, n, tc, v.m0, v.dry_mass, ve, (lo, hi), required,
+                                               radii=radii, direction=name, **common)
+        except ValueError:
+            alt[name] = None
+    same_miss = dz.min_propellant_burn(x0, n, tc, v.m0, v.dry_mass, ve, (lo, hi),
+                                       always_eq.miss_tc, direction=direction, **common)
+    same_miss_eq = dz.min_propellant_burn(x0, n, tc, v.m0, v.dry_mass, ve, (lo, hi),
+                                          always_eq.miss_tc, direction="equal", **common)
+    out = {"scenario": sc.name, "vehicle": v.name, "tc_s": tc, "x0_rsw": x0.tolist(),
+           "n_rad_s": n, "ve_km_s": ve, "mdot_range_kg_s": [lo, hi],
+           "required_miss_km": required, "radii_km": list(radii), "required_with_radii_km": need,
+           "direction": direction, "design": best.to_dict(),
+           "always_on_equal": always_eq.to_dict(), "always_on_optimal": always_free.to_dict(),
+           "gain_optimal_vs_equal": always_free.miss_tc / always_eq.miss_tc,
+           "design_best_axis": None if alt["best-axis"] is None else alt["best-axis"].to_dict(),
+           "design_equal": None if alt["equal"] is None else alt["equal"].to_dict(),
+           "same_miss_as_always_on": same_miss.to_dict(),
+           "same_miss_as_always_on_equal": same_miss_eq.to_dict(),
+           "propellant_saving_vs_always_on": 1.0 - same_miss.propellant / always_eq.propellant,
+           # hook: collision probability before/after (cwpy.pc_at_closest_approach, wired by the
+           # caller when a covariance is known); None here
+           "collision_probability": {"before": best.pc_before, "after": best.pc_after}}
+    if cwpy.HAS_CVODE and best.burn() is not None:
+        ref = cwpy.integrate(x0, [tc], n, burns=[best.burn()])[0]
+        out["miss_tc_cvode_km"] = float(np.linalg.norm(ref[:3]))
+    if pareto > 0:
+        top = max(always_free.miss_tc, need)
+        misses = np.geomspace(max(min(need, top) / 50.0, 1e-4), top, pareto)
+        fronts = {}
+        for name in ("free", "best-axis", "equal"):
+            fronts[name] = dz.pareto_front(x0, n, tc, v.m0, v.dry_mass, ve, (lo, hi), misses,
+                                           direction=name, window=w)
+        out["pareto"] = {"miss_km": misses, **{f"propellant_{k}_kg": p for k, p in fronts.items()}}
+    return out
+
+
+def _design_figures(out: str, r: dict, sc: catalog.Scenario, v: catalog.Vehicle) -> List[str]:
+    from cwpy import plotting
+    figs: List[str] = []
+    slug = v.name.replace(" ", "_")
+    d, on = r["design"], r["always_on_equal"]
+    if "pareto" in r:
+        p = r["pareto"]
+        fronts = {"free direction": (p["miss_km"], p["propellant_free_kg"]),
+                  "best single axis": (p["miss_km"], p["propellant_best-axis_kg"]),
+                  "equal components (dissertation)": (p["miss_km"], p["propellant_equal_kg"])}
+        pts = {"always on over [0, t_c], equal comp.": (on["propellant"], on["miss_tc"]),
+               "always on, optimal direction": (r["always_on_optimal"]["propellant"],
+                                                r["always_on_optimal"]["miss_tc"])}
+        if d["propellant"] > 0.0:
+            pts["designed burn"] = (d["propellant"], d["miss_tc"])
+        figs.append(plotting.miss_vs_propellant(
+            os.path.join(out, f"design_{sc.name}_{slug}_pareto.png"), fronts, points=pts,
+            required=r["required_with_radii_km"],
+            title=f"{v.name}, {sc.name}: least propellant for a miss at t_c = {r['tc_s']:g} s\n"
+                  f"(burn then coast, mdot in [{r['mdot_range_kg_s'][0]:g}, "
+                  f"{r['mdot_range_kg_s'][1]:g}] kg/s, ve = {r['ve_km_s']:g} km/s)"))
+    x0, n, tc = np.array(r["x0_rsw"]), r["n_rad_s"], r["tc_s"]
+    t = np.unique(np.r_[np.linspace(0.0, tc + 300.0, 2001), tc])
+    curves = {"no thrust (collision)": np.linalg.norm(cwpy.propagate(x0, t, n)[:, :3], axis=1)}
+    for label, dd in ((f"designed: {d['propellant']:.3g} kg over [{d['start']:g}, {d['end']:.4g}] s", d),
+                      (f"always on, equal comp.: {on['propellant']:.3g} kg", on)):
+        burns = [] if dd["duration"] <= 0.0 else [cwpy.LinearMassBurn(
+            m0=dd["m0"], mdot=dd["mdot"], ve=dd["ve"], on=dd["on"], start=dd["start"],
+            duration=dd["duration"], dry_mass=dd["dry_mass"])]
+        curves[label] = np.linalg.norm(cwpy.propagate(x0, t, n, burns=burns)[:, :3], axis=1)
+    figs.append(plotting.relative_distance(
+        os.path.join(out, f"design_{sc.name}_{slug}_distance.png"), t, curves, tc=tc, log=True,
+        reference="no thrust (collision)",
+        title=f"{v.name}, {sc.name}: designed burn vs the dissertation's always-on burn"))
+    return figs
+
+
+def _cmd_design(args: argparse.Namespace) -> int:
+    out = _outdir(args.out)
+    sc, v = args.scenario, args.vehicle
+    tc = sc.tc if args.tc is None else args.tc
+    _, n = _setup(sc)
+    x0 = _initial_state(sc, r0=args.r0, theta=args.theta, phi=args.phi, tc=tc)
+    mdot0 = sc.mdot[v.name]
+    lo = mdot0 if args.mdot_min is None else args.mdot_min
+    hi = max(lo, mdot0) if args.mdot_max is None else args.mdot_max
+    if hi < lo:
+        raise ValueError("--mdot-max: must be >= --mdot-min")
+    window = tuple(args.window) if args.window else None
+    if window is not None and not (0.0 <= window[0] <= window[1]):
+        raise ValueError("--window: need 0 <= T0 <= T1")
+    with Progress("design", 1, args.quiet) as p:
+        r = design_maneuver(sc, v, args.miss, (args.vehicle_radius, args.debris_radius),
+                            direction=args.direction, mdot_range=(lo, hi), ve=args.ve, tc=tc,
+                            x0=x0, window=window, pareto=args.pareto)
+        p.step()
+    r["figures"] = _design_figures(out, r, sc, v) if out is not None else []
+    if args.json:
+        _dump_json(r)
+    elif args.csv:
+        if "pareto" not in r:
+            raise ValueError("--csv: writes the Pareto front; needs --pareto >= 1")
+        p = r["pareto"]
+        _write_csv([{"miss_km": float(m), "propellant_free_kg": float(a),
+                     "propellant_best_axis_kg": float(b), "propellant_equal_kg": float(c)}
+                    for m, a, b, c in zip(p["miss_km"], p["propellant_free_kg"],
+                                          p["propellant_best-axis_kg"], p["propellant_equal_kg"])])
+    else:
+        _print_design(r)
+    return 0
+
+
+def _print_design(r: dict) -> None:
+    d, on, of = r["design"], r["always_on_equal"], r["always_on_optimal"]
+    u = d["u"]
+    print(f"Minimum-propellant evasive burn: {r['vehicle']} in scenario {r['scenario']} (debris "
+          f"collides at t_c = {r['tc_s']:g} s without thrust); frame RSW")
+    print(f"  required miss at t_c {r['required_miss_km']:g} km + hard-body radii "
+          f"{r['radii_km'][0] * 1e3:g} m + {r['radii_km'][1] * 1e3:g} m = "
+          f"{r['required_with_radii_km']:.6g} km; mdot in [{r['mdot_range_kg_s'][0]:g}, "
+          f"{r['mdot_range_kg_s'][1]:g}] kg/s, ve = {r['ve_km_s']:g} km/s, direction {r['direction']}")
+    rows = [
+        ["burn", f"start {d['start']:.3f} s, duration {d['duration']:.4f} s, mdot {d['mdot']:g} kg/s"
+                 + (" (ends at the dry mass)" if d["depletes"] else "")],
+        ["direction u (RSW)", f"({u[0]:+.5f}, {u[1]:+.5f}, {u[2]:+.5f})"],
+        ["propellant, delta v", f"{d['propellant']:.5g} kg, {d['delta_v'] * 1e3:.5g} m/s "
+                                f"(thrust {d['thrust_N']:.3g} N)"],
+        ["miss at t_c", f"{d['miss_tc']:.6g} km" + (f" (CVODE {r['miss_tc_cvode_km']:.6g} km)"
+                                                    if "miss_tc_cvode_km" in r else "")],
+        ["closest approach", f"{d['d_closest']:.6g} km at t = {d['t_closest']:.3f} s "
+                             f"(window [{d['window'][0]:.0f}, {d['window'][1]:.0f}] s)"],
+        ["d miss / d(start, dur, mdot)", f"{d['dmiss_dstart']:.4g} km/s, {d['dmiss_dduration']:.4g} "
+                                         f"km/s, {d['dmiss_dmdot']:.4g} km/(kg/s)"],
+    ]
+    print(_table(["designed burn", "value"], rows, left=True))
+    print()
+    cmp_rows = [["always on [0, t_c], equal comp. (dissertation)", _f(on["propellant"], ".4g"),
+                 _f(on["miss_tc"], ".5g"), _f(on["d_closest"], ".5g")],
+                ["always on [0, t_c], optimal direction", _f(of["propellant"], ".4g"),
+                 _f(of["miss_tc"], ".5g"), _f(of["d_closest"], ".5g")]]
+    for key, label in (("design_best_axis", "required miss, best single axis"),
+                       ("design_equal", "required miss, equal components")):
+        x = r[key]
+        cmp_rows.append([label, "unreachable" if x is None else _f(x["propellant"], ".4g"),
+                         "-" if x is None else _f(x["miss_tc"], ".5g"),
+                         "-" if x is None else _f(x["d_closest"], ".5g")])
+    s = r["same_miss_as_always_on"]
+    cmp_rows.append(["always-on miss, designed (burn then coast)", _f(s["propellant"], ".4g"),
+                     _f(s["miss_tc"], ".5g"), _f(s["d_closest"], ".5g")])
+    s = r["same_miss_as_always_on_equal"]
+    cmp_rows.append(["always-on miss, designed, equal components", _f(s["propellant"], ".4g"),
+                     _f(s["miss_tc"], ".5g"), _f(s["d_closest"], ".5g")])
+    print(_table(["comparison", "propellant kg", "miss t_c km", "closest km"], cmp_rows))
+    print(f"  optimal direction vs equal components, same always-on burn: x{r['gain_optimal_vs_equal']:.3f} miss")
+    print(f"  propellant saving for the always-on miss: {100.0 * r['propellant_saving_vs_always_on']:.2f} %")
+    pc = r["collision_probability"]
+    if pc["before"] is not None:
+        print(f"  collision probability before / after: {pc['before']:.3e} / {pc['after']:.3e}")
+    if "pareto" in r:
+        p = r["pareto"]
+        print()
+        print(_table(["miss km", "free kg", "best axis kg", "equal comp. kg"],
+                     [[f"{m:.4g}", _f(float(a), ".4g"), _f(float(b), ".4g"), _f(float(c), ".4g")]
+                      for m, a, b, c in zip(p["miss_km"], p["propellant_free_kg"],
+                                            p["propellant_best-axis_kg"], p["propellant_equal_kg"])]))
+    for f in r["figures"]:
+        print(f"  wrote {f}")
+
+
 # ---- parser ------------------------------------------------------------------------------------
 
 def _common(s: argparse.ArgumentParser, out_default: Optional[str], out_help: str) -> None:
@@ -809,6 +1007,41 @@ def _parser() -> argparse.ArgumentParser:
     s.add_argument("--samples", type=_count, default=2001, help="r(t) samples for CSV/figures")
     _radii(s)
     s.set_defaults(func=_cmd_evade)
+
+    s = sub.add_parser("design", help="minimum-propellant evasive burn (burn, then coast)",
+                       description="Design the least-propellant burn (start, duration, mass flow, "
+                                   "direction) that makes the miss at t_c reach a required "
+                                   "distance plus the hard-body radii; compare with the "
+                                   "dissertation's always-on burn over [0, t_c] and its equal "
+                                   "components, and draw the Pareto front of propellant against "
+                                   "miss (cwpy.design, docs/maneuver-design.md).")
+    _common(s, None, "write the Pareto front and the distance r(t) (PNG) to DIR")
+    s.add_argument("--scenario", type=_scenario_arg, default=catalog.SCENARIOS["leo220"],
+                   metavar="NAME", help=f"one of {', '.join(catalog.SCENARIOS)} (default leo220)")
+    s.add_argument("--vehicle", type=_vehicle_arg, default=catalog.vehicle("Marte 1M"),
+                   metavar="NAME", help="catalog vehicle (default 'Marte 1M')")
+    s.add_argument("--miss", type=_nonnegative, default=1.0, metavar="KM",
+                   help="required miss distance at t_c without the radii, km (default 1)")
+    s.add_argument("--direction", choices=_DESIGN_DIRECTIONS, default="free",
+                   help="thrust direction: free (default), a single axis with the better sign, "
+                        "the best axis, or the dissertation's equal components")
+    s.add_argument("--mdot-min", type=_positive, default=None, metavar="KG_S",
+                   help="smallest mass flow, kg/s (default: the scenario's value for the vehicle)")
+    s.add_argument("--mdot-max", type=_positive, default=None, metavar="KG_S",
+                   help="largest mass flow, kg/s (default: max(--mdot-min, the scenario's value))")
+    s.add_argument("--ve", type=_positive, default=None, metavar="KM_S",
+                   help="exhaust speed, km/s (default: the scenario's)")
+    s.add_argument("--tc", type=_positive, default=None, metavar="S",
+                   help="collision time, s (default: the scenario's)")
+    s.add_argument("--r0", type=_nonnegative, default=None, metavar="KM", help="override r0")
+    s.add_argument("--theta", type=_finite, default=None, metavar="DEG", help="override theta")
+    s.add_argument("--phi", type=_finite, default=None, metavar="DEG", help="override phi")
+    s.add_argument("--window", type=_finite, nargs=2, default=None, metavar=("T0", "T1"),
+                   help="closest-approach window reported, s (default t_c -+ a quarter period)")
+    s.add_argument("--pareto", type=int, default=12, metavar="N",
+                   help="points on the Pareto fronts (0: none; default 12)")
+    _radii(s)
+    s.set_defaults(func=_cmd_design)
 
     s = sub.add_parser("rendezvous", help="the homework's two-impulse rendezvous",
                        description="The homework (seed 001): rendezvous at one period, z by "

@@ -1,0 +1,149 @@
+"""cwpy.design: the Python API, the CLI, and the designed plan against CVODE."""
+
+import json
+import math
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+import cwpy
+from cwpy import catalog, cli
+
+SC = catalog.SCENARIOS["leo220"]
+V = catalog.vehicle("Marte 1M")
+
+
+def _geometry():
+    _, n = cli._setup(SC)
+    return cli._initial_state(SC), n
+
+
+def test_min_propellant_burn_reaches_the_required_miss():
+    x0, n = _geometry()
+    d = cwpy.min_propellant_burn(x0, n, SC.tc, V.m0, V.dry_mass, SC.ve, (0.01, 0.1), 1.0,
+                                 radii=(0.005, 0.0005))
+    assert d.required_miss == pytest.approx(1.0055)
+    assert d.miss_tc == pytest.approx(1.0055, rel=1e-10)
+    assert d.propellant == pytest.approx(d.mdot * d.duration)
+    assert 0.01 <= d.mdot <= 0.1 and d.start >= 0.0 and d.end <= SC.tc
+    assert abs(np.linalg.norm(d.u) - 1.0) < 1e-14
+    # the closed form of the designed burn (cwpy.propagate) gives the same miss
+    r = cwpy.propagate(x0, SC.tc, n, burns=[d.burn()])
+    assert np.linalg.norm(r[:3]) == pytest.approx(d.miss_tc, rel=1e-12)
+    dd = d.to_dict()
+    json.dumps(dd)
+    assert dd["pc_before"] is None and dd["pc_after"] is None  # hook for cwpy.collision_probability
+
+
+@pytest.mark.skipif(not cwpy.HAS_CVODE, reason="built without CVODE")
+def test_designed_plan_matches_cvode():
+    x0, n = _geometry()
+    for direction in ("free", "along-track", "equal"):
+        d = cwpy.min_propellant_burn(x0, n, SC.tc, V.m0, V.dry_mass, SC.ve, (0.01, 0.1), 2.0,
+                                     direction=direction)
+        ref = cwpy.integrate(x0, [SC.tc], n, burns=[d.burn()])[0]
+        # measured 2e-12 (CVODE at rtol 1e-13)
+        assert np.linalg.norm(ref[:3]) == pytest.approx(d.miss_tc, rel=1e-9)
+
+
+def test_gradient_matches_central_differences():
+    x0, n = _geometry()
+    args = (x0, n, SC.tc, V.m0, V.dry_mass, SC.ve)
+    s, dur, q = 100.0, 40.0, 0.05
+    d = cwpy.evaluate_burn(*args, s, dur, q)
+    h = 1e-3
+    fd_s = (cwpy.evaluate_burn(*args, s + h, dur, q).miss_tc -
+            cwpy.evaluate_burn(*args, s - h, dur, q).miss_tc) / (2 * h)
+    fd_d = (cwpy.evaluate_burn(*args, s, dur + h, q).miss_tc -
+            cwpy.evaluate_burn(*args, s, dur - h, q).miss_tc) / (2 * h)
+    hq = 1e-6
+    fd_q = (cwpy.evaluate_burn(*args, s, dur, q + hq).miss_tc -
+            cwpy.evaluate_burn(*args, s, dur, q - hq).miss_tc) / (2 * hq)
+    assert d.dmiss_dstart == pytest.approx(fd_s, rel=1e-5)
+    assert d.dmiss_dduration == pytest.approx(fd_d, rel=1e-6)
+    assert d.dmiss_dmdot == pytest.approx(fd_q, rel=1e-6)
+
+
+def test_optimal_direction_and_single_axis():
+    x0, n = _geometry()
+    M = cwpy.burn_response(n, SC.tc, 0.0, SC.tc, V.m0, 0.029)[0]
+    G = SC.ve * M[:3]
+    u, best = cwpy.optimal_direction(np.zeros(3), G)
+    assert best == pytest.approx(np.linalg.svd(G, compute_uv=False)[0], rel=1e-13)
+    _, eq = cwpy.optimal_direction(np.zeros(3), G, "equal")
+    assert eq == pytest.approx(np.linalg.norm(G @ cwpy.equal_components_direction()), rel=1e-14)
+    for name, k in (("radial", 0), ("along-track", 1), ("normal", 2)):
+        ua, m = cwpy.optimal_direction(np.zeros(3), G, name)
+        assert abs(ua[k]) == 1.0 and m == pytest.approx(np.linalg.norm(G[:, k]), rel=1e-15)
+
+
+def test_max_min_direction():
+    x0, n = _geometry()
+    q = 0.5 * math.pi / n
+    u, dist, t = cwpy.max_min_direction(x0, n, V.m0, V.dry_mass, SC.ve, 0.0, 300.0, 0.05,
+                                        (SC.tc - q, SC.tc + q))
+    assert SC.tc - q <= t <= SC.tc + q
+    assert abs(np.linalg.norm(u) - 1.0) < 1e-12
+    b = cwpy.LinearMassBurn(m0=V.m0, mdot=0.05, ve=SC.ve * u, on="chief", duration=300.0,
+                            dry_mass=V.dry_mass)
+    _, d_ca = cwpy.closest_approach(cwpy.propagate(x0, 300.0, n, burns=[b]), n,
+                                    SC.tc - q - 300.0, SC.tc + q - 300.0)
+    assert d_ca == pytest.approx(dist, rel=1e-12)
+
+
+def test_pareto_front_is_monotone_and_marks_unreachable():
+    x0, n = _geometry()
+    p = cwpy.pareto_front(x0, n, SC.tc, V.m0, V.dry_mass, SC.ve, 0.029, [0.1, 1.0, 10.0, 1e4])
+    assert np.all(np.diff(p[:3]) > 0.0) and math.isnan(p[3])
+
+
+def test_errors_name_the_parameter():
+    x0, n = _geometry()
+    base = dict(x0=x0, n=n, tc=SC.tc, m0=V.m0, dry_mass=V.dry_mass, ve=SC.ve,
+                mdot_range=(0.01, 0.1), required_miss=1.0)
+    with pytest.raises(ValueError, match="^required: the required miss is unreachable"):
+        cwpy.min_propellant_burn(**{**base, "required_miss": 1e4})
+    with pytest.raises(ValueError, match="^dry_mass:"):
+        cwpy.min_propellant_burn(**{**base, "dry_mass": 0.0})
+    with pytest.raises(ValueError, match="^mdot_max:"):
+        cwpy.min_propellant_burn(**{**base, "mdot_range": (0.1, 0.01)})
+    with pytest.raises(ValueError, match="^direction:"):
+        cwpy.min_propellant_burn(**{**base, "direction": "diagonal"})
+    with pytest.raises(ValueError, match="^radii:"):
+        cwpy.min_propellant_burn(**{**base, "radii": (-1.0, 0.0)})
+    with pytest.raises(ValueError, match="^required_miss:"):
+        cwpy.min_propellant_burn(**{**base, "required_miss": -1.0})
+    with pytest.raises(ValueError, match="^on:"):
+        cwpy.min_propellant_burn(**{**base, "on": "both"})
+    with pytest.raises(ValueError, match="^t_a, t_b:"):
+        cwpy.max_min_direction(x0, n, V.m0, V.dry_mass, SC.ve, 0.0, 300.0, 0.05, (100.0, 200.0))
+
+
+def test_zero_requirement_needs_no_burn():
+    x0, n = _geometry()
+    d = cwpy.min_propellant_burn(x0, n, SC.tc, V.m0, V.dry_mass, SC.ve, 0.029, 0.0)
+    assert d.propellant == 0.0 and d.burn() is None
+
+
+def test_cli_design_json_smoke(capsys):
+    assert cli.main(["design", "--json", "--pareto", "3", "--miss", "0.5"]) == 0
+    r = json.loads(capsys.readouterr().out)
+    assert r["design"]["miss_tc"] == pytest.approx(0.5055, rel=1e-9)
+    assert r["always_on_equal"]["propellant"] == pytest.approx(0.029 * 2667.0)
+    assert r["gain_optimal_vs_equal"] > 1.0
+    assert 0.0 < r["propellant_saving_vs_always_on"] < 1.0
+    assert len(r["pareto"]["miss_km"]) == 3
+    assert r["collision_probability"] == {"before": None, "after": None}
+    if cwpy.HAS_CVODE:
+        assert r["miss_tc_cvode_km"] == pytest.approx(r["design"]["miss_tc"], rel=1e-9)
+
+
+def test_cli_design_csv_and_bad_option(capsys):
+    assert cli.main(["design", "--csv", "--pareto", "2", "--direction", "along-track"]) == 0
+    out = capsys.readouterr().out.splitlines()
+    assert out[0] == "miss_km,propellant_free_kg,propellant_best_axis_kg,propellant_equal_kg"
+    assert len(out) == 3
+    assert cli.main(["design", "--mdot-min", "0.05", "--mdot-max", "0.01"]) == 2
+    assert "--mdot-max" in capsys.readouterr().err
