@@ -13,6 +13,7 @@
 #include "cw/frames.hpp"
 #include "cw/inertial.hpp"
 #include "cw/linear_mass.hpp"
+#include "cw/maneuver.hpp"
 #include "cw/orbit.hpp"
 #include "cw/orbit_determination.hpp"
 #include "cw/rocket.hpp"

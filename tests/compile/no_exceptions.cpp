@@ -32,6 +32,15 @@ S exercise() {
   cw::BurnPlan<S> plan;
   acc += S(plan.add(arc).ok());
   acc += cw::propagate_checked<S>(x0, n, S(50), plan).value.sum();
+  // maneuver design (cw/maneuver.hpp)
+  acc += cw::burn_response<S>(n, S(100), S(0), S(50), S(780), S(0.03), cw::Thruster::kChief).m.sum();
+  acc += cw::best_direction<S>(r0, cw::Mat3<S>::Identity(), cw::DirectionMode::kFree).value.miss;
+  acc += cw::equal_components_direction<S>().sum();
+  cw::Encounter<S> enc{x0, n, S(100)};
+  const cw::ManeuverVehicle<S> veh{S(780), S(650), S(0.01), S(0.1), S(0.5), cw::Thruster::kChief};
+  acc += cw::evaluate_burn<S>(enc, veh, S(0), S(10), S(0.05)).value.miss;
+  acc += cw::design_min_propellant<S>(enc, veh, S(0.001)).value.propellant;
+  acc += cw::max_min_direction<S>(enc, veh, S(0), S(10), S(0.05), S(20), S(100), 16).value.distance;
   return acc;
 }
 
