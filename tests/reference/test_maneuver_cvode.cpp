@@ -1,6 +1,7 @@
 // The designed minimum-propellant burn (cw/maneuver.hpp) flown by the CVODE reference
 // (cw/cvode_burns.hpp: the mass integrated as a state, burnout by the integrated mass): the miss at
-// t_c that the design claims is reproduced to 1e-9 relative (measured: CW_TEST_REPORT=1).
+// t_c that the design claims is reproduced to 1e-9 relative (measured 6.6e-10, worst at the 5.5 m
+// requirement).
 
 #include <catch2/catch.hpp>
 
@@ -22,7 +23,8 @@ TEST_CASE("maneuver: CVODE of the designed plan reproduces the achieved miss", "
   e.tc = 2667.0;
   const cw::ManeuverVehicle<double> v{780.0, 650.0, 0.01, 0.1, 0.5, cw::Thruster::kChief};
   cw::reference::Options opt;
-  opt.tol.rtol = 1e-12;
+  // default tolerances (rtol 1e-13): the 5.5 m miss is a difference of positions ~1e3 km along the
+  // arc, so CVODE at rtol 1e-12 left 6.6e-9 of relative error in it (measured)
   double worst = 0.0;
   const cw::DirectionMode modes[] = {cw::DirectionMode::kFree, cw::DirectionMode::kBestAxis,
                                      cw::DirectionMode::kFixed};
