@@ -1,6 +1,6 @@
 // The designed minimum-propellant burn (cw/maneuver.hpp) flown by the CVODE reference
 // (cw/cvode_burns.hpp: the mass integrated as a state, burnout by the integrated mass): the miss at
-// t_c that the design claims is reproduced to 1e-9 relative (measured 6.6e-10, worst at the 5.5 m
+// t_c that the design claims is reproduced to 1e-9 relative (measured 4.0e-10, worst at the 5.5 m
 // requirement).
 
 #include <catch2/catch.hpp>
@@ -24,7 +24,7 @@ TEST_CASE("maneuver: CVODE of the designed plan reproduces the achieved miss", "
   const cw::ManeuverVehicle<double> v{780.0, 650.0, 0.01, 0.1, 0.5, cw::Thruster::kChief};
   cw::reference::Options opt;
   // default tolerances (rtol 1e-13): the 5.5 m miss is a difference of positions ~1e3 km along the
-  // arc, so CVODE at rtol 1e-12 left 6.6e-9 of relative error in it (measured)
+  // arc, so CVODE at rtol 1e-12 left 6.6e-9 of relative error in it (measured; 4.0e-10 at 1e-13)
   double worst = 0.0;
   const cw::DirectionMode modes[] = {cw::DirectionMode::kFree, cw::DirectionMode::kBestAxis,
                                      cw::DirectionMode::kFixed};
