@@ -13,7 +13,7 @@ are on the axis of the initial state ``x0`` (``t = 0``). The burn is one linear-
 from __future__ import annotations
 
 import math
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass
 from typing import Dict, Optional, Sequence, Tuple
 
 import numpy as np
@@ -146,7 +146,6 @@ class Design:
     on: str
     pc_before: Optional[float] = None
     pc_after: Optional[float] = None
-    extra: dict = field(default_factory=dict)
 
     def burn(self) -> Optional[LinearMassBurn]:
         """The designed burn as a :class:`cwpy.LinearMassBurn` (None when no burn is needed)."""
@@ -274,7 +273,12 @@ def min_propellant_burn(x0, n, tc, m0, dry_mass, ve, mdot_range, required_miss, 
     x = _x0(x0)
     n, tc, m0, dry, ve = (_num(v, k) for v, k in ((n, "n"), (tc, "tc"), (m0, "m0"),
                                                   (dry_mass, "dry_mass"), (ve, "ve")))
-    lo, hi = (mdot_range, mdot_range) if np.ndim(mdot_range) == 0 else tuple(mdot_range)
+    if np.ndim(mdot_range) == 0:
+        lo = hi = mdot_range
+    elif np.shape(mdot_range) == (2,):
+        lo, hi = mdot_range
+    else:
+        raise TypeError("mdot_range: expected a mass flow or a pair (mdot_min, mdot_max), kg/s")
     lo, hi = _num(lo, "mdot_range"), _num(hi, "mdot_range")
     rv, rd = _radii(radii)
     req = _num(required_miss, "required_miss")
