@@ -14,6 +14,7 @@
 #include "cw/inertial.hpp"
 #include "cw/kepler.hpp"
 #include "cw/linear_mass.hpp"
+#include "cw/maneuver.hpp"
 #include "cw/orbit.hpp"
 #include "cw/orbit_determination.hpp"
 #include "cw/rocket.hpp"

@@ -29,6 +29,9 @@ from .eccentric import (eccentric_from_mean, eccentric_from_true, integrate_ecce
                         mean_from_eccentric, mean_from_true, propagate_eccentric, true_anomaly_at,
                         true_from_eccentric, true_from_mean, ya_stm)
 from .eccentric import __all__ as _eccentric_all
+from .design import (DIRECTIONS, Design, burn_response, equal_components_direction,
+                     evaluate_burn, max_min_direction, min_propellant_burn, optimal_direction,
+                     pareto_front)
 
 __all__ = [
     "MU_EARTH", "R_EARTH", "R_EARTH_DISSERTATION", "G0", "HAS_CVODE",
@@ -42,6 +45,9 @@ __all__ = [
     "CollisionMap", "collision_map", "closest_approach", "max_range", "max_radial", "gibbs",
     "orbital_elements", "inertial_from_relative", "relative_from_inertial",
     "relative_state_from_inertial", "inertial_state_from_relative",
+    # maneuver design (cwpy.design)
+    "DIRECTIONS", "Design", "burn_response", "equal_components_direction", "evaluate_burn",
+    "max_min_direction", "min_propellant_burn", "optimal_direction", "pareto_front",
 ]
 __all__ += _eccentric_all  # eccentric chief orbits (cwpy.eccentric)
 

@@ -37,6 +37,15 @@ S exercise() {
   acc += cw::mean_from_true<S>(S(1), S(0.5)).value + cw::true_anomaly_at<S>(n, S(0.5), S(0), S(9)).value;
   acc += cw::ya_stm<S>(n, S(0.3), S(1), S(100)).value.sum();
   acc += cw::propagate_eccentric<S>(x0, n, S(0.3), S(1), S(100)).value.sum();
+  // maneuver design (cw/maneuver.hpp)
+  acc += cw::burn_response<S>(n, S(100), S(0), S(50), S(780), S(0.03), cw::Thruster::kChief).m.sum();
+  acc += cw::best_direction<S>(r0, cw::Mat3<S>::Identity(), cw::DirectionMode::kFree).value.miss;
+  acc += cw::equal_components_direction<S>().sum();
+  cw::Encounter<S> enc{x0, n, S(100)};
+  const cw::ManeuverVehicle<S> veh{S(780), S(650), S(0.01), S(0.1), S(0.5), cw::Thruster::kChief};
+  acc += cw::evaluate_burn<S>(enc, veh, S(0), S(10), S(0.05)).value.miss;
+  acc += cw::design_min_propellant<S>(enc, veh, S(0.001)).value.propellant;
+  acc += cw::max_min_direction<S>(enc, veh, S(0), S(10), S(0.05), S(20), S(100), 16).value.distance;
   return acc;
 }
 
