@@ -50,7 +50,7 @@ constexpr long double kW[4] = {0.362683783378361982965150449277196L, 0.313706645
 /// (weight m0 / (m0 - mdot sigma)^2), composite Gauss-Legendre in long double, Phi from cw_expm.
 void reference_response(long double n, long double tc, long double s, long double d, long double m0,
                         long double mdot, long double sgn, Mat63l& m, Mat63l& dmdot) {
-  const int panels = 400;
+  const int panels = 120;  // 8-point rule on <= 22 s panels: converged (same result as 400 panels)
   const long double h = d / panels;
   m.setZero();
   dmdot.setZero();
@@ -232,7 +232,7 @@ TEMPLATE_TEST_CASE("maneuver: minimum propellant matches a grid search", "[maneu
   CHECK(double(d.value.propellant) >= 0.9 * grid_best);  // the start grid's resolution
   CHECK(double(d.value.miss) == Approx(required).epsilon(sizeof(S) == 4 ? 1e-5 : 1e-10));
   CHECK(std::abs(double(d.value.u.norm()) - 1.0) < tol);
-  cw_test::report<S>("min propellant / grid search", double(d.value.propellant) / grid_best);
+  cw_test::report<S>("min propellant / grid search - 1", double(d.value.propellant) / grid_best - 1.0);
   // the derivative of the miss with respect to the duration, against a central difference
   const auto lo = cw::evaluate_burn<double>(e, v, double(d.value.start), double(d.value.duration) - 1e-3,
                                            double(d.value.mdot), opt);
@@ -336,4 +336,40 @@ TEST_CASE("maneuver: max-min direction over a window beats a brute-force sphere 
   cw_test::report<double>("max-min / brute-force (2e4 points) - 1", mm.value.distance / brute - 1.0);
   const auto bad = cw::max_min_direction<double>(e, v, s, d, q, 10.0, tb);
   CHECK(std::strstr(bad.message, "t_a, t_b:") != nullptr);
+}
+
+TEST_CASE("maneuver: normal-axis burn has an interior optimal start (grid search, stationarity)",
+          "[maneuver]") {
+  // Out of plane the response is sin(n (tc - t)) / n: best a quarter period before tc, so the
+  // optimal start is interior and d miss / d start must vanish there (at fixed duration).
+  const cw::Encounter<double> e = leo220();
+  const cw::ManeuverVehicle<double> v = marte(0.05, 0.05);
+  cw::DesignOptions<double> opt;
+  opt.mode = cw::DirectionMode::kNormal;
+  const auto d = cw::design_min_propellant<double>(e, v, 1.0, opt);
+  REQUIRE(d.ok());
+  CHECK(d.value.start > 0.0);
+  CHECK(d.value.start + d.value.duration < e.tc);
+  CHECK(std::abs(d.value.u(2)) == 1.0);
+  // stationarity: |dmiss/ds| small against the miss's other sensitivity (measured 8.9e-10)
+  CHECK(std::abs(d.value.dmiss_dstart) <= 1e-6 * d.value.dmiss_dduration);
+  double grid_best = 1e300;
+  for (int i = 0; i < 200; ++i) {
+    const double s = e.tc * i / 200.0;
+    const double dmax = std::min(e.tc - s, (v.m0 - v.dry_mass) / 0.05);
+    auto miss = [&](double dd) { return cw::evaluate_burn<double>(e, v, s, dd, 0.05, opt).value.miss; };
+    if (miss(dmax) < 1.0) continue;
+    double lo = 0.0, hi = dmax;
+    for (int it = 0; it < 60; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      (miss(mid) >= 1.0 ? hi : lo) = mid;
+    }
+    grid_best = std::min(grid_best, 0.05 * hi);
+  }
+  CHECK(d.value.propellant <= grid_best * (1.0 + 1e-10));
+  CHECK(d.value.propellant >= grid_best * (1.0 - 1e-3));  // 13 s start grid, flat optimum
+  cw_test::report<double>("normal axis: |dmiss/ds| / dmiss/dd at the optimum",
+                          std::abs(d.value.dmiss_dstart) / d.value.dmiss_dduration);
+  cw_test::report<double>("normal axis: min propellant / grid (200 starts) - 1",
+                          d.value.propellant / grid_best - 1.0);
 }
