@@ -147,3 +147,26 @@ def test_cli_design_csv_and_bad_option(capsys):
     assert len(out) == 3
     assert cli.main(["design", "--mdot-min", "0.05", "--mdot-max", "0.01"]) == 2
     assert "--mdot-max" in capsys.readouterr().err
+
+
+def test_collision_probability_hook(monkeypatch):
+    """With a covariance and cwpy.pc_at_closest_approach present, pc_before/after are filled:
+    before from x0 at the coast's closest approach, after from the state at the burn end."""
+    x0, n = _geometry()
+    calls = []
+
+    def fake_pc(x, P, nn, t_ca, hbr):
+        calls.append((np.array(x), np.array(P), nn, t_ca, hbr))
+        return 0.5 if len(calls) == 1 else 0.25
+
+    monkeypatch.setattr(cwpy, "pc_at_closest_approach", fake_pc, raising=False)
+    P0 = np.eye(6) * 1e-6
+    d = cwpy.min_propellant_burn(x0, n, SC.tc, V.m0, V.dry_mass, SC.ve, 0.029, 1.0,
+                                 radii=(0.005, 0.0005), covariance=P0)
+    assert (d.pc_before, d.pc_after) == (0.5, 0.25)
+    (xb, Pb, _, tb, hb), (xa, Pa, _, ta, ha) = calls
+    assert np.array_equal(xb, x0) and np.array_equal(Pb, P0) and hb == ha == pytest.approx(0.0055)
+    assert tb == pytest.approx(SC.tc, abs=1e-3)
+    assert np.allclose(xa, cwpy.propagate(x0, d.end, n, burns=[d.burn()]), rtol=1e-14)
+    assert ta == pytest.approx(d.t_closest - d.end)
+    assert np.allclose(Pa, cwpy.propagate_covariance(P0, d.end, n))
