@@ -731,13 +731,15 @@ _DESIGN_DIRECTIONS = ("free", "radial", "along-track", "normal", "best-axis", "e
 def design_maneuver(sc: catalog.Scenario, v: catalog.Vehicle, required: float, radii,
                     direction: str = "free", mdot_range=None, ve: Optional[float] = None,
                     tc: Optional[float] = None, x0: Optional[np.ndarray] = None,
-                    window=None, pareto: int = 12) -> dict:
+                    window=None, pareto: int = 12, covariance=None) -> dict:
     """The minimum-propellant maneuver of ``cwpy design`` and its comparisons: the dissertation's
     always-on burn over [0, t_c] (equal components, and the same burn with the optimal
     direction), the same requirement with a single axis and with equal components, the least
-    propellant that reproduces the always-on miss, and the Pareto fronts."""
+    propellant that reproduces the always-on miss, and the Pareto fronts. ``covariance`` (6x6,
+    of ``x0``) is passed on for the collision probability before/after (``Design.pc_before``,
+    ``pc_after``: filled when ``cwpy.pc_at_closest_approach`` exists)."""
     from cwpy import design as dz
-    R, n = _setup(sc)
+    _, n = _setup(sc)
     tc = sc.tc if tc is None else tc
     x0 = _initial_state(sc, tc=tc) if x0 is None else x0
     ve = sc.ve if ve is None else ve
@@ -746,34 +748,38 @@ def design_maneuver(sc: catalog.Scenario, v: catalog.Vehicle, required: float, r
     w = encounter_window(tc, n) if window is None else window
     common = dict(window=w)
     best = dz.min_propellant_burn(x0, n, tc, v.m0, v.dry_mass, ve, (lo, hi), required, radii=radii,
-                                  direction=direction, **common)
+                                  direction=direction, covariance=covariance, **common)
+
+    def reachable(miss, name, rad=(0.0, 0.0)):
+        """The design, or None when the requirement is unreachable in that mode."""
+        try:
+            return dz.min_propellant_burn(x0, n, tc, v.m0, v.dry_mass, ve, (lo, hi), miss,
+                                          radii=rad, direction=name, **common)
+        except ValueError as exc:
+            if "unreachable" not in str(exc):
+                raise
+            return None
+
     need = required + sum(radii)
     # the dissertation's maneuver: thrust on over [0, t_c] (burnout ends it earlier)
     d_on = min(tc, (v.m0 - v.dry_mass) / mdot0)
     always_eq = dz.evaluate_burn(x0, n, tc, v.m0, v.dry_mass, ve, 0.0, d_on, mdot0, "equal", **common)
     always_free = dz.evaluate_burn(x0, n, tc, v.m0, v.dry_mass, ve, 0.0, d_on, mdot0, "free", **common)
-    alt = {}
-    for name in ("best-axis", "equal"):
-        try:
-            alt[name] = dz.min_propellant_burn(x0, n, tc, v.m0, v.dry_mass, ve, (lo, hi), required,
-                                               radii=radii, direction=name, **common)
-        except ValueError:
-            alt[name] = None
-    same_miss = dz.min_propellant_burn(x0, n, tc, v.m0, v.dry_mass, ve, (lo, hi),
-                                       always_eq.miss_tc, direction=direction, **common)
-    same_miss_eq = dz.min_propellant_burn(x0, n, tc, v.m0, v.dry_mass, ve, (lo, hi),
-                                          always_eq.miss_tc, direction="equal", **common)
+    alt = {name: reachable(required, name, radii) for name in ("best-axis", "equal")}
+    same_miss = reachable(always_eq.miss_tc, direction)
+    same_miss_eq = reachable(always_eq.miss_tc, "equal")
+    as_dict = lambda d: None if d is None else d.to_dict()  # noqa: E731
     out = {"scenario": sc.name, "vehicle": v.name, "tc_s": tc, "x0_rsw": x0.tolist(),
            "n_rad_s": n, "ve_km_s": ve, "mdot_range_kg_s": [lo, hi],
            "required_miss_km": required, "radii_km": list(radii), "required_with_radii_km": need,
            "direction": direction, "design": best.to_dict(),
            "always_on_equal": always_eq.to_dict(), "always_on_optimal": always_free.to_dict(),
            "gain_optimal_vs_equal": always_free.miss_tc / always_eq.miss_tc,
-           "design_best_axis": None if alt["best-axis"] is None else alt["best-axis"].to_dict(),
-           "design_equal": None if alt["equal"] is None else alt["equal"].to_dict(),
-           "same_miss_as_always_on": same_miss.to_dict(),
-           "same_miss_as_always_on_equal": same_miss_eq.to_dict(),
-           "propellant_saving_vs_always_on": 1.0 - same_miss.propellant / always_eq.propellant,
+           "design_best_axis": as_dict(alt["best-axis"]), "design_equal": as_dict(alt["equal"]),
+           "same_miss_as_always_on": as_dict(same_miss),
+           "same_miss_as_always_on_equal": as_dict(same_miss_eq),
+           "propellant_saving_vs_always_on": (None if same_miss is None else
+                                              1.0 - same_miss.propellant / always_eq.propellant),
            # hook: collision probability before/after (cwpy.pc_at_closest_approach, wired by the
            # caller when a covariance is known); None here
            "collision_probability": {"before": best.pc_before, "after": best.pc_after}}
@@ -892,20 +898,18 @@ def _print_design(r: dict) -> None:
                 ["always on [0, t_c], optimal direction", _f(of["propellant"], ".4g"),
                  _f(of["miss_tc"], ".5g"), _f(of["d_closest"], ".5g")]]
     for key, label in (("design_best_axis", "required miss, best single axis"),
-                       ("design_equal", "required miss, equal components")):
+                       ("design_equal", "required miss, equal components"),
+                       ("same_miss_as_always_on", "always-on miss, designed (burn then coast)"),
+                       ("same_miss_as_always_on_equal", "always-on miss, designed, equal comp.")):
         x = r[key]
         cmp_rows.append([label, "unreachable" if x is None else _f(x["propellant"], ".4g"),
                          "-" if x is None else _f(x["miss_tc"], ".5g"),
                          "-" if x is None else _f(x["d_closest"], ".5g")])
-    s = r["same_miss_as_always_on"]
-    cmp_rows.append(["always-on miss, designed (burn then coast)", _f(s["propellant"], ".4g"),
-                     _f(s["miss_tc"], ".5g"), _f(s["d_closest"], ".5g")])
-    s = r["same_miss_as_always_on_equal"]
-    cmp_rows.append(["always-on miss, designed, equal components", _f(s["propellant"], ".4g"),
-                     _f(s["miss_tc"], ".5g"), _f(s["d_closest"], ".5g")])
     print(_table(["comparison", "propellant kg", "miss t_c km", "closest km"], cmp_rows))
     print(f"  optimal direction vs equal components, same always-on burn: x{r['gain_optimal_vs_equal']:.3f} miss")
-    print(f"  propellant saving for the always-on miss: {100.0 * r['propellant_saving_vs_always_on']:.2f} %")
+    if r["propellant_saving_vs_always_on"] is not None:
+        print(f"  propellant saving for the always-on miss: "
+              f"{100.0 * r['propellant_saving_vs_always_on']:.2f} %")
     pc = r["collision_probability"]
     if pc["before"] is not None:
         print(f"  collision probability before / after: {pc['before']:.3e} / {pc['after']:.3e}")
