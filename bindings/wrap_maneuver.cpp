@@ -24,6 +24,11 @@ cw::Thruster thruster(const std::string& on) {
   throw py::value_error("on: who thrusts must be given explicitly: 'chief' or 'deputy'");
 }
 
+cw::MissMetric metric_of(int metric) {
+  if (metric < 0 || metric > 1) throw py::value_error("metric: unknown miss metric");
+  return static_cast<cw::MissMetric>(metric);
+}
+
 cw::DirectionMode mode_of(int mode) {
   if (mode < 0 || mode > 5) throw py::value_error("mode: unknown direction mode");
   return static_cast<cw::DirectionMode>(mode);
@@ -49,6 +54,7 @@ py::dict design_dict(const cw::BurnDesign<double>& d) {
   out["propellant"] = d.propellant;
   out["u"] = to_array(d.u);
   out["miss"] = d.miss;
+  out["miss_tc"] = d.miss_tc;
   out["coast_miss"] = d.coast_miss;
   out["dmiss_dstart"] = d.dmiss_dstart;
   out["dmiss_dduration"] = d.dmiss_dduration;
@@ -64,7 +70,8 @@ struct Inputs {
 };
 
 Inputs inputs(const Array& x0, double n, double tc, double m0, double dry, double mdot_min,
-              double mdot_max, double ve, const std::string& on, int mode, const Array& fixed) {
+              double mdot_max, double ve, const std::string& on, int mode, const Array& fixed,
+              int metric) {
   Inputs in;
   in.enc.x0 = vec6(x0, "x0");
   in.enc.n = n;
@@ -72,6 +79,7 @@ Inputs inputs(const Array& x0, double n, double tc, double m0, double dry, doubl
   in.veh = {m0, dry, mdot_min, mdot_max, ve, thruster(on)};
   in.opt.mode = mode_of(mode);
   in.opt.fixed = vec3(fixed, "fixed");
+  in.opt.metric = metric_of(metric);
   return in;
 }
 
@@ -96,8 +104,8 @@ py::tuple best_direction(const Array& c, const Array& g, int mode, const Array& 
 
 py::dict evaluate_burn(const Array& x0, double n, double tc, double m0, double dry, double ve,
                        const std::string& on, double start, double duration, double mdot, int mode,
-                       const Array& fixed) {
-  const Inputs in = inputs(x0, n, tc, m0, dry, mdot, mdot, ve, on, mode, fixed);
+                       const Array& fixed, int metric) {
+  const Inputs in = inputs(x0, n, tc, m0, dry, mdot, mdot, ve, on, mode, fixed, metric);
   return design_dict(
       value_or_raise(cw::evaluate_burn<double>(in.enc, in.veh, start, duration, mdot, in.opt)));
 }
@@ -106,8 +114,8 @@ py::dict design_min_propellant(const Array& x0, double n, double tc, double m0, 
                                double mdot_min, double mdot_max, double ve, const std::string& on,
                                double required, int mode, const Array& fixed, double start_min,
                                double end_max, int start_samples, int mdot_samples,
-                               int duration_samples) {
-  Inputs in = inputs(x0, n, tc, m0, dry, mdot_min, mdot_max, ve, on, mode, fixed);
+                               int duration_samples, int metric) {
+  Inputs in = inputs(x0, n, tc, m0, dry, mdot_min, mdot_max, ve, on, mode, fixed, metric);
   in.opt.start_min = start_min;
   in.opt.end_max = end_max;
   in.opt.start_samples = start_samples;
@@ -148,13 +156,13 @@ void wrap_maneuver(py::module_& m) {
         py::arg("fixed"), "(u, miss): the unit u maximizing |c + G u| under mode.");
   m.def("evaluate_burn", &evaluate_burn, py::arg("x0"), py::arg("n"), py::arg("tc"), py::arg("m0"),
         py::arg("dry_mass"), py::arg("ve"), py::arg("on"), py::arg("start"), py::arg("duration"),
-        py::arg("mdot"), py::arg("mode"), py::arg("fixed"),
+        py::arg("mdot"), py::arg("mode"), py::arg("fixed"), py::arg("metric"),
         "Miss at tc of one burn with the direction chosen by mode, and its gradient (dict).");
   m.def("design_min_propellant", &design_min_propellant, py::arg("x0"), py::arg("n"),
         py::arg("tc"), py::arg("m0"), py::arg("dry_mass"), py::arg("mdot_min"),
         py::arg("mdot_max"), py::arg("ve"), py::arg("on"), py::arg("required"), py::arg("mode"),
         py::arg("fixed"), py::arg("start_min"), py::arg("end_max"), py::arg("start_samples"),
-        py::arg("mdot_samples"), py::arg("duration_samples"),
+        py::arg("mdot_samples"), py::arg("duration_samples"), py::arg("metric"),
         "Minimum-propellant burn-then-coast reaching |r(tc)| >= required (dict).");
   m.def("max_min_direction", &max_min_direction, py::arg("x0"), py::arg("n"), py::arg("m0"),
         py::arg("dry_mass"), py::arg("ve"), py::arg("on"), py::arg("start"), py::arg("duration"),

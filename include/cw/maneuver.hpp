@@ -75,6 +75,13 @@ enum class DirectionMode {
   kFixed = 5,       ///< a given unit vector (e.g. the dissertation's equal components)
 };
 
+/// What "miss" means in the design.
+enum class MissMetric {
+  kAtTc = 0,            ///< |r(t_c)|: the dissertation's r(t_c)
+  kEncounterPlane = 1,  ///< |P r(t_c)|, P the projector orthogonal to the coast relative velocity
+                        ///< at t_c: the closest approach of a rectilinear encounter (b-plane)
+};
+
 /// A direction and the miss it gives.
 template <typename Scalar>
 struct DirectionChoice {
@@ -106,6 +113,7 @@ template <typename Scalar>
 struct DesignOptions {
   DirectionMode mode = DirectionMode::kFree;
   Vec3<Scalar> fixed = Vec3<Scalar>::Zero();  ///< direction for kFixed (normalized here)
+  MissMetric metric = MissMetric::kAtTc;      ///< the miss that must reach the requirement
   Scalar start_min = Scalar(0);               ///< earliest burn start (s, >= 0)
   Scalar end_max = detail::kNaN<Scalar>;      ///< latest burn end (s); NaN = tc
   int start_samples = 48;                     ///< grid over the start before the refinement
@@ -121,8 +129,9 @@ struct BurnDesign {
   Scalar mdot = Scalar(0);        ///< kg/s
   Scalar propellant = Scalar(0);  ///< mdot duration (kg)
   Vec3<Scalar> u = Vec3<Scalar>::Zero();  ///< unit exhaust direction (RSW)
-  Scalar miss = Scalar(0);        ///< |r(t_c)| achieved (km)
-  Scalar coast_miss = Scalar(0);  ///< |r(t_c)| without a burn (km)
+  Scalar miss = Scalar(0);        ///< the metric's miss achieved (km)
+  Scalar miss_tc = Scalar(0);     ///< |r(t_c)| achieved (km; = miss for MissMetric::kAtTc)
+  Scalar coast_miss = Scalar(0);  ///< the metric's miss without a burn (km)
   Scalar dmiss_dstart = Scalar(0);     ///< km/s
   Scalar dmiss_dduration = Scalar(0);  ///< km/s
   Scalar dmiss_dmdot = Scalar(0);      ///< km per kg/s
@@ -373,7 +382,8 @@ struct Problem {
   DirectionMode mode;
   Vec3<double> fixed;
   double start_min, end_max;
-  Vec3<double> c;  ///< coast position at tc
+  Mat3<double> proj;  ///< identity (miss at tc) or the encounter-plane projector
+  Vec3<double> c;     ///< projected coast position at tc
 };
 
 /// Miss at tc for (s, d, mdot), the chosen direction, and (optionally) its gradient.
@@ -385,7 +395,7 @@ struct MissEval {
 
 inline MissEval miss_eval(const Problem& pb, double s, double d, double mdot, bool grad) noexcept {
   const BurnResponse<double> r = response(pb.n, pb.tc, s, d, pb.m0, mdot, pb.sgn, grad);
-  const Mat3<double> g = pb.ve * r.m.topRows<3>();
+  const Mat3<double> g = pb.ve * (pb.proj * r.m.topRows<3>());
   const DirectionChoice<double> ch = choose_direction(pb.mode, pb.fixed, pb.c, g);
   MissEval e{ch.miss, ch.u, 0.0, 0.0, 0.0};
   if (!grad) return e;
@@ -393,9 +403,10 @@ inline MissEval miss_eval(const Problem& pb, double s, double d, double mdot, bo
   const double nr = rv.norm();
   if (!(nr > 0.0)) return e;
   const Vec3<double> dir = rv / nr;
-  e.d_start = pb.ve * dir.dot(r.d_start.topRows<3>() * ch.u);
-  e.d_duration = pb.ve * dir.dot(r.d_duration.topRows<3>() * ch.u);
-  e.d_mdot = pb.ve * dir.dot(r.d_mdot.topRows<3>() * ch.u);
+  const Vec3<double> pdir = pb.proj.transpose() * dir;
+  e.d_start = pb.ve * pdir.dot(r.d_start.topRows<3>() * ch.u);
+  e.d_duration = pb.ve * pdir.dot(r.d_duration.topRows<3>() * ch.u);
+  e.d_mdot = pb.ve * pdir.dot(r.d_mdot.topRows<3>() * ch.u);
   return e;
 }
 
@@ -566,6 +577,7 @@ inline DesignOptions<double> to_double(const DesignOptions<float>& o) noexcept {
   DesignOptions<double> d;
   d.mode = o.mode;
   d.fixed = o.fixed.cast<double>();
+  d.metric = o.metric;
   d.start_min = double(o.start_min);
   d.end_max = double(o.end_max);
   d.start_samples = o.start_samples;
@@ -607,7 +619,20 @@ inline Result<Problem> make_problem(const Encounter<double>& enc, const Maneuver
   p.fixed = opt.mode == DirectionMode::kFixed ? Vec3<double>(opt.fixed.normalized()) : opt.fixed;
   p.start_min = opt.start_min;
   p.end_max = end_max;
-  p.c = propagate(enc.x0, enc.n, enc.tc).head<3>();
+  const Vec6<double> xc = propagate(enc.x0, enc.n, enc.tc);
+  p.proj.setIdentity();
+  if (opt.metric == MissMetric::kEncounterPlane) {
+    const double vn = xc.tail<3>().norm();
+    if (!(vn > 0.0)) {
+      return R::failure(Status::kInvalidArgument,
+                        "metric: the encounter plane needs a non-zero relative velocity at tc");
+    }
+    const Vec3<double> vh = xc.tail<3>() / vn;
+    p.proj -= vh * vh.transpose();
+  } else if (opt.metric != MissMetric::kAtTc) {
+    return R::failure(Status::kInvalidArgument, "metric: unknown miss metric");
+  }
+  p.c = p.proj * xc.head<3>();
   return R::success(p);
 }
 
@@ -621,6 +646,10 @@ inline BurnDesign<double> finish_design(const Problem& pb, double s, double d, d
   const MissEval e = miss_eval(pb, s, d, mdot, d > 0.0);
   out.u = e.u;
   out.miss = d > 0.0 ? e.miss : out.coast_miss;
+  {
+    const BurnResponse<double> r = response(pb.n, pb.tc, s, d, pb.m0, mdot, pb.sgn, false);
+    out.miss_tc = (propagate(pb.x0, pb.n, pb.tc).head<3>() + pb.ve * (r.m.topRows<3>() * e.u)).norm();
+  }
   out.dmiss_dstart = e.d_start;
   out.dmiss_dduration = e.d_duration;
   out.dmiss_dmdot = e.d_mdot;
@@ -637,6 +666,7 @@ BurnDesign<Scalar> cast_design(const BurnDesign<double>& d) noexcept {
   o.propellant = Scalar(d.propellant);
   o.u = d.u.cast<Scalar>();
   o.miss = Scalar(d.miss);
+  o.miss_tc = Scalar(d.miss_tc);
   o.coast_miss = Scalar(d.coast_miss);
   o.dmiss_dstart = Scalar(d.dmiss_dstart);
   o.dmiss_dduration = Scalar(d.dmiss_dduration);
@@ -673,8 +703,10 @@ Result<BurnDesign<Scalar>> evaluate_burn(const Encounter<Scalar>& enc,
   return R::success(detail::cast_design<Scalar>(detail::finish_design(pb.value, s, d, q)));
 }
 
-/// Minimum-propellant burn (burn, then coast) that makes |r(t_c)| >= required (km; include the
-/// hard-body radii). Variables: start s in [start_min, end_max), duration d > 0 with s + d <=
+/// Minimum-propellant burn (burn, then coast) that makes the miss >= required (km; include the
+/// hard-body radii): |r(t_c)|, or with MissMetric::kEncounterPlane its part orthogonal to the
+/// coast relative velocity at t_c (the closest approach of a rectilinear encounter: a burn that
+/// only shifts the debris along its track moves r(t_c) but not the closest approach). Variables: start s in [start_min, end_max), duration d > 0 with s + d <=
 /// end_max (default t_c) and mdot d <= m0 - dry_mass, mdot in [mdot_min, mdot_max], direction by
 /// opt.mode. Method (docs/maneuver-design.md): for fixed (s, mdot) the smallest duration reaching
 /// the required miss is the first crossing of miss(d) = required (scan, then safeguarded Newton

@@ -25,7 +25,7 @@ from .burns import (ConstantAccelerationBurn, ExponentialMassBurn, LinearMassBur
 from .study import (CollisionMap, closest_approach, collision_map, gibbs, inertial_from_relative,
                     inertial_state_from_relative, max_radial, max_range, orbital_elements,
                     relative_from_inertial, relative_state_from_inertial)
-from .design import (DIRECTIONS, Design, burn_response, equal_components_direction,
+from .design import (DIRECTIONS, METRICS, Design, burn_response, equal_components_direction,
                      evaluate_burn, max_min_direction, min_propellant_burn, optimal_direction,
                      pareto_front)
 
@@ -42,8 +42,8 @@ __all__ = [
     "orbital_elements", "inertial_from_relative", "relative_from_inertial",
     "relative_state_from_inertial", "inertial_state_from_relative",
     # maneuver design (cwpy.design)
-    "DIRECTIONS", "Design", "burn_response", "equal_components_direction", "evaluate_burn",
-    "max_min_direction", "min_propellant_burn", "optimal_direction", "pareto_front",
+    "DIRECTIONS", "METRICS", "Design", "burn_response", "equal_components_direction",
+    "evaluate_burn", "max_min_direction", "min_propellant_burn", "optimal_direction", "pareto_front",
 ]
 
 __version__ = "0.1.0"

@@ -726,12 +726,15 @@ def _cmd_rendezvous(args: argparse.Namespace) -> int:
 # ---- design (maneuver design beyond the dissertation: cwpy.design) ------------------------------
 
 _DESIGN_DIRECTIONS = ("free", "radial", "along-track", "normal", "best-axis", "equal")
+_METRIC_LABEL = {"tc": "miss distance |r(t_c)| (km)",
+                 "encounter-plane": "encounter-plane miss at t_c (km)"}
 
 
 def design_maneuver(sc: catalog.Scenario, v: catalog.Vehicle, required: float, radii,
                     direction: str = "free", mdot_range=None, ve: Optional[float] = None,
                     tc: Optional[float] = None, x0: Optional[np.ndarray] = None,
-                    window=None, pareto: int = 12, covariance=None) -> dict:
+                    window=None, pareto: int = 12, covariance=None,
+                    metric: str = "encounter-plane") -> dict:
     """The minimum-propellant maneuver of ``cwpy design`` and its comparisons: the dissertation's
     always-on burn over [0, t_c] (equal components, and the same burn with the optimal
     direction), the same requirement with a single axis and with equal components, the least
@@ -746,7 +749,7 @@ def design_maneuver(sc: catalog.Scenario, v: catalog.Vehicle, required: float, r
     mdot0 = sc.mdot[v.name]
     lo, hi = (mdot0, mdot0) if mdot_range is None else mdot_range
     w = encounter_window(tc, n) if window is None else window
-    common = dict(window=w)
+    common = dict(window=w, metric=metric)
     best = dz.min_propellant_burn(x0, n, tc, v.m0, v.dry_mass, ve, (lo, hi), required, radii=radii,
                                   direction=direction, covariance=covariance, **common)
 
@@ -766,15 +769,15 @@ def design_maneuver(sc: catalog.Scenario, v: catalog.Vehicle, required: float, r
     always_eq = dz.evaluate_burn(x0, n, tc, v.m0, v.dry_mass, ve, 0.0, d_on, mdot0, "equal", **common)
     always_free = dz.evaluate_burn(x0, n, tc, v.m0, v.dry_mass, ve, 0.0, d_on, mdot0, "free", **common)
     alt = {name: reachable(required, name, radii) for name in ("best-axis", "equal")}
-    same_miss = reachable(always_eq.miss_tc, direction)
-    same_miss_eq = reachable(always_eq.miss_tc, "equal")
+    same_miss = reachable(always_eq.miss_metric, direction)
+    same_miss_eq = reachable(always_eq.miss_metric, "equal")
     as_dict = lambda d: None if d is None else d.to_dict()  # noqa: E731
     out = {"scenario": sc.name, "vehicle": v.name, "tc_s": tc, "x0_rsw": x0.tolist(),
            "n_rad_s": n, "ve_km_s": ve, "mdot_range_kg_s": [lo, hi],
            "required_miss_km": required, "radii_km": list(radii), "required_with_radii_km": need,
-           "direction": direction, "design": best.to_dict(),
+           "direction": direction, "metric": metric, "design": best.to_dict(),
            "always_on_equal": always_eq.to_dict(), "always_on_optimal": always_free.to_dict(),
-           "gain_optimal_vs_equal": always_free.miss_tc / always_eq.miss_tc,
+           "gain_optimal_vs_equal": always_free.miss_metric / always_eq.miss_metric,
            "design_best_axis": as_dict(alt["best-axis"]), "design_equal": as_dict(alt["equal"]),
            "same_miss_as_always_on": as_dict(same_miss),
            "same_miss_as_always_on_equal": as_dict(same_miss_eq),
@@ -787,12 +790,12 @@ def design_maneuver(sc: catalog.Scenario, v: catalog.Vehicle, required: float, r
         ref = cwpy.integrate(x0, [tc], n, burns=[best.burn()])[0]
         out["miss_tc_cvode_km"] = float(np.linalg.norm(ref[:3]))
     if pareto > 0:
-        top = max(always_free.miss_tc, need)
+        top = max(always_free.miss_metric, need)
         misses = np.geomspace(max(min(need, top) / 50.0, 1e-4), top, pareto)
         fronts = {}
         for name in ("free", "best-axis", "equal"):
             fronts[name] = dz.pareto_front(x0, n, tc, v.m0, v.dry_mass, ve, (lo, hi), misses,
-                                           direction=name, window=w)
+                                           direction=name, **common)
         out["pareto"] = {"miss_km": misses, **{f"propellant_{k}_kg": p for k, p in fronts.items()}}
     return out
 
@@ -807,14 +810,14 @@ def _design_figures(out: str, r: dict, sc: catalog.Scenario, v: catalog.Vehicle)
         fronts = {"free direction": (p["miss_km"], p["propellant_free_kg"]),
                   "best single axis": (p["miss_km"], p["propellant_best-axis_kg"]),
                   "equal components (dissertation)": (p["miss_km"], p["propellant_equal_kg"])}
-        pts = {"always on over [0, t_c], equal comp.": (on["propellant"], on["miss_tc"]),
+        pts = {"always on over [0, t_c], equal comp.": (on["propellant"], on["miss_metric"]),
                "always on, optimal direction": (r["always_on_optimal"]["propellant"],
-                                                r["always_on_optimal"]["miss_tc"])}
+                                                r["always_on_optimal"]["miss_metric"])}
         if d["propellant"] > 0.0:
-            pts["designed burn"] = (d["propellant"], d["miss_tc"])
+            pts["designed burn"] = (d["propellant"], d["miss_metric"])
         figs.append(plotting.miss_vs_propellant(
             os.path.join(out, f"design_{sc.name}_{slug}_pareto.png"), fronts, points=pts,
-            required=r["required_with_radii_km"],
+            required=r["required_with_radii_km"], ylabel=_METRIC_LABEL[r["metric"]],
             title=f"{v.name}, {sc.name}: least propellant for a miss at t_c = {r['tc_s']:g} s\n"
                   f"(burn then coast, mdot in [{r['mdot_range_kg_s'][0]:g}, "
                   f"{r['mdot_range_kg_s'][1]:g}] kg/s, ve = {r['ve_km_s']:g} km/s)"))
@@ -851,7 +854,7 @@ def _cmd_design(args: argparse.Namespace) -> int:
     with Progress("design", 1, args.quiet) as p:
         r = design_maneuver(sc, v, args.miss, (args.vehicle_radius, args.debris_radius),
                             direction=args.direction, mdot_range=(lo, hi), ve=args.ve, tc=tc,
-                            x0=x0, window=window, pareto=args.pareto)
+                            x0=x0, window=window, pareto=args.pareto, metric=args.metric)
         p.step()
     r["figures"] = _design_figures(out, r, sc, v) if out is not None else []
     if args.json:
@@ -878,14 +881,17 @@ def _print_design(r: dict) -> None:
           f"{r['radii_km'][0] * 1e3:g} m + {r['radii_km'][1] * 1e3:g} m = "
           f"{r['required_with_radii_km']:.6g} km; mdot in [{r['mdot_range_kg_s'][0]:g}, "
           f"{r['mdot_range_kg_s'][1]:g}] kg/s, ve = {r['ve_km_s']:g} km/s, direction {r['direction']}")
+    print(f"  miss constrained: {_METRIC_LABEL[r['metric']]}"
+          + ("; orthogonal to the coast relative velocity at t_c" if r["metric"] != "tc" else ""))
     rows = [
         ["burn", f"start {d['start']:.3f} s, duration {d['duration']:.4f} s, mdot {d['mdot']:g} kg/s"
                  + (" (ends at the dry mass)" if d["depletes"] else "")],
         ["direction u (RSW)", f"({u[0]:+.5f}, {u[1]:+.5f}, {u[2]:+.5f})"],
         ["propellant, delta v", f"{d['propellant']:.5g} kg, {d['delta_v'] * 1e3:.5g} m/s "
                                 f"(thrust {d['thrust_N']:.3g} N)"],
-        ["miss at t_c", f"{d['miss_tc']:.6g} km" + (f" (CVODE {r['miss_tc_cvode_km']:.6g} km)"
-                                                    if "miss_tc_cvode_km" in r else "")],
+        ["miss |r(t_c)|", f"{d['miss_tc']:.6g} km" + (f" (CVODE {r['miss_tc_cvode_km']:.6g} km)"
+                                                      if "miss_tc_cvode_km" in r else "")],
+        ["constrained miss", f"{d['miss_metric']:.6g} km ({r['metric']})"],
         ["closest approach", f"{d['d_closest']:.6g} km at t = {d['t_closest']:.3f} s "
                              f"(window [{d['window'][0]:.0f}, {d['window'][1]:.0f}] s)"],
         ["d miss / d(start, dur, mdot)", f"{d['dmiss_dstart']:.4g} km/s, {d['dmiss_dduration']:.4g} "
@@ -894,18 +900,19 @@ def _print_design(r: dict) -> None:
     print(_table(["designed burn", "value"], rows, left=True))
     print()
     cmp_rows = [["always on [0, t_c], equal comp. (dissertation)", _f(on["propellant"], ".4g"),
-                 _f(on["miss_tc"], ".5g"), _f(on["d_closest"], ".5g")],
+                 _f(on["miss_tc"], ".5g"), _f(on["miss_metric"], ".5g"), _f(on["d_closest"], ".5g")],
                 ["always on [0, t_c], optimal direction", _f(of["propellant"], ".4g"),
-                 _f(of["miss_tc"], ".5g"), _f(of["d_closest"], ".5g")]]
+                 _f(of["miss_tc"], ".5g"), _f(of["miss_metric"], ".5g"), _f(of["d_closest"], ".5g")]]
     for key, label in (("design_best_axis", "required miss, best single axis"),
                        ("design_equal", "required miss, equal components"),
                        ("same_miss_as_always_on", "always-on miss, designed (burn then coast)"),
                        ("same_miss_as_always_on_equal", "always-on miss, designed, equal comp.")):
         x = r[key]
-        cmp_rows.append([label, "unreachable" if x is None else _f(x["propellant"], ".4g"),
-                         "-" if x is None else _f(x["miss_tc"], ".5g"),
-                         "-" if x is None else _f(x["d_closest"], ".5g")])
-    print(_table(["comparison", "propellant kg", "miss t_c km", "closest km"], cmp_rows))
+        cmp_rows.append([label, "unreachable" if x is None else _f(x["propellant"], ".4g")]
+                        + ["-" if x is None else _f(x[k], ".5g")
+                           for k in ("miss_tc", "miss_metric", "d_closest")])
+    print(_table(["comparison", "propellant kg", "|r(t_c)| km", "constrained km", "closest km"],
+                 cmp_rows))
     print(f"  optimal direction vs equal components, same always-on burn: x{r['gain_optimal_vs_equal']:.3f} miss")
     if r["propellant_saving_vs_always_on"] is not None:
         print(f"  propellant saving for the always-on miss: "
@@ -1042,6 +1049,10 @@ def _parser() -> argparse.ArgumentParser:
     s.add_argument("--phi", type=_finite, default=None, metavar="DEG", help="override phi")
     s.add_argument("--window", type=_finite, nargs=2, default=None, metavar=("T0", "T1"),
                    help="closest-approach window reported, s (default t_c -+ a quarter period)")
+    s.add_argument("--metric", choices=("encounter-plane", "tc"), default="encounter-plane",
+                   help="the miss that must reach the requirement: encounter-plane (default: "
+                        "|r(t_c)| without its part along the relative velocity, the closest "
+                        "approach of a fast encounter) or tc (|r(t_c)|, the dissertation's)")
     s.add_argument("--pareto", type=int, default=12, metavar="N",
                    help="points on the Pareto fronts (0: none; default 12)")
     _radii(s)

@@ -22,13 +22,26 @@ from . import _core
 from ._checks import scalar as _num, vec as _vec
 from .burns import LinearMassBurn
 
-__all__ = ["DIRECTIONS", "Design", "burn_response", "min_propellant_burn",
+__all__ = ["DIRECTIONS", "METRICS", "Design", "burn_response", "min_propellant_burn",
            "equal_components_direction", "evaluate_burn", "max_min_direction", "optimal_direction",
            "pareto_front"]
 
 #: Direction choices: the name of each mode of the core (``DirectionMode``).
 DIRECTIONS: Dict[str, int] = {"free": 0, "radial": 1, "along-track": 2, "normal": 3,
                               "best-axis": 4, "equal": 5}
+
+
+#: What the requirement constrains: ``"tc"`` the distance ``|r(t_c)|`` (the dissertation's
+#: r(t_c)); ``"encounter-plane"`` its part orthogonal to the coast relative velocity at ``t_c``, the
+#: closest approach of a rectilinear encounter (a burn that only shifts the debris along its own
+#: track changes ``r(t_c)`` but not the closest approach).
+METRICS: Dict[str, int] = {"tc": 0, "encounter-plane": 1}
+
+
+def _metric(metric: str) -> int:
+    if metric not in METRICS:
+        raise ValueError(f"metric: expected one of {', '.join(METRICS)} (got {metric!r})")
+    return METRICS[metric]
 
 
 def equal_components_direction() -> np.ndarray:
@@ -103,10 +116,13 @@ class Design:
         Unit exhaust direction (RSW).
     ve : list of float
         Exhaust-velocity vector ``|ve| u`` (km/s).
-    miss_tc, coast_miss_tc : float
-        ``|r(t_c)|`` with and without the burn.
+    miss_tc : float
+        ``|r(t_c)|`` with the burn.
+    metric, miss_metric, coast_miss_metric : str, float, float
+        The miss the requirement constrains (:data:`METRICS`) and its value with and without
+        the burn (``miss_metric = miss_tc`` for ``"tc"``).
     dmiss_dstart, dmiss_dduration, dmiss_dmdot : float
-        Gradient of ``miss_tc`` (km/s, km/s, km per kg/s).
+        Gradient of ``miss_metric`` (km/s, km/s, km per kg/s).
     depletes : bool
         The burn ends at the dry mass.
     window : (float, float)
@@ -131,7 +147,9 @@ class Design:
     u: list
     ve: list
     miss_tc: float
-    coast_miss_tc: float
+    metric: str
+    miss_metric: float
+    coast_miss_metric: float
     dmiss_dstart: float
     dmiss_dduration: float
     dmiss_dmdot: float
@@ -177,7 +195,7 @@ def _pc(x0, P0, n, t_ca, hbr) -> Optional[float]:
 
 
 def _finish(raw: dict, x0, n, tc, m0, dry, ve, on, required, radii, name, window,
-            covariance) -> Design:
+            covariance, metric) -> Design:
     from . import evasion, propagate, propagate_covariance
     u = np.asarray(raw["u"], dtype=np.float64)
     vev = float(ve) * u
@@ -203,8 +221,9 @@ def _finish(raw: dict, x0, n, tc, m0, dry, ve, on, required, radii, name, window
             pc_after = pc_before
     return Design(required_miss=required, radii=(float(radii[0]), float(radii[1])), direction=name,
                   start=raw["start"], duration=raw["duration"], end=end, mdot=raw["mdot"],
-                  propellant=prop, u=u.tolist(), ve=vev.tolist(), miss_tc=raw["miss"],
-                  coast_miss_tc=raw["coast_miss"], dmiss_dstart=raw["dmiss_dstart"],
+                  propellant=prop, u=u.tolist(), ve=vev.tolist(), miss_tc=raw["miss_tc"],
+                  metric=metric, miss_metric=raw["miss"], coast_miss_metric=raw["coast_miss"],
+                  dmiss_dstart=raw["dmiss_dstart"],
                   dmiss_dduration=raw["dmiss_dduration"], dmiss_dmdot=raw["dmiss_dmdot"],
                   depletes=bool(raw["depletes"]), window=w, t_closest=t_ca, d_closest=d_ca,
                   thrust_N=raw["mdot"] * float(ve) * 1e3 if raw["duration"] > 0.0 else 0.0,
@@ -223,8 +242,9 @@ def min_propellant_burn(x0, n, tc, m0, dry_mass, ve, mdot_range, required_miss, 
            direction="free", on: str = "chief", start_min: float = 0.0,
            end_max: Optional[float] = None, window: Optional[Sequence[float]] = None,
            covariance=None, start_samples: int = 48, mdot_samples: int = 7,
-           duration_samples: int = 24) -> Design:
-    """Minimum-propellant burn (then coast) that makes ``|r(tc)| >= required_miss + sum(radii)``.
+           duration_samples: int = 24, metric: str = "tc") -> Design:
+    """Minimum-propellant burn (then coast) that makes the miss at ``tc`` at least
+    ``required_miss + sum(radii)`` (``metric``: ``|r(tc)|``, or its encounter-plane part).
 
     Parameters
     ----------
@@ -259,6 +279,8 @@ def min_propellant_burn(x0, n, tc, m0, dry_mass, ve, mdot_range, required_miss, 
         ``cwpy.pc_at_closest_approach`` when that function exists.
     start_samples, mdot_samples, duration_samples : int, optional
         Grid sizes of the search (>= 2).
+    metric : {"tc", "encounter-plane"}, optional
+        The miss the requirement constrains (:data:`METRICS`).
 
     Returns
     -------
@@ -288,23 +310,25 @@ def min_propellant_burn(x0, n, tc, m0, dry_mass, ve, mdot_range, required_miss, 
     raw = _core.design_min_propellant(x, n, tc, m0, dry, lo, hi, ve, on, req + rv + rd, mode,
                                       fixed, _num(start_min, "start_min"),
                                       math.nan if end_max is None else _num(end_max, "end_max"),
-                                      int(start_samples), int(mdot_samples), int(duration_samples))
+                                      int(start_samples), int(mdot_samples), int(duration_samples),
+                                      _metric(metric))
     return _finish(raw, x, n, tc, m0, dry, ve, on, req + rv + rd, (rv, rd), name, window,
-                   covariance)
+                   covariance, metric)
 
 
 def evaluate_burn(x0, n, tc, m0, dry_mass, ve, start, duration, mdot, direction="free",
                   on: str = "chief", window: Optional[Sequence[float]] = None,
-                  covariance=None) -> Design:
+                  covariance=None, metric: str = "tc") -> Design:
     """Miss at ``tc`` of a given burn, the direction chosen by ``direction`` (e.g. the
     dissertation's always-on burn: ``start=0, duration=tc, direction="equal"``)."""
     x = _x0(x0)
     mode, fixed, name = _mode(direction)
     raw = _core.evaluate_burn(x, _num(n, "n"), _num(tc, "tc"), _num(m0, "m0"),
                               _num(dry_mass, "dry_mass"), _num(ve, "ve"), on, _num(start, "start"),
-                              _num(duration, "duration"), _num(mdot, "mdot"), mode, fixed)
+                              _num(duration, "duration"), _num(mdot, "mdot"), mode, fixed,
+                              _metric(metric))
     return _finish(raw, x, float(n), float(tc), float(m0), float(dry_mass), float(ve), on, None,
-                   (0.0, 0.0), name, window, covariance)
+                   (0.0, 0.0), name, window, covariance, metric)
 
 
 def max_min_direction(x0, n, m0, dry_mass, ve, start, duration, mdot, window, on: str = "chief",

@@ -255,7 +255,8 @@ def inertial_trajectories(path: str, trajectories: Mapping[str, np.ndarray],
 def miss_vs_propellant(path: str, fronts: Mapping[str, Tuple[np.ndarray, np.ndarray]],
                        points: Optional[Mapping[str, Tuple[float, float]]] = None,
                        required: Optional[float] = None,
-                       title: str = "Minimum propellant against required miss") -> str:
+                       title: str = "Minimum propellant against required miss",
+                       ylabel: str = "miss distance at t_c (km)") -> str:
     """Pareto fronts: the least propellant that reaches each miss distance at ``t_c``.
 
     Parameters
@@ -269,8 +270,8 @@ def miss_vs_propellant(path: str, fronts: Mapping[str, Tuple[np.ndarray, np.ndar
         Labelled markers (e.g. the dissertation's always-on burn, the designed burn).
     required : float, optional
         Required miss (km), drawn as a horizontal dotted line.
-    title : str, optional
-        Figure title.
+    title, ylabel : str, optional
+        Figure title and label of the miss axis.
 
     Returns
     -------
@@ -289,7 +290,7 @@ def miss_vs_propellant(path: str, fronts: Mapping[str, Tuple[np.ndarray, np.ndar
     ax.set_xscale("log")
     ax.set_yscale("log")
     ax.set_xlabel("propellant (kg)")
-    ax.set_ylabel("miss distance at t_c (km)")
+    ax.set_ylabel(ylabel)
     ax.set_title(title, fontsize=10)
     ax.grid(True, which="both", alpha=0.3)
     ax.legend(fontsize=8)

@@ -373,3 +373,40 @@ TEST_CASE("maneuver: normal-axis burn has an interior optimal start (grid search
   cw_test::report<double>("normal axis: min propellant / grid (200 starts) - 1",
                           d.value.propellant / grid_best - 1.0);
 }
+
+TEST_CASE("maneuver: encounter-plane metric (closest approach of a fast encounter)", "[maneuver]") {
+  // leo220's relative velocity at t_c is along the orbit normal (2.17 km/s): a normal-axis burn
+  // shifts the debris along its own track, so |r(t_c)| grows but the closest approach does not.
+  const cw::Encounter<double> e = leo220();
+  const cw::ManeuverVehicle<double> v = marte(0.01, 0.1);
+  cw::DesignOptions<double> opt;
+  opt.mode = cw::DirectionMode::kNormal;
+  const auto at_tc = cw::design_min_propellant<double>(e, v, 1.0, opt);
+  REQUIRE(at_tc.ok());
+  auto closest = [&](const cw::BurnDesign<double>& d) {
+    const auto m = cw::burn_response<double>(e.n, d.start + d.duration, d.start, d.duration, v.m0,
+                                             d.mdot, v.thruster).m;
+    const Vec6<double> xe = cw::propagate(e.x0, e.n, d.start + d.duration) + v.ve * m * d.u;
+    const double te = d.start + d.duration;
+    return cw::closest_approach<double>(xe, e.n, e.tc - 1300.0 - te, e.tc + 1300.0 - te).value.value;
+  };
+  CHECK(closest(at_tc.value) < 0.01);  // measured 8e-4 km
+  opt.metric = cw::MissMetric::kEncounterPlane;
+  CHECK(cw::design_min_propellant<double>(e, v, 1.0, opt).status == cw::Status::kUnreachable);
+  opt.mode = cw::DirectionMode::kFree;
+  const auto ep = cw::design_min_propellant<double>(e, v, 1.0, opt);
+  REQUIRE(ep.ok());
+  CHECK(ep.value.miss == Approx(1.0).epsilon(1e-10));
+  CHECK(ep.value.miss_tc >= ep.value.miss);
+  CHECK(closest(ep.value) == Approx(1.0).epsilon(1e-4));  // measured 1e-7
+  // gradient of the projected miss against central differences
+  const double s = 200.0, d = 60.0, q = 0.05, h = 1e-3;
+  auto miss = [&](double ss, double dd, double qq) {
+    return cw::evaluate_burn<double>(e, v, ss, dd, qq, opt).value.miss;
+  };
+  const auto g = cw::evaluate_burn<double>(e, v, s, d, q, opt);
+  REQUIRE(g.ok());
+  CHECK(g.value.dmiss_dstart == Approx((miss(s + h, d, q) - miss(s - h, d, q)) / (2 * h)).epsilon(1e-6));
+  CHECK(g.value.dmiss_dduration == Approx((miss(s, d + h, q) - miss(s, d - h, q)) / (2 * h)).epsilon(1e-6));
+  CHECK(g.value.dmiss_dmdot == Approx((miss(s, d, q + 1e-6) - miss(s, d, q - 1e-6)) / 2e-6).epsilon(1e-6));
+}

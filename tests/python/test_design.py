@@ -130,7 +130,9 @@ def test_zero_requirement_needs_no_burn():
 def test_cli_design_json_smoke(capsys):
     assert cli.main(["design", "--json", "--pareto", "3", "--miss", "0.5"]) == 0
     r = json.loads(capsys.readouterr().out)
-    assert r["design"]["miss_tc"] == pytest.approx(0.5055, rel=1e-9)
+    assert r["metric"] == "encounter-plane"
+    assert r["design"]["miss_metric"] == pytest.approx(0.5055, rel=1e-9)
+    assert r["design"]["d_closest"] == pytest.approx(0.5055, rel=1e-4)
     assert r["always_on_equal"]["propellant"] == pytest.approx(0.029 * 2667.0)
     assert r["gain_optimal_vs_equal"] > 1.0
     assert 0.0 < r["propellant_saving_vs_always_on"] < 1.0
@@ -170,3 +172,23 @@ def test_collision_probability_hook(monkeypatch):
     assert np.allclose(xa, cwpy.propagate(x0, d.end, n, burns=[d.burn()]), rtol=1e-14)
     assert ta == pytest.approx(d.t_closest - d.end)
     assert np.allclose(Pa, cwpy.propagate_covariance(P0, d.end, n))
+
+
+def test_encounter_plane_metric_constrains_the_closest_approach():
+    """leo220's relative velocity at t_c is along the orbit normal: a normal-axis burn moves
+    r(t_c) by shifting the debris along its track, which leaves the closest approach ~0; the
+    encounter-plane metric sees that (unreachable along the normal) and its designs keep the
+    closest approach at the requirement."""
+    x0, n = _geometry()
+    args = (x0, n, SC.tc, V.m0, V.dry_mass, SC.ve, (0.01, 0.1), 1.0)
+    at_tc = cwpy.min_propellant_burn(*args, direction="normal", metric="tc")
+    assert at_tc.miss_tc == pytest.approx(1.0, rel=1e-10)
+    assert at_tc.d_closest < 0.01  # measured 8e-4 km
+    with pytest.raises(ValueError, match="^required: the required miss is unreachable"):
+        cwpy.min_propellant_burn(*args, direction="normal", metric="encounter-plane")
+    for direction in ("free", "along-track", "equal"):
+        d = cwpy.min_propellant_burn(*args, direction=direction, metric="encounter-plane")
+        assert d.miss_metric == pytest.approx(1.0, rel=1e-10)
+        assert d.d_closest == pytest.approx(1.0, rel=1e-4)  # measured 1e-7 (short early burns)
+    with pytest.raises(ValueError, match="^metric:"):
+        cwpy.min_propellant_burn(*args, metric="b-plane")
