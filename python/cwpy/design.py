@@ -131,9 +131,12 @@ class Design:
         Closest approach over the window with the burn.
     thrust_N, delta_v : float
         Thrust (N) and Tsiolkovsky delta v (km/s) of the burn.
+    m0, dry_mass, on : float, float, str
+        The vehicle's mass before the burn, its dry mass, and who thrusts.
     pc_before, pc_after : float or None
-        Collision probability without / with the maneuver: filled by ``min_propellant_burn(covariance=...)``
-        when ``cwpy.pc_at_closest_approach`` is available, else None.
+        Collision probability without / with the maneuver: filled when a ``covariance`` is
+        given and ``cwpy.pc_at_closest_approach`` exists (``pc_after`` needs the closest
+        approach on the coast after the burn), else None.
     """
 
     required_miss: Optional[float]
