@@ -29,7 +29,7 @@ from .eccentric import (eccentric_from_mean, eccentric_from_true, integrate_ecce
                         mean_from_eccentric, mean_from_true, propagate_eccentric, true_anomaly_at,
                         true_from_eccentric, true_from_mean, ya_stm)
 from .eccentric import __all__ as _eccentric_all
-from .design import (DIRECTIONS, Design, burn_response, equal_components_direction,
+from .design import (DIRECTIONS, METRICS, Design, burn_response, equal_components_direction,
                      evaluate_burn, max_min_direction, min_propellant_burn, optimal_direction,
                      pareto_front)
 
@@ -46,8 +46,8 @@ __all__ = [
     "orbital_elements", "inertial_from_relative", "relative_from_inertial",
     "relative_state_from_inertial", "inertial_state_from_relative",
     # maneuver design (cwpy.design)
-    "DIRECTIONS", "Design", "burn_response", "equal_components_direction", "evaluate_burn",
-    "max_min_direction", "min_propellant_burn", "optimal_direction", "pareto_front",
+    "DIRECTIONS", "METRICS", "Design", "burn_response", "equal_components_direction",
+    "evaluate_burn", "max_min_direction", "min_propellant_burn", "optimal_direction", "pareto_front",
 ]
 __all__ += _eccentric_all  # eccentric chief orbits (cwpy.eccentric)
 
