@@ -192,3 +192,17 @@ TEST_CASE("ya: tiny n t, small entries lose relative precision, states do not", 
   CHECK(worst_entry <= 5e-16);  // measured 6.6e-17: relative error ~ 7e-17 / (n t)
   CHECK(worst_state <= 2e-15);  // measured 1.9e-16
 }
+
+TEST_CASE("ya: the initial true anomaly counts modulo 2 pi", "[ya]") {
+  double worst = 0.0;
+  for (double e : {0.1, 0.7}) {
+    for (double t : {-5000.0, 300.0, 40000.0}) {
+      const auto p = cw::ya_stm(kN, e, 1.1, t).value;
+      const auto q = cw::ya_stm(kN, e, 1.1 + 2 * cw::kPi, t).value;
+      const auto r = cw::ya_stm(kN, e, 1.1 - 6 * cw::kPi, t).value;
+      worst = std::max({worst, scaled_err(q, p, kN), scaled_err(r, p, kN)});
+    }
+  }
+  cw_test::report<double>("ya nu0 + 2 pi k", worst);
+  CHECK(worst <= 1e-13);  // measured 1.9e-14 (nu0 rounding: 6 pi carries ulp(19) = 4e-15)
+}

@@ -326,3 +326,20 @@ TEST_CASE("eccentric: bad options name the parameter", "[eccentric][reference]")
   o.radius = 8000.0;
   CHECK(msg(o) == "a: semi-major axis inconsistent with n and mu (n^2 a^3 = mu required to 1e-9)");
 }
+
+TEST_CASE("eccentric: backward in time, YA vs CVODE linearized", "[eccentric][reference]") {
+  Vec6<double> x0;
+  x0 << -0.3, 0.8, 0.1, -2e-4, 1e-4, 3e-4;
+  const std::vector<double> times = {-0.3 * kPeriod, -1.1 * kPeriod, -2.5 * kPeriod};
+  double worst = 0.0;
+  for (double e : {0.2, 0.6}) {
+    ref::Options o = eccentric_options(ref::Model::kEccentricLinear, e, 4.0);
+    o.tol.rtol = 3e-14;
+    const auto truth = cvode_states(x0, times, o);
+    for (std::size_t i = 0; i < times.size(); ++i) {
+      worst = std::max(worst, scaled_rel(cw::propagate_eccentric(x0, kN, e, 4.0, times[i]).value, truth[i]));
+    }
+  }
+  report("YA vs CVODE linearized, backward", worst);
+  CHECK(worst <= 1e-9);  // measured 7.4e-11
+}
