@@ -17,8 +17,9 @@
 /// With rho = 1 + e cos nu, (u, w, zt) = rho (x, y, z) and d/dnu denoted by ' these become the
 /// Tschauner-Hempel equations (RSW form):
 ///   u'' = 3 u / rho + 2 w',   w'' = -2 u',   zt'' = -zt.
-/// Fundamental solutions (Yamanaka & Ankersen 2002, J. Guid. Control Dyn. 25(1) 60-66, eqs. (79)
-/// and (81) mapped to RSW, each re-derived and checked by substitution): with s = rho sin nu,
+/// Fundamental solutions (Yamanaka & Ankersen 2002, J. Guid. Control Dyn. 25(1) 60-66, their
+/// fundamental matrix mapped to RSW; each checked by substitution into the equations, mpmath at
+/// 40 digits): with s = rho sin nu,
 /// c = rho cos nu, s' = cos nu + e cos 2nu, c' = -(sin nu + e sin 2nu),
 ///   (u, w) = (0, 1), (-s, -c (1 + 1/rho)), (-c, s (1 + 1/rho)), (3 e s J - 2, 3 rho^2 J),
 /// and J = integral of dnu / rho^2 from nu0 to nu = k^2 t, k^2 = h / p^2 = n / (1 - e^2)^(3/2)
@@ -29,9 +30,10 @@
 ///
 /// Frame conventions of the paper: its LVLH has x along-track, y opposite the orbit normal and z
 /// toward the attracting centre, so (x, y, z)_YA = (y, -z, -x)_RSW. Our solutions are the paper's
-/// columns with the rows permuted and negated accordingly; its inverse matrix at J = 0, eq. (82),
-/// becomes the `inverse_fundamental` below (one sign of the paper's row 1 differs after the
-/// mapping; checked numerically: Phi(nu0) Phi^-1(nu0) = I).
+/// columns with the rows permuted and negated accordingly; the paper's closed-form inverse at
+/// J = 0 becomes `inverse_fundamental` below, whose columns are the paper's permuted and negated.
+/// It was verified numerically (Phi(nu0) Phi^-1(nu0) = I, mpmath at 30 digits): the transcription
+/// first used here had the wrong sign on entry (1, 3), e c - 2; the matrix below is the checked one.
 ///
 /// Numerics: every factor is O(1) in scaled units (lengths, lengths / k^2), so the absolute error
 /// of each entry is a few eps (1 + J), for every e in [0, 1). Entries that are small because t is
