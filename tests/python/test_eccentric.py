@@ -179,3 +179,27 @@ def test_integrate_eccentric_checks_semi_major_axis():
     same = cwpy.integrate_eccentric(x0, [100.0], N, 0.2, 0.0, model="nonlinear", a=A)
     np.testing.assert_allclose(same, cwpy.integrate_eccentric(x0, [100.0], N, 0.2, 0.0, model="nonlinear"),
                                rtol=1e-12, atol=1e-15)
+
+
+BAD = [math.nan, math.inf, -math.inf]
+NONFINITE_CALLS = [
+    (lambda v: cwpy.ya_stm(v, 0.1, 0.0, 1.0), "n: "),
+    (lambda v: cwpy.ya_stm(N, v, 0.0, 1.0), "e: "),
+    (lambda v: cwpy.ya_stm(N, 0.1, v, 1.0), "nu0: "),
+    (lambda v: cwpy.ya_stm(N, 0.1, 0.0, v), "t: "),
+    (lambda v: cwpy.propagate_eccentric([v, 0, 0, 0, 0, 0], 1.0, N, 0.1, 0.0), "x0: "),
+    (lambda v: cwpy.true_anomaly_at(N, 0.1, 0.0, v), "t: "),
+    (lambda v: cwpy.eccentric_from_mean(v, 0.1), "M: "),
+    (lambda v: cwpy.mean_from_eccentric(v, 0.1), "E: "),
+    (lambda v: cwpy.true_from_eccentric(v, 0.1), "E: "),
+    (lambda v: cwpy.eccentric_from_true(v, 0.1), "nu: "),
+    (lambda v: cwpy.mean_from_true(v, 0.1), "nu: "),
+    (lambda v: cwpy.true_from_mean(0.3, v), "e: "),
+]
+
+
+@pytest.mark.parametrize("call,prefix", NONFINITE_CALLS)
+@pytest.mark.parametrize("bad", BAD)
+def test_non_finite_inputs_raise_value_error_naming_the_parameter(call, prefix, bad):
+    with pytest.raises(ValueError, match="^" + prefix):
+        call(bad)
