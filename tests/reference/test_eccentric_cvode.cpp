@@ -343,3 +343,40 @@ TEST_CASE("eccentric: backward in time, YA vs CVODE linearized", "[eccentric][re
   report("YA vs CVODE linearized, backward", worst);
   CHECK(worst <= 1e-9);  // measured 7.4e-11
 }
+
+TEST_CASE("eccentric: e = 0, thrusting chief and deputy, kEccentricNonlinear vs kNonlinear", "[eccentric][reference]") {
+  // Both models describe deputy minus chief in the frame of the unperturbed reference orbit; the
+  // circular one integrates in that rotating frame, the eccentric one in inertial space.
+  Vec6<double> x0;
+  x0 << 0.3, -1.0, 0.2, 1e-4, -2e-4, 5e-5;
+  cw::BurnPlan<double> plan;
+  cw::ConstantAccelerationArc<double> chief;
+  chief.start = 500.0;
+  chief.duration = 1500.0;
+  chief.accel = Vec3<double>(2e-6, -1e-6, 1.5e-6);
+  chief.thruster = cw::Thruster::kChief;
+  REQUIRE(plan.add(chief).ok());
+  cw::LinearMassArc<double> dep;
+  dep.start = 2500.0;
+  dep.duration = 600.0;
+  dep.m0 = 500.0;
+  dep.mdot = 0.02;
+  dep.ve = Vec3<double>(0.5, 1.0, -2.0);
+  dep.thruster = cw::Thruster::kDeputy;
+  REQUIRE(plan.add(dep).ok());
+  const std::vector<double> times = {400.0, 1000.0, 2000.0, 2800.0, 3100.0, 8000.0};
+  ref::Options circ;
+  circ.model = ref::Model::kNonlinear;
+  circ.mu = kMu;
+  const ref::Options ecc = eccentric_options(ref::Model::kEccentricNonlinear, 0.0, 0.0);
+  std::vector<double> a(6 * times.size()), b(6 * times.size());
+  REQUIRE(ref::integrate_burns(x0, 0.0, times.data(), times.size(), kN, plan, circ, a.data()).ok());
+  REQUIRE(ref::integrate_burns(x0, 0.0, times.data(), times.size(), kN, plan, ecc, b.data()).ok());
+  double worst = 0.0;
+  for (std::size_t i = 0; i < times.size(); ++i) {
+    worst = std::max(worst, scaled_rel(Eigen::Map<const Vec6<double>>(b.data() + 6 * i),
+                                       Eigen::Map<const Vec6<double>>(a.data() + 6 * i)));
+  }
+  report("e = 0 burns on both objects: kEccentricNonlinear vs kNonlinear", worst);
+  CHECK(worst <= 1e-10);  // measured 6.3e-12
+}
