@@ -11,15 +11,16 @@
 /// dynamics only depend on n, e and nu0 (mu and a drop out).
 ///
 /// Equations of motion (linearized relative motion about a Keplerian chief, r = |r_chief|,
-/// w = nu' = h / r^2, mu / r^3 from the chief's orbit):
-///   x'' = 2 w y' + w' y + w^2 x + 2 mu / r^3 x,   y'' = -2 w x' - w' x + w^2 y - mu / r^3 y,
-///   z'' = -mu / r^3 z.
+/// omega = dnu/dt = h / r^2, mu / r^3 from the chief's orbit; dots are d/dt):
+///   x.. = 2 omega y. + omega. y + (omega^2 + 2 mu / r^3) x,
+///   y.. = -2 omega x. - omega. x + (omega^2 - mu / r^3) y,   z.. = -mu / r^3 z.
 /// With rho = 1 + e cos nu, (u, w, zt) = rho (x, y, z) and d/dnu denoted by ' these become the
 /// Tschauner-Hempel equations (RSW form):
 ///   u'' = 3 u / rho + 2 w',   w'' = -2 u',   zt'' = -zt.
 /// Fundamental solutions (Yamanaka & Ankersen 2002, J. Guid. Control Dyn. 25(1) 60-66, their
 /// fundamental matrix mapped to RSW; each checked by substitution into the equations, mpmath at
-/// 40 digits): with s = rho sin nu,
+/// 40 digits, and the assembled matrix against its ODE in tests/cw/test_yamanaka_ankersen.cpp):
+/// with s = rho sin nu,
 /// c = rho cos nu, s' = cos nu + e cos 2nu, c' = -(sin nu + e sin 2nu),
 ///   (u, w) = (0, 1), (-s, -c (1 + 1/rho)), (-c, s (1 + 1/rho)), (3 e s J - 2, 3 rho^2 J),
 /// and J = integral of dnu / rho^2 from nu0 to nu = k^2 t, k^2 = h / p^2 = n / (1 - e^2)^(3/2)
