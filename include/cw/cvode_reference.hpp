@@ -50,8 +50,9 @@
 /// R_ref'' = g(R_ref) (state [rho_I, rho_I', m, R_c, R_c', R_ref, R_ref'], 19 components), C = the
 /// RSW axes of R_ref (thrust is given in RSW). Input and output go through the exact rotating-frame
 /// map of R_ref, rho = C^T rho_I, v = C^T (rho_I' - omega x rho_I), omega = R_ref x V_ref / |R_ref|^2.
-/// Linearized in rho this is kEccentricLinear; the difference is O(|rho|^2 / a) per unit n^2
-/// (tests/reference/test_eccentric_cvode.cpp measures the scaling).
+/// Linearized in rho this is kEccentricLinear; the difference is O(|rho|^2 / a) per unit n^2, i.e.
+/// C |rho| / a relative, with C steep in e (measured over two orbits: 19 at e = 0.1, 178 at 0.5,
+/// 1160 at 0.7; tests/reference/test_eccentric_cvode.cpp).
 ///
 /// Compiled, not header-only: link the CMake target `cw::reference` (built only when SUNDIALS >= 6 is
 /// found; CMake variable CW_HAS_CVODE). Everything here is thread-safe: each call owns its own
@@ -101,7 +102,7 @@ struct Options {
   Method method = Method::kAdams;
   Model model = Model::kClohessyWiltshire;
   double max_step = 0.0;  ///< largest internal step (s), finite and >= 0; 0 = no limit
-  /// kNonlinear only: radius R of the circular reference orbit (km). 0 = derived from n and mu,
+  /// kNonlinear (and kEccentric*, as the semi-major axis a): radius R of the circular reference orbit (km). 0 = derived from n and mu,
   /// R = (mu / n^2)^(1/3); otherwise finite, > 0 and consistent with n: |n^2 R^3 / mu - 1| <= 1e-9.
   double radius = 0.0;
   double mu = 398600.4418;  ///< kNonlinear, kEccentric*: gravitational parameter (km^3/s^2), finite, > 0
