@@ -98,5 +98,6 @@ void wrap_reference(py::module_& m);
 void wrap_burns(py::module_& m);
 void wrap_collision(py::module_& m);
 void wrap_inertial(py::module_& m);
+void wrap_collision_probability(py::module_& m);
 
 }  // namespace cwpy

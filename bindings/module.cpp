@@ -20,4 +20,5 @@ PYBIND11_MODULE(_core, m) {
   cwpy::wrap_burns(m);
   cwpy::wrap_collision(m);
   cwpy::wrap_inertial(m);
+  cwpy::wrap_collision_probability(m);
 }

@@ -398,7 +398,7 @@ Result<Scalar> collision_probability_cw(const Vec6<Scalar>& x0, const Mat6<Scala
       !detail::positive_semidefinite(p0)) {
     return Result<Scalar>::failure(
         Status::kInvalidArgument,
-        "p0: relative covariance must be finite, symmetric and positive semi-definite");
+        "P0: relative covariance must be finite, symmetric and positive semi-definite");
   }
   const Mat6<Scalar> phi = stm(n, t_ca);
   const Vec6<Scalar> x = phi * x0;

@@ -7,6 +7,7 @@
 
 #include "cw/burn.hpp"
 #include "cw/collision.hpp"
+#include "cw/collision_probability.hpp"
 #include "cw/constant_acceleration.hpp"
 #include "cw/constants.hpp"
 #include "cw/exponential_mass.hpp"

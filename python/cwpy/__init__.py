@@ -22,6 +22,8 @@ from .burns import (ConstantAccelerationBurn, ExponentialMassBurn, LinearMassBur
                     check_log_existence, delta_v, exhaust_velocity_from_isp,
                     isp_from_exhaust_velocity, plan_rows as _plan_rows, propellant_used, thrust,
                     time_to_depletion, vehicle_mass)
+from .probability import (collision_probability, collision_probability_2d,
+                          pc_at_closest_approach)
 from .study import (CollisionMap, closest_approach, collision_map, gibbs, inertial_from_relative,
                     inertial_state_from_relative, max_radial, max_range, orbital_elements,
                     relative_from_inertial, relative_state_from_inertial)
@@ -38,6 +40,7 @@ __all__ = [
     "CollisionMap", "collision_map", "closest_approach", "max_range", "max_radial", "gibbs",
     "orbital_elements", "inertial_from_relative", "relative_from_inertial",
     "relative_state_from_inertial", "inertial_state_from_relative",
+    "collision_probability", "collision_probability_2d", "pc_at_closest_approach",
 ]
 
 __version__ = "0.1.0"

@@ -32,6 +32,12 @@ S exercise() {
   cw::BurnPlan<S> plan;
   acc += S(plan.add(arc).ok());
   acc += cw::propagate_checked<S>(x0, n, S(50), plan).value.sum();
+  cw::Mat3<S> c3 = cw::Mat3<S>::Identity() * S(0.01);
+  acc += cw::collision_probability<S>(r0, cw::Vec3<S>(S(0), S(7), S(0)), c3, S(0.01)).value;
+  acc += cw::collision_probability_2d<S>(cw::Vec2<S>(S(0.1), S(0)), cw::Mat2<S>::Identity(), S(0.01),
+                                         cw::PcMethod::kChan).value;
+  acc += cw::encounter_plane<S>(r0, cw::Vec3<S>(S(0), S(7), S(0)), c3).value.miss(0);
+  acc += cw::collision_probability_cw<S>(x0, cw::Mat6<S>::Identity() * S(1e-4), n, S(10), S(0.01)).value;
   return acc;
 }
 

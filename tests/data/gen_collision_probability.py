@@ -13,19 +13,19 @@ in the angle t of x = x_m + R sin t): mpmath at 50 digits diagonalises the covar
 miss into the principal axes, then integrates over the MINOR axis y in Cartesian form,
     Pc = Int_{y_m-R}^{y_m+R} phi(y/s_y)/s_y * [Phi((c - x_m)/s_x) - Phi((-c - x_m)/s_x)] dy,
     c = sqrt(R^2 - (y - y_m)^2),
-with mpmath's erfc (at 50 digits plus the digits the bracket's cancellation costs: an
-earlier 40-digit version without that was wrong by 1e-9 relative in the deep tail, caught by the
-C++ long double route) and tanh-sinh quadrature, split at the Gaussian
+with mpmath's erfc (with extra digits for the bracket's cancellation) and tanh-sinh quadrature, split at the Gaussian
 peak y = 0, at +-k s_y around it, and at the chord lengths c = |x_m| where the bracket steps. Every
-value is computed twice (quad degrees 8 and 10, i.e. different node sets); rows where the two
-disagree beyond 1e-20 relative are rejected, so the printed 20 digits are correct to ~1e-19.
+value is computed three times: this route with quad degrees 8 and 10 (different node sets), and
+the C++ library's route (major axis, angle t) in mpmath; they must agree to 1e-20 and 1e-18
+relative, at 50 digits or else at 200 (pc_checked), so the printed 20 digits are good to ~1e-18.
 
 A second column pc_float is Pc at the inputs rounded to float (the float tests' exact inputs: an
 elongated covariance rounded to float is a different covariance, or not positive definite at all:
 then pc_float is nan and the float code must reject it).
 
 Cases: fixed seed, log-uniform sigma_x in [1e-3, 1e3], aspect ratio in [1, 1e4], HBR / sigma_y in
-[1e-3, 1e3], miss up to 12 sigma in a random direction, random rotation; plus hand-picked corners
+[1e-3, 1e3], miss at Mahalanobis distance 0-8 (a quarter 8-36: the tail) in a random direction,
+random rotation; plus hand-picked corners
 (isotropic, head-on, tiny and huge sigma, aspect 1e4, miss >> sigma).
 """
 
@@ -97,6 +97,57 @@ def pc_reference(mx, my, cxx, cxy, cyy, hbr, degree):
     return mp.quad(f, pts, maxdegree=degree)
 
 
+def pc_theta(mx, my, cxx, cxy, cyy, hbr):
+    """Second route: the same integral over the MAJOR axis in the angle t, x = x_m + R sin t."""
+    sx, sy, xm, ym = principal(mx, my, cxx, cxy, cyy)
+    r = mp.mpf(hbr)
+    s2 = mp.sqrt(2)
+
+    def f(t):
+        h = r * mp.cos(t)
+        x = (xm + r * mp.sin(t)) / sx
+        inner = (mp.erf((ym + h) / (sy * s2)) - mp.erf((ym - h) / (sy * s2))) / 2
+        return h * mp.exp(-x * x / 2) / (sx * mp.sqrt(2 * mp.pi)) * inner
+
+    lo, hi = -mp.pi / 2, mp.pi / 2
+    pts = {lo, hi}
+
+    def graded(c, w):  # break point c and c +- w 8^k: resolves features of width w at c
+        w = min(mp.mpf(1), w)
+        pts.add(c)
+        while w < 4:
+            pts.update({c - w, c + w})
+            w *= 8
+
+    graded(mp.asin(max(-1, min(1, -xm / r))), sx / r)
+    graded(mp.mpf(0), sy / r)
+    if abs(ym) < r:
+        t = mp.acos(abs(ym) / r)
+        graded(t, sy / r)
+        graded(-t, sy / r)
+    return mp.quad(f, sorted(p for p in pts if lo <= p <= hi), maxdegree=10)
+
+
+def pc_checked(case):
+    """Pc by both routes; at 50 digits, and at 200 when they disagree beyond 1e-18 relative
+    (the Cartesian route loses digits at tanh-sinh nodes next to the chord ends: seen as a 9e-10
+    error at Pc ~ 1e-173 at 50 and 100 digits). None when not positive definite, raises if the two
+    routes still disagree."""
+    for dps in (50, 200):
+        with mp.workdps(dps):
+            a = pc_reference(*case, degree=8)
+            if a is None:
+                return None
+            b = pc_reference(*case, degree=10)
+            if b < mp.mpf("1e-320"):
+                return +b  # below double's range: the tests only check that the result underflows
+            c = pc_theta(*case)
+            scale = max(abs(b), mp.mpf(10) ** -(10 ** 9))
+            if abs(a - b) <= mp.mpf("1e-20") * scale and abs(c - b) <= mp.mpf("1e-18") * scale:
+                return +b
+    raise RuntimeError(f"routes disagree: {case} {a} {b} {c}")
+
+
 def cases():
     rng = random.Random(20261214)
     out = []
@@ -115,40 +166,34 @@ def cases():
     ]
     for miss, ang, sx, sy, rot, hbr in corners:
         out.append(build(miss, ang, sx, sy, rot, hbr))
-    for _ in range(60):
+    for i in range(60):
         sx = 10 ** rng.uniform(-3, 3)
         sy = sx / 10 ** rng.uniform(0, 4)
         hbr = sy * 10 ** rng.uniform(-3, 3)
-        miss = math.hypot(sx, sy) * rng.uniform(0, 12) * rng.choice([1.0, 0.1, 0.01])
-        out.append(build(miss, rng.uniform(0, 2 * math.pi), sx, sy, rng.uniform(0, math.pi), hbr))
+        # miss at Mahalanobis distance d (in the principal frame, before the rotation)
+        ang = rng.uniform(0, 2 * math.pi)
+        d = rng.uniform(0, 8) if i % 4 else rng.uniform(8, 36)
+        miss = d / math.hypot(math.cos(ang) / sx, math.sin(ang) / sy)
+        out.append(build(miss, ang, sx, sy, rng.uniform(0, math.pi), hbr))
     return out
 
 
 def build(miss, ang, sx, sy, rot, hbr):
+    """Principal sigmas sx, sy rotated by rot; miss at angle ang from the major axis, rotated too."""
     c, s = math.cos(rot), math.sin(rot)
     cxx = c * c * sx * sx + s * s * sy * sy
     cyy = s * s * sx * sx + c * c * sy * sy
     cxy = c * s * (sx * sx - sy * sy)
-    return (miss * math.cos(ang), miss * math.sin(ang), cxx, cxy, cyy, hbr)
+    mx, my = miss * math.cos(ang), miss * math.sin(ang)
+    return (c * mx - s * my, s * mx + c * my, cxx, cxy, cyy, hbr)
 
 
 def main():
     rows = []
     for case in cases():
         fcase = tuple(float(np.float32(v)) for v in case)
-        values = []
-        for c in (case, fcase):
-            p8 = pc_reference(*c, degree=8)
-            p10 = pc_reference(*c, degree=10)
-            if p10 is None:
-                values.append(mp.nan)
-                continue
-            if p10 != 0 and abs(p8 - p10) > mp.mpf("1e-20") * abs(p10):
-                print("rejected (quadrature disagreement):", c, p8, p10)
-                break
-            values.append(p10)
-        if len(values) == 2:
-            rows.append(case + tuple(values))
+        values = [pc_checked(c) for c in (case, fcase)]
+        rows.append(case + tuple(mp.nan if v is None else v for v in values))
     with open(REF_PATH, "w") as fh:
         fh.write("# mx my cxx cxy cyy hbr pc pc_float  (gen_collision_probability.py, mpmath)\n")
         for row in rows:

@@ -1,0 +1,105 @@
+// cwpy._core bindings of cw/collision_probability.hpp: batched short-encounter Pc. The Python layer
+// (python/cwpy/probability.py) broadcasts the inputs to flat (N, ...) arrays; every loop runs
+// without the GIL and reports the first failing element's message after reacquiring it.
+#include <string>
+
+#include "common.hpp"
+#include "cw/collision_probability.hpp"
+
+namespace cwpy {
+
+namespace {
+
+cw::PcMethod method_from(int method) {
+  if (method == 0) return cw::PcMethod::kFoster;
+  if (method == 1) return cw::PcMethod::kChan;
+  throw py::value_error("method: must be 'foster' or 'chan'");
+}
+
+void require_rows(const Array& a, const char* name, py::ssize_t count, py::ssize_t rows,
+                  py::ssize_t cols) {
+  const bool matrix = cols > 0;
+  if (a.ndim() != (matrix ? 3 : 2) || a.shape(0) != count || a.shape(1) != rows ||
+      (matrix && a.shape(2) != cols)) {
+    throw py::type_error(std::string(name) + ": expected an array of shape (N, " +
+                         std::to_string(rows) + (matrix ? ", " + std::to_string(cols) : "") + ")");
+  }
+}
+
+/// Runs pc(i) for i < count without the GIL; raises the first failure's message.
+template <typename F>
+Array run_batch(py::ssize_t count, const F& pc) {
+  Array out(std::vector<py::ssize_t>{count});
+  double* op = out.mutable_data();
+  const char* failure = nullptr;
+  {
+    py::gil_scoped_release release;
+    for (py::ssize_t i = 0; i < count && failure == nullptr; ++i) {
+      const cw::Result<double> r = pc(i);
+      if (!r.ok()) failure = r.message;
+      op[i] = r.value;
+    }
+  }
+  if (failure != nullptr) throw py::value_error(failure);
+  return out;
+}
+
+Array pc_batch(const Array& r, const Array& v, const Array& cov, const Array& hbr, int method) {
+  require_shape(hbr, "hbr", 1, -1);
+  const py::ssize_t count = hbr.shape(0);
+  require_rows(r, "r", count, 3, 0);
+  require_rows(v, "v", count, 3, 0);
+  require_rows(cov, "cov", count, 3, 3);
+  const cw::PcMethod m = method_from(method);
+  const double *rp = r.data(), *vp = v.data(), *cp = cov.data(), *hp = hbr.data();
+  return run_batch(count, [&](py::ssize_t i) {
+    const cw::Mat3<double> c = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(cp + 9 * i);
+    return cw::collision_probability<double>(Eigen::Map<const cw::Vec3<double>>(rp + 3 * i),
+                                             Eigen::Map<const cw::Vec3<double>>(vp + 3 * i), c,
+                                             hp[i], m);
+  });
+}
+
+Array pc_2d_batch(const Array& miss, const Array& cov, const Array& hbr, int method) {
+  require_shape(hbr, "hbr", 1, -1);
+  const py::ssize_t count = hbr.shape(0);
+  require_rows(miss, "miss", count, 2, 0);
+  require_rows(cov, "cov", count, 2, 2);
+  const cw::PcMethod m = method_from(method);
+  const double *mp = miss.data(), *cp = cov.data(), *hp = hbr.data();
+  return run_batch(count, [&](py::ssize_t i) {
+    const cw::Mat2<double> c = Eigen::Map<const Eigen::Matrix<double, 2, 2, Eigen::RowMajor>>(cp + 4 * i);
+    return cw::collision_probability_2d<double>(Eigen::Map<const cw::Vec2<double>>(mp + 2 * i), c,
+                                                hp[i], m);
+  });
+}
+
+Array pc_cw_batch(const Array& x0, const Array& p0, double n, const Array& t_ca, const Array& hbr,
+                  int method) {
+  require_shape(hbr, "hbr", 1, -1);
+  const py::ssize_t count = hbr.shape(0);
+  require_rows(x0, "x0", count, 6, 0);
+  require_rows(p0, "P0", count, 6, 6);
+  require_shape(t_ca, "t_ca", 1, -1);
+  if (t_ca.shape(0) != count) throw py::type_error("t_ca: expected an array of shape (N,)");
+  const cw::PcMethod m = method_from(method);
+  const double *xp = x0.data(), *pp = p0.data(), *tp = t_ca.data(), *hp = hbr.data();
+  return run_batch(count, [&](py::ssize_t i) {
+    const cw::Mat6<double> p = Eigen::Map<const Eigen::Matrix<double, 6, 6, Eigen::RowMajor>>(pp + 36 * i);
+    return cw::collision_probability_cw<double>(Eigen::Map<const cw::Vec6<double>>(xp + 6 * i), p,
+                                                n, tp[i], hp[i], m);
+  });
+}
+
+}  // namespace
+
+void wrap_collision_probability(py::module_& m) {
+  m.def("collision_probability_batch", &pc_batch, py::arg("r"), py::arg("v"), py::arg("cov"),
+        py::arg("hbr"), py::arg("method"));
+  m.def("collision_probability_2d_batch", &pc_2d_batch, py::arg("miss"), py::arg("cov"),
+        py::arg("hbr"), py::arg("method"));
+  m.def("collision_probability_cw_batch", &pc_cw_batch, py::arg("x0"), py::arg("P0"), py::arg("n"),
+        py::arg("t_ca"), py::arg("hbr"), py::arg("method"));
+}
+
+}  // namespace cwpy
