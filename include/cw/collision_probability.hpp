@@ -264,14 +264,21 @@ Result<Scalar> chan_principal(const PrincipalMiss<Scalar>& p, Scalar hbr) noexce
   const Scalar lk = hbr * hbr / (Scalar(2) * p.sx * p.sy);  // u / 2
   const Scalar lm = (p.xm * p.xm / (p.sx * p.sx) + p.ym * p.ym / (p.sy * p.sy)) / Scalar(2);
   if (lm == Scalar(0)) return Result<Scalar>::success(-std::expm1(-lk));
+  // Chernoff: P(K > M) <= E e^{s(K - M)} = exp(-(sqrt(lm) - sqrt(lk))^2) at the best s (lm > lk).
+  // Below the smallest subnormal the series would only sum underflowed terms: the answer is 0.
+  const Scalar gap = std::sqrt(lm) - std::sqrt(lk);
+  if (!(lk > Scalar(0)) ||
+      (gap > Scalar(0) && -gap * gap < std::log(std::numeric_limits<Scalar>::denorm_min()))) {
+    return Result<Scalar>::success(Scalar(0));
+  }
   const Scalar log_lk = std::log(lk), log_lm = std::log(lm);
-  constexpr long kBudget = 20000000;  // series terms; a few tens of ms
+  const long budget = std::isfinite(lk) ? 20000000L : 0L;  // HBR/sigma > 1e154: out of reach
   long work = 0;
   Scalar cdf_k = Scalar(0);           // P(K <= m), used while m + 1 <= lambda_K
   Scalar log_pk = -lk;                // log P(K = m)
   Scalar log_pm = -lm;                // log P(M = m)
   Scalar top = -std::numeric_limits<Scalar>::infinity(), scaled = Scalar(0);  // sum = e^top scaled
-  for (long m = 0; work < kBudget; ++m, ++work) {
+  for (long m = 0; work < budget; ++m, ++work) {
     if (m > 0) {
       log_pk += log_lk - std::log(Scalar(m));
       log_pm += log_lm - std::log(Scalar(m));

@@ -106,7 +106,9 @@ def pc_theta(mx, my, cxx, cxy, cyy, hbr):
     def f(t):
         h = r * mp.cos(t)
         x = (xm + r * mp.sin(t)) / sx
-        inner = (mp.erf((ym + h) / (sy * s2)) - mp.erf((ym - h) / (sy * s2))) / 2
+        lo, hi = (abs(ym) - h) / (sy * s2), (abs(ym) + h) / (sy * s2)
+        with mp.workdps(mp.mp.dps + 20):  # erfc, not erf: both ends may sit deep in one tail
+            inner = (mp.erfc(lo) - mp.erfc(hi)) / 2 if lo >= 0 else 1 - (mp.erfc(-lo) + mp.erfc(hi)) / 2
         return h * mp.exp(-x * x / 2) / (sx * mp.sqrt(2 * mp.pi)) * inner
 
     lo, hi = -mp.pi / 2, mp.pi / 2
