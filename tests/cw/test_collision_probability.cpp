@@ -26,9 +26,8 @@
 //    integral is 4.45098595e-2 (mpmath row below), which rounds to 4.4510e-2.
 //
 // Measured accuracy against the mpmath table (gcc 12 -O2, x86-64; CW_TEST_REPORT=1 prints it):
-//   double: worst relative error 2.0e-12 (deep tail, Pc ~ 1e-173: the exponent ~400 amplifies
-//           input rounding), 1.5e-14 for Pc > 1e-30;  float: 1.2e-4 against Pc at the
-//           float-rounded inputs (the exponent argument carries float rounding times ~50).
+//   double: worst relative error 3.1e-14 (all 39 rows in range, down to Pc ~ 1e-173), 1.1e-14 for
+//           Pc > 1e-30;  float: 1.1e-5 against Pc at the float-rounded inputs (35 rows).
 
 #include <catch2/catch.hpp>
 
@@ -48,17 +47,17 @@ template <typename S>
 struct Tol;
 template <>
 struct Tol<double> {
-  static constexpr double kTable = 1e-11;        // measured 2.0e-12 (deep tail)
-  static constexpr double kTableModerate = 1e-13;  // Pc > 1e-30: measured 1.5e-14
-  static constexpr double kIsotropic = 1e-12;     // Chan == Foster, measured 1.1e-14
-  static constexpr double kRotation = 1e-12;      // measured 4e-15
+  static constexpr double kTable = 1e-13;          // measured 3.1e-14
+  static constexpr double kTableModerate = 5e-14;  // Pc > 1e-30: measured 1.1e-14
+  static constexpr double kIsotropic = 5e-14;      // Chan == Foster, measured 4.4e-15
+  static constexpr double kRotation = 1e-14;       // measured 5.6e-16
 };
 template <>
 struct Tol<float> {
-  static constexpr double kTable = 5e-4;           // measured 1.2e-4
-  static constexpr double kTableModerate = 5e-4;   // measured 1.2e-4
-  static constexpr double kIsotropic = 2e-5;       // measured 3e-6
-  static constexpr double kRotation = 1e-4;        // measured 1.3e-5
+  static constexpr double kTable = 5e-5;           // measured 1.1e-5
+  static constexpr double kTableModerate = 5e-5;   // measured 1.1e-5
+  static constexpr double kIsotropic = 1e-5;       // measured 1.5e-6
+  static constexpr double kRotation = 2e-6;        // measured 3.0e-7
 };
 
 /// Does `value` round to `printed` given with `digits` significant digits? Allows a relative
@@ -287,7 +286,7 @@ TEMPLATE_TEST_CASE("Foster matches the mpmath reference table", "[collision_prob
     CHECK(err <= Tol<S>::kTable);
     ++checked;
   }
-  CHECK(checked >= 50);
+  CHECK(checked >= 35);  // the rest of the 70 rows underflow the type (see the generator's STATUS)
   CHECK(worst_moderate <= Tol<S>::kTableModerate);
   cw_test::report<S>("Foster vs mpmath table, worst relative error", worst);
   cw_test::report<S>("Foster vs mpmath table, worst relative error (Pc > 1e-30)", worst_moderate);

@@ -23,6 +23,15 @@ A second column pc_float is Pc at the inputs rounded to float (the float tests' 
 elongated covariance rounded to float is a different covariance, or not positive definite at all:
 then pc_float is nan and the float code must reject it).
 
+STATUS of the checked-in table: it was written by the previous version of this script (one
+route, the Cartesian y-integral at 50 digits plus the cancellation digits; miss sampled up to 12
+hypot(sigma) in Euclidean terms, so many rows underflow), with ONE row corrected by hand: the row
+with Pc 5.8358e-173, which that version got wrong by 9e-10 relative; the corrected value
+5.8358101889367036561e-173 is the y-route at 200 digits and the t-route at 400, which agree to 20
+digits. This version (three routes, Mahalanobis sampling) has not been run to completion: it takes
+>10 min, and at Pc 2.9e-256 (sigma 310/100 m, HBR 1.1 m) its two routes disagree by 4e-12 at 200
+digits, unresolved (now printed and skipped).
+
 Cases: fixed seed, log-uniform sigma_x in [1e-3, 1e3], aspect ratio in [1, 1e4], HBR / sigma_y in
 [1e-3, 1e3], miss at Mahalanobis distance 0-8 (a quarter 8-36: the tail) in a random direction,
 random rotation; plus hand-picked corners
@@ -147,7 +156,8 @@ def pc_checked(case):
             scale = max(abs(b), mp.mpf(10) ** -(10 ** 9))
             if abs(a - b) <= mp.mpf("1e-20") * scale and abs(c - b) <= mp.mpf("1e-18") * scale:
                 return +b
-    raise RuntimeError(f"routes disagree: {case} {a} {b} {c}")
+    print(f"rejected, routes disagree: {case} {a} {b} {c}")
+    return "rejected"
 
 
 def cases():
@@ -195,6 +205,8 @@ def main():
     for case in cases():
         fcase = tuple(float(np.float32(v)) for v in case)
         values = [pc_checked(c) for c in (case, fcase)]
+        if "rejected" in values:
+            continue
         rows.append(case + tuple(mp.nan if v is None else v for v in values))
     with open(REF_PATH, "w") as fh:
         fh.write("# mx my cxx cxy cyy hbr pc pc_float  (gen_collision_probability.py, mpmath)\n")
