@@ -99,5 +99,7 @@ void wrap_burns(py::module_& m);
 void wrap_collision(py::module_& m);
 void wrap_inertial(py::module_& m);
 void wrap_eccentric(py::module_& m);
+void wrap_collision_probability(py::module_& m);
+void wrap_maneuver(py::module_& m);
 
 }  // namespace cwpy

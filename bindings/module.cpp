@@ -3,10 +3,6 @@
 #include "common.hpp"
 #include "cw/constants.hpp"
 
-namespace cwpy {
-void wrap_maneuver(py::module_& m);  // bindings/wrap_maneuver.cpp
-}  // namespace cwpy
-
 PYBIND11_MODULE(_core, m) {
   m.doc() = "Compiled core of cwpy (C++ library cw). Use the cwpy package, not this module.";
   m.attr("MU_EARTH") = cw::kMuEarth;
@@ -26,4 +22,5 @@ PYBIND11_MODULE(_core, m) {
   cwpy::wrap_inertial(m);
   cwpy::wrap_eccentric(m);
   cwpy::wrap_maneuver(m);
+  cwpy::wrap_collision_probability(m);
 }

@@ -22,6 +22,8 @@ from .burns import (ConstantAccelerationBurn, ExponentialMassBurn, LinearMassBur
                     check_log_existence, delta_v, exhaust_velocity_from_isp,
                     isp_from_exhaust_velocity, plan_rows as _plan_rows, propellant_used, thrust,
                     time_to_depletion, vehicle_mass)
+from .probability import (collision_probability, collision_probability_2d,
+                          pc_at_closest_approach)
 from .study import (CollisionMap, closest_approach, collision_map, gibbs, inertial_from_relative,
                     inertial_state_from_relative, max_radial, max_range, orbital_elements,
                     relative_from_inertial, relative_state_from_inertial)
@@ -48,6 +50,8 @@ __all__ = [
     # maneuver design (cwpy.design)
     "DIRECTIONS", "METRICS", "Design", "burn_response", "equal_components_direction",
     "evaluate_burn", "max_min_direction", "min_propellant_burn", "optimal_direction", "pareto_front",
+    # collision probability (cwpy.probability)
+    "collision_probability", "collision_probability_2d", "pc_at_closest_approach",
 ]
 __all__ += _eccentric_all  # eccentric chief orbits (cwpy.eccentric)
 

@@ -46,6 +46,12 @@ S exercise() {
   acc += cw::evaluate_burn<S>(enc, veh, S(0), S(10), S(0.05)).value.miss;
   acc += cw::design_min_propellant<S>(enc, veh, S(0.001)).value.propellant;
   acc += cw::max_min_direction<S>(enc, veh, S(0), S(10), S(0.05), S(20), S(100), 16).value.distance;
+  cw::Mat3<S> c3 = cw::Mat3<S>::Identity() * S(0.01);
+  acc += cw::collision_probability<S>(r0, cw::Vec3<S>(S(0), S(7), S(0)), c3, S(0.01)).value;
+  acc += cw::collision_probability_2d<S>(cw::Vec2<S>(S(0.1), S(0)), cw::Mat2<S>::Identity(), S(0.01),
+                                         cw::PcMethod::kChan).value;
+  acc += cw::encounter_plane<S>(r0, cw::Vec3<S>(S(0), S(7), S(0)), c3).value.miss(0);
+  acc += cw::collision_probability_cw<S>(x0, cw::Mat6<S>::Identity() * S(1e-4), n, S(10), S(0.01)).value;
   return acc;
 }
 
