@@ -738,9 +738,9 @@ def design_maneuver(sc: catalog.Scenario, v: catalog.Vehicle, required: float, r
     """The minimum-propellant maneuver of ``cwpy design`` and its comparisons: the dissertation's
     always-on burn over [0, t_c] (equal components, and the same burn with the optimal
     direction), the same requirement with a single axis and with equal components, the least
-    propellant that reproduces the always-on miss, and the Pareto fronts. ``covariance`` (6x6,
-    of ``x0``) is passed on for the collision probability before/after (``Design.pc_before``,
-    ``pc_after``: filled when ``cwpy.pc_at_closest_approach`` exists)."""
+    propellant that reproduces the always-on miss, and the Pareto fronts. With ``covariance``
+    (6x6, of ``x0``) the collision probability before/after the designed burn is reported
+    (``Design.pc_before``, ``pc_after``)."""
     from cwpy import design as dz
     _, n = _setup(sc)
     tc = sc.tc if tc is None else tc
@@ -783,8 +783,6 @@ def design_maneuver(sc: catalog.Scenario, v: catalog.Vehicle, required: float, r
            "same_miss_as_always_on_equal": as_dict(same_miss_eq),
            "propellant_saving_vs_always_on": (None if same_miss is None else
                                               1.0 - same_miss.propellant / always_eq.propellant),
-           # hook: collision probability before/after (cwpy.pc_at_closest_approach, wired by the
-           # caller when a covariance is known); None here
            "collision_probability": {"before": best.pc_before, "after": best.pc_after}}
     if cwpy.HAS_CVODE and best.burn() is not None:
         ref = cwpy.integrate(x0, [tc], n, burns=[best.burn()])[0]
@@ -852,9 +850,13 @@ def _cmd_design(args: argparse.Namespace) -> int:
     if window is not None and not (0.0 <= window[0] <= window[1]):
         raise ValueError("--window: need 0 <= T0 <= T1")
     with Progress("design", 1, args.quiet) as p:
+        sigma_r, sigma_v = args.sigma
+        covariance = np.diag([sigma_r ** 2] * 3 + [sigma_v ** 2] * 3)
         r = design_maneuver(sc, v, args.miss, (args.vehicle_radius, args.debris_radius),
                             direction=args.direction, mdot_range=(lo, hi), ve=args.ve, tc=tc,
-                            x0=x0, window=window, pareto=args.pareto, metric=args.metric)
+                            x0=x0, window=window, pareto=args.pareto, metric=args.metric,
+                            covariance=covariance)
+        r["sigma_x0"] = {"position_km": sigma_r, "velocity_km_s": sigma_v}
         p.step()
     r["figures"] = _design_figures(out, r, sc, v) if out is not None else []
     if args.json:
@@ -917,9 +919,12 @@ def _print_design(r: dict) -> None:
     if r["propellant_saving_vs_always_on"] is not None:
         print(f"  propellant saving for the always-on miss: "
               f"{100.0 * r['propellant_saving_vs_always_on']:.2f} %")
-    pc = r["collision_probability"]
+    pc, sg = r["collision_probability"], r.get("sigma_x0")
     if pc["before"] is not None:
-        print(f"  collision probability before / after: {pc['before']:.3e} / {pc['after']:.3e}")
+        print(f"  collision probability (2D, Foster) before / after: {pc['before']:.3e} / "
+              f"{pc['after']:.3e}" + ("" if sg is None else
+                                     f" (x0 1-sigma {sg['position_km'] * 1e3:g} m, "
+                                     f"{sg['velocity_km_s'] * 1e3:g} m/s per axis)"))
     if "pareto" in r:
         p = r["pareto"]
         print()
@@ -1055,6 +1060,11 @@ def _parser() -> argparse.ArgumentParser:
                         "approach of a fast encounter) or tc (|r(t_c)|, the dissertation's)")
     s.add_argument("--pareto", type=int, default=12, metavar="N",
                    help="points on the Pareto fronts (0: none; default 12)")
+    s.add_argument("--sigma", type=_positive, nargs=2, default=(0.1, 1e-4),
+                   metavar=("KM", "KM_S"),
+                   help="1-sigma uncertainty of the relative state at t = 0 per axis (position, "
+                        "velocity), uncorrelated, for the collision probability before/after "
+                        "(an assumption; default 0.1 km, 1e-4 km/s)")
     _radii(s)
     s.set_defaults(func=_cmd_design)
 

@@ -19,7 +19,7 @@ from typing import Dict, Optional, Sequence, Tuple
 import numpy as np
 
 from . import _core
-from ._checks import scalar as _num, vec as _vec
+from ._checks import f64 as _f64, scalar as _num, vec as _vec
 from .burns import LinearMassBurn
 
 __all__ = ["DIRECTIONS", "METRICS", "Design", "burn_response", "min_propellant_burn",
@@ -134,9 +134,10 @@ class Design:
     m0, dry_mass, on : float, float, str
         The vehicle's mass before the burn, its dry mass, and who thrusts.
     pc_before, pc_after : float or None
-        Collision probability without / with the maneuver: filled when a ``covariance`` is
-        given and ``cwpy.pc_at_closest_approach`` exists (``pc_after`` needs the closest
-        approach on the coast after the burn), else None.
+        Short-encounter collision probability (Foster, :func:`cwpy.collision_probability`) at
+        the closest approach over ``window`` without / with the maneuver, from the covariance
+        of ``x0`` propagated with the STM, and the combined hard-body radius ``sum(radii)``;
+        None when no ``covariance`` was given.
     """
 
     required_miss: Optional[float]
@@ -188,18 +189,19 @@ def _encounter_window(tc: float, n: float) -> Tuple[float, float]:
     return max(0.0, tc - q), tc + q
 
 
-def _pc(x0, P0, n, t_ca, hbr) -> Optional[float]:
-    """Hook for the collision probability (cwpy.pc_at_closest_approach, written elsewhere)."""
-    import cwpy
-    f = getattr(cwpy, "pc_at_closest_approach", None)
-    if f is None or P0 is None:
-        return None
-    return float(f(x0, P0, n, t_ca, hbr))
+def _pc_with_burns(x0, P0, n, t_ca, hbr, burns) -> float:
+    """Short-encounter Pc at the closest approach ``t_ca`` of the trajectory flown with
+    ``burns``: the burns are deterministic, so the covariance evolves with the STM alone,
+    P(t) = Phi(t) P0 Phi(t)^T (exact for the linear dynamics)."""
+    from . import probability, propagate, propagate_covariance
+    x = propagate(x0, t_ca, n, burns=burns)
+    P = propagate_covariance(P0, t_ca, n)
+    return float(probability.collision_probability(x[:3], x[3:], P[:3, :3], hbr))
 
 
 def _finish(raw: dict, x0, n, tc, m0, dry, ve, on, required, radii, name, window,
             covariance, metric) -> Design:
-    from . import evasion, propagate, propagate_covariance
+    from . import evasion
     u = np.asarray(raw["u"], dtype=np.float64)
     vev = float(ve) * u
     w = _encounter_window(tc, n) if window is None else (float(window[0]), float(window[1]))
@@ -214,14 +216,10 @@ def _finish(raw: dict, x0, n, tc, m0, dry, ve, on, required, radii, name, window
     hbr = float(sum(radii))
     pc_before = pc_after = None
     if covariance is not None:
-        P0 = np.asarray(covariance, dtype=np.float64)
+        P0 = _covariance(covariance)
         t_cc, _ = evasion.closest_approach(x0, n, w[0], w[1], None)
-        pc_before = _pc(x0, P0, n, t_cc, hbr)
-        if burns and t_ca >= end:  # coast after the burn: restart the encounter at the burn end
-            xe = propagate(x0, end, n, burns=burns)
-            pc_after = _pc(xe, propagate_covariance(P0, end, n), n, t_ca - end, hbr)
-        elif not burns:
-            pc_after = pc_before
+        pc_before = _pc_with_burns(x0, P0, n, t_cc, hbr, [])
+        pc_after = _pc_with_burns(x0, P0, n, t_ca, hbr, burns) if burns else pc_before
     return Design(required_miss=required, radii=(float(radii[0]), float(radii[1])), direction=name,
                   start=raw["start"], duration=raw["duration"], end=end, mdot=raw["mdot"],
                   propellant=prop, u=u.tolist(), ve=vev.tolist(), miss_tc=raw["miss_tc"],
@@ -232,6 +230,15 @@ def _finish(raw: dict, x0, n, tc, m0, dry, ve, on, required, radii, name, window
                   thrust_N=raw["mdot"] * float(ve) * 1e3 if raw["duration"] > 0.0 else 0.0,
                   delta_v=dv, m0=float(m0), dry_mass=float(dry), on=on, pc_before=pc_before,
                   pc_after=pc_after)
+
+
+def _covariance(covariance) -> np.ndarray:
+    P0 = _f64(covariance, "covariance")
+    if P0.shape != (6, 6):
+        raise ValueError("covariance: must have shape (6, 6) (the covariance of x0)")
+    if not np.all(np.isfinite(P0)):
+        raise ValueError("covariance: must be finite")
+    return P0
 
 
 def _radii(radii) -> Tuple[float, float]:
@@ -278,8 +285,8 @@ def min_propellant_burn(x0, n, tc, m0, dry_mass, ve, mdot_range, required_miss, 
     window : (t0, t1), optional
         Window of the reported closest approach (default ``tc -+`` a quarter period).
     covariance : array_like (6, 6), optional
-        Covariance of ``x0``: with it, ``pc_before``/``pc_after`` are computed by
-        ``cwpy.pc_at_closest_approach`` when that function exists.
+        Covariance of ``x0`` (km^2, km^2/s, km^2/s^2; symmetric positive semi-definite): with
+        it, ``pc_before``/``pc_after`` are computed (see :class:`Design`).
     start_samples, mdot_samples, duration_samples : int, optional
         Grid sizes of the search (>= 2).
     metric : {"tc", "encounter-plane"}, optional

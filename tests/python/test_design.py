@@ -34,7 +34,7 @@ def test_min_propellant_burn_reaches_the_required_miss():
     assert np.linalg.norm(r[:3]) == pytest.approx(d.miss_tc, rel=1e-12)
     dd = d.to_dict()
     json.dumps(dd)
-    assert dd["pc_before"] is None and dd["pc_after"] is None  # hook for cwpy.collision_probability
+    assert dd["pc_before"] is None and dd["pc_after"] is None  # no covariance given
 
 
 @pytest.mark.skipif(not cwpy.HAS_CVODE, reason="built without CVODE")
@@ -137,7 +137,8 @@ def test_cli_design_json_smoke(capsys):
     assert r["gain_optimal_vs_equal"] > 1.0
     assert 0.0 < r["propellant_saving_vs_always_on"] < 1.0
     assert len(r["pareto"]["miss_km"]) == 3
-    assert r["collision_probability"] == {"before": None, "after": None}
+    pc = r["collision_probability"]
+    assert 0.0 < pc["after"] < pc["before"] < 1.0
     if cwpy.HAS_CVODE:
         assert r["miss_tc_cvode_km"] == pytest.approx(r["design"]["miss_tc"], rel=1e-9)
 
@@ -151,27 +152,27 @@ def test_cli_design_csv_and_bad_option(capsys):
     assert "--mdot-max" in capsys.readouterr().err
 
 
-def test_collision_probability_hook(monkeypatch):
-    """With a covariance and cwpy.pc_at_closest_approach present, pc_before/after are filled:
-    before from x0 at the coast's closest approach, after from the state at the burn end."""
+def test_collision_probability_before_and_after():
+    """With a covariance, pc_before/after are the Foster Pc at the closest approaches. Checked
+    against an independent route: pc_at_closest_approach propagates x0 and P0 itself, so for
+    the coast it must agree with pc_before; after the burn, the state at the burn end (with its
+    own STM-propagated covariance) coasts to the closest approach."""
     x0, n = _geometry()
-    calls = []
-
-    def fake_pc(x, P, nn, t_ca, hbr):
-        calls.append((np.array(x), np.array(P), nn, t_ca, hbr))
-        return 0.5 if len(calls) == 1 else 0.25
-
-    monkeypatch.setattr(cwpy, "pc_at_closest_approach", fake_pc, raising=False)
-    P0 = np.eye(6) * 1e-6
+    P0 = np.diag([0.1 ** 2] * 3 + [1e-4 ** 2] * 3)
     d = cwpy.min_propellant_burn(x0, n, SC.tc, V.m0, V.dry_mass, SC.ve, 0.029, 1.0,
                                  radii=(0.005, 0.0005), covariance=P0)
-    assert (d.pc_before, d.pc_after) == (0.5, 0.25)
-    (xb, Pb, _, tb, hb), (xa, Pa, _, ta, ha) = calls
-    assert np.array_equal(xb, x0) and np.array_equal(Pb, P0) and hb == ha == pytest.approx(0.0055)
-    assert tb == pytest.approx(SC.tc, abs=1e-3)
-    assert np.allclose(xa, cwpy.propagate(x0, d.end, n, burns=[d.burn()]), rtol=1e-14)
-    assert ta == pytest.approx(d.t_closest - d.end)
-    assert np.allclose(Pa, cwpy.propagate_covariance(P0, d.end, n))
+    t_cc, _ = cwpy.evasion.closest_approach(x0, n, *d.window)
+    before = cwpy.pc_at_closest_approach(x0, P0, n, t_cc, 0.0055)
+    assert d.pc_before == pytest.approx(before, rel=1e-13)  # measured 0 (same arithmetic)
+    assert d.t_closest > d.end  # the closest approach is on the coast after the burn
+    xe = cwpy.propagate(x0, d.end, n, burns=[d.burn()])
+    after = cwpy.pc_at_closest_approach(xe, cwpy.propagate_covariance(P0, d.end, n), n,
+                                        d.t_closest - d.end, 0.0055)
+    assert d.pc_after == pytest.approx(after, rel=1e-9)
+    assert 0.0 <= d.pc_after < 1e-2 * d.pc_before
+    with pytest.raises(ValueError, match="covariance: must have shape"):
+        cwpy.min_propellant_burn(x0, n, SC.tc, V.m0, V.dry_mass, SC.ve, 0.029, 1.0,
+                                 covariance=np.eye(3))
 
 
 def test_encounter_plane_metric_constrains_the_closest_approach():
