@@ -11,7 +11,9 @@ Every case records the accuracy it reached against a 40-digit mpmath evaluation 
 Si/Ci) or the exact answer (r_max), so no speed ratio is bought with accuracy.
 
 Timing: per case the best of several repeats. Single-threaded cases use process CPU time (the
-machine may be shared; CPU time is the less noisy measure), the threaded scan wall time. Writes a
+machine may be shared; CPU time is the less noisy measure), the threaded ones (the scan, and the
+cwpy batch propagations, which split batches of >= 16384 states over the hardware threads) wall
+time. Writes a
 JSON list of records to the path given as argv[1] (default: stdout).
 """
 import json
@@ -45,6 +47,7 @@ X0 = np.array([1.0, -2.0, 0.5, 0.0, 1e-3, 0.0])
 BURN = cwpy.LinearMassBurn(m0=M0, mdot=MDOT, ve=VE, on="chief", start=0.0, duration=T_BURN,
                            dry_mass=DRY)
 BATCH = 1_000_000
+THREADS = os.cpu_count() or 1
 RECORDS = []
 
 
@@ -188,10 +191,10 @@ def bench_homogeneous():
     record("py.propagate.scalar", per, 1, None, "BM_Propagate<double>",
            "cwpy.propagate(x0, t, n), one state per call: Python call overhead")
     out = cwpy.propagate(x, t, N)
-    per = best(lambda: cwpy.propagate(x, t, N), repeat=3) / BATCH
+    per = best(lambda: cwpy.propagate(x, t, N), repeat=3, clock=time.perf_counter) / BATCH
     acc = state_error(out[idx], truth) if mp else None
     record("py.propagate.batch_1e6", per, BATCH, acc, "py.numpy.propagate.batch_1e6",
-           "cwpy.propagate on (1e6, 6) states and 1e6 times")
+           f"cwpy.propagate on (1e6, 6) states and 1e6 times; wall, {THREADS} threads", clock="wall")
     outn = np_propagate(x, t, N)
     per = best(lambda: np_propagate(x, t, N), repeat=3) / BATCH
     acc = state_error(outn[idx], truth) if mp else None
@@ -220,10 +223,11 @@ def bench_linear_mass():
     record("py.linear_mass.scalar", per, 1, acc, "BM_LinearMassFinal",
            "cwpy.propagate(x0, 2667, n, burns=[burn]): one final state per call")
     out = cwpy.propagate(x, t, N, burns=[BURN])
-    per = best(lambda: cwpy.propagate(x, t, N, burns=[BURN]), repeat=3) / BATCH
+    per = best(lambda: cwpy.propagate(x, t, N, burns=[BURN]), repeat=3, clock=time.perf_counter) / BATCH
     acc = state_error(out[idx], truth) if mp else None
     record("py.linear_mass.batch_1e6", per, BATCH, acc, "py.numpy.linear_mass.batch_1e6",
-           "cwpy.propagate(burns=[LinearMassBurn]) on 1e6 (state, time) pairs")
+           f"cwpy.propagate(burns=[LinearMassBurn]) on 1e6 (state, time) pairs; wall, {THREADS} threads",
+           clock="wall")
     if scipy is not None:
         outn = np_linear_mass(x, t, N, M0, MDOT, VE)
         per = best(lambda: np_linear_mass(x, t, N, M0, MDOT, VE), repeat=3) / BATCH

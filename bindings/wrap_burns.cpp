@@ -85,27 +85,46 @@ Array burn_plan_check(const Array& rows) {
   return out;
 }
 
-/// (N, 6) states at t = 0, (N,) plan times -> (N, 6), closed form.
+/// (N, 6) states at t = 0, (N,) plan times -> (N, 6), closed form; threaded above kParallelMin.
 Array propagate_burns_batch(const Array& x0, const Array& t, double n, const Array& rows) {
   raise_if(cw::check_mean_motion(n));
   require_shape(x0, "x0", 2, 6);
   require_shape(t, "t", 1, -1);
   const py::ssize_t count = x0.shape(0);
   if (t.shape(0) != count) throw py::value_error("t: must have one time per state in x0");
-  require_finite(t, kTimeFinite);
-  require_finite(x0, kStateFinite);
-  const cw::BurnPlan<double> plan = plan_from_rows(rows);
+  // Finiteness is checked per item inside the loop. A bad plan still reports a bad t or x0 first
+  // (the order of the checks before the loop, and of the homogeneous propagate_batch).
+  cw::BurnPlan<double> plan;
+  try {
+    plan = plan_from_rows(rows);
+  } catch (...) {
+    require_finite(t, kTimeFinite);
+    require_finite(x0, kStateFinite);
+    throw;
+  }
   Array out({count, py::ssize_t(6)});
   const double* xp = x0.data();
   const double* tp = t.data();
   double* op = out.mutable_data();
+  int flags = 0;
   {
     py::gil_scoped_release release;
-    for (py::ssize_t i = 0; i < count; ++i) {
-      const cw::Vec6<double> x = Eigen::Map<const cw::Vec6<double>>(xp + 6 * i);
-      Eigen::Map<cw::Vec6<double>>(op + 6 * i) = cw::propagate(x, n, tp[i], plan);
-    }
+    flags = parallel_for(count, [=, &plan](py::ssize_t begin, py::ssize_t end) {
+      int bad = 0;
+      for (py::ssize_t i = begin; i < end; ++i) {
+        const cw::Vec6<double> x = Eigen::Map<const cw::Vec6<double>>(xp + 6 * i);
+        const bool ok_t = std::isfinite(tp[i]);
+        const bool ok_x = x.allFinite();
+        if (!(ok_t && ok_x)) {  // the plan walk assumes finite input: skip, the call raises
+          bad |= (ok_t ? 0 : kBadTime) | (ok_x ? 0 : kBadState);
+          continue;
+        }
+        Eigen::Map<cw::Vec6<double>>(op + 6 * i) = cw::propagate(x, n, tp[i], plan);
+      }
+      return bad;
+    });
   }
+  raise_batch_flags(flags);
   return out;
 }
 

@@ -1,3 +1,5 @@
+#include <cstring>
+
 #include "common.hpp"
 #include "cw/orbit.hpp"
 #include "cw/stm.hpp"
@@ -25,27 +27,65 @@ Array stm_batch(double n, const Array& t) {
   return out;
 }
 
-/// (N, 6) states and (N,) times -> (N, 6) states.
+/// (N, 6) states and (N,) times -> (N, 6) states; threaded above kParallelMin states.
 Array propagate_batch(const Array& x0, const Array& t, double n) {
   raise_if(cw::check_mean_motion(n));
   require_shape(x0, "x0", 2, 6);
   require_shape(t, "t", 1, -1);
   const py::ssize_t count = x0.shape(0);
   if (t.shape(0) != count) throw py::value_error("t: must have one time per state in x0");
-  require_finite(t, kTimeFinite);
-  require_finite(x0, kStateFinite);
   Array out({count, py::ssize_t(6)});
   const double* xp = x0.data();
   const double* tp = t.data();
   double* op = out.mutable_data();
+  int flags = 0;
   {
     py::gil_scoped_release release;
-    for (py::ssize_t i = 0; i < count; ++i) {
-      const cw::Vec6<double> x = Eigen::Map<const cw::Vec6<double>>(xp + 6 * i);
-      Eigen::Map<cw::Vec6<double>>(op + 6 * i) = cw::propagate(x, n, tp[i]);
-    }
+    flags = parallel_for(count, [=](py::ssize_t begin, py::ssize_t end) {
+      int bad = 0;
+      for (py::ssize_t i = begin; i < end; ++i) {
+        const cw::Vec6<double> x = Eigen::Map<const cw::Vec6<double>>(xp + 6 * i);
+        if (!std::isfinite(tp[i])) bad |= kBadTime;
+        if (!x.allFinite()) bad |= kBadState;
+        Eigen::Map<cw::Vec6<double>>(op + 6 * i) = cw::propagate(x, n, tp[i]);
+      }
+      return bad;
+    });
   }
+  raise_batch_flags(flags);
   return out;
+}
+
+/// Fast path of cwpy.propagate for one state without burns: x0 a float64 ndarray of shape (6,)
+/// (any strides) or a list of 6 floats, t and n floats (np.float64 included), all finite, n > 0.
+/// Anything else returns None, and the general Python path converts the input and raises the
+/// documented errors; so this changes only the cost of a call, never its result or error.
+py::object propagate_one(py::handle x0, py::handle t, py::handle n) {
+  if (!PyFloat_Check(t.ptr()) || !PyFloat_Check(n.ptr())) return py::none();
+  const double tv = PyFloat_AS_DOUBLE(t.ptr());
+  const double nv = PyFloat_AS_DOUBLE(n.ptr());
+  if (!std::isfinite(tv) || !cw::check_mean_motion(nv).ok()) return py::none();
+  cw::Vec6<double> x;
+  if (PyList_CheckExact(x0.ptr())) {
+    if (PyList_GET_SIZE(x0.ptr()) != 6) return py::none();
+    for (Py_ssize_t i = 0; i < 6; ++i) {
+      PyObject* item = PyList_GET_ITEM(x0.ptr(), i);
+      if (!PyFloat_Check(item)) return py::none();
+      x(i) = PyFloat_AS_DOUBLE(item);
+    }
+  } else if (py::array_t<double>::check_(x0)) {
+    const auto a = py::reinterpret_borrow<py::array_t<double>>(x0);
+    if (a.ndim() != 1 || a.shape(0) != 6) return py::none();
+    const char* base = reinterpret_cast<const char*>(a.data());
+    const py::ssize_t stride = a.strides(0);
+    for (int i = 0; i < 6; ++i) std::memcpy(&x(i), base + stride * i, sizeof(double));
+  } else {
+    return py::none();
+  }
+  if (!x.allFinite()) return py::none();
+  Array out(std::vector<py::ssize_t>{6});
+  Eigen::Map<cw::Vec6<double>>(out.mutable_data()) = cw::propagate(x, nv, tv);
+  return std::move(out);
 }
 
 /// (6, 6) covariance, (N,) times -> (N, 6, 6).
@@ -77,6 +117,7 @@ Array covariance_batch(const Array& p0, const Array& t, double n) {
 void wrap_stm(py::module_& m) {
   m.def("stm_batch", &stm_batch, py::arg("n"), py::arg("t"));
   m.def("propagate_batch", &propagate_batch, py::arg("x0"), py::arg("t"), py::arg("n"));
+  m.def("propagate_one", &propagate_one, py::arg("x0"), py::arg("t"), py::arg("n"));
   m.def("propagate_covariance_batch", &covariance_batch, py::arg("P0"), py::arg("t"),
         py::arg("n"));
 }

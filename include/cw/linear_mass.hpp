@@ -65,8 +65,8 @@ Vec6<Scalar> linear_mass_particular(Scalar n, Scalar t, Scalar m0, Scalar mdot,
   const double mdd = static_cast<double>(mdot);
   if (!(td != 0.0)) return Vec6<Scalar>::Zero();
   const double th = nd * td;                  // phase n t
-  const double th_lo = std::fma(nd, td, -th);  // its rounding error: th + th_lo = n t exactly
-  const double rem = std::fma(-mdd, td, m0d);  // mass left, m0 - mdot t, one rounding
+  const double th_lo = detail::product_error(nd, td, th);  // th + th_lo = n t exactly
+  const double rem = detail::minus_product(m0d, mdd, td);  // mass left, m0 - mdot t
   const double v = (mdd * td) / rem;          // u / (1 - u), burnt over remaining mass
   const double b = nd * (rem / mdd);          // n (tau - t)
   const detail::LmKernels k = detail::lm_kernels(th, th_lo, b, v);
@@ -91,17 +91,7 @@ Vec6<Scalar> linear_mass_particular(Scalar n, Scalar t, Scalar m0, Scalar mdot,
 template <typename Scalar>
 Vec6<Scalar> linear_mass_propagate(const Vec6<Scalar>& x0, Scalar n, Scalar t, Scalar m0,
                                    Scalar mdot, const Vec3<Scalar>& accel_dir_ve) noexcept {
-  // Same arithmetic as cw::propagate, written without a comma-initialised sum of products (which
-  // GCC 12 -O3 flags with a spurious -Warray-bounds for float).
-  const StmBlocks<Scalar> bl = stm_blocks(n, t);
-  const Vec3<Scalar> r0 = x0.template head<3>();
-  const Vec3<Scalar> v0 = x0.template tail<3>();
-  Vec6<Scalar> x = linear_mass_particular(n, t, m0, mdot, accel_dir_ve);
-  for (int i = 0; i < 3; ++i) {
-    x(i) += bl.rr.row(i).dot(r0) + bl.rv.row(i).dot(v0);
-    x(i + 3) += bl.vr.row(i).dot(r0) + bl.vv.row(i).dot(v0);
-  }
-  return x;
+  return propagate(x0, n, t) + linear_mass_particular(n, t, m0, mdot, accel_dir_ve);
 }
 
 }  // namespace cw

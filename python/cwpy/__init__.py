@@ -140,6 +140,11 @@ def propagate(x0, t, n, burns=None) -> np.ndarray:
     ...                            start=100.0, duration=600.0, dry_mass=650.0)
     >>> x = cwpy.propagate(x0, np.linspace(0.0, 3000.0, 301), n, burns=[burn])
     """
+    if burns is None:
+        # one float64 state, float t and n: converted and checked in C++ (None: anything else)
+        out = _core.propagate_one(x0, t, n)
+        if out is not None:
+            return out
     x = _f64(x0, "x0")
     if x.ndim == 0 or x.shape[-1] != 6:
         raise TypeError("x0: expected an array of shape (..., 6)")

@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -18,6 +19,7 @@ struct StmTol<double> {
   static constexpr double kTinyEntry = 2e-15;   // measured 4.0e-16, entrywise, n t in [1e-12, 1e-3]
   static constexpr double kGroup = 1e-15;       // measured 1.9e-16 (group), 8.7e-17 (inverse)
   static constexpr double kSymplectic = 1e-15;  // measured 1.3e-16
+  static constexpr double kPropagate = 3e-15;   // measured 9.2e-16 (stm(n, t) * x0: 1.2e-15)
 };
 template <>
 struct StmTol<float> {
@@ -25,10 +27,41 @@ struct StmTol<float> {
   static constexpr double kTinyEntry = 1e-6;    // measured 2.9e-7
   static constexpr double kGroup = 5e-7;        // measured 8.8e-8 (group), 3.3e-8 (inverse)
   static constexpr double kSymplectic = 2e-7;   // measured 3.0e-8
+  static constexpr double kPropagate = 2e-7;    // measured 5.3e-8 (stm(n, t) * x0: 5.0e-7)
 };
 
 // Mean motions spanning LEO to beyond GEO (rad/s).
 const double kMeanMotions[] = {1.2e-3, 1.0471975511965976e-3, 7.2921e-5, 1e-6};
+
+/// Phi(t) x0 in long double (64-bit significand), from the entries of homework eq. (3) with
+/// 1 - cos x = 2 sin^2(x/2) and x - sin x by its Taylor series below |x| = 2: an independent
+/// reference for propagate in both precisions.
+cw::Vec6<long double> phi_x0_long_double(const cw::Vec6<double>& x0, double n, double t) {
+  using L = long double;
+  const L nl = n;
+  const L x = nl * L(t);
+  const L s = std::sin(x), c = std::cos(x);
+  const L h = std::sin(x / 2);
+  const L omc = 2 * h * h;
+  L xms = x - s;
+  if (std::fabs(x) < 2) {
+    L term = x * x * x / 6, sum = term;
+    for (int k = 2; k < 30; ++k) {
+      term *= -x * x / L((2 * k) * (2 * k + 1));
+      sum += term;
+    }
+    xms = sum;
+  }
+  const cw::Vec6<long double> v = x0.cast<long double>();
+  cw::Vec6<long double> out;
+  out(0) = (1 + 3 * omc) * v(0) + s / nl * v(3) + 2 * omc / nl * v(4);
+  out(1) = -6 * xms * v(0) + v(1) - 2 * omc / nl * v(3) + (x - 4 * xms) / nl * v(4);
+  out(2) = c * v(2) + s / nl * v(5);
+  out(3) = 3 * nl * s * v(0) + c * v(3) + 2 * s * v(4);
+  out(4) = -6 * nl * omc * v(0) - 2 * s * v(3) + (1 - 4 * omc) * v(4);
+  out(5) = -nl * s * v(2) + c * v(5);
+  return out;
+}
 
 }  // namespace
 
@@ -134,6 +167,7 @@ TEMPLATE_TEST_CASE("STM preserves the symplectic form of the rotating frame", "[
 
 TEMPLATE_TEST_CASE("propagate matches Phi x0, forward and backward", "[stm]", float, double) {
   using S = TestType;
+  double worst = 0, worst_product = 0;
   std::mt19937 rng(7);
   std::normal_distribution<double> g(0.0, 1.0);
   for (double n : kMeanMotions) {
@@ -143,12 +177,20 @@ TEMPLATE_TEST_CASE("propagate matches Phi x0, forward and backward", "[stm]", fl
       for (int i = 3; i < 6; ++i) x0(i) = S(10 * n * g(rng));
       const S t = S(5 * g(rng) / n);
       const cw::Vec6<S> x1 = cw::propagate<S>(x0, S(n), t);
-      const cw::Vec6<S> direct = cw::stm<S>(S(n), t) * x0;
-      CHECK(cw_test::rel_err(x1, direct) <= StmTol<S>::kGroup);
+      // propagate does not build Phi: compare it with Phi x0 in long double from the same
+      // (rounded) inputs, not with the product stm(n, t) * x0 in the same precision, whose own
+      // error is larger (reported below).
+      const cw::Vec6<long double> ref = phi_x0_long_double(x0.template cast<double>(), S(n), t);
+      const double err = cw_test::rel_err(x1, ref);
+      worst = std::max(worst, err);
+      worst_product = std::max(worst_product, cw_test::rel_err(cw::Vec6<S>(cw::stm<S>(S(n), t) * x0), ref));
+      CHECK(err <= StmTol<S>::kPropagate);
       const cw::Vec6<S> back = cw::propagate<S>(x1, S(n), -t);
       CHECK(cw_test::rel_err(back, x0) <= 1e3 * StmTol<S>::kGroup);  // |Phi| |Phi^-1| ~ (3 n t)^2
     }
   }
+  cw_test::report<S>("propagate vs Phi x0 (long double)", worst);
+  cw_test::report<S>("stm(n, t) * x0 vs Phi x0 (long double)", worst_product);
 }
 
 TEMPLATE_TEST_CASE("in-plane and out-of-plane blocks are the 6x6 STM's", "[stm]", float, double) {

@@ -50,7 +50,7 @@
 ///      C = [g(b) - g(a)] + (1 - cos Th) g(a) + sin Th f(a), with the bracketed differences from the
 ///      asymptotic series differenced term by term (lm_fg_differences), so that no term cancels and
 ///      S, C keep relative accuracy even where they nearly vanish. The phase is used as the exact
-///      double-double n t = th + th_lo (fma), since near those zeros the condition number with
+///      double-double n t = th + th_lo (exact product error), since near those zeros the condition number with
 ///      respect to the phase is ~ Th / |Th - k pi|.
 ///  Measured over the 1292 reference cases of tests/cw/test_linear_mass.cpp: worst normwise error
 ///  4.7e-16 in (P), 1.6e-15 in (F-), 1.3e-15 in (F+), axis-aligned thrust included (2.7e-15 over
@@ -174,7 +174,7 @@ inline void lm_fg_differences(double b, double l0, double& df, double& dg) noexc
 }
 
 /// Regime (F): Th >= kLmSmallPhase, through the auxiliary functions f, g.
-/// `th_lo` is the rounding error of th = fl(n t) (th + th_lo = n t exactly, from an fma): it is fed
+/// `th_lo` is the rounding error of th = fl(n t) (th + th_lo = n t exactly, product_error): it is fed
 /// into sin, cos and 1 - cos to first order, so that the phase is exact to ~eps^2 and the kernels
 /// stay accurate for the exact inputs even where they vanish (e.g. S ~ (1 - cos Th) / b near
 /// Th = 2 pi k, b >> 1, where a phase error of one ulp of Th would otherwise dominate).
@@ -185,7 +185,7 @@ inline LmKernels lm_kernels_fg(double th, double th_lo, double b, double v) noex
   const double c0 = std::cos(th);
   const double sn = s0 + th_lo * c0;
   const double cs = c0 - th_lo * s0;
-  const double omc = one_minus_cos(th) + th_lo * s0;
+  const double omc = one_minus_cos_from(s0, c0) + th_lo * s0;
   LmKernels k{};
   k.l0 = std::log1p(v);
   k.t = th * lm_n1(v);

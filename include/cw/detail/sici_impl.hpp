@@ -672,6 +672,36 @@ inline void sici_aux_large(double x, double& f, double& g) noexcept {
   g = sici_over_square(pg, x);
 }
 
+// Every std::fma above is a call into libm unless the compiler may emit the fma instruction
+// (__FMA__, e.g. -march=haswell); a call per Horner / Clenshaw step costs more than the step. On
+// x86-64 with GCC or Clang, sici_aux_large therefore also exists compiled for CPUs with fma, with
+// everything inlined so that each std::fma is the instruction, and is chosen at run time when the
+// CPU has fma. The arithmetic, and so every result, is the same in both versions (fma is exact
+// rounding in hardware and in libm).
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__)) && !defined(__FMA__)
+#define CW_SICI_FMA_DISPATCH 1
+__attribute__((target("fma"), flatten)) inline void sici_aux_large_fma(double x, double& f,
+                                                                       double& g) noexcept {
+  sici_aux_large(x, f, g);
+}
+
+inline bool sici_cpu_has_fma() noexcept {
+  static const bool has = __builtin_cpu_supports("fma");
+  return has;
+}
+#endif
+
+/// sici_aux_large through the fastest exact-fma version this CPU runs.
+inline void sici_aux_large_dispatch(double x, double& f, double& g) noexcept {
+#if defined(CW_SICI_FMA_DISPATCH)
+  if (sici_cpu_has_fma()) {
+    sici_aux_large_fma(x, f, g);
+    return;
+  }
+#endif
+  sici_aux_large(x, f, g);
+}
+
 /// Si(x) for 0 < x < 2.
 inline double sici_si_small(double x) noexcept { return x * sici_horner(kSiTaylor, x * x); }
 
@@ -701,7 +731,7 @@ inline void sici_positive(double x, double& si, double& ci) noexcept {
   }
   double f = 0.0;
   double g = 0.0;
-  sici_aux_large(x, f, g);
+  sici_aux_large_dispatch(x, f, g);
   const double s = std::sin(x);
   const double c = std::cos(x);
   // Si = pi/2 - (f cos x + g sin x); adding the tail of pi/2 first keeps the constant exact.
@@ -712,7 +742,7 @@ inline void sici_positive(double x, double& si, double& ci) noexcept {
 /// f(x) and g(x) for finite x > 0.
 inline void sici_aux_positive(double x, double& f, double& g) noexcept {
   if (x >= 0.5) {
-    sici_aux_large(x, f, g);
+    sici_aux_large_dispatch(x, f, g);
     return;
   }
   // f = (pi/2) cos x + Ci sin x - Si cos x, with cos x = 1 - h, h = 2 sin^2(x/2): the terms of
