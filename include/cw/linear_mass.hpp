@@ -27,11 +27,12 @@
 /// tests/data/linear_mass_reference.txt, over n t in [1e-6, 60], burnt fraction mdot t / m0 in
 /// [1e-12, 0.98], n m0 / mdot up to 1e13, random exhaust directions and initial states): see
 /// tests/cw/test_linear_mass.cpp): worst normwise relative error of the position and velocity
-/// blocks 1.6e-15 in double for the thrust part (8.4e-15 for the total state, which adds the STM's
-/// rounding), 5.7e-8 in float (1.4e-6 total); the closed form agrees with a CVODE integration of the
+/// blocks 1.6e-15 in double for the thrust part (1.2e-14 for the total state, which adds the
+/// rounding of Phi(t) x0, amplified where the state is much smaller than |Phi| |x0|), 5.7e-8 in float
+/// (3.5e-7 total); the closed form agrees with a CVODE integration of the
 /// variable-mass ODE to 4e-12 (tests/reference/test_linear_mass_cvode.cpp). The thrust part is
 /// computed in double for both float and double (float results are the double results rounded),
-/// like cw/sici.hpp; the homogeneous part Phi(t) x0 in Scalar.
+/// like cw/sici.hpp; so is the homogeneous part Phi(t) x0 (cw::propagate).
 
 #include <cmath>
 #include <type_traits>

@@ -137,9 +137,9 @@ StmTerms<Scalar> stm_terms_fast(Scalar n, Scalar t) noexcept {
 }  // namespace detail
 
 /// Propagate a relative state by t (forward for t > 0, backward for t < 0) on a coast arc.
-/// Phi(t) x0 written out entry by entry (the zero pattern of stm_blocks) instead of building Phi;
-/// the position rows multiply by 1 / n, whose division runs in the shadow of the sincos call
-/// (one rounding more than dividing each entry, 0.5 ulp).
+/// Phi(t) x0 written out entry by entry (the zero pattern of stm_blocks) instead of building Phi,
+/// one division by n per position row. Measured against Phi x0 in long double
+/// (tests/cw/test_stm.cpp): 8.5e-16 normwise (the product stm(n, t) * x0: 1.2e-15).
 /// float states are propagated in double and rounded once (as fast on x86-64, and a few times more
 /// accurate than the float product stm(n, t) * x0: measured 5.3e-8 against 5.0e-7 normwise).
 template <typename Scalar>
@@ -147,15 +147,14 @@ Vec6<Scalar> propagate(const Vec6<Scalar>& x0, Scalar n, Scalar t) noexcept {
   if constexpr (std::is_same_v<Scalar, float>) {
     return propagate<double>(x0.template cast<double>(), double(n), double(t)).template cast<float>();
   }
-  const Scalar inv_n = Scalar(1) / n;
   const detail::StmTerms<Scalar> k = detail::stm_terms_fast(n, t);
   const Scalar x = x0(0), y = x0(1), z = x0(2), vx = x0(3), vy = x0(4), vz = x0(5);
   const Scalar two_omc = Scalar(2) * k.omc;
   const Scalar two_s = Scalar(2) * k.s;
   Vec6<Scalar> out;
-  out(0) = (Scalar(1) + Scalar(3) * k.omc) * x + (k.s * vx + two_omc * vy) * inv_n;
-  out(1) = y - Scalar(6) * k.xms * x + ((k.x - Scalar(4) * k.xms) * vy - two_omc * vx) * inv_n;
-  out(2) = k.c * z + k.s * vz * inv_n;
+  out(0) = (Scalar(1) + Scalar(3) * k.omc) * x + (k.s * vx + two_omc * vy) / n;
+  out(1) = y - Scalar(6) * k.xms * x + ((k.x - Scalar(4) * k.xms) * vy - two_omc * vx) / n;
+  out(2) = k.c * z + k.s * vz / n;
   out(3) = Scalar(3) * n * k.s * x + k.c * vx + two_s * vy;
   out(4) = (Scalar(1) - Scalar(4) * k.omc) * vy - two_s * vx - Scalar(6) * n * k.omc * x;
   out(5) = k.c * vz - n * k.s * z;

@@ -35,20 +35,20 @@ struct LmTol;
 // per regime of cw/detail/linear_mass_impl.hpp:
 //                      P-        P+        F-        F+
 //   double particular  4.4e-16   4.7e-16   1.6e-15   1.3e-15
-//   double total       4.3e-16   5.4e-16   1.6e-15   8.4e-15   (total includes the STM's rounding)
+//   double total       4.3e-16   5.4e-16   1.6e-15   1.2e-14   (total includes the STM's rounding)
 //   float  particular  5.7e-8    5.4e-8    4.7e-8    5.2e-8
-//   float  total       2.2e-7    9.2e-8    7.5e-8    1.4e-6
+//   float  total       1.1e-7    9.2e-8    7.5e-8    3.5e-7    (float propagate runs in double)
 // Required: 1e-12 (double), 1e-5 (float).
 template <>
 struct LmTol<double> {
   static constexpr double kParticular = 5e-15;  // measured 1.6e-15
-  static constexpr double kTotal = 2e-14;       // measured 8.4e-15
+  static constexpr double kTotal = 2e-14;       // measured 1.2e-14 (8.4e-15 with Phi built)
   static constexpr double kConstVsExpm = 2e-15; // measured 4.1e-16
 };
 template <>
 struct LmTol<float> {
   static constexpr double kParticular = 2e-7;   // measured 5.7e-8
-  static constexpr double kTotal = 4e-6;        // measured 1.4e-6
+  static constexpr double kTotal = 1e-6;        // measured 3.5e-7
   static constexpr double kConstVsExpm = 6e-7;  // measured 2.2e-7
 };
 

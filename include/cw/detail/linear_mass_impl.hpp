@@ -185,7 +185,7 @@ inline LmKernels lm_kernels_fg(double th, double th_lo, double b, double v) noex
   const double c0 = std::cos(th);
   const double sn = s0 + th_lo * c0;
   const double cs = c0 - th_lo * s0;
-  const double omc = one_minus_cos_from(s0, c0) + th_lo * s0;
+  const double omc = one_minus_cos(th) + th_lo * s0;
   LmKernels k{};
   k.l0 = std::log1p(v);
   k.t = th * lm_n1(v);

@@ -26,7 +26,7 @@ Scalar one_minus_cos_from(Scalar s, Scalar c) noexcept {
 
 /// (x - sin x) / x^3 for |x| < 2: the Taylor series 1/3! - x^2/5! + x^4/7! - ... (alternating,
 /// each term at most x^2/20 <= 1/5 of the previous) as a fixed Horner polynomial in x^2 through
-/// x^22/25!, branch-free. At |x| = 2 the first dropped term, 2^24/27!, is 1.5e-21 of the first.
+/// x^22/25!, branch-free. At |x| = 2 the first dropped term, 2^24/27!, is 9e-21 of the first.
 template <typename Scalar>
 Scalar x_minus_sin_over_cube(Scalar x) noexcept {
   const Scalar u = x * x;
