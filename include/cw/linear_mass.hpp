@@ -43,6 +43,43 @@
 
 namespace cw {
 
+namespace detail {
+
+/// cw::linear_mass_particular below; `sincos_th` is {sin th, cos th} of th = fl(n t) in double
+/// when the caller has them (linear_mass_propagate), else null.
+template <typename Scalar>
+Vec6<Scalar> linear_mass_particular_impl(Scalar n, Scalar t, Scalar m0, Scalar mdot,
+                                         const Vec3<Scalar>& accel_dir_ve,
+                                         const double* sincos_th) noexcept {
+  static_assert(std::is_same_v<Scalar, float> || std::is_same_v<Scalar, double>,
+                "cw::linear_mass_particular: Scalar must be float or double");
+  const double nd = static_cast<double>(n);
+  const double td = static_cast<double>(t);
+  const double m0d = static_cast<double>(m0);
+  const double mdd = static_cast<double>(mdot);
+  if (!(td != 0.0)) return Vec6<Scalar>::Zero();
+  const double th = nd * td;                  // phase n t
+  const double th_lo = product_error(nd, td, th);  // th + th_lo = n t exactly
+  const double rem = minus_product(m0d, mdd, td);  // mass left, m0 - mdot t
+  const double v = (mdd * td) / rem;          // u / (1 - u), burnt over remaining mass
+  const double b = nd * (rem / mdd);          // n (tau - t)
+  const LmKernels k = lm_kernels(th, th_lo, b, v, sincos_th);
+  const double ax = static_cast<double>(accel_dir_ve(0));
+  const double ay = static_cast<double>(accel_dir_ve(1));
+  const double az = static_cast<double>(accel_dir_ve(2));
+  const double in = 1.0 / nd;
+  Vec6<Scalar> x;
+  x << static_cast<Scalar>((ax * k.s + 2.0 * ay * k.c1) * in),
+      static_cast<Scalar>((-2.0 * ax * k.c1 + ay * (k.t - 4.0 * k.x)) * in),
+      static_cast<Scalar>(az * k.s * in),  //
+      static_cast<Scalar>(ax * k.c + 2.0 * ay * k.s),
+      static_cast<Scalar>(-2.0 * ax * k.s + ay * (k.l0 - 4.0 * k.c1)),
+      static_cast<Scalar>(az * k.c);
+  return x;
+}
+
+}  // namespace detail
+
 /// Thrust contribution x_p(t) to the relative state after a linear-mass thrust arc of length t.
 ///
 /// @param n             mean motion (rad/s), finite and > 0
@@ -58,31 +95,7 @@ namespace cw {
 template <typename Scalar>
 Vec6<Scalar> linear_mass_particular(Scalar n, Scalar t, Scalar m0, Scalar mdot,
                                     const Vec3<Scalar>& accel_dir_ve) noexcept {
-  static_assert(std::is_same_v<Scalar, float> || std::is_same_v<Scalar, double>,
-                "cw::linear_mass_particular: Scalar must be float or double");
-  const double nd = static_cast<double>(n);
-  const double td = static_cast<double>(t);
-  const double m0d = static_cast<double>(m0);
-  const double mdd = static_cast<double>(mdot);
-  if (!(td != 0.0)) return Vec6<Scalar>::Zero();
-  const double th = nd * td;                  // phase n t
-  const double th_lo = detail::product_error(nd, td, th);  // th + th_lo = n t exactly
-  const double rem = detail::minus_product(m0d, mdd, td);  // mass left, m0 - mdot t
-  const double v = (mdd * td) / rem;          // u / (1 - u), burnt over remaining mass
-  const double b = nd * (rem / mdd);          // n (tau - t)
-  const detail::LmKernels k = detail::lm_kernels(th, th_lo, b, v);
-  const double ax = static_cast<double>(accel_dir_ve(0));
-  const double ay = static_cast<double>(accel_dir_ve(1));
-  const double az = static_cast<double>(accel_dir_ve(2));
-  const double in = 1.0 / nd;
-  Vec6<Scalar> x;
-  x << static_cast<Scalar>((ax * k.s + 2.0 * ay * k.c1) * in),
-      static_cast<Scalar>((-2.0 * ax * k.c1 + ay * (k.t - 4.0 * k.x)) * in),
-      static_cast<Scalar>(az * k.s * in),  //
-      static_cast<Scalar>(ax * k.c + 2.0 * ay * k.s),
-      static_cast<Scalar>(-2.0 * ax * k.s + ay * (k.l0 - 4.0 * k.c1)),
-      static_cast<Scalar>(az * k.c);
-  return x;
+  return detail::linear_mass_particular_impl(n, t, m0, mdot, accel_dir_ve, nullptr);
 }
 
 /// State after a linear-mass thrust arc: propagate(x0, n, t) + linear_mass_particular(...)
@@ -92,7 +105,18 @@ Vec6<Scalar> linear_mass_particular(Scalar n, Scalar t, Scalar m0, Scalar mdot,
 template <typename Scalar>
 Vec6<Scalar> linear_mass_propagate(const Vec6<Scalar>& x0, Scalar n, Scalar t, Scalar m0,
                                    Scalar mdot, const Vec3<Scalar>& accel_dir_ve) noexcept {
-  return propagate(x0, n, t) + linear_mass_particular(n, t, m0, mdot, accel_dir_ve);
+  // The phase's sine and cosine serve both parts: cw::propagate computes Phi(t) x0 in double
+  // from the same th = fl(n t) (for float too), so the result is that of propagate + particular.
+  const double nd = static_cast<double>(n);
+  const double td = static_cast<double>(t);
+  const double th = nd * td;
+  const double sincos_th[2] = {std::sin(th), std::cos(th)};
+  const detail::StmTerms<double> k = detail::stm_terms_from_sincos(
+      th, detail::product_error(nd, td, th), sincos_th[0], sincos_th[1]);
+  const Vec6<Scalar> homogeneous =
+      detail::propagate_with_terms(Vec6<double>(x0.template cast<double>()), nd, k)
+          .template cast<Scalar>();
+  return homogeneous + detail::linear_mass_particular_impl(n, t, m0, mdot, accel_dir_ve, sincos_th);
 }
 
 }  // namespace cw

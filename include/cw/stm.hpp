@@ -121,17 +121,39 @@ namespace detail {
 
 /// sin, cos, 1 - cos and x - sin x of the exact phase n t, from one sincos of fl(n t): what
 /// stm_terms gives (to a few ulp, every entry with full relative precision), cheaper.
+/// The same from x = fl(n t), its rounding error dx and s = sin x, c = cos x.
+template <typename Scalar>
+StmTerms<Scalar> stm_terms_from_sincos(Scalar x, Scalar dx, Scalar s, Scalar c) noexcept {
+  using std::abs;
+  const Scalar omc = one_minus_cos_from(s, c);
+  const Scalar xms = abs(x) < Scalar(2) ? x * (x * x) * x_minus_sin_over_cube(x) : x - s;
+  return {s + dx * c, c - dx * s, omc + dx * s, xms + dx * omc, x + dx};
+}
+
 template <typename Scalar>
 StmTerms<Scalar> stm_terms_fast(Scalar n, Scalar t) noexcept {
-  using std::abs;
   using std::cos;
   using std::sin;
   const Scalar x = n * t;
   const Scalar dx = product_error(n, t, x);
-  const Scalar s = sin(x), c = cos(x);  // one sincos call (GCC, glibc)
-  const Scalar omc = one_minus_cos_from(s, c);
-  const Scalar xms = abs(x) < Scalar(2) ? x * (x * x) * x_minus_sin_over_cube(x) : x - s;
-  return {s + dx * c, c - dx * s, omc + dx * s, xms + dx * omc, x + dx};
+  return stm_terms_from_sincos(x, dx, sin(x), cos(x));  // one sincos call (GCC, glibc)
+}
+
+/// Phi(t) x0 from the terms of stm_terms_fast (see propagate).
+template <typename Scalar>
+Vec6<Scalar> propagate_with_terms(const Vec6<Scalar>& x0, Scalar n,
+                                  const StmTerms<Scalar>& k) noexcept {
+  const Scalar x = x0(0), y = x0(1), z = x0(2), vx = x0(3), vy = x0(4), vz = x0(5);
+  const Scalar two_omc = Scalar(2) * k.omc;
+  const Scalar two_s = Scalar(2) * k.s;
+  Vec6<Scalar> out;
+  out(0) = (Scalar(1) + Scalar(3) * k.omc) * x + (k.s * vx + two_omc * vy) / n;
+  out(1) = y - Scalar(6) * k.xms * x + ((k.x - Scalar(4) * k.xms) * vy - two_omc * vx) / n;
+  out(2) = k.c * z + k.s * vz / n;
+  out(3) = Scalar(3) * n * k.s * x + k.c * vx + two_s * vy;
+  out(4) = (Scalar(1) - Scalar(4) * k.omc) * vy - two_s * vx - Scalar(6) * n * k.omc * x;
+  out(5) = k.c * vz - n * k.s * z;
+  return out;
 }
 
 }  // namespace detail
@@ -147,18 +169,7 @@ Vec6<Scalar> propagate(const Vec6<Scalar>& x0, Scalar n, Scalar t) noexcept {
   if constexpr (std::is_same_v<Scalar, float>) {
     return propagate<double>(x0.template cast<double>(), double(n), double(t)).template cast<float>();
   }
-  const detail::StmTerms<Scalar> k = detail::stm_terms_fast(n, t);
-  const Scalar x = x0(0), y = x0(1), z = x0(2), vx = x0(3), vy = x0(4), vz = x0(5);
-  const Scalar two_omc = Scalar(2) * k.omc;
-  const Scalar two_s = Scalar(2) * k.s;
-  Vec6<Scalar> out;
-  out(0) = (Scalar(1) + Scalar(3) * k.omc) * x + (k.s * vx + two_omc * vy) / n;
-  out(1) = y - Scalar(6) * k.xms * x + ((k.x - Scalar(4) * k.xms) * vy - two_omc * vx) / n;
-  out(2) = k.c * z + k.s * vz / n;
-  out(3) = Scalar(3) * n * k.s * x + k.c * vx + two_s * vy;
-  out(4) = (Scalar(1) - Scalar(4) * k.omc) * vy - two_s * vx - Scalar(6) * n * k.omc * x;
-  out(5) = k.c * vz - n * k.s * z;
-  return out;
+  return detail::propagate_with_terms(x0, n, detail::stm_terms_fast(n, t));
 }
 
 /// Covariance propagation P(t) = Phi(t) P0 Phi(t)^T (linear dynamics, exact).

@@ -178,11 +178,11 @@ inline void lm_fg_differences(double b, double l0, double& df, double& dg) noexc
 /// into sin, cos and 1 - cos to first order, so that the phase is exact to ~eps^2 and the kernels
 /// stay accurate for the exact inputs even where they vanish (e.g. S ~ (1 - cos Th) / b near
 /// Th = 2 pi k, b >> 1, where a phase error of one ulp of Th would otherwise dominate).
-inline LmKernels lm_kernels_fg(double th, double th_lo, double b, double v) noexcept {
+/// `s0`, `c0` are sin th and cos th (shared with the homogeneous part by linear_mass_propagate).
+inline LmKernels lm_kernels_fg(double th, double th_lo, double b, double v, double s0,
+                               double c0) noexcept {
   const double a = b + th;
   const AuxFG<double> fa = sici_aux(a);
-  const double s0 = std::sin(th);
-  const double c0 = std::cos(th);
   const double sn = s0 + th_lo * c0;
   const double cs = c0 - th_lo * s0;
   const double omc = one_minus_cos(th) + th_lo * s0;
@@ -208,10 +208,12 @@ inline LmKernels lm_kernels_fg(double th, double th_lo, double b, double v) noex
 }
 
 /// All kernels for phase th = fl(n t) > 0 (th_lo its rounding error), b = n (tau - t) > 0,
-/// v = th / b.
-inline LmKernels lm_kernels(double th, double th_lo, double b, double v) noexcept {
+/// v = th / b; `sincos_th` is {sin th, cos th} when the caller has them, else null.
+inline LmKernels lm_kernels(double th, double th_lo, double b, double v,
+                            const double* sincos_th) noexcept {
   if (th < kLmSmallPhase) return lm_kernels_small_phase(th, v);
-  return lm_kernels_fg(th, th_lo, b, v);
+  if (sincos_th != nullptr) return lm_kernels_fg(th, th_lo, b, v, sincos_th[0], sincos_th[1]);
+  return lm_kernels_fg(th, th_lo, b, v, std::sin(th), std::cos(th));
 }
 
 }  // namespace cw::detail
