@@ -27,11 +27,12 @@
 /// tests/data/linear_mass_reference.txt, over n t in [1e-6, 60], burnt fraction mdot t / m0 in
 /// [1e-12, 0.98], n m0 / mdot up to 1e13, random exhaust directions and initial states): see
 /// tests/cw/test_linear_mass.cpp): worst normwise relative error of the position and velocity
-/// blocks 1.6e-15 in double for the thrust part (8.4e-15 for the total state, which adds the STM's
-/// rounding), 5.7e-8 in float (1.4e-6 total); the closed form agrees with a CVODE integration of the
+/// blocks 1.6e-15 in double for the thrust part (1.2e-14 for the total state, which adds the
+/// rounding of Phi(t) x0, amplified where the state is much smaller than |Phi| |x0|), 5.7e-8 in float
+/// (3.5e-7 total); the closed form agrees with a CVODE integration of the
 /// variable-mass ODE to 4e-12 (tests/reference/test_linear_mass_cvode.cpp). The thrust part is
 /// computed in double for both float and double (float results are the double results rounded),
-/// like cw/sici.hpp; the homogeneous part Phi(t) x0 in Scalar.
+/// like cw/sici.hpp; so is the homogeneous part Phi(t) x0 (cw::propagate).
 
 #include <cmath>
 #include <type_traits>
@@ -41,6 +42,43 @@
 #include "cw/types.hpp"
 
 namespace cw {
+
+namespace detail {
+
+/// cw::linear_mass_particular below; `sincos_th` is {sin th, cos th} of th = fl(n t) in double
+/// when the caller has them (linear_mass_propagate), else null.
+template <typename Scalar>
+Vec6<Scalar> linear_mass_particular_impl(Scalar n, Scalar t, Scalar m0, Scalar mdot,
+                                         const Vec3<Scalar>& accel_dir_ve,
+                                         const double* sincos_th) noexcept {
+  static_assert(std::is_same_v<Scalar, float> || std::is_same_v<Scalar, double>,
+                "cw::linear_mass_particular: Scalar must be float or double");
+  const double nd = static_cast<double>(n);
+  const double td = static_cast<double>(t);
+  const double m0d = static_cast<double>(m0);
+  const double mdd = static_cast<double>(mdot);
+  if (!(td != 0.0)) return Vec6<Scalar>::Zero();
+  const double th = nd * td;                  // phase n t
+  const double th_lo = product_error(nd, td, th);  // th + th_lo = n t exactly
+  const double rem = minus_product(m0d, mdd, td);  // mass left, m0 - mdot t
+  const double v = (mdd * td) / rem;          // u / (1 - u), burnt over remaining mass
+  const double b = nd * (rem / mdd);          // n (tau - t)
+  const LmKernels k = lm_kernels(th, th_lo, b, v, sincos_th);
+  const double ax = static_cast<double>(accel_dir_ve(0));
+  const double ay = static_cast<double>(accel_dir_ve(1));
+  const double az = static_cast<double>(accel_dir_ve(2));
+  const double in = 1.0 / nd;
+  Vec6<Scalar> x;
+  x << static_cast<Scalar>((ax * k.s + 2.0 * ay * k.c1) * in),
+      static_cast<Scalar>((-2.0 * ax * k.c1 + ay * (k.t - 4.0 * k.x)) * in),
+      static_cast<Scalar>(az * k.s * in),  //
+      static_cast<Scalar>(ax * k.c + 2.0 * ay * k.s),
+      static_cast<Scalar>(-2.0 * ax * k.s + ay * (k.l0 - 4.0 * k.c1)),
+      static_cast<Scalar>(az * k.c);
+  return x;
+}
+
+}  // namespace detail
 
 /// Thrust contribution x_p(t) to the relative state after a linear-mass thrust arc of length t.
 ///
@@ -57,31 +95,7 @@ namespace cw {
 template <typename Scalar>
 Vec6<Scalar> linear_mass_particular(Scalar n, Scalar t, Scalar m0, Scalar mdot,
                                     const Vec3<Scalar>& accel_dir_ve) noexcept {
-  static_assert(std::is_same_v<Scalar, float> || std::is_same_v<Scalar, double>,
-                "cw::linear_mass_particular: Scalar must be float or double");
-  const double nd = static_cast<double>(n);
-  const double td = static_cast<double>(t);
-  const double m0d = static_cast<double>(m0);
-  const double mdd = static_cast<double>(mdot);
-  if (!(td != 0.0)) return Vec6<Scalar>::Zero();
-  const double th = nd * td;                  // phase n t
-  const double th_lo = std::fma(nd, td, -th);  // its rounding error: th + th_lo = n t exactly
-  const double rem = std::fma(-mdd, td, m0d);  // mass left, m0 - mdot t, one rounding
-  const double v = (mdd * td) / rem;          // u / (1 - u), burnt over remaining mass
-  const double b = nd * (rem / mdd);          // n (tau - t)
-  const detail::LmKernels k = detail::lm_kernels(th, th_lo, b, v);
-  const double ax = static_cast<double>(accel_dir_ve(0));
-  const double ay = static_cast<double>(accel_dir_ve(1));
-  const double az = static_cast<double>(accel_dir_ve(2));
-  const double in = 1.0 / nd;
-  Vec6<Scalar> x;
-  x << static_cast<Scalar>((ax * k.s + 2.0 * ay * k.c1) * in),
-      static_cast<Scalar>((-2.0 * ax * k.c1 + ay * (k.t - 4.0 * k.x)) * in),
-      static_cast<Scalar>(az * k.s * in),  //
-      static_cast<Scalar>(ax * k.c + 2.0 * ay * k.s),
-      static_cast<Scalar>(-2.0 * ax * k.s + ay * (k.l0 - 4.0 * k.c1)),
-      static_cast<Scalar>(az * k.c);
-  return x;
+  return detail::linear_mass_particular_impl(n, t, m0, mdot, accel_dir_ve, nullptr);
 }
 
 /// State after a linear-mass thrust arc: propagate(x0, n, t) + linear_mass_particular(...)
@@ -91,17 +105,18 @@ Vec6<Scalar> linear_mass_particular(Scalar n, Scalar t, Scalar m0, Scalar mdot,
 template <typename Scalar>
 Vec6<Scalar> linear_mass_propagate(const Vec6<Scalar>& x0, Scalar n, Scalar t, Scalar m0,
                                    Scalar mdot, const Vec3<Scalar>& accel_dir_ve) noexcept {
-  // Same arithmetic as cw::propagate, written without a comma-initialised sum of products (which
-  // GCC 12 -O3 flags with a spurious -Warray-bounds for float).
-  const StmBlocks<Scalar> bl = stm_blocks(n, t);
-  const Vec3<Scalar> r0 = x0.template head<3>();
-  const Vec3<Scalar> v0 = x0.template tail<3>();
-  Vec6<Scalar> x = linear_mass_particular(n, t, m0, mdot, accel_dir_ve);
-  for (int i = 0; i < 3; ++i) {
-    x(i) += bl.rr.row(i).dot(r0) + bl.rv.row(i).dot(v0);
-    x(i + 3) += bl.vr.row(i).dot(r0) + bl.vv.row(i).dot(v0);
-  }
-  return x;
+  // The phase's sine and cosine serve both parts: cw::propagate computes Phi(t) x0 in double
+  // from the same th = fl(n t) (for float too), so the result is that of propagate + particular.
+  const double nd = static_cast<double>(n);
+  const double td = static_cast<double>(t);
+  const double th = nd * td;
+  const double sincos_th[2] = {std::sin(th), std::cos(th)};
+  const detail::StmTerms<double> k = detail::stm_terms_from_sincos(
+      th, detail::product_error(nd, td, th), sincos_th[0], sincos_th[1]);
+  const Vec6<Scalar> homogeneous =
+      detail::propagate_with_terms(Vec6<double>(x0.template cast<double>()), nd, k)
+          .template cast<Scalar>();
+  return homogeneous + detail::linear_mass_particular_impl(n, t, m0, mdot, accel_dir_ve, sincos_th);
 }
 
 }  // namespace cw
