@@ -37,6 +37,7 @@
 
 #include <Eigen/Eigenvalues>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <type_traits>
@@ -294,7 +295,11 @@ inline DirectionChoice<double> free_direction(const Vec3<double>& c, const Mat3<
     if (mu(2) - mu(i) <= cluster) beta_top2 += beta(i) * beta(i);
   }
   const double beta_top = std::sqrt(beta_top2);
-  if (beta_top <= 64.0 * eps * bn) {
+  // c negligible against G (|beta| within rounding of the eigenvalues, e.g. the coast miss of a
+  // collision trajectory, 0 up to rounding): the secular root mu_max + O(|beta|) is not
+  // resolvable from mu_max (lambda - mu_max would round to 0), and the answer is the hard case's.
+  const bool c_negligible = bn <= cluster;
+  if (c_negligible || beta_top <= 64.0 * eps * bn) {
     double rest = 0.0;
     for (int i = 0; i < 3; ++i) {
       const double gap = mu(2) - mu(i);
@@ -305,7 +310,7 @@ inline DirectionChoice<double> free_direction(const Vec3<double>& c, const Mat3<
       w(2) = std::sqrt(1.0 - rest);
       Vec3<double> u = v * w;
       u.normalize();
-      if (c.squaredNorm() == 0.0) u = canonical_sign(u);
+      if (c_negligible) u = canonical_sign(u);  // no preferred sign: make it deterministic
       return {u, (c + g * u).norm()};
     }
   }
@@ -763,7 +768,11 @@ Result<BurnDesign<Scalar>> design_min_propellant(const Encounter<Scalar>& enc,
       // refine in log mdot between the neighbours of the best grid point
       const double a = std::log(grid(best > 0 ? best - 1 : 0));
       const double b = std::log(grid(best < k - 1 ? best + 1 : k - 1));
-      detail::golden_min([&](double lq) { return over_start(std::exp(lq)); }, a, b,
+      // exp(log(q)) can land an ulp outside [mdot_lo, mdot_hi]: keep the flow admissible.
+      auto admissible = [&](double lq) {
+        return std::min(pb.mdot_hi, std::max(pb.mdot_lo, std::exp(lq)));
+      };
+      detail::golden_min([&](double lq) { return over_start(admissible(lq)); }, a, b,
                          std::log(grid(best)), 1e-9);
     }
   }

@@ -1060,11 +1060,11 @@ def _parser() -> argparse.ArgumentParser:
                         "approach of a fast encounter) or tc (|r(t_c)|, the dissertation's)")
     s.add_argument("--pareto", type=int, default=12, metavar="N",
                    help="points on the Pareto fronts (0: none; default 12)")
-    s.add_argument("--sigma", type=_positive, nargs=2, default=(0.1, 1e-4),
+    s.add_argument("--sigma", type=_positive, nargs=2, default=(0.05, 1e-5),
                    metavar=("KM", "KM_S"),
                    help="1-sigma uncertainty of the relative state at t = 0 per axis (position, "
                         "velocity), uncorrelated, for the collision probability before/after "
-                        "(an assumption; default 0.1 km, 1e-4 km/s)")
+                        "(an assumption; default 0.05 km, 1e-5 km/s)")
     _radii(s)
     s.set_defaults(func=_cmd_design)
 

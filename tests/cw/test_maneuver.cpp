@@ -195,6 +195,18 @@ TEST_CASE("maneuver: direction corner cases and errors", "[maneuver]") {
                                              cw::DirectionMode::kFree);
   CHECK(id.value.miss == Approx(4.0).epsilon(1e-15));
   CHECK(id.value.u(1) == Approx(1.0).epsilon(1e-15));
+  // A coast miss at rounding level (a collision trajectory propagated in floating point gives
+  // |c| ~ 1e-15 km, not 0): the secular root would round onto mu_max (it returned NaN before);
+  // the result must be the c = 0 answer up to |c|, with the same deterministic sign.
+  const cw::Mat3<double> g = (cw::Mat3<double>() << 3, 1, 0, 1, 2, 0.5, 0, 0.5, 1).finished();
+  const auto exact = cw::best_direction<double>(Vec3<double>::Zero(), g, cw::DirectionMode::kFree);
+  for (double size : {1e-30, 1e-17, 1e-15, 1e-14}) {
+    const Vec3<double> tiny = Vec3<double>(-1.0, 0.3, 0.7) * size;
+    const auto near = cw::best_direction<double>(tiny, g, cw::DirectionMode::kFree);
+    REQUIRE(near.ok());
+    CHECK(std::isfinite(near.value.miss));
+    CHECK(std::abs(near.value.miss - exact.value.miss) <= 2.0 * tiny.norm() + 1e-15);
+  }
 }
 
 TEMPLATE_TEST_CASE("maneuver: minimum propellant matches a grid search", "[maneuver]", float, double) {
@@ -230,6 +242,8 @@ TEMPLATE_TEST_CASE("maneuver: minimum propellant matches a grid search", "[maneu
   INFO("designed " << d.value.propellant << " kg, grid " << grid_best << " kg");
   CHECK(double(d.value.propellant) <= grid_best * (1.0 + tol));
   CHECK(double(d.value.propellant) >= 0.9 * grid_best);  // the start grid's resolution
+  CHECK(d.value.mdot >= vs.mdot_min);  // the refinement in log mdot stays admissible
+  CHECK(d.value.mdot <= vs.mdot_max);
   CHECK(double(d.value.miss) == Approx(required).epsilon(sizeof(S) == 4 ? 1e-5 : 1e-10));
   CHECK(std::abs(double(d.value.u.norm()) - 1.0) < tol);
   cw_test::report<S>("min propellant / grid search - 1", double(d.value.propellant) / grid_best - 1.0);

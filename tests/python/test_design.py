@@ -158,9 +158,9 @@ def test_collision_probability_before_and_after():
     the coast it must agree with pc_before; after the burn, the state at the burn end (with its
     own STM-propagated covariance) coasts to the closest approach."""
     x0, n = _geometry()
-    P0 = np.diag([0.1 ** 2] * 3 + [1e-4 ** 2] * 3)
+    P0 = np.diag([0.01 ** 2] * 3 + [1e-5 ** 2] * 3)  # 10 m, 1 cm/s per axis at t = 0
     d = cwpy.min_propellant_burn(x0, n, SC.tc, V.m0, V.dry_mass, SC.ve, 0.029, 1.0,
-                                 radii=(0.005, 0.0005), covariance=P0)
+                                 radii=(0.005, 0.0005), covariance=P0, metric="encounter-plane")
     t_cc, _ = cwpy.evasion.closest_approach(x0, n, *d.window)
     before = cwpy.pc_at_closest_approach(x0, P0, n, t_cc, 0.0055)
     assert d.pc_before == pytest.approx(before, rel=1e-13)  # measured 0 (same arithmetic)
@@ -169,7 +169,9 @@ def test_collision_probability_before_and_after():
     after = cwpy.pc_at_closest_approach(xe, cwpy.propagate_covariance(P0, d.end, n), n,
                                         d.t_closest - d.end, 0.0055)
     assert d.pc_after == pytest.approx(after, rel=1e-9)
-    assert 0.0 <= d.pc_after < 1e-2 * d.pc_before
+    # 1 km of closest approach against ~0.2 km of position sigma at t_c (measured 5.2e-3 ->
+    # 1.7e-7); with 10x larger sigmas a 1 km miss barely lowers Pc (5.3e-5 -> 4.8e-5)
+    assert 0.0 <= d.pc_after < 1e-3 * d.pc_before
     with pytest.raises(ValueError, match="covariance: must have shape"):
         cwpy.min_propellant_burn(x0, n, SC.tc, V.m0, V.dry_mass, SC.ve, 0.029, 1.0,
                                  covariance=np.eye(3))
