@@ -15,6 +15,7 @@
 
 #if CW_HAS_CVODE
 #include "cw/cvode_burns.hpp"
+#include "reference_common.hpp"
 #endif
 
 namespace cwpy {
@@ -145,12 +146,6 @@ Array vehicle_mass_batch(const Array& rows, const Array& t, int who) {
 }
 
 #if CW_HAS_CVODE
-cw::reference::Method parse_method(const std::string& name) {
-  if (name == "adams") return cw::reference::Method::kAdams;
-  if (name == "bdf") return cw::reference::Method::kBdf;
-  throw py::value_error("method: unknown method '" + name + "' (expected 'adams' or 'bdf')");
-}
-
 cw::reference::Model parse_model(const std::string& name) {
   if (name == "cw") return cw::reference::Model::kClohessyWiltshire;
   if (name == "nonlinear") return cw::reference::Model::kNonlinear;

@@ -9,6 +9,7 @@
 
 #if CW_HAS_CVODE
 #include "cw/cvode_burns.hpp"
+#include "reference_common.hpp"
 #endif
 
 namespace cwpy {
@@ -124,13 +125,7 @@ py::tuple integrate_eccentric(const Array& x0, const Array& times, double n, dou
   opt.tol.atol_position = atol_position;
   opt.tol.atol_velocity = atol_velocity;
   opt.tol.atol_mass = atol_mass;
-  if (method == "adams") {
-    opt.method = cw::reference::Method::kAdams;
-  } else if (method == "bdf") {
-    opt.method = cw::reference::Method::kBdf;
-  } else {
-    throw py::value_error("method: unknown method '" + method + "' (expected 'adams' or 'bdf')");
-  }
+  opt.method = parse_method(method);
   if (model == "linear") {
     opt.model = cw::reference::Model::kEccentricLinear;
   } else if (model == "nonlinear") {

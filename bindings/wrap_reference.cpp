@@ -5,18 +5,13 @@
 #include <string>
 
 #include "cw/cvode_reference.hpp"
+#include "reference_common.hpp"
 #endif
 
 namespace cwpy {
 
 #if CW_HAS_CVODE
 namespace {
-
-cw::reference::Method parse_method(const std::string& name) {
-  if (name == "adams") return cw::reference::Method::kAdams;
-  if (name == "bdf") return cw::reference::Method::kBdf;
-  throw py::value_error("method: unknown method '" + name + "' (expected 'adams' or 'bdf')");
-}
 
 /// Coasting CW motion (the thrust models arrive with the burn plans): (6,) state, (N,) times.
 Array integrate(const Array& x0, const Array& times, double n, double t0, double rtol,

@@ -946,6 +946,17 @@ def _common(s: argparse.ArgumentParser, out_default: Optional[str], out_help: st
     s.add_argument("--quiet", "-q", action="store_true", help="no progress bar")
 
 
+def _encounter_args(s: argparse.ArgumentParser, window_help: str) -> None:
+    """The collision geometry overrides shared by `evade` and `design`."""
+    s.add_argument("--tc", type=_positive, default=None, metavar="S",
+                   help="collision time, s (default: the scenario's)")
+    s.add_argument("--r0", type=_nonnegative, default=None, metavar="KM", help="override r0")
+    s.add_argument("--theta", type=_finite, default=None, metavar="DEG", help="override theta")
+    s.add_argument("--phi", type=_finite, default=None, metavar="DEG", help="override phi")
+    s.add_argument("--window", type=_finite, nargs=2, default=None, metavar=("T0", "T1"),
+                   help=f"{window_help} (default t_c -+ a quarter period)")
+
+
 def _radii(s: argparse.ArgumentParser) -> None:
     s.add_argument("--vehicle-radius", type=_nonnegative, default=0.005, metavar="KM",
                    help="hard-body radius of the vehicle, km (default 0.005 = 5 m; Fig 34)")
@@ -1013,13 +1024,7 @@ def _parser() -> argparse.ArgumentParser:
     s.add_argument("--start", type=_nonnegative, default=0.0, metavar="S", help="burn start, s")
     s.add_argument("--duration", type=_nonnegative, default=None, metavar="S",
                    help="burn length, s (default: until t_c; burnout at the dry mass ends it earlier)")
-    s.add_argument("--tc", type=_positive, default=None, metavar="S",
-                   help="collision time, s (default: the scenario's)")
-    s.add_argument("--r0", type=_nonnegative, default=None, metavar="KM", help="override r0")
-    s.add_argument("--theta", type=_finite, default=None, metavar="DEG", help="override theta")
-    s.add_argument("--phi", type=_finite, default=None, metavar="DEG", help="override phi")
-    s.add_argument("--window", type=_finite, nargs=2, default=None, metavar=("T0", "T1"),
-                   help="closest-approach window, s (default t_c -+ a quarter period)")
+    _encounter_args(s, "closest-approach window, s")
     s.add_argument("--samples", type=_count, default=2001, help="r(t) samples for CSV/figures")
     _radii(s)
     s.set_defaults(func=_cmd_evade)
@@ -1047,13 +1052,7 @@ def _parser() -> argparse.ArgumentParser:
                    help="largest mass flow, kg/s (default: max(--mdot-min, the scenario's value))")
     s.add_argument("--ve", type=_positive, default=None, metavar="KM_S",
                    help="exhaust speed, km/s (default: the scenario's)")
-    s.add_argument("--tc", type=_positive, default=None, metavar="S",
-                   help="collision time, s (default: the scenario's)")
-    s.add_argument("--r0", type=_nonnegative, default=None, metavar="KM", help="override r0")
-    s.add_argument("--theta", type=_finite, default=None, metavar="DEG", help="override theta")
-    s.add_argument("--phi", type=_finite, default=None, metavar="DEG", help="override phi")
-    s.add_argument("--window", type=_finite, nargs=2, default=None, metavar=("T0", "T1"),
-                   help="closest-approach window reported, s (default t_c -+ a quarter period)")
+    _encounter_args(s, "closest-approach window reported, s")
     s.add_argument("--metric", choices=("encounter-plane", "tc"), default="encounter-plane",
                    help="the miss that must reach the requirement: encounter-plane (default: "
                         "|r(t_c)| without its part along the relative velocity, the closest "

@@ -4,6 +4,7 @@
 /// For small |x| the naive forms 1 - cos x and x - sin x lose all their digits; these do not.
 
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 namespace cw::detail {
@@ -65,7 +66,9 @@ Scalar product_error(Scalar a, Scalar b, Scalar p) noexcept {
 #else
   // Veltkamp splitting into halves of ceil(digits / 2) bits.
   constexpr int kShift = (std::numeric_limits<Scalar>::digits + 1) / 2;
-  const Scalar split = Scalar((1 << kShift) + 1);
+  static_assert(kShift < 64, "cw::detail::product_error: Scalar has too many digits");
+  // 2^kShift + 1 (an unsigned 64-bit shift: long double's kShift = 32 overflows an int's)
+  const Scalar split = static_cast<Scalar>((std::uint64_t(1) << kShift) + 1u);
   auto hi = [split](Scalar v) {
     const Scalar c = split * v;
     return c - (c - v);

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <random>
 
 #include "cw/detail/trig.hpp"
 #include "../test_support.hpp"
@@ -42,4 +43,20 @@ TEMPLATE_TEST_CASE("x_minus_sin and one_minus_cos keep full relative precision",
   cw_test::report<S>("1 - cos x relative", worst_omc);
   CHECK(worst_xms <= 4 * eps);
   CHECK(worst_omc <= 4 * eps);
+}
+
+TEMPLATE_TEST_CASE("product_error is the exact rounding error of a product", "[trig]", float, double,
+                   long double) {
+  // Independent reference: the correctly rounded fma of the C library computes a * b - p
+  // exactly (the error of a product is representable), whichever path product_error takes.
+  using S = TestType;
+  std::mt19937_64 rng(20261215);
+  std::uniform_real_distribution<double> mant(0.5, 1.0);
+  std::uniform_int_distribution<int> expo(-40, 40);  // no underflow of the error, even in float
+  for (int i = 0; i < 20000; ++i) {
+    const S a = static_cast<S>(std::ldexp(mant(rng), expo(rng))) * (i % 2 ? S(1) : S(-1));
+    const S b = static_cast<S>(std::ldexp(mant(rng), expo(rng)));
+    const S p = a * b;
+    CHECK(cw::detail::product_error(a, b, p) == std::fma(a, b, -p));
+  }
 }
