@@ -686,7 +686,9 @@ __attribute__((target("fma"), flatten)) inline void sici_aux_large_fma(double x,
 }
 
 inline bool sici_cpu_has_fma() noexcept {
-  static const bool has = __builtin_cpu_supports("fma");
+  // __builtin_cpu_init: the feature query may run before the constructors that set it up
+  // (a static initializer of the caller's).
+  static const bool has = (__builtin_cpu_init(), __builtin_cpu_supports("fma") != 0);
   return has;
 }
 #endif
