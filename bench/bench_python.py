@@ -25,6 +25,7 @@ import time
 import numpy as np
 
 import cwpy
+from cwpy import scenarios
 
 try:
     import mpmath as mp
@@ -37,11 +38,12 @@ except ImportError:  # pragma: no cover
     scipy = None
 
 # --- the shared inputs (bench/bench_common.hpp) --------------------------------------------------
-MU = 398600.4418
-RADIUS = 6378.0 + 220.0
-N = math.sqrt(MU / RADIUS**3)
-T_BURN = 2667.0
-M0, MDOT, DRY = 780.0, 0.029, 650.0
+# the 220-km scenario and Marte 1M (cwpy.scenarios): R_E + 220 km, t_c = 2667 s, 780 kg, 0.029 kg/s
+_SCENARIO, _VEHICLE = scenarios.scenario("leo220"), scenarios.vehicle("Marte 1M")
+MU = scenarios.MU
+RADIUS, N = scenarios.orbit(_SCENARIO)
+T_BURN = _SCENARIO.tc
+M0, MDOT, DRY = _VEHICLE.m0, _SCENARIO.mdot[_VEHICLE.name], _VEHICLE.dry_mass
 VE = np.array([0.29, -0.29, 0.29])
 X0 = np.array([1.0, -2.0, 0.5, 0.0, 1e-3, 0.0])
 BURN = cwpy.LinearMassBurn(m0=M0, mdot=MDOT, ve=VE, on="chief", start=0.0, duration=T_BURN,

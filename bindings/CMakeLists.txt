@@ -26,11 +26,14 @@ else()
   # the build tree.
   set(cw_py_build_dir ${CMAKE_BINARY_DIR}/python/cwpy)
   set_target_properties(_core PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${cw_py_build_dir})
-  file(GLOB cw_py_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/python/cwpy/*.py)
+  # Subpackages (cwpy/cli/) included: one link per file, their directories created.
+  file(GLOB_RECURSE cw_py_sources CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}/python/cwpy
+       ${PROJECT_SOURCE_DIR}/python/cwpy/*.py)
   file(MAKE_DIRECTORY ${cw_py_build_dir})
   foreach(cw_py ${cw_py_sources})
-    get_filename_component(cw_py_name ${cw_py} NAME)
-    file(CREATE_LINK ${cw_py} ${cw_py_build_dir}/${cw_py_name} SYMBOLIC)
+    get_filename_component(cw_py_dir ${cw_py} DIRECTORY)
+    file(MAKE_DIRECTORY ${cw_py_build_dir}/${cw_py_dir})
+    file(CREATE_LINK ${PROJECT_SOURCE_DIR}/python/cwpy/${cw_py} ${cw_py_build_dir}/${cw_py} SYMBOLIC)
   endforeach()
   install(TARGETS _core LIBRARY DESTINATION cwpy COMPONENT python)
 endif()

@@ -3,6 +3,9 @@ whose message names the parameter (ValueErrors for domain rules come from the C+
 
 from __future__ import annotations
 
+import math
+from typing import Tuple
+
 import numpy as np
 
 
@@ -42,3 +45,30 @@ def vec(a, name: str, size: int) -> np.ndarray:
     if v.shape != (size,):
         raise TypeError(f"{name}: expected an array of shape ({size},)")
     return v
+
+
+def broadcast_rows(x: np.ndarray, tt: np.ndarray, tname: str, xname: str):
+    """Broadcast (..., k) rows against (...) times; returns (shape, rows (N, k), times (N,)).
+
+    The common cases (one row, or one time per row) skip numpy's general broadcasting, which
+    dominates the cost of a scalar call.
+    """
+    k = x.shape[-1]
+    if x.ndim == 1 and tt.ndim == 0:
+        return (), x.reshape(1, k), tt.reshape(1)
+    if x.ndim == 2 and tt.ndim == 1 and tt.shape[0] == x.shape[0]:
+        return tt.shape, x, tt
+    try:
+        shape = np.broadcast_shapes(x.shape[:-1], tt.shape)
+    except ValueError as exc:
+        raise ValueError(f"{tname}: shape {tt.shape} does not broadcast with {xname} {x.shape}") from exc
+    xb = np.ascontiguousarray(np.broadcast_to(x, shape + (k,))).reshape(-1, k)
+    tb = np.ascontiguousarray(np.broadcast_to(tt, shape)).reshape(-1)
+    return shape, xb, tb
+
+
+
+def encounter_window(tc: float, n: float) -> Tuple[float, float]:
+    """Default closest-approach window (s): a quarter period either side of ``tc``, from t >= 0."""
+    q = 0.5 * math.pi / n
+    return max(0.0, tc - q), tc + q

@@ -1,149 +1,24 @@
-"""Recompute the dissertation's Tables 5-13 (seed 000) with cw, beside the printed values.
+"""Deprecated: the old name of :mod:`cwpy.tables` (the tables generator) with the set-up helpers
+now in :mod:`cwpy.scenarios`; kept for one release."""
 
-The arithmetic columns (M0, M0/t_c, M(t_c), thrust, the Delta v of eq. (112)) reproduce. The
-trajectory columns (y_max of Tables 10-11, r(t_c) of Tables 12-13) are recomputed twice, in closed
-form and with the CVODE reference (independent: it integrates the mass as a state), and reported
-next to the printed ones; see docs/dissertation-tables.md for the comparison and its reading.
+import warnings
 
-Set-up of every maneuver (sec. 6.3): the chief (the vehicle) is on a circular orbit of radius
-R_E + h (R_E = 6378 km, mu = 398600.4418); the debris starts at r0 on the sphere (109) in the
-CW1960 frame with the collision velocity for t_c; the vehicle thrusts over the whole [0, t_c] with
-M(t) = M0 - mdot t and the exhaust-velocity vector with equal CW1960 components ve / sqrt(3).
-"""
+from .scenarios import MU, R_E, initial_state, make_burn
+from .scenarios import exhaust_velocity as _exhaust_velocity
+from .tables import maneuver, markdown, tables
 
-from __future__ import annotations
+__all__ = ["MU", "R_E", "initial_state", "exhaust_velocity", "burn", "maneuver", "tables",
+           "markdown"]
 
-import math
-from typing import Dict, List, Optional
-
-import numpy as np
-
-import cwpy
-from cwpy import catalog
-
-MU = cwpy.MU_EARTH
-R_E = cwpy.R_EARTH_DISSERTATION
+warnings.warn("cwpy.dissertation is deprecated; use cwpy.tables and cwpy.scenarios",
+              DeprecationWarning, stacklevel=2)
 
 
-def initial_state(sc: catalog.Scenario) -> np.ndarray:
-    """RSW state of the debris relative to the vehicle at t = 0: r0 on (109), v0 for collision."""
-    th, ph = math.radians(sc.theta_deg), math.radians(sc.phi_deg)
-    r_d = sc.r0 * np.array([math.sin(ph) * math.cos(th), math.sin(ph) * math.sin(th), math.cos(ph)])
-    n = cwpy.mean_motion(R_E + sc.altitude, MU)
-    r0 = cwpy.convert_frame(r_d, "cw1960", "rsw")
-    return np.r_[r0, cwpy.collision_velocity(r0, sc.tc, n)]
+def exhaust_velocity(sc):
+    """ve with equal CW1960 components (RSW, km/s); now ``scenarios.exhaust_velocity(sc.ve)``."""
+    return _exhaust_velocity(sc.ve)
 
 
-def exhaust_velocity(sc: catalog.Scenario) -> np.ndarray:
-    """ve with equal CW1960 components ve / sqrt(3), in RSW (km/s)."""
-    return cwpy.convert_frame(np.full(3, sc.ve / math.sqrt(3.0)), "cw1960", "rsw")
-
-
-def burn(sc: catalog.Scenario, v: catalog.Vehicle) -> "cwpy.LinearMassBurn":
-    """The maneuver of the vehicle: thrust over [0, t_c], burnout at the dry mass."""
-    return cwpy.LinearMassBurn(m0=v.m0, mdot=sc.mdot[v.name], ve=exhaust_velocity(sc), on="chief",
-                               start=0.0, duration=sc.tc, dry_mass=v.dry_mass)
-
-
-def _max_on_arc(f, t0: float, t1: float, samples: int = 4001) -> float:
-    """max of a smooth f over [t0, t1]: dense sampling, then golden-section refinement."""
-    t = np.linspace(t0, t1, samples)
-    vals = f(t)
-    k = int(np.argmax(vals))
-    a, b = t[max(k - 1, 0)], t[min(k + 1, samples - 1)]
-    g = (math.sqrt(5.0) - 1.0) / 2.0
-    for _ in range(60):
-        c, d = b - g * (b - a), a + g * (b - a)
-        if f(np.array([c]))[0] >= f(np.array([d]))[0]:
-            b = d
-        else:
-            a = c
-    return float(max(vals.max(), f(np.array([(a + b) / 2]))[0]))
-
-
-def maneuver(sc: catalog.Scenario, v: catalog.Vehicle, with_cvode: bool = True) -> Dict[str, float]:
-    """Everything the tables print for one vehicle in one scenario, recomputed."""
-    n = cwpy.mean_motion(R_E + sc.altitude, MU)
-    x0 = initial_state(sc)
-    b = burn(sc, v)
-    mdot = sc.mdot[v.name]
-    m_tc = v.m0 - mdot * sc.tc
-    row = {
-        "vehicle": v.name, "mass": v.dry_mass, "M0": v.m0, "M0_over_tc": -v.m0 / sc.tc,
-        "M_tc": m_tc, "thrust_N": mdot * sc.ve * 1e3,
-        # eq. (112): the along-track share of the Tsiolkovsky Delta v
-        "dv_x": sc.ve / math.sqrt(3.0) * math.log(v.m0 / m_tc),
-        "v_orbit": math.sqrt(MU / (R_E + sc.altitude)),
-    }
-    row["v_xf"] = row["v_orbit"] + row["dv_x"]
-    radial = lambda t: cwpy.propagate(x0, t, n, burns=[b])[..., 0]  # noqa: E731 (the CW1960 y)
-    row["y_max"] = _max_on_arc(radial, 0.0, sc.tc)
-    row["r_tc"] = float(np.linalg.norm(cwpy.propagate(x0, sc.tc, n, burns=[b])[:3]))
-    row["r_tc_coast"] = float(np.linalg.norm(cwpy.propagate(x0, sc.tc, n)[:3]))
-    if with_cvode and cwpy.HAS_CVODE:
-        ref = cwpy.integrate(x0, [sc.tc], n, burns=[b])[0]
-        row["r_tc_cvode"] = float(np.linalg.norm(ref[:3]))
-    return row
-
-
-def tables(with_cvode: bool = True) -> Dict[str, List[Dict[str, float]]]:
-    """All scenarios x all vehicles (rows in catalog.VEHICLES order)."""
-    return {name: [maneuver(sc, v, with_cvode) for v in catalog.VEHICLES]
-            for name, sc in catalog.SCENARIOS.items()}
-
-
-def _fmt(x: Optional[float], spec: str) -> str:
-    return "—" if x is None else format(x, spec)
-
-
-def markdown(results: Optional[Dict[str, List[Dict[str, float]]]] = None) -> str:
-    """The comparison as Markdown tables (docs/dissertation-tables.md)."""
-    res = results if results is not None else tables()
-    out: List[str] = []
-
-    def head(title: str, cols: List[str]) -> None:
-        out.extend(["", f"### {title}", "", "| " + " | ".join(cols) + " |",
-                    "|" + "---|" * len(cols)])
-
-    head("Tables 5-6: M0 and -M0/t_c (log-existence bound on mdot, eq. 108)",
-         ["vehicle", "M0 printed", "M0 cw", "-M0/t_c 220 printed", "cw", "-M0/t_c 700 printed", "cw"])
-    for i, (r2, r7) in enumerate(zip(res["leo220"], res["leo700-r300"])):
-        out.append(f"| {r2['vehicle']} | {catalog.PRINTED_M0[i]} | {r2['M0']:.2f} | "
-                   f"{catalog.PRINTED_M0_OVER_TC_220[i]} | {r2['M0_over_tc']:.8f} | "
-                   f"{catalog.PRINTED_M0_OVER_TC_700[i]} | {r7['M0_over_tc']:.9f} |")
-    for title, key, printed in (("Table 7 (220 km, ve = 1.7 km/s)", "leo220-ve1.7", catalog.PRINTED_TABLE7),
-                                ("Table 8 (220 km, ve = 0.5 km/s)", "leo220", catalog.PRINTED_TABLE8),
-                                ("Table 9 (700 km, ve = 0.5 km/s)", "leo700-r300", catalog.PRINTED_TABLE9)):
-        head(title + ": eq. (112) and M(t_c)",
-             ["vehicle", "dv_x printed", "dv_x cw", "v_xf printed", "v_xf cw", "M(t_c) printed", "M(t_c) cw"])
-        for r, p in zip(res[key], printed):
-            out.append(f"| {r['vehicle']} | {p[0]} | {r['dv_x']:.4f} | {p[1]} | {r['v_xf']:.4f} | "
-                       f"{p[2]} | {r['M_tc']:.2f} |")
-    for title, key, printed in (("Table 10 (220 km)", "leo220", catalog.PRINTED_YMAX_220),
-                                ("Table 11 (700 km, r0 = 300 km)", "leo700-r300",
-                                 catalog.PRINTED_YMAX_700_R300)):
-        head(title + ": y_max, the maximum radial separation over [0, t_c] (km)",
-             ["vehicle", "printed", "cw closed form", "2 y_max / R cw"])
-        sc = catalog.SCENARIOS[key]
-        for r, p in zip(res[key], printed):
-            out.append(f"| {r['vehicle']} | {p} | {r['y_max']:.5f} | "
-                       f"{2 * r['y_max'] / (R_E + sc.altitude):.3e} |")
-    for title, keys, printed in (("Table 12 (220 km)", ["leo220"], catalog.PRINTED_TABLE12),
-                                 ("Table 13 (700 km)", ["leo700-r100", "leo700-r300", "leo700-r500"],
-                                  catalog.PRINTED_TABLE13)):
-        cols = ["vehicle", "T printed (N)", "T cw (N)", "r(t_c) printed"]
-        for k in keys:
-            cols += [f"r(t_c) cw {k}", f"CVODE {k}"]
-        head(title + ": miss distance r(t_c) (km) with thrust on over [0, t_c]", cols)
-        for i, p in enumerate(printed):
-            r0 = res[keys[0]][i]
-            cells = [r0["vehicle"], str(p[1]), f"{r0['thrust_N']:.2f}", str(p[0])]
-            for k in keys:
-                r = res[k][i]
-                cells += [f"{r['r_tc']:.2f}", _fmt(r.get("r_tc_cvode"), ".2f")]
-            out.append("| " + " | ".join(cells) + " |")
-    return "\n".join(out) + "\n"
-
-
-if __name__ == "__main__":  # python -m cwpy.dissertation > docs/dissertation-tables.md
-    print(markdown())
+def burn(sc, v):
+    """The vehicle's burn over [0, t_c]; now :func:`cwpy.scenarios.make_burn`."""
+    return make_burn(sc, v)

@@ -15,7 +15,7 @@ from typing import Optional, Tuple
 import numpy as np
 
 from . import _core
-from ._checks import f64 as _f64, scalar as _scalar
+from ._checks import broadcast_rows as _broadcast_rows, f64 as _f64, scalar as _scalar
 from ._core import HAS_CVODE, MU_EARTH
 from .burns import plan_rows as _plan_rows
 
@@ -68,8 +68,6 @@ def propagate_eccentric(x0, t, n, e, nu0) -> np.ndarray:
     -------
     ndarray, shape (broadcast(...), 6)
     """
-    from . import _broadcast_rows  # the shared broadcasting helper of the package
-
     nn, ee, nu = _chief(n, e, nu0)
     x = _f64(x0, "x0")
     if x.ndim == 0 or x.shape[-1] != 6:

@@ -252,7 +252,7 @@ def max_radial(x0, n, t0, t1, burns=None, max_step: float = 1.0) -> Tuple[float,
 
 def miss_distance(x0, n, t, burns=None) -> float:
     """``|r(t)|`` (km) at time ``t`` (s) with the burn plan (the dissertation's r(t_c))."""
-    from . import propagate
+    from .stm import propagate
     return float(np.linalg.norm(propagate(_x0(x0), float(t), n, burns=burns)[:3]))
 
 

@@ -11,8 +11,9 @@ import numpy as np
 import pytest
 
 import cwpy
-from cwpy import catalog
-from cwpy.cli import Progress, main
+from cwpy import scenarios
+from cwpy.cli import main
+from cwpy.cli.output import Progress
 
 PNG = b"\x89PNG\r\n\x1a\n"
 
@@ -41,8 +42,8 @@ def test_demo_json_and_figures(demo_json):
     el = d["geometry"]["debris_elements"]
     assert el["a"] == pytest.approx(6479.6, abs=0.05) and el["i"] == pytest.approx(15.6, abs=0.05)
     rows = d["maneuvers"]
-    assert [r["vehicle"] for r in rows] == [v.name for v in catalog.VEHICLES]
-    for r, printed in zip(rows, catalog.PRINTED_TABLE12):
+    assert [r["vehicle"] for r in rows] == [v.name for v in scenarios.VEHICLES]
+    for r, printed in zip(rows, scenarios.PRINTED_TABLE12):
         assert r["r_tc_printed_km"] == printed[0]
         if "r_tc_cvode_km" in r:
             assert r["r_tc_cvode_km"] == pytest.approx(r["r_tc_km"], rel=1e-8)

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 import cwpy
-from cwpy import study
+from cwpy import collision
 
 N = cwpy.mean_motion(6378.0 + 220.0)
 X0 = np.array([0.4, -2.1, 1.3, 2e-4, -1.5e-3, 7e-4])
@@ -63,7 +63,7 @@ SCALAR_CALLS = [
     (lambda v: cwpy.max_range(X0, N, 0.0, v), "t0, t1: "),
     (lambda v: cwpy.closest_approach(X0, v, 0.0, 100.0), "n: "),
     (lambda v: cwpy.max_radial(X0, N, 0.0, v), "t0, t1: "),
-    (lambda v: study.collision_case(R0, v, N), "t"),
+    (lambda v: collision.collision_case(R0, v, N), "t"),
     (lambda v: cwpy.collision_map(1.0, [0.0], [90.0], [100.0], v, 7000.0), "n: "),
     (lambda v: cwpy.collision_map(v, [0.0], [90.0], [100.0], N, 7000.0), "r0: "),
     (lambda v: cwpy.inertial_from_relative(X0, v, 0.0), "a: "),
@@ -98,7 +98,7 @@ ARRAY_CALLS = [
     (lambda a: cwpy.rendezvous(a, 1000.0, N), X0, "x0: "),
     (lambda a: cwpy.rendezvous(X0, 1000.0, N, target=a), X0, "target: "),
     (lambda a: cwpy.max_range(a, N, 0.0, 100.0), X0, "x0: "),
-    (lambda a: study.collision_case(a, 1000.0, N), R0, "r0: "),
+    (lambda a: collision.collision_case(a, 1000.0, N), R0, "r0: "),
     (lambda a: cwpy.inertial_from_relative(a, 7000.0, 0.0), X0, "rel: "),
     (lambda a: cwpy.relative_from_inertial(a, 7000.0, 0.0), X0, "deputy: "),
     (lambda a: cwpy.relative_state_from_inertial(a, X0), X0 + 7000.0, "chief: "),
@@ -140,7 +140,7 @@ def test_non_positive_mean_motion(n):
                  lambda: cwpy.null_out_of_plane(1.0, 0.0, n),
                  lambda: cwpy.worst_case_miss(1.0, n, 0.0, 0.0),
                  lambda: cwpy.max_range(X0, n, 0.0, 1.0), lambda: cwpy.max_radial(X0, n, 0.0, 1.0),
-                 lambda: study.collision_case(R0, 1.0, n),
+                 lambda: collision.collision_case(R0, 1.0, n),
                  lambda: cwpy.collision_map(1.0, [0.0], [0.0], [1.0], n, 7000.0)):
         with pytest.raises(ValueError) as info:
             call()
@@ -279,7 +279,7 @@ def test_too_short_transfer_overflows_cleanly():
     with raises(ValueError, "t: the required velocity is not representable"):
         cwpy.collision_velocity([1e300, 1e300, 1e300], 1e-300, N)
     with raises(ValueError, "t: "):
-        study.collision_case([398600.0, 6.3, 6.3], 1.3e-310, 2 * math.pi)
+        collision.collision_case([398600.0, 6.3, 6.3], 1.3e-310, 2 * math.pi)
 
 
 # ---- grids with zero size or reversed bounds -----------------------------------------------------
@@ -355,8 +355,8 @@ def test_stationary_and_zero_states_do_not_hang():
     (lambda: cwpy.gibbs(np.zeros(2), np.zeros(3), np.zeros(3)), "r1: "),
     (lambda: cwpy.orbital_elements(np.zeros(3), np.zeros((3, 1))), "v: "),
     (lambda: cwpy.inertial_from_relative(np.zeros(3), 7000.0, 0.0), "rel: "),
-    (lambda: study.collision_case(np.zeros(4), 1.0, N), "r0: "),
-    (lambda: study.collision_case(R0, [1.0, 2.0], N), "tc: "),
+    (lambda: collision.collision_case(np.zeros(4), 1.0, N), "r0: "),
+    (lambda: collision.collision_case(R0, [1.0, 2.0], N), "tc: "),
     (lambda: cwpy.max_range(X0, N, "zero", 1.0), "t0: "),
     (lambda: burn(ve=[1.0, 2.0]), "ve: "),
     (lambda: cwpy.propagate(X0, 1.0, N, burns=[object()]), "burns: "),
@@ -405,7 +405,7 @@ def test_complex_arrays_are_rejected_in_study():
     with raises(TypeError, "x0: "):
         cwpy.max_range(X0 + 0j, N, 0.0, 1.0)
     with raises(TypeError, "r0: "):
-        study.collision_case(R0 + 1j, 1000.0, N)
+        collision.collision_case(R0 + 1j, 1000.0, N)
 
 
 def test_complex_arrays_are_rejected_in_core_api():
@@ -461,7 +461,7 @@ def test_huge_arcs_are_rejected_by_the_scans():
     m = cwpy.collision_map(1.0, [0.0], [90.0], [t, t + 1.0], N, 7000.0)
     assert (m.status != 0).all() and np.isnan(m.r_max).all()
     with raises(ValueError, "tc: collision time too long for the certified scan"):
-        study.collision_case([1.0, 0.0, 0.0], 2.0e5 / N, N)  # phase 2e5 rad > the 1e5 limit
+        collision.collision_case([1.0, 0.0, 0.0], 2.0e5 / N, N)  # phase 2e5 rad > the 1e5 limit
     # Targeting itself is ill-conditioned beyond |n t| ~ 1e8 (rcond ~ 1 / (3 n t)): a clean error.
     with raises(ValueError, "t: the in-plane block"):
         cwpy.collision_velocity([1.0, 0.0, 0.0], t + 1.0, N)

@@ -9,15 +9,15 @@ import numpy as np
 import pytest
 
 import cwpy
-from cwpy import catalog, cli
+from cwpy import cli, evasion, scenarios
 
-SC = catalog.SCENARIOS["leo220"]
-V = catalog.vehicle("Marte 1M")
+SC = scenarios.SCENARIOS["leo220"]
+V = scenarios.vehicle("Marte 1M")
 
 
 def _geometry():
-    _, n = cli._setup(SC)
-    return cli._initial_state(SC), n
+    _, n = scenarios.orbit(SC)
+    return scenarios.initial_state(SC), n
 
 
 def test_min_propellant_burn_reaches_the_required_miss():
@@ -161,7 +161,7 @@ def test_collision_probability_before_and_after():
     P0 = np.diag([0.01 ** 2] * 3 + [1e-5 ** 2] * 3)  # 10 m, 1 cm/s per axis at t = 0
     d = cwpy.min_propellant_burn(x0, n, SC.tc, V.m0, V.dry_mass, SC.ve, 0.029, 1.0,
                                  radii=(0.005, 0.0005), covariance=P0, metric="encounter-plane")
-    t_cc, _ = cwpy.evasion.closest_approach(x0, n, *d.window)
+    t_cc, _ = evasion.closest_approach(x0, n, *d.window)
     before = cwpy.pc_at_closest_approach(x0, P0, n, t_cc, 0.0055)
     assert d.pc_before == pytest.approx(before, rel=1e-13)  # measured 0 (same arithmetic)
     assert d.t_closest > d.end  # the closest approach is on the coast after the burn

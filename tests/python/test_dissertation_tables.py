@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 
 import cwpy
-from cwpy import catalog, dissertation
+from cwpy import scenarios, tables
 
 
 def decimals(printed) -> int:
@@ -29,29 +29,29 @@ def agrees(x: float, printed) -> bool:
 
 @pytest.fixture(scope="module")
 def results():
-    return dissertation.tables(with_cvode=cwpy.HAS_CVODE)
+    return tables.tables(with_cvode=cwpy.HAS_CVODE)
 
 
 def test_tables_5_6_mass_and_log_existence(results):
     for i, row in enumerate(results["leo220"]):
-        assert row["M0"] == pytest.approx(catalog.PRINTED_M0[i], abs=1e-9)
-        assert agrees(row["M0_over_tc"], catalog.PRINTED_M0_OVER_TC_220[i]), row["vehicle"]
+        assert row["M0"] == pytest.approx(scenarios.PRINTED_M0[i], abs=1e-9)
+        assert agrees(row["M0_over_tc"], scenarios.PRINTED_M0_OVER_TC_220[i]), row["vehicle"]
     for i, row in enumerate(results["leo700-r300"]):
         if row["vehicle"] == "Voyager 1":
             # Erratum: Table 6 prints -0.29033557, which is 865.2 / 2980; M0 = 866.28 (its own
             # Table 5) gives -0.29069799.
             assert row["M0_over_tc"] == pytest.approx(-866.28 / 2980, rel=1e-15)
-            assert not agrees(row["M0_over_tc"], catalog.PRINTED_M0_OVER_TC_700[i])
+            assert not agrees(row["M0_over_tc"], scenarios.PRINTED_M0_OVER_TC_700[i])
         else:
-            assert agrees(row["M0_over_tc"], catalog.PRINTED_M0_OVER_TC_700[i]), row["vehicle"]
+            assert agrees(row["M0_over_tc"], scenarios.PRINTED_M0_OVER_TC_700[i]), row["vehicle"]
         # eq. (108): every chosen mdot keeps the log's argument positive over [0, t_c]
-        sc = catalog.SCENARIOS["leo700-r300"]
-        assert sc.mdot[row["vehicle"]] < -catalog.PRINTED_M0_OVER_TC_700[i]
+        sc = scenarios.SCENARIOS["leo700-r300"]
+        assert sc.mdot[row["vehicle"]] < -scenarios.PRINTED_M0_OVER_TC_700[i]
 
 
-@pytest.mark.parametrize("key, printed", [("leo220-ve1.7", catalog.PRINTED_TABLE7),
-                                          ("leo220", catalog.PRINTED_TABLE8),
-                                          ("leo700-r300", catalog.PRINTED_TABLE9)])
+@pytest.mark.parametrize("key, printed", [("leo220-ve1.7", scenarios.PRINTED_TABLE7),
+                                          ("leo220", scenarios.PRINTED_TABLE8),
+                                          ("leo700-r300", scenarios.PRINTED_TABLE9)])
 def test_tables_7_8_9_delta_v_and_final_mass(results, key, printed):
     for row, (dv, vxf, m_tc) in zip(results[key], printed):
         assert agrees(row["dv_x"], dv), row["vehicle"]
@@ -64,9 +64,9 @@ def test_tables_7_8_9_delta_v_and_final_mass(results, key, printed):
 
 
 def test_thrust_columns(results):
-    for row, (_, thrust) in zip(results["leo220"], catalog.PRINTED_TABLE12):
+    for row, (_, thrust) in zip(results["leo220"], scenarios.PRINTED_TABLE12):
         assert row["thrust_N"] == pytest.approx(thrust, abs=1e-9)
-    for row, (_, thrust) in zip(results["leo700-r300"], catalog.PRINTED_TABLE13):
+    for row, (_, thrust) in zip(results["leo700-r300"], scenarios.PRINTED_TABLE13):
         assert row["thrust_N"] == pytest.approx(thrust, abs=1e-9)
 
 
@@ -91,7 +91,7 @@ def test_miss_distance_does_not_depend_on_the_initial_condition(results):
 
 
 def test_catalog_presets_and_errors():
-    assert catalog.vehicle("SOHO").dry_mass == 1850.0
-    assert catalog.scenario("leo220").tc == 2667.0
+    assert scenarios.vehicle("SOHO").dry_mass == 1850.0
+    assert scenarios.scenario("leo220").tc == 2667.0
     with pytest.raises(ValueError, match=r"^name: unknown vehicle"):
-        catalog.vehicle("Apollo")
+        scenarios.vehicle("Apollo")

@@ -6,13 +6,12 @@ import numpy as np
 import pytest
 
 import cwpy
-from cwpy import catalog, evasion
-from cwpy import dissertation as D
+from cwpy import evasion, scenarios, tables
 
-SC = catalog.SCENARIOS["leo220"]
-R = D.R_E + SC.altitude
-N = cwpy.mean_motion(R, D.MU)
-X0 = D.initial_state(SC)
+SC = scenarios.SCENARIOS["leo220"]
+R = scenarios.R_E + SC.altitude
+N = cwpy.mean_motion(R, scenarios.MU)
+X0 = scenarios.initial_state(SC)
 
 
 def _dense_min(x0, n, t0, t1, burns, step=0.01):
@@ -36,10 +35,10 @@ def _dense_min(x0, n, t0, t1, burns, step=0.01):
 
 
 def _plans():
-    v = catalog.vehicle("Marte 1M")
-    ve = D.exhaust_velocity(SC)
+    v = scenarios.vehicle("Marte 1M")
+    ve = scenarios.exhaust_velocity(SC.ve)
     return [
-        [D.burn(SC, v)],                                                    # whole [0, t_c]
+        [scenarios.make_burn(SC, v)],                                                    # whole [0, t_c]
         [cwpy.LinearMassBurn(v.m0, 0.05, ve, "chief", start=2500.0, duration=150.0,
                              dry_mass=v.dry_mass)],                          # ends before t_c
         [cwpy.LinearMassBurn(v.m0, 0.5, ve, "chief", start=2600.0, dry_mass=v.dry_mass)],  # burnout
@@ -93,11 +92,11 @@ def test_segments():
 
 
 def test_evaluate_scenario():
-    v = catalog.vehicle("SOHO")
-    b = D.burn(SC, v)
+    v = scenarios.vehicle("SOHO")
+    b = scenarios.make_burn(SC, v)
     e = evasion.evaluate(X0, N, [b], SC.tc, R, window=(2000.0, 3500.0), radii=(0.005, 0.001))
     assert e.miss_tc_coast < 1e-9
-    assert e.miss_tc == pytest.approx(D.maneuver(SC, v, with_cvode=False)["r_tc"], rel=1e-12)
+    assert e.miss_tc == pytest.approx(tables.maneuver(SC, v, with_cvode=False)["r_tc"], rel=1e-12)
     assert e.d_closest < e.miss_tc and 2000.0 < e.t_closest < SC.tc  # closer before t_c
     assert e.d_closest_coast < 1e-9
     assert e.success and e.margin == pytest.approx(e.d_closest - 0.006)
@@ -114,8 +113,8 @@ def test_evaluate_scenario():
 
 
 def test_evaluate_hard_body_failure_and_burnout():
-    v = catalog.vehicle("SCD-1")
-    b = cwpy.LinearMassBurn(v.m0, 1.0, D.exhaust_velocity(SC), "chief", start=2660.0,
+    v = scenarios.vehicle("SCD-1")
+    b = cwpy.LinearMassBurn(v.m0, 1.0, scenarios.exhaust_velocity(SC.ve), "chief", start=2660.0,
                             dry_mass=v.dry_mass)
     assert b.burns_out
     e = evasion.evaluate(X0, N, [b], SC.tc, R, window=(2600.0, 2700.0), radii=(50.0, 0.0))

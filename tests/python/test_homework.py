@@ -5,7 +5,8 @@ import numpy as np
 import pytest
 
 import cwpy
-from cwpy.cli import homework_rendezvous, main
+from cwpy.cli import main
+from cwpy.cli.rendezvous import homework_rendezvous
 
 
 def test_homework_numbers():

@@ -11,6 +11,7 @@ from hypothesis import HealthCheck, given, settings  # noqa: E402
 from hypothesis import strategies as st  # noqa: E402
 
 import cwpy  # noqa: E402
+from cwpy import collision  # noqa: E402
 
 PROPERTY = settings(max_examples=1000, deadline=None, derandomize=True, database=None,
                     suppress_health_check=[HealthCheck.too_slow])
@@ -215,7 +216,7 @@ def test_collision_velocity_hits_the_origin_or_fails_cleanly(r0, n, phase):
 def test_collision_case_is_consistent(r0, n, phase):
     tc = phase / n
     try:
-        c = cwpy.study.collision_case(r0, tc, n)
+        c = collision.collision_case(r0, tc, n)
     except ValueError as exc:
         assert str(exc).startswith("t: ")
         return

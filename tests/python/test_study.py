@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 import cwpy
-from cwpy import study
+from cwpy import collision
 
 THETA = np.arange(0.0, 360.0 + 1e-9, 5.0)   # 73
 PHI = np.arange(0.0, 180.0 + 1e-9, 5.0)     # 37
@@ -65,14 +65,14 @@ def test_tables_3_4_y_max():
                                  (700, 300, 300, 96, 2980, 44.50896),
                                  (700, 500, 108, 86, 2980, 474.36989)]:
         R = cwpy.R_EARTH_DISSERTATION + h
-        c = study.collision_case(study.sphere_point(r0, th, ph), tc, cwpy.mean_motion(R))
+        c = collision.collision_case(collision.sphere_point(r0, th, ph), tc, cwpy.mean_motion(R))
         assert abs(c.y_max - y) < 2e-5
 
 
 def _debris_elements(h, r0, th, ph, tc, **kw):
     a = cwpy.R_EARTH_DISSERTATION + h
     n = cwpy.mean_motion(a)
-    r = study.sphere_point(r0, th, ph)
+    r = collision.sphere_point(r0, th, ph)
     x0 = np.r_[r, cwpy.collision_velocity(r, tc, n)]
     pos = [cwpy.inertial_from_relative(cwpy.propagate(x0, t, n), a, t)[1][:3]
            for t in (1000.0, 1001.0, 1002.0)]
@@ -123,7 +123,7 @@ def test_closest_approach_vs_dense(rng):
 
 def test_collision_is_closest_approach():
     n = cwpy.mean_motion(6598.0)
-    r = study.sphere_point(3.0, 27.0, 84.0)
+    r = collision.sphere_point(3.0, 27.0, 84.0)
     x0 = np.r_[r, cwpy.collision_velocity(r, 2667.0, n)]
     t, d = cwpy.closest_approach(x0, n, 0.0, 2667.0)
     assert d < 1e-9 and t == pytest.approx(2667.0, abs=1e-3)

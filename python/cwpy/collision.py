@@ -1,0 +1,247 @@
+"""Collision conditions of the evasive-maneuver study (binding ``wrap_collision.cpp``, headers
+``cw/collision.hpp``, ``cw/collision_batch.hpp``; dissertation sec. 4.3, 6.1): the Strategy II
+grid scan, one collision case, the sphere (109), and the extrema and closest approach of a coast
+arc.
+
+Frame of relative states: RSW (x radial, y along-track, z orbit normal); the dissertation's
+radial coordinate ``y`` is RSW ``x``. Units: km, s, km/s, rad/s; angles in degrees.
+"""
+
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass
+from typing import NamedTuple, Optional, Sequence, Tuple
+
+import numpy as np
+
+from . import _core
+from ._checks import f64 as _f64, scalar as _scalar, vec as _vec
+
+__all__ = [
+    "STATUS_NAMES", "CollisionMap", "collision_map", "CollisionCase", "collision_case",
+    "sphere_point", "max_range", "max_radial", "closest_approach",
+]
+
+
+#: Status codes of :attr:`CollisionMap.status` (``cw::Status``).
+STATUS_NAMES = {0: "ok", 1: "invalid argument", 2: "singular in plane", 3: "singular out of plane"}
+
+
+def _axis(a, name: str) -> np.ndarray:
+    v = _f64(a, name)
+    return v.reshape(1) if v.ndim == 0 else v.reshape(-1)
+
+
+@dataclass(frozen=True)
+class CollisionMap:
+    """Strategy II results over a grid; arrays of shape ``(len(theta), len(phi), len(tc))``.
+
+    Attributes
+    ----------
+    theta, phi : ndarray
+        Grid angles of the sphere (109), degrees (dissertation's CW1960 frame).
+    tc : ndarray
+        Collision times, s.
+    r0 : float
+        Sphere radius, km.
+    R : float
+        Chief orbit radius ``R_E + h`` used by the linearization checks, km.
+    v0 : ndarray
+        Collision speed ``V0 = |v0|`` (eq. (35)), km/s.
+    v0_vec : ndarray, shape (..., 3)
+        Collision velocity (eqs. (32)-(34)) in RSW, km/s.
+    r_max : ndarray
+        True continuous ``max |r(t)|`` over ``[0, tc]``, km.
+    t_r_max : ndarray
+        Time of ``r_max``, s.
+    y_max : ndarray
+        Maximum of the radial coordinate over ``[0, tc]``, km (Tables 3-4).
+    status : ndarray of uint8
+        0 where the case is valid; else a ``cw::Status`` code (:data:`STATUS_NAMES`), with NaN in
+        every float output (e.g. ``sin(n tc) = 0`` with ``z0 != 0``).
+    """
+
+    theta: np.ndarray
+    phi: np.ndarray
+    tc: np.ndarray
+    r0: float
+    R: float
+    v0: np.ndarray
+    v0_vec: np.ndarray
+    r_max: np.ndarray
+    t_r_max: np.ndarray
+    y_max: np.ndarray
+    status: np.ndarray
+
+    @property
+    def range_ratio(self) -> np.ndarray:
+        """Linearization check (110), ``(r_max / R)**2`` (dimensionless)."""
+        return (self.r_max / self.R) ** 2
+
+    @property
+    def radial_ratio(self) -> np.ndarray:
+        """Expansion check of Tables 3-4, ``2 y_max / R`` (dimensionless)."""
+        return 2.0 * self.y_max / self.R
+
+    @property
+    def valid(self) -> np.ndarray:
+        """Boolean mask of the non-singular cases."""
+        return self.status == 0
+
+    def count(self, r_max_limit: float = 2000.0) -> int:
+        """Number of valid cases with ``r_max <= r_max_limit`` (km)."""
+        return int(_core.collision_counts(self.r_max, self.v0, self.status,
+                                          _scalar(r_max_limit, "r_max_limit"), 0.0)[0])
+
+    def count_fast(self, threshold: float = 1.0, r_max_limit: float = 2000.0) -> int:
+        """Number of valid cases with ``r_max <= r_max_limit`` (km) and ``V0 >= threshold`` (km/s)."""
+        return int(_core.collision_counts(self.r_max, self.v0, self.status,
+                                          _scalar(r_max_limit, "r_max_limit"),
+                                          _scalar(threshold, "threshold"))[1])
+
+    def histogram(self, edges, r_max_limit: float = 2000.0) -> np.ndarray:
+        """Histogram of ``V0`` (Figs 9-12) over the valid cases with ``r_max <= r_max_limit``.
+
+        Parameters
+        ----------
+        edges : array_like
+            Strictly increasing bin edges, km/s; bins ``[e_i, e_{i+1})``, the last one closed
+            (as ``numpy.histogram``).
+        r_max_limit : float, optional
+            km.
+
+        Returns
+        -------
+        ndarray of int64, shape (len(edges) - 1,)
+        """
+        return _core.speed_histogram(self.v0, self.r_max, self.status, _scalar(r_max_limit, "r_max_limit"),
+                                     _f64(edges, "edges").reshape(-1))
+
+
+def collision_map(r0, theta_deg, phi_deg, tc, n, R, threads: Optional[int] = None) -> CollisionMap:
+    """Collision conditions (Strategy II, dissertation sec. 6.1) over a grid.
+
+    For every ``(theta, phi, tc)``: the debris at ``r0 (sin phi cos theta, sin phi sin theta,
+    cos phi)`` (eq. (109), CW1960 frame, converted to RSW), its collision velocity, ``V0``, the
+    true continuous ``r_max`` and ``y_max`` over ``[0, tc]``. The scan runs in C++ without the
+    GIL, on ``threads`` threads; the results do not depend on the thread count.
+
+    Parameters
+    ----------
+    r0 : float
+        Sphere radius, km (>= 0).
+    theta_deg, phi_deg : array_like, 1-D
+        Angles of (109), degrees.
+    tc : array_like, 1-D
+        Collision times, s (> 0).
+    n : float
+        Mean motion of the chief, rad/s.
+    R : float
+        Chief orbit radius ``R_E + h``, km, for :attr:`CollisionMap.range_ratio` and
+        :attr:`CollisionMap.radial_ratio`.
+    threads : int, optional
+        Number of threads (default: ``os.cpu_count()``).
+
+    Returns
+    -------
+    CollisionMap
+    """
+    th, ph, tt = _axis(theta_deg, "theta_deg"), _axis(phi_deg, "phi_deg"), _axis(tc, "tc")
+    if threads is None:
+        nthreads = os.cpu_count() or 1
+    elif isinstance(threads, (bool, np.bool_)) or not isinstance(threads, (int, np.integer)):
+        raise TypeError("threads: expected an integer >= 1")
+    else:
+        nthreads = int(threads)
+    if nthreads < 1:
+        raise ValueError("threads: must be >= 1")
+    nthreads = min(nthreads, 64)  # the C++ engine caps at 64 (and at the number of cases)
+    r0f, nf, Rf = _scalar(r0, "r0"), _scalar(n, "n"), _scalar(R, "R")
+    d = _core.collision_map(r0f, th, ph, tt, nf, nthreads)
+    return CollisionMap(theta=th, phi=ph, tc=tt, r0=r0f, R=Rf, v0=d["speed"],
+                        v0_vec=d["v0"], r_max=d["r_max"], t_r_max=d["t_r_max"],
+                        y_max=d["y_max"], status=d["status"])
+
+
+class CollisionCase(NamedTuple):
+    """One collision condition: velocity (km/s, RSW), speed (km/s), r_max (km) and its time (s),
+    y_max (km) and its time (s)."""
+
+    v0: np.ndarray
+    speed: float
+    r_max: float
+    t_r_max: float
+    y_max: float
+    t_y_max: float
+
+
+def collision_case(r0, tc, n) -> CollisionCase:
+    """Collision velocity and the extrema over ``[0, tc]`` for a debris at ``r0`` (RSW, km).
+
+    Raises ``ValueError`` at singular geometry (see :func:`cwpy.collision_velocity`).
+    """
+    return CollisionCase(*_core.collision_case(_vec(r0, "r0", 3), _scalar(tc, "tc"), _scalar(n, "n")))
+
+
+def sphere_point(r0, theta_deg, phi_deg) -> np.ndarray:
+    """Point of the sphere (109) (CW1960 angles, degrees) in RSW, km."""
+    return _core.sphere_point_rsw(_scalar(r0, "r0"), _scalar(theta_deg, "theta_deg"),
+                                  _scalar(phi_deg, "phi_deg"))
+
+
+def max_range(x0, n, t0, t1) -> Tuple[float, float]:
+    """True continuous maximum of ``|r(t)|`` on a coast arc.
+
+    Parameters
+    ----------
+    x0 : array_like, shape (6,)
+        Relative state at ``t = 0`` (RSW), km and km/s.
+    n : float
+        Mean motion, rad/s.
+    t0, t1 : float
+        Interval, s, ``t0 <= t1`` (times from the epoch of ``x0``).
+
+    Returns
+    -------
+    (t, r) : tuple of float
+        Time of the maximum (s) and the maximum range (km).
+    """
+    return _core.range_extremum(_vec(x0, "x0", 6), _scalar(n, "n"), _scalar(t0, "t0"),
+                                _scalar(t1, "t1"), True)
+
+
+def max_radial(x0, n, t0, t1) -> Tuple[float, float]:
+    """Maximum of the radial coordinate (RSW x) on a coast arc: ``(t, x)`` in s and km."""
+    return _core.max_radial(_vec(x0, "x0", 6), _scalar(n, "n"), _scalar(t0, "t0"), _scalar(t1, "t1"))
+
+
+def closest_approach(x0, n, t0, t1, burns: Sequence = ()) -> Tuple[float, float]:
+    """Closest approach ``min |r(t)|`` over ``[t0, t1]``.
+
+    Exact for a coast arc: the roots of ``d|r|^2/dt`` are bracketed by a certified scan (no
+    minimum can be missed) and refined by safeguarded Newton iteration.
+
+    Parameters
+    ----------
+    x0 : array_like, shape (6,)
+        Relative state at ``t = 0`` (RSW), km and km/s.
+    n : float
+        Mean motion, rad/s.
+    t0, t1 : float
+        Interval, s, ``t0 <= t1``.
+    burns : burn or sequence of burns, optional
+        Thrust arcs (times on the axis of ``x0``): the window is split at their starts and ends,
+        coast segments solved exactly, thrust segments sampled densely and refined
+        (:func:`cwpy.evasion.closest_approach`).
+
+    Returns
+    -------
+    (t, distance) : tuple of float
+        Time of closest approach (s) and the miss distance (km).
+    """
+    if burns is not None and (not hasattr(burns, "__len__") or len(burns) > 0):
+        from .evasion import closest_approach as _with_burns
+        return _with_burns(x0, n, t0, t1, burns)
+    return _core.range_extremum(_vec(x0, "x0", 6), _scalar(n, "n"), _scalar(t0, "t0"),
+                                _scalar(t1, "t1"), False)

@@ -1,0 +1,154 @@
+"""Probability of collision (Pc) of short encounters, in the encounter plane.
+
+Thin broadcasting layer over ``cw/collision_probability.hpp``. Short-encounter assumption: near
+the time of closest approach (TCA) the relative motion is rectilinear and the velocity uncertainty
+negligible; the Pc is the integral of the 2D Gaussian of the relative position, projected on the
+plane perpendicular to the relative velocity, over the disk of the combined hard-body radius.
+Methods: ``"foster"`` (adaptive quadrature of the exact integral, relative error ~1e-12) and
+``"chan"`` (Chan's equivalent-area series: exact for an isotropic covariance, approximate
+otherwise, poor for elongated covariances with a hard-body radius comparable to the minor sigma).
+
+Units: km, km/s, km^2 (any consistent length unit for the 2D function). See
+docs/collision-probability.md for the method, the published test cases and measured accuracy.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from . import _core
+from ._checks import f64 as _f64, scalar as _scalar
+
+__all__ = ["collision_probability", "collision_probability_2d", "pc_at_closest_approach"]
+
+_METHODS = {"foster": 0, "chan": 1}
+
+
+def _method(method: str) -> int:
+    try:
+        return _METHODS[method]
+    except (KeyError, TypeError):
+        raise ValueError("method: must be 'foster' or 'chan'") from None
+
+
+def _trailing(a: np.ndarray, name: str, tail: tuple) -> tuple:
+    if a.ndim < len(tail) or a.shape[a.ndim - len(tail):] != tail:
+        want = "(..., " + ", ".join(str(t) for t in tail) + ")"
+        raise TypeError(f"{name}: expected an array of shape {want}")
+    return a.shape[: a.ndim - len(tail)]
+
+
+def _flat(arrays, tails, names):
+    """Broadcasts the leading dimensions; returns the flat contiguous arrays and the batch shape."""
+    leads = [_trailing(a, n, t) for a, t, n in zip(arrays, tails, names)]
+    try:
+        shape = np.broadcast_shapes(*leads)
+    except ValueError:
+        raise ValueError(
+            "collision probability: the leading dimensions of "
+            + ", ".join(names) + f" do not broadcast ({', '.join(map(str, leads))})") from None
+    count = int(np.prod(shape, dtype=np.int64))
+    flat = [np.ascontiguousarray(np.broadcast_to(a, shape + t).reshape((count,) + t))
+            for a, t in zip(arrays, tails)]
+    return flat, shape
+
+
+def _result(out: np.ndarray, shape: tuple):
+    out = out.reshape(shape)
+    return float(out) if out.ndim == 0 else out
+
+
+def collision_probability(r, v, cov, hbr, method: str = "foster"):
+    """Pc of a short encounter from the relative state at TCA.
+
+    Parameters
+    ----------
+    r : array_like, shape (..., 3)
+        Relative position (secondary minus primary, or the reverse), km. Its component along
+        ``v`` is dropped (rectilinear pass), so it need not be exactly at TCA.
+    v : array_like, shape (..., 3)
+        Relative velocity, km/s, finite and non-zero.
+    cov : array_like, shape (..., 3, 3)
+        Combined position covariance (the sum of both objects', or the relative one), km^2,
+        symmetric positive semi-definite and positive definite in the encounter plane.
+    hbr : float or array_like
+        Combined hard-body radius (sum of both radii), km, finite and > 0.
+    method : {"foster", "chan"}
+        Exact quadrature (default) or Chan's series.
+
+    Returns
+    -------
+    float or ndarray
+        Pc in [0, 1], with the broadcast shape of the leading dimensions.
+
+    Raises
+    ------
+    ValueError
+        With the core's message naming the parameter, e.g. ``"hbr: hard-body radius must be
+        finite and > 0"``.
+    """
+    m = _method(method)
+    (rr, vv, cc, hh), shape = _flat(
+        [_f64(r, "r"), _f64(v, "v"), _f64(cov, "cov"), _f64(hbr, "hbr")],
+        [(3,), (3,), (3, 3), ()], ["r", "v", "cov", "hbr"])
+    return _result(_core.collision_probability_batch(rr, vv, cc, hh, m), shape)
+
+
+def collision_probability_2d(miss, cov, hbr, method: str = "foster"):
+    """Pc from the miss vector and covariance already in the encounter plane.
+
+    Parameters
+    ----------
+    miss : array_like, shape (..., 2)
+        Miss vector in an orthonormal basis of the encounter plane (any length unit).
+    cov : array_like, shape (..., 2, 2)
+        Covariance in the same basis (unit^2), symmetric positive definite.
+    hbr : float or array_like
+        Combined hard-body radius (same unit), finite and > 0.
+    method : {"foster", "chan"}
+
+    Returns
+    -------
+    float or ndarray
+        Pc in [0, 1].
+    """
+    m = _method(method)
+    (mm, cc, hh), shape = _flat([_f64(miss, "miss"), _f64(cov, "cov"), _f64(hbr, "hbr")],
+                                [(2,), (2, 2), ()], ["miss", "cov", "hbr"])
+    return _result(_core.collision_probability_2d_batch(mm, cc, hh, m), shape)
+
+
+def pc_at_closest_approach(x0, P0, n, t_ca, hbr, method: str = "foster"):
+    """Pc of a CW relative trajectory at a given time of closest approach.
+
+    The relative state ``x0`` and its covariance ``P0`` at t = 0 are propagated with the CW
+    state-transition matrix to ``t_ca`` (``x = Phi x0``, ``P = Phi P0 Phi^T``, exact for the
+    linear dynamics) and the short-encounter Pc is evaluated with the position and velocity of
+    ``x`` and the position block of ``P``. Use it for the Pc before and after a maneuver: pass the
+    pre- and post-burn relative state (and covariance) with the respective closest-approach times
+    (e.g. from :func:`cwpy.closest_approach`).
+
+    Parameters
+    ----------
+    x0 : array_like, shape (..., 6)
+        Relative state ``[x, y, z, vx, vy, vz]`` in RSW at t = 0, km and km/s.
+    P0 : array_like, shape (..., 6, 6)
+        Its covariance, km^2, km^2/s, km^2/s^2; symmetric positive semi-definite.
+    n : float
+        Mean motion, rad/s.
+    t_ca : float or array_like
+        Time of closest approach, s from the epoch of ``x0``.
+    hbr : float or array_like
+        Combined hard-body radius, km.
+    method : {"foster", "chan"}
+
+    Returns
+    -------
+    float or ndarray
+        Pc in [0, 1].
+    """
+    m = _method(method)
+    (xx, pp, tt, hh), shape = _flat(
+        [_f64(x0, "x0"), _f64(P0, "P0"), _f64(t_ca, "t_ca"), _f64(hbr, "hbr")],
+        [(6,), (6, 6), (), ()], ["x0", "P0", "t_ca", "hbr"])
+    return _result(_core.collision_probability_cw_batch(xx, pp, _scalar(n, "n"), tt, hh, m), shape)

@@ -1,0 +1,147 @@
+"""Inertial states and orbit determination (binding ``wrap_inertial.cpp``, headers
+``cw/inertial.hpp``, ``cw/orbit_determination.hpp``): relative <-> inertial states and the Gibbs
+method / orbital elements used for the debris of Figs 19 and 25-27 (dissertation sec. 6.2.1).
+
+Frame of relative states: RSW; inertial states geocentric. Units: km, s, km/s; angles in degrees
+unless the parameter name says otherwise.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import NamedTuple, Tuple
+
+import numpy as np
+
+from . import _core
+from ._checks import scalar as _scalar, vec as _vec
+from ._core import MU_EARTH
+
+__all__ = [
+    "gibbs", "OrbitalElements", "orbital_elements", "inertial_from_relative",
+    "relative_from_inertial", "relative_state_from_inertial", "inertial_state_from_relative",
+]
+
+
+def gibbs(r1, r2, r3, mu: float = MU_EARTH, coplanar_tol: float = 1e-6) -> np.ndarray:
+    """Gibbs method (Curtis 2013, Alg. 5.1): velocity at ``r2`` from three positions of one orbit.
+
+    Parameters
+    ----------
+    r1, r2, r3 : array_like, shape (3,)
+        Geocentric inertial positions, km, in time order.
+    mu : float, optional
+        Gravitational parameter, km^3/s^2.
+    coplanar_tol : float, optional
+        Largest accepted ``|u_r1 . u_(r2 x r3)|``.
+
+    Returns
+    -------
+    ndarray, shape (3,)
+        Velocity at ``r2``, km/s.
+
+    Raises
+    ------
+    ValueError
+        Positions not coplanar with the centre, collinear, or not on one conic.
+    """
+    return _core.gibbs(_vec(r1, "r1", 3), _vec(r2, "r2", 3), _vec(r3, "r3", 3), _scalar(mu, "mu"),
+                       _scalar(coplanar_tol, "coplanar_tol"))
+
+
+class OrbitalElements(NamedTuple):
+    """Classical elements: a (km), e, i, raan, argp, nu (degrees), p (km) and the convention flags.
+
+    Equatorial orbits: raan = 0 and argp is the longitude of periapsis from X. Circular orbits:
+    argp = 0 and nu is the argument of latitude (true longitude if also equatorial).
+    """
+
+    a: float
+    e: float
+    i: float
+    raan: float
+    argp: float
+    nu: float
+    p: float
+    equatorial: bool
+    circular: bool
+
+
+def orbital_elements(r, v, mu: float = MU_EARTH, arccos_principal: bool = False) -> OrbitalElements:
+    """Classical orbital elements from an inertial state, angles in degrees in their quadrants.
+
+    Parameters
+    ----------
+    r, v : array_like, shape (3,)
+        Position (km) and velocity (km/s).
+    mu : float, optional
+        km^3/s^2.
+    arccos_principal : bool, optional
+        Report raan, argp and nu as bare arccos principal values in ``[0, 180]`` (the
+        dissertation's printed convention, without quadrant checks).
+
+    Returns
+    -------
+    OrbitalElements
+    """
+    a, e, i, raan, argp, nu, p, eq, circ = _core.orbital_elements(_vec(r, "r", 3), _vec(v, "v", 3),
+                                                                  _scalar(mu, "mu"))
+    ang = [np.degrees(x) for x in (raan, argp, nu)]
+    if arccos_principal:
+        ang = [x if x <= 180.0 else 360.0 - x for x in ang]
+    return OrbitalElements(a, e, float(np.degrees(i)), float(ang[0]), float(ang[1]), float(ang[2]),
+                           p, bool(eq), bool(circ))
+
+
+def _orbit_args(a, t, inc, raan, u0, mu):
+    """(a, inc, raan, u0, t, mu) for the core, angles converted from degrees to radians."""
+    return (_scalar(a, "a"), math.radians(_scalar(inc, "inc")), math.radians(_scalar(raan, "raan")),
+            math.radians(_scalar(u0, "u0")), _scalar(t, "t"), _scalar(mu, "mu"))
+
+
+def inertial_from_relative(rel, a, t, inc: float = 0.0, raan: float = 0.0, u0: float = 0.0,
+                           mu: float = MU_EARTH) -> Tuple[np.ndarray, np.ndarray]:
+    """Inertial states of the chief (circular orbit) and the deputy from the relative RSW state.
+
+    Exact, with the transport term ``omega x rho`` in the velocity. The defaults are the
+    dissertation's (118)-(119): equatorial chief with ``Phi0 = 0``.
+
+    Parameters
+    ----------
+    rel : array_like, shape (6,)
+        Relative state at time ``t`` (RSW), km and km/s.
+    a : float
+        Chief orbit radius, km.
+    t : float
+        Time, s (argument of latitude ``u0 + n t``).
+    inc, raan, u0 : float, optional
+        Inclination, node, argument of latitude at ``t = 0``, degrees.
+    mu : float, optional
+        km^3/s^2.
+
+    Returns
+    -------
+    (chief, deputy) : tuple of ndarray, shape (6,)
+        Inertial ``[r; v]``, km and km/s.
+    """
+    return _core.inertial_from_relative(_vec(rel, "rel", 6), *_orbit_args(a, t, inc, raan, u0, mu))
+
+
+def relative_from_inertial(deputy, a, t, inc: float = 0.0, raan: float = 0.0, u0: float = 0.0,
+                           mu: float = MU_EARTH) -> np.ndarray:
+    """Relative RSW state (km, km/s) from the deputy's inertial state, chief on a circular orbit
+    (inverse of :func:`inertial_from_relative`; angles in degrees)."""
+    return _core.relative_from_inertial(_vec(deputy, "deputy", 6),
+                                        *_orbit_args(a, t, inc, raan, u0, mu))
+
+
+def relative_state_from_inertial(chief, deputy) -> np.ndarray:
+    """Exact nonlinear relative RSW state (km, km/s) from two inertial states ``[r; v]``
+    (real ephemerides; the chief's frame rotates at ``h / r^2``)."""
+    return _core.relative_state_from_inertial(_vec(chief, "chief", 6), _vec(deputy, "deputy", 6))
+
+
+def inertial_state_from_relative(chief, rel) -> np.ndarray:
+    """The deputy's inertial state (km, km/s) from the chief's inertial state and the relative
+    RSW state (inverse of :func:`relative_state_from_inertial`)."""
+    return _core.inertial_state_from_relative(_vec(chief, "chief", 6), _vec(rel, "rel", 6))

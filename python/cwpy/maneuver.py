@@ -1,0 +1,368 @@
+"""Maneuver design beyond the dissertation (binding ``wrap_maneuver.cpp``, header
+``cw/maneuver.hpp``): the thrust direction that maximizes the miss at ``t_c`` (free, single
+axis, or the dissertation's equal components), the direction that maximizes the minimum distance
+over a window, and the minimum-propellant burn-then-coast maneuver that reaches a required miss
+distance, with the Pareto front of propellant against required miss.
+
+Frame RSW (x radial outward, y along-track, z orbit normal); units km, s, kg, km/s, rad/s. Times
+are on the axis of the initial state ``x0`` (``t = 0``). The burn is one linear-mass arc
+(:class:`cwpy.LinearMassBurn`) of the vehicle (``on="chief"``: the relative state is pushed along
+``+ve``). See docs/maneuver-design.md for the method and the derivatives.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import asdict, dataclass
+from typing import Dict, Optional, Sequence, Tuple
+
+import numpy as np
+
+from . import _core
+from ._checks import encounter_window, f64 as _f64, scalar as _num, vec as _vec
+from .burns import LinearMassBurn
+from .collision_probability import collision_probability
+from .evasion import closest_approach
+from .stm import propagate, propagate_covariance
+
+__all__ = ["DIRECTIONS", "METRICS", "Design", "burn_response", "min_propellant_burn",
+           "equal_components_direction", "evaluate_burn", "max_min_direction", "optimal_direction",
+           "pareto_front"]
+
+#: Direction choices: the name of each mode of the core (``DirectionMode``).
+DIRECTIONS: Dict[str, int] = {"free": 0, "radial": 1, "along-track": 2, "normal": 3,
+                              "best-axis": 4, "equal": 5}
+
+
+#: What the requirement constrains: ``"tc"`` the distance ``|r(t_c)|`` (the dissertation's
+#: r(t_c)); ``"encounter-plane"`` its part orthogonal to the coast relative velocity at ``t_c``, the
+#: closest approach of a rectilinear encounter (a burn that only shifts the debris along its own
+#: track changes ``r(t_c)`` but not the closest approach).
+METRICS: Dict[str, int] = {"tc": 0, "encounter-plane": 1}
+
+
+def _metric(metric: str) -> int:
+    if metric not in METRICS:
+        raise ValueError(f"metric: expected one of {', '.join(METRICS)} (got {metric!r})")
+    return METRICS[metric]
+
+
+def equal_components_direction() -> np.ndarray:
+    """The dissertation's direction (equal CW1960 components, sec. 6.3) in RSW: (1, -1, 1)/sqrt 3."""
+    return np.array([1.0, -1.0, 1.0]) / math.sqrt(3.0)
+
+
+def _mode(direction) -> Tuple[int, np.ndarray, str]:
+    """(core mode, fixed direction, name) for a direction name or a vector."""
+    if isinstance(direction, str):
+        if direction not in DIRECTIONS:
+            raise ValueError(f"direction: expected one of {', '.join(DIRECTIONS)} or a 3-vector "
+                             f"(got {direction!r})")
+        fixed = equal_components_direction() if direction == "equal" else np.zeros(3)
+        return DIRECTIONS[direction], fixed, direction
+    u = _vec(direction, "direction", 3)
+    if not (np.all(np.isfinite(u)) and np.linalg.norm(u) > 0.0):
+        raise ValueError("direction: a fixed direction must be finite and non-zero")
+    return DIRECTIONS["equal"], u / np.linalg.norm(u), "fixed"
+
+
+def _x0(x0) -> np.ndarray:
+    return _vec(x0, "x0", 6).copy()
+
+
+def burn_response(n, tc, start, duration, m0, mdot, on: str = "chief"):
+    """Response of the state at ``tc`` to the exhaust-velocity vector, and its derivatives.
+
+    ``x(tc) = Phi(tc) x0 + M ve`` for one linear-mass burn over ``[start, start + duration]``.
+
+    Returns
+    -------
+    (M, dM_dstart, dM_dduration, dM_dmdot) : tuple of ndarray, each (6, 3)
+        Position rows in km per km/s, velocity rows dimensionless; derivatives per s, s, kg/s.
+    """
+    return _core.burn_response(_num(n, "n"), _num(tc, "tc"), _num(start, "start"),
+                               _num(duration, "duration"), _num(m0, "m0"), _num(mdot, "mdot"), on)
+
+
+def optimal_direction(c, G, direction="free") -> Tuple[np.ndarray, float]:
+    """The unit direction ``u`` maximizing ``|c + G u|`` (km) and that maximum.
+
+    Parameters
+    ----------
+    c : array_like, shape (3,)
+        Coast miss vector at ``t_c``, km (0 on an exact collision trajectory).
+    G : array_like, shape (3, 3)
+        ``|ve|`` times the position rows of :func:`burn_response`'s ``M``, km.
+    direction : str or array_like
+        One of :data:`DIRECTIONS` (single axes take the better sign) or a fixed vector.
+    """
+    mode, fixed, _ = _mode(direction)
+    g = np.asarray(G, dtype=np.float64)
+    return _core.best_direction(_vec(c, "c", 3), g, mode, fixed)
+
+
+@dataclass(frozen=True)
+class Design:
+    """A designed (or evaluated) burn-then-coast maneuver. Distances km, times s, masses kg.
+
+    Attributes
+    ----------
+    required_miss : float or None
+        The miss asked for (km), hard-body radii included; None for an evaluated burn.
+    radii : (float, float)
+        Hard-body radii of the vehicle and the debris (km), included in ``required_miss``.
+    direction : str
+        How the direction was chosen (a :data:`DIRECTIONS` name, or "fixed").
+    start, duration, end, mdot, propellant : float
+        The burn; ``propellant = mdot duration``.
+    u : list of float
+        Unit exhaust direction (RSW).
+    ve : list of float
+        Exhaust-velocity vector ``|ve| u`` (km/s).
+    miss_tc : float
+        ``|r(t_c)|`` with the burn.
+    metric, miss_metric, coast_miss_metric : str, float, float
+        The miss the requirement constrains (:data:`METRICS`) and its value with and without
+        the burn (``miss_metric = miss_tc`` for ``"tc"``).
+    dmiss_dstart, dmiss_dduration, dmiss_dmdot : float
+        Gradient of ``miss_metric`` (km/s, km/s, km per kg/s).
+    depletes : bool
+        The burn ends at the dry mass.
+    window : (float, float)
+        Closest-approach window.
+    t_closest, d_closest : float
+        Closest approach over the window with the burn.
+    thrust_N, delta_v : float
+        Thrust (N) and Tsiolkovsky delta v (km/s) of the burn.
+    m0, dry_mass, on : float, float, str
+        The vehicle's mass before the burn, its dry mass, and who thrusts.
+    pc_before, pc_after : float or None
+        Short-encounter collision probability (Foster, :func:`cwpy.collision_probability`) at
+        the closest approach over ``window`` without / with the maneuver, from the covariance
+        of ``x0`` propagated with the STM, and the combined hard-body radius ``sum(radii)``;
+        None when no ``covariance`` was given.
+    """
+
+    required_miss: Optional[float]
+    radii: Tuple[float, float]
+    direction: str
+    start: float
+    duration: float
+    end: float
+    mdot: float
+    propellant: float
+    u: list
+    ve: list
+    miss_tc: float
+    metric: str
+    miss_metric: float
+    coast_miss_metric: float
+    dmiss_dstart: float
+    dmiss_dduration: float
+    dmiss_dmdot: float
+    depletes: bool
+    window: Tuple[float, float]
+    t_closest: float
+    d_closest: float
+    thrust_N: float
+    delta_v: float
+    m0: float
+    dry_mass: float
+    on: str
+    pc_before: Optional[float] = None
+    pc_after: Optional[float] = None
+
+    def burn(self) -> Optional[LinearMassBurn]:
+        """The designed burn as a :class:`cwpy.LinearMassBurn` (None when no burn is needed)."""
+        if not self.duration > 0.0:
+            return None
+        return LinearMassBurn(m0=self.m0, mdot=self.mdot, ve=np.array(self.ve), on=self.on,
+                              start=self.start, duration=self.duration, dry_mass=self.dry_mass)
+
+    def to_dict(self) -> dict:
+        """Plain-Python dictionary (JSON-serialisable)."""
+        d = asdict(self)
+        d["radii"] = list(self.radii)
+        d["window"] = list(self.window)
+        return d
+
+
+def _pc_with_burns(x0, P0, n, t_ca, hbr, burns) -> float:
+    """Short-encounter Pc at the closest approach ``t_ca`` of the trajectory flown with
+    ``burns``: the burns are deterministic, so the covariance evolves with the STM alone,
+    P(t) = Phi(t) P0 Phi(t)^T (exact for the linear dynamics)."""
+    x = propagate(x0, t_ca, n, burns=burns)
+    P = propagate_covariance(P0, t_ca, n)
+    return float(collision_probability(x[:3], x[3:], P[:3, :3], hbr))
+
+
+def _finish(raw: dict, x0, n, tc, m0, dry, ve, on, required, radii, name, window,
+            covariance, metric) -> Design:
+    u = np.asarray(raw["u"], dtype=np.float64)
+    vev = float(ve) * u
+    w = encounter_window(tc, n) if window is None else (float(window[0]), float(window[1]))
+    burns = []
+    if raw["duration"] > 0.0:
+        burns = [LinearMassBurn(m0=m0, mdot=raw["mdot"], ve=vev, on=on, start=raw["start"],
+                                duration=raw["duration"], dry_mass=dry)]
+    t_ca, d_ca = closest_approach(x0, n, w[0], w[1], burns)
+    end = raw["start"] + raw["duration"]
+    prop = raw["propellant"]
+    dv = float(ve) * math.log(m0 / (m0 - prop)) if prop > 0.0 else 0.0
+    hbr = float(sum(radii))
+    pc_before = pc_after = None
+    if covariance is not None:
+        P0 = _covariance(covariance)
+        t_cc, _ = closest_approach(x0, n, w[0], w[1], None)
+        pc_before = _pc_with_burns(x0, P0, n, t_cc, hbr, [])
+        pc_after = _pc_with_burns(x0, P0, n, t_ca, hbr, burns) if burns else pc_before
+    return Design(required_miss=required, radii=(float(radii[0]), float(radii[1])), direction=name,
+                  start=raw["start"], duration=raw["duration"], end=end, mdot=raw["mdot"],
+                  propellant=prop, u=u.tolist(), ve=vev.tolist(), miss_tc=raw["miss_tc"],
+                  metric=metric, miss_metric=raw["miss"], coast_miss_metric=raw["coast_miss"],
+                  dmiss_dstart=raw["dmiss_dstart"],
+                  dmiss_dduration=raw["dmiss_dduration"], dmiss_dmdot=raw["dmiss_dmdot"],
+                  depletes=bool(raw["depletes"]), window=w, t_closest=t_ca, d_closest=d_ca,
+                  thrust_N=raw["mdot"] * float(ve) * 1e3 if raw["duration"] > 0.0 else 0.0,
+                  delta_v=dv, m0=float(m0), dry_mass=float(dry), on=on, pc_before=pc_before,
+                  pc_after=pc_after)
+
+
+def _covariance(covariance) -> np.ndarray:
+    P0 = _f64(covariance, "covariance")
+    if P0.shape != (6, 6):
+        raise ValueError("covariance: must have shape (6, 6) (the covariance of x0)")
+    if not np.all(np.isfinite(P0)):
+        raise ValueError("covariance: must be finite")
+    return P0
+
+
+def _radii(radii) -> Tuple[float, float]:
+    rv, rd = (float(r) for r in radii)
+    if not (math.isfinite(rv) and math.isfinite(rd) and rv >= 0.0 and rd >= 0.0):
+        raise ValueError("radii: hard-body radii must be finite and >= 0 (km)")
+    return rv, rd
+
+
+def min_propellant_burn(x0, n, tc, m0, dry_mass, ve, mdot_range, required_miss, radii=(0.0, 0.0),
+           direction="free", on: str = "chief", start_min: float = 0.0,
+           end_max: Optional[float] = None, window: Optional[Sequence[float]] = None,
+           covariance=None, start_samples: int = 48, mdot_samples: int = 7,
+           duration_samples: int = 24, metric: str = "tc") -> Design:
+    """Minimum-propellant burn (then coast) that makes the miss at ``tc`` at least
+    ``required_miss + sum(radii)`` (``metric``: ``|r(tc)|``, or its encounter-plane part).
+
+    Parameters
+    ----------
+    x0 : array_like, shape (6,)
+        Debris relative to the vehicle at ``t = 0`` (RSW), km and km/s (usually a collision
+        geometry: the coast reaches the origin at ``tc``).
+    n : float
+        Mean motion, rad/s.
+    tc : float
+        Time of the (predicted) collision, where the miss is measured, s.
+    m0, dry_mass : float
+        Vehicle mass before the burn and without propellant, kg (``0 < dry_mass < m0``).
+    ve : float
+        Exhaust speed, km/s.
+    mdot_range : float or (float, float)
+        Admissible mass flows, kg/s (one value: fixed flow).
+    required_miss : float
+        Required distance between the centres at ``tc`` without the radii, km (>= 0).
+    radii : (r_vehicle, r_debris), optional
+        Hard-body radii, km, added to the requirement (Fig 34).
+    direction : str or array_like, optional
+        "free" (default), "radial", "along-track", "normal", "best-axis", "equal" (the
+        dissertation's equal components) or a fixed vector.
+    on : {"chief", "deputy"}
+        Who thrusts.
+    start_min, end_max : float, optional
+        Earliest burn start and latest burn end, s (default ``0`` and ``tc``).
+    window : (t0, t1), optional
+        Window of the reported closest approach (default ``tc -+`` a quarter period).
+    covariance : array_like (6, 6), optional
+        Covariance of ``x0`` (km^2, km^2/s, km^2/s^2; symmetric positive semi-definite): with
+        it, ``pc_before``/``pc_after`` are computed (see :class:`Design`).
+    start_samples, mdot_samples, duration_samples : int, optional
+        Grid sizes of the search (>= 2).
+    metric : {"tc", "encounter-plane"}, optional
+        The miss the requirement constrains (:data:`METRICS`).
+
+    Returns
+    -------
+    Design
+
+    Raises
+    ------
+    ValueError
+        Bad input (the message names the parameter), or "required: ... unreachable" when no
+        admissible burn reaches the requirement.
+    """
+    x = _x0(x0)
+    n, tc, m0, dry, ve = (_num(v, k) for v, k in ((n, "n"), (tc, "tc"), (m0, "m0"),
+                                                  (dry_mass, "dry_mass"), (ve, "ve")))
+    if np.ndim(mdot_range) == 0:
+        lo = hi = mdot_range
+    elif np.shape(mdot_range) == (2,):
+        lo, hi = mdot_range
+    else:
+        raise TypeError("mdot_range: expected a mass flow or a pair (mdot_min, mdot_max), kg/s")
+    lo, hi = _num(lo, "mdot_range"), _num(hi, "mdot_range")
+    rv, rd = _radii(radii)
+    req = _num(required_miss, "required_miss")
+    if not (math.isfinite(req) and req >= 0.0):
+        raise ValueError("required_miss: must be finite and >= 0 (km)")
+    mode, fixed, name = _mode(direction)
+    raw = _core.design_min_propellant(x, n, tc, m0, dry, lo, hi, ve, on, req + rv + rd, mode,
+                                      fixed, _num(start_min, "start_min"),
+                                      math.nan if end_max is None else _num(end_max, "end_max"),
+                                      int(start_samples), int(mdot_samples), int(duration_samples),
+                                      _metric(metric))
+    return _finish(raw, x, n, tc, m0, dry, ve, on, req + rv + rd, (rv, rd), name, window,
+                   covariance, metric)
+
+
+def evaluate_burn(x0, n, tc, m0, dry_mass, ve, start, duration, mdot, direction="free",
+                  on: str = "chief", window: Optional[Sequence[float]] = None,
+                  covariance=None, metric: str = "tc") -> Design:
+    """Miss at ``tc`` of a given burn, the direction chosen by ``direction`` (e.g. the
+    dissertation's always-on burn: ``start=0, duration=tc, direction="equal"``)."""
+    x = _x0(x0)
+    mode, fixed, name = _mode(direction)
+    raw = _core.evaluate_burn(x, _num(n, "n"), _num(tc, "tc"), _num(m0, "m0"),
+                              _num(dry_mass, "dry_mass"), _num(ve, "ve"), on, _num(start, "start"),
+                              _num(duration, "duration"), _num(mdot, "mdot"), mode, fixed,
+                              _metric(metric))
+    return _finish(raw, x, float(n), float(tc), float(m0), float(dry_mass), float(ve), on, None,
+                   (0.0, 0.0), name, window, covariance, metric)
+
+
+def max_min_direction(x0, n, m0, dry_mass, ve, start, duration, mdot, window, on: str = "chief",
+                      starts: int = 256) -> Tuple[np.ndarray, float, float]:
+    """The direction maximizing ``min |r(t)|`` over ``window = (t_a, t_b)`` after the burn
+    (``start + duration <= t_a``).
+
+    Returns
+    -------
+    (u, distance, t) : unit direction (RSW), the max-min distance (km), where it is reached (s).
+    """
+    t_a, t_b = (float(w) for w in window)
+    return _core.max_min_direction(_x0(x0), _num(n, "n"), _num(m0, "m0"),
+                                   _num(dry_mass, "dry_mass"), _num(ve, "ve"), on,
+                                   _num(start, "start"), _num(duration, "duration"),
+                                   _num(mdot, "mdot"), t_a, t_b, int(starts))
+
+
+def pareto_front(x0, n, tc, m0, dry_mass, ve, mdot_range, misses, direction="free",
+                 on: str = "chief", **kw) -> np.ndarray:
+    """Minimum propellant (kg) for each required miss in ``misses`` (km, radii included by the
+    caller); NaN where unreachable."""
+    out = np.full(len(misses), np.nan)
+    for i, r in enumerate(misses):
+        try:
+            out[i] = min_propellant_burn(x0, n, tc, m0, dry_mass, ve, mdot_range, float(r), direction=direction,
+                            on=on, **kw).propellant
+        except ValueError as exc:
+            if "unreachable" not in str(exc):
+                raise
+    return out

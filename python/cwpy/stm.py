@@ -1,0 +1,100 @@
+"""Clohessy-Wiltshire state transition (binding ``wrap_stm.cpp``, header ``cw/stm.hpp``): the STM,
+closed-form propagation (coast; thrust arcs through ``wrap_burns.cpp``) and covariance propagation.
+Frame RSW, state ``[x, y, z, vx, vy, vz]``, km, s, km/s, rad/s.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from . import _core
+from ._checks import broadcast_rows as _broadcast_rows, f64 as _f64, scalar as _scalar
+from .burns import plan_rows as _plan_rows
+
+__all__ = ["stm", "propagate", "propagate_covariance"]
+
+
+def stm(n, t) -> np.ndarray:
+    """Clohessy-Wiltshire state-transition matrix in RSW.
+
+    Parameters
+    ----------
+    n : float
+        Mean motion of the circular reference orbit, rad/s (> 0).
+    t : float or array_like
+        Time(s) since the initial state, s; negative times propagate backward.
+
+    Returns
+    -------
+    ndarray
+        ``(6, 6)`` for a scalar ``t``, else ``t.shape + (6, 6)``.
+    """
+    tt = _f64(t, "t")
+    out = _core.stm_batch(_scalar(n, "n"), tt.reshape(-1))
+    return out.reshape(tt.shape + (6, 6))
+
+
+def propagate(x0, t, n, burns=None) -> np.ndarray:
+    """Propagate relative states in closed form: a coast, or a sequence of thrust arcs.
+
+    Parameters
+    ----------
+    x0 : array_like, shape (..., 6)
+        Initial states ``[x, y, z, vx, vy, vz]`` (deputy minus chief), km and km/s, at ``t = 0``.
+    t : float or array_like, shape (...)
+        Times since ``x0``, s. Broadcast against ``x0.shape[:-1]``. With burns, the burns'
+        ``start`` times are on this same axis; times before 0 coast backward.
+    n : float
+        Mean motion, rad/s.
+    burns : burn or sequence of burns, optional
+        :class:`LinearMassBurn`, :class:`ExponentialMassBurn`, :class:`ConstantAccelerationBurn`
+        objects (sorted by start; they must not overlap). Between and after them the states coast;
+        a time inside a burn gives the state part-way through it. ``None``: coast only.
+
+    Returns
+    -------
+    ndarray, shape (broadcast(...), 6)
+
+    Examples
+    --------
+    >>> burn = cwpy.LinearMassBurn(m0=780.0, mdot=0.05, ve=[0.0, 0.0, 1.0], on="chief",
+    ...                            start=100.0, duration=600.0, dry_mass=650.0)
+    >>> x = cwpy.propagate(x0, np.linspace(0.0, 3000.0, 301), n, burns=[burn])
+    """
+    if burns is None:
+        # one float64 state, float t and n: converted and checked in C++ (None: anything else)
+        out = _core.propagate_one(x0, t, n)
+        if out is not None:
+            return out
+    x = _f64(x0, "x0")
+    if x.ndim == 0 or x.shape[-1] != 6:
+        raise TypeError("x0: expected an array of shape (..., 6)")
+    tt = _f64(t, "t")
+    shape, xb, tb = _broadcast_rows(x, tt, "t", "x0")
+    if burns is not None:
+        rows = _plan_rows(burns)
+        if len(rows):
+            return _core.propagate_burns_batch(xb, tb, _scalar(n, "n"), rows).reshape(shape + (6,))
+    return _core.propagate_batch(xb, tb, _scalar(n, "n")).reshape(shape + (6,))
+
+
+def propagate_covariance(P0, t, n) -> np.ndarray:
+    """Covariance at time ``t``: ``P(t) = Phi(t) P0 Phi(t)^T`` (exact for linear dynamics).
+
+    Parameters
+    ----------
+    P0 : array_like, shape (6, 6)
+        Symmetric covariance of ``[r; v]``, km^2, km^2/s, km^2/s^2.
+    t : float or array_like
+        Time(s), s.
+    n : float
+        Mean motion, rad/s.
+
+    Returns
+    -------
+    ndarray
+        ``(6, 6)`` for a scalar ``t``, else ``t.shape + (6, 6)``.
+    """
+    tt = _f64(t, "t")
+    out = _core.propagate_covariance_batch(_f64(P0, "P0"), tt.reshape(-1), _scalar(n, "n"))
+    return out.reshape(tt.shape + (6, 6))

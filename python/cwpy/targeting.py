@@ -1,0 +1,93 @@
+"""Targeting on coast arcs (binding ``wrap_targeting.cpp``, header ``cw/targeting.hpp``): the
+collision velocity (dissertation eqs. (32)-(34)), point-to-point targeting, the two-impulse
+rendezvous and the out-of-plane null of the homework. Frame RSW; km, s, km/s, rad/s."""
+
+from __future__ import annotations
+
+from typing import Tuple
+
+import numpy as np
+
+from . import _core
+from ._checks import broadcast_rows as _broadcast_rows, f64 as _f64, scalar as _scalar
+
+__all__ = ["collision_velocity", "targeting_velocity", "rendezvous", "null_out_of_plane"]
+
+
+def collision_velocity(r0, tc, n) -> np.ndarray:
+    """Initial relative velocity that brings ``r0`` to the origin at ``tc`` (a collision).
+
+    ``v0 = -Phi_rv(tc)^-1 Phi_rr(tc) r0``: the dissertation's eqs. (32)-(34), in RSW.
+
+    Parameters
+    ----------
+    r0 : array_like, shape (..., 3)
+        Initial relative positions, km.
+    tc : float or array_like, shape (...)
+        Collision times, s (non-zero), broadcast against ``r0.shape[:-1]``.
+    n : float
+        Mean motion, rad/s.
+
+    Returns
+    -------
+    ndarray, shape (broadcast(...), 3)
+        Velocities, km/s.
+
+    Raises
+    ------
+    ValueError
+        At singular geometry: ``sin(n tc) = 0`` with ``z0 != 0`` (out of plane), or a singular
+        in-plane block (whole periods), or bad input.
+    """
+    r = _f64(r0, "r0")
+    if r.ndim == 0 or r.shape[-1] != 3:
+        raise TypeError("r0: expected an array of shape (..., 3)")
+    tt = _f64(tc, "tc")
+    shape, rb, tb = _broadcast_rows(r, tt, "tc", "r0")
+    return _core.collision_velocity_batch(rb, tb, _scalar(n, "n")).reshape(shape + (3,))
+
+
+def targeting_velocity(r0, rf, t, n) -> np.ndarray:
+    """Initial velocity (km/s) with ``r(t) = rf`` on a coast arc from ``r0`` (km, RSW)."""
+    return _core.targeting_velocity(_f64(r0, "r0"), _f64(rf, "rf"), _scalar(t, "t"), _scalar(n, "n"))
+
+
+def rendezvous(x0, t, n, target=None, radial_impulse: bool = True,
+               out_of_plane: bool = True) -> Tuple[np.ndarray, np.ndarray]:
+    """Two-impulse rendezvous from ``x0`` to ``target`` in time ``t``.
+
+    Parameters
+    ----------
+    x0 : array_like, shape (6,)
+        Initial relative state, km and km/s.
+    t : float
+        Transfer time, s.
+    n : float
+        Mean motion, rad/s.
+    target : array_like, shape (6,), optional
+        Final state to reach (default: the chief, the origin at rest).
+    radial_impulse : bool, optional
+        ``False`` forbids a radial departure impulse and solves the along-track row alone (the
+        homework's way out at a whole period, where the in-plane block is singular).
+    out_of_plane : bool, optional
+        ``False`` leaves z alone (no z impulses); see :func:`null_out_of_plane`.
+
+    Returns
+    -------
+    (dv_depart, dv_arrive) : tuple of ndarray, shape (3,)
+        Impulses at departure and arrival, km/s.
+    """
+    tgt = np.zeros(6) if target is None else _f64(target, "target")
+    return _core.rendezvous(_f64(x0, "x0"), tgt, _scalar(t, "t"), _scalar(n, "n"),
+                            bool(radial_impulse), bool(out_of_plane))
+
+
+def null_out_of_plane(z0, vz0, n) -> Tuple[float, float]:
+    """Coast to the first ``z = 0`` crossing, then cancel ``vz`` (homework sec. 3.2).
+
+    Returns
+    -------
+    (t, dvz) : tuple of float
+        Time of the crossing (s, >= 0) and the impulse that cancels vz there (km/s).
+    """
+    return _core.null_out_of_plane(_scalar(z0, "z0"), _scalar(vz0, "vz0"), _scalar(n, "n"))
