@@ -42,7 +42,7 @@ __all__ = [
     "mean_motion", "mean_motion_from_period", "semi_major_axis_from_period",
     # state transition (cwpy.stm), frames (cwpy.frames)
     "stm", "propagate", "propagate_covariance", "convert_frame", "FRAMES",
-    # targeting (cwpy.targeting), bounds (cwpy.uncertainty), Si/Ci (cwpy.sici), CVODE (cwpy.reference)
+    # targeting, bounds (cwpy.uncertainty), Si/Ci (cwpy.sici), CVODE reference (cwpy.reference)
     "collision_velocity", "targeting_velocity", "rendezvous", "null_out_of_plane",
     "worst_case_miss", "worst_case_deviation", "sici", "integrate",
     # thrust arcs (cwpy.burns)

@@ -22,3 +22,7 @@ def exhaust_velocity(sc):
 def burn(sc, v):
     """The vehicle's burn over [0, t_c]; now :func:`cwpy.scenarios.make_burn`."""
     return make_burn(sc, v)
+
+
+if __name__ == "__main__":  # the old `python -m cwpy.dissertation`
+    print(markdown())

@@ -250,7 +250,7 @@ def inertial_trajectories(path: str, trajectories: Mapping[str, np.ndarray],
     return _save(fig, path)
 
 
-# ---- maneuver design (cwpy.design, `cwpy design`) -----------------------------------------------
+# ---- maneuver design (cwpy.maneuver, `cwpy design`) ---------------------------------------------
 
 def miss_vs_propellant(path: str, fronts: Mapping[str, Tuple[np.ndarray, np.ndarray]],
                        points: Optional[Mapping[str, Tuple[float, float]]] = None,

@@ -1,4 +1,4 @@
-"""cwpy.design: the Python API, the CLI, and the designed plan against CVODE."""
+"""cwpy.maneuver: the Python API, the CLI, and the designed plan against CVODE."""
 
 import json
 import math

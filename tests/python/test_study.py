@@ -1,4 +1,4 @@
-"""Strategy II counts, Fig 19 debris elements, closest approach (cwpy.study)."""
+"""Strategy II counts, Fig 19 debris elements, closest approach (cwpy.collision)."""
 import time
 
 import numpy as np

@@ -17,8 +17,8 @@ from ..reference import integrate
 from ..scenarios import Scenario, Vehicle, encounter_window, initial_state, orbit
 from ..stm import propagate
 from .output import Progress, dump_json, fmt, outdir, table, write_csv
-from .parser import (encounter_args, nonnegative, output_args, positive, radii_args,
-                     scenario_vehicle_args)
+from .parser import (encounter, encounter_args, nonnegative, output_args, positive,
+                     radii_args, scenario_vehicle_args)
 
 __all__ = ["DESIGN_DIRECTIONS", "design_maneuver", "run", "add_parser"]
 
@@ -138,9 +138,7 @@ def run(args: argparse.Namespace) -> int:
     """`cwpy design`: the designed burn and its comparisons; returns the exit status."""
     out = outdir(args.out)
     sc, v = args.scenario, args.vehicle
-    tc = sc.tc if args.tc is None else args.tc
-    _, n = orbit(sc)
-    x0 = initial_state(sc, r0=args.r0, theta=args.theta, phi=args.phi, tc=tc)
+    tc, _, n, x0 = encounter(args)
     mdot0 = sc.mdot[v.name]
     lo = mdot0 if args.mdot_min is None else args.mdot_min
     hi = max(lo, mdot0) if args.mdot_max is None else args.mdot_max
@@ -244,7 +242,7 @@ def add_parser(sub) -> None:
                                    "distance plus the hard-body radii; compare with the "
                                    "dissertation's always-on burn over [0, t_c] and its equal "
                                    "components, and draw the Pareto front of propellant against "
-                                   "miss (cwpy.design, docs/maneuver-design.md).")
+                                   "miss (cwpy.maneuver, docs/maneuver-design.md).")
     output_args(s, None, "write the Pareto front and the distance r(t) (PNG) to DIR")
     scenario_vehicle_args(s, "catalog vehicle (default 'Marte 1M')")
     s.add_argument("--miss", type=nonnegative, default=1.0, metavar="KM",

@@ -11,11 +11,11 @@ import numpy as np
 
 from .. import evasion
 from ..burns import delta_v
-from ..scenarios import encounter_window, initial_state, make_burn, orbit
+from ..scenarios import encounter_window, make_burn
 from ..stm import propagate
 from .output import dump_json, fmt, outdir, table, write_csv
-from .parser import (count, encounter_args, nonnegative, output_args, positive, radii_args,
-                     scenario_vehicle_args)
+from .parser import (count, encounter, encounter_args, nonnegative, output_args, positive,
+                     radii_args, scenario_vehicle_args)
 
 __all__ = ["run", "add_parser"]
 
@@ -24,9 +24,7 @@ def run(args: argparse.Namespace) -> int:
     """`cwpy evade`: one maneuver; returns the exit status."""
     out = outdir(args.out)
     sc, v = args.scenario, args.vehicle
-    tc = sc.tc if args.tc is None else args.tc
-    R, n = orbit(sc)
-    x0 = initial_state(sc, r0=args.r0, theta=args.theta, phi=args.phi, tc=tc)
+    tc, R, n, x0 = encounter(args)
     start = args.start
     if start >= tc:
         raise ValueError(f"--start: the burn must start before t_c = {tc:g} s")

@@ -5,13 +5,15 @@ from __future__ import annotations
 
 import argparse
 import math
-from typing import Optional, Sequence
+from typing import Optional, Sequence, Tuple
+
+import numpy as np
 
 from .. import scenarios
-from ..scenarios import Scenario, Vehicle
+from ..scenarios import Scenario, Vehicle, initial_state, orbit
 
 __all__ = ["positive", "nonnegative", "finite", "count", "vehicle_arg", "scenario_arg",
-           "output_args", "encounter_args", "radii_args", "scenario_vehicle_args", "build"]
+           "output_args", "encounter_args", "encounter", "radii_args", "scenario_vehicle_args", "build"]
 
 
 def positive(s: str) -> float:
@@ -80,6 +82,20 @@ def encounter_args(s: argparse.ArgumentParser, window_help: str) -> None:
     s.add_argument("--phi", type=finite, default=None, metavar="DEG", help="override phi")
     s.add_argument("--window", type=finite, nargs=2, default=None, metavar=("T0", "T1"),
                    help=f"{window_help} (default t_c -+ a quarter period)")
+
+
+def encounter(args: argparse.Namespace) -> Tuple[float, float, float, np.ndarray]:
+    """The collision geometry of ``args.scenario`` with the overrides of :func:`encounter_args`.
+
+    Returns
+    -------
+    (tc, R, n, x0) : tuple
+        Collision time (s), orbit radius (km), mean motion (rad/s), initial RSW state (km, km/s).
+    """
+    sc = args.scenario
+    tc = sc.tc if args.tc is None else args.tc
+    R, n = orbit(sc)
+    return tc, R, n, initial_state(sc, r0=args.r0, theta=args.theta, phi=args.phi, tc=tc)
 
 
 def radii_args(s: argparse.ArgumentParser) -> None:
