@@ -75,3 +75,11 @@ def test_no_submodule_imports_the_package_face():
         if path.resolve() == (root / "__init__.py").resolve():
             continue
         assert _face_imports(path, root) == [], path.name
+
+
+def test_package_face_defines_nothing():
+    root = pathlib.Path(cwpy.__file__).resolve().parent
+    tree = ast.parse((root / "__init__.py").read_text())
+    defs = [n for n in ast.walk(tree) if isinstance(n, (ast.FunctionDef, ast.AsyncFunctionDef,
+                                                          ast.ClassDef, ast.Lambda))]
+    assert defs == []
