@@ -24,8 +24,8 @@
 /// shortest period per step) and bisects every sub-interval that passes neither test (down to a
 /// width of 2^-40 of the step, where F differs from its value at the end points by a relative
 /// ~1e-13 of |r| |r'| h, below any use). Each certified single root of the wanted kind (a maximum:
-/// g from + to -; a minimum: - to +) is refined with a safeguarded Newton iteration (bisection
-/// whenever a step leaves the bracket). Candidates are the end points, every sample, and every
+/// g from + to -; a minimum: - to +) is refined by Brent's bracketed root finder
+/// (cw/detail/roots.hpp). Candidates are the end points, every sample, and every
 /// refined root, so no interior extremum can be missed: every extremum of F is a root of g, and
 /// every root of g lies in a certified interval or in a final (negligible) one.
 ///

@@ -228,9 +228,9 @@ Result<BurnDesign<Scalar>> evaluate_burn(const Encounter<Scalar>& enc,
 /// only shifts the debris along its track moves r(t_c) but not the closest approach). Variables: start s in [start_min, end_max), duration d > 0 with s + d <=
 /// end_max (default t_c) and mdot d <= m0 - dry_mass, mdot in [mdot_min, mdot_max], direction by
 /// opt.mode. Method (docs/maneuver-design.md): for fixed (s, mdot) the smallest duration reaching
-/// the required miss is the first crossing of miss(d) = required (scan, then safeguarded Newton
-/// with the analytic d miss / dd); the propellant mdot d*(s) is minimized over s by a grid and a
-/// golden-section refinement, and over mdot likewise (ends included). Returns kUnreachable when
+/// the required miss is the first crossing of miss(d) = required (scan, then Brent's root finder,
+/// cw/detail/roots.hpp); the propellant mdot d*(s) is minimized over s by a grid and a Brent
+/// minimization (cw/detail/minimize.hpp), and over mdot likewise (ends included). Returns kUnreachable when
 /// no admissible burn reaches the required miss; a zero burn when the coast miss already does.
 template <typename Scalar>
 Result<BurnDesign<Scalar>> design_min_propellant(const Encounter<Scalar>& enc,
@@ -286,7 +286,7 @@ Result<BurnDesign<Scalar>> design_min_propellant(const Encounter<Scalar>& enc,
       auto admissible = [&](double lq) {
         return std::min(pb.mdot_hi, std::max(pb.mdot_lo, std::exp(lq)));
       };
-      detail::golden_min([&](double lq) { return over_start(admissible(lq)); }, a, b,
+      detail::minimize_or([&](double lq) { return over_start(admissible(lq)); }, a, b,
                          std::log(grid(best)), 1e-9);
     }
   }

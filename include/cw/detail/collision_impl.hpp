@@ -9,6 +9,7 @@
 #include <limits>
 
 #include "cw/constants.hpp"
+#include "cw/detail/roots.hpp"
 #include "cw/orbit.hpp"
 #include "cw/status.hpp"
 #include "cw/stm.hpp"
@@ -84,45 +85,14 @@ bool certified_nonzero(Scalar vu, Scalar vw, Scalar bound) noexcept {
   return false;
 }
 
-/// Safeguarded Newton for the single root of g in [lo, hi] (g(lo), g(hi) of opposite signs).
+/// The single root of g in [lo, hi] (g(lo), g(hi) of opposite signs), by Brent's method
+/// (cw/detail/roots.hpp) to a few ulp of max(|tau|, 1); returns the sample there.
 template <typename Scalar>
-ArcSample<Scalar> refine_root(const HarmonicArc<Scalar>& h, ArcSample<Scalar> lo,
-                              ArcSample<Scalar> hi) noexcept {
-  using std::abs;
+ArcSample<Scalar> refine_root(const HarmonicArc<Scalar>& h, const ArcSample<Scalar>& lo,
+                              const ArcSample<Scalar>& hi) noexcept {
   const Scalar eps = std::numeric_limits<Scalar>::epsilon();
-  // Secant start, then Newton from the best point.
-  Scalar x = lo.tau + (hi.tau - lo.tau) * (lo.g / (lo.g - hi.g));
-  if (!(x > lo.tau && x < hi.tau)) x = (lo.tau + hi.tau) / Scalar(2);
-  ArcSample<Scalar> cur = arc_sample(h, x);
-  const bool lo_positive = lo.g > Scalar(0);
-  // Newton converges quadratically (error ~ C e^2 with C = |g'' / 2 g'| = O(1) here), so once a
-  // step is below sqrt(eps) one more step reaches the working precision; iterating further would
-  // only chase the rounding noise of g.
-  const Scalar small = std::sqrt(eps);
-  bool last = false;
-  for (int it = 0; it < 60; ++it) {
-    if (cur.g == Scalar(0)) break;
-    if ((cur.g > Scalar(0)) == lo_positive) lo = cur; else hi = cur;
-    const Scalar width = hi.tau - lo.tau;
-    const Scalar scale = abs(cur.tau) > Scalar(1) ? abs(cur.tau) : Scalar(1);
-    if (!(width > Scalar(4) * eps * scale)) break;
-    Scalar next = cur.dg != Scalar(0) ? cur.tau - cur.g / cur.dg : lo.tau - Scalar(1);
-    if (next == cur.tau) break;  // converged to the last bit
-    bool newton = true;
-    if (!(next > lo.tau && next < hi.tau)) {
-      next = lo.tau + width / Scalar(2);
-      newton = false;
-    }
-    const Scalar step = abs(next - cur.tau);
-    const ArcSample<Scalar> prev = cur;
-    cur = arc_sample(h, next);
-    if (last) {
-      if (abs(prev.g) < abs(cur.g)) cur = prev;  // keep the better of the final two
-      break;
-    }
-    if (newton && step <= small * scale) last = true;
-  }
-  return cur;
+  const auto g = [&h](Scalar tau) { return arc_sample(h, tau).g; };
+  return arc_sample(h, brent_root(g, lo.tau, hi.tau, lo.g, hi.g, Scalar(4) * eps).x);
 }
 
 /// Extremum of F = |r|^2 over tau in [tau0, tau1]: the maximum when `want_max`, else the minimum.

@@ -17,6 +17,8 @@
 #include "cw/burn.hpp"
 #include "cw/collision.hpp"
 #include "cw/constants.hpp"
+#include "cw/detail/minimize.hpp"
+#include "cw/detail/roots.hpp"
 #include "cw/linear_mass.hpp"
 #include "cw/orbit.hpp"
 #include "cw/status.hpp"
@@ -184,30 +186,13 @@ inline DirectionChoice<double> free_direction(const Vec3<double>& c, const Mat3<
       return {u, (c + g * u).norm()};
     }
   }
-  double lo = mu(2);  // phi -> inf there (beta_top > 0)
-  double hi = mu(2) + bn;
-  if (!(hi > lo)) hi = lo;
-  double lam = hi;
-  // Newton on psi(lambda) = 1 / sqrt(phi(lambda)) - 1 (increasing, nearly linear in lambda),
-  // safeguarded by bisection of the bracket.
-  for (int it = 0; it < 200; ++it) {
-    const double f = phi(lam);
-    const double psi = 1.0 / std::sqrt(f) - 1.0;
-    if (psi < 0.0) lo = lam; else hi = lam;
-    double dphi = 0.0;
-    for (int i = 0; i < 3; ++i) {
-      const double q = lam - mu(i);
-      dphi += -2.0 * beta(i) * beta(i) / (q * q * q);
-    }
-    const double dpsi = -0.5 * dphi / (f * std::sqrt(f));
-    double next = dpsi != 0.0 ? lam - psi / dpsi : 0.5 * (lo + hi);
-    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-    if (std::abs(next - lam) <= 4.0 * eps * std::abs(lam) || hi - lo <= 4.0 * eps * std::abs(lam)) {
-      lam = next;
-      break;
-    }
-    lam = next;
-  }
+  // psi(lambda) = 1 / sqrt(phi(lambda)) - 1 is increasing and nearly linear in lambda, -1 at
+  // mu_max (phi -> inf there, beta_top > 0) and >= 0 at mu_max + |beta|.
+  const double lo = mu(2);
+  const double hi = mu(2) + bn > lo ? mu(2) + bn : lo;
+  auto psi = [&](double lam) { return lam == lo ? -1.0 : 1.0 / std::sqrt(phi(lam)) - 1.0; };
+  const RootResult<double> root = brent_root(psi, lo, hi, -1.0, psi(hi), 0.0);
+  const double lam = root.x;
   for (int i = 0; i < 3; ++i) w(i) = beta(i) / (lam - mu(i));
   Vec3<double> u = v * w;
   u.normalize();
@@ -293,58 +278,37 @@ inline double max_duration(const Problem& pb, double s, double mdot) noexcept {
 }
 
 /// Smallest duration d in (0, dmax] with miss(d) >= required: a scan for the first crossing, then
-/// safeguarded Newton with the analytic d miss / dd. Returns +inf when there is none.
+/// Brent's root of miss(d) - required in the bracket found. Returns +inf when there is none.
 inline double first_crossing(const Problem& pb, double s, double mdot, double required,
                              int samples) noexcept {
   const double inf = std::numeric_limits<double>::infinity();
   const double dmax = max_duration(pb, s, mdot);
   if (!(dmax > 0.0)) return inf;
-  double lo = 0.0, hi = -1.0;
+  auto excess = [&](double d) { return miss_eval(pb, s, d, mdot, false).miss - required; };
+  double lo = 0.0, f_lo = excess(0.0);
   for (int k = 1; k <= samples; ++k) {
     const double d = k == samples ? dmax : dmax * static_cast<double>(k) / samples;
-    if (miss_eval(pb, s, d, mdot, false).miss >= required) {
-      hi = d;
-      break;
+    const double f = excess(d);
+    if (f >= 0.0) {
+      // The feasible end of the final bracket: miss >= required there, within tol of the crossing.
+      const RootResult<double> r = brent_root(excess, lo, d, f_lo, f, 1e-15 * dmax);
+      return r.fx >= 0.0 ? r.x : r.other;
     }
     lo = d;
+    f_lo = f;
   }
-  if (hi < 0.0) return inf;
-  // Newton from the feasible end; on the convex side every iterate stays on one side of the
-  // root, so the converged iterate (not the bracket end) is the answer.
-  double d = hi;
-  const double tol = 1e-15 * dmax;
-  for (int it = 0; it < 100; ++it) {
-    const MissEval e = miss_eval(pb, s, d, mdot, true);
-    const double f = e.miss - required;
-    if (f == 0.0) break;
-    if (f > 0.0) hi = d; else lo = d;
-    double next = e.d_duration > 0.0 ? d - f / e.d_duration : 0.5 * (lo + hi);
-    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-    const bool done = std::abs(next - d) <= tol || hi - lo <= tol;
-    d = next;
-    if (done) break;
-  }
-  return d;
+  return inf;
 }
 
-/// Golden-section minimization of f over [a, b] (f may be +inf where infeasible).
+/// Minimum of f over [a, b] (Brent, cw/detail/minimize.hpp; f may be +inf where infeasible), or
+/// `fallback` when that is no worse (the best grid point the bracket was built around).
 template <typename F>
-double golden_min(F&& f, double a, double b, double fa_best_x, double tol) noexcept {
-  const double r = 0.5 * (std::sqrt(5.0) - 1.0);
-  double x1 = b - r * (b - a), x2 = a + r * (b - a);
-  double f1 = f(x1), f2 = f(x2);
-  for (int it = 0; it < 200 && b - a > tol; ++it) {
-    if (f1 <= f2) {
-      b = x2; x2 = x1; f2 = f1; x1 = b - r * (b - a); f1 = f(x1);
-    } else {
-      a = x1; x1 = x2; f1 = f2; x2 = a + r * (b - a); f2 = f(x2);
-    }
-  }
-  const double xm = f1 <= f2 ? x1 : x2;
-  return f(xm) <= f(fa_best_x) ? xm : fa_best_x;
+double minimize_or(F&& f, double a, double b, double fallback, double tol) noexcept {
+  const MinimizeResult<double> m = brent_minimize(f, a, b, tol);
+  return m.fx <= f(fallback) ? m.x : fallback;
 }
 
-/// Best start for a fixed mdot: grid, then golden section around the best grid point.
+/// Best start for a fixed mdot: grid, then a Brent minimization around the best grid point.
 /// Returns (start, propellant) with propellant +inf when infeasible at every start.
 inline Vec2<double> best_start(const Problem& pb, double mdot, double required,
                                const DesignOptions<double>& opt) noexcept {
@@ -368,7 +332,7 @@ inline Vec2<double> best_start(const Problem& pb, double mdot, double required,
   const double s0 = a + h * static_cast<double>(best);
   const double lo = best > 0 ? s0 - h : a;
   const double hi = s0 + h < b ? s0 + h : b;
-  const double s = golden_min(prop, lo, hi, s0, 1e-10 * (b - a > 1.0 ? b - a : 1.0));
+  const double s = minimize_or(prop, lo, hi, s0, 1e-10 * (b - a > 1.0 ? b - a : 1.0));
   return {s, prop(s)};
 }
 
