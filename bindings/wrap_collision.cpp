@@ -9,6 +9,8 @@
 
 namespace cwpy {
 
+cw::BurnPlan<double> plan_from_rows(const Array& rows);  // wrap_burns.cpp
+
 namespace {
 
 Array empty(std::vector<py::ssize_t> shape) { return Array(shape); }
@@ -62,6 +64,19 @@ py::tuple max_radial(const Array& x0, double n, double t0, double t1) {
   return py::make_tuple(r.t, r.value);
 }
 
+/// (t, value) of the extremum `kind` over [t0, t1] with the burn plan (cw::plan_extremum).
+py::tuple plan_extremum(cw::PlanExtremumKind kind, const Array& x0, double n, double t0, double t1,
+                        const Array& burns, double max_step) {
+  const cw::Vec6<double> x = vec6(x0, "x0");
+  const cw::BurnPlan<double> plan = plan_from_rows(burns);
+  cw::Result<cw::ArcExtremum<double>> r;
+  {
+    py::gil_scoped_release release;
+    r = cw::plan_extremum(kind, x, n, plan, t0, t1, max_step);
+  }
+  const auto& e = value_or_raise(r);
+  return py::make_tuple(e.t, e.value);
+}
 
 /// (count r_max <= limit, count also V0 >= threshold) over flattened arrays.
 py::tuple collision_counts(const Array& r_max, const Array& speed,
@@ -107,6 +122,12 @@ void wrap_collision(py::module_& m) {
   m.def("range_extremum", &range_extremum, py::arg("x0"), py::arg("n"), py::arg("t0"),
         py::arg("t1"), py::arg("want_max"));
   m.def("max_radial", &max_radial, py::arg("x0"), py::arg("n"), py::arg("t0"), py::arg("t1"));
+  py::enum_<cw::PlanExtremumKind>(m, "PlanExtremumKind", "Which extremum over a burn plan.")
+      .value("min_range", cw::PlanExtremumKind::kMinRange, "closest approach, min |r|")
+      .value("max_range", cw::PlanExtremumKind::kMaxRange, "max |r|")
+      .value("max_radial", cw::PlanExtremumKind::kMaxRadial, "max of the radial coordinate x");
+  m.def("plan_extremum", &plan_extremum, py::arg("kind"), py::arg("x0"), py::arg("n"),
+        py::arg("t0"), py::arg("t1"), py::arg("burns"), py::arg("max_step"));
   m.def("collision_counts", &collision_counts, py::arg("r_max"), py::arg("speed"),
         py::arg("status"), py::arg("limit"), py::arg("threshold"));
   m.def("speed_histogram", &speed_histogram, py::arg("speed"), py::arg("r_max"), py::arg("status"),

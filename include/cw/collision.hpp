@@ -3,8 +3,9 @@
 /// Collision conditions on a coast arc (dissertation sec. 4.3 and 6.1, "Strategy II"): the
 /// collision velocity of a debris placed on the sphere (109), the true continuous maximum of the
 /// range |r(t)| and of the radial coordinate over [0, t_c], the linearization checks (110) and
-/// 2 y_max / R (Tables 3, 4), the closest approach of a coasting pair, and the counts/histograms of
-/// Figs 9-12. The multi-threaded grid engine is in cw/collision_batch.hpp.
+/// 2 y_max / R (Tables 3, 4), the closest approach of a coasting pair, the same extrema over a
+/// window with a burn plan (cw/burn.hpp; coast pieces certified, thrust pieces refined), and the
+/// counts/histograms of Figs 9-12. The multi-threaded grid engine is in cw/collision_batch.hpp.
 ///
 /// Frame: RSW (x radial outward, y along-track, z orbit normal); the dissertation's radial
 /// coordinate "y" is RSW x. Units: km, s, km/s, rad/s; angles of the sphere in degrees.
@@ -38,7 +39,9 @@
 #include <cstdint>
 #include <limits>
 
+#include "cw/burn.hpp"
 #include "cw/detail/collision_impl.hpp"
+#include "cw/detail/plan_extremum_impl.hpp"
 #include "cw/constants.hpp"
 #include "cw/frames.hpp"
 #include "cw/orbit.hpp"
@@ -110,6 +113,47 @@ Result<ArcExtremum<Scalar>> max_radial(const Vec6<Scalar>& x0, Scalar n, Scalar 
   out.t = m(0) == n * t0 ? t0 : (m(0) == n * t1 ? t1 : m(0) / n);
   out.value = m(1);
   return R::success(out);
+}
+
+/// Extremum over the window [t0, t1] (s, on the axis of x0 and of the arcs' `start`) of the motion
+/// from x0 (state at t = 0; RSW, km, km/s) under a burn plan: by `kind` (PlanExtremumKind,
+/// cw/detail/plan_extremum_impl.hpp) the closest approach min |r| (kMinRange), the maximum range
+/// (kMaxRange) or the maximum radial coordinate x (kMaxRadial), and the time `t` where it occurs.
+/// The window is cut at every arc's start and effective end: coast pieces are certified by the
+/// coast-arc scan above (exact continuous extrema), thrust pieces sampled on a step <= max_step
+/// (s; at least 64 samples per piece) with every turn of the slope (r . v = (d|r|^2/dt) / 2, or
+/// vx) refined by Brent's method on the arc's closed form (method and its limit in the detail
+/// file). Fails (kInvalidArgument, message naming the parameter) on a bad kind, n, x0, window,
+/// max_step or plan (plan.validate()).
+template <typename Scalar, std::size_t K>
+Result<ArcExtremum<Scalar>> plan_extremum(PlanExtremumKind kind, const Vec6<Scalar>& x0, Scalar n,
+                                          const BurnPlan<Scalar, K>& plan, Scalar t0, Scalar t1,
+                                          Scalar max_step = Scalar(1)) noexcept {
+  return detail::plan_extremum(kind, x0, n, plan, t0, t1, max_step);
+}
+
+/// Closest approach min |r(t)| over [t0, t1] with a burn plan (plan_extremum, kMinRange).
+template <typename Scalar, std::size_t K>
+Result<ArcExtremum<Scalar>> closest_approach(const Vec6<Scalar>& x0, Scalar n, Scalar t0, Scalar t1,
+                                             const BurnPlan<Scalar, K>& plan,
+                                             Scalar max_step = Scalar(1)) noexcept {
+  return detail::plan_extremum(PlanExtremumKind::kMinRange, x0, n, plan, t0, t1, max_step);
+}
+
+/// Maximum range max |r(t)| over [t0, t1] with a burn plan (plan_extremum, kMaxRange).
+template <typename Scalar, std::size_t K>
+Result<ArcExtremum<Scalar>> max_range(const Vec6<Scalar>& x0, Scalar n, Scalar t0, Scalar t1,
+                                      const BurnPlan<Scalar, K>& plan,
+                                      Scalar max_step = Scalar(1)) noexcept {
+  return detail::plan_extremum(PlanExtremumKind::kMaxRange, x0, n, plan, t0, t1, max_step);
+}
+
+/// Maximum radial coordinate (RSW x) over [t0, t1] with a burn plan (plan_extremum, kMaxRadial).
+template <typename Scalar, std::size_t K>
+Result<ArcExtremum<Scalar>> max_radial(const Vec6<Scalar>& x0, Scalar n, Scalar t0, Scalar t1,
+                                       const BurnPlan<Scalar, K>& plan,
+                                       Scalar max_step = Scalar(1)) noexcept {
+  return detail::plan_extremum(PlanExtremumKind::kMaxRadial, x0, n, plan, t0, t1, max_step);
 }
 
 /// Point of the dissertation's sphere (109) in its CW1960 frame, converted to RSW:

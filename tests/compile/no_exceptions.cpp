@@ -32,6 +32,7 @@ S exercise() {
   cw::BurnPlan<S> plan;
   acc += S(plan.add(arc).ok());
   acc += cw::propagate_checked<S>(x0, n, S(50), plan).value.sum();
+  acc += cw::plan_extremum<S>(cw::PlanExtremumKind::kMinRange, x0, n, plan, S(0), S(100), S(1)).value.value;
   // eccentric chief orbits (kepler.hpp, yamanaka_ankersen.hpp)
   acc += cw::eccentric_from_mean<S>(S(1), S(0.5)).value + cw::true_from_mean<S>(S(1), S(0.5)).value;
   acc += cw::mean_from_true<S>(S(1), S(0.5)).value + cw::true_anomaly_at<S>(n, S(0.5), S(0), S(9)).value;
