@@ -10,10 +10,9 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
-#include <system_error>
-#include <thread>
 #include <vector>
 
+#include "cw/parallel.hpp"
 #include "cw/status.hpp"
 #include "cw/types.hpp"
 
@@ -56,33 +55,19 @@ inline void require_finite(const Array& a, const char* rule) {
 /// more than the share of the work it takes over.
 inline constexpr py::ssize_t kParallelMin = 16384;
 
-/// Runs `body(begin, end)` (returning an int of problem flags) over [0, count) in contiguous
-/// chunks, one per hardware thread (the caller takes the first), and returns the flags OR-ed.
-/// Items are independent, so the results do not depend on the thread count. Call it with the GIL
-/// released; `body` must not touch Python objects. If a thread cannot be started its chunk runs
-/// on the caller.
+/// Runs `body(begin, end)` (returning an int of problem flags) over [0, count) with cw::parallel_for
+/// (cw/parallel.hpp): one chunk per hardware thread, but no more chunks than count / kParallelMin,
+/// and returns the flags OR-ed. Items are independent, so the results do not depend on the thread
+/// count. Call it with the GIL released; `body` must not touch Python objects. If a thread cannot
+/// be started its chunk runs on the caller.
 template <typename Body>
 int parallel_for(py::ssize_t count, const Body& body) {
-  const py::ssize_t hw = std::max<py::ssize_t>(1, std::thread::hardware_concurrency());
-  const py::ssize_t chunks = std::min(hw, std::max<py::ssize_t>(1, count / kParallelMin));
-  if (chunks <= 1) return body(py::ssize_t(0), count);
-  auto bound = [count, chunks](py::ssize_t i) { return count / chunks * i + std::min(i, count % chunks); };
-  std::vector<int> flags(static_cast<std::size_t>(chunks), 0);
-  std::vector<std::thread> pool;
-  pool.reserve(static_cast<std::size_t>(chunks - 1));
-  for (py::ssize_t i = 1; i < chunks; ++i) {
-    int& f = flags[static_cast<std::size_t>(i)];
-    try {
-      pool.emplace_back([&body, &f, b = bound(i), e = bound(i + 1)] { f = body(b, e); });
-    } catch (const std::system_error&) {
-      f = body(bound(i), bound(i + 1));
-    }
-  }
-  flags[0] = body(py::ssize_t(0), bound(1));
-  for (std::thread& th : pool) th.join();
-  int all = 0;
-  for (const int f : flags) all |= f;
-  return all;
+  const py::ssize_t by_size = std::max<py::ssize_t>(1, count / kParallelMin);
+  const unsigned threads = std::min(cw::resolve_threads(0, std::size_t(count)),
+                                    unsigned(std::min<py::ssize_t>(by_size, cw::kMaxThreads)));
+  return cw::parallel_for(std::size_t(count), threads, [&body](std::size_t b, std::size_t e) {
+    return body(py::ssize_t(b), py::ssize_t(e));
+  });
 }
 
 /// Problem flags of the batch kernels (checked per item inside the threaded loop, raised after it

@@ -10,15 +10,14 @@
 ///
 /// A singular case (sin(n t_c) = 0 with z0 != 0, a singular in-plane block, t_c <= 0) gets its
 /// status code (static_cast<StatusCode>(cw::Status)) and NaN in every output; the others 0.
-/// This header (only) uses std::thread; thread creation failures end the program (there are no
-/// exceptions to report them with in the core).
+/// The threads come from cw/parallel.hpp (std::thread; in a -fno-exceptions build a thread
+/// creation failure ends the program, there being no exceptions to report it with).
 
 #include <cstddef>
-#include <functional>
 #include <limits>
-#include <thread>
 
 #include "cw/collision.hpp"
+#include "cw/parallel.hpp"
 
 namespace cw {
 
@@ -78,8 +77,8 @@ void collision_map_range(const CollisionGrid<Scalar>& g, const CollisionMapOutpu
 
 }  // namespace detail
 
-/// Fills `out` for every case of `grid` with `threads` threads (0: hardware concurrency; the
-/// calling thread does one share). Fails only on invalid arguments (n, r0, null status array).
+/// Fills `out` for every case of `grid` with `threads` threads (0: hardware concurrency; at most
+/// kMaxThreads and one per case; the calling thread does one share: cw::parallel_for). Fails only on invalid arguments (n, r0, null status array).
 template <typename Scalar>
 Error collision_map(const CollisionGrid<Scalar>& grid, const CollisionMapOutput<Scalar>& out,
                     unsigned threads = 1) {
@@ -93,26 +92,10 @@ Error collision_map(const CollisionGrid<Scalar>& grid, const CollisionMapOutput<
   if (!grid.theta_deg || !grid.phi_deg || !grid.tc) {
     return {Status::kInvalidArgument, "grid: theta, phi and tc arrays are required"};
   }
-  if (threads == 0) threads = std::thread::hardware_concurrency();
-  if (threads == 0) threads = 1;
-  if (threads > 64) threads = 64;
-  if (std::size_t(threads) > total) threads = unsigned(total);
-  std::thread pool[64];
-  const std::size_t chunk = total / threads, extra = total % threads;
-  std::size_t begin = 0;
-  std::size_t first_end = 0;
-  for (unsigned t = 0; t < threads; ++t) {
-    const std::size_t end = begin + chunk + (t < extra ? 1u : 0u);
-    if (t == 0) {
-      first_end = end;
-    } else {
-      pool[t] = std::thread(detail::collision_map_range<Scalar>, std::cref(grid), std::cref(out),
-                            begin, end);
-    }
-    begin = end;
-  }
-  detail::collision_map_range<Scalar>(grid, out, 0, first_end);
-  for (unsigned t = 1; t < threads; ++t) pool[t].join();
+  parallel_for(total, threads, [&grid, &out](std::size_t begin, std::size_t end) {
+    detail::collision_map_range<Scalar>(grid, out, begin, end);
+    return 0;
+  });
   return {};
 }
 

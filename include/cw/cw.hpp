@@ -2,8 +2,8 @@
 /// @file cw.hpp
 /// Umbrella header of the header-only cw library (link target cw::cw).
 /// Not included: the CVODE reference integrator (cw/cvode_reference.hpp, cw/cvode_burns.hpp,
-/// target cw::reference: compiled, needs SUNDIALS) and the multi-threaded collision-map engine
-/// (cw/collision_batch.hpp: pulls in std::thread).
+/// target cw::reference: compiled, needs SUNDIALS), the multi-threaded collision-map engine and
+/// the thread pool it runs on (cw/collision_batch.hpp, cw/parallel.hpp: pull in std::thread).
 
 #include "cw/burn.hpp"
 #include "cw/collision.hpp"
