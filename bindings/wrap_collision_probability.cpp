@@ -5,6 +5,7 @@
 
 #include "common.hpp"
 #include "cw/collision_probability.hpp"
+#include "cw/pc_dilution.hpp"
 
 namespace cwpy {
 
@@ -91,6 +92,25 @@ Array pc_cw_batch(const Array& x0, const Array& p0, double n, const Array& t_ca,
   });
 }
 
+cw::PcDilution<double> pc_dilution_one(const Array& r, const Array& v, const Array& cov, double hbr,
+                                       int method) {
+  require_shape(r, "r", 1, 3);
+  require_shape(v, "v", 1, 3);
+  if (cov.ndim() != 2 || cov.shape(0) != 3 || cov.shape(1) != 3) {
+    throw py::type_error("cov: expected an array of shape (3, 3)");
+  }
+  const cw::PcMethod m = method_from(method);
+  const cw::Mat3<double> c = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(cov.data());
+  cw::Result<cw::PcDilution<double>> out;
+  {
+    py::gil_scoped_release release;
+    out = cw::pc_dilution<double>(Eigen::Map<const cw::Vec3<double>>(r.data()),
+                                  Eigen::Map<const cw::Vec3<double>>(v.data()), c, hbr, m);
+  }
+  if (!out.ok()) throw py::value_error(out.message);
+  return out.value;
+}
+
 }  // namespace
 
 void wrap_collision_probability(py::module_& m) {
@@ -100,6 +120,17 @@ void wrap_collision_probability(py::module_& m) {
         py::arg("hbr"), py::arg("method"));
   m.def("collision_probability_cw_batch", &pc_cw_batch, py::arg("x0"), py::arg("P0"), py::arg("n"),
         py::arg("t_ca"), py::arg("hbr"), py::arg("method"));
+  // cw/pc_dilution.hpp: the maximum Pc over covariance scaling (Alfano's dilution)
+  py::class_<cw::PcDilution<double>>(m, "PcDilution")
+      .def_readonly("pc_max", &cw::PcDilution<double>::pc_max)
+      .def_readonly("scale", &cw::PcDilution<double>::scale)
+      .def_readonly("diluted", &cw::PcDilution<double>::diluted)
+      .def("__repr__", [](const cw::PcDilution<double>& d) {
+        return "PcDilution(pc_max=" + std::to_string(d.pc_max) + ", scale=" +
+               std::to_string(d.scale) + ", diluted=" + (d.diluted ? "True" : "False") + ")";
+      });
+  m.def("pc_dilution", &pc_dilution_one, py::arg("r"), py::arg("v"), py::arg("cov"),
+        py::arg("hbr"), py::arg("method"));
 }
 
 }  // namespace cwpy

@@ -8,6 +8,7 @@
 #include "cw/burn.hpp"
 #include "cw/collision.hpp"
 #include "cw/collision_probability.hpp"
+#include "cw/pc_dilution.hpp"
 #include "cw/constant_acceleration.hpp"
 #include "cw/constants.hpp"
 #include "cw/exponential_mass.hpp"

@@ -19,6 +19,10 @@ from .burns import (ConstantAccelerationBurn, ExponentialMassBurn, LinearMassBur
 from .collision import CollisionMap, closest_approach, collision_map, max_radial, max_range
 from .collision_probability import (collision_probability, collision_probability_2d,
                                     pc_at_closest_approach)
+from .conjunction import (Conjunction, ConjunctionObject, PcResult, ShortEncounterValidity,
+                          conjunction_pc)
+from .cdm import read_cdm
+from .tle import TleApproach, screen_tle
 from .eccentric import (eccentric_from_mean, eccentric_from_true, integrate_eccentric,
                         mean_from_eccentric, mean_from_true, propagate_eccentric, true_anomaly_at,
                         true_from_eccentric, true_from_mean, ya_stm)
@@ -58,5 +62,8 @@ __all__ = [
     "evaluate_burn", "max_min_direction", "min_propellant_burn", "optimal_direction", "pareto_front",
     # collision probability (cwpy.collision_probability)
     "collision_probability", "collision_probability_2d", "pc_at_closest_approach",
+    # conjunctions: CDM reader (cwpy.cdm), Pc of a conjunction (cwpy.conjunction), TLEs (cwpy.tle)
+    "Conjunction", "ConjunctionObject", "PcResult", "ShortEncounterValidity", "conjunction_pc",
+    "read_cdm", "TleApproach", "screen_tle",
 ]
 __all__ += _eccentric_all  # eccentric chief orbits (cwpy.eccentric)
