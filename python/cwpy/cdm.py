@@ -396,7 +396,8 @@ def _covariance(block: _Block, label: str) -> Tuple[np.ndarray, dict]:
             cov[i, j] = cov[j, i] = values[_cov_name(i, j)]
         if cov[i, i] < 0.0:
             _fail(block[_cov_name(i, i)].where,
-                  f"{label} covariance: {_cov_name(i, i)} = {cov[i, i]!r} is a negative variance")
+                  f"{label} covariance: {_cov_name(i, i)} = {block[_cov_name(i, i)].text} is a "
+                  "negative variance")
     extra = {k: v for k, v in values.items() if k not in CDM_COVARIANCE_KEYWORDS}
     # m-based to km-based: position rows and columns carry m, velocity m/s.
     return cov * 1e-6, extra
