@@ -43,6 +43,15 @@ def _satrec(tle, name: str):
     l1, l2 = tle[0].rstrip(), tle[1].rstrip()
     if not (l1.startswith("1 ") and l2.startswith("2 ")):
         raise ValueError(f"{name}: line 1 must start with '1 ' and line 2 with '2 '")
+    for k, line in ((1, l1), (2, l2)):
+        if len(line) != 69:
+            raise ValueError(f"{name}: line {k} must have 69 characters, has {len(line)}")
+        total = sum(int(c) if c.isdigit() else c == "-" for c in line[:68]) % 10
+        if line[68] != str(total):
+            raise ValueError(f"{name}: line {k} checksum is {line[68]}, the line sums to {total}")
+    if l1[2:7] != l2[2:7]:
+        raise ValueError(f"{name}: lines 1 and 2 name different satellites "
+                         f"({l1[2:7].strip()}, {l2[2:7].strip()})")
     try:
         return Satrec.twoline2rv(l1, l2)
     except (ValueError, IndexError) as e:
