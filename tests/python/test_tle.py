@@ -96,11 +96,14 @@ def test_threshold_filters_and_satrec_input():
     assert len(all_) > len(near)
 
 
+OTHER_NUMBER = DEBRIS[1][:2] + "99998" + DEBRIS[1][7:68]
+OTHER_NUMBER += checksum(OTHER_NUMBER)
+
+
 @pytest.mark.parametrize("kwargs, match", [
     (dict(tle1=("1 x", "2 y")), "tle1: line 1 must have 69 characters"),
     (dict(tle1=(ISS[0][:-1] + "0", ISS[1])), "tle1: line 1 checksum is 0, the line sums to 1"),
-    (dict(tle2=(DEBRIS[0], DEBRIS[1][:2] + "99998" + DEBRIS[1][7:68]
-                + checksum(DEBRIS[1][:2] + "99998" + DEBRIS[1][7:68])))),
+    (dict(tle2=(DEBRIS[0], OTHER_NUMBER)),
      "tle2: lines 1 and 2 name different satellites"),
     (dict(tle2=("2 a", "1 b")), "tle2: line 1 must start with '1 '"),
     (dict(tle1=42), "tle1: expected the two element lines"),
