@@ -43,17 +43,19 @@ EARTH_ROTATION_RATE = 7.292115e-5
 _INERTIAL_FRAMES = ("EME2000", "GCRF", "TEME")
 _FRAMES = _INERTIAL_FRAMES + ("ITRF",)
 
-#: Half-width of the encounter, in sigmas of the combined position along the relative velocity
-#: (a two-sided normal tail of 1.2e-15: the probability mass outside is negligible for any Pc).
-ENCOUNTER_SIGMAS = 8.0
+#: Half-width of the encounter window in conditional sigmas of the collision time (a normal
+#: tail of 5.7e-7: the window holds all but that fraction of the Pc).
+ENCOUNTER_SIGMAS = 5.0
 #: Largest encounter duration, as a fraction of the shorter orbit period, for which the 2D
 #: (rectilinear, short-encounter) Pc is trusted. NASA CARA's usage-violation check recommends a
 #: cutoff of 0.01 to 0.05 for its conjunction-duration indicator (CARA Analysis Tools,
 #: UsageViolationPc2D.m); 0.02 is its "unacceptable" mark.
 MAX_DURATION_FRACTION = 0.02
-#: Largest departure of the relative path from the straight line over the encounter (gravity
-#: gradient and velocity uncertainty), as a fraction of the minor encounter-plane sigma.
-MAX_PATH_DEVIATION = 0.1
+#: Largest change of the log density at the miss point that the departure of the relative path
+#: from a straight line may cause over the encounter window (1: a factor e in the Pc). On CARA's
+#: 53 published conjunctions this flags all 29 that CARA marks as 2D-Pc usage violations and 5 of
+#: the 24 it does not (whose 2D Pc is within 0.6 % of CARA's 3D Nc), see test_conjunction.py.
+MAX_PATH_DEVIATION = 1.0
 
 
 def _readonly(a, shape, name) -> np.ndarray:
@@ -239,42 +241,50 @@ def _period(state: np.ndarray) -> float:
 class ShortEncounterValidity:
     """Whether the short-encounter (2D, rectilinear) Pc can be trusted for this conjunction.
 
-    The encounter lasts ``duration = 2 (k sigma_v + hbr) / |v|``: the time the relative path
-    takes to cross k = ``ENCOUNTER_SIGMAS`` combined position sigmas along the relative velocity
-    v (sigma_v = sqrt(v^T C v) / |v|), plus the hard body. The 2D Pc assumes that during it
-    (1) the orbits' curvature is negligible: ``duration / period`` at most
-    ``MAX_DURATION_FRACTION``, period the shorter of the two orbits' (vis-viva);
-    (2) the relative path is a straight line known to within a small part of the encounter-plane
-    covariance: the gravity-gradient bend n^2 (T/2)^2 (|m| + |v| T / 6) (relative acceleration
-    |Gamma dr| <= 2 n^2 |dr|, T the duration, m the miss, n = 2 pi / period) plus the drift
-    sigma_vel T / 2 of the relative-velocity uncertainty (sigma_vel the largest sigma of the
-    combined velocity covariance) at most ``MAX_PATH_DEVIATION`` of the minor encounter-plane
-    sigma. Slow encounters, common in the CW regime, fail (1) or (2).
+    With C the combined position covariance, v the relative velocity, m the miss in the encounter
+    plane and C_pp, C_ap, C_aa the plane, cross and along-v blocks of C: conditional on a
+    collision (the plane error cancelling the miss), the along-v error is normal with mean
+    C_ap C_pp^-1 m and variance C_aa - C_ap C_pp^-1 C_pa, so the collision happens at a time
+    offset ``offset = |C_ap C_pp^-1 m| / |v|`` from TCA with sigma ``sigma_t`` (that variance's
+    root over |v|). The encounter window is ``T_h = offset + k sigma_t + hbr / |v|`` either side
+    of TCA (k = ``ENCOUNTER_SIGMAS``); ``duration = 2 T_h``. The 2D Pc assumes that over it
+
+    1. the orbits' curvature is negligible: ``duration / period`` at most
+       ``MAX_DURATION_FRACTION``, period the shorter of the two orbits' (vis-viva);
+    2. the relative path is the straight line: its bend under the gravity gradient,
+       n^2 T_h^2 (|m| + |v| T_h / 3) (relative acceleration |Gamma dr| <= 2 n^2 |dr|,
+       n = 2 pi / period), plus the drift sigma_vel T_h of the relative-velocity uncertainty
+       (largest sigma of the combined velocity covariance in the encounter plane) moves the
+       density at the miss point by a factor of at most e: ``deviation_index = path_deviation
+       (|C_pp^-1 m| + 1 / sigma_min)`` at most ``MAX_PATH_DEVIATION``, |C_pp^-1 m| the gradient
+       of the log density at the miss and sigma_min the minor plane sigma.
+
+    Slow encounters, common in the CW regime, and offsets of long, correlated covariances fail
+    these tests.
 
     Attributes
     ----------
     duration : float
-        Encounter duration, s.
+        Encounter window, s.
+    offset : float
+        Expected time of the collision from TCA, given one, s.
     period : float
         Shorter orbit period, s.
     duration_fraction : float
     path_deviation : float
-        Bend plus drift, km.
-    plane_sigma : float
-        Minor sigma of the combined covariance in the encounter plane, km.
-    deviation_fraction : float
-        ``path_deviation / plane_sigma``.
+        Bend plus drift at the window's edge, km.
+    deviation_index : float
     holds : bool
     reasons : tuple of str
         Why it fails (empty when it holds).
     """
 
     duration: float
+    offset: float
     period: float
     duration_fraction: float
     path_deviation: float
-    plane_sigma: float
-    deviation_fraction: float
+    deviation_index: float
     holds: bool
     reasons: Tuple[str, ...]
 
@@ -283,34 +293,48 @@ class ShortEncounterValidity:
             "short-encounter assumption FAILS: the 2D Pc is not to be trusted"
         detail = (f"encounter {self.duration:.4g} s = {self.duration_fraction:.3g} of the "
                   f"period {self.period:.5g} s; path off a line by {self.path_deviation:.3g} km "
-                  f"= {self.deviation_fraction:.3g} of the plane sigma {self.plane_sigma:.3g} km")
+                  f"(deviation index {self.deviation_index:.3g})")
         return "; ".join((head, detail) + self.reasons)
 
 
-def _validity(r, v, cov6, hbr, periods, plane_sigma) -> ShortEncounterValidity:
+def _plane_basis(e: np.ndarray) -> np.ndarray:
+    """Two orthonormal columns perpendicular to the unit vector e."""
+    k = int(np.argmin(np.abs(e)))
+    a = np.cross(e, np.eye(3)[k])
+    a /= np.linalg.norm(a)
+    return np.column_stack([a, np.cross(e, a)])
+
+
+def _validity(r, v, cov6, hbr, periods) -> ShortEncounterValidity:
     speed = float(np.linalg.norm(v))
     e = v / speed
-    sigma_v = math.sqrt(max(float(e @ cov6[:3, :3] @ e), 0.0))
-    duration = 2.0 * (ENCOUNTER_SIGMAS * sigma_v + hbr) / speed
+    basis = _plane_basis(e)
+    c = cov6[:3, :3]
+    m = basis.T @ r
+    c_pp, c_ap, c_aa = basis.T @ c @ basis, e @ c @ basis, float(e @ c @ e)
+    w = np.linalg.solve(c_pp, m)
+    offset = abs(float(c_ap @ w)) / speed
+    sigma_t = math.sqrt(max(c_aa - float(c_ap @ np.linalg.solve(c_pp, c_ap)), 0.0)) / speed
+    half = offset + ENCOUNTER_SIGMAS * sigma_t + hbr / speed
     period = min(periods)
     n = 2.0 * math.pi / period
-    half = duration / 2.0
-    miss = float(np.linalg.norm(r - e * (e @ r)))
-    bend = n * n * half * half * (miss + speed * duration / 6.0)
-    drift = math.sqrt(max(float(np.linalg.eigvalsh(cov6[3:, 3:])[-1]), 0.0)) * half
-    deviation = bend + drift
+    miss = float(np.linalg.norm(m))
+    bend = n * n * half * half * (miss + speed * half / 3.0)
+    sigma_vel = math.sqrt(max(float(np.linalg.eigvalsh(basis.T @ cov6[3:, 3:] @ basis)[-1]), 0.0))
+    deviation = bend + sigma_vel * half
+    sigma_min = math.sqrt(float(np.linalg.eigvalsh(c_pp)[0]))
+    index = deviation * (float(np.linalg.norm(w)) + 1.0 / sigma_min)
+    fraction = 2.0 * half / period
     reasons = []
-    fraction = duration / period
     if not fraction <= MAX_DURATION_FRACTION:
         reasons.append(f"the encounter lasts {fraction:.3g} of an orbit period "
                        f"(> {MAX_DURATION_FRACTION}): the relative motion is not rectilinear")
-    dev_fraction = deviation / plane_sigma
-    if not dev_fraction <= MAX_PATH_DEVIATION:
-        reasons.append(f"the relative velocity is too slow for the covariance's extent: the "
-                       f"path bends or drifts by {dev_fraction:.3g} of the encounter-plane sigma "
-                       f"(> {MAX_PATH_DEVIATION})")
-    return ShortEncounterValidity(duration, period, fraction, deviation, plane_sigma,
-                                  dev_fraction, not reasons, tuple(reasons))
+    if not index <= MAX_PATH_DEVIATION:
+        reasons.append(f"the relative velocity is too slow for the covariance's extent: over the "
+                       f"encounter the path leaves the straight line by {deviation:.3g} km, "
+                       f"deviation index {index:.3g} (> {MAX_PATH_DEVIATION})")
+    return ShortEncounterValidity(2.0 * half, offset, period, fraction, deviation, index,
+                                  not reasons, tuple(reasons))
 
 
 @dataclasses.dataclass(frozen=True)
@@ -407,9 +431,7 @@ def conjunction_pc(conj: Conjunction, hbr: Optional[float] = None,
     dilution = _core.pc_dilution(r, v, cov, hbr, 0 if method == "foster" else 1)
     speed = float(np.linalg.norm(v))
     e3 = v / speed
-    plane = np.eye(3) - np.outer(e3, e3)
-    plane_sigma = math.sqrt(max(float(np.linalg.eigvalsh(plane @ cov @ plane)[1]), 0.0))
-    validity = _validity(r, v, cov6, hbr, (_period(x1), _period(x2)), plane_sigma)
+    validity = _validity(r, v, cov6, hbr, (_period(x1), _period(x2)))
     q1 = rtn_basis(x1[:3], x1[3:])
     return PcResult(pc=float(pc), method=method, hbr=hbr, pc_max=float(dilution.pc_max),
                     dilution_scale=float(dilution.scale), diluted=bool(dilution.diluted),
