@@ -97,3 +97,10 @@ def collision_probability_batch(r: _A, v: _A, cov: _A, hbr: _A, method: int) -> 
 def collision_probability_2d_batch(miss: _A, cov: _A, hbr: _A, method: int) -> _A: ...
 def collision_probability_cw_batch(x0: _A, P0: _A, n: float, t_ca: _A, hbr: _A,
                                    method: int) -> _A: ...
+
+# pc_dilution.hpp (method: 0 = Foster, 1 = Chan)
+class PcDilution:
+    pc_max: float
+    scale: float
+    diluted: bool
+def pc_dilution(r: _A, v: _A, cov: _A, hbr: float, method: int) -> PcDilution: ...
