@@ -32,7 +32,7 @@ import numpy as np
 
 from . import _core
 from ._core import MU_EARTH
-from .collision_probability import collision_probability
+from .collision_probability import _method, collision_probability
 
 __all__ = ["Conjunction", "ConjunctionObject", "PcResult", "ShortEncounterValidity",
            "conjunction_pc", "relative_state_rtn", "rtn_basis", "EARTH_ROTATION_RATE",
@@ -428,7 +428,7 @@ def conjunction_pc(conj: Conjunction, hbr: Optional[float] = None,
     r, v = x2[:3] - x1[:3], x2[3:] - x1[3:]
     cov = np.ascontiguousarray(cov6[:3, :3])
     pc = collision_probability(r, v, cov, hbr, method)
-    dilution = _core.pc_dilution(r, v, cov, hbr, 0 if method == "foster" else 1)
+    dilution = _core.pc_dilution(r, v, cov, hbr, _method(method))
     speed = float(np.linalg.norm(v))
     e3 = v / speed
     validity = _validity(r, v, cov6, hbr, (_period(x1), _period(x2)))

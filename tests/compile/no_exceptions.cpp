@@ -52,6 +52,7 @@ S exercise() {
                                          cw::PcMethod::kChan).value;
   acc += cw::encounter_plane<S>(r0, cw::Vec3<S>(S(0), S(7), S(0)), c3).value.miss(0);
   acc += cw::collision_probability_cw<S>(x0, cw::Mat6<S>::Identity() * S(1e-4), n, S(10), S(0.01)).value;
+  acc += cw::pc_dilution<S>(r0, cw::Vec3<S>(S(0), S(7), S(0)), c3, S(0.01)).value.pc_max;
   return acc;
 }
 
