@@ -42,7 +42,8 @@ from .conjunction import Conjunction, ConjunctionObject, relative_state_rtn
 __all__ = ["read_cdm", "CDM_COVARIANCE_KEYWORDS"]
 
 # --- the standard's keywords: (type, unit). type: str, float, int, epoch, or a tuple of values.
-_NUMBER = re.compile(r"[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?")
+_NUMBER = re.compile(r"[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?", re.ASCII)
+_INTEGER = re.compile(r"[+-]?\d+", re.ASCII)
 
 _HEADER = {
     "CCSDS_CDM_VERS": ("str", None), "CREATION_DATE": ("epoch", None),
@@ -176,7 +177,8 @@ def _fail(where: str, what: str):
 
 # --- values ---------------------------------------------------------------------------------
 
-_EPOCH = re.compile(r"(\d{4})-(?:(\d{2})-(\d{2})|(\d{3}))T(\d{2}):(\d{2}):(\d{2})(\.\d+)?Z?")
+_EPOCH = re.compile(r"(\d{4})-(?:(\d{2})-(\d{2})|(\d{3}))T(\d{2}):(\d{2}):(\d{2})(\.\d+)?Z?",
+                    re.ASCII)
 
 
 def _epoch(key: str, item: _Item) -> _dt.datetime:
@@ -211,7 +213,7 @@ def _value(key: str, spec: tuple, item: _Item):
     if kind == "epoch":
         return _epoch(key, item)
     if kind in ("float", "int"):
-        if not _NUMBER.fullmatch(text) or (kind == "int" and not text.lstrip("+-").isdigit()):
+        if not _NUMBER.fullmatch(text) or (kind == "int" and not _INTEGER.fullmatch(text)):
             _fail(item.where, f"{key}: {text!r} is not {'an integer' if kind == 'int' else 'a number'}")
         return int(text) if kind == "int" else float(text)
     if isinstance(kind, tuple) and text not in kind:

@@ -256,6 +256,9 @@ def _edit(old, new, count=1):
     (CARA_TERRA.read_text().split("OBJECT                                      = OBJECT2")[0],
      r"expected the OBJECT1 and OBJECT2 segments, found 1"),
     ("", r"mandatory keyword CCSDS_CDM_VERS is missing"),
+    (_edit("MISS_DISTANCE                               = 25 [m]",
+           "MISS_DISTANCE                               = \u0662\u0665 [m]"),
+     r"MISS_DISTANCE: '\u0662\u0665' is not a number"),  # Arabic-Indic digits: not CCSDS
 ])
 def test_malformed_kvn(text, match):
     with pytest.raises(ValueError, match=match):
@@ -290,3 +293,50 @@ def test_missing_file_and_wrong_type():
         cwpy.read_cdm(str(DATA / "absent.cdm"))
     with pytest.raises(TypeError, match="path_or_text"):
         cwpy.read_cdm(42)
+
+
+# --- never a crash: random edits of valid messages give a Conjunction or a ValueError ----------
+
+hypothesis = pytest.importorskip("hypothesis")
+st = hypothesis.strategies
+
+_KVN_LINES = CARA_TERRA.read_text().splitlines()
+_XML_TEXT = (OREKIT / "CDMExample1.xml").read_text()
+
+
+@hypothesis.settings(max_examples=150, deadline=None)
+@hypothesis.given(st.lists(st.tuples(st.sampled_from(["drop", "dup", "swap", "char"]),
+                                     st.integers(0, len(_KVN_LINES) - 1),
+                                     st.integers(0, 80), st.characters()), min_size=1, max_size=4))
+def test_edited_kvn_never_crashes(edits):
+    lines = list(_KVN_LINES)
+    for op, i, j, ch in edits:
+        i %= len(lines)
+        if op == "drop":
+            del lines[i]
+        elif op == "dup":
+            lines.insert(i, lines[i])
+        elif op == "swap":
+            k = (i + j) % len(lines)
+            lines[i], lines[k] = lines[k], lines[i]
+        else:
+            line = lines[i]
+            j %= max(len(line), 1)
+            lines[i] = line[:j] + ch + line[j + 1:]
+        if not lines:
+            lines = [""]
+    try:
+        c = cwpy.read_cdm("\n".join(lines) + "\n")
+    except ValueError:
+        return
+    assert c.object1.covariance.shape == (6, 6) and c.tca.tzinfo is not None
+
+
+@hypothesis.settings(max_examples=100, deadline=None)
+@hypothesis.given(st.integers(0, len(_XML_TEXT) - 1), st.integers(0, 40), st.text(max_size=5))
+def test_edited_xml_never_crashes(start, length, insert):
+    text = _XML_TEXT[:start] + insert + _XML_TEXT[start + length:]
+    try:
+        cwpy.read_cdm(text, check_covariance=False)
+    except ValueError:
+        pass
