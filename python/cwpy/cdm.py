@@ -29,11 +29,10 @@ Conventions beyond the standard:
 from __future__ import annotations
 
 import datetime as _dt
-import math
 import os
 import re
 import xml.etree.ElementTree as _et
-from typing import Dict, List, Optional, Tuple, Union
+from typing import Any, Callable, Dict, Iterable, List, NoReturn, Optional, Tuple, Union
 
 import numpy as np
 
@@ -121,7 +120,7 @@ def _cov_name(i: int, j: int) -> str:
     return "C" + _COV_AXES[i] + "_" + _COV_AXES[j]
 
 
-def _cov_keywords():
+def _cov_keywords() -> Dict[str, Tuple[str, str]]:
     out = {}
     for i, row in enumerate(_COV_AXES):
         for j in range(i + 1):
@@ -134,9 +133,9 @@ _COVARIANCE = _cov_keywords()
 #: The 21 mandatory covariance keywords, row by row (lower triangle of the 6x6 RTN matrix).
 CDM_COVARIANCE_KEYWORDS = tuple(_cov_name(i, j) for i in range(6) for j in range(i + 1))
 
-_OBJECT_BLOCKS = (("metadata", _METADATA), ("OD parameters", _OD),
-                  ("additional parameters", _ADDITIONAL), ("state vector", _STATE),
-                  ("covariance", _COVARIANCE))
+_OBJECT_BLOCKS: Tuple[Tuple[str, Dict[str, Any]], ...] = (
+    ("metadata", _METADATA), ("OD parameters", _OD), ("additional parameters", _ADDITIONAL),
+    ("state vector", _STATE), ("covariance", _COVARIANCE))
 _BLOCK_OF = {k: name for name, table in _OBJECT_BLOCKS for k in table}
 
 # XML element names of the blocks (CCSDS 505.0-B NDM/XML, CDM schema).
@@ -156,7 +155,7 @@ class _Item:
         self.text, self.unit, self.where = text, unit, where
 
 
-class _Block(dict):
+class _Block(Dict[str, "_Item"]):
     """Keyword -> _Item of one block, with the block's comments; rejects duplicates."""
 
     def __init__(self, name: str):
@@ -171,7 +170,7 @@ class _Block(dict):
         self[key] = item
 
 
-def _fail(where: str, what: str):
+def _fail(where: str, what: str) -> NoReturn:
     raise ValueError(f"CDM {where}: {what}")
 
 
@@ -202,7 +201,7 @@ def _epoch(key: str, item: _Item) -> _dt.datetime:
             + _dt.timedelta(hours=int(hh), minutes=int(mm), seconds=int(ss), microseconds=micro))
 
 
-def _value(key: str, spec: tuple, item: _Item):
+def _value(key: str, spec: Tuple[Any, Optional[str]], item: _Item) -> Any:
     kind, unit = spec
     if item.unit is not None:
         if unit is None:
@@ -223,7 +222,7 @@ def _value(key: str, spec: tuple, item: _Item):
     return text
 
 
-def _values(block: _Block, table: dict) -> dict:
+def _values(block: _Block, table: Dict[str, Any]) -> Dict[str, Any]:
     return {k: _value(k, table[k], item) for k, item in block.items()}
 
 
@@ -232,7 +231,7 @@ def _values(block: _Block, table: dict) -> dict:
 _KVN_LINE = re.compile(r"([A-Z0-9_]+)\s*=\s*(.*?)\s*(?:\[([^\]]*)\])?\s*$")
 
 
-def _parse_kvn(text: str):
+def _parse_kvn(text: str) -> Tuple[_Block, _Block, List[Dict[str, _Block]]]:
     header, relative = _Block("header"), _Block("relative metadata/data")
     objects: List[Dict[str, _Block]] = []
     section = "header"  # header -> relative -> object
@@ -285,7 +284,8 @@ def _local(tag: str) -> str:
     return tag.rsplit("}", 1)[-1]
 
 
-def _xml_leaves(element, block: _Block, table: dict, path: str, nested=None) -> None:
+def _xml_leaves(element: _et.Element, block: _Block, table: Dict[str, Any], path: str,
+                nested: Optional[Dict[str, Callable[[_et.Element], None]]] = None) -> None:
     """Puts the leaf children of element into block; nested maps child blocks to handlers."""
     for child in element:
         name = _local(child.tag)
@@ -304,7 +304,7 @@ def _xml_leaves(element, block: _Block, table: dict, path: str, nested=None) -> 
         block.put(name, _Item((child.text or "").strip(), unit, where))
 
 
-def _parse_xml(text: str):
+def _parse_xml(text: str) -> Tuple[_Block, _Block, List[Dict[str, _Block]]]:
     try:
         root = _et.fromstring(text)
     except _et.ParseError as e:
@@ -342,7 +342,7 @@ def _parse_xml(text: str):
     return header, relative, objects
 
 
-def _xml_segment(segment, index: int) -> Dict[str, _Block]:
+def _xml_segment(segment: _et.Element, index: int) -> Dict[str, _Block]:
     blocks = {name: _Block(name) for name, _ in _OBJECT_BLOCKS}
     present = set()
     path = f"segment[{index}]"
@@ -354,8 +354,9 @@ def _xml_segment(segment, index: int) -> Dict[str, _Block]:
         elif name == "data":
             present.add("data")
 
-            def handler(block_name, table, xml_name):
-                def run(e):
+            def handler(block_name: str, table: Dict[str, Any],
+                        xml_name: str) -> Callable[[_et.Element], None]:
+                def run(e: _et.Element) -> None:
                     if block_name in present:
                         _fail(f"<{path}/data/{xml_name}>", f"block <{xml_name}> repeated")
                     present.add(block_name)
@@ -373,7 +374,7 @@ def _xml_segment(segment, index: int) -> Dict[str, _Block]:
 
 # --- checks and assembly --------------------------------------------------------------------
 
-def _require(block: _Block, keys, label: str) -> None:
+def _require(block: _Block, keys: Iterable[str], label: str) -> None:
     for k in keys:
         if k not in block:
             raise ValueError(f"CDM {label}: mandatory keyword {k} is missing")
@@ -386,7 +387,7 @@ def _half_unit(text: str) -> float:
     return 0.5 * 10.0 ** (int(exponent or 0) - decimals)
 
 
-def _covariance(block: _Block, label: str) -> Tuple[np.ndarray, dict]:
+def _covariance(block: _Block, label: str) -> Tuple[np.ndarray, Dict[str, Any]]:
     """The 6x6 RTN covariance in km-based units, and the optional rows (standard units)."""
     if not any(k in block for k in CDM_COVARIANCE_KEYWORDS):
         raise ValueError(f"CDM {label}: covariance block (CR_R ... CNDOT_NDOT) is missing")
@@ -478,7 +479,7 @@ def _object(blocks: Dict[str, _Block], expected: str) -> ConjunctionObject:
         ephemeris_name=meta["EPHEMERIS_NAME"], keywords=keywords)
 
 
-def _build(header: _Block, relative: _Block, objects, source: str,
+def _build(header: _Block, relative: _Block, objects: List[Dict[str, _Block]], source: str,
            check_covariance: bool) -> Conjunction:
     _require(header, ("CCSDS_CDM_VERS",), "header")
     version = header["CCSDS_CDM_VERS"].text

@@ -26,7 +26,7 @@ import dataclasses
 import datetime as _dt
 import math
 import types
-from typing import Mapping, Optional, Tuple
+from typing import Any, List, Mapping, Optional, Tuple
 
 import numpy as np
 
@@ -58,7 +58,7 @@ MAX_DURATION_FRACTION = 0.02
 MAX_PATH_DEVIATION = 1.0
 
 
-def _readonly(a, shape, name) -> np.ndarray:
+def _readonly(a: Any, shape: Tuple[int, ...], name: str) -> np.ndarray:
     arr = np.array(a, dtype=np.float64, copy=True)
     if arr.shape != shape:
         raise ValueError(f"{name}: expected shape {shape}, got {arr.shape}")
@@ -108,7 +108,7 @@ class ConjunctionObject:
     ephemeris_name: str = ""
     keywords: Mapping[str, object] = dataclasses.field(default_factory=dict)
 
-    def __post_init__(self):
+    def __post_init__(self) -> None:
         if self.frame not in _FRAMES:
             raise ValueError(f"frame: {self.frame!r} is not one of {', '.join(_FRAMES)}")
         object.__setattr__(self, "state", _readonly(self.state, (6,), "state"))
@@ -173,7 +173,7 @@ class Conjunction:
     source: str = ""
     keywords: Mapping[str, object] = dataclasses.field(default_factory=dict)
 
-    def __post_init__(self):
+    def __post_init__(self) -> None:
         object.__setattr__(self, "relative_state",
                            _readonly(self.relative_state, (6,), "relative_state"))
         object.__setattr__(self, "keywords", types.MappingProxyType(dict(self.keywords)))
@@ -181,7 +181,7 @@ class Conjunction:
             raise ValueError("tca: must be timezone-aware (UTC)")
 
 
-def rtn_basis(r, v) -> np.ndarray:
+def rtn_basis(r: Any, v: Any) -> np.ndarray:
     """Columns R, T, N of the RTN (RSW) frame of position r and (inertial) velocity v.
 
     Parameters
@@ -228,7 +228,8 @@ def _rotated_covariance(obj: ConjunctionObject) -> np.ndarray:
     q = rtn_basis(x[:3], x[3:])
     g = np.zeros((6, 6))
     g[:3, :3] = g[3:, 3:] = q
-    return g @ obj.covariance @ g.T
+    out: np.ndarray = g @ obj.covariance @ g.T
+    return out
 
 
 def _period(state: np.ndarray) -> float:
@@ -305,7 +306,8 @@ def _plane_basis(e: np.ndarray) -> np.ndarray:
     return np.column_stack([a, np.cross(e, a)])
 
 
-def _validity(r, v, cov6, hbr, periods) -> ShortEncounterValidity:
+def _validity(r: np.ndarray, v: np.ndarray, cov6: np.ndarray, hbr: float,
+              periods: Tuple[float, float]) -> ShortEncounterValidity:
     speed = float(np.linalg.norm(v))
     e = v / speed
     basis = _plane_basis(e)

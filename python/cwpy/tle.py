@@ -15,7 +15,7 @@ from __future__ import annotations
 
 import dataclasses
 import datetime as _dt
-from typing import List, Optional, Sequence, Tuple, Union
+from typing import Any, Callable, List, Optional, Sequence, Tuple, Union
 
 import numpy as np
 
@@ -27,7 +27,7 @@ _J2000_JD = 2451545.0
 _J2000 = _dt.datetime(2000, 1, 1, 12, tzinfo=_dt.timezone.utc)
 
 
-def _satrec(tle, name: str):
+def _satrec(tle: Any, name: str) -> Any:
     try:
         from sgp4.api import Satrec
     except ImportError:  # pragma: no cover - depends on the environment
@@ -67,7 +67,7 @@ def _utc(t: _dt.datetime, name: str) -> _dt.datetime:
 class _Pair:
     """The two satellites and the window's time origin; states at seconds from the origin."""
 
-    def __init__(self, sat1, sat2, start: _dt.datetime):
+    def __init__(self, sat1: Any, sat2: Any, start: _dt.datetime):
         self.sats = (sat1, sat2)
         delta = start - _J2000
         days = delta.days + delta.seconds / 86400.0
@@ -75,7 +75,7 @@ class _Pair:
         self.fr0 = days - np.floor(days) + delta.microseconds / 86400e6
         self.start = start
 
-    def states(self, t: np.ndarray):
+    def states(self, t: np.ndarray) -> List[np.ndarray]:
         """r1, v1, r2, v2 at seconds t (arrays (N, 3), TEME)."""
         fr = self.fr0 + np.asarray(t, dtype=float) / 86400.0
         jd = np.full_like(fr, self.jd0)
@@ -91,10 +91,11 @@ class _Pair:
 
     def range_rate(self, t: np.ndarray) -> np.ndarray:
         r1, v1, r2, v2 = self.states(t)
-        return np.einsum("ij,ij->i", r2 - r1, v2 - v1)
+        out: np.ndarray = np.einsum("ij,ij->i", r2 - r1, v2 - v1)
+        return out
 
 
-def _illinois(f, a: np.ndarray, b: np.ndarray, fa: np.ndarray, fb: np.ndarray,
+def _illinois(f: Callable[[np.ndarray], np.ndarray], a: np.ndarray, b: np.ndarray, fa: np.ndarray, fb: np.ndarray,
               xtol: float, max_iter: int = 100) -> np.ndarray:
     """Roots of f in the brackets [a, b] (fa < 0 < fb), all brackets per call of f."""
     a, b, fa, fb = (np.array(x, dtype=float) for x in (a, b, fa, fb))
@@ -151,7 +152,7 @@ class TleApproach:
     state2: np.ndarray
     names: Tuple[str, str] = ("OBJECT1", "OBJECT2")
 
-    def to_conjunction(self, covariance1, covariance2, hbr: Optional[float] = None,
+    def to_conjunction(self, covariance1: Any, covariance2: Any, hbr: Optional[float] = None,
                        names: Optional[Sequence[str]] = None) -> Conjunction:
         """The approach as a Conjunction, with covariances the TLEs do not carry.
 
