@@ -26,7 +26,7 @@ import dataclasses
 import datetime as _dt
 import math
 import types
-from typing import Any, List, Mapping, Optional, Tuple
+from typing import Any, Mapping, Optional, Tuple
 
 import numpy as np
 
