@@ -50,3 +50,12 @@ if(CW_PYTEST_PYTHON)
            COMMAND ${CW_PYTEST_PYTHON} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python
            WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endif()
+
+# Generated library code is what its generator prints: the Si/Ci tables (tools/gen_sici_tables.py,
+# needs mpmath, ~2 s; skipped without it).
+if(CW_PYTEST_PYTHON)
+  add_test(NAME tools:sici_tables
+           COMMAND ${CW_PYTEST_PYTHON} ${PROJECT_SOURCE_DIR}/tools/gen_sici_tables.py
+                   --check ${PROJECT_SOURCE_DIR}/include/cw/detail/sici_tables.hpp)
+  set_tests_properties(tools:sici_tables PROPERTIES SKIP_RETURN_CODE 77)
+endif()

@@ -1,11 +1,10 @@
 #!/usr/bin/env python3
-"""Reference data and approximation coefficients for cw::sici / cw::sici_aux.
-
-Two jobs, both with mpmath at >= 50 significant digits:
+"""Reference data for cw::sici / cw::sici_aux, with mpmath at >= 50 significant digits:
 
   python3 gen_sici.py            writes tests/data/sici_reference.txt (next to this script)
-  python3 gen_sici.py --coeffs   regenerates the coefficient block of include/cw/detail/sici_impl.hpp
-                                 (the text between the BEGIN/END GENERATED markers)
+
+The coefficient tables of the implementation are generated separately, by
+tools/gen_sici_tables.py (include/cw/detail/sici_tables.hpp); the zeros of Ci come from there.
 
 Definitions (DLMF 6.2.5, 6.2.11, 6.2.17, 6.2.18), x > 0:
   Si(x) = int_0^x sin t / t dt,          si(x) = Si(x) - pi/2
@@ -29,15 +28,17 @@ How the reference values are obtained:
 
 import math
 import os
-import re
 import struct
 import sys
 
 import mpmath as mp
 
+sys.path.insert(0, os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..",
+                                                 "tools")))
+from gen_sici_tables import ci_zeros  # noqa: E402  (the zeros of Ci, also used by the tables)
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 REF_PATH = os.path.join(HERE, "sici_reference.txt")
-IMPL_PATH = os.path.normpath(os.path.join(HERE, "..", "..", "include", "cw", "detail", "sici_impl.hpp"))
 
 WORK_DPS = 90          # working precision for the mpmath evaluations (>= 50 as required)
 ASYMPTOTIC_FROM = 200  # from here on, f and g come from the asymptotic series
@@ -113,17 +114,6 @@ def to_float32(x):
     return struct.unpack("f", struct.pack("f", x))[0]
 
 
-def ci_zeros(count):
-    """The first `count` positive zeros of Ci (0.6165, 3.3842, 6.4270, ...), as mpf."""
-    zeros = []
-    with mp.workdps(WORK_DPS):
-        zeros.append(mp.findroot(mp.ci, mp.mpf("0.6165")))
-        for k in range(1, count):
-            # Ci(x) ~ sin(x)/x for large x, so the zeros approach k*pi from above.
-            zeros.append(mp.findroot(mp.ci, k * mp.pi + mp.mpf(1) / (k * mp.pi)))
-    return zeros
-
-
 def sample_points():
     pts = set()
     # 10^4 log-spaced points over [1e-300, 1e300]; every other one rounded to float when in range.
@@ -184,164 +174,5 @@ def write_reference():
     print("wrote %d points to %s" % (len(pts), REF_PATH))
 
 
-# ------------------------------------------------------------------------------------------------
-# coefficients
-# ------------------------------------------------------------------------------------------------
-def chebyshev(func, a, b, rel_tol=mp.mpf("2e-19"), nodes=64):
-    """Chebyshev coefficients c_k (c_0 already halved) of func on [a, b], truncated so that the sum
-    of the dropped |c_k| is below rel_tol * min |func| on the nodes."""
-    with mp.workdps(WORK_DPS):
-        a, b = mp.mpf(a), mp.mpf(b)
-        mid, half = (a + b) / 2, (b - a) / 2
-        th = [mp.pi * (j + mp.mpf(1) / 2) / nodes for j in range(nodes)]
-        vals = [func(mid + half * mp.cos(t)) for t in th]
-        c = []
-        for k in range(nodes):
-            c.append(2 * mp.fsum(v * mp.cos(k * t) for v, t in zip(vals, th)) / nodes)
-        c[0] /= 2
-        fmin = min(abs(v) for v in vals)
-        tail = mp.mpf(0)
-        keep = nodes
-        for k in range(nodes - 1, 0, -1):
-            tail += abs(c[k])
-            if tail > rel_tol * fmin:
-                keep = k + 1
-                break
-        if keep > nodes - 8:
-            raise RuntimeError("Chebyshev series on [%s, %s] needs more nodes" % (a, b))
-        return c[:keep]
-
-
-def taylor_si(count):
-    return [mp.mpf((-1) ** k) / ((2 * k + 1) * mp.factorial(2 * k + 1)) for k in range(count)]
-
-
-def taylor_cin(count):
-    # S(x) = Ci(x) - gamma - ln x = sum_{k>=1} (-1)^k x^(2k) / (2k (2k)!) = x^2 * sum_j c_j x^(2j)
-    return [mp.mpf((-1) ** (j + 1)) / ((2 * j + 2) * mp.factorial(2 * j + 2)) for j in range(count)]
-
-
-def taylor_terms_needed(coef, t_max, rel_tol):
-    # smallest count such that every dropped term |c_k| t_max^k is below rel_tol*|c_0|
-    k = 0
-    while abs(coef(k)) * mp.mpf(t_max) ** k > rel_tol:
-        k += 1
-    return k
-
-
-def reference_mp(X):
-    Si = mp.si(X)
-    Ci = mp.ci(X)
-    si = Si - mp.pi / 2
-    s, c = mp.sin(X), mp.cos(X)
-    return Si, Ci, Ci * s - si * c, -Ci * c - si * s
-
-
-def cxx_array(name, coeffs, doc):
-    lines = ["/// %s" % doc, "inline constexpr double %s[] = {" % name]
-    for v in coeffs:
-        lines.append("    %s," % repr(float(v)))
-    lines.append("};")
-    return "\n".join(lines)
-
-
-def split(v):
-    hi = float(v)
-    lo = float(v - mp.mpf(hi))
-    return hi, lo
-
-
-def write_coeffs():
-    out = []
-    with mp.workdps(WORK_DPS):
-        # Taylor series
-        n_si = taylor_terms_needed(lambda k: mp.mpf(1) / ((2 * k + 1) * mp.factorial(2 * k + 1)), 4,
-                                   mp.mpf("1e-19"))
-        out.append(cxx_array("kSiTaylor", taylor_si(n_si),
-                             "Si(x)/x = sum_k kSiTaylor[k] x^(2k), |x| < 2 (DLMF 6.6.5)."))
-        n_cin = taylor_terms_needed(lambda j: mp.mpf(1) / ((2 * j + 2) * mp.factorial(2 * j + 2)), 0.25,
-                                    mp.mpf("1e-19") / 4)
-        out.append(cxx_array("kCinTaylor", taylor_cin(n_cin),
-                             "(Ci(x) - gamma - ln x)/x^2 = sum_j kCinTaylor[j] x^(2j), |x| <= 1/2 (DLMF 6.6.6)."))
-        # asymptotic series: f x = sum (-1)^k (2k)! t^k,  g x^2 = sum (-1)^k (2k+1)! t^k,  t = 1/x^2
-        t64 = mp.mpf(1) / 64 ** 2
-        nf = taylor_terms_needed(lambda k: mp.factorial(2 * k), t64, mp.mpf("1e-19"))
-        ng = taylor_terms_needed(lambda k: mp.factorial(2 * k + 1), t64, mp.mpf("1e-19"))
-        out.append(cxx_array("kFAsymptotic", [(-1) ** k * mp.factorial(2 * k) for k in range(nf)],
-                             "x f(x) ~ sum_k kFAsymptotic[k] x^(-2k), used for x >= 64 (DLMF 6.12.3)."))
-        out.append(cxx_array("kGAsymptotic", [(-1) ** k * mp.factorial(2 * k + 1) for k in range(ng)],
-                             "x^2 g(x) ~ sum_k kGAsymptotic[k] x^(-2k), used for x >= 64 (DLMF 6.12.4)."))
-        # zeros of Ci used by the zero-factored fits
-        z0, z1 = ci_zeros(2)
-        # Chebyshev fits on octaves
-        def F(x):
-            return reference_mp(x)[2]
-
-        def G(x):
-            return reference_mp(x)[3]
-
-        # On [1/2, 2] f and g themselves; from x = 2 on the flatter x f(x) and x^2 g(x), which
-        # approach 1 (DLMF 6.12.3-6.12.4), so the Chebyshev tail is small next to c_0.
-        def XF(x):
-            return x * F(x)
-
-        def XXG(x):
-            return x * x * G(x)
-
-        for a in (0.5, 1, 2, 4, 8, 16, 32):
-            name = {0.5: "Half", 1: "1", 2: "2", 4: "4", 8: "8", 16: "16", 32: "32"}[a]
-            if a < 2:
-                fs, gs, fd, gd = F, G, "f", "g"
-            else:
-                fs, gs, fd, gd = XF, XXG, "x f(x)", "x^2 g(x)"
-            out.append(cxx_array("kFCheb%s" % name, chebyshev(fs, a, 2 * a),
-                                 "%s on [%g, %g]: Chebyshev series in u = 2x/%g - 3 (c_0 halved)." % (fd, a, 2 * a, a)))
-            out.append(cxx_array("kGCheb%s" % name, chebyshev(gs, a, 2 * a),
-                                 "%s on [%g, %g]: Chebyshev series in u = 2x/%g - 3 (c_0 halved)." % (gd, a, 2 * a, a)))
-
-        def Q0(x):
-            return mp.ci(x) / (x - z0)
-
-        def Q1(x):
-            return mp.ci(x) / (x - z1)
-
-        out.append(cxx_array("kCiChebHalf", chebyshev(Q0, 0.5, 1),
-                             "Ci(x)/(x - x0) on [1/2, 1], x0 = first zero of Ci: Chebyshev in u = 4x - 3."))
-        out.append(cxx_array("kCiCheb1", chebyshev(mp.ci, 1, 2),
-                             "Ci(x) on [1, 2]: Chebyshev in u = 2x - 3."))
-        out.append(cxx_array("kCiCheb2", chebyshev(Q1, 2, 4),
-                             "Ci(x)/(x - x1) on [2, 4], x1 = second zero of Ci: Chebyshev in u = x - 3."))
-        z0h, z0l = split(z0)
-        z1h, z1l = split(z1)
-        egh, egl = split(mp.exp(mp.euler))
-        out.append("/// First zero of Ci (DLMF 6.13), as hi + lo.\n"
-                   "inline constexpr double kCiZero0Hi = %r;\ninline constexpr double kCiZero0Lo = %r;" % (z0h, z0l))
-        out.append("/// Second zero of Ci, as hi + lo.\n"
-                   "inline constexpr double kCiZero1Hi = %r;\ninline constexpr double kCiZero1Lo = %r;" % (z1h, z1l))
-        out.append("/// exp(gamma), as hi + lo (gamma = Euler's constant).\n"
-                   "inline constexpr double kExpGammaHi = %r;\ninline constexpr double kExpGammaLo = %r;" % (egh, egl))
-        ph, pl = split(mp.pi / 2)
-        out.append("/// pi/2, as hi + lo.\n"
-                   "inline constexpr double kHalfPiHi = %r;\ninline constexpr double kHalfPiLo = %r;" % (ph, pl))
-        out.append("/// Euler's constant gamma.\ninline constexpr double kEulerGamma = %r;" % float(mp.euler))
-    block = "\n\n".join(out)
-    with open(IMPL_PATH) as fh:
-        text = fh.read()
-    begin = "// BEGIN GENERATED (tests/data/gen_sici.py --coeffs)\n"
-    end = "// END GENERATED\n"
-    i, j = text.index(begin) + len(begin), text.index(end)
-    text = text[:i] + block + "\n" + text[j:]
-    with open(IMPL_PATH, "w") as fh:
-        fh.write(text)
-    print("updated", IMPL_PATH)
-    for chunk in out:
-        m = re.search(r"inline constexpr double (\w+)\[\] = \{", chunk)
-        if m:
-            print("  %s: %d terms" % (m.group(1), sum(1 for ln in chunk.splitlines() if ln.startswith("    "))))
-
-
 if __name__ == "__main__":
-    if "--coeffs" in sys.argv[1:]:
-        write_coeffs()
-    else:
-        write_reference()
+    write_reference()
