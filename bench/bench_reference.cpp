@@ -15,7 +15,7 @@
 #include "bench_common.hpp"
 
 #if CW_BENCH_HAS_CVODE
-#include <cw/cvode_burns.hpp>
+#include <cw/reference_burn_plan.hpp>
 #endif
 #if CW_BENCH_HAS_ODEINT
 #include <boost/numeric/odeint.hpp>

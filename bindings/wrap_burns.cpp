@@ -1,5 +1,5 @@
 // Burn plans (cw/burn.hpp), rocket relations (cw/rocket.hpp) and, with SUNDIALS, the CVODE
-// reference for burn plans and the nonlinear model (cw/cvode_burns.hpp).
+// reference for burn plans and the nonlinear model (cw/reference_burn_plan.hpp).
 //
 // A plan crosses the boundary as a (K, 12) float64 array, one row per arc (python/cwpy/burns.py
 // builds it):  [kind, thruster, start, duration, m0, mdot, dry_mass, chi, gamma, v0, v1, v2]
@@ -14,7 +14,7 @@
 #include "cw/rocket.hpp"
 
 #if CW_HAS_CVODE
-#include "cw/cvode_burns.hpp"
+#include "cw/reference_burn_plan.hpp"
 #include "reference_common.hpp"
 #endif
 
@@ -160,12 +160,8 @@ py::tuple integrate_burns(const Array& x0, const Array& times, double n, double 
   const cw::Vec6<double> x = vec6(x0, "x0");
   require_shape(times, "times", 1, -1);
   const cw::BurnPlan<double> plan = plan_from_rows(rows);
-  cw::reference::Options opt;
-  opt.tol.rtol = rtol;
-  opt.tol.atol_position = atol_position;
-  opt.tol.atol_velocity = atol_velocity;
-  opt.tol.atol_mass = atol_mass;
-  opt.method = parse_method(method);
+  cw::reference::Options opt =
+      reference_options(rtol, atol_position, atol_velocity, atol_mass, method);
   opt.model = parse_model(model);
   opt.radius = radius;
   opt.mu = mu;

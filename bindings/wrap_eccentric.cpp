@@ -8,7 +8,7 @@
 #include "cw/yamanaka_ankersen.hpp"
 
 #if CW_HAS_CVODE
-#include "cw/cvode_burns.hpp"
+#include "cw/reference_burn_plan.hpp"
 #include "reference_common.hpp"
 #endif
 
@@ -120,12 +120,8 @@ py::tuple integrate_eccentric(const Array& x0, const Array& times, double n, dou
                               const std::string& model, double a, double mu) {
   const cw::Vec6<double> x = vec6(x0, "x0");
   require_shape(times, "times", 1, -1);
-  cw::reference::Options opt;
-  opt.tol.rtol = rtol;
-  opt.tol.atol_position = atol_position;
-  opt.tol.atol_velocity = atol_velocity;
-  opt.tol.atol_mass = atol_mass;
-  opt.method = parse_method(method);
+  cw::reference::Options opt =
+      reference_options(rtol, atol_position, atol_velocity, atol_mass, method);
   if (model == "linear") {
     opt.model = cw::reference::Model::kEccentricLinear;
   } else if (model == "nonlinear") {

@@ -4,7 +4,7 @@
 #if CW_HAS_CVODE
 #include <string>
 
-#include "cw/cvode_reference.hpp"
+#include "cw/reference_integrator.hpp"
 #include "reference_common.hpp"
 #endif
 
@@ -18,17 +18,14 @@ Array integrate(const Array& x0, const Array& times, double n, double t0, double
                 double atol_position, double atol_velocity, const std::string& method) {
   const cw::Vec6<double> x = vec6(x0, "x0");
   require_shape(times, "times", 1, -1);
-  cw::reference::Options opt;
-  opt.tol.rtol = rtol;
-  opt.tol.atol_position = atol_position;
-  opt.tol.atol_velocity = atol_velocity;
-  opt.method = parse_method(method);
+  const cw::reference::Options opt = reference_options(
+      rtol, atol_position, atol_velocity, cw::reference::Tolerances{}.atol_mass, method);
   const auto count = static_cast<std::size_t>(times.shape(0));
   Array out({static_cast<py::ssize_t>(count), py::ssize_t(6)});
   cw::Result<cw::reference::Stats> r;
   {
     py::gil_scoped_release release;
-    r = cw::reference::integrate_cw(x, 1.0, t0, times.data(), count, n, nullptr, opt,
+    r = cw::reference::integrate_reference(x, 1.0, t0, times.data(), count, n, nullptr, opt,
                                     out.mutable_data(), nullptr);
   }
   value_or_raise(r);

@@ -1,7 +1,7 @@
 #pragma once
 /// @file cw.hpp
 /// Umbrella header of the header-only cw library (link target cw::cw).
-/// Not included: the CVODE reference integrator (cw/cvode_reference.hpp, cw/cvode_burns.hpp,
+/// Not included: the CVODE reference integrator (cw/reference_integrator.hpp, cw/reference_burn_plan.hpp,
 /// target cw::reference: compiled, needs SUNDIALS), the multi-threaded collision-map engine and
 /// the thread pool it runs on (cw/collision_batch.hpp, cw/parallel.hpp: pull in std::thread).
 

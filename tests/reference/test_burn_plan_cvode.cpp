@@ -1,4 +1,4 @@
-// Burn plans in closed form (cw/burn.hpp) against the CVODE reference (cw/cvode_burns.hpp): the
+// Burn plans in closed form (cw/burn.hpp) against the CVODE reference (cw/reference_burn_plan.hpp): the
 // issue's acceptance test. CVODE at rtol 1e-12 (default absolute tolerances) integrates the mass as
 // a state and applies sgn ve mdot / m with the integrated mass, switching the thrust off when the
 // integrated mass reaches the dry mass, so it checks the closed form's particular solutions, its
@@ -20,7 +20,7 @@
 #include <vector>
 
 #include "cw/burn.hpp"
-#include "cw/cvode_burns.hpp"
+#include "cw/reference_burn_plan.hpp"
 
 namespace {
 

@@ -1,4 +1,4 @@
-// Tests of the CVODE reference integrator (cw::reference::integrate_cw) against closed forms that
+// Tests of the CVODE reference integrator (cw::reference::integrate_reference) against closed forms that
 // are transcribed here independently of the library's own STM header:
 //  - homogeneous CW: the RSW solution of the homework (seeds/001, eq. (3) and the STM blocks (10)-(11));
 //  - constant acceleration: the particular solution derived by hand (checked with sympy dsolve):
@@ -16,13 +16,15 @@
 #include <limits>
 #include <vector>
 
-#include "cw/cvode_reference.hpp"
+#include "cw/cvode_burns.hpp"      // deprecated forwarding header, still compiles
+#include "cw/cvode_reference.hpp"  // deprecated forwarding header, still compiles
+#include "cw/reference_integrator.hpp"
 
 namespace {
 
 using cw::Vec6;
 using cw::reference::Forcing;
-using cw::reference::integrate_cw;
+using cw::reference::integrate_reference;
 using cw::reference::Method;
 using cw::reference::Options;
 
@@ -171,7 +173,7 @@ TEST_CASE("homogeneous CW matches the analytic solution, forward and backward", 
           }
           std::vector<double> out(6 * times.size());
           std::vector<double> mass(times.size());
-          const auto r = integrate_cw(x0, 500.0, t0, times.data(), times.size(), n, nullptr, opt,
+          const auto r = integrate_reference(x0, 500.0, t0, times.data(), times.size(), n, nullptr, opt,
                                       out.data(), mass.data());
           REQUIRE(r.ok());
           for (std::size_t i = 0; i < times.size(); ++i) {
@@ -212,7 +214,7 @@ TEST_CASE("constant acceleration matches the exact constant-forcing CW solution"
       for (const int dir : {+1, -1}) {
         std::vector<double> times;
         for (const double f : {0.05, 0.5, 1.0, 2.0, 3.0}) times.push_back(dir * f * period);
-        const auto r = integrate_cw(x0, 100.0, 0.0, times, n, &burn);
+        const auto r = integrate_reference(x0, 100.0, 0.0, times, n, &burn);
         REQUIRE(r.ok());
         for (std::size_t i = 0; i < times.size(); ++i) {
           const Vec6<double> want = cw_constant_accel(x0, n, times[i], a);
@@ -243,7 +245,7 @@ TEST_CASE("a burn with breakpoints matches coast + burn + coast composition", "[
 
   // Output times before, at, inside and after the burn.
   const std::vector<double> times = {300.0, on, 1000.0, off, 2500.0, 6000.0};
-  const auto r = integrate_cw(x0, m0, 0.0, times, n, &burn);
+  const auto r = integrate_reference(x0, m0, 0.0, times, n, &burn);
   REQUIRE(r.ok());
   CHECK(r.value.stats.restarts == 2);
 
@@ -271,7 +273,7 @@ TEST_CASE("a burn with breakpoints matches coast + burn + coast composition", "[
   const Vec6<double> xf = r.value.states.back();
   const double mf = r.value.masses.back();
   const std::vector<double> back = {off, 1000.0, on, 0.0};
-  const auto rb = integrate_cw(xf, mf, 6000.0, back, n, &burn);
+  const auto rb = integrate_reference(xf, mf, 6000.0, back, n, &burn);
   REQUIRE(rb.ok());
   const BlockError eb = rel_error(rb.value.states.back(), x0);
   CAPTURE(eb.pos, eb.vel);
@@ -283,7 +285,7 @@ TEST_CASE("a burn with breakpoints matches coast + burn + coast composition", "[
   // Without breakpoints, CVODE steps across the discontinuities: still converges (error control),
   // but needs more steps and its error is not better. Documenting, not requiring, the difference.
   const HiddenBurn hidden(burn);
-  const auto rh = integrate_cw(x0, m0, 0.0, times, n, &hidden);
+  const auto rh = integrate_reference(x0, m0, 0.0, times, n, &hidden);
   REQUIRE(rh.ok());
   const BlockError eh = rel_error(rh.value.states.back(), exact(times.back()));
   WARN("same burn with hidden breakpoints: final relative error pos " << eh.pos << ", vel "
@@ -302,7 +304,7 @@ TEST_CASE("integration starting exactly on a breakpoint samples the integrated s
   Vec6<double> x0;
   x0 << 1.0, -2.0, 0.5, 3e-4, -2.4e-3, -8e-4;
   // Forward from t0 = on: the burn is on from the start.
-  const auto rf = integrate_cw(x0, 100.0, on, std::vector<double>{off}, n, &burn);
+  const auto rf = integrate_reference(x0, 100.0, on, std::vector<double>{off}, n, &burn);
   REQUIRE(rf.ok());
   const BlockError ef = rel_error(rf.value.states[0], cw_constant_accel(x0, n, off - on, a));
   CAPTURE(ef.pos, ef.vel);
@@ -310,7 +312,7 @@ TEST_CASE("integration starting exactly on a breakpoint samples the integrated s
   CHECK(ef.vel < 2e-11);
   CHECK(rf.value.masses[0] == Approx(100.0 - 0.01 * (off - on)).epsilon(1e-13));
   // Backward from t0 = off (where evaluate() already reports "off"): still the burning arc.
-  const auto rb = integrate_cw(rf.value.states[0], rf.value.masses[0], off,
+  const auto rb = integrate_reference(rf.value.states[0], rf.value.masses[0], off,
                                std::vector<double>{on}, n, &burn);
   REQUIRE(rb.ok());
   const BlockError eb = rel_error(rb.value.states[0], x0);
@@ -328,7 +330,7 @@ TEST_CASE("linear mass flow gives m(t) = m0 - mdot t", "[cvode]") {
   const Rocket rocket(ve, mdot);
   std::vector<double> times;
   for (int k = 1; k <= 20; ++k) times.push_back(2667.0 * k / 20.0);
-  const auto r = integrate_cw(Vec6<double>::Zero(), m0, 0.0, times, n, &rocket);
+  const auto r = integrate_reference(Vec6<double>::Zero(), m0, 0.0, times, n, &rocket);
   REQUIRE(r.ok());
   double worst = 0.0;
   for (std::size_t i = 0; i < times.size(); ++i) {
@@ -358,7 +360,7 @@ TEST_CASE("bad input returns the documented failure", "[cvode]") {
   auto run = [&](const Vec6<double>& s, double m, double t0, const std::vector<double>& ts,
                  double nn, const Options& o, const Forcing* f = nullptr) {
     std::vector<double> buf(6 * ts.size() + 1);
-    return integrate_cw(s, m, t0, ts.data(), ts.size(), nn, f, o, buf.data(), nullptr);
+    return integrate_reference(s, m, t0, ts.data(), ts.size(), nn, f, o, buf.data(), nullptr);
   };
   auto expect = [](const cw::Result<cw::reference::Stats>& r, Status s, const char* msg) {
     CHECK_FALSE(r.ok());
@@ -416,14 +418,14 @@ TEST_CASE("bad input returns the documented failure", "[cvode]") {
   expect(run(x0, 1.0, 0.0, times, n, o), Status::kInvalidArgument, "method: unknown method");
 
   // Null buffers.
-  expect(integrate_cw(x0, 1.0, 0.0, nullptr, 2, n, nullptr, opt, out.data(), nullptr),
+  expect(integrate_reference(x0, 1.0, 0.0, nullptr, 2, n, nullptr, opt, out.data(), nullptr),
          Status::kInvalidArgument, "times: null pointer with count > 0");
-  expect(integrate_cw(x0, 1.0, 0.0, times.data(), 2, n, nullptr, opt, nullptr, nullptr),
+  expect(integrate_reference(x0, 1.0, 0.0, times.data(), 2, n, nullptr, opt, nullptr, nullptr),
          Status::kInvalidArgument, "states_out: null pointer with count > 0");
   // Nothing was written on invalid input.
   for (double v : out) CHECK(v == -7.0);
   // count = 0 is a valid no-op.
-  CHECK(integrate_cw(x0, 1.0, 0.0, nullptr, 0, n, nullptr, opt, nullptr, nullptr).ok());
+  CHECK(integrate_reference(x0, 1.0, 0.0, nullptr, 0, n, nullptr, opt, nullptr, nullptr).ok());
 
   // Forcing faults.
   const NanForcing nanf;
@@ -451,7 +453,7 @@ TEST_CASE("output times very close together and equal to breakpoints", "[cvode]"
   Vec6<double> x0;
   x0 << 1.0, 0.0, 0.0, 0.0, -2.4e-3, 0.0;
   const std::vector<double> times = {100.0, 100.0, std::nextafter(100.0, 200.0), 100.0 + 1e-12, 5000.0};
-  const auto r = integrate_cw(x0, 10.0, 0.0, times, n, &burn);
+  const auto r = integrate_reference(x0, 10.0, 0.0, times, n, &burn);
   REQUIRE(r.ok());
   const BlockError e = rel_error(r.value.states.back(), cw_coast(x0, n, 5000.0));
   CAPTURE(e.pos, e.vel);
@@ -474,7 +476,7 @@ TEST_CASE("timing: one period", "[cvode][.timing]") {
       double err = 0.0;
       const auto start = std::chrono::steady_clock::now();
       for (int k = 0; k < reps; ++k) {
-        const auto r = integrate_cw(x0, 1.0, 0.0, &t, 1, n, nullptr, opt, out, nullptr);
+        const auto r = integrate_reference(x0, 1.0, 0.0, &t, 1, n, nullptr, opt, out, nullptr);
         steps = r.value.steps;
       }
       const auto stop = std::chrono::steady_clock::now();
@@ -486,4 +488,20 @@ TEST_CASE("timing: one period", "[cvode][.timing]") {
     }
   }
 }
+}
+
+// The names before 0.2 keep working for a release (deprecated forwarders and headers).
+TEST_CASE("deprecated integrate_cw forwards to integrate_reference", "[reference]") {
+  const double n = 0.0011;
+  cw::Vec6<double> x0;
+  x0 << 1.0, -2.0, 0.5, 1e-3, 2e-3, -1e-3;
+  const std::vector<double> times{0.0, 100.0, 2000.0};
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wdeprecated-declarations"
+  const auto old = cw::reference::integrate_cw(x0, 1.0, 0.0, times, n);
+#pragma GCC diagnostic pop
+  const auto now = cw::reference::integrate_reference(x0, 1.0, 0.0, times, n);
+  REQUIRE(old.ok());
+  REQUIRE(now.ok());
+  for (std::size_t i = 0; i < times.size(); ++i) CHECK(old.value.states[i] == now.value.states[i]);
 }

@@ -22,7 +22,7 @@
 #include <vector>
 
 #include "cw/burn.hpp"
-#include "cw/cvode_burns.hpp"
+#include "cw/reference_burn_plan.hpp"
 #include "cw/stm.hpp"
 #include "cw/yamanaka_ankersen.hpp"
 
@@ -67,7 +67,7 @@ std::vector<double> sample_times(double span, int count) {
 /// CVODE states at `times` as Vec6 (aborts the test on failure).
 std::vector<Vec6<double>> cvode_states(const Vec6<double>& x0, const std::vector<double>& times,
                                        const ref::Options& o, const ref::Forcing* f = nullptr) {
-  const auto r = ref::integrate_cw(x0, 1.0, 0.0, times, kN, f, o);
+  const auto r = ref::integrate_reference(x0, 1.0, 0.0, times, kN, f, o);
   REQUIRE(r.ok());
   return r.value.states;
 }
@@ -318,7 +318,7 @@ TEST_CASE("eccentric: at e = 0, burns through kEccentricLinear match the circula
 TEST_CASE("eccentric: bad options name the parameter", "[eccentric][reference]") {
   const Vec6<double> x0 = Vec6<double>::Ones();
   const std::vector<double> times = {10.0};
-  auto msg = [&](const ref::Options& o) { return std::string(ref::integrate_cw(x0, 1.0, 0.0, times, kN, nullptr, o).message); };
+  auto msg = [&](const ref::Options& o) { return std::string(ref::integrate_reference(x0, 1.0, 0.0, times, kN, nullptr, o).message); };
   CHECK(msg(eccentric_options(ref::Model::kEccentricLinear, 1.0, 0.0)) == "e: eccentricity must be finite and in [0, 1)");
   CHECK(msg(eccentric_options(ref::Model::kEccentricNonlinear, -0.1, 0.0)) == "e: eccentricity must be finite and in [0, 1)");
   CHECK(msg(eccentric_options(ref::Model::kEccentricLinear, 0.1, NAN)) == "nu0: true anomaly must be finite (rad)");

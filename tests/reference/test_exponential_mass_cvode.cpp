@@ -17,7 +17,7 @@
 #include <cstdlib>
 #include <vector>
 
-#include "cw/cvode_reference.hpp"
+#include "cw/reference_integrator.hpp"
 #include "cw/exponential_mass.hpp"
 
 namespace {
@@ -87,7 +87,7 @@ TEST_CASE("exponential-mass closed form matches CVODE", "[exponential_mass][cvod
     opt.max_step = std::min(b.t / 16.0, 0.25 / b.gamma);
     opt.tol.atol_mass = 1e-16 * b.m0 * b.chi;  // the mass falls to m0 chi: keep its relative error small
     const double mass0 = b.m0 * (b.chi + 1.0);
-    const auto traj = cw::reference::integrate_cw(b.x0, mass0, 0.0, times, b.n, &forcing, opt);
+    const auto traj = cw::reference::integrate_reference(b.x0, mass0, 0.0, times, b.n, &forcing, opt);
     REQUIRE(traj.ok());
     double err = 0.0;
     for (std::size_t i = 0; i < times.size(); ++i) {

@@ -15,7 +15,7 @@
 #include <cstdlib>
 #include <vector>
 
-#include "cw/cvode_reference.hpp"
+#include "cw/reference_integrator.hpp"
 #include "cw/linear_mass.hpp"
 
 namespace {
@@ -76,7 +76,7 @@ TEST_CASE("linear-mass closed form matches CVODE", "[linear_mass][cvode]") {
     const LinearMassBurn forcing(b.sgn_ve, b.mdot);
     std::vector<double> times;
     for (int i = 1; i <= 8; ++i) times.push_back(b.t * i / 8.0);
-    const auto traj = cw::reference::integrate_cw(b.x0, b.m0, 0.0, times, b.n, &forcing);
+    const auto traj = cw::reference::integrate_reference(b.x0, b.m0, 0.0, times, b.n, &forcing);
     REQUIRE(traj.ok());
     double err = 0.0;
     for (std::size_t i = 0; i < times.size(); ++i) {

@@ -1,5 +1,5 @@
 // The designed minimum-propellant burn (cw/maneuver.hpp) flown by the CVODE reference
-// (cw/cvode_burns.hpp: the mass integrated as a state, burnout by the integrated mass): the miss at
+// (cw/reference_burn_plan.hpp: the mass integrated as a state, burnout by the integrated mass): the miss at
 // t_c that the design claims is reproduced to 1e-9 relative (measured 4.0e-10, worst at the 5.5 m
 // requirement).
 
@@ -9,7 +9,7 @@
 #include <cmath>
 
 #include "cw/collision.hpp"
-#include "cw/cvode_burns.hpp"
+#include "cw/reference_burn_plan.hpp"
 #include "cw/maneuver.hpp"
 #include "cw/targeting.hpp"
 #include "../cw/test_support.hpp"

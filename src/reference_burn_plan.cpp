@@ -1,12 +1,12 @@
-/// @file burn_forcing.cpp
-/// CVODE forcing of a burn plan (see include/cw/cvode_burns.hpp).
+/// @file reference_burn_plan.cpp
+/// CVODE forcing of a burn plan (see include/cw/reference_burn_plan.hpp).
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <new>
 
-#include "cw/cvode_burns.hpp"
+#include "cw/reference_burn_plan.hpp"
 
 namespace cw::reference {
 
@@ -151,11 +151,13 @@ Result<Stats> integrate_burns(const Vec6<double>& x0, double t0, const double* t
                               double* masses_out) noexcept {
   if (const Error e = plan.validate(); !e.ok()) return Result<Stats>::failure(e.status, e.message);
   if (plan.empty()) {
-    return integrate_cw(x0, 1.0, t0, times, count, n, nullptr, options, states_out, masses_out);
+    return integrate_reference(x0, 1.0, t0, times, count, n, nullptr, options, states_out,
+                               masses_out);
   }
   const BurnForcing forcing(plan);
   const double m_init = forcing.integrated_mass(t0);
-  return integrate_cw(x0, m_init, t0, times, count, n, &forcing, options, states_out, masses_out);
+  return integrate_reference(x0, m_init, t0, times, count, n, &forcing, options, states_out,
+                             masses_out);
 }
 
 }  // namespace cw::reference

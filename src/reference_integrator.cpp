@@ -1,7 +1,7 @@
-/// @file cvode_reference.cpp
-/// CVODE reference integrator for the CW equations (see include/cw/cvode_reference.hpp).
+/// @file reference_integrator.cpp
+/// CVODE reference integrator for the CW equations (see include/cw/reference_integrator.hpp).
 
-#include "cw/cvode_reference.hpp"
+#include "cw/reference_integrator.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -799,10 +799,11 @@ void store(const Problem& p, const double* y, std::size_t i, double* states_out,
 
 }  // namespace
 
-Result<Stats> integrate_cw(const Vec6<double>& x0, double mass0, double t0, const double* times,
-                           std::size_t count, double n, const Forcing* forcing,
-                           const Options& options, double* states_out,
-                           double* masses_out) noexcept {
+Result<Stats> integrate_reference(const Vec6<double>& x0, double mass0, double t0,
+                                  const double* times, std::size_t count, double n,
+                                  const Forcing* forcing,
+                                  const Options& options, double* states_out,
+                                  double* masses_out) noexcept {
   using R = Result<Stats>;
   int dir = 1;
   if (const char* e = validate(x0, mass0, t0, times, count, n, options, states_out, &dir)) {
@@ -830,7 +831,7 @@ Result<Stats> integrate_cw(const Vec6<double>& x0, double mass0, double t0, cons
       breaks.erase(std::unique(breaks.begin(), breaks.end()), breaks.end());
     }
   } catch (const std::bad_alloc&) {
-    return R::failure(Status::kIntegratorFailure, "integrate_cw: out of memory");
+    return R::failure(Status::kIntegratorFailure, "integrate_reference: out of memory");
   } catch (...) {
     return R::failure(Status::kIntegratorFailure, "forcing: breakpoints() threw an exception");
   }
@@ -865,17 +866,17 @@ Result<Stats> integrate_cw(const Vec6<double>& x0, double mass0, double t0, cons
   return R::success(integ.finish());
 }
 
-Result<Trajectory> integrate_cw(const Vec6<double>& x0, double mass0, double t0,
-                                const std::vector<double>& times, double n,
-                                const Forcing* forcing, const Options& options) noexcept {
+Result<Trajectory> integrate_reference(const Vec6<double>& x0, double mass0, double t0,
+                                       const std::vector<double>& times, double n,
+                                       const Forcing* forcing, const Options& options) noexcept {
   using R = Result<Trajectory>;
   try {
     Trajectory tr;
     tr.times = times;
     std::vector<double> flat(6 * times.size());
     tr.masses.resize(times.size());
-    const Result<Stats> r = integrate_cw(x0, mass0, t0, times.data(), times.size(), n, forcing,
-                                         options, flat.data(), tr.masses.data());
+    const Result<Stats> r = integrate_reference(x0, mass0, t0, times.data(), times.size(), n,
+                                                forcing, options, flat.data(), tr.masses.data());
     if (!r.ok()) return R::failure(r.status, r.message);
     tr.states.resize(times.size());
     for (std::size_t i = 0; i < times.size(); ++i) {
@@ -886,7 +887,7 @@ Result<Trajectory> integrate_cw(const Vec6<double>& x0, double mass0, double t0,
     tr.stats = r.value;
     return R::success(tr);
   } catch (const std::bad_alloc&) {
-    return R::failure(Status::kIntegratorFailure, "integrate_cw: out of memory");
+    return R::failure(Status::kIntegratorFailure, "integrate_reference: out of memory");
   }
 }
 
