@@ -14,6 +14,8 @@ option(CW_BUILD_PYTHON "Build the cwpy Python extension" OFF)
 option(CW_INSTALL "Install the headers and the CMake package" ${CW_IS_TOP_LEVEL})
 option(CW_WITH_CVODE "Build the SUNDIALS CVODE reference integrator when SUNDIALS is found" ON)
 option(CW_SANITIZE "Build our targets with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+# -Werror is for our own CI; a project that embeds cw (add_subdirectory) gets the warnings only.
+option(CW_WERROR "Treat warnings as errors on cw's own targets" ${CW_IS_TOP_LEVEL})
 
 # The extension's Python comes first: under scikit-build-core it is the build's interpreter, and the
 # Eigen fallback (cmeel-eigen in that interpreter's site-packages) and pybind11 both use it.
@@ -35,13 +37,18 @@ target_include_directories(cw INTERFACE
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(cw INTERFACE Eigen3::Eigen)
 
-# Warnings as errors, and optional sanitizers, on our own targets only.
+# Warnings (as errors with CW_WERROR), and optional sanitizers, on our own targets only: cw::warnings
+# is linked PRIVATE (never part of cw::cw's interface) and is not installed.
 add_library(cw_warnings INTERFACE)
-target_compile_options(cw_warnings INTERFACE -Wall -Wextra -Wshadow -Wconversion -Werror)
-# GCC 12 at -O2/-O3 reports Eigen's unaligned 4-float packet loads of 3-vectors as -Warray-bounds
-# (a known false positive of that compiler with Eigen 3.4); keep it visible, not fatal.
-if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 12)
-  target_compile_options(cw_warnings INTERFACE -Wno-error=array-bounds)
+add_library(cw::warnings ALIAS cw_warnings)
+target_compile_options(cw_warnings INTERFACE -Wall -Wextra -Wshadow -Wconversion)
+if(CW_WERROR)
+  target_compile_options(cw_warnings INTERFACE -Werror)
+  # GCC 12 at -O2/-O3 reports Eigen's unaligned 4-float packet loads of 3-vectors as -Warray-bounds
+  # (a known false positive of that compiler with Eigen 3.4); keep it visible, not fatal.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 12)
+    target_compile_options(cw_warnings INTERFACE -Wno-error=array-bounds)
+  endif()
 endif()
 if(CW_SANITIZE)
   target_compile_options(cw_warnings INTERFACE -fsanitize=address,undefined -fno-sanitize-recover=all
@@ -50,18 +57,15 @@ if(CW_SANITIZE)
 endif()
 
 # --- the compiled CVODE reference (src/) ---------------------------------------------------------
-set(CW_HAS_CVODE OFF)
-if(CW_WITH_CVODE)
-  find_package(SUNDIALS 6 QUIET COMPONENTS cvode nvecserial)
-  # src/ links SUNDIALS statically (no runtime libsundials dependency in the extension), so a
-  # SUNDIALS built without its static libraries counts as not found.
-  if(SUNDIALS_FOUND AND TARGET SUNDIALS::cvode_static AND TARGET SUNDIALS::nvecserial_static
-     AND TARGET SUNDIALS::sunmatrixdense_static)
-    set(CW_HAS_CVODE ON)
-    add_subdirectory(src)
-  else()
-    message(STATUS "cw: SUNDIALS CVODE (with static libraries) not found; "
-                   "the reference integrator is not built")
+include(CwSundials)
+cw_find_sundials()  # sets CW_HAS_CVODE, and says why not when SUNDIALS cannot be used
+if(CW_HAS_CVODE)
+  add_subdirectory(src)
+  # Installed as cw::reference (find_package(cw COMPONENTS reference)). When nothing installs it
+  # (cw as a subproject), it is built only if something links it.
+  set_target_properties(cw_reference PROPERTIES EXPORT_NAME reference)
+  if(NOT CW_INSTALL)
+    set_target_properties(cw_reference PROPERTIES EXCLUDE_FROM_ALL ON)
   endif()
 endif()
 
@@ -79,14 +83,5 @@ if(CW_BUILD_BENCH)
 endif()
 
 if(CW_INSTALL)
-  include(CMakePackageConfigHelpers)
-  install(DIRECTORY include/cw DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-  install(TARGETS cw EXPORT cwTargets)
-  install(EXPORT cwTargets NAMESPACE cw:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/cw)
-  configure_package_config_file(cmake/cwConfig.cmake.in ${PROJECT_BINARY_DIR}/cwConfig.cmake
-    INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/cw)
-  write_basic_package_version_file(${PROJECT_BINARY_DIR}/cwConfigVersion.cmake
-    COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
-  install(FILES ${PROJECT_BINARY_DIR}/cwConfig.cmake ${PROJECT_BINARY_DIR}/cwConfigVersion.cmake
-    DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/cw)
+  include(CwInstall)
 endif()

@@ -11,4 +11,4 @@ set_target_properties(cw_reference PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(cw_reference
   PUBLIC cw::cw
   PRIVATE SUNDIALS::cvode_static SUNDIALS::nvecserial_static SUNDIALS::sunmatrixdense_static
-          cw_warnings)
+          $<BUILD_INTERFACE:cw::warnings>)

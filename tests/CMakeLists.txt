@@ -5,7 +5,7 @@ include(Catch)
 # Header-only core: every tests/cw/*.cpp goes into one binary.
 file(GLOB_RECURSE cw_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cw/*.cpp)
 add_executable(cw_tests ${cw_test_sources})
-target_link_libraries(cw_tests PRIVATE cw::cw cw_warnings Catch2::Catch2WithMain)
+target_link_libraries(cw_tests PRIVATE cw::cw cw::warnings Catch2::Catch2WithMain)
 target_compile_definitions(cw_tests PRIVATE CW_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 catch_discover_tests(cw_tests TEST_PREFIX "cw:")
 
@@ -14,17 +14,18 @@ if(CW_HAS_CVODE)
   file(GLOB_RECURSE cw_reference_test_sources CONFIGURE_DEPENDS
        ${CMAKE_CURRENT_SOURCE_DIR}/reference/*.cpp)
   add_executable(cw_reference_tests ${cw_reference_test_sources})
-  target_link_libraries(cw_reference_tests PRIVATE cw::reference cw_warnings Catch2::Catch2WithMain)
+  target_link_libraries(cw_reference_tests PRIVATE cw::reference cw::warnings Catch2::Catch2WithMain)
   catch_discover_tests(cw_reference_tests TEST_PREFIX "reference:")
 endif()
 
 # The header-only core compiles without exceptions and RTTI (flight-software builds).
 add_library(cw_no_exceptions_check OBJECT compile/no_exceptions.cpp)
-target_link_libraries(cw_no_exceptions_check PRIVATE cw::cw cw_warnings)
+target_link_libraries(cw_no_exceptions_check PRIVATE cw::cw cw::warnings)
 target_compile_options(cw_no_exceptions_check PRIVATE -fno-exceptions -fno-rtti)
 add_dependencies(cw_tests cw_no_exceptions_check)
 
-# Consumer checks: cw used through find_package (after an install) and through add_subdirectory.
+# Consumer checks: cw used through find_package (after an install; cw::reference too when it is
+# built), through pkg-config, and through add_subdirectory.
 if(CW_INSTALL)
   set(cw_consumer_dir ${CMAKE_CURRENT_BINARY_DIR}/consumer)
   add_test(NAME consumer:install
@@ -33,14 +34,22 @@ if(CW_INSTALL)
   add_test(NAME consumer:find_package
            COMMAND ${CMAKE_COMMAND} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer/find_package
                    -DBINARY=${cw_consumer_dir}/find_package
-                   "-DARGS=-DCMAKE_PREFIX_PATH=${cw_consumer_dir}/prefix"
+                   "-DARGS=-DCMAKE_PREFIX_PATH=${cw_consumer_dir}/prefix;-DCW_CONSUMER_REFERENCE=${CW_HAS_CVODE};-DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}"
+                   "-DRUN=consumer$<$<BOOL:${CW_HAS_CVODE}>:;consumer_reference>"
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/build_and_run.cmake)
-  set_tests_properties(consumer:find_package PROPERTIES FIXTURES_REQUIRED cw_installed)
+  add_test(NAME consumer:pkg-config
+           COMMAND ${CMAKE_COMMAND} -DPREFIX=${cw_consumer_dir}/prefix
+                   -DBINARY=${cw_consumer_dir}/pkg_config -DCXX=${CMAKE_CXX_COMPILER}
+                   -DMAIN=${CMAKE_CURRENT_SOURCE_DIR}/consumer/main.cpp
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/pkg_config.cmake)
+  set_tests_properties(consumer:find_package consumer:pkg-config PROPERTIES
+                       FIXTURES_REQUIRED cw_installed)
 endif()
 add_test(NAME consumer:add_subdirectory
          COMMAND ${CMAKE_COMMAND} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer/add_subdirectory
                  -DBINARY=${CMAKE_CURRENT_BINARY_DIR}/consumer/add_subdirectory
-                 "-DARGS=-DCW_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+                 "-DARGS=-DCW_SOURCE_DIR=${PROJECT_SOURCE_DIR};-DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}"
+                 "-DRUN=consumer$<$<BOOL:${CW_HAS_CVODE}>:;consumer_built_only_what_it_links>"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/build_and_run.cmake)
 
 # The Python layer: pytest with the interpreter that has cwpy installed (CW_PYTEST_PYTHON).

@@ -1,4 +1,8 @@
-# cmake -DSOURCE=... -DBINARY=... -DARGS=... -P build_and_run.cmake: configure, build, run ./consumer.
+# cmake -DSOURCE=... -DBINARY=... -DARGS=... [-DRUN=prog1;prog2] -P build_and_run.cmake:
+# configure, build, run each program of RUN (default: consumer).
+if(NOT RUN)
+  set(RUN consumer)
+endif()
 file(REMOVE_RECURSE ${BINARY})
 execute_process(COMMAND ${CMAKE_COMMAND} -S ${SOURCE} -B ${BINARY} ${ARGS} RESULT_VARIABLE rc)
 if(rc)
@@ -8,7 +12,9 @@ execute_process(COMMAND ${CMAKE_COMMAND} --build ${BINARY} RESULT_VARIABLE rc)
 if(rc)
   message(FATAL_ERROR "build failed: ${rc}")
 endif()
-execute_process(COMMAND ${BINARY}/consumer RESULT_VARIABLE rc)
-if(rc)
-  message(FATAL_ERROR "consumer failed: ${rc}")
-endif()
+foreach(program ${RUN})
+  execute_process(COMMAND ${BINARY}/${program} RESULT_VARIABLE rc)
+  if(rc)
+    message(FATAL_ERROR "${program} failed: ${rc}")
+  endif()
+endforeach()
