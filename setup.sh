@@ -32,8 +32,17 @@ python=${PYTHON:-python3}
 [ -x .venv/bin/python ] || "$python" -m venv .venv
 venv_python=$root/.venv/bin/python
 "$venv_python" -m pip install -q --upgrade pip
-# A persistent build dir makes re-runs incremental.
-"$venv_python" -m pip install -q --config-settings=build-dir=build/wheel ".[test,plot]"
+# Re-runs are incremental: the build requirements (pyproject.toml's [build-system] requires) live in
+# .venv and the build is not isolated, so the persistent build dir build/wheel sees the same
+# compiler, pybind11 and Eigen paths every run and ninja rebuilds only what changed. (With pip's
+# default isolation each run gets a new /tmp/pip-build-env-*, CMake re-configures, all of _core
+# recompiles.)
+mapfile -t build_requires < <("$venv_python" tools/build_requires.py)
+"$venv_python" -m pip install -q "${build_requires[@]}"
+extras=test,plot
+[ "$mode" = test ] && extras=test,plot,docs
+"$venv_python" -m pip install -q --no-build-isolation --config-settings=build-dir=build/wheel \
+  ".[$extras]"
 
 if [ "$mode" = demo ]; then
   exec "$root/.venv/bin/cwpy" demo

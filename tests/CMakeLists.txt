@@ -58,4 +58,29 @@ if(CW_PYTEST_PYTHON)
   add_test(NAME python:pytest
            COMMAND ${CW_PYTEST_PYTHON} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python
            WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+
+  # The README's code blocks (Python executed with that interpreter, C++ compiled and run) and its
+  # links.
+  get_target_property(cw_eigen_includes Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
+  list(TRANSFORM cw_eigen_includes PREPEND "-I")
+  list(JOIN cw_eigen_includes " " cw_eigen_flags)
+  add_test(NAME readme:blocks
+           COMMAND ${CW_PYTEST_PYTHON} -m pytest -q -p no:cacheprovider
+                   ${CMAKE_CURRENT_SOURCE_DIR}/packaging/test_readme.py
+           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(readme:blocks PROPERTIES
+                       ENVIRONMENT "CXX=${CMAKE_CXX_COMPILER};CW_CXX_FLAGS=${cw_eigen_flags}")
+
+  # The API site (docs/sphinx), warnings as errors, when that interpreter has the docs extra.
+  execute_process(COMMAND ${CW_PYTEST_PYTHON} -c "import sphinx, numpydoc"
+                  RESULT_VARIABLE cw_no_sphinx OUTPUT_QUIET ERROR_QUIET)
+  if(cw_no_sphinx)
+    message(STATUS "cw: no sphinx/numpydoc in ${CW_PYTEST_PYTHON} (pip install .[docs]); "
+                   "the docs:sphinx test is not added")
+  else()
+    add_test(NAME docs:sphinx
+             COMMAND ${CW_PYTEST_PYTHON} -m sphinx -W --keep-going -q -b html
+                     -d ${PROJECT_BINARY_DIR}/docs/doctrees
+                     ${PROJECT_SOURCE_DIR}/docs/sphinx ${PROJECT_BINARY_DIR}/docs/html)
+  endif()
 endif()
