@@ -2,10 +2,13 @@
 # One-command set-up for a fresh Debian 12 machine (idempotent):
 #   bash setup.sh demo   installs everything, then runs the main job (`cwpy demo`)
 #   bash setup.sh test   installs everything, then runs all tests: C++ (ctest: unit tests, CVODE
-#                        reference, consumer builds, -fno-exceptions check, pytest) and the same
-#                        C++ tests again under AddressSanitizer + UndefinedBehaviorSanitizer,
-#                        a 60 s libFuzzer run over the entry points, then `pip install` into a
-#                        fresh venv as on a compiler-only machine
+#                        reference, consumer builds (find_package, pkg-config, add_subdirectory),
+#                        -fno-exceptions check, pytest, the README's code blocks, the Sphinx API
+#                        site with warnings as errors) and the same C++ tests again under
+#                        AddressSanitizer + UndefinedBehaviorSanitizer, a 60 s libFuzzer run over
+#                        the entry points, the release wheel (tools/release.sh: built, repaired to
+#                        manylinux, installed into a fresh venv and tested there), then
+#                        `pip install` into a fresh venv as on a compiler-only machine
 set -euo pipefail
 mode=${1:-demo}
 case "$mode" in demo | test) ;; *) echo "usage: bash setup.sh demo|test" >&2; exit 2 ;; esac
@@ -15,7 +18,7 @@ jobs=$(nproc)
 
 # --- system packages ---------------------------------------------------------------------------
 packages=(g++ cmake ninja-build libeigen3-dev libsundials-dev pybind11-dev catch2 libbenchmark-dev
-          python3 python3-venv python3-dev clang)
+          python3 python3-venv python3-dev clang pkg-config)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -60,6 +63,10 @@ cmake --build build/sanitize -j "$jobs"
 
 # libFuzzer over the header-only entry points (ASan + UBSan), bounded; non-zero exit on any finding.
 FUZZ_BUILD_DIR="$root/build/fuzz" bash tests/fuzz/run.sh 60
+
+# The binary wheel users install without compiling: build (incremental, from build/wheel),
+# auditwheel repair, then a fresh venv installs it and runs tests/python against it.
+bash tools/release.sh
 
 # The package on a machine with only a compiler: fresh venv, Eigen from cmeel-eigen, no SUNDIALS.
 bash tests/packaging/check_fresh_venv.sh
