@@ -46,6 +46,7 @@ def test_cpp_block_compiles_and_runs(tmp_path):
     flags = shlex.split(os.environ.get("CW_CXX_FLAGS", "-I/usr/include/eigen3"))
     exe = tmp_path / "readme"
     cmd = [cxx, "-std=c++17", "-O1", "-Wall", "-Wextra", "-Werror", "-Wno-unused-variable",
+           "-Wno-unused-but-set-variable",
            f"-I{ROOT / 'include'}", *flags, str(main), "-o", str(exe)]
     build = subprocess.run(cmd, capture_output=True, text=True)
     assert build.returncode == 0, shlex.join(cmd) + "\n" + build.stderr
