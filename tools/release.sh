@@ -39,6 +39,7 @@ fail() { echo "release: FAIL: $*" >&2; exit 1; }
 venv=${VENV:-$root/.venv}
 [ -x "$venv/bin/python" ] || "${PYTHON:-python3}" -m venv "$venv"
 py=$venv/bin/python
+export PATH="$venv/bin:$PATH"  # auditwheel runs the patchelf that pip put there
 mapfile -t build_requires < <("$py" tools/build_requires.py)
 "$py" -m pip install -q "${build_requires[@]}" auditwheel patchelf
 
