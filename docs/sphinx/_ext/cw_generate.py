@@ -1,8 +1,9 @@
 """Pages generated at build time, into <srcdir>/_generated/ (git-ignored).
 
-- ``python_api.rst`` and ``api/<module>.rst``: the public Python API, from ``cwpy.__all__``, each
-  name documented once, on the page of the module that defines it (autodoc + numpydoc). So the
-  pages follow the package's layout without a list to keep in step.
+- ``python_api.rst`` and ``api/<module>.rst``: the public Python API, from ``cwpy.__all__`` and the
+  public submodules' ``__all__``, each name documented once, on the page of the module that
+  defines it (autodoc + numpydoc). So the pages follow the package's layout without a list to
+  keep in step.
 - ``cpp_headers.rst``: one section per public header ``include/cw/*.hpp``, from its ``///``
   comments: the file comment (purpose, frame, state order, units) and the documented
   namespace-level declarations (the entry points). ``detail/`` headers are listed only.
@@ -14,6 +15,7 @@ from __future__ import annotations
 import importlib
 import inspect
 import pathlib
+import pkgutil
 import re
 import subprocess
 import sys
@@ -38,15 +40,34 @@ def _indent(lines, prefix="   "):
 
 # --- Python API ----------------------------------------------------------------------------------
 
+def _defining_module(obj, package):
+    module = getattr(obj, "__module__", None) if (inspect.isclass(obj) or callable(obj)) else None
+    return module if module and module.startswith(package) else None
+
+
 def _public_names_by_module(package: str = "cwpy"):
+    """{module: [(name, obj)]}: first the package face's ``__all__``, each name under the module that
+    defines it (plain data under the package itself); then, for every public submodule (not the
+    ``cli`` package, documented by ``cwpy --help``), the names of its ``__all__`` that it defines
+    and the face does not re-export."""
     pkg = importlib.import_module(package)
     groups: "OrderedDict[str, list]" = OrderedDict()
+    seen = set()
     for name in pkg.__all__:
         obj = getattr(pkg, name)
-        module = getattr(obj, "__module__", None) if (inspect.isclass(obj) or callable(obj)) else None
-        if not module or not module.startswith(package):
-            module = package  # constants and plain data: documented on the package page
+        module = _defining_module(obj, package) or package
         groups.setdefault(module, []).append((name, obj))
+        seen.add(id(obj))
+    for info in pkgutil.iter_modules(pkg.__path__):
+        if info.name.startswith("_") or info.ispkg:
+            continue
+        mod = importlib.import_module(f"{package}.{info.name}")
+        for name in getattr(mod, "__all__", ()):
+            obj = getattr(mod, name)
+            if id(obj) in seen or _defining_module(obj, package) != mod.__name__:
+                continue
+            groups.setdefault(mod.__name__, []).append((name, obj))
+            seen.add(id(obj))
     return pkg, groups
 
 
