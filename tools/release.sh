@@ -64,6 +64,18 @@ esac
 "$venv/bin/auditwheel" show "$repaired" | tr -s '\n' ' ' | fold -s -w 100 | sed 's/^/release:   /'
 echo
 say "repaired: $(basename "$repaired")"
+# The metadata users see: license expression and file, the supported Pythons.
+"$py" - "$repaired" <<'PY' || fail "wheel metadata"
+import sys, zipfile
+wheel = zipfile.ZipFile(sys.argv[1])
+names = wheel.namelist()
+meta = wheel.read(next(n for n in names if n.endswith(".dist-info/METADATA"))).decode()
+need = ["License-Expression: MIT", "Requires-Python: >=3.9", "Author: the cw developers"]
+need += [f"Classifier: Programming Language :: Python :: 3.{v}" for v in range(9, 14)]
+missing = [line for line in need if line not in meta.splitlines()]
+if missing or not any(n.endswith(".dist-info/licenses/LICENSE") for n in names):
+    sys.exit(f"missing from the wheel: {missing or 'LICENSE'}")
+PY
 
 # --- 4. install into a fresh venv and test it there ------------------------------------------------
 work=$(mktemp -d "${TMPDIR:-/tmp}/cwpy-wheel-check.XXXXXX")
