@@ -45,6 +45,14 @@ if(CW_INSTALL)
   set_tests_properties(consumer:find_package consumer:pkg-config PROPERTIES
                        FIXTURES_REQUIRED cw_installed)
 endif()
+# With clang (no OpenMP runtime on Debian), the SUNDIALS status line names the real reason.
+find_program(CW_CLANGXX clang++)
+if(CW_CLANGXX AND CW_HAS_CVODE)
+  add_test(NAME cmake:sundials-reason-clang
+           COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DCXX=${CW_CLANGXX}
+                   -DBINARY=${CMAKE_CURRENT_BINARY_DIR}/consumer/sundials_clang
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/sundials_reason.cmake)
+endif()
 add_test(NAME consumer:add_subdirectory
          COMMAND ${CMAKE_COMMAND} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer/add_subdirectory
                  -DBINARY=${CMAKE_CURRENT_BINARY_DIR}/consumer/add_subdirectory
