@@ -15,11 +15,12 @@
 #    ldd, and runs a copy of tests/python against it.
 #
 # Stable ABI: the wheel is per CPython version (cp311-cp311 for Python 3.11), not abi3. pybind11
-# (3.1.0, the version the build resolves today) does not support Python's limited API: its headers
-# use PyTuple_SET_ITEM, PyGILState_Check and PyTypeObject's layout, which Py_LIMITED_API hides
-# (compiling a one-function module with Py_LIMITED_API=0x030C0000 gives ~190 errors), and its
-# maintainers track stable-ABI support only as a proposal. A wheel tagged abi3 would be a lie, so
-# supporting another Python means building this script with that Python (PYTHON=python3.X VENV=...).
+# (3.1.0, the version the build resolves in December 2026) does not support Python's limited API:
+# its headers use PyGILState_Check, PyThreadState and PyTypeObject's layout, which Py_LIMITED_API
+# hides (a one-function module compiled with Py_LIMITED_API=0x03090000 against pybind11 3.1.0 and
+# Python 3.11 gives 244 errors), and its maintainers discuss stable-ABI support only as a
+# proposal. A wheel tagged abi3 would be a lie, so another Python needs its own wheel: run this
+# script with that Python (PYTHON=python3.X VENV=<new dir> bash tools/release.sh).
 #
 # Environment: PYTHON, VENV (see 1.), KEEP=1 keeps the temporary test venv.
 set -euo pipefail
@@ -29,7 +30,7 @@ out=$root/build/release/dist
 case "${1:-}" in
   "") ;;
   --out) out=$(realpath -m "${2:?--out needs a directory}") ;;
-  -h|--help) sed -n '2,28p' "$0"; exit 0 ;;
+  -h|--help) sed -n '2,29p' "$0"; exit 0 ;;
   *) echo "usage: $0 [--out DIR]" >&2; exit 2 ;;
 esac
 say() { echo "release: $*"; }
