@@ -30,7 +30,7 @@ out=$root/build/release/dist
 case "${1:-}" in
   "") ;;
   --out) out=$(realpath -m "${2:?--out needs a directory}") ;;
-  -h|--help) sed -n '2,29p' "$0"; exit 0 ;;
+  -h|--help) sed -n '2,25p' "$0"; exit 0 ;;
   *) echo "usage: $0 [--out DIR]" >&2; exit 2 ;;
 esac
 say() { echo "release: $*"; }
