@@ -1,4 +1,4 @@
-"""The numerical reference (binding ``wrap_reference.cpp``, headers ``cw/cvode_reference.hpp``, ``cw/cvode_burns.hpp``):
+"""The numerical reference (binding ``wrap_reference.cpp``, headers ``cw/reference_integrator.hpp``, ``cw/reference_burn_plan.hpp``):
 SUNDIALS CVODE integration of the relative motion, linear or nonlinear, with thrust arcs.
 Frame RSW; km, s, kg, km/s, rad/s."""
 

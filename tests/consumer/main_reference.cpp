@@ -1,5 +1,5 @@
 // A downstream program of the compiled reference: one CVODE coast against the closed-form STM.
-#include <cw/cvode_reference.hpp>
+#include <cw/reference_integrator.hpp>
 #include <cw/cw.hpp>
 
 #include <cmath>
@@ -11,7 +11,7 @@ int main() {
   if (!n) return 1;
   cw::Vec6<double> x0;
   x0 << 1.0, -2.0, 0.5, 1e-3, 0.0, -1e-3;
-  const auto ref = cw::reference::integrate_cw(x0, 500.0, 0.0, std::vector<double>{1000.0}, n.value);
+  const auto ref = cw::reference::integrate_reference(x0, 500.0, 0.0, std::vector<double>{1000.0}, n.value);
   if (!ref) return 2;
   const cw::Vec6<double> closed = cw::propagate(x0, n.value, 1000.0);
   const double err = (ref.value.states[0] - closed).norm();
