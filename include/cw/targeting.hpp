@@ -14,6 +14,7 @@
 /// return a failure that names the singular block. A target that coasting already reaches (the
 /// right-hand side is exactly zero) is met with zero velocity even there.
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -30,6 +31,24 @@ struct TargetingOptions {
   /// Smallest accepted reciprocal condition number (sigma_min / sigma_max) of each Phi_rv block.
   /// The default sqrt(eps) keeps at least half of the working digits in the velocity.
   Scalar min_rcond = std::sqrt(std::numeric_limits<Scalar>::epsilon());
+};
+
+/// Reciprocal condition number below which a targeting solve is reported as ill-conditioned
+/// (cwpy.IllConditionedWarning; docs/contract.md). Near a singular time the relative sensitivity
+/// of the velocity to the transfer time is |d ln |v0| / d ln t| ~ 1 / rcond (measured: the product
+/// is 0.98..1.00 within 30 s of half a period at 220 km, <= 0.3 elsewhere), so below 1e-2 a
+/// relative error of t is amplified more than a hundredfold in v0.
+template <typename Scalar>
+inline constexpr Scalar kIllConditionedRcond = Scalar(1e-2);
+
+/// A targeting velocity and the conditioning of the solve that produced it.
+template <typename Scalar>
+struct TargetingSolution {
+  Vec3<Scalar> v = Vec3<Scalar>::Zero();  ///< initial velocity (km/s, RSW)
+  /// The smallest reciprocal condition number of the Phi_rv blocks the solve used: sigma_min /
+  /// sigma_max of the in-plane 2x2 block, |sin nt| / |nt| out of plane (a block whose right-hand
+  /// side is exactly zero is not solved and does not count). 1 when no block was solved.
+  Scalar rcond = Scalar(1);
 };
 
 /// The two impulses of a rendezvous: at departure and at arrival (km/s, RSW).
@@ -123,6 +142,37 @@ Error check_targeting_inputs(const Vec3<Scalar>& r0, const Vec3<Scalar>& rf, Sca
 
 }  // namespace detail
 
+/// Initial velocity v0 with r(t) = rf on a coast arc from r0, v0 = Phi_rv^-1 (rf - Phi_rr r0),
+/// with the reciprocal condition number of the blocks solved (TargetingSolution::rcond; compare
+/// with kIllConditionedRcond). Fails like targeting_velocity.
+template <typename Scalar>
+Result<TargetingSolution<Scalar>> targeting_solve(const Vec3<Scalar>& r0, const Vec3<Scalar>& rf,
+                                                  Scalar t, Scalar n,
+                                                  const TargetingOptions<Scalar>& opt = {}) noexcept {
+  using std::abs;
+  using R = Result<TargetingSolution<Scalar>>;
+  if (const Error e = detail::check_targeting_inputs(r0, rf, t, n); !e.ok()) {
+    return R::failure(e.status, e.message);
+  }
+  const auto terms = detail::stm_terms(n, t);
+  const auto blk = detail::blocks_from_terms(terms, n);
+  const Vec3<Scalar> b = rf - blk.rr * r0;
+  const Vec2<Scalar> b_in = b.template head<2>();
+  const auto in_plane = detail::solve_in_plane(blk.rv, b_in, opt.min_rcond);
+  if (!in_plane) return R::failure(in_plane.status, in_plane.message);
+  const auto out_of_plane = detail::solve_out_of_plane(terms, n, b(2), opt.min_rcond);
+  if (!out_of_plane) return R::failure(out_of_plane.status, out_of_plane.message);
+  TargetingSolution<Scalar> out;
+  out.v = Vec3<Scalar>(in_plane.value(0), in_plane.value(1), out_of_plane.value);
+  if (!out.v.allFinite()) return R::failure(Status::kInvalidArgument, detail::kVelocityOverflow);
+  // The same numbers the singularity test judged (solve_in_plane, solve_out_of_plane).
+  if (!b_in.isZero(Scalar(0))) {
+    out.rcond = std::min(out.rcond, detail::rcond_2x2<Scalar>(blk.rv.template topLeftCorner<2, 2>()));
+  }
+  if (b(2) != Scalar(0)) out.rcond = std::min(out.rcond, Scalar(abs(terms.s) / abs(terms.x)));
+  return R::success(out);
+}
+
 /// Initial velocity v0 with r(t) = rf on a coast arc from r0: v0 = Phi_rv^-1 (rf - Phi_rr r0).
 /// t may be negative (the velocity at the end of an arc that started at rf). Dissertation (32)-(34)
 /// for rf = 0.
@@ -131,20 +181,9 @@ Result<Vec3<Scalar>> targeting_velocity(const Vec3<Scalar>& r0, const Vec3<Scala
                                         Scalar n,
                                         const TargetingOptions<Scalar>& opt = {}) noexcept {
   using R = Result<Vec3<Scalar>>;
-  if (const Error e = detail::check_targeting_inputs(r0, rf, t, n); !e.ok()) {
-    return R::failure(e.status, e.message);
-  }
-  const auto terms = detail::stm_terms(n, t);
-  const auto blk = detail::blocks_from_terms(terms, n);
-  const Vec3<Scalar> b = rf - blk.rr * r0;
-  const auto in_plane = detail::solve_in_plane(blk.rv, Vec2<Scalar>(b.template head<2>()),
-                                               opt.min_rcond);
-  if (!in_plane) return R::failure(in_plane.status, in_plane.message);
-  const auto out_of_plane = detail::solve_out_of_plane(terms, n, b(2), opt.min_rcond);
-  if (!out_of_plane) return R::failure(out_of_plane.status, out_of_plane.message);
-  const Vec3<Scalar> v0(in_plane.value(0), in_plane.value(1), out_of_plane.value);
-  if (!v0.allFinite()) return R::failure(Status::kInvalidArgument, detail::kVelocityOverflow);
-  return R::success(v0);
+  const auto s = targeting_solve(r0, rf, t, n, opt);
+  if (!s) return R::failure(s.status, s.message);
+  return R::success(s.value.v);
 }
 
 /// Collision velocity: the v0 that brings the relative position r0 to the origin at t_c
