@@ -60,6 +60,14 @@ Array propagate_batch(const Array& x0, const Array& t, double n) {
 /// (any strides) or a list of 6 floats, t and n floats (np.float64 included), all finite, n > 0.
 /// Anything else returns None, and the general Python path converts the input and raises the
 /// documented errors; so this changes only the cost of a call, never its result or error.
+/// True for a plain numpy.ndarray, not a subclass: an astropy Quantity (an ndarray subclass that
+/// carries a unit) must go through the Python path, which converts or rejects its unit.
+bool exact_ndarray(py::handle x) {
+  static PyTypeObject* const ndarray =
+      reinterpret_cast<PyTypeObject*>(py::module_::import("numpy").attr("ndarray").ptr());
+  return Py_TYPE(x.ptr()) == ndarray;
+}
+
 py::object propagate_one(py::handle x0, py::handle t, py::handle n) {
   if (!PyFloat_Check(t.ptr()) || !PyFloat_Check(n.ptr())) return py::none();
   const double tv = PyFloat_AS_DOUBLE(t.ptr());
@@ -73,7 +81,7 @@ py::object propagate_one(py::handle x0, py::handle t, py::handle n) {
       if (!PyFloat_Check(item)) return py::none();
       x(i) = PyFloat_AS_DOUBLE(item);
     }
-  } else if (py::array_t<double>::check_(x0)) {
+  } else if (exact_ndarray(x0) && py::array_t<double>::check_(x0)) {
     const auto a = py::reinterpret_borrow<py::array_t<double>>(x0);
     if (a.ndim() != 1 || a.shape(0) != 6) return py::none();
     const char* base = reinterpret_cast<const char*>(a.data());

@@ -81,6 +81,8 @@ enum class MissMetric {
   kAtTc = 0,            ///< |r(t_c)|: the dissertation's r(t_c)
   kEncounterPlane = 1,  ///< |P r(t_c)|, P the projector orthogonal to the coast relative velocity
                         ///< at t_c: the closest approach of a rectilinear encounter (b-plane)
+  kClosestApproach = 2, ///< min |r(t)| over the window [window_start, window_end] with the burn
+                        ///< (certified; detail/closest_approach_design_impl.hpp): the default
 };
 
 /// A direction and the miss it gives.
@@ -114,12 +116,17 @@ template <typename Scalar>
 struct DesignOptions {
   DirectionMode mode = DirectionMode::kFree;
   Vec3<Scalar> fixed = Vec3<Scalar>::Zero();  ///< direction for kFixed (normalized here)
-  MissMetric metric = MissMetric::kAtTc;      ///< the miss that must reach the requirement
+  /// The miss that must reach the requirement. The default is the safe one, the closest approach
+  /// over the encounter window; kAtTc reproduces the dissertation's |r(t_c)| (which a burn along
+  /// the relative velocity satisfies without moving the closest approach).
+  MissMetric metric = MissMetric::kClosestApproach;
   Scalar start_min = Scalar(0);               ///< earliest burn start (s, >= 0)
   Scalar end_max = detail::kNaN<Scalar>;      ///< latest burn end (s); NaN = tc
   int start_samples = 48;                     ///< grid over the start before the refinement
   int mdot_samples = 7;                       ///< grid over mdot (when mdot_min < mdot_max)
   int duration_samples = 24;                  ///< scan for the first crossing in the duration
+  Scalar window_start = detail::kNaN<Scalar>;  ///< kClosestApproach window (s); NaN = tc - T/4 (>= 0)
+  Scalar window_end = detail::kNaN<Scalar>;    ///< (s); NaN = tc + T/4, T = 2 pi / n
 };
 
 /// A designed burn (burn, then coast to t_c).
@@ -130,7 +137,7 @@ struct BurnDesign {
   Scalar mdot = Scalar(0);        ///< kg/s
   Scalar propellant = Scalar(0);  ///< mdot duration (kg)
   Vec3<Scalar> u = Vec3<Scalar>::Zero();  ///< unit exhaust direction (RSW)
-  Scalar miss = Scalar(0);        ///< the metric's miss achieved (km)
+  Scalar miss = Scalar(0);        ///< the metric's miss achieved (km; kClosestApproach: certified)
   Scalar miss_tc = Scalar(0);     ///< |r(t_c)| achieved (km; = miss for MissMetric::kAtTc)
   Scalar coast_miss = Scalar(0);  ///< the metric's miss without a burn (km)
   Scalar dmiss_dstart = Scalar(0);     ///< km/s
@@ -161,6 +168,20 @@ Vec3<Scalar> equal_components_direction() noexcept {
 #include "cw/detail/maneuver_impl.hpp"  // IWYU pragma: export
 
 namespace cw {
+
+namespace detail {
+// MissMetric::kClosestApproach (cw/detail/closest_approach_design_impl.hpp, included at the end).
+template <typename Scalar>
+Result<BurnDesign<Scalar>> design_closest_approach(const Encounter<Scalar>& enc,
+                                                   const ManeuverVehicle<Scalar>& vehicle,
+                                                   Scalar required,
+                                                   const DesignOptions<Scalar>& opt) noexcept;
+template <typename Scalar>
+Result<BurnDesign<Scalar>> evaluate_closest_approach(const Encounter<Scalar>& enc,
+                                                     const ManeuverVehicle<Scalar>& vehicle,
+                                                     Scalar start, Scalar duration, Scalar mdot,
+                                                     const DesignOptions<Scalar>& opt) noexcept;
+}  // namespace detail
 
 /// Response M of x(t_c) to ve and its derivatives (file comment) for a linear-mass arc starting at
 /// `start` with `duration`, mass m0 at its start and flow mdot, thrust by `who`.
@@ -206,6 +227,9 @@ Result<BurnDesign<Scalar>> evaluate_burn(const Encounter<Scalar>& enc,
                                          Scalar duration, Scalar mdot,
                                          const DesignOptions<Scalar>& opt = {}) noexcept {
   using R = Result<BurnDesign<Scalar>>;
+  if (opt.metric == MissMetric::kClosestApproach) {
+    return detail::evaluate_closest_approach<Scalar>(enc, vehicle, start, duration, mdot, opt);
+  }
   const Result<detail::Problem> pb =
       detail::make_problem(detail::to_double(enc), detail::to_double(vehicle), detail::to_double(opt));
   if (!pb) return R::failure(pb.status, pb.message);
@@ -223,7 +247,10 @@ Result<BurnDesign<Scalar>> evaluate_burn(const Encounter<Scalar>& enc,
 }
 
 /// Minimum-propellant burn (burn, then coast) that makes the miss >= required (km; include the
-/// hard-body radii): |r(t_c)|, or with MissMetric::kEncounterPlane its part orthogonal to the
+/// hard-body radii). By default (MissMetric::kClosestApproach) the miss is the certified closest
+/// approach over [window_start, window_end] (tc -+ T/4): the encounter-plane design is verified and
+/// tightened until it holds (detail/closest_approach_design_impl.hpp). With MissMetric::kAtTc it is
+/// |r(t_c)|, or with MissMetric::kEncounterPlane its part orthogonal to the
 /// coast relative velocity at t_c (the closest approach of a rectilinear encounter: a burn that
 /// only shifts the debris along its track moves r(t_c) but not the closest approach). Variables: start s in [start_min, end_max), duration d > 0 with s + d <=
 /// end_max (default t_c) and mdot d <= m0 - dry_mass, mdot in [mdot_min, mdot_max], direction by
@@ -238,6 +265,9 @@ Result<BurnDesign<Scalar>> design_min_propellant(const Encounter<Scalar>& enc,
                                                  Scalar required,
                                                  const DesignOptions<Scalar>& opt = {}) noexcept {
   using R = Result<BurnDesign<Scalar>>;
+  if (opt.metric == MissMetric::kClosestApproach) {
+    return detail::design_closest_approach<Scalar>(enc, vehicle, required, opt);
+  }
   const DesignOptions<double> o = detail::to_double(opt);
   const Result<detail::Problem> pr =
       detail::make_problem(detail::to_double(enc), detail::to_double(vehicle), o);
@@ -399,3 +429,5 @@ Result<MaxMinDirection<Scalar>> max_min_direction(const Encounter<Scalar>& enc,
 }
 
 }  // namespace cw
+
+#include "cw/detail/closest_approach_design_impl.hpp"  // IWYU pragma: export

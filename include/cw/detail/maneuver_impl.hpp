@@ -424,6 +424,8 @@ inline DesignOptions<double> to_double(const DesignOptions<float>& o) noexcept {
   d.start_samples = o.start_samples;
   d.mdot_samples = o.mdot_samples;
   d.duration_samples = o.duration_samples;
+  d.window_start = double(o.window_start);
+  d.window_end = double(o.window_end);
   return d;
 }
 inline const DesignOptions<double>& to_double(const DesignOptions<double>& o) noexcept { return o; }
@@ -462,7 +464,7 @@ inline Result<Problem> make_problem(const Encounter<double>& enc, const Maneuver
   p.end_max = end_max;
   const Vec6<double> xc = propagate(enc.x0, enc.n, enc.tc);
   p.proj.setIdentity();
-  if (opt.metric == MissMetric::kEncounterPlane) {
+  if (opt.metric == MissMetric::kEncounterPlane || opt.metric == MissMetric::kClosestApproach) {
     const double vn = xc.tail<3>().norm();
     if (!(vn > 0.0)) {
       return R::failure(Status::kInvalidArgument,

@@ -1,0 +1,155 @@
+#pragma once
+/// @file detail/closest_approach_design_impl.hpp
+/// Internals of MissMetric::kClosestApproach (cw/maneuver.hpp): the minimum-propellant burn whose
+/// certified closest approach over the encounter window reaches the requirement.
+///
+/// Frame: RSW (x radial outward, y along-track, z orbit normal); state [r; v] of the debris
+/// relative to the vehicle. Units: km, s, kg, km/s, rad/s.
+///
+/// Method. The encounter-plane miss |P r(t_c)| (MissMetric::kEncounterPlane) is a smooth surrogate
+/// with analytic gradients, exact for a rectilinear encounter; the real encounter is curved and the
+/// burn may overlap the window, so the surrogate design is verified: its closest approach over
+/// [window_start, window_end] is computed from the burn plan (cw/collision.hpp closest_approach:
+/// coast pieces certified exactly, the thrust piece densely sampled and refined), and while it
+/// falls short of the requirement the surrogate's requirement is raised by the ratio
+/// required / closest (one tightening is usually enough: the two agree to ~1e-7 relative for
+/// short burns far from t_c). The design returned always has closest >= required, or the search
+/// fails with kUnreachable.
+
+#include <cmath>
+#include <limits>
+
+#include "cw/burn.hpp"
+#include "cw/collision.hpp"
+#include "cw/status.hpp"
+#include "cw/types.hpp"
+
+namespace cw {
+namespace detail {
+
+/// Most redesigns with a tightened surrogate requirement before giving up.
+inline constexpr int kMaxTightenings = 12;
+
+/// The closest-approach window in double, defaulted to tc -+ a quarter period (from t >= 0).
+inline Result<Vec2<double>> approach_window(double tc, double n, double start, double end) noexcept {
+  using R = Result<Vec2<double>>;
+  const double quarter = 0.5 * kPi / n;
+  const double a = std::isnan(start) ? std::fmax(0.0, tc - quarter) : start;
+  const double b = std::isnan(end) ? tc + quarter : end;
+  if (!(std::isfinite(a) && std::isfinite(b) && a >= 0.0 && b >= a)) {
+    return R::failure(Status::kInvalidArgument,
+                      "window: the closest-approach window must be finite with 0 <= window_start "
+                      "<= window_end (s)");
+  }
+  return R::success(Vec2<double>(a, b));
+}
+
+/// Certified closest approach over the window of the coast (duration 0) or of the designed burn.
+inline Result<ArcExtremum<double>> design_closest(const Encounter<double>& enc,
+                                                  const ManeuverVehicle<double>& v,
+                                                  const BurnDesign<double>& d,
+                                                  const Vec2<double>& w) noexcept {
+  if (!(d.duration > 0.0)) return closest_approach<double>(enc.x0, enc.n, w(0), w(1));
+  LinearMassArc<double> arc;
+  arc.start = d.start;
+  arc.duration = d.duration;
+  arc.m0 = v.m0;
+  arc.mdot = d.mdot;
+  arc.ve = v.ve * d.u;
+  arc.thruster = v.thruster;
+  arc.dry_mass = v.dry_mass;
+  BurnPlan<double, 1> plan;
+  if (const Error e = plan.add(arc); !e.ok()) {
+    return Result<ArcExtremum<double>>::failure(e.status, e.message);
+  }
+  return closest_approach<double>(enc.x0, enc.n, w(0), w(1), plan);
+}
+
+inline DesignOptions<double> surrogate_options(const DesignOptions<double>& o) noexcept {
+  DesignOptions<double> s = o;
+  s.metric = MissMetric::kEncounterPlane;
+  return s;
+}
+
+/// The surrogate design's miss fields replaced by the closest approaches (with and without it).
+inline Result<BurnDesign<double>> with_closest(const Encounter<double>& enc,
+                                               const ManeuverVehicle<double>& v,
+                                               BurnDesign<double> d, const Vec2<double>& w) noexcept {
+  using R = Result<BurnDesign<double>>;
+  const auto with = design_closest(enc, v, d, w);
+  if (!with) return R::failure(with.status, with.message);
+  BurnDesign<double> coast = d;
+  coast.duration = 0.0;
+  const auto without = design_closest(enc, v, coast, w);
+  if (!without) return R::failure(without.status, without.message);
+  d.miss = with.value.value;
+  d.coast_miss = without.value.value;
+  return R::success(d);
+}
+
+template <typename Scalar>
+Result<BurnDesign<Scalar>> cast_result(const Result<BurnDesign<double>>& r) noexcept {
+  if (!r) return Result<BurnDesign<Scalar>>::failure(r.status, r.message);
+  return Result<BurnDesign<Scalar>>::success(cast_design<Scalar>(r.value));
+}
+
+template <typename Scalar>
+Result<BurnDesign<Scalar>> evaluate_closest_approach(const Encounter<Scalar>& enc,
+                                                     const ManeuverVehicle<Scalar>& vehicle,
+                                                     Scalar start, Scalar duration, Scalar mdot,
+                                                     const DesignOptions<Scalar>& opt) noexcept {
+  using R = Result<BurnDesign<double>>;
+  const Encounter<double> e = to_double(enc);
+  const ManeuverVehicle<double> v = to_double(vehicle);
+  const DesignOptions<double> o = to_double(opt);
+  if (const Error er = check_encounter(e); !er.ok()) return cast_result<Scalar>(R::failure(er.status, er.message));
+  const auto w = approach_window(e.tc, e.n, o.window_start, o.window_end);
+  if (!w) return cast_result<Scalar>(R::failure(w.status, w.message));
+  const auto d = evaluate_burn<double>(e, v, double(start), double(duration), double(mdot),
+                                       surrogate_options(o));
+  if (!d) return cast_result<Scalar>(d);
+  return cast_result<Scalar>(with_closest(e, v, d.value, w.value));
+}
+
+template <typename Scalar>
+Result<BurnDesign<Scalar>> design_closest_approach(const Encounter<Scalar>& enc,
+                                                   const ManeuverVehicle<Scalar>& vehicle,
+                                                   Scalar required,
+                                                   const DesignOptions<Scalar>& opt) noexcept {
+  using R = Result<BurnDesign<double>>;
+  const Encounter<double> e = to_double(enc);
+  const ManeuverVehicle<double> v = to_double(vehicle);
+  const DesignOptions<double> surrogate = surrogate_options(to_double(opt));
+  const double req = double(required);
+  if (const Error er = check_encounter(e); !er.ok()) return cast_result<Scalar>(R::failure(er.status, er.message));
+  if (!(std::isfinite(req) && req >= 0.0)) {
+    return cast_result<Scalar>(R::failure(Status::kInvalidArgument,
+                                          "required: required miss must be finite and >= 0 (km)"));
+  }
+  const auto w = approach_window(e.tc, e.n, surrogate.window_start, surrogate.window_end);
+  if (!w) return cast_result<Scalar>(R::failure(w.status, w.message));
+  // The coast already clears the requirement: no burn (a zero requirement gives the zero design).
+  const auto none = design_min_propellant<double>(e, v, 0.0, surrogate);
+  if (!none) return cast_result<Scalar>(none);
+  const auto coast = with_closest(e, v, none.value, w.value);
+  if (!coast || coast.value.coast_miss >= req) return cast_result<Scalar>(coast);
+  double target = req;
+  for (int k = 0; k < kMaxTightenings; ++k) {
+    const auto d = design_min_propellant<double>(e, v, target, surrogate);
+    if (!d) return cast_result<Scalar>(d);
+    const auto checked = with_closest(e, v, d.value, w.value);
+    if (!checked || checked.value.miss >= req) return cast_result<Scalar>(checked);
+    const double closest = checked.value.miss;
+    // Raise the surrogate requirement by the shortfall ratio (a hair more, so that rounding of
+    // the Newton crossing cannot leave the closest approach an ulp short).
+    target *= closest > 0.0 ? (req / closest) * (1.0 + 1e-9) : 2.0;
+  }
+  return cast_result<Scalar>(R::failure(
+      Status::kUnreachable,
+      "required: the closest approach over the window could not be brought to the requirement "
+      "(the encounter-plane design keeps falling short; widen the burn window or lower the "
+      "requirement)"));
+}
+
+}  // namespace detail
+}  // namespace cw
