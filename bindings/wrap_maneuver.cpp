@@ -25,7 +25,7 @@ cw::Thruster thruster(const std::string& on) {
 }
 
 cw::MissMetric metric_of(int metric) {
-  if (metric < 0 || metric > 1) throw py::value_error("metric: unknown miss metric");
+  if (metric < 0 || metric > 2) throw py::value_error("metric: unknown miss metric");
   return static_cast<cw::MissMetric>(metric);
 }
 
@@ -104,8 +104,10 @@ py::tuple best_direction(const Array& c, const Array& g, int mode, const Array& 
 
 py::dict evaluate_burn(const Array& x0, double n, double tc, double m0, double dry, double ve,
                        const std::string& on, double start, double duration, double mdot, int mode,
-                       const Array& fixed, int metric) {
-  const Inputs in = inputs(x0, n, tc, m0, dry, mdot, mdot, ve, on, mode, fixed, metric);
+                       const Array& fixed, int metric, double window_start, double window_end) {
+  Inputs in = inputs(x0, n, tc, m0, dry, mdot, mdot, ve, on, mode, fixed, metric);
+  in.opt.window_start = window_start;
+  in.opt.window_end = window_end;
   return design_dict(
       value_or_raise(cw::evaluate_burn<double>(in.enc, in.veh, start, duration, mdot, in.opt)));
 }
@@ -114,8 +116,11 @@ py::dict design_min_propellant(const Array& x0, double n, double tc, double m0, 
                                double mdot_min, double mdot_max, double ve, const std::string& on,
                                double required, int mode, const Array& fixed, double start_min,
                                double end_max, int start_samples, int mdot_samples,
-                               int duration_samples, int metric) {
+                               int duration_samples, int metric, double window_start,
+                               double window_end) {
   Inputs in = inputs(x0, n, tc, m0, dry, mdot_min, mdot_max, ve, on, mode, fixed, metric);
+  in.opt.window_start = window_start;
+  in.opt.window_end = window_end;
   in.opt.start_min = start_min;
   in.opt.end_max = end_max;
   in.opt.start_samples = start_samples;
@@ -157,13 +162,15 @@ void wrap_maneuver(py::module_& m) {
   m.def("evaluate_burn", &evaluate_burn, py::arg("x0"), py::arg("n"), py::arg("tc"), py::arg("m0"),
         py::arg("dry_mass"), py::arg("ve"), py::arg("on"), py::arg("start"), py::arg("duration"),
         py::arg("mdot"), py::arg("mode"), py::arg("fixed"), py::arg("metric"),
+        py::arg("window_start"), py::arg("window_end"),
         "Miss at tc of one burn with the direction chosen by mode, and its gradient (dict).");
   m.def("design_min_propellant", &design_min_propellant, py::arg("x0"), py::arg("n"),
         py::arg("tc"), py::arg("m0"), py::arg("dry_mass"), py::arg("mdot_min"),
         py::arg("mdot_max"), py::arg("ve"), py::arg("on"), py::arg("required"), py::arg("mode"),
         py::arg("fixed"), py::arg("start_min"), py::arg("end_max"), py::arg("start_samples"),
         py::arg("mdot_samples"), py::arg("duration_samples"), py::arg("metric"),
-        "Minimum-propellant burn-then-coast reaching |r(tc)| >= required (dict).");
+        py::arg("window_start"), py::arg("window_end"),
+        "Minimum-propellant burn-then-coast reaching the metric's miss >= required (dict).");
   m.def("max_min_direction", &max_min_direction, py::arg("x0"), py::arg("n"), py::arg("m0"),
         py::arg("dry_mass"), py::arg("ve"), py::arg("on"), py::arg("start"), py::arg("duration"),
         py::arg("mdot"), py::arg("t_a"), py::arg("t_b"), py::arg("starts"),

@@ -48,7 +48,7 @@ py::tuple collision_solve_batch(const Array& r0, const Array& tc, double n) {
   const py::ssize_t count = r0.shape(0);
   if (tc.shape(0) != count) throw py::value_error("tc: must have one time per position in r0");
   Array out({count, py::ssize_t(3)});
-  Array rcond({count});
+  Array rcond(std::vector<py::ssize_t>{count});
   const double* rp = r0.data();
   const double* tp = tc.data();
   double* op = out.mutable_data();

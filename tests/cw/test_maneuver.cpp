@@ -82,6 +82,15 @@ struct BurnCase {
   cw::Thruster who;
 };
 
+// The dissertation's |r(t_c)| (MissMetric::kAtTc): these cases predate the closest-approach
+// default and ask for it by name.
+template <typename S>
+cw::DesignOptions<S> tc_metric() {
+  cw::DesignOptions<S> o;
+  o.metric = cw::MissMetric::kAtTc;
+  return o;
+}
+
 }  // namespace
 
 TEST_CASE("maneuver: burn response and d/dmdot match a long-double quadrature", "[maneuver]") {
@@ -216,10 +225,10 @@ TEMPLATE_TEST_CASE("maneuver: minimum propellant matches a grid search", "[maneu
   const double required = 1.0;  // km
   cw::Encounter<S> es{e.x0.cast<S>(), S(e.n), S(e.tc)};
   cw::ManeuverVehicle<S> vs{S(v.m0), S(v.dry_mass), S(v.mdot_min), S(v.mdot_max), S(v.ve), v.thruster};
-  const auto d = cw::design_min_propellant<S>(es, vs, S(required));
+  const auto d = cw::design_min_propellant<S>(es, vs, S(required), tc_metric<S>());
   REQUIRE(d.ok());
   // Grid search: mdot on 5 values, start on 60, duration by a fine scan (first d with miss >= R).
-  cw::DesignOptions<double> opt;
+  cw::DesignOptions<double> opt = tc_metric<double>();
   double grid_best = 1e300;
   for (double q : {0.02, 0.04, 0.06, 0.08, 0.1}) {
     for (int i = 0; i < 60; ++i) {
@@ -260,7 +269,7 @@ TEST_CASE("maneuver: free direction needs less propellant than single axis and e
           "[maneuver]") {
   const cw::Encounter<double> e = leo220();
   const cw::ManeuverVehicle<double> v = marte(0.029, 0.029);
-  cw::DesignOptions<double> opt;
+  cw::DesignOptions<double> opt = tc_metric<double>();
   const auto free = cw::design_min_propellant<double>(e, v, 0.5, opt);
   opt.mode = cw::DirectionMode::kBestAxis;
   const auto axis = cw::design_min_propellant<double>(e, v, 0.5, opt);
@@ -278,22 +287,22 @@ TEST_CASE("maneuver: corners (required 0, depletion, infeasible, tiny tc, bad in
   const cw::Encounter<double> e = leo220();
   const cw::ManeuverVehicle<double> v = marte();
   // required 0: no burn
-  const auto z = cw::design_min_propellant<double>(e, v, 0.0);
+  const auto z = cw::design_min_propellant<double>(e, v, 0.0, tc_metric<double>());
   REQUIRE(z.ok());
   CHECK(z.value.duration == 0.0);
   CHECK(z.value.propellant == 0.0);
   // the largest miss a full tank gives (burn to depletion at the best start): just reachable
-  cw::DesignOptions<double> opt;
+  cw::DesignOptions<double> opt = tc_metric<double>();
   double full = 0.0;
   for (int i = 0; i <= 200; ++i) {
     const double s = (e.tc - 1300.0) * i / 200.0;
     full = std::max(full, cw::evaluate_burn<double>(e, v, s, 1300.0, 0.1, opt).value.miss);
   }
-  const auto dep = cw::design_min_propellant<double>(e, v, full * 0.999999);
+  const auto dep = cw::design_min_propellant<double>(e, v, full * 0.999999, tc_metric<double>());
   REQUIRE(dep.ok());
   CHECK(dep.value.propellant <= 130.0 * (1 + 1e-12));
   CHECK(dep.value.propellant >= 129.0);
-  const auto no = cw::design_min_propellant<double>(e, v, full * 1.01);
+  const auto no = cw::design_min_propellant<double>(e, v, full * 1.01, tc_metric<double>());
   REQUIRE(!no.ok());
   CHECK(no.status == cw::Status::kUnreachable);
   CHECK(std::strstr(no.message, "required:") != nullptr);
@@ -301,23 +310,23 @@ TEST_CASE("maneuver: corners (required 0, depletion, infeasible, tiny tc, bad in
   cw::Encounter<double> tiny = e;
   tiny.tc = 1e-3;
   tiny.x0 << cw::Vec3<double>(1e-3, 0, 0), cw::collision_velocity<double>(Vec3<double>(1e-3, 0, 0), 1e-3, kN220).value;
-  CHECK(cw::design_min_propellant<double>(tiny, v, 1.0).status == cw::Status::kUnreachable);
+  CHECK(cw::design_min_propellant<double>(tiny, v, 1.0, tc_metric<double>()).status == cw::Status::kUnreachable);
   // ... but 1e-11 km (the most a 1e-3 s burn gives: a tc^2 / 2 = 3.2e-11 km)
-  const auto tm = cw::design_min_propellant<double>(tiny, v, 1e-11);
+  const auto tm = cw::design_min_propellant<double>(tiny, v, 1e-11, tc_metric<double>());
   REQUIRE(tm.ok());
   CHECK(tm.value.miss == Approx(1e-11).epsilon(1e-6));
   // bad input names the parameter
   cw::ManeuverVehicle<double> b = v;
   b.dry_mass = 0.0;
-  CHECK(std::strstr(cw::design_min_propellant<double>(e, b, 1.0).message, "dry_mass:") != nullptr);
+  CHECK(std::strstr(cw::design_min_propellant<double>(e, b, 1.0, tc_metric<double>()).message, "dry_mass:") != nullptr);
   b = v;
   b.mdot_max = 0.001;
-  CHECK(std::strstr(cw::design_min_propellant<double>(e, b, 1.0).message, "mdot_max:") != nullptr);
-  CHECK(std::strstr(cw::design_min_propellant<double>(e, v, -1.0).message, "required:") != nullptr);
+  CHECK(std::strstr(cw::design_min_propellant<double>(e, b, 1.0, tc_metric<double>()).message, "mdot_max:") != nullptr);
+  CHECK(std::strstr(cw::design_min_propellant<double>(e, v, -1.0, tc_metric<double>()).message, "required:") != nullptr);
   cw::Encounter<double> bn = e;
   bn.n = -1.0;
-  CHECK(std::strstr(cw::design_min_propellant<double>(bn, v, 1.0).message, "n:") != nullptr);
-  CHECK(std::strstr(cw::evaluate_burn<double>(e, v, 0.0, 2000.0, 0.1).message, "duration:") != nullptr);
+  CHECK(std::strstr(cw::design_min_propellant<double>(bn, v, 1.0, tc_metric<double>()).message, "n:") != nullptr);
+  CHECK(std::strstr(cw::evaluate_burn<double>(e, v, 0.0, 2000.0, 0.1, tc_metric<double>()).message, "duration:") != nullptr);
 }
 
 TEST_CASE("maneuver: max-min direction over a window beats a brute-force sphere search", "[maneuver]") {
@@ -358,7 +367,7 @@ TEST_CASE("maneuver: normal-axis burn has an interior optimal start (grid search
   // optimal start is interior and d miss / d start must vanish there (at fixed duration).
   const cw::Encounter<double> e = leo220();
   const cw::ManeuverVehicle<double> v = marte(0.05, 0.05);
-  cw::DesignOptions<double> opt;
+  cw::DesignOptions<double> opt = tc_metric<double>();
   opt.mode = cw::DirectionMode::kNormal;
   const auto d = cw::design_min_propellant<double>(e, v, 1.0, opt);
   REQUIRE(d.ok());
@@ -393,7 +402,7 @@ TEST_CASE("maneuver: encounter-plane metric (closest approach of a fast encounte
   // shifts the debris along its own track, so |r(t_c)| grows but the closest approach does not.
   const cw::Encounter<double> e = leo220();
   const cw::ManeuverVehicle<double> v = marte(0.01, 0.1);
-  cw::DesignOptions<double> opt;
+  cw::DesignOptions<double> opt = tc_metric<double>();
   opt.mode = cw::DirectionMode::kNormal;
   const auto at_tc = cw::design_min_propellant<double>(e, v, 1.0, opt);
   REQUIRE(at_tc.ok());

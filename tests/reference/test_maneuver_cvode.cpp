@@ -31,6 +31,7 @@ TEST_CASE("maneuver: CVODE of the designed plan reproduces the achieved miss", "
   for (double required : {0.0055, 1.0, 30.0}) {
     for (cw::DirectionMode mode : modes) {
       cw::DesignOptions<double> o;
+      o.metric = cw::MissMetric::kAtTc;  // the miss at t_c that CVODE checks
       o.mode = mode;
       o.fixed = cw::equal_components_direction<double>();
       const auto d = cw::design_min_propellant<double>(e, v, required, o);

@@ -11,10 +11,10 @@
 /// burn may overlap the window, so the surrogate design is verified: its closest approach over
 /// [window_start, window_end] is computed from the burn plan (cw/collision.hpp closest_approach:
 /// coast pieces certified exactly, the thrust piece densely sampled and refined), and while it
-/// falls short of the requirement the surrogate's requirement is raised by the ratio
-/// required / closest (one tightening is usually enough: the two agree to ~1e-7 relative for
-/// short burns far from t_c). The design returned always has closest >= required, or the search
-/// fails with kUnreachable.
+/// falls short of the requirement the surrogate's requirement is raised (secant steps on
+/// closest(surrogate requirement); for a fast encounter none is needed, the two agree to ~1e-7
+/// relative for short burns far from t_c). The design returned always has closest >= required,
+/// or the search fails with kUnreachable.
 
 #include <cmath>
 #include <limits>
@@ -133,16 +133,28 @@ Result<BurnDesign<Scalar>> design_closest_approach(const Encounter<Scalar>& enc,
   if (!none) return cast_result<Scalar>(none);
   const auto coast = with_closest(e, v, none.value, w.value);
   if (!coast || coast.value.coast_miss >= req) return cast_result<Scalar>(coast);
-  double target = req;
+  // closest(target) is increasing and nearly affine in the surrogate requirement (not
+  // proportional: measured slope ~0.4 for a slow encounter), so a secant step finds the target;
+  // aimed a hair above the requirement so that the last step does not land an ulp short. The
+  // first step, and any secant step that would not increase the target, scale it by
+  // required / closest instead.
+  const double aim = req * (1.0 + 1e-9);
+  double target = req, prev_target = 0.0, prev_closest = -1.0;
   for (int k = 0; k < kMaxTightenings; ++k) {
     const auto d = design_min_propellant<double>(e, v, target, surrogate);
     if (!d) return cast_result<Scalar>(d);
     const auto checked = with_closest(e, v, d.value, w.value);
     if (!checked || checked.value.miss >= req) return cast_result<Scalar>(checked);
     const double closest = checked.value.miss;
-    // Raise the surrogate requirement by the shortfall ratio (a hair more, so that rounding of
-    // the Newton crossing cannot leave the closest approach an ulp short).
-    target *= closest > 0.0 ? (req / closest) * (1.0 + 1e-9) : 2.0;
+    const double scaled = closest > 0.0 ? target * (aim / closest) : 2.0 * target;
+    double next = scaled;
+    if (prev_closest >= 0.0 && closest > prev_closest) {
+      next = target + (aim - closest) * (target - prev_target) / (closest - prev_closest);
+    }
+    if (!(next > target && std::isfinite(next))) next = scaled;
+    prev_target = target;
+    prev_closest = closest;
+    target = next;
   }
   return cast_result<Scalar>(R::failure(
       Status::kUnreachable,
