@@ -17,6 +17,7 @@ from .burns import (ConstantAccelerationBurn, ExponentialMassBurn, LinearMassBur
                     isp_from_exhaust_velocity, propellant_used, thrust, time_to_depletion,
                     vehicle_mass)
 from .collision import CollisionMap, closest_approach, collision_map, max_radial, max_range
+from .diagnostics import CwpyWarning, IllConditionedWarning, LinearizationWarning
 from .collision_probability import (collision_probability, collision_probability_2d,
                                     pc_at_closest_approach)
 from .eccentric import (eccentric_from_mean, eccentric_from_true, integrate_eccentric,
@@ -38,6 +39,8 @@ from .uncertainty import worst_case_deviation, worst_case_miss
 
 __all__ = [
     "MU_EARTH", "R_EARTH", "R_EARTH_DISSERTATION", "G0", "HAS_CVODE",
+    # warnings (cwpy.diagnostics)
+    "CwpyWarning", "LinearizationWarning", "IllConditionedWarning",
     # circular orbits (cwpy.orbit)
     "mean_motion", "mean_motion_from_period", "semi_major_axis_from_period",
     # state transition (cwpy.stm), frames (cwpy.frames)

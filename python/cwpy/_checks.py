@@ -1,5 +1,10 @@
 """Input conversion shared by the cwpy modules: real float64 arrays and scalars, or a TypeError
-whose message names the parameter (ValueErrors for domain rules come from the C++ core)."""
+whose message names the parameter (ValueErrors for domain rules come from the C++ core).
+
+astropy Quantities are handled here and nowhere else: converted to the package's unit of the
+parameter (:data:`UNITS`: km, s, kg, kg/s, km/s, rad/s, deg or rad, ...), or rejected with a
+TypeError naming the parameter when it has no single unit (a state mixes km and km/s). A unit is
+never dropped."""
 
 from __future__ import annotations
 
@@ -13,6 +18,8 @@ def f64(a, name: str) -> np.ndarray:
     """C-contiguous float64 view or copy of ``a``; complex input is a TypeError, not a cast."""
     if type(a) is float:  # the scalar-call fast path
         return np.array(a)
+    if _has_quantity(a):
+        a = _strip_unit(a, name)
     try:
         arr = np.asarray(a)
     except (TypeError, ValueError) as exc:
@@ -31,7 +38,7 @@ def scalar(v, name: str) -> float:
         return v
     if isinstance(v, (str, bytes)):
         raise TypeError(f"{name}: expected a real number")
-    a = np.asarray(v)
+    a = _strip_unit(v, name) if _has_quantity(v) else np.asarray(v)
     if a.ndim != 0:
         raise TypeError(f"{name}: expected a scalar")
     if a.dtype.kind not in "fiub":
@@ -72,3 +79,52 @@ def encounter_window(tc: float, n: float) -> Tuple[float, float]:
     """Default closest-approach window (s): a quarter period either side of ``tc``, from t >= 0."""
     q = 0.5 * math.pi / n
     return max(0.0, tc - q), tc + q
+
+
+# ---- astropy Quantities ------------------------------------------------------------------------
+# A Quantity is converted to the package's unit when the parameter's unit is known, else rejected
+# with a TypeError naming the parameter: never read as a bare number (6598000 m is not 6598000 km).
+
+_KM, _S, _KG, _KM_S = "km", "s", "kg", "km / s"
+#: The unit of every parameter name that carries a single one (the names the modules pass here).
+UNITS = {
+    **dict.fromkeys(("a", "R", "r0", "rf", "r", "r1", "r2", "r3", "z0", "c", "hbr", "miss",
+                     "required_miss", "r_max_limit", "dr", "radii", "atol_position", "G"), _KM),
+    **dict.fromkeys(("t", "t0", "t1", "tc", "times", "period", "start", "duration", "start_min",
+                     "end_max", "t_ca", "window", "isp"), _S),
+    **dict.fromkeys(("m0", "M0", "m1", "dry_mass", "atol_mass"), _KG),
+    **dict.fromkeys(("mdot", "mdot_range"), "kg / s"),
+    **dict.fromkeys(("ve", "v", "vz0", "dv", "threshold", "edges", "atol_velocity"), _KM_S),
+    "n": "rad / s", "mu": "km3 / s2", "g0": "km / s2", "gamma": "1 / s",
+    **dict.fromkeys(("theta_deg", "phi_deg", "inc", "raan", "u0"), "deg"),
+    "nu0": "rad",
+    **dict.fromkeys(("e", "chi", "rtol", "coplanar_tol"), ""),
+}
+
+
+def _is_quantity(a) -> bool:
+    return hasattr(a, "unit") and hasattr(a, "to_value")
+
+
+def _has_quantity(a) -> bool:
+    if _is_quantity(a):
+        return True
+    return isinstance(a, (list, tuple)) and any(_has_quantity(v) for v in a)
+
+
+def _strip_unit(a, name: str):
+    """The value of a Quantity (or of a list of them) in the unit of ``name``, as a float array."""
+    from astropy import units as u  # a Quantity exists, so astropy is importable
+    unit = UNITS.get(name)
+    if unit is None:
+        got = a.unit if _is_quantity(a) else "a list of Quantities"
+        raise TypeError(f"{name}: got an astropy Quantity ({got}), but this parameter has no single "
+                        "unit (e.g. a state in km and km/s); pass plain floats in the package's "
+                        "units (km, s, kg, km/s, rad/s)")
+    try:
+        q = a if _is_quantity(a) else u.Quantity(a)
+        # rad/s and 1/s, deg and rad are interchangeable only through the angle equivalency
+        return np.asarray(q.to_value(u.Unit(unit), equivalencies=u.dimensionless_angles()))
+    except u.UnitsError as exc:
+        raise TypeError(f"{name}: expected a quantity in {unit or 'dimensionless units'} "
+                        f"(got {getattr(a, 'unit', a)})") from exc

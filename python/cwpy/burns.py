@@ -21,7 +21,7 @@ from typing import Iterable, List, Optional, Sequence
 import numpy as np
 
 from . import _core
-from ._checks import scalar as _num, vec as _vec
+from ._checks import f64 as _f64, scalar as _num, vec as _vec
 
 __all__ = [
     "LinearMassBurn", "ExponentialMassBurn", "ConstantAccelerationBurn",
@@ -151,7 +151,7 @@ class LinearMassBurn(_Burn):
     def mass(self, t) -> np.ndarray:
         """Mass of the thrusting vehicle (kg) at plan time(s) ``t`` (s): ``m0`` before the burn,
         ``m0 - mdot (t - start)`` during it, the end mass after it."""
-        tt = np.asarray(t, dtype=np.float64)
+        tt = _f64(t, "t")
         out = _core.vehicle_mass_batch(self._row()[None, :], tt.reshape(-1), int(self._thruster))
         return out.reshape(tt.shape) if tt.ndim else float(out[0])
 
@@ -214,7 +214,7 @@ class ExponentialMassBurn(_Burn):
         """Total mass (kg) at plan time(s) ``t``; needs ``m0``."""
         if not self.m0:
             raise ValueError("m0: needed for masses of an exponential-mass burn")
-        tt = np.asarray(t, dtype=np.float64)
+        tt = _f64(t, "t")
         out = _core.vehicle_mass_batch(self._row()[None, :], tt.reshape(-1), int(self._thruster))
         return out.reshape(tt.shape) if tt.ndim else float(out[0])
 
@@ -299,7 +299,7 @@ def vehicle_mass(burns, t, on) -> np.ndarray:
     burn started at or before ``t`` (its end mass between burns).
     """
     rows = plan_rows(burns)
-    tt = np.asarray(t, dtype=np.float64)
+    tt = _f64(t, "t")
     out = _core.vehicle_mass_batch(rows, tt.reshape(-1), int(_on(on)))
     return out.reshape(tt.shape) if tt.ndim else float(out[0])
 

@@ -17,6 +17,7 @@ import numpy as np
 
 from . import _core
 from ._checks import f64 as _f64, scalar as _scalar, vec as _vec
+from .diagnostics import check_conditioning, check_linearization
 
 __all__ = [
     "STATUS_NAMES", "CollisionMap", "collision_map", "CollisionCase", "collision_case",
@@ -176,12 +177,27 @@ class CollisionCase(NamedTuple):
     t_y_max: float
 
 
-def collision_case(r0, tc, n) -> CollisionCase:
+def collision_case(r0, tc, n, R: Optional[float] = None) -> CollisionCase:
     """Collision velocity and the extrema over ``[0, tc]`` for a debris at ``r0`` (RSW, km).
 
     Raises ``ValueError`` at singular geometry (see :func:`cwpy.collision_velocity`).
+
+    Warns
+    -----
+    IllConditionedWarning
+        When the targeting solve is near a singular time (see :func:`cwpy.collision_velocity`).
+    LinearizationWarning
+        With the orbit radius ``R`` (km) given: when ``(r_max/R)^2`` or ``2 y_max/R`` cross
+        their bounds (:mod:`cwpy.diagnostics`).
     """
-    return CollisionCase(*_core.collision_case(_vec(r0, "r0", 3), _scalar(tc, "tc"), _scalar(n, "n")))
+    r, t, nn = _vec(r0, "r0", 3), _scalar(tc, "tc"), _scalar(n, "n")
+    case = CollisionCase(*_core.collision_case(r, t, nn))
+    _, rcond = _core.collision_solve_batch(r.reshape(1, 3), np.array([t]), nn)
+    check_conditioning(float(rcond[0]), t, "collision geometry")
+    if R is not None:
+        check_linearization(case.r_max, case.y_max, _scalar(R, "R"),
+                            f"collision trajectory over [0, {t:g}] s")
+    return case
 
 
 def sphere_point(r0, theta_deg, phi_deg) -> np.ndarray:

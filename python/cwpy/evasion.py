@@ -24,6 +24,8 @@ from typing import Callable, List, Optional, Sequence, Tuple
 import numpy as np
 
 from . import _core
+from ._checks import scalar as _scalar, vec as _vec
+from .diagnostics import check_linearization
 from .burns import (ConstantAccelerationBurn, ExponentialMassBurn, LinearMassBurn, _BURN_TYPES,
                     plan_rows)
 
@@ -44,17 +46,11 @@ def _burn_list(burns) -> List:
 
 
 def _x0(x0) -> np.ndarray:
-    try:
-        v = np.asarray(x0, dtype=np.float64)
-    except (TypeError, ValueError) as exc:
-        raise TypeError("x0: expected an array of shape (6,)") from exc
-    if v.shape != (6,):
-        raise TypeError("x0: expected an array of shape (6,)")
-    return v
+    return _vec(x0, "x0", 6)
 
 
 def _window(t0, t1) -> Tuple[float, float]:
-    a, b = float(t0), float(t1)
+    a, b = _scalar(t0, "t0"), _scalar(t1, "t1")
     if not (math.isfinite(a) and math.isfinite(b)):
         raise ValueError("t0, t1: the window must be finite")
     if b < a:
@@ -182,7 +178,7 @@ def _extremum(kind: str, x0, n, t0, t1, burns, max_step: float) -> Tuple[float, 
     if kind not in _KINDS:
         raise ValueError(f"kind: expected one of {_KINDS}")
     x = _x0(x0)
-    n = float(n)
+    n = _scalar(n, "n")
     if not (max_step > 0.0):
         raise ValueError("max_step: must be > 0")
     items = _burn_list(burns)
@@ -398,15 +394,21 @@ def evaluate(x0, n, burns, tc, R, window: Optional[Sequence[float]] = None,
     Returns
     -------
     Evasion
+
+    Warns
+    -----
+    LinearizationWarning
+        When ``(r_max/R)^2 > 1e-4`` or ``2 y_max/R > 2e-2`` over the check window
+        (:mod:`cwpy.diagnostics`: the linear model may then be off by more than 15 % of r_max).
     """
     x = _x0(x0)
-    tc = float(tc)
+    n, tc, R = _scalar(n, "n"), _scalar(tc, "tc"), _scalar(R, "R")
     if not (math.isfinite(tc) and tc > 0.0):
         raise ValueError("tc: must be finite and > 0")
-    if not (float(R) > 0.0):
+    if not (R > 0.0):
         raise ValueError("R: must be > 0")
     t0, t1 = _window(*(window if window is not None else (0.0, tc)))
-    rv, rd = (float(r) for r in radii)
+    rv, rd = (float(r) for r in _vec(radii, "radii", 2))
     if not (rv >= 0.0 and rd >= 0.0):
         raise ValueError("radii: hard-body radii must be >= 0")
     items = _burn_list(burns)
@@ -417,10 +419,11 @@ def evaluate(x0, n, burns, tc, R, window: Optional[Sequence[float]] = None,
     tym, ym = max_radial(x, n, c0, c1, items, max_step)
     used, left, mass = propellant(items, t1, on)
     margin = dca - (rv + rd)
+    check_linearization(rm, ym, R, f"maneuver over [{c0:g}, {c1:g}] s")
     return Evasion(tc=tc, miss_tc=miss_distance(x, n, tc, items),
                    miss_tc_coast=miss_distance(x, n, tc, None), t0=t0, t1=t1, t_closest=tca,
                    d_closest=dca, t_closest_coast=tcc, d_closest_coast=dcc, radii=(rv, rd),
                    margin=margin, success=bool(margin > 0.0), propellant_used=used,
                    propellant_left=left, mass_end=mass, r_max=rm, t_r_max=trm,
-                   range_ratio=(rm / float(R)) ** 2, y_max=ym, t_y_max=tym,
-                   radial_ratio=2.0 * ym / float(R), R=float(R))
+                   range_ratio=(rm / R) ** 2, y_max=ym, t_y_max=tym,
+                   radial_ratio=2.0 * ym / R, R=R)

@@ -34,11 +34,16 @@ DIRECTIONS: Dict[str, int] = {"free": 0, "radial": 1, "along-track": 2, "normal"
                               "best-axis": 4, "equal": 5}
 
 
-#: What the requirement constrains: ``"tc"`` the distance ``|r(t_c)|`` (the dissertation's
-#: r(t_c)); ``"encounter-plane"`` its part orthogonal to the coast relative velocity at ``t_c``, the
-#: closest approach of a rectilinear encounter (a burn that only shifts the debris along its own
-#: track changes ``r(t_c)`` but not the closest approach).
-METRICS: Dict[str, int] = {"tc": 0, "encounter-plane": 1}
+#: What the requirement constrains: ``"closest-approach"`` (the default) the closest approach
+#: ``min |r(t)|`` over the window with the burn, certified in C++ (the encounter-plane design is
+#: verified and tightened until it holds); ``"tc"`` the distance ``|r(t_c)|`` (the dissertation's
+#: r(t_c), for reproducing it: a burn along the relative velocity satisfies it without moving the
+#: closest approach); ``"encounter-plane"`` its part orthogonal to the coast relative velocity at
+#: ``t_c``, the closest approach of a rectilinear encounter.
+METRICS: Dict[str, int] = {"tc": 0, "encounter-plane": 1, "closest-approach": 2}
+
+#: The library's default metric: the safe one.
+DEFAULT_METRIC = "closest-approach"
 
 
 def _metric(metric: str) -> int:
@@ -97,7 +102,7 @@ def optimal_direction(c, G, direction="free") -> Tuple[np.ndarray, float]:
         One of :data:`DIRECTIONS` (single axes take the better sign) or a fixed vector.
     """
     mode, fixed, _ = _mode(direction)
-    g = np.asarray(G, dtype=np.float64)
+    g = _f64(G, "G")
     return _core.best_direction(_vec(c, "c", 3), g, mode, fixed)
 
 
@@ -123,7 +128,8 @@ class Design:
         ``|r(t_c)|`` with the burn.
     metric, miss_metric, coast_miss_metric : str, float, float
         The miss the requirement constrains (:data:`METRICS`) and its value with and without
-        the burn (``miss_metric = miss_tc`` for ``"tc"``).
+        the burn (``miss_metric = miss_tc`` for ``"tc"``; the certified closest approach over
+        ``window`` for ``"closest-approach"``).
     dmiss_dstart, dmiss_dduration, dmiss_dmdot : float
         Gradient of ``miss_metric`` (km/s, km/s, km per kg/s).
     depletes : bool
@@ -200,7 +206,7 @@ def _finish(raw: dict, x0, n, tc, m0, dry, ve, on, required, radii, name, window
             covariance, metric) -> Design:
     u = np.asarray(raw["u"], dtype=np.float64)
     vev = float(ve) * u
-    w = encounter_window(tc, n) if window is None else (float(window[0]), float(window[1]))
+    w = encounter_window(tc, n) if window is None else _window_arg(window)
     burns = []
     if raw["duration"] > 0.0:
         burns = [LinearMassBurn(m0=m0, mdot=raw["mdot"], ve=vev, on=on, start=raw["start"],
@@ -237,8 +243,27 @@ def _covariance(covariance) -> np.ndarray:
     return P0
 
 
+def _flow_range(mdot_range) -> Tuple[object, object]:
+    """(mdot_min, mdot_max) from one flow or a pair (entries may be Quantities of their own unit)."""
+    if isinstance(mdot_range, (tuple, list)) or np.ndim(mdot_range) == 1:
+        if len(mdot_range) != 2:
+            raise TypeError("mdot_range: expected a mass flow or a pair (mdot_min, mdot_max), kg/s")
+        return mdot_range[0], mdot_range[1]
+    if np.ndim(mdot_range) != 0:
+        raise TypeError("mdot_range: expected a mass flow or a pair (mdot_min, mdot_max), kg/s")
+    return mdot_range, mdot_range
+
+
+def _window_arg(window) -> Tuple[float, float]:
+    """(start, end) of the closest-approach window for the core; NaN: its default tc -+ T/4."""
+    if window is None:
+        return math.nan, math.nan
+    w = _vec(window, "window", 2)
+    return float(w[0]), float(w[1])
+
+
 def _radii(radii) -> Tuple[float, float]:
-    rv, rd = (float(r) for r in radii)
+    rv, rd = (float(r) for r in _vec(radii, "radii", 2))
     if not (math.isfinite(rv) and math.isfinite(rd) and rv >= 0.0 and rd >= 0.0):
         raise ValueError("radii: hard-body radii must be finite and >= 0 (km)")
     return rv, rd
@@ -248,9 +273,10 @@ def min_propellant_burn(x0, n, tc, m0, dry_mass, ve, mdot_range, required_miss, 
            direction="free", on: str = "chief", start_min: float = 0.0,
            end_max: Optional[float] = None, window: Optional[Sequence[float]] = None,
            covariance=None, start_samples: int = 48, mdot_samples: int = 7,
-           duration_samples: int = 24, metric: str = "tc") -> Design:
-    """Minimum-propellant burn (then coast) that makes the miss at ``tc`` at least
-    ``required_miss + sum(radii)`` (``metric``: ``|r(tc)|``, or its encounter-plane part).
+           duration_samples: int = 24, metric: str = DEFAULT_METRIC) -> Design:
+    """Minimum-propellant burn (then coast) that makes the miss at least
+    ``required_miss + sum(radii)``: by default the closest approach over ``window`` (certified),
+    or with ``metric="tc"`` the dissertation's ``|r(tc)|``.
 
     Parameters
     ----------
@@ -268,7 +294,8 @@ def min_propellant_burn(x0, n, tc, m0, dry_mass, ve, mdot_range, required_miss, 
     mdot_range : float or (float, float)
         Admissible mass flows, kg/s (one value: fixed flow).
     required_miss : float
-        Required distance between the centres at ``tc`` without the radii, km (>= 0).
+        Required distance between the centres without the radii, km (>= 0): the closest
+        approach over ``window`` (default metric), or the distance at ``tc``.
     radii : (r_vehicle, r_debris), optional
         Hard-body radii, km, added to the requirement (Fig 34).
     direction : str or array_like, optional
@@ -279,14 +306,17 @@ def min_propellant_burn(x0, n, tc, m0, dry_mass, ve, mdot_range, required_miss, 
     start_min, end_max : float, optional
         Earliest burn start and latest burn end, s (default ``0`` and ``tc``).
     window : (t0, t1), optional
-        Window of the reported closest approach (default ``tc -+`` a quarter period).
+        Closest-approach window, s (default ``tc -+`` a quarter period, from ``t >= 0``): the
+        requirement's window for the default metric, and the reported closest approach's.
     covariance : array_like (6, 6), optional
         Covariance of ``x0`` (km^2, km^2/s, km^2/s^2; symmetric positive semi-definite): with
         it, ``pc_before``/``pc_after`` are computed (see :class:`Design`).
     start_samples, mdot_samples, duration_samples : int, optional
         Grid sizes of the search (>= 2).
-    metric : {"tc", "encounter-plane"}, optional
-        The miss the requirement constrains (:data:`METRICS`).
+    metric : {"closest-approach", "tc", "encounter-plane"}, optional
+        The miss the requirement constrains (:data:`METRICS`). The default, the closest
+        approach, is the safe one; ``"tc"`` reproduces the dissertation (e.g. a normal-axis
+        burn for ``|r(tc)| = 1 km`` at 220 km, t_c = 2667 s, passes 0.38 m from the vehicle).
 
     Returns
     -------
@@ -301,12 +331,7 @@ def min_propellant_burn(x0, n, tc, m0, dry_mass, ve, mdot_range, required_miss, 
     x = _x0(x0)
     n, tc, m0, dry, ve = (_num(v, k) for v, k in ((n, "n"), (tc, "tc"), (m0, "m0"),
                                                   (dry_mass, "dry_mass"), (ve, "ve")))
-    if np.ndim(mdot_range) == 0:
-        lo = hi = mdot_range
-    elif np.shape(mdot_range) == (2,):
-        lo, hi = mdot_range
-    else:
-        raise TypeError("mdot_range: expected a mass flow or a pair (mdot_min, mdot_max), kg/s")
+    lo, hi = _flow_range(mdot_range)
     lo, hi = _num(lo, "mdot_range"), _num(hi, "mdot_range")
     rv, rd = _radii(radii)
     req = _num(required_miss, "required_miss")
@@ -317,23 +342,25 @@ def min_propellant_burn(x0, n, tc, m0, dry_mass, ve, mdot_range, required_miss, 
                                       fixed, _num(start_min, "start_min"),
                                       math.nan if end_max is None else _num(end_max, "end_max"),
                                       int(start_samples), int(mdot_samples), int(duration_samples),
-                                      _metric(metric))
+                                      _metric(metric), *_window_arg(window))
     return _finish(raw, x, n, tc, m0, dry, ve, on, req + rv + rd, (rv, rd), name, window,
                    covariance, metric)
 
 
 def evaluate_burn(x0, n, tc, m0, dry_mass, ve, start, duration, mdot, direction="free",
                   on: str = "chief", window: Optional[Sequence[float]] = None,
-                  covariance=None, metric: str = "tc") -> Design:
-    """Miss at ``tc`` of a given burn, the direction chosen by ``direction`` (e.g. the
-    dissertation's always-on burn: ``start=0, duration=tc, direction="equal"``)."""
+                  covariance=None, metric: str = DEFAULT_METRIC) -> Design:
+    """Miss of a given burn, the direction chosen by ``direction`` (e.g. the dissertation's
+    always-on burn: ``start=0, duration=tc, direction="equal"``): by default the certified
+    closest approach over ``window``, with ``metric="tc"`` the distance at ``tc``."""
     x = _x0(x0)
     mode, fixed, name = _mode(direction)
     raw = _core.evaluate_burn(x, _num(n, "n"), _num(tc, "tc"), _num(m0, "m0"),
                               _num(dry_mass, "dry_mass"), _num(ve, "ve"), on, _num(start, "start"),
                               _num(duration, "duration"), _num(mdot, "mdot"), mode, fixed,
-                              _metric(metric))
-    return _finish(raw, x, float(n), float(tc), float(m0), float(dry_mass), float(ve), on, None,
+                              _metric(metric), *_window_arg(window))
+    return _finish(raw, x, _num(n, "n"), _num(tc, "tc"), _num(m0, "m0"), _num(dry_mass, "dry_mass"),
+                   _num(ve, "ve"), on, None,
                    (0.0, 0.0), name, window, covariance, metric)
 
 
@@ -346,7 +373,7 @@ def max_min_direction(x0, n, m0, dry_mass, ve, start, duration, mdot, window, on
     -------
     (u, distance, t) : unit direction (RSW), the max-min distance (km), where it is reached (s).
     """
-    t_a, t_b = (float(w) for w in window)
+    t_a, t_b = _window_arg(window)
     return _core.max_min_direction(_x0(x0), _num(n, "n"), _num(m0, "m0"),
                                    _num(dry_mass, "dry_mass"), _num(ve, "ve"), on,
                                    _num(start, "start"), _num(duration, "duration"),

@@ -30,7 +30,6 @@ from .frames import convert_frame
 from .inertial import gibbs, inertial_from_relative, orbital_elements
 from .orbit import mean_motion, mean_motion_from_period, semi_major_axis_from_period
 from .stm import propagate
-from .targeting import collision_velocity
 
 __all__ = [
     "MU", "R_E", "CHI", "Vehicle", "VEHICLES", "Scenario", "SCENARIOS", "vehicle", "scenario",
@@ -217,11 +216,17 @@ def initial_state(sc: Scenario, r0: Optional[float] = None, theta: Optional[floa
     -------
     ndarray, shape (6,)
         ``[r0; v0]``, km and km/s.
+
+    Warns
+    -----
+    IllConditionedWarning, LinearizationWarning
+        When the collision geometry crosses the bounds of :mod:`cwpy.diagnostics` (a ``tc``
+        near half or whole periods; a coast that leaves the linear model's region).
     """
-    _, n = orbit(sc)
+    R, n = orbit(sc)
     r = sphere_point(sc.r0 if r0 is None else r0, sc.theta_deg if theta is None else theta,
                      sc.phi_deg if phi is None else phi)
-    return np.r_[r, collision_velocity(r, sc.tc if tc is None else tc, n)]
+    return np.r_[r, collision_case(r, sc.tc if tc is None else tc, n, R=R).v0]
 
 
 def exhaust_velocity(ve: float) -> np.ndarray:

@@ -10,6 +10,7 @@ import numpy as np
 
 from . import _core
 from ._checks import broadcast_rows as _broadcast_rows, f64 as _f64, scalar as _scalar
+from .diagnostics import check_conditioning
 
 __all__ = ["collision_velocity", "targeting_velocity", "rendezvous", "null_out_of_plane"]
 
@@ -38,13 +39,26 @@ def collision_velocity(r0, tc, n) -> np.ndarray:
     ValueError
         At singular geometry: ``sin(n tc) = 0`` with ``z0 != 0`` (out of plane), or a singular
         in-plane block (whole periods), or bad input.
+
+    Warns
+    -----
+    IllConditionedWarning
+        When a solve is near those singular times: its reciprocal condition number (from the C++
+        core, ``cw::targeting_solve``) is below :data:`cwpy.diagnostics.RCOND_MIN` = 1e-2, where
+        a relative error of ``tc`` is amplified more than a hundredfold in the velocity (e.g.
+        ``tc`` within 28 s of half a period at 220 km with ``z0 != 0``). One warning per call,
+        for the worst row.
     """
     r = _f64(r0, "r0")
     if r.ndim == 0 or r.shape[-1] != 3:
         raise TypeError("r0: expected an array of shape (..., 3)")
     tt = _f64(tc, "tc")
     shape, rb, tb = _broadcast_rows(r, tt, "tc", "r0")
-    return _core.collision_velocity_batch(rb, tb, _scalar(n, "n")).reshape(shape + (3,))
+    v, rcond = _core.collision_solve_batch(rb, tb, _scalar(n, "n"))
+    if rcond.size:
+        worst = int(np.argmin(rcond))
+        check_conditioning(float(rcond[worst]), float(tb[worst]), "collision_velocity")
+    return v.reshape(shape + (3,))
 
 
 def targeting_velocity(r0, rf, t, n) -> np.ndarray:

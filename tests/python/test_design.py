@@ -23,7 +23,7 @@ def _geometry():
 def test_min_propellant_burn_reaches_the_required_miss():
     x0, n = _geometry()
     d = cwpy.min_propellant_burn(x0, n, SC.tc, V.m0, V.dry_mass, SC.ve, (0.01, 0.1), 1.0,
-                                 radii=(0.005, 0.0005))
+                                 radii=(0.005, 0.0005), metric="tc")
     assert d.required_miss == pytest.approx(1.0055)
     assert d.miss_tc == pytest.approx(1.0055, rel=1e-10)
     assert d.propellant == pytest.approx(d.mdot * d.duration)
@@ -42,7 +42,7 @@ def test_designed_plan_matches_cvode():
     x0, n = _geometry()
     for direction in ("free", "along-track", "equal"):
         d = cwpy.min_propellant_burn(x0, n, SC.tc, V.m0, V.dry_mass, SC.ve, (0.01, 0.1), 2.0,
-                                     direction=direction)
+                                     direction=direction, metric="tc")
         ref = cwpy.integrate(x0, [SC.tc], n, burns=[d.burn()])[0]
         # measured 2e-12 (CVODE at rtol 1e-13)
         assert np.linalg.norm(ref[:3]) == pytest.approx(d.miss_tc, rel=1e-9)
@@ -52,15 +52,16 @@ def test_gradient_matches_central_differences():
     x0, n = _geometry()
     args = (x0, n, SC.tc, V.m0, V.dry_mass, SC.ve)
     s, dur, q = 100.0, 40.0, 0.05
-    d = cwpy.evaluate_burn(*args, s, dur, q)
+    tc = dict(metric="tc")  # the gradient of |r(t_c)|
+    d = cwpy.evaluate_burn(*args, s, dur, q, **tc)
     h = 1e-3
-    fd_s = (cwpy.evaluate_burn(*args, s + h, dur, q).miss_tc -
-            cwpy.evaluate_burn(*args, s - h, dur, q).miss_tc) / (2 * h)
-    fd_d = (cwpy.evaluate_burn(*args, s, dur + h, q).miss_tc -
-            cwpy.evaluate_burn(*args, s, dur - h, q).miss_tc) / (2 * h)
+    fd_s = (cwpy.evaluate_burn(*args, s + h, dur, q, **tc).miss_tc -
+            cwpy.evaluate_burn(*args, s - h, dur, q, **tc).miss_tc) / (2 * h)
+    fd_d = (cwpy.evaluate_burn(*args, s, dur + h, q, **tc).miss_tc -
+            cwpy.evaluate_burn(*args, s, dur - h, q, **tc).miss_tc) / (2 * h)
     hq = 1e-6
-    fd_q = (cwpy.evaluate_burn(*args, s, dur, q + hq).miss_tc -
-            cwpy.evaluate_burn(*args, s, dur, q - hq).miss_tc) / (2 * hq)
+    fd_q = (cwpy.evaluate_burn(*args, s, dur, q + hq, **tc).miss_tc -
+            cwpy.evaluate_burn(*args, s, dur, q - hq, **tc).miss_tc) / (2 * hq)
     assert d.dmiss_dstart == pytest.approx(fd_s, rel=1e-5)
     assert d.dmiss_dduration == pytest.approx(fd_d, rel=1e-6)
     assert d.dmiss_dmdot == pytest.approx(fd_q, rel=1e-6)
@@ -95,7 +96,8 @@ def test_max_min_direction():
 
 def test_pareto_front_is_monotone_and_marks_unreachable():
     x0, n = _geometry()
-    p = cwpy.pareto_front(x0, n, SC.tc, V.m0, V.dry_mass, SC.ve, 0.029, [0.1, 1.0, 10.0, 1e4])
+    p = cwpy.pareto_front(x0, n, SC.tc, V.m0, V.dry_mass, SC.ve, 0.029, [0.1, 1.0, 10.0, 1e4],
+                          metric="tc")
     assert np.all(np.diff(p[:3]) > 0.0) and math.isnan(p[3])
 
 
@@ -128,19 +130,20 @@ def test_zero_requirement_needs_no_burn():
 
 
 def test_cli_design_json_smoke(capsys):
-    assert cli.main(["design", "--json", "--pareto", "3", "--miss", "0.5"]) == 0
+    assert cli.main(["design", "--json", "--pareto", "3", "--miss", "0.5",
+                     "--metric", "encounter-plane"]) == 0
     r = json.loads(capsys.readouterr().out)
     assert r["metric"] == "encounter-plane"
-    assert r["design"]["miss_metric"] == pytest.approx(0.5055, rel=1e-9)
-    assert r["design"]["d_closest"] == pytest.approx(0.5055, rel=1e-4)
-    assert r["always_on_equal"]["propellant"] == pytest.approx(0.029 * 2667.0)
+    assert r["design"]["miss_metric_km"] == pytest.approx(0.5055, rel=1e-9)
+    assert r["design"]["d_closest_km"] == pytest.approx(0.5055, rel=1e-4)
+    assert r["always_on_equal"]["propellant_kg"] == pytest.approx(0.029 * 2667.0)
     assert r["gain_optimal_vs_equal"] > 1.0
     assert 0.0 < r["propellant_saving_vs_always_on"] < 1.0
     assert len(r["pareto"]["miss_km"]) == 3
     pc = r["collision_probability"]
     assert 0.0 < pc["after"] < pc["before"] < 1.0
     if cwpy.HAS_CVODE:
-        assert r["miss_tc_cvode_km"] == pytest.approx(r["design"]["miss_tc"], rel=1e-9)
+        assert r["miss_tc_cvode_km"] == pytest.approx(r["design"]["miss_tc_km"], rel=1e-9)
 
 
 def test_cli_design_csv_and_bad_option(capsys):
