@@ -37,11 +37,35 @@ def _save(fig, path: str) -> str:
     return path
 
 
+#: Default floor of logarithmic distance axes (km): an exact collision reaches |r| = 0, whose
+#: rounding (1e-15 km) would otherwise stretch the axis over fifteen decades.
+LOG_FLOOR_KM = 1e-3
+
+
+def _distance_lines(ax, t, curves, reference, tc, lw=1.2, label=True):
+    for name, r in curves.items():
+        kw = dict(color="red", lw=lw + 0.4, ls="--") if name == reference else dict(lw=lw)
+        ax.plot(t, r, label=name if label else None, **kw)
+    if tc is not None:
+        ax.axvline(tc, color="gray", ls=":", lw=1.0, label=f"t_c = {tc:g} s" if label else None)
+
+
+def _log_floor(curves, floor: float) -> float:
+    """The axis bottom: ``floor``, or half the smallest distance drawn when that is above it."""
+    smallest = min((float(np.min(r[r > 0])) for r in curves.values() if np.any(r > 0)),
+                   default=floor)
+    return max(floor, 0.5 * smallest)
+
+
 def relative_distance(path: str, t: np.ndarray, curves: Mapping[str, np.ndarray],
                       tc: Optional[float] = None, log: bool = False,
                       title: str = "Relative distance", reference: Optional[str] = None,
-                      inset: Optional[Tuple[float, float]] = None) -> str:
+                      inset: Optional[Tuple[float, float]] = None,
+                      floor: float = LOG_FLOOR_KM) -> str:
     """Relative distance ``|r(t)|`` against time (dissertation Figs 20-24).
+
+    The legend is drawn below the axes (it never covers ``t_c`` or a curve), and the zoom, when
+    asked for, is a panel of its own beside the main one (it never hides the curve).
 
     Parameters
     ----------
@@ -54,13 +78,17 @@ def relative_distance(path: str, t: np.ndarray, curves: Mapping[str, np.ndarray]
     tc : float, optional
         Collision time, s, drawn as a vertical dotted line.
     log : bool, optional
-        Logarithmic distance axis.
+        Logarithmic distance axis, from ``floor`` up.
     title : str, optional
         Figure title.
     reference : str, optional
         Label of the coasting (no-thrust) curve, drawn in red like the dissertation's.
     inset : (t0, t1), optional
-        Time range of a zoomed inset (linear axes), e.g. the last minutes before ``tc``.
+        Time range of the zoom panel (linear axes), e.g. the minutes around ``tc``.
+    floor : float, optional
+        Bottom of a logarithmic axis, km (default 1e-3 = 1 m; raised to half the smallest
+        distance drawn when that is larger). Distances below it, e.g. the exact zero of a
+        collision, leave the axis downward.
 
     Returns
     -------
@@ -68,39 +96,39 @@ def relative_distance(path: str, t: np.ndarray, curves: Mapping[str, np.ndarray]
         ``path``.
     """
     plt = _plt()
-    fig, ax = plt.subplots(figsize=(8.0, 5.0))
-    for label, r in curves.items():
-        kw = dict(color="red", lw=1.6, ls="--") if label == reference else dict(lw=1.2)
-        ax.plot(t, r, label=label, **kw)
-    if tc is not None:
-        ax.axvline(tc, color="gray", ls=":", lw=1.0, label=f"t_c = {tc:g} s")
+    if inset is None:
+        fig, ax = plt.subplots(figsize=(8.0, 5.6))
+        zoom = None
+    else:
+        fig, (ax, zoom) = plt.subplots(1, 2, figsize=(11.5, 5.6),
+                                       gridspec_kw={"width_ratios": [2.3, 1.0]})
+    _distance_lines(ax, t, curves, reference, tc)
     if log:
         ax.set_yscale("log")
+        ax.set_ylim(bottom=_log_floor(curves, floor))
     ax.set_xlabel("time t (s)")
     ax.set_ylabel("relative distance |r| (km)")
-    ax.set_title(title)
+    ax.set_title(title, fontsize=10)
     ax.grid(True, which="both", alpha=0.3)
-    ax.legend(loc="upper right", fontsize=8)
     ax.set_xlim(t[0], t[-1])
-    if inset is not None:
+    if zoom is not None:
         sel = (t >= inset[0]) & (t <= inset[1])
-        ins = ax.inset_axes([0.08, 0.08, 0.36, 0.36] if not log else [0.56, 0.1, 0.36, 0.32])
-        for label, r in curves.items():
-            kw = dict(color="red", lw=1.4, ls="--") if label == reference else dict(lw=1.0)
-            ins.plot(t[sel], r[sel], **kw)
-        if tc is not None:
-            ins.axvline(tc, color="gray", ls=":", lw=1.0)
-        ins.set_xlim(*inset)
-        ins.set_ylim(bottom=0.0)
-        ins.tick_params(labelsize=7)
-        ins.set_title("zoom (km vs s)", fontsize=7)
-        ins.grid(True, alpha=0.3)
-    fig.tight_layout()
+        _distance_lines(zoom, t[sel], {k: r[sel] for k, r in curves.items()}, reference, tc,
+                        lw=1.0, label=False)
+        zoom.set_xlim(*inset)
+        zoom.set_ylim(bottom=0.0)
+        zoom.set_xlabel("time t (s)")
+        zoom.set_ylabel("|r| (km)")
+        zoom.set_title(f"zoom: {inset[0]:g} .. {inset[1]:g} s (linear)", fontsize=9)
+        zoom.grid(True, alpha=0.3)
+    fig.legend(*ax.get_legend_handles_labels(), loc="lower center", fontsize=8,
+               ncol=min(4, len(curves) + (tc is not None)), frameon=False)
+    fig.tight_layout(rect=(0.0, 0.05, 1.0, 1.0))
     return _save(fig, path)
 
 
 def speed_histogram(path: str, edges: np.ndarray, counts: np.ndarray,
-                    title: str = "Collision speeds", note: str = "", log: bool = False,
+                    title: str = "Collision speeds", note: str = "", log: bool = True,
                     threshold: Optional[float] = None) -> str:
     """Histogram of the collision speed ``V0`` (dissertation Figs 9-12).
 
@@ -117,7 +145,8 @@ def speed_histogram(path: str, edges: np.ndarray, counts: np.ndarray,
     note : str, optional
         Text drawn in the upper right corner (e.g. the totals).
     log : bool, optional
-        Logarithmic count axis (empty bins are not drawn).
+        Logarithmic count axis (default; empty bins are not drawn): the counts span several
+        decades (a few fast cases against ~1e5 slow ones). ``False``: linear.
     threshold : float, optional
         Speed (km/s) marked by a vertical dashed line (e.g. the 1 km/s of the text).
 

@@ -40,7 +40,7 @@ def test_demo_json_and_figures(demo_json):
     assert d["scan"]["counts"] == {"r_max<=610": 971849, "r_max<=2000": 975061}
     assert d["scan"]["fast"] == 1606
     el = d["geometry"]["debris_elements"]
-    assert el["a"] == pytest.approx(6479.6, abs=0.05) and el["i"] == pytest.approx(15.6, abs=0.05)
+    assert el["a_km"] == pytest.approx(6479.6, abs=0.05) and el["i_deg"] == pytest.approx(15.6, abs=0.05)
     rows = d["maneuvers"]
     assert [r["vehicle"] for r in rows] == [v.name for v in scenarios.VEHICLES]
     for r, printed in zip(rows, scenarios.PRINTED_TABLE12):
@@ -97,15 +97,15 @@ def test_map_full_grid_counts(capsys):
 def test_evade(capsys, tmp_path):
     assert main(["evade", "--vehicle", "soho", "--json", "--out", str(tmp_path)]) == 0
     d = json.loads(capsys.readouterr().out)
-    assert d["vehicle"] == "SOHO" and d["miss_tc"] == pytest.approx(42.11, abs=0.01)
-    assert d["miss_tc_coast"] < 1e-9 and d["d_closest"] < d["miss_tc"]
+    assert d["vehicle"] == "SOHO" and d["miss_tc_km"] == pytest.approx(42.11, abs=0.01)
+    assert d["miss_tc_coast_km"] < 1e-9 and d["d_closest_km"] < d["miss_tc_km"]
     assert len(d["figures"]) == 2 and all(_png(f) for f in d["figures"])
     # the open problem: burn then coast
     assert main(["evade", "--vehicle", "Marte 1M", "--start", "2000", "--duration", "300",
                  "--window", "2500", "2800", "--json"]) == 0
     d = json.loads(capsys.readouterr().out)
-    assert d["burn_end_s"] == 2300.0 and d["t0"] == 2500.0 and d["t1"] == 2800.0
-    assert d["propellant_used"] == pytest.approx(0.029 * 300)
+    assert d["burn_end_s"] == 2300.0 and d["t0_s"] == 2500.0 and d["t1_s"] == 2800.0
+    assert d["propellant_used_kg"] == pytest.approx(0.029 * 300)
     assert main(["evade", "--csv", "--samples", "101"]) == 0
     rows = list(csv.DictReader(io.StringIO(capsys.readouterr().out)))
     assert len(rows) >= 101 and set(rows[0]) == {"t_s", "r_coast_km", "r_thrust_km"}

@@ -16,11 +16,13 @@ figures (PNG) to ``--out DIR``; progress on stderr when it is a terminal (``--qu
 from __future__ import annotations
 
 import sys
+import warnings
 from typing import List, Optional
 
 from .._version import __version__
 from . import demo, design, evade, map as map_command, rendezvous
 from .output import Progress
+from ..diagnostics import CwpyWarning
 from .parser import build
 # kept importable from cwpy.cli for a release (they moved with their command)
 from .demo import maneuver_row
@@ -29,28 +31,78 @@ from .map import scan
 from .rendezvous import homework_rendezvous
 from ..scenarios import encounter_window, geometry, make_burn
 
-__all__ = ["main", "COMMANDS", "Progress", "homework_rendezvous", "design_maneuver", "scan",
+__all__ = ["main", "COMMANDS", "EXIT_STRICT", "Progress", "homework_rendezvous", "design_maneuver", "scan",
            "maneuver_row", "make_burn", "encounter_window", "geometry"]
 
 #: The subcommands, in the order of ``cwpy --help``.
 COMMANDS = (demo, map_command, evade, design, rendezvous)
 
 
+#: Exit status of a run stopped by ``--strict`` on a cwpy warning.
+EXIT_STRICT = 3
+
+
+class _WarningLines:
+    """``warnings.showwarning`` for the CLI: the first cwpy warning of each category is one line
+    on stderr (``cwpy: warning: <Category>: <message>``), later ones of that category are counted
+    and summed up by :meth:`summary`; other warnings keep the default format."""
+
+    def __init__(self):
+        self.more = {}
+        self.default = warnings.showwarning
+
+    def __call__(self, message, category, filename, lineno, file=None, line=None):
+        if not issubclass(category, CwpyWarning):
+            return self.default(message, category, filename, lineno, file, line)
+        name = category.__name__
+        if name in self.more:
+            self.more[name] += 1
+        else:
+            self.more[name] = 0
+            print(f"cwpy: warning: {name}: {message}", file=sys.stderr)
+
+    def summary(self) -> None:
+        for name, k in self.more.items():
+            if k:
+                print(f"cwpy: warning: {name}: {k} more of the same kind (--strict stops at the "
+                      "first)", file=sys.stderr)
+
+
 def main(argv: Optional[List[str]] = None) -> int:
-    """Entry point of the ``cwpy`` console script; returns the exit status (2: bad arguments)."""
+    """Entry point of the ``cwpy`` console script; returns the exit status (0 done, 1 I/O
+    error, 2 bad arguments, 3 a warning under ``--strict``). Without a command it prints the help
+    and the main job, and does nothing else; options without a command are the demo's."""
     parser = build(__doc__.split("\n")[0], __version__, COMMANDS)
     argv = list(sys.argv[1:] if argv is None else argv)
-    if not argv or argv[0].startswith("-") and argv[0] not in ("-h", "--help", "--version"):
+    if not argv:
+        parser.print_help()
+        return 0
+    if argv[0].startswith("-") and argv[0] not in ("-h", "--help", "--version"):
         argv = ["demo"] + argv
     try:
         args = parser.parse_args(argv)
     except SystemExit as exc:
         return int(exc.code or 0)
-    try:
-        return args.func(args)
-    except ValueError as exc:
-        print(f"cwpy: error: {exc}", file=sys.stderr)
+    if getattr(args, "func", None) is None:
+        parser.print_help()
         return 2
-    except OSError as exc:
-        print(f"cwpy: error: {exc}", file=sys.stderr)
-        return 1
+    lines = _WarningLines()
+    with warnings.catch_warnings():
+        if args.strict:
+            warnings.simplefilter("error", CwpyWarning)
+        else:
+            warnings.simplefilter("always", CwpyWarning)
+            warnings.showwarning = lines
+        try:
+            status = args.func(args)
+            lines.summary()
+            return status
+        except CwpyWarning as w:
+            print(f"cwpy: error: --strict: {type(w).__name__}: {w}", file=sys.stderr)
+            return EXIT_STRICT
+        except ValueError as exc:
+            print(f"cwpy: error: {exc}", file=sys.stderr)
+            return 2
+        except OSError as exc:
+            print(f"cwpy: error: {exc}", file=sys.stderr)
+            return 1

@@ -123,7 +123,7 @@ def run(args: argparse.Namespace) -> int:
         dump_json({"geometry": geo, "scan": scan_summary(sc_res), "maneuvers": rows,
                     "figures": figures, "elapsed_s": elapsed})
     elif args.csv:
-        write_csv([{k: v for k, v in r.items() if k != "window_s"} for r in rows])
+        write_csv(rows)  # the window's ends become window_0_s, window_1_s
     else:
         _print_demo(geo, sc_res, rows, figures, radii, sc, elapsed)
     return 0

@@ -27,14 +27,15 @@ DESIGN_DIRECTIONS = ("free", "radial", "along-track", "normal", "best-axis", "eq
 
 
 METRIC_LABEL = {"tc": "miss distance |r(t_c)| (km)",
-                 "encounter-plane": "encounter-plane miss at t_c (km)"}
+                 "encounter-plane": "encounter-plane miss at t_c (km)",
+                 "closest-approach": "closest approach over the window (km)"}
 
 
 def design_maneuver(sc: Scenario, v: Vehicle, required: float, radii,
                     direction: str = "free", mdot_range=None, ve: Optional[float] = None,
                     tc: Optional[float] = None, x0: Optional[np.ndarray] = None,
                     window=None, pareto: int = 12, covariance=None,
-                    metric: str = "encounter-plane") -> dict:
+                    metric: str = maneuver.DEFAULT_METRIC) -> dict:
     """The minimum-propellant maneuver of ``cwpy design`` and its comparisons: the dissertation's
     always-on burn over [0, t_c] (equal components, and the same burn with the optimal
     direction), the same requirement with a single axis and with equal components, the least
@@ -177,12 +178,13 @@ def _print_design(r: dict) -> None:
     u = d["u"]
     print(f"Minimum-propellant evasive burn: {r['vehicle']} in scenario {r['scenario']} (debris "
           f"collides at t_c = {r['tc_s']:g} s without thrust); frame RSW")
-    print(f"  required miss at t_c {r['required_miss_km']:g} km + hard-body radii "
+    print(f"  required miss {r['required_miss_km']:g} km + hard-body radii "
           f"{r['radii_km'][0] * 1e3:g} m + {r['radii_km'][1] * 1e3:g} m = "
           f"{r['required_with_radii_km']:.6g} km; mdot in [{r['mdot_range_kg_s'][0]:g}, "
           f"{r['mdot_range_kg_s'][1]:g}] kg/s, ve = {r['ve_km_s']:g} km/s, direction {r['direction']}")
     print(f"  miss constrained: {METRIC_LABEL[r['metric']]}"
-          + ("; orthogonal to the coast relative velocity at t_c" if r["metric"] != "tc" else ""))
+          + ("; orthogonal to the coast relative velocity at t_c"
+             if r["metric"] == "encounter-plane" else ""))
     rows = [
         ["burn", f"start {d['start']:.3f} s, duration {d['duration']:.4f} s, mdot {d['mdot']:g} kg/s"
                  + (" (ends at the dry mass)" if d["depletes"] else "")],
@@ -194,7 +196,8 @@ def _print_design(r: dict) -> None:
         ["constrained miss", f"{d['miss_metric']:.6g} km ({r['metric']})"],
         ["closest approach", f"{d['d_closest']:.6g} km at t = {d['t_closest']:.3f} s "
                              f"(window [{d['window'][0]:.0f}, {d['window'][1]:.0f}] s)"],
-        ["d miss / d(start, dur, mdot)", f"{d['dmiss_dstart']:.4g} km/s, {d['dmiss_dduration']:.4g} "
+        ["d miss / d(start, dur, mdot)" + (" (encounter plane)"
+                                           if r["metric"] == "closest-approach" else ""), f"{d['dmiss_dstart']:.4g} km/s, {d['dmiss_dduration']:.4g} "
                                          f"km/s, {d['dmiss_dmdot']:.4g} km/(kg/s)"],
     ]
     print(table(["designed burn", "value"], rows, left=True))
@@ -246,7 +249,7 @@ def add_parser(sub) -> None:
     output_args(s, None, "write the Pareto front and the distance r(t) (PNG) to DIR")
     scenario_vehicle_args(s, "catalog vehicle (default 'Marte 1M')")
     s.add_argument("--miss", type=nonnegative, default=1.0, metavar="KM",
-                   help="required miss distance at t_c without the radii, km (default 1)")
+                   help="required miss distance without the radii (the closest approach, or by --metric), km (default 1)")
     s.add_argument("--direction", choices=DESIGN_DIRECTIONS, default="free",
                    help="thrust direction: free (default), a single axis with the better sign, "
                         "the best axis, or the dissertation's equal components")
@@ -257,10 +260,11 @@ def add_parser(sub) -> None:
     s.add_argument("--ve", type=positive, default=None, metavar="KM_S",
                    help="exhaust speed, km/s (default: the scenario's)")
     encounter_args(s, "closest-approach window reported, s")
-    s.add_argument("--metric", choices=("encounter-plane", "tc"), default="encounter-plane",
-                   help="the miss that must reach the requirement: encounter-plane (default: "
-                        "|r(t_c)| without its part along the relative velocity, the closest "
-                        "approach of a fast encounter) or tc (|r(t_c)|, the dissertation's)")
+    s.add_argument("--metric", choices=tuple(maneuver.METRICS), default=maneuver.DEFAULT_METRIC,
+                   help="the miss that must reach the requirement: closest-approach (default: "
+                        "min |r(t)| over the window, certified), encounter-plane (|r(t_c)| "
+                        "without its part along the relative velocity, the closest approach of "
+                        "a fast encounter) or tc (|r(t_c)|, the dissertation's)")
     s.add_argument("--pareto", type=int, default=12, metavar="N",
                    help="points on the Pareto fronts (0: none; default 12)")
     s.add_argument("--sigma", type=positive, nargs=2, default=(0.05, 1e-5),

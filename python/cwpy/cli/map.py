@@ -14,7 +14,7 @@ from ..collision import collision_map
 from ..orbit import mean_motion
 from ..scenarios import MU, R_E
 from .output import Progress, dump_json, outdir, table, write_csv
-from .parser import count, nonnegative, output_args, positive
+from .parser import count, initial_distance, nonnegative, output_args, positive
 
 __all__ = ["scan", "run", "add_parser"]
 
@@ -135,7 +135,7 @@ def add_parser(sub) -> None:
     output_args(s, None, "write the histogram and the theta-phi map (PNG) to DIR")
     s.add_argument("--altitude", type=positive, default=220.0, metavar="KM",
                    help="altitude of the vehicle's circular orbit over R_E = 6378 km (default 220)")
-    s.add_argument("--r0", type=nonnegative, default=3.0, metavar="KM",
+    s.add_argument("--r0", type=initial_distance, default=3.0, metavar="KM",
                    help="initial distance of the debris, km (default 3)")
     s.add_argument("--theta-step", type=positive, default=5.0, metavar="DEG", help="default 5")
     s.add_argument("--phi-step", type=positive, default=5.0, metavar="DEG", help="default 5")
@@ -148,6 +148,10 @@ def add_parser(sub) -> None:
                    help="count cases with V0 >= this, km/s (default 1)")
     s.add_argument("--bin-width", type=positive, default=0.05, metavar="KM_S",
                    help="histogram bin width, km/s (default 0.05)")
-    s.add_argument("--log", action="store_true", help="logarithmic histogram counts")
+    counts = s.add_mutually_exclusive_group()
+    counts.add_argument("--log", dest="log", action="store_true", default=True,
+                        help="logarithmic histogram counts (the default)")
+    counts.add_argument("--linear", dest="log", action="store_false",
+                        help="linear histogram counts")
     s.add_argument("--threads", type=count, default=None, help="scan threads (default: all cores)")
     s.set_defaults(func=run)

@@ -12,7 +12,7 @@ import numpy as np
 from .. import scenarios
 from ..scenarios import Scenario, Vehicle, initial_state, orbit
 
-__all__ = ["positive", "nonnegative", "finite", "count", "vehicle_arg", "scenario_arg",
+__all__ = ["positive", "nonnegative", "initial_distance", "finite", "count", "vehicle_arg", "scenario_arg",
            "output_args", "encounter_args", "encounter", "radii_args", "scenario_vehicle_args", "build"]
 
 
@@ -27,6 +27,17 @@ def nonnegative(s: str) -> float:
     v = finite(s)
     if v < 0.0:
         raise argparse.ArgumentTypeError(f"must be >= 0 (got {s})")
+    return v
+
+
+def initial_distance(s: str) -> float:
+    """``--r0``: the debris' initial distance, > 0 km (at 0 it starts on the vehicle: every
+    collision condition is the trivial r(t) = 0)."""
+    v = finite(s)
+    if not v > 0.0:
+        raise argparse.ArgumentTypeError(
+            f"must be > 0 km (got {s}): at r0 = 0 the debris starts on the vehicle and every "
+            "case is the trivial r(t) = 0")
     return v
 
 
@@ -71,13 +82,17 @@ def output_args(s: argparse.ArgumentParser, out_default: Optional[str], out_help
     g.add_argument("--csv", action="store_true", help="print CSV instead of tables")
     s.add_argument("--out", metavar="DIR", default=out_default, help=out_help)
     s.add_argument("--quiet", "-q", action="store_true", help="no progress bar")
+    s.add_argument("--strict", action="store_true",
+                   help="treat cwpy's warnings (linearization or conditioning bounds crossed, "
+                        "docs/contract.md) as errors: exit status 3")
 
 
 def encounter_args(s: argparse.ArgumentParser, window_help: str) -> None:
     """The collision geometry overrides shared by `evade` and `design`."""
     s.add_argument("--tc", type=positive, default=None, metavar="S",
                    help="collision time, s (default: the scenario's)")
-    s.add_argument("--r0", type=nonnegative, default=None, metavar="KM", help="override r0")
+    s.add_argument("--r0", type=initial_distance, default=None, metavar="KM",
+                   help="override r0 (km, > 0)")
     s.add_argument("--theta", type=finite, default=None, metavar="DEG", help="override theta")
     s.add_argument("--phi", type=finite, default=None, metavar="DEG", help="override phi")
     s.add_argument("--window", type=finite, nargs=2, default=None, metavar=("T0", "T1"),
@@ -114,12 +129,18 @@ def scenario_vehicle_args(s: argparse.ArgumentParser, vehicle_help: str) -> None
                    metavar="NAME", help=vehicle_help)
 
 
+#: The one line that says what to run first (printed with the help when no command is given).
+MAIN_JOB = ("The main job: 'cwpy demo' (the 220-km evasive-maneuver study; figures in "
+            "./cwpy-demo).")
+
+
 def build(description: str, version: str, commands: Sequence) -> argparse.ArgumentParser:
     """The ``cwpy`` parser: one subcommand per module of ``commands`` (each has
     ``add_parser(subparsers)``, which registers its options and its ``run`` function)."""
     p = argparse.ArgumentParser(prog="cwpy", description=description,
-                                epilog="Run 'cwpy COMMAND --help' for a command's options; "
-                                       "without a command, 'cwpy' runs 'demo'.")
+                                epilog=f"{MAIN_JOB}\nRun 'cwpy COMMAND --help' for a command's "
+                                       "options; options without a command are the demo's.",
+                                formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--version", action="version", version=f"cwpy {version}")
     sub = p.add_subparsers(dest="command", metavar="COMMAND")
     for command in commands:

@@ -4,7 +4,6 @@ coast-then-burn, and the worst-case miss."""
 from __future__ import annotations
 
 import argparse
-import json
 import os
 
 import numpy as np
@@ -99,8 +98,7 @@ def run(args: argparse.Namespace) -> int:
     if args.json:
         dump_json(r)
     elif args.csv:
-        write_csv([{k: (json.dumps(v) if isinstance(v, list) else v) for k, v in r.items()
-                     if k != "figures"}])
+        write_csv([{k: v for k, v in r.items() if k != "figures"}])  # vectors: one column each
     else:
         _print_rendezvous(r)
         for f in figs:
