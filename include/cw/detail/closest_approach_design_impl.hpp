@@ -11,10 +11,11 @@
 /// burn may overlap the window, so the surrogate design is verified: its closest approach over
 /// [window_start, window_end] is computed from the burn plan (cw/collision.hpp closest_approach:
 /// coast pieces certified exactly, the thrust piece densely sampled and refined), and while it
-/// falls short of the requirement the surrogate's requirement is raised (secant steps on
-/// closest(surrogate requirement); for a fast encounter none is needed, the two agree to ~1e-7
-/// relative for short burns far from t_c). The design returned always has closest >= required,
-/// or the search fails with kUnreachable.
+/// misses the requirement (short: unsafe; long: wasted propellant) the surrogate's requirement is
+/// solved for closest = required (bracket, then secant steps; for a fast encounter none is
+/// needed, the two agree to ~1e-7 relative for short burns far from t_c). The design returned
+/// always has closest >= required (within 1e-6 relative above it when the search converges), or
+/// the search fails with kUnreachable.
 
 #include <cmath>
 #include <limits>
@@ -28,7 +29,7 @@ namespace cw {
 namespace detail {
 
 /// Most redesigns with a tightened surrogate requirement before giving up.
-inline constexpr int kMaxTightenings = 12;
+inline constexpr int kMaxTightenings = 16;
 
 /// The closest-approach window in double, defaulted to tc -+ a quarter period (from t >= 0).
 inline Result<Vec2<double>> approach_window(double tc, double n, double start, double end) noexcept {
@@ -133,29 +134,58 @@ Result<BurnDesign<Scalar>> design_closest_approach(const Encounter<Scalar>& enc,
   if (!none) return cast_result<Scalar>(none);
   const auto coast = with_closest(e, v, none.value, w.value);
   if (!coast || coast.value.coast_miss >= req) return cast_result<Scalar>(coast);
-  // closest(target) is increasing and nearly affine in the surrogate requirement (not
-  // proportional: measured slope ~0.4 for a slow encounter), so a secant step finds the target;
-  // aimed a hair above the requirement so that the last step does not land an ulp short. The
-  // first step, and any secant step that would not increase the target, scale it by
-  // required / closest instead.
+  // closest(target) is increasing and nearly affine in the surrogate requirement, not
+  // proportional (measured slope ~0.4 for a slow encounter), and the surrogate can err either
+  // way: short (the design is unsafe) or long (it wastes propellant: 1.57 km for 1.0055 km with
+  // equal components at t_c = 2000 s). So the target is solved for closest(target) = required:
+  // scaled by required / closest, then extrapolated secant steps until the root is bracketed,
+  // then secant steps inside the bracket (bisection when a step leaves it). Aimed a hair above the requirement; the answer is
+  // the feasible design (closest >= required) of the lowest target met, within 1e-6 relative of
+  // the requirement or after kMaxTightenings designs.
   const double aim = req * (1.0 + 1e-9);
-  double target = req, prev_target = 0.0, prev_closest = -1.0;
+  const double good_enough = req * (1.0 + 1e-6);
+  double target = req;
+  double lo_t = 0.0, lo_c = -1.0;  // a target whose closest approach falls short
+  double hi_t = 0.0, hi_c = -1.0;  // the lowest target met whose closest approach suffices
+  double prev_t = 0.0, prev_c = -1.0;  // the previous design
+  Result<BurnDesign<double>> best = R::failure(Status::kUnreachable, "");
   for (int k = 0; k < kMaxTightenings; ++k) {
     const auto d = design_min_propellant<double>(e, v, target, surrogate);
-    if (!d) return cast_result<Scalar>(d);
-    const auto checked = with_closest(e, v, d.value, w.value);
-    if (!checked || checked.value.miss >= req) return cast_result<Scalar>(checked);
-    const double closest = checked.value.miss;
-    const double scaled = closest > 0.0 ? target * (aim / closest) : 2.0 * target;
-    double next = scaled;
-    if (prev_closest >= 0.0 && closest > prev_closest) {
-      next = target + (aim - closest) * (target - prev_target) / (closest - prev_closest);
+    if (!d) {
+      if (hi_c >= 0.0) break;
+      return cast_result<Scalar>(d);
     }
-    if (!(next > target && std::isfinite(next))) next = scaled;
-    prev_target = target;
-    prev_closest = closest;
+    const auto checked = with_closest(e, v, d.value, w.value);
+    if (!checked) return cast_result<Scalar>(checked);
+    const double closest = checked.value.miss;
+    if (closest >= req) {
+      if (hi_c < 0.0 || target < hi_t) {
+        hi_t = target;
+        hi_c = closest;
+        best = checked;
+      }
+      if (closest <= good_enough) break;
+    } else if (lo_c < 0.0 || target > lo_t) {
+      lo_t = target;
+      lo_c = closest;
+    }
+    double next = closest > 0.0 ? target * (aim / closest) : 2.0 * target;
+    if (prev_c >= 0.0 && closest != prev_c) {
+      // not yet bracketed: extrapolate the secant through the last two designs, 1.5 times the
+      // step (closest is concave in the target, so the plain secant undershoots the root)
+      const double step = (aim - closest) * (target - prev_t) / (closest - prev_c);
+      if (std::isfinite(step) && (step > 0.0) == (closest < req)) next = target + 1.5 * step;
+    }
+    prev_t = target;
+    prev_c = closest;
+    if (lo_c >= 0.0 && hi_c >= 0.0) {
+      next = hi_c > lo_c ? lo_t + (aim - lo_c) * (hi_t - lo_t) / (hi_c - lo_c) : 0.5 * (lo_t + hi_t);
+      if (!(next > lo_t && next < hi_t)) next = 0.5 * (lo_t + hi_t);
+    }
+    if (!(std::isfinite(next) && next > 0.0) || next == target) break;
     target = next;
   }
+  if (hi_c >= 0.0) return cast_result<Scalar>(best);
   return cast_result<Scalar>(R::failure(
       Status::kUnreachable,
       "required: the closest approach over the window could not be brought to the requirement "
