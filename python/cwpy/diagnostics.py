@@ -66,11 +66,17 @@ def check_linearization(r_max: float, y_max: float, R: float, where: str,
     if not (range_ratio > RANGE_RATIO_MAX or radial_ratio > RADIAL_RATIO_MAX):
         return False
     error = LINEAR_ERROR_FACTOR * r_max / R * r_max
+    if error < r_max:
+        meaning = (f"the CW positions may be off by up to {error:.3g} km "
+                   f"({100.0 * error / r_max:.2g} % of r_max)")
+    else:
+        meaning = (f"the measured error envelope {LINEAR_ERROR_FACTOR:g} (r_max/R) r_max exceeds "
+                   "r_max: the CW trajectory is not a model of the true motion")
     warnings.warn(
         f"{where}: outside the linear model's accuracy bound: (r_max/R)^2 = {range_ratio:.3g} "
         f"(bound {RANGE_RATIO_MAX:g}), 2 y_max/R = {radial_ratio:.3g} (bound "
-        f"{RADIAL_RATIO_MAX:g}); r_max = {r_max:.4g} km, R = {R:.6g} km: the CW positions may "
-        f"be off by up to {error:.3g} km", LinearizationWarning, stacklevel=stacklevel)
+        f"{RADIAL_RATIO_MAX:g}); r_max = {r_max:.4g} km, R = {R:.6g} km: {meaning}",
+        LinearizationWarning, stacklevel=stacklevel)
     return True
 
 
