@@ -419,7 +419,8 @@ def evaluate(x0, n, burns, tc, R, window: Optional[Sequence[float]] = None,
     tym, ym = max_radial(x, n, c0, c1, items, max_step)
     used, left, mass = propellant(items, t1, on)
     margin = dca - (rv + rd)
-    check_linearization(rm, ym, R, f"maneuver over [{c0:g}, {c1:g}] s")
+    check_linearization(rm, ym, R, f"trajectory over [{c0:g}, {c1:g}] s"
+                        + (" with the burns" if items else " (coast)"))
     return Evasion(tc=tc, miss_tc=miss_distance(x, n, tc, items),
                    miss_tc_coast=miss_distance(x, n, tc, None), t0=t0, t1=t1, t_closest=tca,
                    d_closest=dca, t_closest_coast=tcc, d_closest_coast=dcc, radii=(rv, rd),
