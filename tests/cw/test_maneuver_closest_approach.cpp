@@ -96,7 +96,7 @@ TEMPLATE_TEST_CASE("maneuver: the default design meets the required closest appr
                         {readme, 2000.0, cw::DirectionMode::kFixed},
                         {leo220, 1500.0, cw::DirectionMode::kBestAxis}};
   // float: x0, n and the design are rounded to float, and the rounded design's closest approach
-  // differs from the certified one by 3.9e-8 relative (measured at 1.0055 km; at 5.5 m, a
+  // differs from the certified one by 6.2e-8 relative (measured at 1.0055 km; at 5.5 m, a
   // difference of positions ~1e3 km, it reaches 1.8e-4). double: the certified minimum is never
   // above the samples and below them by at most 2.3e-9 relative (measured).
   const double tol = std::is_same<S, float>::value ? 2e-7 : 1e-12;
