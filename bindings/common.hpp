@@ -136,6 +136,7 @@ inline Array to_array(const cw::Mat6<double>& m) {
 }
 
 // One wrap function per concept (bindings/wrap_*.cpp).
+void wrap_types(py::module_& m);
 void wrap_orbit(py::module_& m);
 void wrap_stm(py::module_& m);
 void wrap_frames(py::module_& m);

@@ -10,6 +10,7 @@ PYBIND11_MODULE(_core, m) {
   m.attr("R_EARTH_DISSERTATION") = cw::kEarthRadiusDissertation;
   m.attr("G0") = cw::kStandardGravity;
   m.attr("HAS_CVODE") = bool(CW_HAS_CVODE);
+  cwpy::wrap_types(m);  // first: the enums and classes the other signatures name
   cwpy::wrap_orbit(m);
   cwpy::wrap_stm(m);
   cwpy::wrap_frames(m);

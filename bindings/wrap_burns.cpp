@@ -1,96 +1,304 @@
 // Burn plans (cw/burn.hpp), rocket relations (cw/rocket.hpp) and, with SUNDIALS, the CVODE
 // reference for burn plans and the nonlinear model (cw/cvode_burns.hpp).
 //
-// A plan crosses the boundary as a (K, 12) float64 array, one row per arc (python/cwpy/burns.py
-// builds it):  [kind, thruster, start, duration, m0, mdot, dry_mass, chi, gamma, v0, v1, v2]
-// kind 0 = linear mass (v = ve), 1 = exponential mass (v = ve; m0 = the dissertation's m0),
-// 2 = constant acceleration (v = accel); thruster 0 = chief, 1 = deputy; unused columns ignored.
+// The three arc types and cw::BurnPlan are bound classes (LinearMassArc, ExponentialMassArc,
+// ConstantAccelerationArc, BurnPlan). The cwpy burn objects (python/cwpy/burns.py) each hold their
+// validated bound arc as `_arc`, so a call with burns converts them with a type check and a copy
+// per arc (plan_from), without any Python-side array.
+#include <array>
 #include <cmath>
+#include <limits>
 #include <string>
 
+#include "burn_plan.hpp"
 #include "common.hpp"
-#include "cw/burn.hpp"
 #include "cw/orbit.hpp"
 #include "cw/rocket.hpp"
+#include "enums.hpp"
 
 #if CW_HAS_CVODE
 #include "cw/cvode_burns.hpp"
-#include "reference_common.hpp"
 #endif
 
 namespace cwpy {
 
 namespace {
-constexpr py::ssize_t kRowWidth = 12;
+
+using Linear = cw::LinearMassArc<double>;
+using Exponential = cw::ExponentialMassArc<double>;
+using Constant = cw::ConstantAccelerationArc<double>;
+using Arc = cw::BurnArc<double>;
+using Plan = cw::BurnPlan<double>;
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+constexpr const char* kNotABurn =
+    "burns: expected LinearMassBurn, ExponentialMassBurn or ConstantAccelerationBurn objects";
+
+Arc holder(const Linear& a) {
+  Arc b;
+  b.kind = cw::ArcKind::kLinearMass;
+  b.linear = a;
+  return b;
+}
+Arc holder(const Exponential& a) {
+  Arc b;
+  b.kind = cw::ArcKind::kExponentialMass;
+  b.exponential = a;
+  return b;
+}
+Arc holder(const Constant& a) {
+  Arc b;
+  b.kind = cw::ArcKind::kConstantAcceleration;
+  b.constant = a;
+  return b;
+}
+
+/// The Python object of one arc of a plan, as its own bound type.
+py::object arc_object(const Arc& a) {
+  switch (a.kind) {
+    case cw::ArcKind::kLinearMass: return py::cast(a.linear);
+    case cw::ArcKind::kExponentialMass: return py::cast(a.exponential);
+    case cw::ArcKind::kConstantAcceleration: break;
+  }
+  return py::cast(a.constant);
+}
+
+template <typename A>
+bool load_as(py::handle o, PyTypeObject* type, Arc& out) {
+  if (Py_TYPE(o.ptr()) != type && !py::isinstance<A>(o)) return false;
+  out = holder(o.cast<const A&>());
+  return true;
+}
+
+/// `o` as an arc if it is a bound arc (exact types first: the common case costs a pointer compare).
+bool load_bound_arc(py::handle o, Arc& out) {
+  static PyTypeObject* const linear = reinterpret_cast<PyTypeObject*>(py::type::of<Linear>().ptr());
+  static PyTypeObject* const expo = reinterpret_cast<PyTypeObject*>(py::type::of<Exponential>().ptr());
+  static PyTypeObject* const constant = reinterpret_cast<PyTypeObject*>(py::type::of<Constant>().ptr());
+  return load_as<Linear>(o, linear, out) || load_as<Exponential>(o, expo, out) ||
+         load_as<Constant>(o, constant, out);
+}
+
+/// `item` as an arc: a bound arc, or an object holding one as `_arc` (the cwpy burns).
+bool load_arc(py::handle item, Arc& out) {
+  if (load_bound_arc(item, out)) return true;
+  static PyObject* const name = PyUnicode_InternFromString("_arc");
+  PyObject* held = PyObject_GetAttr(item.ptr(), name);
+  if (held == nullptr) {
+    PyErr_Clear();
+    return false;
+  }
+  return load_bound_arc(py::reinterpret_steal<py::object>(held), out);
+}
+
 }  // namespace
 
-/// Also used by wrap_eccentric.cpp (the eccentric CVODE reference takes the same burn rows).
-cw::BurnPlan<double> plan_from_rows(const Array& rows) {
-  if (rows.ndim() != 2 || rows.shape(1) != kRowWidth) {
-    throw py::type_error("burns: expected an array of shape (K, 12) (use cwpy burn objects)");
-  }
-  cw::BurnPlan<double> plan;
-  const double* r = rows.data();
-  for (py::ssize_t i = 0; i < rows.shape(0); ++i, r += kRowWidth) {
-    const cw::Thruster who = r[1] == 0.0   ? cw::Thruster::kChief
-                             : r[1] == 1.0 ? cw::Thruster::kDeputy
-                                           : cw::detail::kThrusterUnset;
-    const cw::Vec3<double> v(r[9], r[10], r[11]);
-    cw::Error e;
-    if (r[0] == 0.0) {
-      cw::LinearMassArc<double> a;
-      a.start = r[2];
-      a.duration = r[3];
-      a.m0 = r[4];
-      a.mdot = r[5];
-      a.dry_mass = r[6];
-      a.ve = v;
-      a.thruster = who;
-      e = plan.add(a);
-    } else if (r[0] == 1.0) {
-      cw::ExponentialMassArc<double> a;
-      a.start = r[2];
-      a.duration = r[3];
-      a.m0 = r[4];
-      a.chi = r[7];
-      a.gamma = r[8];
-      a.ve = v;
-      a.thruster = who;
-      e = plan.add(a);
-    } else if (r[0] == 2.0) {
-      cw::ConstantAccelerationArc<double> a;
-      a.start = r[2];
-      a.duration = r[3];
-      a.accel = v;
-      a.thruster = who;
-      e = plan.add(a);
-    } else {
-      throw py::value_error("burns: unknown arc kind");
+cw::BurnPlan<double> plan_from(py::handle burns) {
+  if (burns.is_none()) return {};
+  if (py::isinstance<Plan>(burns)) return burns.cast<const Plan&>();
+  std::array<Arc, Plan::kCapacity> arcs;
+  std::size_t count = 0;
+  bool overflow = false;
+  const bool sequence = PyList_Check(burns.ptr()) || PyTuple_Check(burns.ptr());
+  if (!sequence && load_arc(burns, arcs[0])) {
+    count = 1;
+  } else {
+    PyObject* it = PyObject_GetIter(burns.ptr());
+    if (it == nullptr) {
+      PyErr_Clear();
+      throw py::type_error("burns: expected a burn or a sequence of burns");
     }
-    raise_if(e);
+    const py::object iter = py::reinterpret_steal<py::object>(it);
+    while (PyObject* next = PyIter_Next(iter.ptr())) {
+      const py::object item = py::reinterpret_steal<py::object>(next);
+      Arc a;
+      if (!load_arc(item, a)) throw py::type_error(kNotABurn);
+      if (count == arcs.size()) {
+        overflow = true;
+      } else {
+        arcs[count++] = a;
+      }
+    }
+    if (PyErr_Occurred()) throw py::error_already_set();
   }
+  // stable insertion sort by start (a handful of arcs)
+  for (std::size_t i = 1; i < count; ++i) {
+    const Arc a = arcs[i];
+    std::size_t j = i;
+    for (; j > 0 && arcs[j - 1].start() > a.start(); --j) arcs[j] = arcs[j - 1];
+    arcs[j] = a;
+  }
+  Plan plan;
+  for (std::size_t i = 0; i < count; ++i) raise_if(plan.add(arcs[i]));
+  if (overflow) raise_if(plan.add(arcs[0]));  // full: the core's capacity message
   raise_if(plan.validate());
   return plan;
 }
 
 namespace {
 
-/// Validates a plan; returns per arc [effective duration, burns out (0/1), end mass (NaN if none)].
-Array burn_plan_check(const Array& rows) {
-  const cw::BurnPlan<double> plan = plan_from_rows(rows);
-  Array out({static_cast<py::ssize_t>(plan.size()), py::ssize_t(3)});
-  double* o = out.mutable_data();
-  for (std::size_t i = 0; i < plan.size(); ++i) {
-    const cw::BurnArc<double>& a = plan[i];
-    o[3 * i] = a.effective_duration();
-    o[3 * i + 1] = a.burns_out() ? 1.0 : 0.0;
-    o[3 * i + 2] = a.has_mass() ? a.mass_at(a.end()) : std::nan("");
+std::string num(double v) { return std::string(py::repr(py::float_(v))); }
+
+std::string vec(const cw::Vec3<double>& v) {
+  return "[" + num(v(0)) + ", " + num(v(1)) + ", " + num(v(2)) + "]";
+}
+
+std::string thruster_label(cw::Thruster t) { return label_of(t, kThrusterNames); }
+
+/// Members and queries shared by the three bound arc types.
+template <typename A>
+void bind_arc_common(py::class_<A>& c) {
+  c.def_readwrite("start", &A::start, "Arc start, s (>= 0), on the plan's time axis.")
+      .def_readwrite("duration", &A::duration, "Cut-off, s (>= 0).")
+      .def_property(
+          "thruster", [](const A& a) { return a.thruster; },
+          [](A& a, py::handle on) { a.thruster = parse_thruster(on); },
+          "Who thrusts (Thruster, or 'chief' / 'deputy').")
+      .def("validate", [](const A& a) { raise_if(cw::validate_arc(holder(a))); },
+           "Raises ValueError (the core's message) unless the arc is valid on its own.")
+      .def("effective_duration", [](const A& a) { return holder(a).effective_duration(); },
+           "Length actually flown, s (the cut-off, or the burnout if earlier).")
+      .def("end", [](const A& a) { return holder(a).end(); }, "Effective end time, s.")
+      .def("burns_out", [](const A& a) { return holder(a).burns_out(); },
+           "True when the arc ends by reaching its dry mass before its cut-off.")
+      .def("has_mass", [](const A& a) { return holder(a).has_mass(); },
+           "True when the thrusting vehicle's absolute mass is known.")
+      .def("mass_at", [](const A& a, double t) { return holder(a).mass_at(t); }, py::arg("t"),
+           "Thrusting vehicle's mass (kg) at plan time t; NaN without a mass model.")
+      .def("propellant", [](const A& a) { return holder(a).propellant(); },
+           "Propellant expelled over the arc, kg.");
+}
+
+void bind_arcs(py::module_& m) {
+  py::class_<Linear> linear(m, "LinearMassArc",
+                            "cw::LinearMassArc: mass m0 - mdot s over the arc (km, s, kg, RSW).");
+  linear
+      .def(py::init([](double m0, double mdot, const Array& ve, py::handle thruster, double start,
+                       double duration, double dry_mass) {
+             Linear a;
+             a.m0 = m0;
+             a.mdot = mdot;
+             a.ve = vec3(ve, "ve");
+             a.thruster = parse_thruster(thruster);
+             a.start = start;
+             a.duration = duration;
+             a.dry_mass = dry_mass;
+             return a;
+           }),
+           py::arg("m0"), py::arg("mdot"), py::arg("ve"), py::arg("thruster"),
+           py::arg("start") = 0.0, py::arg("duration") = kInf, py::arg("dry_mass") = 0.0)
+      .def_readwrite("m0", &Linear::m0, "Total mass at the start, kg.")
+      .def_readwrite("mdot", &Linear::mdot, "Propellant flow, kg/s (> 0).")
+      .def_readwrite("dry_mass", &Linear::dry_mass, "Burnout mass, kg; 0 = no limit.")
+      .def_property(
+          "ve", [](const Linear& a) { return to_array(a.ve); },
+          [](Linear& a, const Array& v) { a.ve = vec3(v, "ve"); }, "Exhaust velocity, km/s (RSW).")
+      .def("__repr__", [](const Linear& a) {
+        return "LinearMassArc(m0=" + num(a.m0) + ", mdot=" + num(a.mdot) + ", ve=" + vec(a.ve) +
+               ", thruster='" + thruster_label(a.thruster) + "', start=" + num(a.start) +
+               ", duration=" + num(a.duration) + ", dry_mass=" + num(a.dry_mass) + ")";
+      });
+  bind_arc_common(linear);
+
+  py::class_<Exponential> expo(
+      m, "ExponentialMassArc",
+      "cw::ExponentialMassArc: mass m0 (chi + exp(-gamma s)) over the arc (km, s, kg, RSW).");
+  expo.def(py::init([](double chi, double gamma, const Array& ve, py::handle thruster,
+                       double start, double duration, double m0) {
+             Exponential a;
+             a.chi = chi;
+             a.gamma = gamma;
+             a.ve = vec3(ve, "ve");
+             a.thruster = parse_thruster(thruster);
+             a.start = start;
+             a.duration = duration;
+             a.m0 = m0;
+             return a;
+           }),
+           py::arg("chi"), py::arg("gamma"), py::arg("ve"), py::arg("thruster"),
+           py::arg("start") = 0.0, py::arg("duration") = kNaN, py::arg("m0") = 0.0)
+      .def_readwrite("chi", &Exponential::chi, "Dry-to-propellant mass ratio.")
+      .def_readwrite("gamma", &Exponential::gamma, "Mass decay rate, 1/s.")
+      .def_readwrite("m0", &Exponential::m0, "Propellant mass at the start, kg; 0 = unspecified.")
+      .def_property(
+          "ve", [](const Exponential& a) { return to_array(a.ve); },
+          [](Exponential& a, const Array& v) { a.ve = vec3(v, "ve"); },
+          "Exhaust velocity, km/s (RSW).")
+      .def("__repr__", [](const Exponential& a) {
+        return "ExponentialMassArc(chi=" + num(a.chi) + ", gamma=" + num(a.gamma) +
+               ", ve=" + vec(a.ve) + ", thruster='" + thruster_label(a.thruster) +
+               "', start=" + num(a.start) + ", duration=" + num(a.duration) +
+               ", m0=" + num(a.m0) + ")";
+      });
+  bind_arc_common(expo);
+
+  py::class_<Constant> constant(
+      m, "ConstantAccelerationArc",
+      "cw::ConstantAccelerationArc: the thruster's own acceleration, fixed in RSW (km/s^2).");
+  constant
+      .def(py::init([](const Array& accel, py::handle thruster, double start, double duration) {
+             Constant a;
+             a.accel = vec3(accel, "accel");
+             a.thruster = parse_thruster(thruster);
+             a.start = start;
+             a.duration = duration;
+             return a;
+           }),
+           py::arg("accel"), py::arg("thruster"), py::arg("start") = 0.0,
+           py::arg("duration") = kNaN)
+      .def_property(
+          "accel", [](const Constant& a) { return to_array(a.accel); },
+          [](Constant& a, const Array& v) { a.accel = vec3(v, "accel"); },
+          "Thrust acceleration of the thrusting vehicle, km/s^2 (RSW).")
+      .def("__repr__", [](const Constant& a) {
+        return "ConstantAccelerationArc(accel=" + vec(a.accel) + ", thruster='" +
+               thruster_label(a.thruster) + "', start=" + num(a.start) +
+               ", duration=" + num(a.duration) + ")";
+      });
+  bind_arc_common(constant);
+}
+
+/// Mass (kg) of one vehicle at (N,) plan times.
+Array vehicle_mass(const Plan& plan, const Array& t, py::handle on) {
+  require_shape(t, "t", 1, -1);
+  const cw::Thruster who = parse_thruster(on);
+  require_finite(t, kTimeFinite);
+  Array out(std::vector<py::ssize_t>{t.shape(0)});
+  for (py::ssize_t i = 0; i < t.shape(0); ++i) {
+    out.mutable_data()[i] = value_or_raise(cw::vehicle_mass(plan, who, t.data()[i]));
   }
   return out;
 }
 
+void bind_plan(py::module_& m) {
+  py::class_<Plan>(m, "BurnPlan",
+                   "cw::BurnPlan: validated arcs in order of start (at most `capacity`).")
+      .def(py::init(&plan_from), py::arg("burns"),
+           "From None, one arc or burn, or a sequence of them (any order); raises ValueError "
+           "(the core's message) for an invalid plan.")
+      .def("__len__", &Plan::size)
+      .def("__getitem__", [](const Plan& p, py::ssize_t i) {
+        const auto size = static_cast<py::ssize_t>(p.size());
+        if (i < 0) i += size;
+        if (i < 0 || i >= size) throw py::index_error("BurnPlan index out of range");
+        return arc_object(p[static_cast<std::size_t>(i)]);
+      })
+      .def_property_readonly_static("capacity", [](py::handle) { return Plan::kCapacity; })
+      .def("vehicle_mass", &vehicle_mass, py::arg("t"), py::arg("on"),
+           "Mass (kg) of vehicle `on` at the (N,) plan times t.")
+      .def("__repr__", [](const Plan& p) {
+        std::string s = "BurnPlan([";
+        for (std::size_t i = 0; i < p.size(); ++i) {
+          s += (i ? ", " : "") + std::string(py::repr(arc_object(p[i])));
+        }
+        return s + "])";
+      });
+}
+
 /// (N, 6) states at t = 0, (N,) plan times -> (N, 6), closed form; threaded above kParallelMin.
-Array propagate_burns_batch(const Array& x0, const Array& t, double n, const Array& rows) {
+Array propagate_burns_batch(const Array& x0, const Array& t, double n, py::handle burns) {
   raise_if(cw::check_mean_motion(n));
   require_shape(x0, "x0", 2, 6);
   require_shape(t, "t", 1, -1);
@@ -98,9 +306,9 @@ Array propagate_burns_batch(const Array& x0, const Array& t, double n, const Arr
   if (t.shape(0) != count) throw py::value_error("t: must have one time per state in x0");
   // Finiteness is checked per item inside the loop. A bad plan still reports a bad t or x0 first
   // (the order of the checks before the loop, and of the homogeneous propagate_batch).
-  cw::BurnPlan<double> plan;
+  Plan plan;
   try {
-    plan = plan_from_rows(rows);
+    plan = plan_from(burns);
   } catch (...) {
     require_finite(t, kTimeFinite);
     require_finite(x0, kStateFinite);
@@ -132,41 +340,22 @@ Array propagate_burns_batch(const Array& x0, const Array& t, double n, const Arr
   return out;
 }
 
-/// Mass (kg) of one vehicle (0 chief, 1 deputy) at (N,) plan times.
-Array vehicle_mass_batch(const Array& rows, const Array& t, int who) {
-  const cw::BurnPlan<double> plan = plan_from_rows(rows);
-  require_shape(t, "t", 1, -1);
-  const cw::Thruster th = who == 1 ? cw::Thruster::kDeputy : cw::Thruster::kChief;
-  require_finite(t, kTimeFinite);
-  Array out(std::vector<py::ssize_t>{t.shape(0)});
-  for (py::ssize_t i = 0; i < t.shape(0); ++i) {
-    out.mutable_data()[i] = value_or_raise(cw::vehicle_mass(plan, th, t.data()[i]));
-  }
-  return out;
-}
-
 #if CW_HAS_CVODE
-cw::reference::Model parse_model(const std::string& name) {
-  if (name == "cw") return cw::reference::Model::kClohessyWiltshire;
-  if (name == "nonlinear") return cw::reference::Model::kNonlinear;
-  throw py::value_error("model: unknown model '" + name + "' (expected 'cw' or 'nonlinear')");
-}
-
 /// CVODE reference with a burn plan: (6,) state at t0, (N,) times -> ((N, 6) states, (N,) masses).
 py::tuple integrate_burns(const Array& x0, const Array& times, double n, double t0,
-                          const Array& rows, double rtol, double atol_position,
-                          double atol_velocity, double atol_mass, const std::string& method,
-                          const std::string& model, double radius, double mu) {
+                          py::handle burns, double rtol, double atol_position,
+                          double atol_velocity, double atol_mass, py::handle method,
+                          py::handle model, double radius, double mu) {
   const cw::Vec6<double> x = vec6(x0, "x0");
   require_shape(times, "times", 1, -1);
-  const cw::BurnPlan<double> plan = plan_from_rows(rows);
+  const Plan plan = plan_from(burns);
   cw::reference::Options opt;
   opt.tol.rtol = rtol;
   opt.tol.atol_position = atol_position;
   opt.tol.atol_velocity = atol_velocity;
   opt.tol.atol_mass = atol_mass;
-  opt.method = parse_method(method);
-  opt.model = parse_model(model);
+  opt.method = parse_cvode_method(method);
+  opt.model = parse_enum(model, kCircularModelNames, "model", "model");
   opt.radius = radius;
   opt.mu = mu;
   const auto count = static_cast<std::size_t>(times.shape(0));
@@ -186,13 +375,16 @@ py::tuple integrate_burns(const Array& x0, const Array& times, double n, double 
 }  // namespace
 
 void wrap_burns(py::module_& m) {
-  m.def("burn_plan_check", &burn_plan_check, py::arg("rows"));
+  bind_arcs(m);
+  bind_plan(m);
   m.def("propagate_burns_batch", &propagate_burns_batch, py::arg("x0"), py::arg("t"), py::arg("n"),
-        py::arg("rows"));
-  m.def("vehicle_mass_batch", &vehicle_mass_batch, py::arg("rows"), py::arg("t"), py::arg("who"));
+        py::arg("burns"));
+  m.def("vehicle_mass_batch", [](py::handle burns, const Array& t, py::handle on) {
+    return vehicle_mass(plan_from(burns), t, on);
+  }, py::arg("burns"), py::arg("t"), py::arg("on"));
 #if CW_HAS_CVODE
   m.def("integrate_burns", &integrate_burns, py::arg("x0"), py::arg("times"), py::arg("n"),
-        py::arg("t0"), py::arg("rows"), py::arg("rtol"), py::arg("atol_position"),
+        py::arg("t0"), py::arg("burns"), py::arg("rtol"), py::arg("atol_position"),
         py::arg("atol_velocity"), py::arg("atol_mass"), py::arg("method"), py::arg("model"),
         py::arg("R"), py::arg("mu"));
 #endif

@@ -2,6 +2,7 @@
 // reference (Model::kEccentricLinear / kEccentricNonlinear).
 #include <string>
 
+#include "burn_plan.hpp"
 #include "common.hpp"
 #include "cw/burn.hpp"
 #include "cw/kepler.hpp"
@@ -9,12 +10,10 @@
 
 #if CW_HAS_CVODE
 #include "cw/cvode_burns.hpp"
-#include "reference_common.hpp"
+#include "enums.hpp"
 #endif
 
 namespace cwpy {
-
-cw::BurnPlan<double> plan_from_rows(const Array& rows);  // wrap_burns.cpp
 
 namespace {
 
@@ -115,9 +114,9 @@ Array anomaly_batch(const Array& x, double e, const std::string& conversion) {
 #if CW_HAS_CVODE
 /// Eccentric CVODE reference: (6,) state at t0, (N,) times -> ((N, 6) states, (N,) masses).
 py::tuple integrate_eccentric(const Array& x0, const Array& times, double n, double e, double nu0,
-                              double t0, const Array& rows, double rtol, double atol_position,
-                              double atol_velocity, double atol_mass, const std::string& method,
-                              const std::string& model, double a, double mu) {
+                              double t0, py::handle burns, double rtol, double atol_position,
+                              double atol_velocity, double atol_mass, py::handle method,
+                              py::handle model, double a, double mu) {
   const cw::Vec6<double> x = vec6(x0, "x0");
   require_shape(times, "times", 1, -1);
   cw::reference::Options opt;
@@ -125,19 +124,13 @@ py::tuple integrate_eccentric(const Array& x0, const Array& times, double n, dou
   opt.tol.atol_position = atol_position;
   opt.tol.atol_velocity = atol_velocity;
   opt.tol.atol_mass = atol_mass;
-  opt.method = parse_method(method);
-  if (model == "linear") {
-    opt.model = cw::reference::Model::kEccentricLinear;
-  } else if (model == "nonlinear") {
-    opt.model = cw::reference::Model::kEccentricNonlinear;
-  } else {
-    throw py::value_error("model: unknown model '" + model + "' (expected 'linear' or 'nonlinear')");
-  }
+  opt.method = parse_cvode_method(method);
+  opt.model = parse_enum(model, kEccentricModelNames, "model", "model");
   opt.radius = a;
   opt.mu = mu;
   opt.eccentricity = e;
   opt.true_anomaly = nu0;
-  const cw::BurnPlan<double> plan = plan_from_rows(rows);
+  const cw::BurnPlan<double> plan = plan_from(burns);
   const auto count = static_cast<std::size_t>(times.shape(0));
   Array out({static_cast<py::ssize_t>(count), py::ssize_t(6)});
   Array masses(std::vector<py::ssize_t>{static_cast<py::ssize_t>(count)});
@@ -163,7 +156,7 @@ void wrap_eccentric(py::module_& m) {
   m.def("anomaly_batch", &anomaly_batch, py::arg("anomaly"), py::arg("e"), py::arg("conversion"));
 #if CW_HAS_CVODE
   m.def("integrate_eccentric", &integrate_eccentric, py::arg("x0"), py::arg("times"), py::arg("n"),
-        py::arg("e"), py::arg("nu0"), py::arg("t0"), py::arg("rows"), py::arg("rtol"),
+        py::arg("e"), py::arg("nu0"), py::arg("t0"), py::arg("burns"), py::arg("rtol"),
         py::arg("atol_position"), py::arg("atol_velocity"), py::arg("atol_mass"), py::arg("method"),
         py::arg("model"), py::arg("a"), py::arg("mu"));
 #endif

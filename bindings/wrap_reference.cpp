@@ -5,7 +5,7 @@
 #include <string>
 
 #include "cw/cvode_reference.hpp"
-#include "reference_common.hpp"
+#include "enums.hpp"
 #endif
 
 namespace cwpy {
@@ -15,14 +15,14 @@ namespace {
 
 /// Coasting CW motion (the thrust models arrive with the burn plans): (6,) state, (N,) times.
 Array integrate(const Array& x0, const Array& times, double n, double t0, double rtol,
-                double atol_position, double atol_velocity, const std::string& method) {
+                double atol_position, double atol_velocity, py::handle method) {
   const cw::Vec6<double> x = vec6(x0, "x0");
   require_shape(times, "times", 1, -1);
   cw::reference::Options opt;
   opt.tol.rtol = rtol;
   opt.tol.atol_position = atol_position;
   opt.tol.atol_velocity = atol_velocity;
-  opt.method = parse_method(method);
+  opt.method = parse_cvode_method(method);
   const auto count = static_cast<std::size_t>(times.shape(0));
   Array out({static_cast<py::ssize_t>(count), py::ssize_t(6)});
   cw::Result<cw::reference::Stats> r;

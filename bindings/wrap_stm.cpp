@@ -1,5 +1,6 @@
 #include <cstring>
 
+#include "burn_plan.hpp"
 #include "common.hpp"
 #include "cw/orbit.hpp"
 #include "cw/stm.hpp"
@@ -56,11 +57,12 @@ Array propagate_batch(const Array& x0, const Array& t, double n) {
   return out;
 }
 
-/// Fast path of cwpy.propagate for one state without burns: x0 a float64 ndarray of shape (6,)
-/// (any strides) or a list of 6 floats, t and n floats (np.float64 included), all finite, n > 0.
-/// Anything else returns None, and the general Python path converts the input and raises the
-/// documented errors; so this changes only the cost of a call, never its result or error.
-py::object propagate_one(py::handle x0, py::handle t, py::handle n) {
+/// Fast path of cwpy.propagate for one state: x0 a float64 ndarray of shape (6,) (any strides) or
+/// a list of 6 floats, t and n floats (np.float64 included), all finite, n > 0; `burns` anything
+/// plan_from() takes (None: coast). Any other x0, t, n returns None, and the general Python path
+/// converts the input and raises the documented errors; so this changes only the cost of a call,
+/// never its result or error (with valid x0, t, n a bad plan is the only error left to report).
+py::object propagate_one(py::handle x0, py::handle t, py::handle n, py::handle burns) {
   if (!PyFloat_Check(t.ptr()) || !PyFloat_Check(n.ptr())) return py::none();
   const double tv = PyFloat_AS_DOUBLE(t.ptr());
   const double nv = PyFloat_AS_DOUBLE(n.ptr());
@@ -83,8 +85,10 @@ py::object propagate_one(py::handle x0, py::handle t, py::handle n) {
     return py::none();
   }
   if (!x.allFinite()) return py::none();
+  const cw::BurnPlan<double> plan = plan_from(burns);
   Array out(std::vector<py::ssize_t>{6});
-  Eigen::Map<cw::Vec6<double>>(out.mutable_data()) = cw::propagate(x, nv, tv);
+  Eigen::Map<cw::Vec6<double>>(out.mutable_data()) =
+      plan.empty() ? cw::propagate(x, nv, tv) : cw::propagate(x, nv, tv, plan);
   return std::move(out);
 }
 
@@ -117,7 +121,8 @@ Array covariance_batch(const Array& p0, const Array& t, double n) {
 void wrap_stm(py::module_& m) {
   m.def("stm_batch", &stm_batch, py::arg("n"), py::arg("t"));
   m.def("propagate_batch", &propagate_batch, py::arg("x0"), py::arg("t"), py::arg("n"));
-  m.def("propagate_one", &propagate_one, py::arg("x0"), py::arg("t"), py::arg("n"));
+  m.def("propagate_one", &propagate_one, py::arg("x0"), py::arg("t"), py::arg("n"),
+        py::arg("burns") = py::none());
   m.def("propagate_covariance_batch", &covariance_batch, py::arg("P0"), py::arg("t"),
         py::arg("n"));
 }

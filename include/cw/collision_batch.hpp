@@ -78,8 +78,11 @@ void collision_map_range(const CollisionGrid<Scalar>& g, const CollisionMapOutpu
 
 }  // namespace detail
 
-/// Fills `out` for every case of `grid` with `threads` threads (0: hardware concurrency; the
-/// calling thread does one share). Fails only on invalid arguments (n, r0, null status array).
+/// Most threads collision_map() starts: its pool is a fixed array (no heap).
+inline constexpr unsigned kMaxCollisionMapThreads = 64;
+
+/// Fills `out` for every case of `grid` with `threads` threads (0: hardware concurrency, at most
+/// kMaxCollisionMapThreads; the calling thread does one share). Fails only on invalid arguments (n, r0, null status array).
 template <typename Scalar>
 Error collision_map(const CollisionGrid<Scalar>& grid, const CollisionMapOutput<Scalar>& out,
                     unsigned threads = 1) {
@@ -95,9 +98,9 @@ Error collision_map(const CollisionGrid<Scalar>& grid, const CollisionMapOutput<
   }
   if (threads == 0) threads = std::thread::hardware_concurrency();
   if (threads == 0) threads = 1;
-  if (threads > 64) threads = 64;
+  if (threads > kMaxCollisionMapThreads) threads = kMaxCollisionMapThreads;
   if (std::size_t(threads) > total) threads = unsigned(total);
-  std::thread pool[64];
+  std::thread pool[kMaxCollisionMapThreads];
   const std::size_t chunk = total / threads, extra = total % threads;
   std::size_t begin = 0;
   std::size_t first_end = 0;

@@ -16,7 +16,7 @@ Invalid input raises ``ValueError`` with the C++ core's message, which names the
 from __future__ import annotations
 
 import math
-from typing import Iterable, List, Optional, Sequence
+from typing import Tuple
 
 import numpy as np
 
@@ -29,43 +29,46 @@ __all__ = [
     "time_to_depletion", "propellant_used", "check_log_existence",
 ]
 
-_ON = {"chief": 0.0, "deputy": 1.0}
-_ROW = 12  # [kind, thruster, start, duration, m0, mdot, dry_mass, chi, gamma, v0, v1, v2]
-
 
 def _vec3(v, name: str) -> np.ndarray:
-    return _vec(v, name, 3).copy()
-
-
-def _on(on) -> float:
-    if not isinstance(on, str) or on not in _ON:
-        raise ValueError("on: who thrusts must be given explicitly: 'chief' or 'deputy'")
-    return _ON[on]
+    out = _vec(v, name, 3).copy()
+    out.flags.writeable = False  # a burn is a value: its arc is built once, at construction
+    return out
 
 
 class _Burn:
-    """Common machinery: the core row, validation, effective end."""
+    """Common machinery: the bound C++ arc, validation, effective end.
 
-    _kind = -1.0
+    A burn is immutable: its fields are checked once and its C++ arc (``_core.LinearMassArc``,
+    ...) is built and validated at construction. The extension reads that arc directly (the
+    ``_arc`` attribute) wherever burns are passed, so a call converts nothing in Python.
+    """
 
-    def _finish(self) -> None:
-        info = _core.burn_plan_check(self._row()[None, :])[0]
-        self._effective = float(info[0])
-        self._burns_out = bool(info[1])
-        self._end_mass = float(info[2])
+    _arc: "_core.LinearMassArc | _core.ExponentialMassArc | _core.ConstantAccelerationArc"
 
-    def _row(self) -> np.ndarray:  # pragma: no cover - overridden
-        raise NotImplementedError
+    def _init(self, arc, **fields) -> None:
+        for k, v in fields.items():
+            object.__setattr__(self, k, v)
+        object.__setattr__(self, "_arc", arc)
+        object.__setattr__(self, "_plan", _core.BurnPlan(arc))  # validates: the core's message
+
+    def __setattr__(self, name, value):
+        raise AttributeError(f"{type(self).__name__} is immutable: build a new burn")
 
     @property
     def end(self) -> float:
         """Effective end time (s): ``start`` + cut-off, or the burnout if earlier."""
-        return self.start + self._effective
+        return self.start + self._arc.effective_duration()
 
     @property
     def effective_duration(self) -> float:
         """Length actually flown (s): the duration, or the time to burnout if shorter."""
-        return self._effective
+        return self._arc.effective_duration()
+
+    def _mass(self, t):
+        tt = np.asarray(t, dtype=np.float64)
+        out = self._plan.vehicle_mass(tt.reshape(-1), self._arc.thruster)
+        return out.reshape(tt.shape) if tt.ndim else float(out[0])
 
     def __repr__(self) -> str:
         fields = ", ".join(f"{k}={v!r}" for k, v in self._repr_fields())
@@ -86,7 +89,7 @@ class LinearMassBurn(_Burn):
         Propellant mass flow, kg/s (> 0). (The dissertation's ``mdot`` is the negative of this.)
     ve : array_like, shape (3,)
         Exhaust-velocity vector, km/s, fixed in RSW, non-zero.
-    on : {"chief", "deputy"}
+    on : {"chief", "deputy"} or Thruster
         Who thrusts. Required.
     start : float, optional
         Start time, s (>= 0), on the axis of ``x0`` (``t = 0``).
@@ -113,47 +116,35 @@ class LinearMassBurn(_Burn):
     1600.0
     """
 
-    _kind = 0.0
-
     def __init__(self, m0, mdot, ve, on, start=0.0, duration=None, dry_mass=None):
-        self.m0 = _num(m0, "m0")
-        self.mdot = _num(mdot, "mdot")
-        self.ve = _vec3(ve, "ve")
-        self.on = on
-        self._thruster = _on(on)
-        self.start = _num(start, "start")
-        self.duration = None if duration is None else _num(duration, "duration")
-        self.dry_mass = None if dry_mass is None else _num(dry_mass, "dry_mass")
-        if self.duration is None and (self.dry_mass is None or self.dry_mass == 0.0):
+        m0, mdot, ve = _num(m0, "m0"), _num(mdot, "mdot"), _vec3(ve, "ve")
+        who = _core.Thruster.parse(on)
+        start = _num(start, "start")
+        duration = None if duration is None else _num(duration, "duration")
+        dry_mass = None if dry_mass is None else _num(dry_mass, "dry_mass")
+        if duration is None and (dry_mass is None or dry_mass == 0.0):
             raise ValueError("duration: required when no dry_mass is given "
                              "(the burn would run until the whole mass is gone)")
-        self._finish()
-
-    def _row(self) -> np.ndarray:
-        r = np.zeros(_ROW)
-        r[0], r[1], r[2] = self._kind, self._thruster, self.start
-        r[3] = math.inf if self.duration is None else self.duration
-        r[4], r[5] = self.m0, self.mdot
-        r[6] = 0.0 if self.dry_mass is None else self.dry_mass
-        r[9:12] = self.ve
-        return r
+        arc = _core.LinearMassArc(m0, mdot, ve, who, start,
+                                  math.inf if duration is None else duration,
+                                  0.0 if dry_mass is None else dry_mass)
+        self._init(arc, m0=m0, mdot=mdot, ve=ve, on=who.label, start=start, duration=duration,
+                   dry_mass=dry_mass)
 
     @property
     def burns_out(self) -> bool:
         """True when the burn ends by reaching the dry mass before its cut-off."""
-        return self._burns_out
+        return self._arc.burns_out()
 
     @property
     def end_mass(self) -> float:
         """Mass at the end of the burn, kg (the dry mass after a burnout)."""
-        return self._end_mass
+        return self._arc.mass_at(self._arc.end())
 
     def mass(self, t) -> np.ndarray:
         """Mass of the thrusting vehicle (kg) at plan time(s) ``t`` (s): ``m0`` before the burn,
         ``m0 - mdot (t - start)`` during it, the end mass after it."""
-        tt = np.asarray(t, dtype=np.float64)
-        out = _core.vehicle_mass_batch(self._row()[None, :], tt.reshape(-1), int(self._thruster))
-        return out.reshape(tt.shape) if tt.ndim else float(out[0])
+        return self._mass(t)
 
     def _repr_fields(self):
         return [("m0", self.m0), ("mdot", self.mdot), ("ve", self.ve.tolist()), ("on", self.on),
@@ -175,7 +166,7 @@ class ExponentialMassBurn(_Burn):
         Mass decay rate, 1/s (> 0).
     ve : array_like, shape (3,)
         Exhaust-velocity vector, km/s, fixed in RSW, non-zero.
-    on : {"chief", "deputy"}
+    on : {"chief", "deputy"} or Thruster
         Who thrusts. Required.
     start : float, optional
         Start time, s (>= 0).
@@ -186,37 +177,25 @@ class ExponentialMassBurn(_Burn):
         Only used for masses (:meth:`mass`); the motion does not depend on it.
     """
 
-    _kind = 1.0
-
     def __init__(self, chi, gamma, ve, on, start=0.0, duration=None, m0=None):
-        self.chi = _num(chi, "chi")
-        self.gamma = _num(gamma, "gamma")
-        self.ve = _vec3(ve, "ve")
-        self.on = on
-        self._thruster = _on(on)
-        self.start = _num(start, "start")
+        chi, gamma, ve = _num(chi, "chi"), _num(gamma, "gamma"), _vec3(ve, "ve")
+        who = _core.Thruster.parse(on)
+        start = _num(start, "start")
         if duration is None:
             raise ValueError("duration: required for an exponential-mass burn "
                              "(its mass never reaches the dry mass)")
-        self.duration = _num(duration, "duration")
-        self.m0 = None if m0 is None else _num(m0, "m0")
-        self._finish()
-
-    def _row(self) -> np.ndarray:
-        r = np.zeros(_ROW)
-        r[0], r[1], r[2], r[3] = self._kind, self._thruster, self.start, self.duration
-        r[4] = 0.0 if self.m0 is None else self.m0
-        r[7], r[8] = self.chi, self.gamma
-        r[9:12] = self.ve
-        return r
+        duration = _num(duration, "duration")
+        m0 = None if m0 is None else _num(m0, "m0")
+        arc = _core.ExponentialMassArc(chi, gamma, ve, who, start, duration,
+                                       0.0 if m0 is None else m0)
+        self._init(arc, chi=chi, gamma=gamma, ve=ve, on=who.label, start=start,
+                   duration=duration, m0=m0)
 
     def mass(self, t) -> np.ndarray:
         """Total mass (kg) at plan time(s) ``t``; needs ``m0``."""
         if not self.m0:
             raise ValueError("m0: needed for masses of an exponential-mass burn")
-        tt = np.asarray(t, dtype=np.float64)
-        out = _core.vehicle_mass_batch(self._row()[None, :], tt.reshape(-1), int(self._thruster))
-        return out.reshape(tt.shape) if tt.ndim else float(out[0])
+        return self._mass(t)
 
     def _repr_fields(self):
         return [("chi", self.chi), ("gamma", self.gamma), ("ve", self.ve.tolist()),
@@ -233,7 +212,7 @@ class ConstantAccelerationBurn(_Burn):
         The thrusting vehicle's own thrust acceleration, km/s^2 (finite). The relative state
         (deputy minus chief) receives ``-accel`` when the chief thrusts, ``+accel`` when the deputy
         does. (A linear-mass burn with ``mdot -> 0`` is this with ``accel = -ve mdot / m0``.)
-    on : {"chief", "deputy"}
+    on : {"chief", "deputy"} or Thruster
         Who thrusts. Required.
     start : float, optional
         Start time, s (>= 0).
@@ -241,55 +220,32 @@ class ConstantAccelerationBurn(_Burn):
         Burn length, s (finite, >= 0). Required.
     """
 
-    _kind = 2.0
-
     def __init__(self, accel, on, start=0.0, duration=None):
-        self.accel = _vec3(accel, "accel")
-        self.on = on
-        self._thruster = _on(on)
-        self.start = _num(start, "start")
+        accel = _vec3(accel, "accel")
+        who = _core.Thruster.parse(on)
+        start = _num(start, "start")
         if duration is None:
             raise ValueError("duration: required for a constant-acceleration burn")
-        self.duration = _num(duration, "duration")
-        self._finish()
-
-    def _row(self) -> np.ndarray:
-        r = np.zeros(_ROW)
-        r[0], r[1], r[2], r[3] = self._kind, self._thruster, self.start, self.duration
-        r[9:12] = self.accel
-        return r
+        duration = _num(duration, "duration")
+        arc = _core.ConstantAccelerationArc(accel, who, start, duration)
+        self._init(arc, accel=accel, on=who.label, start=start, duration=duration)
 
     def _repr_fields(self):
         return [("accel", self.accel.tolist()), ("on", self.on), ("start", self.start),
                 ("duration", self.duration)]
 
 
-_BURN_TYPES = (LinearMassBurn, ExponentialMassBurn, ConstantAccelerationBurn)
+BURN_TYPES: Tuple[type, ...] = (LinearMassBurn, ExponentialMassBurn, ConstantAccelerationBurn)
 
 
-def plan_rows(burns) -> np.ndarray:
-    """The (K, 12) core array of a burn or a sequence of burns, sorted by start, validated
-    together (overlap, mass bookkeeping). ``None`` or ``[]`` gives an empty plan."""
-    if burns is None:
-        items: List[_Burn] = []
-    elif isinstance(burns, _BURN_TYPES):
-        items = [burns]
-    else:
-        try:
-            items = list(burns)
-        except TypeError as exc:
-            raise TypeError("burns: expected a burn or a sequence of burns") from exc
-    for b in items:
-        if not isinstance(b, _BURN_TYPES):
-            raise TypeError("burns: expected LinearMassBurn, ExponentialMassBurn or "
-                            "ConstantAccelerationBurn objects")
-    items.sort(key=lambda b: b.start)
-    rows = np.zeros((len(items), _ROW))
-    for i, b in enumerate(items):
-        rows[i] = b._row()
-    if len(items):
-        _core.burn_plan_check(rows)
-    return rows
+def burn_plan(burns) -> "_core.BurnPlan":
+    """The validated C++ plan of a burn or a sequence of burns (any order: sorted by start),
+    checked together (overlap, mass bookkeeping). ``None`` or ``[]`` gives an empty plan.
+    Build it once to reuse it: every function taking ``burns`` also takes a plan."""
+    return _core.BurnPlan(burns)
+
+
+plan_rows = burn_plan  # until the modules still calling it are moved (restructure); then removed
 
 
 def vehicle_mass(burns, t, on) -> np.ndarray:
@@ -298,9 +254,8 @@ def vehicle_mass(burns, t, on) -> np.ndarray:
     Before its first mass-flow burn: that burn's start mass; afterwards the mass law of its latest
     burn started at or before ``t`` (its end mass between burns).
     """
-    rows = plan_rows(burns)
     tt = np.asarray(t, dtype=np.float64)
-    out = _core.vehicle_mass_batch(rows, tt.reshape(-1), int(_on(on)))
+    out = _core.vehicle_mass_batch(burns, tt.reshape(-1), on)
     return out.reshape(tt.shape) if tt.ndim else float(out[0])
 
 

@@ -24,7 +24,7 @@ from typing import Callable, List, Optional, Sequence, Tuple
 import numpy as np
 
 from . import _core
-from .burns import (ConstantAccelerationBurn, ExponentialMassBurn, LinearMassBurn, _BURN_TYPES,
+from .burns import (ConstantAccelerationBurn, ExponentialMassBurn, LinearMassBurn, BURN_TYPES,
                     plan_rows)
 
 __all__ = ["closest_approach", "max_range", "max_radial", "segments", "Evasion", "evaluate",
@@ -36,7 +36,7 @@ _KINDS = ("min_range", "max_range", "max_radial")
 def _burn_list(burns) -> List:
     if burns is None:
         return []
-    if isinstance(burns, _BURN_TYPES):
+    if isinstance(burns, BURN_TYPES):
         return [burns]
     items = list(burns)
     plan_rows(items)  # validates types, overlap and mass bookkeeping (raises TypeError/ValueError)
