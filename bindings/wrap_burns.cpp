@@ -5,6 +5,7 @@
 // ConstantAccelerationArc, BurnPlan). The cwpy burn objects (python/cwpy/burns.py) each hold their
 // validated bound arc as `_arc`, so a call with burns converts them with a type check and a copy
 // per arc (plan_from), without any Python-side array.
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
@@ -65,75 +66,114 @@ py::object arc_object(const Arc& a) {
   return py::cast(a.constant);
 }
 
-template <typename A>
-bool load_as(py::handle o, PyTypeObject* type, Arc& out) {
-  if (Py_TYPE(o.ptr()) != type && !py::isinstance<A>(o)) return false;
-  out = holder(o.cast<const A&>());
+/// The bound types of the arcs, looked up once (after wrap_burns registered them).
+struct ArcTypes {
+  PyTypeObject* linear;
+  PyTypeObject* exponential;
+  PyTypeObject* constant;
+};
+const ArcTypes& arc_types() {
+  static const ArcTypes types{
+      reinterpret_cast<PyTypeObject*>(py::type::of<Linear>().ptr()),
+      reinterpret_cast<PyTypeObject*>(py::type::of<Exponential>().ptr()),
+      reinterpret_cast<PyTypeObject*>(py::type::of<Constant>().ptr())};
+  return types;
+}
+
+/// `o` as an arc if its type is exactly a bound arc type (a pointer compare, then the cast).
+bool load_exact(py::handle o, Arc& out) {
+  const ArcTypes& t = arc_types();
+  PyTypeObject* const type = Py_TYPE(o.ptr());
+  if (type == t.linear) {
+    out = holder(o.cast<const Linear&>());
+  } else if (type == t.exponential) {
+    out = holder(o.cast<const Exponential&>());
+  } else if (type == t.constant) {
+    out = holder(o.cast<const Constant&>());
+  } else {
+    return false;
+  }
   return true;
 }
 
-/// `o` as an arc if it is a bound arc (exact types first: the common case costs a pointer compare).
+/// `o` as an arc if it is an instance of a bound arc type or of a subclass of one.
 bool load_bound_arc(py::handle o, Arc& out) {
-  static PyTypeObject* const linear = reinterpret_cast<PyTypeObject*>(py::type::of<Linear>().ptr());
-  static PyTypeObject* const expo = reinterpret_cast<PyTypeObject*>(py::type::of<Exponential>().ptr());
-  static PyTypeObject* const constant = reinterpret_cast<PyTypeObject*>(py::type::of<Constant>().ptr());
-  return load_as<Linear>(o, linear, out) || load_as<Exponential>(o, expo, out) ||
-         load_as<Constant>(o, constant, out);
+  if (load_exact(o, out)) return true;
+  if (py::isinstance<Linear>(o)) {
+    out = holder(o.cast<const Linear&>());
+  } else if (py::isinstance<Exponential>(o)) {
+    out = holder(o.cast<const Exponential&>());
+  } else if (py::isinstance<Constant>(o)) {
+    out = holder(o.cast<const Constant&>());
+  } else {
+    return false;
+  }
+  return true;
 }
 
-/// `item` as an arc: a bound arc, or an object holding one as `_arc` (the cwpy burns).
+/// `item` as an arc: a bound arc, or an object holding one as `_arc` (the cwpy burns; their
+/// exact type is checked first, the common case).
 bool load_arc(py::handle item, Arc& out) {
-  if (load_bound_arc(item, out)) return true;
+  if (load_exact(item, out)) return true;
   static PyObject* const name = PyUnicode_InternFromString("_arc");
   PyObject* held = PyObject_GetAttr(item.ptr(), name);
   if (held == nullptr) {
     PyErr_Clear();
-    return false;
+    return load_bound_arc(item, out);
   }
   return load_bound_arc(py::reinterpret_steal<py::object>(held), out);
+}
+
+/// Fills the empty `plan` from the Python argument (see plan_from).
+void fill_plan(py::handle burns, Plan& plan) {
+  if (burns.is_none()) return;
+  if (py::isinstance<Plan>(burns)) {
+    plan = burns.cast<const Plan&>();
+    return;
+  }
+  Arc one;
+  const bool sequence = PyList_Check(burns.ptr()) || PyTuple_Check(burns.ptr());
+  if (!sequence && load_arc(burns, one)) {
+    raise_if(plan.add(one));
+    raise_if(plan.validate());
+    return;
+  }
+  PyObject* it = PyObject_GetIter(burns.ptr());
+  if (it == nullptr) {
+    PyErr_Clear();
+    throw py::type_error("burns: expected a burn or a sequence of burns");
+  }
+  // Arcs go straight into the plan; out of order ones are sorted afterwards. Every item is
+  // type-checked before a capacity error is reported.
+  const py::object iter = py::reinterpret_steal<py::object>(it);
+  bool ordered = true;
+  cw::Error full{};
+  while (PyObject* next = PyIter_Next(iter.ptr())) {
+    const py::object item = py::reinterpret_steal<py::object>(next);
+    if (!load_arc(item, one)) throw py::type_error(kNotABurn);
+    if (!plan.empty() && one.start() < plan[plan.size() - 1].start()) ordered = false;
+    const cw::Error e = plan.add(one);
+    if (!e.ok()) full = e;
+  }
+  if (PyErr_Occurred()) throw py::error_already_set();
+  raise_if(full);
+  if (!ordered) {
+    std::array<Arc, Plan::kCapacity> arcs;
+    const std::size_t count = plan.size();
+    std::copy(plan.begin(), plan.end(), arcs.begin());
+    std::stable_sort(arcs.begin(), arcs.begin() + static_cast<std::ptrdiff_t>(count),
+                     [](const Arc& x, const Arc& y) { return x.start() < y.start(); });
+    plan.clear();
+    for (std::size_t i = 0; i < count; ++i) raise_if(plan.add(arcs[i]));
+  }
+  raise_if(plan.validate());
 }
 
 }  // namespace
 
 cw::BurnPlan<double> plan_from(py::handle burns) {
-  if (burns.is_none()) return {};
-  if (py::isinstance<Plan>(burns)) return burns.cast<const Plan&>();
-  std::array<Arc, Plan::kCapacity> arcs;
-  std::size_t count = 0;
-  bool overflow = false;
-  const bool sequence = PyList_Check(burns.ptr()) || PyTuple_Check(burns.ptr());
-  if (!sequence && load_arc(burns, arcs[0])) {
-    count = 1;
-  } else {
-    PyObject* it = PyObject_GetIter(burns.ptr());
-    if (it == nullptr) {
-      PyErr_Clear();
-      throw py::type_error("burns: expected a burn or a sequence of burns");
-    }
-    const py::object iter = py::reinterpret_steal<py::object>(it);
-    while (PyObject* next = PyIter_Next(iter.ptr())) {
-      const py::object item = py::reinterpret_steal<py::object>(next);
-      Arc a;
-      if (!load_arc(item, a)) throw py::type_error(kNotABurn);
-      if (count == arcs.size()) {
-        overflow = true;
-      } else {
-        arcs[count++] = a;
-      }
-    }
-    if (PyErr_Occurred()) throw py::error_already_set();
-  }
-  // stable insertion sort by start (a handful of arcs)
-  for (std::size_t i = 1; i < count; ++i) {
-    const Arc a = arcs[i];
-    std::size_t j = i;
-    for (; j > 0 && arcs[j - 1].start() > a.start(); --j) arcs[j] = arcs[j - 1];
-    arcs[j] = a;
-  }
   Plan plan;
-  for (std::size_t i = 0; i < count; ++i) raise_if(plan.add(arcs[i]));
-  if (overflow) raise_if(plan.add(arcs[0]));  // full: the core's capacity message
-  raise_if(plan.validate());
+  fill_plan(burns, plan);
   return plan;
 }
 
