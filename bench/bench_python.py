@@ -14,7 +14,8 @@ Timing: per case the best of several repeats. Single-threaded cases use process 
 machine may be shared; CPU time is the less noisy measure), the threaded ones (the scan, and the
 cwpy batch propagations, which split batches of >= 16384 states over the hardware threads) wall
 time. Writes a
-JSON list of records to the path given as argv[1] (default: stdout).
+JSON list of records to the path given as argv[1] (default: stdout). ``--only=a,b`` runs only
+those sections (homogeneous, linear_mass, solve_ivp, sici, scan).
 """
 import json
 import math
@@ -214,16 +215,36 @@ def bench_homogeneous():
                         "note": f"cwpy err at t = 1 ms; textbook numpy err {e_np:.1e}"})
 
 
+def side_by_side(fns, rounds=7, number=5000):
+    """Best time of one call of each fn (s), measured in alternating rounds so that both see the
+    same machine state (the ratio of two scalar calls is the number that matters here)."""
+    for fn in fns:
+        fn()  # warm-up
+    out = [math.inf] * len(fns)
+    for _ in range(rounds):
+        for k, fn in enumerate(fns):
+            t0 = time.process_time()
+            for _ in range(number):
+                fn()
+            out[k] = min(out[k], (time.process_time() - t0) / number)
+    return out
+
+
 def bench_linear_mass():
     t = spread(BATCH, 1.0, T_BURN)
     x = np.broadcast_to(X0, (BATCH, 6))
     idx = np.linspace(0, BATCH - 1, 32).astype(int)
     truth = np.array([mp_linear_mass(X0, t[i], N, M0, MDOT, VE) for i in idx]) if mp else None
-    per = best(lambda: cwpy.propagate(X0, T_BURN, N, burns=[BURN]), repeat=5, number=5000)
+    # side by side: the scalar call with one burn and the homogeneous one at the same time
+    burn_call, coast_call = side_by_side([lambda: cwpy.propagate(X0, T_BURN, N, burns=[BURN]),
+                                          lambda: cwpy.propagate(X0, T_BURN, N)])
     truth_t = mp_linear_mass(X0, T_BURN, N, M0, MDOT, VE) if mp else None
     acc = state_error(cwpy.propagate(X0, T_BURN, N, burns=[BURN]), truth_t) if mp else None
-    record("py.linear_mass.scalar", per, 1, acc, "BM_LinearMassFinal",
+    record("py.linear_mass.scalar", burn_call, 1, acc, "BM_LinearMassFinal",
            "cwpy.propagate(x0, 2667, n, burns=[burn]): one final state per call")
+    record("py.propagate.scalar_t2667", coast_call, 1, None, None,
+           f"cwpy.propagate(x0, 2667, n), measured alternately with py.linear_mass.scalar: the "
+           f"burn call costs {burn_call / coast_call:.2f}x the homogeneous one")
     out = cwpy.propagate(x, t, N, burns=[BURN])
     per = best(lambda: cwpy.propagate(x, t, N, burns=[BURN]), repeat=3, clock=time.perf_counter) / BATCH
     acc = state_error(out[idx], truth) if mp else None
@@ -355,15 +376,22 @@ def main():
     print(f"cwpy {getattr(cwpy, '__version__', '?')}, numpy {np.__version__}, "
           f"scipy {getattr(scipy, '__version__', 'missing') if scipy else 'missing'}, "
           f"mpmath {'yes' if mp else 'missing'}", file=sys.stderr)
-    bench_homogeneous()
-    truth_t = bench_linear_mass()
-    bench_solve_ivp(truth_t)
-    bench_sici()
-    bench_scan()
+    only = next((a.split("=", 1)[1].split(",") for a in sys.argv[1:] if a.startswith("--only=")),
+                None)
+    sections = {"homogeneous": bench_homogeneous, "linear_mass": bench_linear_mass,
+                "sici": bench_sici, "scan": bench_scan}
+    truth_t = None
+    for name, run in sections.items():
+        if only is None or name in only:
+            out = run()
+            truth_t = out if name == "linear_mass" else truth_t
+            if name == "linear_mass" and (only is None or "solve_ivp" in only):
+                bench_solve_ivp(truth_t)
     text = json.dumps({"records": RECORDS, "numpy": np.__version__,
                        "scipy": scipy.__version__ if scipy else None}, indent=1)
-    if len(sys.argv) > 1:
-        with open(sys.argv[1], "w") as f:
+    paths = [a for a in sys.argv[1:] if not a.startswith("--")]
+    if paths:
+        with open(paths[0], "w") as f:
             f.write(text)
     else:
         print(text)

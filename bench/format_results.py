@@ -175,6 +175,9 @@ def targets(rows):
     a, b = t("py.propagate.scalar"), t("BM_Propagate<double>")
     check("Python scalar call overhead (cwpy.propagate minus the C++ kernel)", a and b and (a - b) * 1e6,
           2, "us", False)
+    a, b = t("py.linear_mass.scalar"), t("py.propagate.scalar_t2667")
+    check("Python scalar call with one burn / scalar homogeneous call (side by side)",
+          a and b and a / b, 3, "x", False)
     v = t("py.propagate.batch_1e6")
     check("Python batch homogeneous propagate", v and 1 / v / 1e6, 20, "M states/s", True)
     v = t("py.linear_mass.batch_1e6")

@@ -131,7 +131,7 @@ inline cw::reference::Method parse_cvode_method(py::handle method) {
 }
 
 inline cw::PcMethod parse_pc_method(py::handle method) {
-  return parse_enum(method, kPcMethodNames, "method", "Pc method");
+  return parse_enum(method, kPcMethodNames, "method", "Pc method", "must be 'foster' or 'chan'");
 }
 
 inline cw::MissMetric parse_miss_metric(py::handle metric) {

@@ -354,6 +354,7 @@ Array propagate_burns_batch(const Array& x0, const Array& t, double n, py::handl
     require_finite(x0, kStateFinite);
     throw;
   }
+  const bool coast = plan.empty();  // bit-identical to the homogeneous propagate_batch
   Array out({count, py::ssize_t(6)});
   const double* xp = x0.data();
   const double* tp = t.data();
@@ -371,7 +372,8 @@ Array propagate_burns_batch(const Array& x0, const Array& t, double n, py::handl
           bad |= (ok_t ? 0 : kBadTime) | (ok_x ? 0 : kBadState);
           continue;
         }
-        Eigen::Map<cw::Vec6<double>>(op + 6 * i) = cw::propagate(x, n, tp[i], plan);
+        Eigen::Map<cw::Vec6<double>>(op + 6 * i) =
+            coast ? cw::propagate(x, n, tp[i]) : cw::propagate(x, n, tp[i], plan);
       }
       return bad;
     });

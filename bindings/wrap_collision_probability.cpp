@@ -5,16 +5,12 @@
 
 #include "common.hpp"
 #include "cw/collision_probability.hpp"
+#include "enums.hpp"
 
 namespace cwpy {
 
 namespace {
 
-cw::PcMethod method_from(int method) {
-  if (method == 0) return cw::PcMethod::kFoster;
-  if (method == 1) return cw::PcMethod::kChan;
-  throw py::value_error("method: must be 'foster' or 'chan'");
-}
 
 void require_rows(const Array& a, const char* name, py::ssize_t count, py::ssize_t rows,
                   py::ssize_t cols) {
@@ -44,13 +40,13 @@ Array run_batch(py::ssize_t count, const F& pc) {
   return out;
 }
 
-Array pc_batch(const Array& r, const Array& v, const Array& cov, const Array& hbr, int method) {
+Array pc_batch(const Array& r, const Array& v, const Array& cov, const Array& hbr, py::handle method) {
   require_shape(hbr, "hbr", 1, -1);
   const py::ssize_t count = hbr.shape(0);
   require_rows(r, "r", count, 3, 0);
   require_rows(v, "v", count, 3, 0);
   require_rows(cov, "cov", count, 3, 3);
-  const cw::PcMethod m = method_from(method);
+  const cw::PcMethod m = parse_pc_method(method);
   const double *rp = r.data(), *vp = v.data(), *cp = cov.data(), *hp = hbr.data();
   return run_batch(count, [&](py::ssize_t i) {
     const cw::Mat3<double> c = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(cp + 9 * i);
@@ -60,12 +56,12 @@ Array pc_batch(const Array& r, const Array& v, const Array& cov, const Array& hb
   });
 }
 
-Array pc_2d_batch(const Array& miss, const Array& cov, const Array& hbr, int method) {
+Array pc_2d_batch(const Array& miss, const Array& cov, const Array& hbr, py::handle method) {
   require_shape(hbr, "hbr", 1, -1);
   const py::ssize_t count = hbr.shape(0);
   require_rows(miss, "miss", count, 2, 0);
   require_rows(cov, "cov", count, 2, 2);
-  const cw::PcMethod m = method_from(method);
+  const cw::PcMethod m = parse_pc_method(method);
   const double *mp = miss.data(), *cp = cov.data(), *hp = hbr.data();
   return run_batch(count, [&](py::ssize_t i) {
     const cw::Mat2<double> c = Eigen::Map<const Eigen::Matrix<double, 2, 2, Eigen::RowMajor>>(cp + 4 * i);
@@ -75,14 +71,14 @@ Array pc_2d_batch(const Array& miss, const Array& cov, const Array& hbr, int met
 }
 
 Array pc_cw_batch(const Array& x0, const Array& p0, double n, const Array& t_ca, const Array& hbr,
-                  int method) {
+                  py::handle method) {
   require_shape(hbr, "hbr", 1, -1);
   const py::ssize_t count = hbr.shape(0);
   require_rows(x0, "x0", count, 6, 0);
   require_rows(p0, "P0", count, 6, 6);
   require_shape(t_ca, "t_ca", 1, -1);
   if (t_ca.shape(0) != count) throw py::type_error("t_ca: expected an array of shape (N,)");
-  const cw::PcMethod m = method_from(method);
+  const cw::PcMethod m = parse_pc_method(method);
   const double *xp = x0.data(), *pp = p0.data(), *tp = t_ca.data(), *hp = hbr.data();
   return run_batch(count, [&](py::ssize_t i) {
     const cw::Mat6<double> p = Eigen::Map<const Eigen::Matrix<double, 6, 6, Eigen::RowMajor>>(pp + 36 * i);

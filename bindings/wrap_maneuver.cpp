@@ -1,9 +1,11 @@
 // Maneuver design (cw/maneuver.hpp): burn response and derivatives, optimal thrust direction,
 // max-min direction over a window, minimum-propellant burn. The searches release the GIL.
+#include <string>
 #include <vector>
 
 #include "common.hpp"
 #include "cw/maneuver.hpp"
+#include "enums.hpp"
 
 namespace cwpy {
 
@@ -18,20 +20,8 @@ Array mat63(const cw::Mat63<double>& m) {
   return a;
 }
 
-cw::Thruster thruster(const std::string& on) {
-  if (on == "chief") return cw::Thruster::kChief;
-  if (on == "deputy") return cw::Thruster::kDeputy;
-  throw py::value_error("on: who thrusts must be given explicitly: 'chief' or 'deputy'");
-}
-
-cw::MissMetric metric_of(int metric) {
-  if (metric < 0 || metric > 1) throw py::value_error("metric: unknown miss metric");
-  return static_cast<cw::MissMetric>(metric);
-}
-
-cw::DirectionMode mode_of(int mode) {
-  if (mode < 0 || mode > 5) throw py::value_error("mode: unknown direction mode");
-  return static_cast<cw::DirectionMode>(mode);
+cw::DirectionMode mode_of(py::handle mode) {
+  return parse_enum(mode, kDirectionModeNames, "mode", "direction mode");
 }
 
 cw::Mat3<double> mat3(const Array& a, const char* name) {
@@ -70,22 +60,22 @@ struct Inputs {
 };
 
 Inputs inputs(const Array& x0, double n, double tc, double m0, double dry, double mdot_min,
-              double mdot_max, double ve, const std::string& on, int mode, const Array& fixed,
-              int metric) {
+              double mdot_max, double ve, py::handle on, py::handle mode, const Array& fixed,
+              py::handle metric) {
   Inputs in;
   in.enc.x0 = vec6(x0, "x0");
   in.enc.n = n;
   in.enc.tc = tc;
-  in.veh = {m0, dry, mdot_min, mdot_max, ve, thruster(on)};
+  in.veh = {m0, dry, mdot_min, mdot_max, ve, parse_thruster(on)};
   in.opt.mode = mode_of(mode);
   in.opt.fixed = vec3(fixed, "fixed");
-  in.opt.metric = metric_of(metric);
+  in.opt.metric = parse_miss_metric(metric);
   return in;
 }
 
 py::tuple burn_response(double n, double tc, double start, double duration, double m0, double mdot,
-                        const std::string& on) {
-  const cw::Thruster who = thruster(on);
+                        py::handle on) {
+  const cw::Thruster who = parse_thruster(on);
   if (!(n > 0.0) || !(start >= 0.0) || !(duration >= 0.0) || !(start + duration <= tc) ||
       !(m0 > 0.0) || !(mdot > 0.0) || !(m0 - mdot * duration > 0.0)) {
     throw py::value_error(
@@ -96,25 +86,25 @@ py::tuple burn_response(double n, double tc, double start, double duration, doub
   return py::make_tuple(mat63(r.m), mat63(r.d_start), mat63(r.d_duration), mat63(r.d_mdot));
 }
 
-py::tuple best_direction(const Array& c, const Array& g, int mode, const Array& fixed) {
+py::tuple best_direction(const Array& c, const Array& g, py::handle mode, const Array& fixed) {
   const auto r = value_or_raise(
       cw::best_direction<double>(vec3(c, "c"), mat3(g, "G"), mode_of(mode), vec3(fixed, "fixed")));
   return py::make_tuple(to_array(r.u), r.miss);
 }
 
 py::dict evaluate_burn(const Array& x0, double n, double tc, double m0, double dry, double ve,
-                       const std::string& on, double start, double duration, double mdot, int mode,
-                       const Array& fixed, int metric) {
+                       py::handle on, double start, double duration, double mdot, py::handle mode,
+                       const Array& fixed, py::handle metric) {
   const Inputs in = inputs(x0, n, tc, m0, dry, mdot, mdot, ve, on, mode, fixed, metric);
   return design_dict(
       value_or_raise(cw::evaluate_burn<double>(in.enc, in.veh, start, duration, mdot, in.opt)));
 }
 
 py::dict design_min_propellant(const Array& x0, double n, double tc, double m0, double dry,
-                               double mdot_min, double mdot_max, double ve, const std::string& on,
-                               double required, int mode, const Array& fixed, double start_min,
+                               double mdot_min, double mdot_max, double ve, py::handle on,
+                               double required, py::handle mode, const Array& fixed, double start_min,
                                double end_max, int start_samples, int mdot_samples,
-                               int duration_samples, int metric) {
+                               int duration_samples, py::handle metric) {
   Inputs in = inputs(x0, n, tc, m0, dry, mdot_min, mdot_max, ve, on, mode, fixed, metric);
   in.opt.start_min = start_min;
   in.opt.end_max = end_max;
@@ -130,13 +120,13 @@ py::dict design_min_propellant(const Array& x0, double n, double tc, double m0, 
 }
 
 py::tuple max_min_direction(const Array& x0, double n, double m0, double dry, double ve,
-                            const std::string& on, double start, double duration, double mdot,
+                            py::handle on, double start, double duration, double mdot,
                             double t_a, double t_b, int starts) {
   cw::Encounter<double> enc;
   enc.x0 = vec6(x0, "x0");
   enc.n = n;
   enc.tc = t_b;
-  const cw::ManeuverVehicle<double> veh{m0, dry, mdot, mdot, ve, thruster(on)};
+  const cw::ManeuverVehicle<double> veh{m0, dry, mdot, mdot, ve, parse_thruster(on)};
   cw::Result<cw::MaxMinDirection<double>> r;
   {
     py::gil_scoped_release release;

@@ -23,8 +23,14 @@ import numpy as np
 from . import _core
 from ._checks import scalar as _num, vec as _vec
 
+#: Who thrusts (``cw::Thruster``); ``on="chief"`` and ``on=Thruster.CHIEF`` are the same.
+Thruster = _core.Thruster
+#: A validated sequence of arcs (``cw::BurnPlan``); see :func:`burn_plan`.
+BurnPlan = _core.BurnPlan
+
 __all__ = [
-    "LinearMassBurn", "ExponentialMassBurn", "ConstantAccelerationBurn",
+    "LinearMassBurn", "ExponentialMassBurn", "ConstantAccelerationBurn", "Thruster", "BurnPlan",
+    "burn_plan",
     "delta_v", "exhaust_velocity_from_isp", "isp_from_exhaust_velocity", "thrust",
     "time_to_depletion", "propellant_used", "check_log_existence",
 ]
@@ -243,9 +249,6 @@ def burn_plan(burns) -> "_core.BurnPlan":
     checked together (overlap, mass bookkeeping). ``None`` or ``[]`` gives an empty plan.
     Build it once to reuse it: every function taking ``burns`` also takes a plan."""
     return _core.BurnPlan(burns)
-
-
-plan_rows = burn_plan  # until the modules still calling it are moved (restructure); then removed
 
 
 def vehicle_mass(burns, t, on) -> np.ndarray:

@@ -25,7 +25,8 @@ __all__ = [
 
 
 #: Status codes of :attr:`CollisionMap.status` (``cw::Status``).
-STATUS_NAMES = {0: "ok", 1: "invalid argument", 2: "singular in plane", 3: "singular out of plane"}
+#: ``cw::Status`` code -> its name, from the core (``_core.Status``).
+STATUS_NAMES = {int(s): s.label for s in _core.Status.__members__.values()}
 
 
 def _axis(a, name: str) -> np.ndarray:
@@ -156,7 +157,7 @@ def collision_map(r0, theta_deg, phi_deg, tc, n, R, threads: Optional[int] = Non
         nthreads = int(threads)
     if nthreads < 1:
         raise ValueError("threads: must be >= 1")
-    nthreads = min(nthreads, 64)  # the C++ engine caps at 64 (and at the number of cases)
+    nthreads = min(nthreads, _core.MAX_THREADS)  # the C++ engine's cap (it also caps at the cases)
     r0f, nf, Rf = _scalar(r0, "r0"), _scalar(n, "n"), _scalar(R, "R")
     d = _core.collision_map(r0f, th, ph, tt, nf, nthreads)
     return CollisionMap(theta=th, phi=ph, tc=tt, r0=r0f, R=Rf, v0=d["speed"],

@@ -21,16 +21,6 @@ from ._checks import f64 as _f64, scalar as _scalar
 
 __all__ = ["collision_probability", "collision_probability_2d", "pc_at_closest_approach"]
 
-_METHODS = {"foster": 0, "chan": 1}
-
-
-def _method(method: str) -> int:
-    try:
-        return _METHODS[method]
-    except (KeyError, TypeError):
-        raise ValueError("method: must be 'foster' or 'chan'") from None
-
-
 def _trailing(a: np.ndarray, name: str, tail: tuple) -> tuple:
     if a.ndim < len(tail) or a.shape[a.ndim - len(tail):] != tail:
         want = "(..., " + ", ".join(str(t) for t in tail) + ")"
@@ -73,7 +63,7 @@ def collision_probability(r, v, cov, hbr, method: str = "foster"):
         symmetric positive semi-definite and positive definite in the encounter plane.
     hbr : float or array_like
         Combined hard-body radius (sum of both radii), km, finite and > 0.
-    method : {"foster", "chan"}
+    method : {"foster", "chan"} or PcMethod
         Exact quadrature (default) or Chan's series.
 
     Returns
@@ -87,7 +77,7 @@ def collision_probability(r, v, cov, hbr, method: str = "foster"):
         With the core's message naming the parameter, e.g. ``"hbr: hard-body radius must be
         finite and > 0"``.
     """
-    m = _method(method)
+    m = _core.PcMethod.parse(method)
     (rr, vv, cc, hh), shape = _flat(
         [_f64(r, "r"), _f64(v, "v"), _f64(cov, "cov"), _f64(hbr, "hbr")],
         [(3,), (3,), (3, 3), ()], ["r", "v", "cov", "hbr"])
@@ -105,14 +95,14 @@ def collision_probability_2d(miss, cov, hbr, method: str = "foster"):
         Covariance in the same basis (unit^2), symmetric positive definite.
     hbr : float or array_like
         Combined hard-body radius (same unit), finite and > 0.
-    method : {"foster", "chan"}
+    method : {"foster", "chan"} or PcMethod
 
     Returns
     -------
     float or ndarray
         Pc in [0, 1].
     """
-    m = _method(method)
+    m = _core.PcMethod.parse(method)
     (mm, cc, hh), shape = _flat([_f64(miss, "miss"), _f64(cov, "cov"), _f64(hbr, "hbr")],
                                 [(2,), (2, 2), ()], ["miss", "cov", "hbr"])
     return _result(_core.collision_probability_2d_batch(mm, cc, hh, m), shape)
@@ -140,14 +130,14 @@ def pc_at_closest_approach(x0, P0, n, t_ca, hbr, method: str = "foster"):
         Time of closest approach, s from the epoch of ``x0``.
     hbr : float or array_like
         Combined hard-body radius, km.
-    method : {"foster", "chan"}
+    method : {"foster", "chan"} or PcMethod
 
     Returns
     -------
     float or ndarray
         Pc in [0, 1].
     """
-    m = _method(method)
+    m = _core.PcMethod.parse(method)
     (xx, pp, tt, hh), shape = _flat(
         [_f64(x0, "x0"), _f64(P0, "P0"), _f64(t_ca, "t_ca"), _f64(hbr, "hbr")],
         [(6,), (6, 6), (), ()], ["x0", "P0", "t_ca", "hbr"])

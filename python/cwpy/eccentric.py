@@ -17,7 +17,6 @@ import numpy as np
 from . import _core
 from ._checks import broadcast_rows as _broadcast_rows, f64 as _f64, scalar as _scalar
 from ._core import HAS_CVODE, MU_EARTH
-from .burns import plan_rows as _plan_rows
 
 __all__ = ["ya_stm", "propagate_eccentric", "true_anomaly_at", "eccentric_from_mean",
            "mean_from_eccentric", "true_from_eccentric", "eccentric_from_true", "true_from_mean",
@@ -150,7 +149,7 @@ def integrate_eccentric(x0, times, n, e, nu0, t0: float = 0.0, burns=None, model
         Initial time, s, on the burns' time axis.
     burns : burn or sequence of burns, optional
         Thrust arcs (:class:`cwpy.LinearMassBurn` etc.); accelerations in the chief's RSW frame.
-    model : {"linear", "nonlinear"}, optional
+    model : {"linear", "nonlinear"} or Model, optional
         ``"linear"``: the linearized equations about the Keplerian chief (what the
         Yamanaka-Ankersen STM solves). ``"nonlinear"``: both objects under full two-body gravity
         ``mu``, integrated in inertial space and expressed in the RSW frame of the unperturbed
@@ -158,7 +157,7 @@ def integrate_eccentric(x0, times, n, e, nu0, t0: float = 0.0, burns=None, model
         ``C |rho| / a`` relative with C ~ 20 at e = 0.1 and ~1000 at e = 0.7 over two orbits).
     rtol, atol_position, atol_velocity, atol_mass : float, optional
         CVODE tolerances (relative; absolute in km, km/s and kg).
-    method : {"adams", "bdf"}, optional
+    method : {"adams", "bdf"} or CvodeMethod, optional
         Linear multistep family.
     a : float, optional
         Chief semi-major axis, km. Default ``(mu / n^2)^(1/3)``; if given it must satisfy
@@ -183,8 +182,8 @@ def integrate_eccentric(x0, times, n, e, nu0, t0: float = 0.0, burns=None, model
     if tt.ndim == 0:
         tt = tt.reshape(1)
     states, _ = _core.integrate_eccentric(
-        _f64(x0, "x0"), tt, nn, ee, nu, _scalar(t0, "t0"), _plan_rows(burns), _scalar(rtol, "rtol"),
+        _f64(x0, "x0"), tt, nn, ee, nu, _scalar(t0, "t0"), burns, _scalar(rtol, "rtol"),
         _scalar(atol_position, "atol_position"), _scalar(atol_velocity, "atol_velocity"),
-        _scalar(atol_mass, "atol_mass"), str(method), str(model),
+        _scalar(atol_mass, "atol_mass"), method, model,
         0.0 if a is None else _scalar(a, "a"), _scalar(mu, "mu"))
     return states

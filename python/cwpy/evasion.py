@@ -25,7 +25,7 @@ import numpy as np
 
 from . import _core
 from .burns import (ConstantAccelerationBurn, ExponentialMassBurn, LinearMassBurn, BURN_TYPES,
-                    plan_rows)
+                    burn_plan)
 
 __all__ = ["closest_approach", "max_range", "max_radial", "segments", "Evasion", "evaluate",
            "miss_distance", "propellant"]
@@ -39,7 +39,7 @@ def _burn_list(burns) -> List:
     if isinstance(burns, BURN_TYPES):
         return [burns]
     items = list(burns)
-    plan_rows(items)  # validates types, overlap and mass bookkeeping (raises TypeError/ValueError)
+    burn_plan(items)  # validates types, overlap and mass bookkeeping (raises TypeError/ValueError)
     return sorted(items, key=lambda b: b.start)
 
 
@@ -189,7 +189,7 @@ def _extremum(kind: str, x0, n, t0, t1, burns, max_step: float) -> Tuple[float, 
     t0, t1 = _window(t0, t1)
     if not items:
         return _coast_extremum(kind, x, n, t0, t1)
-    rows = plan_rows(items)
+    rows = burn_plan(items)
     maximize = kind != "min_range"
     best: Optional[Tuple[float, float]] = None
     for a, b, thrusting in segments(items, t0, t1):

@@ -29,33 +29,38 @@ __all__ = ["DIRECTIONS", "METRICS", "Design", "burn_response", "min_propellant_b
            "equal_components_direction", "evaluate_burn", "max_min_direction", "optimal_direction",
            "pareto_front"]
 
-#: Direction choices: the name of each mode of the core (``DirectionMode``).
-DIRECTIONS: Dict[str, int] = {"free": 0, "radial": 1, "along-track": 2, "normal": 3,
-                              "best-axis": 4, "equal": 5}
+_Mode = _core.DirectionMode
+
+#: Direction choices by name: each mode of the core (``DirectionMode``) but the fixed one, which
+#: is chosen by giving the vector itself, and "equal", the fixed mode with the dissertation's
+#: equal components.
+DIRECTIONS: Dict[str, "_core.DirectionMode"] = {
+    **{m.label: m for m in _Mode.__members__.values() if m != _Mode.FIXED}, "equal": _Mode.FIXED}
 
 
 #: What the requirement constrains: ``"tc"`` the distance ``|r(t_c)|`` (the dissertation's
 #: r(t_c)); ``"encounter-plane"`` its part orthogonal to the coast relative velocity at ``t_c``, the
 #: closest approach of a rectilinear encounter (a burn that only shifts the debris along its own
 #: track changes ``r(t_c)`` but not the closest approach).
-METRICS: Dict[str, int] = {"tc": 0, "encounter-plane": 1}
+METRICS: Dict[str, "_core.MissMetric"] = {m.label: m for m in _core.MissMetric.__members__.values()}
 
 
-def _metric(metric: str) -> int:
-    if metric not in METRICS:
-        raise ValueError(f"metric: expected one of {', '.join(METRICS)} (got {metric!r})")
-    return METRICS[metric]
+def _metric(metric) -> str:
+    """The name of a miss metric given by name or as a ``MissMetric`` (ValueError otherwise)."""
+    return _core.MissMetric.parse(metric).label
 
 
 def equal_components_direction() -> np.ndarray:
     """The dissertation's direction (equal CW1960 components, sec. 6.3) in RSW: (1, -1, 1)/sqrt 3."""
-    return np.array([1.0, -1.0, 1.0]) / math.sqrt(3.0)
+    return _core.equal_components_direction()
 
 
-def _mode(direction) -> Tuple[int, np.ndarray, str]:
-    """(core mode, fixed direction, name) for a direction name or a vector."""
-    if isinstance(direction, str):
-        if direction not in DIRECTIONS:
+def _mode(direction) -> Tuple["_core.DirectionMode", np.ndarray, str]:
+    """(core mode, fixed direction, name) for a direction name, a mode or a vector."""
+    if isinstance(direction, (str, _Mode)):
+        if isinstance(direction, _Mode) and direction != _Mode.FIXED:
+            return direction, np.zeros(3), direction.label
+        if not (isinstance(direction, str) and direction in DIRECTIONS):
             raise ValueError(f"direction: expected one of {', '.join(DIRECTIONS)} or a 3-vector "
                              f"(got {direction!r})")
         fixed = equal_components_direction() if direction == "equal" else np.zeros(3)
@@ -63,7 +68,7 @@ def _mode(direction) -> Tuple[int, np.ndarray, str]:
     u = _vec(direction, "direction", 3)
     if not (np.all(np.isfinite(u)) and np.linalg.norm(u) > 0.0):
         raise ValueError("direction: a fixed direction must be finite and non-zero")
-    return DIRECTIONS["equal"], u / np.linalg.norm(u), "fixed"
+    return _Mode.FIXED, u / np.linalg.norm(u), "fixed"
 
 
 def _x0(x0) -> np.ndarray:
@@ -219,12 +224,12 @@ def _finish(raw: dict, x0, n, tc, m0, dry, ve, on, required, radii, name, window
     return Design(required_miss=required, radii=(float(radii[0]), float(radii[1])), direction=name,
                   start=raw["start"], duration=raw["duration"], end=end, mdot=raw["mdot"],
                   propellant=prop, u=u.tolist(), ve=vev.tolist(), miss_tc=raw["miss_tc"],
-                  metric=metric, miss_metric=raw["miss"], coast_miss_metric=raw["coast_miss"],
+                  metric=_metric(metric), miss_metric=raw["miss"], coast_miss_metric=raw["coast_miss"],
                   dmiss_dstart=raw["dmiss_dstart"],
                   dmiss_dduration=raw["dmiss_dduration"], dmiss_dmdot=raw["dmiss_dmdot"],
                   depletes=bool(raw["depletes"]), window=w, t_closest=t_ca, d_closest=d_ca,
                   thrust_N=raw["mdot"] * float(ve) * 1e3 if raw["duration"] > 0.0 else 0.0,
-                  delta_v=dv, m0=float(m0), dry_mass=float(dry), on=on, pc_before=pc_before,
+                  delta_v=dv, m0=float(m0), dry_mass=float(dry), on=_core.Thruster.parse(on).label, pc_before=pc_before,
                   pc_after=pc_after)
 
 

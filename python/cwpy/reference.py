@@ -11,7 +11,6 @@ import numpy as np
 from . import _core
 from ._checks import f64 as _f64, scalar as _scalar
 from ._core import HAS_CVODE, MU_EARTH
-from .burns import plan_rows as _plan_rows
 
 __all__ = ["integrate"]
 
@@ -36,13 +35,13 @@ def integrate(x0, times, n, t0: float = 0.0, rtol: float = 1e-13, atol_position:
         Initial time, s, on the burns' time axis.
     rtol, atol_position, atol_velocity : float, optional
         CVODE tolerances (relative; absolute in km and km/s).
-    method : {"adams", "bdf"}, optional
+    method : {"adams", "bdf"} or CvodeMethod, optional
         Linear multistep family.
     burns : burn or sequence of burns, optional
         Thrust arcs, as for :func:`propagate`. The integrator carries the mass as a state and
         applies ``sgn ve mdot / m`` with the *integrated* mass (burnout when it reaches the dry
         mass), so it checks the closed forms independently.
-    model : {"cw", "nonlinear"}, optional
+    model : {"cw", "nonlinear"} or Model, optional
         ``"cw"``: the linear Clohessy-Wiltshire equations. ``"nonlinear"``: both objects move under
         full two-body gravity ``mu`` (each with its own thrust), described in the frame rotating
         uniformly with the unperturbed circular reference orbit of radius ``R``; the chief starts
@@ -70,15 +69,14 @@ def integrate(x0, times, n, t0: float = 0.0, rtol: float = 1e-13, atol_position:
     tt = _f64(times, "times")
     if tt.ndim == 0:
         tt = tt.reshape(1)
-    model = str(model)
-    if burns is not None or model != "cw":
-        rows = _plan_rows(burns)
+    coast_cw = model is _core.Model.CLOHESSY_WILTSHIRE or (isinstance(model, str) and model == "cw")
+    if burns is not None or not coast_cw:
         states, _ = _core.integrate_burns(
-            _f64(x0, "x0"), tt, _scalar(n, "n"), _scalar(t0, "t0"), rows, _scalar(rtol, "rtol"),
+            _f64(x0, "x0"), tt, _scalar(n, "n"), _scalar(t0, "t0"), burns, _scalar(rtol, "rtol"),
             _scalar(atol_position, "atol_position"), _scalar(atol_velocity, "atol_velocity"),
-            _scalar(atol_mass, "atol_mass"), str(method), model,
+            _scalar(atol_mass, "atol_mass"), method, model,
             0.0 if R is None else _scalar(R, "R"), _scalar(mu, "mu"))
         return states
     return _core.integrate(_f64(x0, "x0"), tt, _scalar(n, "n"), _scalar(t0, "t0"),
                            _scalar(rtol, "rtol"), _scalar(atol_position, "atol_position"),
-                           _scalar(atol_velocity, "atol_velocity"), str(method))
+                           _scalar(atol_velocity, "atol_velocity"), method)

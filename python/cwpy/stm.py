@@ -9,7 +9,6 @@ import numpy as np
 
 from . import _core
 from ._checks import broadcast_rows as _broadcast_rows, f64 as _f64, scalar as _scalar
-from .burns import plan_rows as _plan_rows
 
 __all__ = ["stm", "propagate", "propagate_covariance"]
 
@@ -48,7 +47,8 @@ def propagate(x0, t, n, burns=None) -> np.ndarray:
         Mean motion, rad/s.
     burns : burn or sequence of burns, optional
         :class:`LinearMassBurn`, :class:`ExponentialMassBurn`, :class:`ConstantAccelerationBurn`
-        objects (sorted by start; they must not overlap). Between and after them the states coast;
+        objects (any order: sorted by start; they must not overlap), or a plan built once with
+        :func:`cwpy.burns.burn_plan`. Between and after them the states coast;
         a time inside a burn gives the state part-way through it. ``None``: coast only.
 
     Returns
@@ -61,20 +61,18 @@ def propagate(x0, t, n, burns=None) -> np.ndarray:
     ...                            start=100.0, duration=600.0, dry_mass=650.0)
     >>> x = cwpy.propagate(x0, np.linspace(0.0, 3000.0, 301), n, burns=[burn])
     """
-    if burns is None:
-        # one float64 state, float t and n: converted and checked in C++ (None: anything else)
-        out = _core.propagate_one(x0, t, n)
-        if out is not None:
-            return out
+    # one float64 state, float t and n: converted and checked in C++, the burns read there from
+    # their bound arcs (None: any other input, converted below)
+    out = _core.propagate_one(x0, t, n, burns)
+    if out is not None:
+        return out
     x = _f64(x0, "x0")
     if x.ndim == 0 or x.shape[-1] != 6:
         raise TypeError("x0: expected an array of shape (..., 6)")
     tt = _f64(t, "t")
     shape, xb, tb = _broadcast_rows(x, tt, "t", "x0")
     if burns is not None:
-        rows = _plan_rows(burns)
-        if len(rows):
-            return _core.propagate_burns_batch(xb, tb, _scalar(n, "n"), rows).reshape(shape + (6,))
+        return _core.propagate_burns_batch(xb, tb, _scalar(n, "n"), burns).reshape(shape + (6,))
     return _core.propagate_batch(xb, tb, _scalar(n, "n")).reshape(shape + (6,))
 
 
