@@ -1,8 +1,9 @@
 // The enumerations of the core as py::enum_ classes (spellings in enums.hpp), and the facts the
-// Python layer reads from C++ instead of copying: the thread cap of the collision-map engine and
+// Python layer reads from C++ instead of copying: the thread cap of the batch engine and
 // the dissertation's equal-components direction.
 #include "common.hpp"
-#include "cw/collision_batch.hpp"
+#include "cw/maneuver.hpp"
+#include "cw/parallel.hpp"
 #include "enums.hpp"
 
 namespace cwpy {
@@ -46,7 +47,7 @@ void wrap_types(py::module_& m) {
   bind_enum(m, "Status", "Why a core operation failed (cw::Status); OK when it did not.",
             kStatusNames);
 
-  m.attr("MAX_THREADS") = cw::kMaxCollisionMapThreads;
+  m.attr("MAX_THREADS") = cw::kMaxThreads;
   m.def("equal_components_direction", [] { return to_array(cw::equal_components_direction<double>()); },
         "The dissertation's thrust direction (equal CW1960 components, sec. 6.3) in RSW, unit.");
 }

@@ -75,7 +75,7 @@ _PcMethodArg = Union[PcMethod, str]
 _CvodeMethodArg = Union[CvodeMethod, str]
 _ModelArg = Union[Model, str]
 
-MAX_THREADS: int  # cw::kMaxCollisionMapThreads
+MAX_THREADS: int  # cw::kMaxThreads (cw/parallel.hpp)
 def equal_components_direction() -> _A: ...
 
 def mean_motion(a: float, mu: float) -> float: ...

@@ -18,7 +18,11 @@ import numpy as np
 from . import _core
 from ._checks import f64 as _f64, scalar as _scalar, vec as _vec
 
+#: Why a core operation failed (``cw::Status``): the codes of :attr:`CollisionMap.status`.
+Status = _core.Status
+
 __all__ = [
+    "Status",
     "STATUS_NAMES", "CollisionMap", "collision_map", "CollisionCase", "collision_case",
     "sphere_point", "max_range", "max_radial", "closest_approach",
 ]

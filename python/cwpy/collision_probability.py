@@ -19,7 +19,10 @@ import numpy as np
 from . import _core
 from ._checks import f64 as _f64, scalar as _scalar
 
-__all__ = ["collision_probability", "collision_probability_2d", "pc_at_closest_approach"]
+#: Evaluation of the encounter-plane integral (``cw::PcMethod``); also "foster" / "chan".
+PcMethod = _core.PcMethod
+
+__all__ = ["PcMethod", "collision_probability", "collision_probability_2d", "pc_at_closest_approach"]
 
 def _trailing(a: np.ndarray, name: str, tail: tuple) -> tuple:
     if a.ndim < len(tail) or a.shape[a.ndim - len(tail):] != tail:

@@ -25,11 +25,14 @@ from .collision_probability import collision_probability
 from .evasion import closest_approach
 from .stm import propagate, propagate_covariance
 
-__all__ = ["DIRECTIONS", "METRICS", "Design", "burn_response", "min_propellant_burn",
+__all__ = ["DirectionMode", "MissMetric", "DIRECTIONS", "METRICS", "Design", "burn_response", "min_propellant_burn",
            "equal_components_direction", "evaluate_burn", "max_min_direction", "optimal_direction",
            "pareto_front"]
 
-_Mode = _core.DirectionMode
+#: How the thrust direction is chosen (``cw::DirectionMode``); also given by name.
+DirectionMode = _Mode = _core.DirectionMode
+#: What the miss requirement constrains (``cw::MissMetric``); also given by name.
+MissMetric = _core.MissMetric
 
 #: Direction choices by name: each mode of the core (``DirectionMode``) but the fixed one, which
 #: is chosen by giving the vector itself, and "equal", the fixed mode with the dissertation's

@@ -12,7 +12,13 @@ from . import _core
 from ._checks import f64 as _f64, scalar as _scalar
 from ._core import HAS_CVODE, MU_EARTH
 
-__all__ = ["integrate"]
+#: CVODE multistep family (``cw::reference::Method``); also "adams" / "bdf".
+CvodeMethod = _core.CvodeMethod
+#: Dynamics of the CVODE reference (``cw::reference::Model``); also "cw" / "nonlinear" (and
+#: "linear" / "nonlinear" for :func:`cwpy.integrate_eccentric`).
+Model = _core.Model
+
+__all__ = ["CvodeMethod", "Model", "integrate"]
 
 
 def integrate(x0, times, n, t0: float = 0.0, rtol: float = 1e-13, atol_position: float = 1e-15,
