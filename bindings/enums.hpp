@@ -12,7 +12,7 @@
 #include "common.hpp"
 #include "cw/burn.hpp"
 #include "cw/collision_probability.hpp"
-#include "cw/cvode_reference.hpp"
+#include "cw/reference_integrator.hpp"
 #include "cw/maneuver.hpp"
 #include "cw/status.hpp"
 

@@ -1,5 +1,5 @@
 // Burn plans (cw/burn.hpp), rocket relations (cw/rocket.hpp) and, with SUNDIALS, the CVODE
-// reference for burn plans and the nonlinear model (cw/cvode_burns.hpp).
+// reference for burn plans and the nonlinear model (cw/reference_burn_plan.hpp).
 //
 // The three arc types and cw::BurnPlan are bound classes (LinearMassArc, ExponentialMassArc,
 // ConstantAccelerationArc, BurnPlan). The cwpy burn objects (python/cwpy/burns.py) each hold their
@@ -18,7 +18,8 @@
 #include "enums.hpp"
 
 #if CW_HAS_CVODE
-#include "cw/cvode_burns.hpp"
+#include "cw/reference_burn_plan.hpp"
+#include "reference_common.hpp"
 #endif
 
 namespace cwpy {
@@ -391,12 +392,8 @@ py::tuple integrate_burns(const Array& x0, const Array& times, double n, double 
   const cw::Vec6<double> x = vec6(x0, "x0");
   require_shape(times, "times", 1, -1);
   const Plan plan = plan_from(burns);
-  cw::reference::Options opt;
-  opt.tol.rtol = rtol;
-  opt.tol.atol_position = atol_position;
-  opt.tol.atol_velocity = atol_velocity;
-  opt.tol.atol_mass = atol_mass;
-  opt.method = parse_cvode_method(method);
+  cw::reference::Options opt =
+      reference_options(rtol, atol_position, atol_velocity, atol_mass, method);
   opt.model = parse_enum(model, kCircularModelNames, "model", "model");
   opt.radius = radius;
   opt.mu = mu;

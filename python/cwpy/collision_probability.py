@@ -21,6 +21,8 @@ from ._checks import f64 as _f64, scalar as _scalar
 
 #: Evaluation of the encounter-plane integral (``cw::PcMethod``); also "foster" / "chan".
 PcMethod = _core.PcMethod
+#: name or member -> member (ValueError "method: ..."), the one mapping, from the core.
+_method = PcMethod.parse
 
 __all__ = ["PcMethod", "collision_probability", "collision_probability_2d", "pc_at_closest_approach"]
 
@@ -80,7 +82,7 @@ def collision_probability(r, v, cov, hbr, method: str = "foster"):
         With the core's message naming the parameter, e.g. ``"hbr: hard-body radius must be
         finite and > 0"``.
     """
-    m = _core.PcMethod.parse(method)
+    m = _method(method)
     (rr, vv, cc, hh), shape = _flat(
         [_f64(r, "r"), _f64(v, "v"), _f64(cov, "cov"), _f64(hbr, "hbr")],
         [(3,), (3,), (3, 3), ()], ["r", "v", "cov", "hbr"])
@@ -105,7 +107,7 @@ def collision_probability_2d(miss, cov, hbr, method: str = "foster"):
     float or ndarray
         Pc in [0, 1].
     """
-    m = _core.PcMethod.parse(method)
+    m = _method(method)
     (mm, cc, hh), shape = _flat([_f64(miss, "miss"), _f64(cov, "cov"), _f64(hbr, "hbr")],
                                 [(2,), (2, 2), ()], ["miss", "cov", "hbr"])
     return _result(_core.collision_probability_2d_batch(mm, cc, hh, m), shape)
@@ -140,7 +142,7 @@ def pc_at_closest_approach(x0, P0, n, t_ca, hbr, method: str = "foster"):
     float or ndarray
         Pc in [0, 1].
     """
-    m = _core.PcMethod.parse(method)
+    m = _method(method)
     (xx, pp, tt, hh), shape = _flat(
         [_f64(x0, "x0"), _f64(P0, "P0"), _f64(t_ca, "t_ca"), _f64(hbr, "hbr")],
         [(6,), (6, 6), (), ()], ["x0", "P0", "t_ca", "hbr"])
