@@ -19,17 +19,12 @@ import numpy as np
 from . import _core
 from ._checks import f64 as _f64, scalar as _scalar
 
-__all__ = ["collision_probability", "collision_probability_2d", "pc_at_closest_approach"]
+#: Evaluation of the encounter-plane integral (``cw::PcMethod``); also "foster" / "chan".
+PcMethod = _core.PcMethod
+#: name or member -> member (ValueError "method: ..."), the one mapping, from the core.
+_method = PcMethod.parse
 
-_METHODS = {"foster": 0, "chan": 1}
-
-
-def _method(method: str) -> int:
-    try:
-        return _METHODS[method]
-    except (KeyError, TypeError):
-        raise ValueError("method: must be 'foster' or 'chan'") from None
-
+__all__ = ["PcMethod", "collision_probability", "collision_probability_2d", "pc_at_closest_approach"]
 
 def _trailing(a: np.ndarray, name: str, tail: tuple) -> tuple:
     if a.ndim < len(tail) or a.shape[a.ndim - len(tail):] != tail:
@@ -73,7 +68,7 @@ def collision_probability(r, v, cov, hbr, method: str = "foster"):
         symmetric positive semi-definite and positive definite in the encounter plane.
     hbr : float or array_like
         Combined hard-body radius (sum of both radii), km, finite and > 0.
-    method : {"foster", "chan"}
+    method : {"foster", "chan"} or PcMethod
         Exact quadrature (default) or Chan's series.
 
     Returns
@@ -105,7 +100,7 @@ def collision_probability_2d(miss, cov, hbr, method: str = "foster"):
         Covariance in the same basis (unit^2), symmetric positive definite.
     hbr : float or array_like
         Combined hard-body radius (same unit), finite and > 0.
-    method : {"foster", "chan"}
+    method : {"foster", "chan"} or PcMethod
 
     Returns
     -------
@@ -140,7 +135,7 @@ def pc_at_closest_approach(x0, P0, n, t_ca, hbr, method: str = "foster"):
         Time of closest approach, s from the epoch of ``x0``.
     hbr : float or array_like
         Combined hard-body radius, km.
-    method : {"foster", "chan"}
+    method : {"foster", "chan"} or PcMethod
 
     Returns
     -------

@@ -6,28 +6,27 @@ thrusting trajectory.
 Frame RSW (x radial outward, y along-track, z orbit normal); units km, s, kg, km/s, rad/s. Times
 are on the axis of the initial state ``x0`` (``t = 0``), the same axis as the burns' ``start``.
 
-Method of the extrema over a window with burns: the window is split at every burn start and
-effective end (cut-off or burnout). On a coast segment the motion is the homogeneous CW solution
-from the state at the segment start, and the extremum is exact (the core's certified scan of
-``d|r|^2/dt`` plus safeguarded Newton, :func:`cwpy.study.closest_approach`). On a thrust segment
-the closed form is sampled densely (step <= ``max_step``), every sign change of ``r . v`` (of
-``vx`` for the radial maximum) brackets a stationary point, and Brent's method refines it on the
-closed form; the segment ends are candidates too.
+Method of the extrema over a window with burns (C++ ``cw::plan_extremum``, cw/collision.hpp):
+the window is split at every burn start and effective end (cut-off or burnout). On a coast
+segment the extremum is exact (the core's certified scan of ``d|r|^2/dt`` plus safeguarded
+Newton). On a thrust segment the closed form is sampled densely (step <= ``max_step``), every sign
+change of ``r . v`` (of ``vx`` for the radial maximum) brackets a stationary point, and Brent's
+method refines it on the closed form; the segment ends are candidates too.
 """
 
 from __future__ import annotations
 
 import math
 from dataclasses import asdict, dataclass
-from typing import Callable, List, Optional, Sequence, Tuple
+from typing import List, Optional, Sequence, Tuple
 
 import numpy as np
 
 from . import _core
 from ._checks import scalar as _scalar, vec as _vec
 from .diagnostics import check_linearization
-from .burns import (ConstantAccelerationBurn, ExponentialMassBurn, LinearMassBurn, _BURN_TYPES,
-                    plan_rows)
+from .burns import (ConstantAccelerationBurn, ExponentialMassBurn, LinearMassBurn, BURN_TYPES,
+                    burn_plan)
 
 __all__ = ["closest_approach", "max_range", "max_radial", "segments", "Evasion", "evaluate",
            "miss_distance", "propellant"]
@@ -38,10 +37,10 @@ _KINDS = ("min_range", "max_range", "max_radial")
 def _burn_list(burns) -> List:
     if burns is None:
         return []
-    if isinstance(burns, _BURN_TYPES):
+    if isinstance(burns, BURN_TYPES):
         return [burns]
     items = list(burns)
-    plan_rows(items)  # validates types, overlap and mass bookkeeping (raises TypeError/ValueError)
+    burn_plan(items)  # validates types, overlap and mass bookkeeping (raises TypeError/ValueError)
     return sorted(items, key=lambda b: b.start)
 
 
@@ -85,95 +84,6 @@ def segments(burns, t0: float, t1: float) -> List[Tuple[float, float, bool]]:
     return out
 
 
-def _brent_root(g: Callable[[float], float], a: float, b: float, ga: float, gb: float,
-                xtol: float = 1e-10, maxiter: int = 100) -> float:
-    """Brent's root finder on a bracket ``g(a) g(b) <= 0`` (Brent 1973, ch. 4)."""
-    if ga == 0.0:
-        return a
-    if gb == 0.0:
-        return b
-    c, gc = a, ga
-    d = e = b - a
-    for _ in range(maxiter):
-        if gb * gc > 0.0:
-            c, gc = a, ga
-            d = e = b - a
-        if abs(gc) < abs(gb):
-            a, b, c = b, c, b
-            ga, gb, gc = gb, gc, gb
-        tol = 2.0 * np.finfo(float).eps * abs(b) + 0.5 * xtol
-        m = 0.5 * (c - b)
-        if abs(m) <= tol or gb == 0.0:
-            return b
-        if abs(e) >= tol and abs(ga) > abs(gb):
-            s = gb / ga
-            if a == c:
-                p, q = 2.0 * m * s, 1.0 - s
-            else:
-                q, r = ga / gc, gb / gc
-                p = s * (2.0 * m * q * (q - r) - (b - a) * (r - 1.0))
-                q = (q - 1.0) * (r - 1.0) * (s - 1.0)
-            if p > 0.0:
-                q = -q
-            p = abs(p)
-            if 2.0 * p < min(3.0 * m * q - abs(tol * q), abs(e * q)):
-                e, d = d, p / q
-            else:
-                d = e = m
-        else:
-            d = e = m
-        a, ga = b, gb
-        b += d if abs(d) > tol else math.copysign(tol, m)
-        gb = g(b)
-    return b
-
-
-def _objective(kind: str, states: np.ndarray) -> np.ndarray:
-    if kind == "max_radial":
-        return states[..., 0]
-    return np.linalg.norm(states[..., :3], axis=-1)
-
-
-def _slope(kind: str, states: np.ndarray) -> np.ndarray:
-    """Sign-carrying derivative of the objective: ``r . v`` for ranges, ``vx`` for radial."""
-    if kind == "max_radial":
-        return states[..., 3]
-    return np.einsum("...i,...i->...", states[..., :3], states[..., 3:])
-
-
-def _thrust_extremum(kind: str, x0: np.ndarray, n: float, rows: np.ndarray, a: float, b: float,
-                     max_step: float) -> Tuple[float, float]:
-    maximize = kind != "min_range"
-    m = max(64, int(math.ceil((b - a) / max_step)))
-    ts = np.linspace(a, b, m + 1)
-    st = _core.propagate_burns_batch(np.ascontiguousarray(np.broadcast_to(x0, (m + 1, 6))), ts,
-                                     n, rows)
-    f = _objective(kind, st)
-    g = _slope(kind, st)
-    cand_t = [a, b]
-    cand_f = [f[0], f[-1]]
-    # a minimum of |r| (maximum of |r| or x) where the slope goes - to + (+ to -)
-    sgn = -1.0 if maximize else 1.0
-    idx = np.nonzero((sgn * g[:-1] < 0.0) & (sgn * g[1:] >= 0.0))[0]
-
-    def state(t: float) -> np.ndarray:
-        return _core.propagate_burns_batch(x0[None, :], np.array([t]), n, rows)[0]
-
-    def slope(t: float) -> float:
-        return float(_slope(kind, state(t)))
-
-    for k in idx:
-        t = _brent_root(slope, ts[k], ts[k + 1], float(g[k]), float(g[k + 1]))
-        cand_t.append(t)
-        cand_f.append(float(_objective(kind, state(t))))
-    # sampled extremum as a safety net (never worse than the dense samples)
-    k = int(np.argmax(f) if maximize else np.argmin(f))
-    cand_t.append(ts[k])
-    cand_f.append(f[k])
-    j = int(np.argmax(cand_f) if maximize else np.argmin(cand_f))
-    return float(cand_t[j]), float(cand_f[j])
-
-
 def _extremum(kind: str, x0, n, t0, t1, burns, max_step: float) -> Tuple[float, float]:
     if kind not in _KINDS:
         raise ValueError(f"kind: expected one of {_KINDS}")
@@ -181,24 +91,13 @@ def _extremum(kind: str, x0, n, t0, t1, burns, max_step: float) -> Tuple[float, 
     n = _scalar(n, "n")
     if not (max_step > 0.0):
         raise ValueError("max_step: must be > 0")
-    items = _burn_list(burns)
+    plan = burn_plan(burns)  # validates types, overlap and mass bookkeeping
     t0, t1 = _window(t0, t1)
-    if not items:
+    if not len(plan):
         return _coast_extremum(kind, x, n, t0, t1)
-    rows = plan_rows(items)
-    maximize = kind != "min_range"
-    best: Optional[Tuple[float, float]] = None
-    for a, b, thrusting in segments(items, t0, t1):
-        if thrusting:
-            t, v = _thrust_extremum(kind, x, n, rows, a, b, max_step)
-        else:
-            xa = _core.propagate_burns_batch(x[None, :], np.array([a]), n, rows)[0]
-            t, v = _coast_extremum(kind, xa, n, 0.0, b - a)
-            t += a
-        if best is None or (v > best[1] if maximize else v < best[1]):
-            best = (t, v)
-    assert best is not None
-    return best
+    t, v = _core.plan_extremum(_core.PlanExtremumKind.__members__[kind], x, n, t0, t1, plan,
+                               float(max_step))
+    return float(t), float(v)
 
 
 def _coast_extremum(kind: str, x: np.ndarray, n: float, t0: float, t1: float) -> Tuple[float, float]:
