@@ -55,6 +55,10 @@ Array gibbs(const Array& r1, const Array& r2, const Array& r3, double mu, double
       value_or_raise(cw::gibbs<double>(vec3(r1, "r1"), vec3(r2, "r2"), vec3(r3, "r3"), mu, opt)));
 }
 
+double gibbs_coplanarity(const Array& r1, const Array& r2, const Array& r3) {
+  return value_or_raise(cw::gibbs_coplanarity<double>(vec3(r1, "r1"), vec3(r2, "r2"), vec3(r3, "r3")));
+}
+
 py::tuple orbital_elements(const Array& r, const Array& v, double mu) {
   const auto e = value_or_raise(cw::orbital_elements<double>(vec3(r, "r"), vec3(v, "v"), mu));
   return py::make_tuple(e.a, e.e, e.inc, e.raan, e.argp, e.nu, e.p, e.equatorial, e.circular);
@@ -73,6 +77,7 @@ void wrap_inertial(py::module_& m) {
         py::arg("rel"));
   m.def("gibbs", &gibbs, py::arg("r1"), py::arg("r2"), py::arg("r3"), py::arg("mu"),
         py::arg("coplanar_tol"));
+  m.def("gibbs_coplanarity", &gibbs_coplanarity, py::arg("r1"), py::arg("r2"), py::arg("r3"));
   m.def("orbital_elements", &orbital_elements, py::arg("r"), py::arg("v"), py::arg("mu"));
 }
 

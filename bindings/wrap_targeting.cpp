@@ -57,9 +57,26 @@ Array targeting_velocity(const Array& r0, const Array& rf, double t, double n) {
       value_or_raise(cw::targeting_velocity<double>(vec3(r0, "r0"), vec3(rf, "rf"), t, n)));
 }
 
+cw::RadialFreeTransfer<double> radial_free_transfer_time(const Array& r0, double v0x,
+                                                          const Array& rf, double n, double t_min,
+                                                          double t_max) {
+  return value_or_raise(cw::radial_free_transfer_time<double>(vec3(r0, "r0"), v0x, vec3(rf, "rf"),
+                                                              n, t_min, t_max));
+}
+
 }  // namespace
 
 void wrap_targeting(py::module_& m) {
+  py::class_<cw::RadialFreeTransfer<double>>(
+      m, "RadialFreeTransfer",
+      "Transfer with no radial impulse (homework eq. (16)): time t (s) and the required in-plane "
+      "velocity v = (vx, vy) at departure (km/s, RSW).")
+      .def_property_readonly("t", [](const cw::RadialFreeTransfer<double>& r) { return r.t; })
+      .def_property_readonly("v", [](const cw::RadialFreeTransfer<double>& r) {
+        return py::make_tuple(r.v(0), r.v(1));
+      });
+  m.def("radial_free_transfer_time", &radial_free_transfer_time, py::arg("r0"), py::arg("v0x"),
+        py::arg("rf"), py::arg("n"), py::arg("t_min"), py::arg("t_max"));
   m.def("collision_velocity_batch", &collision_velocity_batch, py::arg("r0"), py::arg("tc"),
         py::arg("n"));
   m.def("targeting_velocity", &targeting_velocity, py::arg("r0"), py::arg("rf"), py::arg("t"),

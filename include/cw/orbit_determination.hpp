@@ -30,15 +30,41 @@ namespace cw {
 /// Knobs of the Gibbs degeneracy tests.
 template <typename Scalar>
 struct GibbsOptions {
-  /// Largest accepted |u_r1 . (r2 x r3) / |r2 x r3||: the three positions must be coplanar with
-  /// the centre (Curtis uses ~1e-4 for observations; exact conic points give ~eps).
-  Scalar coplanar_tol = Scalar(1e-6);
+  /// Largest accepted |gibbs_coplanarity(r1, r2, r3)|: the three positions must be coplanar with
+  /// the centre. Exact conic points give ~eps; positions printed to 5 significant digits carry a
+  /// relative rounding error up to 5e-5 per coordinate, and Curtis (2013) Example 5.1 as printed
+  /// measures 6.1e-6, so the default 1e-4 accepts textbook data and still refuses positions that
+  /// are off their plane by 1e-3 of their size.
+  Scalar coplanar_tol = Scalar(1e-4);
 };
+
+/// Coplanarity of three positions with the centre: u_r1 . (r2 x r3) / |r2 x r3|, the sine of the
+/// angle between r1 and the plane of r2, r3 (signed; 0 for points of one orbit). Fails when a
+/// position is zero or not finite, or when r2 and r3 are parallel (no plane).
+template <typename Scalar>
+Result<Scalar> gibbs_coplanarity(const Vec3<Scalar>& r1, const Vec3<Scalar>& r2,
+                                 const Vec3<Scalar>& r3) noexcept {
+  using R = Result<Scalar>;
+  if (!(r1.allFinite() && r2.allFinite() && r3.allFinite())) {
+    return R::failure(Status::kInvalidArgument, "r1, r2, r3: positions must be finite (km)");
+  }
+  const Scalar n1 = r1.norm();
+  if (!(n1 > Scalar(0) && r2.norm() > Scalar(0) && r3.norm() > Scalar(0))) {
+    return R::failure(Status::kInvalidArgument, "r1, r2, r3: positions must be non-zero (km)");
+  }
+  const Vec3<Scalar> c23 = r2.cross(r3);
+  const Scalar c23n = c23.norm();
+  if (!(c23n > Scalar(0))) {
+    return R::failure(Status::kInvalidArgument, "r2, r3: positions are parallel (no orbital plane)");
+  }
+  return R::success(r1.dot(c23) / (n1 * c23n));
+}
 
 /// Gibbs method: velocity at r2 (km/s) from three positions of one conic (km).
 /// N = r1 (r2 x r3) + r2 (r3 x r1) + r3 (r1 x r2),  D = r1 x r2 + r2 x r3 + r3 x r1,
 /// S = r1 (r2 - r3) + r2 (r3 - r1) + r3 (r1 - r2),  v2 = sqrt(mu / (N D)) (D x r2 / r2 + S).
-/// Fails when the positions are not coplanar with the centre, are collinear or coincide
+/// Fails when the positions are not coplanar with the centre (|gibbs_coplanarity| above
+/// opt.coplanar_tol: rounded data within it are accepted), are collinear or coincide
 /// (D = 0), or do not lie on one conic about the centre (N . D <= 0).
 template <typename Scalar>
 Result<Vec3<Scalar>> gibbs(const Vec3<Scalar>& r1, const Vec3<Scalar>& r2, const Vec3<Scalar>& r3,
@@ -53,19 +79,14 @@ Result<Vec3<Scalar>> gibbs(const Vec3<Scalar>& r1, const Vec3<Scalar>& r2, const
   if (!(std::isfinite(mu) && mu > Scalar(0))) {
     return R::failure(Status::kInvalidArgument, "mu: gravitational parameter must be finite and > 0 (km^3/s^2)");
   }
-  const Scalar n1 = r1.norm(), n2 = r2.norm(), n3 = r3.norm();
-  if (!(n1 > Scalar(0) && n2 > Scalar(0) && n3 > Scalar(0))) {
-    return R::failure(Status::kInvalidArgument, "r1, r2, r3: positions must be non-zero (km)");
-  }
-  const Vec3<Scalar> c12 = r1.cross(r2), c23 = r2.cross(r3), c31 = r3.cross(r1);
-  const Scalar c23n = c23.norm();
-  if (!(c23n > Scalar(0))) {
-    return R::failure(Status::kInvalidArgument, "r2, r3: positions are parallel (no orbital plane)");
-  }
-  if (!(abs(r1.dot(c23)) / (n1 * c23n) <= opt.coplanar_tol)) {
+  const auto coplanarity = gibbs_coplanarity(r1, r2, r3);
+  if (!coplanarity) return R::failure(coplanarity.status, coplanarity.message);
+  if (!(abs(coplanarity.value) <= opt.coplanar_tol)) {
     return R::failure(Status::kInvalidArgument,
                       "r1, r2, r3: positions are not coplanar with the centre (not one orbit)");
   }
+  const Scalar n1 = r1.norm(), n2 = r2.norm(), n3 = r3.norm();
+  const Vec3<Scalar> c12 = r1.cross(r2), c23 = r2.cross(r3), c31 = r3.cross(r1);
   const Vec3<Scalar> nvec = n1 * c23 + n2 * c31 + n3 * c12;
   const Vec3<Scalar> dvec = c12 + c23 + c31;
   const Scalar nd = nvec.norm() * dvec.norm();

@@ -13,6 +13,9 @@
 /// Near those times the answer is ill-conditioned; instead of huge or NaN velocities the functions
 /// return a failure that names the singular block. A target that coasting already reaches (the
 /// right-hand side is exactly zero) is met with zero velocity even there.
+///
+/// radial_free_transfer_time solves the homework's eq. (16) for the transfer time: the time at
+/// which the in-plane target is reached with no radial impulse.
 
 #include <cmath>
 #include <limits>
@@ -237,6 +240,157 @@ Result<TwoImpulse<Scalar>> rendezvous(const Vec6<Scalar>& x0, const Vec6<Scalar>
     return R::failure(Status::kInvalidArgument, detail::kVelocityOverflow);
   }
   return R::success(dv);
+}
+
+/// A departure that reaches the in-plane target without a radial impulse (homework eq. (16)).
+template <typename Scalar>
+struct RadialFreeTransfer {
+  Scalar t = Scalar(0);                    ///< transfer time (s)
+  Vec2<Scalar> v = Vec2<Scalar>::Zero();   ///< required in-plane velocity (vx = v0x, vy), km/s
+};
+
+namespace detail {
+
+/// In-plane required velocity of targeting_velocity (RSW), written with the half phase
+/// S = sin(nt/2), C = cos(nt/2): det(n Phi_rv) = 2 S (8 S - 3 nt C) and, with
+/// b = rf - Phi_rr r0 (bx = rfx - (1 + 6 S^2) x0, by = rfy + 6 (nt - sin nt) x0 - y0),
+///   vx = n ((8 S C - 3 nt) bx - 4 S^2 by) / (2 S (8 S - 3 nt C)),
+///   vy = n (2 S bx + C by) / (8 S - 3 nt C).
+/// The common factor S is cancelled in vy, so vy stays finite at whole periods (S = 0), where the
+/// homework's transfer lands; vx keeps it (0/0 there when bx = 0 is cancelled by the caller's
+/// root search, which never evaluates at S = 0 exactly).
+template <typename Scalar>
+struct InPlaneRequired {
+  Scalar vx;
+  Scalar vy;
+};
+
+template <typename Scalar>
+InPlaneRequired<Scalar> in_plane_required(const Vec3<Scalar>& r0, const Vec3<Scalar>& rf, Scalar n,
+                                          Scalar t) noexcept {
+  using std::cos;
+  using std::sin;
+  const StmTerms<Scalar> k = stm_terms(n, t);
+  const Scalar half = k.x / Scalar(2);
+  const Scalar sh = sin(half), ch = cos(half);
+  const Scalar bx = rf(0) - (Scalar(1) + Scalar(6) * sh * sh) * r0(0);
+  const Scalar by = rf(1) + Scalar(6) * k.xms * r0(0) - r0(1);
+  const Scalar q = Scalar(8) * sh - Scalar(3) * k.x * ch;
+  const Scalar vx = n * ((Scalar(8) * sh * ch - Scalar(3) * k.x) * bx - Scalar(4) * sh * sh * by) /
+                    (Scalar(2) * sh * q);
+  const Scalar vy = n * (Scalar(2) * sh * bx + ch * by) / q;
+  return {vx, vy};
+}
+
+/// Bracketed root of g on [a, b] (g(a), g(b) of opposite signs): regula falsi with the Illinois
+/// weight, falling back to bisection when the secant step leaves the bracket or stalls. Returns
+/// the bracket end with the smaller |g| and the final bracket in `lo`, `hi`.
+template <typename Scalar, typename G>
+Scalar bracketed_root(G&& g, Scalar a, Scalar b, Scalar ga, Scalar gb, Scalar& lo,
+                      Scalar& hi) noexcept {
+  using std::abs;
+  const Scalar eps = std::numeric_limits<Scalar>::epsilon();
+  int side = 0;
+  for (int it = 0; it < 200 && abs(b - a) > Scalar(4) * eps * (abs(a) + abs(b)); ++it) {
+    Scalar c = (a * gb - b * ga) / (gb - ga);
+    if (!(c > (a < b ? a : b) && c < (a < b ? b : a)) || it % 8 == 7) c = a + (b - a) / Scalar(2);
+    const Scalar gc = g(c);
+    if (gc == Scalar(0)) {
+      lo = hi = c;
+      return c;
+    }
+    if ((gc < Scalar(0)) == (ga < Scalar(0))) {
+      a = c;
+      ga = gc;
+      if (side == -1) gb /= Scalar(2);
+      side = -1;
+    } else {
+      b = c;
+      gb = gc;
+      if (side == 1) ga /= Scalar(2);
+      side = 1;
+    }
+  }
+  lo = a;
+  hi = b;
+  return abs(ga) <= abs(gb) ? a : b;
+}
+
+}  // namespace detail
+
+/// Homework eq. (16): the transfer time t at which the in-plane target rf (RSW, km) is reached from
+/// r0 with the radial velocity kept at v0x, i.e. the first t in [t_min, t_max] where the radial
+/// component of the required velocity v_req = Phi_rv^-1 (rf - Phi_rr r0) equals v0x (no radial
+/// impulse). For the homework (r0 = (0, -1, 1) km, v0x = 0, rf = 0) eq. (16) reads
+/// 2 pi (cos(pi t / 3000) - 1) / (24000 cos(pi t / 3000) + 3 pi t sin(pi t / 3000) - 24000) = 0,
+/// which is -vx_req with n = pi / 3000; its root is t = 6000 s = one period, where Phi_rv is
+/// itself singular (the zero of the numerator cancels the determinant's): the root is found on
+/// the cancelled form of detail::in_plane_required, and the returned vy is its finite limit.
+///
+/// Method: sign changes of vx_req(t) - v0x are bracketed on a uniform grid (step T / 256,
+/// T = 2 pi / n) and refined (detail::bracketed_root); a sign change where |vx_req| grows
+/// instead of vanishing is a pole (det Phi_rv = 0 with a non-zero numerator) and is skipped. Two
+/// sign changes closer than the step (a root next to a pole) can be missed: narrow the interval.
+/// Fails with kUnreachable when no root lies in [t_min, t_max].
+template <typename Scalar>
+Result<RadialFreeTransfer<Scalar>> radial_free_transfer_time(const Vec3<Scalar>& r0, Scalar v0x,
+                                                             const Vec3<Scalar>& rf, Scalar n,
+                                                             Scalar t_min, Scalar t_max) noexcept {
+  using std::abs;
+  using R = Result<RadialFreeTransfer<Scalar>>;
+  if (const Error e = check_mean_motion(n); !e.ok()) return R::failure(e.status, e.message);
+  if (!r0.allFinite()) return R::failure(Status::kInvalidArgument, "r0: initial position must be finite (km)");
+  if (!rf.allFinite()) return R::failure(Status::kInvalidArgument, "rf: target position must be finite (km)");
+  if (!std::isfinite(v0x)) {
+    return R::failure(Status::kInvalidArgument, "v0x: initial radial velocity must be finite (km/s)");
+  }
+  if (!(std::isfinite(t_min) && std::isfinite(t_max) && t_min > Scalar(0) && t_max > t_min)) {
+    return R::failure(Status::kInvalidArgument,
+                      "t_min, t_max: the search interval needs 0 < t_min < t_max, finite (s)");
+  }
+  const Scalar period = Scalar(2 * kPi) / n;
+  const Scalar span = (t_max - t_min) / (period / Scalar(256));
+  if (!(span <= Scalar(1e7))) {
+    return R::failure(Status::kInvalidArgument,
+                      "t_max: the search interval spans more than 39000 periods; narrow it");
+  }
+  auto g = [&](Scalar t) { return detail::in_plane_required(r0, rf, n, t).vx - v0x; };
+  const long steps = static_cast<long>(std::ceil(span)) < 1 ? 1 : static_cast<long>(std::ceil(span));
+  const Scalar h = (t_max - t_min) / static_cast<Scalar>(steps);
+  Scalar a = t_min, ga = g(a);
+  for (long i = 1; i <= steps; ++i) {
+    const Scalar b = i == steps ? t_max : t_min + h * static_cast<Scalar>(i);
+    const Scalar gb = g(b);
+    Scalar root = Scalar(0);
+    bool found = false;
+    if (ga == Scalar(0)) {
+      root = a;
+      found = true;
+    } else if (std::isfinite(ga) && std::isfinite(gb) && (ga < Scalar(0)) != (gb < Scalar(0))) {
+      Scalar lo = a, hi = b;
+      root = detail::bracketed_root(g, a, b, ga, gb, lo, hi);
+      const Scalar g_end = abs(g(lo)) < abs(g(hi)) ? abs(g(lo)) : abs(g(hi));
+      found = !(g_end > (abs(ga) < abs(gb) ? abs(ga) : abs(gb)));  // else a pole
+    }
+    if (found) {
+      RadialFreeTransfer<Scalar> out;
+      out.t = root;
+      out.v = Vec2<Scalar>(v0x, detail::in_plane_required(r0, rf, n, root).vy);
+      if (!out.v.allFinite()) return R::failure(Status::kInvalidArgument, detail::kVelocityOverflow);
+      return R::success(out);
+    }
+    a = b;
+    ga = gb;
+  }
+  if (ga == Scalar(0)) {  // the root is t_max itself
+    RadialFreeTransfer<Scalar> out;
+    out.t = t_max;
+    out.v = Vec2<Scalar>(v0x, detail::in_plane_required(r0, rf, n, t_max).vy);
+    return R::success(out);
+  }
+  return R::failure(Status::kUnreachable,
+                    "t_min, t_max: no transfer time in [t_min, t_max] reaches the in-plane target "
+                    "without a radial impulse");
 }
 
 /// Coast until the out-of-plane motion crosses z = 0, then cancel vz (homework sec. 3.2).

@@ -109,6 +109,30 @@ TEST_CASE("Gibbs degeneracy checks", "[orbit_determination]") {
   CHECK_FALSE(zero.ok());
 }
 
+TEMPLATE_TEST_CASE("Gibbs accepts textbook positions rounded to 5 digits (Curtis Example 5.1)",
+                   "[orbit_determination]", float, double) {
+  using S = TestType;
+  // Curtis (2013), Example 5.1, positions as printed (km); mu = 398600 km^3/s^2 as in the book.
+  const cw::Vec3<S> r1(S(-294.32), S(4265.1), S(5986.7)), r2(S(-1365.5), S(3637.6), S(6346.8)),
+      r3(S(-2940.3), S(2473.7), S(6555.8));
+  const auto cop = cw::gibbs_coplanarity(r1, r2, r3);
+  REQUIRE(cop.ok());
+  // mpmath (40 digits) on the printed positions: -6.118058187536811e-6 (the rounding's trace)
+  CHECK(double(cop.value) == Approx(-6.118058187536811e-6).epsilon(sizeof(S) == 4 ? 0.05 : 1e-9));
+  const auto v2 = cw::gibbs<S>(r1, r2, r3, S(398600));  // default tolerance
+  REQUIRE(v2.ok());
+  // mpmath (40 digits) on the same positions; the book prints (-6.2174, -4.0122, 1.5990) km/s
+  const Eigen::Vector3d ref(-6.217401895, -4.012165236, 1.598984728);
+  const Eigen::Vector3d book(-6.2174, -4.0122, 1.5990);
+  const double tol = sizeof(S) == 4 ? 5e-5 : 2e-10;  // measured 1.3e-5 (float) / 5e-11 (rounding of ref)
+  CHECK((v2.value.template cast<double>() - ref).norm() / ref.norm() <= tol);
+  CHECK((v2.value.template cast<double>() - book).cwiseAbs().maxCoeff() <= 5e-5);
+  // the old 1e-6 tolerance refuses the same data: the reason the default moved
+  cw::GibbsOptions<S> strict;
+  strict.coplanar_tol = S(1e-6);
+  CHECK_FALSE(cw::gibbs<S>(r1, r2, r3, S(398600), strict).ok());
+}
+
 TEST_CASE("Fig 19: the debris elements of the 220-km scenario", "[orbit_determination]") {
   const double a = cw::kEarthRadiusDissertation + 220.0, n = cw::mean_motion(a).value;
   const cw::Vec3<double> r0 = cw::sphere_point_rsw(3.0, 27.0, 84.0);

@@ -223,3 +223,66 @@ TEST_CASE("rendezvous: the arrival impulse leaves the deputy on the target", "[t
     CHECK(cw_test::rel_err(end, xf) <= 1e-12);
   }
 }
+
+TEMPLATE_TEST_CASE("homework eq. (16): the transfer time without a radial impulse",
+                   "[targeting][homework]", float, double) {
+  using S = TestType;
+  const S n = S(cw::kPi / 3000.0);  // T = 6000 s
+  const cw::Vec3<S> r0(S(0), S(-1), S(1));
+  const auto tr = cw::radial_free_transfer_time<S>(r0, S(0), cw::Vec3<S>::Zero(), n, S(1), S(9000));
+  REQUIRE(tr.ok());
+  // Independent: eq. (16) vanishes where cos(pi t / 3000) = 1, t = 6000 s (the homework's printed
+  // result, eqs. (17)-(20)); an mpmath root of the printed eq. (16) (50 digits) gives the same.
+  const double tol = sizeof(S) == 4 ? 2e-6 : 1e-14;  // measured 0 / 1.5e-16 relative
+  CHECK(double(tr.value.t) == Approx(6000.0).epsilon(tol));
+  // the along-track velocity there, -n / (6 pi) = -1 / 18000 km/s (homework eq. (24))
+  CHECK(double(tr.value.v(1)) == Approx(-1.0 / 18000.0).epsilon(sizeof(S) == 4 ? 1e-5 : 1e-12));
+  CHECK(tr.value.v(0) == S(0));
+}
+
+TEMPLATE_TEST_CASE("radial-free transfer: roots off a whole period, poles skipped",
+                   "[targeting]", float, double) {
+  using S = TestType;
+  const S n = S(cw::kPi / 3000.0);
+  const cw::Vec3<S> r0(S(0.3), S(-1), S(0));
+  // Independent: bisection to 1e-50 in mpmath (50 digits) of the radial row of
+  // Phi_rv^-1 (-Phi_rr r0) built from the homework's matrices (11) with a full 2x2 solve.
+  struct Case {
+    double t_min, t, vy;
+  };
+  const Case cases[] = {{1.0, 4621.990828538566753, -6.5125249960328600e-4},
+                        {5000.0, 7151.314222247414059, -7.1556215677201791e-4},   // pole at 6000
+                        {8000.0, 10564.15816213492664, -6.3962312993421050e-4}};  // pole at 8440.38
+  for (const Case& c : cases) {
+    const auto tr = cw::radial_free_transfer_time<S>(r0, S(0), cw::Vec3<S>::Zero(), n, S(c.t_min),
+                                                     S(20000));
+    REQUIRE(tr.ok());
+    // measured: double 2.0e-16 (t), 1.7e-15 (vy); float 1.2e-7, 2.6e-6
+    CHECK(double(tr.value.t) == Approx(c.t).epsilon(sizeof(S) == 4 ? 1e-6 : 1e-14));
+    CHECK(double(tr.value.v(1)) == Approx(c.vy).epsilon(sizeof(S) == 4 ? 2e-5 : 1e-13));
+    // the departure really reaches the origin with no radial impulse
+    cw::Vec6<S> x0;
+    x0 << r0, tr.value.v(0), tr.value.v(1), S(0);
+    const cw::Vec6<S> x1 = cw::propagate<S>(x0, n, tr.value.t);
+    CHECK(double(x1.template head<2>().norm()) <= (sizeof(S) == 4 ? 1e-3 : 1e-11));
+  }
+}
+
+TEMPLATE_TEST_CASE("radial-free transfer: bad input names the parameter", "[targeting][corner]",
+                   float, double) {
+  using S = TestType;
+  const S n = S(1e-3);
+  const cw::Vec3<S> r0(S(0), S(-1), S(0)), rf = cw::Vec3<S>::Zero();
+  const auto starts = [](const char* msg, const char* prefix) {
+    return std::strncmp(msg, prefix, std::strlen(prefix)) == 0;
+  };
+  CHECK(starts(cw::radial_free_transfer_time<S>(r0, S(0), rf, n, S(0), S(10)).message, "t_min, t_max:"));
+  CHECK(starts(cw::radial_free_transfer_time<S>(r0, S(0), rf, n, S(10), S(5)).message, "t_min, t_max:"));
+  CHECK(starts(cw::radial_free_transfer_time<S>(r0, S(0), rf, S(-1), S(1), S(5)).message, "n:"));
+  CHECK(starts(cw::radial_free_transfer_time<S>(r0, S(NAN), rf, n, S(1), S(5)).message, "v0x:"));
+  CHECK(starts(cw::radial_free_transfer_time<S>(r0, S(0), rf, n, S(1), S(1e12)).message, "t_max:"));
+  // no root before the first period (6283 s at n = 1e-3): unreachable, named by the interval
+  const auto none = cw::radial_free_transfer_time<S>(r0, S(0), rf, n, S(1), S(6000));
+  CHECK(none.status == cw::Status::kUnreachable);
+  CHECK(starts(none.message, "t_min, t_max:"));
+}
