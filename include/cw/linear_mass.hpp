@@ -21,7 +21,7 @@
 /// (L0 = -ln(1 - mdot t / m0) is the Tsiolkovsky factor: the velocity gained with n -> 0 is A L0.)
 /// This supersedes the dissertation's series solutions (65) (y), (106) (x) and (107) (z), which are
 /// this same closed form written with the power series (69)-(70) of Si and Ci (with the errata listed
-/// in docs/seed-notes.md); see the implementation file for the stable evaluation in each regime.
+/// in docs/errata.md, sec. 1); see the implementation file for the stable evaluation in each regime.
 ///
 /// Accuracy (measured against a 50-digit mpmath quadrature of the Duhamel integral,
 /// tests/data/linear_mass_reference.txt, over n t in [1e-6, 60], burnt fraction mdot t / m0 in
