@@ -77,6 +77,7 @@ void wrap_inertial(py::module_& m) {
         py::arg("rel"));
   m.def("gibbs", &gibbs, py::arg("r1"), py::arg("r2"), py::arg("r3"), py::arg("mu"),
         py::arg("coplanar_tol"));
+  m.attr("GIBBS_COPLANAR_TOL") = cw::GibbsOptions<double>{}.coplanar_tol;
   m.def("gibbs_coplanarity", &gibbs_coplanarity, py::arg("r1"), py::arg("r2"), py::arg("r3"));
   m.def("orbital_elements", &orbital_elements, py::arg("r"), py::arg("v"), py::arg("mu"));
 }
