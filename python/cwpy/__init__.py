@@ -24,7 +24,7 @@ from .eccentric import (eccentric_from_mean, eccentric_from_true, integrate_ecce
                         true_from_eccentric, true_from_mean, ya_stm)
 from .eccentric import __all__ as _eccentric_all
 from .frames import FRAMES, convert_frame
-from .inertial import (gibbs, inertial_from_relative, inertial_state_from_relative,
+from .inertial import (GibbsResult, gibbs, gibbs_coplanarity, inertial_from_relative, inertial_state_from_relative,
                        orbital_elements, relative_from_inertial, relative_state_from_inertial)
 from .maneuver import (DIRECTIONS, METRICS, Design, burn_response, equal_components_direction,
                        evaluate_burn, max_min_direction, min_propellant_burn, optimal_direction,
@@ -33,7 +33,8 @@ from .orbit import mean_motion, mean_motion_from_period, semi_major_axis_from_pe
 from .reference import integrate
 from .sici import sici
 from .stm import propagate, propagate_covariance, stm
-from .targeting import collision_velocity, null_out_of_plane, rendezvous, targeting_velocity
+from .targeting import (collision_velocity, null_out_of_plane, radial_free_transfer_time,
+                        rendezvous, targeting_velocity)
 from .uncertainty import worst_case_deviation, worst_case_miss
 
 __all__ = [
@@ -44,13 +45,14 @@ __all__ = [
     "stm", "propagate", "propagate_covariance", "convert_frame", "FRAMES",
     # targeting, bounds (cwpy.uncertainty), Si/Ci (cwpy.sici), CVODE reference (cwpy.reference)
     "collision_velocity", "targeting_velocity", "rendezvous", "null_out_of_plane",
+    "radial_free_transfer_time",
     "worst_case_miss", "worst_case_deviation", "sici", "integrate",
     # thrust arcs (cwpy.burns)
     "LinearMassBurn", "ExponentialMassBurn", "ConstantAccelerationBurn", "vehicle_mass",
     "delta_v", "exhaust_velocity_from_isp", "isp_from_exhaust_velocity", "thrust",
     "time_to_depletion", "propellant_used", "check_log_existence",
     # collision conditions (cwpy.collision), inertial states (cwpy.inertial)
-    "CollisionMap", "collision_map", "closest_approach", "max_range", "max_radial", "gibbs",
+    "CollisionMap", "collision_map", "closest_approach", "max_range", "max_radial", "gibbs", "gibbs_coplanarity", "GibbsResult",
     "orbital_elements", "inertial_from_relative", "relative_from_inertial",
     "relative_state_from_inertial", "inertial_state_from_relative",
     # maneuver design (cwpy.maneuver)

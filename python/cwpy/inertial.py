@@ -9,7 +9,7 @@ unless the parameter name says otherwise.
 from __future__ import annotations
 
 import math
-from typing import NamedTuple, Tuple
+from typing import NamedTuple, Optional, Tuple
 
 import numpy as np
 
@@ -18,13 +18,49 @@ from ._checks import scalar as _scalar, vec as _vec
 from ._core import MU_EARTH
 
 __all__ = [
-    "gibbs", "OrbitalElements", "orbital_elements", "inertial_from_relative",
+    "gibbs", "gibbs_coplanarity", "GibbsResult", "OrbitalElements", "orbital_elements", "inertial_from_relative",
     "relative_from_inertial", "relative_state_from_inertial", "inertial_state_from_relative",
 ]
 
 
-def gibbs(r1, r2, r3, mu: float = MU_EARTH, coplanar_tol: float = 1e-6) -> np.ndarray:
+class GibbsResult(NamedTuple):
+    """The Gibbs velocity at ``r2`` (km/s, shape (3,)) and the coplanarity of the three positions
+    (:func:`gibbs_coplanarity`, dimensionless)."""
+
+    v2: np.ndarray
+    coplanarity: float
+
+
+def gibbs_coplanarity(r1, r2, r3) -> float:
+    """Coplanarity of three positions with the centre: ``u_r1 . (r2 x r3) / |r2 x r3|``.
+
+    The sine of the angle between ``r1`` and the plane of ``r2``, ``r3`` (signed): 0 for points of
+    one orbit, ~1e-16 for exact ones, ~1e-5 for positions printed to 5 significant digits.
+
+    Parameters
+    ----------
+    r1, r2, r3 : array_like, shape (3,)
+        Geocentric positions, km.
+
+    Returns
+    -------
+    float
+
+    Raises
+    ------
+    ValueError
+        A position is zero or not finite, or ``r2`` and ``r3`` are parallel.
+    """
+    return _core.gibbs_coplanarity(_vec(r1, "r1", 3), _vec(r2, "r2", 3), _vec(r3, "r3", 3))
+
+
+def gibbs(r1, r2, r3, mu: float = MU_EARTH, coplanar_tol: Optional[float] = None,
+          full_output: bool = False):
     """Gibbs method (Curtis 2013, Alg. 5.1): velocity at ``r2`` from three positions of one orbit.
+
+    Rounded data are accepted: the default tolerance (``cw::GibbsOptions``, 1e-4) admits
+    textbook positions printed to 5 significant digits (Curtis Example 5.1 measures 6.1e-6);
+    ``full_output=True`` reports how coplanar the positions were.
 
     Parameters
     ----------
@@ -33,20 +69,25 @@ def gibbs(r1, r2, r3, mu: float = MU_EARTH, coplanar_tol: float = 1e-6) -> np.nd
     mu : float, optional
         Gravitational parameter, km^3/s^2.
     coplanar_tol : float, optional
-        Largest accepted ``|u_r1 . u_(r2 x r3)|``.
+        Largest accepted ``|gibbs_coplanarity(r1, r2, r3)|`` (default 1e-4, the C++ default).
+    full_output : bool, optional
+        Return a :class:`GibbsResult` (velocity and coplanarity) instead of the velocity alone.
 
     Returns
     -------
-    ndarray, shape (3,)
-        Velocity at ``r2``, km/s.
+    ndarray, shape (3,), or GibbsResult
+        Velocity at ``r2``, km/s (with the coplanarity when ``full_output``).
 
     Raises
     ------
     ValueError
-        Positions not coplanar with the centre, collinear, or not on one conic.
+        Positions not coplanar with the centre within ``coplanar_tol``, collinear, or not on one
+        conic.
     """
-    return _core.gibbs(_vec(r1, "r1", 3), _vec(r2, "r2", 3), _vec(r3, "r3", 3), _scalar(mu, "mu"),
-                       _scalar(coplanar_tol, "coplanar_tol"))
+    tol = _core.GIBBS_COPLANAR_TOL if coplanar_tol is None else _scalar(coplanar_tol, "coplanar_tol")
+    a, b, c = _vec(r1, "r1", 3), _vec(r2, "r2", 3), _vec(r3, "r3", 3)
+    v2 = _core.gibbs(a, b, c, _scalar(mu, "mu"), tol)
+    return GibbsResult(v2, _core.gibbs_coplanarity(a, b, c)) if full_output else v2
 
 
 class OrbitalElements(NamedTuple):

@@ -8,6 +8,7 @@ its path. Units: km, s, km/s; angles in degrees.
 from __future__ import annotations
 
 import os
+import textwrap
 from typing import Dict, Mapping, Optional, Sequence, Tuple
 
 import numpy as np
@@ -26,6 +27,21 @@ def _plt():
     matplotlib.use("Agg", force=True)
     import matplotlib.pyplot as plt
     return plt
+
+
+def _wrapped(title: str, width_in: float, fontsize: float) -> str:
+    """``title`` with every line wrapped to fit ``width_in`` inches at ``fontsize`` points (an
+    average glyph is about 0.55 em wide), so that no title runs past the figure's edges."""
+    chars = max(20, int(width_in * 72.0 / (0.55 * fontsize)))
+    return "\n".join(textwrap.fill(line, chars) for line in title.split("\n"))
+
+
+def _set_title(ax, title: str, fontsize: Optional[float] = None) -> None:
+    import matplotlib as mpl
+    from matplotlib.font_manager import FontProperties
+    size = fontsize if fontsize is not None else FontProperties(
+        size=mpl.rcParams["axes.titlesize"]).get_size_in_points()
+    ax.set_title(_wrapped(title, ax.figure.get_figwidth() * 0.95, size), fontsize=size)
 
 
 def _save(fig, path: str) -> str:
@@ -78,7 +94,7 @@ def relative_distance(path: str, t: np.ndarray, curves: Mapping[str, np.ndarray]
         ax.set_yscale("log")
     ax.set_xlabel("time t (s)")
     ax.set_ylabel("relative distance |r| (km)")
-    ax.set_title(title)
+    _set_title(ax, title)
     ax.grid(True, which="both", alpha=0.3)
     ax.legend(loc="upper right", fontsize=8)
     ax.set_xlim(t[0], t[-1])
@@ -133,7 +149,7 @@ def speed_histogram(path: str, edges: np.ndarray, counts: np.ndarray,
            edgecolor="black", lw=0.4)
     ax.set_xlabel("collision speed V0 (km/s)")
     ax.set_ylabel("number of initial conditions")
-    ax.set_title(title)
+    _set_title(ax, title)
     ax.set_xlim(edges[0], edges[-1])
     if log:
         ax.set_yscale("log")
@@ -176,7 +192,7 @@ def theta_phi_map(path: str, theta: np.ndarray, phi: np.ndarray, values: np.ndar
     fig.colorbar(m, ax=ax, label=label)
     ax.set_xlabel("theta (deg)")
     ax.set_ylabel("phi (deg)")
-    ax.set_title(title)
+    _set_title(ax, title)
     ax.set_xlim(theta[0] - 2.5, theta[-1] + 2.5)
     ax.set_ylim(phi[-1] + 2.5, phi[0] - 2.5)  # phi = 0 at the top (the +z pole)
     fig.tight_layout()
@@ -186,7 +202,8 @@ def theta_phi_map(path: str, theta: np.ndarray, phi: np.ndarray, values: np.ndar
 def inertial_trajectories(path: str, trajectories: Mapping[str, np.ndarray],
                           earth_radius: float = 6378.0, title: str = "Inertial trajectories",
                           points: Optional[Mapping[str, Sequence[float]]] = None,
-                          zoom: Optional[Tuple[Sequence[float], float]] = None) -> str:
+                          zoom: Optional[Tuple[Sequence[float], float]] = None,
+                          note: str = "") -> str:
     """3D geocentric inertial trajectories with the Earth drawn to scale (Fig 19, homework Fig 1).
 
     Parameters
@@ -204,6 +221,8 @@ def inertial_trajectories(path: str, trajectories: Mapping[str, np.ndarray],
     zoom : (centre, half_width), optional
         Adds a second panel: the same trajectories in a cube of ``half_width`` km around
         ``centre`` (km), where separations of a few km are visible.
+    note : str, optional
+        Text under the panels (e.g. the orbital elements), monospace.
 
     Returns
     -------
@@ -212,7 +231,8 @@ def inertial_trajectories(path: str, trajectories: Mapping[str, np.ndarray],
     """
     plt = _plt()
     panels = 2 if zoom is not None else 1
-    fig = plt.figure(figsize=(6.5 * panels, 6.2))
+    note_lines = note.count("\n") + 1 if note else 0
+    fig = plt.figure(figsize=(6.5 * panels, 6.2 + 0.16 * note_lines))
     u, w = np.mgrid[0.0:2.0 * np.pi:48j, 0.0:np.pi:24j]
     for k in range(panels):
         ax = fig.add_subplot(1, panels, k + 1, projection="3d")
@@ -236,7 +256,6 @@ def inertial_trajectories(path: str, trajectories: Mapping[str, np.ndarray],
             lim = max(earth_radius, max(float(np.abs(np.asarray(r)).max())
                                         for r in trajectories.values())) * 1.05
             ax.set_xlim(-lim, lim), ax.set_ylim(-lim, lim), ax.set_zlim(-lim, lim)
-            ax.set_title(title, fontsize=10)
             ax.legend(loc="upper left", fontsize=8)
         else:
             c, h = np.asarray(zoom[0], dtype=float), float(zoom[1])
@@ -246,7 +265,16 @@ def inertial_trajectories(path: str, trajectories: Mapping[str, np.ndarray],
         ax.set_box_aspect((1.0, 1.0, 1.0))
         ax.set_xlabel("X (km)"), ax.set_ylabel("Y (km)"), ax.set_zlabel("Z (km)")
         ax.tick_params(labelsize=7)
-    fig.tight_layout()
+    # The title spans the figure (3D axes titles are not seen by tight_layout): reserve its lines.
+    height = fig.get_figheight()
+    head = _wrapped(title, fig.get_figwidth() * 0.95, 10.0)
+    fig.suptitle(head, fontsize=10, y=1.0 - 0.05 / height, va="top")
+    top = 1.0 - ((head.count("\n") + 1) * 10.0 * 1.35 / 72.0 + 0.1) / height
+    bottom = 0.0
+    if note:
+        bottom = (0.16 * note_lines + 0.1) / height
+        fig.text(0.01, 0.05 / height, note, fontsize=7.5, family="monospace", va="bottom")
+    fig.tight_layout(rect=(0.0, bottom, 1.0, top))
     return _save(fig, path)
 
 
@@ -291,7 +319,7 @@ def miss_vs_propellant(path: str, fronts: Mapping[str, Tuple[np.ndarray, np.ndar
     ax.set_yscale("log")
     ax.set_xlabel("propellant (kg)")
     ax.set_ylabel(ylabel)
-    ax.set_title(title, fontsize=10)
+    _set_title(ax, title, 10.0)
     ax.grid(True, which="both", alpha=0.3)
     ax.legend(fontsize=8)
     fig.tight_layout()

@@ -37,7 +37,9 @@ __all__ = [
     "FIGURE_PAIRS", "PRINTED_M0", "PRINTED_M0_OVER_TC_220", "PRINTED_M0_OVER_TC_700",
     "PRINTED_TABLE7", "PRINTED_TABLE8", "PRINTED_TABLE9", "PRINTED_YMAX_220",
     "PRINTED_YMAX_700_R300", "PRINTED_TABLE12", "PRINTED_TABLE13", "PRINTED_YMAX_HOMOGENEOUS",
-    "PRINTED_FIG19", "PRINTED_COUNTS_220", "orbit", "initial_state", "exhaust_velocity",
+    "PRINTED_FIG19", "PRINTED_COUNTS_220", "LEO700", "PRINTED_COUNTS_700", "PRINTED_RADIAL_RATIO",
+    "PRINTED_FIGS_25_27", "FIGURES_700_SCAN", "FIGURES_700_DISTANCE", "FIGURES_700_APPENDIX",
+    "TC_FIXED_MAP", "STRATEGY_I", "STRATEGY_II", "burn_arithmetic", "orbit", "initial_state", "exhaust_velocity",
     "make_burn", "encounter_window", "geometry", "HOMEWORK_PERIOD", "HOMEWORK_PLANE_OFFSET_DEG",
     "HOMEWORK_R0", "HOMEWORK_POSITION_ERROR", "HOMEWORK_VELOCITY_ERROR", "HomeworkSetup",
     "homework_setup",
@@ -178,8 +180,77 @@ PRINTED_FIG19 = {"a": 6479.6, "e": 0.06, "i": 15.6, "raan": 180.0, "argp": 94.0,
 #: Printed Strategy II counts at 220 km, r0 = 3 km (sec. 6.1).
 PRINTED_COUNTS_220 = {"r_max<=610": 971849, "r_max<=2000": 975061, "V0>=1": 1606}
 
+# ---- the 700-km study (sec. 6.1, 6.3; Figs 10-12, 14-16, 25-33, appendix A) --------------------
+#: The three debris distances of the 700-km study, r0 = 100, 300, 500 km (Table 4).
+LEO700 = ("leo700-r100", "leo700-r300", "leo700-r500")
+#: Printed Strategy II counts at 700 km (captions of Figs 10-12): cases with r_max <= 2000 km, and
+#: of those, cases with V0 >= 1 km/s.
+PRINTED_COUNTS_700 = {"leo700-r100": (943087, 21608), "leo700-r300": (906009, 56886),
+                      "leo700-r500": (871529, 103376)}
+#: Tables 3-4: the printed expansion check 2 y_max / R of the homogeneous case.
+PRINTED_RADIAL_RATIO = {"leo220": 4.11e-4, "leo700-r100": 2.13e-2, "leo700-r300": 1.26e-2,
+                        "leo700-r500": 1.34e-1}
+#: Figs 25-27: the debris elements as printed (a km, e, angles in degrees, bare arccos values).
+PRINTED_FIGS_25_27 = {
+    "leo700-r100": {"figure": 25, "a": 7098.5, "e": 0.005, "i": 8.0, "raan": 180.0, "argp": 51.51,
+                    "nu": 172.0},
+    "leo700-r300": {"figure": 26, "a": 6916.54, "e": 0.06, "i": 14.0, "raan": 0.92, "argp": 65.0,
+                    "nu": 127.0},
+    "leo700-r500": {"figure": 27, "a": 7240.34, "e": 0.03, "i": 15.46, "raan": 179.6, "argp": 34.0,
+                    "nu": 156.0},
+}
+#: Figure numbers per 700-km scenario: (V0 histogram, theta-phi map).
+FIGURES_700_SCAN = {"leo700-r100": (10, 14), "leo700-r300": (11, 15), "leo700-r500": (12, 16)}
+#: r(t) figures of Mariner 3 and SOHO per scenario (Figs 28-33).
+FIGURES_700_DISTANCE = {"leo700-r100": {"Mariner 3": 28, "SOHO": 29},
+                        "leo700-r300": {"Mariner 3": 30, "SOHO": 31},
+                        "leo700-r500": {"Mariner 3": 32, "SOHO": 33}}
+#: The other eight vehicles' r(t) are in appendix A (their order there is not given).
+FIGURES_700_APPENDIX = {"leo700-r100": "35-42", "leo700-r300": "43-50", "leo700-r500": "51-58"}
+#: The collision time of the theta-phi maps as their captions define them (Figs 13-16).
+TC_FIXED_MAP = {"leo220": 2667.0, "leo700-r100": 2980.0, "leo700-r300": 2980.0,
+                "leo700-r500": 2980.0}
+
+
+class Strategy(NamedTuple):
+    """A scan preset of sec. 4.3 / 6.1: angle steps (degrees, the end values included or not),
+    t_c grid (s; ``tc_max=None``: up to the orbital period, excluded) and the r_max rule."""
+
+    name: str
+    angle_step: float
+    include_ends: bool
+    tc_min: float
+    tc_max: Optional[float]
+    tc_step: float
+    r_max_limit: Optional[float]  # km; None: the orbit radius R (condition (37), r_max / R < 1)
+
+
+#: Strategy I (Jesus et al. 2012, dissertation sec. 4.3): 0 <= theta < 360, 0 <= phi < 180,
+#: t_c from 1 s in 1-s steps up to (not beyond) the orbital period, keep r_max / R < 1 (37). The
+#: angle step is not printed; 5 deg as in Strategy II.
+STRATEGY_I = Strategy("I", 5.0, False, 1.0, None, 1.0, None)
+#: Strategy II (sec. 6.1): both ends included, 5-deg steps, t_c in [1200, 3000] s in 5-s steps,
+#: keep r_max <= 2000 km.
+STRATEGY_II = Strategy("II", 5.0, True, 1200.0, 3000.0, 5.0, 2000.0)
+
 
 # ---- states and burns of the evasive-maneuver scenarios ------------------------------------------
+
+def burn_arithmetic(sc: Scenario, v: Vehicle) -> Dict[str, float]:
+    """The arithmetic columns of Tables 7-9 for a vehicle: eq. (112) and M(t_c).
+
+    Returns
+    -------
+    dict
+        ``M_tc_kg`` (M0 - mdot t_c), ``dv_x_km_s`` (eq. (112): the along-track share
+        ``ve / sqrt(3) ln(M0 / M(t_c))`` of the Tsiolkovsky Delta v), ``v_orbit_km_s`` (circular
+        speed) and ``v_xf_km_s`` (their sum).
+    """
+    m_tc = v.m0 - sc.mdot[v.name] * sc.tc
+    dv_x = sc.ve / math.sqrt(3.0) * math.log(v.m0 / m_tc)
+    v_orbit = math.sqrt(MU / (R_E + sc.altitude))
+    return {"M_tc_kg": m_tc, "dv_x_km_s": dv_x, "v_orbit_km_s": v_orbit, "v_xf_km_s": v_orbit + dv_x}
+
 
 def orbit(sc: Scenario) -> Tuple[float, float]:
     """The chief's circular orbit of a scenario.
@@ -277,7 +348,8 @@ def geometry(sc: Scenario) -> dict:
     """Collision geometry of a scenario: initial state, V0, coast extrema, debris elements.
 
     The debris elements come from the Gibbs method on three inertial positions at 1000, 1001 and
-    1002 s (Fig 19; equatorial chief with ``Phi0 = 0``).
+    1002 s (Figs 19, 25-27; equatorial chief with ``Phi0 = 0``), in their quadrants and as bare
+    arccos values (the documents' convention), with the coplanarity of the three positions.
 
     Returns
     -------
@@ -289,7 +361,10 @@ def geometry(sc: Scenario) -> dict:
     c = collision_case(x0[:3], sc.tc, n)
     pos = [inertial_from_relative(propagate(x0, t, n), R, t, mu=MU)[1][:3]
            for t in (1000.0, 1001.0, 1002.0)]
-    el = orbital_elements(pos[1], gibbs(*pos, mu=MU), mu=MU)
+    g = gibbs(*pos, mu=MU, full_output=True)
+    el = orbital_elements(pos[1], g.v2, mu=MU)
+    principal = orbital_elements(pos[1], g.v2, mu=MU, arccos_principal=True)
+    printed = PRINTED_FIG19 if sc.name.startswith("leo220") else PRINTED_FIGS_25_27.get(sc.name)
     return {
         "scenario": sc.name, "altitude_km": sc.altitude, "R_km": R, "n_rad_s": n,
         "period_s": 2 * math.pi / n, "r0_km": sc.r0, "theta_deg": sc.theta_deg,
@@ -297,7 +372,10 @@ def geometry(sc: Scenario) -> dict:
         "r_max_km": c.r_max, "t_r_max_s": c.t_r_max, "range_ratio": (c.r_max / R) ** 2,
         "y_max_km": c.y_max, "t_y_max_s": c.t_y_max, "radial_ratio": 2 * c.y_max / R,
         "debris_elements": {k: getattr(el, k) for k in ("a", "e", "i", "raan", "argp", "nu")},
-        "debris_elements_printed": PRINTED_FIG19 if sc.name.startswith("leo220") else None,
+        "debris_elements_principal": {k: getattr(principal, k)
+                                      for k in ("a", "e", "i", "raan", "argp", "nu")},
+        "gibbs_coplanarity": g.coplanarity,
+        "debris_elements_printed": printed,
     }
 
 

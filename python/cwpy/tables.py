@@ -47,16 +47,12 @@ def maneuver(sc: Scenario, v: Vehicle, with_cvode: bool = True) -> Dict[str, flo
     n = mean_motion(R_E + sc.altitude, MU)
     x0 = initial_state(sc)
     b = make_burn(sc, v)
-    mdot = sc.mdot[v.name]
-    m_tc = v.m0 - mdot * sc.tc
+    arith = scenarios.burn_arithmetic(sc, v)
     row = {
         "vehicle": v.name, "mass": v.dry_mass, "M0": v.m0, "M0_over_tc": -v.m0 / sc.tc,
-        "M_tc": m_tc, "thrust_N": mdot * sc.ve * 1e3,
-        # eq. (112): the along-track share of the Tsiolkovsky Delta v
-        "dv_x": sc.ve / math.sqrt(3.0) * math.log(v.m0 / m_tc),
-        "v_orbit": math.sqrt(MU / (R_E + sc.altitude)),
+        "M_tc": arith["M_tc_kg"], "thrust_N": sc.mdot[v.name] * sc.ve * 1e3,
+        "dv_x": arith["dv_x_km_s"], "v_orbit": arith["v_orbit_km_s"], "v_xf": arith["v_xf_km_s"],
     }
-    row["v_xf"] = row["v_orbit"] + row["dv_x"]
     radial = lambda t: propagate(x0, t, n, burns=[b])[..., 0]  # noqa: E731 (the CW1960 y)
     row["y_max"] = _max_on_arc(radial, 0.0, sc.tc)
     row["r_tc"] = float(np.linalg.norm(propagate(x0, sc.tc, n, burns=[b])[:3]))

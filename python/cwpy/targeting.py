@@ -11,7 +11,8 @@ import numpy as np
 from . import _core
 from ._checks import broadcast_rows as _broadcast_rows, f64 as _f64, scalar as _scalar
 
-__all__ = ["collision_velocity", "targeting_velocity", "rendezvous", "null_out_of_plane"]
+__all__ = ["collision_velocity", "targeting_velocity", "rendezvous", "null_out_of_plane",
+           "radial_free_transfer_time"]
 
 
 def collision_velocity(r0, tc, n) -> np.ndarray:
@@ -91,3 +92,40 @@ def null_out_of_plane(z0, vz0, n) -> Tuple[float, float]:
         Time of the crossing (s, >= 0) and the impulse that cancels vz there (km/s).
     """
     return _core.null_out_of_plane(_scalar(z0, "z0"), _scalar(vz0, "vz0"), _scalar(n, "n"))
+
+
+def radial_free_transfer_time(r0, n, t_min, t_max, v0x: float = 0.0, rf=(0.0, 0.0, 0.0)):
+    """Homework eq. (16): the transfer time that reaches ``rf`` with no radial impulse.
+
+    The first ``t`` in ``[t_min, t_max]`` where the radial component of the required velocity
+    ``Phi_rv^-1 (rf - Phi_rr r0)`` equals the current ``v0x``; the root search runs in C++
+    (``cw::radial_free_transfer_time``). For the homework (``r0 = (0, -1, 1)`` km, T = 6000 s)
+    the root is one period, 6000 s, where ``Phi_rv`` is itself singular.
+
+    Parameters
+    ----------
+    r0 : array_like, shape (3,)
+        Initial relative position (RSW), km (only x, y matter).
+    n : float
+        Mean motion, rad/s.
+    t_min, t_max : float
+        Search interval, s, ``0 < t_min < t_max``.
+    v0x : float, optional
+        Radial velocity kept at departure, km/s.
+    rf : array_like, shape (3,), optional
+        In-plane target (RSW), km (default: the chief).
+
+    Returns
+    -------
+    (t, vy) : tuple of float
+        Transfer time (s) and the along-track velocity required at departure (km/s).
+
+    Raises
+    ------
+    ValueError
+        No such time in the interval (the message names ``t_min, t_max``), or bad input.
+    """
+    r = _core.radial_free_transfer_time(_f64(r0, "r0").reshape(3), _scalar(v0x, "v0x"),
+                                        _f64(rf, "rf").reshape(3), _scalar(n, "n"),
+                                        _scalar(t_min, "t_min"), _scalar(t_max, "t_max"))
+    return r.t, r.v[1]

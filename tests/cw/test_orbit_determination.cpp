@@ -6,6 +6,7 @@
 #include "cw/collision.hpp"
 #include "cw/inertial.hpp"
 #include "cw/orbit_determination.hpp"
+#include "test_support.hpp"
 
 namespace {
 
@@ -122,10 +123,11 @@ TEMPLATE_TEST_CASE("Gibbs accepts textbook positions rounded to 5 digits (Curtis
   const auto v2 = cw::gibbs<S>(r1, r2, r3, S(398600));  // default tolerance
   REQUIRE(v2.ok());
   // mpmath (40 digits) on the same positions; the book prints (-6.2174, -4.0122, 1.5990) km/s
-  const Eigen::Vector3d ref(-6.217401895, -4.012165236, 1.598984728);
+  const Eigen::Vector3d ref(-6.2174018949467043, -4.0121652360703263, 1.5989847283756949);
   const Eigen::Vector3d book(-6.2174, -4.0122, 1.5990);
-  const double tol = sizeof(S) == 4 ? 5e-5 : 2e-10;  // measured 1.3e-5 (float) / 5e-11 (rounding of ref)
-  CHECK((v2.value.template cast<double>() - ref).norm() / ref.norm() <= tol);
+  const double err = (v2.value.template cast<double>() - ref).norm() / ref.norm();
+  cw_test::report<S>("Gibbs on Curtis Example 5.1 vs mpmath", err);
+  CHECK(err <= (sizeof(S) == 4 ? 5e-5 : 1e-13));  // measured: see the report line
   CHECK((v2.value.template cast<double>() - book).cwiseAbs().maxCoeff() <= 5e-5);
   // the old 1e-6 tolerance refuses the same data: the reason the default moved
   cw::GibbsOptions<S> strict;

@@ -233,7 +233,8 @@ TEMPLATE_TEST_CASE("homework eq. (16): the transfer time without a radial impuls
   REQUIRE(tr.ok());
   // Independent: eq. (16) vanishes where cos(pi t / 3000) = 1, t = 6000 s (the homework's printed
   // result, eqs. (17)-(20)); an mpmath root of the printed eq. (16) (50 digits) gives the same.
-  const double tol = sizeof(S) == 4 ? 2e-6 : 1e-14;  // measured 0 / 1.5e-16 relative
+  cw_test::report<S>("eq. (16) transfer time vs 6000 s (relative)", std::abs(double(tr.value.t) / 6000.0 - 1.0));
+  const double tol = sizeof(S) == 4 ? 2e-6 : 1e-14;  // measured: see the report line
   CHECK(double(tr.value.t) == Approx(6000.0).epsilon(tol));
   // the along-track velocity there, -n / (6 pi) = -1 / 18000 km/s (homework eq. (24))
   CHECK(double(tr.value.v(1)) == Approx(-1.0 / 18000.0).epsilon(sizeof(S) == 4 ? 1e-5 : 1e-12));
@@ -253,11 +254,13 @@ TEMPLATE_TEST_CASE("radial-free transfer: roots off a whole period, poles skippe
   const Case cases[] = {{1.0, 4621.990828538566753, -6.5125249960328600e-4},
                         {5000.0, 7151.314222247414059, -7.1556215677201791e-4},   // pole at 6000
                         {8000.0, 10564.15816213492664, -6.3962312993421050e-4}};  // pole at 8440.38
+  double worst_t = 0, worst_v = 0;
   for (const Case& c : cases) {
     const auto tr = cw::radial_free_transfer_time<S>(r0, S(0), cw::Vec3<S>::Zero(), n, S(c.t_min),
                                                      S(20000));
     REQUIRE(tr.ok());
-    // measured: double 2.0e-16 (t), 1.7e-15 (vy); float 1.2e-7, 2.6e-6
+    worst_t = std::max(worst_t, std::abs(double(tr.value.t) / c.t - 1.0));
+    worst_v = std::max(worst_v, std::abs(double(tr.value.v(1)) / c.vy - 1.0));
     CHECK(double(tr.value.t) == Approx(c.t).epsilon(sizeof(S) == 4 ? 1e-6 : 1e-14));
     CHECK(double(tr.value.v(1)) == Approx(c.vy).epsilon(sizeof(S) == 4 ? 2e-5 : 1e-13));
     // the departure really reaches the origin with no radial impulse
@@ -266,6 +269,8 @@ TEMPLATE_TEST_CASE("radial-free transfer: roots off a whole period, poles skippe
     const cw::Vec6<S> x1 = cw::propagate<S>(x0, n, tr.value.t);
     CHECK(double(x1.template head<2>().norm()) <= (sizeof(S) == 4 ? 1e-3 : 1e-11));
   }
+  cw_test::report<S>("radial-free transfer time vs mpmath (relative)", worst_t);
+  cw_test::report<S>("radial-free vy vs mpmath (relative)", worst_v);
 }
 
 TEMPLATE_TEST_CASE("radial-free transfer: bad input names the parameter", "[targeting][corner]",

@@ -3,10 +3,12 @@
 Commands
 --------
 demo        the main job: the 220-km evasive-maneuver study over the vehicle catalog (collision
-            geometry, Strategy II scan, maneuvers, Table 12 recomputed), figures to --out
-map         a Strategy II scan: counts, V0 histogram and theta-phi map
+            geometry, Strategy II scan, maneuvers, Table 12 recomputed), figures to --out;
+            --scenario leo700: the 700-km study (r0 = 100, 300, 500 km; Tables 4, 9, 11, 13)
+map         a Strategy II (or --strategy I) scan: counts, V0 histogram and theta-phi map
+            (max over t_c, or at --tc-fixed T)
 evade       one maneuver: r(t) with and without thrust, closest approach, propellant, checks
-rendezvous  the homework's two-impulse rendezvous (seed 001)
+rendezvous  the homework (seed 001): transfer time from eq. (16), two-impulse rendezvous
 design      the minimum-propellant evasive burn (burn, then coast) and the Pareto front
 
 Frame RSW, units km, s, kg, km/s. Text tables go to stdout (``--json`` / ``--csv`` instead);

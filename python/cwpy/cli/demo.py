@@ -19,7 +19,7 @@ from ..reference import integrate
 from ..scenarios import (MU, R_E, Scenario, Vehicle, encounter_window, geometry, initial_state,
                          make_burn, orbit)
 from ..stm import propagate
-from .map import scan, scan_summary
+from .map import fixed_tc_map, scan, scan_summary
 from .output import Progress, dump_json, fmt, outdir, table, write_csv
 from .parser import count, output_args, radii_args
 
@@ -98,10 +98,14 @@ def _vehicle_position(chief, deb, rel_burn, rel_coast):
 
 
 def run(args: argparse.Namespace) -> int:
-    """`cwpy demo`: the whole 220-km study; returns the exit status."""
+    """`cwpy demo`: the whole 220-km study (or with ``--scenario leo700`` the 700-km one);
+    returns the exit status."""
     t_start = time.perf_counter()
-    sc = scenarios.SCENARIOS["leo220"]
     out = outdir(None if args.no_figures else args.out)
+    if args.scenario == "leo700":
+        from . import demo700
+        return demo700.run(args, out)
+    sc = scenarios.SCENARIOS["leo220"]
     radii = (args.vehicle_radius, args.debris_radius)
     geo = geometry(sc)
     th, ph, tcs = np.arange(0.0, 360.1, 5.0), np.arange(0.0, 180.1, 5.0), np.arange(1200.0, 3000.1, 5.0)
@@ -150,10 +154,13 @@ def _demo_figures(out: str, sc: Scenario, s: dict, quiet: bool) -> List[str]:
             title="Fig 9 (detail): the conditions with V0 >= 1 km/s",
             note=f"V0 >= 1 km/s: {s['fast']} (text: 1606 and 1601)"))
         p.step()
+        tc_map = scenarios.TC_FIXED_MAP[sc.name]
         figs.append(plotting.theta_phi_map(
-            os.path.join(out, "fig13_theta_phi_220km.png"), s["theta"], s["phi"], s["v0_map"],
-            title="Fig 13: directions (109) with r_max <= 2000 km, h = 220 km, r0 = 3 km",
-            label="max V0 over t_c in [1200, 3000] s (km/s)"))
+            os.path.join(out, "fig13_theta_phi_220km.png"), s["theta"], s["phi"],
+            fixed_tc_map(sc.altitude, sc.r0, s["theta"], s["phi"], tc_map, 2000.0),
+            title=f"Fig 13: directions (109) with r_max <= 2000 km at t_c = {tc_map:g} s, "
+                  f"h = 220 km, r0 = 3 km (max over t_c: cwpy map)",
+            label=f"V0 at t_c = {tc_map:g} s (km/s)"))
         p.step()
         figs.append(_fig19(out, sc))
         p.step()
@@ -242,11 +249,16 @@ def _print_demo(geo, s, rows, figures, radii, sc, elapsed) -> None:
 
 def add_parser(sub) -> None:
     """Register `demo` and its options."""
-    s = sub.add_parser("demo", help="the main job: the 220-km study over the vehicle catalog",
+    s = sub.add_parser("demo", help="the main job: the 220-km study (or the 700-km one)",
                        description="The main job: collision geometry of the 220-km scenario "
                                    "(Fig 19, Gibbs), the Strategy II scan (Figs 9, 13), the ten "
                                    "vehicles' maneuvers (Figs 20-24) and Table 12 recomputed "
-                                   "beside the printed one.")
+                                   "beside the printed one. With --scenario leo700: the 700-km "
+                                   "study for r0 = 100, 300, 500 km (Strategy II counts, Table 4, "
+                                   "Figs 10-12, 14-16, 25-33 and appendix A, Tables 9, 11, 13).")
+    s.add_argument("--scenario", choices=("leo220", "leo700"), default="leo220",
+                   help="the study: leo220 (default, h = 220 km, r0 = 3 km) or leo700 (h = 700 km, "
+                        "r0 = 100, 300, 500 km)")
     output_args(s, "cwpy-demo", "write the figures (PNG) to DIR (default ./cwpy-demo)")
     s.add_argument("--no-figures", action="store_true", help="do not write figures")
     s.add_argument("--threads", type=count, default=None, help="scan threads (default: all cores)")

@@ -12,17 +12,69 @@ import numpy as np
 
 from ..collision import collision_map
 from ..orbit import mean_motion
-from ..scenarios import MU, R_E
+from ..scenarios import MU, R_E, STRATEGY_I, STRATEGY_II
 from .output import Progress, dump_json, outdir, table, write_csv
 from .parser import count, nonnegative, output_args, positive
 
-__all__ = ["scan", "run", "add_parser"]
+__all__ = ["scan", "fixed_tc_map", "run", "add_parser"]
 
 
-def _grid(start: float, stop: float, step: float, name: str) -> np.ndarray:
+def _grid(start: float, stop: float, step: float, name: str, include_end: bool = True) -> np.ndarray:
     if stop < start:
         raise ValueError(f"{name}: the end must be >= the start")
-    return np.arange(start, stop + 1e-9 * max(1.0, abs(stop)), step)
+    slack = 1e-9 * max(1.0, abs(stop))
+    return np.arange(start, stop + slack if include_end else stop - slack, step)
+
+
+def fixed_tc_map(altitude: float, r0: float, theta: np.ndarray, phi: np.ndarray, tc: float,
+                 r_max_limit: float, threads: Optional[int] = None) -> np.ndarray:
+    """Collision speed over the theta-phi grid at one collision time, as the dissertation's
+    captions define its colour maps (Figs 13-16: "r_max <= 2000 km ... t_c = 2667 s").
+
+    Parameters
+    ----------
+    altitude, r0 : float
+        Chief altitude over R_E = 6378 km and sphere radius (109), km.
+    theta, phi : ndarray
+        Angles of (109), degrees.
+    tc : float
+        Collision time, s.
+    r_max_limit : float
+        Directions whose r_max over [0, tc] exceeds this (km) are left out.
+    threads : int, optional
+
+    Returns
+    -------
+    ndarray, shape (len(theta), len(phi))
+        V0 (km/s); NaN where r_max exceeds the limit or the case is singular.
+    """
+    R = R_E + altitude
+    m = collision_map(r0, theta, phi, [tc], mean_motion(R, MU), R, threads=threads)
+    return np.where(m.valid & (m.r_max <= r_max_limit), m.v0, np.nan)[:, :, 0]
+
+
+def _strategy_grid(args: argparse.Namespace):
+    """The scan grid and r_max limit of ``--strategy``, each overridden by an explicit option."""
+    st = STRATEGY_I if args.strategy == "I" else STRATEGY_II
+    R = R_E + args.altitude
+    th = _grid(0.0, 360.0, st.angle_step if args.theta_step is None else args.theta_step,
+               "--theta-step", st.include_ends)
+    ph = _grid(0.0, 180.0, st.angle_step if args.phi_step is None else args.phi_step,
+               "--phi-step", st.include_ends)
+    tc_min = st.tc_min if args.tc_min is None else args.tc_min
+    tc_step = st.tc_step if args.tc_step is None else args.tc_step
+    if args.tc_max is not None:
+        tc_max, tc_end = args.tc_max, True
+    elif st.tc_max is not None:
+        tc_max, tc_end = st.tc_max, True
+    else:  # Strategy I: up to the orbital period, not beyond
+        tc_max, tc_end = 2.0 * math.pi / mean_motion(R, MU), False
+    if tc_max < tc_min:
+        raise ValueError("--tc-max: must be >= --tc-min")
+    tcs = _grid(tc_min, tc_max, tc_step, "--tc-step", tc_end)
+    limit = args.r_max_limit if args.r_max_limit is not None else (
+        st.r_max_limit if st.r_max_limit is not None else R)
+    return st, th, ph, tcs, limit
 
 
 def scan(altitude: float, r0: float, theta: np.ndarray, phi: np.ndarray, tc: np.ndarray,
@@ -73,17 +125,21 @@ def scan_summary(s: dict) -> dict:
 def run(args: argparse.Namespace) -> int:
     """`cwpy map`: print (or write) the scan; returns the exit status."""
     out = outdir(args.out)
-    th = _grid(0.0, 360.0, args.theta_step, "--theta-step")
-    ph = _grid(0.0, 180.0, args.phi_step, "--phi-step")
-    if args.tc_max < args.tc_min:
-        raise ValueError("--tc-max: must be >= --tc-min")
-    tcs = _grid(args.tc_min, args.tc_max, args.tc_step, "--tc-step")
+    st, th, ph, tcs, limit = _strategy_grid(args)
+    args.r_max_limit = limit
     total = th.size * ph.size * tcs.size
     if total > 5e7:
         raise ValueError(f"--tc-step: the grid has {total} cases (limit 5e7); use coarser steps")
-    with Progress(f"Strategy II scan ({total})", min(len(tcs), 20), args.quiet) as p:
+    with Progress(f"Strategy {st.name} scan ({total})", min(len(tcs), 20), args.quiet) as p:
         s = scan(args.altitude, args.r0, th, ph, tcs, limits=(args.r_max_limit,), fast=args.fast,
                  bin_width=args.bin_width, threads=args.threads, progress=p.step)
+    s["strategy"] = st.name
+    if args.tc_fixed is not None:
+        s["v0_map"] = fixed_tc_map(args.altitude, args.r0, th, ph, args.tc_fixed, args.r_max_limit,
+                                   threads=args.threads)
+        s["map"] = f"V0 at t_c = {args.tc_fixed:g} s"
+    else:
+        s["map"] = f"max V0 over t_c in [{tcs[0]:g}, {tcs[-1]:g}] s"
     figs: List[str] = []
     if out is not None:
         from .. import plotting
@@ -93,13 +149,15 @@ def run(args: argparse.Namespace) -> int:
                 f"V0 >= {args.fast:g} km/s: {s['fast']}")
         figs.append(plotting.speed_histogram(
             os.path.join(out, f"v0_histogram_{tag}.png"), s["hist_edges"], s["hist_counts"],
-            title=f"Initial conditions vs collision speed (r_max <= {args.r_max_limit:g} km)",
+            title=f"Strategy {st.name}: initial conditions vs collision speed "
+                  f"(r_max <= {args.r_max_limit:g} km)",
             note=note, log=args.log, threshold=args.fast))
+        kind = (f"tc{args.tc_fixed:g}" if args.tc_fixed is not None else "max_over_tc")
         figs.append(plotting.theta_phi_map(
-            os.path.join(out, f"theta_phi_{tag}.png"), th, ph, s["v0_map"],
-            title=f"Directions (109) with r_max <= {args.r_max_limit:g} km, h = {args.altitude:g} km, "
-                  f"r0 = {args.r0:g} km",
-            label=f"max V0 over t_c in [{tcs[0]:g}, {tcs[-1]:g}] s (km/s)"))
+            os.path.join(out, f"theta_phi_{tag}_{kind}.png"), th, ph, s["v0_map"],
+            title=f"Strategy {st.name}: {s['map']}, directions (109) with r_max <= "
+                  f"{args.r_max_limit:g} km, h = {args.altitude:g} km, r0 = {args.r0:g} km",
+            label=f"{s['map']} (km/s)"))
     if args.json:
         d = scan_summary(s)
         d["figures"] = figs
@@ -110,7 +168,7 @@ def run(args: argparse.Namespace) -> int:
                      "count": int(h[i])} for i in range(len(h))])
     else:
         c = s["counts"]
-        print(f"Strategy II scan: h = {args.altitude:g} km (R = {s['R_km']:g} km), r0 = {args.r0:g} km, "
+        print(f"Strategy {st.name} scan: h = {args.altitude:g} km (R = {s['R_km']:g} km), r0 = {args.r0:g} km, "
               f"grid {th.size} theta x {ph.size} phi x {tcs.size} t_c = {s['cases']} cases "
               f"({s['non_singular']} non-singular)")
         for k, v in c.items():
@@ -121,6 +179,7 @@ def run(args: argparse.Namespace) -> int:
         print("  V0 histogram (non-empty bins):")
         rows = [[f"{e[i]:.3f} - {e[i + 1]:.3f}", str(int(h[i]))] for i in nz]
         print(table(["V0 km/s", "count"], rows, indent="    "))
+        print(f"  theta-phi map: {s['map']}")
         for f in figs:
             print(f"  wrote {f}")
     return 0
@@ -128,22 +187,35 @@ def run(args: argparse.Namespace) -> int:
 
 def add_parser(sub) -> None:
     """Register `map` and its options."""
-    s = sub.add_parser("map", help="a Strategy II scan: counts, V0 histogram, theta-phi map",
-                       description="Strategy II (dissertation sec. 6.1): debris on the sphere "
-                                   "(109) of radius r0, every (theta, phi, t_c) of the grid, "
-                                   "collision velocity and r_max over [0, t_c].")
+    s = sub.add_parser("map", help="a Strategy I/II scan: counts, V0 histogram, theta-phi map",
+                       description="Strategy II (dissertation sec. 6.1) or I (sec. 4.3, Jesus et "
+                                   "al. 2012): debris on the sphere (109) of radius r0, every "
+                                   "(theta, phi, t_c) of the grid, collision velocity and r_max "
+                                   "over [0, t_c]. The theta-phi map shows the largest V0 over "
+                                   "the t_c grid, or with --tc-fixed the V0 at one t_c (the "
+                                   "dissertation's Figs 13-16).")
+    s.add_argument("--strategy", choices=("I", "II"), default="II",
+                   help="grid and r_max rule: II (default; both angle ends, t_c 1200..3000 s "
+                        "step 5, r_max <= 2000 km) or I (ends excluded, t_c from 1 s step 1 up to "
+                        "the orbital period, r_max < R); the options below override it")
+    s.add_argument("--tc-fixed", type=positive, default=None, metavar="S",
+                   help="draw the theta-phi map at this collision time (the captions' maps, e.g. "
+                        "2667 at 220 km, 2980 at 700 km) instead of the max over the t_c grid")
     output_args(s, None, "write the histogram and the theta-phi map (PNG) to DIR")
     s.add_argument("--altitude", type=positive, default=220.0, metavar="KM",
                    help="altitude of the vehicle's circular orbit over R_E = 6378 km (default 220)")
     s.add_argument("--r0", type=nonnegative, default=3.0, metavar="KM",
                    help="initial distance of the debris, km (default 3)")
-    s.add_argument("--theta-step", type=positive, default=5.0, metavar="DEG", help="default 5")
-    s.add_argument("--phi-step", type=positive, default=5.0, metavar="DEG", help="default 5")
-    s.add_argument("--tc-min", type=positive, default=1200.0, metavar="S", help="default 1200")
-    s.add_argument("--tc-max", type=positive, default=3000.0, metavar="S", help="default 3000")
-    s.add_argument("--tc-step", type=positive, default=5.0, metavar="S", help="default 5")
-    s.add_argument("--r-max-limit", type=positive, default=2000.0, metavar="KM",
-                   help="keep cases with r_max <= this, km (default 2000)")
+    s.add_argument("--theta-step", type=positive, default=None, metavar="DEG", help="default 5")
+    s.add_argument("--phi-step", type=positive, default=None, metavar="DEG", help="default 5")
+    s.add_argument("--tc-min", type=positive, default=None, metavar="S",
+                   help="default 1200 (Strategy I: 1)")
+    s.add_argument("--tc-max", type=positive, default=None, metavar="S",
+                   help="default 3000 (Strategy I: below the orbital period)")
+    s.add_argument("--tc-step", type=positive, default=None, metavar="S",
+                   help="default 5 (Strategy I: 1)")
+    s.add_argument("--r-max-limit", type=positive, default=None, metavar="KM",
+                   help="keep cases with r_max <= this, km (default 2000; Strategy I: R)")
     s.add_argument("--fast", type=nonnegative, default=1.0, metavar="KM_S",
                    help="count cases with V0 >= this, km/s (default 1)")
     s.add_argument("--bin-width", type=positive, default=0.05, metavar="KM_S",
