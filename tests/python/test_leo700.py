@@ -28,19 +28,20 @@ IVP_R_TC_700 = (44.013346822581, 42.65913002045, 44.708338012509, 44.15264232928
 
 
 @pytest.fixture(scope="module")
-def leo700(tmp_path_factory):
-    out = tmp_path_factory.mktemp("leo700")
+def leo700():
+    """The whole study without figures (3 x 975061 scan cases, 30 maneuvers with CVODE): 2.5 s
+    on a quiet machine; the 42 figures would add ~20 s, so test_figures_written draws a subset."""
     cap = io.StringIO()
     old, sys.stdout = sys.stdout, cap
     try:
-        assert main(["demo", "--scenario", "leo700", "--json", "--out", str(out), "--quiet"]) == 0
+        assert main(["demo", "--scenario", "leo700", "--json", "--no-figures", "--quiet"]) == 0
     finally:
         sys.stdout = old
-    return json.loads(cap.getvalue()), out
+    return json.loads(cap.getvalue())
 
 
 def test_strategy_ii_counts_700km(leo700):
-    d, _ = leo700
+    d = leo700
     for name in scenarios.LEO700:
         c = d["scenarios"][name]["counts"]
         within, fast = scenarios.PRINTED_COUNTS_700[name]
@@ -49,7 +50,7 @@ def test_strategy_ii_counts_700km(leo700):
 
 
 def test_table_4(leo700):
-    d, _ = leo700
+    d = leo700
     for name in scenarios.LEO700:
         t = d["scenarios"][name]["table4"]
         assert abs(t["y_max_km"] - scenarios.PRINTED_YMAX_HOMOGENEOUS[name]) < 2e-5  # 5 decimals
@@ -58,7 +59,7 @@ def test_table_4(leo700):
 
 
 def test_table_13_against_an_independent_integrator(leo700):
-    d, _ = leo700
+    d = leo700
     rows = d["table13"]
     assert [r["vehicle"] for r in rows] == [v.name for v in scenarios.VEHICLES]
     worst = 0.0
@@ -73,7 +74,7 @@ def test_table_13_against_an_independent_integrator(leo700):
 
 
 def test_tables_9_11_and_every_maneuver(leo700):
-    d, _ = leo700
+    d = leo700
     for r, (dv, _, m_tc) in zip(d["table9"], scenarios.PRINTED_TABLE9):
         assert abs(r["M_tc_kg"] - m_tc) < 10.0 ** -len(repr(m_tc).split(".")[1]) * 1.000001
         assert abs(r["dv_x_km_s"] - dv) < 0.006
@@ -85,29 +86,34 @@ def test_tables_9_11_and_every_maneuver(leo700):
 
 
 def test_debris_orbits_figs_25_27(leo700):
-    d, _ = leo700
+    d = leo700
     for name in scenarios.LEO700:
         g = d["scenarios"][name]["geometry"]
         pv, printed = g["debris_elements_principal"], g["debris_elements_printed"]
         assert pv["a"] == pytest.approx(printed["a"], abs=2.0)
         assert pv["i"] == pytest.approx(printed["i"], abs=0.2)
         assert pv["nu"] == pytest.approx(printed["nu"], abs=0.5)
-        assert abs(g["gibbs_coplanarity"]) < 1e-12  # exact conic points
+        # linear CW positions mapped to inertial are not exactly one conic: measured 2.2e-10
+        # (r0 = 300 km) to 1.5e-8 (r0 = 500 km), far inside the Gibbs tolerance
+        assert abs(g["gibbs_coplanarity"]) < 1e-6
 
 
-def test_figures_written(leo700):
-    d, out = leo700
-    names = {os.path.basename(f) for f in d["figures"]}
-    for stem in ("fig10_v0_histogram_700km_r100.png", "fig15_theta_phi_700km_r300_tc2980.png",
-                 "fig16b_theta_phi_700km_r500_max_over_tc.png", "fig26_inertial_700km_r300.png",
-                 "fig28_distance_700km_r100_Mariner_3.png", "fig33_distance_700km_r500_SOHO.png",
-                 "appendix_distance_700km_r300_SCD-1.png"):
-        assert stem in names
-    assert len(names) == 3 * (4 + 10)
-    for f in d["figures"]:
+def test_figures_written(tmp_path):
+    """The figure kinds of the study for r0 = 300 km and two vehicles (Figs 11, 15, 26, 30)."""
+    from cwpy.cli import demo700
+    sc = scenarios.SCENARIOS["leo700-r300"]
+    res = {"per_scenario": {sc.name: demo700._scenario_study(sc, (0.005, 0.0005), None, False,
+                                                             lambda: None)}}
+    figs = demo700.figures(str(tmp_path), res, vehicles=("Mariner 3", "SCD-1"))
+    names = {os.path.basename(f) for f in figs}
+    assert names == {"fig11_v0_histogram_700km_r300.png", "fig15_theta_phi_700km_r300_tc2980.png",
+                     "fig15b_theta_phi_700km_r300_max_over_tc.png", "fig26_inertial_700km_r300.png",
+                     "fig30_distance_700km_r300_Mariner_3.png",
+                     "appendix_distance_700km_r300_SCD-1.png"}
+    for f in figs:
         with open(f, "rb") as fh:
             assert fh.read(8) == PNG
-        assert os.path.dirname(f) == str(out)
+        assert os.path.dirname(f) == str(tmp_path)
 
 
 def test_text_output(capsys):

@@ -127,7 +127,7 @@ def _inertial_figure(out: str, sc: Scenario, geo: dict) -> str:
     from .. import plotting
     R, n = orbit(sc)
     x0 = initial_state(sc)
-    t = np.unique(np.r_[np.linspace(0.0, sc.tc, 1201), np.linspace(sc.tc - 20.0, sc.tc, 401)])
+    t = np.unique(np.r_[np.linspace(0.0, sc.tc, 601), np.linspace(sc.tc - 20.0, sc.tc, 201)])
     rel = propagate(x0, t, n)
     states = [inertial_from_relative(x, R, s, mu=MU) for x, s in zip(rel, t)]
     chief = np.array([c[:3] for c, _ in states])
@@ -151,7 +151,7 @@ def _inertial_figure(out: str, sc: Scenario, geo: dict) -> str:
         zoom=(chief[-1], 2.0 * sc.r0), note=note)
 
 
-def _distance_figures(out: str, sc: Scenario, step) -> List[str]:
+def _distance_figures(out: str, sc: Scenario, step, vehicles=None) -> List[str]:
     """r(t) of every vehicle with and without thrust: Figs 28-33 (Mariner 3, SOHO) and
     appendix A (the other eight vehicles; Figs 35-42, 43-50, 51-58 for r0 = 100, 300, 500)."""
     from .. import plotting
@@ -162,7 +162,7 @@ def _distance_figures(out: str, sc: Scenario, step) -> List[str]:
     figs = []
     numbers = scenarios.FIGURES_700_DISTANCE[sc.name]
     appendix = scenarios.FIGURES_700_APPENDIX[sc.name]
-    for v in scenarios.VEHICLES:
+    for v in scenarios.VEHICLES if vehicles is None else [scenarios.vehicle(n) for n in vehicles]:
         b = make_burn(sc, v)
         r = np.linalg.norm(propagate(x0, t, n, burns=[b])[:, :3], axis=1)
         label = f"Fig {numbers[v.name]}" if v.name in numbers else f"Appendix A (Figs {appendix})"
@@ -179,8 +179,9 @@ def _distance_figures(out: str, sc: Scenario, step) -> List[str]:
     return figs
 
 
-def figures(out: str, res: dict, quiet: bool = True) -> List[str]:
-    """Write every figure of the 700-km study into ``out``; returns the paths."""
+def figures(out: str, res: dict, quiet: bool = True, vehicles=None) -> List[str]:
+    """Write every figure of the 700-km study into ``out`` (the r(t) figures of ``vehicles``,
+    names, default all ten); returns the paths."""
     from .. import plotting
     figs: List[str] = []
     per = res["per_scenario"]
@@ -212,7 +213,7 @@ def figures(out: str, res: dict, quiet: bool = True) -> List[str]:
             p.step()
             figs.append(_inertial_figure(out, sc, r["geometry"]))
             p.step()
-            figs.extend(_distance_figures(out, sc, p.step))
+            figs.extend(_distance_figures(out, sc, p.step, vehicles))
     return figs
 
 
