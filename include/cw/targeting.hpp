@@ -20,6 +20,7 @@
 #include <cmath>
 #include <limits>
 
+#include "cw/detail/roots.hpp"
 #include "cw/orbit.hpp"
 #include "cw/status.hpp"
 #include "cw/stm.hpp"
@@ -282,40 +283,6 @@ InPlaneRequired<Scalar> in_plane_required(const Vec3<Scalar>& r0, const Vec3<Sca
   return {vx, vy};
 }
 
-/// Bracketed root of g on [a, b] (g(a), g(b) of opposite signs): regula falsi with the Illinois
-/// weight, falling back to bisection when the secant step leaves the bracket or stalls. Returns
-/// the bracket end with the smaller |g| and the final bracket in `lo`, `hi`.
-template <typename Scalar, typename G>
-Scalar bracketed_root(G&& g, Scalar a, Scalar b, Scalar ga, Scalar gb, Scalar& lo,
-                      Scalar& hi) noexcept {
-  using std::abs;
-  const Scalar eps = std::numeric_limits<Scalar>::epsilon();
-  int side = 0;
-  for (int it = 0; it < 200 && abs(b - a) > Scalar(4) * eps * (abs(a) + abs(b)); ++it) {
-    Scalar c = (a * gb - b * ga) / (gb - ga);
-    if (!(c > (a < b ? a : b) && c < (a < b ? b : a)) || it % 8 == 7) c = a + (b - a) / Scalar(2);
-    const Scalar gc = g(c);
-    if (gc == Scalar(0)) {
-      lo = hi = c;
-      return c;
-    }
-    if ((gc < Scalar(0)) == (ga < Scalar(0))) {
-      a = c;
-      ga = gc;
-      if (side == -1) gb /= Scalar(2);
-      side = -1;
-    } else {
-      b = c;
-      gb = gc;
-      if (side == 1) ga /= Scalar(2);
-      side = 1;
-    }
-  }
-  lo = a;
-  hi = b;
-  return abs(ga) <= abs(gb) ? a : b;
-}
-
 }  // namespace detail
 
 /// Homework eq. (16): the transfer time t at which the in-plane target rf (RSW, km) is reached from
@@ -328,7 +295,7 @@ Scalar bracketed_root(G&& g, Scalar a, Scalar b, Scalar ga, Scalar gb, Scalar& l
 /// the cancelled form of detail::in_plane_required, and the returned vy is its finite limit.
 ///
 /// Method: sign changes of vx_req(t) - v0x are bracketed on a uniform grid (step T / 256,
-/// T = 2 pi / n) and refined (detail::bracketed_root); a sign change where |vx_req| grows
+/// T = 2 pi / n) and refined by Brent's method (detail/roots.hpp); a sign change where |vx_req| grows
 /// instead of vanishing is a pole (det Phi_rv = 0 with a non-zero numerator) and is skipped. Two
 /// sign changes closer than the step (a root next to a pole) can be missed: narrow the interval.
 /// Fails with kUnreachable when no root lies in [t_min, t_max].
@@ -367,10 +334,10 @@ Result<RadialFreeTransfer<Scalar>> radial_free_transfer_time(const Vec3<Scalar>&
       root = a;
       found = true;
     } else if (std::isfinite(ga) && std::isfinite(gb) && (ga < Scalar(0)) != (gb < Scalar(0))) {
-      Scalar lo = a, hi = b;
-      root = detail::bracketed_root(g, a, b, ga, gb, lo, hi);
-      const Scalar g_end = abs(g(lo)) < abs(g(hi)) ? abs(g(lo)) : abs(g(hi));
-      found = !(g_end > (abs(ga) < abs(gb) ? abs(ga) : abs(gb)));  // else a pole
+      const auto rr = detail::brent_root(g, a, b, ga, gb, Scalar(0));
+      root = rr.x;
+      // A pole also changes sign: there |g| grows towards the final bracket instead of vanishing.
+      found = rr.ok() && !(abs(rr.fx) > (abs(ga) < abs(gb) ? abs(ga) : abs(gb)));
     }
     if (found) {
       RadialFreeTransfer<Scalar> out;

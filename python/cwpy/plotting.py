@@ -30,9 +30,10 @@ def _plt():
 
 
 def _wrapped(title: str, width_in: float, fontsize: float) -> str:
-    """``title`` with every line wrapped to fit ``width_in`` inches at ``fontsize`` points (an
-    average glyph is about 0.55 em wide), so that no title runs past the figure's edges."""
-    chars = max(20, int(width_in * 72.0 / (0.55 * fontsize)))
+    """``title`` with every line wrapped to fit ``width_in`` inches at ``fontsize`` points (a
+    glyph of DejaVu Sans averages about 0.6 em over digits, capitals and symbols), so that no
+    title runs past the figure's edges."""
+    chars = max(20, int(width_in * 72.0 / (0.6 * fontsize)))
     return "\n".join(textwrap.fill(line, chars) for line in title.split("\n"))
 
 
@@ -41,7 +42,9 @@ def _set_title(ax, title: str, fontsize: Optional[float] = None) -> None:
     from matplotlib.font_manager import FontProperties
     size = fontsize if fontsize is not None else FontProperties(
         size=mpl.rcParams["axes.titlesize"]).get_size_in_points()
-    ax.set_title(_wrapped(title, ax.figure.get_figwidth() * 0.95, size), fontsize=size)
+    # centred over the axes: wrap to the axes' width (narrower than the figure with a colour bar)
+    width = ax.get_position().width * ax.figure.get_figwidth()
+    ax.set_title(_wrapped(title, width * 1.1, size), fontsize=size)
 
 
 def _save(fig, path: str) -> str:
@@ -155,7 +158,10 @@ def speed_histogram(path: str, edges: np.ndarray, counts: np.ndarray,
         ax.set_yscale("log")
     if threshold is not None:
         ax.axvline(threshold, color="red", ls="--", lw=1.0, label=f"V0 = {threshold:g} km/s")
-        ax.legend(loc="upper center", fontsize=8)
+        if note:  # one box: a legend beside the note would overlap it
+            note = f"{note}\nred dashed line: V0 = {threshold:g} km/s"
+        else:
+            ax.legend(loc="upper center", fontsize=8)
     ax.grid(True, axis="y", which="both", alpha=0.3)
     if note:
         ax.text(0.98, 0.96, note, transform=ax.transAxes, ha="right", va="top", fontsize=9,

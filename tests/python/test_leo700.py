@@ -94,7 +94,7 @@ def test_debris_orbits_figs_25_27(leo700):
         assert pv["i"] == pytest.approx(printed["i"], abs=0.2)
         assert pv["nu"] == pytest.approx(printed["nu"], abs=0.5)
         # linear CW positions mapped to inertial are not exactly one conic: measured 2.2e-10
-        # (r0 = 300 km) to 1.5e-8 (r0 = 500 km), far inside the Gibbs tolerance
+        # (r0 = 100 km), 9.1e-9 (300 km), 1.5e-8 (500 km), far inside the Gibbs tolerance
         assert abs(g["gibbs_coplanarity"]) < 1e-6
 
 

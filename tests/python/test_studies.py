@@ -114,7 +114,8 @@ def test_titles_fit_in_the_figure(tmp_path, monkeypatch):
         return real_save(fig, path)
 
     monkeypatch.setattr(plotting, "_save", save)
-    long = "A very long title " * 12
+    long = ("Fig 15: directions (109) with r_max <= 2000 km at t_c = 2980 s, h = 700 km, "
+            "r0 = 300 km; WWW MMM 0123456789 ") * 3
     t = np.linspace(0.0, 10.0, 11)
     plotting.relative_distance(str(tmp_path / "a.png"), t, {"c": t}, title=long)
     plotting.speed_histogram(str(tmp_path / "b.png"), np.arange(4.0), np.ones(3), title=long)

@@ -277,7 +277,7 @@ def _print(res: dict, figs: List[str], radii, elapsed: float) -> None:
     print()
     print("Table 11 (r0 = 300 km): y_max with thrust over [0, t_c], recomputed vs printed")
     print(table(["vehicle", "y_max cw km", "printed", "2y_max/R cw"],
-                [[r["vehicle"], f"{r['y_max_km']:.5f}", f"{r['y_max_printed_km']:g}",
+                [[r["vehicle"], f"{r['y_max_km']:.5f}", str(r["y_max_printed_km"]),
                   f"{r['radial_ratio']:.3e}"] for r in res["table11"]]))
     print()
     w = next(iter(per.values()))["maneuvers"][0]["window_s"]
