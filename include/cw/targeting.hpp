@@ -258,8 +258,8 @@ namespace detail {
 ///   vx = n ((8 S C - 3 nt) bx - 4 S^2 by) / (2 S (8 S - 3 nt C)),
 ///   vy = n (2 S bx + C by) / (8 S - 3 nt C).
 /// The common factor S is cancelled in vy, so vy stays finite at whole periods (S = 0), where the
-/// homework's transfer lands; vx keeps it (0/0 there when bx = 0 is cancelled by the caller's
-/// root search, which never evaluates at S = 0 exactly).
+/// homework's transfer lands; vx keeps it (0/0 only at S = 0 exactly, which the root search does
+/// not evaluate: near it S^2 / S is computed without loss).
 template <typename Scalar>
 struct InPlaneRequired {
   Scalar vx;
@@ -291,12 +291,12 @@ InPlaneRequired<Scalar> in_plane_required(const Vec3<Scalar>& r0, const Vec3<Sca
 /// impulse). For the homework (r0 = (0, -1, 1) km, v0x = 0, rf = 0) eq. (16) reads
 /// 2 pi (cos(pi t / 3000) - 1) / (24000 cos(pi t / 3000) + 3 pi t sin(pi t / 3000) - 24000) = 0,
 /// which is -vx_req with n = pi / 3000; its root is t = 6000 s = one period, where Phi_rv is
-/// itself singular (the zero of the numerator cancels the determinant's): the root is found on
-/// the cancelled form of detail::in_plane_required, and the returned vy is its finite limit.
+/// itself singular: numerator and determinant vanish together (a removable 0/0 through which
+/// vx_req changes sign), and the returned vy is the finite limit of detail::in_plane_required.
 ///
 /// Method: sign changes of vx_req(t) - v0x are bracketed on a uniform grid (step T / 256,
-/// T = 2 pi / n) and refined by Brent's method (detail/roots.hpp); a sign change where |vx_req| grows
-/// instead of vanishing is a pole (det Phi_rv = 0 with a non-zero numerator) and is skipped. Two
+/// T = 2 pi / n) and refined by Brent's method (detail/roots.hpp); a sign change where |vx_req|
+/// grows instead of vanishing is a pole (det Phi_rv = 0, non-zero numerator) and is skipped. Two
 /// sign changes closer than the step (a root next to a pole) can be missed: narrow the interval.
 /// Fails with kUnreachable when no root lies in [t_min, t_max].
 template <typename Scalar>

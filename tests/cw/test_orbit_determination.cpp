@@ -127,7 +127,7 @@ TEMPLATE_TEST_CASE("Gibbs accepts textbook positions rounded to 5 digits (Curtis
   const Eigen::Vector3d book(-6.2174, -4.0122, 1.5990);
   const double err = (v2.value.template cast<double>() - ref).norm() / ref.norm();
   cw_test::report<S>("Gibbs on Curtis Example 5.1 vs mpmath", err);
-  CHECK(err <= (sizeof(S) == 4 ? 5e-5 : 1e-13));  // measured: see the report line
+  CHECK(err <= (sizeof(S) == 4 ? 1e-5 : 2e-14));  // measured 1.5e-6 (float), 2.2e-15 (double)
   CHECK((v2.value.template cast<double>() - book).cwiseAbs().maxCoeff() <= 5e-5);
   // the old 1e-6 tolerance refuses the same data: the reason the default moved
   cw::GibbsOptions<S> strict;

@@ -234,7 +234,7 @@ TEMPLATE_TEST_CASE("homework eq. (16): the transfer time without a radial impuls
   // Independent: eq. (16) vanishes where cos(pi t / 3000) = 1, t = 6000 s (the homework's printed
   // result, eqs. (17)-(20)); an mpmath root of the printed eq. (16) (50 digits) gives the same.
   cw_test::report<S>("eq. (16) transfer time vs 6000 s (relative)", std::abs(double(tr.value.t) / 6000.0 - 1.0));
-  const double tol = sizeof(S) == 4 ? 2e-6 : 1e-14;  // measured: see the report line
+  const double tol = sizeof(S) == 4 ? 2e-6 : 1e-14;  // measured 0 (float and double)
   CHECK(double(tr.value.t) == Approx(6000.0).epsilon(tol));
   // the along-track velocity there, -n / (6 pi) = -1 / 18000 km/s (homework eq. (24))
   CHECK(double(tr.value.v(1)) == Approx(-1.0 / 18000.0).epsilon(sizeof(S) == 4 ? 1e-5 : 1e-12));
@@ -261,8 +261,9 @@ TEMPLATE_TEST_CASE("radial-free transfer: roots off a whole period, poles skippe
     REQUIRE(tr.ok());
     worst_t = std::max(worst_t, std::abs(double(tr.value.t) / c.t - 1.0));
     worst_v = std::max(worst_v, std::abs(double(tr.value.v(1)) / c.vy - 1.0));
+    // measured: t 8.3e-8 (float), 2.2e-16 (double); vy 1.8e-7, 3.3e-16
     CHECK(double(tr.value.t) == Approx(c.t).epsilon(sizeof(S) == 4 ? 1e-6 : 1e-14));
-    CHECK(double(tr.value.v(1)) == Approx(c.vy).epsilon(sizeof(S) == 4 ? 2e-5 : 1e-13));
+    CHECK(double(tr.value.v(1)) == Approx(c.vy).epsilon(sizeof(S) == 4 ? 2e-6 : 5e-15));
     // the departure really reaches the origin with no radial impulse
     cw::Vec6<S> x0;
     x0 << r0, tr.value.v(0), tr.value.v(1), S(0);

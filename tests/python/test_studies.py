@@ -67,7 +67,7 @@ def test_homework_eq16_transfer_time(capsys):
     t, vy = cwpy.radial_free_transfer_time([0.0, -1.0, 1.0], n, 60.0, 12000.0)
     # eq. (16) vanishes where cos(pi t / 3000) = 1: t = 6000 s, the homework's printed value (an
     # mpmath root of the printed eq. (16) at 50 digits gives 6000 to 36 digits)
-    assert t == pytest.approx(6000.0, rel=1e-14)  # measured 2.2e-16
+    assert t == pytest.approx(6000.0, rel=1e-14)  # measured 0 (Brent lands on 6000.0)
     assert vy == pytest.approx(-1.0 / 18000.0, rel=1e-12)  # -n / (6 pi), homework eq. (24)
     assert main(["rendezvous", "--json"]) == 0
     d = json.loads(capsys.readouterr().out)
