@@ -1,5 +1,5 @@
 // The designed minimum-propellant burn (cw/maneuver.hpp) flown by the CVODE reference
-// (cw/cvode_burns.hpp: the mass integrated as a state, burnout by the integrated mass): the miss at
+// (cw/reference_burn_plan.hpp: the mass integrated as a state, burnout by the integrated mass): the miss at
 // t_c that the design claims is reproduced to 1e-9 relative (measured 4.0e-10, worst at the 5.5 m
 // requirement).
 
@@ -9,7 +9,7 @@
 #include <cmath>
 
 #include "cw/collision.hpp"
-#include "cw/cvode_burns.hpp"
+#include "cw/reference_burn_plan.hpp"
 #include "cw/maneuver.hpp"
 #include "cw/targeting.hpp"
 #include "../cw/test_support.hpp"
@@ -31,6 +31,7 @@ TEST_CASE("maneuver: CVODE of the designed plan reproduces the achieved miss", "
   for (double required : {0.0055, 1.0, 30.0}) {
     for (cw::DirectionMode mode : modes) {
       cw::DesignOptions<double> o;
+      o.metric = cw::MissMetric::kAtTc;  // the miss at t_c that CVODE checks
       o.mode = mode;
       o.fixed = cw::equal_components_direction<double>();
       const auto d = cw::design_min_propellant<double>(e, v, required, o);
