@@ -90,9 +90,10 @@ def test_debris_orbits_figs_25_27(leo700):
     for name in scenarios.LEO700:
         g = d["scenarios"][name]["geometry"]
         pv, printed = g["debris_elements_principal"], g["debris_elements_printed"]
-        assert pv["a"] == pytest.approx(printed["a"], abs=2.0)
-        assert pv["i"] == pytest.approx(printed["i"], abs=0.2)
-        assert pv["nu"] == pytest.approx(printed["nu"], abs=0.5)
+        # JSON keys carry units (cli.output.KEY_UNITS)
+        assert pv["a_km"] == pytest.approx(printed["a_km"], abs=2.0)
+        assert pv["i_deg"] == pytest.approx(printed["i_deg"], abs=0.2)
+        assert pv["nu_deg"] == pytest.approx(printed["nu_deg"], abs=0.5)
         # linear CW positions mapped to inertial are not exactly one conic: measured 2.2e-10
         # (r0 = 100 km), 9.1e-9 (300 km), 1.5e-8 (500 km), far inside the Gibbs tolerance
         assert abs(g["gibbs_coplanarity"]) < 1e-6
