@@ -39,11 +39,11 @@ def test_map_tc_fixed_and_labels(capsys, tmp_path):
     args = ["map", "--theta-step", "30", "--phi-step", "30", "--tc-step", "100", "--quiet"]
     assert main(args + ["--tc-fixed", "2667", "--json", "--out", str(tmp_path)]) == 0
     d = json.loads(capsys.readouterr().out)
-    assert d["map"] == "V0 at t_c = 2667 s" and d["strategy"] == "II"
+    assert d["theta_phi_map_tc_s"] == 2667.0 and d["scenario"] == "strategy-II"
     assert any(f.endswith("_tc2667.png") for f in d["figures"])
     assert main(args + ["--json"]) == 0
     d = json.loads(capsys.readouterr().out)
-    assert d["map"] == "max V0 over t_c in [1200, 3000] s"
+    assert d["theta_phi_map_tc_s"] is None  # the maximum over the t_c grid
 
 
 def test_strategy_i_preset(capsys):
@@ -54,7 +54,7 @@ def test_strategy_i_preset(capsys):
     d = json.loads(capsys.readouterr().out)
     R = scenarios.R_E + 220.0
     period = 2 * math.pi / cwpy.mean_motion(R)
-    assert d["strategy"] == "I"
+    assert d["scenario"] == "strategy-I"
     assert d["grid"] == [12, 6, math.ceil((period - 1.0) / 50.0)]
     assert d["r_max_limit_km"] == pytest.approx(R)
     assert main(["map", "--strategy", "I", "--theta-step", "30", "--phi-step", "30",

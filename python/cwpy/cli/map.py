@@ -133,13 +133,16 @@ def run(args: argparse.Namespace) -> int:
     with Progress(f"Strategy {st.name} scan ({total})", min(len(tcs), 20), args.quiet) as p:
         s = scan(args.altitude, args.r0, th, ph, tcs, limits=(args.r_max_limit,), fast=args.fast,
                  bin_width=args.bin_width, threads=args.threads, progress=p.step)
-    s["strategy"] = st.name
+    # JSON keys carry units or are labels (cli.output): the strategy is the scan's "scenario",
+    # the map's t_c is null for the maximum over the t_c grid
+    s["scenario"] = f"strategy-{st.name}"
+    s["theta_phi_map_tc_s"] = args.tc_fixed
     if args.tc_fixed is not None:
         s["v0_map"] = fixed_tc_map(args.altitude, args.r0, th, ph, args.tc_fixed, args.r_max_limit,
                                    threads=args.threads)
-        s["map"] = f"V0 at t_c = {args.tc_fixed:g} s"
+        kind = f"V0 at t_c = {args.tc_fixed:g} s"
     else:
-        s["map"] = f"max V0 over t_c in [{tcs[0]:g}, {tcs[-1]:g}] s"
+        kind = f"max V0 over t_c in [{tcs[0]:g}, {tcs[-1]:g}] s"
     figs: List[str] = []
     if out is not None:
         from .. import plotting
@@ -152,12 +155,12 @@ def run(args: argparse.Namespace) -> int:
             title=f"Strategy {st.name}: initial conditions vs collision speed "
                   f"(r_max <= {args.r_max_limit:g} km)",
             note=note, log=args.log, threshold=args.fast))
-        kind = (f"tc{args.tc_fixed:g}" if args.tc_fixed is not None else "max_over_tc")
+        which = (f"tc{args.tc_fixed:g}" if args.tc_fixed is not None else "max_over_tc")
         figs.append(plotting.theta_phi_map(
-            os.path.join(out, f"theta_phi_{tag}_{kind}.png"), th, ph, s["v0_map"],
-            title=f"Strategy {st.name}: {s['map']}, directions (109) with r_max <= "
+            os.path.join(out, f"theta_phi_{tag}_{which}.png"), th, ph, s["v0_map"],
+            title=f"Strategy {st.name}: {kind}, directions (109) with r_max <= "
                   f"{args.r_max_limit:g} km, h = {args.altitude:g} km, r0 = {args.r0:g} km",
-            label=f"{s['map']} (km/s)"))
+            label=f"{kind} (km/s)"))
     if args.json:
         d = scan_summary(s)
         d["figures"] = figs
@@ -179,7 +182,7 @@ def run(args: argparse.Namespace) -> int:
         print("  V0 histogram (non-empty bins):")
         rows = [[f"{e[i]:.3f} - {e[i + 1]:.3f}", str(int(h[i]))] for i in nz]
         print(table(["V0 km/s", "count"], rows, indent="    "))
-        print(f"  theta-phi map: {s['map']}")
+        print(f"  theta-phi map: {kind}")
         for f in figs:
             print(f"  wrote {f}")
     return 0
