@@ -6,6 +6,7 @@
 #include "cw/collision.hpp"
 #include "cw/inertial.hpp"
 #include "cw/orbit_determination.hpp"
+#include "test_support.hpp"
 
 namespace {
 
@@ -107,6 +108,31 @@ TEST_CASE("Gibbs degeneracy checks", "[orbit_determination]") {
   CHECK_FALSE(col.ok());
   const auto zero = cw::gibbs<double>(cw::Vec3<double>::Zero(), r2, r1);
   CHECK_FALSE(zero.ok());
+}
+
+TEMPLATE_TEST_CASE("Gibbs accepts textbook positions rounded to 5 digits (Curtis Example 5.1)",
+                   "[orbit_determination]", float, double) {
+  using S = TestType;
+  // Curtis (2013), Example 5.1, positions as printed (km); mu = 398600 km^3/s^2 as in the book.
+  const cw::Vec3<S> r1(S(-294.32), S(4265.1), S(5986.7)), r2(S(-1365.5), S(3637.6), S(6346.8)),
+      r3(S(-2940.3), S(2473.7), S(6555.8));
+  const auto cop = cw::gibbs_coplanarity(r1, r2, r3);
+  REQUIRE(cop.ok());
+  // mpmath (40 digits) on the printed positions: -6.118058187536811e-6 (the rounding's trace)
+  CHECK(double(cop.value) == Approx(-6.118058187536811e-6).epsilon(sizeof(S) == 4 ? 0.05 : 1e-9));
+  const auto v2 = cw::gibbs<S>(r1, r2, r3, S(398600));  // default tolerance
+  REQUIRE(v2.ok());
+  // mpmath (40 digits) on the same positions; the book prints (-6.2174, -4.0122, 1.5990) km/s
+  const Eigen::Vector3d ref(-6.2174018949467043, -4.0121652360703263, 1.5989847283756949);
+  const Eigen::Vector3d book(-6.2174, -4.0122, 1.5990);
+  const double err = (v2.value.template cast<double>() - ref).norm() / ref.norm();
+  cw_test::report<S>("Gibbs on Curtis Example 5.1 vs mpmath", err);
+  CHECK(err <= (sizeof(S) == 4 ? 1e-5 : 2e-14));  // measured 1.5e-6 (float), 2.2e-15 (double)
+  CHECK((v2.value.template cast<double>() - book).cwiseAbs().maxCoeff() <= 5e-5);
+  // the old 1e-6 tolerance refuses the same data: the reason the default moved
+  cw::GibbsOptions<S> strict;
+  strict.coplanar_tol = S(1e-6);
+  CHECK_FALSE(cw::gibbs<S>(r1, r2, r3, S(398600), strict).ok());
 }
 
 TEST_CASE("Fig 19: the debris elements of the 220-km scenario", "[orbit_determination]") {
