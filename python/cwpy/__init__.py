@@ -30,7 +30,8 @@ from .eccentric import (eccentric_from_mean, eccentric_from_true, integrate_ecce
 from .eccentric import __all__ as _eccentric_all
 from .frames import FRAMES, convert_frame
 from .inertial import (GibbsResult, gibbs, gibbs_coplanarity, inertial_from_relative,
-                       inertial_state_from_relative, orbital_elements, relative_from_inertial, relative_state_from_inertial)
+                       inertial_state_from_relative, orbital_elements, relative_from_inertial,
+                       relative_state_from_inertial)
 from .maneuver import (DIRECTIONS, METRICS, Design, DirectionMode, MissMetric, burn_response,
                        equal_components_direction,
                        evaluate_burn, max_min_direction, min_propellant_burn, optimal_direction,
@@ -61,8 +62,8 @@ __all__ = [
     "delta_v", "exhaust_velocity_from_isp", "isp_from_exhaust_velocity", "thrust",
     "time_to_depletion", "propellant_used", "check_log_existence",
     # collision conditions (cwpy.collision), inertial states (cwpy.inertial)
-    "radial_free_transfer_time",
-    "worst_case_miss", "worst_case_deviation", "sici", "integrate", "CvodeMethod", "Model",
+    "CollisionMap", "Status", "collision_map", "closest_approach", "max_range", "max_radial",
+    "gibbs", "gibbs_coplanarity", "GibbsResult",
     "orbital_elements", "inertial_from_relative", "relative_from_inertial",
     "relative_state_from_inertial", "inertial_state_from_relative",
     # maneuver design (cwpy.maneuver)
