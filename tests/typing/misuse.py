@@ -1,0 +1,44 @@
+"""Deliberate misuses of the public API: mypy must report each marked line, with that error code.
+
+Not run, only type-checked (tests/python/test_typing.py). A line ending in ``# E: code`` must get
+an error with that code; ``# E: code "text"`` also requires ``text`` in the message. No other
+line may get an error, so every marked misuse is caught by the annotations and not by chance.
+"""
+
+import numpy as np
+
+import cwpy
+
+n = cwpy.mean_motion(6378.0 + 220.0)
+x0 = np.array([1.0, -2.0, 0.5, 0.0, 1e-3, 0.0])
+t = np.linspace(0.0, 5400.0, 100)
+
+# An enumeration-like string that is not one of the names.
+cwpy.convert_frame(x0, "rsw", "eci")  # E: arg-type "Literal['rsw', 'cw1960', 'lvlh']"
+cwpy.LinearMassBurn(m0=780.0, mdot=0.03, ve=[0.3, 0.0, 0.0], on="target")  # E: arg-type "Literal['chief', 'deputy']"
+cwpy.integrate(x0, t, n, method="rk45")  # E: arg-type "Literal['adams', 'bdf']"
+cwpy.integrate(x0, t, n, model="two-body")  # E: arg-type "Literal['cw', 'nonlinear']"
+cwpy.collision_probability_2d([0.1, 0.0], np.eye(2), 0.01, method="alfano")  # E: arg-type "Literal['foster', 'chan']"
+cwpy.min_propellant_burn(x0, n, 2667.0, m0=780.0, dry_mass=650.0, ve=0.5, mdot_range=0.05, required_miss=1.0, metric="closest")  # E: arg-type "Literal['tc', 'encounter-plane']"
+cwpy.evaluate_burn(x0, n, 2667.0, 780.0, 650.0, 0.5, 0.0, 600.0, 0.05, direction="up")  # E: arg-type
+
+# An array where a scalar is required.
+cwpy.mean_motion(np.array([6598.0, 7000.0]))  # E: arg-type
+cwpy.stm(np.array([n, n]), t)  # E: arg-type
+cwpy.rendezvous(x0, t, n)  # E: arg-type
+
+# A result used as what it is not.
+r_min: float = cwpy.propagate(x0, t, n)  # E: assignment
+dv1, dv2, dv3 = cwpy.rendezvous(x0, 3000.0, n)  # E: misc
+t_ca, d_min = cwpy.closest_approach(x0, n, 0.0, 5400.0)
+t_ca.upper()  # E: attr-defined
+design = cwpy.evaluate_burn(x0, n, 2667.0, 780.0, 650.0, 0.5, 0.0, 600.0, 0.05)
+design.propelant  # E: attr-defined
+design.start = 10.0  # E: misc
+cwpy.collision_map(3.0, [0.0], [0.0], [2667.0], n, R=6598.0).count(r_max_limit="610")  # E: arg-type
+
+# A missing, an unknown or a surplus argument.
+cwpy.propagate(x0, t)  # E: call-arg
+cwpy.collision_velocity([1.0, -2.0, 0.5], 2667.0)  # E: call-arg
+cwpy.integrate(x0, t, n, methd="bdf")  # E: call-arg
+cwpy.sici(1.0, 2.0)  # E: call-arg

@@ -1,0 +1,59 @@
+"""Typed uses of the public API: mypy --strict must accept this file, and each ``assert_type``
+pins the static type of a result (a wrong or missing annotation fails the check).
+
+Not run, only type-checked (tests/python/test_typing.py).
+"""
+
+from typing import Tuple
+
+import numpy as np
+import numpy.typing as npt
+from typing_extensions import assert_type
+
+import cwpy
+
+F = npt.NDArray[np.float64]
+
+n = cwpy.mean_motion(6378.0 + 220.0)
+assert_type(n, float)
+x0 = np.array([1.0, -2.0, 0.5, 0.0, 1e-3, 0.0])
+t = np.linspace(0.0, 5400.0, 100)
+
+assert_type(cwpy.propagate(x0, t, n), F)
+assert_type(cwpy.propagate([x0, x0], 10.0, n), F)
+assert_type(cwpy.stm(n, t), F)
+assert_type(cwpy.propagate_covariance(np.eye(6), t, n), F)
+assert_type(cwpy.convert_frame(x0, "rsw", "cw1960"), F)
+assert_type(cwpy.collision_velocity([1.0, -2.0, 0.5], 2667.0, n), F)
+assert_type(cwpy.rendezvous(x0, 3000.0, n), Tuple[F, F])
+assert_type(cwpy.worst_case_miss(6000.0, n, dr=1e-3, dv=1e-5), F)
+assert_type(cwpy.sici(1.0), Tuple[float, float])
+assert_type(cwpy.sici(t), Tuple[F, F])
+assert_type(cwpy.null_out_of_plane(0.1, 0.0, n), Tuple[float, float])
+
+burn = cwpy.LinearMassBurn(m0=780.0, mdot=0.029, ve=[0.29, -0.29, 0.29], on="chief",
+                           duration=2667.0, dry_mass=650.0)
+assert_type(burn.end, float)
+assert_type(burn.mass(t), F)
+assert_type(cwpy.propagate(x0, t, n, burns=[burn]), F)
+assert_type(cwpy.integrate(x0, t[1:], n, burns=burn, method="bdf", model="nonlinear"), F)
+assert_type(cwpy.vehicle_mass([burn], t, "chief"), F)
+
+m = cwpy.collision_map(3.0, [0.0, 90.0], [0.0], [2667.0], n, R=6598.0)
+assert_type(m, cwpy.CollisionMap)
+assert_type(m.count(r_max_limit=610.0), int)
+assert_type(m.r_max, F)
+assert_type(cwpy.closest_approach(x0, n, 0.0, 5400.0), Tuple[float, float])
+
+d = cwpy.min_propellant_burn(x0, n, 2667.0, m0=780.0, dry_mass=650.0, ve=0.5,
+                             mdot_range=(0.01, 0.1), required_miss=1.0,
+                             metric="encounter-plane", direction="normal")
+assert_type(d, cwpy.Design)
+assert_type(d.propellant, float)
+assert_type(d.pc_after, "float | None")
+assert_type(d.burn, "cwpy.LinearMassBurn | None")
+
+assert_type(cwpy.collision_probability_2d([0.1, 0.0], np.eye(2) * 1e-2, 0.01, method="chan"), F)
+assert_type(cwpy.propagate_eccentric(x0, t, n, e=0.3, nu0=0.0), F)
+assert_type(cwpy.ya_stm(n, 0.3, 0.0, t), F)
+assert_type(cwpy.orbital_elements([7000.0, 0.0, 0.0], [0.0, 7.5, 0.0]).e, float)
