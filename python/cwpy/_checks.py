@@ -7,9 +7,12 @@ import math
 from typing import Tuple
 
 import numpy as np
+import numpy.typing as npt
+
+_F64 = npt.NDArray[np.float64]
 
 
-def f64(a, name: str) -> np.ndarray:
+def f64(a: object, name: str) -> _F64:
     """C-contiguous float64 view or copy of ``a``; complex input is a TypeError, not a cast."""
     if type(a) is float:  # the scalar-call fast path
         return np.array(a)
@@ -25,7 +28,7 @@ def f64(a, name: str) -> np.ndarray:
     return np.asarray(arr, dtype=np.float64, order="C")
 
 
-def scalar(v, name: str) -> float:
+def scalar(v: object, name: str) -> float:
     """A real scalar parameter (no silent float() of arrays, strings or complex numbers)."""
     if type(v) is float:  # the scalar-call fast path
         return v
@@ -39,7 +42,7 @@ def scalar(v, name: str) -> float:
     return float(a)
 
 
-def vec(a, name: str, size: int) -> np.ndarray:
+def vec(a: object, name: str, size: int) -> _F64:
     """A float64 vector of exactly ``size`` entries."""
     v = f64(a, name)
     if v.shape != (size,):
@@ -47,7 +50,8 @@ def vec(a, name: str, size: int) -> np.ndarray:
     return v
 
 
-def broadcast_rows(x: np.ndarray, tt: np.ndarray, tname: str, xname: str):
+def broadcast_rows(x: _F64, tt: _F64, tname: str,
+                   xname: str) -> Tuple[Tuple[int, ...], _F64, _F64]:
     """Broadcast (..., k) rows against (...) times; returns (shape, rows (N, k), times (N,)).
 
     The common cases (one row, or one time per row) skip numpy's general broadcasting, which

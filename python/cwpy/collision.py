@@ -11,12 +11,15 @@ from __future__ import annotations
 
 import os
 from dataclasses import dataclass
-from typing import NamedTuple, Optional, Sequence, Tuple
+from typing import Dict, NamedTuple, Optional, Tuple
 
 import numpy as np
+import numpy.typing as npt
+from numpy.typing import ArrayLike
 
 from . import _core
 from ._checks import f64 as _f64, scalar as _scalar, vec as _vec
+from .typing import Burns, FloatArray, Scalar
 
 __all__ = [
     "STATUS_NAMES", "CollisionMap", "collision_map", "CollisionCase", "collision_case",
@@ -25,10 +28,10 @@ __all__ = [
 
 
 #: Status codes of :attr:`CollisionMap.status` (``cw::Status``).
-STATUS_NAMES = {0: "ok", 1: "invalid argument", 2: "singular in plane", 3: "singular out of plane"}
+STATUS_NAMES: Dict[int, str] = {0: "ok", 1: "invalid argument", 2: "singular in plane", 3: "singular out of plane"}
 
 
-def _axis(a, name: str) -> np.ndarray:
+def _axis(a: ArrayLike, name: str) -> FloatArray:
     v = _f64(a, name)
     return v.reshape(1) if v.ndim == 0 else v.reshape(-1)
 
@@ -62,45 +65,45 @@ class CollisionMap:
         every float output (e.g. ``sin(n tc) = 0`` with ``z0 != 0``).
     """
 
-    theta: np.ndarray
-    phi: np.ndarray
-    tc: np.ndarray
+    theta: FloatArray
+    phi: FloatArray
+    tc: FloatArray
     r0: float
     R: float
-    v0: np.ndarray
-    v0_vec: np.ndarray
-    r_max: np.ndarray
-    t_r_max: np.ndarray
-    y_max: np.ndarray
-    status: np.ndarray
+    v0: FloatArray
+    v0_vec: FloatArray
+    r_max: FloatArray
+    t_r_max: FloatArray
+    y_max: FloatArray
+    status: npt.NDArray[np.uint8]
 
     @property
-    def range_ratio(self) -> np.ndarray:
+    def range_ratio(self) -> FloatArray:
         """Linearization check (110), ``(r_max / R)**2`` (dimensionless)."""
         return (self.r_max / self.R) ** 2
 
     @property
-    def radial_ratio(self) -> np.ndarray:
+    def radial_ratio(self) -> FloatArray:
         """Expansion check of Tables 3-4, ``2 y_max / R`` (dimensionless)."""
         return 2.0 * self.y_max / self.R
 
     @property
-    def valid(self) -> np.ndarray:
+    def valid(self) -> npt.NDArray[np.bool_]:
         """Boolean mask of the non-singular cases."""
         return self.status == 0
 
-    def count(self, r_max_limit: float = 2000.0) -> int:
+    def count(self, r_max_limit: Scalar = 2000.0) -> int:
         """Number of valid cases with ``r_max <= r_max_limit`` (km)."""
         return int(_core.collision_counts(self.r_max, self.v0, self.status,
                                           _scalar(r_max_limit, "r_max_limit"), 0.0)[0])
 
-    def count_fast(self, threshold: float = 1.0, r_max_limit: float = 2000.0) -> int:
+    def count_fast(self, threshold: Scalar = 1.0, r_max_limit: Scalar = 2000.0) -> int:
         """Number of valid cases with ``r_max <= r_max_limit`` (km) and ``V0 >= threshold`` (km/s)."""
         return int(_core.collision_counts(self.r_max, self.v0, self.status,
                                           _scalar(r_max_limit, "r_max_limit"),
                                           _scalar(threshold, "threshold"))[1])
 
-    def histogram(self, edges, r_max_limit: float = 2000.0) -> np.ndarray:
+    def histogram(self, edges: ArrayLike, r_max_limit: Scalar = 2000.0) -> npt.NDArray[np.int64]:
         """Histogram of ``V0`` (Figs 9-12) over the valid cases with ``r_max <= r_max_limit``.
 
         Parameters
@@ -119,7 +122,8 @@ class CollisionMap:
                                      _f64(edges, "edges").reshape(-1))
 
 
-def collision_map(r0, theta_deg, phi_deg, tc, n, R, threads: Optional[int] = None) -> CollisionMap:
+def collision_map(r0: Scalar, theta_deg: ArrayLike, phi_deg: ArrayLike, tc: ArrayLike, n: Scalar,
+                  R: Scalar, threads: Optional[int] = None) -> CollisionMap:
     """Collision conditions (Strategy II, dissertation sec. 6.1) over a grid.
 
     For every ``(theta, phi, tc)``: the debris at ``r0 (sin phi cos theta, sin phi sin theta,
@@ -168,7 +172,7 @@ class CollisionCase(NamedTuple):
     """One collision condition: velocity (km/s, RSW), speed (km/s), r_max (km) and its time (s),
     y_max (km) and its time (s)."""
 
-    v0: np.ndarray
+    v0: FloatArray
     speed: float
     r_max: float
     t_r_max: float
@@ -176,7 +180,7 @@ class CollisionCase(NamedTuple):
     t_y_max: float
 
 
-def collision_case(r0, tc, n) -> CollisionCase:
+def collision_case(r0: ArrayLike, tc: Scalar, n: Scalar) -> CollisionCase:
     """Collision velocity and the extrema over ``[0, tc]`` for a debris at ``r0`` (RSW, km).
 
     Raises ``ValueError`` at singular geometry (see :func:`cwpy.collision_velocity`).
@@ -184,13 +188,13 @@ def collision_case(r0, tc, n) -> CollisionCase:
     return CollisionCase(*_core.collision_case(_vec(r0, "r0", 3), _scalar(tc, "tc"), _scalar(n, "n")))
 
 
-def sphere_point(r0, theta_deg, phi_deg) -> np.ndarray:
+def sphere_point(r0: Scalar, theta_deg: Scalar, phi_deg: Scalar) -> FloatArray:
     """Point of the sphere (109) (CW1960 angles, degrees) in RSW, km."""
     return _core.sphere_point_rsw(_scalar(r0, "r0"), _scalar(theta_deg, "theta_deg"),
                                   _scalar(phi_deg, "phi_deg"))
 
 
-def max_range(x0, n, t0, t1) -> Tuple[float, float]:
+def max_range(x0: ArrayLike, n: Scalar, t0: Scalar, t1: Scalar) -> Tuple[float, float]:
     """True continuous maximum of ``|r(t)|`` on a coast arc.
 
     Parameters
@@ -211,12 +215,13 @@ def max_range(x0, n, t0, t1) -> Tuple[float, float]:
                                 _scalar(t1, "t1"), True)
 
 
-def max_radial(x0, n, t0, t1) -> Tuple[float, float]:
+def max_radial(x0: ArrayLike, n: Scalar, t0: Scalar, t1: Scalar) -> Tuple[float, float]:
     """Maximum of the radial coordinate (RSW x) on a coast arc: ``(t, x)`` in s and km."""
     return _core.max_radial(_vec(x0, "x0", 6), _scalar(n, "n"), _scalar(t0, "t0"), _scalar(t1, "t1"))
 
 
-def closest_approach(x0, n, t0, t1, burns: Sequence = ()) -> Tuple[float, float]:
+def closest_approach(x0: ArrayLike, n: Scalar, t0: Scalar, t1: Scalar,
+                     burns: Optional[Burns] = ()) -> Tuple[float, float]:
     """Closest approach ``min |r(t)|`` over ``[t0, t1]``.
 
     Exact for a coast arc: the roots of ``d|r|^2/dt`` are bracketed by a certified scan (no

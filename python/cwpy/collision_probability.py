@@ -14,31 +14,36 @@ docs/collision-probability.md for the method, the published test cases and measu
 
 from __future__ import annotations
 
+from typing import Dict, List, Sequence, Tuple, Union
+
 import numpy as np
+from numpy.typing import ArrayLike
 
 from . import _core
 from ._checks import f64 as _f64, scalar as _scalar
+from .typing import FloatArray, PcMethod, Scalar
 
 __all__ = ["collision_probability", "collision_probability_2d", "pc_at_closest_approach"]
 
-_METHODS = {"foster": 0, "chan": 1}
+_METHODS: Dict[PcMethod, int] = {"foster": 0, "chan": 1}
 
 
-def _method(method: str) -> int:
+def _method(method: PcMethod) -> int:
     try:
         return _METHODS[method]
     except (KeyError, TypeError):
         raise ValueError("method: must be 'foster' or 'chan'") from None
 
 
-def _trailing(a: np.ndarray, name: str, tail: tuple) -> tuple:
+def _trailing(a: FloatArray, name: str, tail: Tuple[int, ...]) -> Tuple[int, ...]:
     if a.ndim < len(tail) or a.shape[a.ndim - len(tail):] != tail:
         want = "(..., " + ", ".join(str(t) for t in tail) + ")"
         raise TypeError(f"{name}: expected an array of shape {want}")
     return a.shape[: a.ndim - len(tail)]
 
 
-def _flat(arrays, tails, names):
+def _flat(arrays: Sequence[FloatArray], tails: Sequence[Tuple[int, ...]],
+          names: Sequence[str]) -> Tuple[List[FloatArray], Tuple[int, ...]]:
     """Broadcasts the leading dimensions; returns the flat contiguous arrays and the batch shape."""
     leads = [_trailing(a, n, t) for a, t, n in zip(arrays, tails, names)]
     try:
@@ -53,12 +58,13 @@ def _flat(arrays, tails, names):
     return flat, shape
 
 
-def _result(out: np.ndarray, shape: tuple):
+def _result(out: FloatArray, shape: Tuple[int, ...]) -> Union[float, FloatArray]:
     out = out.reshape(shape)
     return float(out) if out.ndim == 0 else out
 
 
-def collision_probability(r, v, cov, hbr, method: str = "foster"):
+def collision_probability(r: ArrayLike, v: ArrayLike, cov: ArrayLike, hbr: ArrayLike,
+                          method: PcMethod = "foster") -> Union[float, FloatArray]:
     """Pc of a short encounter from the relative state at TCA.
 
     Parameters
@@ -94,7 +100,8 @@ def collision_probability(r, v, cov, hbr, method: str = "foster"):
     return _result(_core.collision_probability_batch(rr, vv, cc, hh, m), shape)
 
 
-def collision_probability_2d(miss, cov, hbr, method: str = "foster"):
+def collision_probability_2d(miss: ArrayLike, cov: ArrayLike, hbr: ArrayLike,
+                             method: PcMethod = "foster") -> Union[float, FloatArray]:
     """Pc from the miss vector and covariance already in the encounter plane.
 
     Parameters
@@ -118,7 +125,8 @@ def collision_probability_2d(miss, cov, hbr, method: str = "foster"):
     return _result(_core.collision_probability_2d_batch(mm, cc, hh, m), shape)
 
 
-def pc_at_closest_approach(x0, P0, n, t_ca, hbr, method: str = "foster"):
+def pc_at_closest_approach(x0: ArrayLike, P0: ArrayLike, n: Scalar, t_ca: ArrayLike, hbr: ArrayLike,
+                           method: PcMethod = "foster") -> Union[float, FloatArray]:
     """Pc of a CW relative trajectory at a given time of closest approach.
 
     The relative state ``x0`` and its covariance ``P0`` at t = 0 are propagated with the CW

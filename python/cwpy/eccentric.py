@@ -12,11 +12,12 @@ from __future__ import annotations
 
 from typing import Optional, Tuple
 
-import numpy as np
+from numpy.typing import ArrayLike
 
 from . import _core
 from ._checks import broadcast_rows as _broadcast_rows, f64 as _f64, scalar as _scalar
 from ._core import HAS_CVODE, MU_EARTH
+from .typing import Burns, EccentricModel, FloatArray, IntegrationMethod, Scalar
 from .burns import plan_rows as _plan_rows
 
 __all__ = ["ya_stm", "propagate_eccentric", "true_anomaly_at", "eccentric_from_mean",
@@ -24,11 +25,11 @@ __all__ = ["ya_stm", "propagate_eccentric", "true_anomaly_at", "eccentric_from_m
            "mean_from_true", "integrate_eccentric"]
 
 
-def _chief(n, e, nu0) -> Tuple[float, float, float]:
+def _chief(n: Scalar, e: Scalar, nu0: Scalar) -> Tuple[float, float, float]:
     return _scalar(n, "n"), _scalar(e, "e"), _scalar(nu0, "nu0")
 
 
-def ya_stm(n, e, nu0, t) -> np.ndarray:
+def ya_stm(n: Scalar, e: Scalar, nu0: Scalar, t: ArrayLike) -> FloatArray:
     """Yamanaka-Ankersen state-transition matrix in RSW (Yamanaka & Ankersen 2002).
 
     Parameters
@@ -52,7 +53,7 @@ def ya_stm(n, e, nu0, t) -> np.ndarray:
     return _core.ya_stm_batch(nn, ee, nu, tt.reshape(-1)).reshape(tt.shape + (6, 6))
 
 
-def propagate_eccentric(x0, t, n, e, nu0) -> np.ndarray:
+def propagate_eccentric(x0: ArrayLike, t: ArrayLike, n: Scalar, e: Scalar, nu0: Scalar) -> FloatArray:
     """Propagate relative states about an eccentric chief with the Yamanaka-Ankersen STM (coast).
 
     Parameters
@@ -77,7 +78,7 @@ def propagate_eccentric(x0, t, n, e, nu0) -> np.ndarray:
     return _core.propagate_eccentric_batch(xb, tb, nn, ee, nu).reshape(shape + (6,))
 
 
-def true_anomaly_at(n, e, nu0, t) -> np.ndarray:
+def true_anomaly_at(n: Scalar, e: Scalar, nu0: Scalar, t: ArrayLike) -> FloatArray:
     """True anomaly of the chief (rad, revolutions counted) ``t`` seconds after it was ``nu0``.
 
     Parameters
@@ -96,46 +97,47 @@ def true_anomaly_at(n, e, nu0, t) -> np.ndarray:
     return _core.true_anomaly_at_batch(nn, ee, nu, tt.reshape(-1)).reshape(tt.shape)
 
 
-def _anomaly(x, e, conversion: str, name: str) -> np.ndarray:
+def _anomaly(x: ArrayLike, e: Scalar, conversion: str, name: str) -> FloatArray:
     xx = _f64(x, name)
     return _core.anomaly_batch(xx.reshape(-1), _scalar(e, "e"), conversion).reshape(xx.shape)
 
 
-def eccentric_from_mean(M, e) -> np.ndarray:
+def eccentric_from_mean(M: ArrayLike, e: Scalar) -> FloatArray:
     """Eccentric anomaly E (rad) solving Kepler's equation ``E - e sin E = M``; same revolution as M."""
     return _anomaly(M, e, "mean->eccentric", "M")
 
 
-def mean_from_eccentric(E, e) -> np.ndarray:
+def mean_from_eccentric(E: ArrayLike, e: Scalar) -> FloatArray:
     """Mean anomaly ``M = E - e sin E`` (rad)."""
     return _anomaly(E, e, "eccentric->mean", "E")
 
 
-def true_from_eccentric(E, e) -> np.ndarray:
+def true_from_eccentric(E: ArrayLike, e: Scalar) -> FloatArray:
     """True anomaly (rad) from the eccentric anomaly E (rad)."""
     return _anomaly(E, e, "eccentric->true", "E")
 
 
-def eccentric_from_true(nu, e) -> np.ndarray:
+def eccentric_from_true(nu: ArrayLike, e: Scalar) -> FloatArray:
     """Eccentric anomaly (rad) from the true anomaly nu (rad)."""
     return _anomaly(nu, e, "true->eccentric", "nu")
 
 
-def true_from_mean(M, e) -> np.ndarray:
+def true_from_mean(M: ArrayLike, e: Scalar) -> FloatArray:
     """True anomaly (rad) from the mean anomaly M (rad)."""
     return _anomaly(M, e, "mean->true", "M")
 
 
-def mean_from_true(nu, e) -> np.ndarray:
+def mean_from_true(nu: ArrayLike, e: Scalar) -> FloatArray:
     """Mean anomaly (rad) from the true anomaly nu (rad)."""
     return _anomaly(nu, e, "true->mean", "nu")
 
 
-def integrate_eccentric(x0, times, n, e, nu0, t0: float = 0.0, burns=None, model: str = "linear",
-                        rtol: float = 1e-13, atol_position: float = 1e-15,
-                        atol_velocity: float = 1e-18, atol_mass: float = 1e-12,
-                        method: str = "adams", a: Optional[float] = None,
-                        mu: float = MU_EARTH) -> np.ndarray:
+def integrate_eccentric(x0: ArrayLike, times: ArrayLike, n: Scalar, e: Scalar, nu0: Scalar,
+                        t0: Scalar = 0.0, burns: Optional[Burns] = None,
+                        model: EccentricModel = "linear", rtol: Scalar = 1e-13,
+                        atol_position: Scalar = 1e-15, atol_velocity: Scalar = 1e-18,
+                        atol_mass: Scalar = 1e-12, method: IntegrationMethod = "adams",
+                        a: Optional[Scalar] = None, mu: Scalar = MU_EARTH) -> FloatArray:
     """Numerical reference for eccentric chief orbits: the relative motion integrated with CVODE.
 
     Parameters

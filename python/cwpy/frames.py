@@ -3,18 +3,22 @@ dissertation's CW1960 and CCSDS LVLH, related by constant signed permutations.""
 
 from __future__ import annotations
 
+from typing import Tuple
+
 import numpy as np
+from numpy.typing import ArrayLike
 
 from . import _core
 from ._checks import f64 as _f64
+from .typing import FloatArray, Frame
 
 __all__ = ["FRAMES", "convert_frame"]
 
 #: The frame names :func:`convert_frame` accepts.
-FRAMES = ("rsw", "cw1960", "lvlh")
+FRAMES: Tuple[Frame, ...] = ("rsw", "cw1960", "lvlh")
 
 
-def convert_frame(x, frm: str, to: str) -> np.ndarray:
+def convert_frame(x: ArrayLike, frm: Frame, to: Frame) -> FloatArray:
     """Convert states or 6x6 matrices between the rotating frames.
 
     Frames: ``"rsw"`` (x radial, y along-track, z normal), ``"cw1960"`` (the dissertation's:

@@ -12,10 +12,12 @@ import math
 from typing import NamedTuple, Tuple
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from . import _core
 from ._checks import scalar as _scalar, vec as _vec
 from ._core import MU_EARTH
+from .typing import FloatArray, Scalar
 
 __all__ = [
     "gibbs", "OrbitalElements", "orbital_elements", "inertial_from_relative",
@@ -23,7 +25,8 @@ __all__ = [
 ]
 
 
-def gibbs(r1, r2, r3, mu: float = MU_EARTH, coplanar_tol: float = 1e-6) -> np.ndarray:
+def gibbs(r1: ArrayLike, r2: ArrayLike, r3: ArrayLike, mu: Scalar = MU_EARTH,
+          coplanar_tol: Scalar = 1e-6) -> FloatArray:
     """Gibbs method (Curtis 2013, Alg. 5.1): velocity at ``r2`` from three positions of one orbit.
 
     Parameters
@@ -67,7 +70,8 @@ class OrbitalElements(NamedTuple):
     circular: bool
 
 
-def orbital_elements(r, v, mu: float = MU_EARTH, arccos_principal: bool = False) -> OrbitalElements:
+def orbital_elements(r: ArrayLike, v: ArrayLike, mu: Scalar = MU_EARTH,
+                     arccos_principal: bool = False) -> OrbitalElements:
     """Classical orbital elements from an inertial state, angles in degrees in their quadrants.
 
     Parameters
@@ -93,14 +97,16 @@ def orbital_elements(r, v, mu: float = MU_EARTH, arccos_principal: bool = False)
                            p, bool(eq), bool(circ))
 
 
-def _orbit_args(a, t, inc, raan, u0, mu):
+def _orbit_args(a: Scalar, t: Scalar, inc: Scalar, raan: Scalar, u0: Scalar,
+                mu: Scalar) -> Tuple[float, float, float, float, float, float]:
     """(a, inc, raan, u0, t, mu) for the core, angles converted from degrees to radians."""
     return (_scalar(a, "a"), math.radians(_scalar(inc, "inc")), math.radians(_scalar(raan, "raan")),
             math.radians(_scalar(u0, "u0")), _scalar(t, "t"), _scalar(mu, "mu"))
 
 
-def inertial_from_relative(rel, a, t, inc: float = 0.0, raan: float = 0.0, u0: float = 0.0,
-                           mu: float = MU_EARTH) -> Tuple[np.ndarray, np.ndarray]:
+def inertial_from_relative(rel: ArrayLike, a: Scalar, t: Scalar, inc: Scalar = 0.0,
+                           raan: Scalar = 0.0, u0: Scalar = 0.0,
+                           mu: Scalar = MU_EARTH) -> Tuple[FloatArray, FloatArray]:
     """Inertial states of the chief (circular orbit) and the deputy from the relative RSW state.
 
     Exact, with the transport term ``omega x rho`` in the velocity. The defaults are the
@@ -127,21 +133,22 @@ def inertial_from_relative(rel, a, t, inc: float = 0.0, raan: float = 0.0, u0: f
     return _core.inertial_from_relative(_vec(rel, "rel", 6), *_orbit_args(a, t, inc, raan, u0, mu))
 
 
-def relative_from_inertial(deputy, a, t, inc: float = 0.0, raan: float = 0.0, u0: float = 0.0,
-                           mu: float = MU_EARTH) -> np.ndarray:
+def relative_from_inertial(deputy: ArrayLike, a: Scalar, t: Scalar, inc: Scalar = 0.0,
+                           raan: Scalar = 0.0, u0: Scalar = 0.0,
+                           mu: Scalar = MU_EARTH) -> FloatArray:
     """Relative RSW state (km, km/s) from the deputy's inertial state, chief on a circular orbit
     (inverse of :func:`inertial_from_relative`; angles in degrees)."""
     return _core.relative_from_inertial(_vec(deputy, "deputy", 6),
                                         *_orbit_args(a, t, inc, raan, u0, mu))
 
 
-def relative_state_from_inertial(chief, deputy) -> np.ndarray:
+def relative_state_from_inertial(chief: ArrayLike, deputy: ArrayLike) -> FloatArray:
     """Exact nonlinear relative RSW state (km, km/s) from two inertial states ``[r; v]``
     (real ephemerides; the chief's frame rotates at ``h / r^2``)."""
     return _core.relative_state_from_inertial(_vec(chief, "chief", 6), _vec(deputy, "deputy", 6))
 
 
-def inertial_state_from_relative(chief, rel) -> np.ndarray:
+def inertial_state_from_relative(chief: ArrayLike, rel: ArrayLike) -> FloatArray:
     """The deputy's inertial state (km, km/s) from the chief's inertial state and the relative
     RSW state (inverse of :func:`relative_state_from_inertial`)."""
     return _core.inertial_state_from_relative(_vec(chief, "chief", 6), _vec(rel, "rel", 6))

@@ -14,9 +14,10 @@ from __future__ import annotations
 
 import math
 from dataclasses import asdict, dataclass
-from typing import Dict, Optional, Sequence, Tuple
+from typing import Any, Dict, List, Literal, Optional, Tuple, Union, cast
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from . import _core
 from ._checks import encounter_window, f64 as _f64, scalar as _num, vec as _vec
@@ -24,13 +25,14 @@ from .burns import LinearMassBurn
 from .collision_probability import collision_probability
 from .evasion import closest_approach
 from .stm import propagate, propagate_covariance
+from .typing import Burns, Direction, FloatArray, MissMetric, Scalar, Thruster, Vector
 
 __all__ = ["DIRECTIONS", "METRICS", "Design", "burn_response", "min_propellant_burn",
            "equal_components_direction", "evaluate_burn", "max_min_direction", "optimal_direction",
            "pareto_front"]
 
 #: Direction choices: the name of each mode of the core (``DirectionMode``).
-DIRECTIONS: Dict[str, int] = {"free": 0, "radial": 1, "along-track": 2, "normal": 3,
+DIRECTIONS: Dict[Direction, int] = {"free": 0, "radial": 1, "along-track": 2, "normal": 3,
                               "best-axis": 4, "equal": 5}
 
 
@@ -38,21 +40,25 @@ DIRECTIONS: Dict[str, int] = {"free": 0, "radial": 1, "along-track": 2, "normal"
 #: r(t_c)); ``"encounter-plane"`` its part orthogonal to the coast relative velocity at ``t_c``, the
 #: closest approach of a rectilinear encounter (a burn that only shifts the debris along its own
 #: track changes ``r(t_c)`` but not the closest approach).
-METRICS: Dict[str, int] = {"tc": 0, "encounter-plane": 1}
+METRICS: Dict[MissMetric, int] = {"tc": 0, "encounter-plane": 1}
 
 
-def _metric(metric: str) -> int:
+#: How a design's direction was chosen: a :data:`DIRECTIONS` name, or "fixed" for a given vector.
+_DirectionName = Union[Direction, Literal["fixed"]]
+
+
+def _metric(metric: MissMetric) -> int:
     if metric not in METRICS:
         raise ValueError(f"metric: expected one of {', '.join(METRICS)} (got {metric!r})")
     return METRICS[metric]
 
 
-def equal_components_direction() -> np.ndarray:
+def equal_components_direction() -> FloatArray:
     """The dissertation's direction (equal CW1960 components, sec. 6.3) in RSW: (1, -1, 1)/sqrt 3."""
     return np.array([1.0, -1.0, 1.0]) / math.sqrt(3.0)
 
 
-def _mode(direction) -> Tuple[int, np.ndarray, str]:
+def _mode(direction: Union[Direction, Vector]) -> Tuple[int, FloatArray, _DirectionName]:
     """(core mode, fixed direction, name) for a direction name or a vector."""
     if isinstance(direction, str):
         if direction not in DIRECTIONS:
@@ -66,11 +72,12 @@ def _mode(direction) -> Tuple[int, np.ndarray, str]:
     return DIRECTIONS["equal"], u / np.linalg.norm(u), "fixed"
 
 
-def _x0(x0) -> np.ndarray:
+def _x0(x0: ArrayLike) -> FloatArray:
     return _vec(x0, "x0", 6).copy()
 
 
-def burn_response(n, tc, start, duration, m0, mdot, on: str = "chief"):
+def burn_response(n: Scalar, tc: Scalar, start: Scalar, duration: Scalar, m0: Scalar, mdot: Scalar,
+                  on: Thruster = "chief") -> Tuple[FloatArray, FloatArray, FloatArray, FloatArray]:
     """Response of the state at ``tc`` to the exhaust-velocity vector, and its derivatives.
 
     ``x(tc) = Phi(tc) x0 + M ve`` for one linear-mass burn over ``[start, start + duration]``.
@@ -84,7 +91,8 @@ def burn_response(n, tc, start, duration, m0, mdot, on: str = "chief"):
                                _num(duration, "duration"), _num(m0, "m0"), _num(mdot, "mdot"), on)
 
 
-def optimal_direction(c, G, direction="free") -> Tuple[np.ndarray, float]:
+def optimal_direction(c: ArrayLike, G: ArrayLike,
+                      direction: Union[Direction, Vector] = "free") -> Tuple[FloatArray, float]:
     """The unit direction ``u`` maximizing ``|c + G u|`` (km) and that maximum.
 
     Parameters
@@ -145,16 +153,16 @@ class Design:
 
     required_miss: Optional[float]
     radii: Tuple[float, float]
-    direction: str
+    direction: _DirectionName
     start: float
     duration: float
     end: float
     mdot: float
     propellant: float
-    u: list
-    ve: list
+    u: List[float]
+    ve: List[float]
     miss_tc: float
-    metric: str
+    metric: MissMetric
     miss_metric: float
     coast_miss_metric: float
     dmiss_dstart: float
@@ -168,7 +176,7 @@ class Design:
     delta_v: float
     m0: float
     dry_mass: float
-    on: str
+    on: Thruster
     pc_before: Optional[float] = None
     pc_after: Optional[float] = None
 
@@ -179,7 +187,7 @@ class Design:
         return LinearMassBurn(m0=self.m0, mdot=self.mdot, ve=np.array(self.ve), on=self.on,
                               start=self.start, duration=self.duration, dry_mass=self.dry_mass)
 
-    def to_dict(self) -> dict:
+    def to_dict(self) -> Dict[str, Any]:
         """Plain-Python dictionary (JSON-serialisable)."""
         d = asdict(self)
         d["radii"] = list(self.radii)
@@ -187,7 +195,8 @@ class Design:
         return d
 
 
-def _pc_with_burns(x0, P0, n, t_ca, hbr, burns) -> float:
+def _pc_with_burns(x0: FloatArray, P0: FloatArray, n: float, t_ca: float, hbr: float,
+                   burns: Burns) -> float:
     """Short-encounter Pc at the closest approach ``t_ca`` of the trajectory flown with
     ``burns``: the burns are deterministic, so the covariance evolves with the STM alone,
     P(t) = Phi(t) P0 Phi(t)^T (exact for the linear dynamics)."""
@@ -196,8 +205,10 @@ def _pc_with_burns(x0, P0, n, t_ca, hbr, burns) -> float:
     return float(collision_probability(x[:3], x[3:], P[:3, :3], hbr))
 
 
-def _finish(raw: dict, x0, n, tc, m0, dry, ve, on, required, radii, name, window,
-            covariance, metric) -> Design:
+def _finish(raw: Dict[str, Any], x0: FloatArray, n: float, tc: float, m0: float, dry: float,
+            ve: float, on: Thruster, required: Optional[float], radii: Tuple[float, float],
+            name: _DirectionName, window: Optional[Vector],
+            covariance: Optional[ArrayLike], metric: MissMetric) -> Design:
     u = np.asarray(raw["u"], dtype=np.float64)
     vev = float(ve) * u
     w = encounter_window(tc, n) if window is None else (float(window[0]), float(window[1]))
@@ -228,7 +239,7 @@ def _finish(raw: dict, x0, n, tc, m0, dry, ve, on, required, radii, name, window
                   pc_after=pc_after)
 
 
-def _covariance(covariance) -> np.ndarray:
+def _covariance(covariance: ArrayLike) -> FloatArray:
     P0 = _f64(covariance, "covariance")
     if P0.shape != (6, 6):
         raise ValueError("covariance: must have shape (6, 6) (the covariance of x0)")
@@ -237,18 +248,21 @@ def _covariance(covariance) -> np.ndarray:
     return P0
 
 
-def _radii(radii) -> Tuple[float, float]:
+def _radii(radii: Vector) -> Tuple[float, float]:
     rv, rd = (float(r) for r in radii)
     if not (math.isfinite(rv) and math.isfinite(rd) and rv >= 0.0 and rd >= 0.0):
         raise ValueError("radii: hard-body radii must be finite and >= 0 (km)")
     return rv, rd
 
 
-def min_propellant_burn(x0, n, tc, m0, dry_mass, ve, mdot_range, required_miss, radii=(0.0, 0.0),
-           direction="free", on: str = "chief", start_min: float = 0.0,
-           end_max: Optional[float] = None, window: Optional[Sequence[float]] = None,
-           covariance=None, start_samples: int = 48, mdot_samples: int = 7,
-           duration_samples: int = 24, metric: str = "tc") -> Design:
+def min_propellant_burn(x0: ArrayLike, n: Scalar, tc: Scalar, m0: Scalar, dry_mass: Scalar,
+                        ve: Scalar, mdot_range: Union[Scalar, Vector], required_miss: Scalar,
+                        radii: Vector = (0.0, 0.0), direction: Union[Direction, Vector] = "free",
+                        on: Thruster = "chief", start_min: Scalar = 0.0,
+                        end_max: Optional[Scalar] = None, window: Optional[Vector] = None,
+                        covariance: Optional[ArrayLike] = None, start_samples: int = 48,
+                        mdot_samples: int = 7, duration_samples: int = 24,
+                        metric: MissMetric = "tc") -> Design:
     """Minimum-propellant burn (then coast) that makes the miss at ``tc`` at least
     ``required_miss + sum(radii)`` (``metric``: ``|r(tc)|``, or its encounter-plane part).
 
@@ -304,7 +318,7 @@ def min_propellant_burn(x0, n, tc, m0, dry_mass, ve, mdot_range, required_miss, 
     if np.ndim(mdot_range) == 0:
         lo = hi = mdot_range
     elif np.shape(mdot_range) == (2,):
-        lo, hi = mdot_range
+        lo, hi = cast(Vector, mdot_range)
     else:
         raise TypeError("mdot_range: expected a mass flow or a pair (mdot_min, mdot_max), kg/s")
     lo, hi = _num(lo, "mdot_range"), _num(hi, "mdot_range")
@@ -322,9 +336,11 @@ def min_propellant_burn(x0, n, tc, m0, dry_mass, ve, mdot_range, required_miss, 
                    covariance, metric)
 
 
-def evaluate_burn(x0, n, tc, m0, dry_mass, ve, start, duration, mdot, direction="free",
-                  on: str = "chief", window: Optional[Sequence[float]] = None,
-                  covariance=None, metric: str = "tc") -> Design:
+def evaluate_burn(x0: ArrayLike, n: Scalar, tc: Scalar, m0: Scalar, dry_mass: Scalar, ve: Scalar,
+                  start: Scalar, duration: Scalar, mdot: Scalar,
+                  direction: Union[Direction, Vector] = "free", on: Thruster = "chief",
+                  window: Optional[Vector] = None, covariance: Optional[ArrayLike] = None,
+                  metric: MissMetric = "tc") -> Design:
     """Miss at ``tc`` of a given burn, the direction chosen by ``direction`` (e.g. the
     dissertation's always-on burn: ``start=0, duration=tc, direction="equal"``)."""
     x = _x0(x0)
@@ -337,8 +353,9 @@ def evaluate_burn(x0, n, tc, m0, dry_mass, ve, start, duration, mdot, direction=
                    (0.0, 0.0), name, window, covariance, metric)
 
 
-def max_min_direction(x0, n, m0, dry_mass, ve, start, duration, mdot, window, on: str = "chief",
-                      starts: int = 256) -> Tuple[np.ndarray, float, float]:
+def max_min_direction(x0: ArrayLike, n: Scalar, m0: Scalar, dry_mass: Scalar, ve: Scalar,
+                      start: Scalar, duration: Scalar, mdot: Scalar, window: Vector,
+                      on: Thruster = "chief", starts: int = 256) -> Tuple[FloatArray, float, float]:
     """The direction maximizing ``min |r(t)|`` over ``window = (t_a, t_b)`` after the burn
     (``start + duration <= t_a``).
 
@@ -353,8 +370,10 @@ def max_min_direction(x0, n, m0, dry_mass, ve, start, duration, mdot, window, on
                                    _num(mdot, "mdot"), t_a, t_b, int(starts))
 
 
-def pareto_front(x0, n, tc, m0, dry_mass, ve, mdot_range, misses, direction="free",
-                 on: str = "chief", **kw) -> np.ndarray:
+def pareto_front(x0: ArrayLike, n: Scalar, tc: Scalar, m0: Scalar, dry_mass: Scalar, ve: Scalar,
+                 mdot_range: Union[Scalar, Vector], misses: Vector,
+                 direction: Union[Direction, Vector] = "free", on: Thruster = "chief",
+                 **kw: Any) -> FloatArray:
     """Minimum propellant (kg) for each required miss in ``misses`` (km, radii included by the
     caller); NaN where unreachable."""
     out = np.full(len(misses), np.nan)

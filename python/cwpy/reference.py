@@ -7,19 +7,22 @@ from __future__ import annotations
 from typing import Optional
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from . import _core
 from ._checks import f64 as _f64, scalar as _scalar
 from ._core import HAS_CVODE, MU_EARTH
 from .burns import plan_rows as _plan_rows
+from .typing import Burns, FloatArray, IntegrationMethod, ReferenceModel, Scalar
 
 __all__ = ["integrate"]
 
 
-def integrate(x0, times, n, t0: float = 0.0, rtol: float = 1e-13, atol_position: float = 1e-15,
-              atol_velocity: float = 1e-18, method: str = "adams", burns=None, model: str = "cw",
-              R: Optional[float] = None, mu: float = MU_EARTH,
-              atol_mass: float = 1e-12) -> np.ndarray:
+def integrate(x0: ArrayLike, times: ArrayLike, n: Scalar, t0: Scalar = 0.0, rtol: Scalar = 1e-13,
+              atol_position: Scalar = 1e-15, atol_velocity: Scalar = 1e-18,
+              method: IntegrationMethod = "adams", burns: Optional[Burns] = None,
+              model: ReferenceModel = "cw", R: Optional[Scalar] = None, mu: Scalar = MU_EARTH,
+              atol_mass: Scalar = 1e-12) -> FloatArray:
     """Numerical reference: integrate the relative motion with SUNDIALS CVODE.
 
     Parameters
@@ -70,13 +73,12 @@ def integrate(x0, times, n, t0: float = 0.0, rtol: float = 1e-13, atol_position:
     tt = _f64(times, "times")
     if tt.ndim == 0:
         tt = tt.reshape(1)
-    model = str(model)
-    if burns is not None or model != "cw":
+    if burns is not None or str(model) != "cw":
         rows = _plan_rows(burns)
         states, _ = _core.integrate_burns(
             _f64(x0, "x0"), tt, _scalar(n, "n"), _scalar(t0, "t0"), rows, _scalar(rtol, "rtol"),
             _scalar(atol_position, "atol_position"), _scalar(atol_velocity, "atol_velocity"),
-            _scalar(atol_mass, "atol_mass"), str(method), model,
+            _scalar(atol_mass, "atol_mass"), str(method), str(model),
             0.0 if R is None else _scalar(R, "R"), _scalar(mu, "mu"))
         return states
     return _core.integrate(_f64(x0, "x0"), tt, _scalar(n, "n"), _scalar(t0, "t0"),

@@ -3,17 +3,24 @@ functions of the linear-mass closed form."""
 
 from __future__ import annotations
 
-from typing import Tuple
+from typing import Tuple, Union, overload
 
-import numpy as np
+from numpy.typing import ArrayLike
 
 from . import _core
 from ._checks import f64 as _f64
+from .typing import FloatArray, Scalar
 
 __all__ = ["sici"]
 
 
-def sici(x) -> Tuple[np.ndarray, np.ndarray]:
+@overload
+def sici(x: Scalar) -> Tuple[float, float]: ...
+@overload
+def sici(x: ArrayLike) -> Tuple[FloatArray, FloatArray]: ...
+
+
+def sici(x: ArrayLike) -> Union[Tuple[float, float], Tuple[FloatArray, FloatArray]]:
     """Sine and cosine integrals ``Si(x)``, ``Ci(x)``, elementwise (like ``scipy.special.sici``).
 
     For ``x < 0``, ``ci`` is the real part ``Ci(|x|)``; ``Ci(0) = -inf``.

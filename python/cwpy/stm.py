@@ -5,16 +5,20 @@ Frame RSW, state ``[x, y, z, vx, vy, vz]``, km, s, km/s, rad/s.
 
 from __future__ import annotations
 
+from typing import Optional
+
 import numpy as np
+from numpy.typing import ArrayLike
 
 from . import _core
 from ._checks import broadcast_rows as _broadcast_rows, f64 as _f64, scalar as _scalar
 from .burns import plan_rows as _plan_rows
+from .typing import Burns, FloatArray, Scalar
 
 __all__ = ["stm", "propagate", "propagate_covariance"]
 
 
-def stm(n, t) -> np.ndarray:
+def stm(n: Scalar, t: ArrayLike) -> FloatArray:
     """Clohessy-Wiltshire state-transition matrix in RSW.
 
     Parameters
@@ -34,7 +38,7 @@ def stm(n, t) -> np.ndarray:
     return out.reshape(tt.shape + (6, 6))
 
 
-def propagate(x0, t, n, burns=None) -> np.ndarray:
+def propagate(x0: ArrayLike, t: ArrayLike, n: Scalar, burns: Optional[Burns] = None) -> FloatArray:
     """Propagate relative states in closed form: a coast, or a sequence of thrust arcs.
 
     Parameters
@@ -78,7 +82,7 @@ def propagate(x0, t, n, burns=None) -> np.ndarray:
     return _core.propagate_batch(xb, tb, _scalar(n, "n")).reshape(shape + (6,))
 
 
-def propagate_covariance(P0, t, n) -> np.ndarray:
+def propagate_covariance(P0: ArrayLike, t: ArrayLike, n: Scalar) -> FloatArray:
     """Covariance at time ``t``: ``P(t) = Phi(t) P0 Phi(t)^T`` (exact for linear dynamics).
 
     Parameters

@@ -4,17 +4,19 @@ rendezvous and the out-of-plane null of the homework. Frame RSW; km, s, km/s, ra
 
 from __future__ import annotations
 
-from typing import Tuple
+from typing import Optional, Tuple
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from . import _core
 from ._checks import broadcast_rows as _broadcast_rows, f64 as _f64, scalar as _scalar
+from .typing import FloatArray, Scalar
 
 __all__ = ["collision_velocity", "targeting_velocity", "rendezvous", "null_out_of_plane"]
 
 
-def collision_velocity(r0, tc, n) -> np.ndarray:
+def collision_velocity(r0: ArrayLike, tc: ArrayLike, n: Scalar) -> FloatArray:
     """Initial relative velocity that brings ``r0`` to the origin at ``tc`` (a collision).
 
     ``v0 = -Phi_rv(tc)^-1 Phi_rr(tc) r0``: the dissertation's eqs. (32)-(34), in RSW.
@@ -47,13 +49,14 @@ def collision_velocity(r0, tc, n) -> np.ndarray:
     return _core.collision_velocity_batch(rb, tb, _scalar(n, "n")).reshape(shape + (3,))
 
 
-def targeting_velocity(r0, rf, t, n) -> np.ndarray:
+def targeting_velocity(r0: ArrayLike, rf: ArrayLike, t: Scalar, n: Scalar) -> FloatArray:
     """Initial velocity (km/s) with ``r(t) = rf`` on a coast arc from ``r0`` (km, RSW)."""
     return _core.targeting_velocity(_f64(r0, "r0"), _f64(rf, "rf"), _scalar(t, "t"), _scalar(n, "n"))
 
 
-def rendezvous(x0, t, n, target=None, radial_impulse: bool = True,
-               out_of_plane: bool = True) -> Tuple[np.ndarray, np.ndarray]:
+def rendezvous(x0: ArrayLike, t: Scalar, n: Scalar, target: Optional[ArrayLike] = None,
+               radial_impulse: bool = True,
+               out_of_plane: bool = True) -> Tuple[FloatArray, FloatArray]:
     """Two-impulse rendezvous from ``x0`` to ``target`` in time ``t``.
 
     Parameters
@@ -82,7 +85,7 @@ def rendezvous(x0, t, n, target=None, radial_impulse: bool = True,
                             bool(radial_impulse), bool(out_of_plane))
 
 
-def null_out_of_plane(z0, vz0, n) -> Tuple[float, float]:
+def null_out_of_plane(z0: Scalar, vz0: Scalar, n: Scalar) -> Tuple[float, float]:
     """Coast to the first ``z = 0`` crossing, then cancel ``vz`` (homework sec. 3.2).
 
     Returns

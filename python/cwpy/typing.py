@@ -11,13 +11,17 @@ Examples
 ...     return cwpy.convert_frame(x, frame, "lvlh")
 """
 
-from typing import Any, Literal, Sequence, Union
+from typing import TYPE_CHECKING, Any, Literal, Sequence, Union
 
 import numpy as np
 import numpy.typing as npt
 
+if TYPE_CHECKING:
+    from .burns import ConstantAccelerationBurn, ExponentialMassBurn, LinearMassBurn
+
 __all__ = ["FloatArray", "Scalar", "Vector", "Frame", "Thruster", "IntegrationMethod",
-           "ReferenceModel", "EccentricModel", "Direction", "MissMetric", "PcMethod"]
+           "ReferenceModel", "EccentricModel", "Direction", "MissMetric", "PcMethod", "Burn",
+           "Burns"]
 
 #: What every array-returning function of cwpy returns: a float64 ndarray.
 FloatArray = npt.NDArray[np.float64]
@@ -54,3 +58,9 @@ MissMetric = Literal["tc", "encounter-plane"]
 
 #: Short-term encounter collision-probability method.
 PcMethod = Literal["foster", "chan"]
+
+#: One thrust arc.
+Burn = Union["LinearMassBurn", "ExponentialMassBurn", "ConstantAccelerationBurn"]
+
+#: What a ``burns`` parameter takes: one thrust arc or a sequence of them, sorted by start.
+Burns = Union[Burn, Sequence[Burn]]

@@ -5,21 +5,23 @@ Frame RSW; km, s, km/s, rad/s."""
 from __future__ import annotations
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from . import _core
 from ._checks import f64 as _f64, scalar as _scalar
+from .typing import FloatArray, Scalar
 
 __all__ = ["worst_case_deviation", "worst_case_miss"]
 
 
-def _bounds3(v, name: str) -> np.ndarray:
+def _bounds3(v: ArrayLike, name: str) -> FloatArray:
     a = _f64(v, name)
     if a.ndim == 0:
         a = np.full(3, float(a))
     return a
 
 
-def worst_case_deviation(t, n, dr, dv) -> np.ndarray:
+def worst_case_deviation(t: Scalar, n: Scalar, dr: ArrayLike, dv: ArrayLike) -> FloatArray:
     """Worst-case deviation of the full state at ``t`` from per-axis error bounds.
 
     ``sum_j |Phi_ij(t)| * bound_j`` over the six initial components (homework eq. (38)).
@@ -44,6 +46,6 @@ def worst_case_deviation(t, n, dr, dv) -> np.ndarray:
                                       _bounds3(dv, "dv"))
 
 
-def worst_case_miss(t, n, dr, dv) -> np.ndarray:
+def worst_case_miss(t: Scalar, n: Scalar, dr: ArrayLike, dv: ArrayLike) -> FloatArray:
     """Worst-case position miss at ``t`` (km, shape (3,)); see :func:`worst_case_deviation`."""
     return worst_case_deviation(t, n, dr, dv)[:3]
