@@ -26,9 +26,11 @@ else()
   # the build tree.
   set(cw_py_build_dir ${CMAKE_BINARY_DIR}/python/cwpy)
   set_target_properties(_core PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${cw_py_build_dir})
-  # Subpackages (cwpy/cli/) included: one link per file, their directories created.
+  # Subpackages (cwpy/cli/) included: one link per file, their directories created; the stub and
+  # py.typed too, so type checkers see the build tree as they see an installed wheel.
   file(GLOB_RECURSE cw_py_sources CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}/python/cwpy
-       ${PROJECT_SOURCE_DIR}/python/cwpy/*.py)
+       ${PROJECT_SOURCE_DIR}/python/cwpy/*.py ${PROJECT_SOURCE_DIR}/python/cwpy/*.pyi
+       ${PROJECT_SOURCE_DIR}/python/cwpy/py.typed)
   file(MAKE_DIRECTORY ${cw_py_build_dir})
   foreach(cw_py ${cw_py_sources})
     get_filename_component(cw_py_dir ${cw_py} DIRECTORY)

@@ -3,9 +3,12 @@ now in :mod:`cwpy.scenarios`; kept for one release."""
 
 import warnings
 
-from .scenarios import MU, R_E, initial_state, make_burn
+from .burns import LinearMassBurn
+
+from .scenarios import MU, R_E, Scenario, Vehicle, initial_state, make_burn
 from .scenarios import exhaust_velocity as _exhaust_velocity
 from .tables import maneuver, markdown, tables
+from .typing import FloatArray
 
 __all__ = ["MU", "R_E", "initial_state", "exhaust_velocity", "burn", "maneuver", "tables",
            "markdown"]
@@ -14,12 +17,12 @@ warnings.warn("cwpy.dissertation is deprecated; use cwpy.tables and cwpy.scenari
               DeprecationWarning, stacklevel=2)
 
 
-def exhaust_velocity(sc):
+def exhaust_velocity(sc: Scenario) -> FloatArray:
     """ve with equal CW1960 components (RSW, km/s); now ``scenarios.exhaust_velocity(sc.ve)``."""
     return _exhaust_velocity(sc.ve)
 
 
-def burn(sc, v):
+def burn(sc: Scenario, v: Vehicle) -> LinearMassBurn:
     """The vehicle's burn over [0, t_c]; now :func:`cwpy.scenarios.make_burn`."""
     return make_burn(sc, v)
 

@@ -12,7 +12,7 @@ Set-up of every maneuver (sec. 6.3): :mod:`cwpy.scenarios` (the vehicle thrusts 
 from __future__ import annotations
 
 import math
-from typing import Dict, List, Optional
+from typing import Any, Callable, Dict, List, Optional
 
 import numpy as np
 
@@ -22,11 +22,13 @@ from .orbit import mean_motion
 from .reference import integrate
 from .scenarios import MU, R_E, Scenario, Vehicle, initial_state, make_burn
 from .stm import propagate
+from .typing import FloatArray
 
 __all__ = ["maneuver", "tables", "markdown"]
 
 
-def _max_on_arc(f, t0: float, t1: float, samples: int = 4001) -> float:
+def _max_on_arc(f: Callable[[FloatArray], FloatArray], t0: float, t1: float,
+                samples: int = 4001) -> float:
     """max of a smooth f over [t0, t1]: dense sampling, then golden-section refinement."""
     t = np.linspace(t0, t1, samples)
     vals = f(t)
@@ -42,7 +44,7 @@ def _max_on_arc(f, t0: float, t1: float, samples: int = 4001) -> float:
     return float(max(vals.max(), f(np.array([(a + b) / 2]))[0]))
 
 
-def maneuver(sc: Scenario, v: Vehicle, with_cvode: bool = True) -> Dict[str, float]:
+def maneuver(sc: Scenario, v: Vehicle, with_cvode: bool = True) -> Dict[str, Any]:
     """Everything the tables print for one vehicle in one scenario, recomputed."""
     n = mean_motion(R_E + sc.altitude, MU)
     x0 = initial_state(sc)
@@ -67,7 +69,7 @@ def maneuver(sc: Scenario, v: Vehicle, with_cvode: bool = True) -> Dict[str, flo
     return row
 
 
-def tables(with_cvode: bool = True) -> Dict[str, List[Dict[str, float]]]:
+def tables(with_cvode: bool = True) -> Dict[str, List[Dict[str, Any]]]:
     """All scenarios x all vehicles (rows in scenarios.VEHICLES order)."""
     return {name: [maneuver(sc, v, with_cvode) for v in scenarios.VEHICLES]
             for name, sc in scenarios.SCENARIOS.items()}
@@ -77,7 +79,7 @@ def _fmt(x: Optional[float], spec: str) -> str:
     return "—" if x is None else format(x, spec)
 
 
-def markdown(results: Optional[Dict[str, List[Dict[str, float]]]] = None) -> str:
+def markdown(results: Optional[Dict[str, List[Dict[str, Any]]]] = None) -> str:
     """The comparison as Markdown tables (docs/dissertation-tables.md)."""
     res = results if results is not None else tables()
     out: List[str] = []

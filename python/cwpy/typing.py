@@ -21,7 +21,7 @@ if TYPE_CHECKING:
 
 __all__ = ["FloatArray", "Scalar", "Vector", "Frame", "Thruster", "IntegrationMethod",
            "ReferenceModel", "EccentricModel", "Direction", "MissMetric", "PcMethod", "Burn",
-           "Burns"]
+           "Burns", "ScenarioName", "VehicleName"]
 
 #: What every array-returning function of cwpy returns: a float64 ndarray.
 FloatArray = npt.NDArray[np.float64]
@@ -64,3 +64,10 @@ Burn = Union["LinearMassBurn", "ExponentialMassBurn", "ConstantAccelerationBurn"
 
 #: What a ``burns`` parameter takes: one thrust arc or a sequence of them, sorted by start.
 Burns = Union[Burn, Sequence[Burn]]
+
+#: The dissertation's scenario presets (:data:`cwpy.scenarios.SCENARIOS`).
+ScenarioName = Literal["leo220", "leo220-ve1.7", "leo700-r100", "leo700-r300", "leo700-r500"]
+
+#: The dissertation's vehicles (:data:`cwpy.scenarios.VEHICLES`).
+VehicleName = Literal["Marte 1M", "Sputnik 22", "Mariner 3", "Zond 3", "Mariner 6", "Voyager 1",
+                      "SOHO", "MAVEN", "SCD-1", "CBERS 2B"]

@@ -116,13 +116,18 @@ def _pyright_command() -> List[str]:
 
 
 @pytest.mark.skipif(not _pyright_command(), reason="pyright (with node) is not installed")
-def test_pyright_verifytypes_completeness():
-    # The source tree first on the path, and this interpreter's site-packages for numpy.
-    env = dict(os.environ, PYTHONPATH=str(SOURCE))
-    cmd = _pyright_command() + ["--pythonpath", sys.executable, "--verifytypes", "cwpy",
-                                "--outputjson"]
-    proc = subprocess.run(cmd,
-                          capture_output=True, text=True, env=env, cwd=ROOT, timeout=600)
+def test_pyright_verifytypes_completeness(tmp_path):
+    # --verifytypes ignores --pythonpath and asks the first `python` on PATH for its search
+    # paths: make that this interpreter (numpy's stubs), with the source tree on PYTHONPATH.
+    # --ignoreexternal: numpy's own stubs are not complete by pyright's measure (ndarray counts
+    # as partially unknown), and cwpy is rated on its own annotations.
+    shim = tmp_path / "bin"
+    shim.mkdir()
+    (shim / "python").symlink_to(sys.executable)
+    env = dict(os.environ, PYTHONPATH=str(SOURCE),
+               PATH=os.pathsep.join([str(shim), os.environ.get("PATH", "")]))
+    cmd = _pyright_command() + ["--verifytypes", "cwpy", "--ignoreexternal", "--outputjson"]
+    proc = subprocess.run(cmd, capture_output=True, text=True, env=env, cwd=tmp_path, timeout=600)
     try:
         report = json.loads(proc.stdout)
     except json.JSONDecodeError:
