@@ -8,9 +8,10 @@ its path. Units: km, s, km/s; angles in degrees.
 from __future__ import annotations
 
 import os
-from typing import Dict, Mapping, Optional, Sequence, Tuple
+from typing import Any, Dict, Mapping, Optional, Sequence, Tuple
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 __all__ = ["relative_distance", "speed_histogram", "theta_phi_map", "inertial_trajectories",
            "miss_vs_propellant"]
@@ -18,7 +19,7 @@ __all__ = ["relative_distance", "speed_histogram", "theta_phi_map", "inertial_tr
 _DPI = 120
 
 
-def _plt():
+def _plt() -> Any:
     try:
         import matplotlib
     except ImportError as exc:  # pragma: no cover - depends on the environment
@@ -28,7 +29,7 @@ def _plt():
     return plt
 
 
-def _save(fig, path: str) -> str:
+def _save(fig: Any, path: str) -> str:
     d = os.path.dirname(os.path.abspath(path))
     os.makedirs(d, exist_ok=True)
     fig.savefig(path, dpi=_DPI)
@@ -37,7 +38,7 @@ def _save(fig, path: str) -> str:
     return path
 
 
-def relative_distance(path: str, t: np.ndarray, curves: Mapping[str, np.ndarray],
+def relative_distance(path: str, t: ArrayLike, curves: Mapping[str, ArrayLike],
                       tc: Optional[float] = None, log: bool = False,
                       title: str = "Relative distance", reference: Optional[str] = None,
                       inset: Optional[Tuple[float, float]] = None) -> str:
@@ -99,7 +100,7 @@ def relative_distance(path: str, t: np.ndarray, curves: Mapping[str, np.ndarray]
     return _save(fig, path)
 
 
-def speed_histogram(path: str, edges: np.ndarray, counts: np.ndarray,
+def speed_histogram(path: str, edges: ArrayLike, counts: ArrayLike,
                     title: str = "Collision speeds", note: str = "", log: bool = False,
                     threshold: Optional[float] = None) -> str:
     """Histogram of the collision speed ``V0`` (dissertation Figs 9-12).
@@ -148,7 +149,7 @@ def speed_histogram(path: str, edges: np.ndarray, counts: np.ndarray,
     return _save(fig, path)
 
 
-def theta_phi_map(path: str, theta: np.ndarray, phi: np.ndarray, values: np.ndarray,
+def theta_phi_map(path: str, theta: ArrayLike, phi: ArrayLike, values: ArrayLike,
                   title: str = "Initial conditions on the sphere (109)",
                   label: str = "max V0 over t_c (km/s)") -> str:
     """Colour map over the sphere angles ``theta`` x ``phi`` (dissertation Figs 13-16).
@@ -183,7 +184,7 @@ def theta_phi_map(path: str, theta: np.ndarray, phi: np.ndarray, values: np.ndar
     return _save(fig, path)
 
 
-def inertial_trajectories(path: str, trajectories: Mapping[str, np.ndarray],
+def inertial_trajectories(path: str, trajectories: Mapping[str, ArrayLike],
                           earth_radius: float = 6378.0, title: str = "Inertial trajectories",
                           points: Optional[Mapping[str, Sequence[float]]] = None,
                           zoom: Optional[Tuple[Sequence[float], float]] = None) -> str:
@@ -252,7 +253,7 @@ def inertial_trajectories(path: str, trajectories: Mapping[str, np.ndarray],
 
 # ---- maneuver design (cwpy.maneuver, `cwpy design`) ---------------------------------------------
 
-def miss_vs_propellant(path: str, fronts: Mapping[str, Tuple[np.ndarray, np.ndarray]],
+def miss_vs_propellant(path: str, fronts: Mapping[str, Tuple[ArrayLike, ArrayLike]],
                        points: Optional[Mapping[str, Tuple[float, float]]] = None,
                        required: Optional[float] = None,
                        title: str = "Minimum propellant against required miss",

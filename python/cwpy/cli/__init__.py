@@ -16,7 +16,8 @@ figures (PNG) to ``--out DIR``; progress on stderr when it is a terminal (``--qu
 from __future__ import annotations
 
 import sys
-from typing import List, Optional
+from types import ModuleType
+from typing import List, Optional, Tuple
 
 from .._version import __version__
 from . import demo, design, evade, map as map_command, rendezvous
@@ -33,7 +34,7 @@ __all__ = ["main", "COMMANDS", "Progress", "homework_rendezvous", "design_maneuv
            "maneuver_row", "make_burn", "encounter_window", "geometry"]
 
 #: The subcommands, in the order of ``cwpy --help``.
-COMMANDS = (demo, map_command, evade, design, rendezvous)
+COMMANDS: Tuple[ModuleType, ...] = (demo, map_command, evade, design, rendezvous)
 
 
 def main(argv: Optional[List[str]] = None) -> int:

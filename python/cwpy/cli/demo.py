@@ -7,7 +7,7 @@ from __future__ import annotations
 import argparse
 import os
 import time
-from typing import Dict, List, Sequence
+from typing import Any, Dict, List, Optional, Sequence
 
 import numpy as np
 
@@ -26,8 +26,9 @@ from .parser import count, output_args, radii_args
 __all__ = ["maneuver_row", "run", "add_parser"]
 
 
-def maneuver_row(sc: Scenario, v: Vehicle, radii, window=None,
-                 with_cvode: bool = True, **burn_kw) -> dict:
+def maneuver_row(sc: Scenario, v: Vehicle, radii: Sequence[float],
+                 window: Optional[Sequence[float]] = None, with_cvode: bool = True,
+                 **burn_kw: Any) -> Dict[str, Any]:
     """Everything the demo prints for one vehicle."""
     R, n = orbit(sc)
     x0 = initial_state(sc)
@@ -240,7 +241,7 @@ def _print_demo(geo, s, rows, figures, radii, sc, elapsed) -> None:
     print(f"done in {elapsed:.1f} s")
 
 
-def add_parser(sub) -> None:
+def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
     """Register `demo` and its options."""
     s = sub.add_parser("demo", help="the main job: the 220-km study over the vehicle catalog",
                        description="The main job: collision geometry of the 220-km scenario "

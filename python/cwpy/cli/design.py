@@ -6,9 +6,10 @@ from __future__ import annotations
 
 import argparse
 import os
-from typing import List, Optional
+from typing import Any, Dict, List, Optional, Sequence, Tuple, Union
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .. import maneuver
 from .._core import HAS_CVODE
@@ -16,6 +17,7 @@ from ..burns import LinearMassBurn
 from ..reference import integrate
 from ..scenarios import Scenario, Vehicle, encounter_window, initial_state, orbit
 from ..stm import propagate
+from ..typing import Direction, MissMetric
 from .output import Progress, dump_json, fmt, outdir, table, write_csv
 from .parser import (encounter, encounter_args, nonnegative, output_args, positive,
                      radii_args, scenario_vehicle_args)
@@ -23,18 +25,20 @@ from .parser import (encounter, encounter_args, nonnegative, output_args, positi
 __all__ = ["DESIGN_DIRECTIONS", "design_maneuver", "run", "add_parser"]
 
 
-DESIGN_DIRECTIONS = ("free", "radial", "along-track", "normal", "best-axis", "equal")
+DESIGN_DIRECTIONS: Tuple[Direction, ...] = ("free", "radial", "along-track", "normal", "best-axis", "equal")
 
 
-METRIC_LABEL = {"tc": "miss distance |r(t_c)| (km)",
+METRIC_LABEL: Dict[MissMetric, str] = {"tc": "miss distance |r(t_c)| (km)",
                  "encounter-plane": "encounter-plane miss at t_c (km)"}
 
 
-def design_maneuver(sc: Scenario, v: Vehicle, required: float, radii,
-                    direction: str = "free", mdot_range=None, ve: Optional[float] = None,
-                    tc: Optional[float] = None, x0: Optional[np.ndarray] = None,
-                    window=None, pareto: int = 12, covariance=None,
-                    metric: str = "encounter-plane") -> dict:
+def design_maneuver(sc: Scenario, v: Vehicle, required: float, radii: Sequence[float],
+                    direction: Direction = "free",
+                    mdot_range: Union[float, Sequence[float], None] = None,
+                    ve: Optional[float] = None, tc: Optional[float] = None,
+                    x0: Optional[ArrayLike] = None, window: Optional[Sequence[float]] = None,
+                    pareto: int = 12, covariance: Optional[ArrayLike] = None,
+                    metric: MissMetric = "encounter-plane") -> Dict[str, Any]:
     """The minimum-propellant maneuver of ``cwpy design`` and its comparisons: the dissertation's
     always-on burn over [0, t_c] (equal components, and the same burn with the optimal
     direction), the same requirement with a single axis and with equal components, the least
@@ -234,7 +238,7 @@ def _print_design(r: dict) -> None:
         print(f"  wrote {f}")
 
 
-def add_parser(sub) -> None:
+def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
     """Register `design` and its options."""
     s = sub.add_parser("design", help="minimum-propellant evasive burn (burn, then coast)",
                        description="Design the least-propellant burn (start, duration, mass flow, "

@@ -98,7 +98,7 @@ def run(args: argparse.Namespace) -> int:
     return 0
 
 
-def add_parser(sub) -> None:
+def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
     """Register `evade` and its options."""
     s = sub.add_parser("evade", help="one maneuver: r(t) with and without thrust (Figs 20-24)",
                        description="One evasive maneuver from a catalog scenario: the debris "

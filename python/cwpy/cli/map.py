@@ -6,7 +6,7 @@ from __future__ import annotations
 import argparse
 import math
 import os
-from typing import Callable, List, Optional, Sequence
+from typing import Any, Callable, Dict, List, Mapping, Optional, Sequence
 
 import numpy as np
 
@@ -14,20 +14,22 @@ from ..collision import collision_map
 from ..orbit import mean_motion
 from ..scenarios import MU, R_E
 from .output import Progress, dump_json, outdir, table, write_csv
+from ..typing import FloatArray
 from .parser import count, nonnegative, output_args, positive
 
 __all__ = ["scan", "run", "add_parser"]
 
 
-def _grid(start: float, stop: float, step: float, name: str) -> np.ndarray:
+def _grid(start: float, stop: float, step: float, name: str) -> FloatArray:
     if stop < start:
         raise ValueError(f"{name}: the end must be >= the start")
     return np.arange(start, stop + 1e-9 * max(1.0, abs(stop)), step)
 
 
-def scan(altitude: float, r0: float, theta: np.ndarray, phi: np.ndarray, tc: np.ndarray,
+def scan(altitude: float, r0: float, theta: FloatArray, phi: FloatArray, tc: FloatArray,
          limits: Sequence[float] = (2000.0,), fast: float = 1.0, bin_width: float = 0.05,
-         threads: Optional[int] = None, progress: Optional[Callable[[], None]] = None) -> dict:
+         threads: Optional[int] = None,
+         progress: Optional[Callable[[], None]] = None) -> Dict[str, Any]:
     """Strategy II over the grid, in chunks of t_c: counts per r_max limit, fast counts, the V0
     histogram and the theta-phi map of max V0 (over the last limit).
 
@@ -66,7 +68,7 @@ def scan(altitude: float, r0: float, theta: np.ndarray, phi: np.ndarray, tc: np.
             "hist_edges": edges, "hist_counts": hist, "theta": theta, "phi": phi, "v0_map": vmap}
 
 
-def scan_summary(s: dict) -> dict:
+def scan_summary(s: Mapping[str, Any]) -> Dict[str, Any]:
     return {k: v for k, v in s.items() if k not in ("v0_map", "theta", "phi")}
 
 
@@ -126,7 +128,7 @@ def run(args: argparse.Namespace) -> int:
     return 0
 
 
-def add_parser(sub) -> None:
+def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
     """Register `map` and its options."""
     s = sub.add_parser("map", help="a Strategy II scan: counts, V0 histogram, theta-phi map",
                        description="Strategy II (dissertation sec. 6.1): debris on the sphere "

@@ -9,7 +9,7 @@ import json
 import math
 import os
 import sys
-from typing import Optional, Sequence
+from typing import IO, Any, Dict, Mapping, Optional, Sequence
 
 import numpy as np
 
@@ -19,10 +19,13 @@ __all__ = ["Progress", "dump_json", "write_csv", "table", "fmt", "outdir"]
 class Progress:
     """A one-line progress bar on stderr; silent when stderr is not a terminal or ``quiet``."""
 
-    def __init__(self, label: str, total: int, quiet: bool = False, stream=None):
-        self.stream = stream if stream is not None else sys.stderr
-        self.enabled = (not quiet) and hasattr(self.stream, "isatty") and self.stream.isatty()
-        self.label, self.total, self.done = label, max(int(total), 1), 0
+    def __init__(self, label: str, total: int, quiet: bool = False,
+                 stream: Optional[IO[str]] = None) -> None:
+        self.stream: IO[str] = stream if stream is not None else sys.stderr
+        self.enabled: bool = (not quiet) and hasattr(self.stream, "isatty") and self.stream.isatty()
+        self.label: str = label
+        self.total: int = max(int(total), 1)
+        self.done: int = 0
         self._draw()
 
     def _draw(self) -> None:
@@ -45,19 +48,19 @@ class Progress:
     def __enter__(self) -> "Progress":
         return self
 
-    def __exit__(self, *exc) -> None:
+    def __exit__(self, *exc: object) -> None:
         self.close()
 
 
-def dump_json(obj) -> None:
-    def default(o):
+def dump_json(obj: Any) -> None:
+    def default(o: object) -> Any:
         if isinstance(o, np.generic):
             return o.item()
         if isinstance(o, np.ndarray):
             return o.tolist()
         raise TypeError(type(o).__name__)
 
-    def clean(o):  # JSON has no NaN/inf: write null
+    def clean(o: Any) -> Any:  # JSON has no NaN/inf: write null
         if isinstance(o, float) and not math.isfinite(o):
             return None
         if isinstance(o, dict):
@@ -71,7 +74,7 @@ def dump_json(obj) -> None:
     print()
 
 
-def write_csv(rows: Sequence[dict]) -> None:
+def write_csv(rows: Sequence[Mapping[str, Any]]) -> None:
     buf = io.StringIO()
     if rows:
         w = csv.DictWriter(buf, fieldnames=list(rows[0].keys()), lineterminator="\n")

@@ -5,12 +5,14 @@ from __future__ import annotations
 
 import argparse
 import math
+from types import ModuleType
 from typing import Optional, Sequence, Tuple
 
 import numpy as np
 
 from .. import scenarios
 from ..scenarios import Scenario, Vehicle, initial_state, orbit
+from ..typing import FloatArray
 
 __all__ = ["positive", "nonnegative", "finite", "count", "vehicle_arg", "scenario_arg",
            "output_args", "encounter_args", "encounter", "radii_args", "scenario_vehicle_args", "build"]
@@ -84,7 +86,7 @@ def encounter_args(s: argparse.ArgumentParser, window_help: str) -> None:
                    help=f"{window_help} (default t_c -+ a quarter period)")
 
 
-def encounter(args: argparse.Namespace) -> Tuple[float, float, float, np.ndarray]:
+def encounter(args: argparse.Namespace) -> Tuple[float, float, float, FloatArray]:
     """The collision geometry of ``args.scenario`` with the overrides of :func:`encounter_args`.
 
     Returns
@@ -114,7 +116,7 @@ def scenario_vehicle_args(s: argparse.ArgumentParser, vehicle_help: str) -> None
                    metavar="NAME", help=vehicle_help)
 
 
-def build(description: str, version: str, commands: Sequence) -> argparse.ArgumentParser:
+def build(description: str, version: str, commands: Sequence[ModuleType]) -> argparse.ArgumentParser:
     """The ``cwpy`` parser: one subcommand per module of ``commands`` (each has
     ``add_parser(subparsers)``, which registers its options and its ``run`` function)."""
     p = argparse.ArgumentParser(prog="cwpy", description=description,

@@ -6,6 +6,7 @@ from __future__ import annotations
 import argparse
 import json
 import os
+from typing import Any, Dict, Sequence
 
 import numpy as np
 
@@ -24,9 +25,9 @@ __all__ = ["homework_rendezvous", "run", "add_parser"]
 
 def homework_rendezvous(period: float = HOMEWORK_PERIOD,
                         plane_offset_deg: float = HOMEWORK_PLANE_OFFSET_DEG,
-                        r0=HOMEWORK_R0, mu: float = MU_EARTH,
+                        r0: Sequence[float] = HOMEWORK_R0, mu: float = MU_EARTH,
                         position_error: float = HOMEWORK_POSITION_ERROR,
-                        velocity_error: float = HOMEWORK_VELOCITY_ERROR) -> dict:
+                        velocity_error: float = HOMEWORK_VELOCITY_ERROR) -> Dict[str, Any]:
     """Solve the homework (seed 001): rendezvous at one period, z by coast-then-burn, part D.
 
     Parameters
@@ -108,7 +109,7 @@ def run(args: argparse.Namespace) -> int:
     return 0
 
 
-def add_parser(sub) -> None:
+def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
     """Register `rendezvous` and its options."""
     s = sub.add_parser("rendezvous", help="the homework's two-impulse rendezvous",
                        description="The homework (seed 001): rendezvous at one period, z by "
