@@ -19,13 +19,15 @@ from __future__ import annotations
 
 import math
 from dataclasses import asdict, dataclass
-from typing import Callable, List, Optional, Sequence, Tuple
+from typing import Any, Callable, Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from . import _core
 from .burns import (ConstantAccelerationBurn, ExponentialMassBurn, LinearMassBurn, _BURN_TYPES,
                     plan_rows)
+from .typing import Burn, Burns, Scalar, Thruster
 
 __all__ = ["closest_approach", "max_range", "max_radial", "segments", "Evasion", "evaluate",
            "miss_distance", "propellant"]
@@ -33,7 +35,7 @@ __all__ = ["closest_approach", "max_range", "max_radial", "segments", "Evasion",
 _KINDS = ("min_range", "max_range", "max_radial")
 
 
-def _burn_list(burns) -> List:
+def _burn_list(burns: Optional[Burns]) -> List[Burn]:
     if burns is None:
         return []
     if isinstance(burns, _BURN_TYPES):
@@ -62,7 +64,7 @@ def _window(t0, t1) -> Tuple[float, float]:
     return a, b
 
 
-def segments(burns, t0: float, t1: float) -> List[Tuple[float, float, bool]]:
+def segments(burns: Optional[Burns], t0: Scalar, t1: Scalar) -> List[Tuple[float, float, bool]]:
     """Split ``[t0, t1]`` at the burns' starts and effective ends.
 
     Returns
@@ -213,7 +215,8 @@ def _coast_extremum(kind: str, x: np.ndarray, n: float, t0: float, t1: float) ->
     return float(t), float(v)
 
 
-def closest_approach(x0, n, t0, t1, burns=None, max_step: float = 1.0) -> Tuple[float, float]:
+def closest_approach(x0: ArrayLike, n: Scalar, t0: Scalar, t1: Scalar, burns: Optional[Burns] = None,
+                     max_step: Scalar = 1.0) -> Tuple[float, float]:
     """Closest approach ``min |r(t)|`` over ``[t0, t1]``, with or without burns.
 
     Parameters
@@ -239,18 +242,20 @@ def closest_approach(x0, n, t0, t1, burns=None, max_step: float = 1.0) -> Tuple[
     return _extremum("min_range", x0, n, t0, t1, burns, max_step)
 
 
-def max_range(x0, n, t0, t1, burns=None, max_step: float = 1.0) -> Tuple[float, float]:
+def max_range(x0: ArrayLike, n: Scalar, t0: Scalar, t1: Scalar, burns: Optional[Burns] = None,
+              max_step: Scalar = 1.0) -> Tuple[float, float]:
     """Maximum ``|r(t)|`` over ``[t0, t1]`` with burns: ``(t, r_max)`` in s and km."""
     return _extremum("max_range", x0, n, t0, t1, burns, max_step)
 
 
-def max_radial(x0, n, t0, t1, burns=None, max_step: float = 1.0) -> Tuple[float, float]:
+def max_radial(x0: ArrayLike, n: Scalar, t0: Scalar, t1: Scalar, burns: Optional[Burns] = None,
+               max_step: Scalar = 1.0) -> Tuple[float, float]:
     """Maximum of the radial coordinate (RSW x; the dissertation's y) over ``[t0, t1]`` with
     burns: ``(t, y_max)`` in s and km."""
     return _extremum("max_radial", x0, n, t0, t1, burns, max_step)
 
 
-def miss_distance(x0, n, t, burns=None) -> float:
+def miss_distance(x0: ArrayLike, n: Scalar, t: Scalar, burns: Optional[Burns] = None) -> float:
     """``|r(t)|`` (km) at time ``t`` (s) with the burn plan (the dissertation's r(t_c))."""
     from .stm import propagate
     return float(np.linalg.norm(propagate(_x0(x0), float(t), n, burns=burns)[:3]))
@@ -272,7 +277,8 @@ def _dry_mass(b) -> Optional[float]:
     return None
 
 
-def propellant(burns, t: float, on: str = "chief") -> Tuple[Optional[float], Optional[float],
+def propellant(burns: Optional[Burns], t: Scalar,
+               on: Thruster = "chief") -> Tuple[Optional[float], Optional[float],
                                                               Optional[float]]:
     """Propellant of one vehicle under a burn plan at time ``t``.
 
@@ -358,16 +364,17 @@ class Evasion:
     radial_ratio: float
     R: float
 
-    def to_dict(self) -> dict:
+    def to_dict(self) -> Dict[str, Any]:
         """Plain-Python dictionary (JSON-serialisable)."""
         d = asdict(self)
         d["radii"] = list(self.radii)
         return d
 
 
-def evaluate(x0, n, burns, tc, R, window: Optional[Sequence[float]] = None,
-             radii: Sequence[float] = (0.0, 0.0), on: str = "chief",
-             max_step: float = 1.0, check_window: Optional[Sequence[float]] = None) -> Evasion:
+def evaluate(x0: ArrayLike, n: Scalar, burns: Optional[Burns], tc: Scalar, R: Scalar,
+             window: Optional[Sequence[float]] = None, radii: Sequence[float] = (0.0, 0.0),
+             on: Thruster = "chief", max_step: Scalar = 1.0,
+             check_window: Optional[Sequence[float]] = None) -> Evasion:
     """Evaluate an evasive maneuver.
 
     Parameters
