@@ -22,7 +22,6 @@ from .collision_probability import (collision_probability, collision_probability
 from .eccentric import (eccentric_from_mean, eccentric_from_true, integrate_eccentric,
                         mean_from_eccentric, mean_from_true, propagate_eccentric, true_anomaly_at,
                         true_from_eccentric, true_from_mean, ya_stm)
-from .eccentric import __all__ as _eccentric_all
 from .frames import FRAMES, convert_frame
 from .inertial import (gibbs, inertial_from_relative, inertial_state_from_relative,
                        orbital_elements, relative_from_inertial, relative_state_from_inertial)
@@ -59,4 +58,8 @@ __all__ = [
     # collision probability (cwpy.collision_probability)
     "collision_probability", "collision_probability_2d", "pc_at_closest_approach",
 ]
-__all__ += _eccentric_all  # eccentric chief orbits (cwpy.eccentric)
+# eccentric chief orbits (cwpy.eccentric); listed, not added from eccentric.__all__, so that type
+# checkers see the re-exports
+__all__ += ["ya_stm", "propagate_eccentric", "true_anomaly_at", "eccentric_from_mean",
+            "mean_from_eccentric", "true_from_eccentric", "eccentric_from_true", "true_from_mean",
+            "mean_from_true", "integrate_eccentric"]

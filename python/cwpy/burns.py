@@ -16,12 +16,14 @@ Invalid input raises ``ValueError`` with the C++ core's message, which names the
 from __future__ import annotations
 
 import math
-from typing import Iterable, List, Optional, Sequence
+from typing import Dict, Iterable, List, Optional, Sequence, Union, overload
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from . import _core
 from ._checks import scalar as _num, vec as _vec
+from .typing import Burns, FloatArray, Scalar, Thruster
 
 __all__ = [
     "LinearMassBurn", "ExponentialMassBurn", "ConstantAccelerationBurn",
@@ -29,15 +31,15 @@ __all__ = [
     "time_to_depletion", "propellant_used", "check_log_existence",
 ]
 
-_ON = {"chief": 0.0, "deputy": 1.0}
+_ON: Dict[Thruster, float] = {"chief": 0.0, "deputy": 1.0}
 _ROW = 12  # [kind, thruster, start, duration, m0, mdot, dry_mass, chi, gamma, v0, v1, v2]
 
 
-def _vec3(v, name: str) -> np.ndarray:
+def _vec3(v: ArrayLike, name: str) -> FloatArray:
     return _vec(v, name, 3).copy()
 
 
-def _on(on) -> float:
+def _on(on: object) -> float:
     if not isinstance(on, str) or on not in _ON:
         raise ValueError("on: who thrusts must be given explicitly: 'chief' or 'deputy'")
     return _ON[on]
@@ -114,8 +116,16 @@ class LinearMassBurn(_Burn):
     """
 
     _kind = 0.0
+    on: Thruster
+    start: float
+    m0: float
+    mdot: float
+    ve: FloatArray
+    duration: Optional[float]
+    dry_mass: Optional[float]
 
-    def __init__(self, m0, mdot, ve, on, start=0.0, duration=None, dry_mass=None):
+    def __init__(self, m0: Scalar, mdot: Scalar, ve: ArrayLike, on: Thruster, start: Scalar = 0.0,
+                 duration: Optional[Scalar] = None, dry_mass: Optional[Scalar] = None) -> None:
         self.m0 = _num(m0, "m0")
         self.mdot = _num(mdot, "mdot")
         self.ve = _vec3(ve, "ve")
@@ -148,7 +158,12 @@ class LinearMassBurn(_Burn):
         """Mass at the end of the burn, kg (the dry mass after a burnout)."""
         return self._end_mass
 
-    def mass(self, t) -> np.ndarray:
+    @overload
+    def mass(self, t: Scalar) -> float: ...
+    @overload
+    def mass(self, t: ArrayLike) -> FloatArray: ...
+
+    def mass(self, t: ArrayLike) -> Union[float, FloatArray]:
         """Mass of the thrusting vehicle (kg) at plan time(s) ``t`` (s): ``m0`` before the burn,
         ``m0 - mdot (t - start)`` during it, the end mass after it."""
         tt = np.asarray(t, dtype=np.float64)
@@ -187,8 +202,16 @@ class ExponentialMassBurn(_Burn):
     """
 
     _kind = 1.0
+    on: Thruster
+    start: float
+    chi: float
+    gamma: float
+    ve: FloatArray
+    duration: float
+    m0: Optional[float]
 
-    def __init__(self, chi, gamma, ve, on, start=0.0, duration=None, m0=None):
+    def __init__(self, chi: Scalar, gamma: Scalar, ve: ArrayLike, on: Thruster, start: Scalar = 0.0,
+                 duration: Optional[Scalar] = None, m0: Optional[Scalar] = None) -> None:
         self.chi = _num(chi, "chi")
         self.gamma = _num(gamma, "gamma")
         self.ve = _vec3(ve, "ve")
@@ -210,7 +233,12 @@ class ExponentialMassBurn(_Burn):
         r[9:12] = self.ve
         return r
 
-    def mass(self, t) -> np.ndarray:
+    @overload
+    def mass(self, t: Scalar) -> float: ...
+    @overload
+    def mass(self, t: ArrayLike) -> FloatArray: ...
+
+    def mass(self, t: ArrayLike) -> Union[float, FloatArray]:
         """Total mass (kg) at plan time(s) ``t``; needs ``m0``."""
         if not self.m0:
             raise ValueError("m0: needed for masses of an exponential-mass burn")
@@ -242,8 +270,13 @@ class ConstantAccelerationBurn(_Burn):
     """
 
     _kind = 2.0
+    on: Thruster
+    start: float
+    accel: FloatArray
+    duration: float
 
-    def __init__(self, accel, on, start=0.0, duration=None):
+    def __init__(self, accel: ArrayLike, on: Thruster, start: Scalar = 0.0,
+                 duration: Optional[Scalar] = None) -> None:
         self.accel = _vec3(accel, "accel")
         self.on = on
         self._thruster = _on(on)
@@ -267,7 +300,7 @@ class ConstantAccelerationBurn(_Burn):
 _BURN_TYPES = (LinearMassBurn, ExponentialMassBurn, ConstantAccelerationBurn)
 
 
-def plan_rows(burns) -> np.ndarray:
+def plan_rows(burns: Optional[Burns]) -> FloatArray:
     """The (K, 12) core array of a burn or a sequence of burns, sorted by start, validated
     together (overlap, mass bookkeeping). ``None`` or ``[]`` gives an empty plan."""
     if burns is None:
@@ -292,7 +325,13 @@ def plan_rows(burns) -> np.ndarray:
     return rows
 
 
-def vehicle_mass(burns, t, on) -> np.ndarray:
+@overload
+def vehicle_mass(burns: Burns, t: Scalar, on: Thruster) -> float: ...
+@overload
+def vehicle_mass(burns: Burns, t: ArrayLike, on: Thruster) -> FloatArray: ...
+
+
+def vehicle_mass(burns: Burns, t: ArrayLike, on: Thruster) -> Union[float, FloatArray]:
     """Mass (kg) of one vehicle at plan time(s) ``t`` under a sequence of burns.
 
     Before its first mass-flow burn: that burn's start mass; afterwards the mass law of its latest
@@ -306,39 +345,39 @@ def vehicle_mass(burns, t, on) -> np.ndarray:
 
 # ---- rocket relations (C++ cw/rocket.hpp) -------------------------------------------------------
 
-def delta_v(ve, m0, m1) -> float:
+def delta_v(ve: Scalar, m0: Scalar, m1: Scalar) -> float:
     """Tsiolkovsky: ``dv = ve ln(m0 / m1)`` (km/s) for exhaust speed ``ve`` (km/s), masses kg."""
     return _core.rocket_delta_v(_num(ve, "ve"), _num(m0, "m0"), _num(m1, "m1"))
 
 
-def exhaust_velocity_from_isp(isp, g0: float = _core.G0) -> float:
+def exhaust_velocity_from_isp(isp: Scalar, g0: Scalar = _core.G0) -> float:
     """``ve = Isp g0`` (km/s) from the specific impulse (s); ``g0`` in km/s^2."""
     return _core.rocket_exhaust_velocity_from_isp(_num(isp, "isp"), _num(g0, "g0"))
 
 
-def isp_from_exhaust_velocity(ve, g0: float = _core.G0) -> float:
+def isp_from_exhaust_velocity(ve: Scalar, g0: Scalar = _core.G0) -> float:
     """``Isp = ve / g0`` (s) from the exhaust speed (km/s)."""
     return _core.rocket_isp_from_exhaust_velocity(_num(ve, "ve"), _num(g0, "g0"))
 
 
-def thrust(mdot, ve) -> float:
+def thrust(mdot: Scalar, ve: Scalar) -> float:
     """Thrust ``T = mdot ve`` in kN (mdot in kg/s, ve in km/s)."""
     return _core.rocket_thrust(_num(mdot, "mdot"), _num(ve, "ve"))
 
 
-def time_to_depletion(m0, dry_mass, mdot) -> float:
+def time_to_depletion(m0: Scalar, dry_mass: Scalar, mdot: Scalar) -> float:
     """Time (s) until the mass ``m0 - mdot t`` reaches ``dry_mass``: ``(m0 - dry_mass) / mdot``."""
     return _core.rocket_time_to_depletion(_num(m0, "m0"), _num(dry_mass, "dry_mass"),
                                           _num(mdot, "mdot"))
 
 
-def propellant_used(m0, dry_mass, mdot, duration) -> float:
+def propellant_used(m0: Scalar, dry_mass: Scalar, mdot: Scalar, duration: Scalar) -> float:
     """Propellant (kg) burnt in ``duration`` s, capped at burnout (``duration=inf``: all of it)."""
     return _core.rocket_propellant_used(_num(m0, "m0"), _num(dry_mass, "dry_mass"),
                                         _num(mdot, "mdot"), _num(duration, "duration"))
 
 
-def check_log_existence(M0, mdot, t) -> None:
+def check_log_existence(M0: Scalar, mdot: Scalar, t: Scalar) -> None:
     """Dissertation condition (108): ``M0 + mdot t > 0``, in *its* sign convention (``mdot`` is
     dM/dt, negative while burning). Raises ``ValueError`` when violated."""
     _core.rocket_check_log_existence(_num(M0, "M0"), _num(mdot, "mdot"), _num(t, "t"))

@@ -139,3 +139,52 @@ def test_pyright_verifytypes_completeness(tmp_path):
     assert completeness["pyTypedPath"].endswith("py.typed")
     assert score >= MIN_COMPLETENESS, (f"pyright --verifytypes cwpy: {score:.1%} < "
                                        f"{MIN_COMPLETENESS:.0%}; first gaps:\n" + "\n".join(gaps[:40]))
+
+
+def test_literal_names_are_the_runtime_names():
+    """Each Literal of cwpy.typing lists exactly the names the functions accept at run time."""
+    from typing import get_args
+
+    import importlib
+
+    import cwpy
+    from cwpy import scenarios, typing as ct
+    from cwpy.burns import _ON
+
+    pc_module = importlib.import_module("cwpy.collision_probability")  # the name is the function
+
+    assert get_args(ct.Frame) == tuple(cwpy.FRAMES)
+    assert set(get_args(ct.Direction)) == set(cwpy.DIRECTIONS)
+    assert set(get_args(ct.MissMetric)) == set(cwpy.METRICS)
+    assert set(get_args(ct.PcMethod)) == set(pc_module._METHODS)
+    assert set(get_args(ct.Thruster)) == set(_ON)
+    assert set(get_args(ct.ScenarioName)) == set(scenarios.SCENARIOS)
+    assert get_args(ct.VehicleName) == tuple(v.name for v in scenarios.VEHICLES)
+
+
+def test_literal_names_are_accepted_and_others_rejected():
+    """The CVODE method and model names have no runtime table in Python: ask the extension."""
+    from typing import get_args
+
+    import cwpy
+    from cwpy import typing as ct
+
+    if not cwpy.HAS_CVODE:
+        pytest.skip("built without SUNDIALS CVODE")
+    x0, n = [1.0, 0.0, 0.0, 0.0, 1e-3, 0.0], cwpy.mean_motion(6598.0)
+    for method in get_args(ct.IntegrationMethod):
+        for model in get_args(ct.ReferenceModel):
+            cwpy.integrate(x0, [10.0], n, method=method, model=model)
+        for emodel in get_args(ct.EccentricModel):
+            cwpy.integrate_eccentric(x0, [10.0], n, 0.1, 0.0, method=method, model=emodel)
+    with pytest.raises(ValueError):
+        cwpy.integrate(x0, [10.0], n, method="rk45")  # type: ignore[arg-type]
+    with pytest.raises(ValueError):
+        cwpy.integrate(x0, [10.0], n, model="two-body")  # type: ignore[arg-type]
+
+
+def test_the_package_face_lists_every_eccentric_name():
+    import cwpy
+    from cwpy import eccentric
+
+    assert set(eccentric.__all__) <= set(cwpy.__all__)

@@ -41,4 +41,4 @@ cwpy.collision_map(3.0, [0.0], [0.0], [2667.0], n, R=6598.0).count(r_max_limit="
 cwpy.propagate(x0, t)  # E: call-arg
 cwpy.collision_velocity([1.0, -2.0, 0.5], 2667.0)  # E: call-arg
 cwpy.integrate(x0, t, n, methd="bdf")  # E: call-arg
-cwpy.sici(1.0, 2.0)  # E: call-arg
+cwpy.mean_motion(6598.0, 398600.4418, 1.0)  # E: call-arg

@@ -4,7 +4,7 @@ pins the static type of a result (a wrong or missing annotation fails the check)
 Not run, only type-checked (tests/python/test_typing.py).
 """
 
-from typing import Tuple
+from typing import Optional, Tuple, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -50,10 +50,11 @@ d = cwpy.min_propellant_burn(x0, n, 2667.0, m0=780.0, dry_mass=650.0, ve=0.5,
                              metric="encounter-plane", direction="normal")
 assert_type(d, cwpy.Design)
 assert_type(d.propellant, float)
-assert_type(d.pc_after, "float | None")
-assert_type(d.burn, "cwpy.LinearMassBurn | None")
+assert_type(d.pc_after, Optional[float])
+assert_type(d.burn(), Optional[cwpy.LinearMassBurn])
 
-assert_type(cwpy.collision_probability_2d([0.1, 0.0], np.eye(2) * 1e-2, 0.01, method="chan"), F)
+assert_type(cwpy.collision_probability_2d([0.1, 0.0], np.eye(2) * 1e-2, 0.01, method="chan"),
+            Union[float, F])
 assert_type(cwpy.propagate_eccentric(x0, t, n, e=0.3, nu0=0.0), F)
 assert_type(cwpy.ya_stm(n, 0.3, 0.0, t), F)
 assert_type(cwpy.orbital_elements([7000.0, 0.0, 0.0], [0.0, 7.5, 0.0]).e, float)
