@@ -1,6 +1,6 @@
 """Type stubs of the compiled module cwpy._core (see cwpy for documentation)."""
 
-from typing import Any, Dict, Optional, Tuple
+from typing import Optional, Tuple, TypedDict
 
 import numpy as np
 import numpy.typing as npt
@@ -12,6 +12,30 @@ G0: float
 HAS_CVODE: bool
 
 _A = npt.NDArray[np.float64]
+
+class _CollisionMapArrays(TypedDict):
+    """collision_map's arrays, each (len(theta), len(phi), len(tc)) (v0: ... x 3)."""
+    v0: _A
+    speed: _A
+    r_max: _A
+    t_r_max: _A
+    y_max: _A
+    status: npt.NDArray[np.uint8]
+
+class _BurnDesign(TypedDict):
+    """evaluate_burn's and design_min_propellant's result (cw::BurnDesign)."""
+    start: float
+    duration: float
+    mdot: float
+    propellant: float
+    u: _A
+    miss: float
+    miss_tc: float
+    coast_miss: float
+    dmiss_dstart: float
+    dmiss_dduration: float
+    dmiss_dmdot: float
+    depletes: bool
 
 def mean_motion(a: float, mu: float) -> float: ...
 def mean_motion_from_period(period: float) -> float: ...
@@ -49,8 +73,8 @@ def rocket_check_log_existence(M0: float, mdot: float, t: float) -> None: ...
 
 # collision study (bindings/wrap_collision.cpp)
 def collision_map(r0: float, theta_deg: _A, phi_deg: _A, tc: _A, n: float,
-                  threads: int) -> Dict[str, Any]: ...
-def collision_case(r0: _A, tc: float, n: float) -> Tuple[Any, ...]: ...
+                  threads: int) -> _CollisionMapArrays: ...
+def collision_case(r0: _A, tc: float, n: float) -> Tuple[_A, float, float, float, float, float]: ...
 def collision_counts(r_max: _A, speed: _A, status: npt.NDArray[np.uint8], limit: float,
                      threshold: float) -> Tuple[int, int]: ...
 def speed_histogram(speed: _A, r_max: _A, status: npt.NDArray[np.uint8], limit: float,
@@ -67,7 +91,8 @@ def relative_from_inertial(deputy: _A, a: float, inc: float, raan: float, u0: fl
 def relative_state_from_inertial(chief: _A, deputy: _A) -> _A: ...
 def inertial_state_from_relative(chief: _A, rel: _A) -> _A: ...
 def gibbs(r1: _A, r2: _A, r3: _A, mu: float, coplanar_tol: float) -> _A: ...
-def orbital_elements(r: _A, v: _A, mu: float) -> Tuple[float, ...]: ...
+def orbital_elements(r: _A, v: _A, mu: float) -> Tuple[float, float, float, float, float, float, float,
+                                                       bool, bool]: ...
 # eccentric chief orbits (bindings/wrap_eccentric.cpp)
 def ya_stm_batch(n: float, e: float, nu0: float, t: _A) -> _A: ...
 def propagate_eccentric_batch(x0: _A, t: _A, n: float, e: float, nu0: float) -> _A: ...
@@ -83,12 +108,12 @@ def burn_response(n: float, tc: float, start: float, duration: float, m0: float,
 def best_direction(c: _A, G: _A, mode: int, fixed: _A) -> Tuple[_A, float]: ...
 def evaluate_burn(x0: _A, n: float, tc: float, m0: float, dry_mass: float, ve: float, on: str,
                   start: float, duration: float, mdot: float, mode: int,
-                  fixed: _A, metric: int) -> Dict[str, Any]: ...
+                  fixed: _A, metric: int) -> _BurnDesign: ...
 def design_min_propellant(x0: _A, n: float, tc: float, m0: float, dry_mass: float,
                           mdot_min: float, mdot_max: float, ve: float, on: str, required: float,
                           mode: int, fixed: _A, start_min: float, end_max: float,
                           start_samples: int, mdot_samples: int,
-                          duration_samples: int, metric: int) -> Dict[str, Any]: ...
+                          duration_samples: int, metric: int) -> _BurnDesign: ...
 def max_min_direction(x0: _A, n: float, m0: float, dry_mass: float, ve: float, on: str,
                       start: float, duration: float, mdot: float, t_a: float, t_b: float,
                       starts: int) -> Tuple[_A, float, float]: ...

@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import asdict, dataclass
-from typing import Any, Dict, List, Literal, Optional, Tuple, Union, cast
+from typing import Any, Dict, List, Literal, Mapping, Optional, Tuple, Union, cast
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -205,7 +205,7 @@ def _pc_with_burns(x0: FloatArray, P0: FloatArray, n: float, t_ca: float, hbr: f
     return float(collision_probability(x[:3], x[3:], P[:3, :3], hbr))
 
 
-def _finish(raw: Dict[str, Any], x0: FloatArray, n: float, tc: float, m0: float, dry: float,
+def _finish(raw: Mapping[str, Any], x0: FloatArray, n: float, tc: float, m0: float, dry: float,
             ve: float, on: Thruster, required: Optional[float], radii: Tuple[float, float],
             name: _DirectionName, window: Optional[Vector],
             covariance: Optional[ArrayLike], metric: MissMetric) -> Design:
