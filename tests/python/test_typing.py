@@ -4,7 +4,8 @@
   ``assert_type`` lines pin the result types);
 - mypy reports every deliberate misuse in tests/typing/misuse.py with the expected error code,
   and nothing else there, which proves the annotations are checked rather than ``Any``;
-- ``pyright --verifytypes cwpy`` rates the public API at least 95 % typed.
+- ``pyright --verifytypes cwpy --ignoreexternal`` rates the public API at least 95 % typed;
+- the Literal names of cwpy.typing are the names the functions accept at run time.
 
 mypy and pyright read the source tree (python/cwpy with its _core.pyi stub and py.typed); the
 compiled extension is not needed. Each test is skipped when its checker is not installed (both

@@ -8,6 +8,7 @@ line may get an error, so every marked misuse is caught by the annotations and n
 import numpy as np
 
 import cwpy
+from cwpy import scenarios
 
 n = cwpy.mean_motion(6378.0 + 220.0)
 x0 = np.array([1.0, -2.0, 0.5, 0.0, 1e-3, 0.0])
@@ -21,11 +22,15 @@ cwpy.integrate(x0, t, n, model="two-body")  # E: arg-type "Literal['cw', 'nonlin
 cwpy.collision_probability_2d([0.1, 0.0], np.eye(2), 0.01, method="alfano")  # E: arg-type "Literal['foster', 'chan']"
 cwpy.min_propellant_burn(x0, n, 2667.0, m0=780.0, dry_mass=650.0, ve=0.5, mdot_range=0.05, required_miss=1.0, metric="closest")  # E: arg-type "Literal['tc', 'encounter-plane']"
 cwpy.evaluate_burn(x0, n, 2667.0, 780.0, 650.0, 0.5, 0.0, 600.0, 0.05, direction="up")  # E: arg-type
+cwpy.optimal_direction([0.0, 0.0, 0.0], np.eye(3), direction="diagonal")  # E: arg-type
+scenarios.scenario("leo221")  # E: arg-type
+scenarios.vehicle("Voyager 2")  # E: arg-type
 
 # An array where a scalar is required.
 cwpy.mean_motion(np.array([6598.0, 7000.0]))  # E: arg-type
 cwpy.stm(np.array([n, n]), t)  # E: arg-type
 cwpy.rendezvous(x0, t, n)  # E: arg-type
+cwpy.propagate(x0, t, n, burns=[x0])  # E: list-item
 
 # A result used as what it is not.
 r_min: float = cwpy.propagate(x0, t, n)  # E: assignment
@@ -36,6 +41,10 @@ design = cwpy.evaluate_burn(x0, n, 2667.0, 780.0, 650.0, 0.5, 0.0, 600.0, 0.05)
 design.propelant  # E: attr-defined
 design.start = 10.0  # E: misc
 cwpy.collision_map(3.0, [0.0], [0.0], [2667.0], n, R=6598.0).count(r_max_limit="610")  # E: arg-type
+if design.on == "vehicle":  # E: comparison-overlap
+    pass
+si, ci = cwpy.sici(t)
+si + "s"  # E: operator
 
 # A missing, an unknown or a surplus argument.
 cwpy.propagate(x0, t)  # E: call-arg
