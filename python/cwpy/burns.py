@@ -23,7 +23,7 @@ from numpy.typing import ArrayLike
 
 from . import _core
 from ._checks import scalar as _num, vec as _vec
-from .typing import Burns, FloatArray, Scalar, Thruster
+from .typing import Burns, FloatArray, Scalar, ThrusterName
 
 __all__ = [
     "LinearMassBurn", "ExponentialMassBurn", "ConstantAccelerationBurn",
@@ -31,7 +31,7 @@ __all__ = [
     "time_to_depletion", "propellant_used", "check_log_existence",
 ]
 
-_ON: Dict[Thruster, float] = {"chief": 0.0, "deputy": 1.0}
+_ON: Dict[ThrusterName, float] = {"chief": 0.0, "deputy": 1.0}
 _ROW = 12  # [kind, thruster, start, duration, m0, mdot, dry_mass, chi, gamma, v0, v1, v2]
 
 
@@ -116,7 +116,7 @@ class LinearMassBurn(_Burn):
     """
 
     _kind = 0.0
-    on: Thruster
+    on: ThrusterName
     start: float
     m0: float
     mdot: float
@@ -124,8 +124,9 @@ class LinearMassBurn(_Burn):
     duration: Optional[float]
     dry_mass: Optional[float]
 
-    def __init__(self, m0: Scalar, mdot: Scalar, ve: ArrayLike, on: Thruster, start: Scalar = 0.0,
-                 duration: Optional[Scalar] = None, dry_mass: Optional[Scalar] = None) -> None:
+    def __init__(self, m0: Scalar, mdot: Scalar, ve: ArrayLike, on: ThrusterName,
+                 start: Scalar = 0.0, duration: Optional[Scalar] = None,
+                 dry_mass: Optional[Scalar] = None) -> None:
         self.m0 = _num(m0, "m0")
         self.mdot = _num(mdot, "mdot")
         self.ve = _vec3(ve, "ve")
@@ -202,7 +203,7 @@ class ExponentialMassBurn(_Burn):
     """
 
     _kind = 1.0
-    on: Thruster
+    on: ThrusterName
     start: float
     chi: float
     gamma: float
@@ -210,8 +211,9 @@ class ExponentialMassBurn(_Burn):
     duration: float
     m0: Optional[float]
 
-    def __init__(self, chi: Scalar, gamma: Scalar, ve: ArrayLike, on: Thruster, start: Scalar = 0.0,
-                 duration: Optional[Scalar] = None, m0: Optional[Scalar] = None) -> None:
+    def __init__(self, chi: Scalar, gamma: Scalar, ve: ArrayLike, on: ThrusterName,
+                 start: Scalar = 0.0, duration: Optional[Scalar] = None,
+                 m0: Optional[Scalar] = None) -> None:
         self.chi = _num(chi, "chi")
         self.gamma = _num(gamma, "gamma")
         self.ve = _vec3(ve, "ve")
@@ -270,12 +272,12 @@ class ConstantAccelerationBurn(_Burn):
     """
 
     _kind = 2.0
-    on: Thruster
+    on: ThrusterName
     start: float
     accel: FloatArray
     duration: float
 
-    def __init__(self, accel: ArrayLike, on: Thruster, start: Scalar = 0.0,
+    def __init__(self, accel: ArrayLike, on: ThrusterName, start: Scalar = 0.0,
                  duration: Optional[Scalar] = None) -> None:
         self.accel = _vec3(accel, "accel")
         self.on = on
@@ -326,12 +328,12 @@ def plan_rows(burns: Optional[Burns]) -> FloatArray:
 
 
 @overload
-def vehicle_mass(burns: Burns, t: Scalar, on: Thruster) -> float: ...
+def vehicle_mass(burns: Burns, t: Scalar, on: ThrusterName) -> float: ...
 @overload
-def vehicle_mass(burns: Burns, t: ArrayLike, on: Thruster) -> FloatArray: ...
+def vehicle_mass(burns: Burns, t: ArrayLike, on: ThrusterName) -> FloatArray: ...
 
 
-def vehicle_mass(burns: Burns, t: ArrayLike, on: Thruster) -> Union[float, FloatArray]:
+def vehicle_mass(burns: Burns, t: ArrayLike, on: ThrusterName) -> Union[float, FloatArray]:
     """Mass (kg) of one vehicle at plan time(s) ``t`` under a sequence of burns.
 
     Before its first mass-flow burn: that burn's start mass; afterwards the mass law of its latest

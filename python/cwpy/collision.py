@@ -28,7 +28,8 @@ __all__ = [
 
 
 #: Status codes of :attr:`CollisionMap.status` (``cw::Status``).
-STATUS_NAMES: Dict[int, str] = {0: "ok", 1: "invalid argument", 2: "singular in plane", 3: "singular out of plane"}
+STATUS_NAMES: Dict[int, str]
+STATUS_NAMES = {0: "ok", 1: "invalid argument", 2: "singular in plane", 3: "singular out of plane"}
 
 
 def _axis(a: ArrayLike, name: str) -> FloatArray:

@@ -21,14 +21,14 @@ from numpy.typing import ArrayLike
 
 from . import _core
 from ._checks import f64 as _f64, scalar as _scalar
-from .typing import FloatArray, PcMethod, Scalar
+from .typing import FloatArray, PcMethodName, Scalar
 
 __all__ = ["collision_probability", "collision_probability_2d", "pc_at_closest_approach"]
 
-_METHODS: Dict[PcMethod, int] = {"foster": 0, "chan": 1}
+_METHODS: Dict[PcMethodName, int] = {"foster": 0, "chan": 1}
 
 
-def _method(method: PcMethod) -> int:
+def _method(method: PcMethodName) -> int:
     try:
         return _METHODS[method]
     except (KeyError, TypeError):
@@ -64,7 +64,7 @@ def _result(out: FloatArray, shape: Tuple[int, ...]) -> Union[float, FloatArray]
 
 
 def collision_probability(r: ArrayLike, v: ArrayLike, cov: ArrayLike, hbr: ArrayLike,
-                          method: PcMethod = "foster") -> Union[float, FloatArray]:
+                          method: PcMethodName = "foster") -> Union[float, FloatArray]:
     """Pc of a short encounter from the relative state at TCA.
 
     Parameters
@@ -101,7 +101,7 @@ def collision_probability(r: ArrayLike, v: ArrayLike, cov: ArrayLike, hbr: Array
 
 
 def collision_probability_2d(miss: ArrayLike, cov: ArrayLike, hbr: ArrayLike,
-                             method: PcMethod = "foster") -> Union[float, FloatArray]:
+                             method: PcMethodName = "foster") -> Union[float, FloatArray]:
     """Pc from the miss vector and covariance already in the encounter plane.
 
     Parameters
@@ -126,7 +126,7 @@ def collision_probability_2d(miss: ArrayLike, cov: ArrayLike, hbr: ArrayLike,
 
 
 def pc_at_closest_approach(x0: ArrayLike, P0: ArrayLike, n: Scalar, t_ca: ArrayLike, hbr: ArrayLike,
-                           method: PcMethod = "foster") -> Union[float, FloatArray]:
+                           method: PcMethodName = "foster") -> Union[float, FloatArray]:
     """Pc of a CW relative trajectory at a given time of closest approach.
 
     The relative state ``x0`` and its covariance ``P0`` at t = 0 are propagated with the CW

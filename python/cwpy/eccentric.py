@@ -17,7 +17,7 @@ from numpy.typing import ArrayLike
 from . import _core
 from ._checks import broadcast_rows as _broadcast_rows, f64 as _f64, scalar as _scalar
 from ._core import HAS_CVODE, MU_EARTH
-from .typing import Burns, EccentricModel, FloatArray, IntegrationMethod, Scalar
+from .typing import Burns, CvodeMethodName, EccentricModelName, FloatArray, Scalar
 from .burns import plan_rows as _plan_rows
 
 __all__ = ["ya_stm", "propagate_eccentric", "true_anomaly_at", "eccentric_from_mean",
@@ -53,7 +53,8 @@ def ya_stm(n: Scalar, e: Scalar, nu0: Scalar, t: ArrayLike) -> FloatArray:
     return _core.ya_stm_batch(nn, ee, nu, tt.reshape(-1)).reshape(tt.shape + (6, 6))
 
 
-def propagate_eccentric(x0: ArrayLike, t: ArrayLike, n: Scalar, e: Scalar, nu0: Scalar) -> FloatArray:
+def propagate_eccentric(x0: ArrayLike, t: ArrayLike, n: Scalar, e: Scalar,
+                        nu0: Scalar) -> FloatArray:
     """Propagate relative states about an eccentric chief with the Yamanaka-Ankersen STM (coast).
 
     Parameters
@@ -134,9 +135,9 @@ def mean_from_true(nu: ArrayLike, e: Scalar) -> FloatArray:
 
 def integrate_eccentric(x0: ArrayLike, times: ArrayLike, n: Scalar, e: Scalar, nu0: Scalar,
                         t0: Scalar = 0.0, burns: Optional[Burns] = None,
-                        model: EccentricModel = "linear", rtol: Scalar = 1e-13,
+                        model: EccentricModelName = "linear", rtol: Scalar = 1e-13,
                         atol_position: Scalar = 1e-15, atol_velocity: Scalar = 1e-18,
-                        atol_mass: Scalar = 1e-12, method: IntegrationMethod = "adams",
+                        atol_mass: Scalar = 1e-12, method: CvodeMethodName = "adams",
                         a: Optional[Scalar] = None, mu: Scalar = MU_EARTH) -> FloatArray:
     """Numerical reference for eccentric chief orbits: the relative motion integrated with CVODE.
 

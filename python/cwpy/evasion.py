@@ -27,7 +27,7 @@ from numpy.typing import ArrayLike
 from . import _core
 from .burns import (ConstantAccelerationBurn, ExponentialMassBurn, LinearMassBurn, _BURN_TYPES,
                     plan_rows)
-from .typing import Burn, Burns, Scalar, Thruster
+from .typing import Burn, Burns, Scalar, ThrusterName
 
 __all__ = ["closest_approach", "max_range", "max_radial", "segments", "Evasion", "evaluate",
            "miss_distance", "propellant"]
@@ -215,8 +215,8 @@ def _coast_extremum(kind: str, x: np.ndarray, n: float, t0: float, t1: float) ->
     return float(t), float(v)
 
 
-def closest_approach(x0: ArrayLike, n: Scalar, t0: Scalar, t1: Scalar, burns: Optional[Burns] = None,
-                     max_step: Scalar = 1.0) -> Tuple[float, float]:
+def closest_approach(x0: ArrayLike, n: Scalar, t0: Scalar, t1: Scalar,
+                     burns: Optional[Burns] = None, max_step: Scalar = 1.0) -> Tuple[float, float]:
     """Closest approach ``min |r(t)|`` over ``[t0, t1]``, with or without burns.
 
     Parameters
@@ -278,7 +278,7 @@ def _dry_mass(b) -> Optional[float]:
 
 
 def propellant(burns: Optional[Burns], t: Scalar,
-               on: Thruster = "chief") -> Tuple[Optional[float], Optional[float],
+               on: ThrusterName = "chief") -> Tuple[Optional[float], Optional[float],
                                                               Optional[float]]:
     """Propellant of one vehicle under a burn plan at time ``t``.
 
@@ -373,7 +373,7 @@ class Evasion:
 
 def evaluate(x0: ArrayLike, n: Scalar, burns: Optional[Burns], tc: Scalar, R: Scalar,
              window: Optional[Sequence[float]] = None, radii: Sequence[float] = (0.0, 0.0),
-             on: Thruster = "chief", max_step: Scalar = 1.0,
+             on: ThrusterName = "chief", max_step: Scalar = 1.0,
              check_window: Optional[Sequence[float]] = None) -> Evasion:
     """Evaluate an evasive maneuver.
 

@@ -10,15 +10,15 @@ from numpy.typing import ArrayLike
 
 from . import _core
 from ._checks import f64 as _f64
-from .typing import FloatArray, Frame
+from .typing import FloatArray, FrameName
 
 __all__ = ["FRAMES", "convert_frame"]
 
 #: The frame names :func:`convert_frame` accepts.
-FRAMES: Tuple[Frame, ...] = ("rsw", "cw1960", "lvlh")
+FRAMES: Tuple[FrameName, ...] = ("rsw", "cw1960", "lvlh")
 
 
-def convert_frame(x: ArrayLike, frm: Frame, to: Frame) -> FloatArray:
+def convert_frame(x: ArrayLike, frm: FrameName, to: FrameName) -> FloatArray:
     """Convert states or 6x6 matrices between the rotating frames.
 
     Frames: ``"rsw"`` (x radial, y along-track, z normal), ``"cw1960"`` (the dissertation's:

@@ -25,14 +25,15 @@ from .burns import LinearMassBurn
 from .collision_probability import collision_probability
 from .evasion import closest_approach
 from .stm import propagate, propagate_covariance
-from .typing import Burns, Direction, FloatArray, MissMetric, Scalar, Thruster, Vector
+from .typing import (Burns, DirectionName, FloatArray, MissMetricName, Scalar, ThrusterName,
+                     Vector)
 
 __all__ = ["DIRECTIONS", "METRICS", "Design", "burn_response", "min_propellant_burn",
            "equal_components_direction", "evaluate_burn", "max_min_direction", "optimal_direction",
            "pareto_front"]
 
 #: Direction choices: the name of each mode of the core (``DirectionMode``).
-DIRECTIONS: Dict[Direction, int] = {"free": 0, "radial": 1, "along-track": 2, "normal": 3,
+DIRECTIONS: Dict[DirectionName, int] = {"free": 0, "radial": 1, "along-track": 2, "normal": 3,
                               "best-axis": 4, "equal": 5}
 
 
@@ -40,14 +41,14 @@ DIRECTIONS: Dict[Direction, int] = {"free": 0, "radial": 1, "along-track": 2, "n
 #: r(t_c)); ``"encounter-plane"`` its part orthogonal to the coast relative velocity at ``t_c``, the
 #: closest approach of a rectilinear encounter (a burn that only shifts the debris along its own
 #: track changes ``r(t_c)`` but not the closest approach).
-METRICS: Dict[MissMetric, int] = {"tc": 0, "encounter-plane": 1}
+METRICS: Dict[MissMetricName, int] = {"tc": 0, "encounter-plane": 1}
 
 
 #: How a design's direction was chosen: a :data:`DIRECTIONS` name, or "fixed" for a given vector.
-_DirectionName = Union[Direction, Literal["fixed"]]
+_DirectionChoice = Union[DirectionName, Literal["fixed"]]
 
 
-def _metric(metric: MissMetric) -> int:
+def _metric(metric: MissMetricName) -> int:
     if metric not in METRICS:
         raise ValueError(f"metric: expected one of {', '.join(METRICS)} (got {metric!r})")
     return METRICS[metric]
@@ -58,7 +59,7 @@ def equal_components_direction() -> FloatArray:
     return np.array([1.0, -1.0, 1.0]) / math.sqrt(3.0)
 
 
-def _mode(direction: Union[Direction, Vector]) -> Tuple[int, FloatArray, _DirectionName]:
+def _mode(direction: Union[DirectionName, Vector]) -> Tuple[int, FloatArray, _DirectionChoice]:
     """(core mode, fixed direction, name) for a direction name or a vector."""
     if isinstance(direction, str):
         if direction not in DIRECTIONS:
@@ -77,7 +78,8 @@ def _x0(x0: ArrayLike) -> FloatArray:
 
 
 def burn_response(n: Scalar, tc: Scalar, start: Scalar, duration: Scalar, m0: Scalar, mdot: Scalar,
-                  on: Thruster = "chief") -> Tuple[FloatArray, FloatArray, FloatArray, FloatArray]:
+                  on: ThrusterName = "chief"
+                  ) -> Tuple[FloatArray, FloatArray, FloatArray, FloatArray]:
     """Response of the state at ``tc`` to the exhaust-velocity vector, and its derivatives.
 
     ``x(tc) = Phi(tc) x0 + M ve`` for one linear-mass burn over ``[start, start + duration]``.
@@ -92,7 +94,7 @@ def burn_response(n: Scalar, tc: Scalar, start: Scalar, duration: Scalar, m0: Sc
 
 
 def optimal_direction(c: ArrayLike, G: ArrayLike,
-                      direction: Union[Direction, Vector] = "free") -> Tuple[FloatArray, float]:
+                      direction: Union[DirectionName, Vector] = "free") -> Tuple[FloatArray, float]:
     """The unit direction ``u`` maximizing ``|c + G u|`` (km) and that maximum.
 
     Parameters
@@ -153,7 +155,7 @@ class Design:
 
     required_miss: Optional[float]
     radii: Tuple[float, float]
-    direction: _DirectionName
+    direction: _DirectionChoice
     start: float
     duration: float
     end: float
@@ -162,7 +164,7 @@ class Design:
     u: List[float]
     ve: List[float]
     miss_tc: float
-    metric: MissMetric
+    metric: MissMetricName
     miss_metric: float
     coast_miss_metric: float
     dmiss_dstart: float
@@ -176,7 +178,7 @@ class Design:
     delta_v: float
     m0: float
     dry_mass: float
-    on: Thruster
+    on: ThrusterName
     pc_before: Optional[float] = None
     pc_after: Optional[float] = None
 
@@ -206,9 +208,9 @@ def _pc_with_burns(x0: FloatArray, P0: FloatArray, n: float, t_ca: float, hbr: f
 
 
 def _finish(raw: Mapping[str, Any], x0: FloatArray, n: float, tc: float, m0: float, dry: float,
-            ve: float, on: Thruster, required: Optional[float], radii: Tuple[float, float],
-            name: _DirectionName, window: Optional[Vector],
-            covariance: Optional[ArrayLike], metric: MissMetric) -> Design:
+            ve: float, on: ThrusterName, required: Optional[float], radii: Tuple[float, float],
+            name: _DirectionChoice, window: Optional[Vector],
+            covariance: Optional[ArrayLike], metric: MissMetricName) -> Design:
     u = np.asarray(raw["u"], dtype=np.float64)
     vev = float(ve) * u
     w = encounter_window(tc, n) if window is None else (float(window[0]), float(window[1]))
@@ -257,12 +259,13 @@ def _radii(radii: Vector) -> Tuple[float, float]:
 
 def min_propellant_burn(x0: ArrayLike, n: Scalar, tc: Scalar, m0: Scalar, dry_mass: Scalar,
                         ve: Scalar, mdot_range: Union[Scalar, Vector], required_miss: Scalar,
-                        radii: Vector = (0.0, 0.0), direction: Union[Direction, Vector] = "free",
-                        on: Thruster = "chief", start_min: Scalar = 0.0,
+                        radii: Vector = (0.0, 0.0),
+                        direction: Union[DirectionName, Vector] = "free",
+                        on: ThrusterName = "chief", start_min: Scalar = 0.0,
                         end_max: Optional[Scalar] = None, window: Optional[Vector] = None,
                         covariance: Optional[ArrayLike] = None, start_samples: int = 48,
                         mdot_samples: int = 7, duration_samples: int = 24,
-                        metric: MissMetric = "tc") -> Design:
+                        metric: MissMetricName = "tc") -> Design:
     """Minimum-propellant burn (then coast) that makes the miss at ``tc`` at least
     ``required_miss + sum(radii)`` (``metric``: ``|r(tc)|``, or its encounter-plane part).
 
@@ -338,9 +341,9 @@ def min_propellant_burn(x0: ArrayLike, n: Scalar, tc: Scalar, m0: Scalar, dry_ma
 
 def evaluate_burn(x0: ArrayLike, n: Scalar, tc: Scalar, m0: Scalar, dry_mass: Scalar, ve: Scalar,
                   start: Scalar, duration: Scalar, mdot: Scalar,
-                  direction: Union[Direction, Vector] = "free", on: Thruster = "chief",
+                  direction: Union[DirectionName, Vector] = "free", on: ThrusterName = "chief",
                   window: Optional[Vector] = None, covariance: Optional[ArrayLike] = None,
-                  metric: MissMetric = "tc") -> Design:
+                  metric: MissMetricName = "tc") -> Design:
     """Miss at ``tc`` of a given burn, the direction chosen by ``direction`` (e.g. the
     dissertation's always-on burn: ``start=0, duration=tc, direction="equal"``)."""
     x = _x0(x0)
@@ -355,7 +358,8 @@ def evaluate_burn(x0: ArrayLike, n: Scalar, tc: Scalar, m0: Scalar, dry_mass: Sc
 
 def max_min_direction(x0: ArrayLike, n: Scalar, m0: Scalar, dry_mass: Scalar, ve: Scalar,
                       start: Scalar, duration: Scalar, mdot: Scalar, window: Vector,
-                      on: Thruster = "chief", starts: int = 256) -> Tuple[FloatArray, float, float]:
+                      on: ThrusterName = "chief",
+                      starts: int = 256) -> Tuple[FloatArray, float, float]:
     """The direction maximizing ``min |r(t)|`` over ``window = (t_a, t_b)`` after the burn
     (``start + duration <= t_a``).
 
@@ -372,7 +376,7 @@ def max_min_direction(x0: ArrayLike, n: Scalar, m0: Scalar, dry_mass: Scalar, ve
 
 def pareto_front(x0: ArrayLike, n: Scalar, tc: Scalar, m0: Scalar, dry_mass: Scalar, ve: Scalar,
                  mdot_range: Union[Scalar, Vector], misses: Vector,
-                 direction: Union[Direction, Vector] = "free", on: Thruster = "chief",
+                 direction: Union[DirectionName, Vector] = "free", on: ThrusterName = "chief",
                  **kw: Any) -> FloatArray:
     """Minimum propellant (kg) for each required miss in ``misses`` (km, radii included by the
     caller); NaN where unreachable."""

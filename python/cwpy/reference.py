@@ -13,15 +13,15 @@ from . import _core
 from ._checks import f64 as _f64, scalar as _scalar
 from ._core import HAS_CVODE, MU_EARTH
 from .burns import plan_rows as _plan_rows
-from .typing import Burns, FloatArray, IntegrationMethod, ReferenceModel, Scalar
+from .typing import Burns, CvodeMethodName, FloatArray, ReferenceModelName, Scalar
 
 __all__ = ["integrate"]
 
 
 def integrate(x0: ArrayLike, times: ArrayLike, n: Scalar, t0: Scalar = 0.0, rtol: Scalar = 1e-13,
               atol_position: Scalar = 1e-15, atol_velocity: Scalar = 1e-18,
-              method: IntegrationMethod = "adams", burns: Optional[Burns] = None,
-              model: ReferenceModel = "cw", R: Optional[Scalar] = None, mu: Scalar = MU_EARTH,
+              method: CvodeMethodName = "adams", burns: Optional[Burns] = None,
+              model: ReferenceModelName = "cw", R: Optional[Scalar] = None, mu: Scalar = MU_EARTH,
               atol_mass: Scalar = 1e-12) -> FloatArray:
     """Numerical reference: integrate the relative motion with SUNDIALS CVODE.
 

@@ -122,38 +122,47 @@ SCENARIOS: Dict[str, Scenario] = {
 
 # --- the printed tables, verbatim (per vehicle, in VEHICLES order) -----------------------------
 #: Table 5 (220 km) and 6 (700 km): M0 (kg) and -M0/t_c (kg/s).
-PRINTED_M0: Tuple[float, ...] = (780, 1072.2, 312.96, 1152, 494.16, 866.28, 2220, 970.8, 138, 1848)
-PRINTED_M0_OVER_TC_220: Tuple[float, ...] = (
-    -0.29246344, -0.40202475, -0.11734533, -0.43194601, -0.18528684,
-    -0.3248144, -0.83239595, -0.3640045, -0.05174353, -0.69291339)
-PRINTED_M0_OVER_TC_700: Tuple[float, ...] = (
-    -0.261744966, -0.359798658, -0.105020134, -0.386577181, -0.165825503,
-    -0.29033557, -0.744966443, -0.325771812, -0.046308725, -0.620134228)
+PRINTED_M0: Tuple[float, ...]
+PRINTED_M0 = (780, 1072.2, 312.96, 1152, 494.16, 866.28, 2220, 970.8, 138, 1848)
+PRINTED_M0_OVER_TC_220: Tuple[float, ...]
+PRINTED_M0_OVER_TC_220 = (-0.29246344, -0.40202475, -0.11734533, -0.43194601, -0.18528684,
+                          -0.3248144, -0.83239595, -0.3640045, -0.05174353, -0.69291339)
+PRINTED_M0_OVER_TC_700: Tuple[float, ...]
+PRINTED_M0_OVER_TC_700 = (-0.261744966, -0.359798658, -0.105020134, -0.386577181, -0.165825503,
+                          -0.29033557, -0.744966443, -0.325771812, -0.046308725, -0.620134228)
 #: Tables 7 (ve = 1.7, 220 km), 8 (ve = 0.5, 220 km), 9 (ve = 0.5, 700 km): (dv_x, v_xf, M(t_c)).
-PRINTED_TABLE7: Tuple[Tuple[float, float, float], ...] = ((0.10, 7.87, 702.66), (0.10, 7.87, 965.52), (0.10, 7.87, 280.96),
+PRINTED_TABLE7: Tuple[Tuple[float, float, float], ...]
+PRINTED_TABLE7 = ((0.10, 7.87, 702.66), (0.10, 7.87, 965.52), (0.10, 7.87, 280.96),
                   (0.10, 7.87, 1037.32), (0.10, 7.88, 443.49), (0.10, 7.87, 780.94),
                   (0.11, 7.88, 1974), (0.10, 7.87, 874.79), (0.10, 7.87, 124.39),
                   (0.11, 7.88, 1639))
-PRINTED_TABLE8: Tuple[Tuple[float, float, float], ...] = ((0.03, 7.80, 702.66), (0.03, 7.80, 965.52), (0.03, 7.80, 280.96),
+PRINTED_TABLE8: Tuple[Tuple[float, float, float], ...]
+PRINTED_TABLE8 = ((0.03, 7.80, 702.66), (0.03, 7.80, 965.52), (0.03, 7.80, 280.96),
                   (0.03, 7.80, 1037.32), (0.03, 7.80, 443.49), (0.02, 7.79, 780.94),
                   (0.03, 7.80, 1974.64), (0.03, 7.80, 874.79), (0.03, 7.80, 124.39),
                   (0.03, 7.80, 1639.97))
-PRINTED_TABLE9: Tuple[Tuple[float, float, float], ...] = ((0.03, 7.53, 699.54), (0.03, 7.53, 964.92), (0.03, 7.53, 280.18),
+PRINTED_TABLE9: Tuple[Tuple[float, float, float], ...]
+PRINTED_TABLE9 = ((0.03, 7.53, 699.54), (0.03, 7.53, 964.92), (0.03, 7.53, 280.18),
                   (0.03, 7.53, 1032.8), (0.03, 7.53, 443.5), (0.03, 7.53, 779.86),
                   (0.03, 7.53, 1969.68), (0.03, 7.53, 872.46), (0.03, 7.53, 123.7),
                   (0.035, 7.535, 1636.42))
 #: Table 10 (220 km) and 11 (700 km, r0 = 300): y_max (km, the radial coordinate).
-PRINTED_YMAX_220: Tuple[float, ...] = (1.37168, 1.36848, 1.35451, 1.3687, 2.82997, 1.3567, 4.82812, 1.35519,
+PRINTED_YMAX_220: Tuple[float, ...]
+PRINTED_YMAX_220 = (1.37168, 1.36848, 1.35451, 1.3687, 2.82997, 1.3567, 4.82812, 1.35519,
                     1.35451, 1.40947)
-PRINTED_YMAX_700_R300: Tuple[float, ...] = (43.4477, 26.80092, 37.27296, 43.40379, 41.9156, 26.13494, -50.84875,
+PRINTED_YMAX_700_R300: Tuple[float, ...]
+PRINTED_YMAX_700_R300 = (43.4477, 26.80092, 37.27296, 43.40379, 41.9156, 26.13494, -50.84875,
                          34.67084, 43.13995, -6.85459)
 #: Table 12 (220 km) and 13 (700 km): r(t_c) (km) and thrust T (N).
-PRINTED_TABLE12: Tuple[Tuple[float, float], ...] = ((33.91, 14.5), (34.33, 20), (66.31, 6), (34.46, 21.5), (73.55, 9.5),
+PRINTED_TABLE12: Tuple[Tuple[float, float], ...]
+PRINTED_TABLE12 = ((33.91, 14.5), (34.33, 20), (66.31, 6), (34.46, 21.5), (73.55, 9.5),
                    (33.84, 16), (105.92, 46), (33.72, 18), (33.78, 2.55), (59.44, 39))
-PRINTED_TABLE13: Tuple[Tuple[float, float], ...] = ((84.38, 13.5), (38.86, 18), (138.61, 5.5), (94.49, 20), (66.98, 8.5),
+PRINTED_TABLE13: Tuple[Tuple[float, float], ...]
+PRINTED_TABLE13 = ((84.38, 13.5), (38.86, 18), (138.61, 5.5), (94.49, 20), (66.98, 8.5),
                    (38.56, 14.5), (73.61, 42), (46.18, 16.5), (100.49, 2.4), (56.38, 35.5))
 #: Table 3 (220 km) and 4 (700 km), homogeneous y_max (km) per scenario.
-PRINTED_YMAX_HOMOGENEOUS: Dict[str, float] = {"leo220": 1.35451, "leo700-r100": 75.44065,
+PRINTED_YMAX_HOMOGENEOUS: Dict[str, float]
+PRINTED_YMAX_HOMOGENEOUS = {"leo220": 1.35451, "leo700-r100": 75.44065,
                             "leo700-r300": 44.50896, "leo700-r500": 474.36989}
 
 
@@ -173,13 +182,16 @@ def scenario(name: ScenarioName) -> Scenario:
         raise ValueError(f"name: unknown scenario '{name}' (known: {', '.join(SCENARIOS)})") from None
 
 #: Figures 20-24 of the dissertation: the vehicles drawn together.
-FIGURE_PAIRS: Tuple[Tuple[int, Tuple[VehicleName, VehicleName]], ...] = ((20, ("Marte 1M", "SOHO")), (21, ("CBERS 2B", "SCD-1")),
+FIGURE_PAIRS: Tuple[Tuple[int, Tuple[VehicleName, VehicleName]], ...]
+FIGURE_PAIRS = ((20, ("Marte 1M", "SOHO")), (21, ("CBERS 2B", "SCD-1")),
                 (22, ("Mariner 3", "MAVEN")), (23, ("Voyager 1", "Mariner 6")),
                 (24, ("Sputnik 22", "Zond 3")))
 #: Fig 19's debris elements as printed (a km, e, i, node, perigee, true anomaly in degrees).
-PRINTED_FIG19: Dict[str, float] = {"a": 6479.6, "e": 0.06, "i": 15.6, "raan": 180.0, "argp": 94.0, "nu": 154.5}
+PRINTED_FIG19: Dict[str, float]
+PRINTED_FIG19 = {"a": 6479.6, "e": 0.06, "i": 15.6, "raan": 180.0, "argp": 94.0, "nu": 154.5}
 #: Printed Strategy II counts at 220 km, r0 = 3 km (sec. 6.1).
-PRINTED_COUNTS_220: Dict[str, int] = {"r_max<=610": 971849, "r_max<=2000": 975061, "V0>=1": 1606}
+PRINTED_COUNTS_220: Dict[str, int]
+PRINTED_COUNTS_220 = {"r_max<=610": 971849, "r_max<=2000": 975061, "V0>=1": 1606}
 
 
 # ---- states and burns of the evasive-maneuver scenarios ------------------------------------------

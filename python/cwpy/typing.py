@@ -1,13 +1,14 @@
 """Types of cwpy's public API, for annotating code that calls it (like :mod:`numpy.typing`).
 
-Every enumeration-like string parameter of cwpy is one of the ``Literal`` types below, so a type
-checker (mypy, pyright) rejects a misspelt name before the call raises ``ValueError``. The runtime
-tuples of names (``cwpy.FRAMES``, the keys of ``cwpy.DIRECTIONS`` ...) are the same lists.
+Every enumeration-like string parameter of cwpy is one of the ``Literal`` types below
+(``...Name``), so a type checker (mypy, pyright) rejects a misspelt name before the call raises
+``ValueError``. The runtime tuples of names (``cwpy.FRAMES``, the keys of ``cwpy.DIRECTIONS``
+...) are the same lists.
 
 Examples
 --------
->>> from cwpy.typing import Frame
->>> def to_lvlh(x, frame: Frame = "rsw"):
+>>> from cwpy.typing import FrameName
+>>> def to_lvlh(x, frame: FrameName = "rsw"):
 ...     return cwpy.convert_frame(x, frame, "lvlh")
 """
 
@@ -19,9 +20,9 @@ import numpy.typing as npt
 if TYPE_CHECKING:
     from .burns import ConstantAccelerationBurn, ExponentialMassBurn, LinearMassBurn
 
-__all__ = ["FloatArray", "Scalar", "Vector", "Frame", "Thruster", "IntegrationMethod",
-           "ReferenceModel", "EccentricModel", "Direction", "MissMetric", "PcMethod", "Burn",
-           "Burns", "ScenarioName", "VehicleName"]
+__all__ = ["FloatArray", "Scalar", "Vector", "FrameName", "ThrusterName", "CvodeMethodName",
+           "ReferenceModelName", "EccentricModelName", "DirectionName", "MissMetricName",
+           "PcMethodName", "Burn", "Burns", "ScenarioName", "VehicleName"]
 
 #: What every array-returning function of cwpy returns: a float64 ndarray.
 FloatArray = npt.NDArray[np.float64]
@@ -35,29 +36,29 @@ Vector = Union[Sequence[float], npt.NDArray[Any]]
 
 #: Rotating frames: ``"rsw"`` (x radial, y along-track, z normal), ``"cw1960"`` (the
 #: dissertation's), ``"lvlh"`` (CCSDS).
-Frame = Literal["rsw", "cw1960", "lvlh"]
+FrameName = Literal["rsw", "cw1960", "lvlh"]
 
 #: Which object of the pair carries the thruster (the relative state is deputy minus chief).
-Thruster = Literal["chief", "deputy"]
+ThrusterName = Literal["chief", "deputy"]
 
 #: CVODE's linear multistep family.
-IntegrationMethod = Literal["adams", "bdf"]
+CvodeMethodName = Literal["adams", "bdf"]
 
 #: Dynamics of :func:`cwpy.integrate`: the linear CW equations or full two-body gravity.
-ReferenceModel = Literal["cw", "nonlinear"]
+ReferenceModelName = Literal["cw", "nonlinear"]
 
 #: Dynamics of :func:`cwpy.integrate_eccentric`: linearized about the Keplerian chief, or two-body.
-EccentricModel = Literal["linear", "nonlinear"]
+EccentricModelName = Literal["linear", "nonlinear"]
 
 #: How the maneuver design chooses the thrust direction (:data:`cwpy.DIRECTIONS`).
-Direction = Literal["free", "radial", "along-track", "normal", "best-axis", "equal"]
+DirectionName = Literal["free", "radial", "along-track", "normal", "best-axis", "equal"]
 
 #: The miss a required miss constrains (:data:`cwpy.METRICS`): ``|r(t_c)|``, or its part in the
 #: encounter plane.
-MissMetric = Literal["tc", "encounter-plane"]
+MissMetricName = Literal["tc", "encounter-plane"]
 
 #: Short-term encounter collision-probability method.
-PcMethod = Literal["foster", "chan"]
+PcMethodName = Literal["foster", "chan"]
 
 #: One thrust arc.
 Burn = Union["LinearMassBurn", "ExponentialMassBurn", "ConstantAccelerationBurn"]

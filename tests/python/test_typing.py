@@ -154,11 +154,11 @@ def test_literal_names_are_the_runtime_names():
 
     pc_module = importlib.import_module("cwpy.collision_probability")  # the name is the function
 
-    assert get_args(ct.Frame) == tuple(cwpy.FRAMES)
-    assert set(get_args(ct.Direction)) == set(cwpy.DIRECTIONS)
-    assert set(get_args(ct.MissMetric)) == set(cwpy.METRICS)
-    assert set(get_args(ct.PcMethod)) == set(pc_module._METHODS)
-    assert set(get_args(ct.Thruster)) == set(_ON)
+    assert get_args(ct.FrameName) == tuple(cwpy.FRAMES)
+    assert set(get_args(ct.DirectionName)) == set(cwpy.DIRECTIONS)
+    assert set(get_args(ct.MissMetricName)) == set(cwpy.METRICS)
+    assert set(get_args(ct.PcMethodName)) == set(pc_module._METHODS)
+    assert set(get_args(ct.ThrusterName)) == set(_ON)
     assert set(get_args(ct.ScenarioName)) == set(scenarios.SCENARIOS)
     assert get_args(ct.VehicleName) == tuple(v.name for v in scenarios.VEHICLES)
 
@@ -173,10 +173,10 @@ def test_literal_names_are_accepted_and_others_rejected():
     if not cwpy.HAS_CVODE:
         pytest.skip("built without SUNDIALS CVODE")
     x0, n = [1.0, 0.0, 0.0, 0.0, 1e-3, 0.0], cwpy.mean_motion(6598.0)
-    for method in get_args(ct.IntegrationMethod):
-        for model in get_args(ct.ReferenceModel):
+    for method in get_args(ct.CvodeMethodName):
+        for model in get_args(ct.ReferenceModelName):
             cwpy.integrate(x0, [10.0], n, method=method, model=model)
-        for emodel in get_args(ct.EccentricModel):
+        for emodel in get_args(ct.EccentricModelName):
             cwpy.integrate_eccentric(x0, [10.0], n, 0.1, 0.0, method=method, model=emodel)
     with pytest.raises(ValueError):
         cwpy.integrate(x0, [10.0], n, method="rk45")  # type: ignore[arg-type]

@@ -17,7 +17,7 @@ from ..burns import LinearMassBurn
 from ..reference import integrate
 from ..scenarios import Scenario, Vehicle, encounter_window, initial_state, orbit
 from ..stm import propagate
-from ..typing import Direction, MissMetric
+from ..typing import DirectionName, MissMetricName
 from .output import Progress, dump_json, fmt, outdir, table, write_csv
 from .parser import (encounter, encounter_args, nonnegative, output_args, positive,
                      radii_args, scenario_vehicle_args)
@@ -25,20 +25,22 @@ from .parser import (encounter, encounter_args, nonnegative, output_args, positi
 __all__ = ["DESIGN_DIRECTIONS", "design_maneuver", "run", "add_parser"]
 
 
-DESIGN_DIRECTIONS: Tuple[Direction, ...] = ("free", "radial", "along-track", "normal", "best-axis", "equal")
+DESIGN_DIRECTIONS: Tuple[DirectionName, ...]
+DESIGN_DIRECTIONS = ("free", "radial", "along-track", "normal", "best-axis", "equal")
 
 
-METRIC_LABEL: Dict[MissMetric, str] = {"tc": "miss distance |r(t_c)| (km)",
+METRIC_LABEL: Dict[MissMetricName, str]
+METRIC_LABEL = {"tc": "miss distance |r(t_c)| (km)",
                  "encounter-plane": "encounter-plane miss at t_c (km)"}
 
 
 def design_maneuver(sc: Scenario, v: Vehicle, required: float, radii: Sequence[float],
-                    direction: Direction = "free",
+                    direction: DirectionName = "free",
                     mdot_range: Union[float, Sequence[float], None] = None,
                     ve: Optional[float] = None, tc: Optional[float] = None,
                     x0: Optional[ArrayLike] = None, window: Optional[Sequence[float]] = None,
                     pareto: int = 12, covariance: Optional[ArrayLike] = None,
-                    metric: MissMetric = "encounter-plane") -> Dict[str, Any]:
+                    metric: MissMetricName = "encounter-plane") -> Dict[str, Any]:
     """The minimum-propellant maneuver of ``cwpy design`` and its comparisons: the dissertation's
     always-on burn over [0, t_c] (equal components, and the same burn with the optimal
     direction), the same requirement with a single axis and with equal components, the least

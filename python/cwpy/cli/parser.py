@@ -116,7 +116,8 @@ def scenario_vehicle_args(s: argparse.ArgumentParser, vehicle_help: str) -> None
                    metavar="NAME", help=vehicle_help)
 
 
-def build(description: str, version: str, commands: Sequence[ModuleType]) -> argparse.ArgumentParser:
+def build(description: str, version: str,
+          commands: Sequence[ModuleType]) -> argparse.ArgumentParser:
     """The ``cwpy`` parser: one subcommand per module of ``commands`` (each has
     ``add_parser(subparsers)``, which registers its options and its ``run`` function)."""
     p = argparse.ArgumentParser(prog="cwpy", description=description,
