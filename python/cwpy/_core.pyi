@@ -1,6 +1,6 @@
 """Type stubs of the compiled module cwpy._core (see cwpy for documentation)."""
 
-from typing import Optional, Tuple, TypedDict
+from typing import ClassVar, Optional, Tuple, TypedDict
 
 import numpy as np
 import numpy.typing as npt
@@ -82,6 +82,22 @@ def speed_histogram(speed: _A, r_max: _A, status: npt.NDArray[np.uint8], limit: 
 def sphere_point_rsw(r0: float, theta_deg: float, phi_deg: float) -> _A: ...
 def range_extremum(x0: _A, n: float, t0: float, t1: float, want_max: bool) -> Tuple[float, float]: ...
 def max_radial(x0: _A, n: float, t0: float, t1: float) -> Tuple[float, float]: ...
+
+class PlanExtremumKind:
+    """Which extremum over a burn plan (cw::PlanExtremumKind)."""
+    min_range: ClassVar[PlanExtremumKind]
+    max_range: ClassVar[PlanExtremumKind]
+    max_radial: ClassVar[PlanExtremumKind]
+    def __init__(self, value: int) -> None: ...
+    def __int__(self) -> int: ...
+    def __index__(self) -> int: ...
+    @property
+    def name(self) -> str: ...
+    @property
+    def value(self) -> int: ...
+
+def plan_extremum(kind: PlanExtremumKind, x0: _A, n: float, t0: float, t1: float, burns: _A,
+                  max_step: float) -> Tuple[float, float]: ...
 
 # inertial frames and orbit determination (bindings/wrap_inertial.cpp)
 def inertial_from_relative(rel: _A, a: float, inc: float, raan: float, u0: float, t: float,

@@ -146,21 +146,35 @@ def test_literal_names_are_the_runtime_names():
     """Each Literal of cwpy.typing lists exactly the names the functions accept at run time."""
     from typing import get_args
 
-    import importlib
-
     import cwpy
     from cwpy import scenarios, typing as ct
-    from cwpy.burns import _ON
-
-    pc_module = importlib.import_module("cwpy.collision_probability")  # the name is the function
 
     assert get_args(ct.FrameName) == tuple(cwpy.FRAMES)
     assert set(get_args(ct.DirectionName)) == set(cwpy.DIRECTIONS)
     assert set(get_args(ct.MissMetricName)) == set(cwpy.METRICS)
-    assert set(get_args(ct.PcMethodName)) == set(pc_module._METHODS)
-    assert set(get_args(ct.ThrusterName)) == set(_ON)
     assert set(get_args(ct.ScenarioName)) == set(scenarios.SCENARIOS)
     assert get_args(ct.VehicleName) == tuple(v.name for v in scenarios.VEHICLES)
+
+
+def test_thruster_and_pc_method_names_are_accepted_and_others_rejected():
+    from typing import get_args
+
+    import numpy as np
+
+    import cwpy
+    from cwpy import typing as ct
+
+    for on in get_args(ct.ThrusterName):
+        assert cwpy.LinearMassBurn(m0=780.0, mdot=0.03, ve=[0.3, 0.0, 0.0], on=on,
+                                   duration=10.0).on == on
+    with pytest.raises(ValueError):
+        cwpy.LinearMassBurn(m0=780.0, mdot=0.03, ve=[0.3, 0.0, 0.0], on="target",  # type: ignore[arg-type]
+                            duration=10.0)
+    for method in get_args(ct.PcMethodName):
+        cwpy.collision_probability_2d([0.1, 0.0], np.eye(2) * 1e-2, 0.01, method=method)
+    with pytest.raises(ValueError):
+        cwpy.collision_probability_2d([0.1, 0.0], np.eye(2) * 1e-2, 0.01,
+                                      method="alfano")  # type: ignore[arg-type]
 
 
 def test_literal_names_are_accepted_and_others_rejected():
