@@ -53,9 +53,9 @@ EccentricModelName = Literal["linear", "nonlinear"]
 #: How the maneuver design chooses the thrust direction (:data:`cwpy.DIRECTIONS`).
 DirectionName = Literal["free", "radial", "along-track", "normal", "best-axis", "equal"]
 
-#: The miss a required miss constrains (:data:`cwpy.METRICS`): ``|r(t_c)|``, or its part in the
-#: encounter plane.
-MissMetricName = Literal["tc", "encounter-plane"]
+#: The miss a required miss constrains (:data:`cwpy.METRICS`): ``|r(t_c)|``, its part in the
+#: encounter plane, or the certified closest approach over the window (the default).
+MissMetricName = Literal["tc", "encounter-plane", "closest-approach"]
 
 #: Short-term encounter collision-probability method.
 PcMethodName = Literal["foster", "chan"]
