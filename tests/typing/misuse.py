@@ -21,7 +21,7 @@ cwpy.integrate(x0, t, n, method="rk45")  # E: arg-type "Literal['adams', 'bdf']"
 cwpy.integrate(x0, t, n, model="two-body")  # E: arg-type "Literal['cw', 'nonlinear']"
 cwpy.collision_probability_2d([0.1, 0.0], np.eye(2), 0.01, method="alfano")  # E: arg-type "Literal['foster', 'chan']"
 cwpy.conjunction_pc(cwpy.read_cdm("tests/data/cdm/cara/AlfanoTestCase01.cdm"), method="patera")  # E: arg-type
-cwpy.min_propellant_burn(x0, n, 2667.0, m0=780.0, dry_mass=650.0, ve=0.5, mdot_range=0.05, required_miss=1.0, metric="closest")  # E: arg-type "Literal['tc', 'encounter-plane']"
+cwpy.min_propellant_burn(x0, n, 2667.0, m0=780.0, dry_mass=650.0, ve=0.5, mdot_range=0.05, required_miss=1.0, metric="closest")  # E: arg-type "Literal['tc', 'encounter-plane', 'closest-approach']"
 cwpy.evaluate_burn(x0, n, 2667.0, 780.0, 650.0, 0.5, 0.0, 600.0, 0.05, direction="up")  # E: arg-type
 cwpy.optimal_direction([0.0, 0.0, 0.0], np.eye(3), direction="diagonal")  # E: arg-type
 scenarios.scenario("leo221")  # E: arg-type
