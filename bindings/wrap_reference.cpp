@@ -15,7 +15,7 @@ namespace {
 
 /// Coasting CW motion (the thrust models arrive with the burn plans): (6,) state, (N,) times.
 Array integrate(const Array& x0, const Array& times, double n, double t0, double rtol,
-                double atol_position, double atol_velocity, const std::string& method) {
+                double atol_position, double atol_velocity, py::handle method) {
   const cw::Vec6<double> x = vec6(x0, "x0");
   require_shape(times, "times", 1, -1);
   const cw::reference::Options opt = reference_options(

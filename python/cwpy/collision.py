@@ -22,15 +22,19 @@ from ._checks import f64 as _f64, scalar as _scalar, vec as _vec
 from .diagnostics import check_conditioning, check_linearization
 from .typing import Burns, FloatArray, Scalar
 
+#: Why a core operation failed (``cw::Status``): the codes of :attr:`CollisionMap.status`.
+Status = _core.Status
+
 __all__ = [
+    "Status",
     "STATUS_NAMES", "CollisionMap", "collision_map", "CollisionCase", "collision_case",
     "sphere_point", "max_range", "max_radial", "closest_approach",
 ]
 
 
 #: Status codes of :attr:`CollisionMap.status` (``cw::Status``).
-STATUS_NAMES: Dict[int, str]
-STATUS_NAMES = {0: "ok", 1: "invalid argument", 2: "singular in plane", 3: "singular out of plane"}
+#: ``cw::Status`` code -> its name, from the core (``_core.Status``).
+STATUS_NAMES: Dict[int, str] = {int(s): s.label for s in _core.Status.__members__.values()}
 
 
 def _axis(a: ArrayLike, name: str) -> FloatArray:
@@ -162,7 +166,7 @@ def collision_map(r0: Scalar, theta_deg: ArrayLike, phi_deg: ArrayLike, tc: Arra
         nthreads = int(threads)
     if nthreads < 1:
         raise ValueError("threads: must be >= 1")
-    nthreads = min(nthreads, 64)  # the C++ engine caps at 64 (and at the number of cases)
+    nthreads = min(nthreads, _core.MAX_THREADS)  # the C++ engine's cap (it also caps at the cases)
     r0f, nf, Rf = _scalar(r0, "r0"), _scalar(n, "n"), _scalar(R, "R")
     d = _core.collision_map(r0f, th, ph, tt, nf, nthreads)
     return CollisionMap(theta=th, phi=ph, tc=tt, r0=r0f, R=Rf, v0=d["speed"],

@@ -18,7 +18,6 @@ from . import _core
 from ._checks import broadcast_rows as _broadcast_rows, f64 as _f64, scalar as _scalar
 from ._core import HAS_CVODE, MU_EARTH
 from .typing import Burns, CvodeMethodName, EccentricModelName, FloatArray, Scalar
-from .burns import plan_rows as _plan_rows
 
 __all__ = ["ya_stm", "propagate_eccentric", "true_anomaly_at", "eccentric_from_mean",
            "mean_from_eccentric", "true_from_eccentric", "eccentric_from_true", "true_from_mean",
@@ -153,7 +152,7 @@ def integrate_eccentric(x0: ArrayLike, times: ArrayLike, n: Scalar, e: Scalar, n
         Initial time, s, on the burns' time axis.
     burns : burn or sequence of burns, optional
         Thrust arcs (:class:`cwpy.LinearMassBurn` etc.); accelerations in the chief's RSW frame.
-    model : {"linear", "nonlinear"}, optional
+    model : {"linear", "nonlinear"} or Model, optional
         ``"linear"``: the linearized equations about the Keplerian chief (what the
         Yamanaka-Ankersen STM solves). ``"nonlinear"``: both objects under full two-body gravity
         ``mu``, integrated in inertial space and expressed in the RSW frame of the unperturbed
@@ -161,7 +160,7 @@ def integrate_eccentric(x0: ArrayLike, times: ArrayLike, n: Scalar, e: Scalar, n
         ``C |rho| / a`` relative with C ~ 20 at e = 0.1 and ~1000 at e = 0.7 over two orbits).
     rtol, atol_position, atol_velocity, atol_mass : float, optional
         CVODE tolerances (relative; absolute in km, km/s and kg).
-    method : {"adams", "bdf"}, optional
+    method : {"adams", "bdf"} or CvodeMethod, optional
         Linear multistep family.
     a : float, optional
         Chief semi-major axis, km. Default ``(mu / n^2)^(1/3)``; if given it must satisfy
@@ -186,8 +185,8 @@ def integrate_eccentric(x0: ArrayLike, times: ArrayLike, n: Scalar, e: Scalar, n
     if tt.ndim == 0:
         tt = tt.reshape(1)
     states, _ = _core.integrate_eccentric(
-        _f64(x0, "x0"), tt, nn, ee, nu, _scalar(t0, "t0"), _plan_rows(burns), _scalar(rtol, "rtol"),
+        _f64(x0, "x0"), tt, nn, ee, nu, _scalar(t0, "t0"), burns, _scalar(rtol, "rtol"),
         _scalar(atol_position, "atol_position"), _scalar(atol_velocity, "atol_velocity"),
-        _scalar(atol_mass, "atol_mass"), str(method), str(model),
+        _scalar(atol_mass, "atol_mass"), method, model,
         0.0 if a is None else _scalar(a, "a"), _scalar(mu, "mu"))
     return states

@@ -12,10 +12,15 @@ from numpy.typing import ArrayLike
 from . import _core
 from ._checks import f64 as _f64, scalar as _scalar
 from ._core import HAS_CVODE, MU_EARTH
-from .burns import plan_rows as _plan_rows
 from .typing import Burns, CvodeMethodName, FloatArray, ReferenceModelName, Scalar
 
-__all__ = ["integrate"]
+#: CVODE multistep family (``cw::reference::Method``); also "adams" / "bdf".
+CvodeMethod = _core.CvodeMethod
+#: Dynamics of the CVODE reference (``cw::reference::Model``); also "cw" / "nonlinear" (and
+#: "linear" / "nonlinear" for :func:`cwpy.integrate_eccentric`).
+Model = _core.Model
+
+__all__ = ["CvodeMethod", "Model", "integrate"]
 
 
 def integrate(x0: ArrayLike, times: ArrayLike, n: Scalar, t0: Scalar = 0.0, rtol: Scalar = 1e-13,
@@ -39,13 +44,13 @@ def integrate(x0: ArrayLike, times: ArrayLike, n: Scalar, t0: Scalar = 0.0, rtol
         Initial time, s, on the burns' time axis.
     rtol, atol_position, atol_velocity : float, optional
         CVODE tolerances (relative; absolute in km and km/s).
-    method : {"adams", "bdf"}, optional
+    method : {"adams", "bdf"} or CvodeMethod, optional
         Linear multistep family.
     burns : burn or sequence of burns, optional
         Thrust arcs, as for :func:`propagate`. The integrator carries the mass as a state and
         applies ``sgn ve mdot / m`` with the *integrated* mass (burnout when it reaches the dry
         mass), so it checks the closed forms independently.
-    model : {"cw", "nonlinear"}, optional
+    model : {"cw", "nonlinear"} or Model, optional
         ``"cw"``: the linear Clohessy-Wiltshire equations. ``"nonlinear"``: both objects move under
         full two-body gravity ``mu`` (each with its own thrust), described in the frame rotating
         uniformly with the unperturbed circular reference orbit of radius ``R``; the chief starts
@@ -73,14 +78,14 @@ def integrate(x0: ArrayLike, times: ArrayLike, n: Scalar, t0: Scalar = 0.0, rtol
     tt = _f64(times, "times")
     if tt.ndim == 0:
         tt = tt.reshape(1)
-    if burns is not None or str(model) != "cw":
-        rows = _plan_rows(burns)
+    coast_cw = model is _core.Model.CLOHESSY_WILTSHIRE or (isinstance(model, str) and model == "cw")
+    if burns is not None or not coast_cw:
         states, _ = _core.integrate_burns(
-            _f64(x0, "x0"), tt, _scalar(n, "n"), _scalar(t0, "t0"), rows, _scalar(rtol, "rtol"),
+            _f64(x0, "x0"), tt, _scalar(n, "n"), _scalar(t0, "t0"), burns, _scalar(rtol, "rtol"),
             _scalar(atol_position, "atol_position"), _scalar(atol_velocity, "atol_velocity"),
-            _scalar(atol_mass, "atol_mass"), str(method), str(model),
+            _scalar(atol_mass, "atol_mass"), method, model,
             0.0 if R is None else _scalar(R, "R"), _scalar(mu, "mu"))
         return states
     return _core.integrate(_f64(x0, "x0"), tt, _scalar(n, "n"), _scalar(t0, "t0"),
                            _scalar(rtol, "rtol"), _scalar(atol_position, "atol_position"),
-                           _scalar(atol_velocity, "atol_velocity"), str(method))
+                           _scalar(atol_velocity, "atol_velocity"), method)
