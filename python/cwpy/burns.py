@@ -16,7 +16,8 @@ Invalid input raises ``ValueError`` with the C++ core's message, which names the
 from __future__ import annotations
 
 import math
-from typing import Dict, Iterable, List, Optional, Sequence, Tuple, Union, overload
+from typing import (Any, Dict, Iterable, List, NoReturn, Optional, Sequence, Tuple, Union,
+                    overload)
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -54,13 +55,13 @@ class _Burn:
 
     _arc: "_core.LinearMassArc | _core.ExponentialMassArc | _core.ConstantAccelerationArc"
 
-    def _init(self, arc, **fields) -> None:
+    def _init(self, arc: Any, **fields: Any) -> None:
         for k, v in fields.items():
             object.__setattr__(self, k, v)
         object.__setattr__(self, "_arc", arc)
         object.__setattr__(self, "_plan", _core.BurnPlan(arc))  # validates: the core's message
 
-    def __setattr__(self, name, value):
+    def __setattr__(self, name: str, value: object) -> NoReturn:
         raise AttributeError(f"{type(self).__name__} is immutable: build a new burn")
 
     @property
@@ -73,7 +74,7 @@ class _Burn:
         """Length actually flown (s): the duration, or the time to burnout if shorter."""
         return self._arc.effective_duration()
 
-    def _mass(self, t):
+    def _mass(self, t: ArrayLike) -> Union[float, FloatArray]:
         tt = _f64(t, "t")
         out = self._plan.vehicle_mass(tt.reshape(-1), self._arc.thruster)
         return out.reshape(tt.shape) if tt.ndim else float(out[0])
