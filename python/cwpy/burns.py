@@ -24,7 +24,7 @@ from numpy.typing import ArrayLike
 
 from . import _core
 from ._checks import f64 as _f64, scalar as _num, vec as _vec
-from .typing import Burns, FloatArray, Scalar, ThrusterName
+from .typing import Burns, FloatArray, Scalar, ThrusterArg, ThrusterName
 
 #: Who thrusts (``cw::Thruster``); ``on="chief"`` and ``on=Thruster.CHIEF`` are the same.
 Thruster = _core.Thruster
@@ -133,7 +133,7 @@ class LinearMassBurn(_Burn):
     duration: Optional[float]
     dry_mass: Optional[float]
 
-    def __init__(self, m0: Scalar, mdot: Scalar, ve: ArrayLike, on: ThrusterName,
+    def __init__(self, m0: Scalar, mdot: Scalar, ve: ArrayLike, on: ThrusterArg,
                  start: Scalar = 0.0, duration: Optional[Scalar] = None,
                  dry_mass: Optional[Scalar] = None) -> None:
         m0, mdot, ve = _num(m0, "m0"), _num(mdot, "mdot"), _vec3(ve, "ve")
@@ -209,7 +209,7 @@ class ExponentialMassBurn(_Burn):
     duration: float
     m0: Optional[float]
 
-    def __init__(self, chi: Scalar, gamma: Scalar, ve: ArrayLike, on: ThrusterName,
+    def __init__(self, chi: Scalar, gamma: Scalar, ve: ArrayLike, on: ThrusterArg,
                  start: Scalar = 0.0, duration: Optional[Scalar] = None,
                  m0: Optional[Scalar] = None) -> None:
         chi, gamma, ve = _num(chi, "chi"), _num(gamma, "gamma"), _vec3(ve, "ve")
@@ -264,7 +264,7 @@ class ConstantAccelerationBurn(_Burn):
     accel: FloatArray
     duration: float
 
-    def __init__(self, accel: ArrayLike, on: ThrusterName, start: Scalar = 0.0,
+    def __init__(self, accel: ArrayLike, on: ThrusterArg, start: Scalar = 0.0,
                  duration: Optional[Scalar] = None) -> None:
         accel = _vec3(accel, "accel")
         who = _core.Thruster.parse(on)
@@ -291,12 +291,12 @@ def burn_plan(burns: Optional[Burns]) -> "_core.BurnPlan":
 
 
 @overload
-def vehicle_mass(burns: Burns, t: Scalar, on: ThrusterName) -> float: ...
+def vehicle_mass(burns: Burns, t: Scalar, on: ThrusterArg) -> float: ...
 @overload
-def vehicle_mass(burns: Burns, t: ArrayLike, on: ThrusterName) -> FloatArray: ...
+def vehicle_mass(burns: Burns, t: ArrayLike, on: ThrusterArg) -> FloatArray: ...
 
 
-def vehicle_mass(burns: Burns, t: ArrayLike, on: ThrusterName) -> Union[float, FloatArray]:
+def vehicle_mass(burns: Burns, t: ArrayLike, on: ThrusterArg) -> Union[float, FloatArray]:
     """Mass (kg) of one vehicle at plan time(s) ``t`` under a sequence of burns.
 
     Before its first mass-flow burn: that burn's start mass; afterwards the mass law of its latest

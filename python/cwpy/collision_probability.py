@@ -21,7 +21,7 @@ from numpy.typing import ArrayLike
 
 from . import _core
 from ._checks import f64 as _f64, scalar as _scalar
-from .typing import FloatArray, PcMethodName, Scalar
+from .typing import FloatArray, PcMethodArg, PcMethodName, Scalar
 
 #: Evaluation of the encounter-plane integral (``cw::PcMethod``); also "foster" / "chan".
 PcMethod = _core.PcMethod
@@ -59,7 +59,7 @@ def _result(out: FloatArray, shape: Tuple[int, ...]) -> Union[float, FloatArray]
 
 
 def collision_probability(r: ArrayLike, v: ArrayLike, cov: ArrayLike, hbr: ArrayLike,
-                          method: PcMethodName = "foster") -> Union[float, FloatArray]:
+                          method: PcMethodArg = "foster") -> Union[float, FloatArray]:
     """Pc of a short encounter from the relative state at TCA.
 
     Parameters
@@ -96,7 +96,7 @@ def collision_probability(r: ArrayLike, v: ArrayLike, cov: ArrayLike, hbr: Array
 
 
 def collision_probability_2d(miss: ArrayLike, cov: ArrayLike, hbr: ArrayLike,
-                             method: PcMethodName = "foster") -> Union[float, FloatArray]:
+                             method: PcMethodArg = "foster") -> Union[float, FloatArray]:
     """Pc from the miss vector and covariance already in the encounter plane.
 
     Parameters
@@ -121,7 +121,7 @@ def collision_probability_2d(miss: ArrayLike, cov: ArrayLike, hbr: ArrayLike,
 
 
 def pc_at_closest_approach(x0: ArrayLike, P0: ArrayLike, n: Scalar, t_ca: ArrayLike, hbr: ArrayLike,
-                           method: PcMethodName = "foster") -> Union[float, FloatArray]:
+                           method: PcMethodArg = "foster") -> Union[float, FloatArray]:
     """Pc of a CW relative trajectory at a given time of closest approach.
 
     The relative state ``x0`` and its covariance ``P0`` at t = 0 are propagated with the CW

@@ -33,7 +33,7 @@ import numpy as np
 from . import _core
 from ._core import MU_EARTH
 from .collision_probability import _method, collision_probability
-from .typing import PcMethodName
+from .typing import PcMethodArg, PcMethodName
 
 __all__ = ["Conjunction", "ConjunctionObject", "PcResult", "ShortEncounterValidity",
            "conjunction_pc", "relative_state_rtn", "rtn_basis", "EARTH_ROTATION_RATE",
@@ -392,7 +392,7 @@ class PcResult:
 
 
 def conjunction_pc(conj: Conjunction, hbr: Optional[float] = None,
-                   method: PcMethodName = "foster") -> PcResult:
+                   method: PcMethodArg = "foster") -> PcResult:
     """Short-encounter Pc of a conjunction at TCA, with dilution maximum and validity report.
 
     Each object's RTN covariance is rotated into the common frame of the states

@@ -17,7 +17,8 @@ from numpy.typing import ArrayLike
 from . import _core
 from ._checks import broadcast_rows as _broadcast_rows, f64 as _f64, scalar as _scalar
 from ._core import HAS_CVODE, MU_EARTH
-from .typing import Burns, CvodeMethodName, EccentricModelName, FloatArray, Scalar
+from .typing import (Burns, CvodeMethodArg, CvodeMethodName, EccentricModelArg, EccentricModelName,
+                     FloatArray, Scalar)
 
 __all__ = ["ya_stm", "propagate_eccentric", "true_anomaly_at", "eccentric_from_mean",
            "mean_from_eccentric", "true_from_eccentric", "eccentric_from_true", "true_from_mean",
@@ -134,9 +135,9 @@ def mean_from_true(nu: ArrayLike, e: Scalar) -> FloatArray:
 
 def integrate_eccentric(x0: ArrayLike, times: ArrayLike, n: Scalar, e: Scalar, nu0: Scalar,
                         t0: Scalar = 0.0, burns: Optional[Burns] = None,
-                        model: EccentricModelName = "linear", rtol: Scalar = 1e-13,
+                        model: EccentricModelArg = "linear", rtol: Scalar = 1e-13,
                         atol_position: Scalar = 1e-15, atol_velocity: Scalar = 1e-18,
-                        atol_mass: Scalar = 1e-12, method: CvodeMethodName = "adams",
+                        atol_mass: Scalar = 1e-12, method: CvodeMethodArg = "adams",
                         a: Optional[Scalar] = None, mu: Scalar = MU_EARTH) -> FloatArray:
     """Numerical reference for eccentric chief orbits: the relative motion integrated with CVODE.
 

@@ -28,7 +28,7 @@ from ._checks import scalar as _scalar, vec as _vec
 from .diagnostics import check_linearization
 from .burns import (ConstantAccelerationBurn, ExponentialMassBurn, LinearMassBurn, BURN_TYPES,
                     burn_plan)
-from .typing import Burn, Burns, Scalar, ThrusterName
+from .typing import Burn, Burns, Scalar, ThrusterArg, ThrusterName
 
 __all__ = ["closest_approach", "max_range", "max_radial", "segments", "Evasion", "evaluate",
            "miss_distance", "propellant"]
@@ -173,7 +173,7 @@ def _dry_mass(b) -> Optional[float]:
 
 
 def propellant(burns: Optional[Burns], t: Scalar,
-               on: ThrusterName = "chief") -> Tuple[Optional[float], Optional[float],
+               on: ThrusterArg = "chief") -> Tuple[Optional[float], Optional[float],
                                                               Optional[float]]:
     """Propellant of one vehicle under a burn plan at time ``t``.
 
@@ -268,7 +268,7 @@ class Evasion:
 
 def evaluate(x0: ArrayLike, n: Scalar, burns: Optional[Burns], tc: Scalar, R: Scalar,
              window: Optional[Sequence[float]] = None, radii: Sequence[float] = (0.0, 0.0),
-             on: ThrusterName = "chief", max_step: Scalar = 1.0,
+             on: ThrusterArg = "chief", max_step: Scalar = 1.0,
              check_window: Optional[Sequence[float]] = None) -> Evasion:
     """Evaluate an evasive maneuver.
 

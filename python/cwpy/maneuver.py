@@ -25,8 +25,8 @@ from .burns import LinearMassBurn
 from .collision_probability import collision_probability
 from .evasion import closest_approach
 from .stm import propagate, propagate_covariance
-from .typing import (Burns, DirectionName, FloatArray, MissMetricName, Scalar, ThrusterName,
-                     Vector)
+from .typing import (Burns, DirectionArg, DirectionName, FloatArray, MissMetricArg, MissMetricName,
+                     Scalar, ThrusterArg, ThrusterName, Vector)
 
 __all__ = ["DirectionMode", "MissMetric", "DIRECTIONS", "METRICS", "Design", "burn_response", "min_propellant_burn",
            "equal_components_direction", "evaluate_burn", "max_min_direction", "optimal_direction",
@@ -91,7 +91,7 @@ def _x0(x0: ArrayLike) -> FloatArray:
 
 
 def burn_response(n: Scalar, tc: Scalar, start: Scalar, duration: Scalar, m0: Scalar, mdot: Scalar,
-                  on: ThrusterName = "chief"
+                  on: ThrusterArg = "chief"
                   ) -> Tuple[FloatArray, FloatArray, FloatArray, FloatArray]:
     """Response of the state at ``tc`` to the exhaust-velocity vector, and its derivatives.
 
@@ -107,7 +107,7 @@ def burn_response(n: Scalar, tc: Scalar, start: Scalar, duration: Scalar, m0: Sc
 
 
 def optimal_direction(c: ArrayLike, G: ArrayLike,
-                      direction: Union[DirectionName, Vector] = "free") -> Tuple[FloatArray, float]:
+                      direction: Union[DirectionArg, Vector] = "free") -> Tuple[FloatArray, float]:
     """The unit direction ``u`` maximizing ``|c + G u|`` (km) and that maximum.
 
     Parameters
@@ -222,9 +222,9 @@ def _pc_with_burns(x0: FloatArray, P0: FloatArray, n: float, t_ca: float, hbr: f
 
 
 def _finish(raw: Mapping[str, Any], x0: FloatArray, n: float, tc: float, m0: float, dry: float,
-            ve: float, on: ThrusterName, required: Optional[float], radii: Tuple[float, float],
+            ve: float, on: ThrusterArg, required: Optional[float], radii: Tuple[float, float],
             name: _DirectionChoice, window: Optional[Vector],
-            covariance: Optional[ArrayLike], metric: MissMetricName) -> Design:
+            covariance: Optional[ArrayLike], metric: MissMetricArg) -> Design:
     u = np.asarray(raw["u"], dtype=np.float64)
     vev = float(ve) * u
     w = encounter_window(tc, n) if window is None else _window_arg(window)
@@ -293,12 +293,12 @@ def _radii(radii: Vector) -> Tuple[float, float]:
 def min_propellant_burn(x0: ArrayLike, n: Scalar, tc: Scalar, m0: Scalar, dry_mass: Scalar,
                         ve: Scalar, mdot_range: Union[Scalar, Vector], required_miss: Scalar,
                         radii: Vector = (0.0, 0.0),
-                        direction: Union[DirectionName, Vector] = "free",
-                        on: ThrusterName = "chief", start_min: Scalar = 0.0,
+                        direction: Union[DirectionArg, Vector] = "free",
+                        on: ThrusterArg = "chief", start_min: Scalar = 0.0,
                         end_max: Optional[Scalar] = None, window: Optional[Vector] = None,
                         covariance: Optional[ArrayLike] = None, start_samples: int = 48,
                         mdot_samples: int = 7, duration_samples: int = 24,
-                        metric: MissMetricName = DEFAULT_METRIC) -> Design:
+                        metric: MissMetricArg = DEFAULT_METRIC) -> Design:
     """Minimum-propellant burn (then coast) that makes the miss at least
     ``required_miss + sum(radii)``: by default the closest approach over ``window`` (certified),
     or with ``metric="tc"`` the dissertation's ``|r(tc)|``.
@@ -374,9 +374,9 @@ def min_propellant_burn(x0: ArrayLike, n: Scalar, tc: Scalar, m0: Scalar, dry_ma
 
 def evaluate_burn(x0: ArrayLike, n: Scalar, tc: Scalar, m0: Scalar, dry_mass: Scalar, ve: Scalar,
                   start: Scalar, duration: Scalar, mdot: Scalar,
-                  direction: Union[DirectionName, Vector] = "free", on: ThrusterName = "chief",
+                  direction: Union[DirectionArg, Vector] = "free", on: ThrusterArg = "chief",
                   window: Optional[Vector] = None, covariance: Optional[ArrayLike] = None,
-                  metric: MissMetricName = DEFAULT_METRIC) -> Design:
+                  metric: MissMetricArg = DEFAULT_METRIC) -> Design:
     """Miss of a given burn, the direction chosen by ``direction`` (e.g. the dissertation's
     always-on burn: ``start=0, duration=tc, direction="equal"``): by default the certified
     closest approach over ``window``, with ``metric="tc"`` the distance at ``tc``."""
@@ -393,7 +393,7 @@ def evaluate_burn(x0: ArrayLike, n: Scalar, tc: Scalar, m0: Scalar, dry_mass: Sc
 
 def max_min_direction(x0: ArrayLike, n: Scalar, m0: Scalar, dry_mass: Scalar, ve: Scalar,
                       start: Scalar, duration: Scalar, mdot: Scalar, window: Vector,
-                      on: ThrusterName = "chief",
+                      on: ThrusterArg = "chief",
                       starts: int = 256) -> Tuple[FloatArray, float, float]:
     """The direction maximizing ``min |r(t)|`` over ``window = (t_a, t_b)`` after the burn
     (``start + duration <= t_a``).
@@ -411,7 +411,7 @@ def max_min_direction(x0: ArrayLike, n: Scalar, m0: Scalar, dry_mass: Scalar, ve
 
 def pareto_front(x0: ArrayLike, n: Scalar, tc: Scalar, m0: Scalar, dry_mass: Scalar, ve: Scalar,
                  mdot_range: Union[Scalar, Vector], misses: Vector,
-                 direction: Union[DirectionName, Vector] = "free", on: ThrusterName = "chief",
+                 direction: Union[DirectionArg, Vector] = "free", on: ThrusterArg = "chief",
                  **kw: Any) -> FloatArray:
     """Minimum propellant (kg) for each required miss in ``misses`` (km, radii included by the
     caller); NaN where unreachable."""

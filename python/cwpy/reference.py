@@ -12,7 +12,8 @@ from numpy.typing import ArrayLike
 from . import _core
 from ._checks import f64 as _f64, scalar as _scalar
 from ._core import HAS_CVODE, MU_EARTH
-from .typing import Burns, CvodeMethodName, FloatArray, ReferenceModelName, Scalar
+from .typing import (Burns, CvodeMethodArg, CvodeMethodName, FloatArray, ReferenceModelArg,
+                     ReferenceModelName, Scalar)
 
 #: CVODE multistep family (``cw::reference::Method``); also "adams" / "bdf".
 CvodeMethod = _core.CvodeMethod
@@ -25,8 +26,8 @@ __all__ = ["CvodeMethod", "Model", "integrate"]
 
 def integrate(x0: ArrayLike, times: ArrayLike, n: Scalar, t0: Scalar = 0.0, rtol: Scalar = 1e-13,
               atol_position: Scalar = 1e-15, atol_velocity: Scalar = 1e-18,
-              method: CvodeMethodName = "adams", burns: Optional[Burns] = None,
-              model: ReferenceModelName = "cw", R: Optional[Scalar] = None, mu: Scalar = MU_EARTH,
+              method: CvodeMethodArg = "adams", burns: Optional[Burns] = None,
+              model: ReferenceModelArg = "cw", R: Optional[Scalar] = None, mu: Scalar = MU_EARTH,
               atol_mass: Scalar = 1e-12) -> FloatArray:
     """Numerical reference: integrate the relative motion with SUNDIALS CVODE.
 

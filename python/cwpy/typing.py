@@ -17,12 +17,16 @@ from typing import TYPE_CHECKING, Any, Literal, Sequence, Union
 import numpy as np
 import numpy.typing as npt
 
+from . import _core
+
 if TYPE_CHECKING:
     from .burns import ConstantAccelerationBurn, ExponentialMassBurn, LinearMassBurn
 
 __all__ = ["FloatArray", "Scalar", "Vector", "FrameName", "ThrusterName", "CvodeMethodName",
            "ReferenceModelName", "EccentricModelName", "DirectionName", "MissMetricName",
-           "PcMethodName", "Burn", "Burns", "ScenarioName", "VehicleName"]
+           "PcMethodName", "Burn", "Burns", "ScenarioName", "VehicleName", "ThrusterArg",
+           "DirectionArg", "MissMetricArg", "PcMethodArg", "CvodeMethodArg", "ReferenceModelArg",
+           "EccentricModelArg"]
 
 #: What every array-returning function of cwpy returns: a float64 ndarray.
 FloatArray = npt.NDArray[np.float64]
@@ -72,3 +76,12 @@ ScenarioName = Literal["leo220", "leo220-ve1.7", "leo700-r100", "leo700-r300", "
 #: The dissertation's vehicles (:data:`cwpy.scenarios.VEHICLES`).
 VehicleName = Literal["Marte 1M", "Sputnik 22", "Mariner 3", "Zond 3", "Mariner 6", "Voyager 1",
                       "SOHO", "MAVEN", "SCD-1", "CBERS 2B"]
+
+# What the parameters take: the name, or the bound enumeration member (cwpy.Thruster.CHIEF, ...).
+ThrusterArg = Union[ThrusterName, _core.Thruster]
+DirectionArg = Union[DirectionName, _core.DirectionMode]
+MissMetricArg = Union[MissMetricName, _core.MissMetric]
+PcMethodArg = Union[PcMethodName, _core.PcMethod]
+CvodeMethodArg = Union[CvodeMethodName, _core.CvodeMethod]
+ReferenceModelArg = Union[ReferenceModelName, _core.Model]
+EccentricModelArg = Union[EccentricModelName, _core.Model]

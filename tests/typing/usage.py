@@ -58,3 +58,9 @@ assert_type(cwpy.collision_probability_2d([0.1, 0.0], np.eye(2) * 1e-2, 0.01, me
 assert_type(cwpy.propagate_eccentric(x0, t, n, e=0.3, nu0=0.0), F)
 assert_type(cwpy.ya_stm(n, 0.3, 0.0, t), F)
 assert_type(cwpy.orbital_elements([7000.0, 0.0, 0.0], [0.0, 7.5, 0.0]).e, float)
+
+# The bound enumerations are accepted wherever their names are.
+cwpy.LinearMassBurn(m0=780.0, mdot=0.03, ve=[0.3, 0.0, 0.0], on=cwpy.Thruster.DEPUTY, duration=10.0)
+cwpy.collision_probability_2d([0.1, 0.0], np.eye(2) * 1e-2, 0.01, method=cwpy.PcMethod.CHAN)
+cwpy.evaluate_burn(x0, n, 2667.0, 780.0, 650.0, 0.5, 0.0, 600.0, 0.05,
+                   direction=cwpy.DirectionMode.NORMAL, metric=cwpy.MissMetric.AT_TC)

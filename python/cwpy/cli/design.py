@@ -17,7 +17,7 @@ from ..burns import LinearMassBurn
 from ..reference import integrate
 from ..scenarios import Scenario, Vehicle, encounter_window, initial_state, orbit
 from ..stm import propagate
-from ..typing import DirectionName, MissMetricName
+from ..typing import DirectionArg, DirectionName, MissMetricArg, MissMetricName
 from .output import Progress, dump_json, fmt, outdir, table, write_csv
 from .parser import (encounter, encounter_args, nonnegative, output_args, positive,
                      radii_args, scenario_vehicle_args)
@@ -36,12 +36,12 @@ METRIC_LABEL = {"tc": "miss distance |r(t_c)| (km)",
 
 
 def design_maneuver(sc: Scenario, v: Vehicle, required: float, radii: Sequence[float],
-                    direction: DirectionName = "free",
+                    direction: DirectionArg = "free",
                     mdot_range: Union[float, Sequence[float], None] = None,
                     ve: Optional[float] = None, tc: Optional[float] = None,
                     x0: Optional[ArrayLike] = None, window: Optional[Sequence[float]] = None,
                     pareto: int = 12, covariance: Optional[ArrayLike] = None,
-                    metric: MissMetricName = maneuver.DEFAULT_METRIC) -> Dict[str, Any]:
+                    metric: MissMetricArg = maneuver.DEFAULT_METRIC) -> Dict[str, Any]:
     """The minimum-propellant maneuver of ``cwpy design`` and its comparisons: the dissertation's
     always-on burn over [0, t_c] (equal components, and the same burn with the optimal
     direction), the same requirement with a single axis and with equal components, the least
