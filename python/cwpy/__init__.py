@@ -27,7 +27,6 @@ from .tle import TleApproach, screen_tle
 from .eccentric import (eccentric_from_mean, eccentric_from_true, integrate_eccentric,
                         mean_from_eccentric, mean_from_true, propagate_eccentric, true_anomaly_at,
                         true_from_eccentric, true_from_mean, ya_stm)
-from .eccentric import __all__ as _eccentric_all
 from .frames import FRAMES, convert_frame
 from .inertial import (GibbsResult, gibbs, gibbs_coplanarity, inertial_from_relative,
                        inertial_state_from_relative, orbital_elements, relative_from_inertial,
@@ -76,4 +75,8 @@ __all__ = [
     "Conjunction", "ConjunctionObject", "PcResult", "ShortEncounterValidity", "conjunction_pc",
     "read_cdm", "TleApproach", "screen_tle",
 ]
-__all__ += _eccentric_all  # eccentric chief orbits (cwpy.eccentric)
+# eccentric chief orbits (cwpy.eccentric); listed, not added from eccentric.__all__, so that type
+# checkers see the re-exports
+__all__ += ["ya_stm", "propagate_eccentric", "true_anomaly_at", "eccentric_from_mean",
+            "mean_from_eccentric", "true_from_eccentric", "eccentric_from_true", "true_from_mean",
+            "mean_from_true", "integrate_eccentric"]

@@ -1,7 +1,7 @@
 """Type stubs of the compiled module cwpy._core (see cwpy for documentation)."""
 
 import enum
-from typing import Any, ClassVar, Dict, Iterable, Optional, Tuple, Union
+from typing import Any, ClassVar, Dict, Iterable, Optional, Tuple, TypedDict, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -79,6 +79,30 @@ _ModelArg = Union[Model, str]
 
 MAX_THREADS: int  # cw::kMaxThreads (cw/parallel.hpp)
 def equal_components_direction() -> _A: ...
+
+class _CollisionMapArrays(TypedDict):
+    """collision_map's arrays, each (len(theta), len(phi), len(tc)) (v0: ... x 3)."""
+    v0: _A
+    speed: _A
+    r_max: _A
+    t_r_max: _A
+    y_max: _A
+    status: npt.NDArray[np.uint8]
+
+class _BurnDesign(TypedDict):
+    """evaluate_burn's and design_min_propellant's result (cw::BurnDesign)."""
+    start: float
+    duration: float
+    mdot: float
+    propellant: float
+    u: _A
+    miss: float
+    miss_tc: float
+    coast_miss: float
+    dmiss_dstart: float
+    dmiss_dduration: float
+    dmiss_dmdot: float
+    depletes: bool
 
 def mean_motion(a: float, mu: float) -> float: ...
 def mean_motion_from_period(period: float) -> float: ...
@@ -171,8 +195,8 @@ def rocket_check_log_existence(M0: float, mdot: float, t: float) -> None: ...
 
 # collision study (bindings/wrap_collision.cpp)
 def collision_map(r0: float, theta_deg: _A, phi_deg: _A, tc: _A, n: float,
-                  threads: int) -> Dict[str, Any]: ...
-def collision_case(r0: _A, tc: float, n: float) -> Tuple[Any, ...]: ...
+                  threads: int) -> _CollisionMapArrays: ...
+def collision_case(r0: _A, tc: float, n: float) -> Tuple[_A, float, float, float, float, float]: ...
 def collision_counts(r_max: _A, speed: _A, status: npt.NDArray[np.uint8], limit: float,
                      threshold: float) -> Tuple[int, int]: ...
 def speed_histogram(speed: _A, r_max: _A, status: npt.NDArray[np.uint8], limit: float,
@@ -180,6 +204,22 @@ def speed_histogram(speed: _A, r_max: _A, status: npt.NDArray[np.uint8], limit: 
 def sphere_point_rsw(r0: float, theta_deg: float, phi_deg: float) -> _A: ...
 def range_extremum(x0: _A, n: float, t0: float, t1: float, want_max: bool) -> Tuple[float, float]: ...
 def max_radial(x0: _A, n: float, t0: float, t1: float) -> Tuple[float, float]: ...
+
+class PlanExtremumKind:
+    """Which extremum over a burn plan (cw::PlanExtremumKind)."""
+    min_range: ClassVar[PlanExtremumKind]
+    max_range: ClassVar[PlanExtremumKind]
+    max_radial: ClassVar[PlanExtremumKind]
+    def __init__(self, value: int) -> None: ...
+    def __int__(self) -> int: ...
+    def __index__(self) -> int: ...
+    @property
+    def name(self) -> str: ...
+    @property
+    def value(self) -> int: ...
+
+def plan_extremum(kind: PlanExtremumKind, x0: _A, n: float, t0: float, t1: float, burns: _A,
+                  max_step: float) -> Tuple[float, float]: ...
 
 # inertial frames and orbit determination (bindings/wrap_inertial.cpp)
 def inertial_from_relative(rel: _A, a: float, inc: float, raan: float, u0: float, t: float,
@@ -191,7 +231,9 @@ def inertial_state_from_relative(chief: _A, rel: _A) -> _A: ...
 def gibbs(r1: _A, r2: _A, r3: _A, mu: float, coplanar_tol: float) -> _A: ...
 GIBBS_COPLANAR_TOL: float
 def gibbs_coplanarity(r1: _A, r2: _A, r3: _A) -> float: ...
-def orbital_elements(r: _A, v: _A, mu: float) -> Tuple[float, ...]: ...
+# (a, e, inc, raan, argp, nu, p, equatorial, circular)
+def orbital_elements(r: _A, v: _A, mu: float) -> Tuple[float, float, float, float, float, float,
+                                                       float, bool, bool]: ...
 # eccentric chief orbits (bindings/wrap_eccentric.cpp)
 def ya_stm_batch(n: float, e: float, nu0: float, t: _A) -> _A: ...
 def propagate_eccentric_batch(x0: _A, t: _A, n: float, e: float, nu0: float) -> _A: ...
@@ -211,13 +253,13 @@ def best_direction(c: _A, G: _A, mode: _ModeArg, fixed: _A) -> Tuple[_A, float]:
 def evaluate_burn(x0: _A, n: float, tc: float, m0: float, dry_mass: float, ve: float, on: _On,
                   start: float, duration: float, mdot: float, mode: _ModeArg,
                   fixed: _A, metric: _MetricArg, window_start: float,
-                  window_end: float) -> Dict[str, Any]: ...
+                  window_end: float) -> _BurnDesign: ...
 def design_min_propellant(x0: _A, n: float, tc: float, m0: float, dry_mass: float,
                           mdot_min: float, mdot_max: float, ve: float, on: _On, required: float,
                           mode: _ModeArg, fixed: _A, start_min: float, end_max: float,
                           start_samples: int, mdot_samples: int,
                           duration_samples: int, metric: _MetricArg, window_start: float,
-                          window_end: float) -> Dict[str, Any]: ...
+                          window_end: float) -> _BurnDesign: ...
 def max_min_direction(x0: _A, n: float, m0: float, dry_mass: float, ve: float, on: _On,
                       start: float, duration: float, mdot: float, t_a: float, t_b: float,
                       starts: int) -> Tuple[_A, float, float]: ...

@@ -16,12 +16,15 @@ Invalid input raises ``ValueError`` with the C++ core's message, which names the
 from __future__ import annotations
 
 import math
-from typing import Tuple
+from typing import (Any, Dict, Iterable, List, NoReturn, Optional, Sequence, Tuple, Union,
+                    overload)
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from . import _core
 from ._checks import f64 as _f64, scalar as _num, vec as _vec
+from .typing import Burns, FloatArray, Scalar, ThrusterArg, ThrusterName
 
 #: Who thrusts (``cw::Thruster``); ``on="chief"`` and ``on=Thruster.CHIEF`` are the same.
 Thruster = _core.Thruster
@@ -36,7 +39,7 @@ __all__ = [
 ]
 
 
-def _vec3(v, name: str) -> np.ndarray:
+def _vec3(v: ArrayLike, name: str) -> FloatArray:
     out = _vec(v, name, 3).copy()
     out.flags.writeable = False  # a burn is a value: its arc is built once, at construction
     return out
@@ -52,13 +55,13 @@ class _Burn:
 
     _arc: "_core.LinearMassArc | _core.ExponentialMassArc | _core.ConstantAccelerationArc"
 
-    def _init(self, arc, **fields) -> None:
+    def _init(self, arc: Any, **fields: Any) -> None:
         for k, v in fields.items():
             object.__setattr__(self, k, v)
         object.__setattr__(self, "_arc", arc)
         object.__setattr__(self, "_plan", _core.BurnPlan(arc))  # validates: the core's message
 
-    def __setattr__(self, name, value):
+    def __setattr__(self, name: str, value: object) -> NoReturn:
         raise AttributeError(f"{type(self).__name__} is immutable: build a new burn")
 
     @property
@@ -71,7 +74,7 @@ class _Burn:
         """Length actually flown (s): the duration, or the time to burnout if shorter."""
         return self._arc.effective_duration()
 
-    def _mass(self, t):
+    def _mass(self, t: ArrayLike) -> Union[float, FloatArray]:
         tt = _f64(t, "t")
         out = self._plan.vehicle_mass(tt.reshape(-1), self._arc.thruster)
         return out.reshape(tt.shape) if tt.ndim else float(out[0])
@@ -122,7 +125,17 @@ class LinearMassBurn(_Burn):
     1600.0
     """
 
-    def __init__(self, m0, mdot, ve, on, start=0.0, duration=None, dry_mass=None):
+    on: ThrusterName
+    start: float
+    m0: float
+    mdot: float
+    ve: FloatArray
+    duration: Optional[float]
+    dry_mass: Optional[float]
+
+    def __init__(self, m0: Scalar, mdot: Scalar, ve: ArrayLike, on: ThrusterArg,
+                 start: Scalar = 0.0, duration: Optional[Scalar] = None,
+                 dry_mass: Optional[Scalar] = None) -> None:
         m0, mdot, ve = _num(m0, "m0"), _num(mdot, "mdot"), _vec3(ve, "ve")
         who = _core.Thruster.parse(on)
         start = _num(start, "start")
@@ -147,7 +160,12 @@ class LinearMassBurn(_Burn):
         """Mass at the end of the burn, kg (the dry mass after a burnout)."""
         return self._arc.mass_at(self._arc.end())
 
-    def mass(self, t) -> np.ndarray:
+    @overload
+    def mass(self, t: Scalar) -> float: ...
+    @overload
+    def mass(self, t: ArrayLike) -> FloatArray: ...
+
+    def mass(self, t: ArrayLike) -> Union[float, FloatArray]:
         """Mass of the thrusting vehicle (kg) at plan time(s) ``t`` (s): ``m0`` before the burn,
         ``m0 - mdot (t - start)`` during it, the end mass after it."""
         return self._mass(t)
@@ -183,7 +201,17 @@ class ExponentialMassBurn(_Burn):
         Only used for masses (:meth:`mass`); the motion does not depend on it.
     """
 
-    def __init__(self, chi, gamma, ve, on, start=0.0, duration=None, m0=None):
+    on: ThrusterName
+    start: float
+    chi: float
+    gamma: float
+    ve: FloatArray
+    duration: float
+    m0: Optional[float]
+
+    def __init__(self, chi: Scalar, gamma: Scalar, ve: ArrayLike, on: ThrusterArg,
+                 start: Scalar = 0.0, duration: Optional[Scalar] = None,
+                 m0: Optional[Scalar] = None) -> None:
         chi, gamma, ve = _num(chi, "chi"), _num(gamma, "gamma"), _vec3(ve, "ve")
         who = _core.Thruster.parse(on)
         start = _num(start, "start")
@@ -197,7 +225,12 @@ class ExponentialMassBurn(_Burn):
         self._init(arc, chi=chi, gamma=gamma, ve=ve, on=who.label, start=start,
                    duration=duration, m0=m0)
 
-    def mass(self, t) -> np.ndarray:
+    @overload
+    def mass(self, t: Scalar) -> float: ...
+    @overload
+    def mass(self, t: ArrayLike) -> FloatArray: ...
+
+    def mass(self, t: ArrayLike) -> Union[float, FloatArray]:
         """Total mass (kg) at plan time(s) ``t``; needs ``m0``."""
         if not self.m0:
             raise ValueError("m0: needed for masses of an exponential-mass burn")
@@ -226,7 +259,13 @@ class ConstantAccelerationBurn(_Burn):
         Burn length, s (finite, >= 0). Required.
     """
 
-    def __init__(self, accel, on, start=0.0, duration=None):
+    on: ThrusterName
+    start: float
+    accel: FloatArray
+    duration: float
+
+    def __init__(self, accel: ArrayLike, on: ThrusterArg, start: Scalar = 0.0,
+                 duration: Optional[Scalar] = None) -> None:
         accel = _vec3(accel, "accel")
         who = _core.Thruster.parse(on)
         start = _num(start, "start")
@@ -244,14 +283,20 @@ class ConstantAccelerationBurn(_Burn):
 BURN_TYPES: Tuple[type, ...] = (LinearMassBurn, ExponentialMassBurn, ConstantAccelerationBurn)
 
 
-def burn_plan(burns) -> "_core.BurnPlan":
+def burn_plan(burns: Optional[Burns]) -> "_core.BurnPlan":
     """The validated C++ plan of a burn or a sequence of burns (any order: sorted by start),
     checked together (overlap, mass bookkeeping). ``None`` or ``[]`` gives an empty plan.
     Build it once to reuse it: every function taking ``burns`` also takes a plan."""
     return _core.BurnPlan(burns)
 
 
-def vehicle_mass(burns, t, on) -> np.ndarray:
+@overload
+def vehicle_mass(burns: Burns, t: Scalar, on: ThrusterArg) -> float: ...
+@overload
+def vehicle_mass(burns: Burns, t: ArrayLike, on: ThrusterArg) -> FloatArray: ...
+
+
+def vehicle_mass(burns: Burns, t: ArrayLike, on: ThrusterArg) -> Union[float, FloatArray]:
     """Mass (kg) of one vehicle at plan time(s) ``t`` under a sequence of burns.
 
     Before its first mass-flow burn: that burn's start mass; afterwards the mass law of its latest
@@ -264,39 +309,39 @@ def vehicle_mass(burns, t, on) -> np.ndarray:
 
 # ---- rocket relations (C++ cw/rocket.hpp) -------------------------------------------------------
 
-def delta_v(ve, m0, m1) -> float:
+def delta_v(ve: Scalar, m0: Scalar, m1: Scalar) -> float:
     """Tsiolkovsky: ``dv = ve ln(m0 / m1)`` (km/s) for exhaust speed ``ve`` (km/s), masses kg."""
     return _core.rocket_delta_v(_num(ve, "ve"), _num(m0, "m0"), _num(m1, "m1"))
 
 
-def exhaust_velocity_from_isp(isp, g0: float = _core.G0) -> float:
+def exhaust_velocity_from_isp(isp: Scalar, g0: Scalar = _core.G0) -> float:
     """``ve = Isp g0`` (km/s) from the specific impulse (s); ``g0`` in km/s^2."""
     return _core.rocket_exhaust_velocity_from_isp(_num(isp, "isp"), _num(g0, "g0"))
 
 
-def isp_from_exhaust_velocity(ve, g0: float = _core.G0) -> float:
+def isp_from_exhaust_velocity(ve: Scalar, g0: Scalar = _core.G0) -> float:
     """``Isp = ve / g0`` (s) from the exhaust speed (km/s)."""
     return _core.rocket_isp_from_exhaust_velocity(_num(ve, "ve"), _num(g0, "g0"))
 
 
-def thrust(mdot, ve) -> float:
+def thrust(mdot: Scalar, ve: Scalar) -> float:
     """Thrust ``T = mdot ve`` in kN (mdot in kg/s, ve in km/s)."""
     return _core.rocket_thrust(_num(mdot, "mdot"), _num(ve, "ve"))
 
 
-def time_to_depletion(m0, dry_mass, mdot) -> float:
+def time_to_depletion(m0: Scalar, dry_mass: Scalar, mdot: Scalar) -> float:
     """Time (s) until the mass ``m0 - mdot t`` reaches ``dry_mass``: ``(m0 - dry_mass) / mdot``."""
     return _core.rocket_time_to_depletion(_num(m0, "m0"), _num(dry_mass, "dry_mass"),
                                           _num(mdot, "mdot"))
 
 
-def propellant_used(m0, dry_mass, mdot, duration) -> float:
+def propellant_used(m0: Scalar, dry_mass: Scalar, mdot: Scalar, duration: Scalar) -> float:
     """Propellant (kg) burnt in ``duration`` s, capped at burnout (``duration=inf``: all of it)."""
     return _core.rocket_propellant_used(_num(m0, "m0"), _num(dry_mass, "dry_mass"),
                                         _num(mdot, "mdot"), _num(duration, "duration"))
 
 
-def check_log_existence(M0, mdot, t) -> None:
+def check_log_existence(M0: Scalar, mdot: Scalar, t: Scalar) -> None:
     """Dissertation condition (108): ``M0 + mdot t > 0``, in *its* sign convention (``mdot`` is
     dM/dt, negative while burning). Raises ``ValueError`` when violated."""
     _core.rocket_check_log_existence(_num(M0, "M0"), _num(mdot, "mdot"), _num(t, "t"))

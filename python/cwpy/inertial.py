@@ -9,13 +9,15 @@ unless the parameter name says otherwise.
 from __future__ import annotations
 
 import math
-from typing import NamedTuple, Optional, Tuple
+from typing import Literal, NamedTuple, Optional, Tuple, Union, overload
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from . import _core
 from ._checks import scalar as _scalar, vec as _vec
 from ._core import MU_EARTH
+from .typing import FloatArray, Scalar
 
 __all__ = [
     "gibbs", "gibbs_coplanarity", "GibbsResult", "OrbitalElements", "orbital_elements", "inertial_from_relative",
@@ -27,11 +29,11 @@ class GibbsResult(NamedTuple):
     """The Gibbs velocity at ``r2`` (km/s, shape (3,)) and the coplanarity of the three positions
     (:func:`gibbs_coplanarity`, dimensionless)."""
 
-    v2: np.ndarray
+    v2: FloatArray
     coplanarity: float
 
 
-def gibbs_coplanarity(r1, r2, r3) -> float:
+def gibbs_coplanarity(r1: ArrayLike, r2: ArrayLike, r3: ArrayLike) -> float:
     """Coplanarity of three positions with the centre: ``u_r1 . (r2 x r3) / |r2 x r3|``.
 
     The sine of the angle between ``r1`` and the plane of ``r2``, ``r3`` (signed): 0 for points of
@@ -54,8 +56,15 @@ def gibbs_coplanarity(r1, r2, r3) -> float:
     return _core.gibbs_coplanarity(_vec(r1, "r1", 3), _vec(r2, "r2", 3), _vec(r3, "r3", 3))
 
 
-def gibbs(r1, r2, r3, mu: float = MU_EARTH, coplanar_tol: Optional[float] = None,
-          full_output: bool = False):
+@overload
+def gibbs(r1: ArrayLike, r2: ArrayLike, r3: ArrayLike, mu: Scalar = ...,
+          coplanar_tol: Optional[Scalar] = ..., full_output: Literal[False] = ...) -> FloatArray: ...
+@overload
+def gibbs(r1: ArrayLike, r2: ArrayLike, r3: ArrayLike, mu: Scalar = ...,
+          coplanar_tol: Optional[Scalar] = ..., *, full_output: Literal[True]) -> GibbsResult: ...
+def gibbs(r1: ArrayLike, r2: ArrayLike, r3: ArrayLike, mu: Scalar = MU_EARTH,
+          coplanar_tol: Optional[Scalar] = None,
+          full_output: bool = False) -> Union[FloatArray, GibbsResult]:
     """Gibbs method (Curtis 2013, Alg. 5.1): velocity at ``r2`` from three positions of one orbit.
 
     Rounded data are accepted: the default tolerance (``cw::GibbsOptions``, 1e-4) admits
@@ -108,7 +117,8 @@ class OrbitalElements(NamedTuple):
     circular: bool
 
 
-def orbital_elements(r, v, mu: float = MU_EARTH, arccos_principal: bool = False) -> OrbitalElements:
+def orbital_elements(r: ArrayLike, v: ArrayLike, mu: Scalar = MU_EARTH,
+                     arccos_principal: bool = False) -> OrbitalElements:
     """Classical orbital elements from an inertial state, angles in degrees in their quadrants.
 
     Parameters
@@ -134,14 +144,16 @@ def orbital_elements(r, v, mu: float = MU_EARTH, arccos_principal: bool = False)
                            p, bool(eq), bool(circ))
 
 
-def _orbit_args(a, t, inc, raan, u0, mu):
+def _orbit_args(a: Scalar, t: Scalar, inc: Scalar, raan: Scalar, u0: Scalar,
+                mu: Scalar) -> Tuple[float, float, float, float, float, float]:
     """(a, inc, raan, u0, t, mu) for the core, angles converted from degrees to radians."""
     return (_scalar(a, "a"), math.radians(_scalar(inc, "inc")), math.radians(_scalar(raan, "raan")),
             math.radians(_scalar(u0, "u0")), _scalar(t, "t"), _scalar(mu, "mu"))
 
 
-def inertial_from_relative(rel, a, t, inc: float = 0.0, raan: float = 0.0, u0: float = 0.0,
-                           mu: float = MU_EARTH) -> Tuple[np.ndarray, np.ndarray]:
+def inertial_from_relative(rel: ArrayLike, a: Scalar, t: Scalar, inc: Scalar = 0.0,
+                           raan: Scalar = 0.0, u0: Scalar = 0.0,
+                           mu: Scalar = MU_EARTH) -> Tuple[FloatArray, FloatArray]:
     """Inertial states of the chief (circular orbit) and the deputy from the relative RSW state.
 
     Exact, with the transport term ``omega x rho`` in the velocity. The defaults are the
@@ -168,21 +180,22 @@ def inertial_from_relative(rel, a, t, inc: float = 0.0, raan: float = 0.0, u0: f
     return _core.inertial_from_relative(_vec(rel, "rel", 6), *_orbit_args(a, t, inc, raan, u0, mu))
 
 
-def relative_from_inertial(deputy, a, t, inc: float = 0.0, raan: float = 0.0, u0: float = 0.0,
-                           mu: float = MU_EARTH) -> np.ndarray:
+def relative_from_inertial(deputy: ArrayLike, a: Scalar, t: Scalar, inc: Scalar = 0.0,
+                           raan: Scalar = 0.0, u0: Scalar = 0.0,
+                           mu: Scalar = MU_EARTH) -> FloatArray:
     """Relative RSW state (km, km/s) from the deputy's inertial state, chief on a circular orbit
     (inverse of :func:`inertial_from_relative`; angles in degrees)."""
     return _core.relative_from_inertial(_vec(deputy, "deputy", 6),
                                         *_orbit_args(a, t, inc, raan, u0, mu))
 
 
-def relative_state_from_inertial(chief, deputy) -> np.ndarray:
+def relative_state_from_inertial(chief: ArrayLike, deputy: ArrayLike) -> FloatArray:
     """Exact nonlinear relative RSW state (km, km/s) from two inertial states ``[r; v]``
     (real ephemerides; the chief's frame rotates at ``h / r^2``)."""
     return _core.relative_state_from_inertial(_vec(chief, "chief", 6), _vec(deputy, "deputy", 6))
 
 
-def inertial_state_from_relative(chief, rel) -> np.ndarray:
+def inertial_state_from_relative(chief: ArrayLike, rel: ArrayLike) -> FloatArray:
     """The deputy's inertial state (km, km/s) from the chief's inertial state and the relative
     RSW state (inverse of :func:`relative_state_from_inertial`)."""
     return _core.inertial_state_from_relative(_vec(chief, "chief", 6), _vec(rel, "rel", 6))

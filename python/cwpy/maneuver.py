@@ -14,9 +14,10 @@ from __future__ import annotations
 
 import math
 from dataclasses import asdict, dataclass
-from typing import Dict, Optional, Sequence, Tuple
+from typing import Any, Dict, List, Literal, Mapping, Optional, Tuple, Union
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from . import _core
 from ._checks import encounter_window, f64 as _f64, scalar as _num, vec as _vec
@@ -24,6 +25,8 @@ from .burns import LinearMassBurn
 from .collision_probability import collision_probability
 from .evasion import closest_approach
 from .stm import propagate, propagate_covariance
+from .typing import (Burns, DirectionArg, DirectionName, FloatArray, MissMetricArg, MissMetricName,
+                     Scalar, ThrusterArg, ThrusterName, Vector)
 
 __all__ = ["DirectionMode", "MissMetric", "DIRECTIONS", "METRICS", "Design", "burn_response", "min_propellant_burn",
            "equal_components_direction", "evaluate_burn", "max_min_direction", "optimal_direction",
@@ -50,7 +53,11 @@ DIRECTIONS: Dict[str, "_core.DirectionMode"] = {
 METRICS: Dict[str, "_core.MissMetric"] = {m.label: m for m in _core.MissMetric.__members__.values()}
 
 #: The library's default metric: the safe one.
-DEFAULT_METRIC = "closest-approach"
+DEFAULT_METRIC: MissMetricName = "closest-approach"
+
+
+#: How a design's direction was chosen: a :data:`DIRECTIONS` name, or "fixed" for a given vector.
+_DirectionChoice = Union[DirectionName, Literal["fixed"]]
 
 
 def _metric(metric) -> str:
@@ -58,7 +65,7 @@ def _metric(metric) -> str:
     return _core.MissMetric.parse(metric).label
 
 
-def equal_components_direction() -> np.ndarray:
+def equal_components_direction() -> FloatArray:
     """The dissertation's direction (equal CW1960 components, sec. 6.3) in RSW: (1, -1, 1)/sqrt 3."""
     return _core.equal_components_direction()
 
@@ -79,11 +86,13 @@ def _mode(direction) -> Tuple["_core.DirectionMode", np.ndarray, str]:
     return _Mode.FIXED, u / np.linalg.norm(u), "fixed"
 
 
-def _x0(x0) -> np.ndarray:
+def _x0(x0: ArrayLike) -> FloatArray:
     return _vec(x0, "x0", 6).copy()
 
 
-def burn_response(n, tc, start, duration, m0, mdot, on: str = "chief"):
+def burn_response(n: Scalar, tc: Scalar, start: Scalar, duration: Scalar, m0: Scalar, mdot: Scalar,
+                  on: ThrusterArg = "chief"
+                  ) -> Tuple[FloatArray, FloatArray, FloatArray, FloatArray]:
     """Response of the state at ``tc`` to the exhaust-velocity vector, and its derivatives.
 
     ``x(tc) = Phi(tc) x0 + M ve`` for one linear-mass burn over ``[start, start + duration]``.
@@ -97,7 +106,8 @@ def burn_response(n, tc, start, duration, m0, mdot, on: str = "chief"):
                                _num(duration, "duration"), _num(m0, "m0"), _num(mdot, "mdot"), on)
 
 
-def optimal_direction(c, G, direction="free") -> Tuple[np.ndarray, float]:
+def optimal_direction(c: ArrayLike, G: ArrayLike,
+                      direction: Union[DirectionArg, Vector] = "free") -> Tuple[FloatArray, float]:
     """The unit direction ``u`` maximizing ``|c + G u|`` (km) and that maximum.
 
     Parameters
@@ -159,16 +169,16 @@ class Design:
 
     required_miss: Optional[float]
     radii: Tuple[float, float]
-    direction: str
+    direction: _DirectionChoice
     start: float
     duration: float
     end: float
     mdot: float
     propellant: float
-    u: list
-    ve: list
+    u: List[float]
+    ve: List[float]
     miss_tc: float
-    metric: str
+    metric: MissMetricName
     miss_metric: float
     coast_miss_metric: float
     dmiss_dstart: float
@@ -182,7 +192,7 @@ class Design:
     delta_v: float
     m0: float
     dry_mass: float
-    on: str
+    on: ThrusterName
     pc_before: Optional[float] = None
     pc_after: Optional[float] = None
 
@@ -193,7 +203,7 @@ class Design:
         return LinearMassBurn(m0=self.m0, mdot=self.mdot, ve=np.array(self.ve), on=self.on,
                               start=self.start, duration=self.duration, dry_mass=self.dry_mass)
 
-    def to_dict(self) -> dict:
+    def to_dict(self) -> Dict[str, Any]:
         """Plain-Python dictionary (JSON-serialisable)."""
         d = asdict(self)
         d["radii"] = list(self.radii)
@@ -201,7 +211,8 @@ class Design:
         return d
 
 
-def _pc_with_burns(x0, P0, n, t_ca, hbr, burns) -> float:
+def _pc_with_burns(x0: FloatArray, P0: FloatArray, n: float, t_ca: float, hbr: float,
+                   burns: Burns) -> float:
     """Short-encounter Pc at the closest approach ``t_ca`` of the trajectory flown with
     ``burns``: the burns are deterministic, so the covariance evolves with the STM alone,
     P(t) = Phi(t) P0 Phi(t)^T (exact for the linear dynamics)."""
@@ -210,8 +221,10 @@ def _pc_with_burns(x0, P0, n, t_ca, hbr, burns) -> float:
     return float(collision_probability(x[:3], x[3:], P[:3, :3], hbr))
 
 
-def _finish(raw: dict, x0, n, tc, m0, dry, ve, on, required, radii, name, window,
-            covariance, metric) -> Design:
+def _finish(raw: Mapping[str, Any], x0: FloatArray, n: float, tc: float, m0: float, dry: float,
+            ve: float, on: ThrusterArg, required: Optional[float], radii: Tuple[float, float],
+            name: _DirectionChoice, window: Optional[Vector],
+            covariance: Optional[ArrayLike], metric: MissMetricArg) -> Design:
     u = np.asarray(raw["u"], dtype=np.float64)
     vev = float(ve) * u
     w = encounter_window(tc, n) if window is None else _window_arg(window)
@@ -242,7 +255,7 @@ def _finish(raw: dict, x0, n, tc, m0, dry, ve, on, required, radii, name, window
                   pc_after=pc_after)
 
 
-def _covariance(covariance) -> np.ndarray:
+def _covariance(covariance: ArrayLike) -> FloatArray:
     P0 = _f64(covariance, "covariance")
     if P0.shape != (6, 6):
         raise ValueError("covariance: must have shape (6, 6) (the covariance of x0)")
@@ -251,7 +264,7 @@ def _covariance(covariance) -> np.ndarray:
     return P0
 
 
-def _flow_range(mdot_range) -> Tuple[object, object]:
+def _flow_range(mdot_range: Union[Scalar, Vector]) -> Tuple[object, object]:
     """(mdot_min, mdot_max) from one flow or a pair (entries may be Quantities of their own unit)."""
     if isinstance(mdot_range, (tuple, list)) or np.ndim(mdot_range) == 1:
         if len(mdot_range) != 2:
@@ -262,7 +275,7 @@ def _flow_range(mdot_range) -> Tuple[object, object]:
     return mdot_range, mdot_range
 
 
-def _window_arg(window) -> Tuple[float, float]:
+def _window_arg(window: Optional[Vector]) -> Tuple[float, float]:
     """(start, end) of the closest-approach window for the core; NaN: its default tc -+ T/4."""
     if window is None:
         return math.nan, math.nan
@@ -270,18 +283,22 @@ def _window_arg(window) -> Tuple[float, float]:
     return float(w[0]), float(w[1])
 
 
-def _radii(radii) -> Tuple[float, float]:
+def _radii(radii: Vector) -> Tuple[float, float]:
     rv, rd = (float(r) for r in _vec(radii, "radii", 2))
     if not (math.isfinite(rv) and math.isfinite(rd) and rv >= 0.0 and rd >= 0.0):
         raise ValueError("radii: hard-body radii must be finite and >= 0 (km)")
     return rv, rd
 
 
-def min_propellant_burn(x0, n, tc, m0, dry_mass, ve, mdot_range, required_miss, radii=(0.0, 0.0),
-           direction="free", on: str = "chief", start_min: float = 0.0,
-           end_max: Optional[float] = None, window: Optional[Sequence[float]] = None,
-           covariance=None, start_samples: int = 48, mdot_samples: int = 7,
-           duration_samples: int = 24, metric: str = DEFAULT_METRIC) -> Design:
+def min_propellant_burn(x0: ArrayLike, n: Scalar, tc: Scalar, m0: Scalar, dry_mass: Scalar,
+                        ve: Scalar, mdot_range: Union[Scalar, Vector], required_miss: Scalar,
+                        radii: Vector = (0.0, 0.0),
+                        direction: Union[DirectionArg, Vector] = "free",
+                        on: ThrusterArg = "chief", start_min: Scalar = 0.0,
+                        end_max: Optional[Scalar] = None, window: Optional[Vector] = None,
+                        covariance: Optional[ArrayLike] = None, start_samples: int = 48,
+                        mdot_samples: int = 7, duration_samples: int = 24,
+                        metric: MissMetricArg = DEFAULT_METRIC) -> Design:
     """Minimum-propellant burn (then coast) that makes the miss at least
     ``required_miss + sum(radii)``: by default the closest approach over ``window`` (certified),
     or with ``metric="tc"`` the dissertation's ``|r(tc)|``.
@@ -355,9 +372,11 @@ def min_propellant_burn(x0, n, tc, m0, dry_mass, ve, mdot_range, required_miss, 
                    covariance, metric)
 
 
-def evaluate_burn(x0, n, tc, m0, dry_mass, ve, start, duration, mdot, direction="free",
-                  on: str = "chief", window: Optional[Sequence[float]] = None,
-                  covariance=None, metric: str = DEFAULT_METRIC) -> Design:
+def evaluate_burn(x0: ArrayLike, n: Scalar, tc: Scalar, m0: Scalar, dry_mass: Scalar, ve: Scalar,
+                  start: Scalar, duration: Scalar, mdot: Scalar,
+                  direction: Union[DirectionArg, Vector] = "free", on: ThrusterArg = "chief",
+                  window: Optional[Vector] = None, covariance: Optional[ArrayLike] = None,
+                  metric: MissMetricArg = DEFAULT_METRIC) -> Design:
     """Miss of a given burn, the direction chosen by ``direction`` (e.g. the dissertation's
     always-on burn: ``start=0, duration=tc, direction="equal"``): by default the certified
     closest approach over ``window``, with ``metric="tc"`` the distance at ``tc``."""
@@ -372,8 +391,10 @@ def evaluate_burn(x0, n, tc, m0, dry_mass, ve, start, duration, mdot, direction=
                    (0.0, 0.0), name, window, covariance, metric)
 
 
-def max_min_direction(x0, n, m0, dry_mass, ve, start, duration, mdot, window, on: str = "chief",
-                      starts: int = 256) -> Tuple[np.ndarray, float, float]:
+def max_min_direction(x0: ArrayLike, n: Scalar, m0: Scalar, dry_mass: Scalar, ve: Scalar,
+                      start: Scalar, duration: Scalar, mdot: Scalar, window: Vector,
+                      on: ThrusterArg = "chief",
+                      starts: int = 256) -> Tuple[FloatArray, float, float]:
     """The direction maximizing ``min |r(t)|`` over ``window = (t_a, t_b)`` after the burn
     (``start + duration <= t_a``).
 
@@ -388,8 +409,10 @@ def max_min_direction(x0, n, m0, dry_mass, ve, start, duration, mdot, window, on
                                    _num(mdot, "mdot"), t_a, t_b, int(starts))
 
 
-def pareto_front(x0, n, tc, m0, dry_mass, ve, mdot_range, misses, direction="free",
-                 on: str = "chief", **kw) -> np.ndarray:
+def pareto_front(x0: ArrayLike, n: Scalar, tc: Scalar, m0: Scalar, dry_mass: Scalar, ve: Scalar,
+                 mdot_range: Union[Scalar, Vector], misses: Vector,
+                 direction: Union[DirectionArg, Vector] = "free", on: ThrusterArg = "chief",
+                 **kw: Any) -> FloatArray:
     """Minimum propellant (kg) for each required miss in ``misses`` (km, radii included by the
     caller); NaN where unreachable."""
     out = np.full(len(misses), np.nan)

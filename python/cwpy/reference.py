@@ -7,10 +7,13 @@ from __future__ import annotations
 from typing import Optional
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from . import _core
 from ._checks import f64 as _f64, scalar as _scalar
 from ._core import HAS_CVODE, MU_EARTH
+from .typing import (Burns, CvodeMethodArg, CvodeMethodName, FloatArray, ReferenceModelArg,
+                     ReferenceModelName, Scalar)
 
 #: CVODE multistep family (``cw::reference::Method``); also "adams" / "bdf".
 CvodeMethod = _core.CvodeMethod
@@ -21,10 +24,11 @@ Model = _core.Model
 __all__ = ["CvodeMethod", "Model", "integrate"]
 
 
-def integrate(x0, times, n, t0: float = 0.0, rtol: float = 1e-13, atol_position: float = 1e-15,
-              atol_velocity: float = 1e-18, method: str = "adams", burns=None, model: str = "cw",
-              R: Optional[float] = None, mu: float = MU_EARTH,
-              atol_mass: float = 1e-12) -> np.ndarray:
+def integrate(x0: ArrayLike, times: ArrayLike, n: Scalar, t0: Scalar = 0.0, rtol: Scalar = 1e-13,
+              atol_position: Scalar = 1e-15, atol_velocity: Scalar = 1e-18,
+              method: CvodeMethodArg = "adams", burns: Optional[Burns] = None,
+              model: ReferenceModelArg = "cw", R: Optional[Scalar] = None, mu: Scalar = MU_EARTH,
+              atol_mass: Scalar = 1e-12) -> FloatArray:
     """Numerical reference: integrate the relative motion with SUNDIALS CVODE.
 
     Parameters

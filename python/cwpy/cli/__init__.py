@@ -19,7 +19,8 @@ from __future__ import annotations
 
 import sys
 import warnings
-from typing import List, Optional
+from types import ModuleType
+from typing import List, Optional, Tuple
 
 from .._version import __version__
 from . import demo, design, evade, map as map_command, rendezvous
@@ -37,7 +38,7 @@ __all__ = ["main", "COMMANDS", "EXIT_STRICT", "Progress", "homework_rendezvous",
            "maneuver_row", "make_burn", "encounter_window", "geometry"]
 
 #: The subcommands, in the order of ``cwpy --help``.
-COMMANDS = (demo, map_command, evade, design, rendezvous)
+COMMANDS: Tuple[ModuleType, ...] = (demo, map_command, evade, design, rendezvous)
 
 
 #: Exit status of a run stopped by ``--strict`` on a cwpy warning.

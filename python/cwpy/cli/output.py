@@ -10,7 +10,7 @@ import math
 import os
 import sys
 import time
-from typing import Optional, Sequence
+from typing import IO, Any, Callable, Dict, Mapping, Optional, Sequence
 
 import numpy as np
 
@@ -22,11 +22,14 @@ class Progress:
     """A one-line progress bar on stderr with the rate and the remaining time (ETA); silent when
     stderr is not a terminal or ``quiet``. ``clock`` (seconds, monotonic) is for tests."""
 
-    def __init__(self, label: str, total: int, quiet: bool = False, stream=None,
-                 clock=time.monotonic):
-        self.stream = stream if stream is not None else sys.stderr
-        self.enabled = (not quiet) and hasattr(self.stream, "isatty") and self.stream.isatty()
-        self.label, self.total, self.done = label, max(int(total), 1), 0
+    def __init__(self, label: str, total: int, quiet: bool = False,
+                 stream: Optional[IO[str]] = None,
+                 clock: Callable[[], float] = time.monotonic) -> None:
+        self.stream: IO[str] = stream if stream is not None else sys.stderr
+        self.enabled: bool = (not quiet) and hasattr(self.stream, "isatty") and self.stream.isatty()
+        self.label: str = label
+        self.total: int = max(int(total), 1)
+        self.done: int = 0
         self._clock = clock
         self._t0 = clock()
         self._width = 0
@@ -66,7 +69,7 @@ class Progress:
     def __enter__(self) -> "Progress":
         return self
 
-    def __exit__(self, *exc) -> None:
+    def __exit__(self, *exc: object) -> None:
         self.close()
 
 
@@ -85,7 +88,7 @@ def _clock_text(seconds: float) -> str:
 # renames them here, in one place, for every command.
 
 #: Renames of the library's unit-less keys (Evasion, Design, orbital elements) to unit-carrying ones.
-KEY_UNITS = {
+KEY_UNITS: Dict[str, str] = {
     "tc": "tc_s", "t0": "t0_s", "t1": "t1_s", "start": "start_s", "duration": "duration_s",
     "end": "end_s", "window": "window_s", "t_closest": "t_closest_s",
     "t_closest_coast": "t_closest_coast_s", "t_r_max": "t_r_max_s", "t_y_max": "t_y_max_s",
@@ -104,7 +107,7 @@ KEY_UNITS = {
 _SUFFIXES = ("_km_s_per_kg", "_rad_s", "_km_s", "_kg_s", "_km", "_kg", "_deg", "_s", "_N")
 
 
-def with_units(obj):
+def with_units(obj: Any) -> Any:
     """``obj`` with every dictionary key renamed by :data:`KEY_UNITS`, and the mixed-unit state
     ``x0_rsw`` (km and km/s) split into ``r0_rsw_km`` and ``v0_rsw_km_s``."""
     if isinstance(obj, dict):
@@ -127,10 +130,10 @@ def _component_key(key: str, component: str) -> str:
     return f"{key}_{component}"
 
 
-def csv_cells(row: dict) -> dict:
+def csv_cells(row: Mapping[str, Any]) -> Dict[str, Any]:
     """A CSV row with one number per cell: a vector value becomes one column per component
     (``dv_depart_km_s`` -> ``dv_depart_x_km_s``, ..., ``window_s`` -> ``window_0_s``, ...)."""
-    out = {}
+    out: Dict[str, Any] = {}
     for k, v in row.items():
         if isinstance(v, (list, tuple, np.ndarray)):
             names = "xyz" if len(v) == 3 else [str(i) for i in range(len(v))]
@@ -143,15 +146,15 @@ def csv_cells(row: dict) -> dict:
     return out
 
 
-def dump_json(obj) -> None:
-    def default(o):
+def dump_json(obj: Any) -> None:
+    def default(o: object) -> Any:
         if isinstance(o, np.generic):
             return o.item()
         if isinstance(o, np.ndarray):
             return o.tolist()
         raise TypeError(type(o).__name__)
 
-    def clean(o):  # JSON has no NaN/inf: write null
+    def clean(o: Any) -> Any:  # JSON has no NaN/inf: write null
         if isinstance(o, float) and not math.isfinite(o):
             return None
         if isinstance(o, dict):
@@ -165,7 +168,7 @@ def dump_json(obj) -> None:
     print()
 
 
-def write_csv(rows: Sequence[dict]) -> None:
+def write_csv(rows: Sequence[Mapping[str, Any]]) -> None:
     buf = io.StringIO()
     if rows:
         cells = [csv_cells(with_units(r)) for r in rows]

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import argparse
 import os
+from typing import Any, Dict, Optional, Sequence
 
 import numpy as np
 
@@ -23,10 +24,10 @@ __all__ = ["homework_rendezvous", "run", "add_parser"]
 
 def homework_rendezvous(period: float = HOMEWORK_PERIOD,
                         plane_offset_deg: float = HOMEWORK_PLANE_OFFSET_DEG,
-                        r0=HOMEWORK_R0, mu: float = MU_EARTH,
+                        r0: Sequence[float] = HOMEWORK_R0, mu: float = MU_EARTH,
                         position_error: float = HOMEWORK_POSITION_ERROR,
                         velocity_error: float = HOMEWORK_VELOCITY_ERROR,
-                        search=None) -> dict:
+                        search: Optional[Sequence[float]] = None) -> Dict[str, Any]:
     """Solve the homework (seed 001): the transfer time from eq. (16), the two-impulse rendezvous
     with no radial impulse, z by coast-then-burn, part D.
 
@@ -122,7 +123,7 @@ def run(args: argparse.Namespace) -> int:
     return 0
 
 
-def add_parser(sub) -> None:
+def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
     """Register `rendezvous` and its options."""
     s = sub.add_parser("rendezvous", help="the homework's two-impulse rendezvous",
                        description="The homework (seed 001): the transfer time from eq. (16) "
