@@ -17,7 +17,7 @@ static void BM_LinearMassPropagate(benchmark::State& state) {
   const cw::Vec3<S> ve = bench::ve().cast<S>();
   const S n = static_cast<S>(bench::kN), m0 = S(bench::kM0), mdot = S(bench::kMdot);
   for (auto _ : state) {
-    for (const S ti : t) benchmark::DoNotOptimize(cw::linear_mass_propagate<S>(x0, n, ti, m0, mdot, ve));
+    for (const S ti : t) benchmark::DoNotOptimize(cw::linear_mass_propagate<S>(x0, ti, cw::MeanMotion<S>(n), m0, mdot, ve));
   }
   state.SetItemsProcessed(state.iterations() * std::int64_t(t.size()));
 }
@@ -31,7 +31,7 @@ static void BM_LinearMassFinal(benchmark::State& state) {
   for (auto _ : state) {
     benchmark::DoNotOptimize(x0);
     benchmark::DoNotOptimize(
-        cw::linear_mass_propagate<double>(x0, bench::kN, bench::kT, bench::kM0, bench::kMdot, ve));
+        cw::linear_mass_propagate<double>(x0, bench::kT, cw::MeanMotion<double>(bench::kN), bench::kM0, bench::kMdot, ve));
   }
   state.SetItemsProcessed(state.iterations());
 }
@@ -44,7 +44,7 @@ static void BM_ExponentialMassPropagate(benchmark::State& state) {
   for (auto _ : state) {
     for (const double ti : t) {
       benchmark::DoNotOptimize(
-          cw::exponential_mass_propagate<double>(x0, bench::kN, ti, bench::kChi, bench::kGamma, ve));
+          cw::exponential_mass_propagate<double>(x0, ti, cw::MeanMotion<double>(bench::kN), bench::kChi, bench::kGamma, ve));
     }
   }
   state.SetItemsProcessed(state.iterations() * std::int64_t(t.size()));
@@ -56,8 +56,7 @@ static void BM_ExponentialMassFinal(benchmark::State& state) {
   const cw::Vec3<double> ve = bench::ve();
   for (auto _ : state) {
     benchmark::DoNotOptimize(x0);
-    benchmark::DoNotOptimize(cw::exponential_mass_propagate<double>(x0, bench::kN, bench::kT,
-                                                                    bench::kChi, bench::kGamma, ve));
+    benchmark::DoNotOptimize(cw::exponential_mass_propagate<double>(x0, bench::kT, cw::MeanMotion<double>(bench::kN), bench::kChi, bench::kGamma, ve));
   }
   state.SetItemsProcessed(state.iterations());
 }
@@ -70,7 +69,7 @@ static void BM_PlanPropagate(benchmark::State& state) {
   const std::vector<double> t = bench::spread(4096, 1.0, 2.0 * bench::kT);
   const cw::Vec6<double> x0 = bench::x0();
   for (auto _ : state) {
-    for (const double ti : t) benchmark::DoNotOptimize(cw::propagate<double>(x0, bench::kN, ti, plan));
+    for (const double ti : t) benchmark::DoNotOptimize(cw::propagate<double>(x0, ti, cw::MeanMotion<double>(bench::kN), plan));
   }
   state.SetItemsProcessed(state.iterations() * std::int64_t(t.size()));
 }

@@ -14,7 +14,7 @@ static void BM_CollisionVelocity(benchmark::State& state) {
   const cw::Vec3<double> r0(1.0, -2.0, 0.5);
   const std::vector<double> tc = bench::spread(4096, 1200.0, 3000.0);
   for (auto _ : state) {
-    for (const double t : tc) benchmark::DoNotOptimize(cw::collision_velocity<double>(r0, t, bench::kN));
+    for (const double t : tc) benchmark::DoNotOptimize(cw::collision_velocity<double>(r0, t, cw::MeanMotion<double>(bench::kN)));
   }
   state.SetItemsProcessed(state.iterations() * std::int64_t(tc.size()));
 }

@@ -24,12 +24,10 @@
 namespace {
 
 cw::Vec6<double> closed_linear() {
-  return cw::linear_mass_propagate<double>(bench::x0(), bench::kN, bench::kT, bench::kM0,
-                                           bench::kMdot, bench::ve());
+  return cw::linear_mass_propagate<double>(bench::x0(), bench::kT, cw::MeanMotion<double>(bench::kN), bench::kM0, bench::kMdot, bench::ve());
 }
 cw::Vec6<double> closed_exponential() {
-  return cw::exponential_mass_propagate<double>(bench::x0(), bench::kN, bench::kT, bench::kChi,
-                                                bench::kGamma, bench::ve());
+  return cw::exponential_mass_propagate<double>(bench::x0(), bench::kT, cw::MeanMotion<double>(bench::kN), bench::kChi, bench::kGamma, bench::ve());
 }
 
 double rtol_of(const benchmark::State& state) { return std::pow(10.0, -double(state.range(0))); }

@@ -12,7 +12,7 @@ static void BM_Stm(benchmark::State& state) {
   const S n = S(1.1e-3);
   S t = S(100);
   for (auto _ : state) {
-    benchmark::DoNotOptimize(cw::stm<S>(n, t));
+    benchmark::DoNotOptimize(cw::stm<S>(t, cw::MeanMotion<S>(n)));
     t += S(0.5);
   }
   state.SetItemsProcessed(state.iterations());
@@ -27,7 +27,7 @@ static void BM_Propagate(benchmark::State& state) {
   x << S(1), S(2), S(3), S(1e-3), S(-2e-3), S(5e-4);
   S t = S(100);
   for (auto _ : state) {
-    benchmark::DoNotOptimize(cw::propagate<S>(x, n, t));
+    benchmark::DoNotOptimize(cw::propagate<S>(x, t, cw::MeanMotion<S>(n)));
     t += S(0.5);
   }
   state.SetItemsProcessed(state.iterations());
@@ -49,7 +49,7 @@ static void BM_PropagateBatch(benchmark::State& state) {
     x[i] = base * static_cast<S>(1.0 + 1e-3 * double(i % 1000));
   }
   for (auto _ : state) {
-    for (std::size_t i = 0; i < count; ++i) out[i] = cw::propagate<S>(x[i], n, t[i]);
+    for (std::size_t i = 0; i < count; ++i) out[i] = cw::propagate<S>(x[i], t[i], cw::MeanMotion<S>(n));
     benchmark::DoNotOptimize(out.data());
     benchmark::ClobberMemory();
   }

@@ -123,7 +123,7 @@ Array propagate_burns_batch(const Array& x0, const Array& t, double n, const Arr
           bad |= (ok_t ? 0 : kBadTime) | (ok_x ? 0 : kBadState);
           continue;
         }
-        Eigen::Map<cw::Vec6<double>>(op + 6 * i) = cw::propagate(x, n, tp[i], plan);
+        Eigen::Map<cw::Vec6<double>>(op + 6 * i) = cw::propagate(x, tp[i], cw::MeanMotion(n), plan);
       }
       return bad;
     });

@@ -28,14 +28,14 @@ cw::CircularOrbit<double> orbit(double a, double inc, double raan, double u0, do
 py::tuple inertial_from_relative(const Array& rel, double a, double inc, double raan, double u0,
                                  double t, double mu) {
   const auto p = value_or_raise(
-      cw::inertial_from_relative<double>(vec6(rel, "rel"), orbit(a, inc, raan, u0, mu), t));
+      cw::inertial_from_relative<double>(vec6(rel, "rel"), t, orbit(a, inc, raan, u0, mu)));
   return py::make_tuple(to_array6(p.chief), to_array6(p.deputy));
 }
 
 Array relative_from_inertial(const Array& deputy, double a, double inc, double raan, double u0,
                              double t, double mu) {
   return to_array6(value_or_raise(cw::relative_from_inertial<double>(
-      vec6(deputy, "deputy"), orbit(a, inc, raan, u0, mu), t)));
+      vec6(deputy, "deputy"), t, orbit(a, inc, raan, u0, mu))));
 }
 
 Array relative_state_from_inertial(const Array& chief, const Array& deputy) {

@@ -21,7 +21,7 @@ Array stm_batch(double n, const Array& t) {
     py::gil_scoped_release release;
     for (py::ssize_t i = 0; i < count; ++i) {
       // Eigen is column-major, numpy row-major: write the transpose's storage.
-      Eigen::Map<Eigen::Matrix<double, 6, 6, Eigen::RowMajor>>(op + 36 * i) = cw::stm(n, tp[i]);
+      Eigen::Map<Eigen::Matrix<double, 6, 6, Eigen::RowMajor>>(op + 36 * i) = cw::stm(tp[i], cw::MeanMotion(n));
     }
   }
   return out;
@@ -47,7 +47,7 @@ Array propagate_batch(const Array& x0, const Array& t, double n) {
         const cw::Vec6<double> x = Eigen::Map<const cw::Vec6<double>>(xp + 6 * i);
         if (!std::isfinite(tp[i])) bad |= kBadTime;
         if (!x.allFinite()) bad |= kBadState;
-        Eigen::Map<cw::Vec6<double>>(op + 6 * i) = cw::propagate(x, n, tp[i]);
+        Eigen::Map<cw::Vec6<double>>(op + 6 * i) = cw::propagate(x, tp[i], cw::MeanMotion(n));
       }
       return bad;
     });
@@ -84,7 +84,7 @@ py::object propagate_one(py::handle x0, py::handle t, py::handle n) {
   }
   if (!x.allFinite()) return py::none();
   Array out(std::vector<py::ssize_t>{6});
-  Eigen::Map<cw::Vec6<double>>(out.mutable_data()) = cw::propagate(x, nv, tv);
+  Eigen::Map<cw::Vec6<double>>(out.mutable_data()) = cw::propagate(x, tv, cw::MeanMotion(nv));
   return std::move(out);
 }
 
@@ -106,7 +106,7 @@ Array covariance_batch(const Array& p0, const Array& t, double n) {
     py::gil_scoped_release release;
     for (py::ssize_t i = 0; i < count; ++i) {
       Eigen::Map<Eigen::Matrix<double, 6, 6, Eigen::RowMajor>>(op + 36 * i) =
-          cw::propagate_covariance(p, n, tp[i]);
+          cw::propagate_covariance(p, tp[i], cw::MeanMotion(n));
     }
   }
   return out;

@@ -6,25 +6,49 @@
 
 namespace cwpy {
 
+namespace {
+
+/// Raises the documented ValueError unless every row of the (N, 3) bounds is finite and >= 0.
+void require_bounds(const Array& a, const char* rule) {
+  const double* p = a.data();
+  for (py::ssize_t i = 0; i < a.size(); ++i) {
+    if (!(std::isfinite(p[i]) && p[i] >= 0)) throw py::value_error(rule);
+  }
+}
+
+/// (N, 3) position and velocity error bounds, (N,) times -> (N, 6) worst-case deviations.
+Array worst_case_deviation_batch(const Array& dr, const Array& dv, const Array& t, double n) {
+  raise_if(cw::check_mean_motion(n));
+  require_shape(dr, "dr", 2, 3);
+  require_shape(dv, "dv", 2, 3);
+  require_shape(t, "t", 1, -1);
+  const py::ssize_t count = t.shape(0);
+  if (dr.shape(0) != count) throw py::value_error("dr: must have one bound per time in t");
+  if (dv.shape(0) != count) throw py::value_error("dv: must have one bound per time in t");
+  require_finite(t, kTimeFinite);
+  require_bounds(dr, "dr: position error bounds must be finite and >= 0 (km)");
+  require_bounds(dv, "dv: velocity error bounds must be finite and >= 0 (km/s)");
+  Array out({count, py::ssize_t(6)});
+  const double* rp = dr.data();
+  const double* vp = dv.data();
+  const double* tp = t.data();
+  double* op = out.mutable_data();
+  {
+    py::gil_scoped_release release;
+    for (py::ssize_t i = 0; i < count; ++i) {
+      Eigen::Map<cw::Vec6<double>>(op + 6 * i) = cw::worst_case_deviation<double>(
+          Eigen::Map<const cw::Vec3<double>>(rp + 3 * i), Eigen::Map<const cw::Vec3<double>>(vp + 3 * i),
+          tp[i], cw::MeanMotion<double>(n));
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
 void wrap_uncertainty(py::module_& m) {
-  m.def(
-      "worst_case_deviation",
-      [](double t, double n, const Array& dr, const Array& dv) {
-        raise_if(cw::check_mean_motion(n));
-        raise_if(cw::check_time(t));
-        const cw::Vec3<double> r = vec3(dr, "dr"), v = vec3(dv, "dv");
-        if (!(r.allFinite() && (r.array() >= 0).all())) {
-          throw py::value_error("dr: position error bounds must be finite and >= 0 (km)");
-        }
-        if (!(v.allFinite() && (v.array() >= 0).all())) {
-          throw py::value_error("dv: velocity error bounds must be finite and >= 0 (km/s)");
-        }
-        const cw::Vec6<double> d = cw::worst_case_deviation(t, n, r, v);
-        Array out(std::vector<py::ssize_t>{6});
-        for (int i = 0; i < 6; ++i) out.mutable_data()[i] = d(i);
-        return out;
-      },
-      py::arg("t"), py::arg("n"), py::arg("dr"), py::arg("dv"));
+  m.def("worst_case_deviation_batch", &worst_case_deviation_batch, py::arg("dr"), py::arg("dv"),
+        py::arg("t"), py::arg("n"));
 }
 
 }  // namespace cwpy

@@ -389,25 +389,25 @@ class BurnPlan {
 /// State after flying `s` seconds of `arc` (0 <= s <= effective duration) from the relative state
 /// x at the arc start: homogeneous part plus the arc's closed-form particular solution.
 template <typename Scalar>
-Vec6<Scalar> arc_propagate(const Vec6<Scalar>& x, Scalar n, Scalar s,
+Vec6<Scalar> arc_propagate(const Vec6<Scalar>& x, Scalar s, MeanMotion<Scalar> n,
                            const BurnArc<Scalar>& arc) noexcept {
   const Scalar sgn = thrust_sign<Scalar>(arc.thruster());
   switch (arc.kind) {
     case ArcKind::kLinearMass: {
       const LinearMassArc<Scalar>& a = arc.linear;
-      return linear_mass_propagate(x, n, s, a.m0, a.mdot, Vec3<Scalar>(sgn * a.ve));
+      return linear_mass_propagate(x, s, n, a.m0, a.mdot, Vec3<Scalar>(sgn * a.ve));
     }
     case ArcKind::kExponentialMass: {
       const ExponentialMassArc<Scalar>& a = arc.exponential;
       const Vec6<Scalar> xp =
-          exponential_mass_particular(n, s, a.chi, a.gamma, Vec3<Scalar>(sgn * a.ve));
-      return propagate(x, n, s) + xp;
+          exponential_mass_particular(s, n, a.chi, a.gamma, Vec3<Scalar>(sgn * a.ve));
+      return propagate(x, s, n) + xp;
     }
     case ArcKind::kConstantAcceleration: break;
   }
   const Vec6<Scalar> xp =
-      constant_acceleration_particular(n, s, Vec3<Scalar>(-sgn * arc.constant.accel));
-  return propagate(x, n, s) + xp;
+      constant_acceleration_particular(s, n, Vec3<Scalar>(-sgn * arc.constant.accel));
+  return propagate(x, s, n) + xp;
 }
 
 /// Relative state at plan time t from the state x0 at t = 0 under `plan`: coast (cw::propagate)
@@ -416,7 +416,7 @@ Vec6<Scalar> arc_propagate(const Vec6<Scalar>& x, Scalar n, Scalar s,
 /// Preconditions (unchecked, see propagate_checked): plan.validate() ok, n finite and > 0, t and x0
 /// finite.
 template <typename Scalar, std::size_t K>
-Vec6<Scalar> propagate(const Vec6<Scalar>& x0, Scalar n, Scalar t,
+Vec6<Scalar> propagate(const Vec6<Scalar>& x0, Scalar t, MeanMotion<Scalar> n,
                        const BurnPlan<Scalar, K>& plan) noexcept {
   Vec6<Scalar> x = x0;
   // The state x is at time last_start + last_len (kept unsummed, so the next coast length is
@@ -427,29 +427,48 @@ Vec6<Scalar> propagate(const Vec6<Scalar>& x0, Scalar n, Scalar t,
     const Scalar a = arc.start();
     if (!(t > a)) break;
     const Scalar coast = (a - last_start) - last_len;
-    if (coast != Scalar(0)) x = propagate(x, n, coast);
+    if (coast != Scalar(0)) x = propagate(x, coast, n);
     const Scalar d = arc.effective_duration();
     const Scalar into = t - a;
-    if (into < d) return arc_propagate(x, n, into, arc);
-    x = arc_propagate(x, n, d, arc);
+    if (into < d) return arc_propagate(x, into, n, arc);
+    x = arc_propagate(x, d, n, arc);
     last_start = a;
     last_len = d;
   }
   const Scalar coast = (t - last_start) - last_len;
-  if (coast != Scalar(0)) x = propagate(x, n, coast);
+  if (coast != Scalar(0)) x = propagate(x, coast, n);
   return x;
 }
 
 /// Checked propagate: validates n, t, x0 and the plan first.
 template <typename Scalar, std::size_t K>
-Result<Vec6<Scalar>> propagate_checked(const Vec6<Scalar>& x0, Scalar n, Scalar t,
+Result<Vec6<Scalar>> propagate_checked(const Vec6<Scalar>& x0, Scalar t, MeanMotion<Scalar> n,
                                        const BurnPlan<Scalar, K>& plan) noexcept {
   using R = Result<Vec6<Scalar>>;
-  if (const Error e = check_mean_motion(n); !e.ok()) return R::failure(e.status, e.message);
+  if (const Error e = check_mean_motion(n.value); !e.ok()) return R::failure(e.status, e.message);
   if (const Error e = check_time(t); !e.ok()) return R::failure(e.status, e.message);
   if (!x0.allFinite()) return R::failure(Status::kInvalidArgument, "x0: state must be finite");
   if (const Error e = plan.validate(); !e.ok()) return R::failure(e.status, e.message);
-  return R::success(propagate(x0, n, t, plan));
+  return R::success(propagate(x0, t, n, plan));
+}
+
+// Deprecated spellings (mean motion first, as a bare number), kept for one release.
+
+template <typename Scalar>
+CW_DEPRECATED("use arc_propagate(x, s, MeanMotion(n), arc)")
+Vec6<Scalar> arc_propagate(const Vec6<Scalar>& x, Scalar n, Scalar s, const BurnArc<Scalar>& arc) noexcept {
+  return arc_propagate(x, s, MeanMotion<Scalar>(n), arc);
+}
+template <typename Scalar, std::size_t K>
+CW_DEPRECATED("use propagate(x0, t, MeanMotion(n), plan)")
+Vec6<Scalar> propagate(const Vec6<Scalar>& x0, Scalar n, Scalar t, const BurnPlan<Scalar, K>& plan) noexcept {
+  return propagate(x0, t, MeanMotion<Scalar>(n), plan);
+}
+template <typename Scalar, std::size_t K>
+CW_DEPRECATED("use propagate_checked(x0, t, MeanMotion(n), plan)")
+Result<Vec6<Scalar>> propagate_checked(const Vec6<Scalar>& x0, Scalar n, Scalar t,
+                                       const BurnPlan<Scalar, K>& plan) noexcept {
+  return propagate_checked(x0, t, MeanMotion<Scalar>(n), plan);
 }
 
 /// Total mass (kg) of vehicle `who` at plan time t, from the plan's mass-flow arcs of that vehicle

@@ -54,9 +54,11 @@ Scalar half_square_minus_one_minus_cos(Scalar x) noexcept {
 /// constant acceleration `a` (km/s^2, RSW, fixed in the rotating frame). Any sign of t is valid.
 /// Preconditions: n finite and > 0, t and a finite.
 template <typename Scalar>
-Vec6<Scalar> constant_acceleration_particular(Scalar n, Scalar t, const Vec3<Scalar>& a) noexcept {
+Vec6<Scalar> constant_acceleration_particular(Scalar t, MeanMotion<Scalar> mean_n,
+                                              const Vec3<Scalar>& a) noexcept {
   using std::cos;
   using std::sin;
+  const Scalar n = mean_n.value;
   const Scalar th = n * t;
   const Scalar s = sin(th);
   const Scalar omc = detail::one_minus_cos(th);
@@ -72,6 +74,13 @@ Vec6<Scalar> constant_acceleration_particular(Scalar n, Scalar t, const Vec3<Sca
       (-Scalar(2) * a(0) * omc + a(1) * (th - Scalar(4) * xms)) * in1,       //
       a(2) * s * in1;
   return x;
+}
+
+/// Deprecated spelling (mean motion first, as a bare number), kept for one release.
+template <typename Scalar>
+CW_DEPRECATED("use constant_acceleration_particular(t, MeanMotion(n), a)")
+Vec6<Scalar> constant_acceleration_particular(Scalar n, Scalar t, const Vec3<Scalar>& a) noexcept {
+  return constant_acceleration_particular(t, MeanMotion<Scalar>(n), a);
 }
 
 }  // namespace cw

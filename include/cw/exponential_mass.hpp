@@ -73,8 +73,8 @@ namespace cw {
 
 /// Thrust contribution x_p(t) to the relative state after an exponential-mass thrust arc.
 ///
-/// @param n             mean motion (rad/s), finite and > 0
 /// @param t             arc length (s), finite and >= 0
+/// @param n             mean motion (rad/s), finite and > 0
 /// @param chi           dry mass / propellant scale m0 (dimensionless), finite and > 0
 /// @param gamma         mass decay rate (1/s), finite and > 0
 /// @param accel_dir_ve  A = sgn ve (km/s, RSW): the exhaust-velocity vector, sign +1 if the chief
@@ -82,11 +82,11 @@ namespace cw {
 /// @return [r; v] (km, km/s) reached from a zero initial relative state. Preconditions are not
 ///         checked (noexcept, no status): outside them the result is unspecified.
 template <typename Scalar>
-Vec6<Scalar> exponential_mass_particular(Scalar n, Scalar t, Scalar chi, Scalar gamma,
+Vec6<Scalar> exponential_mass_particular(Scalar t, MeanMotion<Scalar> n, Scalar chi, Scalar gamma,
                                          const Vec3<Scalar>& accel_dir_ve) noexcept {
   static_assert(std::is_same_v<Scalar, float> || std::is_same_v<Scalar, double>,
                 "cw::exponential_mass_particular: Scalar must be float or double");
-  const double nd = static_cast<double>(n);
+  const double nd = static_cast<double>(n.value);
   const double td = static_cast<double>(t);
   if (!(td != 0.0)) return Vec6<Scalar>::Zero();
   const double th = nd * td;
@@ -107,20 +107,36 @@ Vec6<Scalar> exponential_mass_particular(Scalar n, Scalar t, Scalar chi, Scalar 
   return x;
 }
 
-/// State after an exponential-mass thrust arc: propagate(x0, n, t) + exponential_mass_particular.
+/// State after an exponential-mass thrust arc: propagate(x0, t, n) + exponential_mass_particular.
 /// Same parameters and preconditions; x0 is the relative state at the arc start (km, km/s, RSW).
 template <typename Scalar>
-Vec6<Scalar> exponential_mass_propagate(const Vec6<Scalar>& x0, Scalar n, Scalar t, Scalar chi,
-                                        Scalar gamma, const Vec3<Scalar>& accel_dir_ve) noexcept {
-  const StmBlocks<Scalar> bl = stm_blocks(n, t);
+Vec6<Scalar> exponential_mass_propagate(const Vec6<Scalar>& x0, Scalar t, MeanMotion<Scalar> n,
+                                        Scalar chi, Scalar gamma,
+                                        const Vec3<Scalar>& accel_dir_ve) noexcept {
+  const StmBlocks<Scalar> bl = stm_blocks(t, n);
   const Vec3<Scalar> r0 = x0.template head<3>();
   const Vec3<Scalar> v0 = x0.template tail<3>();
-  Vec6<Scalar> x = exponential_mass_particular(n, t, chi, gamma, accel_dir_ve);
+  Vec6<Scalar> x = exponential_mass_particular(t, n, chi, gamma, accel_dir_ve);
   for (int i = 0; i < 3; ++i) {
     x(i) += bl.rr.row(i).dot(r0) + bl.rv.row(i).dot(v0);
     x(i + 3) += bl.vr.row(i).dot(r0) + bl.vv.row(i).dot(v0);
   }
   return x;
+}
+
+// Deprecated spellings (mean motion first, as a bare number), kept for one release.
+
+template <typename Scalar>
+CW_DEPRECATED("use exponential_mass_particular(t, MeanMotion(n), chi, gamma, accel_dir_ve)")
+Vec6<Scalar> exponential_mass_particular(Scalar n, Scalar t, Scalar chi, Scalar gamma,
+                                         const Vec3<Scalar>& accel_dir_ve) noexcept {
+  return exponential_mass_particular(t, MeanMotion<Scalar>(n), chi, gamma, accel_dir_ve);
+}
+template <typename Scalar>
+CW_DEPRECATED("use exponential_mass_propagate(x0, t, MeanMotion(n), chi, gamma, accel_dir_ve)")
+Vec6<Scalar> exponential_mass_propagate(const Vec6<Scalar>& x0, Scalar n, Scalar t, Scalar chi,
+                                        Scalar gamma, const Vec3<Scalar>& accel_dir_ve) noexcept {
+  return exponential_mass_propagate(x0, t, MeanMotion<Scalar>(n), chi, gamma, accel_dir_ve);
 }
 
 }  // namespace cw

@@ -80,9 +80,8 @@ Mat3<Scalar> rsw_axes(Scalar inc, Scalar raan, Scalar u) noexcept {
 
 /// Inertial states of the chief and of the deputy (relative state `rel`, RSW) at time t (s).
 template <typename Scalar>
-Result<InertialPair<Scalar>> inertial_from_relative(const Vec6<Scalar>& rel,
-                                                    const CircularOrbit<Scalar>& orbit,
-                                                    Scalar t) noexcept {
+Result<InertialPair<Scalar>> inertial_from_relative(const Vec6<Scalar>& rel, Scalar t,
+                                                    const CircularOrbit<Scalar>& orbit) noexcept {
   using R = Result<InertialPair<Scalar>>;
   if (const Error e = detail::check_circular_orbit(orbit); !e.ok()) return R::failure(e.status, e.message);
   if (!rel.allFinite()) return R::failure(Status::kInvalidArgument, "rel: relative state must be finite");
@@ -102,8 +101,8 @@ Result<InertialPair<Scalar>> inertial_from_relative(const Vec6<Scalar>& rel,
 /// Relative RSW state of the deputy at time t from its inertial state, the chief being on `orbit`
 /// (the inverse of inertial_from_relative).
 template <typename Scalar>
-Result<Vec6<Scalar>> relative_from_inertial(const Vec6<Scalar>& deputy,
-                                            const CircularOrbit<Scalar>& orbit, Scalar t) noexcept {
+Result<Vec6<Scalar>> relative_from_inertial(const Vec6<Scalar>& deputy, Scalar t,
+                                            const CircularOrbit<Scalar>& orbit) noexcept {
   using R = Result<Vec6<Scalar>>;
   if (const Error e = detail::check_circular_orbit(orbit); !e.ok()) return R::failure(e.status, e.message);
   if (!deputy.allFinite()) return R::failure(Status::kInvalidArgument, "deputy: inertial state must be finite");
@@ -115,6 +114,22 @@ Result<Vec6<Scalar>> relative_from_inertial(const Vec6<Scalar>& deputy,
   Vec6<Scalar> rel;
   rel << rho, dv(0) + n * rho(1), dv(1) - n * rho(0), dv(2);
   return R::success(rel);
+}
+
+// Deprecated spellings (the orbit before the time), kept for one release.
+
+template <typename Scalar>
+CW_DEPRECATED("use inertial_from_relative(rel, t, orbit)")
+Result<InertialPair<Scalar>> inertial_from_relative(const Vec6<Scalar>& rel,
+                                                    const CircularOrbit<Scalar>& orbit,
+                                                    Scalar t) noexcept {
+  return inertial_from_relative(rel, t, orbit);
+}
+template <typename Scalar>
+CW_DEPRECATED("use relative_from_inertial(deputy, t, orbit)")
+Result<Vec6<Scalar>> relative_from_inertial(const Vec6<Scalar>& deputy,
+                                            const CircularOrbit<Scalar>& orbit, Scalar t) noexcept {
+  return relative_from_inertial(deputy, t, orbit);
 }
 
 namespace detail {

@@ -82,9 +82,9 @@ Vec6<Scalar> linear_mass_particular_impl(Scalar n, Scalar t, Scalar m0, Scalar m
 
 /// Thrust contribution x_p(t) to the relative state after a linear-mass thrust arc of length t.
 ///
-/// @param n             mean motion (rad/s), finite and > 0
 /// @param t             arc length (s), 0 <= t < m0 / mdot (the burn must end before the mass is
 ///                      exhausted; the result diverges like ln(1 / (m0 - mdot t)) at depletion)
+/// @param n             mean motion (rad/s), finite and > 0
 /// @param m0            mass at the arc start (kg), finite and > 0
 /// @param mdot          mass flow (kg/s), finite and > 0 (for mdot = 0 use
 ///                      constant_acceleration_particular with a = 0: no thrust)
@@ -93,18 +93,19 @@ Vec6<Scalar> linear_mass_particular_impl(Scalar n, Scalar t, Scalar m0, Scalar m
 /// @return [r; v] (km, km/s) reached from a zero initial relative state. Preconditions are not
 ///         checked (noexcept, no status): outside them the result is unspecified (NaN or inf).
 template <typename Scalar>
-Vec6<Scalar> linear_mass_particular(Scalar n, Scalar t, Scalar m0, Scalar mdot,
+Vec6<Scalar> linear_mass_particular(Scalar t, MeanMotion<Scalar> n, Scalar m0, Scalar mdot,
                                     const Vec3<Scalar>& accel_dir_ve) noexcept {
-  return detail::linear_mass_particular_impl(n, t, m0, mdot, accel_dir_ve, nullptr);
+  return detail::linear_mass_particular_impl(n.value, t, m0, mdot, accel_dir_ve, nullptr);
 }
 
-/// State after a linear-mass thrust arc: propagate(x0, n, t) + linear_mass_particular(...)
+/// State after a linear-mass thrust arc: propagate(x0, t, n) + linear_mass_particular(...)
 /// (homogeneous part Phi(t) x0 of cw/stm.hpp plus the thrust part).
 /// Same parameters and preconditions as linear_mass_particular; x0 is the relative state at the arc
 /// start (km, km/s, RSW).
 template <typename Scalar>
-Vec6<Scalar> linear_mass_propagate(const Vec6<Scalar>& x0, Scalar n, Scalar t, Scalar m0,
-                                   Scalar mdot, const Vec3<Scalar>& accel_dir_ve) noexcept {
+Vec6<Scalar> linear_mass_propagate(const Vec6<Scalar>& x0, Scalar t, MeanMotion<Scalar> mean_n,
+                                   Scalar m0, Scalar mdot, const Vec3<Scalar>& accel_dir_ve) noexcept {
+  const Scalar n = mean_n.value;
   // The phase's sine and cosine serve both parts: cw::propagate computes Phi(t) x0 in double
   // from the same th = fl(n t) (for float too), so the result is that of propagate + particular.
   const double nd = static_cast<double>(n);
@@ -117,6 +118,21 @@ Vec6<Scalar> linear_mass_propagate(const Vec6<Scalar>& x0, Scalar n, Scalar t, S
       detail::propagate_with_terms(Vec6<double>(x0.template cast<double>()), nd, k)
           .template cast<Scalar>();
   return homogeneous + detail::linear_mass_particular_impl(n, t, m0, mdot, accel_dir_ve, sincos_th);
+}
+
+// Deprecated spellings (mean motion first, as a bare number), kept for one release.
+
+template <typename Scalar>
+CW_DEPRECATED("use linear_mass_particular(t, MeanMotion(n), m0, mdot, accel_dir_ve)")
+Vec6<Scalar> linear_mass_particular(Scalar n, Scalar t, Scalar m0, Scalar mdot,
+                                    const Vec3<Scalar>& accel_dir_ve) noexcept {
+  return linear_mass_particular(t, MeanMotion<Scalar>(n), m0, mdot, accel_dir_ve);
+}
+template <typename Scalar>
+CW_DEPRECATED("use linear_mass_propagate(x0, t, MeanMotion(n), m0, mdot, accel_dir_ve)")
+Vec6<Scalar> linear_mass_propagate(const Vec6<Scalar>& x0, Scalar n, Scalar t, Scalar m0,
+                                   Scalar mdot, const Vec3<Scalar>& accel_dir_ve) noexcept {
+  return linear_mass_propagate(x0, t, MeanMotion<Scalar>(n), m0, mdot, accel_dir_ve);
 }
 
 }  // namespace cw

@@ -4,6 +4,7 @@
 ///
 /// Frame: RSW (x radial outward, y along-track, z along the orbit normal).
 /// State order: [x, y, z, vx, vy, vz]. Units: km, s, km/s; mean motion n in rad/s.
+/// Argument order (docs/conventions.md): state, time, then the mean motion as `MeanMotion(n)`.
 ///
 /// Equations of motion (homework eq. (1), f = 0):
 ///   x'' - 2 n y' - 3 n^2 x = 0,   y'' + 2 n x' = 0,   z'' + n^2 z = 0.
@@ -85,14 +86,14 @@ StmBlocks<Scalar> blocks_from_terms(const StmTerms<Scalar>& k, Scalar n) noexcep
 
 /// Blocks of the CW state-transition matrix Phi(t) (homework eq. (3) differentiated, RSW).
 template <typename Scalar>
-StmBlocks<Scalar> stm_blocks(Scalar n, Scalar t) noexcept {
-  return detail::blocks_from_terms(detail::stm_terms(n, t), n);
+StmBlocks<Scalar> stm_blocks(Scalar t, MeanMotion<Scalar> n) noexcept {
+  return detail::blocks_from_terms(detail::stm_terms(n.value, t), n.value);
 }
 
 /// The 6x6 CW state-transition matrix Phi(t), RSW, state [r; v].
 template <typename Scalar>
-Mat6<Scalar> stm(Scalar n, Scalar t) noexcept {
-  const auto b = stm_blocks(n, t);
+Mat6<Scalar> stm(Scalar t, MeanMotion<Scalar> n) noexcept {
+  const auto b = stm_blocks(t, n);
   Mat6<Scalar> phi;
   phi << b.rr, b.rv, b.vr, b.vv;
   return phi;
@@ -100,8 +101,8 @@ Mat6<Scalar> stm(Scalar n, Scalar t) noexcept {
 
 /// In-plane 4x4 block for the state [x, y, vx, vy] (homework's Phi11..Phi22 layout, eq. (10)).
 template <typename Scalar>
-Mat4<Scalar> stm_in_plane(Scalar n, Scalar t) noexcept {
-  const auto b = stm_blocks(n, t);
+Mat4<Scalar> stm_in_plane(Scalar t, MeanMotion<Scalar> n) noexcept {
+  const auto b = stm_blocks(t, n);
   Mat4<Scalar> phi;
   phi << b.rr.template topLeftCorner<2, 2>(), b.rv.template topLeftCorner<2, 2>(),
       b.vr.template topLeftCorner<2, 2>(), b.vv.template topLeftCorner<2, 2>();
@@ -110,10 +111,10 @@ Mat4<Scalar> stm_in_plane(Scalar n, Scalar t) noexcept {
 
 /// Out-of-plane 2x2 block for the state [z, vz] (homework eq. (11)).
 template <typename Scalar>
-Mat2<Scalar> stm_out_of_plane(Scalar n, Scalar t) noexcept {
-  const auto k = detail::stm_terms(n, t);
+Mat2<Scalar> stm_out_of_plane(Scalar t, MeanMotion<Scalar> n) noexcept {
+  const auto k = detail::stm_terms(n.value, t);
   Mat2<Scalar> phi;
-  phi << k.c, k.s / n, -n * k.s, k.c;
+  phi << k.c, k.s / n.value, -n.value * k.s, k.c;
   return phi;
 }
 
@@ -161,22 +162,53 @@ Vec6<Scalar> propagate_with_terms(const Vec6<Scalar>& x0, Scalar n,
 /// Propagate a relative state by t (forward for t > 0, backward for t < 0) on a coast arc.
 /// Phi(t) x0 written out entry by entry (the zero pattern of stm_blocks) instead of building Phi,
 /// one division by n per position row. Measured against Phi x0 in long double
-/// (tests/cw/test_stm.cpp): 8.5e-16 normwise (the product stm(n, t) * x0: 1.2e-15).
+/// (tests/cw/test_stm.cpp): 8.5e-16 normwise (the product stm(t, n) * x0: 1.2e-15).
 /// float states are propagated in double and rounded once (as fast on x86-64, and a few times more
-/// accurate than the float product stm(n, t) * x0: measured 5.3e-8 against 5.0e-7 normwise).
+/// accurate than the float product stm(t, n) * x0: measured 5.3e-8 against 5.0e-7 normwise).
 template <typename Scalar>
-Vec6<Scalar> propagate(const Vec6<Scalar>& x0, Scalar n, Scalar t) noexcept {
+Vec6<Scalar> propagate(const Vec6<Scalar>& x0, Scalar t, MeanMotion<Scalar> n) noexcept {
   if constexpr (std::is_same_v<Scalar, float>) {
-    return propagate<double>(x0.template cast<double>(), double(n), double(t)).template cast<float>();
+    return propagate<double>(x0.template cast<double>(), double(t), MeanMotion<double>(double(n.value)))
+        .template cast<float>();
   }
-  return detail::propagate_with_terms(x0, n, detail::stm_terms_fast(n, t));
+  return detail::propagate_with_terms(x0, n.value, detail::stm_terms_fast(n.value, t));
 }
 
 /// Covariance propagation P(t) = Phi(t) P0 Phi(t)^T (linear dynamics, exact).
 template <typename Scalar>
-Mat6<Scalar> propagate_covariance(const Mat6<Scalar>& p0, Scalar n, Scalar t) noexcept {
-  const Mat6<Scalar> phi = stm(n, t);
-  return phi * p0 * phi.transpose();
+Mat6<Scalar> propagate_covariance(const Mat6<Scalar>& P0, Scalar t, MeanMotion<Scalar> n) noexcept {
+  const Mat6<Scalar> phi = stm(t, n);
+  return phi * P0 * phi.transpose();
+}
+
+// Deprecated spellings (mean motion first, as a bare number), kept for one release.
+
+template <typename Scalar>
+CW_DEPRECATED("use stm_blocks(t, MeanMotion(n))") StmBlocks<Scalar> stm_blocks(Scalar n, Scalar t) noexcept {
+  return stm_blocks(t, MeanMotion<Scalar>(n));
+}
+template <typename Scalar>
+CW_DEPRECATED("use stm(t, MeanMotion(n))") Mat6<Scalar> stm(Scalar n, Scalar t) noexcept {
+  return stm(t, MeanMotion<Scalar>(n));
+}
+template <typename Scalar>
+CW_DEPRECATED("use stm_in_plane(t, MeanMotion(n))") Mat4<Scalar> stm_in_plane(Scalar n, Scalar t) noexcept {
+  return stm_in_plane(t, MeanMotion<Scalar>(n));
+}
+template <typename Scalar>
+CW_DEPRECATED("use stm_out_of_plane(t, MeanMotion(n))") Mat2<Scalar> stm_out_of_plane(Scalar n,
+                                                                                      Scalar t) noexcept {
+  return stm_out_of_plane(t, MeanMotion<Scalar>(n));
+}
+template <typename Scalar>
+CW_DEPRECATED("use propagate(x0, t, MeanMotion(n))") Vec6<Scalar> propagate(const Vec6<Scalar>& x0, Scalar n,
+                                                                              Scalar t) noexcept {
+  return propagate(x0, t, MeanMotion<Scalar>(n));
+}
+template <typename Scalar>
+CW_DEPRECATED("use propagate_covariance(P0, t, MeanMotion(n))") Mat6<Scalar> propagate_covariance(
+    const Mat6<Scalar>& P0, Scalar n, Scalar t) noexcept {
+  return propagate_covariance(P0, t, MeanMotion<Scalar>(n));
 }
 
 }  // namespace cw

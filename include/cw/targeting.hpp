@@ -128,9 +128,10 @@ Error check_targeting_inputs(const Vec3<Scalar>& r0, const Vec3<Scalar>& rf, Sca
 /// for rf = 0.
 template <typename Scalar>
 Result<Vec3<Scalar>> targeting_velocity(const Vec3<Scalar>& r0, const Vec3<Scalar>& rf, Scalar t,
-                                        Scalar n,
+                                        MeanMotion<Scalar> mean_n,
                                         const TargetingOptions<Scalar>& opt = {}) noexcept {
   using R = Result<Vec3<Scalar>>;
+  const Scalar n = mean_n.value;
   if (const Error e = detail::check_targeting_inputs(r0, rf, t, n); !e.ok()) {
     return R::failure(e.status, e.message);
   }
@@ -150,7 +151,7 @@ Result<Vec3<Scalar>> targeting_velocity(const Vec3<Scalar>& r0, const Vec3<Scala
 /// Collision velocity: the v0 that brings the relative position r0 to the origin at t_c
 /// (dissertation (32)-(34), here in RSW). V0 = |v0| is its eq. (35).
 template <typename Scalar>
-Result<Vec3<Scalar>> collision_velocity(const Vec3<Scalar>& r0, Scalar tc, Scalar n,
+Result<Vec3<Scalar>> collision_velocity(const Vec3<Scalar>& r0, Scalar tc, MeanMotion<Scalar> n,
                                         const TargetingOptions<Scalar>& opt = {}) noexcept {
   return targeting_velocity<Scalar>(r0, Vec3<Scalar>::Zero(), tc, n, opt);
 }
@@ -161,15 +162,16 @@ Result<Vec3<Scalar>> collision_velocity(const Vec3<Scalar>& r0, Scalar tc, Scala
 /// Returns (vx, vy) = (v0x, vy).
 template <typename Scalar>
 Result<Vec2<Scalar>> along_track_velocity(const Vec3<Scalar>& r0, Scalar v0x,
-                                          const Vec3<Scalar>& rf, Scalar t, Scalar n,
+                                          const Vec3<Scalar>& rf, Scalar t, MeanMotion<Scalar> mean_n,
                                           const TargetingOptions<Scalar>& opt = {}) noexcept {
   using std::abs;
   using R = Result<Vec2<Scalar>>;
+  const Scalar n = mean_n.value;
   if (const Error e = detail::check_targeting_inputs(r0, rf, t, n); !e.ok()) {
     return R::failure(e.status, e.message);
   }
   if (!std::isfinite(v0x)) return R::failure(Status::kInvalidArgument, "v0: initial velocity must be finite (km/s)");
-  const auto blk = stm_blocks(n, t);
+  const auto blk = stm_blocks(t, mean_n);
   const Vec3<Scalar> free_r = blk.rr * r0;
   const Scalar a = blk.rv(1, 1);  // (4 sin nt - 3 nt) / n
   const Scalar x = n * t;
@@ -198,10 +200,11 @@ Result<Vec2<Scalar>> along_track_velocity(const Vec3<Scalar>& r0, Scalar v0x,
 /// alone (no z impulses), for a separate coast-then-burn (null_out_of_plane).
 template <typename Scalar>
 Result<TwoImpulse<Scalar>> rendezvous(const Vec6<Scalar>& x0, const Vec6<Scalar>& xf, Scalar t,
-                                      Scalar n, bool radial_impulse = true,
+                                      MeanMotion<Scalar> mean_n, bool radial_impulse = true,
                                       bool out_of_plane = true,
                                       const TargetingOptions<Scalar>& opt = {}) noexcept {
   using R = Result<TwoImpulse<Scalar>>;
+  const Scalar n = mean_n.value;
   if (!x0.allFinite()) return R::failure(Status::kInvalidArgument, "x0: initial state must be finite");
   if (!xf.allFinite()) return R::failure(Status::kInvalidArgument, "target: target state must be finite");
   const Vec3<Scalar> r0 = x0.template head<3>();
@@ -219,7 +222,7 @@ Result<TwoImpulse<Scalar>> rendezvous(const Vec6<Scalar>& x0, const Vec6<Scalar>
     if (!v) return R::failure(v.status, v.message);
     v_req.template head<2>() = v.value;
   } else {
-    const auto v = along_track_velocity(r0, v0(0), rf, t, n, opt);
+    const auto v = along_track_velocity(r0, v0(0), rf, t, mean_n, opt);
     if (!v) return R::failure(v.status, v.message);
     v_req(1) = v.value(1);
   }
@@ -249,10 +252,11 @@ struct OutOfPlaneNull {
 /// z(t) = rho sin(nt + psi) with rho = hypot(z0, vz0 / n), psi = atan2(z0, vz0 / n); the first zero
 /// at or after t = 0 is nt = k pi - psi, where vz = rho n cos(k pi) is cancelled by dvz = -vz.
 template <typename Scalar>
-Result<OutOfPlaneNull<Scalar>> null_out_of_plane(Scalar z0, Scalar vz0, Scalar n) noexcept {
+Result<OutOfPlaneNull<Scalar>> null_out_of_plane(Scalar z0, Scalar vz0, MeanMotion<Scalar> mean_n) noexcept {
   using std::atan2;
   using std::hypot;
   using R = Result<OutOfPlaneNull<Scalar>>;
+  const Scalar n = mean_n.value;
   if (const Error e = check_mean_motion(n); !e.ok()) return R::failure(e.status, e.message);
   if (!(std::isfinite(z0) && std::isfinite(vz0))) {
     return R::failure(Status::kInvalidArgument, "z0, vz0: out-of-plane state must be finite");
@@ -270,6 +274,40 @@ Result<OutOfPlaneNull<Scalar>> null_out_of_plane(Scalar z0, Scalar vz0, Scalar n
   const Scalar rho_n = hypot(z0, u) * n;
   out.dvz = second_node ? rho_n : -rho_n;
   return R::success(out);
+}
+
+// Deprecated spellings (the mean motion as a bare number), kept for one release.
+
+template <typename Scalar>
+CW_DEPRECATED("use targeting_velocity(r0, rf, t, MeanMotion(n))")
+Result<Vec3<Scalar>> targeting_velocity(const Vec3<Scalar>& r0, const Vec3<Scalar>& rf, Scalar t,
+                                        Scalar n, const TargetingOptions<Scalar>& opt = {}) noexcept {
+  return targeting_velocity(r0, rf, t, MeanMotion<Scalar>(n), opt);
+}
+template <typename Scalar>
+CW_DEPRECATED("use collision_velocity(r0, tc, MeanMotion(n))")
+Result<Vec3<Scalar>> collision_velocity(const Vec3<Scalar>& r0, Scalar tc, Scalar n,
+                                        const TargetingOptions<Scalar>& opt = {}) noexcept {
+  return collision_velocity(r0, tc, MeanMotion<Scalar>(n), opt);
+}
+template <typename Scalar>
+CW_DEPRECATED("use along_track_velocity(r0, v0x, rf, t, MeanMotion(n))")
+Result<Vec2<Scalar>> along_track_velocity(const Vec3<Scalar>& r0, Scalar v0x, const Vec3<Scalar>& rf,
+                                          Scalar t, Scalar n,
+                                          const TargetingOptions<Scalar>& opt = {}) noexcept {
+  return along_track_velocity(r0, v0x, rf, t, MeanMotion<Scalar>(n), opt);
+}
+template <typename Scalar>
+CW_DEPRECATED("use rendezvous(x0, xf, t, MeanMotion(n), ...)")
+Result<TwoImpulse<Scalar>> rendezvous(const Vec6<Scalar>& x0, const Vec6<Scalar>& xf, Scalar t, Scalar n,
+                                      bool radial_impulse = true, bool out_of_plane = true,
+                                      const TargetingOptions<Scalar>& opt = {}) noexcept {
+  return rendezvous(x0, xf, t, MeanMotion<Scalar>(n), radial_impulse, out_of_plane, opt);
+}
+template <typename Scalar>
+CW_DEPRECATED("use null_out_of_plane(z0, vz0, MeanMotion(n))")
+Result<OutOfPlaneNull<Scalar>> null_out_of_plane(Scalar z0, Scalar vz0, Scalar n) noexcept {
+  return null_out_of_plane(z0, vz0, MeanMotion<Scalar>(n));
 }
 
 }  // namespace cw

@@ -170,25 +170,42 @@ Mat6<Scalar> ya_stm(Scalar n, Scalar e, Scalar nu0, Scalar t) noexcept {
 
 /// Yamanaka-Ankersen state-transition matrix Phi(t) (6x6, RSW, state [r; v]): maps the relative
 /// state at the epoch where the chief's true anomaly is nu0 to the state t seconds later (t < 0:
-/// earlier). Chief: mean motion n (rad/s), eccentricity e in [0, 1). At e = 0 this is cw::stm(n, t).
+/// earlier). Chief: mean motion n (rad/s), eccentricity e in [0, 1), true anomaly nu0 (rad).
+/// At e = 0 this is cw::stm(t, n).
 template <typename Scalar>
-Result<Mat6<Scalar>> ya_stm(Scalar n, Scalar e, Scalar nu0, Scalar t) noexcept {
+Result<Mat6<Scalar>> ya_stm(Scalar t, MeanMotion<Scalar> n, Scalar e, Scalar nu0) noexcept {
   using R = Result<Mat6<Scalar>>;
-  if (const Error err = check_eccentric_chief(n, e, nu0); !err.ok()) return R::failure(err.status, err.message);
+  if (const Error err = check_eccentric_chief(n.value, e, nu0); !err.ok()) {
+    return R::failure(err.status, err.message);
+  }
   if (const Error err = check_time(t); !err.ok()) return R::failure(err.status, err.message);
-  return R::success(detail::ya_stm(n, e, nu0, t));
+  return R::success(detail::ya_stm(n.value, e, nu0, t));
 }
 
 /// Propagates a relative state x0 (RSW, km, km/s, at chief true anomaly nu0) by t seconds on a
 /// coast arc about the eccentric chief: Phi_YA(t) x0.
 template <typename Scalar>
-Result<Vec6<Scalar>> propagate_eccentric(const Vec6<Scalar>& x0, Scalar n, Scalar e, Scalar nu0,
-                                         Scalar t) noexcept {
+Result<Vec6<Scalar>> propagate_eccentric(const Vec6<Scalar>& x0, Scalar t, MeanMotion<Scalar> n,
+                                         Scalar e, Scalar nu0) noexcept {
   using R = Result<Vec6<Scalar>>;
   if (!x0.allFinite()) return R::failure(Status::kInvalidArgument, "x0: relative state must be finite");
-  const Result<Mat6<Scalar>> phi = ya_stm(n, e, nu0, t);
+  const Result<Mat6<Scalar>> phi = ya_stm(t, n, e, nu0);
   if (!phi) return R::failure(phi.status, phi.message);
   return R::success(phi.value * x0);
+}
+
+// Deprecated spellings (the chief first, the mean motion as a bare number), kept for one release.
+
+template <typename Scalar>
+CW_DEPRECATED("use ya_stm(t, MeanMotion(n), e, nu0)")
+Result<Mat6<Scalar>> ya_stm(Scalar n, Scalar e, Scalar nu0, Scalar t) noexcept {
+  return ya_stm(t, MeanMotion<Scalar>(n), e, nu0);
+}
+template <typename Scalar>
+CW_DEPRECATED("use propagate_eccentric(x0, t, MeanMotion(n), e, nu0)")
+Result<Vec6<Scalar>> propagate_eccentric(const Vec6<Scalar>& x0, Scalar n, Scalar e, Scalar nu0,
+                                         Scalar t) noexcept {
+  return propagate_eccentric(x0, t, MeanMotion<Scalar>(n), e, nu0);
 }
 
 }  // namespace cw

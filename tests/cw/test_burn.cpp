@@ -86,7 +86,7 @@ TEMPLATE_TEST_CASE("empty plan is a coast", "[burn]", float, double) {
   REQUIRE(plan.validate().ok());
   const cw::Vec6<S> x0 = x0_default<S>();
   for (double t : {-500.0, 0.0, 1234.5, 9000.0}) {
-    CHECK(block_err(cw::propagate(x0, S(kN), S(t), plan), cw::propagate(x0, S(kN), S(t))) <= 0.0);
+    CHECK(block_err(cw::propagate(x0, S(t), cw::MeanMotion(S(kN)), plan), cw::propagate(x0, S(t), cw::MeanMotion(S(kN)))) <= 0.0);
   }
 }
 
@@ -104,8 +104,8 @@ TEMPLATE_TEST_CASE("a split linear arc equals the composition of its halves", "[
     const cw::Vec6<S> x0 = x0_default<S>();
     double worst = 0.0;
     for (double t : {200.0, 900.0, 1800.0, 2500.0, 4300.0, 6000.0, 12000.0}) {
-      const double e = block_err(cw::propagate(x0, S(kN), S(t), halves),
-                                 cw::propagate(x0, S(kN), S(t), whole));
+      const double e = block_err(cw::propagate(x0, S(t), cw::MeanMotion(S(kN)), halves),
+                                 cw::propagate(x0, S(t), cw::MeanMotion(S(kN)), whole));
       worst = std::max(worst, e);
     }
     cw_test::report<S>("split arc vs whole arc", worst);
@@ -130,9 +130,9 @@ TEMPLATE_TEST_CASE("burnout equals an arc cut at depletion, then coast", "[burn]
   const cw::Vec6<S> x0 = x0_default<S>();
   double worst = 0.0;
   for (double t : {50.0, 1000.0, 2699.0, 2700.0, 2701.0, 4000.0, 5100.0, 8000.0}) {
-    const cw::Vec6<S> want = cw::propagate(x0, S(kN), S(t), cut);
-    worst = std::max({worst, block_err(cw::propagate(x0, S(kN), S(t), burnout), want),
-                      block_err(cw::propagate(x0, S(kN), S(t), to_depletion), want)});
+    const cw::Vec6<S> want = cw::propagate(x0, S(t), cw::MeanMotion(S(kN)), cut);
+    worst = std::max({worst, block_err(cw::propagate(x0, S(t), cw::MeanMotion(S(kN)), burnout), want),
+                      block_err(cw::propagate(x0, S(t), cw::MeanMotion(S(kN)), to_depletion), want)});
   }
   CHECK(worst <= tol<S>());
   // After burnout the mass stays at the dry mass.
@@ -150,16 +150,14 @@ TEMPLATE_TEST_CASE("inside an arc: coast, then the single-arc closed form", "[bu
   REQUIRE(plan.add(linear<S>(800.0, 3000.0, 900.0, 0.1, ve, Thruster::kDeputy, 500.0)).ok());
   REQUIRE(plan.validate().ok());
   const cw::Vec6<S> x0 = x0_default<S>();
-  const cw::Vec6<S> at_start = cw::propagate(x0, S(kN), S(800));
+  const cw::Vec6<S> at_start = cw::propagate(x0, S(800), cw::MeanMotion(S(kN)));
   for (double s : {1.0, 1000.0, 2999.0}) {
-    const cw::Vec6<S> want = cw::linear_mass_propagate(at_start, S(kN), S(s), S(900), S(0.1),
-                                                       cw::Vec3<S>(-ve.cast<S>()));
-    CHECK(block_err(cw::propagate(x0, S(kN), S(800.0 + s), plan), want) <= tol<S>());
+    const cw::Vec6<S> want = cw::linear_mass_propagate(at_start, S(s), cw::MeanMotion(S(kN)), S(900), S(0.1), cw::Vec3<S>(-ve.cast<S>()));
+    CHECK(block_err(cw::propagate(x0, S(800.0 + s), cw::MeanMotion(S(kN)), plan), want) <= tol<S>());
   }
   // and after it: coast from the arc end
-  const cw::Vec6<S> end = cw::linear_mass_propagate(at_start, S(kN), S(3000), S(900), S(0.1),
-                                                    cw::Vec3<S>(-ve.cast<S>()));
-  CHECK(block_err(cw::propagate(x0, S(kN), S(9000), plan), cw::propagate(end, S(kN), S(5200))) <=
+  const cw::Vec6<S> end = cw::linear_mass_propagate(at_start, S(3000), cw::MeanMotion(S(kN)), S(900), S(0.1), cw::Vec3<S>(-ve.cast<S>()));
+  CHECK(block_err(cw::propagate(x0, S(9000), cw::MeanMotion(S(kN)), plan), cw::propagate(end, S(5200), cw::MeanMotion(S(kN)))) <=
         tol<S>());
 }
 
@@ -171,15 +169,15 @@ TEMPLATE_TEST_CASE("who thrusts: deputy = minus chief, and linear -> constant ac
   cw::BurnPlan<S> chief, deputy;
   REQUIRE(chief.add(linear<S>(10.0, 2000.0, 1000.0, 0.2, ve, Thruster::kChief)).ok());
   REQUIRE(deputy.add(linear<S>(10.0, 2000.0, 1000.0, 0.2, ve, Thruster::kDeputy)).ok());
-  const cw::Vec6<S> xc = cw::propagate(zero, S(kN), S(3000), chief);
-  const cw::Vec6<S> xd = cw::propagate(zero, S(kN), S(3000), deputy);
+  const cw::Vec6<S> xc = cw::propagate(zero, S(3000), cw::MeanMotion(S(kN)), chief);
+  const cw::Vec6<S> xd = cw::propagate(zero, S(3000), cw::MeanMotion(S(kN)), deputy);
   CHECK(block_err(cw::Vec6<S>(-xd), xc) <= 0.0);
   // A chief thrusting with ve pushes the relative state along +ve: over a short burn (n t = 0.011)
   // the velocity gained is ve ln(m0 / m1) (Tsiolkovsky) up to O(n t) Coriolis coupling.
   {
     cw::BurnPlan<S> short_burn;
     REQUIRE(short_burn.add(linear<S>(0.0, 10.0, 1000.0, 0.2, ve, Thruster::kChief)).ok());
-    const cw::Vec3<double> dv = cw::propagate(zero, S(kN), S(10), short_burn)
+    const cw::Vec3<double> dv = cw::propagate(zero, S(10), cw::MeanMotion(S(kN)), short_burn)
                                     .template tail<3>()
                                     .template cast<double>();
     const cw::Vec3<double> tsiolkovsky = ve * std::log(1000.0 / 998.0);
@@ -193,8 +191,8 @@ TEMPLATE_TEST_CASE("who thrusts: deputy = minus chief, and linear -> constant ac
     REQUIRE(lin.add(linear<S>(0.0, 4000.0, m0, mdot, ve, who)).ok());
     REQUIRE(con.add(constant<S>(0.0, 4000.0, cw::Vec3<double>(-ve * mdot / m0), who)).ok());
     REQUIRE(con.validate().ok());
-    const double e = block_err(cw::propagate(zero, S(kN), S(6000), con),
-                               cw::propagate(zero, S(kN), S(6000), lin));
+    const double e = block_err(cw::propagate(zero, S(6000), cw::MeanMotion(S(kN)), con),
+                               cw::propagate(zero, S(6000), cw::MeanMotion(S(kN)), lin));
     cw_test::report<S>("linear mass (u = 1e-6) vs constant acceleration", e);
     CHECK(e <= (sizeof(S) == 4 ? 2e-5 : 2e-6));
   }
@@ -214,15 +212,15 @@ TEMPLATE_TEST_CASE("multi-arc plans: arcs of both vehicles and coasts between", 
   // Manual composition, arc by arc.
   const S n = S(kN);
   cw::Vec6<S> x = x0_default<S>();
-  x = cw::propagate(x, n, S(100));
-  x = cw::linear_mass_propagate(x, n, S(600), S(800), S(0.1), cw::Vec3<S>(ve.cast<S>()));
-  x = cw::propagate(x, n, S(300));
-  x = cw::propagate(x, n, S(400)) +
-      cw::constant_acceleration_particular(n, S(400), cw::Vec3<S>(acc.cast<S>()));
-  x = cw::propagate(x, n, S(600));
-  x = cw::linear_mass_propagate(x, n, S(1400), S(740), S(0.1), cw::Vec3<S>(ve.cast<S>()));
-  x = cw::propagate(x, n, S(600));
-  CHECK(block_err(cw::propagate(x0_default<S>(), n, S(4000), plan), x) <= tol<S>());
+  x = cw::propagate(x, S(100), cw::MeanMotion(n));
+  x = cw::linear_mass_propagate(x, S(600), cw::MeanMotion(n), S(800), S(0.1), cw::Vec3<S>(ve.cast<S>()));
+  x = cw::propagate(x, S(300), cw::MeanMotion(n));
+  x = cw::propagate(x, S(400), cw::MeanMotion(n)) +
+      cw::constant_acceleration_particular(S(400), cw::MeanMotion(n), cw::Vec3<S>(acc.cast<S>()));
+  x = cw::propagate(x, S(600), cw::MeanMotion(n));
+  x = cw::linear_mass_propagate(x, S(1400), cw::MeanMotion(n), S(740), S(0.1), cw::Vec3<S>(ve.cast<S>()));
+  x = cw::propagate(x, S(600), cw::MeanMotion(n));
+  CHECK(block_err(cw::propagate(x0_default<S>(), S(4000), cw::MeanMotion(n), plan), x) <= tol<S>());
   // vehicle masses: chief 800 -> 740 (first arc), constant until 2000, 740 -> 600 (burnout)
   CHECK(std::fabs(double(cw::vehicle_mass(plan, Thruster::kChief, S(1500)).value) - 740.0) <=
         tol<S>() * 740.0);
@@ -340,8 +338,8 @@ TEMPLATE_TEST_CASE("plan validation names the parameter", "[burn]", float, doubl
     a = good;
     a.mdot = S(0);
     REQUIRE(p.add(a).ok());
-    CHECK(starts_with(cw::propagate_checked(x0_default<S>(), S(kN), S(10), p).message, "mdot:"));
-    CHECK(starts_with(cw::propagate_checked(x0_default<S>(), S(0), S(10), p).message, "n:"));
+    CHECK(starts_with(cw::propagate_checked(x0_default<S>(), S(10), cw::MeanMotion(S(kN)), p).message, "mdot:"));
+    CHECK(starts_with(cw::propagate_checked(x0_default<S>(), S(10), cw::MeanMotion(S(0)), p).message, "n:"));
   }
 }
 
@@ -371,8 +369,8 @@ TEMPLATE_TEST_CASE("a split exponential arc equals the composition of its halves
   REQUIRE(halves.validate().ok());
   double worst = 0.0;
   for (double t : {500.0, 1250.0, 2000.0, 3050.0, 7000.0}) {
-    worst = std::max(worst, block_err(cw::propagate(x0_default<S>(), S(kN), S(t), halves),
-                                      cw::propagate(x0_default<S>(), S(kN), S(t), whole)));
+    worst = std::max(worst, block_err(cw::propagate(x0_default<S>(), S(t), cw::MeanMotion(S(kN)), halves),
+                                      cw::propagate(x0_default<S>(), S(t), cw::MeanMotion(S(kN)), whole)));
   }
   cw_test::report<S>("split exponential arc vs whole arc", worst);
   CHECK(worst <= (sizeof(S) == 4 ? 5e-5 : 1e-11));

@@ -16,7 +16,7 @@ namespace {
 double dense_extremum(const cw::Vec6<double>& x0, double n, double t0, double t1, bool want_max,
                       int samples = 20000) {
   auto f = [&](double t) {
-    const double r = cw::propagate(x0, n, t).head<3>().norm();
+    const double r = cw::propagate(x0, t, cw::MeanMotion(n)).head<3>().norm();
     return want_max ? r : -r;
   };
   double best_t = t0, best = f(t0);
@@ -63,7 +63,7 @@ TEST_CASE("r_max and closest approach against dense sampling", "[collision]") {
     CHECK(mx.value.value <= dmx * (1 + 1e-12));
     CHECK(mn.value.value <= dmn + 1e-12 * dmx);
     worst_min = std::max(worst_min, std::abs(mn.value.value - dmn) / dmx);
-    CHECK(cw::propagate(x0, n, mx.value.t).head<3>().norm() == Approx(mx.value.value).epsilon(1e-14));
+    CHECK(cw::propagate(x0, mx.value.t, cw::MeanMotion(n)).head<3>().norm() == Approx(mx.value.value).epsilon(1e-14));
   }
   CHECK(worst_min < 1e-12);
 }
@@ -82,10 +82,10 @@ TEST_CASE("collision case: r_max, y_max on random sphere points", "[collision]")
     CHECK(c.value.r_max == Approx(dense_extremum(x0, n, 0.0, tc, true)).epsilon(1e-12));
     // y_max: dense sampling of the radial coordinate never exceeds it
     double ymax = -1e300;
-    for (int k = 0; k <= 20000; ++k) ymax = std::max(ymax, cw::propagate(x0, n, tc * k / 20000.0)(0));
+    for (int k = 0; k <= 20000; ++k) ymax = std::max(ymax, cw::propagate(x0, tc * k / 20000.0, cw::MeanMotion(n))(0));
     CHECK(c.value.y_max >= ymax - 1e-12);
     CHECK(c.value.y_max <= ymax + 1e-6 * std::abs(ymax) + 1e-9);
-    CHECK(cw::propagate(x0, n, c.value.t_y_max)(0) == Approx(c.value.y_max).epsilon(1e-13).margin(1e-12));
+    CHECK(cw::propagate(x0, c.value.t_y_max, cw::MeanMotion(n))(0) == Approx(c.value.y_max).epsilon(1e-13).margin(1e-12));
   }
 }
 

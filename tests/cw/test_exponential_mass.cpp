@@ -127,9 +127,9 @@ TEMPLATE_TEST_CASE("exponential-mass arc matches the 50-digit reference", "[expo
     cw::Vec6<S> x0;
     for (int i = 0; i < 6; ++i) x0(i) = S(r.x0[i]);
     const cw::Vec6<S> p =
-        cw::exponential_mass_particular<S>(S(r.n), S(r.t), S(r.chi), S(r.gamma), a);
+        cw::exponential_mass_particular<S>(S(r.t), cw::MeanMotion<S>(S(r.n)), S(r.chi), S(r.gamma), a);
     const cw::Vec6<S> x =
-        cw::exponential_mass_propagate<S>(x0, S(r.n), S(r.t), S(r.chi), S(r.gamma), a);
+        cw::exponential_mass_propagate<S>(x0, S(r.t), cw::MeanMotion<S>(S(r.n)), S(r.chi), S(r.gamma), a);
     const double ep = std::max(block_err(p.template head<3>(), r.part),
                                block_err(p.template tail<3>(), r.part + 3));
     const double et = std::max(block_err(x.template head<3>(), r.total),
@@ -172,9 +172,9 @@ TEMPLATE_TEST_CASE("exponential-mass arc tends to constant acceleration as gamma
       for (double chi : chis) {
         const double t = ph / n;
         const double gamma = gt / t;
-        const cw::Vec6<S> p = cw::exponential_mass_particular<S>(S(n), S(t), S(chi), S(gamma), a);
+        const cw::Vec6<S> p = cw::exponential_mass_particular<S>(S(t), cw::MeanMotion<S>(S(n)), S(chi), S(gamma), a);
         const cw::Vec3<S> ac = a * S(gamma / (chi + 1.0));
-        const cw::Vec6<S> q = cw::constant_acceleration_particular<S>(S(n), S(t), ac);
+        const cw::Vec6<S> q = cw::constant_acceleration_particular<S>(S(t), cw::MeanMotion<S>(S(n)), ac);
         const double e = std::max(cw_test::rel_err(p.template head<3>(), q.template head<3>()),
                                   cw_test::rel_err(p.template tail<3>(), q.template tail<3>()));
         worst_ratio = std::max(worst_ratio, e / gt);
@@ -237,7 +237,7 @@ TEMPLATE_TEST_CASE("exponential-mass arc of zero length is zero", "[exponential_
                    double) {
   using S = TestType;
   const cw::Vec3<S> a(S(1), S(2), S(3));
-  CHECK(cw::exponential_mass_particular<S>(S(1e-3), S(0), S(5), S(0.1), a) ==
+  CHECK(cw::exponential_mass_particular<S>(S(0), cw::MeanMotion<S>(S(1e-3)), S(5), S(0.1), a) ==
         cw::Vec6<S>::Zero());
 }
 
@@ -253,7 +253,7 @@ TEST_CASE("exponential-mass arc: timing", "[exponential_mass][timing]") {
     double best = 1e300;
     for (int rep = 0; rep < 5; ++rep) {
       const auto c0 = std::chrono::steady_clock::now();
-      const auto p = cw::exponential_mass_particular<double>(r.n, r.t, r.chi, r.gamma, a);
+      const auto p = cw::exponential_mass_particular<double>(r.t, cw::MeanMotion<double>(r.n), r.chi, r.gamma, a);
       const auto c1 = std::chrono::steady_clock::now();
       sink += p(0);
       best = std::min(best, std::chrono::duration<double, std::micro>(c1 - c0).count());

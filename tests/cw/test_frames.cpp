@@ -58,7 +58,7 @@ TEST_CASE("the STM converted to CW1960 is the dissertation's (28)-(30)", "[frame
         (4 * u0 / w - 6 * y0) * s - 2 * v0 / w * c + (6 * w * y0 - 3 * u0) * t + (x0 + 2 * v0 / w),
         (2 * u0 / w - 3 * y0) * c + v0 / w * s + (4 * y0 - 2 * u0 / w), z0 * c + s0 / w * s);
     const cw::Mat6<double> phi_d =
-        cw::convert_matrix<double>(cw::stm<double>(w, t), cw::Frame::kRsw, cw::Frame::kCw1960);
+        cw::convert_matrix<double>(cw::stm<double>(t, cw::MeanMotion<double>(w)), cw::Frame::kRsw, cw::Frame::kCw1960);
     const cw::Vec6<double> x1 = phi_d * xd;
     CHECK(cw_test::rel_err(x1.head<3>(), ref) <= 1e-13);
   }

@@ -11,7 +11,7 @@ TEST_CASE("equatorial chief reproduces the dissertation's (118)-(119)", "[inerti
   const double a = 6378.0 + 220.0, n = cw::mean_motion(a).value, t = 1234.5;
   cw::Vec6<double> rel;
   rel << 1.5, -2.0, 0.7, 1e-3, 2e-3, -3e-3;
-  const auto p = cw::inertial_from_relative<double>(rel, cw::CircularOrbit<double>{a, 0, 0, 0}, t);
+  const auto p = cw::inertial_from_relative<double>(rel, t, cw::CircularOrbit<double>{a, 0, 0, 0});
   REQUIRE(p.ok());
   const double phi = n * t;           // Phi = Phi0 + w t, Phi0 = 0
   const double xd = -rel(1), yd = rel(0);  // CW1960: x along-track opposite to motion, y radial
@@ -28,9 +28,9 @@ TEST_CASE("round trips and the transport term", "[inertial]") {
     cw::Vec6<double> rel;
     rel << 10 * u(gen), 10 * u(gen), 10 * u(gen), 1e-2 * u(gen), 1e-2 * u(gen), 1e-2 * u(gen);
     const double t = 3000 * u(gen);
-    const auto p = cw::inertial_from_relative(rel, o, t);
+    const auto p = cw::inertial_from_relative(rel, t, o);
     REQUIRE(p.ok());
-    const auto back = cw::relative_from_inertial(p.value.deputy, o, t);
+    const auto back = cw::relative_from_inertial(p.value.deputy, t, o);
     REQUIRE(back.ok());
     CHECK((back.value - rel).head<3>().norm() < 1e-11);
     CHECK((back.value - rel).tail<3>().norm() < 1e-14);
@@ -45,7 +45,7 @@ TEST_CASE("round trips and the transport term", "[inertial]") {
     // velocity = time derivative of the inertial position (central differences, CW propagation)
     const double n = cw::mean_motion(o.a).value, h = 0.01;
     auto pos = [&](double dt) {
-      return cw::inertial_from_relative<double>(cw::propagate(rel, n, dt), o, t + dt).value.deputy;
+      return cw::inertial_from_relative<double>(cw::propagate(rel, n, dt), t + dt, o).value.deputy;
     };
     const cw::Vec3<double> fd = (pos(h) - pos(-h)).head<3>() / (2 * h);
     CHECK((fd - p.value.deputy.tail<3>()).norm() < 1e-8);
@@ -57,6 +57,6 @@ TEST_CASE("inertial conversions reject bad input", "[inertial]") {
   const auto r = cw::relative_state_from_inertial(z, z);
   CHECK(r.status == cw::Status::kInvalidArgument);
   CHECK(std::string(r.message).rfind("chief:", 0) == 0);
-  const auto q = cw::inertial_from_relative<double>(z, cw::CircularOrbit<double>{-1.0, 0, 0, 0}, 0.0);
+  const auto q = cw::inertial_from_relative<double>(z, 0.0, cw::CircularOrbit<double>{-1.0, 0, 0, 0});
   CHECK(std::string(q.message).rfind("a:", 0) == 0);
 }

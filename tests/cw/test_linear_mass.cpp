@@ -169,8 +169,8 @@ TEMPLATE_TEST_CASE("linear-mass arc matches the 50-digit reference", "[linear_ma
     const cw::Vec3<S> a(S(r.a[0]), S(r.a[1]), S(r.a[2]));
     cw::Vec6<S> x0;
     for (int i = 0; i < 6; ++i) x0(i) = S(r.x0[i]);
-    const cw::Vec6<S> p = cw::linear_mass_particular<S>(S(r.n), S(r.t), S(r.m0), S(r.mdot), a);
-    const cw::Vec6<S> x = cw::linear_mass_propagate<S>(x0, S(r.n), S(r.t), S(r.m0), S(r.mdot), a);
+    const cw::Vec6<S> p = cw::linear_mass_particular<S>(S(r.t), cw::MeanMotion<S>(S(r.n)), S(r.m0), S(r.mdot), a);
+    const cw::Vec6<S> x = cw::linear_mass_propagate<S>(x0, S(r.t), cw::MeanMotion<S>(S(r.n)), S(r.m0), S(r.mdot), a);
     const double ep = std::max(block_err(p.template head<3>(), r.part),
                                block_err(p.template tail<3>(), r.part + 3));
     const double et = std::max(block_err(x.template head<3>(), r.total),
@@ -212,9 +212,9 @@ TEMPLATE_TEST_CASE("linear-mass arc tends to constant acceleration as mdot -> 0"
       const double t = ph / n;
       const double mdot = u * m0 / t;
       if (ph / u > 1e14) continue;
-      const cw::Vec6<S> p = cw::linear_mass_particular<S>(S(n), S(t), S(m0), S(mdot), a);
+      const cw::Vec6<S> p = cw::linear_mass_particular<S>(S(t), cw::MeanMotion<S>(S(n)), S(m0), S(mdot), a);
       const cw::Vec3<S> ac = a * S(mdot / m0);
-      const cw::Vec6<S> q = cw::constant_acceleration_particular<S>(S(n), S(t), ac);
+      const cw::Vec6<S> q = cw::constant_acceleration_particular<S>(S(t), cw::MeanMotion<S>(S(n)), ac);
       const double e = std::max(cw_test::rel_err(p.template head<3>(), q.template head<3>()),
                                 cw_test::rel_err(p.template tail<3>(), q.template tail<3>()));
       worst_ratio = std::max(worst_ratio, e / u);
@@ -243,7 +243,7 @@ TEMPLATE_TEST_CASE("constant acceleration matches an augmented matrix exponentia
       const double t = std::pow(10.0, lx) / n;
       for (const auto& d : dirs) {
         const cw::Vec3<S> a(S(d[0] * 1e-5), S(d[1] * 1e-5), S(d[2] * 1e-5));
-        const cw::Vec6<S> p = cw::constant_acceleration_particular<S>(S(n), S(t), a);
+        const cw::Vec6<S> p = cw::constant_acceleration_particular<S>(S(t), cw::MeanMotion<S>(S(n)), a);
         const auto ref = const_accel_expm(static_cast<long double>(S(n)),
                                           static_cast<long double>(S(t)),
                                           a.template cast<long double>());
@@ -259,6 +259,6 @@ TEMPLATE_TEST_CASE("constant acceleration matches an augmented matrix exponentia
 TEMPLATE_TEST_CASE("linear-mass arc of zero length is zero", "[linear_mass]", float, double) {
   using S = TestType;
   const cw::Vec3<S> a(S(1), S(2), S(3));
-  CHECK(cw::linear_mass_particular<S>(S(1e-3), S(0), S(100), S(0.1), a) == cw::Vec6<S>::Zero());
-  CHECK(cw::constant_acceleration_particular<S>(S(1e-3), S(0), a) == cw::Vec6<S>::Zero());
+  CHECK(cw::linear_mass_particular<S>(S(0), cw::MeanMotion<S>(S(1e-3)), S(100), S(0.1), a) == cw::Vec6<S>::Zero());
+  CHECK(cw::constant_acceleration_particular<S>(S(0), cw::MeanMotion<S>(S(1e-3)), a) == cw::Vec6<S>::Zero());
 }

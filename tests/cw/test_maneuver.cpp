@@ -29,7 +29,7 @@ const double kN220 = std::sqrt(398600.4418 / std::pow(6378.0 + 220.0, 3));
 cw::Encounter<double> leo220() {
   cw::Encounter<double> e;
   const Vec3<double> r0 = cw::sphere_point_rsw(3.0, 27.0, 84.0);
-  e.x0 << r0, cw::collision_velocity<double>(r0, 2667.0, kN220).value;
+  e.x0 << r0, cw::collision_velocity<double>(r0, 2667.0, cw::MeanMotion<double>(kN220)).value;
   e.n = kN220;
   e.tc = 2667.0;
   return e;
@@ -300,7 +300,7 @@ TEST_CASE("maneuver: corners (required 0, depletion, infeasible, tiny tc, bad in
   // tiny tc: a burn of at most 1e-3 s cannot move the debris by 1 km
   cw::Encounter<double> tiny = e;
   tiny.tc = 1e-3;
-  tiny.x0 << cw::Vec3<double>(1e-3, 0, 0), cw::collision_velocity<double>(Vec3<double>(1e-3, 0, 0), 1e-3, kN220).value;
+  tiny.x0 << cw::Vec3<double>(1e-3, 0, 0), cw::collision_velocity<double>(Vec3<double>(1e-3, 0, 0), 1e-3, cw::MeanMotion<double>(kN220)).value;
   CHECK(cw::design_min_propellant<double>(tiny, v, 1.0).status == cw::Status::kUnreachable);
   // ... but 1e-11 km (the most a 1e-3 s burn gives: a tc^2 / 2 = 3.2e-11 km)
   const auto tm = cw::design_min_propellant<double>(tiny, v, 1e-11);
@@ -330,7 +330,7 @@ TEST_CASE("maneuver: max-min direction over a window beats a brute-force sphere 
   REQUIRE(mm.ok());
   // brute force: Fibonacci sphere, exact closest approach of each direction's coast arc
   const auto p = cw::burn_response<double>(kN220, d, s, d, v.m0, q, v.thruster).m;  // state at burn end
-  const Vec6<double> xe0 = cw::propagate(e.x0, kN220, d);
+  const Vec6<double> xe0 = cw::propagate(e.x0, d, cw::MeanMotion(kN220));
   const int kSphere = 20000;
   double brute = 0.0;
   for (int i = 0; i < kSphere; ++i) {
@@ -345,7 +345,7 @@ TEST_CASE("maneuver: max-min direction over a window beats a brute-force sphere 
   CHECK(mm.value.t <= tb);
   // the max-min distance never exceeds the best miss at t_c (t_c is in the window)
   const cw::Mat3<double> g = v.ve * cw::burn_response<double>(kN220, e.tc, s, d, v.m0, q, v.thruster).m.topRows<3>();
-  const auto at_tc = cw::best_direction<double>(cw::propagate(e.x0, kN220, e.tc).head<3>(), g, cw::DirectionMode::kFree);
+  const auto at_tc = cw::best_direction<double>(cw::propagate(e.x0, e.tc, cw::MeanMotion(kN220)).head<3>(), g, cw::DirectionMode::kFree);
   CHECK(mm.value.distance <= at_tc.value.miss * (1 + 1e-12));
   cw_test::report<double>("max-min / brute-force (2e4 points) - 1", mm.value.distance / brute - 1.0);
   const auto bad = cw::max_min_direction<double>(e, v, s, d, q, 10.0, tb);
@@ -400,7 +400,7 @@ TEST_CASE("maneuver: encounter-plane metric (closest approach of a fast encounte
   auto closest = [&](const cw::BurnDesign<double>& d) {
     const auto m = cw::burn_response<double>(e.n, d.start + d.duration, d.start, d.duration, v.m0,
                                              d.mdot, v.thruster).m;
-    const Vec6<double> xe = cw::propagate(e.x0, e.n, d.start + d.duration) + v.ve * m * d.u;
+    const Vec6<double> xe = cw::propagate(e.x0, d.start + d.duration, cw::MeanMotion(e.n)) + v.ve * m * d.u;
     const double te = d.start + d.duration;
     return cw::closest_approach<double>(xe, e.n, e.tc - 1300.0 - te, e.tc + 1300.0 - te).value.value;
   };

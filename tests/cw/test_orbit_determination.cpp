@@ -119,8 +119,7 @@ TEST_CASE("Fig 19: the debris elements of the 220-km scenario", "[orbit_determin
   cw::Vec3<double> r[3];
   for (int k = 0; k < 3; ++k) {
     const double t = 1000.0 + k;
-    r[k] = cw::inertial_from_relative<double>(cw::propagate(x0, n, t),
-                                              cw::CircularOrbit<double>{a, 0, 0, 0}, t)
+    r[k] = cw::inertial_from_relative<double>(cw::propagate(x0, n, t), t, cw::CircularOrbit<double>{a, 0, 0, 0})
                .value.deputy.head<3>();
   }
   const auto v2 = cw::gibbs<double>(r[0], r[1], r[2]);

@@ -19,7 +19,7 @@ struct StmTol<double> {
   static constexpr double kTinyEntry = 2e-15;   // measured 4.0e-16, entrywise, n t in [1e-12, 1e-3]
   static constexpr double kGroup = 1e-15;       // measured 1.9e-16 (group), 8.7e-17 (inverse)
   static constexpr double kSymplectic = 1e-15;  // measured 1.3e-16
-  static constexpr double kPropagate = 3e-15;   // measured 9.2e-16 (stm(n, t) * x0: 1.2e-15)
+  static constexpr double kPropagate = 3e-15;   // measured 9.2e-16 (stm(t, cw::MeanMotion(n)) * x0: 1.2e-15)
 };
 template <>
 struct StmTol<float> {
@@ -27,7 +27,7 @@ struct StmTol<float> {
   static constexpr double kTinyEntry = 1e-6;    // measured 2.9e-7
   static constexpr double kGroup = 5e-7;        // measured 8.8e-8 (group), 3.3e-8 (inverse)
   static constexpr double kSymplectic = 2e-7;   // measured 3.0e-8
-  static constexpr double kPropagate = 2e-7;    // measured 5.3e-8 (stm(n, t) * x0: 5.0e-7)
+  static constexpr double kPropagate = 2e-7;    // measured 5.3e-8 (stm(t, cw::MeanMotion(n)) * x0: 5.0e-7)
 };
 
 // Mean motions spanning LEO to beyond GEO (rad/s).
@@ -68,7 +68,7 @@ cw::Vec6<long double> phi_x0_long_double(const cw::Vec6<double>& x0, double n, d
 TEMPLATE_TEST_CASE("STM is the identity at t = 0", "[stm]", float, double) {
   using S = TestType;
   for (double n : kMeanMotions) {
-    CHECK(cw::stm<S>(S(n), S(0)) == cw::Mat6<S>::Identity());
+    CHECK(cw::stm<S>(S(0), cw::MeanMotion<S>(S(n))) == cw::Mat6<S>::Identity());
   }
 }
 
@@ -80,7 +80,7 @@ TEMPLATE_TEST_CASE("STM matches an independent matrix exponential", "[stm]", flo
       const double t = phase / n;
       const auto ref = cw_test::cw_expm(static_cast<long double>(S(n)),
                                         static_cast<long double>(S(t)));
-      worst = std::max(worst, cw_test::rel_err(cw_test::nondim(cw::stm<S>(S(n), S(t)), n),
+      worst = std::max(worst, cw_test::rel_err(cw_test::nondim(cw::stm<S>(S(t), cw::MeanMotion<S>(S(n))), n),
                                                cw_test::nondim(ref, n)));
     }
   }
@@ -97,7 +97,7 @@ TEMPLATE_TEST_CASE("STM keeps every entry accurate for tiny n t", "[stm][corner]
       const double t = std::pow(10.0, lx) / n;
       const auto ref = cw_test::cw_expm(static_cast<long double>(S(n)),
                                         static_cast<long double>(S(t)));
-      const cw::Mat6<S> phi = cw::stm<S>(S(n), S(t));
+      const cw::Mat6<S> phi = cw::stm<S>(S(t), cw::MeanMotion<S>(S(n)));
       for (int i = 0; i < 6; ++i) {
         for (int j = 0; j < 6; ++j) {
           if (ref(i, j) == 0) {
@@ -122,10 +122,10 @@ TEMPLATE_TEST_CASE("STM group property and inverse", "[stm]", float, double) {
     for (int k = 0; k < 200; ++k) {
       const S a = S(phase(rng) / n), b = S(phase(rng) / n);
       const S nn = S(n);
-      const auto pa = cw_test::nondim(cw::stm<S>(nn, a), n);
-      const auto pb = cw_test::nondim(cw::stm<S>(nn, b), n);
-      const auto pab = cw_test::nondim(cw::stm<S>(nn, a + b), n);
-      const auto pma = cw_test::nondim(cw::stm<S>(nn, -a), n);
+      const auto pa = cw_test::nondim(cw::stm<S>(a, cw::MeanMotion<S>(nn)), n);
+      const auto pb = cw_test::nondim(cw::stm<S>(b, cw::MeanMotion<S>(nn)), n);
+      const auto pab = cw_test::nondim(cw::stm<S>(a + b, cw::MeanMotion<S>(nn)), n);
+      const auto pma = cw_test::nondim(cw::stm<S>(-a, cw::MeanMotion<S>(nn)), n);
       // Products of matrices with entries O(|nt|) carry errors ~ eps |A| |B|: normalise by that.
       worst_group = std::max(worst_group, (pa * pb - pab).norm() / (pa.norm() * pb.norm()));
       worst_inverse = std::max(worst_inverse, (pa * pma - cw::Mat6<double>::Identity()).norm() /
@@ -155,7 +155,7 @@ TEMPLATE_TEST_CASE("STM preserves the symplectic form of the rotating frame", "[
     cw::Mat6<double> d = cw::Mat6<double>::Identity();
     d.bottomRightCorner<3, 3>() *= 1.0 / n;
     for (double phase : {1e-6, 0.3, 1.0, 3.14159, 6.0, 50.0}) {
-      const cw::Mat6<double> phi = cw::stm<S>(S(n), S(phase / n)).template cast<double>();
+      const cw::Mat6<double> phi = cw::stm<S>(S(phase / n), cw::MeanMotion<S>(S(n))).template cast<double>();
       const cw::Mat6<double> psi = m * (d * phi * d.inverse()) * m.inverse();
       worst = std::max(worst, (psi.transpose() * j * psi - j).norm() / psi.squaredNorm());
       CHECK(std::fabs(phi.determinant() - 1.0) <= StmTol<S>::kSymplectic * psi.squaredNorm());
@@ -176,32 +176,32 @@ TEMPLATE_TEST_CASE("propagate matches Phi x0, forward and backward", "[stm]", fl
       for (int i = 0; i < 3; ++i) x0(i) = S(10 * g(rng));
       for (int i = 3; i < 6; ++i) x0(i) = S(10 * n * g(rng));
       const S t = S(5 * g(rng) / n);
-      const cw::Vec6<S> x1 = cw::propagate<S>(x0, S(n), t);
+      const cw::Vec6<S> x1 = cw::propagate<S>(x0, t, cw::MeanMotion<S>(S(n)));
       // propagate does not build Phi: compare it with Phi x0 in long double from the same
-      // (rounded) inputs, not with the product stm(n, t) * x0 in the same precision, whose own
+      // (rounded) inputs, not with the product stm(t, cw::MeanMotion(n)) * x0 in the same precision, whose own
       // error is larger (reported below).
       const cw::Vec6<long double> ref = phi_x0_long_double(x0.template cast<double>(), S(n), t);
       const double err = cw_test::rel_err(x1, ref);
       worst = std::max(worst, err);
-      worst_product = std::max(worst_product, cw_test::rel_err(cw::Vec6<S>(cw::stm<S>(S(n), t) * x0), ref));
+      worst_product = std::max(worst_product, cw_test::rel_err(cw::Vec6<S>(cw::stm<S>(t, cw::MeanMotion<S>(S(n))) * x0), ref));
       CHECK(err <= StmTol<S>::kPropagate);
-      const cw::Vec6<S> back = cw::propagate<S>(x1, S(n), -t);
+      const cw::Vec6<S> back = cw::propagate<S>(x1, -t, cw::MeanMotion<S>(S(n)));
       CHECK(cw_test::rel_err(back, x0) <= 1e3 * StmTol<S>::kGroup);  // |Phi| |Phi^-1| ~ (3 n t)^2
     }
   }
   cw_test::report<S>("propagate vs Phi x0 (long double)", worst);
-  cw_test::report<S>("stm(n, t) * x0 vs Phi x0 (long double)", worst_product);
+  cw_test::report<S>("stm(t, cw::MeanMotion(n)) * x0 vs Phi x0 (long double)", worst_product);
 }
 
 TEMPLATE_TEST_CASE("in-plane and out-of-plane blocks are the 6x6 STM's", "[stm]", float, double) {
   using S = TestType;
   const S n = S(1.1e-3), t = S(1234.5);
-  const cw::Mat6<S> phi = cw::stm<S>(n, t);
-  const cw::Mat4<S> ip = cw::stm_in_plane<S>(n, t);
+  const cw::Mat6<S> phi = cw::stm<S>(t, cw::MeanMotion<S>(n));
+  const cw::Mat4<S> ip = cw::stm_in_plane<S>(t, cw::MeanMotion<S>(n));
   const int idx[4] = {0, 1, 3, 4};
   for (int i = 0; i < 4; ++i)
     for (int j = 0; j < 4; ++j) CHECK(ip(i, j) == phi(idx[i], idx[j]));
-  const cw::Mat2<S> op = cw::stm_out_of_plane<S>(n, t);
+  const cw::Mat2<S> op = cw::stm_out_of_plane<S>(t, cw::MeanMotion<S>(n));
   CHECK(op(0, 0) == phi(2, 2));
   CHECK(op(0, 1) == phi(2, 5));
   CHECK(op(1, 0) == phi(5, 2));
@@ -211,7 +211,7 @@ TEMPLATE_TEST_CASE("in-plane and out-of-plane blocks are the 6x6 STM's", "[stm]"
 TEST_CASE("STM at huge phase stays finite and bounded", "[stm][corner]") {
   // n t = 1e9: the secular terms grow like 3 n t; periodic terms stay bounded.
   const double n = 1e-3, t = 1e12;
-  const cw::Mat6<double> phi = cw::stm<double>(n, t);
+  const cw::Mat6<double> phi = cw::stm<double>(t, cw::MeanMotion<double>(n));
   CHECK(phi.allFinite());
   CHECK(std::fabs(phi(1, 4) * n + 3e9) <= 5.0);  // (4 sin x - 3x)/n
   CHECK(std::fabs(phi(0, 0)) <= 4.0 + 1e-12);

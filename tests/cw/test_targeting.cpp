@@ -50,14 +50,13 @@ TEST_CASE("homework: two-impulse rendezvous at a whole period", "[targeting][hom
   x0 << 0, -1, 1, 0, 0, -std::sqrt(zmax * zmax - 1.0) * n;
 
   SECTION("the full in-plane solve reports the singular geometry") {
-    const auto dv = cw::rendezvous<double>(x0, cw::Vec6<double>::Zero(), kPeriod, n);
+    const auto dv = cw::rendezvous<double>(x0, cw::Vec6<double>::Zero(), kPeriod, cw::MeanMotion<double>(n));
     REQUIRE_FALSE(dv.ok());
     CHECK(dv.status == cw::Status::kSingularInPlane);
     CHECK(std::strstr(dv.message, "t:") == dv.message);
   }
   SECTION("no radial impulse, z left to the coast-then-burn") {
-    const auto dv = cw::rendezvous<double>(x0, cw::Vec6<double>::Zero(), kPeriod, n,
-                                           /*radial_impulse=*/false, /*out_of_plane=*/false);
+    const auto dv = cw::rendezvous<double>(x0, cw::Vec6<double>::Zero(), kPeriod, cw::MeanMotion<double>(n), /*radial_impulse=*/false, /*out_of_plane=*/false);
     REQUIRE(dv.ok());
     // Delta v_y = -/+ n / (6 pi) = -/+ 5.5556e-5 km/s (homework eq. (24), (28))
     CHECK(dv.value.depart(1) == Approx(-1.0 / 18000.0).epsilon(1e-12));
@@ -69,7 +68,7 @@ TEST_CASE("homework: two-impulse rendezvous at a whole period", "[targeting][hom
     CHECK(dv.value.arrive(2) == 0.0);
   }
   SECTION("z: coast to z = 0, then cancel vz") {
-    const auto null = cw::null_out_of_plane<double>(x0(2), x0(5), n);
+    const auto null = cw::null_out_of_plane<double>(x0(2), x0(5), cw::MeanMotion<double>(n));
     REQUIRE(null.ok());
     CHECK(null.value.dvz == Approx(1.30437e-3).margin(5e-9));
     // independent: rho n with rho = z_max (homework eqs. (5), (32)-(37))
@@ -97,7 +96,7 @@ TEST_CASE("collision velocity agrees with the dissertation's (32)-(34)", "[targe
                                    r0 * std::cos(pr));
           for (double tc = 1200; tc <= 3000; tc += 35) {
             const Eigen::Vector3d r_rsw = cw::convert_vector<double>(rd, cw::Frame::kCw1960, cw::Frame::kRsw);
-            const auto v = cw::collision_velocity<double>(r_rsw, tc, w);
+            const auto v = cw::collision_velocity<double>(r_rsw, tc, cw::MeanMotion<double>(w));
             REQUIRE(v.ok());
             const Eigen::Vector3d vd = cw::convert_vector<double>(v.value, cw::Frame::kRsw, cw::Frame::kCw1960);
             const auto ref = dissertation_collision_velocity(rd(0), rd(1), rd(2), w, tc);
@@ -122,13 +121,13 @@ TEMPLATE_TEST_CASE("targeting reaches the target (forward map check)", "[targeti
     const cw::Vec3<S> r0(S(g(rng)), S(g(rng)), S(g(rng)));
     const cw::Vec3<S> rf(S(g(rng)), S(g(rng)), S(g(rng)));
     const S t = S(phase(rng)) / n;
-    const auto v = cw::targeting_velocity<S>(r0, rf, t, n);
+    const auto v = cw::targeting_velocity<S>(r0, rf, t, cw::MeanMotion<S>(n));
     if (!v.ok()) continue;  // near sin(nt) = 0 or a whole period: checked separately
     cw::Vec6<S> x0;
     x0 << r0, v.value;
-    const cw::Vec6<S> x1 = cw::propagate<S>(x0, n, t);
+    const cw::Vec6<S> x1 = cw::propagate<S>(x0, t, cw::MeanMotion<S>(n));
     // miss relative to the size of the terms that produced it
-    const double scale = double(r0.norm() + rf.norm() + (cw::stm_blocks<S>(n, t).rv * v.value).norm());
+    const double scale = double(r0.norm() + rf.norm() + (cw::stm_blocks<S>(t, cw::MeanMotion<S>(n)).rv * v.value).norm());
     worst = std::max(worst, double((x1.template head<3>() - rf).norm()) / scale);
   }
   cw_test::report<S>("targeting forward miss / scale", worst);
@@ -143,16 +142,16 @@ TEMPLATE_TEST_CASE("targeting: singular geometry is reported, not returned as hu
   const cw::Vec3<S> r0(S(1), S(2), S(3));
   SECTION("whole period: in-plane") {
     for (int k = 1; k <= 3; ++k) {
-      const auto v = cw::collision_velocity<S>(r0, S(k) * period, n);
+      const auto v = cw::collision_velocity<S>(r0, S(k) * period, cw::MeanMotion<S>(n));
       CHECK(v.status == cw::Status::kSingularInPlane);
       CHECK_FALSE(v.value.hasNaN());
     }
   }
   SECTION("half period: out of plane") {
-    const auto v = cw::collision_velocity<S>(r0, period / S(2), n);
+    const auto v = cw::collision_velocity<S>(r0, period / S(2), cw::MeanMotion<S>(n));
     CHECK(v.status == cw::Status::kSingularOutOfPlane);
     // ...but a target that coasting already meets (z0 = 0) is fine
-    const auto w = cw::collision_velocity<S>(cw::Vec3<S>(S(1), S(2), S(0)), period / S(2), n);
+    const auto w = cw::collision_velocity<S>(cw::Vec3<S>(S(1), S(2), S(0)), period / S(2), cw::MeanMotion<S>(n));
     CHECK(w.ok());
     CHECK(w.value(2) == S(0));
   }
@@ -164,7 +163,7 @@ TEMPLATE_TEST_CASE("targeting: singular geometry is reported, not returned as hu
       const long double df = 2 * std::cos(u) + 6 * u * std::sin(u);
       u -= f / df;
     }
-    const auto v = cw::collision_velocity<S>(r0, S(2 * u) / n, n);
+    const auto v = cw::collision_velocity<S>(r0, S(2 * u) / n, cw::MeanMotion<S>(n));
     CHECK(v.status == cw::Status::kSingularInPlane);
   }
   SECTION("extremely short transfers: det Phi_rv ~ t^2 would be subnormal") {
@@ -172,16 +171,16 @@ TEMPLATE_TEST_CASE("targeting: singular geometry is reported, not returned as hu
     if (sizeof(S) == 8) {
       const S nn = S(1e-5), t = S(3.2410330984688006e-162);
       const cw::Vec3<S> r(S(0), S(1), S(0));
-      const auto v = cw::collision_velocity<S>(r, t, nn);
+      const auto v = cw::collision_velocity<S>(r, t, cw::MeanMotion<S>(nn));
       REQUIRE(v.ok());
       cw::Vec6<S> x0;
       x0 << r, v.value;
-      CHECK(cw::propagate<S>(x0, nn, t).template head<3>().cwiseAbs().maxCoeff() <= S(1e-15));
+      CHECK(cw::propagate<S>(x0, t, cw::MeanMotion<S>(nn)).template head<3>().cwiseAbs().maxCoeff() <= S(1e-15));
     }
   }
   SECTION("short transfers are well conditioned: v0 -> -r0 / t") {
     const S t = S(1e-3);
-    const auto v = cw::collision_velocity<S>(r0, t, n);
+    const auto v = cw::collision_velocity<S>(r0, t, cw::MeanMotion<S>(n));
     REQUIRE(v.ok());
     CHECK(cw_test::rel_err(v.value, cw::Vec3<S>(-r0 / t)) <= 1e-5);
   }
@@ -194,13 +193,13 @@ TEMPLATE_TEST_CASE("targeting: bad input names the parameter", "[targeting][corn
   auto starts_with = [](const char* msg, const char* prefix) {
     return std::strncmp(msg, prefix, std::strlen(prefix)) == 0;
   };
-  CHECK(starts_with(cw::collision_velocity<S>(r0, S(100), S(0)).message, "n:"));
-  CHECK(starts_with(cw::collision_velocity<S>(r0, S(100), S(-1)).message, "n:"));
-  CHECK(starts_with(cw::collision_velocity<S>(r0, S(100), nan).message, "n:"));
-  CHECK(starts_with(cw::collision_velocity<S>(r0, S(0), S(1e-3)).message, "t:"));
-  CHECK(starts_with(cw::collision_velocity<S>(r0, nan, S(1e-3)).message, "t:"));
-  CHECK(starts_with(cw::collision_velocity<S>(cw::Vec3<S>(nan, S(0), S(0)), S(100), S(1e-3)).message, "r0:"));
-  CHECK(starts_with(cw::null_out_of_plane<S>(nan, S(0), S(1e-3)).message, "z0"));
+  CHECK(starts_with(cw::collision_velocity<S>(r0, S(100), cw::MeanMotion<S>(S(0))).message, "n:"));
+  CHECK(starts_with(cw::collision_velocity<S>(r0, S(100), cw::MeanMotion<S>(S(-1))).message, "n:"));
+  CHECK(starts_with(cw::collision_velocity<S>(r0, S(100), cw::MeanMotion<S>(nan)).message, "n:"));
+  CHECK(starts_with(cw::collision_velocity<S>(r0, S(0), cw::MeanMotion<S>(S(1e-3))).message, "t:"));
+  CHECK(starts_with(cw::collision_velocity<S>(r0, nan, cw::MeanMotion<S>(S(1e-3))).message, "t:"));
+  CHECK(starts_with(cw::collision_velocity<S>(cw::Vec3<S>(nan, S(0), S(0)), S(100), cw::MeanMotion<S>(S(1e-3))).message, "r0:"));
+  CHECK(starts_with(cw::null_out_of_plane<S>(nan, S(0), cw::MeanMotion<S>(S(1e-3))).message, "z0"));
   CHECK(starts_with(cw::mean_motion<S>(S(-1)).message, "a:"));
   CHECK(starts_with(cw::mean_motion_from_period<S>(S(0)).message, "period:"));
 }
@@ -214,11 +213,11 @@ TEST_CASE("rendezvous: the arrival impulse leaves the deputy on the target", "[t
     for (int i = 0; i < 3; ++i) x0(i) = g(rng), xf(i) = g(rng);
     for (int i = 3; i < 6; ++i) x0(i) = 1e-3 * g(rng), xf(i) = 1e-3 * g(rng);
     const double t = 1000.0 + 100.0 * k;
-    const auto dv = cw::rendezvous<double>(x0, xf, t, n);
+    const auto dv = cw::rendezvous<double>(x0, xf, t, cw::MeanMotion<double>(n));
     if (!dv.ok()) continue;
     cw::Vec6<double> start = x0;
     start.tail<3>() += dv.value.depart;
-    cw::Vec6<double> end = cw::propagate<double>(start, n, t);
+    cw::Vec6<double> end = cw::propagate<double>(start, t, cw::MeanMotion<double>(n));
     end.tail<3>() += dv.value.arrive;
     CHECK(cw_test::rel_err(end, xf) <= 1e-12);
   }

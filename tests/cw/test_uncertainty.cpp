@@ -9,7 +9,7 @@
 TEST_CASE("homework part D: worst-case miss after one period", "[uncertainty][homework]") {
   const double n = cw::mean_motion_from_period(6000.0).value;
   const cw::Vec3<double> dr(1e-3, 1e-3, 1e-3), dv(1e-5, 1e-5, 1e-5);
-  const cw::Vec3<double> miss = cw::worst_case_miss<double>(6000.0, n, dr, dv);
+  const cw::Vec3<double> miss = cw::worst_case_miss<double>(dr, dv, 6000.0, cw::MeanMotion<double>(n));
   CHECK(miss(0) == Approx(0.001).epsilon(1e-12));
   CHECK(miss(1) == Approx(0.218699).margin(5e-7));
   // exactly: 12 pi dx + dy + 6 pi dvy / n  (homework eq. (38) at n t = 2 pi)
@@ -24,8 +24,8 @@ TEMPLATE_TEST_CASE("worst case bounds every error inside the box and is attained
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   const S n = S(1.1e-3), t = S(4321);
   const cw::Vec3<S> dr(S(1e-3), S(2e-3), S(3e-3)), dv(S(1e-5), S(2e-5), S(5e-6));
-  const cw::Vec6<S> bound = cw::worst_case_deviation<S>(t, n, dr, dv);
-  const cw::Mat6<S> phi = cw::stm<S>(n, t);
+  const cw::Vec6<S> bound = cw::worst_case_deviation<S>(dr, dv, t, cw::MeanMotion<S>(n));
+  const cw::Mat6<S> phi = cw::stm<S>(t, cw::MeanMotion<S>(n));
   for (int k = 0; k < 1000; ++k) {
     cw::Vec6<S> e;
     for (int i = 0; i < 3; ++i) e(i) = S(u(rng)) * dr(i), e(i + 3) = S(u(rng)) * dv(i);
@@ -51,7 +51,7 @@ TEMPLATE_TEST_CASE("covariance propagation equals propagating a square-root fact
     for (int j = 0; j <= i; ++j) l(i, j) = g(rng) * (i < 3 ? 1e-3 : 1e-6);
   const cw::Mat6<S> p0 = (l * l.transpose()).cast<S>();
   for (S t : {S(-3000), S(10), S(5000)}) {
-    const cw::Mat6<S> p = cw::propagate_covariance<S>(p0, n, t);
+    const cw::Mat6<S> p = cw::propagate_covariance<S>(p0, t, cw::MeanMotion<S>(n));
     cw::Mat6<double> ref = cw::Mat6<double>::Zero();
     const auto phi = cw_test::cw_expm(static_cast<long double>(n), static_cast<long double>(t)).template cast<double>().eval();
     for (int j = 0; j < 6; ++j) {

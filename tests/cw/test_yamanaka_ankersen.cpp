@@ -53,9 +53,9 @@ TEMPLATE_TEST_CASE("ya: e = 0 is the CW matrix", "[ya]", float, double) {
   double worst = 0.0;
   for (double nt = 0.05; nt < 40.0; nt *= 1.37) {
     for (double nu0 : {0.0, 1.0, -2.5}) {
-      const auto ya = cw::ya_stm<S>(S(kN), S(0), S(nu0), S(nt / kN));
+      const auto ya = cw::ya_stm<S>(S(nt / kN), cw::MeanMotion<S>(S(kN)), S(0), S(nu0));
       REQUIRE(ya.ok());
-      const auto cw_phi = cw::stm<S>(S(kN), S(nt / kN));
+      const auto cw_phi = cw::stm<S>(S(nt / kN), cw::MeanMotion<S>(S(kN)));
       worst = std::max(worst, scaled_err(ya.value, cw_phi, kN));
     }
   }
@@ -67,8 +67,8 @@ TEST_CASE("ya: continuous as e -> 0 (difference to CW is O(e))", "[ya]") {
   double worst = 0.0;
   for (double e : {1e-12, 1e-10, 1e-8, 1e-6, 1e-4}) {
     for (double nt = 0.3; nt < 30.0; nt *= 1.9) {
-      const auto ya = cw::ya_stm(kN, e, 0.7, nt / kN).value;
-      const double d = scaled_err(ya, cw::stm(kN, nt / kN), kN);
+      const auto ya = cw::ya_stm(nt / kN, cw::MeanMotion(kN), e, 0.7).value;
+      const double d = scaled_err(ya, cw::stm(nt / kN, cw::MeanMotion(kN)), kN);
       // first-order effect of e: bounded by ~10 e (measured ratio below); plus rounding 1e-15
       worst = std::max(worst, (d - 1e-15) / e);
     }
@@ -111,11 +111,11 @@ TEMPLATE_TEST_CASE("ya: group, inverse and det = 1", "[ya]", float, double) {
       for (double f1 : {0.17, 1.3, 4.6}) {
         const double t1 = f1 * 2 * cw::kPi / kN, t2 = t1 + 0.61 * 2 * cw::kPi / kN;
         const S nu1 = cw::detail::true_anomaly_at<S>(S(kN), S(e), S(nu0), S(t1));
-        const auto p1 = cw::ya_stm<S>(S(kN), S(e), S(nu0), S(t1)).value;
-        const auto p21 = cw::ya_stm<S>(S(kN), S(e), nu1, S(t2 - t1)).value;
-        const auto p2 = cw::ya_stm<S>(S(kN), S(e), S(nu0), S(t2)).value;
+        const auto p1 = cw::ya_stm<S>(S(t1), cw::MeanMotion<S>(S(kN)), S(e), S(nu0)).value;
+        const auto p21 = cw::ya_stm<S>(S(t2 - t1), cw::MeanMotion<S>(S(kN)), S(e), nu1).value;
+        const auto p2 = cw::ya_stm<S>(S(t2), cw::MeanMotion<S>(S(kN)), S(e), S(nu0)).value;
         worst_group = std::max(worst_group, scaled_err((p21 * p1).eval(), p2, kN));
-        const auto back = cw::ya_stm<S>(S(kN), S(e), nu1, S(-t1)).value;
+        const auto back = cw::ya_stm<S>(S(-t1), cw::MeanMotion<S>(S(kN)), S(e), nu1).value;
         // |back| |p1| sets the rounding scale of the product (entries grow like 6 J)
         const double scale = cw_test::nondim(back, kN).cwiseAbs().maxCoeff() *
                              cw_test::nondim(p1, kN).cwiseAbs().maxCoeff();
@@ -140,8 +140,8 @@ TEST_CASE("ya: many orbits stay consistent (group property over 100 revolutions)
     const double period = 2 * cw::kPi / kN;
     const double t1 = 99.3 * period, t2 = 100.1 * period;
     const double nu1 = cw::detail::true_anomaly_at(kN, e, 0.2, t1);
-    const auto p = (cw::ya_stm(kN, e, nu1, t2 - t1).value * cw::ya_stm(kN, e, 0.2, t1).value).eval();
-    worst = std::max(worst, scaled_err(p, cw::ya_stm(kN, e, 0.2, t2).value, kN));
+    const auto p = (cw::ya_stm(t2 - t1, cw::MeanMotion(kN), e, nu1).value * cw::ya_stm(t1, cw::MeanMotion(kN), e, 0.2).value).eval();
+    worst = std::max(worst, scaled_err(p, cw::ya_stm(t2, cw::MeanMotion(kN), e, 0.2).value, kN));
   }
   cw_test::report<double>("ya group property at 100 revolutions", worst);
   CHECK(worst <= 1e-11);  // measured 1.1e-12 (the along-track drift grows like J)
@@ -149,15 +149,15 @@ TEST_CASE("ya: many orbits stay consistent (group property over 100 revolutions)
 
 TEST_CASE("ya: bad input names the parameter", "[ya]") {
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  CHECK(std::strcmp(cw::ya_stm(-1.0, 0.1, 0.0, 1.0).message, "n: mean motion must be finite and > 0 (rad/s)") == 0);
-  CHECK(std::strcmp(cw::ya_stm(1e-3, 1.0, 0.0, 1.0).message, "e: eccentricity must be finite and in [0, 1)") == 0);
-  CHECK(std::strcmp(cw::ya_stm(1e-3, 0.1, nan, 1.0).message, "nu0: true anomaly must be finite (rad)") == 0);
-  CHECK(std::strcmp(cw::ya_stm(1e-3, 0.1, 0.0, nan).message, "t: time must be finite (s)") == 0);
+  CHECK(std::strcmp(cw::ya_stm(1.0, cw::MeanMotion(-1.0), 0.1, 0.0).message, "n: mean motion must be finite and > 0 (rad/s)") == 0);
+  CHECK(std::strcmp(cw::ya_stm(1.0, cw::MeanMotion(1e-3), 1.0, 0.0).message, "e: eccentricity must be finite and in [0, 1)") == 0);
+  CHECK(std::strcmp(cw::ya_stm(1.0, cw::MeanMotion(1e-3), 0.1, nan).message, "nu0: true anomaly must be finite (rad)") == 0);
+  CHECK(std::strcmp(cw::ya_stm(nan, cw::MeanMotion(1e-3), 0.1, 0.0).message, "t: time must be finite (s)") == 0);
   cw::Vec6<double> x = cw::Vec6<double>::Zero();
   x[3] = nan;
-  CHECK(std::strcmp(cw::propagate_eccentric(x, 1e-3, 0.1, 0.0, 1.0).message,
+  CHECK(std::strcmp(cw::propagate_eccentric(x, 1.0, cw::MeanMotion(1e-3), 0.1, 0.0).message,
                     "x0: relative state must be finite") == 0);
-  CHECK(cw::propagate_eccentric(cw::Vec6<double>::Ones().eval(), 1e-3, 0.1, 0.0, 0.0).value.isApprox(
+  CHECK(cw::propagate_eccentric(cw::Vec6<double>::Ones().eval(), 0.0, cw::MeanMotion(1e-3), 0.1, 0.0).value.isApprox(
       cw::Vec6<double>::Ones()));
 }
 
@@ -165,9 +165,8 @@ TEST_CASE("ya: float against double, e up to 0.7", "[ya]") {
   double worst = 0.0;
   for (double e : {0.0, 0.1, 0.5, 0.7}) {
     for (double nt = 0.1; nt < 20.0; nt *= 2.3) {
-      const auto pf = cw::ya_stm<float>(float(kN), float(e), 0.6f, float(nt / kN)).value;
-      const auto pd = cw::ya_stm<double>(double(float(kN)), double(float(e)), double(0.6f),
-                                         double(float(nt / kN))).value;
+      const auto pf = cw::ya_stm<float>(float(nt / kN), cw::MeanMotion<float>(float(kN)), float(e), 0.6f).value;
+      const auto pd = cw::ya_stm<double>(double(float(nt / kN)), cw::MeanMotion<double>(double(float(kN))), double(float(e)), double(0.6f)).value;
       worst = std::max(worst, scaled_err(pf, pd, kN));
     }
   }
@@ -182,8 +181,8 @@ TEST_CASE("ya: tiny n t, small entries lose relative precision, states do not", 
   cw::Vec6<double> x0;
   x0 << 1.0, -2.0, 0.5, 1e-3, -2e-3, 5e-4;
   for (double nt = 1e-8; nt < 1e-2; nt *= 10.0) {
-    const auto ya = cw::ya_stm(kN, 0.0, 0.3, nt / kN).value;
-    const auto cw_phi = cw::stm(kN, nt / kN);
+    const auto ya = cw::ya_stm(nt / kN, cw::MeanMotion(kN), 0.0, 0.3).value;
+    const auto cw_phi = cw::stm(nt / kN, cw::MeanMotion(kN));
     worst_entry = std::max(worst_entry, std::fabs(ya(0, 3) - cw_phi(0, 3)) / std::fabs(cw_phi(0, 3)) * nt);
     worst_state = std::max(worst_state, (ya * x0 - cw_phi * x0).norm() / (cw_phi * x0).norm());
   }
@@ -197,9 +196,9 @@ TEST_CASE("ya: the initial true anomaly counts modulo 2 pi", "[ya]") {
   double worst = 0.0;
   for (double e : {0.1, 0.7}) {
     for (double t : {-5000.0, 300.0, 40000.0}) {
-      const auto p = cw::ya_stm(kN, e, 1.1, t).value;
-      const auto q = cw::ya_stm(kN, e, 1.1 + 2 * cw::kPi, t).value;
-      const auto r = cw::ya_stm(kN, e, 1.1 - 6 * cw::kPi, t).value;
+      const auto p = cw::ya_stm(t, cw::MeanMotion(kN), e, 1.1).value;
+      const auto q = cw::ya_stm(t, cw::MeanMotion(kN), e, 1.1 + 2 * cw::kPi).value;
+      const auto r = cw::ya_stm(t, cw::MeanMotion(kN), e, 1.1 - 6 * cw::kPi).value;
       worst = std::max({worst, scaled_err(q, p, kN), scaled_err(r, p, kN)});
     }
   }

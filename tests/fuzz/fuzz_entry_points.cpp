@@ -103,11 +103,11 @@ void check_failure_shape(const cw::Result<T>& r) {
 void fuzz_stm(FuzzedDataProvider& f) {
   const double n = dbl(f), t = dbl(f);
   const V6 x0 = v6(f);
-  const cw::Mat6<double> phi = cw::stm(n, t);
-  const V6 x = cw::propagate(x0, n, t);
-  const cw::Mat6<double> p = cw::propagate_covariance(cw::Mat6<double>::Identity().eval(), n, t);
-  const cw::Mat4<double> ip = cw::stm_in_plane(n, t);
-  const cw::Mat2<double> op = cw::stm_out_of_plane(n, t);
+  const cw::Mat6<double> phi = cw::stm(t, cw::MeanMotion(n));
+  const V6 x = cw::propagate(x0, t, cw::MeanMotion(n));
+  const cw::Mat6<double> p = cw::propagate_covariance(cw::Mat6<double>::Identity().eval(), t, cw::MeanMotion(n));
+  const cw::Mat4<double> ip = cw::stm_in_plane(t, cw::MeanMotion(n));
+  const cw::Mat2<double> op = cw::stm_out_of_plane(t, cw::MeanMotion(n));
   if (n_ok(n) && nt_ok(n, t)) {
     CHECK(phi.allFinite());
     CHECK(ip.allFinite());
@@ -121,13 +121,13 @@ void fuzz_targeting(FuzzedDataProvider& f) {
   const V3 r0 = v3(f), rf = v3(f);
   const double t = dbl(f), n = dbl(f);
   const bool radial = f.ConsumeBool(), oop = f.ConsumeBool();
-  const auto v = cw::targeting_velocity(r0, rf, t, n);
-  const auto c = cw::collision_velocity(r0, t, n);
-  const auto a = cw::along_track_velocity(r0, dbl(f), rf, t, n);
+  const auto v = cw::targeting_velocity(r0, rf, t, cw::MeanMotion(n));
+  const auto c = cw::collision_velocity(r0, t, cw::MeanMotion(n));
+  const auto a = cw::along_track_velocity(r0, dbl(f), rf, t, cw::MeanMotion(n));
   V6 x0, xf;
   x0 << r0, v3(f);
   xf << rf, v3(f);
-  const auto rv = cw::rendezvous(x0, xf, t, n, radial, oop);
+  const auto rv = cw::rendezvous(x0, xf, t, cw::MeanMotion(n), radial, oop);
   check_failure_shape(v);
   check_failure_shape(c);
   check_failure_shape(a);
@@ -150,7 +150,7 @@ void fuzz_targeting(FuzzedDataProvider& f) {
     if (rv.ok() && box6(x0) && box6(xf)) CHECK(rv.value.depart.allFinite() && rv.value.arrive.allFinite());
   }
   const double z0 = dbl(f), vz0 = dbl(f);
-  const auto nu = cw::null_out_of_plane(z0, vz0, n);
+  const auto nu = cw::null_out_of_plane(z0, vz0, cw::MeanMotion(n));
   check_failure_shape(nu);
   if (!(std::isfinite(z0) && std::isfinite(vz0) && std::isfinite(n) && n > 0)) CHECK(!nu.ok());
   if (n_ok(n) && mag_ok(z0, 1e6) && mag_ok(vz0, 1e2)) {
@@ -163,8 +163,8 @@ void fuzz_targeting(FuzzedDataProvider& f) {
 void fuzz_uncertainty_sici(FuzzedDataProvider& f) {
   const double t = dbl(f), n = dbl(f);
   const V3 dr = v3(f), dv = v3(f);
-  const V6 d = cw::worst_case_deviation(t, n, dr, dv);
-  const V3 m = cw::worst_case_miss(t, n, dr, dv);
+  const V6 d = cw::worst_case_deviation(dr, dv, t, cw::MeanMotion(n));
+  const V3 m = cw::worst_case_miss(dr, dv, t, cw::MeanMotion(n));
   if (n_ok(n) && nt_ok(n, t) && box3(dr, 1e6) && box3(dv, 1e2)) {
     CHECK(d.allFinite() && (d.array() >= 0).all());
     CHECK(m.allFinite());
@@ -192,14 +192,14 @@ void fuzz_thrust(FuzzedDataProvider& f) {
   const V3 ve = v3(f), acc = v3(f);
   const V6 x0 = v6(f);
   const double tc = dbl(f);
-  const V6 ca = cw::constant_acceleration_particular(n, tc, acc);
+  const V6 ca = cw::constant_acceleration_particular(tc, cw::MeanMotion(n), acc);
   if (n_ok(n) && nt_ok(n, tc) && box3(acc, 1e-1)) CHECK(ca.allFinite());
   // linear_mass_propagate: preconditions unchecked (contract): call it inside its domain only.
   if (std::isfinite(n) && n > 0 && std::isfinite(m0) && m0 > 0 && std::isfinite(mdot) && mdot > 0 &&
       ve.allFinite() && x0.allFinite()) {
     const double t = frac * (1.0 - 1e-9) * (m0 / mdot);
     if (std::isfinite(t)) {
-      const V6 x = cw::linear_mass_propagate(x0, n, t, m0, mdot, ve);
+      const V6 x = cw::linear_mass_propagate(x0, t, cw::MeanMotion(n), m0, mdot, ve);
       if (n_ok(n) && nt_ok(n, t) && box3(ve, 1e2) && box6(x0) && m0 <= 1e9 && mdot >= 1e-6 &&
           m0 >= 1e-6 && mdot <= 1e6) {
         CHECK(x.allFinite());
@@ -266,8 +266,8 @@ void fuzz_frames_inertial(FuzzedDataProvider& f) {
   o.u0 = dbl(f);
   if (f.ConsumeBool()) o.mu = dbl(f);
   const double t = dbl(f);
-  const auto ir = cw::inertial_from_relative(x, o, t);
-  const auto ri = cw::relative_from_inertial(x, o, t);
+  const auto ir = cw::inertial_from_relative(x, t, o);
+  const auto ri = cw::relative_from_inertial(x, t, o);
   check_failure_shape(ir);
   check_failure_shape(ri);
   const bool orbit_finite = std::isfinite(o.a) && o.a > 0 && std::isfinite(o.inc) &&

@@ -181,7 +181,7 @@ TEST_CASE("burn plans: closed form matches CVODE (rtol 1e-12) to 1e-9", "[burn][
     double worst = 0.0;
     for (std::size_t i = 0; i < times.size(); ++i) {
       const Vec6<double> ref = Eigen::Map<const Vec6<double>>(states.data() + 6 * i);
-      const Vec6<double> closed = cw::propagate(c.x0, c.n, times[i], c.plan);
+      const Vec6<double> closed = cw::propagate(c.x0, times[i], cw::MeanMotion(c.n), c.plan);
       const double e = std::max(block_err(closed, ref, 0), block_err(closed, ref, 3));
       INFO(c.name << " t = " << times[i] << " err " << e);
       CHECK(e <= 1e-9);

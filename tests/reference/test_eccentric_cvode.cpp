@@ -96,7 +96,7 @@ TEST_CASE("eccentric: YA vs CVODE linearized, e up to 0.7, 3 orbits", "[eccentri
       o.tol.rtol = 3e-14;
       const auto truth = cvode_states(x0, times, o);
       for (std::size_t i = 0; i < times.size(); ++i) {
-        const Vec6<double> ya = cw::propagate_eccentric(x0, kN, e, nu0, times[i]).value;
+        const Vec6<double> ya = cw::propagate_eccentric(x0, times[i], cw::MeanMotion(kN), e, nu0).value;
         worst_e = std::max(worst_e, scaled_rel(ya, truth[i]));
       }
     }
@@ -148,7 +148,7 @@ TEST_CASE("eccentric: nonlinear truth, linearization error scales like |rho| / a
       const auto truth = cvode_states(x0, times, o);
       double err = 0.0;
       for (std::size_t i = 0; i < times.size(); ++i) {
-        err = std::max(err, scaled_rel(cw::propagate_eccentric(x0, kN, e, 0.5, times[i]).value, truth[i]));
+        err = std::max(err, scaled_rel(cw::propagate_eccentric(x0, times[i], cw::MeanMotion(kN), e, 0.5).value, truth[i]));
       }
       if (scale == 1e-9) {
         err_small = err;
@@ -193,7 +193,7 @@ Vec6<double> ya_with_arc(const Vec6<double>& x0, double e, double nu0, double st
   static const double w16[8] = {0.1894506104550685, 0.1826034150449236, 0.1691565193950025,
                                 0.1495959888165767, 0.1246289712555339, 0.0951585116824928,
                                 0.0622535239386479, 0.0271524594117541};
-  Vec6<double> x = cw::propagate_eccentric(x0, kN, e, nu0, t).value;
+  Vec6<double> x = cw::propagate_eccentric(x0, t, cw::MeanMotion(kN), e, nu0).value;
   const double end = std::min(start + duration, t);
   if (end <= start) return x;
   Vec6<double> b = Vec6<double>::Zero();
@@ -206,7 +206,7 @@ Vec6<double> ya_with_arc(const Vec6<double>& x0, double e, double nu0, double st
         const double tau = mid + sg * x16[k] * hp / 2;
         const double nu_tau = cw::detail::true_anomaly_at(kN, e, nu0, tau);
         b.tail<3>() = accel(tau);
-        x += (w16[k] * hp / 2) * (cw::ya_stm(kN, e, nu_tau, t - tau).value * b);
+        x += (w16[k] * hp / 2) * (cw::ya_stm(t - tau, cw::MeanMotion(kN), e, nu_tau).value * b);
       }
     }
   }
@@ -307,7 +307,7 @@ TEST_CASE("eccentric: at e = 0, burns through kEccentricLinear match the circula
   double worst = 0.0;
   for (std::size_t i = 0; i < times.size(); ++i) {
     const Vec6<double> cv = Eigen::Map<const Vec6<double>>(out.data() + 6 * i);
-    const auto closed = cw::propagate_checked(x0, kN, times[i], plan);
+    const auto closed = cw::propagate_checked(x0, times[i], cw::MeanMotion(kN), plan);
     REQUIRE(closed.ok());
     worst = std::max(worst, scaled_rel(cv, closed.value));
   }
@@ -337,7 +337,7 @@ TEST_CASE("eccentric: backward in time, YA vs CVODE linearized", "[eccentric][re
     o.tol.rtol = 3e-14;
     const auto truth = cvode_states(x0, times, o);
     for (std::size_t i = 0; i < times.size(); ++i) {
-      worst = std::max(worst, scaled_rel(cw::propagate_eccentric(x0, kN, e, 4.0, times[i]).value, truth[i]));
+      worst = std::max(worst, scaled_rel(cw::propagate_eccentric(x0, times[i], cw::MeanMotion(kN), e, 4.0).value, truth[i]));
     }
   }
   report("YA vs CVODE linearized, backward", worst);

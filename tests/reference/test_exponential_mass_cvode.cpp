@@ -92,7 +92,7 @@ TEST_CASE("exponential-mass closed form matches CVODE", "[exponential_mass][cvod
     double err = 0.0;
     for (std::size_t i = 0; i < times.size(); ++i) {
       const Vec6<double> closed =
-          cw::exponential_mass_propagate(b.x0, b.n, times[i], b.chi, b.gamma, b.sgn_ve);
+          cw::exponential_mass_propagate(b.x0, times[i], cw::MeanMotion(b.n), b.chi, b.gamma, b.sgn_ve);
       const Vec6<double>& ref = traj.value.states[i];
       err = std::max({err, block_err(closed, ref, 0), block_err(closed, ref, 3)});
       // mass consistency: the reference's integrated mass is m0 (chi + e^(-gamma t))

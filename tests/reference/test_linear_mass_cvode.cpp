@@ -81,7 +81,7 @@ TEST_CASE("linear-mass closed form matches CVODE", "[linear_mass][cvode]") {
     double err = 0.0;
     for (std::size_t i = 0; i < times.size(); ++i) {
       const Vec6<double> closed =
-          cw::linear_mass_propagate(b.x0, b.n, times[i], b.m0, b.mdot, b.sgn_ve);
+          cw::linear_mass_propagate(b.x0, times[i], cw::MeanMotion(b.n), b.m0, b.mdot, b.sgn_ve);
       const Vec6<double>& ref = traj.value.states[i];
       err = std::max({err, block_err(closed, ref, 0), block_err(closed, ref, 3)});
       // mass consistency: the reference's integrated mass is m0 - mdot t

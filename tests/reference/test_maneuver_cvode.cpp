@@ -18,7 +18,7 @@ TEST_CASE("maneuver: CVODE of the designed plan reproduces the achieved miss", "
   const double n = std::sqrt(398600.4418 / std::pow(6378.0 + 220.0, 3));
   cw::Encounter<double> e;
   const cw::Vec3<double> r0 = cw::sphere_point_rsw(3.0, 27.0, 84.0);
-  e.x0 << r0, cw::collision_velocity<double>(r0, 2667.0, n).value;
+  e.x0 << r0, cw::collision_velocity<double>(r0, 2667.0, cw::MeanMotion<double>(n)).value;
   e.n = n;
   e.tc = 2667.0;
   const cw::ManeuverVehicle<double> v{780.0, 650.0, 0.01, 0.1, 0.5, cw::Thruster::kChief};
