@@ -24,7 +24,7 @@ static void BM_CollisionCase(benchmark::State& state) {
   const cw::Vec3<double> r0 = cw::sphere_point_rsw(3.0, 35.0, 60.0);
   const std::vector<double> tc = bench::spread(4096, 1200.0, 3000.0);
   for (auto _ : state) {
-    for (const double t : tc) benchmark::DoNotOptimize(cw::collision_case<double>(r0, t, bench::kN));
+    for (const double t : tc) benchmark::DoNotOptimize(cw::collision_case<double>(r0, t, cw::MeanMotion<double>(bench::kN)));
   }
   state.SetItemsProcessed(state.iterations() * std::int64_t(tc.size()));
 }

@@ -46,19 +46,19 @@ py::dict collision_map(double r0, const Array& theta, const Array& phi, const Ar
 }
 
 py::tuple collision_case(const Array& r0, double tc, double n) {
-  const auto c = value_or_raise(cw::collision_case<double>(vec3(r0, "r0"), tc, n));
+  const auto c = value_or_raise(cw::collision_case<double>(vec3(r0, "r0"), tc, cw::MeanMotion<double>(n)));
   return py::make_tuple(to_array(c.v0), c.speed, c.r_max, c.t_r_max, c.y_max, c.t_y_max);
 }
 
 py::tuple range_extremum(const Array& x0, double n, double t0, double t1, bool want_max) {
   const cw::Vec6<double> x = vec6(x0, "x0");
-  const auto r = value_or_raise(want_max ? cw::max_range<double>(x, n, t0, t1)
-                                         : cw::closest_approach<double>(x, n, t0, t1));
+  const auto r = value_or_raise(want_max ? cw::max_range<double>(x, t0, t1, cw::MeanMotion<double>(n))
+                                         : cw::closest_approach<double>(x, t0, t1, cw::MeanMotion<double>(n)));
   return py::make_tuple(r.t, r.value);
 }
 
 py::tuple max_radial(const Array& x0, double n, double t0, double t1) {
-  const auto r = value_or_raise(cw::max_radial<double>(vec6(x0, "x0"), n, t0, t1));
+  const auto r = value_or_raise(cw::max_radial<double>(vec6(x0, "x0"), t0, t1, cw::MeanMotion<double>(n)));
   return py::make_tuple(r.t, r.value);
 }
 

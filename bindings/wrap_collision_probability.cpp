@@ -86,8 +86,7 @@ Array pc_cw_batch(const Array& x0, const Array& p0, double n, const Array& t_ca,
   const double *xp = x0.data(), *pp = p0.data(), *tp = t_ca.data(), *hp = hbr.data();
   return run_batch(count, [&](py::ssize_t i) {
     const cw::Mat6<double> p = Eigen::Map<const Eigen::Matrix<double, 6, 6, Eigen::RowMajor>>(pp + 36 * i);
-    return cw::collision_probability_cw<double>(Eigen::Map<const cw::Vec6<double>>(xp + 6 * i), p,
-                                                n, tp[i], hp[i], m);
+    return cw::collision_probability_cw<double>(Eigen::Map<const cw::Vec6<double>>(xp + 6 * i), p, tp[i], cw::MeanMotion<double>(n), hp[i], m);
   });
 }
 

@@ -92,7 +92,7 @@ py::tuple burn_response(double n, double tc, double start, double duration, doub
         "burn_response: needs n > 0, start >= 0, duration >= 0, start + duration <= tc, m0 > 0, "
         "mdot > 0 and m0 - mdot duration > 0");
   }
-  const auto r = cw::burn_response<double>(n, tc, start, duration, m0, mdot, who);
+  const auto r = cw::burn_response<double>(tc, cw::MeanMotion<double>(n), start, duration, m0, mdot, who);
   return py::make_tuple(mat63(r.m), mat63(r.d_start), mat63(r.d_duration), mat63(r.d_mdot));
 }
 

@@ -24,6 +24,21 @@ target_link_libraries(cw_no_exceptions_check PRIVATE cw::cw cw_warnings)
 target_compile_options(cw_no_exceptions_check PRIVATE -fno-exceptions -fno-rtti)
 add_dependencies(cw_tests cw_no_exceptions_check)
 
+# A swapped (time, mean motion) call must not compile (docs/conventions.md): each case is a target
+# outside ALL, built by its test; case 0 is the control that must build, the others must fail with
+# the compiler's own reason (no matching overload, or the deprecated bare-number overload).
+foreach(case 0 1 2 3)
+  add_library(cw_mean_motion_case_${case} OBJECT EXCLUDE_FROM_ALL compile/swapped_mean_motion.cpp)
+  target_link_libraries(cw_mean_motion_case_${case} PRIVATE cw::cw cw_warnings)
+  target_compile_definitions(cw_mean_motion_case_${case} PRIVATE CW_CASE=${case})
+  add_test(NAME compile:mean_motion:${case}
+           COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target cw_mean_motion_case_${case})
+  if(NOT case EQUAL 0)
+    set_tests_properties(compile:mean_motion:${case} PROPERTIES
+                         PASS_REGULAR_EXPRESSION "no matching function for call|is deprecated")
+  endif()
+endforeach()
+
 # Consumer checks: cw used through find_package (after an install) and through add_subdirectory.
 if(CW_INSTALL)
   set(cw_consumer_dir ${CMAKE_CURRENT_BINARY_DIR}/consumer)

@@ -82,26 +82,27 @@ HarmonicArc<Scalar> harmonic_arc(const Vec6<Scalar>& x0, Scalar n) noexcept {
 /// Maximum range max |r(t)| over t in [t0, t1] on the coast arc from x0 (state at t = 0; RSW,
 /// km, km/s). The true continuous maximum (file comment); `t` is where it is reached.
 template <typename Scalar>
-Result<ArcExtremum<Scalar>> max_range(const Vec6<Scalar>& x0, Scalar n, Scalar t0,
-                                      Scalar t1) noexcept {
-  return detail::range_extremum_checked(x0, n, t0, t1, true);
+Result<ArcExtremum<Scalar>> max_range(const Vec6<Scalar>& x0, Scalar t0, Scalar t1,
+                                      MeanMotion<Scalar> n) noexcept {
+  return detail::range_extremum_checked(x0, n.value, t0, t1, true);
 }
 
 /// Closest approach min |r(t)| over t in [t0, t1] on the coast arc from x0 (state at t = 0).
 /// Same certified root finding as `max_range`. The distance is evaluated with the STM, so it is
 /// accurate to rounding of the state itself, ~eps |x0| (km), even for a near-collision.
 template <typename Scalar>
-Result<ArcExtremum<Scalar>> closest_approach(const Vec6<Scalar>& x0, Scalar n, Scalar t0,
-                                             Scalar t1) noexcept {
-  return detail::range_extremum_checked(x0, n, t0, t1, false);
+Result<ArcExtremum<Scalar>> closest_approach(const Vec6<Scalar>& x0, Scalar t0, Scalar t1,
+                                             MeanMotion<Scalar> n) noexcept {
+  return detail::range_extremum_checked(x0, n.value, t0, t1, false);
 }
 
 /// Maximum of the radial coordinate (RSW x; the dissertation's y, eq. (29)) over [t0, t1] on the
 /// coast arc from x0 (closed form, file comment).
 template <typename Scalar>
-Result<ArcExtremum<Scalar>> max_radial(const Vec6<Scalar>& x0, Scalar n, Scalar t0,
-                                       Scalar t1) noexcept {
+Result<ArcExtremum<Scalar>> max_radial(const Vec6<Scalar>& x0, Scalar t0, Scalar t1,
+                                       MeanMotion<Scalar> mean_n) noexcept {
   using R = Result<ArcExtremum<Scalar>>;
+  const Scalar n = mean_n.value;
   if (const Error e = detail::check_arc(x0, n, t0, t1); !e.ok()) return R::failure(e.status, e.message);
   const HarmonicArc<Scalar> h = harmonic_arc(x0, n);
   if (!detail::harmonic_finite(h, Scalar(0))) return R::failure(Status::kInvalidArgument, detail::kArcOverflow);
@@ -140,14 +141,15 @@ struct CollisionCase {
 /// collision_velocity does. The extrema come from the harmonic form (cancellation ~eps |v0| / n in
 /// absolute terms, far below any r_max).
 template <typename Scalar>
-Result<CollisionCase<Scalar>> collision_case(const Vec3<Scalar>& r0, Scalar tc, Scalar n,
+Result<CollisionCase<Scalar>> collision_case(const Vec3<Scalar>& r0, Scalar tc, MeanMotion<Scalar> mean_n,
                                              const TargetingOptions<Scalar>& opt = {}) noexcept {
   using R = Result<CollisionCase<Scalar>>;
   using std::sqrt;
+  const Scalar n = mean_n.value;
   if (!(tc > Scalar(0))) {
     return R::failure(Status::kInvalidArgument, "tc: collision time must be finite and > 0 (s)");
   }
-  const auto v = collision_velocity<Scalar>(r0, tc, n, opt);
+  const auto v = collision_velocity<Scalar>(r0, tc, mean_n, opt);
   if (!v) return R::failure(v.status, v.message);
   if (!(n * tc <= Scalar(detail::kMaxArcPhase))) {
     return R::failure(Status::kInvalidArgument,
@@ -235,6 +237,31 @@ Error speed_histogram(const Scalar* speed, const Scalar* r_max, const StatusCode
     ++bins[lo];
   }
   return {};
+}
+
+// Deprecated spellings (mean motion before the times, as a bare number), kept for one release.
+
+template <typename Scalar>
+CW_DEPRECATED("use max_range(x0, t0, t1, MeanMotion(n))")
+Result<ArcExtremum<Scalar>> max_range(const Vec6<Scalar>& x0, Scalar n, Scalar t0, Scalar t1) noexcept {
+  return max_range(x0, t0, t1, MeanMotion<Scalar>(n));
+}
+template <typename Scalar>
+CW_DEPRECATED("use closest_approach(x0, t0, t1, MeanMotion(n))")
+Result<ArcExtremum<Scalar>> closest_approach(const Vec6<Scalar>& x0, Scalar n, Scalar t0,
+                                             Scalar t1) noexcept {
+  return closest_approach(x0, t0, t1, MeanMotion<Scalar>(n));
+}
+template <typename Scalar>
+CW_DEPRECATED("use max_radial(x0, t0, t1, MeanMotion(n))")
+Result<ArcExtremum<Scalar>> max_radial(const Vec6<Scalar>& x0, Scalar n, Scalar t0, Scalar t1) noexcept {
+  return max_radial(x0, t0, t1, MeanMotion<Scalar>(n));
+}
+template <typename Scalar>
+CW_DEPRECATED("use collision_case(r0, tc, MeanMotion(n))")
+Result<CollisionCase<Scalar>> collision_case(const Vec3<Scalar>& r0, Scalar tc, Scalar n,
+                                             const TargetingOptions<Scalar>& opt = {}) noexcept {
+  return collision_case(r0, tc, MeanMotion<Scalar>(n), opt);
 }
 
 }  // namespace cw

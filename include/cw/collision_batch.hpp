@@ -63,7 +63,7 @@ void collision_map_range(const CollisionGrid<Scalar>& g, const CollisionMapOutpu
       pair = this_pair;
       r0 = sphere_point_rsw(g.r0, g.theta_deg[pair / g.n_phi], g.phi_deg[pair % g.n_phi]);
     }
-    const auto c = collision_case<Scalar>(r0, g.tc[k % g.n_tc], g.n);
+    const auto c = collision_case<Scalar>(r0, g.tc[k % g.n_tc], MeanMotion<Scalar>(g.n));
     out.status[k] = static_cast<StatusCode>(c.status);
     const bool ok = c.ok();
     if (out.v0) {

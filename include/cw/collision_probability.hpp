@@ -151,9 +151,10 @@ Result<Scalar> collision_probability(const Vec3<Scalar>& r, const Vec3<Scalar>& 
 /// x = Phi x0 and P = Phi p0 Phi^T (exact for linear dynamics), and the short-encounter Pc is
 /// evaluated with r, v = x and the position block of P.
 template <typename Scalar>
-Result<Scalar> collision_probability_cw(const Vec6<Scalar>& x0, const Mat6<Scalar>& p0, Scalar n,
-                                        Scalar t_ca, Scalar hbr,
+Result<Scalar> collision_probability_cw(const Vec6<Scalar>& x0, const Mat6<Scalar>& p0, Scalar t_ca,
+                                        MeanMotion<Scalar> mean_n, Scalar hbr,
                                         PcMethod method = PcMethod::kFoster) noexcept {
+  const Scalar n = mean_n.value;
   if (!detail::finite_all(x0.data(), 6)) {
     return Result<Scalar>::failure(Status::kInvalidArgument, "x0: relative state must be finite");
   }
@@ -169,11 +170,20 @@ Result<Scalar> collision_probability_cw(const Vec6<Scalar>& x0, const Mat6<Scala
         Status::kInvalidArgument,
         "P0: relative covariance must be finite, symmetric and positive semi-definite");
   }
-  const Mat6<Scalar> phi = stm(n, t_ca);
+  const Mat6<Scalar> phi = stm(t_ca, mean_n);
   const Vec6<Scalar> x = phi * x0;
   const Mat6<Scalar> p = phi * p0 * phi.transpose();
   return collision_probability<Scalar>(x.template head<3>(), x.template tail<3>(),
                                        p.template topLeftCorner<3, 3>(), hbr, method);
+}
+
+/// Deprecated spelling (mean motion before the time, as a bare number), kept for one release.
+template <typename Scalar>
+CW_DEPRECATED("use collision_probability_cw(x0, P0, tc, MeanMotion(n), hbr, method)")
+Result<Scalar> collision_probability_cw(const Vec6<Scalar>& x0, const Mat6<Scalar>& p0, Scalar n,
+                                        Scalar t_ca, Scalar hbr,
+                                        PcMethod method = PcMethod::kFoster) noexcept {
+  return collision_probability_cw(x0, p0, t_ca, MeanMotion<Scalar>(n), hbr, method);
 }
 
 }  // namespace cw

@@ -28,6 +28,7 @@
 #include "cw/detail/trig.hpp"
 #include "cw/orbit.hpp"
 #include "cw/status.hpp"
+#include "cw/types.hpp"
 
 namespace cw {
 
@@ -91,7 +92,8 @@ Result<Scalar> mean_from_true(Scalar true_anomaly, Scalar e) noexcept {
 /// True anomaly (rad, revolutions counted) at time t (s, either sign) after the epoch at which a
 /// chief of mean motion n (rad/s) and eccentricity e had true anomaly nu0: M(t) = M(nu0) + n t.
 template <typename Scalar>
-Result<Scalar> true_anomaly_at(Scalar n, Scalar e, Scalar nu0, Scalar t) noexcept {
+Result<Scalar> true_anomaly_at(Scalar t, MeanMotion<Scalar> mean_n, Scalar e, Scalar nu0) noexcept {
+  const Scalar n = mean_n.value;
   if (const Error err = check_mean_motion(n); !err.ok()) return detail::checked(err, Scalar(0));
   if (const Error err = check_eccentricity(e); !err.ok()) return detail::checked(err, Scalar(0));
   if (const Error err = detail::check_angle(nu0, "nu0: true anomaly must be finite (rad)"); !err.ok()) {
@@ -99,6 +101,13 @@ Result<Scalar> true_anomaly_at(Scalar n, Scalar e, Scalar nu0, Scalar t) noexcep
   }
   if (const Error err = check_time(t); !err.ok()) return detail::checked(err, Scalar(0));
   return Result<Scalar>::success(detail::true_anomaly_at(n, e, nu0, t));
+}
+
+/// Deprecated spelling (the chief first, the mean motion as a bare number), kept for one release.
+template <typename Scalar>
+CW_DEPRECATED("use true_anomaly_at(t, MeanMotion(n), e, nu0)")
+Result<Scalar> true_anomaly_at(Scalar n, Scalar e, Scalar nu0, Scalar t) noexcept {
+  return true_anomaly_at(t, MeanMotion<Scalar>(n), e, nu0);
 }
 
 }  // namespace cw

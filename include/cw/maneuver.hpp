@@ -167,12 +167,12 @@ namespace cw {
 /// Preconditions (unchecked; see design_min_propellant for a checked entry point): n > 0,
 /// start >= 0, duration >= 0, start + duration <= tc, m0 > 0, mdot > 0, m0 - mdot duration > 0.
 template <typename Scalar>
-BurnResponse<Scalar> burn_response(Scalar n, Scalar tc, Scalar start, Scalar duration, Scalar m0,
-                                   Scalar mdot, Thruster who) noexcept {
+BurnResponse<Scalar> burn_response(Scalar tc, MeanMotion<Scalar> n, Scalar start, Scalar duration,
+                                   Scalar m0, Scalar mdot, Thruster who) noexcept {
   static_assert(std::is_same_v<Scalar, float> || std::is_same_v<Scalar, double>,
                 "cw::burn_response: Scalar must be float or double");
   const BurnResponse<double> r = detail::response(
-      double(n), double(tc), double(start), double(duration), double(m0), double(mdot),
+      double(n.value), double(tc), double(start), double(duration), double(m0), double(mdot),
       thrust_sign<double>(who), true);
   return {r.m.cast<Scalar>(), r.d_start.cast<Scalar>(), r.d_duration.cast<Scalar>(),
           r.d_mdot.cast<Scalar>()};
@@ -332,7 +332,7 @@ Result<MaxMinDirection<Scalar>> max_min_direction(const Encounter<Scalar>& enc,
   if (starts < 1 || starts > 1000000) return R::failure(Status::kInvalidArgument, "starts: must be in [1, 1e6]");
   const double n = e.n;
   const double te = s + d;
-  const Vec6<double> xe0 = propagate(e.x0, n, te);
+  const Vec6<double> xe0 = propagate(e.x0, te, MeanMotion<double>(n));
   const detail::Mat63d pe = (v.ve * thrust_sign<double>(v.thruster)) * detail::particular_matrix(n, d, v.m0, q);
   const double tau0 = n * (ta - te), tau1 = n * (tb - te);
   auto f = [&](const Vec3<double>& u) { return detail::window_min(xe0, pe, n, tau0, tau1, u).f; };
@@ -394,8 +394,16 @@ Result<MaxMinDirection<Scalar>> max_min_direction(const Encounter<Scalar>& enc,
   const double tmin = m.tau == tau0 ? ta : (m.tau == tau1 ? tb : te + m.tau / n);
   out.t = Scalar(tmin);
   const Vec6<double> xe = xe0 + pe * best_u;
-  out.distance = Scalar(propagate(xe, n, tmin - te).head<3>().norm());
+  out.distance = Scalar(propagate(xe, tmin - te, MeanMotion<double>(n)).head<3>().norm());
   return R::success(out);
+}
+
+/// Deprecated spelling (mean motion first, as a bare number), kept for one release.
+template <typename Scalar>
+CW_DEPRECATED("use burn_response(tc, MeanMotion(n), start, duration, m0, mdot, who)")
+BurnResponse<Scalar> burn_response(Scalar n, Scalar tc, Scalar start, Scalar duration, Scalar m0,
+                                   Scalar mdot, Thruster who) noexcept {
+  return burn_response(tc, MeanMotion<Scalar>(n), start, duration, m0, mdot, who);
 }
 
 }  // namespace cw

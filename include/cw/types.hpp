@@ -8,7 +8,7 @@
 #include <Eigen/Core>
 
 /// Marks a spelling kept for one release after a rename (docs/conventions.md, deprecation table).
-#define CW_DEPRECATED(msg)
+#define CW_DEPRECATED(msg) [[deprecated(msg)]]
 
 namespace cw {
 

@@ -51,8 +51,8 @@ TEST_CASE("r_max and closest approach against dense sampling", "[collision]") {
     cw::Vec6<double> x0;
     x0 << 100 * u(gen), 100 * u(gen), 100 * u(gen), 0.2 * u(gen), 0.2 * u(gen), 0.2 * u(gen);
     const double t1 = 500.0 + 6000.0 * (0.5 + 0.5 * u(gen));
-    const auto mx = cw::max_range(x0, n, 0.0, t1);
-    const auto mn = cw::closest_approach(x0, n, 0.0, t1);
+    const auto mx = cw::max_range(x0, 0.0, t1, cw::MeanMotion(n));
+    const auto mn = cw::closest_approach(x0, 0.0, t1, cw::MeanMotion(n));
     REQUIRE(mx.ok());
     REQUIRE(mn.ok());
     const double dmx = dense_extremum(x0, n, 0.0, t1, true);
@@ -75,7 +75,7 @@ TEST_CASE("collision case: r_max, y_max on random sphere points", "[collision]")
   for (int trial = 0; trial < 100; ++trial) {
     const cw::Vec3<double> r0 = cw::sphere_point_rsw(3.0, 360 * u(gen), 180 * u(gen));
     const double tc = 1200 + 1800 * u(gen);
-    const auto c = cw::collision_case(r0, tc, n);
+    const auto c = cw::collision_case(r0, tc, cw::MeanMotion(n));
     REQUIRE(c.ok());
     cw::Vec6<double> x0;
     x0 << r0, c.value.v0;
@@ -95,7 +95,7 @@ TEST_CASE("Tables 3 and 4: y_max and 2 y_max / R", "[collision]") {
   for (const Row& w : {Row{220, 3, 27, 84, 2667, 1.35451}, Row{700, 100, 50, 80, 2980, 75.44065},
                        Row{700, 300, 300, 96, 2980, 44.50896}, Row{700, 500, 108, 86, 2980, 474.36989}}) {
     const double R = 6378.0 + w.h, n = cw::mean_motion(R).value;
-    const auto c = cw::collision_case(cw::sphere_point_rsw(w.r0, w.th, w.ph), w.tc, n);
+    const auto c = cw::collision_case(cw::sphere_point_rsw(w.r0, w.th, w.ph), w.tc, cw::MeanMotion(n));
     REQUIRE(c.ok());
     CHECK(std::abs(c.value.y_max - w.y_printed) < 2e-5);
     CHECK(cw::radial_ratio(c.value.y_max, R) < 0.135);
@@ -117,7 +117,7 @@ TEST_CASE("singular collision times are reported per case", "[collision]") {
   CHECK(st[1] == 0);
   CHECK(std::isfinite(rm[1]));
   CHECK(cw::count_within(rm, st, 8, 1e9) == std::size_t(std::count(st, st + 8, 0)));
-  const auto bad = cw::collision_case<double>(cw::Vec3<double>(1, 2, 3), 0.0, n);
+  const auto bad = cw::collision_case<double>(cw::Vec3<double>(1, 2, 3), 0.0, cw::MeanMotion<double>(n));
   CHECK(bad.status == cw::Status::kInvalidArgument);
   CHECK(std::strncmp(bad.message, "tc:", 3) == 0);
 }
@@ -137,7 +137,7 @@ TEST_CASE("batch: bit-identical for any thread count; histogram", "[collision]")
   CHECK(st1 == st2);
   // layout: (i_theta, i_phi, i_tc), tc fastest
   const std::size_t k = (4 * ph.size() + 3) * tc.size() + 17;
-  const auto c = cw::collision_case(cw::sphere_point_rsw(300.0, th[4], ph[3]), tc[17], n);
+  const auto c = cw::collision_case(cw::sphere_point_rsw(300.0, th[4], ph[3]), tc[17], cw::MeanMotion(n));
   CHECK(r1[k] == c.value.r_max);
   const double edges[] = {0.0, 0.5, 1.0, 2.0, 100.0};
   std::size_t bins[4];

@@ -414,7 +414,7 @@ TEMPLATE_TEST_CASE("collision_probability_cw propagates state and covariance wit
   const cw::Vec6<double> x = phi * x0;
   const cw::Mat6<double> p = phi * p0 * phi.transpose();
   const auto ref = cw::collision_probability<double>(x.head<3>(), x.tail<3>(), p.topLeftCorner<3, 3>(), 0.02);
-  const auto pc = cw::collision_probability_cw<S>(x0.cast<S>(), p0.cast<S>(), S(n), S(t_ca), S(0.02));
+  const auto pc = cw::collision_probability_cw<S>(x0.cast<S>(), p0.cast<S>(), S(t_ca), cw::MeanMotion<S>(S(n)), S(0.02));
   REQUIRE(ref.ok());
   REQUIRE(pc.ok());
   CHECK(ref.value > 1e-3);
@@ -456,10 +456,10 @@ TEMPLATE_TEST_CASE("bad input is rejected with a message naming the parameter",
   CHECK(msg(cw::collision_probability_2d<S>(cw::Vec2<S>(nan, S(0)), cw::Mat2<S>::Identity(), S(1))) ==
         "miss: miss vector must be finite");
   const cw::Vec6<S> x0 = cw::Vec6<S>::Ones();
-  CHECK(msg(cw::collision_probability_cw<S>(x0, -cw::Mat6<S>::Identity(), S(0.001), S(10), S(0.01))) ==
+  CHECK(msg(cw::collision_probability_cw<S>(x0, -cw::Mat6<S>::Identity(), S(10), cw::MeanMotion<S>(S(0.001)), S(0.01))) ==
         "P0: relative covariance must be finite, symmetric and positive semi-definite");
-  CHECK(msg(cw::collision_probability_cw<S>(x0, cw::Mat6<S>::Identity(), S(0), S(10), S(0.01))) ==
+  CHECK(msg(cw::collision_probability_cw<S>(x0, cw::Mat6<S>::Identity(), S(10), cw::MeanMotion<S>(S(0)), S(0.01))) ==
         "n: mean motion must be finite and > 0");
-  CHECK(msg(cw::collision_probability_cw<S>(x0, cw::Mat6<S>::Identity(), S(0.001), nan, S(0.01))) ==
+  CHECK(msg(cw::collision_probability_cw<S>(x0, cw::Mat6<S>::Identity(), nan, cw::MeanMotion<S>(S(0.001)), S(0.01))) ==
         "t_ca: time of closest approach must be finite");
 }

@@ -45,7 +45,7 @@ TEST_CASE("round trips and the transport term", "[inertial]") {
     // velocity = time derivative of the inertial position (central differences, CW propagation)
     const double n = cw::mean_motion(o.a).value, h = 0.01;
     auto pos = [&](double dt) {
-      return cw::inertial_from_relative<double>(cw::propagate(rel, n, dt), t + dt, o).value.deputy;
+      return cw::inertial_from_relative<double>(cw::propagate(rel, dt, cw::MeanMotion(n)), t + dt, o).value.deputy;
     };
     const cw::Vec3<double> fd = (pos(h) - pos(-h)).head<3>() / (2 * h);
     CHECK((fd - p.value.deputy.tail<3>()).norm() < 1e-8);

@@ -80,9 +80,9 @@ TEMPLATE_TEST_CASE("kepler: round trips and revolutions", "[kepler]", float, dou
   cw_test::report<S>("kepler nu -> M -> nu round trip", worst);
   CHECK(worst <= tol);  // measured 1.2e-14 (double), 8.9e-6 (float): conditioning dnu/dM ~ 125 at e = 0.95
   // monotone along the orbit, through periapsis and apoapsis
-  S prev = cw::true_anomaly_at(S(1e-3), S(0.7), S(-3), S(0)).value;
+  S prev = cw::true_anomaly_at(S(0), cw::MeanMotion(S(1e-3)), S(0.7), S(-3)).value;
   for (int i = 1; i <= 400; ++i) {
-    const S nu = cw::true_anomaly_at(S(1e-3), S(0.7), S(-3), S(i * 50)).value;
+    const S nu = cw::true_anomaly_at(S(i * 50), cw::MeanMotion(S(1e-3)), S(0.7), S(-3)).value;
     CHECK(nu > prev);
     prev = nu;
   }
@@ -94,9 +94,9 @@ TEMPLATE_TEST_CASE("kepler: true anomaly at time t against known values", "[kepl
   // Half a period from periapsis is apoapsis; a full period adds exactly 2 pi.
   const S n = S(1.1e-3);
   const S half = S(cw::kPi) / n;
-  CHECK(std::fabs(double(cw::true_anomaly_at(n, S(0.6), S(0), half).value) - cw::kPi) <= tol * 4);
+  CHECK(std::fabs(double(cw::true_anomaly_at(half, cw::MeanMotion(n), S(0.6), S(0)).value) - cw::kPi) <= tol * 4);
   const S nu0 = S(1.2);
-  CHECK(std::fabs(double(cw::true_anomaly_at(n, S(0.6), nu0, S(2) * half).value) - (1.2 + 2 * cw::kPi)) <=
+  CHECK(std::fabs(double(cw::true_anomaly_at(S(2) * half, cw::MeanMotion(n), S(0.6), nu0).value) - (1.2 + 2 * cw::kPi)) <=
         tol * 8);
   // Vallado example 2-1: M = 235.4 deg, e = 0.4 -> E = 220.512074767522 deg
   const double deg = cw::kPi / 180.0;
@@ -114,9 +114,9 @@ TEST_CASE("kepler: bad input names the parameter", "[kepler]") {
   CHECK(std::strcmp(cw::true_from_mean(std::numeric_limits<double>::infinity(), 0.1).message, "M: mean anomaly must be finite (rad)") == 0);
   CHECK(std::strcmp(cw::mean_from_true(nan, 0.1).message, "nu: true anomaly must be finite (rad)") == 0);
   CHECK(std::strcmp(cw::true_from_eccentric(nan, 0.1).message, "E: eccentric anomaly must be finite (rad)") == 0);
-  CHECK(std::strcmp(cw::true_anomaly_at(0.0, 0.1, 0.0, 1.0).message,
+  CHECK(std::strcmp(cw::true_anomaly_at(1.0, cw::MeanMotion(0.0), 0.1, 0.0).message,
                     "n: mean motion must be finite and > 0 (rad/s)") == 0);
-  CHECK(std::strcmp(cw::true_anomaly_at(1e-3, 0.1, nan, 1.0).message,
+  CHECK(std::strcmp(cw::true_anomaly_at(1.0, cw::MeanMotion(1e-3), 0.1, nan).message,
                     "nu0: true anomaly must be finite (rad)") == 0);
-  CHECK(std::strcmp(cw::true_anomaly_at(1e-3, 0.1, 0.0, nan).message, "t: time must be finite (s)") == 0);
+  CHECK(std::strcmp(cw::true_anomaly_at(nan, cw::MeanMotion(1e-3), 0.1, 0.0).message, "t: time must be finite (s)") == 0);
 }

@@ -95,7 +95,7 @@ TEST_CASE("maneuver: burn response and d/dmdot match a long-double quadrature", 
   };
   double worst_m = 0.0, worst_q = 0.0;
   for (const BurnCase& c : cases) {
-    const auto r = cw::burn_response<double>(n, tc, c.s, c.d, c.m0, c.mdot, c.who);
+    const auto r = cw::burn_response<double>(tc, cw::MeanMotion<double>(n), c.s, c.d, c.m0, c.mdot, c.who);
     Mat63l m, q;
     reference_response(n, tc, c.s, c.d, c.m0, c.mdot, cw::thrust_sign<long double>(c.who), m, q);
     const double em = nd_err(r.m, m, n), eq = nd_err(r.d_mdot, q, n);
@@ -116,10 +116,10 @@ TEST_CASE("maneuver: dM/ds and dM/dd match central differences", "[maneuver]") {
                             {10.0, 1300.0, 780.0, 0.57, cw::Thruster::kChief}};
   double worst = 0.0;
   for (const BurnCase& c : cases) {
-    const auto r = cw::burn_response<double>(n, tc, c.s, c.d, c.m0, c.mdot, c.who);
+    const auto r = cw::burn_response<double>(tc, cw::MeanMotion<double>(n), c.s, c.d, c.m0, c.mdot, c.who);
     const double h = 1e-2;  // s
     auto at = [&](double s, double d, double q) {
-      return cw::burn_response<double>(n, tc, s, d, c.m0, q, c.who).m;
+      return cw::burn_response<double>(tc, cw::MeanMotion<double>(n), s, d, c.m0, q, c.who).m;
     };
     const Mat63d fd_s = (at(c.s + h, c.d, c.mdot) - at(c.s - h, c.d, c.mdot)) / (2.0 * h);
     const Mat63d fd_d = (at(c.s, c.d + h, c.mdot) - at(c.s, c.d - h, c.mdot)) / (2.0 * h);
@@ -329,14 +329,14 @@ TEST_CASE("maneuver: max-min direction over a window beats a brute-force sphere 
   const auto mm = cw::max_min_direction<double>(e, v, s, d, q, ta, tb);
   REQUIRE(mm.ok());
   // brute force: Fibonacci sphere, exact closest approach of each direction's coast arc
-  const auto p = cw::burn_response<double>(kN220, d, s, d, v.m0, q, v.thruster).m;  // state at burn end
+  const auto p = cw::burn_response<double>(d, cw::MeanMotion<double>(kN220), s, d, v.m0, q, v.thruster).m;  // state at burn end
   const Vec6<double> xe0 = cw::propagate(e.x0, d, cw::MeanMotion(kN220));
   const int kSphere = 20000;
   double brute = 0.0;
   for (int i = 0; i < kSphere; ++i) {
     const Vec3<double> u = cw::detail::fibonacci_point(i, kSphere);
     const Vec6<double> xe = xe0 + v.ve * p * u;
-    brute = std::max(brute, cw::closest_approach<double>(xe, kN220, ta - d, tb - d).value.value);
+    brute = std::max(brute, cw::closest_approach<double>(xe, ta - d, tb - d, cw::MeanMotion<double>(kN220)).value.value);
   }
   INFO("max-min " << mm.value.distance << " brute " << brute);
   CHECK(mm.value.distance >= brute * (1.0 - 1e-12));
@@ -344,7 +344,7 @@ TEST_CASE("maneuver: max-min direction over a window beats a brute-force sphere 
   CHECK(mm.value.t >= ta);
   CHECK(mm.value.t <= tb);
   // the max-min distance never exceeds the best miss at t_c (t_c is in the window)
-  const cw::Mat3<double> g = v.ve * cw::burn_response<double>(kN220, e.tc, s, d, v.m0, q, v.thruster).m.topRows<3>();
+  const cw::Mat3<double> g = v.ve * cw::burn_response<double>(e.tc, cw::MeanMotion<double>(kN220), s, d, v.m0, q, v.thruster).m.topRows<3>();
   const auto at_tc = cw::best_direction<double>(cw::propagate(e.x0, e.tc, cw::MeanMotion(kN220)).head<3>(), g, cw::DirectionMode::kFree);
   CHECK(mm.value.distance <= at_tc.value.miss * (1 + 1e-12));
   cw_test::report<double>("max-min / brute-force (2e4 points) - 1", mm.value.distance / brute - 1.0);
@@ -398,11 +398,10 @@ TEST_CASE("maneuver: encounter-plane metric (closest approach of a fast encounte
   const auto at_tc = cw::design_min_propellant<double>(e, v, 1.0, opt);
   REQUIRE(at_tc.ok());
   auto closest = [&](const cw::BurnDesign<double>& d) {
-    const auto m = cw::burn_response<double>(e.n, d.start + d.duration, d.start, d.duration, v.m0,
-                                             d.mdot, v.thruster).m;
+    const auto m = cw::burn_response<double>(d.start + d.duration, cw::MeanMotion<double>(e.n), d.start, d.duration, v.m0, d.mdot, v.thruster).m;
     const Vec6<double> xe = cw::propagate(e.x0, d.start + d.duration, cw::MeanMotion(e.n)) + v.ve * m * d.u;
     const double te = d.start + d.duration;
-    return cw::closest_approach<double>(xe, e.n, e.tc - 1300.0 - te, e.tc + 1300.0 - te).value.value;
+    return cw::closest_approach<double>(xe, e.tc - 1300.0 - te, e.tc + 1300.0 - te, cw::MeanMotion<double>(e.n)).value.value;
   };
   CHECK(closest(at_tc.value) < 0.01);  // measured 8e-4 km
   opt.metric = cw::MissMetric::kEncounterPlane;

@@ -112,14 +112,14 @@ TEST_CASE("Gibbs degeneracy checks", "[orbit_determination]") {
 TEST_CASE("Fig 19: the debris elements of the 220-km scenario", "[orbit_determination]") {
   const double a = cw::kEarthRadiusDissertation + 220.0, n = cw::mean_motion(a).value;
   const cw::Vec3<double> r0 = cw::sphere_point_rsw(3.0, 27.0, 84.0);
-  const auto c = cw::collision_case(r0, 2667.0, n);
+  const auto c = cw::collision_case(r0, 2667.0, cw::MeanMotion(n));
   REQUIRE(c.ok());
   cw::Vec6<double> x0;
   x0 << r0, c.value.v0;
   cw::Vec3<double> r[3];
   for (int k = 0; k < 3; ++k) {
     const double t = 1000.0 + k;
-    r[k] = cw::inertial_from_relative<double>(cw::propagate(x0, n, t), t, cw::CircularOrbit<double>{a, 0, 0, 0})
+    r[k] = cw::inertial_from_relative<double>(cw::propagate(x0, t, cw::MeanMotion(n)), t, cw::CircularOrbit<double>{a, 0, 0, 0})
                .value.deputy.head<3>();
   }
   const auto v2 = cw::gibbs<double>(r[0], r[1], r[2]);

@@ -214,7 +214,7 @@ void fuzz_collision(FuzzedDataProvider& f) {
   // Times: mostly modest phases so the certified scan stays cheap, sometimes raw.
   const bool raw = f.ConsumeBool();
   const double tc = raw ? dbl(f) : f.ConsumeFloatingPointInRange<double>(-1e3, 1e4);
-  const auto c = cw::collision_case(r0, tc, n);
+  const auto c = cw::collision_case(r0, tc, cw::MeanMotion(n));
   check_failure_shape(c);
   if (!(tc > 0.0) || !std::isfinite(tc) || !std::isfinite(n) || !(n > 0) || !r0.allFinite()) {
     CHECK(!c.ok());
@@ -230,9 +230,9 @@ void fuzz_collision(FuzzedDataProvider& f) {
   double t0 = raw ? dbl(f) : f.ConsumeFloatingPointInRange<double>(-1e4, 1e4);
   double t1 = raw ? dbl(f) : f.ConsumeFloatingPointInRange<double>(-1e4, 1e4);
   if (f.ConsumeBool() && t0 > t1) std::swap(t0, t1);
-  const auto mx = cw::max_range(x0, n, t0, t1);
-  const auto mn = cw::closest_approach(x0, n, t0, t1);
-  const auto mr = cw::max_radial(x0, n, t0, t1);
+  const auto mx = cw::max_range(x0, t0, t1, cw::MeanMotion(n));
+  const auto mn = cw::closest_approach(x0, t0, t1, cw::MeanMotion(n));
+  const auto mr = cw::max_radial(x0, t0, t1, cw::MeanMotion(n));
   check_failure_shape(mx);
   check_failure_shape(mn);
   check_failure_shape(mr);

@@ -289,7 +289,7 @@ Result<ArcExtremum<Scalar>> range_extremum_checked(const Vec6<Scalar>& x0, Scala
   // t0 and t1 exactly when the extremum is an end point.
   out.t = best.tau == n * t0 ? t0 : (best.tau == n * t1 ? t1 : best.tau / n);
   // The value from the STM (stm.hpp: no cancellation in 1 - cos, x - sin), not the harmonic form.
-  out.value = propagate(x0, n, out.t).template head<3>().norm();
+  out.value = propagate(x0, out.t, MeanMotion<Scalar>(n)).template head<3>().norm();
   return R::success(out);
 }
 

@@ -39,8 +39,8 @@ inline constexpr double kSmallBurn = 1e-2;
 inline Mat63d particular_matrix(double n, double d, double m0, double mdot) noexcept {
   Mat63d p = Mat63d::Zero();
   if (!(d > 0.0)) return p;
-  const Vec6<double> cx = linear_mass_particular<double>(n, d, m0, mdot, Vec3<double>(1.0, 0.0, 0.0));
-  const Vec6<double> cy = linear_mass_particular<double>(n, d, m0, mdot, Vec3<double>(0.0, 1.0, 0.0));
+  const Vec6<double> cx = linear_mass_particular<double>(d, MeanMotion<double>(n), m0, mdot, Vec3<double>(1.0, 0.0, 0.0));
+  const Vec6<double> cy = linear_mass_particular<double>(d, MeanMotion<double>(n), m0, mdot, Vec3<double>(0.0, 1.0, 0.0));
   p.col(0) = cx;
   p.col(1) = cy;
   p(2, 2) = cx(0);
@@ -60,7 +60,7 @@ inline Mat63d apply_system(double n, const Mat63d& m) noexcept {
 
 /// Phi(t) B: the velocity columns of the STM.
 inline Mat63d stm_velocity_columns(double n, double t) noexcept {
-  const StmBlocks<double> b = stm_blocks(n, t);
+  const StmBlocks<double> b = stm_blocks(t, MeanMotion<double>(n));
   Mat63d out;
   out << b.rv, b.vv;
   return out;
@@ -105,7 +105,7 @@ inline Mat63d particular_d_mdot(double n, double d, double m0, double mdot,
 
 /// Phi(t) M for a 6x3 M.
 inline Mat63d stm_times(double n, double t, const Mat63d& m) noexcept {
-  const StmBlocks<double> b = stm_blocks(n, t);
+  const StmBlocks<double> b = stm_blocks(t, MeanMotion<double>(n));
   Mat63d out;
   out.topRows<3>() = b.rr * m.topRows<3>() + b.rv * m.bottomRows<3>();
   out.bottomRows<3>() = b.vr * m.topRows<3>() + b.vv * m.bottomRows<3>();
@@ -460,7 +460,7 @@ inline Result<Problem> make_problem(const Encounter<double>& enc, const Maneuver
   p.fixed = opt.mode == DirectionMode::kFixed ? Vec3<double>(opt.fixed.normalized()) : opt.fixed;
   p.start_min = opt.start_min;
   p.end_max = end_max;
-  const Vec6<double> xc = propagate(enc.x0, enc.n, enc.tc);
+  const Vec6<double> xc = propagate(enc.x0, enc.tc, MeanMotion<double>(enc.n));
   p.proj.setIdentity();
   if (opt.metric == MissMetric::kEncounterPlane) {
     const double vn = xc.tail<3>().norm();
@@ -489,7 +489,7 @@ inline BurnDesign<double> finish_design(const Problem& pb, double s, double d, d
   out.miss = d > 0.0 ? e.miss : out.coast_miss;
   {
     const BurnResponse<double> r = response(pb.n, pb.tc, s, d, pb.m0, mdot, pb.sgn, false);
-    out.miss_tc = (propagate(pb.x0, pb.n, pb.tc).head<3>() + pb.ve * (r.m.topRows<3>() * e.u)).norm();
+    out.miss_tc = (propagate(pb.x0, pb.tc, MeanMotion<double>(pb.n)).head<3>() + pb.ve * (r.m.topRows<3>() * e.u)).norm();
   }
   out.dmiss_dstart = e.d_start;
   out.dmiss_dduration = e.d_duration;
