@@ -320,14 +320,14 @@ def bench_scan():
     theta, phi, tc = grid()
     total = theta.size * phi.size * tc.size
     threads = os.cpu_count() or 1
-    m = cwpy.collision_map(3.0, theta, phi, tc, N, R=RADIUS, threads=threads)
+    m = cwpy.collision_map(3.0, theta, phi, tc, N, a=RADIUS, threads=threads)
     count = m.count(r_max_limit=610.0)
-    wall = best(lambda: cwpy.collision_map(3.0, theta, phi, tc, N, R=RADIUS, threads=threads),
+    wall = best(lambda: cwpy.collision_map(3.0, theta, phi, tc, N, a=RADIUS, threads=threads),
                 repeat=3, clock=time.perf_counter)
     record(f"py.collision_map.grid_{total}.threads{threads}", wall, 1, 0.0,
            "py.numpy.scan_1s.grid", f"exact continuous r_max, wall time per grid; count(610 km) = "
            f"{count} (README: 971849)", clock="wall")
-    cpu1 = best(lambda: cwpy.collision_map(3.0, theta, phi, tc, N, R=RADIUS, threads=1), repeat=2)
+    cpu1 = best(lambda: cwpy.collision_map(3.0, theta, phi, tc, N, a=RADIUS, threads=1), repeat=2)
     record(f"py.collision_map.grid_{total}.threads1", cpu1, 1, 0.0, "py.numpy.scan_1s.grid",
            "exact continuous r_max, one thread, CPU time per grid")
     # numpy 1-s sampling: every 10th collision time (cost ~ tc, so the subset keeps the mix),

@@ -66,11 +66,11 @@ def old_spellings(*, positional: Optional[Sequence[str]] = None, new_positional:
                                     f"arguments in its deprecated order ({len(args)} given)")
                 old_names = tuple(positional[:len(args)])
                 for key in old_names:
-                    if key in kwargs:
+                    if key in kwargs or renamed.get(key, key) in kwargs:
                         raise TypeError(f"{name}() got multiple values for argument {key!r}")
                 warn(f"{name}({', '.join(old_names)}): this positional order is deprecated; "
                      f"use {new_call or name + '(...)'}")
-                kwargs.update(zip(old_names, args))
+                kwargs.update((renamed.get(k, k), v) for k, v in zip(old_names, args))
                 args = ()
             return func(*args, **kwargs)
 

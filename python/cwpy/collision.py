@@ -17,6 +17,7 @@ import numpy as np
 
 from . import _core
 from ._checks import f64 as _f64, scalar as _scalar, vec as _vec
+from ._deprecation import old_spellings
 
 __all__ = [
     "STATUS_NAMES", "CollisionMap", "collision_map", "CollisionCase", "collision_case",
@@ -119,7 +120,8 @@ class CollisionMap:
                                      _f64(edges, "edges").reshape(-1))
 
 
-def collision_map(r0, theta_deg, phi_deg, tc, n, R, threads: Optional[int] = None) -> CollisionMap:
+@old_spellings(renamed={"R": "a"})
+def collision_map(r0, theta_deg, phi_deg, tc, n, a, threads: Optional[int] = None) -> CollisionMap:
     """Collision conditions (Strategy II, dissertation sec. 6.1) over a grid.
 
     For every ``(theta, phi, tc)``: the debris at ``r0 (sin phi cos theta, sin phi sin theta,
@@ -137,8 +139,8 @@ def collision_map(r0, theta_deg, phi_deg, tc, n, R, threads: Optional[int] = Non
         Collision times, s (> 0).
     n : float
         Mean motion of the chief, rad/s.
-    R : float
-        Chief orbit radius ``R_E + h``, km, for :attr:`CollisionMap.range_ratio` and
+    a : float
+        Chief orbit radius ``R_E + h``, km (formerly ``R``), for :attr:`CollisionMap.range_ratio` and
         :attr:`CollisionMap.radial_ratio`.
     threads : int, optional
         Number of threads (default: ``os.cpu_count()``).
@@ -157,7 +159,7 @@ def collision_map(r0, theta_deg, phi_deg, tc, n, R, threads: Optional[int] = Non
     if nthreads < 1:
         raise ValueError("threads: must be >= 1")
     nthreads = min(nthreads, 64)  # the C++ engine caps at 64 (and at the number of cases)
-    r0f, nf, Rf = _scalar(r0, "r0"), _scalar(n, "n"), _scalar(R, "R")
+    r0f, nf, Rf = _scalar(r0, "r0"), _scalar(n, "n"), _scalar(a, "a")
     d = _core.collision_map(r0f, th, ph, tt, nf, nthreads)
     return CollisionMap(theta=th, phi=ph, tc=tt, r0=r0f, R=Rf, v0=d["speed"],
                         v0_vec=d["v0"], r_max=d["r_max"], t_r_max=d["t_r_max"],
@@ -190,17 +192,20 @@ def sphere_point(r0, theta_deg, phi_deg) -> np.ndarray:
                                   _scalar(phi_deg, "phi_deg"))
 
 
-def max_range(x0, n, t0, t1) -> Tuple[float, float]:
+@old_spellings(positional=("x0", "n", "t0", "t1"), new_positional=3,
+               new_call="max_range(x0, t0, t1, n=n)")
+def max_range(x0, t0, t1, *, n) -> Tuple[float, float]:
     """True continuous maximum of ``|r(t)|`` on a coast arc.
 
     Parameters
     ----------
     x0 : array_like, shape (6,)
         Relative state at ``t = 0`` (RSW), km and km/s.
-    n : float
-        Mean motion, rad/s.
     t0, t1 : float
         Interval, s, ``t0 <= t1`` (times from the epoch of ``x0``).
+    n : float
+        Mean motion, rad/s; keyword-only (the old order ``(x0, n, t0, t1)`` still works, with a
+        DeprecationWarning: docs/conventions.md).
 
     Returns
     -------
@@ -211,12 +216,17 @@ def max_range(x0, n, t0, t1) -> Tuple[float, float]:
                                 _scalar(t1, "t1"), True)
 
 
-def max_radial(x0, n, t0, t1) -> Tuple[float, float]:
-    """Maximum of the radial coordinate (RSW x) on a coast arc: ``(t, x)`` in s and km."""
+@old_spellings(positional=("x0", "n", "t0", "t1"), new_positional=3,
+               new_call="max_radial(x0, t0, t1, n=n)")
+def max_radial(x0, t0, t1, *, n) -> Tuple[float, float]:
+    """Maximum of the radial coordinate (RSW x) on a coast arc: ``(t, x)`` in s and km
+    (arguments as :func:`max_range`)."""
     return _core.max_radial(_vec(x0, "x0", 6), _scalar(n, "n"), _scalar(t0, "t0"), _scalar(t1, "t1"))
 
 
-def closest_approach(x0, n, t0, t1, burns: Sequence = ()) -> Tuple[float, float]:
+@old_spellings(positional=("x0", "n", "t0", "t1", "burns"), new_positional=3,
+               new_call="closest_approach(x0, t0, t1, n=n, burns=burns)")
+def closest_approach(x0, t0, t1, *, n, burns: Sequence = ()) -> Tuple[float, float]:
     """Closest approach ``min |r(t)|`` over ``[t0, t1]``.
 
     Exact for a coast arc: the roots of ``d|r|^2/dt`` are bracketed by a certified scan (no
@@ -226,10 +236,11 @@ def closest_approach(x0, n, t0, t1, burns: Sequence = ()) -> Tuple[float, float]
     ----------
     x0 : array_like, shape (6,)
         Relative state at ``t = 0`` (RSW), km and km/s.
-    n : float
-        Mean motion, rad/s.
     t0, t1 : float
         Interval, s, ``t0 <= t1``.
+    n : float
+        Mean motion, rad/s; keyword-only (the old order ``(x0, n, t0, t1)`` still works, with a
+        DeprecationWarning: docs/conventions.md).
     burns : burn or sequence of burns, optional
         Thrust arcs (times on the axis of ``x0``): the window is split at their starts and ends,
         coast segments solved exactly, thrust segments sampled densely and refined
@@ -242,6 +253,6 @@ def closest_approach(x0, n, t0, t1, burns: Sequence = ()) -> Tuple[float, float]
     """
     if burns is not None and (not hasattr(burns, "__len__") or len(burns) > 0):
         from .evasion import closest_approach as _with_burns
-        return _with_burns(x0, n, t0, t1, burns)
+        return _with_burns(x0, t0, t1, n=n, burns=burns)
     return _core.range_extremum(_vec(x0, "x0", 6), _scalar(n, "n"), _scalar(t0, "t0"),
                                 _scalar(t1, "t1"), False)

@@ -17,6 +17,7 @@ from __future__ import annotations
 import numpy as np
 
 from . import _core
+from ._deprecation import old_spellings
 from ._checks import f64 as _f64, scalar as _scalar
 
 __all__ = ["collision_probability", "collision_probability_2d", "pc_at_closest_approach"]
@@ -58,7 +59,8 @@ def _result(out: np.ndarray, shape: tuple):
     return float(out) if out.ndim == 0 else out
 
 
-def collision_probability(r, v, cov, hbr, method: str = "foster"):
+@old_spellings(renamed={"cov": "P"})
+def collision_probability(r, v, P, hbr, method: str = "foster"):
     """Pc of a short encounter from the relative state at TCA.
 
     Parameters
@@ -68,8 +70,8 @@ def collision_probability(r, v, cov, hbr, method: str = "foster"):
         ``v`` is dropped (rectilinear pass), so it need not be exactly at TCA.
     v : array_like, shape (..., 3)
         Relative velocity, km/s, finite and non-zero.
-    cov : array_like, shape (..., 3, 3)
-        Combined position covariance (the sum of both objects', or the relative one), km^2,
+    P : array_like, shape (..., 3, 3)
+        Combined position covariance (formerly ``cov``) (the sum of both objects', or the relative one), km^2,
         symmetric positive semi-definite and positive definite in the encounter plane.
     hbr : float or array_like
         Combined hard-body radius (sum of both radii), km, finite and > 0.
@@ -89,20 +91,21 @@ def collision_probability(r, v, cov, hbr, method: str = "foster"):
     """
     m = _method(method)
     (rr, vv, cc, hh), shape = _flat(
-        [_f64(r, "r"), _f64(v, "v"), _f64(cov, "cov"), _f64(hbr, "hbr")],
-        [(3,), (3,), (3, 3), ()], ["r", "v", "cov", "hbr"])
+        [_f64(r, "r"), _f64(v, "v"), _f64(P, "P"), _f64(hbr, "hbr")],
+        [(3,), (3,), (3, 3), ()], ["r", "v", "P", "hbr"])
     return _result(_core.collision_probability_batch(rr, vv, cc, hh, m), shape)
 
 
-def collision_probability_2d(miss, cov, hbr, method: str = "foster"):
+@old_spellings(renamed={"cov": "P"})
+def collision_probability_2d(miss, P, hbr, method: str = "foster"):
     """Pc from the miss vector and covariance already in the encounter plane.
 
     Parameters
     ----------
     miss : array_like, shape (..., 2)
         Miss vector in an orthonormal basis of the encounter plane (any length unit).
-    cov : array_like, shape (..., 2, 2)
-        Covariance in the same basis (unit^2), symmetric positive definite.
+    P : array_like, shape (..., 2, 2)
+        Covariance in the same basis (formerly ``cov``) (unit^2), symmetric positive definite.
     hbr : float or array_like
         Combined hard-body radius (same unit), finite and > 0.
     method : {"foster", "chan"}
@@ -113,16 +116,18 @@ def collision_probability_2d(miss, cov, hbr, method: str = "foster"):
         Pc in [0, 1].
     """
     m = _method(method)
-    (mm, cc, hh), shape = _flat([_f64(miss, "miss"), _f64(cov, "cov"), _f64(hbr, "hbr")],
-                                [(2,), (2, 2), ()], ["miss", "cov", "hbr"])
+    (mm, cc, hh), shape = _flat([_f64(miss, "miss"), _f64(P, "P"), _f64(hbr, "hbr")],
+                                [(2,), (2, 2), ()], ["miss", "P", "hbr"])
     return _result(_core.collision_probability_2d_batch(mm, cc, hh, m), shape)
 
 
-def pc_at_closest_approach(x0, P0, n, t_ca, hbr, method: str = "foster"):
+@old_spellings(positional=("x0", "P0", "n", "t_ca", "hbr", "method"), new_positional=3,
+               renamed={"t_ca": "tc"}, new_call="pc_at_closest_approach(x0, P0, tc, n=n, hbr=hbr)")
+def pc_at_closest_approach(x0, P0, tc, *, n, hbr, method: str = "foster"):
     """Pc of a CW relative trajectory at a given time of closest approach.
 
     The relative state ``x0`` and its covariance ``P0`` at t = 0 are propagated with the CW
-    state-transition matrix to ``t_ca`` (``x = Phi x0``, ``P = Phi P0 Phi^T``, exact for the
+    state-transition matrix to ``tc`` (``x = Phi x0``, ``P = Phi P0 Phi^T``, exact for the
     linear dynamics) and the short-encounter Pc is evaluated with the position and velocity of
     ``x`` and the position block of ``P``. Use it for the Pc before and after a maneuver: pass the
     pre- and post-burn relative state (and covariance) with the respective closest-approach times
@@ -134,10 +139,11 @@ def pc_at_closest_approach(x0, P0, n, t_ca, hbr, method: str = "foster"):
         Relative state ``[x, y, z, vx, vy, vz]`` in RSW at t = 0, km and km/s.
     P0 : array_like, shape (..., 6, 6)
         Its covariance, km^2, km^2/s, km^2/s^2; symmetric positive semi-definite.
+    tc : float or array_like
+        Time of closest approach, s from the epoch of ``x0`` (formerly ``t_ca``).
     n : float
-        Mean motion, rad/s.
-    t_ca : float or array_like
-        Time of closest approach, s from the epoch of ``x0``.
+        Mean motion, rad/s; keyword-only, as ``hbr`` and ``method`` (the old order
+        ``(x0, P0, n, t_ca, hbr)`` still works, with a DeprecationWarning).
     hbr : float or array_like
         Combined hard-body radius, km.
     method : {"foster", "chan"}
@@ -149,6 +155,6 @@ def pc_at_closest_approach(x0, P0, n, t_ca, hbr, method: str = "foster"):
     """
     m = _method(method)
     (xx, pp, tt, hh), shape = _flat(
-        [_f64(x0, "x0"), _f64(P0, "P0"), _f64(t_ca, "t_ca"), _f64(hbr, "hbr")],
-        [(6,), (6, 6), (), ()], ["x0", "P0", "t_ca", "hbr"])
+        [_f64(x0, "x0"), _f64(P0, "P0"), _f64(tc, "tc"), _f64(hbr, "hbr")],
+        [(6,), (6, 6), (), ()], ["x0", "P0", "tc", "hbr"])
     return _result(_core.collision_probability_cw_batch(xx, pp, _scalar(n, "n"), tt, hh, m), shape)

@@ -15,6 +15,7 @@ from typing import Optional, Tuple
 import numpy as np
 
 from . import _core
+from ._deprecation import old_spellings
 from ._checks import broadcast_rows as _broadcast_rows, f64 as _f64, scalar as _scalar
 from ._core import HAS_CVODE, MU_EARTH
 from .burns import plan_rows as _plan_rows
@@ -28,19 +29,24 @@ def _chief(n, e, nu0) -> Tuple[float, float, float]:
     return _scalar(n, "n"), _scalar(e, "e"), _scalar(nu0, "nu0")
 
 
-def ya_stm(n, e, nu0, t) -> np.ndarray:
+@old_spellings(positional=("n", "e", "nu0", "t"), new_positional=1,
+               new_call="ya_stm(t, n=n, e=e, nu0=nu0)")
+def ya_stm(t, *, n, e, nu0) -> np.ndarray:
     """Yamanaka-Ankersen state-transition matrix in RSW (Yamanaka & Ankersen 2002).
+
+    The chief (``n``, ``e``, ``nu0``) is keyword-only; the old order ``ya_stm(n, e, nu0, t)``
+    still works, with a DeprecationWarning (docs/conventions.md).
 
     Parameters
     ----------
+    t : float or array_like
+        Time(s) since the initial time, s (negative: backward).
     n : float
         Mean motion of the chief, rad/s (> 0).
     e : float
         Eccentricity of the chief orbit, in [0, 1).
     nu0 : float
         True anomaly of the chief at the initial time, rad.
-    t : float or array_like
-        Time(s) since the initial time, s (negative: backward).
 
     Returns
     -------
@@ -77,15 +83,18 @@ def propagate_eccentric(x0, t, n, e, nu0) -> np.ndarray:
     return _core.propagate_eccentric_batch(xb, tb, nn, ee, nu).reshape(shape + (6,))
 
 
-def true_anomaly_at(n, e, nu0, t) -> np.ndarray:
+@old_spellings(positional=("n", "e", "nu0", "t"), new_positional=1,
+               new_call="true_anomaly_at(t, n=n, e=e, nu0=nu0)")
+def true_anomaly_at(t, *, n, e, nu0) -> np.ndarray:
     """True anomaly of the chief (rad, revolutions counted) ``t`` seconds after it was ``nu0``.
 
     Parameters
     ----------
-    n, e, nu0 : float
-        Mean motion (rad/s), eccentricity ([0, 1)), true anomaly at ``t = 0`` (rad).
     t : float or array_like
         Times, s.
+    n, e, nu0 : float
+        Mean motion (rad/s), eccentricity ([0, 1)), true anomaly at ``t = 0`` (rad);
+        keyword-only (the old order ``(n, e, nu0, t)`` still works, with a DeprecationWarning).
 
     Returns
     -------
@@ -131,7 +140,8 @@ def mean_from_true(nu, e) -> np.ndarray:
     return _anomaly(nu, e, "true->mean", "nu")
 
 
-def integrate_eccentric(x0, times, n, e, nu0, t0: float = 0.0, burns=None, model: str = "linear",
+@old_spellings(renamed={"times": "t"})
+def integrate_eccentric(x0, t, n, e, nu0, t0: float = 0.0, burns=None, model: str = "linear",
                         rtol: float = 1e-13, atol_position: float = 1e-15,
                         atol_velocity: float = 1e-18, atol_mass: float = 1e-12,
                         method: str = "adams", a: Optional[float] = None,
@@ -142,8 +152,8 @@ def integrate_eccentric(x0, times, n, e, nu0, t0: float = 0.0, burns=None, model
     ----------
     x0 : array_like, shape (6,)
         Relative state at ``t0`` (chief true anomaly ``nu0``), RSW, km and km/s.
-    times : array_like, shape (N,)
-        Output times, s, sorted in the direction of integration.
+    t : array_like, shape (N,)
+        Output times, s, sorted in the direction of integration (formerly ``times``).
     n, e, nu0 : float
         Chief mean motion (rad/s), eccentricity ([0, 1)) and true anomaly at ``t0`` (rad).
     t0 : float, optional
@@ -179,7 +189,7 @@ def integrate_eccentric(x0, times, n, e, nu0, t0: float = 0.0, burns=None, model
         raise RuntimeError("integrate_eccentric: cwpy was built without SUNDIALS CVODE "
                            "(cwpy.HAS_CVODE is False)")
     nn, ee, nu = _chief(n, e, nu0)
-    tt = _f64(times, "times")
+    tt = _f64(t, "t")
     if tt.ndim == 0:
         tt = tt.reshape(1)
     states, _ = _core.integrate_eccentric(

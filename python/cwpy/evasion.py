@@ -24,6 +24,7 @@ from typing import Callable, List, Optional, Sequence, Tuple
 import numpy as np
 
 from . import _core
+from ._deprecation import old_spellings
 from .burns import (ConstantAccelerationBurn, ExponentialMassBurn, LinearMassBurn, _BURN_TYPES,
                     plan_rows)
 
@@ -213,17 +214,20 @@ def _coast_extremum(kind: str, x: np.ndarray, n: float, t0: float, t1: float) ->
     return float(t), float(v)
 
 
-def closest_approach(x0, n, t0, t1, burns=None, max_step: float = 1.0) -> Tuple[float, float]:
+@old_spellings(positional=("x0", "n", "t0", "t1", "burns", "max_step"), new_positional=3,
+               new_call="closest_approach(x0, t0, t1, n=n, burns=burns)")
+def closest_approach(x0, t0, t1, *, n, burns=None, max_step: float = 1.0) -> Tuple[float, float]:
     """Closest approach ``min |r(t)|`` over ``[t0, t1]``, with or without burns.
 
     Parameters
     ----------
     x0 : array_like, shape (6,)
         Relative state at ``t = 0`` (RSW), km and km/s.
-    n : float
-        Mean motion, rad/s.
     t0, t1 : float
         Window, s, ``t0 <= t1``, on the axis of ``x0`` (and of the burns' ``start``).
+    n : float
+        Mean motion, rad/s; keyword-only (the old order ``(x0, n, t0, t1, ...)`` still works,
+        with a DeprecationWarning: docs/conventions.md).
     burns : burn or sequence of burns, optional
         Thrust arcs as for :func:`cwpy.propagate`. The window is split at their starts and
         effective ends; coast segments are solved exactly, thrust segments by dense sampling
@@ -239,18 +243,24 @@ def closest_approach(x0, n, t0, t1, burns=None, max_step: float = 1.0) -> Tuple[
     return _extremum("min_range", x0, n, t0, t1, burns, max_step)
 
 
-def max_range(x0, n, t0, t1, burns=None, max_step: float = 1.0) -> Tuple[float, float]:
+@old_spellings(positional=("x0", "n", "t0", "t1", "burns", "max_step"), new_positional=3,
+               new_call="max_range(x0, t0, t1, n=n, burns=burns)")
+def max_range(x0, t0, t1, *, n, burns=None, max_step: float = 1.0) -> Tuple[float, float]:
     """Maximum ``|r(t)|`` over ``[t0, t1]`` with burns: ``(t, r_max)`` in s and km."""
     return _extremum("max_range", x0, n, t0, t1, burns, max_step)
 
 
-def max_radial(x0, n, t0, t1, burns=None, max_step: float = 1.0) -> Tuple[float, float]:
+@old_spellings(positional=("x0", "n", "t0", "t1", "burns", "max_step"), new_positional=3,
+               new_call="max_radial(x0, t0, t1, n=n, burns=burns)")
+def max_radial(x0, t0, t1, *, n, burns=None, max_step: float = 1.0) -> Tuple[float, float]:
     """Maximum of the radial coordinate (RSW x; the dissertation's y) over ``[t0, t1]`` with
     burns: ``(t, y_max)`` in s and km."""
     return _extremum("max_radial", x0, n, t0, t1, burns, max_step)
 
 
-def miss_distance(x0, n, t, burns=None) -> float:
+@old_spellings(positional=("x0", "n", "t", "burns"), new_positional=2,
+               new_call="miss_distance(x0, t, n=n, burns=burns)")
+def miss_distance(x0, t, *, n, burns=None) -> float:
     """``|r(t)|`` (km) at time ``t`` (s) with the burn plan (the dissertation's r(t_c))."""
     from .stm import propagate
     return float(np.linalg.norm(propagate(_x0(x0), float(t), n, burns=burns)[:3]))
@@ -365,7 +375,9 @@ class Evasion:
         return d
 
 
-def evaluate(x0, n, burns, tc, R, window: Optional[Sequence[float]] = None,
+@old_spellings(positional=("x0", "n", "burns", "tc", "R", "window"), new_positional=2,
+               renamed={"R": "a"}, new_call="evaluate(x0, tc, n=n, burns=burns, a=a)")
+def evaluate(x0, tc, *, n, burns, a, window: Optional[Sequence[float]] = None,
              radii: Sequence[float] = (0.0, 0.0), on: str = "chief",
              max_step: float = 1.0, check_window: Optional[Sequence[float]] = None) -> Evasion:
     """Evaluate an evasive maneuver.
@@ -375,14 +387,15 @@ def evaluate(x0, n, burns, tc, R, window: Optional[Sequence[float]] = None,
     x0 : array_like, shape (6,)
         Debris relative to the vehicle at ``t = 0`` (RSW), km and km/s (usually a collision
         geometry: the coast arc reaches the origin at ``tc``).
-    n : float
-        Mean motion of the vehicle's circular orbit, rad/s.
-    burns : burn or sequence of burns
-        The maneuver (may be empty: no maneuver).
     tc : float
         Predicted collision time, s.
-    R : float
-        Orbit radius of the vehicle, km (linearization checks).
+    n : float
+        Mean motion of the vehicle's circular orbit, rad/s (keyword-only, as the rest; the old
+        order ``(x0, n, burns, tc, R)`` still works, with a DeprecationWarning).
+    burns : burn or sequence of burns
+        The maneuver (may be empty: no maneuver).
+    a : float
+        Orbit radius of the vehicle, km (linearization checks); formerly ``R``.
     window : (t0, t1), optional
         Closest-approach window, s (default ``[0, tc]``).
     radii : (r_vehicle, r_debris), optional
@@ -403,24 +416,24 @@ def evaluate(x0, n, burns, tc, R, window: Optional[Sequence[float]] = None,
     tc = float(tc)
     if not (math.isfinite(tc) and tc > 0.0):
         raise ValueError("tc: must be finite and > 0")
-    if not (float(R) > 0.0):
-        raise ValueError("R: must be > 0")
+    if not (float(a) > 0.0):
+        raise ValueError("a: must be > 0")
     t0, t1 = _window(*(window if window is not None else (0.0, tc)))
     rv, rd = (float(r) for r in radii)
     if not (rv >= 0.0 and rd >= 0.0):
         raise ValueError("radii: hard-body radii must be >= 0")
     items = _burn_list(burns)
-    tca, dca = closest_approach(x, n, t0, t1, items, max_step)
-    tcc, dcc = closest_approach(x, n, t0, t1, None)
+    tca, dca = closest_approach(x, t0, t1, n=n, burns=items, max_step=max_step)
+    tcc, dcc = closest_approach(x, t0, t1, n=n)
     c0, c1 = _window(*(check_window if check_window is not None else (0.0, tc)))
-    trm, rm = max_range(x, n, c0, c1, items, max_step)
-    tym, ym = max_radial(x, n, c0, c1, items, max_step)
+    trm, rm = max_range(x, c0, c1, n=n, burns=items, max_step=max_step)
+    tym, ym = max_radial(x, c0, c1, n=n, burns=items, max_step=max_step)
     used, left, mass = propellant(items, t1, on)
     margin = dca - (rv + rd)
-    return Evasion(tc=tc, miss_tc=miss_distance(x, n, tc, items),
-                   miss_tc_coast=miss_distance(x, n, tc, None), t0=t0, t1=t1, t_closest=tca,
+    return Evasion(tc=tc, miss_tc=miss_distance(x, tc, n=n, burns=items),
+                   miss_tc_coast=miss_distance(x, tc, n=n), t0=t0, t1=t1, t_closest=tca,
                    d_closest=dca, t_closest_coast=tcc, d_closest_coast=dcc, radii=(rv, rd),
                    margin=margin, success=bool(margin > 0.0), propellant_used=used,
                    propellant_left=left, mass_end=mass, r_max=rm, t_r_max=trm,
-                   range_ratio=(rm / float(R)) ** 2, y_max=ym, t_y_max=tym,
-                   radial_ratio=2.0 * ym / float(R), R=float(R))
+                   range_ratio=(rm / float(a)) ** 2, y_max=ym, t_y_max=tym,
+                   radial_ratio=2.0 * ym / float(a), R=float(a))

@@ -14,6 +14,7 @@ from typing import NamedTuple, Tuple
 import numpy as np
 
 from . import _core
+from ._deprecation import old_spellings
 from ._checks import scalar as _scalar, vec as _vec
 from ._core import MU_EARTH
 
@@ -93,28 +94,37 @@ def orbital_elements(r, v, mu: float = MU_EARTH, arccos_principal: bool = False)
                            p, bool(eq), bool(circ))
 
 
-def _orbit_args(a, t, inc, raan, u0, mu):
+def _orbit_args(a, t, inc_deg, raan_deg, u0_deg, mu):
     """(a, inc, raan, u0, t, mu) for the core, angles converted from degrees to radians."""
-    return (_scalar(a, "a"), math.radians(_scalar(inc, "inc")), math.radians(_scalar(raan, "raan")),
-            math.radians(_scalar(u0, "u0")), _scalar(t, "t"), _scalar(mu, "mu"))
+    return (_scalar(a, "a"), math.radians(_scalar(inc_deg, "inc_deg")),
+            math.radians(_scalar(raan_deg, "raan_deg")), math.radians(_scalar(u0_deg, "u0_deg")),
+            _scalar(t, "t"), _scalar(mu, "mu"))
 
 
-def inertial_from_relative(rel, a, t, inc: float = 0.0, raan: float = 0.0, u0: float = 0.0,
-                           mu: float = MU_EARTH) -> Tuple[np.ndarray, np.ndarray]:
+_ORBIT_OLD = ("a", "t", "inc", "raan", "u0", "mu")
+_DEGREES = {"inc": "inc_deg", "raan": "raan_deg", "u0": "u0_deg"}
+
+
+@old_spellings(positional=("rel",) + _ORBIT_OLD, new_positional=2, renamed=_DEGREES,
+               new_call="inertial_from_relative(rel, t, a=a, inc_deg=..., raan_deg=..., u0_deg=...)")
+def inertial_from_relative(rel, t, *, a, inc_deg: float = 0.0, raan_deg: float = 0.0,
+                           u0_deg: float = 0.0, mu: float = MU_EARTH) -> Tuple[np.ndarray, np.ndarray]:
     """Inertial states of the chief (circular orbit) and the deputy from the relative RSW state.
 
     Exact, with the transport term ``omega x rho`` in the velocity. The defaults are the
-    dissertation's (118)-(119): equatorial chief with ``Phi0 = 0``.
+    dissertation's (118)-(119): equatorial chief with ``Phi0 = 0``. The chief orbit is
+    keyword-only; the old order ``(rel, a, t, inc, raan, u0)`` and the keywords ``inc``, ``raan``,
+    ``u0`` still work, with a DeprecationWarning (docs/conventions.md).
 
     Parameters
     ----------
     rel : array_like, shape (6,)
         Relative state at time ``t`` (RSW), km and km/s.
-    a : float
-        Chief orbit radius, km.
     t : float
         Time, s (argument of latitude ``u0 + n t``).
-    inc, raan, u0 : float, optional
+    a : float
+        Chief orbit radius, km.
+    inc_deg, raan_deg, u0_deg : float, optional
         Inclination, node, argument of latitude at ``t = 0``, degrees.
     mu : float, optional
         km^3/s^2.
@@ -124,15 +134,18 @@ def inertial_from_relative(rel, a, t, inc: float = 0.0, raan: float = 0.0, u0: f
     (chief, deputy) : tuple of ndarray, shape (6,)
         Inertial ``[r; v]``, km and km/s.
     """
-    return _core.inertial_from_relative(_vec(rel, "rel", 6), *_orbit_args(a, t, inc, raan, u0, mu))
+    return _core.inertial_from_relative(_vec(rel, "rel", 6),
+                                        *_orbit_args(a, t, inc_deg, raan_deg, u0_deg, mu))
 
 
-def relative_from_inertial(deputy, a, t, inc: float = 0.0, raan: float = 0.0, u0: float = 0.0,
-                           mu: float = MU_EARTH) -> np.ndarray:
+@old_spellings(positional=("deputy",) + _ORBIT_OLD, new_positional=2, renamed=_DEGREES,
+               new_call="relative_from_inertial(deputy, t, a=a, inc_deg=..., raan_deg=..., u0_deg=...)")
+def relative_from_inertial(deputy, t, *, a, inc_deg: float = 0.0, raan_deg: float = 0.0,
+                           u0_deg: float = 0.0, mu: float = MU_EARTH) -> np.ndarray:
     """Relative RSW state (km, km/s) from the deputy's inertial state, chief on a circular orbit
-    (inverse of :func:`inertial_from_relative`; angles in degrees)."""
+    (inverse of :func:`inertial_from_relative`, same arguments; angles in degrees)."""
     return _core.relative_from_inertial(_vec(deputy, "deputy", 6),
-                                        *_orbit_args(a, t, inc, raan, u0, mu))
+                                        *_orbit_args(a, t, inc_deg, raan_deg, u0_deg, mu))
 
 
 def relative_state_from_inertial(chief, deputy) -> np.ndarray:

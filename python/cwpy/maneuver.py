@@ -20,6 +20,7 @@ import numpy as np
 
 from . import _core
 from ._checks import encounter_window, f64 as _f64, scalar as _num, vec as _vec
+from ._deprecation import old_spellings
 from .burns import LinearMassBurn
 from .collision_probability import collision_probability
 from .evasion import closest_approach
@@ -70,10 +71,14 @@ def _x0(x0) -> np.ndarray:
     return _vec(x0, "x0", 6).copy()
 
 
-def burn_response(n, tc, start, duration, m0, mdot, on: str = "chief"):
+@old_spellings(positional=("n", "tc", "start", "duration", "m0", "mdot", "on"), new_positional=1,
+               new_call="burn_response(tc, n=n, start=..., duration=..., m0=..., mdot=...)")
+def burn_response(tc, *, n, start, duration, m0, mdot, on: str = "chief"):
     """Response of the state at ``tc`` to the exhaust-velocity vector, and its derivatives.
 
-    ``x(tc) = Phi(tc) x0 + M ve`` for one linear-mass burn over ``[start, start + duration]``.
+    ``x(tc) = Phi(tc) x0 + M ve`` for one linear-mass burn over ``[start, start + duration]``
+    (times s, ``n`` rad/s, ``m0`` kg, ``mdot`` kg/s; everything after ``tc`` keyword-only, the
+    old order ``(n, tc, start, duration, m0, mdot)`` still works with a DeprecationWarning).
 
     Returns
     -------
@@ -187,35 +192,35 @@ class Design:
         return d
 
 
-def _pc_with_burns(x0, P0, n, t_ca, hbr, burns) -> float:
-    """Short-encounter Pc at the closest approach ``t_ca`` of the trajectory flown with
+def _pc_with_burns(x0, P0, tc, n, hbr, burns) -> float:
+    """Short-encounter Pc at the closest approach ``tc`` of the trajectory flown with
     ``burns``: the burns are deterministic, so the covariance evolves with the STM alone,
     P(t) = Phi(t) P0 Phi(t)^T (exact for the linear dynamics)."""
-    x = propagate(x0, t_ca, n, burns=burns)
-    P = propagate_covariance(P0, t_ca, n)
+    x = propagate(x0, tc, n, burns=burns)
+    P = propagate_covariance(P0, tc, n)
     return float(collision_probability(x[:3], x[3:], P[:3, :3], hbr))
 
 
-def _finish(raw: dict, x0, n, tc, m0, dry, ve, on, required, radii, name, window,
-            covariance, metric) -> Design:
+def _finish(raw: dict, x0, n, tc, m0, dry_mass, ve, on, required, radii, name, window,
+            P0, metric) -> Design:
     u = np.asarray(raw["u"], dtype=np.float64)
     vev = float(ve) * u
     w = encounter_window(tc, n) if window is None else (float(window[0]), float(window[1]))
     burns = []
     if raw["duration"] > 0.0:
         burns = [LinearMassBurn(m0=m0, mdot=raw["mdot"], ve=vev, on=on, start=raw["start"],
-                                duration=raw["duration"], dry_mass=dry)]
-    t_ca, d_ca = closest_approach(x0, n, w[0], w[1], burns)
+                                duration=raw["duration"], dry_mass=dry_mass)]
+    t_ca, d_ca = closest_approach(x0, w[0], w[1], n=n, burns=burns)
     end = raw["start"] + raw["duration"]
     prop = raw["propellant"]
     dv = float(ve) * math.log(m0 / (m0 - prop)) if prop > 0.0 else 0.0
     hbr = float(sum(radii))
     pc_before = pc_after = None
-    if covariance is not None:
-        P0 = _covariance(covariance)
-        t_cc, _ = closest_approach(x0, n, w[0], w[1], None)
-        pc_before = _pc_with_burns(x0, P0, n, t_cc, hbr, [])
-        pc_after = _pc_with_burns(x0, P0, n, t_ca, hbr, burns) if burns else pc_before
+    if P0 is not None:
+        P0 = _covariance(P0)
+        t_cc, _ = closest_approach(x0, w[0], w[1], n=n)
+        pc_before = _pc_with_burns(x0, P0, t_cc, n, hbr, [])
+        pc_after = _pc_with_burns(x0, P0, t_ca, n, hbr, burns) if burns else pc_before
     return Design(required_miss=required, radii=(float(radii[0]), float(radii[1])), direction=name,
                   start=raw["start"], duration=raw["duration"], end=end, mdot=raw["mdot"],
                   propellant=prop, u=u.tolist(), ve=vev.tolist(), miss_tc=raw["miss_tc"],
@@ -224,43 +229,58 @@ def _finish(raw: dict, x0, n, tc, m0, dry, ve, on, required, radii, name, window
                   dmiss_dduration=raw["dmiss_dduration"], dmiss_dmdot=raw["dmiss_dmdot"],
                   depletes=bool(raw["depletes"]), window=w, t_closest=t_ca, d_closest=d_ca,
                   thrust_N=raw["mdot"] * float(ve) * 1e3 if raw["duration"] > 0.0 else 0.0,
-                  delta_v=dv, m0=float(m0), dry_mass=float(dry), on=on, pc_before=pc_before,
+                  delta_v=dv, m0=float(m0), dry_mass=float(dry_mass), on=on, pc_before=pc_before,
                   pc_after=pc_after)
 
 
-def _covariance(covariance) -> np.ndarray:
-    P0 = _f64(covariance, "covariance")
-    if P0.shape != (6, 6):
-        raise ValueError("covariance: must have shape (6, 6) (the covariance of x0)")
-    if not np.all(np.isfinite(P0)):
-        raise ValueError("covariance: must be finite")
-    return P0
+def _covariance(P0) -> np.ndarray:
+    P = _f64(P0, "P0")
+    if P.shape != (6, 6):
+        raise ValueError("P0: must have shape (6, 6) (the covariance of x0)")
+    if not np.all(np.isfinite(P)):
+        raise ValueError("P0: must be finite")
+    return P
 
 
-def _radii(radii) -> Tuple[float, float]:
-    rv, rd = (float(r) for r in radii)
+def _radii(hbr) -> Tuple[float, float]:
+    """(r_vehicle, r_debris) from the combined hard-body radius or from a pair of radii."""
+    rv, rd = (float(hbr), 0.0) if np.ndim(hbr) == 0 else (float(r) for r in hbr)
     if not (math.isfinite(rv) and math.isfinite(rd) and rv >= 0.0 and rd >= 0.0):
-        raise ValueError("radii: hard-body radii must be finite and >= 0 (km)")
+        raise ValueError("hbr: hard-body radii must be finite and >= 0 (km)")
     return rv, rd
 
 
-def min_propellant_burn(x0, n, tc, m0, dry_mass, ve, mdot_range, required_miss, radii=(0.0, 0.0),
-           direction="free", on: str = "chief", start_min: float = 0.0,
-           end_max: Optional[float] = None, window: Optional[Sequence[float]] = None,
-           covariance=None, start_samples: int = 48, mdot_samples: int = 7,
-           duration_samples: int = 24, metric: str = "tc") -> Design:
+#: The old positional order of :func:`min_propellant_burn` (before cwpy 0.2).
+_MIN_PROPELLANT_OLD = ("x0", "n", "tc", "m0", "dry_mass", "ve", "mdot_range", "required_miss",
+                       "radii", "direction", "on", "start_min", "end_max", "window", "covariance",
+                       "start_samples", "mdot_samples", "duration_samples", "metric")
+
+
+@old_spellings(positional=_MIN_PROPELLANT_OLD, new_positional=2,
+               renamed={"radii": "hbr", "covariance": "P0"},
+               new_call="min_propellant_burn(x0, tc, n=n, m0=..., dry_mass=..., ve=..., "
+                        "mdot_range=..., required_miss=...)")
+def min_propellant_burn(x0, tc, *, n, m0, dry_mass, ve, mdot_range, required_miss, hbr=0.0,
+                        direction="free", on: str = "chief", start_min: float = 0.0,
+                        end_max: Optional[float] = None, window: Optional[Sequence[float]] = None,
+                        P0=None, start_samples: int = 48, mdot_samples: int = 7,
+                        duration_samples: int = 24, metric: str = "tc") -> Design:
     """Minimum-propellant burn (then coast) that makes the miss at ``tc`` at least
-    ``required_miss + sum(radii)`` (``metric``: ``|r(tc)|``, or its encounter-plane part).
+    ``required_miss + hbr`` (``metric``: ``|r(tc)|``, or its encounter-plane part).
+
+    Everything after ``tc`` is keyword-only; the old order ``(x0, n, tc, m0, ...)`` and the old
+    keywords ``radii=``, ``covariance=`` still work, with a DeprecationWarning
+    (docs/conventions.md).
 
     Parameters
     ----------
     x0 : array_like, shape (6,)
         Debris relative to the vehicle at ``t = 0`` (RSW), km and km/s (usually a collision
         geometry: the coast reaches the origin at ``tc``).
-    n : float
-        Mean motion, rad/s.
     tc : float
         Time of the (predicted) collision, where the miss is measured, s.
+    n : float
+        Mean motion, rad/s.
     m0, dry_mass : float
         Vehicle mass before the burn and without propellant, kg (``0 < dry_mass < m0``).
     ve : float
@@ -269,8 +289,9 @@ def min_propellant_burn(x0, n, tc, m0, dry_mass, ve, mdot_range, required_miss, 
         Admissible mass flows, kg/s (one value: fixed flow).
     required_miss : float
         Required distance between the centres at ``tc`` without the radii, km (>= 0).
-    radii : (r_vehicle, r_debris), optional
-        Hard-body radii, km, added to the requirement (Fig 34).
+    hbr : float or (float, float), optional
+        Combined hard-body radius, km, added to the requirement (Fig 34); a pair
+        ``(r_vehicle, r_debris)`` is summed (and kept in :attr:`Design.radii`).
     direction : str or array_like, optional
         "free" (default), "radial", "along-track", "normal", "best-axis", "equal" (the
         dissertation's equal components) or a fixed vector.
@@ -280,7 +301,7 @@ def min_propellant_burn(x0, n, tc, m0, dry_mass, ve, mdot_range, required_miss, 
         Earliest burn start and latest burn end, s (default ``0`` and ``tc``).
     window : (t0, t1), optional
         Window of the reported closest approach (default ``tc -+`` a quarter period).
-    covariance : array_like (6, 6), optional
+    P0 : array_like (6, 6), optional
         Covariance of ``x0`` (km^2, km^2/s, km^2/s^2; symmetric positive semi-definite): with
         it, ``pc_before``/``pc_after`` are computed (see :class:`Design`).
     start_samples, mdot_samples, duration_samples : int, optional
@@ -308,7 +329,7 @@ def min_propellant_burn(x0, n, tc, m0, dry_mass, ve, mdot_range, required_miss, 
     else:
         raise TypeError("mdot_range: expected a mass flow or a pair (mdot_min, mdot_max), kg/s")
     lo, hi = _num(lo, "mdot_range"), _num(hi, "mdot_range")
-    rv, rd = _radii(radii)
+    rv, rd = _radii(hbr)
     req = _num(required_miss, "required_miss")
     if not (math.isfinite(req) and req >= 0.0):
         raise ValueError("required_miss: must be finite and >= 0 (km)")
@@ -319,14 +340,20 @@ def min_propellant_burn(x0, n, tc, m0, dry_mass, ve, mdot_range, required_miss, 
                                       int(start_samples), int(mdot_samples), int(duration_samples),
                                       _metric(metric))
     return _finish(raw, x, n, tc, m0, dry, ve, on, req + rv + rd, (rv, rd), name, window,
-                   covariance, metric)
+                   P0, metric)
 
 
-def evaluate_burn(x0, n, tc, m0, dry_mass, ve, start, duration, mdot, direction="free",
+@old_spellings(positional=("x0", "n", "tc", "m0", "dry_mass", "ve", "start", "duration", "mdot",
+                           "direction", "on", "window", "covariance", "metric"),
+               new_positional=2, renamed={"covariance": "P0"},
+               new_call="evaluate_burn(x0, tc, n=n, m0=..., dry_mass=..., ve=..., start=..., "
+                        "duration=..., mdot=...)")
+def evaluate_burn(x0, tc, *, n, m0, dry_mass, ve, start, duration, mdot, direction="free",
                   on: str = "chief", window: Optional[Sequence[float]] = None,
-                  covariance=None, metric: str = "tc") -> Design:
+                  P0=None, metric: str = "tc") -> Design:
     """Miss at ``tc`` of a given burn, the direction chosen by ``direction`` (e.g. the
-    dissertation's always-on burn: ``start=0, duration=tc, direction="equal"``)."""
+    dissertation's always-on burn: ``start=0, duration=tc, direction="equal"``). Arguments as
+    :func:`min_propellant_burn` (everything after ``tc`` keyword-only)."""
     x = _x0(x0)
     mode, fixed, name = _mode(direction)
     raw = _core.evaluate_burn(x, _num(n, "n"), _num(tc, "tc"), _num(m0, "m0"),
@@ -334,13 +361,17 @@ def evaluate_burn(x0, n, tc, m0, dry_mass, ve, start, duration, mdot, direction=
                               _num(duration, "duration"), _num(mdot, "mdot"), mode, fixed,
                               _metric(metric))
     return _finish(raw, x, float(n), float(tc), float(m0), float(dry_mass), float(ve), on, None,
-                   (0.0, 0.0), name, window, covariance, metric)
+                   (0.0, 0.0), name, window, P0, metric)
 
 
-def max_min_direction(x0, n, m0, dry_mass, ve, start, duration, mdot, window, on: str = "chief",
-                      starts: int = 256) -> Tuple[np.ndarray, float, float]:
+@old_spellings(positional=("x0", "n", "m0", "dry_mass", "ve", "start", "duration", "mdot",
+                           "window", "on", "starts"),
+               new_positional=2, new_call="max_min_direction(x0, window, n=n, m0=..., ...)")
+def max_min_direction(x0, window, *, n, m0, dry_mass, ve, start, duration, mdot,
+                      on: str = "chief", starts: int = 256) -> Tuple[np.ndarray, float, float]:
     """The direction maximizing ``min |r(t)|`` over ``window = (t_a, t_b)`` after the burn
-    (``start + duration <= t_a``).
+    (``start + duration <= t_a``); everything after ``window`` keyword-only (the old order
+    ``(x0, n, m0, ..., window)`` still works, with a DeprecationWarning).
 
     Returns
     -------
@@ -353,15 +384,19 @@ def max_min_direction(x0, n, m0, dry_mass, ve, start, duration, mdot, window, on
                                    _num(mdot, "mdot"), t_a, t_b, int(starts))
 
 
-def pareto_front(x0, n, tc, m0, dry_mass, ve, mdot_range, misses, direction="free",
+@old_spellings(positional=("x0", "n", "tc", "m0", "dry_mass", "ve", "mdot_range", "misses",
+                           "direction", "on"),
+               new_positional=2, new_call="pareto_front(x0, tc, n=n, m0=..., ..., misses=...)")
+def pareto_front(x0, tc, *, n, m0, dry_mass, ve, mdot_range, misses, direction="free",
                  on: str = "chief", **kw) -> np.ndarray:
     """Minimum propellant (kg) for each required miss in ``misses`` (km, radii included by the
-    caller); NaN where unreachable."""
+    caller); NaN where unreachable. Arguments as :func:`min_propellant_burn`."""
     out = np.full(len(misses), np.nan)
     for i, r in enumerate(misses):
         try:
-            out[i] = min_propellant_burn(x0, n, tc, m0, dry_mass, ve, mdot_range, float(r), direction=direction,
-                            on=on, **kw).propellant
+            out[i] = min_propellant_burn(x0, tc, n=n, m0=m0, dry_mass=dry_mass, ve=ve,
+                                         mdot_range=mdot_range, required_miss=float(r),
+                                         direction=direction, on=on, **kw).propellant
         except ValueError as exc:
             if "unreachable" not in str(exc):
                 raise

@@ -9,6 +9,7 @@ from typing import Optional
 import numpy as np
 
 from . import _core
+from ._deprecation import old_spellings, warn as _warn
 from ._checks import f64 as _f64, scalar as _scalar
 from ._core import HAS_CVODE, MU_EARTH
 from .burns import plan_rows as _plan_rows
@@ -16,9 +17,10 @@ from .burns import plan_rows as _plan_rows
 __all__ = ["integrate"]
 
 
-def integrate(x0, times, n, t0: float = 0.0, rtol: float = 1e-13, atol_position: float = 1e-15,
-              atol_velocity: float = 1e-18, method: str = "adams", burns=None, model: str = "cw",
-              R: Optional[float] = None, mu: float = MU_EARTH,
+@old_spellings(renamed={"times": "t", "R": "a"})
+def integrate(x0, t, n, t0: float = 0.0, rtol: float = 1e-13, atol_position: float = 1e-15,
+              atol_velocity: float = 1e-18, method: str = "adams", burns=None,
+              model: str = "linear", a: Optional[float] = None, mu: float = MU_EARTH,
               atol_mass: float = 1e-12) -> np.ndarray:
     """Numerical reference: integrate the relative motion with SUNDIALS CVODE.
 
@@ -26,8 +28,8 @@ def integrate(x0, times, n, t0: float = 0.0, rtol: float = 1e-13, atol_position:
     ----------
     x0 : array_like, shape (6,)
         State at ``t0`` (deputy minus chief), km and km/s.
-    times : array_like, shape (N,)
-        Output times, s, sorted in the direction of integration (all >= t0 or all <= t0). The
+    t : array_like, shape (N,)
+        Output times (formerly ``times``), s, sorted in the direction of integration (all >= t0 or all <= t0). The
         result at each time is the integrator's own solution there (dense output at exactly
         these times, not an interpolant).
     n : float
@@ -42,15 +44,16 @@ def integrate(x0, times, n, t0: float = 0.0, rtol: float = 1e-13, atol_position:
         Thrust arcs, as for :func:`propagate`. The integrator carries the mass as a state and
         applies ``sgn ve mdot / m`` with the *integrated* mass (burnout when it reaches the dry
         mass), so it checks the closed forms independently.
-    model : {"cw", "nonlinear"}, optional
-        ``"cw"``: the linear Clohessy-Wiltshire equations. ``"nonlinear"``: both objects move under
-        full two-body gravity ``mu`` (each with its own thrust), described in the frame rotating
-        uniformly with the unperturbed circular reference orbit of radius ``R``; the chief starts
-        on that orbit at ``t0``; the result is deputy minus chief in that frame (the "truth" the
-        CW model linearizes; differences scale like ``|r|^2 / R``).
-    R : float, optional
-        Reference-orbit radius, km (``"nonlinear"`` only). Default ``(mu / n^2)^(1/3)``; if
-        given it must satisfy ``n^2 R^3 = mu`` to 1e-9.
+    model : {"linear", "nonlinear"}, optional
+        ``"linear"``: the linear Clohessy-Wiltshire equations (formerly ``"cw"``, still accepted
+        with a DeprecationWarning). ``"nonlinear"``: both objects move under full two-body
+        gravity ``mu`` (each with its own thrust), described in the frame rotating uniformly with
+        the unperturbed circular reference orbit of radius ``a``; the chief starts on that orbit
+        at ``t0``; the result is deputy minus chief in that frame (the "truth" the CW model
+        linearizes; differences scale like ``|r|^2 / a``).
+    a : float, optional
+        Reference-orbit radius, km (``"nonlinear"`` only; formerly ``R``). Default
+        ``(mu / n^2)^(1/3)``; if given it must satisfy ``n^2 a^3 = mu`` to 1e-9.
     mu : float, optional
         Gravitational parameter, km^3/s^2 (``"nonlinear"`` only).
     atol_mass : float, optional
@@ -67,17 +70,21 @@ def integrate(x0, times, n, t0: float = 0.0, rtol: float = 1e-13, atol_position:
     """
     if not HAS_CVODE:
         raise RuntimeError("integrate: cwpy was built without SUNDIALS CVODE (cwpy.HAS_CVODE is False)")
-    tt = _f64(times, "times")
+    tt = _f64(t, "t")
     if tt.ndim == 0:
         tt = tt.reshape(1)
     model = str(model)
+    if model == "cw":
+        _warn('integrate(model="cw") is deprecated: use model="linear"')
+        model = "linear"
+    model = "cw" if model == "linear" else model  # the core's name of the linear model
     if burns is not None or model != "cw":
         rows = _plan_rows(burns)
         states, _ = _core.integrate_burns(
             _f64(x0, "x0"), tt, _scalar(n, "n"), _scalar(t0, "t0"), rows, _scalar(rtol, "rtol"),
             _scalar(atol_position, "atol_position"), _scalar(atol_velocity, "atol_velocity"),
             _scalar(atol_mass, "atol_mass"), str(method), model,
-            0.0 if R is None else _scalar(R, "R"), _scalar(mu, "mu"))
+            0.0 if a is None else _scalar(a, "R"), _scalar(mu, "mu"))
         return states
     return _core.integrate(_f64(x0, "x0"), tt, _scalar(n, "n"), _scalar(t0, "t0"),
                            _scalar(rtol, "rtol"), _scalar(atol_position, "atol_position"),

@@ -287,7 +287,7 @@ def geometry(sc: Scenario) -> dict:
     R, n = orbit(sc)
     x0 = initial_state(sc)
     c = collision_case(x0[:3], sc.tc, n)
-    pos = [inertial_from_relative(propagate(x0, t, n), R, t, mu=MU)[1][:3]
+    pos = [inertial_from_relative(propagate(x0, t, n), t, a=R, mu=MU)[1][:3]
            for t in (1000.0, 1001.0, 1002.0)]
     el = orbital_elements(pos[1], gibbs(*pos, mu=MU), mu=MU)
     return {

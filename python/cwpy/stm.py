@@ -9,20 +9,23 @@ import numpy as np
 
 from . import _core
 from ._checks import broadcast_rows as _broadcast_rows, f64 as _f64, scalar as _scalar
+from ._deprecation import old_spellings
 from .burns import plan_rows as _plan_rows
 
 __all__ = ["stm", "propagate", "propagate_covariance"]
 
 
-def stm(n, t) -> np.ndarray:
+@old_spellings(positional=("n", "t"), new_positional=1, new_call="stm(t, n=n)")
+def stm(t, *, n) -> np.ndarray:
     """Clohessy-Wiltshire state-transition matrix in RSW.
 
     Parameters
     ----------
-    n : float
-        Mean motion of the circular reference orbit, rad/s (> 0).
     t : float or array_like
         Time(s) since the initial state, s; negative times propagate backward.
+    n : float
+        Mean motion of the circular reference orbit, rad/s (> 0); keyword-only (the old order
+        ``stm(n, t)`` still works, with a DeprecationWarning: docs/conventions.md).
 
     Returns
     -------

@@ -47,9 +47,55 @@ def collision_velocity(r0, tc, n) -> np.ndarray:
     return _core.collision_velocity_batch(rb, tb, _scalar(n, "n")).reshape(shape + (3,))
 
 
+def _rows(a: np.ndarray, name: str, k: int) -> np.ndarray:
+    if a.ndim == 0 or a.shape[-1] != k:
+        raise TypeError(f"{name}: expected an array of shape (..., {k})")
+    return a
+
+
+def _broadcast(arrays, tails, names):
+    """Broadcast the leading dimensions of arrays with trailing shapes `tails`; returns the shape
+    and each array flattened to (N,) + tail (contiguous)."""
+    try:
+        shape = np.broadcast_shapes(*(a.shape[:a.ndim - len(t)] for a, t in zip(arrays, tails)))
+    except ValueError as exc:
+        raise ValueError(f"{', '.join(names)}: shapes {[a.shape for a in arrays]} do not "
+                         "broadcast") from exc
+    flat = [np.ascontiguousarray(np.broadcast_to(a, shape + t)).reshape((-1,) + t)
+            for a, t in zip(arrays, tails)]
+    return shape, flat
+
+
 def targeting_velocity(r0, rf, t, n) -> np.ndarray:
-    """Initial velocity (km/s) with ``r(t) = rf`` on a coast arc from ``r0`` (km, RSW)."""
-    return _core.targeting_velocity(_f64(r0, "r0"), _f64(rf, "rf"), _scalar(t, "t"), _scalar(n, "n"))
+    """Initial velocity with ``r(t) = rf`` on a coast arc from ``r0``.
+
+    ``v0 = Phi_rv(t)^-1 (rf - Phi_rr(t) r0)``, RSW.
+
+    Parameters
+    ----------
+    r0, rf : array_like, shape (..., 3)
+        Start and target positions, km.
+    t : float or array_like, shape (...)
+        Transfer times, s (non-zero; negative: the arc ends at ``r0``).
+    n : float
+        Mean motion, rad/s.
+
+    Returns
+    -------
+    ndarray, shape (broadcast(...), 3)
+        Velocities at ``r0``, km/s.
+
+    Raises
+    ------
+    ValueError
+        At singular geometry or bad input (the first failing element is named by its flat
+        index when there are several).
+    """
+    r = _rows(_f64(r0, "r0"), "r0", 3)
+    f = _rows(_f64(rf, "rf"), "rf", 3)
+    tt = _f64(t, "t")
+    shape, (rb, fb, tb) = _broadcast([r, f, tt], [(3,), (3,), ()], ["r0", "rf", "t"])
+    return _core.targeting_velocity_batch(rb, fb, tb, _scalar(n, "n")).reshape(shape + (3,))
 
 
 def rendezvous(x0, t, n, target=None, radial_impulse: bool = True,
@@ -58,14 +104,14 @@ def rendezvous(x0, t, n, target=None, radial_impulse: bool = True,
 
     Parameters
     ----------
-    x0 : array_like, shape (6,)
-        Initial relative state, km and km/s.
-    t : float
-        Transfer time, s.
+    x0 : array_like, shape (..., 6)
+        Initial relative states, km and km/s.
+    t : float or array_like, shape (...)
+        Transfer times, s; broadcast with the leading dimensions of ``x0`` and ``target``.
     n : float
         Mean motion, rad/s.
-    target : array_like, shape (6,), optional
-        Final state to reach (default: the chief, the origin at rest).
+    target : array_like, shape (..., 6), optional
+        Final states to reach (default: the chief, the origin at rest).
     radial_impulse : bool, optional
         ``False`` forbids a radial departure impulse and solves the along-track row alone (the
         homework's way out at a whole period, where the in-plane block is singular).
@@ -74,12 +120,16 @@ def rendezvous(x0, t, n, target=None, radial_impulse: bool = True,
 
     Returns
     -------
-    (dv_depart, dv_arrive) : tuple of ndarray, shape (3,)
+    (dv_depart, dv_arrive) : tuple of ndarray, shape (broadcast(...), 3)
         Impulses at departure and arrival, km/s.
     """
-    tgt = np.zeros(6) if target is None else _f64(target, "target")
-    return _core.rendezvous(_f64(x0, "x0"), tgt, _scalar(t, "t"), _scalar(n, "n"),
-                            bool(radial_impulse), bool(out_of_plane))
+    x = _rows(_f64(x0, "x0"), "x0", 6)
+    g = np.zeros(6) if target is None else _rows(_f64(target, "target"), "target", 6)
+    tt = _f64(t, "t")
+    shape, (xb, gb, tb) = _broadcast([x, g, tt], [(6,), (6,), ()], ["x0", "target", "t"])
+    depart, arrive = _core.rendezvous_batch(xb, gb, tb, _scalar(n, "n"), bool(radial_impulse),
+                                            bool(out_of_plane))
+    return depart.reshape(shape + (3,)), arrive.reshape(shape + (3,))
 
 
 def null_out_of_plane(z0, vz0, n) -> Tuple[float, float]:

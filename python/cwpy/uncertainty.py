@@ -8,42 +8,61 @@ import numpy as np
 
 from . import _core
 from ._checks import f64 as _f64, scalar as _scalar
+from ._deprecation import old_spellings
 
 __all__ = ["worst_case_deviation", "worst_case_miss"]
 
 
 def _bounds3(v, name: str) -> np.ndarray:
     a = _f64(v, name)
-    if a.ndim == 0:
-        a = np.full(3, float(a))
-    return a
+    return np.broadcast_to(a, (3,)) if a.ndim == 0 else a
 
 
-def worst_case_deviation(t, n, dr, dv) -> np.ndarray:
+@old_spellings(positional=("t", "n", "dr", "dv"), new_positional=3,
+               new_call="worst_case_deviation(dr, dv, t, n=n)")
+def worst_case_deviation(dr, dv, t, *, n) -> np.ndarray:
     """Worst-case deviation of the full state at ``t`` from per-axis error bounds.
 
     ``sum_j |Phi_ij(t)| * bound_j`` over the six initial components (homework eq. (38)).
 
     Parameters
     ----------
-    t : float
-        Time, s.
-    n : float
-        Mean motion, rad/s.
-    dr : float or array_like, shape (3,)
-        Half-width of the initial position error per axis, km (>= 0).
-    dv : float or array_like, shape (3,)
+    dr : float or array_like, shape (..., 3)
+        Half-width of the initial position error per axis, km (>= 0); a float: the same on
+        every axis.
+    dv : float or array_like, shape (..., 3)
         Half-width of the initial velocity error per axis, km/s (>= 0).
+    t : float or array_like, shape (...)
+        Times, s; broadcast with the leading dimensions of ``dr`` and ``dv``.
+    n : float
+        Mean motion, rad/s; keyword-only (the old order ``(t, n, dr, dv)`` still works, with a
+        DeprecationWarning: docs/conventions.md).
 
     Returns
     -------
-    ndarray, shape (6,)
+    ndarray, shape (broadcast(...), 6)
         Bounds on ``|dx(t)|``, km and km/s.
     """
-    return _core.worst_case_deviation(_scalar(t, "t"), _scalar(n, "n"), _bounds3(dr, "dr"),
-                                      _bounds3(dv, "dv"))
+    r, v = _bounds3(dr, "dr"), _bounds3(dv, "dv")
+    for a, name in ((r, "dr"), (v, "dv")):
+        if a.shape[-1] != 3:
+            raise TypeError(f"{name}: expected a float or an array of shape (..., 3)")
+    tt = _f64(t, "t")
+    try:
+        shape = np.broadcast_shapes(r.shape[:-1], v.shape[:-1], tt.shape)
+    except ValueError as exc:
+        raise ValueError(f"t: shape {tt.shape} does not broadcast with dr {r.shape} and dv "
+                         f"{v.shape}") from exc
+    rb = np.ascontiguousarray(np.broadcast_to(r, shape + (3,))).reshape(-1, 3)
+    vb = np.ascontiguousarray(np.broadcast_to(v, shape + (3,))).reshape(-1, 3)
+    tb = np.ascontiguousarray(np.broadcast_to(tt, shape)).reshape(-1)
+    out = _core.worst_case_deviation_batch(rb, vb, tb, _scalar(n, "n"))
+    return out.reshape(shape + (6,))
 
 
-def worst_case_miss(t, n, dr, dv) -> np.ndarray:
-    """Worst-case position miss at ``t`` (km, shape (3,)); see :func:`worst_case_deviation`."""
-    return worst_case_deviation(t, n, dr, dv)[:3]
+@old_spellings(positional=("t", "n", "dr", "dv"), new_positional=3,
+               new_call="worst_case_miss(dr, dv, t, n=n)")
+def worst_case_miss(dr, dv, t, *, n) -> np.ndarray:
+    """Worst-case position miss at ``t`` (km, shape ``broadcast(...) + (3,)``); see
+    :func:`worst_case_deviation`."""
+    return worst_case_deviation(dr, dv, t, n=n)[..., :3]

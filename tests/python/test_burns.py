@@ -253,7 +253,7 @@ def test_integrate_keeps_the_coast_path_and_checks_input(n_leo):
     with pytest.raises(ValueError, match=r"^model:"):
         cwpy.integrate(X0, t, n_leo, model="hill")
     with pytest.raises(ValueError, match=r"^R:"):
-        cwpy.integrate(X0, t, n_leo, model="nonlinear", R=7000.0)
+        cwpy.integrate(X0, t, n_leo, model="nonlinear", a=7000.0)
     with pytest.raises(ValueError, match=r"^mu:"):
         cwpy.integrate(X0, t, n_leo, model="nonlinear", mu=-1.0)
     with pytest.raises(ValueError, match=r"^burns:"):
@@ -273,7 +273,7 @@ def test_nonlinear_converges_to_cw_like_r_squared_over_R():
                                      start=200.0, duration=1500.0)]
         x0 = eps * np.array([60.0, -50.0, 30.0, 0.04, -0.02, 0.01])
         lin = cwpy.integrate(x0, t, n, burns=burns)
-        nl = cwpy.integrate(x0, t, n, burns=burns, model="nonlinear", R=R)
+        nl = cwpy.integrate(x0, t, n, burns=burns, model="nonlinear", a=R)
         size = np.linalg.norm(lin[:, :3], axis=1).max()
         diff = np.linalg.norm(nl[:, :3] - lin[:, :3], axis=1).max()
         diffs.append(diff)

@@ -42,9 +42,9 @@ SCALAR_CALLS = [
     (lambda v: cwpy.mean_motion(7000.0, mu=v), "mu: "),
     (lambda v: cwpy.mean_motion_from_period(v), "period: "),
     (lambda v: cwpy.semi_major_axis_from_period(v), "period: "),
-    (lambda v: cwpy.stm(v, 10.0), "n: "),
-    (lambda v: cwpy.stm(N, v), "t: "),
-    (lambda v: cwpy.stm(N, [0.0, v]), "t: "),
+    (lambda v: cwpy.stm(10.0, n=v), "n: "),
+    (lambda v: cwpy.stm(v, n=N), "t: "),
+    (lambda v: cwpy.stm([0.0, v], n=N), "t: "),
     (lambda v: cwpy.propagate(X0, v, N), "t: "),
     (lambda v: cwpy.propagate(X0, 10.0, v), "n: "),
     (lambda v: cwpy.propagate(X0, v, N, burns=[burn()]), "t: "),
@@ -56,20 +56,20 @@ SCALAR_CALLS = [
     (lambda v: cwpy.rendezvous(X0, 1000.0, v), "n: "),
     (lambda v: cwpy.null_out_of_plane(v, 1e-3, N), "z0, vz0: "),
     (lambda v: cwpy.null_out_of_plane(1.0, v, N), "z0, vz0: "),
-    (lambda v: cwpy.worst_case_miss(v, N, 1e-3, 1e-6), "t: "),
-    (lambda v: cwpy.worst_case_miss(100.0, v, 1e-3, 1e-6), "n: "),
-    (lambda v: cwpy.worst_case_miss(100.0, N, v, 1e-6), "dr: "),
-    (lambda v: cwpy.max_range(X0, N, v, 100.0), "t0, t1: "),
-    (lambda v: cwpy.max_range(X0, N, 0.0, v), "t0, t1: "),
-    (lambda v: cwpy.closest_approach(X0, v, 0.0, 100.0), "n: "),
-    (lambda v: cwpy.max_radial(X0, N, 0.0, v), "t0, t1: "),
+    (lambda v: cwpy.worst_case_miss(1e-3, 1e-6, v, n=N), "t: "),
+    (lambda v: cwpy.worst_case_miss(1e-3, 1e-6, 100.0, n=v), "n: "),
+    (lambda v: cwpy.worst_case_miss(v, 1e-6, 100.0, n=N), "dr: "),
+    (lambda v: cwpy.max_range(X0, v, 100.0, n=N), "t0, t1: "),
+    (lambda v: cwpy.max_range(X0, 0.0, v, n=N), "t0, t1: "),
+    (lambda v: cwpy.closest_approach(X0, 0.0, 100.0, n=v), "n: "),
+    (lambda v: cwpy.max_radial(X0, 0.0, v, n=N), "t0, t1: "),
     (lambda v: collision.collision_case(R0, v, N), "t"),
     (lambda v: cwpy.collision_map(1.0, [0.0], [90.0], [100.0], v, 7000.0), "n: "),
     (lambda v: cwpy.collision_map(v, [0.0], [90.0], [100.0], N, 7000.0), "r0: "),
-    (lambda v: cwpy.inertial_from_relative(X0, v, 0.0), "a: "),
-    (lambda v: cwpy.inertial_from_relative(X0, 7000.0, v), "t: "),
-    (lambda v: cwpy.inertial_from_relative(X0, 7000.0, 0.0, inc=v), "inc, raan, u0: "),
-    (lambda v: cwpy.relative_from_inertial(X0, 7000.0, 0.0, mu=v), "mu: "),
+    (lambda v: cwpy.inertial_from_relative(X0, 0.0, a=v), "a: "),
+    (lambda v: cwpy.inertial_from_relative(X0, v, a=7000.0), "t: "),
+    (lambda v: cwpy.inertial_from_relative(X0, 0.0, a=7000.0, inc_deg=v), "inc, raan, u0: "),
+    (lambda v: cwpy.relative_from_inertial(X0, 0.0, a=7000.0, mu=v), "mu: "),
     (lambda v: cwpy.gibbs([7000.0, 0, 0], [0, 7000.0, 0], [-7000.0, 1.0, 0], mu=v), "mu: "),
     (lambda v: cwpy.orbital_elements([7000.0, 0, 0], [0, 7.5, 0], mu=v), "mu: "),
     (lambda v: burn(m0=v), "m0: "),
@@ -97,10 +97,10 @@ ARRAY_CALLS = [
     (lambda a: cwpy.targeting_velocity(R0, a, 1000.0, N), R0, "rf: "),
     (lambda a: cwpy.rendezvous(a, 1000.0, N), X0, "x0: "),
     (lambda a: cwpy.rendezvous(X0, 1000.0, N, target=a), X0, "target: "),
-    (lambda a: cwpy.max_range(a, N, 0.0, 100.0), X0, "x0: "),
+    (lambda a: cwpy.max_range(a, 0.0, 100.0, n=N), X0, "x0: "),
     (lambda a: collision.collision_case(a, 1000.0, N), R0, "r0: "),
-    (lambda a: cwpy.inertial_from_relative(a, 7000.0, 0.0), X0, "rel: "),
-    (lambda a: cwpy.relative_from_inertial(a, 7000.0, 0.0), X0, "deputy: "),
+    (lambda a: cwpy.inertial_from_relative(a, 0.0, a=7000.0), X0, "rel: "),
+    (lambda a: cwpy.relative_from_inertial(a, 0.0, a=7000.0), X0, "deputy: "),
     (lambda a: cwpy.relative_state_from_inertial(a, X0), X0 + 7000.0, "chief: "),
     (lambda a: cwpy.inertial_state_from_relative(X0 + 7000.0, a), X0, "rel: "),
     (lambda a: cwpy.gibbs(a, [0, 7000.0, 0], [-7000.0, 1.0, 0]), [7000.0, 0, 0], "r1, r2, r3: "),
@@ -132,14 +132,14 @@ def test_sici_non_finite_is_elementwise_not_an_error():
 @pytest.mark.parametrize("n", [0.0, -0.0, -N, -1e300, 5e-324 * -1])
 def test_non_positive_mean_motion(n):
     rule = "n: mean motion must be finite and > 0 (rad/s)"
-    for call in (lambda: cwpy.stm(n, 1.0), lambda: cwpy.propagate(X0, 1.0, n),
+    for call in (lambda: cwpy.stm(1.0, n=n), lambda: cwpy.propagate(X0, 1.0, n),
                  lambda: cwpy.propagate(X0, 1.0, n, burns=[burn()]),
                  lambda: cwpy.propagate_covariance(np.eye(6), 1.0, n),
                  lambda: cwpy.collision_velocity(R0, 1.0, n), lambda: cwpy.rendezvous(X0, 1.0, n),
                  lambda: cwpy.targeting_velocity(R0, R0, 1.0, n),
                  lambda: cwpy.null_out_of_plane(1.0, 0.0, n),
-                 lambda: cwpy.worst_case_miss(1.0, n, 0.0, 0.0),
-                 lambda: cwpy.max_range(X0, n, 0.0, 1.0), lambda: cwpy.max_radial(X0, n, 0.0, 1.0),
+                 lambda: cwpy.worst_case_miss(0.0, 0.0, 1.0, n=n),
+                 lambda: cwpy.max_range(X0, 0.0, 1.0, n=n), lambda: cwpy.max_radial(X0, 0.0, 1.0, n=n),
                  lambda: collision.collision_case(R0, 1.0, n),
                  lambda: cwpy.collision_map(1.0, [0.0], [0.0], [1.0], n, 7000.0)):
         with pytest.raises(ValueError) as info:
@@ -285,7 +285,7 @@ def test_too_short_transfer_overflows_cleanly():
 # ---- grids with zero size or reversed bounds -----------------------------------------------------
 
 def test_empty_batches():
-    assert cwpy.stm(N, np.zeros(0)).shape == (0, 6, 6)
+    assert cwpy.stm(np.zeros(0), n=N).shape == (0, 6, 6)
     assert cwpy.propagate(np.zeros((0, 6)), np.zeros(0), N).shape == (0, 6)
     assert cwpy.propagate(X0, np.zeros(0), N, burns=[burn()]).shape == (0, 6)
     assert cwpy.propagate_covariance(np.eye(6), np.zeros(0), N).shape == (0, 6, 6)
@@ -304,13 +304,13 @@ def test_empty_collision_grid(axes):
 
 def test_reversed_arc_bounds():
     with raises(ValueError, "t0, t1: arc bounds must be finite with t0 <= t1 (s)"):
-        cwpy.max_range(X0, N, 100.0, 0.0)
+        cwpy.max_range(X0, 100.0, 0.0, n=N)
     with raises(ValueError, "t0, t1: "):
-        cwpy.closest_approach(X0, N, 100.0, 0.0)
+        cwpy.closest_approach(X0, 100.0, 0.0, n=N)
     with raises(ValueError, "t0, t1: "):
-        cwpy.max_radial(X0, N, 1.0, -1.0)
+        cwpy.max_radial(X0, 1.0, -1.0, n=N)
     # A zero-length arc is valid: the extremum is the end point.
-    t, r = cwpy.max_range(X0, N, 50.0, 50.0)
+    t, r = cwpy.max_range(X0, 50.0, 50.0, n=N)
     assert t == 50.0 and r == pytest.approx(np.linalg.norm(cwpy.propagate(X0, 50.0, N)[:3]))
 
 
@@ -331,9 +331,9 @@ def test_non_positive_collision_times_are_per_case_status():
 def test_stationary_and_zero_states_do_not_hang():
     # A range constant to rounding (g = r . r' = 0 identically) used to be bisected to full depth.
     for x0 in (np.zeros(6), np.array([0.0, -3.0, 0.0, 0.0, 0.0, 0.0])):
-        t, r = cwpy.max_range(x0, N, 0.0, 6000.0)
+        t, r = cwpy.max_range(x0, 0.0, 6000.0, n=N)
         assert r == pytest.approx(np.linalg.norm(x0[:3]))
-        t, r = cwpy.closest_approach(x0, N, 0.0, 6000.0)
+        t, r = cwpy.closest_approach(x0, 0.0, 6000.0, n=N)
         assert r == pytest.approx(np.linalg.norm(x0[:3]))
 
 
@@ -348,16 +348,16 @@ def test_stationary_and_zero_states_do_not_hang():
     (lambda: cwpy.targeting_velocity(np.zeros(3), np.zeros(4), 1.0, N), "rf: "),
     (lambda: cwpy.rendezvous(np.zeros(3), 1.0, N), "x0: "),
     (lambda: cwpy.rendezvous(X0, 1.0, N, target=np.zeros((6, 1))), "target: "),
-    (lambda: cwpy.stm([N], 1.0), "n: expected a scalar"),
-    (lambda: cwpy.stm("fast", 1.0), "n: "),
-    (lambda: cwpy.worst_case_miss(1.0, N, np.zeros(2), 0.0), "dr: "),
-    (lambda: cwpy.max_range(np.zeros(3), N, 0.0, 1.0), "x0: "),
+    (lambda: cwpy.stm(1.0, n=[N]), "n: expected a scalar"),
+    (lambda: cwpy.stm(1.0, n="fast"), "n: "),
+    (lambda: cwpy.worst_case_miss(np.zeros(2), 0.0, 1.0, n=N), "dr: "),
+    (lambda: cwpy.max_range(np.zeros(3), 0.0, 1.0, n=N), "x0: "),
     (lambda: cwpy.gibbs(np.zeros(2), np.zeros(3), np.zeros(3)), "r1: "),
     (lambda: cwpy.orbital_elements(np.zeros(3), np.zeros((3, 1))), "v: "),
-    (lambda: cwpy.inertial_from_relative(np.zeros(3), 7000.0, 0.0), "rel: "),
+    (lambda: cwpy.inertial_from_relative(np.zeros(3), 0.0, a=7000.0), "rel: "),
     (lambda: collision.collision_case(np.zeros(4), 1.0, N), "r0: "),
     (lambda: collision.collision_case(R0, [1.0, 2.0], N), "tc: "),
-    (lambda: cwpy.max_range(X0, N, "zero", 1.0), "t0: "),
+    (lambda: cwpy.max_range(X0, "zero", 1.0, n=N), "t0: "),
     (lambda: burn(ve=[1.0, 2.0]), "ve: "),
     (lambda: cwpy.propagate(X0, 1.0, N, burns=[object()]), "burns: "),
 ])
@@ -383,13 +383,13 @@ def test_non_contiguous_and_other_dtypes_are_accepted_and_equal():
     np.testing.assert_array_equal(cwpy.propagate(x_strided, t_strided, N), ref)
     np.testing.assert_array_equal(cwpy.propagate(np.asfortranarray(x_strided), t_strided, N), ref)
     np.testing.assert_array_equal(cwpy.propagate(x_strided[::-1], t_strided[::-1], N), ref[::-1])
-    np.testing.assert_array_equal(cwpy.stm(N, t_strided), cwpy.stm(N, np.ascontiguousarray(t_strided)))
+    np.testing.assert_array_equal(cwpy.stm(t_strided, n=N), cwpy.stm(np.ascontiguousarray(t_strided), n=N))
     # float32 / integer / big-endian inputs are converted to float64 (documented).
     x32 = x_strided.astype(np.float32)
     np.testing.assert_array_equal(cwpy.propagate(x32, t_strided, N),
                                   cwpy.propagate(x32.astype(np.float64), t_strided, N))
     ti = np.arange(0, 20, dtype=np.int32) * 100
-    np.testing.assert_array_equal(cwpy.stm(N, ti), cwpy.stm(N, ti.astype(np.float64)))
+    np.testing.assert_array_equal(cwpy.stm(ti, n=N), cwpy.stm(ti.astype(np.float64), n=N))
     xbe = x_strided.astype(">f8")
     np.testing.assert_array_equal(cwpy.propagate(xbe, t_strided, N), ref)
     # A strided 0-stride broadcast view (numpy.broadcast_to) is also fine.
@@ -403,7 +403,7 @@ def test_non_contiguous_and_other_dtypes_are_accepted_and_equal():
 
 def test_complex_arrays_are_rejected_in_study():
     with raises(TypeError, "x0: "):
-        cwpy.max_range(X0 + 0j, N, 0.0, 1.0)
+        cwpy.max_range(X0 + 0j, 0.0, 1.0, n=N)
     with raises(TypeError, "r0: "):
         collision.collision_case(R0 + 1j, 1000.0, N)
 
@@ -414,12 +414,12 @@ def test_complex_arrays_are_rejected_in_core_api():
         with raises(TypeError, "x0: "):
             cwpy.propagate(X0 + 1j, 1.0, N)
         with raises(TypeError, "n: expected a real number"):
-            cwpy.stm("0.001", 1.0)
+            cwpy.stm(1.0, n="0.001")
 
 
 def test_scalar_parameters_of_study_name_themselves():
     with raises(TypeError, "n: expected a real number"):
-        cwpy.max_range(X0, "fast", 0.0, 1.0)
+        cwpy.max_range(X0, 0.0, 1.0, n="fast")
     with raises(TypeError, "threads: "):
         cwpy.collision_map(1.0, [0.0], [0.0], [1.0], N, 7000.0, threads=1.5)
     with raises(ValueError, "threads: must be >= 1"):
@@ -430,15 +430,15 @@ def test_scalar_parameters_of_study_name_themselves():
 
 def test_huge_times_stay_finite():
     t = 1e9 / N
-    phi = cwpy.stm(N, t)
+    phi = cwpy.stm(t, n=N)
     assert np.isfinite(phi).all()
     x = cwpy.propagate(X0, t, N)
     assert np.isfinite(x).all()
     # Phi(t) Phi(-t) = I in nondimensional form, to the conditioning of Phi (~ (n t)^2 eps).
     d = np.diag([1, 1, 1, 1 / N, 1 / N, 1 / N])
-    prod = d @ phi @ np.linalg.inv(d) @ d @ cwpy.stm(N, -t) @ np.linalg.inv(d)
+    prod = d @ phi @ np.linalg.inv(d) @ d @ cwpy.stm(-t, n=N) @ np.linalg.inv(d)
     assert np.abs(prod - np.eye(6)).max() <= 1e-15 * 1e9 ** 2 * 100
-    w = cwpy.worst_case_deviation(t, N, 1e-3, 1e-6)
+    w = cwpy.worst_case_deviation(1e-3, 1e-6, t, n=N)
     assert np.isfinite(w).all()
     x_burn = cwpy.propagate(X0, t, N, burns=[burn()])
     assert np.isfinite(x_burn).all()
@@ -455,9 +455,9 @@ def test_huge_times_stay_finite():
 def test_huge_arcs_are_rejected_by_the_scans():
     t = 1e9 / N
     with raises(ValueError, "t0, t1: arc too long for the certified scan"):
-        cwpy.max_range(X0, N, 0.0, t)
+        cwpy.max_range(X0, 0.0, t, n=N)
     with raises(ValueError, "t0, t1: "):
-        cwpy.max_radial(X0, N, 0.0, t)
+        cwpy.max_radial(X0, 0.0, t, n=N)
     m = cwpy.collision_map(1.0, [0.0], [90.0], [t, t + 1.0], N, 7000.0)
     assert (m.status != 0).all() and np.isnan(m.r_max).all()
     with raises(ValueError, "tc: collision time too long for the certified scan"):
@@ -466,5 +466,5 @@ def test_huge_arcs_are_rejected_by_the_scans():
     with raises(ValueError, "t: the in-plane block"):
         cwpy.collision_velocity([1.0, 0.0, 0.0], t + 1.0, N)
     # Far from the epoch but short: fine.
-    tt, r = cwpy.max_range(X0, N, t, t + 5000.0)
+    tt, r = cwpy.max_range(X0, t, t + 5000.0, n=N)
     assert t <= tt <= t + 5000.0 and math.isfinite(r)

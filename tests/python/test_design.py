@@ -22,8 +22,7 @@ def _geometry():
 
 def test_min_propellant_burn_reaches_the_required_miss():
     x0, n = _geometry()
-    d = cwpy.min_propellant_burn(x0, n, SC.tc, V.m0, V.dry_mass, SC.ve, (0.01, 0.1), 1.0,
-                                 radii=(0.005, 0.0005))
+    d = cwpy.min_propellant_burn(x0, SC.tc, n=n, m0=V.m0, dry_mass=V.dry_mass, ve=SC.ve, mdot_range=(0.01, 0.1), required_miss=1.0, hbr=(0.005, 0.0005))
     assert d.required_miss == pytest.approx(1.0055)
     assert d.miss_tc == pytest.approx(1.0055, rel=1e-10)
     assert d.propellant == pytest.approx(d.mdot * d.duration)
@@ -41,8 +40,7 @@ def test_min_propellant_burn_reaches_the_required_miss():
 def test_designed_plan_matches_cvode():
     x0, n = _geometry()
     for direction in ("free", "along-track", "equal"):
-        d = cwpy.min_propellant_burn(x0, n, SC.tc, V.m0, V.dry_mass, SC.ve, (0.01, 0.1), 2.0,
-                                     direction=direction)
+        d = cwpy.min_propellant_burn(x0, SC.tc, n=n, m0=V.m0, dry_mass=V.dry_mass, ve=SC.ve, mdot_range=(0.01, 0.1), required_miss=2.0, direction=direction)
         ref = cwpy.integrate(x0, [SC.tc], n, burns=[d.burn()])[0]
         # measured 2e-12 (CVODE at rtol 1e-13)
         assert np.linalg.norm(ref[:3]) == pytest.approx(d.miss_tc, rel=1e-9)
@@ -68,7 +66,7 @@ def test_gradient_matches_central_differences():
 
 def test_optimal_direction_and_single_axis():
     x0, n = _geometry()
-    M = cwpy.burn_response(n, SC.tc, 0.0, SC.tc, V.m0, 0.029)[0]
+    M = cwpy.burn_response(SC.tc, n=n, start=0.0, duration=SC.tc, m0=V.m0, mdot=0.029)[0]
     G = SC.ve * M[:3]
     u, best = cwpy.optimal_direction(np.zeros(3), G)
     assert best == pytest.approx(np.linalg.svd(G, compute_uv=False)[0], rel=1e-13)
@@ -82,20 +80,18 @@ def test_optimal_direction_and_single_axis():
 def test_max_min_direction():
     x0, n = _geometry()
     q = 0.5 * math.pi / n
-    u, dist, t = cwpy.max_min_direction(x0, n, V.m0, V.dry_mass, SC.ve, 0.0, 300.0, 0.05,
-                                        (SC.tc - q, SC.tc + q))
+    u, dist, t = cwpy.max_min_direction(x0, (SC.tc - q, SC.tc + q), n=n, m0=V.m0, dry_mass=V.dry_mass, ve=SC.ve, start=0.0, duration=300.0, mdot=0.05)
     assert SC.tc - q <= t <= SC.tc + q
     assert abs(np.linalg.norm(u) - 1.0) < 1e-12
     b = cwpy.LinearMassBurn(m0=V.m0, mdot=0.05, ve=SC.ve * u, on="chief", duration=300.0,
                             dry_mass=V.dry_mass)
-    _, d_ca = cwpy.closest_approach(cwpy.propagate(x0, 300.0, n, burns=[b]), n,
-                                    SC.tc - q - 300.0, SC.tc + q - 300.0)
+    _, d_ca = cwpy.closest_approach(cwpy.propagate(x0, 300.0, n, burns=[b]), SC.tc - q - 300.0, SC.tc + q - 300.0, n=n)
     assert d_ca == pytest.approx(dist, rel=1e-12)
 
 
 def test_pareto_front_is_monotone_and_marks_unreachable():
     x0, n = _geometry()
-    p = cwpy.pareto_front(x0, n, SC.tc, V.m0, V.dry_mass, SC.ve, 0.029, [0.1, 1.0, 10.0, 1e4])
+    p = cwpy.pareto_front(x0, SC.tc, n=n, m0=V.m0, dry_mass=V.dry_mass, ve=SC.ve, mdot_range=0.029, misses=[0.1, 1.0, 10.0, 1e4])
     assert np.all(np.diff(p[:3]) > 0.0) and math.isnan(p[3])
 
 
@@ -118,12 +114,12 @@ def test_errors_name_the_parameter():
     with pytest.raises(ValueError, match="^on:"):
         cwpy.min_propellant_burn(**{**base, "on": "both"})
     with pytest.raises(ValueError, match="^t_a, t_b:"):
-        cwpy.max_min_direction(x0, n, V.m0, V.dry_mass, SC.ve, 0.0, 300.0, 0.05, (100.0, 200.0))
+        cwpy.max_min_direction(x0, (100.0, 200.0), n=n, m0=V.m0, dry_mass=V.dry_mass, ve=SC.ve, start=0.0, duration=300.0, mdot=0.05)
 
 
 def test_zero_requirement_needs_no_burn():
     x0, n = _geometry()
-    d = cwpy.min_propellant_burn(x0, n, SC.tc, V.m0, V.dry_mass, SC.ve, 0.029, 0.0)
+    d = cwpy.min_propellant_burn(x0, SC.tc, n=n, m0=V.m0, dry_mass=V.dry_mass, ve=SC.ve, mdot_range=0.029, required_miss=0.0)
     assert d.propellant == 0.0 and d.burn() is None
 
 
@@ -159,22 +155,19 @@ def test_collision_probability_before_and_after():
     own STM-propagated covariance) coasts to the closest approach."""
     x0, n = _geometry()
     P0 = np.diag([0.01 ** 2] * 3 + [1e-5 ** 2] * 3)  # 10 m, 1 cm/s per axis at t = 0
-    d = cwpy.min_propellant_burn(x0, n, SC.tc, V.m0, V.dry_mass, SC.ve, 0.029, 1.0,
-                                 radii=(0.005, 0.0005), covariance=P0, metric="encounter-plane")
+    d = cwpy.min_propellant_burn(x0, SC.tc, n=n, m0=V.m0, dry_mass=V.dry_mass, ve=SC.ve, mdot_range=0.029, required_miss=1.0, hbr=(0.005, 0.0005), P0=P0, metric="encounter-plane")
     t_cc, _ = evasion.closest_approach(x0, n, *d.window)
-    before = cwpy.pc_at_closest_approach(x0, P0, n, t_cc, 0.0055)
+    before = cwpy.pc_at_closest_approach(x0, P0, t_cc, n=n, hbr=0.0055)
     assert d.pc_before == pytest.approx(before, rel=1e-13)  # measured 0 (same arithmetic)
     assert d.t_closest > d.end  # the closest approach is on the coast after the burn
     xe = cwpy.propagate(x0, d.end, n, burns=[d.burn()])
-    after = cwpy.pc_at_closest_approach(xe, cwpy.propagate_covariance(P0, d.end, n), n,
-                                        d.t_closest - d.end, 0.0055)
+    after = cwpy.pc_at_closest_approach(xe, cwpy.propagate_covariance(P0, d.end, n), d.t_closest - d.end, n=n, hbr=0.0055)
     assert d.pc_after == pytest.approx(after, rel=1e-9)
     # 1 km of closest approach against ~0.2 km of position sigma at t_c (measured 5.2e-3 ->
     # 1.7e-7); with 10x larger sigmas a 1 km miss barely lowers Pc (5.3e-5 -> 4.8e-5)
     assert 0.0 <= d.pc_after < 1e-3 * d.pc_before
     with pytest.raises(ValueError, match="covariance: must have shape"):
-        cwpy.min_propellant_burn(x0, n, SC.tc, V.m0, V.dry_mass, SC.ve, 0.029, 1.0,
-                                 covariance=np.eye(3))
+        cwpy.min_propellant_burn(x0, SC.tc, n=n, m0=V.m0, dry_mass=V.dry_mass, ve=SC.ve, mdot_range=0.029, required_miss=1.0, P0=np.eye(3))
 
 
 def test_encounter_plane_metric_constrains_the_closest_approach():

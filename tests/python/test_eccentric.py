@@ -60,7 +60,7 @@ def scaled_matrix(phi):
 def test_ya_stm_matches_scipy(e):
     times = np.linspace(0.1, 2.0, 7) * PERIOD
     ref = stm_by_scipy(e, 0.8, times)
-    ya = cwpy.ya_stm(N, e, 0.8, times)
+    ya = cwpy.ya_stm(times, n=N, e=e, nu0=0.8)
     err = max(np.abs(scaled_matrix(a) - scaled_matrix(b)).max() / np.abs(scaled_matrix(b)).max()
               for a, b in zip(ya, ref))
     assert err <= 1e-10  # measured 1.3e-12 (e = 0.7), 1.6e-14 (e = 0): DOP853's own error
@@ -68,8 +68,8 @@ def test_ya_stm_matches_scipy(e):
 
 def test_ya_stm_is_cw_at_zero_eccentricity():
     t = np.linspace(-3, 3, 13) * PERIOD
-    ya = np.array([scaled_matrix(p) for p in cwpy.ya_stm(N, 0.0, 1.3, t)])
-    cw = np.array([scaled_matrix(p) for p in cwpy.stm(N, t)])
+    ya = np.array([scaled_matrix(p) for p in cwpy.ya_stm(t, n=N, e=0.0, nu0=1.3)])
+    cw = np.array([scaled_matrix(p) for p in cwpy.stm(t, n=N)])
     err = (np.abs(ya - cw).max(axis=(1, 2)) / np.abs(cw).max(axis=(1, 2))).max()
     assert err <= 1e-14  # measured 1.3e-15 (largest entry error / largest entry, scaled units)
 
@@ -81,10 +81,10 @@ def test_propagate_eccentric_broadcasts():
     out = cwpy.propagate_eccentric(x0, t, N, 0.3, 0.2)
     assert out.shape == (4, 6)
     for i in range(4):
-        np.testing.assert_allclose(out[i], cwpy.ya_stm(N, 0.3, 0.2, t[i]) @ x0[i], rtol=1e-14, atol=1e-14)
+        np.testing.assert_allclose(out[i], cwpy.ya_stm(t[i], n=N, e=0.3, nu0=0.2) @ x0[i], rtol=1e-14, atol=1e-14)
     assert cwpy.propagate_eccentric(x0[0], t, N, 0.3, 0.2).shape == (4, 6)
     assert cwpy.propagate_eccentric(x0[0], 10.0, N, 0.3, 0.2).shape == (6,)
-    assert cwpy.ya_stm(N, 0.3, 0.2, np.zeros((2, 3))).shape == (2, 3, 6, 6)
+    assert cwpy.ya_stm(np.zeros((2, 3)), n=N, e=0.3, nu0=0.2).shape == (2, 3, 6, 6)
 
 
 @pytest.mark.parametrize("e", [0.0, 1e-9, 0.3, 0.7, 0.99, 0.999999])
@@ -108,8 +108,8 @@ def test_anomaly_round_trips_and_time():
         np.testing.assert_allclose(cwpy.true_from_eccentric(cwpy.eccentric_from_true(nu, e), e), nu, rtol=0, atol=1e-13)
         np.testing.assert_allclose(cwpy.mean_from_eccentric(cwpy.eccentric_from_mean(nu, e), e), nu, rtol=0, atol=1e-13)
     # a full period adds exactly 2 pi to the true anomaly
-    assert cwpy.true_anomaly_at(N, 0.6, 0.4, PERIOD) == pytest.approx(0.4 + 2 * math.pi, abs=1e-12)
-    assert cwpy.true_anomaly_at(N, 0.6, 0.0, [0.5 * PERIOD]).shape == (1,)
+    assert cwpy.true_anomaly_at(PERIOD, n=N, e=0.6, nu0=0.4) == pytest.approx(0.4 + 2 * math.pi, abs=1e-12)
+    assert cwpy.true_anomaly_at([0.5 * PERIOD], n=N, e=0.6, nu0=0.0).shape == (1,)
 
 
 @pytest.mark.skipif(not cwpy.HAS_CVODE, reason="built without SUNDIALS")
@@ -151,13 +151,13 @@ def test_integrate_eccentric_burns_at_zero_eccentricity_match_closed_form():
 
 def test_bad_input_names_the_parameter():
     with pytest.raises(ValueError, match=r"^e: eccentricity must be finite and in \[0, 1\)$"):
-        cwpy.ya_stm(N, 1.0, 0.0, 1.0)
+        cwpy.ya_stm(1.0, n=N, e=1.0, nu0=0.0)
     with pytest.raises(ValueError, match=r"^nu0: true anomaly must be finite \(rad\)$"):
         cwpy.propagate_eccentric(np.ones(6), 1.0, N, 0.1, float("nan"))
     with pytest.raises(ValueError, match=r"^n: mean motion must be finite and > 0 \(rad/s\)$"):
-        cwpy.ya_stm(-N, 0.1, 0.0, 1.0)
+        cwpy.ya_stm(1.0, n=-N, e=0.1, nu0=0.0)
     with pytest.raises(ValueError, match=r"^t: time must be finite \(s\)$"):
-        cwpy.ya_stm(N, 0.1, 0.0, [1.0, float("inf")])
+        cwpy.ya_stm([1.0, float("inf")], n=N, e=0.1, nu0=0.0)
     with pytest.raises(ValueError, match=r"^M: mean anomaly must be finite \(rad\)$"):
         cwpy.eccentric_from_mean(float("nan"), 0.1)
     with pytest.raises(ValueError, match=r"^e: eccentricity"):
@@ -183,12 +183,12 @@ def test_integrate_eccentric_checks_semi_major_axis():
 
 BAD = [math.nan, math.inf, -math.inf]
 NONFINITE_CALLS = [
-    (lambda v: cwpy.ya_stm(v, 0.1, 0.0, 1.0), "n: "),
-    (lambda v: cwpy.ya_stm(N, v, 0.0, 1.0), "e: "),
-    (lambda v: cwpy.ya_stm(N, 0.1, v, 1.0), "nu0: "),
-    (lambda v: cwpy.ya_stm(N, 0.1, 0.0, v), "t: "),
+    (lambda v: cwpy.ya_stm(1.0, n=v, e=0.1, nu0=0.0), "n: "),
+    (lambda v: cwpy.ya_stm(1.0, n=N, e=v, nu0=0.0), "e: "),
+    (lambda v: cwpy.ya_stm(1.0, n=N, e=0.1, nu0=v), "nu0: "),
+    (lambda v: cwpy.ya_stm(v, n=N, e=0.1, nu0=0.0), "t: "),
     (lambda v: cwpy.propagate_eccentric([v, 0, 0, 0, 0, 0], 1.0, N, 0.1, 0.0), "x0: "),
-    (lambda v: cwpy.true_anomaly_at(N, 0.1, 0.0, v), "t: "),
+    (lambda v: cwpy.true_anomaly_at(v, n=N, e=0.1, nu0=0.0), "t: "),
     (lambda v: cwpy.eccentric_from_mean(v, 0.1), "M: "),
     (lambda v: cwpy.mean_from_eccentric(v, 0.1), "E: "),
     (lambda v: cwpy.true_from_eccentric(v, 0.1), "E: "),

@@ -52,7 +52,7 @@ def _plans():
 def test_closest_approach_with_burns_vs_dense(k):
     burns = _plans()[k]
     t0, t1 = 2450.0, 2800.0
-    t, d = evasion.closest_approach(X0, N, t0, t1, burns)
+    t, d = evasion.closest_approach(X0, t0, t1, n=N, burns=burns)
     tr, dr = _dense_min(X0, N, t0, t1, burns)
     assert d <= dr + 1e-9                      # never worse than the refined dense reference
     assert d == pytest.approx(dr, abs=1e-8)
@@ -67,19 +67,19 @@ def test_closest_approach_random_plans(rng):
         s = rng.uniform(0.0, 800.0)
         b = cwpy.LinearMassBurn(500.0, rng.uniform(0.01, 0.3), rng.normal(size=3), "chief",
                                 start=s, duration=rng.uniform(50.0, 1500.0), dry_mass=400.0)
-        t, d = evasion.closest_approach(x0, n, 0.0, 3000.0, [b])
+        t, d = evasion.closest_approach(x0, 0.0, 3000.0, n=n, burns=[b])
         tr, dr = _dense_min(x0, n, 0.0, 3000.0, [b], step=0.05)
         assert d <= dr + 1e-9 and d == pytest.approx(dr, abs=1e-7)
 
 
 def test_study_closest_approach_delegates():
     burns = _plans()[0]
-    assert cwpy.closest_approach(X0, N, 2000.0, 3000.0, burns=burns) == \
-        evasion.closest_approach(X0, N, 2000.0, 3000.0, burns)
+    assert cwpy.closest_approach(X0, 2000.0, 3000.0, n=N, burns=burns) == \
+        evasion.closest_approach(X0, 2000.0, 3000.0, n=N, burns=burns)
     # no burns: the exact coast method, collision at t_c
-    t, d = cwpy.closest_approach(X0, N, 2000.0, 3000.0)
+    t, d = cwpy.closest_approach(X0, 2000.0, 3000.0, n=N)
     assert d < 1e-9 and t == pytest.approx(SC.tc, abs=1e-3)
-    assert evasion.closest_approach(X0, N, 2000.0, 3000.0) == (t, d)
+    assert evasion.closest_approach(X0, 2000.0, 3000.0, n=N) == (t, d)
 
 
 def test_segments():
@@ -94,7 +94,7 @@ def test_segments():
 def test_evaluate_scenario():
     v = scenarios.vehicle("SOHO")
     b = scenarios.make_burn(SC, v)
-    e = evasion.evaluate(X0, N, [b], SC.tc, R, window=(2000.0, 3500.0), radii=(0.005, 0.001))
+    e = evasion.evaluate(X0, SC.tc, n=N, burns=[b], a=R, window=(2000.0, 3500.0), radii=(0.005, 0.001))
     assert e.miss_tc_coast < 1e-9
     assert e.miss_tc == pytest.approx(tables.maneuver(SC, v, with_cvode=False)["r_tc"], rel=1e-12)
     assert e.d_closest < e.miss_tc and 2000.0 < e.t_closest < SC.tc  # closer before t_c
@@ -117,7 +117,7 @@ def test_evaluate_hard_body_failure_and_burnout():
     b = cwpy.LinearMassBurn(v.m0, 1.0, scenarios.exhaust_velocity(SC.ve), "chief", start=2660.0,
                             dry_mass=v.dry_mass)
     assert b.burns_out
-    e = evasion.evaluate(X0, N, [b], SC.tc, R, window=(2600.0, 2700.0), radii=(50.0, 0.0))
+    e = evasion.evaluate(X0, SC.tc, n=N, burns=[b], a=R, window=(2600.0, 2700.0), radii=(50.0, 0.0))
     assert not e.success and e.margin < 0.0
     assert e.propellant_left == pytest.approx(0.0, abs=1e-9)
     assert e.propellant_used == pytest.approx(v.propellant)
@@ -125,18 +125,18 @@ def test_evaluate_hard_body_failure_and_burnout():
 
 def test_evaluate_no_mass_model():
     b = cwpy.ConstantAccelerationBurn([0, 0, 1e-5], "chief", start=0.0, duration=100.0)
-    e = evasion.evaluate(X0, N, [b], SC.tc, R)
+    e = evasion.evaluate(X0, SC.tc, n=N, burns=[b], a=R)
     assert e.propellant_used is None and e.propellant_left is None
 
 
 def test_errors_name_the_parameter():
     with pytest.raises(ValueError, match="t1"):
-        evasion.closest_approach(X0, N, 10.0, 5.0)
+        evasion.closest_approach(X0, 10.0, 5.0, n=N)
     with pytest.raises(TypeError, match="x0"):
-        evasion.closest_approach([1.0, 2.0], N, 0.0, 5.0)
+        evasion.closest_approach([1.0, 2.0], 0.0, 5.0, n=N)
     with pytest.raises(ValueError, match="radii"):
-        evasion.evaluate(X0, N, [], SC.tc, R, radii=(-1.0, 0.0))
+        evasion.evaluate(X0, SC.tc, n=N, burns=[], a=R, radii=(-1.0, 0.0))
     with pytest.raises(ValueError, match="tc"):
-        evasion.evaluate(X0, N, [], -1.0, R)
+        evasion.evaluate(X0, -1.0, n=N, burns=[], a=R)
     with pytest.raises(TypeError, match="burns"):
-        evasion.closest_approach(X0, N, 0.0, 5.0, [object()])
+        evasion.closest_approach(X0, 0.0, 5.0, n=N, burns=[object()])

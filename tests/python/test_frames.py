@@ -22,7 +22,7 @@ def test_round_trips_exact(rng, a, b):
 
 def test_stm_is_frame_covariant(n_leo, rng):
     x0 = np.r_[rng.normal(size=3), 1e-3 * rng.normal(size=3)]
-    phi_d = cwpy.convert_frame(cwpy.stm(n_leo, 800.0), "rsw", "cw1960")
+    phi_d = cwpy.convert_frame(cwpy.stm(800.0, n=n_leo), "rsw", "cw1960")
     np.testing.assert_allclose(phi_d @ cwpy.convert_frame(x0, "rsw", "cw1960"),
                                cwpy.convert_frame(cwpy.propagate(x0, 800.0, n_leo), "rsw", "cw1960"),
                                rtol=1e-14, atol=1e-17)

@@ -109,16 +109,16 @@ def test_against_dblquad(seed):
 def test_pc_at_closest_approach_matches_manual_propagation():
     n, t_ca = 0.0011, 900.0
     x_ca = np.array([0.012, 0.0, 0.009, 0.001, -0.01, 0.002])
-    x0 = cwpy.stm(n, -t_ca) @ x_ca
+    x0 = cwpy.stm(-t_ca, n=n) @ x_ca
     P0 = np.diag([1e-5, 4e-5, 1e-5, 1e-11, 1e-11, 1e-11])
     P0[0, 4] = P0[4, 0] = 5e-9
-    phi = cwpy.stm(n, t_ca)
+    phi = cwpy.stm(t_ca, n=n)
     x, P = phi @ x0, phi @ P0 @ phi.T
     direct = cwpy.collision_probability(x[:3], x[3:], P[:3, :3], 0.02)
     assert direct > 1e-3
-    assert cwpy.pc_at_closest_approach(x0, P0, n, t_ca, 0.02) == pytest.approx(direct, rel=1e-12)
+    assert cwpy.pc_at_closest_approach(x0, P0, t_ca, n=n, hbr=0.02) == pytest.approx(direct, rel=1e-12)
     # batch: before/after a maneuver style call, several times at once
-    out = cwpy.pc_at_closest_approach(x0, P0, n, [t_ca, t_ca + 50.0, t_ca - 50.0], 0.02)
+    out = cwpy.pc_at_closest_approach(x0, P0, [t_ca, t_ca + 50.0, t_ca - 50.0], n=n, hbr=0.02)
     assert out.shape == (3,) and out[0] == pytest.approx(direct, rel=1e-12)
     assert out[1] < out[0] and out[2] < out[0]  # away from TCA the pass is farther
 
@@ -156,6 +156,6 @@ def test_bad_input_messages(kwargs, message):
 def test_bad_input_cw_helper():
     x0 = np.ones(6)
     with pytest.raises(ValueError, match="P0: relative covariance must be finite, symmetric"):
-        cwpy.pc_at_closest_approach(x0, -np.eye(6), 0.001, 10.0, 0.02)
+        cwpy.pc_at_closest_approach(x0, -np.eye(6), 10.0, n=0.001, hbr=0.02)
     with pytest.raises(ValueError, match="n: mean motion must be finite and > 0"):
-        cwpy.pc_at_closest_approach(x0, np.eye(6), 0.0, 10.0, 0.02)
+        cwpy.pc_at_closest_approach(x0, np.eye(6), 10.0, n=0.0, hbr=0.02)

@@ -40,7 +40,7 @@ def state_scale(x, n):
 @given(n=n_st, a=phase_st, b=phase_st)
 def test_stm_group_property(n, a, b):
     ta, tb = a / n, b / n
-    pa, pb, pab = cwpy.stm(n, ta), cwpy.stm(n, tb), cwpy.stm(n, ta + tb)
+    pa, pb, pab = cwpy.stm(ta, n=n), cwpy.stm(tb, n=n), cwpy.stm(ta + tb, n=n)
     assert np.isfinite(pa).all() and np.isfinite(pab).all()
     d = D(n)
     lhs = d @ (pb @ pa) @ np.linalg.inv(d)
@@ -55,7 +55,7 @@ def test_stm_group_property(n, a, b):
 def test_stm_inverse_is_backward_time(n, a):
     t = a / n
     d = D(n)
-    prod = d @ cwpy.stm(n, t) @ cwpy.stm(n, -t) @ np.linalg.inv(d)
+    prod = d @ cwpy.stm(t, n=n) @ cwpy.stm(-t, n=n) @ np.linalg.inv(d)
     assert np.abs(prod - np.eye(6)).max() <= 64 * np.finfo(float).eps * (1.0 + abs(a)) ** 2
 
 
@@ -129,11 +129,9 @@ orbit_st = st.fixed_dictionaries({
 @PROPERTY
 @given(rel=state_st, o=orbit_st)
 def test_inertial_round_trips(rel, o):
-    chief, deputy = cwpy.inertial_from_relative(rel, o["a"], o["t"], inc=o["inc"], raan=o["raan"],
-                                                u0=o["u0"])
+    chief, deputy = cwpy.inertial_from_relative(rel, o["t"], a=o["a"], inc_deg=o["inc"], raan_deg=o["raan"], u0_deg=o["u0"])
     assert np.isfinite(chief).all() and np.isfinite(deputy).all()
-    back = cwpy.relative_from_inertial(deputy, o["a"], o["t"], inc=o["inc"], raan=o["raan"],
-                                       u0=o["u0"])
+    back = cwpy.relative_from_inertial(deputy, o["t"], a=o["a"], inc_deg=o["inc"], raan_deg=o["raan"], u0_deg=o["u0"])
     tol = 1e-13 * (o["a"] + np.abs(rel[:3]).max())
     assert np.abs(back[:3] - rel[:3]).max() <= tol
     assert np.abs(back[3:] - rel[3:]).max() <= tol * 1e-2
@@ -156,12 +154,12 @@ bad_n = st.one_of(bad_float, st.floats(max_value=0.0, allow_nan=False))
                               "worst_case_miss", "max_range", "null_out_of_plane", "burns"]))
 def test_invalid_mean_motion_is_the_documented_error(n, t, x0, which):
     calls = {
-        "stm": lambda: cwpy.stm(n, t),
+        "stm": lambda: cwpy.stm(t, n=n),
         "propagate": lambda: cwpy.propagate(x0, t, n),
         "collision_velocity": lambda: cwpy.collision_velocity(x0[:3], t or 1.0, n),
         "rendezvous": lambda: cwpy.rendezvous(x0, t or 1.0, n),
-        "worst_case_miss": lambda: cwpy.worst_case_miss(t, n, 1e-3, 1e-6),
-        "max_range": lambda: cwpy.max_range(x0, n, 0.0, abs(t)),
+        "worst_case_miss": lambda: cwpy.worst_case_miss(1e-3, 1e-6, t, n=n),
+        "max_range": lambda: cwpy.max_range(x0, 0.0, abs(t), n=n),
         "null_out_of_plane": lambda: cwpy.null_out_of_plane(x0[2], x0[5], n),
         "burns": lambda: cwpy.propagate(x0, t, n, burns=[cwpy.ConstantAccelerationBurn(
             [1e-6, 0, 0], on="chief", duration=10.0)]),
@@ -181,9 +179,9 @@ def test_non_finite_state_is_the_documented_error(x0, i, bad, n, t, which):
     calls = {
         "propagate": lambda: cwpy.propagate(x, t, n),
         "rendezvous": lambda: cwpy.rendezvous(x, t or 1.0, n),
-        "max_range": lambda: cwpy.max_range(x, n, 0.0, 100.0),
-        "closest_approach": lambda: cwpy.closest_approach(x, n, 0.0, 100.0),
-        "max_radial": lambda: cwpy.max_radial(x, n, 0.0, 100.0),
+        "max_range": lambda: cwpy.max_range(x, 0.0, 100.0, n=n),
+        "closest_approach": lambda: cwpy.closest_approach(x, 0.0, 100.0, n=n),
+        "max_radial": lambda: cwpy.max_radial(x, 0.0, 100.0, n=n),
         "burns": lambda: cwpy.propagate(x, t, n, burns=[cwpy.ConstantAccelerationBurn(
             [1e-6, 0, 0], on="chief", duration=10.0)]),
     }
@@ -232,8 +230,8 @@ def test_collision_case_is_consistent(r0, n, phase):
 @given(x0=state_st, n=n_st, a=st.floats(-30.0, 30.0), w=st.floats(0.0, 30.0))
 def test_range_extrema_bracket_the_samples(x0, n, a, w):
     t0, t1 = a / n, (a + w) / n
-    tmax, rmax = cwpy.max_range(x0, n, t0, t1)
-    tmin, rmin = cwpy.closest_approach(x0, n, t0, t1)
+    tmax, rmax = cwpy.max_range(x0, t0, t1, n=n)
+    tmin, rmin = cwpy.closest_approach(x0, t0, t1, n=n)
     assert t0 <= tmax <= t1 and t0 <= tmin <= t1
     ts = np.linspace(t0, t1, 17)
     r = np.linalg.norm(cwpy.propagate(x0, ts, n)[:, :3], axis=1)

@@ -22,19 +22,19 @@ def test_stm_matches_expm(n, phase):
     t = phase / n
     ref = expm(cw_matrix(n) * t)
     d = np.diag([1, 1, 1, 1 / n, 1 / n, 1 / n])  # nondimensional: entries O(phase)
-    got = cwpy.stm(n, t)
+    got = cwpy.stm(t, n=n)
     err = np.linalg.norm(d @ (got - ref) @ np.linalg.inv(d)) / np.linalg.norm(d @ ref @ np.linalg.inv(d))
     assert err <= 1e-13  # measured 4.1e-14; the long-double expm of the C++ tests gives 1.8e-14
 
 
 def test_stm_shapes_and_group_property(n_leo):
     t = np.linspace(-3000, 3000, 7)
-    phis = cwpy.stm(n_leo, t)
+    phis = cwpy.stm(t, n=n_leo)
     assert phis.shape == (7, 6, 6)
-    assert cwpy.stm(n_leo, t.reshape(7, 1)).shape == (7, 1, 6, 6)
-    np.testing.assert_allclose(cwpy.stm(n_leo, 1000.0) @ cwpy.stm(n_leo, 500.0),
-                               cwpy.stm(n_leo, 1500.0), rtol=1e-13, atol=1e-13)
-    np.testing.assert_array_equal(cwpy.stm(n_leo, 0.0), np.eye(6))
+    assert cwpy.stm(t.reshape(7, 1), n=n_leo).shape == (7, 1, 6, 6)
+    np.testing.assert_allclose(cwpy.stm(1000.0, n=n_leo) @ cwpy.stm(500.0, n=n_leo),
+                               cwpy.stm(1500.0, n=n_leo), rtol=1e-13, atol=1e-13)
+    np.testing.assert_array_equal(cwpy.stm(0.0, n=n_leo), np.eye(6))
 
 
 def test_propagate_broadcasts_and_composes(rng, n_leo):
@@ -66,7 +66,7 @@ def test_covariance(rng, n_leo):
 @pytest.mark.parametrize("bad_n", [0.0, -1e-3, float("nan"), float("inf")])
 def test_bad_mean_motion(bad_n):
     with pytest.raises(ValueError, match=r"^n: mean motion must be finite and > 0"):
-        cwpy.stm(bad_n, 1.0)
+        cwpy.stm(1.0, n=bad_n)
     with pytest.raises(ValueError, match=r"^n:"):
         cwpy.propagate(np.zeros(6), 1.0, bad_n)
 
@@ -77,7 +77,7 @@ def test_bad_shapes_and_values(n_leo):
     with pytest.raises(ValueError, match=r"^t:"):
         cwpy.propagate(np.zeros((3, 6)), np.zeros(4), n_leo)
     with pytest.raises(ValueError, match=r"^t: time must be finite"):
-        cwpy.stm(n_leo, [1.0, np.nan])
+        cwpy.stm([1.0, np.nan], n=n_leo)
     with pytest.raises(ValueError, match=r"^x0: state must be finite"):
         cwpy.propagate(np.full(6, np.inf), 1.0, n_leo)
     with pytest.raises(ValueError, match=r"^P0: covariance must be symmetric"):

@@ -74,7 +74,7 @@ def _debris_elements(h, r0, th, ph, tc, **kw):
     n = cwpy.mean_motion(a)
     r = collision.sphere_point(r0, th, ph)
     x0 = np.r_[r, cwpy.collision_velocity(r, tc, n)]
-    pos = [cwpy.inertial_from_relative(cwpy.propagate(x0, t, n), a, t)[1][:3]
+    pos = [cwpy.inertial_from_relative(cwpy.propagate(x0, t, n), t, a=a)[1][:3]
            for t in (1000.0, 1001.0, 1002.0)]
     v2 = cwpy.gibbs(*pos)
     return cwpy.orbital_elements(pos[1], v2, **kw)
@@ -111,13 +111,13 @@ def test_closest_approach_vs_dense(rng):
     for _ in range(30):
         x0 = np.r_[rng.uniform(-50, 50, 3), rng.uniform(-0.05, 0.05, 3)]
         t1 = rng.uniform(1000.0, 12000.0)
-        t, d = cwpy.closest_approach(x0, n, 0.0, t1)
+        t, d = cwpy.closest_approach(x0, 0.0, t1, n=n)
         ts = np.linspace(0.0, t1, 200001)
         dense = np.linalg.norm(cwpy.propagate(x0, ts, n)[:, :3], axis=1)
         assert d <= dense.min() + 1e-9
         assert d >= dense.min() - 1e-4 * max(1.0, np.abs(dense).max()) * (t1 / 200000) ** 2
         assert np.linalg.norm(cwpy.propagate(x0, t, n)[:3]) == pytest.approx(d, rel=1e-12)
-        tm, rm = cwpy.max_range(x0, n, 0.0, t1)
+        tm, rm = cwpy.max_range(x0, 0.0, t1, n=n)
         assert rm >= dense.max() - 1e-9
 
 
@@ -125,23 +125,21 @@ def test_collision_is_closest_approach():
     n = cwpy.mean_motion(6598.0)
     r = collision.sphere_point(3.0, 27.0, 84.0)
     x0 = np.r_[r, cwpy.collision_velocity(r, 2667.0, n)]
-    t, d = cwpy.closest_approach(x0, n, 0.0, 2667.0)
+    t, d = cwpy.closest_approach(x0, 0.0, 2667.0, n=n)
     assert d < 1e-9 and t == pytest.approx(2667.0, abs=1e-3)
 
 
 def test_closest_approach_rejects_non_burns():
     # burns are supported (cwpy.evasion; tests/python/test_evasion.py); non-burn objects are not
     with pytest.raises(TypeError, match="burns"):
-        cwpy.closest_approach(np.zeros(6) + 1.0, 1e-3, 0.0, 10.0, burns=[object()])
+        cwpy.closest_approach(np.zeros(6) + 1.0, 0.0, 10.0, n=1e-3, burns=[object()])
 
 
 def test_inertial_round_trip():
-    chief, dep = cwpy.inertial_from_relative([1, 2, 3, 1e-3, 0, 2e-3], 7000.0, 500.0, inc=51.6,
-                                             raan=30.0, u0=10.0)
+    chief, dep = cwpy.inertial_from_relative([1, 2, 3, 1e-3, 0, 2e-3], 500.0, a=7000.0, inc_deg=51.6, raan_deg=30.0, u0_deg=10.0)
     rel = cwpy.relative_state_from_inertial(chief, dep)
     np.testing.assert_allclose(rel, [1, 2, 3, 1e-3, 0, 2e-3], atol=1e-11)
-    np.testing.assert_allclose(cwpy.relative_from_inertial(dep, 7000.0, 500.0, inc=51.6, raan=30.0,
-                                                           u0=10.0), rel, atol=1e-11)
+    np.testing.assert_allclose(cwpy.relative_from_inertial(dep, 500.0, a=7000.0, inc_deg=51.6, raan_deg=30.0, u0_deg=10.0), rel, atol=1e-11)
     np.testing.assert_allclose(cwpy.inertial_state_from_relative(chief, rel), dep, atol=1e-9)
 
 

@@ -25,7 +25,7 @@ def _inputs():
 
 
 BATCHES = {
-    "stm": lambda x0, t: cwpy.stm(N, t[: COUNT // 4]),
+    "stm": lambda x0, t: cwpy.stm(t[: COUNT // 4], n=N),
     "propagate": lambda x0, t: cwpy.propagate(x0, t, N),
     "propagate_burns": lambda x0, t: cwpy.propagate(x0, t, N, burns=[_burn()]),
     "covariance": lambda x0, t: cwpy.propagate_covariance(np.eye(6), t[: COUNT // 4], N),

@@ -33,8 +33,8 @@ def maneuver_row(sc: Scenario, v: Vehicle, radii, window=None,
     x0 = initial_state(sc)
     b = make_burn(sc, v, **burn_kw)
     w = encounter_window(sc.tc, n) if window is None else window
-    e = evasion.evaluate(x0, n, [b], sc.tc, R, window=w, radii=radii)
-    e_full = evasion.closest_approach(x0, n, 0.0, sc.tc, [b])
+    e = evasion.evaluate(x0, sc.tc, n=n, burns=[b], a=R, window=w, radii=radii)
+    e_full = evasion.closest_approach(x0, 0.0, sc.tc, n=n, burns=[b])
     row = {"vehicle": v.name, "dry_mass_kg": v.dry_mass, "M0_kg": v.m0, "mdot_kg_s": b.mdot,
            "thrust_N": b.mdot * float(np.linalg.norm(b.ve)) * 1e3,
            "burn_start_s": b.start, "burn_end_s": b.end, "burns_out": b.burns_out,
@@ -68,9 +68,9 @@ def _fig19(out: str, sc: Scenario, vehicle_name: str = "Marte 1M") -> str:
     x0 = initial_state(sc)
     b = make_burn(sc, scenarios.vehicle(vehicle_name))
     t = np.unique(np.r_[np.linspace(0.0, sc.tc, 1201), np.linspace(sc.tc - 20.0, sc.tc, 401)])
-    chief = np.array([inertial_from_relative(np.zeros(6), R, s, mu=MU)[0][:3] for s in t])
+    chief = np.array([inertial_from_relative(np.zeros(6), s, a=R, mu=MU)[0][:3] for s in t])
     rel = propagate(x0, t, n)
-    deb = np.array([inertial_from_relative(x, R, s, mu=MU)[1][:3] for x, s in zip(rel, t)])
+    deb = np.array([inertial_from_relative(x, s, a=R, mu=MU)[1][:3] for x, s in zip(rel, t)])
     # the debris seen from the thrusting vehicle: the vehicle is at debris - relative(with thrust)
     rel_b = propagate(x0, t, n, burns=[b])
     veh_b = np.array([_vehicle_position(chief_i, deb_i, rb, rc)

@@ -49,14 +49,15 @@ def design_maneuver(sc: Scenario, v: Vehicle, required: float, radii,
     lo, hi = (mdot0, mdot0) if mdot_range is None else mdot_range
     w = encounter_window(tc, n) if window is None else window
     common = dict(window=w, metric=metric)
-    best = maneuver.min_propellant_burn(x0, n, tc, v.m0, v.dry_mass, ve, (lo, hi), required, radii=radii,
-                                  direction=direction, covariance=covariance, **common)
+    vehicle = dict(n=n, m0=v.m0, dry_mass=v.dry_mass, ve=ve)
+    best = maneuver.min_propellant_burn(x0, tc, **vehicle, mdot_range=(lo, hi), required_miss=required,
+                                        hbr=radii, direction=direction, P0=covariance, **common)
 
     def reachable(miss, name, rad=(0.0, 0.0)):
         """The design, or None when the requirement is unreachable in that mode."""
         try:
-            return maneuver.min_propellant_burn(x0, n, tc, v.m0, v.dry_mass, ve, (lo, hi), miss,
-                                          radii=rad, direction=name, **common)
+            return maneuver.min_propellant_burn(x0, tc, **vehicle, mdot_range=(lo, hi),
+                                                required_miss=miss, hbr=rad, direction=name, **common)
         except ValueError as exc:
             if "unreachable" not in str(exc):
                 raise
@@ -65,8 +66,9 @@ def design_maneuver(sc: Scenario, v: Vehicle, required: float, radii,
     need = required + sum(radii)
     # the dissertation's maneuver: thrust on over [0, t_c] (burnout ends it earlier)
     d_on = min(tc, (v.m0 - v.dry_mass) / mdot0)
-    always_eq = maneuver.evaluate_burn(x0, n, tc, v.m0, v.dry_mass, ve, 0.0, d_on, mdot0, "equal", **common)
-    always_free = maneuver.evaluate_burn(x0, n, tc, v.m0, v.dry_mass, ve, 0.0, d_on, mdot0, "free", **common)
+    burn = dict(start=0.0, duration=d_on, mdot=mdot0)
+    always_eq = maneuver.evaluate_burn(x0, tc, **vehicle, **burn, direction="equal", **common)
+    always_free = maneuver.evaluate_burn(x0, tc, **vehicle, **burn, direction="free", **common)
     alt = {name: reachable(required, name, radii) for name in ("best-axis", "equal")}
     same_miss = reachable(always_eq.miss_metric, direction)
     same_miss_eq = reachable(always_eq.miss_metric, "equal")
@@ -91,8 +93,8 @@ def design_maneuver(sc: Scenario, v: Vehicle, required: float, radii,
         misses = np.geomspace(max(min(need, top) / 50.0, 1e-4), top, pareto)
         fronts = {}
         for name in ("free", "best-axis", "equal"):
-            fronts[name] = maneuver.pareto_front(x0, n, tc, v.m0, v.dry_mass, ve, (lo, hi), misses,
-                                           direction=name, **common)
+            fronts[name] = maneuver.pareto_front(x0, tc, **vehicle, mdot_range=(lo, hi),
+                                                 misses=misses, direction=name, **common)
         out["pareto"] = {"miss_km": misses, **{f"propellant_{k}_kg": p for k, p in fronts.items()}}
     return out
 

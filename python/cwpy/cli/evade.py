@@ -35,7 +35,7 @@ def run(args: argparse.Namespace) -> int:
         raise ValueError("--window: T1 must be >= T0")
     if window[0] < 0.0:
         raise ValueError("--window: T0 must be >= 0")
-    e = evasion.evaluate(x0, n, [b], tc, R, window=window,
+    e = evasion.evaluate(x0, tc, n=n, burns=[b], a=R, window=window,
                          radii=(args.vehicle_radius, args.debris_radius))
     t_end = max(tc + 300.0, window[1])
     # zoom of the figures: around t_c and the closest approach, scaled to the crossing time

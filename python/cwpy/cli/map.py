@@ -42,7 +42,7 @@ def scan(altitude: float, r0: float, theta: np.ndarray, phi: np.ndarray, tc: np.
     v0_keep: List[np.ndarray] = []
     vmap = np.full((len(theta), len(phi)), -np.inf)
     for ch in chunks:
-        m = collision_map(r0, theta, phi, ch, n, R, threads=threads)
+        m = collision_map(r0, theta, phi, ch, n, a=R, threads=threads)
         for l in limits:
             counts[float(l)] += m.count(l)
         nfast += m.count_fast(fast, limit)

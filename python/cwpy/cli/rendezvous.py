@@ -45,7 +45,7 @@ def homework_rendezvous(period: float = HOMEWORK_PERIOD,
     z0, vz0 = float(x0[2]), float(x0[5])
     dv1, dv2 = rendezvous(x0, period, n, radial_impulse=False, out_of_plane=False)
     t_node, dvz = null_out_of_plane(z0, vz0, n)
-    miss = worst_case_miss(period, n, position_error, velocity_error)
+    miss = worst_case_miss(position_error, velocity_error, period, n=n)
     return {
         "period_s": period, "n_rad_s": n, "a_km": a, "vz0_over_n_km": vz0 / n,
         "x0_rsw": x0.tolist(),
@@ -78,7 +78,7 @@ def _homework_figure(out: str, r: dict) -> str:
     rel = propagate(x0, t, n)
     s1, s2 = [], []
     for x, s in zip(rel, t):
-        c, d = inertial_from_relative(x, a, s)
+        c, d = inertial_from_relative(x, s, a=a)
         s1.append(c[:3])
         s2.append(d[:3])
     s1, s2 = np.array(s1), np.array(s2)
