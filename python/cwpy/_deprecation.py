@@ -2,7 +2,7 @@
 
 One decorator, :func:`old_spellings`, covers both kinds of change:
 
-- a renamed keyword (``cov=`` -> ``P=``): the old keyword is accepted, moved to the new one, and a
+- a renamed keyword (``radii=`` -> ``hbr=``): the old keyword is accepted, moved to the new one, and a
   :class:`DeprecationWarning` names the new spelling;
 - a changed positional order (``stm(n, t)`` -> ``stm(t, n=n)``): in the new order the reference
   orbit (``n``, and ``e``, ``nu0``) is keyword-only, so a call with more positional arguments than

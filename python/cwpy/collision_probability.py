@@ -59,8 +59,7 @@ def _result(out: np.ndarray, shape: tuple):
     return float(out) if out.ndim == 0 else out
 
 
-@old_spellings(renamed={"cov": "P"})
-def collision_probability(r, v, P, hbr, method: str = "foster"):
+def collision_probability(r, v, cov, hbr, method: str = "foster"):
     """Pc of a short encounter from the relative state at TCA.
 
     Parameters
@@ -70,8 +69,8 @@ def collision_probability(r, v, P, hbr, method: str = "foster"):
         ``v`` is dropped (rectilinear pass), so it need not be exactly at TCA.
     v : array_like, shape (..., 3)
         Relative velocity, km/s, finite and non-zero.
-    P : array_like, shape (..., 3, 3)
-        Combined position covariance (formerly ``cov``) (the sum of both objects', or the relative one), km^2,
+    cov : array_like, shape (..., 3, 3)
+        Combined position covariance (the sum of both objects', or the relative one), km^2,
         symmetric positive semi-definite and positive definite in the encounter plane.
     hbr : float or array_like
         Combined hard-body radius (sum of both radii), km, finite and > 0.
@@ -91,21 +90,20 @@ def collision_probability(r, v, P, hbr, method: str = "foster"):
     """
     m = _method(method)
     (rr, vv, cc, hh), shape = _flat(
-        [_f64(r, "r"), _f64(v, "v"), _f64(P, "P"), _f64(hbr, "hbr")],
-        [(3,), (3,), (3, 3), ()], ["r", "v", "P", "hbr"])
+        [_f64(r, "r"), _f64(v, "v"), _f64(cov, "cov"), _f64(hbr, "hbr")],
+        [(3,), (3,), (3, 3), ()], ["r", "v", "cov", "hbr"])
     return _result(_core.collision_probability_batch(rr, vv, cc, hh, m), shape)
 
 
-@old_spellings(renamed={"cov": "P"})
-def collision_probability_2d(miss, P, hbr, method: str = "foster"):
+def collision_probability_2d(miss, cov, hbr, method: str = "foster"):
     """Pc from the miss vector and covariance already in the encounter plane.
 
     Parameters
     ----------
     miss : array_like, shape (..., 2)
         Miss vector in an orthonormal basis of the encounter plane (any length unit).
-    P : array_like, shape (..., 2, 2)
-        Covariance in the same basis (formerly ``cov``) (unit^2), symmetric positive definite.
+    cov : array_like, shape (..., 2, 2)
+        Covariance in the same basis (unit^2), symmetric positive definite.
     hbr : float or array_like
         Combined hard-body radius (same unit), finite and > 0.
     method : {"foster", "chan"}
@@ -116,8 +114,8 @@ def collision_probability_2d(miss, P, hbr, method: str = "foster"):
         Pc in [0, 1].
     """
     m = _method(method)
-    (mm, cc, hh), shape = _flat([_f64(miss, "miss"), _f64(P, "P"), _f64(hbr, "hbr")],
-                                [(2,), (2, 2), ()], ["miss", "P", "hbr"])
+    (mm, cc, hh), shape = _flat([_f64(miss, "miss"), _f64(cov, "cov"), _f64(hbr, "hbr")],
+                                [(2,), (2, 2), ()], ["miss", "cov", "hbr"])
     return _result(_core.collision_probability_2d_batch(mm, cc, hh, m), shape)
 
 

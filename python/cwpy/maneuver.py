@@ -236,17 +236,19 @@ def _finish(raw: dict, x0, n, tc, m0, dry_mass, ve, on, required, radii, name, w
 def _covariance(P0) -> np.ndarray:
     P = _f64(P0, "P0")
     if P.shape != (6, 6):
-        raise ValueError("P0: must have shape (6, 6) (the covariance of x0)")
+        raise ValueError("P0, the covariance: must have shape (6, 6) (the covariance of x0)")
     if not np.all(np.isfinite(P)):
-        raise ValueError("P0: must be finite")
+        raise ValueError("P0, the covariance: must be finite")
     return P
 
 
 def _radii(hbr) -> Tuple[float, float]:
-    """(r_vehicle, r_debris) from the combined hard-body radius or from a pair of radii."""
-    rv, rd = (float(hbr), 0.0) if np.ndim(hbr) == 0 else (float(r) for r in hbr)
+    """(r_vehicle, r_debris) from the combined hard-body radius or from a pair of radii (the
+    message names what was given: ``hbr`` for one radius, ``radii`` for the pair)."""
+    pair = np.ndim(hbr) != 0
+    rv, rd = (float(r) for r in hbr) if pair else (float(hbr), 0.0)
     if not (math.isfinite(rv) and math.isfinite(rd) and rv >= 0.0 and rd >= 0.0):
-        raise ValueError("hbr: hard-body radii must be finite and >= 0 (km)")
+        raise ValueError(f"{'radii' if pair else 'hbr'}: hard-body radii must be finite and >= 0 (km)")
     return rv, rd
 
 

@@ -125,12 +125,6 @@ PAIRS = {
         lambda: cwpy.relative_from_inertial(np.r_[6600.0, 1.0, 2.0, 0.0, 7.7, 0.1], 6598.0, 100.0),
         lambda: cwpy.relative_from_inertial(np.r_[6600.0, 1.0, 2.0, 0.0, 7.7, 0.1], 100.0,
                                             a=6598.0)),
-    "collision_probability cov=": (
-        lambda: cwpy.collision_probability(X0[:3], X0[3:], cov=P0[:3, :3] * 1e3, hbr=0.5),
-        lambda: cwpy.collision_probability(X0[:3], X0[3:], P=P0[:3, :3] * 1e3, hbr=0.5)),
-    "collision_probability_2d cov=": (
-        lambda: cwpy.collision_probability_2d([0.1, 0.2], cov=np.eye(2), hbr=0.5),
-        lambda: cwpy.collision_probability_2d([0.1, 0.2], P=np.eye(2), hbr=0.5)),
     "collision_map R=": (
         lambda: cwpy.collision_map(3.0, [0.0, 90.0], [45.0], [1500.0], N, R=6598.0, threads=1),
         lambda: cwpy.collision_map(3.0, [0.0, 90.0], [45.0], [1500.0], N, a=6598.0, threads=1)),
@@ -176,7 +170,8 @@ def test_old_positional_layout_is_never_misread():
                                                   required_miss=1.0))
     # both the old and the new name of a keyword
     with pytest.raises(TypeError, match="both"):
-        cwpy.collision_probability(X0[:3], X0[3:], cov=np.eye(3), P=np.eye(3), hbr=0.5)
+        cwpy.min_propellant_burn(X0, 2000.0, n=N, **VEHICLE, mdot_range=0.05, required_miss=1.0,
+                                 radii=(0.0, 0.0), hbr=0.0)
     # more positional arguments than even the old layout had
     with pytest.raises(TypeError, match="at most 2 positional"):
         cwpy.stm(N, 1.0, 2.0)

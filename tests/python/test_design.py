@@ -48,17 +48,18 @@ def test_designed_plan_matches_cvode():
 
 def test_gradient_matches_central_differences():
     x0, n = _geometry()
-    args = (x0, n, SC.tc, V.m0, V.dry_mass, SC.ve)
+    args = (x0, SC.tc)
+    kw = dict(n=n, m0=V.m0, dry_mass=V.dry_mass, ve=SC.ve)
     s, dur, q = 100.0, 40.0, 0.05
-    d = cwpy.evaluate_burn(*args, s, dur, q)
+    d = cwpy.evaluate_burn(*args, start=s, duration=dur, mdot=q, **kw)
     h = 1e-3
-    fd_s = (cwpy.evaluate_burn(*args, s + h, dur, q).miss_tc -
-            cwpy.evaluate_burn(*args, s - h, dur, q).miss_tc) / (2 * h)
-    fd_d = (cwpy.evaluate_burn(*args, s, dur + h, q).miss_tc -
-            cwpy.evaluate_burn(*args, s, dur - h, q).miss_tc) / (2 * h)
+    fd_s = (cwpy.evaluate_burn(*args, start=s + h, duration=dur, mdot=q, **kw).miss_tc -
+            cwpy.evaluate_burn(*args, start=s - h, duration=dur, mdot=q, **kw).miss_tc) / (2 * h)
+    fd_d = (cwpy.evaluate_burn(*args, start=s, duration=dur + h, mdot=q, **kw).miss_tc -
+            cwpy.evaluate_burn(*args, start=s, duration=dur - h, mdot=q, **kw).miss_tc) / (2 * h)
     hq = 1e-6
-    fd_q = (cwpy.evaluate_burn(*args, s, dur, q + hq).miss_tc -
-            cwpy.evaluate_burn(*args, s, dur, q - hq).miss_tc) / (2 * hq)
+    fd_q = (cwpy.evaluate_burn(*args, start=s, duration=dur, mdot=q + hq, **kw).miss_tc -
+            cwpy.evaluate_burn(*args, start=s, duration=dur, mdot=q - hq, **kw).miss_tc) / (2 * hq)
     assert d.dmiss_dstart == pytest.approx(fd_s, rel=1e-5)
     assert d.dmiss_dduration == pytest.approx(fd_d, rel=1e-6)
     assert d.dmiss_dmdot == pytest.approx(fd_q, rel=1e-6)
@@ -108,7 +109,7 @@ def test_errors_name_the_parameter():
     with pytest.raises(ValueError, match="^direction:"):
         cwpy.min_propellant_burn(**{**base, "direction": "diagonal"})
     with pytest.raises(ValueError, match="^radii:"):
-        cwpy.min_propellant_burn(**{**base, "radii": (-1.0, 0.0)})
+        cwpy.min_propellant_burn(**{**base, "hbr": (-1.0, 0.0)})
     with pytest.raises(ValueError, match="^required_miss:"):
         cwpy.min_propellant_burn(**{**base, "required_miss": -1.0})
     with pytest.raises(ValueError, match="^on:"):
@@ -156,7 +157,7 @@ def test_collision_probability_before_and_after():
     x0, n = _geometry()
     P0 = np.diag([0.01 ** 2] * 3 + [1e-5 ** 2] * 3)  # 10 m, 1 cm/s per axis at t = 0
     d = cwpy.min_propellant_burn(x0, SC.tc, n=n, m0=V.m0, dry_mass=V.dry_mass, ve=SC.ve, mdot_range=0.029, required_miss=1.0, hbr=(0.005, 0.0005), P0=P0, metric="encounter-plane")
-    t_cc, _ = evasion.closest_approach(x0, n, *d.window)
+    t_cc, _ = evasion.closest_approach(x0, *d.window, n=n)
     before = cwpy.pc_at_closest_approach(x0, P0, t_cc, n=n, hbr=0.0055)
     assert d.pc_before == pytest.approx(before, rel=1e-13)  # measured 0 (same arithmetic)
     assert d.t_closest > d.end  # the closest approach is on the coast after the burn
@@ -176,15 +177,16 @@ def test_encounter_plane_metric_constrains_the_closest_approach():
     encounter-plane metric sees that (unreachable along the normal) and its designs keep the
     closest approach at the requirement."""
     x0, n = _geometry()
-    args = (x0, n, SC.tc, V.m0, V.dry_mass, SC.ve, (0.01, 0.1), 1.0)
-    at_tc = cwpy.min_propellant_burn(*args, direction="normal", metric="tc")
+    args = (x0, SC.tc)
+    kw = dict(n=n, m0=V.m0, dry_mass=V.dry_mass, ve=SC.ve, mdot_range=(0.01, 0.1), required_miss=1.0)
+    at_tc = cwpy.min_propellant_burn(*args, **kw, direction="normal", metric="tc")
     assert at_tc.miss_tc == pytest.approx(1.0, rel=1e-10)
     assert at_tc.d_closest < 0.01  # measured 8e-4 km
     with pytest.raises(ValueError, match="^required: the required miss is unreachable"):
-        cwpy.min_propellant_burn(*args, direction="normal", metric="encounter-plane")
+        cwpy.min_propellant_burn(*args, **kw, direction="normal", metric="encounter-plane")
     for direction in ("free", "along-track", "equal"):
-        d = cwpy.min_propellant_burn(*args, direction=direction, metric="encounter-plane")
+        d = cwpy.min_propellant_burn(*args, **kw, direction=direction, metric="encounter-plane")
         assert d.miss_metric == pytest.approx(1.0, rel=1e-10)
         assert d.d_closest == pytest.approx(1.0, rel=1e-4)  # measured 1e-7 (short early burns)
     with pytest.raises(ValueError, match="^metric:"):
-        cwpy.min_propellant_burn(*args, metric="b-plane")
+        cwpy.min_propellant_burn(*args, **kw, metric="b-plane")
