@@ -55,6 +55,31 @@ Array collision_velocity_batch(const Array& r0, const Array& tc, double n) {
   return out;
 }
 
+/// (N, 3) positions, (N,) collision times -> ((N, 3) velocities, (N,) rcond of each solve,
+/// cw::targeting_solve).
+py::tuple collision_solve_batch(const Array& r0, const Array& tc, double n) {
+  require_shape(r0, "r0", 2, 3);
+  require_shape(tc, "tc", 1, -1);
+  const py::ssize_t count = r0.shape(0);
+  require_rows(tc, "tc", count, "must have one time per position in r0");
+  Array out({count, py::ssize_t(3)});
+  Array rcond(std::vector<py::ssize_t>{count});
+  const double* rp = r0.data();
+  const double* tp = tc.data();
+  double* op = out.mutable_data();
+  double* cp = rcond.mutable_data();
+  for_each_row(count, [=](py::ssize_t i) -> const char* {
+    const auto s = cw::targeting_solve<double>(Eigen::Map<const cw::Vec3<double>>(rp + 3 * i),
+                                               cw::Vec3<double>::Zero(), tp[i],
+                                               cw::MeanMotion<double>(n));
+    if (!s.ok()) return s.message;
+    Eigen::Map<cw::Vec3<double>>(op + 3 * i) = s.value.v;
+    cp[i] = s.value.rcond;
+    return nullptr;
+  });
+  return py::make_tuple(out, rcond);
+}
+
 /// (N, 3) start and target positions, (N,) transfer times -> (N, 3) velocities.
 Array targeting_velocity_batch(const Array& r0, const Array& rf, const Array& t, double n) {
   require_shape(r0, "r0", 2, 3);
@@ -117,6 +142,10 @@ py::tuple null_out_of_plane(double z0, double vz0, double n) {
 void wrap_targeting(py::module_& m) {
   m.def("collision_velocity_batch", &collision_velocity_batch, py::arg("r0"), py::arg("tc"),
         py::arg("n"));
+  m.def("collision_solve_batch", &collision_solve_batch, py::arg("r0"), py::arg("tc"),
+        py::arg("n"), "(velocities (N, 3), rcond (N,)): collision velocities and the conditioning "
+        "of each targeting solve (cw::targeting_solve).");
+  m.attr("ILL_CONDITIONED_RCOND") = cw::kIllConditionedRcond<double>;
   m.def("targeting_velocity_batch", &targeting_velocity_batch, py::arg("r0"), py::arg("rf"),
         py::arg("t"), py::arg("n"));
   m.def("rendezvous_batch", &rendezvous_batch, py::arg("x0"), py::arg("target"), py::arg("t"),

@@ -17,8 +17,13 @@ from .burns import (ConstantAccelerationBurn, ExponentialMassBurn, LinearMassBur
                     isp_from_exhaust_velocity, propellant_used, thrust, time_to_depletion,
                     vehicle_mass)
 from .collision import CollisionMap, closest_approach, collision_map, max_radial, max_range
+from .diagnostics import CwpyWarning, IllConditionedWarning, LinearizationWarning
 from .collision_probability import (collision_probability, collision_probability_2d,
                                     pc_at_closest_approach)
+from .conjunction import (Conjunction, ConjunctionObject, PcResult, ShortEncounterValidity,
+                          conjunction_pc)
+from .cdm import read_cdm
+from .tle import TleApproach, screen_tle
 from .eccentric import (eccentric_from_mean, eccentric_from_true, integrate_eccentric,
                         mean_from_eccentric, mean_from_true, propagate_eccentric, true_anomaly_at,
                         true_from_eccentric, true_from_mean, ya_stm)
@@ -38,6 +43,8 @@ from .uncertainty import worst_case_deviation, worst_case_miss
 
 __all__ = [
     "MU_EARTH", "R_EARTH", "R_EARTH_DISSERTATION", "G0", "HAS_CVODE",
+    # warnings (cwpy.diagnostics)
+    "CwpyWarning", "LinearizationWarning", "IllConditionedWarning",
     # circular orbits (cwpy.orbit)
     "mean_motion", "mean_motion_from_period", "semi_major_axis_from_period",
     # state transition (cwpy.stm), frames (cwpy.frames)
@@ -58,5 +65,8 @@ __all__ = [
     "evaluate_burn", "max_min_direction", "min_propellant_burn", "optimal_direction", "pareto_front",
     # collision probability (cwpy.collision_probability)
     "collision_probability", "collision_probability_2d", "pc_at_closest_approach",
+    # conjunctions: CDM reader (cwpy.cdm), Pc of a conjunction (cwpy.conjunction), TLEs (cwpy.tle)
+    "Conjunction", "ConjunctionObject", "PcResult", "ShortEncounterValidity", "conjunction_pc",
+    "read_cdm", "TleApproach", "screen_tle",
 ]
 __all__ += _eccentric_all  # eccentric chief orbits (cwpy.eccentric)
