@@ -67,7 +67,10 @@ TEMPLATE_TEST_CASE("old spellings forward to the (state, time, MeanMotion) order
   cw::BurnPlan<S> plan;
   REQUIRE(plan.add(arc).ok());
   CHECK(cw::propagate(x0, nv, t, plan) == cw::propagate(x0, t, n, plan));
-  CHECK(cw::propagate_checked(x0, nv, t, plan).value == cw::propagate_checked(x0, t, n, plan).value);
+  const auto checked_old = cw::propagate_checked(x0, nv, t, plan);
+  const auto checked_new = cw::propagate_checked(x0, t, n, plan);
+  CHECK(checked_old.status == checked_new.status);
+  if (checked_new.ok()) CHECK(checked_old.value == checked_new.value);
 
   const cw::CircularOrbit<S> orbit{S(6598), S(0.1), S(0.2), S(0.3)};
   CHECK(cw::inertial_from_relative(x0, orbit, t).value.deputy ==
