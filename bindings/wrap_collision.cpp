@@ -3,13 +3,12 @@
 #include <string>
 #include <vector>
 
+#include "burn_plan.hpp"
 #include "common.hpp"
 #include "cw/collision.hpp"
 #include "cw/collision_batch.hpp"
 
 namespace cwpy {
-
-cw::BurnPlan<double> plan_from_rows(const Array& rows);  // wrap_burns.cpp
 
 namespace {
 
@@ -66,9 +65,9 @@ py::tuple max_radial(const Array& x0, double n, double t0, double t1) {
 
 /// (t, value) of the extremum `kind` over [t0, t1] with the burn plan (cw::plan_extremum).
 py::tuple plan_extremum(cw::PlanExtremumKind kind, const Array& x0, double n, double t0, double t1,
-                        const Array& burns, double max_step) {
+                        py::handle burns, double max_step) {
   const cw::Vec6<double> x = vec6(x0, "x0");
-  const cw::BurnPlan<double> plan = plan_from_rows(burns);
+  const cw::BurnPlan<double> plan = plan_from(burns);
   cw::Result<cw::ArcExtremum<double>> r;
   {
     py::gil_scoped_release release;

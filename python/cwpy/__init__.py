@@ -12,13 +12,13 @@ names the parameter and the rule it broke.
 from . import _core  # noqa: F401 (cwpy._core, the extension)
 from ._version import __version__  # noqa: F401
 from ._core import G0, HAS_CVODE, MU_EARTH, R_EARTH, R_EARTH_DISSERTATION
-from .burns import (ConstantAccelerationBurn, ExponentialMassBurn, LinearMassBurn,
-                    check_log_existence, delta_v, exhaust_velocity_from_isp,
+from .burns import (BurnPlan, ConstantAccelerationBurn, ExponentialMassBurn, LinearMassBurn,
+                    Thruster, burn_plan, check_log_existence, delta_v, exhaust_velocity_from_isp,
                     isp_from_exhaust_velocity, propellant_used, thrust, time_to_depletion,
                     vehicle_mass)
-from .collision import CollisionMap, closest_approach, collision_map, max_radial, max_range
+from .collision import CollisionMap, Status, closest_approach, collision_map, max_radial, max_range
 from .diagnostics import CwpyWarning, IllConditionedWarning, LinearizationWarning
-from .collision_probability import (collision_probability, collision_probability_2d,
+from .collision_probability import (PcMethod, collision_probability, collision_probability_2d,
                                     pc_at_closest_approach)
 from .conjunction import (Conjunction, ConjunctionObject, PcResult, ShortEncounterValidity,
                           conjunction_pc)
@@ -31,11 +31,12 @@ from .eccentric import __all__ as _eccentric_all
 from .frames import FRAMES, convert_frame
 from .inertial import (gibbs, inertial_from_relative, inertial_state_from_relative,
                        orbital_elements, relative_from_inertial, relative_state_from_inertial)
-from .maneuver import (DIRECTIONS, METRICS, Design, burn_response, equal_components_direction,
+from .maneuver import (DIRECTIONS, METRICS, Design, DirectionMode, MissMetric, burn_response,
+                       equal_components_direction,
                        evaluate_burn, max_min_direction, min_propellant_burn, optimal_direction,
                        pareto_front)
 from .orbit import mean_motion, mean_motion_from_period, semi_major_axis_from_period
-from .reference import integrate
+from .reference import CvodeMethod, Model, integrate
 from .sici import sici
 from .stm import propagate, propagate_covariance, stm
 from .targeting import collision_velocity, null_out_of_plane, rendezvous, targeting_velocity
@@ -51,20 +52,22 @@ __all__ = [
     "stm", "propagate", "propagate_covariance", "convert_frame", "FRAMES",
     # targeting, bounds (cwpy.uncertainty), Si/Ci (cwpy.sici), CVODE reference (cwpy.reference)
     "collision_velocity", "targeting_velocity", "rendezvous", "null_out_of_plane",
-    "worst_case_miss", "worst_case_deviation", "sici", "integrate",
+    "worst_case_miss", "worst_case_deviation", "sici", "integrate", "CvodeMethod", "Model",
     # thrust arcs (cwpy.burns)
     "LinearMassBurn", "ExponentialMassBurn", "ConstantAccelerationBurn", "vehicle_mass",
+    "Thruster", "BurnPlan", "burn_plan",
     "delta_v", "exhaust_velocity_from_isp", "isp_from_exhaust_velocity", "thrust",
     "time_to_depletion", "propellant_used", "check_log_existence",
     # collision conditions (cwpy.collision), inertial states (cwpy.inertial)
-    "CollisionMap", "collision_map", "closest_approach", "max_range", "max_radial", "gibbs",
+    "CollisionMap", "Status", "collision_map", "closest_approach", "max_range", "max_radial", "gibbs",
     "orbital_elements", "inertial_from_relative", "relative_from_inertial",
     "relative_state_from_inertial", "inertial_state_from_relative",
     # maneuver design (cwpy.maneuver)
-    "DIRECTIONS", "METRICS", "Design", "burn_response", "equal_components_direction",
+    "DIRECTIONS", "METRICS", "DirectionMode", "MissMetric", "Design", "burn_response",
+    "equal_components_direction",
     "evaluate_burn", "max_min_direction", "min_propellant_burn", "optimal_direction", "pareto_front",
     # collision probability (cwpy.collision_probability)
-    "collision_probability", "collision_probability_2d", "pc_at_closest_approach",
+    "PcMethod", "collision_probability", "collision_probability_2d", "pc_at_closest_approach",
     # conjunctions: CDM reader (cwpy.cdm), Pc of a conjunction (cwpy.conjunction), TLEs (cwpy.tle)
     "Conjunction", "ConjunctionObject", "PcResult", "ShortEncounterValidity", "conjunction_pc",
     "read_cdm", "TleApproach", "screen_tle",

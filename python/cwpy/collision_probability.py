@@ -20,17 +20,12 @@ from . import _core
 from ._deprecation import old_spellings
 from ._checks import f64 as _f64, scalar as _scalar
 
-__all__ = ["collision_probability", "collision_probability_2d", "pc_at_closest_approach"]
+#: Evaluation of the encounter-plane integral (``cw::PcMethod``); also "foster" / "chan".
+PcMethod = _core.PcMethod
+#: name or member -> member (ValueError "method: ..."), the one mapping, from the core.
+_method = PcMethod.parse
 
-_METHODS = {"foster": 0, "chan": 1}
-
-
-def _method(method: str) -> int:
-    try:
-        return _METHODS[method]
-    except (KeyError, TypeError):
-        raise ValueError("method: must be 'foster' or 'chan'") from None
-
+__all__ = ["PcMethod", "collision_probability", "collision_probability_2d", "pc_at_closest_approach"]
 
 def _trailing(a: np.ndarray, name: str, tail: tuple) -> tuple:
     if a.ndim < len(tail) or a.shape[a.ndim - len(tail):] != tail:
@@ -74,7 +69,7 @@ def collision_probability(r, v, cov, hbr, method: str = "foster"):
         symmetric positive semi-definite and positive definite in the encounter plane.
     hbr : float or array_like
         Combined hard-body radius (sum of both radii), km, finite and > 0.
-    method : {"foster", "chan"}
+    method : {"foster", "chan"} or PcMethod
         Exact quadrature (default) or Chan's series.
 
     Returns
@@ -106,7 +101,7 @@ def collision_probability_2d(miss, cov, hbr, method: str = "foster"):
         Covariance in the same basis (unit^2), symmetric positive definite.
     hbr : float or array_like
         Combined hard-body radius (same unit), finite and > 0.
-    method : {"foster", "chan"}
+    method : {"foster", "chan"} or PcMethod
 
     Returns
     -------
@@ -144,7 +139,7 @@ def pc_at_closest_approach(x0, P0, tc, *, n, hbr, method: str = "foster"):
         ``(x0, P0, n, t_ca, hbr)`` still works, with a DeprecationWarning).
     hbr : float or array_like
         Combined hard-body radius, km.
-    method : {"foster", "chan"}
+    method : {"foster", "chan"} or PcMethod
 
     Returns
     -------

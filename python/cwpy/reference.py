@@ -12,9 +12,14 @@ from . import _core
 from ._deprecation import old_spellings, warn as _warn
 from ._checks import f64 as _f64, scalar as _scalar
 from ._core import HAS_CVODE, MU_EARTH
-from .burns import plan_rows as _plan_rows
 
-__all__ = ["integrate"]
+#: CVODE multistep family (``cw::reference::Method``); also "adams" / "bdf".
+CvodeMethod = _core.CvodeMethod
+#: Dynamics of the CVODE reference (``cw::reference::Model``); also "cw" / "nonlinear" (and
+#: "linear" / "nonlinear" for :func:`cwpy.integrate_eccentric`).
+Model = _core.Model
+
+__all__ = ["CvodeMethod", "Model", "integrate"]
 
 
 @old_spellings(renamed={"times": "t", "R": "a"})
@@ -38,13 +43,13 @@ def integrate(x0, t, n, t0: float = 0.0, rtol: float = 1e-13, atol_position: flo
         Initial time, s, on the burns' time axis.
     rtol, atol_position, atol_velocity : float, optional
         CVODE tolerances (relative; absolute in km and km/s).
-    method : {"adams", "bdf"}, optional
+    method : {"adams", "bdf"} or CvodeMethod, optional
         Linear multistep family.
     burns : burn or sequence of burns, optional
         Thrust arcs, as for :func:`propagate`. The integrator carries the mass as a state and
         applies ``sgn ve mdot / m`` with the *integrated* mass (burnout when it reaches the dry
         mass), so it checks the closed forms independently.
-    model : {"linear", "nonlinear"}, optional
+    model : {"linear", "nonlinear"} or Model, optional
         ``"linear"``: the linear Clohessy-Wiltshire equations (formerly ``"cw"``, still accepted
         with a DeprecationWarning). ``"nonlinear"``: both objects move under full two-body
         gravity ``mu`` (each with its own thrust), described in the frame rotating uniformly with
@@ -73,19 +78,19 @@ def integrate(x0, t, n, t0: float = 0.0, rtol: float = 1e-13, atol_position: flo
     tt = _f64(t, "t")
     if tt.ndim == 0:
         tt = tt.reshape(1)
-    model = str(model)
-    if model == "cw":
+    if isinstance(model, str) and model == "cw":
         _warn('integrate(model="cw") is deprecated: use model="linear"')
         model = "linear"
-    model = "cw" if model == "linear" else model  # the core's name of the linear model
-    if burns is not None or model != "cw":
-        rows = _plan_rows(burns)
+    if isinstance(model, str) and model == "linear":
+        model = "cw"  # the core's name of the linear model
+    coast_cw = model is _core.Model.CLOHESSY_WILTSHIRE or (isinstance(model, str) and model == "cw")
+    if burns is not None or not coast_cw:
         states, _ = _core.integrate_burns(
-            _f64(x0, "x0"), tt, _scalar(n, "n"), _scalar(t0, "t0"), rows, _scalar(rtol, "rtol"),
+            _f64(x0, "x0"), tt, _scalar(n, "n"), _scalar(t0, "t0"), burns, _scalar(rtol, "rtol"),
             _scalar(atol_position, "atol_position"), _scalar(atol_velocity, "atol_velocity"),
-            _scalar(atol_mass, "atol_mass"), str(method), model,
+            _scalar(atol_mass, "atol_mass"), method, model,
             0.0 if a is None else _scalar(a, "R"), _scalar(mu, "mu"))
         return states
     return _core.integrate(_f64(x0, "x0"), tt, _scalar(n, "n"), _scalar(t0, "t0"),
                            _scalar(rtol, "rtol"), _scalar(atol_position, "atol_position"),
-                           _scalar(atol_velocity, "atol_velocity"), str(method))
+                           _scalar(atol_velocity, "atol_velocity"), method)
