@@ -374,7 +374,7 @@ Array propagate_burns_batch(const Array& x0, const Array& t, double n, py::handl
           continue;
         }
         Eigen::Map<cw::Vec6<double>>(op + 6 * i) =
-            coast ? cw::propagate(x, n, tp[i]) : cw::propagate(x, n, tp[i], plan);
+            coast ? cw::propagate(x, tp[i], cw::MeanMotion(n)) : cw::propagate(x, tp[i], cw::MeanMotion(n), plan);
       }
       return bad;
     });

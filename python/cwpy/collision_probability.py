@@ -20,6 +20,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from . import _core
+from ._deprecation import old_spellings
 from ._checks import f64 as _f64, scalar as _scalar
 from .typing import FloatArray, PcMethodArg, PcMethodName, Scalar
 
@@ -120,12 +121,15 @@ def collision_probability_2d(miss: ArrayLike, cov: ArrayLike, hbr: ArrayLike,
     return _result(_core.collision_probability_2d_batch(mm, cc, hh, m), shape)
 
 
-def pc_at_closest_approach(x0: ArrayLike, P0: ArrayLike, n: Scalar, t_ca: ArrayLike, hbr: ArrayLike,
+@old_spellings(positional=("x0", "P0", "n", "t_ca", "hbr", "method"), new_positional=3,
+               renamed={"t_ca": "tc"}, new_call="pc_at_closest_approach(x0, P0, tc, n=n, hbr=hbr)")
+def pc_at_closest_approach(x0: ArrayLike, P0: ArrayLike, tc: ArrayLike, *, n: Scalar,
+                           hbr: ArrayLike,
                            method: PcMethodArg = "foster") -> Union[float, FloatArray]:
     """Pc of a CW relative trajectory at a given time of closest approach.
 
     The relative state ``x0`` and its covariance ``P0`` at t = 0 are propagated with the CW
-    state-transition matrix to ``t_ca`` (``x = Phi x0``, ``P = Phi P0 Phi^T``, exact for the
+    state-transition matrix to ``tc`` (``x = Phi x0``, ``P = Phi P0 Phi^T``, exact for the
     linear dynamics) and the short-encounter Pc is evaluated with the position and velocity of
     ``x`` and the position block of ``P``. Use it for the Pc before and after a maneuver: pass the
     pre- and post-burn relative state (and covariance) with the respective closest-approach times
@@ -137,10 +141,11 @@ def pc_at_closest_approach(x0: ArrayLike, P0: ArrayLike, n: Scalar, t_ca: ArrayL
         Relative state ``[x, y, z, vx, vy, vz]`` in RSW at t = 0, km and km/s.
     P0 : array_like, shape (..., 6, 6)
         Its covariance, km^2, km^2/s, km^2/s^2; symmetric positive semi-definite.
+    tc : float or array_like
+        Time of closest approach, s from the epoch of ``x0`` (formerly ``t_ca``).
     n : float
-        Mean motion, rad/s.
-    t_ca : float or array_like
-        Time of closest approach, s from the epoch of ``x0``.
+        Mean motion, rad/s; keyword-only, as ``hbr`` and ``method`` (the old order
+        ``(x0, P0, n, t_ca, hbr)`` still works, with a DeprecationWarning).
     hbr : float or array_like
         Combined hard-body radius, km.
     method : {"foster", "chan"} or PcMethod
@@ -152,6 +157,6 @@ def pc_at_closest_approach(x0: ArrayLike, P0: ArrayLike, n: Scalar, t_ca: ArrayL
     """
     m = _method(method)
     (xx, pp, tt, hh), shape = _flat(
-        [_f64(x0, "x0"), _f64(P0, "P0"), _f64(t_ca, "t_ca"), _f64(hbr, "hbr")],
-        [(6,), (6, 6), (), ()], ["x0", "P0", "t_ca", "hbr"])
+        [_f64(x0, "x0"), _f64(P0, "P0"), _f64(tc, "tc"), _f64(hbr, "hbr")],
+        [(6,), (6, 6), (), ()], ["x0", "P0", "tc", "hbr"])
     return _result(_core.collision_probability_cw_batch(xx, pp, _scalar(n, "n"), tt, hh, m), shape)

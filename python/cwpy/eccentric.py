@@ -15,6 +15,7 @@ from typing import Optional, Tuple
 from numpy.typing import ArrayLike
 
 from . import _core
+from ._deprecation import old_spellings
 from ._checks import broadcast_rows as _broadcast_rows, f64 as _f64, scalar as _scalar
 from ._core import HAS_CVODE, MU_EARTH
 from .typing import (Burns, CvodeMethodArg, CvodeMethodName, EccentricModelArg, EccentricModelName,
@@ -29,19 +30,24 @@ def _chief(n: Scalar, e: Scalar, nu0: Scalar) -> Tuple[float, float, float]:
     return _scalar(n, "n"), _scalar(e, "e"), _scalar(nu0, "nu0")
 
 
-def ya_stm(n: Scalar, e: Scalar, nu0: Scalar, t: ArrayLike) -> FloatArray:
+@old_spellings(positional=("n", "e", "nu0", "t"), new_positional=1,
+               new_call="ya_stm(t, n=n, e=e, nu0=nu0)")
+def ya_stm(t: ArrayLike, *, n: Scalar, e: Scalar, nu0: Scalar) -> FloatArray:
     """Yamanaka-Ankersen state-transition matrix in RSW (Yamanaka & Ankersen 2002).
+
+    The chief (``n``, ``e``, ``nu0``) is keyword-only; the old order ``ya_stm(n, e, nu0, t)``
+    still works, with a DeprecationWarning (docs/conventions.md).
 
     Parameters
     ----------
+    t : float or array_like
+        Time(s) since the initial time, s (negative: backward).
     n : float
         Mean motion of the chief, rad/s (> 0).
     e : float
         Eccentricity of the chief orbit, in [0, 1).
     nu0 : float
         True anomaly of the chief at the initial time, rad.
-    t : float or array_like
-        Time(s) since the initial time, s (negative: backward).
 
     Returns
     -------
@@ -79,15 +85,18 @@ def propagate_eccentric(x0: ArrayLike, t: ArrayLike, n: Scalar, e: Scalar,
     return _core.propagate_eccentric_batch(xb, tb, nn, ee, nu).reshape(shape + (6,))
 
 
-def true_anomaly_at(n: Scalar, e: Scalar, nu0: Scalar, t: ArrayLike) -> FloatArray:
+@old_spellings(positional=("n", "e", "nu0", "t"), new_positional=1,
+               new_call="true_anomaly_at(t, n=n, e=e, nu0=nu0)")
+def true_anomaly_at(t: ArrayLike, *, n: Scalar, e: Scalar, nu0: Scalar) -> FloatArray:
     """True anomaly of the chief (rad, revolutions counted) ``t`` seconds after it was ``nu0``.
 
     Parameters
     ----------
-    n, e, nu0 : float
-        Mean motion (rad/s), eccentricity ([0, 1)), true anomaly at ``t = 0`` (rad).
     t : float or array_like
         Times, s.
+    n, e, nu0 : float
+        Mean motion (rad/s), eccentricity ([0, 1)), true anomaly at ``t = 0`` (rad);
+        keyword-only (the old order ``(n, e, nu0, t)`` still works, with a DeprecationWarning).
 
     Returns
     -------
@@ -133,7 +142,8 @@ def mean_from_true(nu: ArrayLike, e: Scalar) -> FloatArray:
     return _anomaly(nu, e, "true->mean", "nu")
 
 
-def integrate_eccentric(x0: ArrayLike, times: ArrayLike, n: Scalar, e: Scalar, nu0: Scalar,
+@old_spellings(renamed={"times": "t"})
+def integrate_eccentric(x0: ArrayLike, t: ArrayLike, n: Scalar, e: Scalar, nu0: Scalar,
                         t0: Scalar = 0.0, burns: Optional[Burns] = None,
                         model: EccentricModelArg = "linear", rtol: Scalar = 1e-13,
                         atol_position: Scalar = 1e-15, atol_velocity: Scalar = 1e-18,
@@ -145,8 +155,8 @@ def integrate_eccentric(x0: ArrayLike, times: ArrayLike, n: Scalar, e: Scalar, n
     ----------
     x0 : array_like, shape (6,)
         Relative state at ``t0`` (chief true anomaly ``nu0``), RSW, km and km/s.
-    times : array_like, shape (N,)
-        Output times, s, sorted in the direction of integration.
+    t : array_like, shape (N,)
+        Output times, s, sorted in the direction of integration (formerly ``times``).
     n, e, nu0 : float
         Chief mean motion (rad/s), eccentricity ([0, 1)) and true anomaly at ``t0`` (rad).
     t0 : float, optional
@@ -182,7 +192,7 @@ def integrate_eccentric(x0: ArrayLike, times: ArrayLike, n: Scalar, e: Scalar, n
         raise RuntimeError("integrate_eccentric: cwpy was built without SUNDIALS CVODE "
                            "(cwpy.HAS_CVODE is False)")
     nn, ee, nu = _chief(n, e, nu0)
-    tt = _f64(times, "times")
+    tt = _f64(t, "t")
     if tt.ndim == 0:
         tt = tt.reshape(1)
     states, _ = _core.integrate_eccentric(

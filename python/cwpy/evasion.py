@@ -24,6 +24,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from . import _core
+from ._deprecation import old_spellings
 from ._checks import scalar as _scalar, vec as _vec
 from .diagnostics import check_linearization
 from .burns import (ConstantAccelerationBurn, ExponentialMassBurn, LinearMassBurn, BURN_TYPES,
@@ -110,7 +111,9 @@ def _coast_extremum(kind: str, x: np.ndarray, n: float, t0: float, t1: float) ->
     return float(t), float(v)
 
 
-def closest_approach(x0: ArrayLike, n: Scalar, t0: Scalar, t1: Scalar,
+@old_spellings(positional=("x0", "n", "t0", "t1", "burns", "max_step"), new_positional=3,
+               new_call="closest_approach(x0, t0, t1, n=n, burns=burns)")
+def closest_approach(x0: ArrayLike, t0: Scalar, t1: Scalar, *, n: Scalar,
                      burns: Optional[Burns] = None, max_step: Scalar = 1.0) -> Tuple[float, float]:
     """Closest approach ``min |r(t)|`` over ``[t0, t1]``, with or without burns.
 
@@ -118,10 +121,11 @@ def closest_approach(x0: ArrayLike, n: Scalar, t0: Scalar, t1: Scalar,
     ----------
     x0 : array_like, shape (6,)
         Relative state at ``t = 0`` (RSW), km and km/s.
-    n : float
-        Mean motion, rad/s.
     t0, t1 : float
         Window, s, ``t0 <= t1``, on the axis of ``x0`` (and of the burns' ``start``).
+    n : float
+        Mean motion, rad/s; keyword-only (the old order ``(x0, n, t0, t1, ...)`` still works,
+        with a DeprecationWarning: docs/conventions.md).
     burns : burn or sequence of burns, optional
         Thrust arcs as for :func:`cwpy.propagate`. The window is split at their starts and
         effective ends; coast segments are solved exactly, thrust segments by dense sampling
@@ -137,20 +141,26 @@ def closest_approach(x0: ArrayLike, n: Scalar, t0: Scalar, t1: Scalar,
     return _extremum("min_range", x0, n, t0, t1, burns, max_step)
 
 
-def max_range(x0: ArrayLike, n: Scalar, t0: Scalar, t1: Scalar, burns: Optional[Burns] = None,
+@old_spellings(positional=("x0", "n", "t0", "t1", "burns", "max_step"), new_positional=3,
+               new_call="max_range(x0, t0, t1, n=n, burns=burns)")
+def max_range(x0: ArrayLike, t0: Scalar, t1: Scalar, *, n: Scalar, burns: Optional[Burns] = None,
               max_step: Scalar = 1.0) -> Tuple[float, float]:
     """Maximum ``|r(t)|`` over ``[t0, t1]`` with burns: ``(t, r_max)`` in s and km."""
     return _extremum("max_range", x0, n, t0, t1, burns, max_step)
 
 
-def max_radial(x0: ArrayLike, n: Scalar, t0: Scalar, t1: Scalar, burns: Optional[Burns] = None,
+@old_spellings(positional=("x0", "n", "t0", "t1", "burns", "max_step"), new_positional=3,
+               new_call="max_radial(x0, t0, t1, n=n, burns=burns)")
+def max_radial(x0: ArrayLike, t0: Scalar, t1: Scalar, *, n: Scalar, burns: Optional[Burns] = None,
                max_step: Scalar = 1.0) -> Tuple[float, float]:
     """Maximum of the radial coordinate (RSW x; the dissertation's y) over ``[t0, t1]`` with
     burns: ``(t, y_max)`` in s and km."""
     return _extremum("max_radial", x0, n, t0, t1, burns, max_step)
 
 
-def miss_distance(x0: ArrayLike, n: Scalar, t: Scalar, burns: Optional[Burns] = None) -> float:
+@old_spellings(positional=("x0", "n", "t", "burns"), new_positional=2,
+               new_call="miss_distance(x0, t, n=n, burns=burns)")
+def miss_distance(x0: ArrayLike, t: Scalar, *, n: Scalar, burns: Optional[Burns] = None) -> float:
     """``|r(t)|`` (km) at time ``t`` (s) with the burn plan (the dissertation's r(t_c))."""
     from .stm import propagate
     return float(np.linalg.norm(propagate(_x0(x0), float(t), n, burns=burns)[:3]))
@@ -266,7 +276,9 @@ class Evasion:
         return d
 
 
-def evaluate(x0: ArrayLike, n: Scalar, burns: Optional[Burns], tc: Scalar, R: Scalar,
+@old_spellings(positional=("x0", "n", "burns", "tc", "R", "window"), new_positional=2,
+               renamed={"R": "a"}, new_call="evaluate(x0, tc, n=n, burns=burns, a=a)")
+def evaluate(x0: ArrayLike, tc: Scalar, *, n: Scalar, burns: Optional[Burns], a: Scalar,
              window: Optional[Sequence[float]] = None, radii: Sequence[float] = (0.0, 0.0),
              on: ThrusterArg = "chief", max_step: Scalar = 1.0,
              check_window: Optional[Sequence[float]] = None) -> Evasion:
@@ -277,14 +289,15 @@ def evaluate(x0: ArrayLike, n: Scalar, burns: Optional[Burns], tc: Scalar, R: Sc
     x0 : array_like, shape (6,)
         Debris relative to the vehicle at ``t = 0`` (RSW), km and km/s (usually a collision
         geometry: the coast arc reaches the origin at ``tc``).
-    n : float
-        Mean motion of the vehicle's circular orbit, rad/s.
-    burns : burn or sequence of burns
-        The maneuver (may be empty: no maneuver).
     tc : float
         Predicted collision time, s.
-    R : float
-        Orbit radius of the vehicle, km (linearization checks).
+    n : float
+        Mean motion of the vehicle's circular orbit, rad/s (keyword-only, as the rest; the old
+        order ``(x0, n, burns, tc, R)`` still works, with a DeprecationWarning).
+    burns : burn or sequence of burns
+        The maneuver (may be empty: no maneuver).
+    a : float
+        Orbit radius of the vehicle, km (linearization checks); formerly ``R``.
     window : (t0, t1), optional
         Closest-approach window, s (default ``[0, tc]``).
     radii : (r_vehicle, r_debris), optional
@@ -308,29 +321,29 @@ def evaluate(x0: ArrayLike, n: Scalar, burns: Optional[Burns], tc: Scalar, R: Sc
         (:mod:`cwpy.diagnostics`: the linear model may then be off by more than 15 % of r_max).
     """
     x = _x0(x0)
-    n, tc, R = _scalar(n, "n"), _scalar(tc, "tc"), _scalar(R, "R")
+    n, tc, a = _scalar(n, "n"), _scalar(tc, "tc"), _scalar(a, "a")
     if not (math.isfinite(tc) and tc > 0.0):
         raise ValueError("tc: must be finite and > 0")
-    if not (R > 0.0):
-        raise ValueError("R: must be > 0")
+    if not (a > 0.0):
+        raise ValueError("a: must be > 0")
     t0, t1 = _window(*(window if window is not None else (0.0, tc)))
     rv, rd = (float(r) for r in _vec(radii, "radii", 2))
     if not (rv >= 0.0 and rd >= 0.0):
         raise ValueError("radii: hard-body radii must be >= 0")
     items = _burn_list(burns)
-    tca, dca = closest_approach(x, n, t0, t1, items, max_step)
-    tcc, dcc = closest_approach(x, n, t0, t1, None)
+    tca, dca = closest_approach(x, t0, t1, n=n, burns=items, max_step=max_step)
+    tcc, dcc = closest_approach(x, t0, t1, n=n)
     c0, c1 = _window(*(check_window if check_window is not None else (0.0, tc)))
-    trm, rm = max_range(x, n, c0, c1, items, max_step)
-    tym, ym = max_radial(x, n, c0, c1, items, max_step)
+    trm, rm = max_range(x, c0, c1, n=n, burns=items, max_step=max_step)
+    tym, ym = max_radial(x, c0, c1, n=n, burns=items, max_step=max_step)
     used, left, mass = propellant(items, t1, on)
     margin = dca - (rv + rd)
-    check_linearization(rm, ym, R, f"trajectory over [{c0:g}, {c1:g}] s"
+    check_linearization(rm, ym, a, f"trajectory over [{c0:g}, {c1:g}] s"
                         + (" with the burns" if items else " (coast)"))
-    return Evasion(tc=tc, miss_tc=miss_distance(x, n, tc, items),
-                   miss_tc_coast=miss_distance(x, n, tc, None), t0=t0, t1=t1, t_closest=tca,
+    return Evasion(tc=tc, miss_tc=miss_distance(x, tc, n=n, burns=items),
+                   miss_tc_coast=miss_distance(x, tc, n=n), t0=t0, t1=t1, t_closest=tca,
                    d_closest=dca, t_closest_coast=tcc, d_closest_coast=dcc, radii=(rv, rd),
                    margin=margin, success=bool(margin > 0.0), propellant_used=used,
                    propellant_left=left, mass_end=mass, r_max=rm, t_r_max=trm,
-                   range_ratio=(rm / R) ** 2, y_max=ym, t_y_max=tym,
-                   radial_ratio=2.0 * ym / R, R=R)
+                   range_ratio=(rm / a) ** 2, y_max=ym, t_y_max=tym,
+                   radial_ratio=2.0 * ym / a, R=a)

@@ -21,6 +21,7 @@ from numpy.typing import ArrayLike
 
 from . import _core
 from ._checks import encounter_window, f64 as _f64, scalar as _num, vec as _vec
+from ._deprecation import old_spellings
 from .burns import LinearMassBurn
 from .collision_probability import collision_probability
 from .evasion import closest_approach
@@ -90,12 +91,16 @@ def _x0(x0: ArrayLike) -> FloatArray:
     return _vec(x0, "x0", 6).copy()
 
 
-def burn_response(n: Scalar, tc: Scalar, start: Scalar, duration: Scalar, m0: Scalar, mdot: Scalar,
-                  on: ThrusterArg = "chief"
+@old_spellings(positional=("n", "tc", "start", "duration", "m0", "mdot", "on"), new_positional=1,
+               new_call="burn_response(tc, n=n, start=..., duration=..., m0=..., mdot=...)")
+def burn_response(tc: Scalar, *, n: Scalar, start: Scalar, duration: Scalar, m0: Scalar,
+                  mdot: Scalar, on: ThrusterArg = "chief"
                   ) -> Tuple[FloatArray, FloatArray, FloatArray, FloatArray]:
     """Response of the state at ``tc`` to the exhaust-velocity vector, and its derivatives.
 
-    ``x(tc) = Phi(tc) x0 + M ve`` for one linear-mass burn over ``[start, start + duration]``.
+    ``x(tc) = Phi(tc) x0 + M ve`` for one linear-mass burn over ``[start, start + duration]``
+    (times s, ``n`` rad/s, ``m0`` kg, ``mdot`` kg/s; everything after ``tc`` keyword-only, the
+    old order ``(n, tc, start, duration, m0, mdot)`` still works with a DeprecationWarning).
 
     Returns
     -------
@@ -164,7 +169,7 @@ class Design:
         Short-encounter collision probability (Foster, :func:`cwpy.collision_probability`) at
         the closest approach over ``window`` without / with the maneuver, from the covariance
         of ``x0`` propagated with the STM, and the combined hard-body radius ``sum(radii)``;
-        None when no ``covariance`` was given.
+        None when no ``P0`` was given.
     """
 
     required_miss: Optional[float]
@@ -211,38 +216,38 @@ class Design:
         return d
 
 
-def _pc_with_burns(x0: FloatArray, P0: FloatArray, n: float, t_ca: float, hbr: float,
+def _pc_with_burns(x0: FloatArray, P0: FloatArray, tc: float, n: float, hbr: float,
                    burns: Burns) -> float:
-    """Short-encounter Pc at the closest approach ``t_ca`` of the trajectory flown with
+    """Short-encounter Pc at the closest approach ``tc`` of the trajectory flown with
     ``burns``: the burns are deterministic, so the covariance evolves with the STM alone,
     P(t) = Phi(t) P0 Phi(t)^T (exact for the linear dynamics)."""
-    x = propagate(x0, t_ca, n, burns=burns)
-    P = propagate_covariance(P0, t_ca, n)
+    x = propagate(x0, tc, n, burns=burns)
+    P = propagate_covariance(P0, tc, n)
     return float(collision_probability(x[:3], x[3:], P[:3, :3], hbr))
 
 
-def _finish(raw: Mapping[str, Any], x0: FloatArray, n: float, tc: float, m0: float, dry: float,
-            ve: float, on: ThrusterArg, required: Optional[float], radii: Tuple[float, float],
-            name: _DirectionChoice, window: Optional[Vector],
-            covariance: Optional[ArrayLike], metric: MissMetricArg) -> Design:
+def _finish(raw: Mapping[str, Any], x0: FloatArray, n: float, tc: float, m0: float,
+            dry_mass: float, ve: float, on: ThrusterArg, required: Optional[float],
+            radii: Tuple[float, float], name: _DirectionChoice, window: Optional[Vector],
+            P0: Optional[ArrayLike], metric: MissMetricArg) -> Design:
     u = np.asarray(raw["u"], dtype=np.float64)
     vev = float(ve) * u
     w = encounter_window(tc, n) if window is None else _window_arg(window)
     burns = []
     if raw["duration"] > 0.0:
         burns = [LinearMassBurn(m0=m0, mdot=raw["mdot"], ve=vev, on=on, start=raw["start"],
-                                duration=raw["duration"], dry_mass=dry)]
-    t_ca, d_ca = closest_approach(x0, n, w[0], w[1], burns)
+                                duration=raw["duration"], dry_mass=dry_mass)]
+    t_ca, d_ca = closest_approach(x0, w[0], w[1], n=n, burns=burns)
     end = raw["start"] + raw["duration"]
     prop = raw["propellant"]
     dv = float(ve) * math.log(m0 / (m0 - prop)) if prop > 0.0 else 0.0
     hbr = float(sum(radii))
     pc_before = pc_after = None
-    if covariance is not None:
-        P0 = _covariance(covariance)
-        t_cc, _ = closest_approach(x0, n, w[0], w[1], None)
-        pc_before = _pc_with_burns(x0, P0, n, t_cc, hbr, [])
-        pc_after = _pc_with_burns(x0, P0, n, t_ca, hbr, burns) if burns else pc_before
+    if P0 is not None:
+        P0 = _covariance(P0)
+        t_cc, _ = closest_approach(x0, w[0], w[1], n=n)
+        pc_before = _pc_with_burns(x0, P0, t_cc, n, hbr, [])
+        pc_after = _pc_with_burns(x0, P0, t_ca, n, hbr, burns) if burns else pc_before
     return Design(required_miss=required, radii=(float(radii[0]), float(radii[1])), direction=name,
                   start=raw["start"], duration=raw["duration"], end=end, mdot=raw["mdot"],
                   propellant=prop, u=u.tolist(), ve=vev.tolist(), miss_tc=raw["miss_tc"],
@@ -251,17 +256,17 @@ def _finish(raw: Mapping[str, Any], x0: FloatArray, n: float, tc: float, m0: flo
                   dmiss_dduration=raw["dmiss_dduration"], dmiss_dmdot=raw["dmiss_dmdot"],
                   depletes=bool(raw["depletes"]), window=w, t_closest=t_ca, d_closest=d_ca,
                   thrust_N=raw["mdot"] * float(ve) * 1e3 if raw["duration"] > 0.0 else 0.0,
-                  delta_v=dv, m0=float(m0), dry_mass=float(dry), on=_core.Thruster.parse(on).label, pc_before=pc_before,
+                  delta_v=dv, m0=float(m0), dry_mass=float(dry_mass), on=_core.Thruster.parse(on).label, pc_before=pc_before,
                   pc_after=pc_after)
 
 
-def _covariance(covariance: ArrayLike) -> FloatArray:
-    P0 = _f64(covariance, "covariance")
-    if P0.shape != (6, 6):
-        raise ValueError("covariance: must have shape (6, 6) (the covariance of x0)")
-    if not np.all(np.isfinite(P0)):
-        raise ValueError("covariance: must be finite")
-    return P0
+def _covariance(P0: ArrayLike) -> FloatArray:
+    P = _f64(P0, "P0")
+    if P.shape != (6, 6):
+        raise ValueError("P0, the covariance: must have shape (6, 6) (the covariance of x0)")
+    if not np.all(np.isfinite(P)):
+        raise ValueError("P0, the covariance: must be finite")
+    return P
 
 
 def _flow_range(mdot_range: Union[Scalar, Vector]) -> Tuple[object, object]:
@@ -283,35 +288,55 @@ def _window_arg(window: Optional[Vector]) -> Tuple[float, float]:
     return float(w[0]), float(w[1])
 
 
-def _radii(radii: Vector) -> Tuple[float, float]:
-    rv, rd = (float(r) for r in _vec(radii, "radii", 2))
+def _radii(hbr: Union[Scalar, Vector]) -> Tuple[float, float]:
+    """(r_vehicle, r_debris) from the combined hard-body radius or from a pair of radii (the
+    message names what was given: ``hbr`` for one radius, ``radii`` for the pair)."""
+    pair = np.ndim(hbr) != 0
+    if pair:
+        rv, rd = (float(r) for r in _vec(hbr, "radii", 2))
+    else:
+        rv, rd = _num(hbr, "hbr"), 0.0
     if not (math.isfinite(rv) and math.isfinite(rd) and rv >= 0.0 and rd >= 0.0):
-        raise ValueError("radii: hard-body radii must be finite and >= 0 (km)")
+        raise ValueError(f"{'radii' if pair else 'hbr'}: hard-body radii must be finite and >= 0 (km)")
     return rv, rd
 
 
-def min_propellant_burn(x0: ArrayLike, n: Scalar, tc: Scalar, m0: Scalar, dry_mass: Scalar,
+#: The old positional order of :func:`min_propellant_burn` (before cwpy 0.2).
+_MIN_PROPELLANT_OLD = ("x0", "n", "tc", "m0", "dry_mass", "ve", "mdot_range", "required_miss",
+                       "radii", "direction", "on", "start_min", "end_max", "window", "covariance",
+                       "start_samples", "mdot_samples", "duration_samples", "metric")
+
+
+@old_spellings(positional=_MIN_PROPELLANT_OLD, new_positional=2,
+               renamed={"radii": "hbr", "covariance": "P0"},
+               new_call="min_propellant_burn(x0, tc, n=n, m0=..., dry_mass=..., ve=..., "
+                        "mdot_range=..., required_miss=...)")
+def min_propellant_burn(x0: ArrayLike, tc: Scalar, *, n: Scalar, m0: Scalar, dry_mass: Scalar,
                         ve: Scalar, mdot_range: Union[Scalar, Vector], required_miss: Scalar,
-                        radii: Vector = (0.0, 0.0),
+                        hbr: Union[Scalar, Vector] = 0.0,
                         direction: Union[DirectionArg, Vector] = "free",
                         on: ThrusterArg = "chief", start_min: Scalar = 0.0,
                         end_max: Optional[Scalar] = None, window: Optional[Vector] = None,
-                        covariance: Optional[ArrayLike] = None, start_samples: int = 48,
+                        P0: Optional[ArrayLike] = None, start_samples: int = 48,
                         mdot_samples: int = 7, duration_samples: int = 24,
                         metric: MissMetricArg = DEFAULT_METRIC) -> Design:
     """Minimum-propellant burn (then coast) that makes the miss at least
-    ``required_miss + sum(radii)``: by default the closest approach over ``window`` (certified),
+    ``required_miss + hbr``: by default the closest approach over ``window`` (certified),
     or with ``metric="tc"`` the dissertation's ``|r(tc)|``.
+
+    Everything after ``tc`` is keyword-only; the old order ``(x0, n, tc, m0, ...)`` and the old
+    keywords ``radii=``, ``covariance=`` still work, with a DeprecationWarning
+    (docs/conventions.md).
 
     Parameters
     ----------
     x0 : array_like, shape (6,)
         Debris relative to the vehicle at ``t = 0`` (RSW), km and km/s (usually a collision
         geometry: the coast reaches the origin at ``tc``).
-    n : float
-        Mean motion, rad/s.
     tc : float
         Time of the (predicted) collision, where the miss is measured, s.
+    n : float
+        Mean motion, rad/s.
     m0, dry_mass : float
         Vehicle mass before the burn and without propellant, kg (``0 < dry_mass < m0``).
     ve : float
@@ -321,8 +346,9 @@ def min_propellant_burn(x0: ArrayLike, n: Scalar, tc: Scalar, m0: Scalar, dry_ma
     required_miss : float
         Required distance between the centres without the radii, km (>= 0): the closest
         approach over ``window`` (default metric), or the distance at ``tc``.
-    radii : (r_vehicle, r_debris), optional
-        Hard-body radii, km, added to the requirement (Fig 34).
+    hbr : float or (float, float), optional
+        Combined hard-body radius, km, added to the requirement (Fig 34); a pair
+        ``(r_vehicle, r_debris)`` is summed (and kept in :attr:`Design.radii`).
     direction : str or array_like, optional
         "free" (default), "radial", "along-track", "normal", "best-axis", "equal" (the
         dissertation's equal components) or a fixed vector.
@@ -333,7 +359,7 @@ def min_propellant_burn(x0: ArrayLike, n: Scalar, tc: Scalar, m0: Scalar, dry_ma
     window : (t0, t1), optional
         Closest-approach window, s (default ``tc -+`` a quarter period, from ``t >= 0``): the
         requirement's window for the default metric, and the reported closest approach's.
-    covariance : array_like (6, 6), optional
+    P0 : array_like (6, 6), optional
         Covariance of ``x0`` (km^2, km^2/s, km^2/s^2; symmetric positive semi-definite): with
         it, ``pc_before``/``pc_after`` are computed (see :class:`Design`).
     start_samples, mdot_samples, duration_samples : int, optional
@@ -358,7 +384,7 @@ def min_propellant_burn(x0: ArrayLike, n: Scalar, tc: Scalar, m0: Scalar, dry_ma
                                                   (dry_mass, "dry_mass"), (ve, "ve")))
     lo, hi = _flow_range(mdot_range)
     lo, hi = _num(lo, "mdot_range"), _num(hi, "mdot_range")
-    rv, rd = _radii(radii)
+    rv, rd = _radii(hbr)
     req = _num(required_miss, "required_miss")
     if not (math.isfinite(req) and req >= 0.0):
         raise ValueError("required_miss: must be finite and >= 0 (km)")
@@ -369,17 +395,23 @@ def min_propellant_burn(x0: ArrayLike, n: Scalar, tc: Scalar, m0: Scalar, dry_ma
                                       int(start_samples), int(mdot_samples), int(duration_samples),
                                       _metric(metric), *_window_arg(window))
     return _finish(raw, x, n, tc, m0, dry, ve, on, req + rv + rd, (rv, rd), name, window,
-                   covariance, metric)
+                   P0, metric)
 
 
-def evaluate_burn(x0: ArrayLike, n: Scalar, tc: Scalar, m0: Scalar, dry_mass: Scalar, ve: Scalar,
-                  start: Scalar, duration: Scalar, mdot: Scalar,
+@old_spellings(positional=("x0", "n", "tc", "m0", "dry_mass", "ve", "start", "duration", "mdot",
+                           "direction", "on", "window", "covariance", "metric"),
+               new_positional=2, renamed={"covariance": "P0"},
+               new_call="evaluate_burn(x0, tc, n=n, m0=..., dry_mass=..., ve=..., start=..., "
+                        "duration=..., mdot=...)")
+def evaluate_burn(x0: ArrayLike, tc: Scalar, *, n: Scalar, m0: Scalar, dry_mass: Scalar,
+                  ve: Scalar, start: Scalar, duration: Scalar, mdot: Scalar,
                   direction: Union[DirectionArg, Vector] = "free", on: ThrusterArg = "chief",
-                  window: Optional[Vector] = None, covariance: Optional[ArrayLike] = None,
+                  window: Optional[Vector] = None, P0: Optional[ArrayLike] = None,
                   metric: MissMetricArg = DEFAULT_METRIC) -> Design:
     """Miss of a given burn, the direction chosen by ``direction`` (e.g. the dissertation's
     always-on burn: ``start=0, duration=tc, direction="equal"``): by default the certified
-    closest approach over ``window``, with ``metric="tc"`` the distance at ``tc``."""
+    closest approach over ``window``, with ``metric="tc"`` the distance at ``tc``. Arguments as
+    :func:`min_propellant_burn` (everything after ``tc`` keyword-only)."""
     x = _x0(x0)
     mode, fixed, name = _mode(direction)
     raw = _core.evaluate_burn(x, _num(n, "n"), _num(tc, "tc"), _num(m0, "m0"),
@@ -388,15 +420,19 @@ def evaluate_burn(x0: ArrayLike, n: Scalar, tc: Scalar, m0: Scalar, dry_mass: Sc
                               _metric(metric), *_window_arg(window))
     return _finish(raw, x, _num(n, "n"), _num(tc, "tc"), _num(m0, "m0"), _num(dry_mass, "dry_mass"),
                    _num(ve, "ve"), on, None,
-                   (0.0, 0.0), name, window, covariance, metric)
+                   (0.0, 0.0), name, window, P0, metric)
 
 
-def max_min_direction(x0: ArrayLike, n: Scalar, m0: Scalar, dry_mass: Scalar, ve: Scalar,
-                      start: Scalar, duration: Scalar, mdot: Scalar, window: Vector,
+@old_spellings(positional=("x0", "n", "m0", "dry_mass", "ve", "start", "duration", "mdot",
+                           "window", "on", "starts"),
+               new_positional=2, new_call="max_min_direction(x0, window, n=n, m0=..., ...)")
+def max_min_direction(x0: ArrayLike, window: Vector, *, n: Scalar, m0: Scalar, dry_mass: Scalar,
+                      ve: Scalar, start: Scalar, duration: Scalar, mdot: Scalar,
                       on: ThrusterArg = "chief",
                       starts: int = 256) -> Tuple[FloatArray, float, float]:
     """The direction maximizing ``min |r(t)|`` over ``window = (t_a, t_b)`` after the burn
-    (``start + duration <= t_a``).
+    (``start + duration <= t_a``); everything after ``window`` keyword-only (the old order
+    ``(x0, n, m0, ..., window)`` still works, with a DeprecationWarning).
 
     Returns
     -------
@@ -409,17 +445,21 @@ def max_min_direction(x0: ArrayLike, n: Scalar, m0: Scalar, dry_mass: Scalar, ve
                                    _num(mdot, "mdot"), t_a, t_b, int(starts))
 
 
-def pareto_front(x0: ArrayLike, n: Scalar, tc: Scalar, m0: Scalar, dry_mass: Scalar, ve: Scalar,
-                 mdot_range: Union[Scalar, Vector], misses: Vector,
+@old_spellings(positional=("x0", "n", "tc", "m0", "dry_mass", "ve", "mdot_range", "misses",
+                           "direction", "on"),
+               new_positional=2, new_call="pareto_front(x0, tc, n=n, m0=..., ..., misses=...)")
+def pareto_front(x0: ArrayLike, tc: Scalar, *, n: Scalar, m0: Scalar, dry_mass: Scalar,
+                 ve: Scalar, mdot_range: Union[Scalar, Vector], misses: Vector,
                  direction: Union[DirectionArg, Vector] = "free", on: ThrusterArg = "chief",
                  **kw: Any) -> FloatArray:
     """Minimum propellant (kg) for each required miss in ``misses`` (km, radii included by the
-    caller); NaN where unreachable."""
+    caller); NaN where unreachable. Arguments as :func:`min_propellant_burn`."""
     out = np.full(len(misses), np.nan)
     for i, r in enumerate(misses):
         try:
-            out[i] = min_propellant_burn(x0, n, tc, m0, dry_mass, ve, mdot_range, float(r), direction=direction,
-                            on=on, **kw).propellant
+            out[i] = min_propellant_burn(x0, tc, n=n, m0=m0, dry_mass=dry_mass, ve=ve,
+                                         mdot_range=mdot_range, required_miss=float(r),
+                                         direction=direction, on=on, **kw).propellant
         except ValueError as exc:
             if "unreachable" not in str(exc):
                 raise

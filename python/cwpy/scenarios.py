@@ -379,7 +379,7 @@ def geometry(sc: Scenario) -> Dict[str, Any]:
     R, n = orbit(sc)
     x0 = initial_state(sc)
     c = collision_case(x0[:3], sc.tc, n)
-    pos = [inertial_from_relative(propagate(x0, t, n), R, t, mu=MU)[1][:3]
+    pos = [inertial_from_relative(propagate(x0, t, n), t, a=R, mu=MU)[1][:3]
            for t in (1000.0, 1001.0, 1002.0)]
     g = gibbs(*pos, mu=MU, full_output=True)
     el = orbital_elements(pos[1], g.v2, mu=MU)

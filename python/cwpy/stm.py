@@ -12,20 +12,23 @@ from numpy.typing import ArrayLike
 
 from . import _core
 from ._checks import broadcast_rows as _broadcast_rows, f64 as _f64, scalar as _scalar
+from ._deprecation import old_spellings
 from .typing import Burns, FloatArray, Scalar
 
 __all__ = ["stm", "propagate", "propagate_covariance"]
 
 
-def stm(n: Scalar, t: ArrayLike) -> FloatArray:
+@old_spellings(positional=("n", "t"), new_positional=1, new_call="stm(t, n=n)")
+def stm(t: ArrayLike, *, n: Scalar) -> FloatArray:
     """Clohessy-Wiltshire state-transition matrix in RSW.
 
     Parameters
     ----------
-    n : float
-        Mean motion of the circular reference orbit, rad/s (> 0).
     t : float or array_like
         Time(s) since the initial state, s; negative times propagate backward.
+    n : float
+        Mean motion of the circular reference orbit, rad/s (> 0); keyword-only (the old order
+        ``stm(n, t)`` still works, with a DeprecationWarning: docs/conventions.md).
 
     Returns
     -------

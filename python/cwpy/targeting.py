@@ -4,13 +4,14 @@ rendezvous and the out-of-plane null of the homework. Frame RSW; km, s, km/s, ra
 
 from __future__ import annotations
 
-from typing import Optional, Tuple
+from typing import List, Optional, Sequence, Tuple
 
 import numpy as np
 from numpy.typing import ArrayLike
 
 from . import _core
 from ._checks import broadcast_rows as _broadcast_rows, f64 as _f64, scalar as _scalar
+from ._deprecation import old_spellings
 from .diagnostics import check_conditioning
 from .typing import FloatArray, Scalar
 
@@ -64,26 +65,73 @@ def collision_velocity(r0: ArrayLike, tc: ArrayLike, n: Scalar) -> FloatArray:
     return v.reshape(shape + (3,))
 
 
-def targeting_velocity(r0: ArrayLike, rf: ArrayLike, t: Scalar, n: Scalar) -> FloatArray:
-    """Initial velocity (km/s) with ``r(t) = rf`` on a coast arc from ``r0`` (km, RSW)."""
-    return _core.targeting_velocity(_f64(r0, "r0"), _f64(rf, "rf"), _scalar(t, "t"), _scalar(n, "n"))
+def _rows(a: FloatArray, name: str, k: int) -> FloatArray:
+    if a.ndim == 0 or a.shape[-1] != k:
+        raise TypeError(f"{name}: expected an array of shape (..., {k})")
+    return a
 
 
-def rendezvous(x0: ArrayLike, t: Scalar, n: Scalar, target: Optional[ArrayLike] = None,
+def _broadcast(arrays: Sequence[FloatArray], tails: Sequence[Tuple[int, ...]],
+               names: Sequence[str]) -> Tuple[Tuple[int, ...], List[FloatArray]]:
+    """Broadcast the leading dimensions of arrays with trailing shapes `tails`; returns the shape
+    and each array flattened to (N,) + tail (contiguous)."""
+    try:
+        shape = np.broadcast_shapes(*(a.shape[:a.ndim - len(t)] for a, t in zip(arrays, tails)))
+    except ValueError as exc:
+        raise ValueError(f"{', '.join(names)}: shapes {[a.shape for a in arrays]} do not "
+                         "broadcast") from exc
+    flat = [np.ascontiguousarray(np.broadcast_to(a, shape + t)).reshape((-1,) + t)
+            for a, t in zip(arrays, tails)]
+    return shape, flat
+
+
+def targeting_velocity(r0: ArrayLike, rf: ArrayLike, t: ArrayLike, n: Scalar) -> FloatArray:
+    """Initial velocity with ``r(t) = rf`` on a coast arc from ``r0``.
+
+    ``v0 = Phi_rv(t)^-1 (rf - Phi_rr(t) r0)``, RSW.
+
+    Parameters
+    ----------
+    r0, rf : array_like, shape (..., 3)
+        Start and target positions, km.
+    t : float or array_like, shape (...)
+        Transfer times, s (non-zero; negative: the arc ends at ``r0``).
+    n : float
+        Mean motion, rad/s.
+
+    Returns
+    -------
+    ndarray, shape (broadcast(...), 3)
+        Velocities at ``r0``, km/s.
+
+    Raises
+    ------
+    ValueError
+        At singular geometry or bad input (the first failing element is named by its flat
+        index when there are several).
+    """
+    r = _rows(_f64(r0, "r0"), "r0", 3)
+    f = _rows(_f64(rf, "rf"), "rf", 3)
+    tt = _f64(t, "t")
+    shape, (rb, fb, tb) = _broadcast([r, f, tt], [(3,), (3,), ()], ["r0", "rf", "t"])
+    return _core.targeting_velocity_batch(rb, fb, tb, _scalar(n, "n")).reshape(shape + (3,))
+
+
+def rendezvous(x0: ArrayLike, t: ArrayLike, n: Scalar, target: Optional[ArrayLike] = None,
                radial_impulse: bool = True,
                out_of_plane: bool = True) -> Tuple[FloatArray, FloatArray]:
     """Two-impulse rendezvous from ``x0`` to ``target`` in time ``t``.
 
     Parameters
     ----------
-    x0 : array_like, shape (6,)
-        Initial relative state, km and km/s.
-    t : float
-        Transfer time, s.
+    x0 : array_like, shape (..., 6)
+        Initial relative states, km and km/s.
+    t : float or array_like, shape (...)
+        Transfer times, s; broadcast with the leading dimensions of ``x0`` and ``target``.
     n : float
         Mean motion, rad/s.
-    target : array_like, shape (6,), optional
-        Final state to reach (default: the chief, the origin at rest).
+    target : array_like, shape (..., 6), optional
+        Final states to reach (default: the chief, the origin at rest).
     radial_impulse : bool, optional
         ``False`` forbids a radial departure impulse and solves the along-track row alone (the
         homework's way out at a whole period, where the in-plane block is singular).
@@ -92,12 +140,16 @@ def rendezvous(x0: ArrayLike, t: Scalar, n: Scalar, target: Optional[ArrayLike] 
 
     Returns
     -------
-    (dv_depart, dv_arrive) : tuple of ndarray, shape (3,)
+    (dv_depart, dv_arrive) : tuple of ndarray, shape (broadcast(...), 3)
         Impulses at departure and arrival, km/s.
     """
-    tgt = np.zeros(6) if target is None else _f64(target, "target")
-    return _core.rendezvous(_f64(x0, "x0"), tgt, _scalar(t, "t"), _scalar(n, "n"),
-                            bool(radial_impulse), bool(out_of_plane))
+    x = _rows(_f64(x0, "x0"), "x0", 6)
+    g = np.zeros(6) if target is None else _rows(_f64(target, "target"), "target", 6)
+    tt = _f64(t, "t")
+    shape, (xb, gb, tb) = _broadcast([x, g, tt], [(6,), (6,), ()], ["x0", "target", "t"])
+    depart, arrive = _core.rendezvous_batch(xb, gb, tb, _scalar(n, "n"), bool(radial_impulse),
+                                            bool(out_of_plane))
+    return depart.reshape(shape + (3,)), arrive.reshape(shape + (3,))
 
 
 def null_out_of_plane(z0: Scalar, vz0: Scalar, n: Scalar) -> Tuple[float, float]:
@@ -111,7 +163,11 @@ def null_out_of_plane(z0: Scalar, vz0: Scalar, n: Scalar) -> Tuple[float, float]
     return _core.null_out_of_plane(_scalar(z0, "z0"), _scalar(vz0, "vz0"), _scalar(n, "n"))
 
 
-def radial_free_transfer_time(r0, n, t_min, t_max, v0x: float = 0.0, rf=(0.0, 0.0, 0.0)):
+@old_spellings(positional=("r0", "n", "t_min", "t_max", "v0x", "rf"), new_positional=3,
+               new_call="radial_free_transfer_time(r0, t_min, t_max, n=n)")
+def radial_free_transfer_time(r0: ArrayLike, t_min: Scalar, t_max: Scalar, *, n: Scalar,
+                              v0x: Scalar = 0.0,
+                              rf: ArrayLike = (0.0, 0.0, 0.0)) -> Tuple[float, float]:
     """Homework eq. (16): the transfer time that reaches ``rf`` with no radial impulse.
 
     The first ``t`` in ``[t_min, t_max]`` where the radial component of the required velocity
@@ -123,10 +179,10 @@ def radial_free_transfer_time(r0, n, t_min, t_max, v0x: float = 0.0, rf=(0.0, 0.
     ----------
     r0 : array_like, shape (3,)
         Initial relative position (RSW), km (only x, y matter).
-    n : float
-        Mean motion, rad/s.
     t_min, t_max : float
         Search interval, s, ``0 < t_min < t_max``.
+    n : float
+        Mean motion, rad/s (keyword-only).
     v0x : float, optional
         Radial velocity kept at departure, km/s.
     rf : array_like, shape (3,), optional
@@ -143,6 +199,6 @@ def radial_free_transfer_time(r0, n, t_min, t_max, v0x: float = 0.0, rf=(0.0, 0.
         No such time in the interval (the message names ``t_min, t_max``), or bad input.
     """
     r = _core.radial_free_transfer_time(_f64(r0, "r0").reshape(3), _scalar(v0x, "v0x"),
-                                        _f64(rf, "rf").reshape(3), _scalar(n, "n"),
-                                        _scalar(t_min, "t_min"), _scalar(t_max, "t_max"))
-    return r.t, r.v[1]
+                                        _f64(rf, "rf").reshape(3), _scalar(t_min, "t_min"),
+                                        _scalar(t_max, "t_max"), _scalar(n, "n"))
+    return float(r.t), float(r.v[1])

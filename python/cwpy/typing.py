@@ -49,7 +49,7 @@ ThrusterName = Literal["chief", "deputy"]
 CvodeMethodName = Literal["adams", "bdf"]
 
 #: Dynamics of :func:`cwpy.integrate`: the linear CW equations or full two-body gravity.
-ReferenceModelName = Literal["cw", "nonlinear"]
+ReferenceModelName = Literal["linear", "nonlinear"]
 
 #: Dynamics of :func:`cwpy.integrate_eccentric`: linearized about the Keplerian chief, or two-body.
 EccentricModelName = Literal["linear", "nonlinear"]

@@ -13,7 +13,7 @@ int main() {
   x0 << 1.0, -2.0, 0.5, 1e-3, 0.0, -1e-3;
   const auto ref = cw::reference::integrate_reference(x0, 500.0, 0.0, std::vector<double>{1000.0}, n.value);
   if (!ref) return 2;
-  const cw::Vec6<double> closed = cw::propagate(x0, n.value, 1000.0);
+  const cw::Vec6<double> closed = cw::propagate(x0, 1000.0, cw::MeanMotion(n.value));
   const double err = (ref.value.states[0] - closed).norm();
   // Measured 9.8e-14 km with the default Options (g++ 12, x86-64); 1e-10 leaves room for other
   // compilers and SUNDIALS builds while still catching a wrong model or a broken link.

@@ -41,7 +41,7 @@ cw::BurnPlan<double> plan_of(const cw::BurnDesign<double>& d, const cw::Maneuver
 // sampling error is ~ v^2 h^2 / (8 d): below 1e-12 km for the last step h = 2.5e-7 s).
 double sampled_closest(const cw::Vec6<double>& x0, double n, const cw::BurnPlan<double>& plan,
                        double t0, double t1) {
-  auto dist = [&](double t) { return cw::propagate(x0, n, t, plan).head<3>().norm(); };
+  auto dist = [&](double t) { return cw::propagate(x0, t, cw::MeanMotion(n), plan).head<3>().norm(); };
   const int m = static_cast<int>(std::ceil((t1 - t0) / 0.25));
   std::vector<double> r(static_cast<std::size_t>(m) + 1);
   for (int i = 0; i <= m; ++i) r[std::size_t(i)] = dist(t0 + (t1 - t0) * i / m);
@@ -110,7 +110,7 @@ TEMPLATE_TEST_CASE("maneuver: the default design meets the required closest appr
     for (const double required : std::is_same<S, float>::value ? std::vector<double>{1.0055}
                                                                : std::vector<double>{0.0055, 1.0055, 5.0}) {
       cw::Encounter<S> e;
-      e.x0 << c.r0.cast<S>(), cw::collision_velocity<double>(c.r0, c.tc, n).value.cast<S>();
+      e.x0 << c.r0.cast<S>(), cw::collision_velocity<double>(c.r0, c.tc, cw::MeanMotion<double>(n)).value.cast<S>();
       e.n = S(n);
       e.tc = S(c.tc);
       const cw::ManeuverVehicle<S> vs{S(v.m0), S(v.dry_mass), S(v.mdot_min), S(v.mdot_max),
@@ -156,7 +156,7 @@ TEST_CASE("maneuver: |r(t_c)| by name still reproduces the dissertation's unsafe
   const double n = leo220_n();
   const cw::Vec3<double> r0(1.0, -2.0, 0.5);
   cw::Encounter<double> e;
-  e.x0 << r0, cw::collision_velocity<double>(r0, 2667.0, n).value;
+  e.x0 << r0, cw::collision_velocity<double>(r0, 2667.0, cw::MeanMotion<double>(n)).value;
   e.n = n;
   e.tc = 2667.0;
   const cw::ManeuverVehicle<double> v{780.0, 650.0, 0.01, 0.1, 0.5, cw::Thruster::kChief};
@@ -180,7 +180,7 @@ TEST_CASE("maneuver: closest-approach metric, window and evaluation", "[maneuver
   const double n = leo220_n();
   const cw::Vec3<double> r0(1.0, -2.0, 0.5);
   cw::Encounter<double> e;
-  e.x0 << r0, cw::collision_velocity<double>(r0, 2000.0, n).value;
+  e.x0 << r0, cw::collision_velocity<double>(r0, 2000.0, cw::MeanMotion<double>(n)).value;
   e.n = n;
   e.tc = 2000.0;
   const cw::ManeuverVehicle<double> v{780.0, 650.0, 0.01, 0.1, 0.5, cw::Thruster::kChief};

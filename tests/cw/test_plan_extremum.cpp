@@ -162,7 +162,7 @@ struct Case {
 std::vector<Case> cases() {
   std::vector<Case> out;
   const cw::Vec3<double> r0(2.0, -8.0, 1.0);
-  const cw::Vec3<double> v0 = cw::collision_velocity<double>(r0, 900.0, kN).value;
+  const cw::Vec3<double> v0 = cw::collision_velocity<double>(r0, 900.0, cw::MeanMotion<double>(kN)).value;
   cw::Vec6<double> x0;
   x0 << r0, v0;
   {
@@ -233,8 +233,7 @@ TEMPLATE_TEST_CASE("plan_extremum: against a long-double RK4 integration", "[col
     INFO(c.name);
     const Reference ref = reference_extremum(c.kind, c.x0, c.plan, c.t0, c.t1);
     const cw::BurnPlan<S> plan = cast_plan<S>(c.plan);
-    const auto r = cw::plan_extremum<S>(c.kind, c.x0.template cast<S>(), S(kN), plan, S(c.t0),
-                                        S(c.t1), S(1));
+    const auto r = cw::plan_extremum<S>(c.x0.template cast<S>(), S(c.t0), S(c.t1), cw::MeanMotion<S>(S(kN)), plan, c.kind, S(1));
     REQUIRE(r.ok());
     const double scale = std::max(1.0, double(std::abs(ref.value)));
     const double err = std::abs(double(r.value.value) - double(ref.value)) / scale;
@@ -256,20 +255,20 @@ TEMPLATE_TEST_CASE("plan_extremum: the overloads and the coast agree", "[collisi
   cw::Vec6<S> x0;
   x0 << S(1), S(-3), S(0.5), S(0.002), S(0.001), S(-0.001);
   const cw::BurnPlan<S> empty;
-  const auto coast = cw::closest_approach<S>(x0, S(kN), S(0), S(3000));
-  const auto plan = cw::closest_approach(x0, S(kN), S(0), S(3000), empty);
+  const auto coast = cw::closest_approach<S>(x0, S(0), S(3000), cw::MeanMotion<S>(S(kN)));
+  const auto plan = cw::closest_approach(x0, S(0), S(3000), cw::MeanMotion(S(kN)), empty);
   REQUIRE(coast.ok());
   REQUIRE(plan.ok());
   CHECK(plan.value.value == coast.value.value);
   CHECK(plan.value.t == coast.value.t);
-  const auto rmax = cw::max_range(x0, S(kN), S(0), S(3000), empty);
+  const auto rmax = cw::max_range(x0, S(0), S(3000), cw::MeanMotion(S(kN)), empty);
   REQUIRE(rmax.ok());
-  CHECK(rmax.value.value == cw::max_range<S>(x0, S(kN), S(0), S(3000)).value.value);
-  const auto ymax = cw::max_radial(x0, S(kN), S(0), S(3000), empty);
+  CHECK(rmax.value.value == cw::max_range<S>(x0, S(0), S(3000), cw::MeanMotion<S>(S(kN))).value.value);
+  const auto ymax = cw::max_radial(x0, S(0), S(3000), cw::MeanMotion(S(kN)), empty);
   REQUIRE(ymax.ok());
-  CHECK(ymax.value.value == cw::max_radial<S>(x0, S(kN), S(0), S(3000)).value.value);
+  CHECK(ymax.value.value == cw::max_radial<S>(x0, S(0), S(3000), cw::MeanMotion<S>(S(kN))).value.value);
   // A zero-length window is its own extremum.
-  const auto point = cw::max_range(x0, S(kN), S(500), S(500), empty);
+  const auto point = cw::max_range(x0, S(500), S(500), cw::MeanMotion(S(kN)), empty);
   REQUIRE(point.ok());
   CHECK(point.value.t == S(500));
 }
@@ -286,7 +285,7 @@ TEST_CASE("plan_extremum: bad input names the parameter", "[collision][plan]") {
   REQUIRE(plan.add(c).ok());
   using K = cw::PlanExtremumKind;
   auto msg = [&](K kind, double n, double t0, double t1, double step, const cw::BurnPlan<double>& p) {
-    const auto r = cw::plan_extremum(kind, x0, n, p, t0, t1, step);
+    const auto r = cw::plan_extremum(x0, t0, t1, cw::MeanMotion(n), p, kind, step);
     REQUIRE_FALSE(r.ok());
     CHECK(r.status == cw::Status::kInvalidArgument);
     return std::string(r.message);

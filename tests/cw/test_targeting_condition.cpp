@@ -40,14 +40,14 @@ TEMPLATE_TEST_CASE("targeting_solve: rcond of the blocks it solved", "[targeting
   // 1.5e-15 relative (the phase correction of stm_terms keeps sin(nt) accurate near nt = pi).
   const T tol = std::is_same<T, float>::value ? T(4e-7) : T(4e-15);
   for (const double t : {300.0, 1500.0, 2000.0, 2600.0, 2667.0, 2700.0, 4000.0, 5300.0}) {
-    const auto s = cw::targeting_solve<T>(r0, cw::Vec3<T>::Zero(), T(t), n);
+    const auto s = cw::targeting_solve<T>(r0, cw::Vec3<T>::Zero(), T(t), cw::MeanMotion<T>(n));
     const auto ref = reference_rcond(n, T(t), true);
     if (!s.ok()) {  // float at 2667 s: rcond 5e-5 is below sqrt(eps) = 3.5e-4, refused as singular
       CHECK(ref < std::sqrt(std::numeric_limits<T>::epsilon()));
       continue;
     }
     CHECK(double(s.value.rcond) == Approx(double(ref)).epsilon(double(tol)));
-    const auto v = cw::collision_velocity<T>(r0, T(t), n);
+    const auto v = cw::collision_velocity<T>(r0, T(t), cw::MeanMotion<T>(n));
     REQUIRE(v.ok());
     CHECK((v.value - s.value.v).norm() == T(0));  // the same solve
   }
@@ -59,19 +59,19 @@ TEMPLATE_TEST_CASE("targeting_solve: a block with nothing to solve does not coun
   const T n = T(leo220_n());
   const T t = T(2672.0);  // 5 s after half a period: |sin nt| / nt = 1.9e-3
   // z0 = 0: the out-of-plane row is met by vz = 0 whatever sin(nt), only the in-plane block counts.
-  const auto in_only = cw::targeting_solve<T>(cw::Vec3<T>(T(1), T(-2), T(0)), cw::Vec3<T>::Zero(), t, n);
+  const auto in_only = cw::targeting_solve<T>(cw::Vec3<T>(T(1), T(-2), T(0)), cw::Vec3<T>::Zero(), t, cw::MeanMotion<T>(n));
   REQUIRE(in_only.ok());
   CHECK(double(in_only.value.rcond) ==
         Approx(double(reference_rcond(n, t, false))).epsilon(std::is_same<T, float>::value ? 4e-7 : 4e-15));
   CHECK(in_only.value.rcond > cw::kIllConditionedRcond<T>);
-  const auto with_z = cw::targeting_solve<T>(cw::Vec3<T>(T(1), T(-2), T(0.5)), cw::Vec3<T>::Zero(), t, n);
+  const auto with_z = cw::targeting_solve<T>(cw::Vec3<T>(T(1), T(-2), T(0.5)), cw::Vec3<T>::Zero(), t, cw::MeanMotion<T>(n));
   REQUIRE(with_z.ok());
   CHECK(with_z.value.rcond < cw::kIllConditionedRcond<T>);
   // The target coasting already reaches: no block solved, rcond 1.
-  const auto blk = cw::stm_blocks(n, t);
+  const auto blk = cw::stm_blocks(t, cw::MeanMotion(n));
   const cw::Vec3<T> r0(T(1), T(-2), T(0.5));
   const cw::Vec3<T> rf = blk.rr * r0;
-  const auto none = cw::targeting_solve<T>(r0, rf, t, n);
+  const auto none = cw::targeting_solve<T>(r0, rf, t, cw::MeanMotion<T>(n));
   REQUIRE(none.ok());
   CHECK(none.value.rcond == T(1));
 }
@@ -88,11 +88,11 @@ TEST_CASE("targeting_solve: 1 / rcond is the sensitivity of |v0| to the transfer
   double worst = 0.0, nearest = 2.0;
   for (const double t : {1200.0, 1500.0, 2000.0, 2500.0, half - 30.0, half - 5.0, half + 0.145,
                          half + 5.0, half + 30.0, 3000.0, 4000.0, 5000.0}) {
-    const auto s = cw::targeting_solve<double>(r0, cw::Vec3<double>::Zero(), t, n);
+    const auto s = cw::targeting_solve<double>(r0, cw::Vec3<double>::Zero(), t, cw::MeanMotion<double>(n));
     REQUIRE(s.ok());
     const double h = 1e-7 * t;
-    const double vp = cw::collision_velocity<double>(r0, t + h, n).value.norm();
-    const double vm = cw::collision_velocity<double>(r0, t - h, n).value.norm();
+    const double vp = cw::collision_velocity<double>(r0, t + h, cw::MeanMotion<double>(n)).value.norm();
+    const double vm = cw::collision_velocity<double>(r0, t - h, cw::MeanMotion<double>(n)).value.norm();
     const double sens = std::fabs((vp - vm) / (2.0 * h)) * t / s.value.v.norm();
     const double product = sens * s.value.rcond;
     worst = std::max(worst, product);

@@ -56,8 +56,7 @@ CASES = [(2667.0, "free"), (2667.0, "along-track"), (2667.0, "equal"), (2000.0, 
 @pytest.mark.parametrize("tc, direction", CASES)
 def test_default_design_meets_the_required_closest_approach(tc, direction):
     x0 = _collision(tc)
-    d = cwpy.min_propellant_burn(x0, N, tc, required_miss=1.0, radii=RADII, direction=direction,
-                                 **VEHICLE)
+    d = cwpy.min_propellant_burn(x0, tc, n=N, required_miss=1.0, hbr=RADII, direction=direction, **VEHICLE)
     assert d.metric == "closest-approach"
     assert d.miss_metric >= REQUIRED  # the core's certified closest approach
     sampled, t_min = sampled_closest(x0, N, [d.burn()], *d.window)
@@ -79,24 +78,21 @@ def test_the_issue_case_the_dissertation_metric_and_the_safe_default():
     the default refuses (no normal-only burn within the propellant moves the closest approach:
     z is decoupled from the in-plane motion, which collides)."""
     x0 = _collision(2667.0)
-    at_tc = cwpy.min_propellant_burn(x0, N, 2667.0, required_miss=1.0, direction="normal",
-                                     metric="tc", **VEHICLE)
+    at_tc = cwpy.min_propellant_burn(x0, 2667.0, n=N, required_miss=1.0, direction="normal", metric="tc", **VEHICLE)
     assert at_tc.miss_tc == pytest.approx(1.0, rel=1e-10)
     sampled, _ = sampled_closest(x0, N, [at_tc.burn()], *at_tc.window)
     assert sampled < 1e-3  # 3.8e-4 km
     with pytest.raises(ValueError, match="^required: .*unreachable"):
-        cwpy.min_propellant_burn(x0, N, 2667.0, required_miss=1.0, direction="normal", **VEHICLE)
+        cwpy.min_propellant_burn(x0, 2667.0, n=N, required_miss=1.0, direction="normal", **VEHICLE)
 
 
 def test_evaluate_burn_reports_the_certified_closest_approach():
     x0 = _collision(2000.0)
-    d = cwpy.min_propellant_burn(x0, N, 2000.0, required_miss=1.0, **VEHICLE)
-    e = cwpy.evaluate_burn(x0, N, 2000.0, VEHICLE["m0"], VEHICLE["dry_mass"], VEHICLE["ve"],
-                           d.start, d.duration, d.mdot)
+    d = cwpy.min_propellant_burn(x0, 2000.0, n=N, required_miss=1.0, **VEHICLE)
+    e = cwpy.evaluate_burn(x0, 2000.0, n=N, m0=VEHICLE["m0"], dry_mass=VEHICLE["dry_mass"], ve=VEHICLE["ve"], start=d.start, duration=d.duration, mdot=d.mdot)
     assert e.miss_metric == pytest.approx(d.miss_metric, rel=1e-12)
     # the encounter plane is a poor model of this slow encounter (2.7 m/s): its design falls short
-    ep = cwpy.min_propellant_burn(x0, N, 2000.0, required_miss=1.0, metric="encounter-plane",
-                                  **VEHICLE)
+    ep = cwpy.min_propellant_burn(x0, 2000.0, n=N, required_miss=1.0, metric="encounter-plane", **VEHICLE)
     assert ep.d_closest < 0.95
 
 
@@ -167,7 +163,7 @@ def test_the_stated_error_envelope_of_the_linear_model(r0, theta, phi, tc):
     x0 = np.r_[r, c.v0]
     t = np.linspace(0.0, tc, 400)[1:]
     err = np.linalg.norm(cwpy.propagate(x0, t, N)[:, :3] -
-                         cwpy.integrate(x0, t, N, model="nonlinear", R=R)[:, :3], axis=1).max()
+                         cwpy.integrate(x0, t, N, model="nonlinear", a=R)[:, :3], axis=1).max()
     assert err <= diagnostics.LINEAR_ERROR_FACTOR * (c.r_max / R) * c.r_max
 
 

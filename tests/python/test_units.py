@@ -26,8 +26,8 @@ def test_times_and_rates():
     np.testing.assert_allclose(cwpy.propagate(X0, 6000.0, N * u.rad / u.s), ref, rtol=1e-15)
     np.testing.assert_allclose(cwpy.propagate(X0, 6000.0, N / u.s), ref, rtol=1e-15)  # 1/s = rad/s
     np.testing.assert_allclose(cwpy.propagate(X0, 6000.0, N * 3600.0 * u.rad / u.h), ref, rtol=1e-13)
-    np.testing.assert_allclose(cwpy.stm(N, [1.0, 60.0] * u.s), cwpy.stm(N, [1.0, 60.0]))
-    np.testing.assert_allclose(cwpy.stm(N, [1.0 * u.s, 1.0 * u.min]), cwpy.stm(N, [1.0, 60.0]))
+    np.testing.assert_allclose(cwpy.stm([1.0, 60.0] * u.s, n=N), cwpy.stm([1.0, 60.0], n=N))
+    np.testing.assert_allclose(cwpy.stm([1.0 * u.s, 1.0 * u.min], n=N), cwpy.stm([1.0, 60.0], n=N))
 
 
 def test_positions_speeds_masses_and_angles():
@@ -59,7 +59,7 @@ def test_parameters_without_a_single_unit_reject_quantities():
     with pytest.raises(TypeError, match=r"^x0: got an astropy Quantity"):
         cwpy.propagate(X0 * u.km, 100.0, N)
     with pytest.raises(TypeError, match=r"^x0: got an astropy Quantity"):
-        evasion.evaluate(X0 * u.km, N, [], 2000.0, R)
+        evasion.evaluate(X0 * u.km, 2000.0, n=N, burns=[], a=R)
     with pytest.raises(TypeError, match=r"^P0: got an astropy Quantity"):
         cwpy.propagate_covariance(np.eye(6) * u.km ** 2, 10.0, N)
 
@@ -68,8 +68,8 @@ def test_design_accepts_quantities():
     r0 = np.array([1.0, -2.0, 0.5])
     x0 = np.r_[r0, cwpy.collision_velocity(r0, 2000.0, N)]
     kw = dict(m0=780.0, dry_mass=650.0, ve=0.5, mdot_range=(0.01, 0.1), required_miss=1.0)
-    ref = cwpy.min_propellant_burn(x0, N, 2000.0, **kw)
-    d = cwpy.min_propellant_burn(x0, N, 2000.0 * u.s, **{**kw, "ve": 500.0 * u.m / u.s,
+    ref = cwpy.min_propellant_burn(x0, 2000.0, n=N, **kw)
+    d = cwpy.min_propellant_burn(x0, 2000.0 * u.s, n=N, **{**kw, "ve": 500.0 * u.m / u.s,
                                                         "required_miss": 1000.0 * u.m,
                                                         "mdot_range": (10.0 * u.g / u.s, 0.1 * u.kg / u.s)})
     assert d.propellant == pytest.approx(ref.propellant, rel=1e-12)

@@ -50,7 +50,7 @@ inline Result<ArcExtremum<double>> design_closest(const Encounter<double>& enc,
                                                   const ManeuverVehicle<double>& v,
                                                   const BurnDesign<double>& d,
                                                   const Vec2<double>& w) noexcept {
-  if (!(d.duration > 0.0)) return closest_approach<double>(enc.x0, enc.n, w(0), w(1));
+  if (!(d.duration > 0.0)) return closest_approach<double>(enc.x0, w(0), w(1), MeanMotion<double>(enc.n));
   LinearMassArc<double> arc;
   arc.start = d.start;
   arc.duration = d.duration;
@@ -63,7 +63,7 @@ inline Result<ArcExtremum<double>> design_closest(const Encounter<double>& enc,
   if (const Error e = plan.add(arc); !e.ok()) {
     return Result<ArcExtremum<double>>::failure(e.status, e.message);
   }
-  return closest_approach<double>(enc.x0, enc.n, w(0), w(1), plan);
+  return closest_approach<double>(enc.x0, w(0), w(1), MeanMotion<double>(enc.n), plan);
 }
 
 inline DesignOptions<double> surrogate_options(const DesignOptions<double>& o) noexcept {

@@ -38,14 +38,14 @@ enum class PlanExtremumKind {
 template <typename Scalar>
 struct ArcExtremum;
 template <typename Scalar>
-Result<ArcExtremum<Scalar>> max_range(const Vec6<Scalar>& x0, Scalar n, Scalar t0,
-                                      Scalar t1) noexcept;
+Result<ArcExtremum<Scalar>> max_range(const Vec6<Scalar>& x0, Scalar t0, Scalar t1,
+                                      MeanMotion<Scalar> n) noexcept;
 template <typename Scalar>
-Result<ArcExtremum<Scalar>> closest_approach(const Vec6<Scalar>& x0, Scalar n, Scalar t0,
-                                             Scalar t1) noexcept;
+Result<ArcExtremum<Scalar>> closest_approach(const Vec6<Scalar>& x0, Scalar t0, Scalar t1,
+                                             MeanMotion<Scalar> n) noexcept;
 template <typename Scalar>
-Result<ArcExtremum<Scalar>> max_radial(const Vec6<Scalar>& x0, Scalar n, Scalar t0,
-                                       Scalar t1) noexcept;
+Result<ArcExtremum<Scalar>> max_radial(const Vec6<Scalar>& x0, Scalar t0, Scalar t1,
+                                       MeanMotion<Scalar> n) noexcept;
 
 namespace detail {
 
@@ -88,10 +88,10 @@ Error coast_piece(PlanBest<Scalar>& best, const Vec6<Scalar>& xa, Scalar n, Scal
                   Scalar b) noexcept {
   const Scalar len = b - a;
   Result<ArcExtremum<Scalar>> r = best.kind == PlanExtremumKind::kMaxRadial
-                                      ? max_radial(xa, n, Scalar(0), len)
+                                      ? max_radial(xa, Scalar(0), len, MeanMotion<Scalar>(n))
                                       : (best.kind == PlanExtremumKind::kMaxRange
-                                             ? max_range(xa, n, Scalar(0), len)
-                                             : closest_approach(xa, n, Scalar(0), len));
+                                             ? max_range(xa, Scalar(0), len, MeanMotion<Scalar>(n))
+                                             : closest_approach(xa, Scalar(0), len, MeanMotion<Scalar>(n)));
   if (!r) return {r.status, r.message};
   best.consider(r.value.t == len ? b : a + r.value.t, r.value.value);
   return {};
@@ -103,7 +103,7 @@ void thrust_piece(PlanBest<Scalar>& best, const Vec6<Scalar>& xs, Scalar n, cons
                   Scalar a, Scalar b, Scalar max_step) noexcept {
   const Scalar s0 = arc.start();
   const PlanExtremumKind kind = best.kind;
-  auto state = [&](Scalar t) { return arc_propagate(xs, n, t - s0, arc); };
+  auto state = [&](Scalar t) { return arc_propagate(xs, t - s0, MeanMotion<Scalar>(n), arc); };
   auto slope = [&](Scalar t) { return plan_slope(kind, state(t)); };
   const bool maximize = kind != PlanExtremumKind::kMinRange;
   const Scalar steps_real = std::ceil((b - a) / max_step);
@@ -174,16 +174,16 @@ Result<ArcExtremum<Scalar>> plan_extremum(PlanExtremumKind kind, const Vec6<Scal
     if (!(e > cursor) || !(e > s)) continue;  // before the window (or the cursor), or empty
     if (s >= t1) break;
     if (s > cursor) {
-      const Error err = coast_piece(best, propagate(x0, n, cursor, plan), n, cursor, s);
+      const Error err = coast_piece(best, propagate(x0, cursor, MeanMotion<Scalar>(n), plan), n, cursor, s);
       if (!err.ok()) return R::failure(err.status, err.message);
       cursor = s;
     }
     const Scalar b = e < t1 ? e : t1;
-    thrust_piece(best, propagate(x0, n, s, plan), n, arc, cursor, b, max_step);
+    thrust_piece(best, propagate(x0, s, MeanMotion<Scalar>(n), plan), n, arc, cursor, b, max_step);
     cursor = b;
   }
   if (cursor < t1 || !best.found) {
-    const Error err = coast_piece(best, propagate(x0, n, cursor, plan), n, cursor, t1);
+    const Error err = coast_piece(best, propagate(x0, cursor, MeanMotion<Scalar>(n), plan), n, cursor, t1);
     if (!err.ok()) return R::failure(err.status, err.message);
   }
   ArcExtremum<Scalar> out;

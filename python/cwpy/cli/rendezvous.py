@@ -52,10 +52,10 @@ def homework_rendezvous(period: float = HOMEWORK_PERIOD,
     n, a, x0 = homework_setup(period, plane_offset_deg, r0, mu)
     z0, vz0 = float(x0[2]), float(x0[5])
     lo, hi = (0.01 * period, 2.0 * period) if search is None else search
-    t1, vy_req = radial_free_transfer_time(x0[:3], n, lo, hi, v0x=float(x0[3]))
+    t1, vy_req = radial_free_transfer_time(x0[:3], lo, hi, n=n, v0x=float(x0[3]))
     dv1, dv2 = rendezvous(x0, t1, n, radial_impulse=False, out_of_plane=False)
     t_node, dvz = null_out_of_plane(z0, vz0, n)
-    miss = worst_case_miss(t1, n, position_error, velocity_error)
+    miss = worst_case_miss(position_error, velocity_error, t1, n=n)
     return {
         "period_s": period, "n_rad_s": n, "a_km": a, "vz0_over_n_km": vz0 / n,
         "x0_rsw": x0.tolist(), "transfer_time_s": t1, "transfer_search_s": [lo, hi],
@@ -93,7 +93,7 @@ def _homework_figure(out: str, r: dict) -> str:
     rel = propagate(x0, t, n)
     s1, s2 = [], []
     for x, s in zip(rel, t):
-        c, d = inertial_from_relative(x, a, s)
+        c, d = inertial_from_relative(x, s, a=a)
         s1.append(c[:3])
         s2.append(d[:3])
     s1, s2 = np.array(s1), np.array(s2)
