@@ -25,7 +25,7 @@ def test_fixed_tc_map_is_v0_at_that_time():
         for j, p in enumerate(ph):
             r = cwpy.collision.sphere_point(3.0, t, p)
             v = cwpy.collision_velocity(r, 2667.0, n)
-            if cwpy.max_range(np.r_[r, v], n, 0.0, 2667.0)[1] <= 2000.0:
+            if cwpy.max_range(np.r_[r, v], 0.0, 2667.0, n=n)[1] <= 2000.0:
                 assert m[i, j] == pytest.approx(np.linalg.norm(v), rel=1e-13)
                 kept += 1
             else:  # t_c = 2667 s is near half a period: most out-of-plane cases fly far out
@@ -64,7 +64,7 @@ def test_strategy_i_preset(capsys):
 
 def test_homework_eq16_transfer_time(capsys):
     n = cwpy.mean_motion_from_period(6000.0)
-    t, vy = cwpy.radial_free_transfer_time([0.0, -1.0, 1.0], n, 60.0, 12000.0)
+    t, vy = cwpy.radial_free_transfer_time([0.0, -1.0, 1.0], 60.0, 12000.0, n=n)
     # eq. (16) vanishes where cos(pi t / 3000) = 1: t = 6000 s, the homework's printed value (an
     # mpmath root of the printed eq. (16) at 50 digits gives 6000 to 36 digits)
     assert t == pytest.approx(6000.0, rel=1e-14)  # measured 0 (Brent lands on 6000.0)

@@ -129,7 +129,7 @@ def _inertial_figure(out: str, sc: Scenario, geo: dict) -> str:
     x0 = initial_state(sc)
     t = np.unique(np.r_[np.linspace(0.0, sc.tc, 601), np.linspace(sc.tc - 20.0, sc.tc, 201)])
     rel = propagate(x0, t, n)
-    states = [inertial_from_relative(x, R, s, mu=MU) for x, s in zip(rel, t)]
+    states = [inertial_from_relative(x, s, a=R, mu=MU) for x, s in zip(rel, t)]
     chief = np.array([c[:3] for c, _ in states])
     deb = np.array([d[:3] for _, d in states])
     el, pv, pr = geo["debris_elements"], geo["debris_elements_principal"], geo["debris_elements_printed"]
