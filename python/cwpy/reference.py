@@ -85,14 +85,14 @@ def integrate(x0: ArrayLike, t: ArrayLike, n: Scalar, t0: Scalar = 0.0, rtol: Sc
     if isinstance(model, str) and model == "cw":
         _warn('integrate(model="cw") is deprecated: use model="linear"')
         model = "linear"
-    if isinstance(model, str) and model == "linear":
-        model = "cw"  # the core's name of the linear model
-    coast_cw = model is _core.Model.CLOHESSY_WILTSHIRE or (isinstance(model, str) and model == "cw")
+    # the core's name of the linear model is "cw"
+    core_model = "cw" if isinstance(model, str) and model == "linear" else model
+    coast_cw = core_model is _core.Model.CLOHESSY_WILTSHIRE or core_model == "cw"
     if burns is not None or not coast_cw:
         states, _ = _core.integrate_burns(
             _f64(x0, "x0"), tt, _scalar(n, "n"), _scalar(t0, "t0"), burns, _scalar(rtol, "rtol"),
             _scalar(atol_position, "atol_position"), _scalar(atol_velocity, "atol_velocity"),
-            _scalar(atol_mass, "atol_mass"), method, model,
+            _scalar(atol_mass, "atol_mass"), method, core_model,
             0.0 if a is None else _scalar(a, "R"), _scalar(mu, "mu"))
         return states
     return _core.integrate(_f64(x0, "x0"), tt, _scalar(n, "n"), _scalar(t0, "t0"),

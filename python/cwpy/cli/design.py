@@ -55,8 +55,8 @@ def design_maneuver(sc: Scenario, v: Vehicle, required: float, radii: Sequence[f
     mdot0 = sc.mdot[v.name]
     lo, hi = (mdot0, mdot0) if mdot_range is None else mdot_range
     w = encounter_window(tc, n) if window is None else window
-    common = dict(window=w, metric=metric)
-    vehicle = dict(n=n, m0=v.m0, dry_mass=v.dry_mass, ve=ve)
+    common: Dict[str, Any] = dict(window=w, metric=metric)
+    vehicle: Dict[str, Any] = dict(n=n, m0=v.m0, dry_mass=v.dry_mass, ve=ve)
     best = maneuver.min_propellant_burn(x0, tc, **vehicle, mdot_range=(lo, hi), required_miss=required,
                                         hbr=radii, direction=direction, P0=covariance, **common)
 
@@ -73,7 +73,7 @@ def design_maneuver(sc: Scenario, v: Vehicle, required: float, radii: Sequence[f
     need = required + sum(radii)
     # the dissertation's maneuver: thrust on over [0, t_c] (burnout ends it earlier)
     d_on = min(tc, (v.m0 - v.dry_mass) / mdot0)
-    burn = dict(start=0.0, duration=d_on, mdot=mdot0)
+    burn: Dict[str, Any] = dict(start=0.0, duration=d_on, mdot=mdot0)
     always_eq = maneuver.evaluate_burn(x0, tc, **vehicle, **burn, direction="equal", **common)
     always_free = maneuver.evaluate_burn(x0, tc, **vehicle, **burn, direction="free", **common)
     alt = {name: reachable(required, name, radii) for name in ("best-axis", "equal")}
