@@ -37,6 +37,17 @@ TEMPLATE_TEST_CASE("old spellings forward to the (state, time, MeanMotion) order
   CHECK(cw::rendezvous(x0, cw::Vec6<S>::Zero().eval(), t, nv).value.depart ==
         cw::rendezvous(x0, cw::Vec6<S>::Zero().eval(), t, n).value.depart);
   CHECK(cw::null_out_of_plane(S(1), S(1e-3), nv).value.t == cw::null_out_of_plane(S(1), S(1e-3), n).value.t);
+  {
+    const cw::Vec3<S> home(S(0), S(-1), S(1));
+    const S n_home = S(cw::kPi / 3000.0);
+    const auto old_tr = cw::radial_free_transfer_time(home, S(0), cw::Vec3<S>::Zero().eval(), n_home,
+                                                      S(60), S(12000));
+    const auto new_tr = cw::radial_free_transfer_time(home, S(0), cw::Vec3<S>::Zero().eval(), S(60),
+                                                      S(12000), cw::MeanMotion<S>(n_home));
+    REQUIRE(new_tr.ok());
+    CHECK(old_tr.value.t == new_tr.value.t);
+    CHECK(old_tr.value.v == new_tr.value.v);
+  }
   CHECK(cw::worst_case_deviation(t, nv, a, a) == cw::worst_case_deviation(a, a, t, n));
   CHECK(cw::worst_case_miss(t, nv, a, a) == cw::worst_case_miss(a, a, t, n));
   CHECK(cw::linear_mass_propagate(x0, nv, S(300), S(780), S(0.05), a) ==

@@ -64,6 +64,9 @@ PAIRS = {
                              lambda: cwpy.worst_case_deviation(1e-3, 1e-6, 600.0, n=N)),
     "worst_case_miss": (lambda: cwpy.worst_case_miss(600.0, N, [1e-3, 2e-3, 0.0], 1e-6),
                         lambda: cwpy.worst_case_miss([1e-3, 2e-3, 0.0], 1e-6, 600.0, n=N)),
+    "radial_free_transfer_time": (
+        lambda: cwpy.radial_free_transfer_time([0.0, -1.0, 1.0], N, 60.0, 12000.0),
+        lambda: cwpy.radial_free_transfer_time([0.0, -1.0, 1.0], 60.0, 12000.0, n=N)),
     "max_range": (lambda: cwpy.max_range(X0, N, 0.0, 3000.0),
                   lambda: cwpy.max_range(X0, 0.0, 3000.0, n=N)),
     "max_radial": (lambda: cwpy.max_radial(X0, N, 0.0, 3000.0),
