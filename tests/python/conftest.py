@@ -19,10 +19,3 @@ def pytest_configure(config):
     # the library and the tests use only the current spellings. Tests of the old spellings catch
     # them with pytest.warns / pytest.deprecated_call.
     config.addinivalue_line("filterwarnings", r"error:cwpy\.:DeprecationWarning")
-
-
-def pytest_configure(config):
-    # The package's own deprecation warnings (messages "cwpy. ...", docs/conventions.md) are errors:
-    # the library and the tests use only the current spellings. Tests of the old spellings catch
-    # them with pytest.warns / pytest.deprecated_call.
-    config.addinivalue_line("filterwarnings", r"error:cwpy\.:DeprecationWarning")
