@@ -11,37 +11,19 @@ Set-up of every maneuver (sec. 6.3): :mod:`cwpy.scenarios` (the vehicle thrusts 
 
 from __future__ import annotations
 
-import math
-from typing import Any, Callable, Dict, List, Optional
+from typing import Any, Dict, List, Optional
 
 import numpy as np
 
 from . import scenarios
 from ._core import HAS_CVODE
 from .orbit import mean_motion
+from .evasion import max_radial
 from .reference import integrate
 from .scenarios import MU, R_E, Scenario, Vehicle, initial_state, make_burn
 from .stm import propagate
-from .typing import FloatArray
 
 __all__ = ["maneuver", "tables", "markdown"]
-
-
-def _max_on_arc(f: Callable[[FloatArray], FloatArray], t0: float, t1: float,
-                samples: int = 4001) -> float:
-    """max of a smooth f over [t0, t1]: dense sampling, then golden-section refinement."""
-    t = np.linspace(t0, t1, samples)
-    vals = f(t)
-    k = int(np.argmax(vals))
-    a, b = t[max(k - 1, 0)], t[min(k + 1, samples - 1)]
-    g = (math.sqrt(5.0) - 1.0) / 2.0
-    for _ in range(60):
-        c, d = b - g * (b - a), a + g * (b - a)
-        if f(np.array([c]))[0] >= f(np.array([d]))[0]:
-            b = d
-        else:
-            a = c
-    return float(max(vals.max(), f(np.array([(a + b) / 2]))[0]))
 
 
 def maneuver(sc: Scenario, v: Vehicle, with_cvode: bool = True) -> Dict[str, Any]:
@@ -55,8 +37,8 @@ def maneuver(sc: Scenario, v: Vehicle, with_cvode: bool = True) -> Dict[str, Any
         "M_tc": arith["M_tc_kg"], "thrust_N": sc.mdot[v.name] * sc.ve * 1e3,
         "dv_x": arith["dv_x_km_s"], "v_orbit": arith["v_orbit_km_s"], "v_xf": arith["v_xf_km_s"],
     }
-    radial = lambda t: propagate(x0, t, n, burns=[b])[..., 0]  # noqa: E731 (the CW1960 y)
-    row["y_max"] = _max_on_arc(radial, 0.0, sc.tc)
+    # the dissertation's y is the radial RSW x: its maximum over the burn, in C++ (cw::plan_extremum)
+    row["y_max"] = max_radial(x0, n, 0.0, sc.tc, burns=[b])[1]
     row["r_tc"] = float(np.linalg.norm(propagate(x0, sc.tc, n, burns=[b])[:3]))
     row["r_tc_coast"] = float(np.linalg.norm(propagate(x0, sc.tc, n)[:3]))
     if with_cvode and HAS_CVODE:
