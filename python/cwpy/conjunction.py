@@ -5,15 +5,15 @@
 object 1's RTN frame and, per object, the state and the 6x6 RTN covariance. Units: km, km/s,
 km^2, km^2/s, km^2/s^2; times UTC.
 
-Frames. RTN of an object (radial, transverse, normal; the package's RSW): R = r/|r|,
-N = r x v / |r x v|, T = N x R, from its position and *inertial* velocity. States in ``EME2000``,
+Frames. RTN of an object (radial, transverse, normal; the package's RSW): ``R = r / |r|``,
+``N = r x v / |r x v|``, ``T = N x R``, from its position and *inertial* velocity. States in ``EME2000``,
 ``GCRF`` or ``TEME`` are taken as inertial (TEME's slow precession is immaterial over an
 encounter); an ``ITRF`` state is turned into the instantaneous inertial frame aligned with ITRF
 at TCA, v_inertial = v_ITRF + w x r, w = 7.292115e-5 rad/s about ITRF z (polar motion, < 1.5e-6
 rad, neglected). Both objects must be in the same frame. The relative state is
 [Q1^T (r2 - r1), Q1^T (v2 - v1)], Q1 = [R T N] of object 1: the inertial relative velocity in
 object 1's axes, as the CDM prints it (for the CW state, whose velocity is the derivative in the
-rotating frame, subtract w1 x rho, w1 = |r1 x v1| / |r1|^2 along N).
+rotating frame, subtract ``w1 x rho``, ``w1 = |r1 x v1| / |r1|^2`` along N).
 
 :func:`conjunction_pc` gives the short-encounter (2D) Pc at TCA, its maximum over covariance
 scaling (Alfano's dilution, ``cw/pc_dilution.hpp``) and a report of whether the short-encounter
@@ -246,19 +246,19 @@ class ShortEncounterValidity:
     With C the combined position covariance, v the relative velocity, m the miss in the encounter
     plane and C_pp, C_ap, C_aa the plane, cross and along-v blocks of C: conditional on a
     collision (the plane error cancelling the miss), the along-v error is normal with mean
-    C_ap C_pp^-1 m and variance C_aa - C_ap C_pp^-1 C_pa, so the collision happens at a time
+    ``C_ap C_pp^-1 m`` and variance ``C_aa - C_ap C_pp^-1 C_pa``, so the collision happens at a time
     offset ``offset = |C_ap C_pp^-1 m| / |v|`` from TCA with sigma ``sigma_t`` (that variance's
-    root over |v|). The encounter window is ``T_h = offset + k sigma_t + hbr / |v|`` either side
+    root over ``|v|``). The encounter window is ``T_h = offset + k sigma_t + hbr / |v|`` either side
     of TCA (k = ``ENCOUNTER_SIGMAS``); ``duration = 2 T_h``. The 2D Pc assumes that over it
 
     1. the orbits' curvature is negligible: ``duration / period`` at most
        ``MAX_DURATION_FRACTION``, period the shorter of the two orbits' (vis-viva);
     2. the relative path is the straight line: its bend under the gravity gradient,
-       n^2 T_h^2 (|m| + |v| T_h / 3) (relative acceleration |Gamma dr| <= 2 n^2 |dr|,
-       n = 2 pi / period), plus the drift sigma_vel T_h of the relative-velocity uncertainty
+       ``n^2 T_h^2 (|m| + |v| T_h / 3)`` (relative acceleration ``|Gamma dr| <= 2 n^2 |dr|``,
+       ``n = 2 pi / period``), plus the drift sigma_vel T_h of the relative-velocity uncertainty
        (largest sigma of the combined velocity covariance in the encounter plane) moves the
        density at the miss point by a factor of at most e: ``deviation_index = path_deviation
-       (|C_pp^-1 m| + 1 / sigma_min)`` at most ``MAX_PATH_DEVIATION``, |C_pp^-1 m| the gradient
+       (|C_pp^-1 m| + 1 / sigma_min)`` at most ``MAX_PATH_DEVIATION``, ``|C_pp^-1 m|`` the gradient
        of the log density at the miss and sigma_min the minor plane sigma.
 
     Slow encounters, common in the CW regime, and offsets of long, correlated covariances fail

@@ -34,7 +34,7 @@ class GibbsResult(NamedTuple):
 
 
 def gibbs_coplanarity(r1: ArrayLike, r2: ArrayLike, r3: ArrayLike) -> float:
-    """Coplanarity of three positions with the centre: ``u_r1 . (r2 x r3) / |r2 x r3|``.
+    """Coplanarity of three positions with the centre, ``dot(u_r1, r2 x r3) / |r2 x r3|``.
 
     The sine of the angle between ``r1`` and the plane of ``r2``, ``r3`` (signed): 0 for points of
     one orbit, ~1e-16 for exact ones, ~1e-5 for positions printed to 5 significant digits.

@@ -3,8 +3,8 @@
 Needs the ``sgp4`` package (``pip install cwpy[tle]``), the standard SGP4 implementation
 (Vallado et al. 2006, AIAA 2006-6753). States are in SGP4's TEME frame, km and km/s; times UTC.
 
-:func:`screen_tle` samples the range-rate f(t) = dr . dv (dr = r2 - r1, dv = v2 - v1, so
-f = |dr| d|dr|/dt) on a grid, keeps the intervals where f changes sign from - to + (a local
+:func:`screen_tle` samples the range-rate ``f(t) = dr . dv`` (``dr = r2 - r1``, ``dv = v2 - v1``,
+so ``f = |dr| d|dr|/dt``) on a grid, keeps the intervals where f changes sign from - to + (a local
 minimum of the range), and refines every one to the root of f with a bracketed Illinois
 (modified regula falsi) iteration, all brackets at once through ``sgp4_array``: no Python loop
 over the samples. The TCA is a root, not a sample. TLEs carry no covariance:
