@@ -152,6 +152,11 @@ Result<OrbitalElements<Scalar>> orbital_elements(
   el.p = hn * hn / mu;
   const Scalar energy_inv = Scalar(2) / rn - v.squaredNorm() / mu;  // 1 / a
   el.a = Scalar(1) / energy_inv;
+  // A mu tiny against v^2 r (e.g. a denormal) overflows e and p: refuse it rather than return inf.
+  if (!(std::isfinite(el.e) && std::isfinite(el.p) && std::isfinite(energy_inv))) {
+    return Res::failure(Status::kInvalidArgument,
+                        "mu: too small for this state: the elements overflow (km^3/s^2)");
+  }
   el.inc = atan2(std::hypot(h(0), h(1)), h(2));
   const Vec3<Scalar> node(-h(1), h(0), Scalar(0));  // Z x h
   const Scalar nn = node.norm();

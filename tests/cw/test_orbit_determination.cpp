@@ -1,7 +1,9 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <limits>
 #include <random>
+#include <string>
 
 #include "cw/collision.hpp"
 #include "cw/inertial.hpp"
@@ -108,6 +110,17 @@ TEST_CASE("Gibbs degeneracy checks", "[orbit_determination]") {
   CHECK_FALSE(col.ok());
   const auto zero = cw::gibbs<double>(cw::Vec3<double>::Zero(), r2, r1);
   CHECK_FALSE(zero.ok());
+}
+
+TEMPLATE_TEST_CASE("elements: a mu so small that e and p overflow is refused, not returned as inf",
+                   "[orbit_determination]", float, double) {
+  // Found by the fuzzer: r = (2 pi, 2 pi, 0) km, v = (-1e4, 0, 0) km/s, mu = the smallest denormal.
+  using S = TestType;
+  const cw::Vec3<S> r(S(6.2831853), S(6.2831853), S(0)), v(S(-9999.76), S(0), S(0));
+  const auto el = cw::orbital_elements<S>(r, v, std::numeric_limits<S>::denorm_min());
+  CHECK(el.status == cw::Status::kInvalidArgument);
+  CHECK(std::string(el.message).rfind("mu: too small", 0) == 0);
+  CHECK(cw::orbital_elements<S>(r, v, S(1e3)).ok());  // the same state with an ordinary mu
 }
 
 TEMPLATE_TEST_CASE("Gibbs accepts textbook positions rounded to 5 digits (Curtis Example 5.1)",
