@@ -55,7 +55,12 @@ Result<Scalar> mean_motion_from_period(Scalar period) noexcept {
     return Result<Scalar>::failure(Status::kInvalidArgument,
                                    "period: orbital period must be finite and > 0 (s)");
   }
-  return Result<Scalar>::success(Scalar(2 * kPi) / period);
+  const Scalar n = Scalar(2 * kPi) / period;
+  if (!isfinite(n)) {  // a denormal period: 2 pi / T overflows
+    return Result<Scalar>::failure(Status::kInvalidArgument,
+                                   "period: too small: 2 pi / period overflows (s)");
+  }
+  return Result<Scalar>::success(n);
 }
 
 /// Semi-major axis a = (mu T^2 / (4 pi^2))^(1/3) of the orbit with period T (homework, sec. 1).
@@ -68,7 +73,12 @@ Result<Scalar> semi_major_axis_from_period(Scalar period, Scalar mu = Scalar(kMu
     return Result<Scalar>::failure(Status::kInvalidArgument,
                                    "mu: gravitational parameter must be finite and > 0 (km^3/s^2)");
   }
-  return Result<Scalar>::success(cbrt(mu / (n.value * n.value)));
+  const Scalar a = cbrt(mu / (n.value * n.value));
+  if (!std::isfinite(a)) {  // n^2 underflows to 0 for a huge period
+    return Result<Scalar>::failure(Status::kInvalidArgument,
+                                   "period: too large: the semi-major axis overflows (s)");
+  }
+  return Result<Scalar>::success(a);
 }
 
 }  // namespace cw
