@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <limits>
 #include <cstring>
 #include <random>
 
@@ -203,6 +204,11 @@ TEMPLATE_TEST_CASE("targeting: bad input names the parameter", "[targeting][corn
   CHECK(starts_with(cw::null_out_of_plane<S>(nan, S(0), S(1e-3)).message, "z0"));
   CHECK(starts_with(cw::mean_motion<S>(S(-1)).message, "a:"));
   CHECK(starts_with(cw::mean_motion_from_period<S>(S(0)).message, "period:"));
+  // Found by the fuzzer: 2 pi / a denormal period overflows; so does a for a huge period.
+  const S tiny = std::numeric_limits<S>::denorm_min(), huge = std::numeric_limits<S>::max();
+  CHECK(starts_with(cw::mean_motion_from_period<S>(tiny).message, "period: too small"));
+  CHECK(starts_with(cw::semi_major_axis_from_period<S>(tiny).message, "period: too small"));
+  CHECK(starts_with(cw::semi_major_axis_from_period<S>(huge).message, "period: too large"));
 }
 
 TEST_CASE("rendezvous: the arrival impulse leaves the deputy on the target", "[targeting]") {
