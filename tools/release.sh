@@ -87,7 +87,10 @@ start=$(date +%s)
 tpy=$work/venv/bin/python
 "$tpy" -m pip install -q --upgrade pip
 "$tpy" -m pip install -q "$repaired[test,plot]"
-cp -r tests/python "$work/tests"
+# The tests find their data beside them (tests/data, tests/typing, the README), as in the tree.
+mkdir -p "$work/repo/tests"
+cp -r tests/python tests/data tests/typing "$work/repo/tests/"
+cp README.md "$work/repo/"
 cd "$work"
 where=$("$tpy" -c 'import cwpy, cwpy._core; print(cwpy._core.__file__)')
 case "$where" in
@@ -101,5 +104,5 @@ if ldd "$where" | grep -q libsundials; then
 fi
 "$work/venv/bin/cwpy" --help >/dev/null || fail "the cwpy command does not run"
 say "installed in a fresh venv in $(( $(date +%s) - start )) s; running tests/python against it"
-"$tpy" -m pytest -q -p no:cacheprovider tests
+"$tpy" -m pytest -q -p no:cacheprovider repo/tests/python
 say "OK: $repaired"
