@@ -91,6 +91,7 @@ tpy=$work/venv/bin/python
 mkdir -p "$work/repo/tests"
 cp -r tests/python tests/data tests/typing "$work/repo/tests/"
 cp README.md "$work/repo/"
+mkdir -p "$work/repo/python/cwpy" && cp python/cwpy/_core.pyi "$work/repo/python/cwpy/"  # test_core_stub reads it
 cd "$work"
 where=$("$tpy" -c 'import cwpy, cwpy._core; print(cwpy._core.__file__)')
 case "$where" in
