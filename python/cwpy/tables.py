@@ -38,7 +38,7 @@ def maneuver(sc: Scenario, v: Vehicle, with_cvode: bool = True) -> Dict[str, Any
         "dv_x": arith["dv_x_km_s"], "v_orbit": arith["v_orbit_km_s"], "v_xf": arith["v_xf_km_s"],
     }
     # the dissertation's y is the radial RSW x: its maximum over the burn, in C++ (cw::plan_extremum)
-    row["y_max"] = max_radial(x0, n, 0.0, sc.tc, burns=[b])[1]
+    row["y_max"] = max_radial(x0, 0.0, sc.tc, n=n, burns=[b])[1]
     row["r_tc"] = float(np.linalg.norm(propagate(x0, sc.tc, n, burns=[b])[:3]))
     row["r_tc_coast"] = float(np.linalg.norm(propagate(x0, sc.tc, n)[:3]))
     if with_cvode and HAS_CVODE:
