@@ -106,6 +106,19 @@ UNITS = {
 }
 
 
+def hard_body_radii(hbr: object) -> Tuple[float, float]:
+    """(r_vehicle, r_debris) from the combined hard-body radius or from a pair of radii (the
+    message names what was given: ``hbr`` for one radius, ``radii`` for the pair)."""
+    pair = np.ndim(hbr) != 0
+    if pair:
+        rv, rd = (float(r) for r in vec(hbr, "radii", 2))
+    else:
+        rv, rd = scalar(hbr, "hbr"), 0.0
+    if not (math.isfinite(rv) and math.isfinite(rd) and rv >= 0.0 and rd >= 0.0):
+        raise ValueError(f"{'radii' if pair else 'hbr'}: hard-body radii must be finite and >= 0 (km)")
+    return rv, rd
+
+
 def _is_quantity(a) -> bool:
     return hasattr(a, "unit") and hasattr(a, "to_value")
 

@@ -188,7 +188,8 @@ class CollisionCase(NamedTuple):
     t_y_max: float
 
 
-def collision_case(r0: ArrayLike, tc: Scalar, n: Scalar, R: Optional[Scalar] = None) -> CollisionCase:
+@old_spellings(renamed={"R": "a"})
+def collision_case(r0: ArrayLike, tc: Scalar, n: Scalar, a: Optional[Scalar] = None) -> CollisionCase:
     """Collision velocity and the extrema over ``[0, tc]`` for a debris at ``r0`` (RSW, km).
 
     Raises ``ValueError`` at singular geometry (see :func:`cwpy.collision_velocity`).
@@ -198,15 +199,15 @@ def collision_case(r0: ArrayLike, tc: Scalar, n: Scalar, R: Optional[Scalar] = N
     IllConditionedWarning
         When the targeting solve is near a singular time (see :func:`cwpy.collision_velocity`).
     LinearizationWarning
-        With the orbit radius ``R`` (km) given: when ``(r_max/R)^2`` or ``2 y_max/R`` cross
+        With the orbit radius ``a`` (km; formerly ``R``) given: when ``(r_max/R)^2`` or ``2 y_max/R`` cross
         their bounds (:mod:`cwpy.diagnostics`).
     """
     r, t, nn = _vec(r0, "r0", 3), _scalar(tc, "tc"), _scalar(n, "n")
     case = CollisionCase(*_core.collision_case(r, t, nn))
     _, rcond = _core.collision_solve_batch(r.reshape(1, 3), np.array([t]), nn)
     check_conditioning(float(rcond[0]), t, "collision geometry")
-    if R is not None:
-        check_linearization(case.r_max, case.y_max, _scalar(R, "R"),
+    if a is not None:
+        check_linearization(case.r_max, case.y_max, _scalar(a, "a"),
                             f"collision trajectory over [0, {t:g}] s")
     return case
 

@@ -18,14 +18,14 @@ from __future__ import annotations
 
 import math
 from dataclasses import asdict, dataclass
-from typing import Any, Dict, List, Optional, Sequence, Tuple
+from typing import Any, Dict, List, Optional, Sequence, Tuple, Union
 
 import numpy as np
 from numpy.typing import ArrayLike
 
 from . import _core
 from ._deprecation import old_spellings
-from ._checks import scalar as _scalar, vec as _vec
+from ._checks import hard_body_radii, scalar as _scalar, vec as _vec
 from .diagnostics import check_linearization
 from .burns import (ConstantAccelerationBurn, ExponentialMassBurn, LinearMassBurn, BURN_TYPES,
                     burn_plan)
@@ -277,9 +277,9 @@ class Evasion:
 
 
 @old_spellings(positional=("x0", "n", "burns", "tc", "R", "window"), new_positional=2,
-               renamed={"R": "a"}, new_call="evaluate(x0, tc, n=n, burns=burns, a=a)")
+               renamed={"R": "a", "radii": "hbr"}, new_call="evaluate(x0, tc, n=n, burns=burns, a=a)")
 def evaluate(x0: ArrayLike, tc: Scalar, *, n: Scalar, burns: Optional[Burns], a: Scalar,
-             window: Optional[Sequence[float]] = None, radii: Sequence[float] = (0.0, 0.0),
+             window: Optional[Sequence[float]] = None, hbr: Union[Scalar, Sequence[float]] = 0.0,
              on: ThrusterArg = "chief", max_step: Scalar = 1.0,
              check_window: Optional[Sequence[float]] = None) -> Evasion:
     """Evaluate an evasive maneuver.
@@ -300,8 +300,10 @@ def evaluate(x0: ArrayLike, tc: Scalar, *, n: Scalar, burns: Optional[Burns], a:
         Orbit radius of the vehicle, km (linearization checks); formerly ``R``.
     window : (t0, t1), optional
         Closest-approach window, s (default ``[0, tc]``).
-    radii : (r_vehicle, r_debris), optional
-        Hard-body radii, km (>= 0); success when the closest approach exceeds their sum.
+    hbr : float or (float, float), optional
+        Combined hard-body radius, km (>= 0), or the pair ``(r_vehicle, r_debris)`` (formerly
+        ``radii=``; kept in :attr:`Evasion.radii`); success when the closest approach exceeds
+        their sum.
     on : {"chief", "deputy"}, optional
         Whose propellant is reported.
     max_step : float, optional
@@ -327,9 +329,7 @@ def evaluate(x0: ArrayLike, tc: Scalar, *, n: Scalar, burns: Optional[Burns], a:
     if not (a > 0.0):
         raise ValueError("a: must be > 0")
     t0, t1 = _window(*(window if window is not None else (0.0, tc)))
-    rv, rd = (float(r) for r in _vec(radii, "radii", 2))
-    if not (rv >= 0.0 and rd >= 0.0):
-        raise ValueError("radii: hard-body radii must be >= 0")
+    rv, rd = hard_body_radii(hbr)
     items = _burn_list(burns)
     tca, dca = closest_approach(x, t0, t1, n=n, burns=items, max_step=max_step)
     tcc, dcc = closest_approach(x, t0, t1, n=n)

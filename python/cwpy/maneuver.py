@@ -20,7 +20,8 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from . import _core
-from ._checks import encounter_window, f64 as _f64, scalar as _num, vec as _vec
+from ._checks import (encounter_window, f64 as _f64, hard_body_radii as _radii, scalar as _num,
+                      vec as _vec)
 from ._deprecation import old_spellings
 from .burns import LinearMassBurn
 from .collision_probability import collision_probability
@@ -286,19 +287,6 @@ def _window_arg(window: Optional[Vector]) -> Tuple[float, float]:
         return math.nan, math.nan
     w = _vec(window, "window", 2)
     return float(w[0]), float(w[1])
-
-
-def _radii(hbr: Union[Scalar, Vector]) -> Tuple[float, float]:
-    """(r_vehicle, r_debris) from the combined hard-body radius or from a pair of radii (the
-    message names what was given: ``hbr`` for one radius, ``radii`` for the pair)."""
-    pair = np.ndim(hbr) != 0
-    if pair:
-        rv, rd = (float(r) for r in _vec(hbr, "radii", 2))
-    else:
-        rv, rd = _num(hbr, "hbr"), 0.0
-    if not (math.isfinite(rv) and math.isfinite(rd) and rv >= 0.0 and rd >= 0.0):
-        raise ValueError(f"{'radii' if pair else 'hbr'}: hard-body radii must be finite and >= 0 (km)")
-    return rv, rd
 
 
 #: The old positional order of :func:`min_propellant_burn` (before cwpy 0.2).

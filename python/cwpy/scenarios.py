@@ -312,7 +312,7 @@ def initial_state(sc: Scenario, r0: Optional[Scalar] = None, theta: Optional[Sca
     R, n = orbit(sc)
     r = sphere_point(sc.r0 if r0 is None else r0, sc.theta_deg if theta is None else theta,
                      sc.phi_deg if phi is None else phi)
-    return np.r_[r, collision_case(r, sc.tc if tc is None else tc, n, R=R).v0]
+    return np.r_[r, collision_case(r, sc.tc if tc is None else tc, n, a=R).v0]
 
 
 def exhaust_velocity(ve: Scalar) -> FloatArray:

@@ -256,3 +256,18 @@ def test_batch_errors_are_the_scalar_messages():
         cwpy.worst_case_miss(0.0, 0.0, [10.0, np.inf], n=N)
     with pytest.raises(TypeError, match=r"^r0: expected an array of shape \(\.\.\., 3\)"):
         cwpy.targeting_velocity([1.0, 0.0], [0.0, 0.0, 0.0], 100.0, N)
+
+
+def test_evaluate_and_collision_case_old_keywords():
+    """evasion.evaluate(radii=) -> hbr=, collision_case(R=) -> a=: same results, with a warning."""
+    from cwpy import evasion
+    from cwpy.collision import collision_case
+    r0, tc = np.array([1.0, -2.0, 0.5]), 2000.0
+    x0 = np.r_[r0, collision_case(r0, tc, N).v0]
+    new = evasion.evaluate(x0, tc, n=N, burns=[], a=6598.0, hbr=(0.005, 0.001))
+    with pytest.warns(DeprecationWarning, match="hbr"):
+        old = evasion.evaluate(x0, tc, n=N, burns=[], a=6598.0, radii=(0.005, 0.001))
+    assert old.radii == new.radii == (0.005, 0.001) and old.margin == new.margin
+    with pytest.warns(DeprecationWarning, match="a="):
+        c_old = collision_case(r0, tc, N, R=6598.0)
+    np.testing.assert_array_equal(c_old.v0, collision_case(r0, tc, N, a=6598.0).v0)

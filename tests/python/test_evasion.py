@@ -94,7 +94,7 @@ def test_segments():
 def test_evaluate_scenario():
     v = scenarios.vehicle("SOHO")
     b = scenarios.make_burn(SC, v)
-    e = evasion.evaluate(X0, SC.tc, n=N, burns=[b], a=R, window=(2000.0, 3500.0), radii=(0.005, 0.001))
+    e = evasion.evaluate(X0, SC.tc, n=N, burns=[b], a=R, window=(2000.0, 3500.0), hbr=(0.005, 0.001))
     assert e.miss_tc_coast < 1e-9
     assert e.miss_tc == pytest.approx(tables.maneuver(SC, v, with_cvode=False)["r_tc"], rel=1e-12)
     assert e.d_closest < e.miss_tc and 2000.0 < e.t_closest < SC.tc  # closer before t_c
@@ -117,7 +117,7 @@ def test_evaluate_hard_body_failure_and_burnout():
     b = cwpy.LinearMassBurn(v.m0, 1.0, scenarios.exhaust_velocity(SC.ve), "chief", start=2660.0,
                             dry_mass=v.dry_mass)
     assert b.burns_out
-    e = evasion.evaluate(X0, SC.tc, n=N, burns=[b], a=R, window=(2600.0, 2700.0), radii=(50.0, 0.0))
+    e = evasion.evaluate(X0, SC.tc, n=N, burns=[b], a=R, window=(2600.0, 2700.0), hbr=(50.0, 0.0))
     assert not e.success and e.margin < 0.0
     assert e.propellant_left == pytest.approx(0.0, abs=1e-9)
     assert e.propellant_used == pytest.approx(v.propellant)
@@ -135,7 +135,7 @@ def test_errors_name_the_parameter():
     with pytest.raises(TypeError, match="x0"):
         evasion.closest_approach([1.0, 2.0], 0.0, 5.0, n=N)
     with pytest.raises(ValueError, match="radii"):
-        evasion.evaluate(X0, SC.tc, n=N, burns=[], a=R, radii=(-1.0, 0.0))
+        evasion.evaluate(X0, SC.tc, n=N, burns=[], a=R, hbr=(-1.0, 0.0))
     with pytest.raises(ValueError, match="tc"):
         evasion.evaluate(X0, -1.0, n=N, burns=[], a=R)
     with pytest.raises(TypeError, match="burns"):

@@ -34,7 +34,7 @@ def maneuver_row(sc: Scenario, v: Vehicle, radii: Sequence[float],
     x0 = initial_state(sc)
     b = make_burn(sc, v, **burn_kw)
     w = encounter_window(sc.tc, n) if window is None else window
-    e = evasion.evaluate(x0, sc.tc, n=n, burns=[b], a=R, window=w, radii=radii)
+    e = evasion.evaluate(x0, sc.tc, n=n, burns=[b], a=R, window=w, hbr=radii)
     e_full = evasion.closest_approach(x0, 0.0, sc.tc, n=n, burns=[b])
     row = {"vehicle": v.name, "dry_mass_kg": v.dry_mass, "M0_kg": v.m0, "mdot_kg_s": b.mdot,
            "thrust_N": b.mdot * float(np.linalg.norm(b.ve)) * 1e3,

@@ -36,7 +36,7 @@ def run(args: argparse.Namespace) -> int:
     if window[0] < 0.0:
         raise ValueError("--window: T0 must be >= 0")
     e = evasion.evaluate(x0, tc, n=n, burns=[b], a=R, window=window,
-                         radii=(args.vehicle_radius, args.debris_radius))
+                         hbr=(args.vehicle_radius, args.debris_radius))
     t_end = max(tc + 300.0, window[1])
     # zoom of the figures: around t_c and the closest approach, scaled to the crossing time
     v_rel = max(float(np.linalg.norm(x0[3:])), 1e-6)
