@@ -27,10 +27,11 @@ else()
   set(cw_py_build_dir ${CMAKE_BINARY_DIR}/python/cwpy)
   set_target_properties(_core PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${cw_py_build_dir})
   # Subpackages (cwpy/cli/) included: one link per file, their directories created; the stub and
-  # py.typed too, so type checkers see the build tree as they see an installed wheel.
+  # py.typed too, so type checkers see the build tree as they see an installed wheel; and the
+  # package data (cwpy/data/: the sample conjunction message of `cwpy cam`).
   file(GLOB_RECURSE cw_py_sources CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}/python/cwpy
        ${PROJECT_SOURCE_DIR}/python/cwpy/*.py ${PROJECT_SOURCE_DIR}/python/cwpy/*.pyi
-       ${PROJECT_SOURCE_DIR}/python/cwpy/py.typed)
+       ${PROJECT_SOURCE_DIR}/python/cwpy/py.typed ${PROJECT_SOURCE_DIR}/python/cwpy/data/*)
   file(MAKE_DIRECTORY ${cw_py_build_dir})
   foreach(cw_py ${cw_py_sources})
     get_filename_component(cw_py_dir ${cw_py} DIRECTORY)
