@@ -10,6 +10,8 @@ map         a Strategy II (or --strategy I) scan: counts, V0 histogram and theta
 evade       one maneuver: r(t) with and without thrust, closest approach, propellant, checks
 rendezvous  the homework (seed 001): transfer time from eq. (16), two-impulse rendezvous
 design      the minimum-propellant evasive burn (burn, then coast) and the Pareto front
+cam         a conjunction data message (or the embedded sample): Pc, the least-propellant
+            avoidance burn, its check in the two-body truth, the lead-time trade
 
 Frame RSW, units km, s, kg, km/s. Text tables go to stdout (``--json`` / ``--csv`` instead);
 figures (PNG) to ``--out DIR``; progress on stderr when it is a terminal (``--quiet``: never).
@@ -23,7 +25,7 @@ from types import ModuleType
 from typing import List, Optional, Tuple
 
 from .._version import __version__
-from . import demo, design, evade, map as map_command, rendezvous
+from . import cam, demo, design, evade, map as map_command, rendezvous
 from .output import Progress
 from ..diagnostics import CwpyWarning
 from .parser import build
@@ -38,7 +40,7 @@ __all__ = ["main", "COMMANDS", "EXIT_STRICT", "Progress", "homework_rendezvous",
            "maneuver_row", "make_burn", "encounter_window", "geometry"]
 
 #: The subcommands, in the order of ``cwpy --help``.
-COMMANDS: Tuple[ModuleType, ...] = (demo, map_command, evade, design, rendezvous)
+COMMANDS: Tuple[ModuleType, ...] = (demo, map_command, evade, design, rendezvous, cam)
 
 
 #: Exit status of a run stopped by ``--strict`` on a cwpy warning.
