@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # One-command set-up for a fresh Debian 12 machine (idempotent):
-#   bash setup.sh demo   installs everything, then runs the main job (`cwpy demo`)
+#   bash setup.sh demo   installs everything, then runs the main job (`cwpy demo`) and the
+#                        default example (`cwpy cam`, the embedded sample conjunction message)
 #   bash setup.sh test   installs everything, then runs all tests: C++ (ctest: unit tests, CVODE
 #                        reference, consumer builds (find_package, pkg-config, add_subdirectory),
 #                        -fno-exceptions check, pytest, the README's code blocks, the Sphinx API
@@ -48,7 +49,10 @@ extras=test,plot
   ".[$extras]"
 
 if [ "$mode" = demo ]; then
-  exec "$root/.venv/bin/cwpy" demo
+  # the main job (the dissertation's study), then the README's default example: the embedded
+  # sample conjunction message to the avoidance burn (figures in ./cwpy-cam)
+  "$root/.venv/bin/cwpy" demo
+  exec "$root/.venv/bin/cwpy" cam --out cwpy-cam
 fi
 
 # --- all tests ---------------------------------------------------------------------------------

@@ -431,3 +431,47 @@ def test_sample_run_on_the_real_library(capsys):
         assert d["verification"]["meets"] and d["verification"]["pc"] <= 1e-4
     feasible = [r for r in d["trade"] if r["feasible"]]
     assert feasible and all(r["propellant_kg"] > 0 for r in feasible)
+
+
+# --- the figures' pieces (real) ----------------------------------------------------------------
+
+def test_covariance_ellipse_is_the_k_sigma_contour():
+    from cwpy import plotting_cam
+    c = np.array([[4.0, 1.5], [1.5, 1.0]])
+    e = plotting_cam.covariance_ellipse(c, k=3.0, points=73)
+    # every point on x^T C^-1 x = 9 (the inverse by hand: det 1.75)
+    inv = np.array([[1.0, -1.5], [-1.5, 4.0]]) / 1.75
+    np.testing.assert_allclose(np.einsum("ni,ij,nj->n", e, inv, e), 9.0, rtol=1e-13)
+    # its extent along x is k sqrt(C_xx), along y k sqrt(C_yy) (the contour's tangent box)
+    assert e[:, 0].max() == pytest.approx(6.0, rel=2e-3) and e[:, 1].max() == pytest.approx(3.0, rel=2e-3)
+    with pytest.raises(ValueError, match="cov: must be positive definite"):
+        plotting_cam.covariance_ellipse([[1.0, 0.0], [0.0, 0.0]])
+
+
+def test_cam_figure_titles_fit(tmp_path, monkeypatch):
+    pytest.importorskip("matplotlib")
+    from cwpy import plotting_cam
+    checked = []
+    real_save = plotting_cam._save
+
+    def save(fig, path):
+        fig.canvas.draw()
+        for ax in fig.axes:
+            if ax.title.get_text():
+                ext = ax.title.get_window_extent()
+                assert ext.x0 >= fig.bbox.x0 - 1 and ext.x1 <= fig.bbox.x1 + 1, path
+                assert ext.y1 <= fig.bbox.y1 + 1, path
+                checked.append(path)
+        return real_save(fig, path)
+
+    monkeypatch.setattr(plotting_cam, "_save", save)
+    long = "CWSAT-1 / SAMPLE DEB at TCA 2026-12-18T09:41:27.318Z: Pc <= 0.0001, Marte 1M " * 3
+    c = np.array([[0.09, 0.01], [0.01, 0.002]])
+    plotting_cam.encounter_plane(str(tmp_path / "a.png"), c, [0.3, -0.06], [0.3, 0.8], 0.02,
+                                 pc_before=2e-3, pc_after=9e-5, title=long)
+    plotting_cam.encounter_plane(str(tmp_path / "b.png"), c, [0.3, -0.06], None, 0.02, title=long)
+    lt = np.array([600.0, 1200.0, 2400.0])
+    plotting_cam.cam_trade(str(tmp_path / "c.png"), lt, [np.nan, 0.4, 0.2], [np.nan, 3e-4, 1.5e-4],
+                           [0.8, 0.39, 0.19], [5e-4, 2.9e-4, 1.4e-4], design=(2400.0, 0.2, 1.5e-4),
+                           title=long)
+    assert len(checked) == 3

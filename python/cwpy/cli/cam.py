@@ -34,6 +34,7 @@ from .._core import G0, HAS_CVODE, MU_EARTH
 from ..cdm import read_cdm
 from ..conjunction import Conjunction, PcResult, conjunction_pc
 from ..diagnostics import LinearizationWarning
+from ..typing import VehicleName
 from .output import Progress, dump_json, fmt, outdir, table, write_csv
 from .parser import nonnegative, output_args, positive, vehicle_arg
 
@@ -43,7 +44,7 @@ __all__ = ["SAMPLE_RESOURCE", "DEFAULT_VEHICLE", "CAM_DIRECTIONS", "Backend", "l
 #: The embedded sample message, inside the package (shipped by the wheel).
 SAMPLE_RESOURCE: Tuple[str, ...] = ("data", "sample_cdm.kvn")
 #: The vehicle when none is named: the dissertation's first (m0 780 kg, 650 kg dry).
-DEFAULT_VEHICLE = "Marte 1M"
+DEFAULT_VEHICLE: VehicleName = "Marte 1M"
 #: The catalog vehicles' exhaust speed (km/s) and mass flows: the 220-km study's (Tables 5, 8).
 CATALOG_SCENARIO = "leo220"
 CAM_DIRECTIONS = ("free", "radial", "along-track", "normal", "best-axis")
@@ -392,10 +393,15 @@ def _figures(out: str, r: Dict[str, Any], design: Any, trade: Any) -> List[str]:
 
 # --- the command ---------------------------------------------------------------------------------
 
-def _warn_if_untrusted(pc: PcResult, verification: Any) -> None:
-    """The numbers that must not look trusted go through cwpy's warnings (``--strict``: exit 3)."""
+def _warn_untrusted_pc(pc: PcResult) -> None:
+    """A 2D Pc outside the short-encounter assumption must not look trusted: cwpy's warning
+    (``--strict``: exit 3 before any design)."""
     if not pc.valid:
         warnings.warn(f"2D Pc: {pc.validity}", LinearizationWarning, stacklevel=2)
+
+
+def _warn_truth_miss(verification: Any) -> None:
+    """The linear design that fails in the truth model: the linearization failed."""
     if verification is not None and not verification.meets:
         warnings.warn(f"the designed burn flown in truth gives Pc {verification.pc:.3e} "
                       f"(> {verification.pc_max:g}) or a miss under the HBR; linearization "
@@ -418,6 +424,7 @@ def run(args: argparse.Namespace) -> int:
         return 1
     vehicle = resolve_vehicle(args, backend.Vehicle)
     pc = conjunction_pc(conj, hbr=args.hbr, method=args.method)
+    _warn_untrusted_pc(pc)
     common: Dict[str, Any] = dict(hbr=args.hbr, margin=args.margin, direction=args.direction,
                                   method=args.method)
     with Progress("cam: design, truth, trade", 3, args.quiet) as bar:
@@ -427,6 +434,7 @@ def run(args: argparse.Namespace) -> int:
                    if not HAS_CVODE else "no feasible design" if not design.feasible else None)
         verification = (backend.verify_cam(conj, design)
                         if skipped is None and backend.verify_cam is not None else None)
+        _warn_truth_miss(verification)
         bar.step()
         trade = None
         if args.trade_points > 0:
@@ -439,7 +447,6 @@ def run(args: argparse.Namespace) -> int:
                 "direction": direction, "method": args.method, "hbr_km": pc.hbr,
                 "verification_skipped": skipped}
     r = report(conj, source, pc, vehicle, design, verification, trade, settings)
-    _warn_if_untrusted(pc, verification)
     r["figures"] = _figures(out, r, design, trade) if out is not None else []
     if args.json:
         dump_json(r)
