@@ -13,7 +13,10 @@ elements, object 1's RTN frame, the relative state, and the 2D Pc (printed as
 over the HBR disk. ``--check`` then reads the written file back with ``cwpy.read_cdm`` and
 compares every quantity with the values here (needs an importable cwpy).
 
-    python tools/gen_sample_cdm.py [--out FILE] [--check]
+    python tools/gen_sample_cdm.py [--out FILE] [--xml FILE] [--check]
+
+It also writes the same message in XML (tests/data/cdm/cwpy/sample_cdm.xml) for the tests of the
+XML path.
 """
 
 from __future__ import annotations
@@ -29,6 +32,8 @@ MU = 398600.4418  # km^3/s^2
 RE = 6378.137  # km
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 OUT = ROOT / "python" / "cwpy" / "data" / "sample_cdm.kvn"
+#: The same message in XML (CCSDS 505.0-B NDM/XML), for the tests of the XML path.
+OUT_XML = ROOT / "tests" / "data" / "cdm" / "cwpy" / "sample_cdm.xml"
 
 TCA = "2026-12-18T09:41:27.318"
 CREATION = "2026-12-16T06:00:00.000"
@@ -208,6 +213,74 @@ def message():
     return "\n".join(lines) + "\n", values
 
 
+_HEADER_KEYS = ("CREATION_DATE", "ORIGINATOR", "MESSAGE_FOR", "MESSAGE_ID")
+_OD_KEYS = ("ACTUAL_OD_SPAN",)
+_STATE_KEYS = ("X", "Y", "Z", "X_DOT", "Y_DOT", "Z_DOT")
+
+
+def _xml_escape(text):
+    return text.replace("&", "&amp;").replace("<", "&lt;").replace(">", "&gt;")
+
+
+def to_xml(kvn):
+    """The KVN text written by :func:`message` as NDM/XML: the same keywords, values and units,
+    in the <header>, <relativeMetadataData> (<relativeStateVector>), and per object <segment>
+    (<metadata>, <data> with <odParameters>, <stateVector>, <covarianceMatrix>) elements."""
+    out = ['<?xml version="1.0" encoding="UTF-8"?>',
+           '<cdm xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" '
+           'xsi:noNamespaceSchemaLocation="http://sanaregistry.org/r/ndmxml/ndmxml-1.0-master.xsd" '
+           'id="CCSDS_CDM_VERS" version="1.0">', "<header>"]
+    section, group = "header", None
+
+    def close_group():
+        nonlocal group
+        if group is not None:
+            out.append(f"</{group}>")
+            group = None
+
+    def open_group(name):
+        nonlocal group
+        if group != name:
+            close_group()
+            out.append(f"<{name}>")
+            group = name
+
+    for line in kvn.splitlines():
+        if line.startswith("COMMENT "):
+            key, value, unit = "COMMENT", line[len("COMMENT "):], None
+        else:
+            key, rest = (x.strip() for x in line.split("=", 1))
+            value, _, unit = rest.partition(" [")
+            unit = unit[:-1] if unit else None
+        if key == "CCSDS_CDM_VERS":
+            continue
+        if section == "header" and key not in _HEADER_KEYS and key != "COMMENT":
+            out += ["</header>", "<body>", "<relativeMetadataData>"]
+            section = "relative"
+        if key == "OBJECT":
+            close_group()
+            out.append("</relativeMetadataData>" if section == "relative" else "</data>\n</segment>")
+            out += ["<segment>", "<metadata>"]
+            section = "metadata"
+        elif section == "metadata" and key in _OD_KEYS:
+            out += ["</metadata>", "<data>"]
+            section = "data"
+        if section == "relative":
+            if key.startswith("RELATIVE_POSITION") or key.startswith("RELATIVE_VELOCITY"):
+                open_group("relativeStateVector")
+            else:
+                close_group()
+        if section == "data":
+            open_group("odParameters" if key in _OD_KEYS else "stateVector" if key in _STATE_KEYS
+                       else "covarianceMatrix" if key.startswith("C") and key != "COMMENT"
+                       else group)
+        units = f' units="{unit}"' if unit else ""
+        out.append(f"<{key}{units}>{_xml_escape(value)}</{key}>")
+    close_group()
+    out += ["</data>", "</segment>", "</body>", "</cdm>"]
+    return "\n".join(out) + "\n"
+
+
 def check(path, values):
     """Read the file back with cwpy and compare (km, km/s, km^2 units after the reader)."""
     import cwpy
@@ -235,14 +308,17 @@ def check(path, values):
 def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("--out", type=pathlib.Path, default=OUT)
+    p.add_argument("--xml", type=pathlib.Path, default=OUT_XML, help="the XML copy")
     p.add_argument("--check", action="store_true", help="read it back with cwpy and compare")
     args = p.parse_args(argv)
     text, values = message()
     args.out.parent.mkdir(parents=True, exist_ok=True)
     args.out.write_text(text, encoding="ascii")
-    print(f"wrote {args.out}: miss {values['miss'] * 1e3:.1f} m, relative speed "
+    args.xml.parent.mkdir(parents=True, exist_ok=True)
+    args.xml.write_text(to_xml(text), encoding="ascii")
+    print(f"wrote {args.out} and {args.xml}: miss {values['miss'] * 1e3:.1f} m, relative speed "
           f"{values['speed']:.3f} km/s, 2D Pc {values['pc']:.4e} (HBR {HBR_M:g} m)")
-    if args.check and not check(args.out, values):
+    if args.check and not (check(args.out, values) and check(args.xml, values)):
         return 1
     return 0
 

@@ -29,6 +29,7 @@ from cwpy.cli import cam as cli_cam
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 DATA = ROOT / "tests" / "data" / "cdm"
 GENERATOR = ROOT / "tools" / "gen_sample_cdm.py"
+SAMPLE_XML = DATA / "cwpy" / "sample_cdm.xml"
 PNG = b"\x89PNG\r\n\x1a\n"
 #: The sample's object 1: a = RE + 705 km (tools/gen_sample_cdm.py, WGS-84 RE 6378.137 km).
 SAMPLE_A_KM = 6378.137 + 705.0
@@ -75,12 +76,26 @@ def test_sample_pc_matches_its_independent_quadrature(sample):
 def test_sample_is_what_the_generator_writes(tmp_path):
     if not GENERATOR.is_file():
         pytest.skip("tools/ is not beside these tests (installed-wheel run)")
-    out = tmp_path / "sample.kvn"
-    run = subprocess.run([sys.executable, str(GENERATOR), "--out", str(out), "--check"],
-                         capture_output=True, text=True, timeout=120)
+    out, xml = tmp_path / "sample.kvn", tmp_path / "sample.xml"
+    run = subprocess.run([sys.executable, str(GENERATOR), "--out", str(out), "--xml", str(xml),
+                          "--check"], capture_output=True, text=True, timeout=120)
     assert run.returncode == 0, run.stdout + run.stderr
     assert "MISMATCH" not in run.stdout
     assert out.read_text() == cli_cam.sample_text()
+    assert xml.read_text() == SAMPLE_XML.read_text()
+
+
+def test_sample_in_xml_reads_the_same(sample):
+    x = cwpy.read_cdm(str(SAMPLE_XML))
+    for name in ("tca", "miss_distance", "relative_speed", "hbr", "collision_probability",
+                 "message_id", "originator", "creation_date"):
+        assert getattr(x, name) == getattr(sample, name), name
+    np.testing.assert_array_equal(x.relative_state, sample.relative_state)
+    for a, b in ((x.object1, sample.object1), (x.object2, sample.object2)):
+        assert (a.name, a.designator, a.maneuverable, a.object_type) == \
+            (b.name, b.designator, b.maneuverable, b.object_type)
+        np.testing.assert_array_equal(a.state, b.state)
+        np.testing.assert_array_equal(a.covariance, b.covariance)
 
 
 # --- the stand-in (replace by the real cwpy.cam / verify_cam at merge) --------------------------
@@ -387,6 +402,12 @@ def test_message_without_hbr_needs_the_flag(capsys, backend, tmp_path):
     assert main(["cam", "-q", "--json", "--hbr", "0.02", str(path)]) == 0
     assert json.loads(capsys.readouterr().out)["collision_probability"]["pc"] == pytest.approx(
         cwpy.read_cdm(cli_cam.sample_text()).collision_probability, rel=1e-6)
+
+
+def test_xml_message(capsys, backend):
+    d = _json(capsys, [str(SAMPLE_XML)])
+    assert d["conjunction"]["source"] == str(SAMPLE_XML)
+    assert d["collision_probability"]["pc"] == pytest.approx(2.455228e-03, rel=1e-6)
 
 
 def test_standard_input(capsys, backend, monkeypatch):
