@@ -291,13 +291,14 @@ def _print_conjunction(r: Dict[str, Any]) -> None:
           f"{_vec(c['relative_position_rsw_km'], 1e3, '.1f')} m, v = "
           f"{_vec(c['relative_velocity_rsw_km_s'], 1e3, '.1f')} m/s")
     p, v = r["collision_probability"], r["collision_probability"]["short_encounter"]
-    printed = ("" if c["collision_probability_message"] is None else
-               f" (message: {c['collision_probability_message']:.4e}"
-               f"{' ' + c['collision_probability_method_message'] if c['collision_probability_method_message'] else ''})")
+    printed, method = c["collision_probability_message"], c["collision_probability_method_message"]
+    printed = ("" if printed is None else
+               f" (message: {printed:.4e}{' ' + method if method else ''})")
     print(f"Collision probability (2D, {p['method']}, HBR {p['hbr_km'] * 1e3:g} m): "
           f"{p['pc']:.4e}{printed}; max over covariance scaling {p['pc_max_dilution']:.4e} at "
           f"k = {p['dilution_scale']:.3g}{' (diluted)' if p['diluted'] else ''}")
-    print(f"  short-encounter assumption {'holds' if v['holds'] else 'FAILS: the 2D Pc is not to be trusted'}: "
+    verdict = "holds" if v["holds"] else "FAILS: the 2D Pc is not to be trusted"
+    print(f"  short-encounter assumption {verdict}: "
           f"encounter {v['duration_s']:.3g} s = {v['duration_fraction']:.2e} of the period "
           f"{v['period_s']:.1f} s; deviation index {v['deviation_index']:.2e}")
     for reason in v["reasons"]:
