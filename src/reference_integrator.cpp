@@ -10,15 +10,25 @@
 #include <new>
 #include <utility>
 
-#include <cvode/cvode.h>
-#include <cvode/cvode_ls.h>
-#include <nvector/nvector_serial.h>
-#include <sundials/sundials_context.h>
-#include <sunlinsol/sunlinsol_dense.h>
-#include <sunmatrix/sunmatrix_dense.h>
+#include "cvode_support.hpp"
 
 namespace cw::reference {
 namespace {
+
+// Shared with the encounter driver (src/cvode_support.hpp).
+using support::Context;
+using support::LinearSolver;
+using support::Matrix;
+using support::Solver;
+using support::Vector;
+using support::cross;
+using support::cvode_message;
+using support::finite_positive;
+using support::gravity;
+using support::gravity_difference;
+using support::gravity_gradient;
+using support::rsw_frame;
+using support::silent_error_handler;
 
 constexpr sunindextype kDimCw = 7;   // x y z vx vy vz m
 constexpr sunindextype kDimNl = 13;  // rho (6), m, chief deviation dc (6): Model::kNonlinear
@@ -27,123 +37,9 @@ constexpr sunindextype kDimEn = 19;  // rho_I (6), m, chief (6), reference chief
 constexpr sunindextype kDimMax = kDimEn;
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 
-// ---- RAII owners for the SUNDIALS C objects --------------------------------------------------
-
-struct Context {
-  SUNContext ctx = nullptr;
-  Context() noexcept {
-    if (SUNContext_Create(nullptr, &ctx) != 0) ctx = nullptr;
-  }
-  ~Context() {
-    if (ctx != nullptr) SUNContext_Free(&ctx);
-  }
-  Context(const Context&) = delete;
-  Context& operator=(const Context&) = delete;
-};
-
-struct Vector {
-  N_Vector v = nullptr;
-  Vector(sunindextype dim, SUNContext ctx) noexcept : v(N_VNew_Serial(dim, ctx)) {}
-  ~Vector() {
-    if (v != nullptr) N_VDestroy(v);
-  }
-  Vector(const Vector&) = delete;
-  Vector& operator=(const Vector&) = delete;
-};
-
-struct Matrix {
-  SUNMatrix a = nullptr;
-  Matrix(sunindextype dim, SUNContext ctx) noexcept : a(SUNDenseMatrix(dim, dim, ctx)) {}
-  ~Matrix() {
-    if (a != nullptr) SUNMatDestroy(a);
-  }
-  Matrix(const Matrix&) = delete;
-  Matrix& operator=(const Matrix&) = delete;
-};
-
-struct LinearSolver {
-  SUNLinearSolver ls = nullptr;
-  LinearSolver(N_Vector y, SUNMatrix a, SUNContext ctx) noexcept : ls(SUNLinSol_Dense(y, a, ctx)) {}
-  ~LinearSolver() {
-    if (ls != nullptr) SUNLinSolFree(ls);
-  }
-  LinearSolver(const LinearSolver&) = delete;
-  LinearSolver& operator=(const LinearSolver&) = delete;
-};
-
-struct Solver {
-  void* mem = nullptr;
-  Solver(int lmm, SUNContext ctx) noexcept : mem(CVodeCreate(lmm, ctx)) {}
-  ~Solver() {
-    if (mem != nullptr) CVodeFree(&mem);
-  }
-  Solver(const Solver&) = delete;
-  Solver& operator=(const Solver&) = delete;
-};
-
 // ---- the right-hand side ---------------------------------------------------------------------
 
 enum class RhsFault { kNone, kForcing, kMass };
-
-/// Battin's F(q) = 1 - (1 + q)^(3/2) negated: q (3 + 3 q + q^2) / (1 + (1 + q)^(3/2)).
-double battin_f(double q) noexcept {
-  return q * (3.0 + q * (3.0 + q)) / (1.0 + std::pow(1.0 + q, 1.5));
-}
-
-/// g(r + d) - g(r) for g(P) = -mu P / |P|^3, without cancellation for |d| << |r| (Battin).
-void gravity_difference(double mu, const double r[3], const double d[3], double out[3]) noexcept {
-  const double r2 = r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
-  const double q = (d[0] * (2.0 * r[0] + d[0]) + d[1] * (2.0 * r[1] + d[1]) +
-                    d[2] * (2.0 * r[2] + d[2])) / r2;
-  const double p[3] = {r[0] + d[0], r[1] + d[1], r[2] + d[2]};
-  const double pn = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
-  const double k = -mu / (pn * pn * pn);
-  const double f = battin_f(q);
-  for (int i = 0; i < 3; ++i) out[i] = k * (d[i] - f * r[i]);
-}
-
-/// Gravity gradient d g / d P at P (3x3, row-major): mu / |P|^3 (3 P P^T / |P|^2 - I).
-void gravity_gradient(double mu, const double p[3], double out[9]) noexcept {
-  const double p2 = p[0] * p[0] + p[1] * p[1] + p[2] * p[2];
-  const double k = mu / (p2 * std::sqrt(p2));
-  for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) out[3 * i + j] = k * (3.0 * p[i] * p[j] / p2 - (i == j ? 1.0 : 0.0));
-  }
-}
-
-/// g(P) = -mu P / |P|^3.
-void gravity(double mu, const double p[3], double out[3]) noexcept {
-  const double pn = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
-  const double k = -mu / (pn * pn * pn);
-  for (int i = 0; i < 3; ++i) out[i] = k * p[i];
-}
-
-void cross(const double a[3], const double b[3], double out[3]) noexcept {
-  out[0] = a[1] * b[2] - a[2] * b[1];
-  out[1] = a[2] * b[0] - a[0] * b[2];
-  out[2] = a[0] * b[1] - a[1] * b[0];
-}
-
-/// RSW axes of an inertial state (R, V): columns r^ = R / |R|, s^ = w^ x r^, w^ = R x V / |R x V|
-/// (row-major 3x3, c[3 i + j] = component i of axis j), and the frame's angular velocity
-/// omega = R x V / |R|^2 (exact for a Keplerian orbit: the frame turns with the true anomaly).
-void rsw_frame(const double r[3], const double v[3], double c[9], double omega[3]) noexcept {
-  double h[3];
-  cross(r, v, h);
-  const double r2 = r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
-  const double rn = std::sqrt(r2);
-  const double hn = std::sqrt(h[0] * h[0] + h[1] * h[1] + h[2] * h[2]);
-  const double rh[3] = {r[0] / rn, r[1] / rn, r[2] / rn};
-  const double wh[3] = {h[0] / hn, h[1] / hn, h[2] / hn};
-  double sh[3];
-  cross(wh, rh, sh);
-  for (int i = 0; i < 3; ++i) {
-    c[3 * i + 0] = rh[i];
-    c[3 * i + 1] = sh[i];
-    c[3 * i + 2] = wh[i];
-    omega[i] = h[i] / r2;
-  }
-}
 
 struct Problem {
   double n = 0.0;
@@ -558,12 +454,7 @@ int jac_callback(double t, N_Vector y, N_Vector /*fy*/, SUNMatrix jac, void* use
   return 0;
 }
 
-void silent_error_handler(int /*code*/, const char* /*module*/, const char* /*function*/,
-                          char* /*msg*/, void* /*data*/) {}
-
 // ---- input validation ------------------------------------------------------------------------
-
-bool finite_positive(double v) noexcept { return std::isfinite(v) && v > 0.0; }
 
 const char* validate(const Vec6<double>& x0, double mass0, double t0, const double* times,
                      std::size_t count, double n, const Options& o, const double* states_out,
@@ -572,17 +463,7 @@ const char* validate(const Vec6<double>& x0, double mass0, double t0, const doub
   if (!x0.allFinite()) return "x0: must be finite";
   if (!finite_positive(mass0)) return "mass0: must be finite and > 0";
   if (!std::isfinite(t0)) return "t0: must be finite";
-  if (!finite_positive(o.tol.rtol)) return "tolerances: rtol must be finite and > 0";
-  if (!finite_positive(o.tol.atol_position)) {
-    return "tolerances: atol_position must be finite and > 0";
-  }
-  if (!finite_positive(o.tol.atol_velocity)) {
-    return "tolerances: atol_velocity must be finite and > 0";
-  }
-  if (!finite_positive(o.tol.atol_mass)) return "tolerances: atol_mass must be finite and > 0";
-  if (o.tol.max_steps <= 0) return "tolerances: max_steps must be > 0";
-  if (!std::isfinite(o.max_step) || o.max_step < 0.0) return "max_step: must be finite and >= 0";
-  if (o.method != Method::kAdams && o.method != Method::kBdf) return "method: unknown method";
+  if (const char* e = support::solver_settings_message(o.tol, o.max_step, o.method)) return e;
   if (o.model != Model::kClohessyWiltshire && o.model != Model::kNonlinear &&
       o.model != Model::kEccentricLinear && o.model != Model::kEccentricNonlinear) {
     return "model: unknown or unimplemented model";
@@ -626,23 +507,6 @@ const char* validate(const Vec6<double>& x0, double mass0, double t0, const doub
 }
 
 // ---- the integration -------------------------------------------------------------------------
-
-const char* cvode_message(int flag) noexcept {
-  switch (flag) {
-    case CV_TOO_MUCH_WORK: return "integrator: max_steps reached before the requested time";
-    case CV_TOO_MUCH_ACC: return "integrator: tolerances too tight for double precision";
-    case CV_ERR_FAILURE: return "integrator: repeated local-error test failures (or |h| = hmin)";
-    case CV_CONV_FAILURE: return "integrator: repeated nonlinear-solver convergence failures";
-    case CV_LSETUP_FAIL: return "integrator: linear solver setup failed";
-    case CV_LSOLVE_FAIL: return "integrator: linear solver failed";
-    case CV_RHSFUNC_FAIL: return "integrator: right-hand side failed";
-    case CV_REPTD_RHSFUNC_ERR: return "integrator: repeated recoverable right-hand-side errors";
-    case CV_UNREC_RHSFUNC_ERR: return "integrator: unrecoverable right-hand-side error";
-    case CV_TOO_CLOSE: return "integrator: output time too close to the current time";
-    case CV_MEM_FAIL: return "integrator: CVODE out of memory";
-    default: return "integrator: CVODE call failed";
-  }
-}
 
 const char* fault_message(RhsFault f, int flag) noexcept {
   switch (f) {
