@@ -129,6 +129,7 @@ void wrap_targeting(py::module_& m);
 void wrap_uncertainty(py::module_& m);
 void wrap_sici(py::module_& m);
 void wrap_reference(py::module_& m);
+void wrap_reference_encounter(py::module_& m);
 void wrap_burns(py::module_& m);
 void wrap_collision(py::module_& m);
 void wrap_inertial(py::module_& m);

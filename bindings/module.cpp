@@ -18,6 +18,7 @@ PYBIND11_MODULE(_core, m) {
   cwpy::wrap_uncertainty(m);
   cwpy::wrap_sici(m);
   cwpy::wrap_reference(m);
+  cwpy::wrap_reference_encounter(m);
   cwpy::wrap_burns(m);
   cwpy::wrap_collision(m);
   cwpy::wrap_inertial(m);

@@ -37,6 +37,7 @@ from .maneuver import (DIRECTIONS, METRICS, Design, DirectionMode, MissMetric, b
                        pareto_front)
 from .orbit import mean_motion, mean_motion_from_period, semi_major_axis_from_period
 from .reference import CvodeMethod, Model, integrate
+from .reference_encounter import CamVerification, verify_cam
 from .sici import sici
 from .stm import propagate, propagate_covariance, stm
 from .targeting import (collision_velocity, null_out_of_plane, radial_free_transfer_time,
@@ -74,6 +75,8 @@ __all__ = [
     # conjunctions: CDM reader (cwpy.cdm), Pc of a conjunction (cwpy.conjunction), TLEs (cwpy.tle)
     "Conjunction", "ConjunctionObject", "PcResult", "ShortEncounterValidity", "conjunction_pc",
     "read_cdm", "TleApproach", "screen_tle",
+    # a CAM flown in the nonlinear truth (cwpy.reference_encounter)
+    "CamVerification", "verify_cam",
 ]
 # eccentric chief orbits (cwpy.eccentric); listed, not added from eccentric.__all__, so that type
 # checkers see the re-exports

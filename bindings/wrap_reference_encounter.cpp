@@ -1,0 +1,109 @@
+// The encounter truth (cw/reference_encounter.hpp), when the extension was built with SUNDIALS.
+#include "common.hpp"
+
+#if CW_HAS_CVODE
+#include <cmath>
+#include <string>
+
+#include "cw/reference_encounter.hpp"
+#include "reference_common.hpp"
+#endif
+
+namespace cwpy {
+
+#if CW_HAS_CVODE
+namespace {
+
+namespace ref = cw::reference;
+
+Array to_array6(const cw::Vec6<double>& v) {
+  Array a(std::vector<py::ssize_t>{6});
+  for (int i = 0; i < 6; ++i) a.mutable_data()[i] = v(i);
+  return a;
+}
+
+ref::EncounterBurn make_burn(double start, double duration, double m0, double mdot,
+                             double dry_mass, const Array& ve) {
+  ref::EncounterBurn b;
+  b.start = start;
+  b.duration = duration;
+  b.m0 = m0;
+  b.mdot = mdot;
+  b.dry_mass = dry_mass;
+  b.ve = vec3(ve, "ve");
+  return b;
+}
+
+ref::Encounter integrate_encounter(const Array& object1, const Array& object2,
+                                   const ref::EncounterBurn* burn, double window_begin,
+                                   double window_end, double rtol, double atol_position,
+                                   double atol_velocity, double atol_mass, py::handle method,
+                                   double mu) {
+  const cw::Vec6<double> x1 = vec6(object1, "object1");
+  const cw::Vec6<double> x2 = vec6(object2, "object2");
+  const ref::Options common = reference_options(rtol, atol_position, atol_velocity, atol_mass, method);
+  ref::EncounterOptions opt;
+  opt.tol = common.tol;
+  opt.method = common.method;
+  opt.mu = mu;
+  cw::Result<ref::Encounter> r;
+  {
+    py::gil_scoped_release release;
+    r = ref::integrate_encounter(x1, x2, burn, window_begin, window_end, opt);
+  }
+  return value_or_raise(r);
+}
+
+std::string approach_repr(const ref::EncounterApproach& a) {
+  return "EncounterApproach(time=" + std::to_string(a.time) + ", miss=" + std::to_string(a.miss) +
+         ", local_minimum=" + (a.local_minimum ? "True" : "False") + ")";
+}
+
+}  // namespace
+#endif
+
+void wrap_reference_encounter(py::module_& m) {
+#if CW_HAS_CVODE
+  py::class_<ref::EncounterBurn>(m, "EncounterBurn",
+                                 "Object 1's linear-mass burn on the encounter axis "
+                                 "(cw::reference::EncounterBurn): s, kg, kg/s, km/s (RSW).")
+      .def(py::init(&make_burn), py::arg("start"), py::arg("duration"), py::arg("m0"),
+           py::arg("mdot"), py::arg("dry_mass"), py::arg("ve"))
+      .def_readonly("start", &ref::EncounterBurn::start)
+      .def_readonly("duration", &ref::EncounterBurn::duration)
+      .def_readonly("m0", &ref::EncounterBurn::m0)
+      .def_readonly("mdot", &ref::EncounterBurn::mdot)
+      .def_readonly("dry_mass", &ref::EncounterBurn::dry_mass)
+      .def_property_readonly("ve", [](const ref::EncounterBurn& b) { return to_array(b.ve); });
+  py::class_<ref::EncounterApproach>(m, "EncounterApproach",
+                                     "Closest approach of one pair over the window "
+                                     "(cw::reference::EncounterApproach).")
+      .def_readonly("time", &ref::EncounterApproach::time)
+      .def_readonly("miss", &ref::EncounterApproach::miss)
+      .def_readonly("local_minimum", &ref::EncounterApproach::local_minimum)
+      .def_property_readonly("relative", [](const ref::EncounterApproach& a) { return to_array6(a.relative); })
+      .def_property_readonly("relative_rsw",
+                             [](const ref::EncounterApproach& a) { return to_array6(a.relative_rsw); })
+      .def_property_readonly("object1", [](const ref::EncounterApproach& a) { return to_array6(a.object1); })
+      .def("__repr__", &approach_repr);
+  py::class_<ref::Encounter>(m, "Encounter", "Result of integrate_encounter (cw::reference::Encounter).")
+      .def_readonly("burned", &ref::Encounter::burned)
+      .def_readonly("nominal", &ref::Encounter::nominal)
+      .def_readonly("start_time", &ref::Encounter::start_time)
+      .def_readonly("final_mass", &ref::Encounter::final_mass)
+      .def_property_readonly("deviation_rsw", [](const ref::Encounter& e) { return to_array6(e.deviation_rsw); })
+      .def_property_readonly("deviation_at_tca",
+                             [](const ref::Encounter& e) { return to_array6(e.deviation_at_tca); })
+      .def_property_readonly("object1_start", [](const ref::Encounter& e) { return to_array6(e.object1_start); })
+      .def_property_readonly("object2_start", [](const ref::Encounter& e) { return to_array6(e.object2_start); })
+      .def_property_readonly("steps", [](const ref::Encounter& e) { return e.stats.steps; });
+  m.def("integrate_encounter", &integrate_encounter, py::arg("object1"), py::arg("object2"),
+        py::arg("burn").none(true), py::arg("window_begin"), py::arg("window_end"),
+        py::arg("rtol"), py::arg("atol_position"), py::arg("atol_velocity"), py::arg("atol_mass"),
+        py::arg("method"), py::arg("mu"));
+#else
+  (void)m;
+#endif
+}
+
+}  // namespace cwpy
