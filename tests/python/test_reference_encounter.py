@@ -127,6 +127,20 @@ def test_unburned_pair_reproduces_the_cdm_miss(name):
     assert abs(nominal.miss - rectilinear) < 1e-6
 
 
+def test_slow_encounter_nominal_pair():
+    # Alfano's case 1 (relative speed 1.4 cm/s, the CW regime): the range is flat near TCA, so
+    # the TCA is loosely determined (measured shift -0.025 s, i.e. 0.35 um of travel) while the
+    # miss is sharp: measured 6.3e-8 km from the printed 5.049717 m.
+    conj = cwpy.read_cdm(CARA.parent / "orekit" / "AlfanoTestCase01.cdm")
+    ver = cwpy.verify_cam(conj, no_burn(conj))
+    report("Alfano 1: nominal truth TCA - CDM TCA (s)", ver.nominal_tca_shift)
+    report("Alfano 1: truth miss - CDM MISS_DISTANCE (km)", ver.miss_nominal_truth - conj.miss_distance)
+    assert ver.local_minimum
+    assert abs(ver.nominal_tca_shift) < 0.1
+    assert abs(ver.miss_nominal_truth - conj.miss_distance) < 2e-7
+    assert not ver.validity.holds  # the 2D Pc is not to be trusted here, and says so
+
+
 # --- (c) the back-propagation against an independent integrator --------------------------------
 
 def test_back_propagation_matches_dop853():
