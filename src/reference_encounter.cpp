@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <new>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -235,13 +236,31 @@ EncounterApproach approach_of(const double* y, double t, bool burned, bool local
   return c;
 }
 
-/// Keeps the closer of the best approach so far and a candidate.
-void keep_closer(EncounterApproach* best, bool* have, const EncounterApproach& candidate) noexcept {
-  if (!*have || candidate.miss < best->miss) {
-    *best = candidate;
-    *have = true;
+/// The closest approaches met so far, and the deviation at the burned one.
+struct ApproachTracker {
+  Encounter* out = nullptr;
+  bool have_nominal = false;
+  bool have_burned = false;
+
+  /// Offers the state y at time t as a candidate for the nominal and/or the burned pair.
+  void offer(const double* y, double t, bool nominal, bool burned, bool local_minimum) noexcept {
+    if (nominal) {
+      const EncounterApproach c = approach_of(y, t, false, local_minimum);
+      if (!have_nominal || c.miss < out->nominal.miss) {
+        out->nominal = c;
+        have_nominal = true;
+      }
+    }
+    if (burned) {
+      const EncounterApproach c = approach_of(y, t, true, local_minimum);
+      if (!have_burned || c.miss < out->burned.miss) {
+        out->burned = c;
+        have_burned = true;
+        for (int k = 0; k < 6; ++k) out->deviation_at_tca[k] = y[kDelta + k];
+      }
+    }
   }
-}
+};
 
 // What happens at one stop of the forward run.
 struct Stop {
@@ -416,6 +435,31 @@ std::vector<Stop> merged(std::vector<Stop> stops) {
   return out;
 }
 
+/// The stops of the forward run from t_start: the burn's breakpoints (plan time + t_start) up to
+/// the window end, the window's bounds and the epoch t = 0, in time order.
+std::vector<Stop> forward_stops(const std::vector<double>& plan_breaks, double t_start,
+                                double window_begin, double window_end) {
+  std::vector<Stop> stops;
+  for (double b : plan_breaks) {
+    Stop s;
+    s.time = b + t_start;
+    s.breakpoint = true;
+    if (s.time > t_start && s.time < window_end) stops.push_back(s);
+  }
+  Stop begin;
+  begin.time = window_begin;
+  begin.window_begin = true;
+  Stop epoch;
+  epoch.epoch = true;
+  Stop end;
+  end.time = window_end;
+  end.window_end = true;
+  stops.push_back(begin);
+  stops.push_back(epoch);
+  stops.push_back(end);
+  return merged(std::move(stops));
+}
+
 }  // namespace
 
 Result<Encounter> integrate_encounter(const Vec6<double>& object1, const Vec6<double>& object2,
@@ -437,25 +481,8 @@ Result<Encounter> integrate_encounter(const Vec6<double>& object1, const Vec6<do
   std::vector<double> plan_breaks;
   try {
     if (burn != nullptr) plan_breaks = forcing.breakpoints();
-    for (double b : plan_breaks) {
-      Stop s;
-      s.time = b + t_start;
-      s.breakpoint = true;
-      if (s.time > t_start && s.time < window_end) stops.push_back(s);
-    }
-    Stop s;
-    s.time = window_begin;
-    s.window_begin = true;
-    stops.push_back(s);
-    s = Stop{};
-    s.epoch = true;
-    stops.push_back(s);
-    s = Stop{};
-    s.time = window_end;
-    s.window_end = true;
-    stops.push_back(s);
-    stops = merged(stops);
     std::sort(plan_breaks.begin(), plan_breaks.end());
+    stops = forward_stops(plan_breaks, t_start, window_begin, window_end);
   } catch (const std::bad_alloc&) {
     return R::failure(Status::kIntegratorFailure, "integrate_encounter: out of memory");
   }
@@ -503,26 +530,11 @@ Result<Encounter> integrate_encounter(const Vec6<double>& object1, const Vec6<do
   bool in_window = false;
   if (const char* e = integ.restart(false)) return R::failure(Status::kIntegratorFailure, e);
 
-  bool have_nominal = false, have_burned = false;
-  const auto on_root = [&](double t, const double* yy, const int* found) {
+  ApproachTracker tracker;
+  tracker.out = &out;
+  const auto on_root = [&tracker](double t, const double* yy, const int* found) {
     // found[i] = +1: g_i increasing through the root, a local minimum of that pair's range.
-    if (found[0] > 0) keep_closer(&out.nominal, &have_nominal, approach_of(yy, t, false, true));
-    if (found[1] > 0) {
-      const bool closer = !have_burned || approach_of(yy, t, true, true).miss < out.burned.miss;
-      keep_closer(&out.burned, &have_burned, approach_of(yy, t, true, true));
-      if (closer) {
-        for (int k = 0; k < 6; ++k) out.deviation_at_tca[k] = yy[kDelta + k];
-      }
-    }
-  };
-  const auto edge = [&](double t) {
-    const EncounterApproach n = approach_of(y, t, false, false);
-    const EncounterApproach b = approach_of(y, t, true, false);
-    keep_closer(&out.nominal, &have_nominal, n);
-    if (!have_burned || b.miss < out.burned.miss) {
-      for (int k = 0; k < 6; ++k) out.deviation_at_tca[k] = y[kDelta + k];
-    }
-    keep_closer(&out.burned, &have_burned, b);
+    tracker.offer(yy, t, found[0] > 0, found[1] > 0, true);
   };
 
   for (const Stop& s : stops) {
@@ -530,7 +542,7 @@ Result<Encounter> integrate_encounter(const Vec6<double>& object1, const Vec6<do
     const char* e = in_window ? integ.advance(s.time, on_root) : integ.advance(s.time, no_roots);
     if (e != nullptr) return R::failure(Status::kIntegratorFailure, e);
     if (s.epoch) out.deviation_rsw = in_rsw(y, y + kDelta);
-    if (s.window_begin || s.window_end) edge(s.time);
+    if (s.window_begin || s.window_end) tracker.offer(y, s.time, true, true, false);
     if (s.window_end) break;
     if (s.breakpoint) set_arc(s.time);
     if (s.breakpoint || s.window_begin) {
