@@ -264,6 +264,28 @@ TEST_CASE("encounter: the burned closest approach moves by the deviation", "[ref
   CHECK(bur.time - nom.time == Approx(d.dot(v) / nom.relative.tail<3>().norm()).epsilon(1e-3));
 }
 
+TEST_CASE("encounter: a burn inside the search window gives the same closest approach", "[reference][encounter]") {
+  // The burn ends 100 s before TCA: with the window [-600, 600] its start and end are stops inside
+  // the root search (restarts with the root functions on); with [-60, 60] they are not.
+  const Pair p = crossing_pair(0.2, 1.2);
+  const ref::EncounterBurn b = burn(300.0, 200.0, 0.05, Vec3<double>(0.0, 0.0, -2.0));
+  const auto wide = ref::integrate_encounter(p.x1, p.x2, &b, -600.0, 600.0, options());
+  const auto narrow = ref::integrate_encounter(p.x1, p.x2, &b, -60.0, 60.0, options());
+  REQUIRE(wide.ok());
+  REQUIRE(narrow.ok());
+  CHECK(wide.value.start_time == -600.0);
+  CHECK(narrow.value.start_time == -300.0);
+  report("burn inside the window: TCA difference wide - narrow (s)",
+         std::fabs(wide.value.burned.time - narrow.value.burned.time));
+  report("burn inside the window: miss difference wide - narrow (km)",
+         std::fabs(wide.value.burned.miss - narrow.value.burned.miss));
+  CHECK(wide.value.burned.local_minimum);
+  // Measured 4.2e-11 s and 1.8e-12 km: integration noise of two different step sequences.
+  CHECK(std::fabs(wide.value.burned.time - narrow.value.burned.time) < 1e-9);
+  CHECK(std::fabs(wide.value.burned.miss - narrow.value.burned.miss) < 1e-9);
+  CHECK(std::fabs(wide.value.burned.miss - wide.value.nominal.miss) > 0.01);  // the burn moved it
+}
+
 TEST_CASE("encounter: concurrent calls give identical results", "[reference][encounter]") {
   const Pair p = crossing_pair(0.2, 1.2);
   const ref::EncounterBurn b = burn(3000.0, 100.0, 0.02, Vec3<double>(-2.0, 0.0, 0.0));
