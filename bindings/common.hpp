@@ -135,5 +135,6 @@ void wrap_inertial(py::module_& m);
 void wrap_eccentric(py::module_& m);
 void wrap_collision_probability(py::module_& m);
 void wrap_maneuver(py::module_& m);
+void wrap_cam(py::module_& m);
 
 }  // namespace cwpy

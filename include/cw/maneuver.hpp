@@ -280,46 +280,9 @@ Result<BurnDesign<Scalar>> design_min_propellant(const Encounter<Scalar>& enc,
   if (pb.c.norm() >= req) {
     return R::success(detail::cast_design<Scalar>(detail::finish_design(pb, pb.start_min, 0.0, pb.mdot_hi)));
   }
+  const detail::SearchBest best = detail::search_min_propellant(pb, req, o);
   const double inf = std::numeric_limits<double>::infinity();
-  double best_mdot = pb.mdot_hi, best_s = pb.start_min, best_p = inf;
-  auto over_start = [&](double q) {
-    const Vec2<double> r = detail::best_start(pb, q, req, o);
-    if (r(1) < best_p) {
-      best_p = r(1);
-      best_s = r(0);
-      best_mdot = q;
-    }
-    return r(1);
-  };
-  if (!(pb.mdot_hi > pb.mdot_lo)) {
-    over_start(pb.mdot_lo);
-  } else {
-    const int k = o.mdot_samples;
-    const double ratio = pb.mdot_hi / pb.mdot_lo;
-    int best = 0;
-    double fbest = inf;
-    auto grid = [&](int i) {
-      return i == k - 1 ? pb.mdot_hi : pb.mdot_lo * std::pow(ratio, double(i) / double(k - 1));
-    };
-    for (int i = 0; i < k; ++i) {
-      const double f = over_start(grid(i));
-      if (f < fbest) {
-        fbest = f;
-        best = i;
-      }
-    }
-    if (fbest < inf) {
-      // refine in log mdot between the neighbours of the best grid point
-      const double a = std::log(grid(best > 0 ? best - 1 : 0));
-      const double b = std::log(grid(best < k - 1 ? best + 1 : k - 1));
-      // exp(log(q)) can land an ulp outside [mdot_lo, mdot_hi]: keep the flow admissible.
-      auto admissible = [&](double lq) {
-        return std::min(pb.mdot_hi, std::max(pb.mdot_lo, std::exp(lq)));
-      };
-      detail::minimize_or([&](double lq) { return over_start(admissible(lq)); }, a, b,
-                         std::log(grid(best)), 1e-9);
-    }
-  }
+  const double best_p = best.propellant, best_s = best.start, best_mdot = best.mdot;
   if (!(best_p < inf)) {
     return R::failure(Status::kUnreachable,
                       "required: the required miss is unreachable with the available propellant "

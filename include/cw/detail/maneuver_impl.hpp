@@ -242,6 +242,7 @@ struct Problem {
   DirectionMode mode;
   Vec3<double> fixed;
   double start_min, end_max;
+  double start_max;   ///< latest burn start (s, in [start_min, end_max]; make_problem: end_max)
   Mat3<double> proj;  ///< identity (miss at tc) or the encounter-plane projector
   Vec3<double> c;     ///< projected coast position at tc
 };
@@ -314,7 +315,7 @@ inline Vec2<double> best_start(const Problem& pb, double mdot, double required,
                                const DesignOptions<double>& opt) noexcept {
   const double inf = std::numeric_limits<double>::infinity();
   const double a = pb.start_min;
-  const double b = pb.end_max;
+  const double b = pb.start_max;
   auto prop = [&](double s) { return mdot * first_crossing(pb, s, mdot, required, opt.duration_samples); };
   const int k = opt.start_samples;
   int best = -1;
@@ -334,6 +335,60 @@ inline Vec2<double> best_start(const Problem& pb, double mdot, double required,
   const double hi = s0 + h < b ? s0 + h : b;
   const double s = minimize_or(prop, lo, hi, s0, 1e-10 * (b - a > 1.0 ? b - a : 1.0));
   return {s, prop(s)};
+}
+
+/// The least-propellant (start, mdot) of the search (propellant +inf when none reaches).
+struct SearchBest {
+  double start, mdot, propellant;
+};
+
+/// Minimum over mdot (log grid, then Brent in log mdot around the best grid point; the ends
+/// included) of the best start's propellant (best_start): the search of design_min_propellant,
+/// for any miss the Problem defines (proj: identity, encounter-plane projector, or a weight such
+/// as the Mahalanobis C^-1/2 P of cw/cam.hpp).
+inline SearchBest search_min_propellant(const Problem& pb, double req,
+                                        const DesignOptions<double>& o) noexcept {
+  const double inf = std::numeric_limits<double>::infinity();
+  double best_mdot = pb.mdot_hi, best_s = pb.start_min, best_p = inf;
+  auto over_start = [&](double q) {
+    const Vec2<double> r = best_start(pb, q, req, o);
+    if (r(1) < best_p) {
+      best_p = r(1);
+      best_s = r(0);
+      best_mdot = q;
+    }
+    return r(1);
+  };
+  if (!(pb.mdot_hi > pb.mdot_lo)) {
+    over_start(pb.mdot_lo);
+  } else {
+    const int k = o.mdot_samples;
+    const double ratio = pb.mdot_hi / pb.mdot_lo;
+    int best = 0;
+    double fbest = inf;
+    auto grid = [&](int i) {
+      return i == k - 1 ? pb.mdot_hi : pb.mdot_lo * std::pow(ratio, double(i) / double(k - 1));
+    };
+    for (int i = 0; i < k; ++i) {
+      const double f = over_start(grid(i));
+      if (f < fbest) {
+        fbest = f;
+        best = i;
+      }
+    }
+    if (fbest < inf) {
+      // refine in log mdot between the neighbours of the best grid point
+      const double a = std::log(grid(best > 0 ? best - 1 : 0));
+      const double b = std::log(grid(best < k - 1 ? best + 1 : k - 1));
+      // exp(log(q)) can land an ulp outside [mdot_lo, mdot_hi]: keep the flow admissible.
+      auto admissible = [&](double lq) {
+        return std::min(pb.mdot_hi, std::max(pb.mdot_lo, std::exp(lq)));
+      };
+      minimize_or([&](double lq) { return over_start(admissible(lq)); }, a, b,
+                  std::log(grid(best)), 1e-9);
+    }
+  }
+  return {best_s, best_mdot, best_p};
 }
 
 }  // namespace detail
@@ -426,6 +481,7 @@ inline Result<Problem> make_problem(const Encounter<double>& enc, const Maneuver
   p.fixed = opt.mode == DirectionMode::kFixed ? Vec3<double>(opt.fixed.normalized()) : opt.fixed;
   p.start_min = opt.start_min;
   p.end_max = end_max;
+  p.start_max = end_max;
   const Vec6<double> xc = propagate(enc.x0, enc.tc, MeanMotion<double>(enc.n));
   p.proj.setIdentity();
   if (opt.metric == MissMetric::kEncounterPlane || opt.metric == MissMetric::kClosestApproach) {

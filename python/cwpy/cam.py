@@ -1,0 +1,509 @@
+"""Collision-avoidance maneuver (CAM) of a conjunction: the least-propellant finite burn of
+object 1 that brings the Pc at TCA under a threshold, its impulsive limit, and the lead-time trade.
+
+Object 1 (the chief) maneuvers; object 2 is the debris; relative = object 2 - object 1. Vectors are
+in object 1's RTN (= RSW) axes at TCA. Units: km, s, kg, km/s, km^2.
+
+The burn only moves object 1: its deviation from its own unburned orbit follows the CW model about
+object 1 (mean motion from its osculating semi-major axis) from the burn start, and the relative
+position at TCA becomes ``r - delta_r(TCA)``. The new closest approach is the rectilinear one
+(projection on the encounter plane of the relative velocity), the combined covariance is the
+CDM's, and the Pc is the 2D short-encounter one (:func:`cwpy.conjunction_pc`). The search, the
+Pc requirement (Mahalanobis form, then the exact Pc) and the impulsive limit (secular equation)
+are in C++: ``include/cw/cam.hpp``.
+
+Model choice: CW about object 1 for eccentricity ``e < ECCENTRICITY_BOUND``; above it the CW model
+is still used (the Yamanaka-Ankersen burn response is not implemented) with a
+:class:`cwpy.LinearizationWarning`, and ``model_reason`` says so.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import warnings
+from typing import Any, Dict, List, Optional, Sequence, Tuple, Union
+
+import numpy as np
+
+from . import _core
+from ._core import G0, MU_EARTH
+from .burns import LinearMassBurn
+from .conjunction import Conjunction, conjunction_pc, relative_state_rtn
+from .diagnostics import LinearizationWarning
+from .scenarios import vehicle as _catalog_vehicle
+
+__all__ = ["Vehicle", "CamDesign", "ImpulsiveCam", "CamTrade", "CamInfeasibility", "design_cam",
+           "cam_trade", "ECCENTRICITY_BOUND"]
+
+#: Why a CAM is infeasible (``cw::CamInfeasibility``): NONE, PROPELLANT, TIME.
+CamInfeasibility = _core.CamInfeasibility
+
+#: Largest eccentricity of object 1 for which the circular CW model of the burn's deviation is
+#: used without a warning. Measured (tests/python/test_cam.py::test_eccentricity_bound): over one
+#: orbit the CW impulse response Phi_rv differs from the Yamanaka-Ankersen one by ~2.4 e relative
+#: (max over the start anomaly), so e < 0.01 keeps the designed miss within ~2.5 %.
+ECCENTRICITY_BOUND = 0.01
+
+_AXES = ("free", "radial", "along-track", "normal", "best-axis")
+
+
+@dataclasses.dataclass(frozen=True)
+class Vehicle:
+    """The maneuvering vehicle (object 1): a linear-mass engine.
+
+    Attributes
+    ----------
+    m0 : float
+        Total mass now, kg.
+    dry_mass : float
+        Mass with no propellant, kg (0 < dry_mass < m0).
+    ve : float
+        Exhaust speed, km/s.
+    mdot_range : tuple of float
+        (lo, hi) mass flow, kg/s; lo == hi for a fixed flow.
+    name : str
+    """
+
+    m0: float
+    dry_mass: float
+    ve: float
+    mdot_range: Tuple[float, float]
+    name: str = ""
+
+    def __post_init__(self) -> None:
+        lo, hi = (float(x) for x in self.mdot_range)
+        object.__setattr__(self, "mdot_range", (lo, hi))
+        if not (math.isfinite(self.m0) and self.m0 > 0.0):
+            raise ValueError("m0: vehicle mass must be finite and > 0 (kg)")
+        if not (math.isfinite(self.dry_mass) and 0.0 < self.dry_mass < self.m0):
+            raise ValueError("dry_mass: must be finite with 0 < dry_mass < m0 (kg)")
+        if not (math.isfinite(self.ve) and self.ve > 0.0):
+            raise ValueError("ve: exhaust speed must be finite and > 0 (km/s)")
+        if not (math.isfinite(lo) and math.isfinite(hi) and 0.0 < lo <= hi):
+            raise ValueError("mdot_range: need finite 0 < lo <= hi (kg/s)")
+
+    @classmethod
+    def from_isp(cls, m0: float, dry_mass: float, isp: float, mdot_range: Tuple[float, float],
+                 name: str = "") -> "Vehicle":
+        """From the specific impulse ``isp`` (s): ve = isp g0, g0 = 9.80665 m/s^2."""
+        return cls(float(m0), float(dry_mass), float(isp) * G0 / 1000.0, mdot_range, name)
+
+    @classmethod
+    def from_catalog(cls, name: str, ve: float = 0.5, mdot: Optional[float] = None) -> "Vehicle":
+        """A vehicle of the dissertation's catalog (:data:`cwpy.scenarios.VEHICLES`).
+
+        Parameters
+        ----------
+        name : str
+            E.g. ``"SCD-1"``.
+        ve : float, optional
+            Exhaust speed, km/s (the dissertation's 0.5).
+        mdot : float, optional
+            Fixed mass flow, kg/s; default Table 9's flow for the vehicle (700 km study).
+        """
+        v = _catalog_vehicle(name)  # type: ignore[arg-type]
+        if mdot is None:
+            from .scenarios import SCENARIOS
+            mdot = SCENARIOS["leo700-r300"].mdot[v.name]
+        return cls(v.m0, v.dry_mass, float(ve), (float(mdot), float(mdot)), v.name)
+
+    def to_dict(self) -> Dict[str, Any]:
+        """JSON-able, keys with units."""
+        return {"name": self.name, "m0_kg": self.m0, "dry_mass_kg": self.dry_mass,
+                "ve_km_s": self.ve, "mdot_range_kg_s": list(self.mdot_range)}
+
+
+@dataclasses.dataclass(frozen=True)
+class ImpulsiveCam:
+    """The impulsive limit: one delta-v of object 1 at the burn start.
+
+    Attributes
+    ----------
+    feasible : bool
+        The requirement is met and the delta-v fits the propellant.
+    start_before_tca : float
+        s.
+    delta_v_vector : ndarray, shape (3,)
+        Velocity change of object 1, km/s (RSW).
+    delta_v : float
+        km/s.
+    propellant : float
+        m0 (1 - exp(-dv / ve)), kg.
+    pc_after : float
+    miss_after : float
+        km (encounter plane).
+    position_after : ndarray, shape (3,)
+        Relative position at the CDM TCA after the impulse, km (RSW). (Added to the contract.)
+    """
+
+    feasible: bool
+    start_before_tca: float
+    delta_v_vector: np.ndarray
+    delta_v: float
+    propellant: float
+    pc_after: float
+    miss_after: float
+    position_after: np.ndarray
+
+    def to_dict(self) -> Dict[str, Any]:
+        """JSON-able, keys with units."""
+        return {"feasible": self.feasible, "start_before_tca_s": self.start_before_tca,
+                "delta_v_vector_km_s": self.delta_v_vector.tolist(), "delta_v_km_s": self.delta_v,
+                "propellant_kg": self.propellant, "pc_after": self.pc_after,
+                "miss_after_km": self.miss_after,
+                "position_after_km": self.position_after.tolist()}
+
+
+@dataclasses.dataclass(frozen=True)
+class CamDesign:
+    """A designed collision-avoidance maneuver (see :func:`design_cam`).
+
+    Attributes
+    ----------
+    feasible : bool
+    reason : str
+        ``""``, or why infeasible (too little propellant / time).
+    infeasibility : CamInfeasibility
+        The same as an enum (NONE when feasible). (Added to the contract.)
+    start_before_tca : float
+        s (> 0): the burn starts at TCA - start_before_tca.
+    duration : float
+        s.
+    mdot : float
+        kg/s.
+    propellant : float
+        kg.
+    delta_v : float
+        ve ln(m0 / (m0 - propellant)), km/s.
+    direction : ndarray, shape (3,)
+        Unit exhaust-velocity direction, RSW of object 1.
+    pc_before, pc_after, pc_max : float
+    hbr : float
+        km.
+    method : str
+        ``"foster"`` or ``"chan"``.
+    best_pc : float
+        Lowest Pc reachable (= pc_after when feasible).
+    miss_before, miss_after : float
+        Closest approach in the encounter plane, km.
+    miss_vector_before, miss_vector_after : ndarray, shape (3,)
+        km, RSW at TCA (encounter-plane components).
+    tca_shift : float
+        New TCA - CDM TCA, s (linear model).
+    encounter_covariance : ndarray, shape (2, 2)
+        km^2, in the encounter plane.
+    encounter_basis : ndarray, shape (2, 3)
+        Rows: the encounter-plane axes in RSW (first along the nominal miss).
+    model : str
+        ``"CW"`` (``"YA"`` is not implemented).
+    model_reason : str
+    n : float
+        Mean motion used, rad/s.
+    impulsive : ImpulsiveCam
+    vehicle : Vehicle
+    depletes : bool
+        The burn ends at the dry mass. (Added.)
+    window_before_tca : float
+        s: the origin t = 0 of :meth:`burn` is TCA - window_before_tca (lead_time[1]). (Added.)
+    short_encounter_valid : bool
+        Whether the 2D Pc's short-encounter assumption holds for the nominal pass. (Added.)
+    """
+
+    feasible: bool
+    reason: str
+    start_before_tca: float
+    duration: float
+    mdot: float
+    propellant: float
+    delta_v: float
+    direction: np.ndarray
+    pc_before: float
+    pc_after: float
+    pc_max: float
+    hbr: float
+    method: str
+    best_pc: float
+    miss_before: float
+    miss_after: float
+    miss_vector_before: np.ndarray
+    miss_vector_after: np.ndarray
+    tca_shift: float
+    encounter_covariance: np.ndarray
+    encounter_basis: np.ndarray
+    model: str
+    model_reason: str
+    n: float
+    impulsive: ImpulsiveCam
+    vehicle: Vehicle
+    infeasibility: Any = None
+    depletes: bool = False
+    window_before_tca: float = 0.0
+    short_encounter_valid: bool = True
+
+    def burn(self) -> Optional[LinearMassBurn]:
+        """The burn on the chief, or None when infeasible or no burn is needed.
+
+        Time axis: t = 0 at TCA - ``window_before_tca`` (the burn window's origin, the earliest
+        start allowed), so ``start = window_before_tca - start_before_tca`` and TCA is at
+        ``t = window_before_tca``.
+        """
+        if not self.feasible or self.duration <= 0.0:
+            return None
+        v = self.vehicle
+        return LinearMassBurn(v.m0, self.mdot, v.ve * self.direction, on="chief",
+                              start=self.window_before_tca - self.start_before_tca,
+                              duration=self.duration, dry_mass=v.dry_mass)
+
+    def to_dict(self) -> Dict[str, Any]:
+        """JSON-able, keys with units."""
+        return {
+            "feasible": self.feasible, "reason": self.reason,
+            "start_before_tca_s": self.start_before_tca, "duration_s": self.duration,
+            "mdot_kg_s": self.mdot, "propellant_kg": self.propellant,
+            "delta_v_km_s": self.delta_v, "direction_rsw": self.direction.tolist(),
+            "pc_before": self.pc_before, "pc_after": self.pc_after, "pc_max": self.pc_max,
+            "hbr_km": self.hbr, "method": self.method, "best_pc": self.best_pc,
+            "miss_before_km": self.miss_before, "miss_after_km": self.miss_after,
+            "miss_vector_before_km": self.miss_vector_before.tolist(),
+            "miss_vector_after_km": self.miss_vector_after.tolist(),
+            "tca_shift_s": self.tca_shift,
+            "encounter_covariance_km2": self.encounter_covariance.tolist(),
+            "encounter_basis_rsw": self.encounter_basis.tolist(),
+            "model": self.model, "model_reason": self.model_reason, "n_rad_s": self.n,
+            "depletes": self.depletes, "window_before_tca_s": self.window_before_tca,
+            "short_encounter_valid": self.short_encounter_valid,
+            "impulsive": self.impulsive.to_dict(), "vehicle": self.vehicle.to_dict(),
+        }
+
+
+def _readonly(a: Any) -> np.ndarray:
+    out = np.array(a, dtype=float)
+    out.setflags(write=False)
+    return out
+
+
+def _model(conj: Conjunction) -> Tuple[float, str, str]:
+    """Mean motion of object 1 from its osculating semi-major axis, the model and why."""
+    x1 = conj.object1.inertial_state()
+    r, v = x1[:3], x1[3:]
+    rn = float(np.linalg.norm(r))
+    inv_a = 2.0 / rn - float(v @ v) / MU_EARTH
+    if not inv_a > 0.0:
+        raise ValueError("conj.object1: the maneuvering object's orbit is not elliptic")
+    a = 1.0 / inv_a
+    ecc = float(np.linalg.norm(((v @ v - MU_EARTH / rn) * r - (r @ v) * v) / MU_EARTH))
+    n = math.sqrt(MU_EARTH / a ** 3)
+    if ecc < ECCENTRICITY_BOUND:
+        reason = (f"e = {ecc:.3g} < {ECCENTRICITY_BOUND}: circular CW about object 1 "
+                  f"(a = {a:.1f} km)")
+    else:
+        reason = (f"e = {ecc:.3g} >= {ECCENTRICITY_BOUND}: CW about object 1 (a = {a:.1f} km) "
+                  "although the orbit is eccentric (the Yamanaka-Ankersen burn response is not "
+                  f"implemented); expect errors of ~{2.4 * ecc:.0%} in the designed miss")
+        warnings.warn(f"design_cam: {reason}", LinearizationWarning, stacklevel=3)
+    return n, "CW", reason
+
+
+def _direction(direction: Union[str, Sequence[float], np.ndarray]) -> Tuple[str, np.ndarray]:
+    if isinstance(direction, str):
+        if direction not in _AXES:
+            raise ValueError(f"direction: {direction!r} is not one of {', '.join(_AXES)} "
+                             "or a vector")
+        return direction, np.zeros(3)
+    u = np.asarray(direction, dtype=float)
+    if u.shape != (3,) or not np.all(np.isfinite(u)) or not np.linalg.norm(u) > 0.0:
+        raise ValueError("direction: a direction vector must be 3 finite, not all zero, values")
+    return "fixed", u / np.linalg.norm(u)
+
+
+def _check_number(value: float, name: str, rule: str, ok: bool) -> None:
+    if not (math.isfinite(value) and ok):
+        raise ValueError(f"{name}: {rule}")
+
+
+def _encounter(conj: Conjunction, hbr: Optional[float], method: str) -> Dict[str, Any]:
+    """The inputs of the C++ design: r, v, v_rot, combined covariance (RSW), hbr, n, model."""
+    pcr = conjunction_pc(conj, hbr=hbr, method=method)  # type: ignore[arg-type]
+    rel = relative_state_rtn(conj.object1, conj.object2)
+    x1 = conj.object1.inertial_state()
+    omega = float(np.linalg.norm(np.cross(x1[:3], x1[3:]))) / float(x1[:3] @ x1[:3])
+    v_rot = rel[3:] - np.cross([0.0, 0.0, omega], rel[:3])
+    n, model, reason = _model(conj)
+    if not pcr.valid:
+        reason += "; the short-encounter (2D) Pc assumption fails for this pass"
+    return {"r": rel[:3], "v": rel[3:], "v_rot": v_rot,
+            "cov": np.ascontiguousarray(pcr.covariance), "hbr": pcr.hbr, "n": n,
+            "model": model, "model_reason": reason, "valid": pcr.valid}
+
+
+def _impulsive(d: Dict[str, Any]) -> ImpulsiveCam:
+    return ImpulsiveCam(bool(d["feasible"]), float(d["start_before_tca"]),
+                        _readonly(d["delta_v_vector"]), float(d["delta_v"]),
+                        float(d["propellant"]), float(d["pc_after"]), float(d["miss_after"]),
+                        _readonly(d["position_after"]))
+
+
+def _reason(d: Dict[str, Any], pc_max: float) -> str:
+    if d["feasible"]:
+        return ""
+    what = ("too little propellant" if d["reason"] == CamInfeasibility.PROPELLANT
+            else "too little time")
+    return (f"{what}: the lowest Pc reachable is {d['best_pc']:.3e} > pc_max = {pc_max:.3g} "
+            "(or the miss stays under the HBR)")
+
+
+def design_cam(conj: Conjunction, vehicle: Vehicle, pc_max: float = 1e-4, *,
+               hbr: Optional[float] = None,
+               lead_time: Tuple[float, Optional[float]] = (600.0, None), margin: float = 60.0,
+               direction: Union[str, Sequence[float], np.ndarray] = "free",
+               method: str = "foster", **search: int) -> CamDesign:
+    """Least-propellant finite burn of object 1 with Pc <= pc_max and miss >= HBR at TCA.
+
+    Parameters
+    ----------
+    conj : Conjunction
+        From :func:`cwpy.read_cdm` (object 1 maneuvers).
+    vehicle : Vehicle
+    pc_max : float, optional
+        Pc threshold, 0 < pc_max < 1.
+    hbr : float, optional
+        Combined hard-body radius, km; default the message's.
+    lead_time : (float, float or None), optional
+        (earliest, latest) burn START, s BEFORE TCA: the start lies in
+        [TCA - lead_time[1], TCA - lead_time[0]]; None: one orbit period of object 1.
+    margin : float, optional
+        The burn must END at least ``margin`` s before TCA (>= 0, < lead_time[0]).
+    direction : str or array_like, optional
+        ``"free"``, ``"radial"``, ``"along-track"``, ``"normal"``, ``"best-axis"`` or a vector
+        (RSW, fixed exhaust direction).
+    method : {"foster", "chan"}
+    **search : int
+        ``start_samples`` (48), ``mdot_samples`` (7), ``duration_samples`` (24): the grids of the
+        search (cw::DesignOptions).
+
+    Returns
+    -------
+    CamDesign
+
+    Raises
+    ------
+    ValueError
+        Naming the parameter: pc_max outside (0, 1), margin < 0, a lead time ending after
+        TCA - margin, dry_mass >= m0, no HBR, a bad direction, ...
+    """
+    pc_max = float(pc_max)
+    margin = float(margin)
+    _check_number(pc_max, "pc_max", "the Pc threshold must satisfy 0 < pc_max < 1",
+                  0.0 < pc_max < 1.0)
+    _check_number(margin, "margin", "must be finite and >= 0 (s)", margin >= 0.0)
+    lo, hi = lead_time
+    lo = float(lo)
+    hi_f = math.nan if hi is None else float(hi)
+    _check_number(lo, "lead_time", "the latest start lead_time[0] must be finite and more than "
+                  f"margin = {margin} s before TCA", lo > margin)
+    mode, fixed = _direction(direction)
+    unknown = set(search) - {"start_samples", "mdot_samples", "duration_samples"}
+    if unknown:
+        raise ValueError(f"search: unknown option(s) {', '.join(sorted(unknown))}")
+    enc = _encounter(conj, hbr, method)
+    if search:
+        raise ValueError("search: grid options are not exposed by the binding yet")
+    d = _core.design_cam(enc["r"], enc["v"], enc["v_rot"], enc["cov"], enc["hbr"], enc["n"],
+                         vehicle.m0, vehicle.dry_mass, vehicle.mdot_range[0],
+                         vehicle.mdot_range[1], vehicle.ve, pc_max, lo, hi_f, margin, method,
+                         mode, fixed)
+    return CamDesign(
+        feasible=bool(d["feasible"]), reason=_reason(d, pc_max),
+        start_before_tca=float(d["start_before_tca"]), duration=float(d["duration"]),
+        mdot=float(d["mdot"]), propellant=float(d["propellant"]), delta_v=float(d["delta_v"]),
+        direction=_readonly(d["direction"]), pc_before=float(d["pc_before"]),
+        pc_after=float(d["pc_after"]), pc_max=pc_max, hbr=float(enc["hbr"]), method=method,
+        best_pc=float(d["best_pc"]), miss_before=float(d["miss_before"]),
+        miss_after=float(d["miss_after"]), miss_vector_before=_readonly(d["miss_vector_before"]),
+        miss_vector_after=_readonly(d["miss_vector_after"]), tca_shift=float(d["tca_shift"]),
+        encounter_covariance=_readonly(d["encounter_covariance"]),
+        encounter_basis=_readonly(d["encounter_basis"]), model=enc["model"],
+        model_reason=enc["model_reason"], n=float(enc["n"]), impulsive=_impulsive(d["impulsive"]),
+        vehicle=vehicle, infeasibility=d["reason"], depletes=bool(d["depletes"]),
+        window_before_tca=float(d["window_before_tca"]), short_encounter_valid=bool(enc["valid"]))
+
+
+@dataclasses.dataclass(frozen=True)
+class CamTrade:
+    """Propellant against burn lead time ("earlier is cheaper"), one design per lead time.
+
+    Attributes
+    ----------
+    lead_time : ndarray
+        Burn start, s before TCA.
+    propellant : ndarray
+        kg (nan where infeasible).
+    delta_v : ndarray
+        km/s (nan where infeasible).
+    impulsive_delta_v : ndarray
+        km/s, the impulsive limit at the same start.
+    pc_after : ndarray
+    feasible : ndarray of bool
+    designs : tuple of CamDesign
+        The designs themselves. (Added.)
+    """
+
+    lead_time: np.ndarray
+    propellant: np.ndarray
+    delta_v: np.ndarray
+    impulsive_delta_v: np.ndarray
+    pc_after: np.ndarray
+    feasible: np.ndarray
+    designs: Tuple[CamDesign, ...] = ()
+
+    def rows(self) -> List[Dict[str, Any]]:
+        """One dict per lead time, keys with units."""
+        return [{"lead_time_s": float(t), "propellant_kg": float(p), "delta_v_km_s": float(dv),
+                 "impulsive_delta_v_km_s": float(iv), "pc_after": float(pc),
+                 "feasible": bool(f)}
+                for t, p, dv, iv, pc, f in zip(self.lead_time, self.propellant, self.delta_v,
+                                               self.impulsive_delta_v, self.pc_after,
+                                               self.feasible)]
+
+    def to_dict(self) -> Dict[str, Any]:
+        """JSON-able (nan as None)."""
+        rows = self.rows()
+        for row in rows:
+            for k, v in row.items():
+                if isinstance(v, float) and not math.isfinite(v):
+                    row[k] = None
+        return {"rows": rows}
+
+
+def cam_trade(conj: Conjunction, vehicle: Vehicle, lead_times: Sequence[float],
+              pc_max: float = 1e-4, **design_kwargs: Any) -> CamTrade:
+    """The least-propellant CAM for burns starting exactly at each lead time.
+
+    Parameters
+    ----------
+    conj : Conjunction
+    vehicle : Vehicle
+    lead_times : sequence of float
+        Burn starts, s before TCA (each > margin).
+    pc_max : float, optional
+    **design_kwargs
+        As :func:`design_cam` (``lead_time`` excluded).
+
+    Returns
+    -------
+    CamTrade
+    """
+    if "lead_time" in design_kwargs:
+        raise ValueError("lead_time: cam_trade sets it from lead_times")
+    leads = np.asarray(lead_times, dtype=float).ravel()
+    designs = tuple(design_cam(conj, vehicle, pc_max, lead_time=(float(t), float(t)),
+                               **design_kwargs) for t in leads)
+    feas = np.array([d.feasible for d in designs], dtype=bool)
+    nan = math.nan
+    return CamTrade(
+        lead_time=_readonly(leads),
+        propellant=_readonly([d.propellant if d.feasible else nan for d in designs]),
+        delta_v=_readonly([d.delta_v if d.feasible else nan for d in designs]),
+        impulsive_delta_v=_readonly([d.impulsive.delta_v for d in designs]),
+        pc_after=_readonly([d.pc_after for d in designs]), feasible=feas, designs=designs)
