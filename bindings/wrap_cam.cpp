@@ -104,9 +104,13 @@ py::dict plan_dict(const cw::CamPlan<double>& p) {
 py::dict design_cam(const Array& r, const Array& v, const Array& v_rot, const Array& cov,
                     double hbr, double n, double m0, double dry_mass, double mdot_min,
                     double mdot_max, double ve, double pc_max, double lead_min, double lead_max,
-                    double margin, py::handle method, py::handle direction, const Array& fixed) {
-  const CamInputs in = cam_inputs(r, v, v_rot, cov, hbr, n, m0, dry_mass, mdot_min, mdot_max, ve,
-                                  pc_max, lead_min, lead_max, margin, method, direction, fixed);
+                    double margin, py::handle method, py::handle direction, const Array& fixed,
+                    int start_samples, int mdot_samples, int duration_samples) {
+  CamInputs in = cam_inputs(r, v, v_rot, cov, hbr, n, m0, dry_mass, mdot_min, mdot_max, ve,
+                            pc_max, lead_min, lead_max, margin, method, direction, fixed);
+  in.opt.start_samples = start_samples;
+  in.opt.mdot_samples = mdot_samples;
+  in.opt.duration_samples = duration_samples;
   cw::Result<cw::CamPlan<double>> res;
   {
     py::gil_scoped_release release;
@@ -174,7 +178,8 @@ void wrap_cam(py::module_& m) {
         py::arg("hbr"), py::arg("n"), py::arg("m0"), py::arg("dry_mass"), py::arg("mdot_min"),
         py::arg("mdot_max"), py::arg("ve"), py::arg("pc_max"), py::arg("lead_min"),
         py::arg("lead_max"), py::arg("margin"), py::arg("method"), py::arg("direction"),
-        py::arg("fixed"),
+        py::arg("fixed"), py::arg("start_samples") = 48, py::arg("mdot_samples") = 7,
+        py::arg("duration_samples") = 24,
         "Least-propellant CAM (cw::design_cam): a dict of the plan's fields.");
   m.def("impulsive_cam", &impulsive_cam, py::arg("r"), py::arg("v"), py::arg("v_rot"),
         py::arg("cov"), py::arg("hbr"), py::arg("n"), py::arg("m0"), py::arg("dry_mass"),

@@ -23,6 +23,8 @@ from .collision_probability import (PcMethod, collision_probability, collision_p
 from .conjunction import (Conjunction, ConjunctionObject, PcResult, ShortEncounterValidity,
                           conjunction_pc)
 from .cdm import read_cdm
+from .cam import (CamDesign, CamInfeasibility, CamTrade, ImpulsiveCam, Vehicle, cam_trade,
+                  design_cam)
 from .tle import TleApproach, screen_tle
 from .eccentric import (eccentric_from_mean, eccentric_from_true, integrate_eccentric,
                         mean_from_eccentric, mean_from_true, propagate_eccentric, true_anomaly_at,
@@ -74,6 +76,9 @@ __all__ = [
     # conjunctions: CDM reader (cwpy.cdm), Pc of a conjunction (cwpy.conjunction), TLEs (cwpy.tle)
     "Conjunction", "ConjunctionObject", "PcResult", "ShortEncounterValidity", "conjunction_pc",
     "read_cdm", "TleApproach", "screen_tle",
+    # collision-avoidance maneuver (cwpy.cam)
+    "design_cam", "cam_trade", "Vehicle", "CamDesign", "ImpulsiveCam", "CamTrade",
+    "CamInfeasibility",
 ]
 # eccentric chief orbits (cwpy.eccentric); listed, not added from eccentric.__all__, so that type
 # checkers see the re-exports

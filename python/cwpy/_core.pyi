@@ -275,3 +275,21 @@ class PcDilution:
     scale: float
     diluted: bool
 def pc_dilution(r: _A, v: _A, cov: _A, hbr: float, method: _PcMethodArg) -> PcDilution: ...
+
+# collision-avoidance maneuver (bindings/wrap_cam.cpp)
+class CamInfeasibility(_CoreEnum):
+    NONE = 0
+    PROPELLANT = 1
+    TIME = 2
+def design_cam(r: _A, v: _A, v_rot: _A, cov: _A, hbr: float, n: float, m0: float,
+               dry_mass: float, mdot_min: float, mdot_max: float, ve: float, pc_max: float,
+               lead_min: float, lead_max: float, margin: float, method: _PcMethodArg,
+               direction: _ModeArg, fixed: _A, start_samples: int = ..., mdot_samples: int = ...,
+               duration_samples: int = ...) -> Dict[str, Any]: ...
+def impulsive_cam(r: _A, v: _A, v_rot: _A, cov: _A, hbr: float, n: float, m0: float,
+                  dry_mass: float, ve: float, pc_max: float, lead: float, margin: float,
+                  method: _PcMethodArg) -> Dict[str, Any]: ...
+def evaluate_cam_burns(r: _A, v: _A, v_rot: _A, cov: _A, hbr: float, n: float, m0: float,
+                       dry_mass: float, ve: float, pc_max: float, margin: float,
+                       method: _PcMethodArg, start_before_tca: _A, duration: _A, mdot: _A,
+                       u: _A) -> Tuple[_A, _A]: ...

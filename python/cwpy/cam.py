@@ -407,12 +407,10 @@ def design_cam(conj: Conjunction, vehicle: Vehicle, pc_max: float = 1e-4, *,
     if unknown:
         raise ValueError(f"search: unknown option(s) {', '.join(sorted(unknown))}")
     enc = _encounter(conj, hbr, method)
-    if search:
-        raise ValueError("search: grid options are not exposed by the binding yet")
     d = _core.design_cam(enc["r"], enc["v"], enc["v_rot"], enc["cov"], enc["hbr"], enc["n"],
                          vehicle.m0, vehicle.dry_mass, vehicle.mdot_range[0],
                          vehicle.mdot_range[1], vehicle.ve, pc_max, lo, hi_f, margin, method,
-                         mode, fixed)
+                         mode, fixed, **search)
     return CamDesign(
         feasible=bool(d["feasible"]), reason=_reason(d, pc_max),
         start_before_tca=float(d["start_before_tca"]), duration=float(d["duration"]),

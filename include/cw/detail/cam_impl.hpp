@@ -101,7 +101,10 @@ inline Error check_cam_options(const CamOptions<double>& o, double n) noexcept {
                   "before TCA (a burn starting later cannot end margin s before TCA)"};
   }
   if (!(n * hi <= kMaxArcPhase)) return {kBad, "lead_time: n lead_time[1] must be <= 1e5 rad"};
-  if (!(o.pc_max > 0.0)) return {kBad, "pc_max: must be > 0"};
+  if (o.start_samples < 2 || o.mdot_samples < 2 || o.duration_samples < 2 ||
+      o.start_samples > 100000 || o.mdot_samples > 100000 || o.duration_samples > 100000) {
+    return {kBad, "samples: start_samples, mdot_samples and duration_samples must be in [2, 1e5]"};
+  }
   return check_mode(o.mode, o.fixed);
 }
 
@@ -225,6 +228,20 @@ inline CamBurn cam_fixed_start(const CamEncounter<double>& e, const CamGeometry&
     a = b;
     b = b * 1.25 + 0.1;
     hb = h(b);
+  }
+  // k = b unreachable (no duration in the window and budget): the requirement may still be met
+  // between a and b, e.g. by a burn that ends at the dry mass; bisect for a reachable k with h <= 0.
+  for (int i = 0; i < 80 && !std::isfinite(hb); ++i) {
+    const double mid = 0.5 * (a + b);
+    const double hm = h(mid);
+    if (!std::isfinite(hm)) {
+      b = mid;
+    } else if (hm > 0.0) {
+      a = mid;
+    } else {
+      b = mid;
+      hb = hm;
+    }
   }
   if (!(hb <= 0.0)) return CamBurn{};
   // Shrink the bracket from below while the lower end is far (keeps the root finder's bracket
