@@ -86,8 +86,8 @@ class Vehicle:
     @classmethod
     def from_isp(cls, m0: float, dry_mass: float, isp: float, mdot_range: Tuple[float, float],
                  name: str = "") -> "Vehicle":
-        """From the specific impulse ``isp`` (s): ve = isp g0, g0 = 9.80665 m/s^2."""
-        return cls(float(m0), float(dry_mass), float(isp) * G0 / 1000.0, mdot_range, name)
+        """From the specific impulse ``isp`` (s): ve = isp g0, g0 = 9.80665 m/s^2 (km/s out)."""
+        return cls(float(m0), float(dry_mass), float(isp) * G0, mdot_range, name)
 
     @classmethod
     def from_catalog(cls, name: str, ve: float = 0.5, mdot: Optional[float] = None) -> "Vehicle":

@@ -111,14 +111,21 @@ def test_infeasible_cases_report_the_best_pc():
 
 
 def test_burn_ending_at_depletion():
+    """A budget of exactly the propellant needed at a fixed start: the design burns it all; a
+    budget 1e-6 smaller is infeasible, its best Pc just over pc_max (the burn to depletion)."""
     veh = _vehicle(mdot=(0.02, 0.02))
     _, first = _design(CARA[2], veh)
     lead = first.start_before_tca
     budget = Vehicle(1000.0, 1000.0 - first.propellant * (1 + 1e-9), 2.2, (0.02, 0.02))
     _, d = _design(CARA[2], budget, lead_time=(lead, lead))
-    assert d.feasible and d.depletes
+    assert d.feasible and d.pc_after <= PC_MAX
     assert d.propellant <= budget.m0 - budget.dry_mass
-    assert d.pc_after <= PC_MAX
+    assert d.propellant == pytest.approx(budget.m0 - budget.dry_mass, rel=2e-9)
+    short = Vehicle(1000.0, 1000.0 - first.propellant * (1 - 1e-6), 2.2, (0.02, 0.02))
+    _, s = _design(CARA[2], short, lead_time=(lead, lead))
+    assert not s.feasible and "propellant" in s.reason
+    print(f"budget 1e-6 short: best Pc {s.best_pc:.8e}")
+    assert PC_MAX < s.best_pc < PC_MAX * (1 + 1e-4)
 
 
 def test_impulsive_limit_is_the_two_impulse_first_impulse():
