@@ -279,7 +279,7 @@ class CamDesign:
 
 def _readonly(a: Any) -> np.ndarray:
     out = np.array(a, dtype=float)
-    out.setflags(write=False)
+    out.setflags(write=False)  # frozen dataclasses hold read-only arrays
     return out
 
 
@@ -392,13 +392,11 @@ def design_cam(conj: Conjunction, vehicle: Vehicle, pc_max: float = 1e-4, *,
         Naming the parameter: pc_max outside (0, 1), margin < 0, a lead time ending after
         TCA - margin, dry_mass >= m0, no HBR, a bad direction, ...
     """
-    pc_max = float(pc_max)
-    margin = float(margin)
+    pc_max, margin = float(pc_max), float(margin)
     _check_number(pc_max, "pc_max", "the Pc threshold must satisfy 0 < pc_max < 1",
                   0.0 < pc_max < 1.0)
     _check_number(margin, "margin", "must be finite and >= 0 (s)", margin >= 0.0)
-    lo, hi = lead_time
-    lo = float(lo)
+    lo, hi = float(lead_time[0]), lead_time[1]
     hi_f = math.nan if hi is None else float(hi)
     _check_number(lo, "lead_time", "the latest start lead_time[0] must be finite and more than "
                   f"margin = {margin} s before TCA", lo > margin)
@@ -466,12 +464,8 @@ class CamTrade:
 
     def to_dict(self) -> Dict[str, Any]:
         """JSON-able (nan as None)."""
-        rows = self.rows()
-        for row in rows:
-            for k, v in row.items():
-                if isinstance(v, float) and not math.isfinite(v):
-                    row[k] = None
-        return {"rows": rows}
+        return {"rows": [{k: (None if isinstance(v, float) and not math.isfinite(v) else v)
+                          for k, v in row.items()} for row in self.rows()]}
 
 
 def cam_trade(conj: Conjunction, vehicle: Vehicle, lead_times: Sequence[float],
@@ -497,8 +491,7 @@ def cam_trade(conj: Conjunction, vehicle: Vehicle, lead_times: Sequence[float],
     leads = np.asarray(lead_times, dtype=float).ravel()
     designs = tuple(design_cam(conj, vehicle, pc_max, lead_time=(float(t), float(t)),
                                **design_kwargs) for t in leads)
-    feas = np.array([d.feasible for d in designs], dtype=bool)
-    nan = math.nan
+    feas, nan = np.array([d.feasible for d in designs], dtype=bool), math.nan
     return CamTrade(
         lead_time=_readonly(leads),
         propellant=_readonly([d.propellant if d.feasible else nan for d in designs]),

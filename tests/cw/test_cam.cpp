@@ -99,9 +99,11 @@ TEMPLATE_TEST_CASE("design_cam: a feasible fast conjunction meets the requiremen
   CHECK(p.mdot <= S(0.05));
   CHECK(p.propellant <= S(100));
   CHECK(std::abs(p.direction.norm() - S(1)) < S(8) * std::numeric_limits<S>::epsilon());
-  // delta-v: the rocket equation
-  CHECK(std::abs(p.delta_v - S(2.2) * std::log(S(1000) / (S(1000) - p.propellant))) <=
-        S(4) * std::numeric_limits<S>::epsilon() * p.delta_v);
+  // delta-v: the rocket equation in long double (the burnt fraction is ~2e-5: log(m0 / m1) in
+  // double would lose 5 digits)
+  const long double dv_ref = 2.2L * std::log(1000.0L / (1000.0L - static_cast<long double>(p.propellant)));
+  CHECK(std::abs(static_cast<long double>(p.delta_v) - dv_ref) <=
+        16.0L * static_cast<long double>(std::numeric_limits<S>::epsilon()) * dv_ref);
   if constexpr (std::is_same_v<S, double>) {
     const cw::Vec3<double> r_ref = propagated_after(enc, p, 1000.0, 2.2);
     const double pos_err = (r_ref - p.position_after).norm() / r_ref.norm();
@@ -110,9 +112,18 @@ TEMPLATE_TEST_CASE("design_cam: a feasible fast conjunction meets the requiremen
     const double pc_err = std::abs(pc_ref.value - p.pc_after) / p.pc_after;
     if (report()) std::printf("cam: position rel err %.3g, Pc rel err %.3g, propellant %.6g kg\n",
                               pos_err, pc_err, p.propellant);
-    CHECK(pos_err < 1e-12);
-    CHECK(pc_err < 1e-9);  // r_ref differs from r_after by the propagation's rounding
-    CHECK(pc_ref.value <= opt.pc_max * (1.0 + 1e-9));
+    // The formal back-mapped state is |x0| ~ |v| lead ~ 1e4 km for a 0.05 km miss: the
+    // propagation's rounding is eps |x0| / |r| relative (measured 3.3e-10 against this bound
+    // 1.1e-9 x 8); the Pc moves by k^2 ~ 12 times that (measured 3.9e-9).
+    cw::Vec6<double> xs;
+    xs << enc.r, enc.v_rot;
+    const double bound = 8.0 * std::numeric_limits<double>::epsilon() *
+                         cw::propagate(xs, -p.start_before_tca, cw::MeanMotion<double>(enc.n)).norm() /
+                         enc.r.norm();
+    if (report()) std::printf("cam: rounding bound %.3g\n", bound);
+    CHECK(pos_err < bound);
+    CHECK(pc_err < 20.0 * bound);
+    CHECK(pc_ref.value <= opt.pc_max * (1.0 + 20.0 * bound));
   }
 }
 
