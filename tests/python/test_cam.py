@@ -221,3 +221,16 @@ def test_vehicle_checks_and_constructors():
     assert v.ve == pytest.approx(220.0 * 9.80665e-3, rel=1e-15)
     c = Vehicle.from_catalog("SCD-1")
     assert (c.m0, c.dry_mass, c.mdot_range) == (138.0, 115.0, (0.0048, 0.0048))
+
+
+@pytest.mark.parametrize("direction", ["along-track", "best-axis", [0.0, 1.0, 0.2]])
+def test_constrained_directions(direction):
+    _, free = _design(CARA[2])
+    _, d = _design(CARA[2], direction=direction)
+    assert d.feasible and d.pc_after <= PC_MAX
+    if isinstance(direction, str):
+        assert np.count_nonzero(d.direction) == 1
+    else:
+        want = np.asarray(direction) / np.linalg.norm(direction)
+        assert np.allclose(np.abs(d.direction @ want), 1.0, rtol=0, atol=1e-15)
+    assert d.propellant >= free.propellant * (1 - 1e-9)  # free is the least
