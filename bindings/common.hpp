@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "cw/parallel.hpp"
+#include "interrupt.hpp"
 #include "cw/status.hpp"
 #include "cw/types.hpp"
 
@@ -58,16 +59,15 @@ inline constexpr py::ssize_t kParallelMin = 16384;
 /// Runs `body(begin, end)` (returning an int of problem flags) over [0, count) with cw::parallel_for
 /// (cw/parallel.hpp): one chunk per hardware thread, but no more chunks than count / kParallelMin,
 /// and returns the flags OR-ed. Items are independent, so the results do not depend on the thread
-/// count. Call it with the GIL released; `body` must not touch Python objects. If a thread cannot
+/// count. It releases the GIL itself and stops on Ctrl-C (interrupt.hpp: KeyboardInterrupt, no
+/// output); call it with the GIL held. `body` must not touch Python objects. If a thread cannot
 /// be started its chunk runs on the caller.
 template <typename Body>
-int parallel_for(py::ssize_t count, const Body& body) {
+int batch_for(py::ssize_t count, const Body& body) {
   const py::ssize_t by_size = std::max<py::ssize_t>(1, count / kParallelMin);
   const unsigned threads = std::min(cw::resolve_threads(0, std::size_t(count)),
                                     unsigned(std::min<py::ssize_t>(by_size, cw::kMaxThreads)));
-  return cw::parallel_for(std::size_t(count), threads, [&body](std::size_t b, std::size_t e) {
-    return body(py::ssize_t(b), py::ssize_t(e));
-  });
+  return interruptible_for(count, threads, body);
 }
 
 /// Problem flags of the batch kernels (checked per item inside the threaded loop, raised after it

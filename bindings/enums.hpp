@@ -69,7 +69,7 @@ inline constexpr std::array<Spelling<cw::reference::Model>, 2> kCircularModelNam
 inline constexpr std::array<Spelling<cw::reference::Model>, 2> kEccentricModelNames{
     {kModelNames[2], kModelNames[3]}};
 
-inline constexpr std::array<Spelling<cw::Status>, 7> kStatusNames{{
+inline constexpr std::array<Spelling<cw::Status>, 8> kStatusNames{{
     {cw::Status::kOk, "OK", "ok"},
     {cw::Status::kInvalidArgument, "INVALID_ARGUMENT", "invalid argument"},
     {cw::Status::kSingularInPlane, "SINGULAR_IN_PLANE", "singular in plane"},
@@ -77,6 +77,7 @@ inline constexpr std::array<Spelling<cw::Status>, 7> kStatusNames{{
     {cw::Status::kUnreachable, "UNREACHABLE", "unreachable"},
     {cw::Status::kIntegratorFailure, "INTEGRATOR_FAILURE", "integrator failure"},
     {cw::Status::kUnavailable, "UNAVAILABLE", "unavailable"},
+    {cw::Status::kCancelled, "CANCELLED", "cancelled"},
 }};
 
 /// "'a' or 'b'", "'a', 'b' or 'c'": the accepted strings of `table`, for error messages.

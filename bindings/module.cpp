@@ -24,4 +24,5 @@ PYBIND11_MODULE(_core, m) {
   cwpy::wrap_eccentric(m);
   cwpy::wrap_maneuver(m);
   cwpy::wrap_collision_probability(m);
+  cwpy::bind_limits(m);
 }

@@ -360,25 +360,21 @@ Array propagate_burns_batch(const Array& x0, const Array& t, double n, py::handl
   const double* xp = x0.data();
   const double* tp = t.data();
   double* op = out.mutable_data();
-  int flags = 0;
-  {
-    py::gil_scoped_release release;
-    flags = parallel_for(count, [=, &plan](py::ssize_t begin, py::ssize_t end) {
-      int bad = 0;
-      for (py::ssize_t i = begin; i < end; ++i) {
-        const cw::Vec6<double> x = Eigen::Map<const cw::Vec6<double>>(xp + 6 * i);
-        const bool ok_t = std::isfinite(tp[i]);
-        const bool ok_x = x.allFinite();
-        if (!(ok_t && ok_x)) {  // the plan walk assumes finite input: skip, the call raises
-          bad |= (ok_t ? 0 : kBadTime) | (ok_x ? 0 : kBadState);
-          continue;
-        }
-        Eigen::Map<cw::Vec6<double>>(op + 6 * i) =
-            coast ? cw::propagate(x, tp[i], cw::MeanMotion(n)) : cw::propagate(x, tp[i], cw::MeanMotion(n), plan);
+  const int flags = batch_for(count, [=, &plan](py::ssize_t begin, py::ssize_t end) {
+    int bad = 0;
+    for (py::ssize_t i = begin; i < end; ++i) {
+      const cw::Vec6<double> x = Eigen::Map<const cw::Vec6<double>>(xp + 6 * i);
+      const bool ok_t = std::isfinite(tp[i]);
+      const bool ok_x = x.allFinite();
+      if (!(ok_t && ok_x)) {  // the plan walk assumes finite input: skip, the call raises
+        bad |= (ok_t ? 0 : kBadTime) | (ok_x ? 0 : kBadState);
+        continue;
       }
-      return bad;
-    });
-  }
+      Eigen::Map<cw::Vec6<double>>(op + 6 * i) =
+          coast ? cw::propagate(x, tp[i], cw::MeanMotion(n)) : cw::propagate(x, tp[i], cw::MeanMotion(n), plan);
+    }
+    return bad;
+  });
   raise_batch_flags(flags);
   return out;
 }
@@ -398,15 +394,13 @@ py::tuple integrate_burns(const Array& x0, const Array& times, double n, double 
   opt.radius = radius;
   opt.mu = mu;
   const auto count = static_cast<std::size_t>(times.shape(0));
+  check_integration_span(times, t0, n);
   Array out({static_cast<py::ssize_t>(count), py::ssize_t(6)});
   Array masses(std::vector<py::ssize_t>{static_cast<py::ssize_t>(count)});
-  cw::Result<cw::reference::Stats> r;
-  {
-    py::gil_scoped_release release;
-    r = cw::reference::integrate_burns(x, t0, times.data(), count, n, plan, opt,
-                                       out.mutable_data(), masses.mutable_data());
-  }
-  value_or_raise(r);
+  value_or_raise(integrate_interruptible(opt, [&](const cw::reference::Options& o) {
+    return cw::reference::integrate_burns(x, t0, times.data(), count, n, plan, o,
+                                          out.mutable_data(), masses.mutable_data());
+  }));
   return py::make_tuple(out, masses);
 }
 #endif

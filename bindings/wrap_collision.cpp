@@ -14,6 +14,9 @@ namespace {
 
 Array empty(std::vector<py::ssize_t> shape) { return Array(shape); }
 
+/// Output bytes of one case of collision_map: v0 (3), speed, r_max, t_r_max, y_max, status.
+constexpr double kMapBytesPerCase = 7 * sizeof(double) + sizeof(std::uint8_t);
+
 /// Grid (theta_deg, phi_deg, tc) -> dict of arrays of shape (n_theta, n_phi, n_tc) (v0: + (3,)).
 /// The GIL is released during the scan.
 py::dict collision_map(double r0, const Array& theta, const Array& phi, const Array& tc, double n,
@@ -22,6 +25,9 @@ py::dict collision_map(double r0, const Array& theta, const Array& phi, const Ar
   require_shape(phi, "phi_deg", 1, -1);
   require_shape(tc, "tc", 1, -1);
   const py::ssize_t nt = theta.shape(0), np_ = phi.shape(0), nc = tc.shape(0);
+  check_output_size("theta_deg, phi_deg, tc: " + std::to_string(nt) + " x " + std::to_string(np_) +
+                        " x " + std::to_string(nc) + " cases",
+                    double(nt) * double(np_) * double(nc), kMapBytesPerCase);
   Array v0 = empty({nt, np_, nc, 3}), speed = empty({nt, np_, nc}), r_max = empty({nt, np_, nc}),
         t_r_max = empty({nt, np_, nc}), y_max = empty({nt, np_, nc});
   py::array_t<std::uint8_t> status(std::vector<py::ssize_t>{nt, np_, nc});
@@ -30,12 +36,9 @@ py::dict collision_map(double r0, const Array& theta, const Array& phi, const Ar
   cw::CollisionMapOutput<double> out{v0.mutable_data(),  speed.mutable_data(),
                                      r_max.mutable_data(), t_r_max.mutable_data(),
                                      y_max.mutable_data(), status.mutable_data()};
-  cw::Error e;
-  {
-    py::gil_scoped_release release;
-    e = cw::collision_map(grid, out, threads);
-  }
-  raise_if(e);
+  raise_if(run_interruptible([&](cw::Cancellation* cancel) {
+    return cw::collision_map(grid, out, threads, cancel);
+  }));
   py::dict d;
   d["v0"] = v0;
   d["speed"] = speed;

@@ -29,14 +29,14 @@ Array run_batch(py::ssize_t count, const F& pc) {
   Array out(std::vector<py::ssize_t>{count});
   double* op = out.mutable_data();
   const char* failure = nullptr;
-  {
-    py::gil_scoped_release release;
-    for (py::ssize_t i = 0; i < count && failure == nullptr; ++i) {
+  serial_for(count, [&](py::ssize_t begin, py::ssize_t end) {
+    for (py::ssize_t i = begin; i < end && failure == nullptr; ++i) {
       const cw::Result<double> r = pc(i);
       if (!r.ok()) failure = r.message;
       op[i] = r.value;
     }
-  }
+    return 0;
+  }, 64);
   if (failure != nullptr) throw py::value_error(failure);
   return out;
 }

@@ -28,13 +28,13 @@ Array ya_stm_batch(double n, double e, double nu0, const Array& t) {
   Array out({count, py::ssize_t(6), py::ssize_t(6)});
   const double* tp = t.data();
   double* op = out.mutable_data();
-  {
-    py::gil_scoped_release release;
-    for (py::ssize_t i = 0; i < count; ++i) {
+  batch_for(count, [=](py::ssize_t begin, py::ssize_t end) {
+    for (py::ssize_t i = begin; i < end; ++i) {
       Eigen::Map<Eigen::Matrix<double, 6, 6, Eigen::RowMajor>>(op + 36 * i) =
           cw::detail::ya_stm(n, e, nu0, tp[i]);
     }
-  }
+    return 0;
+  });
   return out;
 }
 
@@ -51,13 +51,13 @@ Array propagate_eccentric_batch(const Array& x0, const Array& t, double n, doubl
   const double* xp = x0.data();
   const double* tp = t.data();
   double* op = out.mutable_data();
-  {
-    py::gil_scoped_release release;
-    for (py::ssize_t i = 0; i < count; ++i) {
+  batch_for(count, [=](py::ssize_t begin, py::ssize_t end) {
+    for (py::ssize_t i = begin; i < end; ++i) {
       const cw::Vec6<double> x = Eigen::Map<const cw::Vec6<double>>(xp + 6 * i);
       Eigen::Map<cw::Vec6<double>>(op + 6 * i) = cw::detail::ya_stm(n, e, nu0, tp[i]) * x;
     }
-  }
+    return 0;
+  });
   return out;
 }
 
@@ -70,10 +70,10 @@ Array true_anomaly_at_batch(double n, double e, double nu0, const Array& t) {
   Array out(std::vector<py::ssize_t>{count});
   const double* tp = t.data();
   double* op = out.mutable_data();
-  {
-    py::gil_scoped_release release;
-    for (py::ssize_t i = 0; i < count; ++i) op[i] = cw::detail::true_anomaly_at(n, e, nu0, tp[i]);
-  }
+  batch_for(count, [=](py::ssize_t begin, py::ssize_t end) {
+    for (py::ssize_t i = begin; i < end; ++i) op[i] = cw::detail::true_anomaly_at(n, e, nu0, tp[i]);
+    return 0;
+  });
   return out;
 }
 
@@ -104,10 +104,10 @@ Array anomaly_batch(const Array& x, double e, const std::string& conversion) {
   Array out(std::vector<py::ssize_t>{count});
   const double* xp = x.data();
   double* op = out.mutable_data();
-  {
-    py::gil_scoped_release release;
-    for (py::ssize_t i = 0; i < count; ++i) op[i] = f(xp[i], e);
-  }
+  batch_for(count, [=](py::ssize_t begin, py::ssize_t end) {
+    for (py::ssize_t i = begin; i < end; ++i) op[i] = f(xp[i], e);
+    return 0;
+  });
   return out;
 }
 
@@ -128,15 +128,13 @@ py::tuple integrate_eccentric(const Array& x0, const Array& times, double n, dou
   opt.true_anomaly = nu0;
   const cw::BurnPlan<double> plan = plan_from(burns);
   const auto count = static_cast<std::size_t>(times.shape(0));
+  check_integration_span(times, t0, n);
   Array out({static_cast<py::ssize_t>(count), py::ssize_t(6)});
   Array masses(std::vector<py::ssize_t>{static_cast<py::ssize_t>(count)});
-  cw::Result<cw::reference::Stats> r;
-  {
-    py::gil_scoped_release release;
-    r = cw::reference::integrate_burns(x, t0, times.data(), count, n, plan, opt, out.mutable_data(),
-                                       masses.mutable_data());
-  }
-  value_or_raise(r);
+  value_or_raise(integrate_interruptible(opt, [&](const cw::reference::Options& o) {
+    return cw::reference::integrate_burns(x, t0, times.data(), count, n, plan, o, out.mutable_data(),
+                                          masses.mutable_data());
+  }));
   return py::make_tuple(out, masses);
 }
 #endif

@@ -36,6 +36,20 @@ cw::Mat3<double> mat3(const Array& a, const char* name) {
   return m;
 }
 
+/// Raises ValueError when the design grid (start x mdot x duration samples) is above the work bound
+/// max_design_evaluations (interrupt.hpp), before the search starts.
+void check_design_work(int start_samples, int mdot_samples, int duration_samples) {
+  const double evaluations = double(start_samples) * double(mdot_samples) * double(duration_samples);
+  const double bound = limits().max_design_evaluations.load();
+  if (evaluations > bound) {
+    throw py::value_error("start_samples, mdot_samples, duration_samples: " +
+                          std::to_string(start_samples) + " x " + std::to_string(mdot_samples) +
+                          " x " + std::to_string(duration_samples) + " = " + format_count(evaluations) +
+                          " grid evaluations, above max_design_evaluations = " + format_count(bound) +
+                          " (raise it with cwpy.limits.set(max_design_evaluations=...))");
+  }
+}
+
 py::dict design_dict(const cw::BurnDesign<double>& d) {
   py::dict out;
   out["start"] = d.start;
@@ -116,11 +130,11 @@ py::dict design_min_propellant(const Array& x0, double n, double tc, double m0, 
   in.opt.start_samples = start_samples;
   in.opt.mdot_samples = mdot_samples;
   in.opt.duration_samples = duration_samples;
-  cw::Result<cw::BurnDesign<double>> r;
-  {
-    py::gil_scoped_release release;
-    r = cw::design_min_propellant<double>(in.enc, in.veh, required, in.opt);
-  }
+  check_design_work(start_samples, mdot_min < mdot_max ? mdot_samples : 1, duration_samples);
+  const auto r = run_interruptible([&](cw::Cancellation* cancel) {
+    in.opt.cancel = cancel;
+    return cw::design_min_propellant<double>(in.enc, in.veh, required, in.opt);
+  });
   return design_dict(value_or_raise(r));
 }
 
@@ -132,11 +146,9 @@ py::tuple max_min_direction(const Array& x0, double n, double m0, double dry, do
   enc.n = n;
   enc.tc = t_b;
   const cw::ManeuverVehicle<double> veh{m0, dry, mdot, mdot, ve, parse_thruster(on)};
-  cw::Result<cw::MaxMinDirection<double>> r;
-  {
-    py::gil_scoped_release release;
-    r = cw::max_min_direction<double>(enc, veh, start, duration, mdot, t_a, t_b, starts);
-  }
+  const auto r = run_interruptible([&](cw::Cancellation* cancel) {
+    return cw::max_min_direction<double>(enc, veh, start, duration, mdot, t_a, t_b, starts, cancel);
+  });
   const auto& v = value_or_raise(r);
   return py::make_tuple(to_array(v.u), v.distance, v.t);
 }

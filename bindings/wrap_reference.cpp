@@ -21,14 +21,12 @@ Array integrate(const Array& x0, const Array& times, double n, double t0, double
   const cw::reference::Options opt = reference_options(
       rtol, atol_position, atol_velocity, cw::reference::Tolerances{}.atol_mass, method);
   const auto count = static_cast<std::size_t>(times.shape(0));
+  check_integration_span(times, t0, n);
   Array out({static_cast<py::ssize_t>(count), py::ssize_t(6)});
-  cw::Result<cw::reference::Stats> r;
-  {
-    py::gil_scoped_release release;
-    r = cw::reference::integrate_reference(x, 1.0, t0, times.data(), count, n, nullptr, opt,
-                                    out.mutable_data(), nullptr);
-  }
-  value_or_raise(r);
+  value_or_raise(integrate_interruptible(opt, [&](const cw::reference::Options& o) {
+    return cw::reference::integrate_reference(x, 1.0, t0, times.data(), count, n, nullptr, o,
+                                              out.mutable_data(), nullptr);
+  }));
   return out;
 }
 

@@ -13,14 +13,14 @@ void wrap_sici(py::module_& m) {
         const double* xp = x.data();
         double* sp = si.mutable_data();
         double* cp = ci.mutable_data();
-        {
-          py::gil_scoped_release release;
-          for (py::ssize_t i = 0; i < count; ++i) {
+        batch_for(count, [=](py::ssize_t begin, py::ssize_t end) {
+          for (py::ssize_t i = begin; i < end; ++i) {
             const auto r = cw::sici(xp[i]);
             sp[i] = r.si;
             cp[i] = r.ci;
           }
-        }
+          return 0;
+        });
         return py::make_tuple(si, ci);
       },
       py::arg("x"));

@@ -15,16 +15,17 @@ Array stm_batch(double n, const Array& t) {
   require_shape(t, "t", 1, -1);
   const py::ssize_t count = t.shape(0);
   require_finite(t, kTimeFinite);
+  check_output_size("t: " + std::to_string(count) + " STMs", double(count), 36.0 * sizeof(double));
   Array out({count, py::ssize_t(6), py::ssize_t(6)});
   const double* tp = t.data();
   double* op = out.mutable_data();
-  {
-    py::gil_scoped_release release;
-    for (py::ssize_t i = 0; i < count; ++i) {
+  batch_for(count, [=](py::ssize_t begin, py::ssize_t end) {
+    for (py::ssize_t i = begin; i < end; ++i) {
       // Eigen is column-major, numpy row-major: write the transpose's storage.
       Eigen::Map<Eigen::Matrix<double, 6, 6, Eigen::RowMajor>>(op + 36 * i) = cw::stm(tp[i], cw::MeanMotion(n));
     }
-  }
+    return 0;
+  });
   return out;
 }
 
@@ -39,20 +40,16 @@ Array propagate_batch(const Array& x0, const Array& t, double n) {
   const double* xp = x0.data();
   const double* tp = t.data();
   double* op = out.mutable_data();
-  int flags = 0;
-  {
-    py::gil_scoped_release release;
-    flags = parallel_for(count, [=](py::ssize_t begin, py::ssize_t end) {
-      int bad = 0;
-      for (py::ssize_t i = begin; i < end; ++i) {
-        const cw::Vec6<double> x = Eigen::Map<const cw::Vec6<double>>(xp + 6 * i);
-        if (!std::isfinite(tp[i])) bad |= kBadTime;
-        if (!x.allFinite()) bad |= kBadState;
-        Eigen::Map<cw::Vec6<double>>(op + 6 * i) = cw::propagate(x, tp[i], cw::MeanMotion(n));
-      }
-      return bad;
-    });
-  }
+  const int flags = batch_for(count, [=](py::ssize_t begin, py::ssize_t end) {
+    int bad = 0;
+    for (py::ssize_t i = begin; i < end; ++i) {
+      const cw::Vec6<double> x = Eigen::Map<const cw::Vec6<double>>(xp + 6 * i);
+      if (!std::isfinite(tp[i])) bad |= kBadTime;
+      if (!x.allFinite()) bad |= kBadState;
+      Eigen::Map<cw::Vec6<double>>(op + 6 * i) = cw::propagate(x, tp[i], cw::MeanMotion(n));
+    }
+    return bad;
+  });
   raise_batch_flags(flags);
   return out;
 }
@@ -111,16 +108,17 @@ Array covariance_batch(const Array& p0, const Array& t, double n) {
   require_shape(t, "t", 1, -1);
   const py::ssize_t count = t.shape(0);
   require_finite(t, kTimeFinite);
+  check_output_size("t: " + std::to_string(count) + " covariances", double(count), 36.0 * sizeof(double));
   Array out({count, py::ssize_t(6), py::ssize_t(6)});
   const double* tp = t.data();
   double* op = out.mutable_data();
-  {
-    py::gil_scoped_release release;
-    for (py::ssize_t i = 0; i < count; ++i) {
+  batch_for(count, [=, &p](py::ssize_t begin, py::ssize_t end) {
+    for (py::ssize_t i = begin; i < end; ++i) {
       Eigen::Map<Eigen::Matrix<double, 6, 6, Eigen::RowMajor>>(op + 36 * i) =
           cw::propagate_covariance(p, tp[i], cw::MeanMotion(n));
     }
-  }
+    return 0;
+  });
   return out;
 }
 

@@ -7,24 +7,24 @@ namespace cwpy {
 
 namespace {
 
-/// Runs `solve(i)` (a cw::Result) for every row with the GIL released, stopping at the first
+/// Runs `solve(i)` (a cw::Result) for every row with the GIL released (serial_for: Ctrl-C
+/// stops it), stopping at the first
 /// failure; raises its message, naming the row when there is more than one ("[at index i]"), so a
 /// one-row batch raises exactly what the scalar call would.
 template <typename Solve>
 void for_each_row(py::ssize_t count, const Solve& solve) {
   py::ssize_t failed = -1;
   const char* why = "";
-  {
-    py::gil_scoped_release release;
-    for (py::ssize_t i = 0; i < count; ++i) {
+  serial_for(count, [&](py::ssize_t begin, py::ssize_t end) {
+    for (py::ssize_t i = begin; i < end && failed < 0; ++i) {
       const char* message = solve(i);
       if (message != nullptr) {
         failed = i;
         why = message;
-        break;
       }
     }
-  }
+    return 0;
+  });
   if (failed >= 0) {
     throw py::value_error(count == 1 ? std::string(why)
                                      : std::string(why) + " [at index " + std::to_string(failed) + "]");

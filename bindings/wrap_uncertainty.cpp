@@ -33,14 +33,14 @@ Array worst_case_deviation_batch(const Array& dr, const Array& dv, const Array& 
   const double* vp = dv.data();
   const double* tp = t.data();
   double* op = out.mutable_data();
-  {
-    py::gil_scoped_release release;
-    for (py::ssize_t i = 0; i < count; ++i) {
+  batch_for(count, [=](py::ssize_t begin, py::ssize_t end) {
+    for (py::ssize_t i = begin; i < end; ++i) {
       Eigen::Map<cw::Vec6<double>>(op + 6 * i) = cw::worst_case_deviation<double>(
           Eigen::Map<const cw::Vec3<double>>(rp + 3 * i), Eigen::Map<const cw::Vec3<double>>(vp + 3 * i),
           tp[i], cw::MeanMotion<double>(n));
     }
-  }
+    return 0;
+  });
   return out;
 }
 

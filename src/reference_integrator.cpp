@@ -83,7 +83,7 @@ struct Solver {
 
 // ---- the right-hand side ---------------------------------------------------------------------
 
-enum class RhsFault { kNone, kForcing, kMass };
+enum class RhsFault { kNone, kForcing, kMass, kCancelled };
 
 /// Battin's F(q) = 1 - (1 + q)^(3/2) negated: q (3 + 3 q + q^2) / (1 + (1 + q)^(3/2)).
 double battin_f(double q) noexcept {
@@ -158,6 +158,7 @@ struct Problem {
   double lo = 0.0;
   double hi = 0.0;
   mutable RhsFault fault = RhsFault::kNone;
+  Cancellation* cancel = nullptr;  // Options::cancel
 
   /// t moved strictly inside the current arc, so the forcing's value on a breakpoint is never used.
   [[nodiscard]] double arc_time(double t) const noexcept {
@@ -382,6 +383,10 @@ struct Problem {
 
 int rhs_callback(double t, N_Vector y, N_Vector ydot, void* user_data) {
   const auto* p = static_cast<const Problem*>(user_data);
+  if (stop_requested(p->cancel, true)) {
+    p->fault = RhsFault::kCancelled;
+    return -1;  // unrecoverable: CVode returns at once
+  }
   return p->rhs(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
 }
 
@@ -648,6 +653,7 @@ const char* fault_message(RhsFault f, int flag) noexcept {
   switch (f) {
     case RhsFault::kForcing: return "forcing: accel and mass_flow must be finite, mass_flow >= 0";
     case RhsFault::kMass: return "mass: became <= 0 during integration (mass flow exhausted it)";
+    case RhsFault::kCancelled: return "cancelled: the integration was interrupted";
     case RhsFault::kNone: break;
   }
   return cvode_message(flag);
@@ -667,6 +673,7 @@ class Integrator {
     p_.ecc = o.eccentricity;
     p_.nu0 = o.true_anomaly;
     p_.h = std::sqrt(o.mu * p_.radius * (1.0 - o.eccentricity) * (1.0 + o.eccentricity));
+    p_.cancel = o.cancel;
   }
 
   static sunindextype dimension(Model model) noexcept {
@@ -797,6 +804,11 @@ void store(const Problem& p, const double* y, std::size_t i, double* states_out,
   if (masses_out != nullptr) masses_out[i] = y[6];
 }
 
+// A failed advance: kCancelled when the options' cancellation stopped it.
+Status failure_status(const Options& o) noexcept {
+  return o.cancel != nullptr && o.cancel->cancelled() ? Status::kCancelled : Status::kIntegratorFailure;
+}
+
 }  // namespace
 
 Result<Stats> integrate_reference(const Vec6<double>& x0, double mass0, double t0,
@@ -852,15 +864,13 @@ Result<Stats> integrate_reference(const Vec6<double>& x0, double mass0, double t
     const double target = times[i];
     // Cross every breakpoint up to and including target.
     while (ib < breaks.size() && (target - breaks[ib]) * dir >= 0.0) {
-      if (const char* e = integ.advance(breaks[ib])) {
-        return R::failure(Status::kIntegratorFailure, e);
-      }
+      if (const char* e = integ.advance(breaks[ib])) return R::failure(failure_status(options), e);
       arc_start = breaks[ib];
       ++ib;
       integ.set_arc(arc_start, arc_end());
       integ.request_reinit();
     }
-    if (const char* e = integ.advance(target)) return R::failure(Status::kIntegratorFailure, e);
+    if (const char* e = integ.advance(target)) return R::failure(failure_status(options), e);
     store(integ.problem(), integ.y(), i, states_out, masses_out);
   }
   return R::success(integ.finish());

@@ -48,6 +48,9 @@ struct CollisionMapOutput {
   StatusCode* status = nullptr;
 };
 
+/// Cases between two cancellation checks of collision_map (a case costs ~1-100 us).
+inline constexpr std::size_t kCollisionMapGrain = 64;
+
 namespace detail {
 
 template <typename Scalar>
@@ -79,9 +82,11 @@ void collision_map_range(const CollisionGrid<Scalar>& g, const CollisionMapOutpu
 
 /// Fills `out` for every case of `grid` with `threads` threads (0: hardware concurrency; at most
 /// kMaxThreads and one per case; the calling thread does one share: cw::parallel_for). Fails only on invalid arguments (n, r0, null status array).
+/// With `cancel`, the scan stops within kCollisionMapGrain cases per thread once it is set and
+/// returns Status::kCancelled (the outputs are then incomplete).
 template <typename Scalar>
 Error collision_map(const CollisionGrid<Scalar>& grid, const CollisionMapOutput<Scalar>& out,
-                    unsigned threads = 1) {
+                    unsigned threads = 1, Cancellation* cancel = nullptr) {
   if (const Error e = check_mean_motion(grid.n); !e.ok()) return e;
   if (!(std::isfinite(grid.r0) && grid.r0 >= Scalar(0))) {
     return {Status::kInvalidArgument, "r0: sphere radius must be finite and >= 0 (km)"};
@@ -95,7 +100,10 @@ Error collision_map(const CollisionGrid<Scalar>& grid, const CollisionMapOutput<
   parallel_for(total, threads, [&grid, &out](std::size_t begin, std::size_t end) {
     detail::collision_map_range<Scalar>(grid, out, begin, end);
     return 0;
-  });
+  }, cancel, kCollisionMapGrain);
+  if (cancel != nullptr && cancel->cancelled()) {
+    return {Status::kCancelled, "cancelled: the collision map was interrupted"};
+  }
   return {};
 }
 

@@ -48,6 +48,7 @@
 #include "cw/frames.hpp"
 #include "cw/linear_mass.hpp"
 #include "cw/orbit.hpp"
+#include "cw/parallel.hpp"
 #include "cw/status.hpp"
 #include "cw/stm.hpp"
 #include "cw/types.hpp"
@@ -127,6 +128,9 @@ struct DesignOptions {
   int duration_samples = 24;                  ///< scan for the first crossing in the duration
   Scalar window_start = detail::kNaN<Scalar>;  ///< kClosestApproach window (s); NaN = tc - T/4 (>= 0)
   Scalar window_end = detail::kNaN<Scalar>;    ///< (s); NaN = tc + T/4, T = 2 pi / n
+  /// Polled by the search (cw/parallel.hpp, on the calling thread); once set the search stops and
+  /// returns Status::kCancelled. Null: never cancelled.
+  Cancellation* cancel = nullptr;
 };
 
 /// A designed burn (burn, then coast to t_c).
@@ -320,6 +324,9 @@ Result<BurnDesign<Scalar>> design_min_propellant(const Encounter<Scalar>& enc,
                          std::log(grid(best)), 1e-9);
     }
   }
+  if (pb.cancel != nullptr && pb.cancel->cancelled()) {
+    return R::failure(Status::kCancelled, "cancelled: the design search was interrupted");
+  }
   if (!(best_p < inf)) {
     return R::failure(Status::kUnreachable,
                       "required: the required miss is unreachable with the available propellant "
@@ -340,7 +347,8 @@ template <typename Scalar>
 Result<MaxMinDirection<Scalar>> max_min_direction(const Encounter<Scalar>& enc,
                                                   const ManeuverVehicle<Scalar>& vehicle,
                                                   Scalar start, Scalar duration, Scalar mdot,
-                                                  Scalar t_a, Scalar t_b, int starts = 256) noexcept {
+                                                  Scalar t_a, Scalar t_b, int starts = 256,
+                                                  Cancellation* cancel = nullptr) noexcept {
   using R = Result<MaxMinDirection<Scalar>>;
   const Encounter<double> e{enc.x0.template cast<double>(), double(enc.n), double(t_b)};
   if (const Error er = detail::check_encounter(e); !er.ok()) return R::failure(er.status, er.message);
@@ -371,7 +379,7 @@ Result<MaxMinDirection<Scalar>> max_min_direction(const Encounter<Scalar>& enc,
   Vec3<double> keep[kKeep];
   double fk[kKeep];
   for (int i = 0; i < kKeep; ++i) fk[i] = -1.0;
-  for (int i = 0; i < starts; ++i) {
+  for (int i = 0; i < starts && !stop_requested(cancel, true); ++i) {
     const Vec3<double> u = detail::fibonacci_point(i, starts);
     const double fu = f(u);
     int worst = 0;
@@ -390,7 +398,7 @@ Result<MaxMinDirection<Scalar>> max_min_direction(const Encounter<Scalar>& enc,
     double fu = fk[j];
     double h = step0;
     int turn = 0;
-    while (h > 1e-10) {
+    while (h > 1e-10 && !stop_requested(cancel, true)) {
       // tangent basis at u, rotated a little every pass so that ridges oblique to it are followed
       Vec3<double> a = u.unitOrthogonal();
       Vec3<double> b = u.cross(a);
@@ -417,6 +425,9 @@ Result<MaxMinDirection<Scalar>> max_min_direction(const Encounter<Scalar>& enc,
       best_f = fu;
       best_u = u;
     }
+  }
+  if (cancel != nullptr && cancel->cancelled()) {
+    return R::failure(Status::kCancelled, "cancelled: the direction search was interrupted");
   }
   const detail::ArcSample<double> m = detail::window_min(xe0, pe, n, tau0, tau1, best_u);
   MaxMinDirection<Scalar> out;

@@ -62,6 +62,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "cw/parallel.hpp"
 #include "cw/status.hpp"
 #include "cw/types.hpp"
 
@@ -111,6 +112,9 @@ struct Options {
   /// semi-major axis a, same rule as R above, reported as "a: ...".)
   double eccentricity = 0.0;
   double true_anomaly = 0.0;  ///< kEccentric* only: chief true anomaly at t0 (rad), finite
+  /// Polled from the right-hand side (cw/parallel.hpp, on the calling thread); once set the
+  /// integration stops and fails with Status::kCancelled. Null: never cancelled.
+  Cancellation* cancel = nullptr;
 };
 
 /// Thrust and mass flow acting on the relative state. Implemented by burn plans.

@@ -18,6 +18,7 @@ enum class Status {
   kUnreachable,           ///< the constrained problem has no solution (e.g. radial target without radial impulse)
   kIntegratorFailure,     ///< the numerical reference integrator did not reach the requested time
   kUnavailable,           ///< the feature was not compiled in
+  kCancelled,             ///< stopped early by a cw::Cancellation (cw/parallel.hpp); outputs are incomplete
 };
 
 /// A value, or the reason it could not be computed. `value` is value-initialised on failure.

@@ -10,6 +10,7 @@ names the parameter and the rule it broke.
 """
 
 from . import _core  # noqa: F401 (cwpy._core, the extension)
+from . import limits  # noqa: F401 (cwpy.limits: work and memory bounds)
 from ._version import __version__  # noqa: F401
 from ._core import G0, HAS_CVODE, MU_EARTH, R_EARTH, R_EARTH_DISSERTATION
 from .burns import (BurnPlan, ConstantAccelerationBurn, ExponentialMassBurn, LinearMassBurn,

@@ -71,6 +71,7 @@ class Status(_CoreEnum):
     UNREACHABLE = 4
     INTEGRATOR_FAILURE = 5
     UNAVAILABLE = 6
+    CANCELLED = 7
 
 _On = Union[Thruster, str]
 _PcMethodArg = Union[PcMethod, str]
@@ -275,3 +276,7 @@ class PcDilution:
     scale: float
     diluted: bool
 def pc_dilution(r: _A, v: _A, cov: _A, hbr: float, method: _PcMethodArg) -> PcDilution: ...
+
+# work and memory bounds (bindings/interrupt.hpp; public interface cwpy.limits)
+def get_limits() -> Dict[str, float]: ...
+def set_limit(name: str, value: float) -> None: ...

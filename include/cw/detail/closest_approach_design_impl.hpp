@@ -152,7 +152,7 @@ Result<BurnDesign<Scalar>> design_closest_approach(const Encounter<Scalar>& enc,
   for (int k = 0; k < kMaxTightenings; ++k) {
     const auto d = design_min_propellant<double>(e, v, target, surrogate);
     if (!d) {
-      if (hi_c >= 0.0) break;
+      if (hi_c >= 0.0 && d.status != Status::kCancelled) break;
       return cast_result<Scalar>(d);
     }
     const auto checked = with_closest(e, v, d.value, w.value);

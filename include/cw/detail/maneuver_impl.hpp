@@ -21,6 +21,7 @@
 #include "cw/detail/roots.hpp"
 #include "cw/linear_mass.hpp"
 #include "cw/orbit.hpp"
+#include "cw/parallel.hpp"
 #include "cw/status.hpp"
 #include "cw/stm.hpp"
 #include "cw/types.hpp"
@@ -244,6 +245,7 @@ struct Problem {
   double start_min, end_max;
   Mat3<double> proj;  ///< identity (miss at tc) or the encounter-plane projector
   Vec3<double> c;     ///< projected coast position at tc
+  Cancellation* cancel = nullptr;  ///< DesignOptions::cancel
 };
 
 /// Miss at tc for (s, d, mdot), the chosen direction, and (optionally) its gradient.
@@ -287,6 +289,7 @@ inline double first_crossing(const Problem& pb, double s, double mdot, double re
   auto excess = [&](double d) { return miss_eval(pb, s, d, mdot, false).miss - required; };
   double lo = 0.0, f_lo = excess(0.0);
   for (int k = 1; k <= samples; ++k) {
+    if (stop_requested(pb.cancel, true)) return inf;  // cancelled: every start is infeasible
     const double d = k == samples ? dmax : dmax * static_cast<double>(k) / samples;
     const double f = excess(d);
     if (f >= 0.0) {
@@ -390,6 +393,7 @@ inline DesignOptions<double> to_double(const DesignOptions<float>& o) noexcept {
   d.duration_samples = o.duration_samples;
   d.window_start = double(o.window_start);
   d.window_end = double(o.window_end);
+  d.cancel = o.cancel;
   return d;
 }
 inline const DesignOptions<double>& to_double(const DesignOptions<double>& o) noexcept { return o; }
@@ -426,6 +430,7 @@ inline Result<Problem> make_problem(const Encounter<double>& enc, const Maneuver
   p.fixed = opt.mode == DirectionMode::kFixed ? Vec3<double>(opt.fixed.normalized()) : opt.fixed;
   p.start_min = opt.start_min;
   p.end_max = end_max;
+  p.cancel = opt.cancel;
   const Vec6<double> xc = propagate(enc.x0, enc.tc, MeanMotion<double>(enc.n));
   p.proj.setIdentity();
   if (opt.metric == MissMetric::kEncounterPlane || opt.metric == MissMetric::kClosestApproach) {

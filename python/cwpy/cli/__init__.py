@@ -26,7 +26,7 @@ from .._version import __version__
 from . import demo, design, evade, map as map_command, rendezvous
 from .output import Progress
 from ..diagnostics import CwpyWarning
-from .parser import build
+from .parser import EXIT_USAGE, build, typed_options
 # kept importable from cwpy.cli for a release (they moved with their command)
 from .demo import maneuver_row
 from .design import design_maneuver
@@ -43,6 +43,22 @@ COMMANDS: Tuple[ModuleType, ...] = (demo, map_command, evade, design, rendezvous
 
 #: Exit status of a run stopped by ``--strict`` on a cwpy warning.
 EXIT_STRICT = 3
+
+#: Exit status of a run stopped by Ctrl-C (128 + SIGINT, the shell's convention).
+EXIT_INTERRUPTED = 130
+
+
+def _error_line(exc: BaseException, options: str) -> str:
+    """The one line of a failed command: the library's ``"<parameter>: <rule>"`` message, led by
+    the options the user typed when it does not name an option itself (the library names its own
+    parameters: ``evade --ve 1e300`` fails in ``x0``, ``rendezvous --period`` in
+    ``plane_offset_deg``). Exceptions other than ValueError carry their type."""
+    text = " ".join(str(exc).split()) or type(exc).__name__
+    if not isinstance(exc, ValueError):
+        text = f"{type(exc).__name__}: {text}"
+    if options and not text.startswith("--"):
+        text = f"{options}: {text}"
+    return f"cwpy: error: {text}"
 
 
 class _WarningLines:
@@ -73,8 +89,19 @@ class _WarningLines:
 
 def main(argv: Optional[List[str]] = None) -> int:
     """Entry point of the ``cwpy`` console script; returns the exit status (0 done, 1 I/O
-    error, 2 bad arguments, 3 a warning under ``--strict``). Without a command it prints the help
-    and the main job, and does nothing else; options without a command are the demo's."""
+    error, 2 bad arguments or any other failure, 3 a warning under ``--strict``, 130 Ctrl-C).
+    Without a command it prints the help and the main job, and does nothing else; options without
+    a command are the demo's. A failure is one line on stderr that names the option the user
+    typed (never a traceback)."""
+    try:
+        return _run(argv)
+    except KeyboardInterrupt:
+        print("cwpy: interrupted", file=sys.stderr)
+        return EXIT_INTERRUPTED
+
+
+def _run(argv: Optional[List[str]]) -> int:
+    """:func:`main` without the Ctrl-C handling."""
     parser = build(__doc__.split("\n")[0], __version__, COMMANDS)
     argv = list(sys.argv[1:] if argv is None else argv)
     if not argv:
@@ -103,9 +130,9 @@ def main(argv: Optional[List[str]] = None) -> int:
         except CwpyWarning as w:
             print(f"cwpy: error: --strict: {type(w).__name__}: {w}", file=sys.stderr)
             return EXIT_STRICT
-        except ValueError as exc:
-            print(f"cwpy: error: {exc}", file=sys.stderr)
-            return 2
         except OSError as exc:
             print(f"cwpy: error: {exc}", file=sys.stderr)
             return 1
+        except Exception as exc:  # noqa: BLE001 (every failure is one line, never a traceback)
+            print(_error_line(exc, typed_options(parser, argv)), file=sys.stderr)
+            return EXIT_USAGE

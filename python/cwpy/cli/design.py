@@ -19,7 +19,7 @@ from ..scenarios import Scenario, Vehicle, encounter_window, initial_state, orbi
 from ..stm import propagate
 from ..typing import DirectionArg, DirectionName, MissMetricArg, MissMetricName
 from .output import Progress, dump_json, fmt, outdir, table, write_csv
-from .parser import (encounter, encounter_args, nonnegative, output_args, positive,
+from .parser import (count0, encounter, encounter_args, nonnegative, output_args, positive,
                      radii_args, scenario_vehicle_args)
 
 __all__ = ["DESIGN_DIRECTIONS", "design_maneuver", "run", "add_parser"]
@@ -273,7 +273,7 @@ def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None
                         "min |r(t)| over the window, certified), encounter-plane (|r(t_c)| "
                         "without its part along the relative velocity, the closest approach of "
                         "a fast encounter) or tc (|r(t_c)|, the dissertation's)")
-    s.add_argument("--pareto", type=int, default=12, metavar="N",
+    s.add_argument("--pareto", type=count0, default=12, metavar="N",
                    help="points on the Pareto fronts (0: none; default 12)")
     s.add_argument("--sigma", type=positive, nargs=2, default=(0.05, 1e-5),
                    metavar=("KM", "KM_S"),

@@ -11,6 +11,7 @@ from typing import Any, Callable, Dict, List, Mapping, Optional, Sequence
 import numpy as np
 
 from ..collision import collision_map
+from ..limits import check_output
 from ..orbit import mean_motion
 from ..scenarios import MU, R_E, STRATEGY_I, STRATEGY_II
 from .output import Progress, dump_json, outdir, table, write_csv
@@ -25,6 +26,8 @@ def _grid(start: float, stop: float, step: float, name: str,
     if stop < start:
         raise ValueError(f"{name}: the end must be >= the start")
     slack = 1e-9 * max(1.0, abs(stop))
+    # the size first, so that a tiny step is refused before numpy allocates it (cwpy.limits)
+    check_output(name, (stop - start) / step + 1.0, 8.0)
     return np.arange(start, stop + slack if include_end else stop - slack, step)
 
 

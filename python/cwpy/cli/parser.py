@@ -1,5 +1,10 @@
 """The ``cwpy`` argument parser: option types whose errors name the option, the argument groups
-shared by several commands, and the parser built from the commands' modules."""
+shared by several commands, and the parser built from the commands' modules.
+
+Every numeric option goes through one of the types below. They refuse what no command can use
+before anything runs: non-numbers, non-finite values, magnitudes above :data:`MAX_MAGNITUDE`
+(beyond the package's physical box, docs/contract.md: ``--ve 1e300`` would overflow the state) and
+counts outside ``[0 or 1, MAX_COUNT]``. A refused option is one line on stderr naming it, exit 2."""
 
 from __future__ import annotations
 
@@ -14,8 +19,28 @@ from .. import scenarios
 from ..scenarios import Scenario, Vehicle, initial_state, orbit
 from ..typing import FloatArray
 
-__all__ = ["positive", "nonnegative", "initial_distance", "finite", "count", "vehicle_arg", "scenario_arg",
-           "output_args", "encounter_args", "encounter", "radii_args", "scenario_vehicle_args", "build"]
+__all__ = ["positive", "nonnegative", "initial_distance", "finite", "count", "count0", "vehicle_arg",
+           "scenario_arg", "output_args", "encounter_args", "encounter", "radii_args",
+           "scenario_vehicle_args", "build", "Parser", "MAX_MAGNITUDE", "MAX_COUNT", "EXIT_USAGE"]
+
+#: Largest magnitude of a numeric option (km, s, kg, km/s, deg): beyond the physical box of every
+#: command (positions <= 1e6 km, |n t| <= 1e9, velocities <= 1e2 km/s; docs/contract.md).
+MAX_MAGNITUDE = 1e9
+
+#: Largest integer option (samples, Pareto points, threads): each costs work and memory.
+MAX_COUNT = 1_000_000
+
+#: Exit status of a bad argument or of any other failure of a command (1: I/O, 3: --strict).
+EXIT_USAGE = 2
+
+
+class Parser(argparse.ArgumentParser):
+    """The parser of ``cwpy`` and its subcommands: a bad argument is one line on stderr,
+    ``<prog>: error: argument --opt: <rule>``, and exit status 2 (argparse's default adds the
+    usage text; ``--help`` still shows it)."""
+
+    def error(self, message: str):  # type: ignore[override]
+        self.exit(EXIT_USAGE, f"{self.prog}: error: {message} (see '{self.prog} --help')\n")
 
 
 def positive(s: str) -> float:
@@ -50,17 +75,32 @@ def finite(s: str) -> float:
         raise argparse.ArgumentTypeError(f"expected a number (got {s!r})") from None
     if not math.isfinite(v):
         raise argparse.ArgumentTypeError(f"must be finite (got {s})")
+    if abs(v) > MAX_MAGNITUDE:
+        raise argparse.ArgumentTypeError(
+            f"|value| must be <= {MAX_MAGNITUDE:g}, the package's physical box (got {s})")
     return v
 
 
-def count(s: str) -> int:
+def _integer(s: str, low: int) -> int:
     try:
         v = int(s)
     except ValueError:
         raise argparse.ArgumentTypeError(f"expected an integer (got {s!r})") from None
-    if v < 1:
-        raise argparse.ArgumentTypeError(f"must be >= 1 (got {s})")
+    if v < low:
+        raise argparse.ArgumentTypeError(f"must be >= {low} (got {s})")
+    if v > MAX_COUNT:
+        raise argparse.ArgumentTypeError(f"must be <= {MAX_COUNT} (got {s})")
     return v
+
+
+def count(s: str) -> int:
+    """An integer option in [1, MAX_COUNT] (threads, samples)."""
+    return _integer(s, 1)
+
+
+def count0(s: str) -> int:
+    """An integer option in [0, MAX_COUNT] (0: none, e.g. ``--pareto 0``)."""
+    return _integer(s, 0)
 
 
 def vehicle_arg(s: str) -> Vehicle:
@@ -140,12 +180,45 @@ def build(description: str, version: str,
           commands: Sequence[ModuleType]) -> argparse.ArgumentParser:
     """The ``cwpy`` parser: one subcommand per module of ``commands`` (each has
     ``add_parser(subparsers)``, which registers its options and its ``run`` function)."""
-    p = argparse.ArgumentParser(prog="cwpy", description=description,
-                                epilog=f"{MAIN_JOB}\nRun 'cwpy COMMAND --help' for a command's "
-                                       "options; options without a command are the demo's.",
-                                formatter_class=argparse.RawDescriptionHelpFormatter)
+    p = Parser(prog="cwpy", description=description,
+               epilog=f"{MAIN_JOB}\nRun 'cwpy COMMAND --help' for a command's "
+                      "options; options without a command are the demo's.",
+               formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--version", action="version", version=f"cwpy {version}")
     sub = p.add_subparsers(dest="command", metavar="COMMAND")
     for command in commands:
         command.add_parser(sub)
     return p
+
+
+def typed_options(parser: argparse.ArgumentParser, argv: Sequence[str]) -> str:
+    """The options of ``argv`` that take a value, as the user typed them (``"--ve 1e300"``), for
+    an error message whose cause the library names by its own parameter (``x0: ...``); flags
+    (``--json``, ``-q``) and ``--out`` are left out. ``argv[0]`` is the command."""
+    sub = _subparser(parser, argv[0]) if argv else None
+    if sub is None:
+        return ""
+    actions = sub._option_string_actions  # noqa: SLF001 (argparse has no public lookup)
+    words: list = []
+    i = 1
+    while i < len(argv):
+        token = argv[i]
+        name, eq, value = token.partition("=")
+        action = actions.get(name)
+        i += 1
+        if action is None or action.nargs == 0 or name == "--out":
+            continue
+        if eq:
+            words.append(token)
+            continue
+        k = action.nargs if isinstance(action.nargs, int) else 1
+        words.append(" ".join([name, *argv[i:i + k]]))
+        i += k
+    return ", ".join(words)
+
+
+def _subparser(parser: argparse.ArgumentParser, command: str) -> Optional[argparse.ArgumentParser]:
+    for action in parser._actions:  # noqa: SLF001
+        if isinstance(action, argparse._SubParsersAction):  # noqa: SLF001
+            return action.choices.get(command)
+    return None

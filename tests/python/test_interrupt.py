@@ -1,0 +1,171 @@
+"""Issue 13, classes 1 and 2: every long call stops on Ctrl-C within 0.5 s with KeyboardInterrupt
+and no output, and calls whose work or output would exceed a bound (cwpy.limits) are refused
+before they start, with an error that names the parameters and the size.
+
+The Ctrl-C test runs each long call in a subprocess, sends SIGINT once the call is inside the
+compiled core, and measures the time from the signal to the end of the process (which includes
+the interpreter's own exit)."""
+
+import math
+import os
+import signal
+import subprocess
+import sys
+import textwrap
+import time
+
+import numpy as np
+import pytest
+
+import cwpy
+from cwpy import _core
+
+#: Upper bound of the measured latency (issue 13).
+LATENCY_BOUND_S = 0.5
+
+#: The calls, each running for several seconds on this machine (2 cores) when not interrupted.
+#: The setup builds the inputs; the call is the one long call into the core.
+_SETUP = """
+import sys, time
+import numpy as np
+import cwpy
+n = cwpy.mean_motion(6378.0 + 220.0)
+x0 = np.array([1.0, -2.0, 0.5, 1e-3, 2e-3, -1e-3])
+"""
+LONG_CALLS = {
+    # 360 x 180 x 300 = 1.9e7 cases (1.1 GB of output, below max_output_bytes)
+    "collision_map": ("", "cwpy.collision_map(3.0, np.arange(0.0, 360.0, 1.0), np.arange(0.0, 180.0, 1.0),"
+                          " np.arange(1200.0, 3000.0, 6.0), n, a=6598.0)"),
+    # 4e6 states with a burn plan (the plan walk per state): batch propagate. The states are
+    # given as an (N, 6) array: a broadcast x0 would be copied by numpy first, which no signal
+    # interrupts (see the report of issue 13)
+    "propagate": ("burn = cwpy.LinearMassBurn(start=10.0, duration=500.0, m0=1000.0, mdot=0.5,"
+                  " ve=[0.0, 3.0, 0.0], on='chief'); t = np.linspace(0.0, 5000.0, 4_000_000);"
+                  " xs = np.tile(x0, (t.size, 1))",
+                  "cwpy.propagate(xs, t, n, burns=[burn])"),
+    # 3e6 STMs (0.9 GB of output)
+    "stm": ("t = np.linspace(0.0, 5000.0, 3_000_000)", "cwpy.stm(t, n=n)"),
+    # a design search with a fine grid (2000 x 7 x 1000 evaluations)
+    "min_propellant_burn": ("", "cwpy.min_propellant_burn(x0, 2000.0, n=n, m0=1000.0, dry_mass=100.0,"
+                                " ve=3.0, mdot_range=(0.1, 1.0), required_miss=5.0,"
+                                " start_samples=2000, duration_samples=1000)"),
+    # CVODE over 1e4 rad of phase (1600 orbits, below max_integration_phase)
+    "integrate": ("t = np.array([1e4 / n])", "cwpy.integrate(x0, t, n)"),
+}
+
+
+def _child(setup: str, call: str) -> str:
+    return _SETUP + setup + textwrap.dedent(f"""
+        print("ready", flush=True)
+        out = {call}
+        print("done", flush=True)
+    """)
+
+
+def _interrupt(name: str, delay: float = 0.4):
+    """(latency s, stdout, stderr, returncode) of SIGINT sent `delay` s into the long call."""
+    setup, call = LONG_CALLS[name]
+    env = dict(os.environ)
+    p = subprocess.Popen([sys.executable, "-c", _child(setup, call)], stdout=subprocess.PIPE,
+                         stderr=subprocess.PIPE, text=True, env=env)
+    assert p.stdout.readline().strip() == "ready"
+    time.sleep(delay)
+    assert p.poll() is None, f"{name} ended before the signal: not a long call"
+    sent = time.perf_counter()
+    p.send_signal(signal.SIGINT)
+    out, err = p.communicate(timeout=60)
+    return time.perf_counter() - sent, out, err, p.returncode
+
+
+@pytest.mark.skipif(sys.platform == "win32", reason="SIGINT to a subprocess is POSIX")
+@pytest.mark.parametrize("name", sorted(LONG_CALLS))
+def test_ctrl_c_stops_a_long_call_within_half_a_second(name):
+    if name == "integrate" and not cwpy.HAS_CVODE:
+        pytest.skip("built without CVODE")
+    latency, out, err, rc = _interrupt(name)
+    print(f"{name}: SIGINT -> exit in {latency * 1e3:.0f} ms")  # the measured latencies (-s)
+    assert rc != 0 and "KeyboardInterrupt" in err, err
+    assert "done" not in out  # no result: nothing after the interrupted call ran
+    assert latency < LATENCY_BOUND_S, f"{name}: {latency:.3f} s"
+
+
+def test_every_batch_binding_is_interruptible():
+    """The shared helpers are the only way the bindings release the GIL for a loop: no binding
+    source has a gil_scoped_release of its own (bindings/interrupt.hpp, common.hpp)."""
+    root = os.path.join(os.path.dirname(__file__), "..", "..", "bindings")
+    offenders = []
+    for f in sorted(os.listdir(root)):
+        if f.endswith(".cpp"):
+            text = open(os.path.join(root, f), encoding="utf-8").read()
+            if "gil_scoped_release" in text and "for (" in text.split("gil_scoped_release", 1)[1][:400]:
+                offenders.append(f)
+    assert offenders == []
+
+
+# ---- class 2: the output is sized before it is allocated -------------------------------------
+
+def test_collision_map_too_large_is_refused_before_allocating(n_leo):
+    axis = np.arange(0.0, 360.0, 0.01)  # 36000^2 x 40 = 5.2e10 cases, ~3 TB
+    t0 = time.perf_counter()
+    with pytest.raises(MemoryError, match=r"theta_deg, phi_deg, tc: 36000 x 36000 x 40 cases need "
+                                          r"[\d.]+ TB of output, above max_output_bytes"):
+        cwpy.collision_map(3.0, axis, axis, np.linspace(1200.0, 3000.0, 40), n_leo, a=6598.0)
+    assert time.perf_counter() - t0 < 0.5  # refused, not scanned
+
+
+def test_the_output_bound_can_be_raised_and_is_restored(n_leo):
+    # 10 x 10 x 10 cases of 57 bytes: 57 kB, above a 10 kB bound
+    th = np.linspace(0.0, 350.0, 10)
+    with cwpy.limits.override(max_output_bytes=1e4):
+        with pytest.raises(MemoryError, match="max_output_bytes = 10 kB"):
+            cwpy.collision_map(3.0, th, th / 2, np.linspace(1200.0, 3000.0, 10), n_leo, a=6598.0)
+        with pytest.raises(MemoryError, match=r"t: 1000 STMs need 288 kB"):
+            cwpy.stm(np.linspace(0.0, 1.0, 1000), n=n_leo)
+    assert cwpy.limits.get()["max_output_bytes"] == 4 * 2**30
+    with cwpy.limits.override(max_output_bytes=math.inf):
+        assert cwpy.limits.get()["max_output_bytes"] == math.inf
+    assert cwpy.stm(np.linspace(0.0, 1.0, 1000), n=n_leo).shape == (1000, 6, 6)
+
+
+@pytest.mark.parametrize("bad", [0.0, -1.0, math.nan])
+def test_a_bound_must_be_positive(bad):
+    with pytest.raises(ValueError, match="max_output_bytes: a bound must be > 0"):
+        cwpy.limits.set(max_output_bytes=bad)
+    with pytest.raises(ValueError, match="max_cases: unknown limit"):
+        cwpy.limits.set(max_cases=1.0)
+
+
+# ---- work bounds of the searches and integrations --------------------------------------------
+
+def test_design_search_beyond_the_work_bound_is_a_named_error(n_leo):
+    x0 = np.array([1.0, -2.0, 0.5, 1e-3, 2e-3, -1e-3])
+    kw = dict(n=n_leo, m0=1000.0, dry_mass=100.0, ve=3.0, mdot_range=(0.1, 1.0), required_miss=5.0)
+    t0 = time.perf_counter()
+    with pytest.raises(ValueError, match=r"start_samples, mdot_samples, duration_samples: "
+                                         r"100000 x 7 x 1000 = 7e\+08 grid evaluations, above "
+                                         r"max_design_evaluations = 2e\+07"):
+        cwpy.min_propellant_burn(x0, 2000.0, start_samples=100_000, duration_samples=1000, **kw)
+    assert time.perf_counter() - t0 < 0.5
+    with cwpy.limits.override(max_design_evaluations=100.0):
+        with pytest.raises(ValueError, match="max_design_evaluations = 100"):
+            cwpy.min_propellant_burn(x0, 2000.0, **kw)  # the default grid: 48 x 7 x 24
+    assert cwpy.min_propellant_burn(x0, 2000.0, **kw).propellant > 0.0
+
+
+@pytest.mark.skipif(not cwpy.HAS_CVODE, reason="built without CVODE")
+def test_integration_beyond_the_phase_bound_is_a_named_error(n_leo):
+    x0 = np.array([1.0, -2.0, 0.5, 1e-3, 2e-3, -1e-3])
+    t0 = time.perf_counter()
+    with pytest.raises(ValueError, match=r"t: the integration span n \|t - t0\| = 1\.18e\+06 rad "
+                                         r"\(1\.87e\+05 orbits\) is above max_integration_phase = "
+                                         r"2e\+04 rad"):
+        cwpy.integrate(x0, np.array([1e9]), n_leo)
+    assert time.perf_counter() - t0 < 0.5
+    with cwpy.limits.override(max_integration_phase=1.0):
+        with pytest.raises(ValueError, match="max_integration_phase = 1 rad"):
+            cwpy.integrate(x0, np.array([1000.0]), n_leo)  # 1.18 rad
+    assert cwpy.integrate(x0, np.array([1000.0]), n_leo).shape == (1, 6)
+
+
+def test_status_has_the_cancelled_code():
+    assert int(_core.Status.CANCELLED) == 7
