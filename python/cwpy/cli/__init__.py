@@ -51,12 +51,13 @@ EXIT_INTERRUPTED = 130
 def _error_line(exc: BaseException, options: str) -> str:
     """The one line of a failed command: the library's ``"<parameter>: <rule>"`` message, led by
     the options the user typed when it does not name an option itself (the library names its own
-    parameters: ``evade --ve 1e300`` fails in ``x0``, ``rendezvous --period`` in
-    ``plane_offset_deg``). Exceptions other than ValueError carry their type."""
+    parameters: ``rendezvous --period 1`` fails in ``plane_offset_deg``). Exceptions other than
+    ValueError and MemoryError carry their type."""
     text = " ".join(str(exc).split()) or type(exc).__name__
-    if not isinstance(exc, ValueError):
+    names_an_option = text.startswith("--")
+    if not isinstance(exc, (ValueError, MemoryError)):
         text = f"{type(exc).__name__}: {text}"
-    if options and not text.startswith("--"):
+    if options and not names_an_option:
         text = f"{options}: {text}"
     return f"cwpy: error: {text}"
 
