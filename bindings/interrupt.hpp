@@ -37,7 +37,7 @@ inline constexpr std::size_t kBatchGrain = 2048;
 /// The process-wide bounds (defaults in docs/contract.md).
 struct Limits {
   std::atomic<double> max_output_bytes{4.0 * 1024 * 1024 * 1024};  // 4 GiB
-  std::atomic<double> max_design_evaluations{2.0e7};
+  std::atomic<double> max_design_evaluations{1.0e6};  // ~120 default grids
   std::atomic<double> max_integration_phase{2.0e4};  // rad of n |t - t0|, ~3200 orbits
 };
 
@@ -86,8 +86,9 @@ auto run_interruptible(const Call& call) {
 }
 
 /// Runs `body(begin, end)` (returning an int of problem flags) over [0, count) on `threads` threads
-/// (0: the batch policy of common.hpp's caller) in blocks of `grain` items, with the GIL released
-/// and Ctrl-C checked between blocks; returns the flags OR-ed. `body` must not touch Python.
+/// (cw::resolve_threads; common.hpp's batch_for picks them by size) in blocks of `grain` items,
+/// with the GIL released and Ctrl-C checked between blocks; returns the flags OR-ed. Call it with
+/// the GIL held; `body` must not touch Python.
 template <typename Body>
 int interruptible_for(py::ssize_t count, unsigned threads, const Body& body,
                       std::size_t grain = kBatchGrain) {

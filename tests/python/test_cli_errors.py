@@ -111,7 +111,7 @@ def test_ctrl_c_exits_130_with_one_line():
     p = subprocess.Popen([sys.executable, "-m", "cwpy", "map", "--theta-step", "1", "--phi-step",
                           "1", "--tc-step", "3", "--json"], stdout=subprocess.PIPE,
                          stderr=subprocess.PIPE, text=True, env=dict(os.environ))
-    time.sleep(2.0)
+    time.sleep(4.0)  # past the imports (a Ctrl-C before main() runs is Python's own traceback)
     assert p.poll() is None
     sent = time.perf_counter()
     p.send_signal(signal.SIGINT)

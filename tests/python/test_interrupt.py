@@ -45,10 +45,10 @@ LONG_CALLS = {
                   "cwpy.propagate(xs, t, n, burns=[burn])"),
     # 3e6 STMs (0.9 GB of output)
     "stm": ("t = np.linspace(0.0, 5000.0, 3_000_000)", "cwpy.stm(t, n=n)"),
-    # a design search with a fine grid (2000 x 7 x 1000 evaluations)
+    # a design search with a fine grid (400 x 7 x 300 evaluations: ~100 default grids)
     "min_propellant_burn": ("", "cwpy.min_propellant_burn(x0, 2000.0, n=n, m0=1000.0, dry_mass=100.0,"
                                 " ve=3.0, mdot_range=(0.1, 1.0), required_miss=5.0,"
-                                " start_samples=2000, duration_samples=1000)"),
+                                " start_samples=400, duration_samples=300)"),
     # CVODE over 1e4 rad of phase (1600 orbits, below max_integration_phase)
     "integrate": ("t = np.array([1e4 / n])", "cwpy.integrate(x0, t, n)"),
 }
@@ -143,7 +143,7 @@ def test_design_search_beyond_the_work_bound_is_a_named_error(n_leo):
     t0 = time.perf_counter()
     with pytest.raises(ValueError, match=r"start_samples, mdot_samples, duration_samples: "
                                          r"100000 x 7 x 1000 = 7e\+08 grid evaluations, above "
-                                         r"max_design_evaluations = 2e\+07"):
+                                         r"max_design_evaluations = 1e\+06"):
         cwpy.min_propellant_burn(x0, 2000.0, start_samples=100_000, duration_samples=1000, **kw)
     assert time.perf_counter() - t0 < 0.5
     with cwpy.limits.override(max_design_evaluations=100.0):
