@@ -71,6 +71,7 @@ class Status(_CoreEnum):
     UNREACHABLE = 4
     INTEGRATOR_FAILURE = 5
     UNAVAILABLE = 6
+    CANCELLED = 7
 
 _On = Union[Thruster, str]
 _PcMethodArg = Union[PcMethod, str]
@@ -346,3 +347,6 @@ def evaluate_cam_burns(r: _A, v: _A, v_rot: _A, cov: _A, hbr: float, n: float, m
                        dry_mass: float, ve: float, pc_max: float, margin: float,
                        method: _PcMethodArg, start_before_tca: _A, duration: _A, mdot: _A,
                        u: _A) -> Tuple[_A, _A]: ...
+# work and memory bounds (bindings/interrupt.hpp; public interface cwpy.limits)
+def get_limits() -> Dict[str, float]: ...
+def set_limit(name: str, value: float) -> None: ...
