@@ -56,6 +56,9 @@ if(CW_SANITIZE)
   target_link_options(cw_warnings INTERFACE -fsanitize=address,undefined)
 endif()
 
+# --- the vectorized batch kernels (src/simd/, cmake/CwSimd.cmake) ----------------------------------
+include(CwSimd)
+
 # --- the compiled CVODE reference (src/) ---------------------------------------------------------
 include(CwSundials)
 cw_find_sundials()  # sets CW_HAS_CVODE, and says why not when SUNDIALS cannot be used

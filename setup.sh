@@ -17,7 +17,7 @@ root=$PWD
 jobs=$(nproc)
 
 # --- system packages ---------------------------------------------------------------------------
-packages=(g++ cmake ninja-build libeigen3-dev libsundials-dev pybind11-dev catch2 libbenchmark-dev
+packages=(g++ cmake ninja-build libeigen3-dev libsundials-dev pybind11-dev catch2 libbenchmark-dev libxsimd-dev
           python3 python3-venv python3-dev clang pkg-config)
 missing=()
 for p in "${packages[@]}"; do

@@ -117,3 +117,12 @@ if(CW_PYTEST_PYTHON)
                    --check ${PROJECT_SOURCE_DIR}/include/cw/detail/sici_tables.hpp)
   set_tests_properties(tools:sici_tables PROPERTIES SKIP_RETURN_CODE 77)
 endif()
+
+# The vectorized batch kernels against the scalar paths, each instruction-set level forced in turn
+# (CW_SIMD; a level this machine lacks is reported and not tested).
+add_executable(cw_simd_tests simd/test_simd.cpp)
+target_link_libraries(cw_simd_tests PRIVATE cw_simd cw::cw cw::warnings Catch2::Catch2WithMain)
+foreach(level scalar sse2 avx2 avx512)
+  add_test(NAME simd:${level} COMMAND cw_simd_tests)
+  set_tests_properties(simd:${level} PROPERTIES ENVIRONMENT "CW_SIMD=${level}")
+endforeach()

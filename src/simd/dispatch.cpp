@@ -1,0 +1,114 @@
+// Run-time choice of the batch kernels' instruction set (simd_dispatch.hpp).
+#include "simd_dispatch.hpp"
+
+#include <atomic>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+
+#include "cw/stm.hpp"
+#include "kernels.hpp"
+#if CW_SIMD_X86
+#include <xsimd/xsimd.hpp>
+#endif
+
+namespace cw::simd {
+
+namespace {
+
+Isa detect_best() noexcept {
+#if CW_SIMD_X86
+  const auto cpu = xsimd::available_architectures();
+  if (cpu.avx512f && cpu.avx512cd && cpu.avx512dq && cpu.avx512bw) return Isa::kAvx512;
+  if (cpu.avx2 && cpu.fma3_avx2) return Isa::kAvx2;
+  if (cpu.sse2) return Isa::kSse2;
+#endif
+  return Isa::kScalar;
+}
+
+/// CW_SIMD from the environment, if it names an available level; else the best.
+Isa initial_isa() noexcept {
+  const Isa best = detect_best();
+  const char* env = std::getenv("CW_SIMD");
+  if (env == nullptr) return best;
+  for (Isa isa : {Isa::kScalar, Isa::kSse2, Isa::kAvx2, Isa::kAvx512}) {
+    if (std::strcmp(env, isa_name(isa)) == 0 && int(isa) <= int(best)) return isa;
+  }
+  return best;
+}
+
+std::atomic<int>& active() noexcept {
+  static std::atomic<int> level{int(initial_isa())};
+  return level;
+}
+
+template <typename T>
+void scalar_propagate(const T* x0, const T* t, T n, T* out, std::size_t count) noexcept {
+  for (std::size_t i = 0; i < count; ++i) {
+    const Vec6<T> x = Eigen::Map<const Vec6<T>>(x0 + 6 * i);
+    Eigen::Map<Vec6<T>>(out + 6 * i) = cw::propagate(x, t[i], MeanMotion<T>(n));
+  }
+}
+
+template <typename T>
+void dispatch_propagate(const T* x0, const T* t, T n, T* out, std::size_t count) noexcept {
+  switch (active_isa()) {
+#if CW_SIMD_X86
+    case Isa::kAvx512: return avx512::propagate_batch(x0, t, double(n), out, count);
+    case Isa::kAvx2: return avx2::propagate_batch(x0, t, double(n), out, count);
+    case Isa::kSse2: return sse2::propagate_batch(x0, t, double(n), out, count);
+#endif
+    default: return scalar_propagate(x0, t, n, out, count);
+  }
+}
+
+}  // namespace
+
+const char* isa_name(Isa isa) noexcept {
+  switch (isa) {
+    case Isa::kSse2: return "sse2";
+    case Isa::kAvx2: return "avx2";
+    case Isa::kAvx512: return "avx512";
+    default: return "scalar";
+  }
+}
+
+bool isa_available(Isa isa) noexcept { return int(isa) <= int(detect_best()); }
+
+Isa best_isa() noexcept { return detect_best(); }
+
+Isa active_isa() noexcept { return Isa(active().load(std::memory_order_relaxed)); }
+
+bool set_isa(Isa isa) noexcept {
+  if (!isa_available(isa)) return false;
+  active().store(int(isa), std::memory_order_relaxed);
+  return true;
+}
+
+void propagate_batch(const double* x0, const double* t, double n, double* out,
+                     std::size_t count) noexcept {
+  dispatch_propagate(x0, t, n, out, count);
+}
+
+void propagate_batch(const float* x0, const float* t, float n, float* out,
+                     std::size_t count) noexcept {
+  dispatch_propagate(x0, t, n, out, count);
+}
+
+void sincos_omc(const double* x, double* s, double* c, double* omc, std::size_t count) noexcept {
+  switch (active_isa()) {
+#if CW_SIMD_X86
+    case Isa::kAvx512: return avx512::sincos_omc(x, s, c, omc, count);
+    case Isa::kAvx2: return avx2::sincos_omc(x, s, c, omc, count);
+    case Isa::kSse2: return sse2::sincos_omc(x, s, c, omc, count);
+#endif
+    default:
+      for (std::size_t i = 0; i < count; ++i) {
+        s[i] = std::sin(x[i]);
+        c[i] = std::cos(x[i]);
+        omc[i] = detail::one_minus_cos_from(s[i], c[i]);
+      }
+  }
+}
+
+}  // namespace cw::simd

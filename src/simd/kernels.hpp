@@ -1,0 +1,18 @@
+#pragma once
+/// @file kernels.hpp
+/// The per-instruction-set entry points, one namespace per kernels_<isa>.cpp (see simd_dispatch.hpp).
+
+#include <cstddef>
+
+#define CW_SIMD_DECLARE_KERNELS(ns)                                                              \
+  namespace cw::simd::ns {                                                                       \
+  void propagate_batch(const double* x0, const double* t, double n, double* out,                \
+                       std::size_t count) noexcept;                                              \
+  void propagate_batch(const float* x0, const float* t, double n, float* out,                   \
+                       std::size_t count) noexcept;                                              \
+  void sincos_omc(const double* x, double* s, double* c, double* omc, std::size_t count) noexcept; \
+  }
+
+CW_SIMD_DECLARE_KERNELS(sse2)
+CW_SIMD_DECLARE_KERNELS(avx2)
+CW_SIMD_DECLARE_KERNELS(avx512)

@@ -1,0 +1,46 @@
+#pragma once
+/// @file simd_dispatch.hpp
+/// Run-time instruction-set dispatch of the vectorized batch kernels (cw::simd, compiled: the
+/// kernels of include/cw/detail/simd_*.hpp built once per instruction set in kernels_*.cpp, each
+/// with its own -m flags, so one binary serves every x86-64). Frame RSW, state
+/// [x, y, z, vx, vy, vz], km, km/s, s; n in rad/s.
+///
+/// The level used is the best this CPU and this build have, unless the environment variable
+/// CW_SIMD (scalar, sse2, avx2, avx512), read at the first call, or set_isa asks for a lower one.
+/// scalar is cw::propagate per state (the reference the vector levels are tested against).
+
+#include <cstddef>
+
+namespace cw::simd {
+
+/// Instruction-set levels, in increasing order.
+enum class Isa { kScalar = 0, kSse2 = 1, kAvx2 = 2, kAvx512 = 3 };
+
+/// "scalar", "sse2", "avx2" (with FMA3) or "avx512" (AVX-512F, CD, DQ, BW).
+const char* isa_name(Isa isa) noexcept;
+
+/// True if this build has the level's kernels and this CPU runs them.
+bool isa_available(Isa isa) noexcept;
+
+/// The best available level.
+Isa best_isa() noexcept;
+
+/// The level the batch calls use now (CW_SIMD or set_isa, else best_isa()).
+Isa active_isa() noexcept;
+
+/// Makes the batch calls use `isa`; false (and nothing changed) if it is not available.
+bool set_isa(Isa isa) noexcept;
+
+/// count states x0 (rows of 6, C order) at times t -> out (rows of 6): cw::propagate per state,
+/// vectorized across states (include/cw/detail/simd_propagate.hpp for the accuracy).
+void propagate_batch(const double* x0, const double* t, double n, double* out,
+                     std::size_t count) noexcept;
+/// The same in float storage (computed in double, as cw::propagate<float>).
+void propagate_batch(const float* x0, const float* t, float n, float* out,
+                     std::size_t count) noexcept;
+
+/// sin x, cos x, 1 - cos x of count phases (rad), vectorized (include/cw/detail/simd_math.hpp for
+/// the accuracy; scalar: std::sin, std::cos and 1 - cos from them).
+void sincos_omc(const double* x, double* s, double* c, double* omc, std::size_t count) noexcept;
+
+}  // namespace cw::simd
