@@ -3,6 +3,7 @@
 #include <benchmark/benchmark.h>
 
 #include <cw/stm.hpp>
+#include <simd_dispatch.hpp>
 #include <vector>
 
 #include "bench_common.hpp"
@@ -57,3 +58,55 @@ static void BM_PropagateBatch(benchmark::State& state) {
 }
 BENCHMARK_TEMPLATE(BM_PropagateBatch, float)->Unit(benchmark::kMillisecond);
 BENCHMARK_TEMPLATE(BM_PropagateBatch, double)->Unit(benchmark::kMillisecond);
+
+// The vectorized batch (src/simd, run-time dispatch) at each instruction-set level (arg 0: scalar
+// cw::propagate per state, 1 sse2, 2 avx2, 3 avx512; a level this CPU lacks is skipped), on 1e6
+// states (memory traffic included, as BM_PropagateBatch) and on 4096 (L1/L2-resident: the kernel's
+// own cost).
+template <typename S>
+static void BM_PropagateBatchSimd(benchmark::State& state) {
+  const auto isa = cw::simd::Isa(state.range(0));
+  if (!cw::simd::set_isa(isa)) {
+    state.SkipWithError("instruction set not available on this CPU");
+    return;
+  }
+  const auto count = std::size_t(state.range(1));
+  const S n = static_cast<S>(bench::kN);
+  const std::vector<double> td = bench::spread(count, 0.0, 6000.0);
+  std::vector<S> t(count), x(6 * count), out(6 * count);
+  const cw::Vec6<S> base = bench::x0().cast<S>();
+  for (std::size_t i = 0; i < count; ++i) {
+    t[i] = static_cast<S>(td[i]);
+    for (int j = 0; j < 6; ++j) x[6 * i + j] = base(j) * static_cast<S>(1.0 + 1e-3 * double(i % 1000));
+  }
+  for (auto _ : state) {
+    cw::simd::propagate_batch(x.data(), t.data(), n, out.data(), count);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * std::int64_t(count));
+  state.SetLabel(cw::simd::isa_name(isa));
+  cw::simd::set_isa(cw::simd::best_isa());
+}
+BENCHMARK_TEMPLATE(BM_PropagateBatchSimd, double)
+    ->ArgsProduct({{0, 1, 2, 3}, {1'000'000, 4096}})
+    ->Unit(benchmark::kNanosecond);
+BENCHMARK_TEMPLATE(BM_PropagateBatchSimd, float)
+    ->ArgsProduct({{1, 2, 3}, {1'000'000}})
+    ->Unit(benchmark::kNanosecond);
+
+// The memory floor of a 1e6-state batch: read the (N, 6) states and N times, write (N, 6) states
+// (out = t x0), no trigonometry; what no propagate of that batch can beat on this machine.
+static void BM_StreamBatchFloor(benchmark::State& state) {
+  const std::size_t count = 1'000'000;
+  std::vector<double> t = bench::spread(count, 0.0, 6000.0), x(6 * count, 1.5), out(6 * count);
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < count; ++i) {
+      for (std::size_t j = 0; j < 6; ++j) out[6 * i + j] = x[6 * i + j] * t[i];
+    }
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * std::int64_t(count));
+}
+BENCHMARK(BM_StreamBatchFloor)->Unit(benchmark::kMillisecond);

@@ -55,6 +55,17 @@ for tol in ("10", "12"):
         CPP[f"BM_Odeint{st}Exponential/{tol}"] = ("BM_ExponentialMassFinal",
                                                  f"odeint {st.lower()}, exponential burn, rtol 1e-{tol}",
                                                  None)
+# The vectorized batch (issue 14) at each instruction-set level, against the scalar batch.
+for lvl, isa in enumerate(("scalar", "sse2", "avx2", "avx512")):
+    for cnt, what in (("1000000", "batch 1e6"), ("4096", "batch 4096, cache-resident")):
+        CPP[f"BM_PropagateBatchSimd<double>/{lvl}/{cnt}"] = (
+            "BM_PropagateBatchSimd<double>/0/" + cnt if lvl else None,
+            f"homogeneous propagate, double, {what}, {isa}", "bits of cw::propagate")
+    CPP[f"BM_PropagateBatchSimd<float>/{lvl}/1000000"] = (
+        "BM_PropagateBatch<float>", f"homogeneous propagate, float, batch 1e6, {isa}",
+        "bits of cw::propagate")
+CPP["BM_StreamBatchFloor"] = (None, "memory floor of a 1e6 batch: out = t x0 (read 56 B, write 48 B)",
+                              "")
 PEER_SIDE = ("BM_Cvode", "BM_Odeint", "py.numpy", "py.scipy", "py.solve_ivp")
 GRID_CASES = 975061
 SCAN_PER_GRID = ("BM_StrategyIIScan",)  # reported per grid, not per case
@@ -165,6 +176,20 @@ def targets(rows):
     check("homogeneous propagate, double, 1 state (C++)", v and v * ns, 20, "ns/state", False)
     v = t("BM_PropagateBatch<double>")
     check("homogeneous propagate, double, batch 1e6 (C++)", v and v * ns, 20, "ns/state", False)
+    best = None
+    for lvl in (3, 2, 1):
+        if t(f"BM_PropagateBatchSimd<double>/{lvl}/1000000"):
+            best = lvl
+            break
+    if best is not None:
+        isa = ("scalar", "sse2", "avx2", "avx512")[best]
+        v = t(f"BM_PropagateBatchSimd<double>/{best}/1000000")
+        floor = t("BM_StreamBatchFloor")
+        check(f"issue 14: homogeneous propagate, double, batch 1e6, 1 thread ({isa})", v * ns, 8,
+              "ns/state", False, f" (memory floor of that batch in the same run: "
+                                 f"{floor * ns:.3g} ns/state)" if floor else "")
+        v = t(f"BM_PropagateBatchSimd<double>/{best}/4096")
+        check(f"issue 14: same, cache-resident batch of 4096 ({isa})", v and v * ns, 8, "ns/state", False)
     v = t("BM_LinearMassPropagate<double>")
     check("linear-mass burn propagate, double (C++)", v and v * ns, 250, "ns/state", False)
     a, b = t("BM_CvodeLinear/12"), t("BM_LinearMassFinal")
@@ -180,6 +205,8 @@ def targets(rows):
           a and b and a / b, 3, "x", False)
     v = t("py.propagate.batch_1e6")
     check("Python batch homogeneous propagate", v and 1 / v / 1e6, 20, "M states/s", True)
+    check("issue 14: Python batch homogeneous propagate, 2 threads", v and 1 / v / 1e6, 100,
+          "M states/s", True)
     v = t("py.linear_mass.batch_1e6")
     check("Python batch linear-mass propagate", v and 1 / v / 1e6, 3, "M states/s", True)
     a, b = t("py.solve_ivp.DOP853.rtol1e-10"), t("py.linear_mass.scalar")

@@ -9,7 +9,7 @@ message(STATUS "cw: pybind11 ${pybind11_VERSION} from ${pybind11_DIR}")
 
 file(GLOB cw_binding_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 pybind11_add_module(_core ${cw_binding_sources})
-target_link_libraries(_core PRIVATE cw::cw cw_warnings)
+target_link_libraries(_core PRIVATE cw::cw cw_simd cw_warnings)
 if(TARGET cw::reference)
   target_link_libraries(_core PRIVATE cw::reference)
   target_compile_definitions(_core PRIVATE CW_HAS_CVODE=1)

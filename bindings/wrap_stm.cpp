@@ -4,10 +4,18 @@
 #include "common.hpp"
 #include "cw/orbit.hpp"
 #include "cw/stm.hpp"
+#include "simd_dispatch.hpp"
 
 namespace cwpy {
 
 namespace {
+
+/// True if none of the count values is inf or NaN (v * 0 is NaN exactly for those).
+bool all_finite(const double* v, std::size_t count) noexcept {
+  double acc = 0.0;
+  for (std::size_t i = 0; i < count; ++i) acc += v[i] * 0.0;
+  return acc == 0.0;
+}
 
 /// (N,) times -> (N, 6, 6) matrices.
 Array stm_batch(double n, const Array& t) {
@@ -43,12 +51,15 @@ Array propagate_batch(const Array& x0, const Array& t, double n) {
   {
     py::gil_scoped_release release;
     flags = parallel_for(count, [=](py::ssize_t begin, py::ssize_t end) {
+      // cw::propagate per state, vectorized (src/simd); a non-finite input gives a non-finite
+      // output, so the inputs are checked only where an output is not finite.
+      const auto m = std::size_t(end - begin);
+      cw::simd::propagate_batch(xp + 6 * begin, tp + begin, n, op + 6 * begin, m);
+      if (all_finite(op + 6 * begin, 6 * m)) return 0;
       int bad = 0;
       for (py::ssize_t i = begin; i < end; ++i) {
-        const cw::Vec6<double> x = Eigen::Map<const cw::Vec6<double>>(xp + 6 * i);
         if (!std::isfinite(tp[i])) bad |= kBadTime;
-        if (!x.allFinite()) bad |= kBadState;
-        Eigen::Map<cw::Vec6<double>>(op + 6 * i) = cw::propagate(x, tp[i], cw::MeanMotion(n));
+        if (!all_finite(xp + 6 * i, 6)) bad |= kBadState;
       }
       return bad;
     });

@@ -27,11 +27,15 @@ if(CW_HAS_XSIMD)
   message(STATUS "cw: xsimd ${xsimd_VERSION}: batch kernels for SSE2, AVX2, AVX-512 (run-time choice)")
   target_sources(cw_simd PRIVATE ${cw_simd_dir}/kernels_sse2.cpp ${cw_simd_dir}/kernels_avx2.cpp
                                  ${cw_simd_dir}/kernels_avx512.cpp)
-  set_source_files_properties(${cw_simd_dir}/kernels_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
+  # -ffp-contract=off: no multiply-add fused behind the kernels' back, so every level gives the bits
+  # of the scalar cw::propagate (detail/phase_kernel.hpp).
+  set_source_files_properties(${cw_simd_dir}/kernels_sse2.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+  set_source_files_properties(${cw_simd_dir}/kernels_avx2.cpp PROPERTIES
+                              COMPILE_OPTIONS "-mavx2;-mfma;-ffp-contract=off")
   # (-Wno-uninitialized: GCC 12 reports its own _mm512_undefined_* in avx512fintrin.h, a known false
   # positive of that compiler's headers.)
   set_source_files_properties(${cw_simd_dir}/kernels_avx512.cpp PROPERTIES
-    COMPILE_OPTIONS "-mavx512f;-mavx512cd;-mavx512dq;-mavx512bw;-mavx2;-mfma;-Wno-uninitialized")
+    COMPILE_OPTIONS "-mavx512f;-mavx512cd;-mavx512dq;-mavx512bw;-mavx2;-mfma;-ffp-contract=off;-Wno-uninitialized")
   # Its headers only: Debian's xsimd target also asks for an xtl library that is not needed here.
   target_include_directories(cw_simd SYSTEM PRIVATE $<TARGET_PROPERTY:xsimd,INTERFACE_INCLUDE_DIRECTORIES>)
   target_compile_definitions(cw_simd PRIVATE CW_SIMD_X86=1)

@@ -111,12 +111,13 @@ Vec6<Scalar> linear_mass_propagate(const Vec6<Scalar>& x0, Scalar t, MeanMotion<
   const double nd = static_cast<double>(n);
   const double td = static_cast<double>(t);
   const double th = nd * td;
-  const double sincos_th[2] = {std::sin(th), std::cos(th)};
-  const detail::StmTerms<double> k = detail::stm_terms_from_sincos(
-      th, detail::product_error(nd, td, th), sincos_th[0], sincos_th[1]);
-  const Vec6<Scalar> homogeneous =
-      detail::propagate_with_terms(Vec6<double>(x0.template cast<double>()), nd, k)
-          .template cast<Scalar>();
+  const detail::SinCosOmc<double> k = detail::phase_sincos(th);
+  const double sincos_th[2] = {k.s, k.c};
+  const double r[3] = {double(x0(0)), double(x0(1)), double(x0(2))};
+  const double v[3] = {double(x0(3)), double(x0(4)), double(x0(5))};
+  double out[6];
+  detail::propagate_state<double>(nd, 1.0 / nd, th, detail::product_error(nd, td, th), k, r, v, out);
+  const Vec6<Scalar> homogeneous = Eigen::Map<const Vec6<double>>(out).template cast<Scalar>();
   return homogeneous + detail::linear_mass_particular_impl(n, t, m0, mdot, accel_dir_ve, sincos_th);
 }
 

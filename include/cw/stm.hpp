@@ -19,6 +19,7 @@
 #include <cmath>
 #include <type_traits>
 
+#include "cw/detail/phase_kernel.hpp"
 #include "cw/detail/trig.hpp"
 #include "cw/status.hpp"
 #include "cw/types.hpp"
@@ -161,17 +162,28 @@ Vec6<Scalar> propagate_with_terms(const Vec6<Scalar>& x0, Scalar n,
 
 /// Propagate a relative state by t (forward for t > 0, backward for t < 0) on a coast arc.
 /// Phi(t) x0 written out entry by entry (the zero pattern of stm_blocks) instead of building Phi,
-/// one division by n per position row. Measured against Phi x0 in long double
+/// 1/n rounded once. Measured against Phi x0 in long double
 /// (tests/cw/test_stm.cpp): 8.5e-16 normwise (the product stm(t, n) * x0: 1.2e-15).
 /// float states are propagated in double and rounded once (as fast on x86-64, and a few times more
 /// accurate than the float product stm(t, n) * x0: measured 5.3e-8 against 5.0e-7 normwise).
+/// The arithmetic is detail/phase_kernel.hpp's (its own sin and cos, 1/n rounded once), shared
+/// with the vectorized batch kernels (src/simd), which give the same bits on every instruction set.
 template <typename Scalar>
 Vec6<Scalar> propagate(const Vec6<Scalar>& x0, Scalar t, MeanMotion<Scalar> n) noexcept {
   if constexpr (std::is_same_v<Scalar, float>) {
     return propagate<double>(x0.template cast<double>(), double(t), MeanMotion<double>(double(n.value)))
         .template cast<float>();
+  } else if constexpr (!std::is_same_v<Scalar, double>) {  // long double: libm's sin and cos
+    return detail::propagate_with_terms(x0, n.value, detail::stm_terms_fast(n.value, t));
+  } else {
+    const double nv = n.value;
+    const double x = nv * t;
+    const double r[3] = {x0(0), x0(1), x0(2)}, v[3] = {x0(3), x0(4), x0(5)};
+    double out[6];
+    detail::propagate_state<double>(nv, 1.0 / nv, x, detail::product_error(nv, t, x),
+                                    detail::phase_sincos(x), r, v, out);
+    return Eigen::Map<const Vec6<double>>(out);
   }
-  return detail::propagate_with_terms(x0, n.value, detail::stm_terms_fast(n.value, t));
 }
 
 /// Covariance propagation P(t) = Phi(t) P0 Phi(t)^T (linear dynamics, exact).

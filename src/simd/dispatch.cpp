@@ -2,7 +2,6 @@
 #include "simd_dispatch.hpp"
 
 #include <atomic>
-#include <cmath>
 #include <cstdlib>
 #include <cstring>
 
@@ -104,9 +103,10 @@ void sincos_omc(const double* x, double* s, double* c, double* omc, std::size_t 
 #endif
     default:
       for (std::size_t i = 0; i < count; ++i) {
-        s[i] = std::sin(x[i]);
-        c[i] = std::cos(x[i]);
-        omc[i] = detail::one_minus_cos_from(s[i], c[i]);
+        const detail::SinCosOmc<double> k = detail::phase_sincos(x[i]);
+        s[i] = k.s;
+        c[i] = k.c;
+        omc[i] = k.omc;
       }
   }
 }

@@ -7,7 +7,7 @@
 ///
 /// The level used is the best this CPU and this build have, unless the environment variable
 /// CW_SIMD (scalar, sse2, avx2, avx512), read at the first call, or set_isa asks for a lower one.
-/// scalar is cw::propagate per state (the reference the vector levels are tested against).
+/// scalar is cw::propagate per state; every level gives its bits (include/cw/detail/phase_kernel.hpp).
 
 #include <cstddef>
 
@@ -39,8 +39,8 @@ void propagate_batch(const double* x0, const double* t, double n, double* out,
 void propagate_batch(const float* x0, const float* t, float n, float* out,
                      std::size_t count) noexcept;
 
-/// sin x, cos x, 1 - cos x of count phases (rad), vectorized (include/cw/detail/simd_math.hpp for
-/// the accuracy; scalar: std::sin, std::cos and 1 - cos from them).
+/// sin x, cos x, 1 - cos x of count phases (rad): detail::phase_sincos per phase, vectorized
+/// (include/cw/detail/phase_kernel.hpp for the method and its accuracy; the same bits at every level).
 void sincos_omc(const double* x, double* s, double* c, double* omc, std::size_t count) noexcept;
 
 }  // namespace cw::simd

@@ -11,7 +11,7 @@
 #include <random>
 #include <vector>
 
-#include "cw/detail/trig.hpp"
+#include "cw/detail/phase_kernel.hpp"
 #include "cw/stm.hpp"
 #include "simd_dispatch.hpp"
 
@@ -63,7 +63,8 @@ std::vector<double> phases() {
 
 }  // namespace
 
-TEST_CASE("vectorized sin, cos, 1 - cos within 1.5 ulp of long double", "[simd]") {
+TEST_CASE("phase sin, cos, 1 - cos: within 1 ulp (1 - cos 2 ulp) of long double, same bits per level",
+          "[simd]") {
   const std::vector<double> x = phases();
   std::vector<double> s(x.size()), c(x.size()), omc(x.size());
   for (Isa isa : levels()) {
@@ -83,9 +84,16 @@ TEST_CASE("vectorized sin, cos, 1 - cos within 1.5 ulp of long double", "[simd]"
     report(name, "cos (ulp)", worst_c);
     report(name, "1 - cos (ulp)", worst_omc);
     INFO(name);
-    CHECK(worst_s <= 1.5);
-    CHECK(worst_c <= 1.5);
-    CHECK(worst_omc <= 3.0);  // the scalar one_minus_cos_from's bound (s^2 / (1 + c): ~3 roundings)
+    // measured 0.992, 0.995, 1.64 ulp at every level (glibc's sin, cos 0.51; 1 - cos from them 2.9)
+    CHECK(worst_s <= 1.0);
+    CHECK(worst_c <= 1.0);
+    CHECK(worst_omc <= 2.0);
+    std::size_t differ = 0;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      const cw::detail::SinCosOmc<double> k = cw::detail::phase_sincos(x[i]);
+      differ += (k.s != s[i] || k.c != c[i] || k.omc != omc[i]) ? 1 : 0;
+    }
+    CHECK(differ == 0);
   }
   cw::simd::set_isa(cw::simd::best_isa());
 }
@@ -151,30 +159,27 @@ template <typename S>
 struct Tol;
 template <>
 struct Tol<double> {
-  // On these sets (n t up to 40 pi, tiny n t, near sin x = 0) cw::propagate itself measures 8.7e-15
-  // against long double; the vector levels 9.0e-15 (sse2), 9.0e-15 (avx2), 1.0e-14 (avx512), and
-  // 7.5e-15, 6.1e-15, 3.8e-15 against cw::propagate (CW_TEST_REPORT=1 prints them).
+  // On these sets (n t up to 40 pi, tiny n t, near sin x = 0) cw::propagate measures 8.7e-15
+  // against long double (CW_TEST_REPORT=1 prints it), as the vector levels do: they give its bits.
   static constexpr double kVsLong = 3e-14;
-  static constexpr double kVsScalar = 2.5e-14;
 };
 template <>
 struct Tol<float> {
-  // float is computed in double and rounded once: measured 5.8e-8 against long double at every
-  // level (cw::propagate<float> the same) and 0 against cw::propagate<float>.
-  static constexpr double kVsLong = 2e-7;      // test_stm's kPropagate
-  static constexpr double kVsScalar = 1.2e-7;  // two float roundings apart at most, normwise
+  // float is computed in double and rounded once: measured 5.8e-8 against long double.
+  static constexpr double kVsLong = 2e-7;  // test_stm's kPropagate
 };
 
 }  // namespace
 
-TEMPLATE_TEST_CASE("vectorized propagate_batch agrees with cw::propagate and long double", "[simd]",
+TEMPLATE_TEST_CASE("vectorized propagate_batch gives cw::propagate's bits, within its bound of long double", "[simd]",
                    float, double) {
   using S = TestType;
   const double kMeanMotions[] = {1.2e-3, 1.0471975511965976e-3, 7.2921e-5, 1e-6};
   for (Isa isa : levels()) {
     REQUIRE(cw::simd::set_isa(isa));
     const char* name = cw::simd::isa_name(isa);
-    double worst_long = 0, worst_scalar = 0;
+    double worst_long = 0;
+    std::size_t differ = 0;
     for (double n : kMeanMotions) {
       std::vector<S> x0, t;
       corner_cases<S>(n, x0, t);
@@ -189,17 +194,20 @@ TEMPLATE_TEST_CASE("vectorized propagate_batch agrees with cw::propagate and lon
         if (std::fabs(double(S(n)) * double(t[i])) < 1e6) {  // test_stm's kVsLong grid: |n t| <= 1e3
           worst_long = std::max(worst_long, rel(got, ref));
         }
-        const auto scalar_l = scalar.template cast<long double>().eval();
-        worst_scalar = std::max(worst_scalar, rel(got, scalar_l));
+        if (!(got == scalar)) {  // the same bits as cw::propagate (phase_kernel.hpp)
+          if (differ++ == 0) {
+            std::fprintf(stderr, "[%s] first difference: n %.17g t %.17g, %zu of %zu, rel %.3e\n", name, n,
+                         double(t[i]), i, count, rel(got, scalar.template cast<long double>().eval()));
+          }
+        }
         CHECK(got.allFinite());
       }
     }
     report(name, sizeof(S) == 4 ? "propagate float vs long double" : "propagate double vs long double",
            worst_long);
-    report(name, sizeof(S) == 4 ? "propagate float vs scalar" : "propagate double vs scalar", worst_scalar);
     INFO(name);
     CHECK(worst_long <= Tol<S>::kVsLong);
-    CHECK(worst_scalar <= Tol<S>::kVsScalar);
+    CHECK(differ == 0);
   }
   cw::simd::set_isa(cw::simd::best_isa());
 }

@@ -196,6 +196,9 @@ inline DirectionChoice<double> free_direction(const Vec3<double>& c, const Mat3<
   for (int i = 0; i < 3; ++i) w(i) = beta(i) / (lam - mu(i));
   Vec3<double> u = v * w;
   u.normalize();
+  if (!u.allFinite()) {  // lambda within rounding of mu_max (|c| at rounding level): the hard case
+    u = canonical_sign(Vec3<double>(v.col(2)));
+  }
   return {u, (c + g * u).norm()};
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 /// @file detail/simd_sincos_batch.hpp
 /// sin, cos and 1 - cos over an array of phases (rad) with detail/simd_math.hpp's sincos_omc,
-/// lanes beyond its reduction by std::sin / std::cos: what the tests measure its accuracy on.
+/// lanes beyond its reduction by std::sin / std::cos (phase_sincos): what the tests measure.
 
 #include <cmath>
 #include <cstddef>
@@ -18,7 +18,7 @@ void sincos_omc_batch(const double* x, double* s, double* c, double* omc, std::s
   std::size_t i = 0;
   for (; i + W <= count; i += W) {
     const B xi = B::load_unaligned(x + i);
-    const SinCosOmc<A> r = sincos_omc<A>(xi);
+    const SinCosOmc<B> r = phase_sincos<A>(xi);
     r.s.store_unaligned(s + i);
     r.c.store_unaligned(c + i);
     r.omc.store_unaligned(omc + i);
@@ -28,7 +28,7 @@ void sincos_omc_batch(const double* x, double* s, double* c, double* omc, std::s
     alignas(64) double xs[W] = {}, ss[W], cs[W], os[W];
     for (std::size_t l = 0; j + l < count && l < W; ++l) xs[l] = x[j + l];
     const B xb = B::load_aligned(xs);
-    const SinCosOmc<A> r = sincos_omc<A>(xb);
+    const SinCosOmc<B> r = phase_sincos<A>(xb);
     r.s.store_aligned(ss);
     r.c.store_aligned(cs);
     r.omc.store_aligned(os);
@@ -37,12 +37,6 @@ void sincos_omc_batch(const double* x, double* s, double* c, double* omc, std::s
       c[j + l] = cs[l];
       omc[j + l] = os[l];
     }
-  }
-  for (std::size_t j = 0; j < count; ++j) {
-    if (std::abs(x[j]) <= kSimdPhaseMax) continue;
-    s[j] = std::sin(x[j]);
-    c[j] = std::cos(x[j]);
-    omc[j] = c[j] <= 0.5 ? 1.0 - c[j] : s[j] * s[j] / (1.0 + c[j]);
   }
 }
 
