@@ -50,12 +50,16 @@ void propagate_batch(const T* x0, const T* t, double n, T* out, std::size_t coun
   PropagateBlock<W> blk;
   std::size_t base = 0;
   for (; base + W <= count; base += W) {
+#pragma GCC unroll 8
     for (std::size_t l = 0; l < W; ++l) {
+#pragma GCC unroll 6
       for (std::size_t j = 0; j < 6; ++j) blk.in[j][l] = double(x0[6 * (base + l) + j]);
       blk.in[6][l] = double(t[base + l]);
     }
     propagate_lanes<A>(n, inv_n, blk.in, blk.out);
+#pragma GCC unroll 8
     for (std::size_t l = 0; l < W; ++l) {
+#pragma GCC unroll 6
       for (std::size_t j = 0; j < 6; ++j) out[6 * (base + l) + j] = T(blk.out[j][l]);
     }
   }
