@@ -1,0 +1,79 @@
+#pragma once
+/// @file detail/simd_math.hpp
+/// detail/phase_kernel.hpp's operations on xsimd batches of double (any instruction set), so its
+/// templates run W states at a time with the same bits as the scalar code. No frame, state or
+/// units (pure functions of phases in rad).
+
+#include <cstdint>
+#include <type_traits>
+#include <xsimd/xsimd.hpp>
+
+#include "cw/detail/phase_kernel.hpp"
+
+namespace cw::detail {
+
+/// True for instruction sets whose xsimd::fms is one fused operation (FMA3 on AVX2; xsimd 8.1's
+/// AVX-512 fms is a multiply and a subtract, so that level calls the intrinsic itself).
+template <class A>
+inline constexpr bool kFusedFms = std::is_base_of<xsimd::fma3<xsimd::avx2>, A>::value;
+template <class A>
+inline constexpr bool kAvx512 = std::is_base_of<xsimd::avx512f, A>::value;
+
+template <class A>
+struct PhaseOps<xsimd::batch<double, A>> {
+  using V = xsimd::batch<double, A>;
+  using Bits = xsimd::batch<std::uint64_t, A>;
+  static Bits to_bits(const V& v) noexcept { return xsimd::bitwise_cast<Bits>(v); }
+  static V from_bits(const Bits& b) noexcept { return xsimd::bitwise_cast<V>(b); }
+  static V if_abs_below(const V& x, double limit, const V& a, const V& b) noexcept {
+    return xsimd::select(xsimd::abs(x) < V(limit), a, b);
+  }
+  /// a * b = p + e exactly (Dekker 1971): the fused a b - p, else Veltkamp's split (the same bits).
+  static V product_error(const V& a, const V& b, const V& p) noexcept {
+    if constexpr (kAvx512<A>) {
+      return V(_mm512_fmsub_pd(a, b, p));
+    } else if constexpr (kFusedFms<A>) {
+      return xsimd::fms(a, b, p);
+    } else {
+      const V split(134217729.0);  // 2^27 + 1
+      const V ca = split * a, cb = split * b;
+      const V ah = ca - (ca - a), bh = cb - (cb - b);
+      const V al = a - ah, bl = b - bh;
+      return ((ah * bh - p) + ah * bl + al * bh) + al * bl;
+    }
+  }
+};
+
+namespace simd {
+
+/// True in the lanes sincos_omc does not serve (phase_needs_libm per lane).
+template <class A>
+xsimd::batch_bool<double, A> needs_libm(const xsimd::batch<double, A>& x) noexcept {
+  return !(xsimd::abs(x) <= xsimd::batch<double, A>(kPhaseMax));
+}
+
+/// phase_sincos per lane: sincos_omc, and sincos_omc_libm in the lanes beyond it, so each lane's
+/// result depends on its own phase only.
+template <class A>
+SinCosOmc<xsimd::batch<double, A>> phase_sincos(const xsimd::batch<double, A>& x) noexcept {
+  using B = xsimd::batch<double, A>;
+  constexpr std::size_t W = B::size;
+  SinCosOmc<B> k = sincos_omc<B>(x);
+  if (!xsimd::any(needs_libm<A>(x))) return k;
+  alignas(64) double xs[W], ss[W], cs[W], os[W];
+  x.store_aligned(xs);
+  k.s.store_aligned(ss);
+  k.c.store_aligned(cs);
+  k.omc.store_aligned(os);
+  for (std::size_t l = 0; l < W; ++l) {
+    if (!phase_needs_libm(xs[l])) continue;
+    const SinCosOmc<double> m = sincos_omc_libm(xs[l]);
+    ss[l] = m.s;
+    cs[l] = m.c;
+    os[l] = m.omc;
+  }
+  return {B::load_aligned(ss), B::load_aligned(cs), B::load_aligned(os)};
+}
+
+}  // namespace simd
+}  // namespace cw::detail
