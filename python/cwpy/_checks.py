@@ -1,5 +1,13 @@
-"""Input conversion shared by the cwpy modules: real float64 arrays and scalars, or a TypeError
-whose message names the parameter (ValueErrors for domain rules come from the C++ core).
+"""Input conversion shared by the cwpy modules, the one layer every public argument goes through:
+real float64 arrays (:func:`f64`, :func:`vec`), scalars (:func:`scalar`), integers
+(:func:`integer`), enumerations (:func:`enum`, :func:`name`), pairs and 1-D sequences
+(:func:`pair`, :func:`sequence`). A wrong type is a TypeError whose message names the parameter
+("<param>: expected ..."); ValueErrors for domain rules come from the C++ core.
+
+Rules applied here once for every entry point: complex numbers, strings and bytes are TypeErrors
+(never cast); a numpy masked array is accepted only when nothing is masked (ValueError otherwise:
+its data under the mask is not the user's value); an integer is an int, a numpy integer or an
+integral float, within the bounds the parameter states.
 
 astropy Quantities are handled here and nowhere else: converted to the package's unit of the
 parameter (:data:`UNITS`: km, s, kg, kg/s, km/s, rad/s, deg or rad, ...), or rejected with a
@@ -23,6 +31,7 @@ def f64(a: object, name: str) -> _F64:
         return np.array(a)
     if _has_quantity(a):
         a = _strip_unit(a, name)
+    a = _unmasked(a, name)
     try:
         arr = np.asarray(a)
     except (TypeError, ValueError) as exc:
@@ -41,7 +50,7 @@ def scalar(v: object, name: str) -> float:
         return v
     if isinstance(v, (str, bytes)):
         raise TypeError(f"{name}: expected a real number")
-    a = _strip_unit(v, name) if _has_quantity(v) else np.asarray(v)
+    a = _strip_unit(v, name) if _has_quantity(v) else np.asarray(_unmasked(v, name))
     if a.ndim != 0:
         raise TypeError(f"{name}: expected a scalar")
     if a.dtype.kind not in "fiub":
@@ -55,6 +64,87 @@ def vec(a: object, name: str, size: int) -> _F64:
     if v.shape != (size,):
         raise TypeError(f"{name}: expected an array of shape ({size},)")
     return v
+
+
+#: Largest value of an integer argument: the C++ side takes an int.
+INT_MAX = 2 ** 31 - 1
+
+
+def integer(v: object, name: str, minimum: int, maximum: int = INT_MAX) -> int:
+    """An integer argument in [minimum, maximum]: an int, a numpy integer or an integral float
+    (3.0). TypeError for bool, non-integral or non-finite values, strings and anything else;
+    ValueError naming the bounds when out of them (before anything is converted to a C int)."""
+    if isinstance(v, (bool, np.bool_)):
+        raise TypeError(f"{name}: expected an integer (got a bool)")
+    if isinstance(v, (int, np.integer)):
+        k = int(v)
+    elif isinstance(v, (float, np.floating)) and math.isfinite(v) and float(v).is_integer():
+        k = int(v)
+    else:
+        raise TypeError(f"{name}: expected an integer (got {v!r})")
+    if not minimum <= k <= maximum:
+        raise ValueError(f"{name}: must be an integer in [{minimum}, {maximum}] (got {k})")
+    return k
+
+
+def name(v: object, param: str) -> str:
+    """A name given as a string (a frame, a mode): TypeError for bytes or anything else."""
+    if not isinstance(v, str):
+        raise TypeError(f"{param}: expected a name (str), got {type(v).__name__}")
+    return v
+
+
+def enum(v: object, param: str, kind, parse: bool = True):
+    """The member of the bound enumeration ``kind`` given as a member or by its name (str).
+    TypeError for a name in bytes (never decoded); ValueError from the core for anything else that
+    is not a member or a member's name (``None``, ``0``, an unknown name). ``parse=False`` checks
+    the type only and returns ``v`` (for enumerations whose names the core reads per function,
+    e.g. the CVODE models)."""
+    if isinstance(v, (bytes, bytearray, memoryview)):
+        raise TypeError(f"{param}: expected a {kind.__name__} or its name (str), "
+                        f"got {type(v).__name__}")
+    return kind.parse(v) if parse else v
+
+
+def pair(v: object, param: str, what: str) -> Tuple[object, object]:
+    """(first, second) of a pair, or (v, v) for one scalar; the entries are left to
+    :func:`scalar` (they may be Quantities of their own unit). TypeError "<param>: expected
+    <what>" for any other length or shape."""
+    if isinstance(v, (str, bytes)):
+        raise TypeError(f"{param}: expected {what}")
+    if isinstance(v, (tuple, list)) or np.ndim(v) == 1:
+        if len(v) != 2:  # type: ignore[arg-type]
+            raise TypeError(f"{param}: expected {what} (got {len(v)} entries)")  # type: ignore[arg-type]
+        return v[0], v[1]  # type: ignore[index]
+    if np.ndim(v) != 0:
+        raise TypeError(f"{param}: expected {what}")
+    return v, v
+
+
+def sequence(v: object, param: str, what: str) -> _F64:
+    """A 1-D float64 array from a sequence of real numbers (a scalar is a TypeError: "<param>:
+    expected a 1-D sequence of <what>")."""
+    if isinstance(v, (str, bytes)) or np.ndim(v) != 1:
+        raise TypeError(f"{param}: expected a 1-D sequence of {what}")
+    return f64(v, param)
+
+
+def _unmasked(a: object, name: str) -> object:
+    """The data of a masked array without masked elements (ValueError if any is masked); lists
+    are scanned for ``np.ma.masked`` entries, which numpy would otherwise read as 0."""
+    if isinstance(a, np.ma.MaskedArray):
+        if np.ma.getmaskarray(a).any():
+            raise ValueError(f"{name}: masked values are not accepted (fill or remove them first)")
+        return np.ma.getdata(a)
+    if isinstance(a, (list, tuple)) and _contains_masked(a):
+        raise ValueError(f"{name}: masked values are not accepted (fill or remove them first)")
+    return a
+
+
+def _contains_masked(a) -> bool:
+    return any(v is np.ma.masked or (isinstance(v, np.ma.MaskedArray) and
+                                     np.ma.getmaskarray(v).any()) or
+               (isinstance(v, (list, tuple)) and _contains_masked(v)) for v in a)
 
 
 def broadcast_rows(x: _F64, tt: _F64, tname: str,

@@ -23,7 +23,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from . import _core
-from ._checks import f64 as _f64, scalar as _num, vec as _vec
+from ._checks import enum as _enum, f64 as _f64, scalar as _num, vec as _vec
 from .typing import Burns, FloatArray, Scalar, ThrusterArg, ThrusterName
 
 #: Who thrusts (``cw::Thruster``); ``on="chief"`` and ``on=Thruster.CHIEF`` are the same.
@@ -137,7 +137,7 @@ class LinearMassBurn(_Burn):
                  start: Scalar = 0.0, duration: Optional[Scalar] = None,
                  dry_mass: Optional[Scalar] = None) -> None:
         m0, mdot, ve = _num(m0, "m0"), _num(mdot, "mdot"), _vec3(ve, "ve")
-        who = _core.Thruster.parse(on)
+        who = _enum(on, "on", Thruster)
         start = _num(start, "start")
         duration = None if duration is None else _num(duration, "duration")
         dry_mass = None if dry_mass is None else _num(dry_mass, "dry_mass")
@@ -213,7 +213,7 @@ class ExponentialMassBurn(_Burn):
                  start: Scalar = 0.0, duration: Optional[Scalar] = None,
                  m0: Optional[Scalar] = None) -> None:
         chi, gamma, ve = _num(chi, "chi"), _num(gamma, "gamma"), _vec3(ve, "ve")
-        who = _core.Thruster.parse(on)
+        who = _enum(on, "on", Thruster)
         start = _num(start, "start")
         if duration is None:
             raise ValueError("duration: required for an exponential-mass burn "
@@ -267,7 +267,7 @@ class ConstantAccelerationBurn(_Burn):
     def __init__(self, accel: ArrayLike, on: ThrusterArg, start: Scalar = 0.0,
                  duration: Optional[Scalar] = None) -> None:
         accel = _vec3(accel, "accel")
-        who = _core.Thruster.parse(on)
+        who = _enum(on, "on", Thruster)
         start = _num(start, "start")
         if duration is None:
             raise ValueError("duration: required for a constant-acceleration burn")
@@ -303,7 +303,7 @@ def vehicle_mass(burns: Burns, t: ArrayLike, on: ThrusterArg) -> Union[float, Fl
     burn started at or before ``t`` (its end mass between burns).
     """
     tt = _f64(t, "t")
-    out = _core.vehicle_mass_batch(burns, tt.reshape(-1), on)
+    out = _core.vehicle_mass_batch(burns, tt.reshape(-1), _enum(on, "on", Thruster))
     return out.reshape(tt.shape) if tt.ndim else float(out[0])
 
 

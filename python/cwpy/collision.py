@@ -18,7 +18,7 @@ import numpy.typing as npt
 from numpy.typing import ArrayLike
 
 from . import _core
-from ._checks import f64 as _f64, scalar as _scalar, vec as _vec
+from ._checks import INT_MAX, f64 as _f64, integer as _integer, scalar as _scalar, vec as _vec
 from ._deprecation import old_spellings
 from .diagnostics import check_conditioning, check_linearization
 from .typing import Burns, FloatArray, Scalar
@@ -36,6 +36,14 @@ __all__ = [
 #: Status codes of :attr:`CollisionMap.status` (``cw::Status``).
 #: ``cw::Status`` code -> its name, from the core (``_core.Status``).
 STATUS_NAMES: Dict[int, str] = {int(s): s.label for s in _core.Status.__members__.values()}
+
+
+def _limit(v: Scalar, name: str, unit: str) -> float:
+    """A count's bound: any number but NaN (+-inf: no bound), so that no bound is silently 'none'."""
+    x = _scalar(v, name)
+    if x != x:
+        raise ValueError(f"{name}: must be a number ({unit}; inf for no limit), not NaN")
+    return x
 
 
 def _axis(a: ArrayLike, name: str) -> FloatArray:
@@ -102,13 +110,13 @@ class CollisionMap:
     def count(self, r_max_limit: Scalar = 2000.0) -> int:
         """Number of valid cases with ``r_max <= r_max_limit`` (km)."""
         return int(_core.collision_counts(self.r_max, self.v0, self.status,
-                                          _scalar(r_max_limit, "r_max_limit"), 0.0)[0])
+                                          _limit(r_max_limit, "r_max_limit", "km"), 0.0)[0])
 
     def count_fast(self, threshold: Scalar = 1.0, r_max_limit: Scalar = 2000.0) -> int:
         """Number of valid cases with ``r_max <= r_max_limit`` (km) and ``V0 >= threshold`` (km/s)."""
         return int(_core.collision_counts(self.r_max, self.v0, self.status,
-                                          _scalar(r_max_limit, "r_max_limit"),
-                                          _scalar(threshold, "threshold"))[1])
+                                          _limit(r_max_limit, "r_max_limit", "km"),
+                                          _limit(threshold, "threshold", "km/s"))[1])
 
     def histogram(self, edges: ArrayLike, r_max_limit: Scalar = 2000.0) -> npt.NDArray[np.int64]:
         """Histogram of ``V0`` (Figs 9-12) over the valid cases with ``r_max <= r_max_limit``.
@@ -125,7 +133,8 @@ class CollisionMap:
         -------
         ndarray of int64, shape (len(edges) - 1,)
         """
-        return _core.speed_histogram(self.v0, self.r_max, self.status, _scalar(r_max_limit, "r_max_limit"),
+        return _core.speed_histogram(self.v0, self.r_max, self.status,
+                                     _limit(r_max_limit, "r_max_limit", "km"),
                                      _f64(edges, "edges").reshape(-1))
 
 
@@ -162,14 +171,14 @@ def collision_map(r0: Scalar, theta_deg: ArrayLike, phi_deg: ArrayLike, tc: Arra
     th, ph, tt = _axis(theta_deg, "theta_deg"), _axis(phi_deg, "phi_deg"), _axis(tc, "tc")
     if threads is None:
         nthreads = os.cpu_count() or 1
-    elif isinstance(threads, (bool, np.bool_)) or not isinstance(threads, (int, np.integer)):
-        raise TypeError("threads: expected an integer >= 1")
     else:
-        nthreads = int(threads)
+        nthreads = _integer(threads, "threads", -INT_MAX, INT_MAX)
     if nthreads < 1:
         raise ValueError("threads: must be >= 1")
     nthreads = min(nthreads, _core.MAX_THREADS)  # the C++ engine's cap (it also caps at the cases)
     r0f, nf, Rf = _scalar(r0, "r0"), _scalar(n, "n"), _scalar(a, "a")
+    if not (np.isfinite(Rf) and Rf > 0.0):  # the map's linearization ratios divide by it
+        raise ValueError("a: chief orbit radius must be finite and > 0 (km)")
     d = _core.collision_map(r0f, th, ph, tt, nf, nthreads)
     return CollisionMap(theta=th, phi=ph, tc=tt, r0=r0f, R=Rf, v0=d["speed"],
                         v0_vec=d["v0"], r_max=d["r_max"], t_r_max=d["t_r_max"],

@@ -21,13 +21,16 @@ from numpy.typing import ArrayLike
 
 from . import _core
 from ._deprecation import old_spellings
-from ._checks import f64 as _f64, scalar as _scalar
+from ._checks import enum as _enum, f64 as _f64, scalar as _scalar
 from .typing import FloatArray, PcMethodArg, PcMethodName, Scalar
 
 #: Evaluation of the encounter-plane integral (``cw::PcMethod``); also "foster" / "chan".
 PcMethod = _core.PcMethod
-#: name or member -> member (ValueError "method: ..."), the one mapping, from the core.
-_method = PcMethod.parse
+
+
+def _method(method: PcMethodArg) -> "_core.PcMethod":
+    """name or member -> member (ValueError "method: ..." from the core; TypeError for bytes)."""
+    return _enum(method, "method", PcMethod)
 
 __all__ = ["PcMethod", "collision_probability", "collision_probability_2d", "pc_at_closest_approach"]
 

@@ -16,7 +16,7 @@ from numpy.typing import ArrayLike
 
 from . import _core
 from ._deprecation import old_spellings
-from ._checks import broadcast_rows as _broadcast_rows, f64 as _f64, scalar as _scalar
+from ._checks import broadcast_rows as _broadcast_rows, enum as _enum, f64 as _f64, scalar as _scalar
 from ._core import HAS_CVODE, MU_EARTH
 from .typing import (Burns, CvodeMethodArg, CvodeMethodName, EccentricModelArg, EccentricModelName,
                      FloatArray, Scalar)
@@ -198,6 +198,7 @@ def integrate_eccentric(x0: ArrayLike, t: ArrayLike, n: Scalar, e: Scalar, nu0: 
     states, _ = _core.integrate_eccentric(
         _f64(x0, "x0"), tt, nn, ee, nu, _scalar(t0, "t0"), burns, _scalar(rtol, "rtol"),
         _scalar(atol_position, "atol_position"), _scalar(atol_velocity, "atol_velocity"),
-        _scalar(atol_mass, "atol_mass"), method, model,
+        _scalar(atol_mass, "atol_mass"), _enum(method, "method", _core.CvodeMethod, parse=False),
+        _enum(model, "model", _core.Model, parse=False),
         0.0 if a is None else _scalar(a, "a"), _scalar(mu, "mu"))
     return states

@@ -9,7 +9,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from . import _core
-from ._checks import f64 as _f64
+from ._checks import f64 as _f64, name as _name
 from .typing import FloatArray, FrameName
 
 __all__ = ["FRAMES", "convert_frame"]
@@ -33,7 +33,7 @@ def convert_frame(x: ArrayLike, frm: FrameName, to: FrameName) -> FloatArray:
     frm, to : str
         Source and target frame names.
     """
-    c = _core.frame_rotation(str(frm), str(to))
+    c = _core.frame_rotation(_name(frm, "frm"), _name(to, "to"))
     a = _f64(x, "x")
     if a.ndim >= 2 and a.shape[-2:] == (6, 6):
         t = np.zeros((6, 6))

@@ -20,7 +20,8 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from . import _core
-from ._checks import encounter_window, f64 as _f64, scalar as _num, vec as _vec
+from ._checks import (encounter_window, enum as _enum, f64 as _f64, integer as _integer,
+                      pair as _pair, scalar as _num, sequence as _sequence, vec as _vec)
 from ._deprecation import old_spellings
 from .burns import LinearMassBurn
 from .collision_probability import collision_probability
@@ -63,7 +64,7 @@ _DirectionChoice = Union[DirectionName, Literal["fixed"]]
 
 def _metric(metric) -> str:
     """The name of a miss metric given by name or as a ``MissMetric`` (ValueError otherwise)."""
-    return _core.MissMetric.parse(metric).label
+    return _enum(metric, "metric", _core.MissMetric).label
 
 
 def equal_components_direction() -> FloatArray:
@@ -87,6 +88,10 @@ def _mode(direction) -> Tuple["_core.DirectionMode", np.ndarray, str]:
     return _Mode.FIXED, u / np.linalg.norm(u), "fixed"
 
 
+def _thruster(on: ThrusterArg) -> "_core.Thruster":
+    return _enum(on, "on", _core.Thruster)
+
+
 def _x0(x0: ArrayLike) -> FloatArray:
     return _vec(x0, "x0", 6).copy()
 
@@ -108,7 +113,8 @@ def burn_response(tc: Scalar, *, n: Scalar, start: Scalar, duration: Scalar, m0:
         Position rows in km per km/s, velocity rows dimensionless; derivatives per s, s, kg/s.
     """
     return _core.burn_response(_num(n, "n"), _num(tc, "tc"), _num(start, "start"),
-                               _num(duration, "duration"), _num(m0, "m0"), _num(mdot, "mdot"), on)
+                               _num(duration, "duration"), _num(m0, "m0"), _num(mdot, "mdot"),
+                               _thruster(on))
 
 
 def optimal_direction(c: ArrayLike, G: ArrayLike,
@@ -271,13 +277,7 @@ def _covariance(P0: ArrayLike) -> FloatArray:
 
 def _flow_range(mdot_range: Union[Scalar, Vector]) -> Tuple[object, object]:
     """(mdot_min, mdot_max) from one flow or a pair (entries may be Quantities of their own unit)."""
-    if isinstance(mdot_range, (tuple, list)) or np.ndim(mdot_range) == 1:
-        if len(mdot_range) != 2:
-            raise TypeError("mdot_range: expected a mass flow or a pair (mdot_min, mdot_max), kg/s")
-        return mdot_range[0], mdot_range[1]
-    if np.ndim(mdot_range) != 0:
-        raise TypeError("mdot_range: expected a mass flow or a pair (mdot_min, mdot_max), kg/s")
-    return mdot_range, mdot_range
+    return _pair(mdot_range, "mdot_range", "a mass flow or a pair (mdot_min, mdot_max), kg/s")
 
 
 def _window_arg(window: Optional[Vector]) -> Tuple[float, float]:
@@ -293,7 +293,8 @@ def _radii(hbr: Union[Scalar, Vector]) -> Tuple[float, float]:
     message names what was given: ``hbr`` for one radius, ``radii`` for the pair)."""
     pair = np.ndim(hbr) != 0
     if pair:
-        rv, rd = (float(r) for r in _vec(hbr, "radii", 2))
+        v, d = _pair(hbr, "hbr", "a radius or a pair (r_vehicle, r_debris), km")
+        rv, rd = _num(v, "hbr"), _num(d, "hbr")
     else:
         rv, rd = _num(hbr, "hbr"), 0.0
     if not (math.isfinite(rv) and math.isfinite(rd) and rv >= 0.0 and rd >= 0.0):
@@ -389,10 +390,12 @@ def min_propellant_burn(x0: ArrayLike, tc: Scalar, *, n: Scalar, m0: Scalar, dry
     if not (math.isfinite(req) and req >= 0.0):
         raise ValueError("required_miss: must be finite and >= 0 (km)")
     mode, fixed, name = _mode(direction)
-    raw = _core.design_min_propellant(x, n, tc, m0, dry, lo, hi, ve, on, req + rv + rd, mode,
+    raw = _core.design_min_propellant(x, n, tc, m0, dry, lo, hi, ve, _thruster(on), req + rv + rd, mode,
                                       fixed, _num(start_min, "start_min"),
                                       math.nan if end_max is None else _num(end_max, "end_max"),
-                                      int(start_samples), int(mdot_samples), int(duration_samples),
+                                      _integer(start_samples, "start_samples", 2),
+                                      _integer(mdot_samples, "mdot_samples", 2),
+                                      _integer(duration_samples, "duration_samples", 2),
                                       _metric(metric), *_window_arg(window))
     return _finish(raw, x, n, tc, m0, dry, ve, on, req + rv + rd, (rv, rd), name, window,
                    P0, metric)
@@ -415,7 +418,8 @@ def evaluate_burn(x0: ArrayLike, tc: Scalar, *, n: Scalar, m0: Scalar, dry_mass:
     x = _x0(x0)
     mode, fixed, name = _mode(direction)
     raw = _core.evaluate_burn(x, _num(n, "n"), _num(tc, "tc"), _num(m0, "m0"),
-                              _num(dry_mass, "dry_mass"), _num(ve, "ve"), on, _num(start, "start"),
+                              _num(dry_mass, "dry_mass"), _num(ve, "ve"), _thruster(on),
+                              _num(start, "start"),
                               _num(duration, "duration"), _num(mdot, "mdot"), mode, fixed,
                               _metric(metric), *_window_arg(window))
     return _finish(raw, x, _num(n, "n"), _num(tc, "tc"), _num(m0, "m0"), _num(dry_mass, "dry_mass"),
@@ -440,9 +444,9 @@ def max_min_direction(x0: ArrayLike, window: Vector, *, n: Scalar, m0: Scalar, d
     """
     t_a, t_b = _window_arg(window)
     return _core.max_min_direction(_x0(x0), _num(n, "n"), _num(m0, "m0"),
-                                   _num(dry_mass, "dry_mass"), _num(ve, "ve"), on,
+                                   _num(dry_mass, "dry_mass"), _num(ve, "ve"), _thruster(on),
                                    _num(start, "start"), _num(duration, "duration"),
-                                   _num(mdot, "mdot"), t_a, t_b, int(starts))
+                                   _num(mdot, "mdot"), t_a, t_b, _integer(starts, "starts", 1))
 
 
 @old_spellings(positional=("x0", "n", "tc", "m0", "dry_mass", "ve", "mdot_range", "misses",
@@ -454,8 +458,9 @@ def pareto_front(x0: ArrayLike, tc: Scalar, *, n: Scalar, m0: Scalar, dry_mass: 
                  **kw: Any) -> FloatArray:
     """Minimum propellant (kg) for each required miss in ``misses`` (km, radii included by the
     caller); NaN where unreachable. Arguments as :func:`min_propellant_burn`."""
-    out = np.full(len(misses), np.nan)
-    for i, r in enumerate(misses):
+    targets = _sequence(misses, "misses", "required misses (km)")
+    out = np.full(len(targets), np.nan)
+    for i, r in enumerate(targets):
         try:
             out[i] = min_propellant_burn(x0, tc, n=n, m0=m0, dry_mass=dry_mass, ve=ve,
                                          mdot_range=mdot_range, required_miss=float(r),

@@ -11,7 +11,7 @@ from numpy.typing import ArrayLike
 
 from . import _core
 from ._deprecation import old_spellings, warn as _warn
-from ._checks import f64 as _f64, scalar as _scalar
+from ._checks import enum as _enum, f64 as _f64, scalar as _scalar
 from ._core import HAS_CVODE, MU_EARTH
 from .typing import (Burns, CvodeMethodArg, CvodeMethodName, FloatArray, ReferenceModelArg,
                      ReferenceModelName, Scalar)
@@ -82,6 +82,14 @@ def integrate(x0: ArrayLike, t: ArrayLike, n: Scalar, t0: Scalar = 0.0, rtol: Sc
     tt = _f64(t, "t")
     if tt.ndim == 0:
         tt = tt.reshape(1)
+    # every argument is converted, also those the chosen path does not read
+    x, nn, t0f = _f64(x0, "x0"), _scalar(n, "n"), _scalar(t0, "t0")
+    tol = (_scalar(rtol, "rtol"), _scalar(atol_position, "atol_position"),
+           _scalar(atol_velocity, "atol_velocity"))
+    mass_tol, mu_f = _scalar(atol_mass, "atol_mass"), _scalar(mu, "mu")
+    a_f = 0.0 if a is None else _scalar(a, "a")
+    _enum(method, "method", CvodeMethod, parse=False)
+    _enum(model, "model", Model, parse=False)
     if isinstance(model, str) and model == "cw":
         _warn('integrate(model="cw") is deprecated: use model="linear"')
         model = "linear"
@@ -89,12 +97,7 @@ def integrate(x0: ArrayLike, t: ArrayLike, n: Scalar, t0: Scalar = 0.0, rtol: Sc
     core_model = "cw" if isinstance(model, str) and model == "linear" else model
     coast_cw = core_model is _core.Model.CLOHESSY_WILTSHIRE or core_model == "cw"
     if burns is not None or not coast_cw:
-        states, _ = _core.integrate_burns(
-            _f64(x0, "x0"), tt, _scalar(n, "n"), _scalar(t0, "t0"), burns, _scalar(rtol, "rtol"),
-            _scalar(atol_position, "atol_position"), _scalar(atol_velocity, "atol_velocity"),
-            _scalar(atol_mass, "atol_mass"), method, core_model,
-            0.0 if a is None else _scalar(a, "R"), _scalar(mu, "mu"))
+        states, _ = _core.integrate_burns(x, tt, nn, t0f, burns, *tol, mass_tol, method,
+                                          core_model, a_f, mu_f)
         return states
-    return _core.integrate(_f64(x0, "x0"), tt, _scalar(n, "n"), _scalar(t0, "t0"),
-                           _scalar(rtol, "rtol"), _scalar(atol_position, "atol_position"),
-                           _scalar(atol_velocity, "atol_velocity"), method)
+    return _core.integrate(x, tt, nn, t0f, *tol, method)
