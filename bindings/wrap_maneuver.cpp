@@ -76,13 +76,20 @@ Inputs inputs(const Array& x0, double n, double tc, double m0, double dry, doubl
 py::tuple burn_response(double n, double tc, double start, double duration, double m0, double mdot,
                         py::handle on) {
   const cw::Thruster who = parse_thruster(on);
-  if (!(n > 0.0) || !(start >= 0.0) || !(duration >= 0.0) || !(start + duration <= tc) ||
+  raise_if(cw::check_mean_motion(n));
+  const bool finite = std::isfinite(tc) && std::isfinite(start) && std::isfinite(duration) &&
+                      std::isfinite(m0) && std::isfinite(mdot);
+  if (!finite || !(start >= 0.0) || !(duration >= 0.0) || !(start + duration <= tc) ||
       !(m0 > 0.0) || !(mdot > 0.0) || !(m0 - mdot * duration > 0.0)) {
     throw py::value_error(
-        "burn_response: needs n > 0, start >= 0, duration >= 0, start + duration <= tc, m0 > 0, "
-        "mdot > 0 and m0 - mdot duration > 0");
+        "tc, start, duration, m0, mdot: burn_response needs finite values with start >= 0, "
+        "duration >= 0, start + duration <= tc, m0 > 0, mdot > 0 and m0 - mdot duration > 0");
   }
   const auto r = cw::burn_response<double>(tc, cw::MeanMotion<double>(n), start, duration, m0, mdot, who);
+  if (!(r.m.allFinite() && r.d_start.allFinite() && r.d_duration.allFinite() &&
+        r.d_mdot.allFinite())) {
+    throw py::value_error("tc, n: the burn response overflows (n tc or the masses too large)");
+  }
   return py::make_tuple(mat63(r.m), mat63(r.d_start), mat63(r.d_duration), mat63(r.d_mdot));
 }
 

@@ -63,6 +63,17 @@ Error check_circular_orbit(const CircularOrbit<Scalar>& o) noexcept {
   return {};
 }
 
+/// The chief's mean motion (checked: a tiny a overflows it) and a phase n t that is finite.
+template <typename Scalar>
+Result<Scalar> chief_mean_motion(const CircularOrbit<Scalar>& o, Scalar t) noexcept {
+  const Result<Scalar> n = mean_motion(o.a, o.mu);
+  if (n && !std::isfinite(n.value * t)) {
+    return Result<Scalar>::failure(Status::kInvalidArgument,
+                                   "t: too large: the chief's phase n t overflows (s)");
+  }
+  return n;
+}
+
 /// C = [R S W] of the circular chief at argument of latitude u.
 template <typename Scalar>
 Mat3<Scalar> rsw_axes(Scalar inc, Scalar raan, Scalar u) noexcept {
@@ -86,7 +97,9 @@ Result<InertialPair<Scalar>> inertial_from_relative(const Vec6<Scalar>& rel, Sca
   if (const Error e = detail::check_circular_orbit(orbit); !e.ok()) return R::failure(e.status, e.message);
   if (!rel.allFinite()) return R::failure(Status::kInvalidArgument, "rel: relative state must be finite");
   if (!std::isfinite(t)) return R::failure(Status::kInvalidArgument, "t: time must be finite (s)");
-  const Scalar n = mean_motion(orbit.a, orbit.mu).value;
+  const Result<Scalar> n_r = detail::chief_mean_motion(orbit, t);
+  if (!n_r) return R::failure(n_r.status, n_r.message);
+  const Scalar n = n_r.value;
   const Mat3<Scalar> c = detail::rsw_axes(orbit.inc, orbit.raan, orbit.u0 + n * t);
   InertialPair<Scalar> out;
   out.chief << orbit.a * c.col(0), (orbit.a * n) * c.col(1);
@@ -95,6 +108,10 @@ Result<InertialPair<Scalar>> inertial_from_relative(const Vec6<Scalar>& rel, Sca
   const Vec3<Scalar> transport(-n * rho(1), n * rho(0), Scalar(0));  // omega x rho, omega = n W
   out.deputy << out.chief.template head<3>() + c * rho,
       out.chief.template tail<3>() + c * (rho_dot + transport);
+  if (!(out.chief.allFinite() && out.deputy.allFinite())) {
+    return R::failure(Status::kInvalidArgument,
+                      "rel: too large: the inertial state overflows (km, km/s)");
+  }
   return R::success(out);
 }
 
@@ -107,12 +124,18 @@ Result<Vec6<Scalar>> relative_from_inertial(const Vec6<Scalar>& deputy, Scalar t
   if (const Error e = detail::check_circular_orbit(orbit); !e.ok()) return R::failure(e.status, e.message);
   if (!deputy.allFinite()) return R::failure(Status::kInvalidArgument, "deputy: inertial state must be finite");
   if (!std::isfinite(t)) return R::failure(Status::kInvalidArgument, "t: time must be finite (s)");
-  const Scalar n = mean_motion(orbit.a, orbit.mu).value;
+  const Result<Scalar> n_r = detail::chief_mean_motion(orbit, t);
+  if (!n_r) return R::failure(n_r.status, n_r.message);
+  const Scalar n = n_r.value;
   const Mat3<Scalar> c = detail::rsw_axes(orbit.inc, orbit.raan, orbit.u0 + n * t);
   const Vec3<Scalar> rho = c.transpose() * (deputy.template head<3>() - orbit.a * c.col(0));
   const Vec3<Scalar> dv = c.transpose() * (deputy.template tail<3>() - (orbit.a * n) * c.col(1));
   Vec6<Scalar> rel;
   rel << rho, dv(0) + n * rho(1), dv(1) - n * rho(0), dv(2);
+  if (!rel.allFinite()) {
+    return R::failure(Status::kInvalidArgument,
+                      "deputy: too large: the relative state overflows (km, km/s)");
+  }
   return R::success(rel);
 }
 

@@ -44,7 +44,12 @@ Result<Scalar> mean_motion(Scalar a, Scalar mu = Scalar(kMuEarth)) noexcept {
                                    "mu: gravitational parameter must be finite and > 0 (km^3/s^2)");
   }
   // sqrt(mu / a) / a instead of sqrt(mu / a^3): a^3 overflows float for a > 7e12 km.
-  return Result<Scalar>::success(sqrt(mu / a) / a);
+  const Scalar n = sqrt(mu / a) / a;
+  if (!isfinite(n)) {  // a tiny radius: n is beyond the largest Scalar
+    return Result<Scalar>::failure(Status::kInvalidArgument,
+                                   "a: too small: the mean motion sqrt(mu / a^3) overflows (km)");
+  }
+  return Result<Scalar>::success(n);
 }
 
 /// Mean motion n = 2 pi / T from the orbital period T.
@@ -63,18 +68,24 @@ Result<Scalar> mean_motion_from_period(Scalar period) noexcept {
   return Result<Scalar>::success(n);
 }
 
-/// Semi-major axis a = (mu T^2 / (4 pi^2))^(1/3) of the orbit with period T (homework, sec. 1).
+/// Semi-major axis a = (mu T^2 / (4 pi^2))^(1/3) of the orbit with period T (homework, sec. 1),
+/// evaluated as cbrt(mu) cbrt(T / (2 pi))^2: no intermediate over- or underflows, so every period
+/// whose axis is representable gets it (T = 1e300 s: 2.2e201 km; a subnormal T: a ~ 1e-213 km).
 template <typename Scalar>
 Result<Scalar> semi_major_axis_from_period(Scalar period, Scalar mu = Scalar(kMuEarth)) noexcept {
   using std::cbrt;
-  const auto n = mean_motion_from_period(period);
-  if (!n) return n;
-  if (!(std::isfinite(mu) && mu > Scalar(0))) {
+  using std::isfinite;
+  if (!(isfinite(period) && period > Scalar(0))) {
+    return Result<Scalar>::failure(Status::kInvalidArgument,
+                                   "period: orbital period must be finite and > 0 (s)");
+  }
+  if (!(isfinite(mu) && mu > Scalar(0))) {
     return Result<Scalar>::failure(Status::kInvalidArgument,
                                    "mu: gravitational parameter must be finite and > 0 (km^3/s^2)");
   }
-  const Scalar a = cbrt(mu / (n.value * n.value));
-  if (!std::isfinite(a)) {  // n^2 underflows to 0 for a huge period
+  const Scalar root = cbrt(period / Scalar(2 * kPi));  // never overflows, never underflows to 0
+  const Scalar a = cbrt(mu) * root * root;
+  if (!isfinite(a)) {  // float only: a > 3.4e38 km needs T > 2e51 s (mu = Earth's)
     return Result<Scalar>::failure(Status::kInvalidArgument,
                                    "period: too large: the semi-major axis overflows (s)");
   }

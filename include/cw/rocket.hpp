@@ -37,6 +37,13 @@ Result<Scalar> rocket_fail(const char* why) noexcept {
   return Result<Scalar>::failure(Status::kInvalidArgument, why);
 }
 
+/// `value`, or the failure `why` when it overflowed: the true result is beyond the largest Scalar.
+template <typename Scalar>
+Result<Scalar> representable(Scalar value, const char* why) noexcept {
+  using std::isfinite;
+  return isfinite(value) ? Result<Scalar>::success(value) : rocket_fail<Scalar>(why);
+}
+
 }  // namespace detail
 
 /// Checks a propellant mass flow: finite and > 0 (kg/s).
@@ -66,7 +73,9 @@ Error check_masses(Scalar m0, Scalar dry_mass) noexcept {
 
 /// Tsiolkovsky (dissertation eq. (5)): Delta v = ve ln(m0 / m1) (km/s), for an exhaust speed
 /// ve > 0 (km/s) and masses m0 >= m1 > 0 (kg). Evaluated as ve log1p((m0 - m1) / m1), which keeps
-/// full relative precision when little propellant is burnt.
+/// full relative precision when little propellant is burnt; when that ratio overflows (a subnormal
+/// m1) as ve (ln m0 - ln m1), the log form, which is then exact to rounding (the logs are large).
+/// A Delta v beyond the largest Scalar (huge ve) fails naming ve.
 template <typename Scalar>
 Result<Scalar> delta_v(Scalar ve, Scalar m0, Scalar m1) noexcept {
   using std::log1p;
@@ -82,7 +91,15 @@ Result<Scalar> delta_v(Scalar ve, Scalar m0, Scalar m1) noexcept {
   if (m1 > m0) {
     return detail::rocket_fail<Scalar>("m1: final mass must not exceed the initial mass m0 (kg)");
   }
-  return Result<Scalar>::success(ve * log1p((m0 - m1) / m1));
+  using std::isfinite;
+  using std::log;
+  const Scalar ratio = (m0 - m1) / m1;
+  const Scalar ln_ratio = isfinite(ratio) ? log1p(ratio) : log(m0) - log(m1);
+  const Scalar dv = ve * ln_ratio;
+  if (!isfinite(dv)) {
+    return detail::rocket_fail<Scalar>("ve: too large: Delta v = ve ln(m0 / m1) overflows (km/s)");
+  }
+  return Result<Scalar>::success(dv);
 }
 
 /// Vector form (dissertation eq. (112), per component): Delta v = ve ln(m0 / m1) for a fixed
@@ -109,7 +126,7 @@ Result<Scalar> exhaust_velocity_from_isp(Scalar isp, Scalar g0 = Scalar(kStandar
   if (!detail::finite_positive(g0)) {
     return detail::rocket_fail<Scalar>("g0: standard gravity must be finite and > 0 (km/s^2)");
   }
-  return Result<Scalar>::success(isp * g0);
+  return detail::representable(isp * g0, "isp: too large: ve = Isp g0 overflows (s)");
 }
 
 /// Specific impulse from the exhaust speed: Isp = ve / g0 (s).
@@ -121,7 +138,7 @@ Result<Scalar> isp_from_exhaust_velocity(Scalar ve, Scalar g0 = Scalar(kStandard
   if (!detail::finite_positive(g0)) {
     return detail::rocket_fail<Scalar>("g0: standard gravity must be finite and > 0 (km/s^2)");
   }
-  return Result<Scalar>::success(ve / g0);
+  return detail::representable(ve / g0, "g0: too small: Isp = ve / g0 overflows (km/s^2)");
 }
 
 /// Thrust (dissertation eq. (6)): T = mdot ve, in kN for mdot in kg/s and ve in km/s.
@@ -131,7 +148,7 @@ Result<Scalar> thrust(Scalar mdot, Scalar ve) noexcept {
   if (!detail::finite_positive(ve)) {
     return detail::rocket_fail<Scalar>("ve: exhaust speed must be finite and > 0 (km/s)");
   }
-  return Result<Scalar>::success(mdot * ve);
+  return detail::representable(mdot * ve, "mdot, ve: too large: the thrust mdot ve overflows");
 }
 
 /// Time to depletion (burnout) of a linear-mass burn: (m0 - dry_mass) / mdot (s).
@@ -140,21 +157,24 @@ template <typename Scalar>
 Result<Scalar> time_to_depletion(Scalar m0, Scalar dry_mass, Scalar mdot) noexcept {
   if (const Error e = check_masses(m0, dry_mass); !e.ok()) return detail::rocket_fail<Scalar>(e.message);
   if (const Error e = check_mass_flow(mdot); !e.ok()) return detail::rocket_fail<Scalar>(e.message);
-  return Result<Scalar>::success((m0 - dry_mass) / mdot);
+  return detail::representable((m0 - dry_mass) / mdot,
+                               "mdot: too small: the time to depletion overflows (kg/s)");
 }
 
 /// Propellant used (kg) by a burn of the given duration (s, >= 0, +inf allowed: to depletion),
-/// capped at burnout: mdot min(duration, (m0 - dry_mass) / mdot).
+/// capped at burnout: min(mdot duration, m0 - dry_mass). Compared as masses, not as times, so a
+/// time to depletion that overflows (subnormal mdot) does not matter: the answer is a mass.
 template <typename Scalar>
 Result<Scalar> propellant_used(Scalar m0, Scalar dry_mass, Scalar mdot, Scalar duration) noexcept {
   using std::isnan;
-  const Result<Scalar> td = time_to_depletion(m0, dry_mass, mdot);
-  if (!td) return td;
+  if (const Error e = check_masses(m0, dry_mass); !e.ok()) return detail::rocket_fail<Scalar>(e.message);
+  if (const Error e = check_mass_flow(mdot); !e.ok()) return detail::rocket_fail<Scalar>(e.message);
   if (isnan(duration) || duration < Scalar(0)) {
     return detail::rocket_fail<Scalar>("duration: must be >= 0 (s); +inf burns to depletion");
   }
-  if (!(duration < td.value)) return Result<Scalar>::success(m0 - dry_mass);
-  return Result<Scalar>::success(mdot * duration);
+  const Scalar budget = m0 - dry_mass;
+  const Scalar burnt = mdot * duration;  // inf for duration = inf or on overflow: capped
+  return Result<Scalar>::success(burnt < budget ? burnt : budget);
 }
 
 /// The dissertation's log-existence condition (108) for its linear-mass solution: the mass

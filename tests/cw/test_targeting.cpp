@@ -206,8 +206,16 @@ TEMPLATE_TEST_CASE("targeting: bad input names the parameter", "[targeting][corn
   // Found by the fuzzer: 2 pi / a denormal period overflows; so does a for a huge period.
   const S tiny = std::numeric_limits<S>::denorm_min(), huge = std::numeric_limits<S>::max();
   CHECK(starts_with(cw::mean_motion_from_period<S>(tiny).message, "period: too small"));
-  CHECK(starts_with(cw::semi_major_axis_from_period<S>(tiny).message, "period: too small"));
-  CHECK(starts_with(cw::semi_major_axis_from_period<S>(huge).message, "period: too large"));
+  // ... but the axis of either is representable (issue 13, class 5: no intermediate 2 pi / T,
+  // no T^2): a = exp((ln mu + 2 ln(T / 2 pi)) / 3), in long double logs for the reference.
+  for (const S period : {tiny, huge, S(1e30)}) {
+    const auto a = cw::semi_major_axis_from_period<S>(period);
+    REQUIRE(a.ok());
+    const long double want = std::exp((std::log(static_cast<long double>(cw::kMuEarth)) +
+                                       2.0L * std::log(static_cast<long double>(period) /
+                                                       (2.0L * 3.14159265358979323846264338L))) / 3.0L);
+    CHECK(static_cast<long double>(a.value) == Approx(want).epsilon(8 * std::numeric_limits<S>::epsilon()));
+  }
 }
 
 TEST_CASE("rendezvous: the arrival impulse leaves the deputy on the target", "[targeting]") {

@@ -20,12 +20,14 @@
 #include <limits>
 
 #include "cw/collision.hpp"
+#include "cw/collision_probability.hpp"
 #include "cw/constant_acceleration.hpp"
 #include "cw/frames.hpp"
 #include "cw/inertial.hpp"
 #include "cw/linear_mass.hpp"
 #include "cw/orbit.hpp"
 #include "cw/orbit_determination.hpp"
+#include "cw/rocket.hpp"
 #include "cw/sici.hpp"
 #include "cw/stm.hpp"
 #include "cw/targeting.hpp"
@@ -324,17 +326,65 @@ void fuzz_orbit_determination(FuzzedDataProvider& f) {
   if (!(std::isfinite(a) && a > 0)) CHECK(!nm.ok() && starts_with(nm.message, "a: "));
 }
 
+
+/// Checked functions never return NaN or inf (issue 13, class 4), and an answer that is
+/// representable is returned, not an overflow error (class 5).
+void fuzz_checked_results(FuzzedDataProvider& f) {
+  const double period = dbl(f), mu = f.ConsumeBool() ? dbl(f) : cw::kMuEarth;
+  const auto sa = cw::semi_major_axis_from_period(period, mu);
+  check_failure_shape(sa);
+  if (sa.ok()) CHECK(std::isfinite(sa.value) && sa.value > 0.0);
+  if (std::isfinite(period) && period > 0 && std::isfinite(mu) && mu > 0) CHECK(sa.ok());
+  const double ve = dbl(f), m0 = dbl(f), m1 = dbl(f), mdot = dbl(f), dry = dbl(f), dur = dbl(f);
+  const auto dv = cw::delta_v(ve, m0, m1);
+  check_failure_shape(dv);
+  if (dv.ok()) CHECK(std::isfinite(dv.value) && dv.value >= 0.0);
+  const bool masses = std::isfinite(m0) && std::isfinite(m1) && m1 > 0 && m0 >= m1;
+  if (masses && std::isfinite(ve) && ve > 0 && ve <= 1e300) CHECK(dv.ok());  // ln ratio <= 1490
+  for (const auto& r : {cw::thrust(mdot, ve), cw::time_to_depletion(m0, dry, mdot),
+                        cw::propellant_used(m0, dry, mdot, dur),
+                        cw::exhaust_velocity_from_isp(ve, mdot), cw::isp_from_exhaust_velocity(ve, mdot)}) {
+    check_failure_shape(r);
+    if (r.ok()) CHECK(std::isfinite(r.value));
+  }
+  const cw::Vec2<double> miss(dbl(f), dbl(f));
+  cw::Mat2<double> cov;
+  const double sx = dbl(f), sy = dbl(f), hbr = dbl(f);
+  cov << sx * sx, 0.0, 0.0, sy * sy;
+  for (const auto method : {cw::PcMethod::kFoster, cw::PcMethod::kChan}) {
+    const auto pc = cw::collision_probability_2d(miss, cov, hbr, method);
+    check_failure_shape(pc);
+    if (pc.ok()) CHECK(pc.value >= 0.0 && pc.value <= 1.0);
+    // a disk far larger than the covariance around the miss: certain (HBR >> sigma, any size)
+    const double s = std::max(std::abs(sx), std::abs(sy));
+    if (pc.ok() && std::isfinite(s) && s > 0 && hbr > 1e3 * s && miss.norm() < 0.5 * hbr) {
+      CHECK(pc.value == 1.0);
+    }
+  }
+  cw::CircularOrbit<double> orbit;
+  orbit.a = dbl(f);
+  const V6 rel = v6(f);
+  const double t = dbl(f);
+  const auto ir = cw::inertial_from_relative(rel, t, orbit);
+  const auto ri = cw::relative_from_inertial(rel, t, orbit);
+  check_failure_shape(ir);
+  check_failure_shape(ri);
+  if (ir.ok()) CHECK(ir.value.chief.allFinite() && ir.value.deputy.allFinite());
+  if (ri.ok()) CHECK(ri.value.allFinite());
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   FuzzedDataProvider f(data, size);
-  switch (f.ConsumeIntegralInRange<int>(0, 6)) {
+  switch (f.ConsumeIntegralInRange<int>(0, 7)) {
     case 0: fuzz_stm(f); break;
     case 1: fuzz_targeting(f); break;
     case 2: fuzz_uncertainty_sici(f); break;
     case 3: fuzz_thrust(f); break;
     case 4: fuzz_collision(f); break;
     case 5: fuzz_frames_inertial(f); break;
+    case 6: fuzz_checked_results(f); break;
     default: fuzz_orbit_determination(f); break;
   }
   return 0;

@@ -148,40 +148,106 @@ void sort_points(Scalar* pts, std::size_t count) noexcept {
   }
 }
 
+/// A sine s = N / r in [-1, 1] with its complements 1 - s and 1 + s formed from r - N and r + N,
+/// so that they keep their relative precision at the disk's edges, where s rounds to +-1.
+template <typename Scalar>
+struct EdgeSine {
+  Scalar s, om, op;  ///< s, 1 - s, 1 + s
+  Scalar cos() const noexcept { return std::sqrt(om * op); }
+};
+
+/// The sine (r - N, r + N given) clamped to [-1, 1]; `clamped` tells whether it was outside.
+template <typename Scalar>
+EdgeSine<Scalar> edge_sine(Scalar n, Scalar r_minus_n, Scalar r_plus_n, Scalar r,
+                           bool* clamped) noexcept {
+  *clamped = true;
+  if (r_minus_n <= Scalar(0)) return {Scalar(1), Scalar(0), Scalar(2)};
+  if (r_plus_n <= Scalar(0)) return {Scalar(-1), Scalar(2), Scalar(0)};
+  *clamped = false;
+  return {n / r, r_minus_n / r, r_plus_n / r};
+}
+
+/// asin(a) - asin(b), given d = a - b exactly (it may be far below the spacing of a and b):
+/// sin(A - B) = a cos B - b cos A = d (a + b) / (a cos B + b cos A), the second form where a and
+/// b have one sign (no cancellation either way).
+template <typename Scalar>
+Scalar asin_difference(const EdgeSine<Scalar>& a, const EdgeSine<Scalar>& b, Scalar d) noexcept {
+  if (d == Scalar(0)) return Scalar(0);
+  const Scalar ca = a.cos(), cb = b.cos();
+  const Scalar sin_d = a.s * b.s > Scalar(0) ? d * (a.s + b.s) / (a.s * cb + b.s * ca)
+                                             : a.s * cb - b.s * ca;
+  return std::atan2(sin_d, ca * cb + a.s * b.s);
+}
+
 /// Foster's integral in principal axes, with the quadrature's error estimate.
+///
+/// Pc = Int h(t) phi(X(t) / sx) / sx P(|Z - ym/sy| <= h(t)/sy) dt over t in [-pi/2, pi/2], with
+/// the disk's boundary X(t) = xm + r sin t, chord half-height h(t) = r cos t (dX = h dt). The
+/// Gaussian in X is resolved by integrating over tau = t - t0 around its peak t0 = asin(-xm/r):
+/// X = (xm + r s0) + r (c0 sin tau - 2 s0 sin^2(tau/2)), h = r (c0 cos tau - s0 sin tau) with
+/// s0 = sin t0, c0 = cos t0, exact near tau = 0 however narrow the peak is (its width in t is
+/// sx / r: below the spacing of t for r / sx > 1e16, where t itself lost it and Pc came out 0.34
+/// instead of 1). Only the window |X| <= L sx is integrated, L = sqrt(-2 ln(denorm_min)) + 2:
+/// beyond it phi underflows, and what is cut is below e^-78 of what is kept. The window's ends
+/// and c0 come from r -+ (X - xm), so they hold at the disk's edge too (EdgeSine).
 template <typename Scalar>
 Quadrature<Scalar> foster_principal(const PrincipalMiss<Scalar>& p, Scalar hbr) noexcept {
-  constexpr Scalar kHalfPi = Scalar(1.57079632679489661923132169163975L);
   constexpr Scalar kInvSqrt2Pi = Scalar(0.398942280401432677939946059934382L);
   const Scalar eps = std::numeric_limits<Scalar>::epsilon();
   const Scalar r = hbr;
-  const auto integrand = [&](Scalar t) noexcept {
-    const Scalar h = r * std::cos(t);
-    const Scalar x = (p.xm + r * std::sin(t)) / p.sx;
-    return h * kInvSqrt2Pi / p.sx * std::exp(-x * x / Scalar(2)) *
+  const Scalar u = -p.xm;  // r sin t0 before clamping
+  const Scalar big_l =
+      std::sqrt(-Scalar(2) * std::log(std::numeric_limits<Scalar>::denorm_min())) + Scalar(2);
+  const Scalar reach = big_l * p.sx;
+  if (!(r - u + reach > Scalar(0) && r + u + reach > Scalar(0))) return {Scalar(0), Scalar(0)};
+  bool out0 = false, out_hi = false, out_lo = false;
+  const EdgeSine<Scalar> e0 = edge_sine(u, r - u, r + u, r, &out0);
+  const EdgeSine<Scalar> e_hi = edge_sine(u + reach, (r - u) - reach, (r + u) + reach, r, &out_hi);
+  const EdgeSine<Scalar> e_lo = edge_sine(u - reach, (r - u) + reach, (r + u) - reach, r, &out_lo);
+  const Scalar delta = reach / r;  // the window's half-width in sin t
+  // a_hi - s0 and a_lo - s0, each from the complements that are exact where it matters
+  const Scalar d_hi = !out_hi && !out0 ? delta : out_hi ? e0.om : e_hi.op;
+  const Scalar d_lo = !out_lo && !out0 ? -delta : out_lo ? -e0.op : -e_lo.om;
+  const Scalar s0 = e0.s, c0 = e0.cos(), t0 = std::asin(s0);
+  const Scalar offset = out0 ? p.xm + r * s0 : Scalar(0);
+  const Scalar lo = asin_difference(e_lo, e0, d_lo), hi = asin_difference(e_hi, e0, d_hi);
+  if (!(hi > lo)) return {Scalar(0), Scalar(0)};
+  // Integrated over v = tau / w, w = hi - lo: the integrand w h / sx phi stays O(L) however
+  // large r / sx is (h / sx alone overflows for r / sx > 1e308).
+  const Scalar w = hi - lo;
+  const auto integrand = [&](Scalar v) noexcept {
+    const Scalar tau = v * w;
+    const Scalar st = std::sin(tau), sh = std::sin(tau / Scalar(2));
+    const Scalar h = std::max(Scalar(0), r * (c0 * std::cos(tau) - s0 * st));
+    const Scalar x = (offset + r * (c0 * st - Scalar(2) * s0 * sh * sh)) / p.sx;
+    return (w * h) / p.sx * kInvSqrt2Pi * std::exp(-x * x / Scalar(2)) *
            normal_interval(p.ym / p.sy, h / p.sy);
   };
   constexpr std::size_t kMaxPoints = 192;
   Scalar pts[kMaxPoints];
   std::size_t count = 0;
-  pts[count++] = -kHalfPi;
-  pts[count++] = kHalfPi;
-  const auto width = [&](Scalar s) noexcept {
-    return std::max(Scalar(4) * eps, std::min(Scalar(1), s / r));
+  pts[count++] = lo;
+  pts[count++] = hi;
+  const Scalar tiny = std::numeric_limits<Scalar>::min();
+  // Peak widths: the Gaussian in X (at most 2 L per window, whether X is linear or quadratic in
+  // tau there), the y edges (dh = r dt); never below the spacing of the point graded around.
+  const auto width = [&](Scalar s, Scalar c) noexcept {
+    return std::max(std::max(tiny, Scalar(4) * eps * std::abs(c)), std::min(Scalar(1), s));
   };
-  const Scalar xr = std::max(Scalar(-1), std::min(Scalar(1), -p.xm / r));
-  add_graded(pts, count, kMaxPoints, std::asin(xr), width(p.sx), -kHalfPi, kHalfPi);
-  add_graded(pts, count, kMaxPoints, Scalar(0), width(p.sy), -kHalfPi, kHalfPi);
+  add_graded(pts, count, kMaxPoints, Scalar(0), width((hi - lo) / (Scalar(2) * big_l), Scalar(0)),
+             lo, hi);
+  add_graded(pts, count, kMaxPoints, -t0, width(p.sy / r, t0), lo, hi);
   if (std::abs(p.ym) < r) {
     const Scalar ts = std::acos(std::abs(p.ym) / r);
-    add_graded(pts, count, kMaxPoints, ts, width(p.sy), -kHalfPi, kHalfPi);
-    add_graded(pts, count, kMaxPoints, -ts, width(p.sy), -kHalfPi, kHalfPi);
+    add_graded(pts, count, kMaxPoints, ts - t0, width(p.sy / r, ts), lo, hi);
+    add_graded(pts, count, kMaxPoints, -ts - t0, width(p.sy / r, ts), lo, hi);
   }
   sort_points(pts, count);
+  for (std::size_t i = 0; i < count; ++i) pts[i] /= w;
   const Scalar rtol = std::pow(eps, Scalar(0.75));
-  Quadrature<Scalar> q = integrate_adaptive<512>(integrand, pts, count, rtol);
-  q.value = std::max(Scalar(0), std::min(Scalar(1), q.value));
-  return q;
+  Quadrature<Scalar> qd = integrate_adaptive<512>(integrand, pts, count, rtol);
+  qd.value = std::max(Scalar(0), std::min(Scalar(1), qd.value));
+  return qd;
 }
 
 /// log P(K > m) for K ~ Poisson(lambda): the tail series when m + 1 > lambda, else log(1 - CDF)
@@ -211,12 +277,20 @@ Result<Scalar> chan_principal(const PrincipalMiss<Scalar>& p, Scalar hbr) noexce
   const Scalar lk = hbr * hbr / (Scalar(2) * p.sx * p.sy);  // u / 2
   const Scalar lm = (p.xm * p.xm / (p.sx * p.sx) + p.ym * p.ym / (p.sy * p.sy)) / Scalar(2);
   if (lm == Scalar(0)) return Result<Scalar>::success(-std::expm1(-lk));
-  // Chernoff: P(K > M) <= E e^{s(K - M)} = exp(-(sqrt(lm) - sqrt(lk))^2) at the best s (lm > lk).
-  // Below the smallest subnormal the series would only sum underflowed terms: the answer is 0.
-  const Scalar gap = std::sqrt(lm) - std::sqrt(lk);
+  // Chernoff: P(K > M) <= E e^{s(K - M)} = exp(-(sqrt(lm) - sqrt(lk))^2) at the best s (lm > lk),
+  // and P(K <= M) = 1 - Pc has the same bound (lk > lm). Beyond the smallest subnormal the series
+  // would only sum underflowed terms: Pc = 0; below eps / 4 of the complement: Pc = 1 (the disk
+  // far larger than the covariance around the miss; lk overflows there for hbr / sigma > 1e154).
+  // The square roots are formed without the squares, which overflow first.
+  const Scalar root2 = Scalar(1.41421356237309504880168872420969808L);
+  const Scalar gap = std::hypot(p.xm / p.sx, p.ym / p.sy) / root2 -
+                     hbr / (root2 * std::sqrt(p.sx) * std::sqrt(p.sy));
   if (!(lk > Scalar(0)) ||
       (gap > Scalar(0) && -gap * gap < std::log(std::numeric_limits<Scalar>::denorm_min()))) {
     return Result<Scalar>::success(Scalar(0));
+  }
+  if (gap < Scalar(0) && -gap * gap < std::log(eps / Scalar(4))) {
+    return Result<Scalar>::success(Scalar(1));
   }
   const Scalar log_lk = std::log(lk), log_lm = std::log(lm);
   const long budget = std::isfinite(lk) ? 20000000L : 0L;  // HBR/sigma > 1e154: out of reach
