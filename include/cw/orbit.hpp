@@ -83,7 +83,8 @@ Result<Scalar> semi_major_axis_from_period(Scalar period, Scalar mu = Scalar(kMu
     return Result<Scalar>::failure(Status::kInvalidArgument,
                                    "mu: gravitational parameter must be finite and > 0 (km^3/s^2)");
   }
-  const Scalar root = cbrt(period / Scalar(2 * kPi));  // never overflows, never underflows to 0
+  // cbrt(T) / cbrt(2 pi): T / (2 pi) would underflow to 0 for the smallest subnormal T
+  const Scalar root = cbrt(period) / cbrt(Scalar(2 * kPi));
   const Scalar a = cbrt(mu) * root * root;
   if (!isfinite(a)) {  // float only: a > 3.4e38 km needs T > 2e51 s (mu = Earth's)
     return Result<Scalar>::failure(Status::kInvalidArgument,

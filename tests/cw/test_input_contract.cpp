@@ -68,10 +68,12 @@ TEMPLATE_TEST_CASE("mean motion of a tiny radius and inertial states fail by nam
   const cw::Vec6<S> rel = cw::Vec6<S>::Constant(S(1));
   CHECK(starts_with(cw::inertial_from_relative(rel, S(0), orbit).message, "a: too small"));
   CHECK(starts_with(cw::relative_from_inertial(rel, S(0), orbit).message, "a: too small"));
+  orbit.a = S(10);  // n = 20 rad/s: n t overflows for the largest t
+  const S largest = std::numeric_limits<S>::max();
+  CHECK(starts_with(cw::inertial_from_relative(rel, largest, orbit).message, "t: too large"));
   orbit.a = S(7000);
-  const S far = std::numeric_limits<S>::max() / S(4);
-  CHECK(starts_with(cw::inertial_from_relative(rel, far, orbit).message, "t: too large"));
-  const cw::Vec6<S> huge_rel = cw::Vec6<S>::Constant(far);
+  orbit.u0 = S(0.7);  // the rotation adds two components of the largest size: overflow
+  const cw::Vec6<S> huge_rel = cw::Vec6<S>::Constant(largest);
   CHECK(starts_with(cw::inertial_from_relative(huge_rel, S(0), orbit).message, "rel: too large"));
 }
 
