@@ -90,6 +90,10 @@ Result<Scalar> semi_major_axis_from_period(Scalar period, Scalar mu = Scalar(kMu
     return Result<Scalar>::failure(Status::kInvalidArgument,
                                    "period: too large: the semi-major axis overflows (s)");
   }
+  if (!(a > Scalar(0))) {  // a subnormal period with a subnormal mu: below the smallest Scalar
+    return Result<Scalar>::failure(Status::kInvalidArgument,
+                                   "period, mu: too small: the semi-major axis underflows to 0");
+  }
   return Result<Scalar>::success(a);
 }
 
