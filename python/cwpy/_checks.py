@@ -199,14 +199,14 @@ UNITS = {
 def hard_body_radii(hbr: object) -> Tuple[float, float]:
     """(r_vehicle, r_debris) from the combined hard-body radius or from a pair of radii (the
     message names what was given: ``hbr`` for one radius, ``radii`` for the pair)."""
-    pair = np.ndim(hbr) != 0
-    if pair:
+    is_pair = np.ndim(hbr) != 0
+    if is_pair:
         v, d = pair(hbr, "hbr", "a radius or a pair (r_vehicle, r_debris), km")
         rv, rd = scalar(v, "hbr"), scalar(d, "hbr")
     else:
         rv, rd = scalar(hbr, "hbr"), 0.0
     if not (math.isfinite(rv) and math.isfinite(rd) and rv >= 0.0 and rd >= 0.0):
-        raise ValueError(f"{'radii' if pair else 'hbr'}: hard-body radii must be finite and >= 0 (km)")
+        raise ValueError(f"{'radii' if is_pair else 'hbr'}: hard-body radii must be finite and >= 0 (km)")
     return rv, rd
 
 

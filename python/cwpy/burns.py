@@ -16,10 +16,8 @@ Invalid input raises ``ValueError`` with the C++ core's message, which names the
 from __future__ import annotations
 
 import math
-from typing import (Any, Dict, Iterable, List, NoReturn, Optional, Sequence, Tuple, Union,
-                    overload)
+from typing import Any, NoReturn, Optional, Tuple, Union, overload
 
-import numpy as np
 from numpy.typing import ArrayLike
 
 from . import _core

@@ -27,9 +27,10 @@ from typing import Any, Dict, List, Optional, Sequence, Tuple, Union
 import numpy as np
 
 from . import _core
+from ._checks import pair as _pair, scalar as _num, sequence as _sequence, vec as _vec
 from ._core import G0, MU_EARTH
 from .burns import LinearMassBurn
-from .conjunction import Conjunction, conjunction_pc, relative_state_rtn
+from .conjunction import Conjunction, check_conjunction, conjunction_pc, relative_state_rtn
 from .diagnostics import LinearizationWarning
 from .scenarios import vehicle as _catalog_vehicle
 
@@ -44,6 +45,10 @@ CamInfeasibility = _core.CamInfeasibility
 #: orbit the CW impulse response Phi_rv differs from the Yamanaka-Ankersen one by ~2.4 e relative
 #: (max over the start anomaly), so e < 0.01 keeps the designed miss within ~2.5 %.
 ECCENTRICITY_BOUND = 0.01
+#: Default relative design margin on pc_max against the linearization (design_cam's pc_margin):
+#: the truth/linear Pc ratio of designs at pc_max = 1e-4 and 1e-6 on the eight CARA conjunctions
+#: and the sample message reaches 1.029 (tests/python/test_cam_truth.py measures it).
+PC_MARGIN = 0.05
 
 _AXES = ("free", "radial", "along-track", "normal", "best-axis")
 
@@ -72,7 +77,10 @@ class Vehicle:
     name: str = ""
 
     def __post_init__(self) -> None:
-        lo, hi = (float(x) for x in self.mdot_range)
+        for name in ("m0", "dry_mass", "ve"):
+            object.__setattr__(self, name, _num(getattr(self, name), name))
+        lo, hi = _pair(self.mdot_range, "mdot_range", "a pair (lo, hi) of mass flows, kg/s")
+        lo, hi = _num(lo, "mdot_range"), _num(hi, "mdot_range")
         object.__setattr__(self, "mdot_range", (lo, hi))
         if not (math.isfinite(self.m0) and self.m0 > 0.0):
             raise ValueError("m0: vehicle mass must be finite and > 0 (kg)")
@@ -87,7 +95,8 @@ class Vehicle:
     def from_isp(cls, m0: float, dry_mass: float, isp: float, mdot_range: Tuple[float, float],
                  name: str = "") -> "Vehicle":
         """From the specific impulse ``isp`` (s): ve = isp g0, g0 = 9.80665 m/s^2 (km/s out)."""
-        return cls(float(m0), float(dry_mass), float(isp) * G0, mdot_range, name)
+        return cls(_num(m0, "m0"), _num(dry_mass, "dry_mass"), _num(isp, "isp") * G0, mdot_range,
+                   name)
 
     @classmethod
     def from_catalog(cls, name: str, ve: float = 0.5, mdot: Optional[float] = None) -> "Vehicle":
@@ -208,6 +217,8 @@ class CamDesign:
         s: the origin t = 0 of :meth:`burn` is TCA - window_before_tca (lead_time[1]). (Added.)
     short_encounter_valid : bool
         Whether the 2D Pc's short-encounter assumption holds for the nominal pass. (Added.)
+    pc_target : float
+        The Pc the linear design aims at: ``pc_max (1 - pc_margin)`` (see :func:`design_cam`).
     """
 
     feasible: bool
@@ -240,6 +251,7 @@ class CamDesign:
     depletes: bool = False
     window_before_tca: float = 0.0
     short_encounter_valid: bool = True
+    pc_target: float = math.nan
 
     def burn(self) -> Optional[LinearMassBurn]:
         """The burn on the chief, or None when infeasible or no burn is needed.
@@ -306,15 +318,22 @@ def _model(conj: Conjunction) -> Tuple[float, str, str]:
 
 
 def _direction(direction: Union[str, Sequence[float], np.ndarray]) -> Tuple[str, np.ndarray]:
+    if isinstance(direction, (bytes, bytearray)):
+        raise TypeError("direction: expected a name (str) or a vector")
     if isinstance(direction, str):
         if direction not in _AXES:
             raise ValueError(f"direction: {direction!r} is not one of {', '.join(_AXES)} "
                              "or a vector")
         return direction, np.zeros(3)
-    u = np.asarray(direction, dtype=float)
-    if u.shape != (3,) or not np.all(np.isfinite(u)) or not np.linalg.norm(u) > 0.0:
+    u = _vec(direction, "direction", 3)
+    if not np.all(np.isfinite(u)) or not np.linalg.norm(u) > 0.0:
         raise ValueError("direction: a direction vector must be 3 finite, not all zero, values")
     return "fixed", u / np.linalg.norm(u)
+
+
+def _check_vehicle(vehicle: object) -> None:
+    if not isinstance(vehicle, Vehicle):
+        raise TypeError(f"vehicle: expected a cwpy.Vehicle, got {type(vehicle).__name__}")
 
 
 def _check_number(value: float, name: str, rule: str, ok: bool) -> None:
@@ -349,7 +368,8 @@ def _reason(d: Dict[str, Any], pc_max: float) -> str:
         return ""
     what = ("too little propellant" if d["reason"] == CamInfeasibility.PROPELLANT
             else "too little time")
-    return (f"{what}: the lowest Pc reachable is {d['best_pc']:.3e} > pc_max = {pc_max:.3g} "
+    return (f"{what}: the lowest Pc reachable is {d['best_pc']:.3e} > the design target "
+            f"{pc_max:.3g} "
             "(or the miss stays under the HBR)")
 
 
@@ -357,7 +377,8 @@ def design_cam(conj: Conjunction, vehicle: Vehicle, pc_max: float = 1e-4, *,
                hbr: Optional[float] = None,
                lead_time: Tuple[float, Optional[float]] = (600.0, None), margin: float = 60.0,
                direction: Union[str, Sequence[float], np.ndarray] = "free",
-               method: str = "foster", **search: int) -> CamDesign:
+               method: str = "foster", pc_margin: float = PC_MARGIN,
+               **search: int) -> CamDesign:
     """Least-propellant finite burn of object 1 with Pc <= pc_max and miss >= HBR at TCA.
 
     Parameters
@@ -378,6 +399,11 @@ def design_cam(conj: Conjunction, vehicle: Vehicle, pc_max: float = 1e-4, *,
         ``"free"``, ``"radial"``, ``"along-track"``, ``"normal"``, ``"best-axis"`` or a vector
         (RSW, fixed exhaust direction).
     method : {"foster", "chan"}
+    pc_margin : float, optional
+        Relative design margin against the CW linearization, in [0, 1): the linear design aims
+        at ``pc_max (1 - pc_margin)`` so that the plan flown in the nonlinear truth
+        (:func:`cwpy.verify_cam`) stays under ``pc_max``. The default (:data:`PC_MARGIN`, 5 %)
+        covers the largest truth/linear Pc ratio measured on the test conjunctions, 1.029.
     **search : int
         ``start_samples`` (48), ``mdot_samples`` (7), ``duration_samples`` (24): the grids of the
         search (cw::DesignOptions).
@@ -392,12 +418,21 @@ def design_cam(conj: Conjunction, vehicle: Vehicle, pc_max: float = 1e-4, *,
         Naming the parameter: pc_max outside (0, 1), margin < 0, a lead time ending after
         TCA - margin, dry_mass >= m0, no HBR, a bad direction, ...
     """
-    pc_max, margin = float(pc_max), float(margin)
+    check_conjunction(conj)
+    _check_vehicle(vehicle)
+    pc_max, margin = _num(pc_max, "pc_max"), _num(margin, "margin")
     _check_number(pc_max, "pc_max", "the Pc threshold must satisfy 0 < pc_max < 1",
                   0.0 < pc_max < 1.0)
     _check_number(margin, "margin", "must be finite and >= 0 (s)", margin >= 0.0)
-    lo, hi = float(lead_time[0]), lead_time[1]
-    hi_f = math.nan if hi is None else float(hi)
+    pc_margin = _num(pc_margin, "pc_margin")
+    _check_number(pc_margin, "pc_margin", "must satisfy 0 <= pc_margin < 1",
+                  0.0 <= pc_margin < 1.0)
+    target = pc_max * (1.0 - pc_margin)
+    lo, hi = _pair(lead_time, "lead_time", "a pair (latest, earliest) of burn starts, s before TCA")
+    lo = _num(lo, "lead_time")
+    hi_f = math.nan if hi is None else _num(hi, "lead_time")
+    if hbr is not None:
+        hbr = _num(hbr, "hbr")
     _check_number(lo, "lead_time", "the latest start lead_time[0] must be finite and more than "
                   f"margin = {margin} s before TCA", lo > margin)
     mode, fixed = _direction(direction)
@@ -407,10 +442,10 @@ def design_cam(conj: Conjunction, vehicle: Vehicle, pc_max: float = 1e-4, *,
     enc = _encounter(conj, hbr, method)
     d = _core.design_cam(enc["r"], enc["v"], enc["v_rot"], enc["cov"], enc["hbr"], enc["n"],
                          vehicle.m0, vehicle.dry_mass, vehicle.mdot_range[0],
-                         vehicle.mdot_range[1], vehicle.ve, pc_max, lo, hi_f, margin, method,
+                         vehicle.mdot_range[1], vehicle.ve, target, lo, hi_f, margin, method,
                          mode, fixed, **search)
     return CamDesign(
-        feasible=bool(d["feasible"]), reason=_reason(d, pc_max),
+        feasible=bool(d["feasible"]), reason=_reason(d, target),
         start_before_tca=float(d["start_before_tca"]), duration=float(d["duration"]),
         mdot=float(d["mdot"]), propellant=float(d["propellant"]), delta_v=float(d["delta_v"]),
         direction=_readonly(d["direction"]), pc_before=float(d["pc_before"]),
@@ -422,7 +457,8 @@ def design_cam(conj: Conjunction, vehicle: Vehicle, pc_max: float = 1e-4, *,
         encounter_basis=_readonly(d["encounter_basis"]), model=enc["model"],
         model_reason=enc["model_reason"], n=float(enc["n"]), impulsive=_impulsive(d["impulsive"]),
         vehicle=vehicle, infeasibility=d["reason"], depletes=bool(d["depletes"]),
-        window_before_tca=float(d["window_before_tca"]), short_encounter_valid=bool(enc["valid"]))
+        window_before_tca=float(d["window_before_tca"]), short_encounter_valid=bool(enc["valid"]),
+        pc_target=target)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -488,7 +524,10 @@ def cam_trade(conj: Conjunction, vehicle: Vehicle, lead_times: Sequence[float],
     """
     if "lead_time" in design_kwargs:
         raise ValueError("lead_time: cam_trade sets it from lead_times")
-    leads = np.asarray(lead_times, dtype=float).ravel()
+    check_conjunction(conj)
+    _check_vehicle(vehicle)
+    leads = _sequence(lead_times, "lead_times", "lead times, s before TCA")
+    pc_max = _num(pc_max, "pc_max")
     designs = tuple(design_cam(conj, vehicle, pc_max, lead_time=(float(t), float(t)),
                                **design_kwargs) for t in leads)
     feas, nan = np.array([d.feasible for d in designs], dtype=bool), math.nan

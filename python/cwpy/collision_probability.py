@@ -14,7 +14,7 @@ docs/collision-probability.md for the method, the published test cases and measu
 
 from __future__ import annotations
 
-from typing import Dict, List, Sequence, Tuple, Union
+from typing import List, Sequence, Tuple, Union
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -22,7 +22,7 @@ from numpy.typing import ArrayLike
 from . import _core
 from ._deprecation import old_spellings
 from ._checks import enum as _enum, f64 as _f64, scalar as _scalar
-from .typing import FloatArray, PcMethodArg, PcMethodName, Scalar
+from .typing import FloatArray, PcMethodArg, Scalar
 
 #: Evaluation of the encounter-plane integral (``cw::PcMethod``); also "foster" / "chan".
 PcMethod = _core.PcMethod

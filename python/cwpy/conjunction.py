@@ -391,6 +391,14 @@ class PcResult:
                 f"{' (diluted)' if self.diluted else ''}; {self.validity}")
 
 
+def check_conjunction(conj: object, name: str = "conj") -> Conjunction:
+    """``conj`` itself when it is a :class:`Conjunction`, else TypeError naming the parameter."""
+    if not isinstance(conj, Conjunction):
+        raise TypeError(f"{name}: expected a cwpy.Conjunction (cwpy.read_cdm, "
+                        f"TleApproach.to_conjunction), got {type(conj).__name__}")
+    return conj
+
+
 def conjunction_pc(conj: Conjunction, hbr: Optional[float] = None,
                    method: PcMethodArg = "foster") -> PcResult:
     """Short-encounter Pc of a conjunction at TCA, with dilution maximum and validity report.
@@ -418,6 +426,7 @@ def conjunction_pc(conj: Conjunction, hbr: Optional[float] = None,
         No HBR given or in the message; objects in different frames; a covariance singular in
         the encounter plane; any message of the core (naming the parameter).
     """
+    check_conjunction(conj)
     if hbr is None:
         hbr = conj.hbr
         if hbr is None:

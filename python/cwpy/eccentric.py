@@ -18,8 +18,7 @@ from . import _core
 from ._deprecation import old_spellings
 from ._checks import broadcast_rows as _broadcast_rows, enum as _enum, f64 as _f64, scalar as _scalar
 from ._core import HAS_CVODE, MU_EARTH
-from .typing import (Burns, CvodeMethodArg, CvodeMethodName, EccentricModelArg, EccentricModelName,
-                     FloatArray, Scalar)
+from .typing import Burns, CvodeMethodArg, EccentricModelArg, FloatArray, Scalar
 
 __all__ = ["ya_stm", "propagate_eccentric", "true_anomaly_at", "eccentric_from_mean",
            "mean_from_eccentric", "true_from_eccentric", "eccentric_from_true", "true_from_mean",

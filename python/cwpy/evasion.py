@@ -29,7 +29,7 @@ from ._checks import hard_body_radii, scalar as _scalar, vec as _vec
 from .diagnostics import check_linearization
 from .burns import (ConstantAccelerationBurn, ExponentialMassBurn, LinearMassBurn, BURN_TYPES,
                     burn_plan)
-from .typing import Burn, Burns, Scalar, ThrusterArg, ThrusterName
+from .typing import Burn, Burns, Scalar, ThrusterArg
 
 __all__ = ["closest_approach", "max_range", "max_radial", "segments", "Evasion", "evaluate",
            "miss_distance", "propellant"]

@@ -21,7 +21,8 @@ from numpy.typing import ArrayLike
 
 from . import _core
 from ._checks import (encounter_window, enum as _enum, f64 as _f64, hard_body_radii as _radii,
-                      integer as _integer, scalar as _num, sequence as _sequence, vec as _vec)
+                      integer as _integer, pair as _pair, scalar as _num, sequence as _sequence,
+                      vec as _vec)
 from ._deprecation import old_spellings
 from .burns import LinearMassBurn
 from .collision_probability import collision_probability

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import os
 import textwrap
-from typing import Any, Dict, Mapping, Optional, Sequence, Tuple
+from typing import Any, Mapping, Optional, Sequence, Tuple
 
 import numpy as np
 from numpy.typing import ArrayLike

@@ -6,15 +6,13 @@ from __future__ import annotations
 
 from typing import Optional
 
-import numpy as np
 from numpy.typing import ArrayLike
 
 from . import _core
 from ._deprecation import old_spellings, warn as _warn
 from ._checks import enum as _enum, f64 as _f64, scalar as _scalar
 from ._core import HAS_CVODE, MU_EARTH
-from .typing import (Burns, CvodeMethodArg, CvodeMethodName, FloatArray, ReferenceModelArg,
-                     ReferenceModelName, Scalar)
+from .typing import Burns, CvodeMethodArg, FloatArray, ReferenceModelArg, Scalar
 
 #: CVODE multistep family (``cw::reference::Method``); also "adams" / "bdf".
 CvodeMethod = _core.CvodeMethod

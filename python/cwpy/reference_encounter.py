@@ -30,7 +30,7 @@ from ._core import HAS_CVODE, MU_EARTH
 from ._checks import scalar as _scalar, vec as _vec
 from .collision_probability import collision_probability
 from .conjunction import (Conjunction, ShortEncounterValidity, _period, _rotated_covariance,
-                          _same_frame, _validity)
+                          _same_frame, _validity, check_conjunction)
 from .typing import CvodeMethodArg
 
 __all__ = ["CamVerification", "verify_cam", "fly_encounter", "encounter_burn"]
@@ -287,6 +287,11 @@ def verify_cam(conj: Conjunction, design: Any, *, rtol: float = 1e-12, window: W
         When cwpy was built without SUNDIALS.
     """
     _require_cvode("verify_cam")
+    check_conjunction(conj)
+    if not all(hasattr(design, k) for k in ("start_before_tca", "duration", "mdot", "direction",
+                                            "vehicle", "hbr", "pc_max", "method")):
+        raise TypeError("design: expected a cwpy.CamDesign (cwpy.design_cam), got "
+                        f"{type(design).__name__}")
     _same_frame(conj.object1, conj.object2)
     x1, x2 = conj.object1.inertial_state(), conj.object2.inertial_state()
     enc = fly_encounter(x1, x2, _window(window, x1), burn=encounter_burn(design), rtol=rtol,

@@ -7,7 +7,6 @@ from __future__ import annotations
 
 from typing import Optional
 
-import numpy as np
 from numpy.typing import ArrayLike
 
 from . import _core

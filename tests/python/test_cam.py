@@ -31,6 +31,9 @@ def _vehicle(dry=900.0, mdot=(0.005, 0.05)):
 
 
 def _design(path, vehicle=None, **kw):
+    # These tests check the linear optimizer against pc_max itself, so without the design margin
+    # against the linearization (that margin is tested in truth, test_cam_truth.py).
+    kw.setdefault("pc_margin", 0.0)
     conj = cwpy.read_cdm(path)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", cwpy.LinearizationWarning)

@@ -447,7 +447,9 @@ def test_sample_run_on_the_real_library(capsys):
     d = _json(capsys, [])
     g = d["design"]
     assert g["feasible"] and g["pc_before"] > 1e-4 >= g["pc_after"]
-    assert g["miss_after_km"] > g["miss_before_km"]
+    # Pc, not the distance, is the requirement: the free direction may move the miss towards
+    # the covariance's narrow axis, to a smaller distance (the sample: 335 m -> 282 m)
+    assert g["miss_after_km"] >= g["hbr_km"]
     if cwpy.HAS_CVODE:
         assert d["verification"]["meets"] and d["verification"]["pc"] <= 1e-4
     feasible = [r for r in d["trade"] if r["feasible"]]

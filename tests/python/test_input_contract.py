@@ -38,6 +38,13 @@ XC = np.concatenate([R3, cwpy.collision_velocity(R3, TC, N)])
 CHIEF = np.array([6598.0, 0.0, 0.0, 0.0, 7.77, 0.0])
 
 
+#: A real fast LEO conjunction (CARA's public test CDM, with its COMMENT HBR) and a vehicle.
+CONJ = cwpy.read_cdm(__import__("pathlib").Path(__file__).parents[1] / "data" / "cdm" / "cara"
+                     / "000025994_conj_000037558_20210324_151047_20210323_154356.cdm")
+VEHICLE = cwpy.Vehicle(m0=1000.0, dry_mass=900.0, ve=2.2, mdot_range=(0.005, 0.05))
+DESIGN = cwpy.design_cam(CONJ, VEHICLE, lead_time=(600.0, 3000.0))
+
+
 def _burn():
     return cwpy.LinearMassBurn(m0=780.0, mdot=0.05, ve=[0.3, -1.0, 0.9], on="chief",
                                duration=100.0, dry_mass=700.0)
@@ -72,9 +79,13 @@ VALID: Dict[str, List[Any]] = {
     "starts": [64], "start_samples": [8], "mdot_samples": [3], "duration_samples": [8],
     "threads": [1], "r_max_limit": [2000.0], "threshold": [1.0],
     "edges": [np.array([0.0, 0.5, 1.0, 5.0])],
+    "conj": [CONJ], "vehicle": [VEHICLE], "pc_max": [1e-4], "margin": [60.0], "pc_margin": [0.05],
+    "lead_time": [(600.0, 3000.0)], "lead_times": [np.array([900.0, 2700.0])], "tles": [None],
+    "design": [DESIGN], "tca_window": [(-600.0, 600.0)],
 }
 #: tc of collision_map is a grid (1-D), everywhere else a time.
-SPECIAL = {("collision_map", "tc"): "tc_grid", ("evaluate_burn", "P0"): "no_P0"}
+SPECIAL = {("collision_map", "tc"): "tc_grid", ("evaluate_burn", "P0"): "no_P0",
+           ("verify_cam", "window"): "tca_window"}
 #: Callables of cwpy.__all__ that take no numeric arguments of their own (types, result records,
 #: enumerations, warnings) or whose inputs are documents, not numbers (tested in their own files).
 NOT_NUMERIC = {
@@ -101,7 +112,7 @@ def _entry_points() -> List[Tuple[str, Callable]]:
                                       or not obj.__module__.startswith("cwpy")
                                       or obj.__module__ == "cwpy._core"):
             continue  # result records, warnings, bound enumerations and classes
-        if not name.startswith("integrate") or cwpy.HAS_CVODE:
+        if not (name.startswith("integrate") or name == "verify_cam") or cwpy.HAS_CVODE:
             out.append((name, obj))
     # the public methods of the result objects that take arguments
     cmap = cwpy.collision_map(1.0, [0.0, 90.0], [45.0], [1000.0, 2000.0], N, 6598.0, threads=1)

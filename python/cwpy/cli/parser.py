@@ -13,7 +13,6 @@ import math
 from types import ModuleType
 from typing import Optional, Sequence, Tuple
 
-import numpy as np
 
 from .. import scenarios
 from ..scenarios import Scenario, Vehicle, initial_state, orbit
