@@ -6,6 +6,7 @@
 /// the thread pool it runs on (cw/collision_batch.hpp, cw/parallel.hpp: pull in std::thread).
 
 #include "cw/burn.hpp"
+#include "cw/cam.hpp"
 #include "cw/collision.hpp"
 #include "cw/collision_probability.hpp"
 #include "cw/pc_dilution.hpp"
