@@ -93,6 +93,8 @@ def test_every_batch_binding_is_interruptible():
     """The shared helpers are the only way the bindings release the GIL for a loop: no binding
     source has a gil_scoped_release of its own (bindings/interrupt.hpp, common.hpp)."""
     root = os.path.join(os.path.dirname(__file__), "..", "..", "bindings")
+    if not os.path.isdir(root):
+        pytest.skip("bindings/ is not beside these tests (installed-wheel run)")
     offenders = []
     for f in sorted(os.listdir(root)):
         if f.endswith(".cpp"):
