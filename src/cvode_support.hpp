@@ -161,6 +161,16 @@ inline const char* cvode_message(int flag) noexcept {
   }
 }
 
+/// Adds the solver's counters (steps, right-hand sides, Jacobians, failures) of one run to `stats`.
+inline void add_stats(void* mem, Stats& stats) noexcept {
+  long v = 0;
+  if (CVodeGetNumSteps(mem, &v) == CV_SUCCESS) stats.steps += v;
+  if (CVodeGetNumRhsEvals(mem, &v) == CV_SUCCESS) stats.rhs_evals += v;
+  if (CVodeGetNumJacEvals(mem, &v) == CV_SUCCESS) stats.jac_evals += v;
+  if (CVodeGetNumErrTestFails(mem, &v) == CV_SUCCESS) stats.error_test_fails += v;
+  if (CVodeGetNumNonlinSolvConvFails(mem, &v) == CV_SUCCESS) stats.nonlinear_conv_fails += v;
+}
+
 inline bool finite_positive(double v) noexcept { return std::isfinite(v) && v > 0.0; }
 
 /// The first broken rule of the tolerances, max_step and method (nullptr when all hold).

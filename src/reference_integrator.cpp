@@ -639,12 +639,7 @@ class Integrator {
 
  private:
   void accumulate_stats() noexcept {
-    long v = 0;
-    if (CVodeGetNumSteps(cv_.mem, &v) == CV_SUCCESS) stats_.steps += v;
-    if (CVodeGetNumRhsEvals(cv_.mem, &v) == CV_SUCCESS) stats_.rhs_evals += v;
-    if (CVodeGetNumJacEvals(cv_.mem, &v) == CV_SUCCESS) stats_.jac_evals += v;
-    if (CVodeGetNumErrTestFails(cv_.mem, &v) == CV_SUCCESS) stats_.error_test_fails += v;
-    if (CVodeGetNumNonlinSolvConvFails(cv_.mem, &v) == CV_SUCCESS) stats_.nonlinear_conv_fails += v;
+    support::add_stats(cv_.mem, stats_);
   }
 
   Options opt_;
