@@ -114,6 +114,20 @@ inline std::string format_count(double v) {
   return buf;
 }
 
+/// Raises ValueError when the design grid (start x mdot x duration samples) is above the work bound
+/// max_design_evaluations (interrupt.hpp), before the search starts.
+inline void check_design_work(int start_samples, int mdot_samples, int duration_samples) {
+  const double evaluations = double(start_samples) * double(mdot_samples) * double(duration_samples);
+  const double bound = limits().max_design_evaluations.load();
+  if (evaluations > bound) {
+    throw py::value_error("start_samples, mdot_samples, duration_samples: " +
+                          std::to_string(start_samples) + " x " + std::to_string(mdot_samples) +
+                          " x " + std::to_string(duration_samples) + " = " + format_count(evaluations) +
+                          " grid evaluations, above max_design_evaluations = " + format_count(bound) +
+                          " (raise it with cwpy.limits.set(max_design_evaluations=...))");
+  }
+}
+
 /// Human-readable bytes ("57.0 GB").
 inline std::string format_bytes(double bytes) {
   const char* units[] = {"B", "kB", "MB", "GB", "TB", "PB", "EB"};

@@ -111,6 +111,7 @@ py::dict design_cam(const Array& r, const Array& v, const Array& v_rot, const Ar
   in.opt.start_samples = start_samples;
   in.opt.mdot_samples = mdot_samples;
   in.opt.duration_samples = duration_samples;
+  check_design_work(start_samples, mdot_min < mdot_max ? mdot_samples : 1, duration_samples);
   cw::Result<cw::CamPlan<double>> res;
   {
     py::gil_scoped_release release;
