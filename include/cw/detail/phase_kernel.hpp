@@ -70,9 +70,18 @@ struct SinCosOmc {
   V s, c, omc;
 };
 
-/// sin x, cos x and 1 - cos x for |x| <= kPhaseMax (file comment for the method and its bound).
+/// The reduced phase r = x - k pi/2 (|r| <= pi/4) and its two polynomials: sin r = hi + sin_tail
+/// and 1 - cos r = omc_r (kbits: k in the low bits). What sincos_omc rounds into sin/cos, and what
+/// the Si/Ci batch (detail/simd_sici.hpp) keeps unrounded.
 template <class V>
-SinCosOmc<V> sincos_omc(const V& x) noexcept {
+struct PhaseCore {
+  typename PhaseOps<V>::Bits kbits;
+  V hi, sin_tail, omc_r;
+};
+
+/// PhaseCore of x for |x| <= kPhaseMax (file comment for the method and its bound).
+template <class V>
+PhaseCore<V> phase_core(const V& x) noexcept {
   using Ops = PhaseOps<V>;
   using U = typename Ops::Bits;
   // k = nearest integer to x 2/pi, by the 1.5 2^52 shift: the low mantissa bits hold k mod 2^51.
@@ -99,7 +108,6 @@ SinCosOmc<V> sincos_omc(const V& x) noexcept {
   p = p * w + V(-1.0 / 5040.0);           // -1/7!
   p = p * w + V(1.0 / 120.0);             // 1/5!
   p = p * w + V(-1.0 / 6.0);              // -1/3!
-  const V sin_r = hi + ((hi * w) * p + lo);
   V q(-1.0 / 6402373705728000.0);         // -1/18!
   q = q * w + V(1.0 / 20922789888000.0);  // 1/16!
   q = q * w + V(-1.0 / 87178291200.0);    // -1/14!
@@ -110,6 +118,18 @@ SinCosOmc<V> sincos_omc(const V& x) noexcept {
   q = q * w + V(1.0 / 24.0);              // 1/4!
   // 1 - cos r = r^2/2 - r^4 Q, with r^2 = hi^2 + 2 hi lo
   const V omc_r = V(0.5) * w + (hi * lo - (w * w) * q);
+  return {kbits, hi, (hi * w) * p + lo, omc_r};
+}
+
+/// sin x, cos x and 1 - cos x for |x| <= kPhaseMax (file comment for the method and its bound).
+template <class V>
+SinCosOmc<V> sincos_omc(const V& x) noexcept {
+  using Ops = PhaseOps<V>;
+  using U = typename Ops::Bits;
+  const PhaseCore<V> pc = phase_core<V>(x);
+  const U kbits = pc.kbits;
+  const V sin_r = pc.hi + pc.sin_tail;
+  const V omc_r = pc.omc_r;
   const V cos_r = V(1.0) - omc_r;
   // (sin, cos) x = (s, c), (c, -s), (-s, -c), (-c, s) of r for k mod 4 = 0, 1, 2, 3.
   const U one(1), two(2);
