@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <cstring>
 
+#include "cw/sici.hpp"
 #include "cw/stm.hpp"
 #include "kernels.hpp"
 #if CW_SIMD_X86
@@ -108,6 +109,23 @@ void sincos_omc(const double* x, double* s, double* c, double* omc, std::size_t 
         c[i] = k.c;
         omc[i] = k.omc;
       }
+  }
+}
+
+void sici_scalar(double x, double* si, double* ci) noexcept {
+  const SiCi<double> r = cw::sici(x);
+  *si = r.si;
+  *ci = r.ci;
+}
+
+void sici_batch(const double* x, double* si, double* ci, std::size_t count) noexcept {
+  switch (active_isa()) {
+#if CW_SIMD_X86
+    case Isa::kAvx512: return avx512::sici_batch(x, si, ci, count);
+    case Isa::kAvx2: return avx2::sici_batch(x, si, ci, count);
+#endif
+    default:  // scalar and sse2 (no fused multiply-add for the fits)
+      for (std::size_t i = 0; i < count; ++i) sici_scalar(x[i], si + i, ci + i);
   }
 }
 

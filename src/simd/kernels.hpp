@@ -16,3 +16,17 @@
 CW_SIMD_DECLARE_KERNELS(sse2)
 CW_SIMD_DECLARE_KERNELS(avx2)
 CW_SIMD_DECLARE_KERNELS(avx512)
+
+// Si/Ci needs fused multiply-adds (detail/simd_sici.hpp): AVX2 + FMA3 and AVX-512 only.
+#define CW_SIMD_DECLARE_SICI(ns)                                                                 \
+  namespace cw::simd::ns {                                                                       \
+  void sici_batch(const double* x, double* si, double* ci, std::size_t count) noexcept;           \
+  }
+CW_SIMD_DECLARE_SICI(avx2)
+CW_SIMD_DECLARE_SICI(avx512)
+
+namespace cw::simd {
+/// cw::sici<double> of one argument, compiled for the baseline CPU (dispatch.cpp): the lanes the
+/// vector Si/Ci leaves (0, inf, NaN, |x| > 1e6).
+void sici_scalar(double x, double* si, double* ci) noexcept;
+}  // namespace cw::simd

@@ -1,6 +1,7 @@
 // The batch kernels for avx512 (compiled with that instruction set's flags, cmake/CwSimd.cmake).
 // Only the kernel headers here: nothing inline from the rest of cw is instantiated with these flags.
 #include "cw/detail/simd_propagate.hpp"
+#include "cw/detail/simd_sici.hpp"
 #include "cw/detail/simd_sincos_batch.hpp"
 #include "kernels.hpp"
 
@@ -20,6 +21,10 @@ void propagate_batch(const float* x0, const float* t, double n, float* out,
 
 void sincos_omc(const double* x, double* s, double* c, double* omc, std::size_t count) noexcept {
   detail::simd::sincos_omc_batch<Arch>(x, s, c, omc, count);
+}
+
+void sici_batch(const double* x, double* si, double* ci, std::size_t count) noexcept {
+  detail::simd::sici_batch<Arch>(x, si, ci, count, &cw::simd::sici_scalar);
 }
 
 }  // namespace cw::simd::avx512

@@ -43,4 +43,9 @@ void propagate_batch(const float* x0, const float* t, float n, float* out,
 /// (include/cw/detail/phase_kernel.hpp for the method and its accuracy; the same bits at every level).
 void sincos_omc(const double* x, double* s, double* c, double* omc, std::size_t count) noexcept;
 
+/// Si(x), Ci(x) of count arguments (cw::sici<double> per argument, vectorized across arguments at
+/// the AVX2 and AVX-512 levels; scalar and sse2 run cw::sici): detail/simd_sici.hpp for the method
+/// and its accuracy (within test_sici.cpp's ulp bounds; the bits of cw::sici below x = 2).
+void sici_batch(const double* x, double* si, double* ci, std::size_t count) noexcept;
+
 }  // namespace cw::simd
