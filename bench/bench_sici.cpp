@@ -32,3 +32,31 @@ static void BM_SiciAux(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * std::int64_t(x.size()));
 }
 BENCHMARK(BM_SiciAux);
+
+// The batch call (cw::simd::sici_batch: vectorized across arguments at the active level) on the
+// same 1024 arguments, and on them shuffled (batches mixing ranges).
+#include <algorithm>
+#include <random>
+
+#include "simd_dispatch.hpp"
+
+static void sici_batch_bench(benchmark::State& state, std::vector<double> x) {
+  std::vector<double> si(x.size()), ci(x.size());
+  for (auto _ : state) {
+    cw::simd::sici_batch(x.data(), si.data(), ci.data(), x.size());
+    benchmark::DoNotOptimize(si.data());
+    benchmark::DoNotOptimize(ci.data());
+  }
+  state.SetItemsProcessed(state.iterations() * std::int64_t(x.size()));
+  state.SetLabel(cw::simd::isa_name(cw::simd::active_isa()));
+}
+
+static void BM_SiciBatch(benchmark::State& state) { sici_batch_bench(state, sici_args()); }
+BENCHMARK(BM_SiciBatch);
+
+static void BM_SiciBatchShuffled(benchmark::State& state) {
+  std::vector<double> x = sici_args();
+  std::shuffle(x.begin(), x.end(), std::mt19937(3));
+  sici_batch_bench(state, x);
+}
+BENCHMARK(BM_SiciBatchShuffled);

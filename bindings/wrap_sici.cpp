@@ -1,10 +1,12 @@
 #include "common.hpp"
 #include "cw/sici.hpp"
+#include "simd_dispatch.hpp"
 
 namespace cwpy {
 
 void wrap_sici(py::module_& m) {
-  // Flat (N,) in, two (N,) out; the Python layer restores the shape.
+  // Flat (N,) in, two (N,) out; the Python layer restores the shape. Each thread's chunk goes to
+  // the vectorized kernel in one call (no per-element work here).
   m.def(
       "sici_batch",
       [](const Array& x) {
@@ -14,11 +16,7 @@ void wrap_sici(py::module_& m) {
         double* sp = si.mutable_data();
         double* cp = ci.mutable_data();
         batch_for(count, [=](py::ssize_t begin, py::ssize_t end) {
-          for (py::ssize_t i = begin; i < end; ++i) {
-            const auto r = cw::sici(xp[i]);
-            sp[i] = r.si;
-            cp[i] = r.ci;
-          }
+          cw::simd::sici_batch(xp + begin, sp + begin, cp + begin, std::size_t(end - begin));
           return 0;
         });
         return py::make_tuple(si, ci);
