@@ -28,6 +28,8 @@ import numpy as np
 import cwpy
 from cwpy import scenarios
 
+import peers_numba  # bench/peers_numba.py (numba optional)
+
 try:
     import mpmath as mp
 except ImportError:  # pragma: no cover - mpmath comes with cwpy[test]
@@ -203,6 +205,7 @@ def bench_homogeneous():
     acc = state_error(outn[idx], truth) if mp else None
     record("py.numpy.propagate.batch_1e6", per, BATCH, acc, None,
            "plain vectorized numpy of the textbook STM")
+    peers_numba.bench_homogeneous(sys.modules[__name__], x, t, N, idx, truth)
     # tiny n t: where the textbook 1 - cos, n t - sin cancel
     tsmall = np.full(1000, 1e-3)
     xs = np.tile(X0, (1000, 1))
@@ -257,6 +260,7 @@ def bench_linear_mass():
         acc = state_error(outn[idx], truth) if mp else None
         record("py.numpy.linear_mass.batch_1e6", per, BATCH, acc, None,
                "numpy + scipy.special.sici, textbook Si/Ci closed form")
+        peers_numba.bench_linear_mass(sys.modules[__name__], x, t, N, M0, MDOT, VE, idx, truth)
     return truth_t
 
 
