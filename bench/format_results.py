@@ -27,6 +27,10 @@ CPP = {
     "BM_Sici<float>": (None, "Si/Ci, float", "few ulp (tests)"),
     "BM_Sici<double>": ("py.scipy.sici.batch_1e6", "Si/Ci, double", "py.sici.batch_1e6"),
     "BM_SiciAux": (None, "auxiliary f, g", "few ulp (tests)"),
+    "BM_SiciBatch": ("BM_Sici<double>", "Si/Ci batch (cw::simd::sici_batch), 1024 sorted arguments",
+                     "test_sici bounds (tests/simd)"),
+    "BM_SiciBatchShuffled": ("BM_Sici<double>", "Si/Ci batch, the same arguments shuffled",
+                             "test_sici bounds (tests/simd)"),
     "BM_LinearMassPropagate<float>": (None, "linear-mass burn propagate, float", "<=1.4e-6 (tests)"),
     "BM_LinearMassPropagate<double>": ("py.numpy.linear_mass.batch_1e6",
                                        "linear-mass burn propagate, double", "py.linear_mass.batch_1e6"),
@@ -66,7 +70,7 @@ for lvl, isa in enumerate(("scalar", "sse2", "avx2", "avx512")):
         "bits of cw::propagate")
 CPP["BM_StreamBatchFloor"] = (None, "memory floor of a 1e6 batch: out = t x0 (read 56 B, write 48 B)",
                               "")
-PEER_SIDE = ("BM_Cvode", "BM_Odeint", "py.numpy", "py.scipy", "py.solve_ivp")
+PEER_SIDE = ("BM_Cvode", "BM_Odeint", "py.numpy", "py.scipy", "py.solve_ivp", "py.numba")
 GRID_CASES = 975061
 SCAN_PER_GRID = ("BM_StrategyIIScan",)  # reported per grid, not per case
 
@@ -209,6 +213,21 @@ def targets(rows):
           "M states/s", True)
     v = t("py.linear_mass.batch_1e6")
     check("Python batch linear-mass propagate", v and 1 / v / 1e6, 3, "M states/s", True)
+    # issue 14's table
+    v = t("BM_LinearMassPropagate<double>")
+    check("issue 14: linear-mass propagate, batch, double, 1 thread (C++)", v and v * ns, 80, "ns/state",
+          False)
+    a, b = t("py.scipy.sici.batch_1e6"), t("py.sici.batch_1e6")
+    check("issue 14: cwpy.sici batch vs scipy.special.sici (same run, CPU time)", a and b and a / b, 1.5,
+          "x", True, f" (Si/Ci max rel. err: cwpy {rows['py.sici.batch_1e6']['err']:.1e}, scipy "
+                     f"{rows['py.scipy.sici.batch_1e6']['err']:.1e})" if a and b else "")
+    a = t("py.propagate.scalar")
+    check("issue 14: scalar Python call, cwpy.propagate(x0, t, n)", a and a * 1e6, 0.4, "us", False)
+    for name in ("py.numba.propagate.batch_1e6", "py.numba.propagate.batch_1e6.parallel",
+                 "py.numba.linear_mass.batch_1e6"):
+        peer = rows.get(name, {}).get("peer")
+        a, b = t(name), t(peer) if peer else None
+        check(f"cwpy vs the numba peer {name}", a and b and a / b, 1.0, "x", True)
     a, b = t("py.solve_ivp.DOP853.rtol1e-10"), t("py.linear_mass.scalar")
     check("cwpy scalar call vs solve_ivp DOP853 rtol 1e-10, per forced trajectory", a and b and a / b,
           1e4, "x", True)
