@@ -129,4 +129,21 @@ void sici_batch(const double* x, double* si, double* ci, std::size_t count) noex
   }
 }
 
+void sici_aux_scalar(double x, double* f, double* g) noexcept {
+  const AuxFG<double> r = cw::sici_aux(x);
+  *f = r.f;
+  *g = r.g;
+}
+
+void sici_aux_batch(const double* x, double* f, double* g, std::size_t count) noexcept {
+  switch (active_isa()) {
+#if CW_SIMD_X86
+    case Isa::kAvx512: return avx512::sici_aux_batch(x, f, g, count);
+    case Isa::kAvx2: return avx2::sici_aux_batch(x, f, g, count);
+#endif
+    default:
+      for (std::size_t i = 0; i < count; ++i) sici_aux_scalar(x[i], f + i, g + i);
+  }
+}
+
 }  // namespace cw::simd

@@ -21,6 +21,7 @@ CW_SIMD_DECLARE_KERNELS(avx512)
 #define CW_SIMD_DECLARE_SICI(ns)                                                                 \
   namespace cw::simd::ns {                                                                       \
   void sici_batch(const double* x, double* si, double* ci, std::size_t count) noexcept;           \
+  void sici_aux_batch(const double* x, double* f, double* g, std::size_t count) noexcept;         \
   }
 CW_SIMD_DECLARE_SICI(avx2)
 CW_SIMD_DECLARE_SICI(avx512)
@@ -29,4 +30,6 @@ namespace cw::simd {
 /// cw::sici<double> of one argument, compiled for the baseline CPU (dispatch.cpp): the lanes the
 /// vector Si/Ci leaves (0, inf, NaN, |x| > 1e6).
 void sici_scalar(double x, double* si, double* ci) noexcept;
+/// cw::sici_aux<double> of one argument, the same for the vector f, g (x < 1/2, x > 1e6, NaN).
+void sici_aux_scalar(double x, double* f, double* g) noexcept;
 }  // namespace cw::simd

@@ -27,4 +27,8 @@ void sici_batch(const double* x, double* si, double* ci, std::size_t count) noex
   detail::simd::sici_batch<Arch>(x, si, ci, count, &cw::simd::sici_scalar);
 }
 
+void sici_aux_batch(const double* x, double* f, double* g, std::size_t count) noexcept {
+  detail::simd::sici_aux_batch<Arch>(x, f, g, count, &cw::simd::sici_aux_scalar);
+}
+
 }  // namespace cw::simd::avx512

@@ -48,4 +48,9 @@ void sincos_omc(const double* x, double* s, double* c, double* omc, std::size_t 
 /// and its accuracy (within test_sici.cpp's ulp bounds; the bits of cw::sici below x = 2).
 void sici_batch(const double* x, double* si, double* ci, std::size_t count) noexcept;
 
+/// The auxiliary functions f(x), g(x) of count arguments (cw::sici_aux<double> per argument,
+/// vectorized for x in [1/2, 1e6] at the AVX2 and AVX-512 levels: the same fits, within
+/// test_sici.cpp's ulp bounds). The building block of the linear-mass batch (issue 14).
+void sici_aux_batch(const double* x, double* f, double* g, std::size_t count) noexcept;
+
 }  // namespace cw::simd

@@ -142,3 +142,45 @@ TEST_CASE("sici_batch: special values and the lanes beyond the vector range as c
   }
   cw::simd::set_isa(cw::simd::best_isa());
 }
+
+TEST_CASE("sici_aux_batch: f, g within test_sici.cpp's ulp bounds of mpmath, at every level", "[simd][sici]") {
+  const std::vector<Row> rows = reference();
+  std::vector<double> x;
+  for (const Row& r : rows) x.push_back(r.x);
+  std::shuffle(x.begin() + std::ptrdiff_t(x.size() / 2), x.end(), std::mt19937(9));
+  std::vector<long double> rf(x.size()), rg(x.size());
+  {
+    // the reference of each (shuffled) argument: rows are sorted by x
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      const auto it = std::lower_bound(rows.begin(), rows.end(), x[i], [](const Row& r, double v) { return r.x < v; });
+      rf[i] = it->f;
+      rg[i] = it->g;
+    }
+  }
+  const double specials[] = {0.0, -1.0, std::numeric_limits<double>::infinity(), std::nan(""), 0.4999, 0.5, 2e6};
+  std::vector<double> f(x.size()), g(x.size()), fs(7), gs(7);
+  for (Isa isa : sici_levels()) {
+    REQUIRE(cw::simd::set_isa(isa));
+    cw::simd::sici_aux_batch(x.data(), f.data(), g.data(), x.size());
+    long double w_f = 0, w_g = 0;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      w_f = std::max(w_f, ulp_err(f[i], rf[i], rf[i]));
+      w_g = std::max(w_g, ulp_err(g[i], rg[i], rg[i]));
+    }
+    const char* name = cw::simd::isa_name(isa);
+    if (std::getenv("CW_TEST_REPORT")) {
+      std::fprintf(stderr, "measured [%s] sici_aux_batch ulp: f %.3Lf, g %.3Lf\n", name, w_f, w_g);
+    }
+    INFO(name);
+    CHECK(w_f <= 2.0L);  // test_sici.cpp's Tol<double> (scalar measured 1.73, 1.98)
+    CHECK(w_g <= 2.25L);
+    cw::simd::sici_aux_batch(specials, fs.data(), gs.data(), 7);
+    for (std::size_t i = 0; i < 7; ++i) {
+      const cw::AuxFG<double> s = cw::sici_aux(specials[i]);
+      INFO("x = " << specials[i]);
+      CHECK((fs[i] == s.f || (std::isnan(fs[i]) && std::isnan(s.f))));
+      CHECK((gs[i] == s.g || (std::isnan(gs[i]) && std::isnan(s.g))));
+    }
+  }
+  cw::simd::set_isa(cw::simd::best_isa());
+}

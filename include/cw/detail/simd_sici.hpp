@@ -21,6 +21,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <type_traits>
 #include <xsimd/xsimd.hpp>
 
 #include "cw/detail/sici_tables.hpp"
@@ -207,96 +208,139 @@ void sici_range_lanes(const xsimd::batch<double, A>& x, xsimd::batch<double, A>&
   }
 }
 
-/// sici_range_lanes for a range chosen at run time.
-template <class A>
-void sici_range_dispatch(int range, const xsimd::batch<double, A>& x, xsimd::batch<double, A>& si,
-                         xsimd::batch<double, A>& ci) noexcept {
-  switch (range) {
-    case kBelowHalf: return sici_range_lanes<A, kBelowHalf>(x, si, ci);
-    case kHalfToOne: return sici_range_lanes<A, kHalfToOne>(x, si, ci);
-    case kOneToTwo: return sici_range_lanes<A, kOneToTwo>(x, si, ci);
-    case kTwoToFour: return sici_range_lanes<A, kTwoToFour>(x, si, ci);
-    case kOctave4: return sici_range_lanes<A, kOctave4>(x, si, ci);
-    case kOctave8: return sici_range_lanes<A, kOctave8>(x, si, ci);
-    case kOctave16: return sici_range_lanes<A, kOctave16>(x, si, ci);
-    case kOctave32: return sici_range_lanes<A, kOctave32>(x, si, ci);
-    default: return sici_range_lanes<A, kAsymptotic>(x, si, ci);
+/// f and g of the lanes of x (>= 1/2) in range R >= kHalfToOne (sici_aux_large).
+template <class A, int R>
+void aux_range_lanes(const xsimd::batch<double, A>& x, xsimd::batch<double, A>& f,
+                     xsimd::batch<double, A>& g) noexcept {
+  using B = xsimd::batch<double, A>;
+  if constexpr (R == kHalfToOne) {
+    const B u = B(4.0) * x - B(3.0);
+    f = sici_clenshaw<A>(kFChebHalf, u), g = sici_clenshaw<A>(kGChebHalf, u);
+  } else if constexpr (R == kOneToTwo) {
+    const B u = B(2.0) * x - B(3.0);
+    f = sici_clenshaw<A>(kFCheb1, u), g = sici_clenshaw<A>(kGCheb1, u);
+  } else {
+    B pf, pg;
+    scaled_aux<A, R>(x, pf, pg);
+    f = pf / x;
+    g = over_square<A>(pg, x);
   }
 }
 
-/// Si, Ci of W arguments xb -> s, c.
-template <class A>
-void sici_lanes(const xsimd::batch<double, A>& xb, xsimd::batch<double, A>& s, xsimd::batch<double, A>& c,
-                SiciScalar scalar) noexcept {
+/// Si, Ci (kAux false) or f, g (kAux true) of range `range` (run time) over the batch.
+template <class A, bool kAux>
+void range_dispatch(int range, const xsimd::batch<double, A>& x, xsimd::batch<double, A>& a,
+                    xsimd::batch<double, A>& b) noexcept {
+  auto run = [&](auto r) {
+    if constexpr (kAux) {
+      if constexpr (decltype(r)::value > kBelowHalf) aux_range_lanes<A, decltype(r)::value>(x, a, b);
+    } else {
+      sici_range_lanes<A, decltype(r)::value>(x, a, b);
+    }
+  };
+  switch (range) {
+    case kBelowHalf: return run(std::integral_constant<int, kBelowHalf>{});
+    case kHalfToOne: return run(std::integral_constant<int, kHalfToOne>{});
+    case kOneToTwo: return run(std::integral_constant<int, kOneToTwo>{});
+    case kTwoToFour: return run(std::integral_constant<int, kTwoToFour>{});
+    case kOctave4: return run(std::integral_constant<int, kOctave4>{});
+    case kOctave8: return run(std::integral_constant<int, kOctave8>{});
+    case kOctave16: return run(std::integral_constant<int, kOctave16>{});
+    case kOctave32: return run(std::integral_constant<int, kOctave32>{});
+    default: return run(std::integral_constant<int, kAsymptotic>{});
+  }
+}
+
+/// Upper end of range r (exclusive; the last: kPhaseMax, inclusive, as 2 kPhaseMax).
+inline double range_high(int r) noexcept { return r + 1 < kRangeCount ? kSiciRangeLow[r + 1] : kPhaseMax * 2.0; }
+
+/// The two results of W arguments xb -> a, b by range: Si, Ci (kAux false, |x| in (0, kPhaseMax]
+/// served) or f, g (kAux true, x in [1/2, kPhaseMax] served); the other lanes by `scalar`.
+template <class A, bool kAux>
+void lanes_by_range(const xsimd::batch<double, A>& xb, xsimd::batch<double, A>& a, xsimd::batch<double, A>& b,
+                    SiciScalar scalar) noexcept {
   using B = xsimd::batch<double, A>;
   constexpr std::size_t W = B::size;
-  const B ax = xsimd::abs(xb);
-  const auto served = (ax > B(0.0)) & (ax <= B(kPhaseMax));
-  s = B(0.0);
-  c = B(0.0);
+  constexpr double kLowest = kAux ? 0.5 : 0.0;
+  const B ax = kAux ? xb : xsimd::abs(xb);
+  auto served_lane = [](double v) { return (kAux ? v >= kLowest : v > kLowest) && v <= kPhaseMax; };
+  const auto served = (kAux ? ax >= B(kLowest) : ax > B(kLowest)) & (ax <= B(kPhaseMax));
+  a = B(0.0);
+  b = B(0.0);
   const double ax0 = ax.get(0);
   // The range of lane 0; all lanes in it: one pass (almost every batch of sorted or smooth input).
-  if (ax0 > 0.0 && ax0 <= kPhaseMax) {
+  bool done = false;
+  if (served_lane(ax0)) {
     const int r0 = sici_range(ax0);
-    const B lo(kSiciRangeLow[r0]);
-    const B hi(r0 + 1 < kRangeCount ? kSiciRangeLow[r0 + 1] : kPhaseMax * 2.0);
-    if (xsimd::all(served & (ax >= lo) & (ax < hi))) {
-      sici_range_dispatch<A>(r0, ax, s, c);
-      s = xsimd::bitwise_xor(s, xsimd::bitwise_and(xb, B(-0.0)));  // Si is odd
-      return;
+    if (xsimd::all(served & (ax >= B(kSiciRangeLow[r0])) & (ax < B(range_high(r0))))) {
+      range_dispatch<A, kAux>(r0, ax, a, b);
+      done = true;
     }
   }
   alignas(64) double axs[W];
-  ax.store_aligned(axs);
-  unsigned present = 0;
-  for (std::size_t l = 0; l < W; ++l) {
-    if (axs[l] > 0.0 && axs[l] <= kPhaseMax) present |= 1u << sici_range(axs[l]);
+  if (!done) {
+    ax.store_aligned(axs);
+    unsigned present = 0;
+    for (std::size_t l = 0; l < W; ++l) {
+      if (served_lane(axs[l])) present |= 1u << sici_range(axs[l]);
+    }
+    for (int r = 0; r < kRangeCount; ++r) {
+      if (!(present & (1u << r))) continue;
+      B ar, br;
+      range_dispatch<A, kAux>(r, ax, ar, br);
+      const auto in = (ax >= B(kSiciRangeLow[r])) & (ax < B(range_high(r)));
+      a = xsimd::select(in, ar, a);
+      b = xsimd::select(in, br, b);
+    }
   }
-  for (int r = 0; r < kRangeCount; ++r) {
-    if (!(present & (1u << r))) continue;
-    B sr, cr;
-    sici_range_dispatch<A>(r, ax, sr, cr);
-    const B rhi(r + 1 < kRangeCount ? kSiciRangeLow[r + 1] : kPhaseMax * 2.0);
-    const auto in = (ax >= B(kSiciRangeLow[r])) & (ax < rhi);
-    s = xsimd::select(in, sr, s);
-    c = xsimd::select(in, cr, c);
-  }
-  s = xsimd::bitwise_xor(s, xsimd::bitwise_and(xb, B(-0.0)));
-  if (xsimd::all(served)) return;
-  alignas(64) double xs[W], ss[W], cs[W];
+  if constexpr (!kAux) a = xsimd::bitwise_xor(a, xsimd::bitwise_and(xb, B(-0.0)));  // Si is odd
+  if (done || xsimd::all(served)) return;
+  alignas(64) double xs[W], as[W], bs[W];
   xb.store_aligned(xs);
-  s.store_aligned(ss);
-  c.store_aligned(cs);
+  a.store_aligned(as);
+  b.store_aligned(bs);
   for (std::size_t l = 0; l < W; ++l) {
-    if (!(axs[l] > 0.0 && axs[l] <= kPhaseMax)) scalar(xs[l], ss + l, cs + l);
+    if (!served_lane(axs[l])) scalar(xs[l], as + l, bs + l);
   }
-  s = B::load_aligned(ss);
-  c = B::load_aligned(cs);
+  a = B::load_aligned(as);
+  b = B::load_aligned(bs);
 }
 
-/// Si, Ci of count arguments x -> si, ci (any alignment; the tail in one padded batch).
-template <class A>
-void sici_batch(const double* x, double* si, double* ci, std::size_t count, SiciScalar scalar) noexcept {
+/// The two results of count arguments x -> a, b (any alignment; the tail in one padded batch).
+template <class A, bool kAux>
+void batch_by_range(const double* x, double* a, double* b, std::size_t count, SiciScalar scalar) noexcept {
   using B = xsimd::batch<double, A>;
   constexpr std::size_t W = B::size;
   std::size_t i = 0;
-  B s, c;
+  B va, vb;
   for (; i + W <= count; i += W) {
-    sici_lanes<A>(B::load_unaligned(x + i), s, c, scalar);
-    s.store_unaligned(si + i);
-    c.store_unaligned(ci + i);
+    lanes_by_range<A, kAux>(B::load_unaligned(x + i), va, vb, scalar);
+    va.store_unaligned(a + i);
+    vb.store_unaligned(b + i);
   }
   if (i == count) return;
-  alignas(64) double xs[W], ss[W], cs[W];
+  alignas(64) double xs[W], as[W], bs[W];
   const std::size_t m = count - i;
   for (std::size_t l = 0; l < W; ++l) xs[l] = l < m ? x[i + l] : 1.0;
-  sici_lanes<A>(B::load_aligned(xs), s, c, scalar);
-  s.store_aligned(ss);
-  c.store_aligned(cs);
+  lanes_by_range<A, kAux>(B::load_aligned(xs), va, vb, scalar);
+  va.store_aligned(as);
+  vb.store_aligned(bs);
   for (std::size_t l = 0; l < m; ++l) {
-    si[i + l] = ss[l];
-    ci[i + l] = cs[l];
+    a[i + l] = as[l];
+    b[i + l] = bs[l];
   }
+}
+
+/// Si, Ci of count arguments (`scalar`: cw::sici for the lanes beyond the vector path).
+template <class A>
+void sici_batch(const double* x, double* si, double* ci, std::size_t count, SiciScalar scalar) noexcept {
+  batch_by_range<A, false>(x, si, ci, count, scalar);
+}
+
+/// f, g of count arguments (`scalar`: cw::sici_aux for x < 1/2, x > kPhaseMax, NaN).
+template <class A>
+void sici_aux_batch(const double* x, double* f, double* g, std::size_t count, SiciScalar scalar) noexcept {
+  batch_by_range<A, true>(x, f, g, count, scalar);
 }
 
 }  // namespace cw::detail::simd
