@@ -6,7 +6,9 @@ namespace cwpy {
 
 void wrap_sici(py::module_& m) {
   // Flat (N,) in, two (N,) out; the Python layer restores the shape. Each thread's chunk goes to
-  // the vectorized kernel in one call (no per-element work here).
+  // the vectorized kernel in one call (no per-element work here). Up to kBatchGrain arguments
+  // (~20 us) run directly, GIL held: below one stop-check block the threaded, interruptible loop
+  // would cost more than the work.
   m.def(
       "sici_batch",
       [](const Array& x) {
@@ -15,10 +17,24 @@ void wrap_sici(py::module_& m) {
         const double* xp = x.data();
         double* sp = si.mutable_data();
         double* cp = ci.mutable_data();
-        batch_for(count, [=](py::ssize_t begin, py::ssize_t end) {
-          cw::simd::sici_batch(xp + begin, sp + begin, cp + begin, std::size_t(end - begin));
-          return 0;
-        });
+        if (count <= py::ssize_t(kBatchGrain)) {
+          cw::simd::sici_batch(xp, sp, cp, std::size_t(count));
+        } else {
+          batch_for(count, [=](py::ssize_t begin, py::ssize_t end) {
+            cw::simd::sici_batch(xp + begin, sp + begin, cp + begin, std::size_t(end - begin));
+            return 0;
+          });
+        }
+        return py::make_tuple(si, ci);
+      },
+      py::arg("x"));
+  // cwpy.sici of one Python float: no array on the way in or out; the same kernel as the arrays
+  // (so a scalar call gives the bits of the same argument in an array).
+  m.def(
+      "sici_one",
+      [](double x) {
+        double si = 0.0, ci = 0.0;
+        cw::simd::sici_batch(&x, &si, &ci, 1);
         return py::make_tuple(si, ci);
       },
       py::arg("x"));

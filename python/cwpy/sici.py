@@ -25,6 +25,8 @@ def sici(x: ArrayLike) -> Union[Tuple[float, float], Tuple[FloatArray, FloatArra
 
     For ``x < 0``, ``ci`` is the real part ``Ci(|x|)``; ``Ci(0) = -inf``.
     """
+    if type(x) is float:  # the scalar-call fast path
+        return _core.sici_one(x)
     xx = _f64(x, "x")
     si, ci = _core.sici_batch(xx.reshape(-1))
     if xx.ndim == 0:
