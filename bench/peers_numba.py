@@ -109,12 +109,14 @@ def bench_homogeneous(h, x, t, n, idx, truth):
     import time
     out = np.empty_like(x)
     propagate(x, t, n, out)  # compile
-    per = h.best(lambda: propagate(x, t, n, out), repeat=3) / h.BATCH
+    # a fresh output per call, as cwpy.propagate returns one
+    per = h.best(lambda: propagate(x, t, n, np.empty_like(x)), repeat=3) / h.BATCH
     acc = h.state_error(out[idx], truth) if truth is not None else None
     h.record("py.numba.propagate.batch_1e6", per, h.BATCH, acc, "py.propagate.batch_1e6",
-             f"numba {numba.__version__} @njit loop over states, textbook STM, one thread")
+             f"numba {numba.__version__} @njit loop over states, textbook STM, one thread, fresh output")
     propagate_parallel(x, t, n, out)
-    per = h.best(lambda: propagate_parallel(x, t, n, out), repeat=3, clock=time.perf_counter) / h.BATCH
+    per = h.best(lambda: propagate_parallel(x, t, n, np.empty_like(x)), repeat=3,
+                 clock=time.perf_counter) / h.BATCH
     h.record("py.numba.propagate.batch_1e6.parallel", per, h.BATCH, acc, "py.propagate.batch_1e6",
              f"the same with numba.prange; wall, {numba.get_num_threads()} threads", clock="wall")
 
@@ -126,7 +128,7 @@ def bench_linear_mass(h, x, t, n, m0, mdot, a, idx, truth):
     out = np.empty_like(x)
     a = np.asarray(a, dtype=float)
     linear_mass(x, t, n, m0, mdot, a, out)
-    per = h.best(lambda: linear_mass(x, t, n, m0, mdot, a, out), repeat=3) / h.BATCH
+    per = h.best(lambda: linear_mass(x, t, n, m0, mdot, a, np.empty_like(x)), repeat=3) / h.BATCH
     acc = h.state_error(out[idx], truth) if truth is not None else None
     h.record("py.numba.linear_mass.batch_1e6", per, h.BATCH, acc, "py.linear_mass.batch_1e6",
              f"numba {numba.__version__} @njit loop, textbook Si/Ci closed form, scipy's sici "
