@@ -74,3 +74,24 @@ static void BM_PlanPropagate(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * std::int64_t(t.size()));
 }
 BENCHMARK(BM_PlanPropagate);
+
+// The same states and times through the batch call (cw::simd::linear_mass_propagate_batch: Phi x0
+// and f, g vectorized across states at the active level).
+#include "simd_dispatch.hpp"
+
+static void BM_LinearMassPropagateBatch(benchmark::State& state) {
+  const std::vector<double> t = bench::spread(4096, 1.0, bench::kT);
+  std::vector<double> x0(6 * t.size()), out(6 * t.size());
+  for (std::size_t i = 0; i < t.size(); ++i)
+    for (int c = 0; c < 6; ++c) x0[6 * i + c] = bench::x0()(c);
+  const cw::Vec3<double> ve = bench::ve();
+  const double ad[3] = {ve(0), ve(1), ve(2)};
+  for (auto _ : state) {
+    cw::simd::linear_mass_propagate_batch(x0.data(), t.data(), bench::kN, bench::kM0, bench::kMdot, ad,
+                                          out.data(), t.size());
+    benchmark::DoNotOptimize(out.data());
+  }
+  state.SetItemsProcessed(state.iterations() * std::int64_t(t.size()));
+  state.SetLabel(cw::simd::isa_name(cw::simd::active_isa()));
+}
+BENCHMARK(BM_LinearMassPropagateBatch);

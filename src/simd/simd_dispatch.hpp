@@ -53,4 +53,13 @@ void sici_batch(const double* x, double* si, double* ci, std::size_t count) noex
 /// test_sici.cpp's ulp bounds). The building block of the linear-mass batch (issue 14).
 void sici_aux_batch(const double* x, double* f, double* g, std::size_t count) noexcept;
 
+/// count states x0 (rows of 6) after a linear-mass arc of length t[i] from each (rows of 6 -> out):
+/// cw::linear_mass_propagate<double>(x0_i, t_i, MeanMotion(n), m0, mdot, accel_dir_ve) per state,
+/// the same preconditions (0 <= t < m0 / mdot), with Phi(t) x0 (propagate_batch) and the auxiliary
+/// functions f, g of regime (F) (sici_aux_batch) vectorized across states and the regimes
+/// partitioned per block (src/simd/linear_mass_batch.cpp); tests/simd/test_simd_linear_mass.cpp
+/// compares it with the scalar call at every level.
+void linear_mass_propagate_batch(const double* x0, const double* t, double n, double m0, double mdot,
+                                 const double* accel_dir_ve, double* out, std::size_t count) noexcept;
+
 }  // namespace cw::simd

@@ -178,11 +178,11 @@ inline void lm_fg_differences(double b, double l0, double& df, double& dg) noexc
 /// into sin, cos and 1 - cos to first order, so that the phase is exact to ~eps^2 and the kernels
 /// stay accurate for the exact inputs even where they vanish (e.g. S ~ (1 - cos Th) / b near
 /// Th = 2 pi k, b >> 1, where a phase error of one ulp of Th would otherwise dominate).
-/// `s0`, `c0` are sin th and cos th (shared with the homogeneous part by linear_mass_propagate).
-inline LmKernels lm_kernels_fg(double th, double th_lo, double b, double v, double s0,
-                               double c0) noexcept {
-  const double a = b + th;
-  const AuxFG<double> fa = sici_aux(a);
+/// `s0`, `c0` are sin th and cos th (shared with the homogeneous part by linear_mass_propagate);
+/// `fa`, `fb` are f, g of a = b + th and of b (fb unused for b >= kLmAsymptotic), computed by the
+/// caller (lm_kernels_fg, or the batch of src/simd/linear_mass_batch.cpp across states).
+inline LmKernels lm_kernels_fg_aux(double th, double th_lo, double b, double v, double s0, double c0,
+                                   const AuxFG<double>& fa, const AuxFG<double>& fb) noexcept {
   const double sn = s0 + th_lo * c0;
   const double cs = c0 - th_lo * s0;
   const double omc = one_minus_cos(th) + th_lo * s0;
@@ -198,13 +198,20 @@ inline LmKernels lm_kernels_fg(double th, double th_lo, double b, double v, doub
     k.s = df + omc * fa.f - sn * fa.g;
     k.c = dg + omc * fa.g + sn * fa.f;
   } else {
-    const AuxFG<double> fb = sici_aux(b);
     k.s = fb.f - cs * fa.f - sn * fa.g;
     k.c = fb.g - cs * fa.g + sn * fa.f;
   }
   k.c1 = k.l0 - k.c;
   k.x = k.t - k.s;
   return k;
+}
+
+/// lm_kernels_fg_aux with f, g of a = b + th and (for b < kLmAsymptotic) of b computed here.
+inline LmKernels lm_kernels_fg(double th, double th_lo, double b, double v, double s0,
+                               double c0) noexcept {
+  const AuxFG<double> fa = sici_aux(b + th);
+  const AuxFG<double> fb = b < kLmAsymptotic ? sici_aux(b) : AuxFG<double>{0.0, 0.0};
+  return lm_kernels_fg_aux(th, th_lo, b, v, s0, c0, fa, fb);
 }
 
 /// All kernels for phase th = fl(n t) > 0 (th_lo its rounding error), b = n (tau - t) > 0,
