@@ -5,7 +5,6 @@
 #include <cstddef>
 
 #include "cw/detail/linear_mass_impl.hpp"
-#include "cw/detail/phase_kernel.hpp"
 #include "simd_dispatch.hpp"
 
 namespace cw::simd {
@@ -28,10 +27,11 @@ void add_particular(const detail::LmKernels& k, double inv_n, const double* ad, 
 
 /// The regime (F) states of one block: their phase data, and f, g of a = b + th and b.
 struct FBlock {
-  std::size_t count = 0;
+  std::size_t count;
   std::size_t row[kLmBlock];
   double th[kLmBlock], th_lo[kLmBlock], b[kLmBlock], v[kLmBlock], a[kLmBlock];
   double fa[kLmBlock], ga[kLmBlock], fb[kLmBlock], gb[kLmBlock];
+  double s[kLmBlock], c[kLmBlock], omc[kLmBlock];  ///< sin, cos, 1 - cos of th (phase_sincos)
 };
 
 /// Adds the particular solutions of `count` times t to out: regime (P) states at once, regime (F)
@@ -39,7 +39,8 @@ struct FBlock {
 void add_linear_mass_block(const double* t, double n, double m0, double mdot, const double* ad, double* out,
                            std::size_t count) noexcept {
   const double inv_n = 1.0 / n;
-  FBlock fs;
+  FBlock fs;  // (not value-initialized: every entry read is written first)
+  fs.count = 0;
   for (std::size_t j = 0; j < count; ++j) {
     const double td = t[j];
     if (!(td != 0.0)) continue;  // no thrust yet: the particular solution is 0
@@ -57,10 +58,10 @@ void add_linear_mass_block(const double* t, double n, double m0, double mdot, co
   }
   sici_aux_batch(fs.a, fs.fa, fs.ga, fs.count);
   sici_aux_batch(fs.b, fs.fb, fs.gb, fs.count);
+  sincos_omc(fs.th, fs.s, fs.c, fs.omc, fs.count);  // phase_sincos's bits, vectorized
   for (std::size_t i = 0; i < fs.count; ++i) {
-    const detail::SinCosOmc<double> k = detail::phase_sincos(fs.th[i]);
-    const detail::LmKernels lm = detail::lm_kernels_fg_aux(fs.th[i], fs.th_lo[i], fs.b[i], fs.v[i], k.s, k.c,
-                                                           {fs.fa[i], fs.ga[i]}, {fs.fb[i], fs.gb[i]});
+    const detail::LmKernels lm = detail::lm_kernels_fg_aux(fs.th[i], fs.th_lo[i], fs.b[i], fs.v[i], fs.s[i],
+                                                           fs.c[i], {fs.fa[i], fs.ga[i]}, {fs.fb[i], fs.gb[i]});
     add_particular(lm, inv_n, ad, out + 6 * fs.row[i]);
   }
 }
