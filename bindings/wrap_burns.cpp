@@ -16,6 +16,7 @@
 #include "cw/orbit.hpp"
 #include "cw/rocket.hpp"
 #include "enums.hpp"
+#include "simd_dispatch.hpp"
 
 #if CW_HAS_CVODE
 #include "cw/reference_burn_plan.hpp"
@@ -338,6 +339,32 @@ void bind_plan(py::module_& m) {
       });
 }
 
+/// The arc of a plan that is one linear-mass arc from t = 0 (else null): the states with
+/// 0 < t < its effective duration are linear_mass_propagate_batch's (cw::propagate's bits).
+const cw::BurnArc<double>* single_linear_arc(const Plan& plan) {
+  if (plan.size() != 1 || plan[0].kind != cw::ArcKind::kLinearMass || plan[0].start() != 0.0) return nullptr;
+  return &plan[0];
+}
+
+/// States [begin, end) of propagate_burns_batch under a single linear arc from 0: blocks of 256
+/// wholly inside the arc (finite input) go to the vectorized batch; false for a block that is not
+/// (the caller's per-state loop then does it).
+bool linear_arc_block(const cw::BurnArc<double>& arc, double n, const double* xp, const double* tp,
+                      double* op, std::size_t begin, std::size_t end) {
+  const double d = arc.effective_duration();
+  for (std::size_t i = begin; i < end; ++i) {
+    if (!(tp[i] > 0.0 && tp[i] < d)) return false;
+    for (int c = 0; c < 6; ++c) {
+      if (!std::isfinite(xp[6 * i + c])) return false;
+    }
+  }
+  const double sgn = cw::thrust_sign<double>(arc.thruster());
+  const double ad[3] = {sgn * arc.linear.ve(0), sgn * arc.linear.ve(1), sgn * arc.linear.ve(2)};
+  cw::simd::linear_mass_propagate_batch(xp + 6 * begin, tp + begin, n, arc.linear.m0, arc.linear.mdot, ad,
+                                        op + 6 * begin, end - begin);
+  return true;
+}
+
 /// (N, 6) states at t = 0, (N,) plan times -> (N, 6), closed form; threaded above kParallelMin.
 Array propagate_burns_batch(const Array& x0, const Array& t, double n, py::handle burns) {
   raise_if(cw::check_mean_motion(n));
@@ -360,9 +387,17 @@ Array propagate_burns_batch(const Array& x0, const Array& t, double n, py::handl
   const double* xp = x0.data();
   const double* tp = t.data();
   double* op = out.mutable_data();
+  const cw::BurnArc<double>* linear = single_linear_arc(plan);
   const int flags = batch_for(count, [=, &plan](py::ssize_t begin, py::ssize_t end) {
     int bad = 0;
     for (py::ssize_t i = begin; i < end; ++i) {
+      if (linear != nullptr && (i - begin) % 256 == 0) {  // a block of 256 states inside the arc
+        const auto block_end = std::size_t(std::min<py::ssize_t>(end, i + 256));
+        if (linear_arc_block(*linear, n, xp, tp, op, std::size_t(i), block_end)) {
+          i = py::ssize_t(block_end) - 1;
+          continue;
+        }
+      }
       const cw::Vec6<double> x = Eigen::Map<const cw::Vec6<double>>(xp + 6 * i);
       const bool ok_t = std::isfinite(tp[i]);
       const bool ok_x = x.allFinite();
