@@ -34,6 +34,9 @@ CPP = {
     "BM_LinearMassPropagate<float>": (None, "linear-mass burn propagate, float", "<=1.4e-6 (tests)"),
     "BM_LinearMassPropagate<double>": ("py.numpy.linear_mass.batch_1e6",
                                        "linear-mass burn propagate, double", "py.linear_mass.batch_1e6"),
+    "BM_LinearMassPropagateBatch": ("BM_LinearMassPropagate<double>",
+                                    "linear-mass burn propagate, double, batch (cw::simd)",
+                                    "bits of cw::linear_mass_propagate"),
     "BM_LinearMassFinal": ("BM_CvodeLinear/12", "linear-mass burn, final state t=2667 s",
                            "py.linear_mass.scalar"),
     "BM_ExponentialMassPropagate": (None, "exponential-mass burn propagate", "<=4.2e-15 (tests)"),
@@ -214,7 +217,7 @@ def targets(rows):
     v = t("py.linear_mass.batch_1e6")
     check("Python batch linear-mass propagate", v and 1 / v / 1e6, 3, "M states/s", True)
     # issue 14's table
-    v = t("BM_LinearMassPropagate<double>")
+    v = t("BM_LinearMassPropagateBatch")
     check("issue 14: linear-mass propagate, batch, double, 1 thread (C++)", v and v * ns, 80, "ns/state",
           False)
     a, b = t("py.scipy.sici.batch_1e6"), t("py.sici.batch_1e6")
