@@ -230,7 +230,9 @@ def targets(rows):
                  "py.numba.linear_mass.batch_1e6"):
         peer = rows.get(name, {}).get("peer")
         a, b = t(name), t(peer) if peer else None
-        check(f"cwpy vs the numba peer {name}", a and b and a / b, 1.0, "x", True)
+        clocks = (f" ({name}: {rows[name]['extra'].get('clock')}, {peer}: {rows[peer]['extra'].get('clock')}"
+                  " time; a wall time on a loaded machine is up to 3x its CPU time)") if a and b else ""
+        check(f"cwpy vs the numba peer {name}", a and b and a / b, 1.0, "x", True, clocks)
     a, b = t("py.solve_ivp.DOP853.rtol1e-10"), t("py.linear_mass.scalar")
     check("cwpy scalar call vs solve_ivp DOP853 rtol 1e-10, per forced trajectory", a and b and a / b,
           1e4, "x", True)
