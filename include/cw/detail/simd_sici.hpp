@@ -286,7 +286,7 @@ void lanes_by_range(const xsimd::batch<double, A>& xb, xsimd::batch<double, A>& 
     }
     for (int r = 0; r < kRangeCount; ++r) {
       if (!(present & (1u << r))) continue;
-      B ar, br;
+      B ar(0.0), br(0.0);
       range_dispatch<A, kAux>(r, ax, ar, br);
       const auto in = (ax >= B(kSiciRangeLow[r])) & (ax < B(range_high(r)));
       a = xsimd::select(in, ar, a);
