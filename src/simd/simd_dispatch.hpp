@@ -43,4 +43,23 @@ void propagate_batch(const float* x0, const float* t, float n, float* out,
 /// (include/cw/detail/phase_kernel.hpp for the method and its accuracy; the same bits at every level).
 void sincos_omc(const double* x, double* s, double* c, double* omc, std::size_t count) noexcept;
 
+/// Si(x), Ci(x) of count arguments (cw::sici<double> per argument, vectorized across arguments at
+/// the AVX2 and AVX-512 levels; scalar and sse2 run cw::sici): detail/simd_sici.hpp for the method
+/// and its accuracy (within test_sici.cpp's ulp bounds; the bits of cw::sici below x = 2).
+void sici_batch(const double* x, double* si, double* ci, std::size_t count) noexcept;
+
+/// The auxiliary functions f(x), g(x) of count arguments (cw::sici_aux<double> per argument,
+/// vectorized for x in [1/2, 1e6] at the AVX2 and AVX-512 levels: the same fits, within
+/// test_sici.cpp's ulp bounds). The building block of the linear-mass batch (issue 14).
+void sici_aux_batch(const double* x, double* f, double* g, std::size_t count) noexcept;
+
+/// count states x0 (rows of 6) after a linear-mass arc of length t[i] from each (rows of 6 -> out):
+/// cw::linear_mass_propagate<double>(x0_i, t_i, MeanMotion(n), m0, mdot, accel_dir_ve) per state,
+/// the same preconditions (0 <= t < m0 / mdot), with Phi(t) x0 (propagate_batch) and the auxiliary
+/// functions f, g of regime (F) (sici_aux_batch) vectorized across states and the regimes
+/// partitioned per block (src/simd/linear_mass_batch.cpp); tests/simd/test_simd_linear_mass.cpp
+/// compares it with the scalar call at every level.
+void linear_mass_propagate_batch(const double* x0, const double* t, double n, double m0, double mdot,
+                                 const double* accel_dir_ve, double* out, std::size_t count) noexcept;
+
 }  // namespace cw::simd
