@@ -137,5 +137,6 @@ void wrap_eccentric(py::module_& m);
 void wrap_collision_probability(py::module_& m);
 void wrap_maneuver(py::module_& m);
 void wrap_cam(py::module_& m);
+void wrap_cam_trade(py::module_& m);
 
 }  // namespace cwpy

@@ -26,5 +26,6 @@ PYBIND11_MODULE(_core, m) {
   cwpy::wrap_maneuver(m);
   cwpy::wrap_collision_probability(m);
   cwpy::wrap_cam(m);
+  cwpy::wrap_cam_trade(m);
   cwpy::bind_limits(m);
 }

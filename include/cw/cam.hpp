@@ -9,7 +9,11 @@
 ///
 /// Model. The burn only moves object 1: its deviation delta(t) from its own unburned trajectory
 /// follows CW about object 1 (mean motion n) from delta = 0 at the burn start, and the relative
-/// position at the CDM TCA becomes r_after = r - delta_r(t_c). With the package's chief-thrust
+/// position at the CDM TCA becomes r_after = r - delta_r(t_c). When object 1's eccentricity e is
+/// at least opt.eccentricity_bound, delta follows the Yamanaka-Ankersen model about its ellipse
+/// instead: M_r of (1) is the position block of cw::eccentric_burn_response (the Duhamel integral
+/// of the YA STM, chief true anomaly from its value nu at TCA), and the impulsive G below is
+/// -Phi_rv of the YA STM (CamPlan::model says which). With the package's chief-thrust
 /// convention this is the relative-state response of cw/maneuver.hpp,
 ///   r_after = r + |ve| M_r(s, d, mdot) u,                                              (1)
 /// on the axis t = 0 at TCA - lead_max with x0 = Phi(-t_c) [r; v_rot] (t_c = lead_max): the
@@ -34,6 +38,13 @@
 /// Impulsive limit: one delta-v at the burn's start (lead time T before TCA), r_after = r + G dv,
 /// G = -Phi_rv(T); min |dv| with |W (r + G dv)| >= k is the min-norm problem with a quadratic
 /// constraint solved by its secular equation (detail::min_norm_impulse), k iterated as above.
+/// When that impulse exceeds the budget dv_max = ve ln(m0 / dry_mass) (or none clears the
+/// requirement, e.g. an HBR beyond any reachable miss), the budget-limited impulse is reported,
+/// flagged infeasible: |dv| = dv_max in the direction maximizing |W (r + G dv)| (the sphere
+/// problem of cw::optimal_direction).
+///
+/// Infeasible plans report their best effort: the admissible burn of the lowest exact Pc found
+/// (detail::cam_best_pc's grid), or no burn when none lowers the Pc.
 ///
 /// Everything is computed in double for float and double Scalar; noexcept, no heap,
 /// cw::Result for bad input (messages name the parameter).
@@ -43,7 +54,9 @@
 #include <type_traits>
 
 #include "cw/collision_probability.hpp"
+#include "cw/eccentric_burn.hpp"
 #include "cw/maneuver.hpp"
+#include "cw/parallel.hpp"
 #include "cw/status.hpp"
 #include "cw/types.hpp"
 
@@ -60,6 +73,14 @@ struct CamEncounter {
   Mat3<Scalar> cov = Mat3<Scalar>::Zero();    ///< combined position covariance (km^2, RSW)
   Scalar hbr = Scalar(0);                     ///< combined hard-body radius (km)
   Scalar n = Scalar(0);                       ///< mean motion of object 1 (rad/s)
+  Scalar e = Scalar(0);                       ///< eccentricity of object 1's orbit, in [0, 1)
+  Scalar nu = Scalar(0);                      ///< true anomaly of object 1 at TCA (rad)
+};
+
+/// The linear model of object 1's deviation under the burn.
+enum class CamModel {
+  kCw = 0,                ///< Clohessy-Wiltshire about object 1 (e < eccentricity_bound)
+  kYamanakaAnkersen = 1,  ///< Yamanaka-Ankersen about object 1's ellipse (cw/eccentric_burn.hpp)
 };
 
 /// The requirement and the burn window.
@@ -75,6 +96,10 @@ struct CamOptions {
   int start_samples = 48;                     ///< as DesignOptions (cw/maneuver.hpp)
   int mdot_samples = 7;
   int duration_samples = 24;
+  /// Object 1's eccentricity from which the Yamanaka-Ankersen model replaces CW (>= 0).
+  Scalar eccentricity_bound = Scalar(0.01);
+  /// Stops the search (design_cam returns Status::kCancelled). Null: never cancelled.
+  Cancellation* cancel = nullptr;
 };
 
 /// Why a CAM is infeasible.
@@ -119,6 +144,7 @@ struct CamPlan {
   Mat2<Scalar> encounter_covariance = Mat2<Scalar>::Zero();            ///< C2 (km^2)
   Eigen::Matrix<Scalar, 2, 3> encounter_basis = Eigen::Matrix<Scalar, 2, 3>::Zero();  ///< E^T
   Scalar window_before_tca = Scalar(0); ///< lead_max: the axis origin t = 0 is TCA - this (s)
+  CamModel model = CamModel::kCw;       ///< the deviation model used (by e vs eccentricity_bound)
   CamImpulse<Scalar> impulsive;
 };
 
@@ -134,27 +160,39 @@ inline CamImpulse<double> impulsive_at(const CamEncounter<double>& e, const CamG
                                        const CamOptions<double>& o,
                                        const ManeuverVehicle<double>& veh, double lead,
                                        double k_lo) noexcept {
-  const Mat3<double> gm = impulse_response(e.n, lead);
+  const Mat3<double> gm = impulse_response(e, o, lead);
   const Vec2<double> a = (g.w * e.r).head<2>();
   const Mat23d bm = (g.w * gm).topRows<2>();
   auto eval_k = [&](double k) {
     const Vec3<double> dv = min_norm_impulse(a, bm, k);
     return std::pair<Vec3<double>, CamEval>(dv, cam_evaluate(e, g, o, e.r + gm * dv));
   };
+  // The most the propellant allows: a larger |dv| is never admissible.
+  const double dv_max = veh.ve * std::log(veh.m0 / veh.dry_mass);
+  auto over_budget = [&](const Vec3<double>& dv) { return !(dv.norm() <= dv_max); };
   CamImpulse<double> out;
   out.start_before_tca = lead;
   std::pair<Vec3<double>, CamEval> best = eval_k(0.0);
   if (best.second.h > 0.0) {
     double lo = k_lo, hi = std::max(cam_k_guess(e, g, o.pc_max), k_lo * (1.0 + 1e-3) + 1e-6);
-    double fhi = eval_k(hi).second.h;
-    for (int i = 0; i < 80 && fhi > 0.0; ++i) {
+    std::pair<Vec3<double>, CamEval> top = eval_k(hi);
+    // grow the bracket while the requirement is unmet and the impulse still fits the budget
+    for (int i = 0; i < 80 && top.second.h > 0.0 && !over_budget(top.first); ++i) {
       lo = hi;
       hi = hi * 1.25 + 0.1;
-      fhi = eval_k(hi).second.h;
+      top = eval_k(hi);
     }
-    auto h = [&](double k) { return eval_k(k).second.h; };
-    const RootResult<double> r = brent_root(h, lo, hi, h(lo), fhi, 1e-13 * hi, 100);
-    best = eval_k(r.fx <= 0.0 ? r.x : r.other);
+    if (top.second.h <= 0.0 && std::isfinite(hi)) {
+      auto h = [&](double k) { return eval_k(k).second.h; };
+      const RootResult<double> r = brent_root(h, lo, hi, h(lo), top.second.h, 1e-13 * hi, 100);
+      best = eval_k(r.fx <= 0.0 ? r.x : r.other);
+    } else {
+      best = top;
+    }
+    if (over_budget(best.first)) {  // infeasible: the budget-limited impulse
+      const Vec3<double> dv = dv_max * free_direction(g.w * e.r, dv_max * (g.w * gm)).u;
+      best = {dv, cam_evaluate(e, g, o, e.r + gm * dv)};
+    }
   }
   out.delta_v_vector = best.first;
   out.delta_v = best.first.norm();
@@ -179,13 +217,15 @@ inline Result<CamPlan<double>> design_cam_double(const CamEncounter<double>& e,
   if (!gr) return R::failure(gr.status, gr.message);
   const CamGeometry& g = gr.value;
   const CamAxis ax = cam_axis(o, e.n);
-  const Result<Problem> pr = cam_problem(e, veh, o, g, ax);
+  const CamResponseContext context{&e, uses_yamanaka_ankersen(e, o), ax.tc, veh.m0};
+  const Result<Problem> pr = cam_problem(e, veh, o, g, ax, context);
   if (!pr) return R::failure(pr.status, pr.message);
   const Problem& pb = pr.value;
   const DesignOptions<double> so = cam_search_options(o);
 
   CamPlan<double> plan;
   plan.window_before_tca = ax.tc;
+  plan.model = context.yamanaka_ankersen ? CamModel::kYamanakaAnkersen : CamModel::kCw;
   plan.encounter_covariance = g.cov2;
   plan.encounter_basis = g.basis.transpose();
   const CamEval coast = cam_evaluate(e, g, o, e.r);
@@ -215,24 +255,29 @@ inline Result<CamPlan<double>> design_cam_double(const CamEncounter<double>& e,
       }
     }
   }
-  plan.feasible = burn.valid;
-  if (burn.valid) {
-    plan.start_before_tca = ax.tc - burn.start;
-    plan.duration = burn.duration;
-    plan.mdot = burn.mdot;
-    plan.propellant = burn.mdot * burn.duration;
-    plan.direction = burn.u;
-    plan.depletes = burn.duration > 0.0 &&
-                    burn.duration >= (pb.m0 - pb.dry) / burn.mdot * (1.0 - 1e-12);
-    plan.best_pc = burn.eval.pc;
-  } else {
-    const CamBest best = cam_best_pc(e, g, o, pb);
-    plan.best_pc = std::min(best.pc, coast.pc);
-    plan.reason = best.by_mass ? CamInfeasibility::kPropellant : CamInfeasibility::kTime;
-    plan.start_before_tca = ax.tc;
-    plan.mdot = pb.mdot_hi;
-    burn.eval = coast;
+  if (o.cancel != nullptr && o.cancel->cancelled()) {
+    return R::failure(Status::kCancelled, "cancelled: the CAM design search was interrupted");
   }
+  plan.feasible = burn.valid;
+  if (!burn.valid) {  // report the best effort: the lowest-Pc admissible burn, or none
+    const CamBest best = cam_best_pc(e, g, o, pb);
+    plan.reason = best.by_mass ? CamInfeasibility::kPropellant : CamInfeasibility::kTime;
+    burn = best.burn;
+    if (!(best.burn.valid && best.pc < coast.pc)) {
+      burn = CamBurn{};
+      burn.start = 0.0;
+      burn.mdot = pb.mdot_hi;
+      burn.eval = coast;
+    }
+  }
+  plan.start_before_tca = ax.tc - burn.start;
+  plan.duration = burn.duration;
+  plan.mdot = burn.mdot;
+  plan.propellant = burn.mdot * burn.duration;
+  plan.direction = burn.u;
+  plan.depletes = burn.duration > 0.0 &&
+                  burn.duration >= (pb.m0 - pb.dry) / burn.mdot * (1.0 - 1e-12);
+  plan.best_pc = burn.eval.pc;
   plan.delta_v = veh.ve * -std::log1p(-plan.propellant / veh.m0);
   plan.pc_after = burn.eval.pc;
   plan.miss_after = burn.eval.miss;
@@ -284,6 +329,7 @@ CamPlan<Scalar> cast_plan(const CamPlan<double>& p) noexcept {
   o.encounter_covariance = p.encounter_covariance.cast<Scalar>();
   o.encounter_basis = p.encounter_basis.cast<Scalar>();
   o.window_before_tca = Scalar(p.window_before_tca);
+  o.model = p.model;
   o.impulsive = cast_impulse<Scalar>(p.impulsive);
   return o;
 }
@@ -361,9 +407,9 @@ Result<CamImpulse<Scalar>> evaluate_cam_burn(const CamEncounter<Scalar>& enc,
   if (!(ud.allFinite() && ud.norm() > 0.0)) return R::failure(Status::kInvalidArgument, "u: direction must be finite and non-zero");
   const Result<detail::CamGeometry> g = detail::cam_geometry(e);
   if (!g) return R::failure(g.status, g.message);
-  const BurnResponse<double> r = detail::response(e.n, lead, 0.0, d, v.m0, q, 1.0, false);
-  const detail::CamEval ev =
-      detail::cam_evaluate(e, g.value, o, e.r + v.ve * (r.m.topRows<3>() * ud.normalized()));
+  const Mat3<double> mr = detail::cam_position_response(e, detail::uses_yamanaka_ankersen(e, o),
+                                                        lead, d, v.m0, q);
+  const detail::CamEval ev = detail::cam_evaluate(e, g.value, o, e.r + v.ve * (mr * ud.normalized()));
   CamImpulse<double> out;
   out.feasible = ev.h <= 0.0;
   out.start_before_tca = lead;

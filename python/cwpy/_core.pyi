@@ -1,7 +1,7 @@
 """Type stubs of the compiled module cwpy._core (see cwpy for documentation)."""
 
 import enum
-from typing import Any, ClassVar, Dict, Iterable, Optional, Tuple, TypedDict, Union
+from typing import Any, ClassVar, Dict, Iterable, List, Optional, Tuple, TypedDict, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -335,18 +335,31 @@ class CamInfeasibility(_CoreEnum):
     NONE = 0
     PROPELLANT = 1
     TIME = 2
+class CamModel(_CoreEnum):
+    CW = 0
+    YAMANAKA_ANKERSEN = 1
 def design_cam(r: _A, v: _A, v_rot: _A, cov: _A, hbr: float, n: float, m0: float,
                dry_mass: float, mdot_min: float, mdot_max: float, ve: float, pc_max: float,
                lead_min: float, lead_max: float, margin: float, method: _PcMethodArg,
                direction: _ModeArg, fixed: _A, start_samples: int = ..., mdot_samples: int = ...,
-               duration_samples: int = ...) -> Dict[str, Any]: ...
+               duration_samples: int = ..., e: float = ..., nu: float = ...,
+               eccentricity_bound: float = ...) -> Dict[str, Any]: ...
 def impulsive_cam(r: _A, v: _A, v_rot: _A, cov: _A, hbr: float, n: float, m0: float,
                   dry_mass: float, ve: float, pc_max: float, lead: float, margin: float,
-                  method: _PcMethodArg) -> Dict[str, Any]: ...
+                  method: _PcMethodArg, e: float = ..., nu: float = ...,
+                  eccentricity_bound: float = ...) -> Dict[str, Any]: ...
 def evaluate_cam_burns(r: _A, v: _A, v_rot: _A, cov: _A, hbr: float, n: float, m0: float,
                        dry_mass: float, ve: float, pc_max: float, margin: float,
                        method: _PcMethodArg, start_before_tca: _A, duration: _A, mdot: _A,
-                       u: _A) -> Tuple[_A, _A]: ...
+                       u: _A, e: float = ..., nu: float = ...,
+                       eccentricity_bound: float = ...) -> Tuple[_A, _A]: ...
+# CAM lead-time trade (bindings/wrap_cam_trade.cpp)
+def cam_trade(r: _A, v: _A, v_rot: _A, cov: _A, hbr: float, n: float, m0: float,
+              dry_mass: float, mdot_min: float, mdot_max: float, ve: float, pc_max: float,
+              lead_times: _A, margin: float, method: _PcMethodArg, direction: _ModeArg, fixed: _A,
+              start_samples: int = ..., mdot_samples: int = ..., duration_samples: int = ...,
+              e: float = ..., nu: float = ...,
+              eccentricity_bound: float = ...) -> List[Dict[str, Any]]: ...
 # work and memory bounds (bindings/interrupt.hpp; public interface cwpy.limits)
 def get_limits() -> Dict[str, float]: ...
 def set_limit(name: str, value: float) -> None: ...

@@ -12,9 +12,10 @@ CDM's, and the Pc is the 2D short-encounter one (:func:`cwpy.conjunction_pc`). T
 Pc requirement (Mahalanobis form, then the exact Pc) and the impulsive limit (secular equation)
 are in C++: ``include/cw/cam.hpp``.
 
-Model choice: CW about object 1 for eccentricity ``e < ECCENTRICITY_BOUND``; above it the CW model
-is still used (the Yamanaka-Ankersen burn response is not implemented) with a
-:class:`cwpy.LinearizationWarning`, and ``model_reason`` says so.
+Model choice: CW about object 1 for eccentricity ``e < ECCENTRICITY_BOUND``; from it on the
+Yamanaka-Ankersen model about object 1's ellipse (the Duhamel integral of its STM with the falling
+mass, ``include/cw/eccentric_burn.hpp``); ``model`` and ``model_reason`` say which and why. A pass
+where the short-encounter (2D) Pc assumption fails gets a :class:`cwpy.LinearizationWarning`.
 """
 
 from __future__ import annotations
@@ -22,17 +23,17 @@ from __future__ import annotations
 import dataclasses
 import math
 import warnings
-from typing import Any, Dict, List, Optional, Sequence, Tuple, Union
+from typing import Any, Dict, Optional, Sequence, Tuple, Union
 
 import numpy as np
 
 from . import _core
-from ._checks import pair as _pair, scalar as _num, sequence as _sequence, vec as _vec
-from ._core import G0, MU_EARTH
+from ._checks import pair as _pair, scalar as _num, vec as _vec
+from ._core import MU_EARTH
 from .burns import LinearMassBurn
+from .cam_vehicle import Vehicle
 from .conjunction import Conjunction, check_conjunction, conjunction_pc, relative_state_rtn
 from .diagnostics import LinearizationWarning
-from .scenarios import vehicle as _catalog_vehicle
 
 __all__ = ["Vehicle", "CamDesign", "ImpulsiveCam", "CamTrade", "CamInfeasibility", "design_cam",
            "cam_trade", "ECCENTRICITY_BOUND"]
@@ -41,7 +42,7 @@ __all__ = ["Vehicle", "CamDesign", "ImpulsiveCam", "CamTrade", "CamInfeasibility
 CamInfeasibility = _core.CamInfeasibility
 
 #: Largest eccentricity of object 1 for which the circular CW model of the burn's deviation is
-#: used without a warning. Measured (tests/python/test_cam.py::test_eccentricity_bound): over one
+#: used; from it on design_cam uses the Yamanaka-Ankersen model. Measured (tests/python/test_cam.py::test_eccentricity_bound): over one
 #: orbit the CW impulse response Phi_rv differs from the Yamanaka-Ankersen one by ~2.4 e relative
 #: (max over the start anomaly), so e < 0.01 keeps the designed miss within ~2.5 %.
 ECCENTRICITY_BOUND = 0.01
@@ -51,76 +52,6 @@ ECCENTRICITY_BOUND = 0.01
 PC_MARGIN = 0.05
 
 _AXES = ("free", "radial", "along-track", "normal", "best-axis")
-
-
-@dataclasses.dataclass(frozen=True)
-class Vehicle:
-    """The maneuvering vehicle (object 1): a linear-mass engine.
-
-    Attributes
-    ----------
-    m0 : float
-        Total mass now, kg.
-    dry_mass : float
-        Mass with no propellant, kg (0 < dry_mass < m0).
-    ve : float
-        Exhaust speed, km/s.
-    mdot_range : tuple of float
-        (lo, hi) mass flow, kg/s; lo == hi for a fixed flow.
-    name : str
-    """
-
-    m0: float
-    dry_mass: float
-    ve: float
-    mdot_range: Tuple[float, float]
-    name: str = ""
-
-    def __post_init__(self) -> None:
-        for name in ("m0", "dry_mass", "ve"):
-            object.__setattr__(self, name, _num(getattr(self, name), name))
-        lo, hi = _pair(self.mdot_range, "mdot_range", "a pair (lo, hi) of mass flows, kg/s")
-        lo, hi = _num(lo, "mdot_range"), _num(hi, "mdot_range")
-        object.__setattr__(self, "mdot_range", (lo, hi))
-        if not (math.isfinite(self.m0) and self.m0 > 0.0):
-            raise ValueError("m0: vehicle mass must be finite and > 0 (kg)")
-        if not (math.isfinite(self.dry_mass) and 0.0 < self.dry_mass < self.m0):
-            raise ValueError("dry_mass: must be finite with 0 < dry_mass < m0 (kg)")
-        if not (math.isfinite(self.ve) and self.ve > 0.0):
-            raise ValueError("ve: exhaust speed must be finite and > 0 (km/s)")
-        if not (math.isfinite(lo) and math.isfinite(hi) and 0.0 < lo <= hi):
-            raise ValueError("mdot_range: need finite 0 < lo <= hi (kg/s)")
-
-    @classmethod
-    def from_isp(cls, m0: float, dry_mass: float, isp: float, mdot_range: Tuple[float, float],
-                 name: str = "") -> "Vehicle":
-        """From the specific impulse ``isp`` (s): ve = isp g0, g0 = 9.80665 m/s^2 (km/s out)."""
-        return cls(_num(m0, "m0"), _num(dry_mass, "dry_mass"), _num(isp, "isp") * G0, mdot_range,
-                   name)
-
-    @classmethod
-    def from_catalog(cls, name: str, ve: float = 0.5, mdot: Optional[float] = None) -> "Vehicle":
-        """A vehicle of the dissertation's catalog (:data:`cwpy.scenarios.VEHICLES`).
-
-        Parameters
-        ----------
-        name : str
-            E.g. ``"SCD-1"``.
-        ve : float, optional
-            Exhaust speed, km/s (the dissertation's 0.5).
-        mdot : float, optional
-            Fixed mass flow, kg/s; default Table 9's flow for the vehicle (700 km study).
-        """
-        v = _catalog_vehicle(name)  # type: ignore[arg-type]
-        if mdot is None:
-            from .scenarios import SCENARIOS
-            mdot = SCENARIOS["leo700-r300"].mdot[v.name]
-        return cls(v.m0, v.dry_mass, float(ve), (float(mdot), float(mdot)), v.name)
-
-    def to_dict(self) -> Dict[str, Any]:
-        """JSON-able, keys with units."""
-        return {"name": self.name, "m0_kg": self.m0, "dry_mass_kg": self.dry_mass,
-                "ve_km_s": self.ve, "mdot_range_kg_s": list(self.mdot_range)}
 
 
 @dataclasses.dataclass(frozen=True)
@@ -205,7 +136,7 @@ class CamDesign:
     encounter_basis : ndarray, shape (2, 3)
         Rows: the encounter-plane axes in RSW (first along the nominal miss).
     model : str
-        ``"CW"`` (``"YA"`` is not implemented).
+        ``"CW"`` or ``"YA"`` (Yamanaka-Ankersen, for e >= ECCENTRICITY_BOUND).
     model_reason : str
     n : float
         Mean motion used, rad/s.
@@ -295,8 +226,9 @@ def _readonly(a: Any) -> np.ndarray:
     return out
 
 
-def _model(conj: Conjunction) -> Tuple[float, str, str]:
-    """Mean motion of object 1 from its osculating semi-major axis, the model and why."""
+def _chief_orbit(conj: Conjunction) -> Tuple[float, float, float, float]:
+    """Object 1's osculating orbit at TCA: mean motion (rad/s), eccentricity, true anomaly (rad)
+    and semi-major axis (km)."""
     x1 = conj.object1.inertial_state()
     r, v = x1[:3], x1[3:]
     rn = float(np.linalg.norm(r))
@@ -304,17 +236,21 @@ def _model(conj: Conjunction) -> Tuple[float, str, str]:
     if not inv_a > 0.0:
         raise ValueError("conj.object1: the maneuvering object's orbit is not elliptic")
     a = 1.0 / inv_a
-    ecc = float(np.linalg.norm(((v @ v - MU_EARTH / rn) * r - (r @ v) * v) / MU_EARTH))
-    n = math.sqrt(MU_EARTH / a ** 3)
-    if ecc < ECCENTRICITY_BOUND:
-        reason = (f"e = {ecc:.3g} < {ECCENTRICITY_BOUND}: circular CW about object 1 "
-                  f"(a = {a:.1f} km)")
-    else:
-        reason = (f"e = {ecc:.3g} >= {ECCENTRICITY_BOUND}: CW about object 1 (a = {a:.1f} km) "
-                  "although the orbit is eccentric (the Yamanaka-Ankersen burn response is not "
-                  f"implemented); expect errors of ~{2.4 * ecc:.0%} in the designed miss")
-        warnings.warn(f"design_cam: {reason}", LinearizationWarning, stacklevel=3)
-    return n, "CW", reason
+    evec = ((v @ v - MU_EARTH / rn) * r - (r @ v) * v) / MU_EARTH
+    ecc = float(np.linalg.norm(evec))
+    # true anomaly from e cos nu = p / r - 1 and e sin nu = (r . v) sqrt(p / mu) / r
+    p = float(np.linalg.norm(np.cross(r, v))) ** 2 / MU_EARTH
+    nu = math.atan2(float(r @ v) * math.sqrt(p / MU_EARTH) / rn, p / rn - 1.0)
+    return math.sqrt(MU_EARTH / a ** 3), ecc, nu, a
+
+
+def _model_reason(ecc: float, a: float, model: str) -> str:
+    """Why the deviation model was chosen (CamDesign.model_reason)."""
+    if model == "CW":
+        return (f"e = {ecc:.3g} < {ECCENTRICITY_BOUND}: circular CW about object 1 "
+                f"(a = {a:.1f} km)")
+    return (f"e = {ecc:.3g} >= {ECCENTRICITY_BOUND}: yamanaka-ankersen about object 1's ellipse "
+            f"(a = {a:.1f} km; CW would err by ~{2.4 * ecc:.0%} in the designed miss)")
 
 
 def _direction(direction: Union[str, Sequence[float], np.ndarray]) -> Tuple[str, np.ndarray]:
@@ -348,12 +284,22 @@ def _encounter(conj: Conjunction, hbr: Optional[float], method: str) -> Dict[str
     x1 = conj.object1.inertial_state()
     omega = float(np.linalg.norm(np.cross(x1[:3], x1[3:]))) / float(x1[:3] @ x1[:3])
     v_rot = rel[3:] - np.cross([0.0, 0.0, omega], rel[:3])
-    n, model, reason = _model(conj)
+    n, ecc, nu, a = _chief_orbit(conj)
     if not pcr.valid:
-        reason += "; the short-encounter (2D) Pc assumption fails for this pass"
+        warnings.warn("design_cam: the short-encounter (2D) Pc assumption fails for this pass",
+                      LinearizationWarning, stacklevel=3)
     return {"r": rel[:3], "v": rel[3:], "v_rot": v_rot,
-            "cov": np.ascontiguousarray(pcr.covariance), "hbr": pcr.hbr, "n": n,
-            "model": model, "model_reason": reason, "valid": pcr.valid}
+            "cov": np.ascontiguousarray(pcr.covariance), "hbr": pcr.hbr, "n": n, "e": ecc,
+            "nu": nu, "a": a, "valid": pcr.valid}
+
+
+def _reason_for(enc: Dict[str, Any], model: Any) -> Tuple[str, str]:
+    """(model, model_reason) of a design from the C++ model used."""
+    name = model.label
+    reason = _model_reason(enc["e"], enc["a"], name)
+    if not enc["valid"]:
+        reason += "; the short-encounter (2D) Pc assumption fails for this pass"
+    return name, reason
 
 
 def _impulsive(d: Dict[str, Any]) -> ImpulsiveCam:
@@ -418,6 +364,36 @@ def design_cam(conj: Conjunction, vehicle: Vehicle, pc_max: float = 1e-4, *,
         Naming the parameter: pc_max outside (0, 1), margin < 0, a lead time ending after
         TCA - margin, dry_mass >= m0, no HBR, a bad direction, ...
     """
+    req = _request(conj, vehicle, pc_max, hbr, margin, direction, method, pc_margin, search)
+    lo, hi = _pair(lead_time, "lead_time", "a pair (latest, earliest) of burn starts, s before TCA")
+    lo = _num(lo, "lead_time")
+    hi_f = math.nan if hi is None else _num(hi, "lead_time")
+    _check_number(lo, "lead_time", "the latest start lead_time[0] must be finite and more than "
+                  f"margin = {req.margin} s before TCA", lo > req.margin)
+    d = _core.design_cam(*_core_problem(req), lo, hi_f, *_core_options(req),
+                         **_core_keywords(req))
+    return _design_from(d, req)
+
+
+@dataclasses.dataclass(frozen=True)
+class _Request:
+    """The validated inputs of a C++ CAM design (design_cam, cam_trade)."""
+
+    conj: Conjunction
+    vehicle: Vehicle
+    pc_max: float
+    target: float
+    margin: float
+    method: str
+    mode: str
+    fixed: np.ndarray
+    search: Dict[str, int]
+    enc: Dict[str, Any]
+
+
+def _request(conj: Conjunction, vehicle: Vehicle, pc_max: float, hbr: Optional[float],
+             margin: float, direction: Union[str, Sequence[float], np.ndarray], method: str,
+             pc_margin: float, search: Dict[str, int]) -> _Request:
     check_conjunction(conj)
     _check_vehicle(vehicle)
     pc_max, margin = _num(pc_max, "pc_max"), _num(margin, "margin")
@@ -427,113 +403,52 @@ def design_cam(conj: Conjunction, vehicle: Vehicle, pc_max: float = 1e-4, *,
     pc_margin = _num(pc_margin, "pc_margin")
     _check_number(pc_margin, "pc_margin", "must satisfy 0 <= pc_margin < 1",
                   0.0 <= pc_margin < 1.0)
-    target = pc_max * (1.0 - pc_margin)
-    lo, hi = _pair(lead_time, "lead_time", "a pair (latest, earliest) of burn starts, s before TCA")
-    lo = _num(lo, "lead_time")
-    hi_f = math.nan if hi is None else _num(hi, "lead_time")
     if hbr is not None:
         hbr = _num(hbr, "hbr")
-    _check_number(lo, "lead_time", "the latest start lead_time[0] must be finite and more than "
-                  f"margin = {margin} s before TCA", lo > margin)
     mode, fixed = _direction(direction)
     unknown = set(search) - {"start_samples", "mdot_samples", "duration_samples"}
     if unknown:
         raise ValueError(f"search: unknown option(s) {', '.join(sorted(unknown))}")
-    enc = _encounter(conj, hbr, method)
-    d = _core.design_cam(enc["r"], enc["v"], enc["v_rot"], enc["cov"], enc["hbr"], enc["n"],
-                         vehicle.m0, vehicle.dry_mass, vehicle.mdot_range[0],
-                         vehicle.mdot_range[1], vehicle.ve, target, lo, hi_f, margin, method,
-                         mode, fixed, **search)
+    return _Request(conj, vehicle, pc_max, pc_max * (1.0 - pc_margin), margin, method, mode,
+                    fixed, dict(search), _encounter(conj, hbr, method))
+
+
+def _core_problem(req: _Request) -> Tuple[Any, ...]:
+    """The leading positional arguments of _core.design_cam / cam_trade (up to pc_max)."""
+    e, v = req.enc, req.vehicle
+    return (e["r"], e["v"], e["v_rot"], e["cov"], e["hbr"], e["n"], v.m0, v.dry_mass,
+            v.mdot_range[0], v.mdot_range[1], v.ve, req.target)
+
+
+def _core_options(req: _Request) -> Tuple[Any, ...]:
+    """The positional arguments after the lead times (margin to fixed)."""
+    return (req.margin, req.method, req.mode, req.fixed)
+
+
+def _core_keywords(req: _Request) -> Dict[str, Any]:
+    return dict(req.search, e=req.enc["e"], nu=req.enc["nu"],
+                eccentricity_bound=ECCENTRICITY_BOUND)
+
+
+def _design_from(d: Dict[str, Any], req: _Request) -> CamDesign:
+    """A CamDesign from the C++ plan dict."""
+    enc, target = req.enc, req.target
+    model, model_reason = _reason_for(enc, d["model"])
     return CamDesign(
         feasible=bool(d["feasible"]), reason=_reason(d, target),
         start_before_tca=float(d["start_before_tca"]), duration=float(d["duration"]),
         mdot=float(d["mdot"]), propellant=float(d["propellant"]), delta_v=float(d["delta_v"]),
         direction=_readonly(d["direction"]), pc_before=float(d["pc_before"]),
-        pc_after=float(d["pc_after"]), pc_max=pc_max, hbr=float(enc["hbr"]), method=method,
-        best_pc=float(d["best_pc"]), miss_before=float(d["miss_before"]),
+        pc_after=float(d["pc_after"]), pc_max=req.pc_max, hbr=float(enc["hbr"]),
+        method=req.method, best_pc=float(d["best_pc"]), miss_before=float(d["miss_before"]),
         miss_after=float(d["miss_after"]), miss_vector_before=_readonly(d["miss_vector_before"]),
         miss_vector_after=_readonly(d["miss_vector_after"]), tca_shift=float(d["tca_shift"]),
         encounter_covariance=_readonly(d["encounter_covariance"]),
-        encounter_basis=_readonly(d["encounter_basis"]), model=enc["model"],
-        model_reason=enc["model_reason"], n=float(enc["n"]), impulsive=_impulsive(d["impulsive"]),
-        vehicle=vehicle, infeasibility=d["reason"], depletes=bool(d["depletes"]),
+        encounter_basis=_readonly(d["encounter_basis"]), model=model,
+        model_reason=model_reason, n=float(enc["n"]), impulsive=_impulsive(d["impulsive"]),
+        vehicle=req.vehicle, infeasibility=d["reason"], depletes=bool(d["depletes"]),
         window_before_tca=float(d["window_before_tca"]), short_encounter_valid=bool(enc["valid"]),
         pc_target=target)
 
 
-@dataclasses.dataclass(frozen=True)
-class CamTrade:
-    """Propellant against burn lead time ("earlier is cheaper"), one design per lead time.
-
-    Attributes
-    ----------
-    lead_time : ndarray
-        Burn start, s before TCA.
-    propellant : ndarray
-        kg (nan where infeasible).
-    delta_v : ndarray
-        km/s (nan where infeasible).
-    impulsive_delta_v : ndarray
-        km/s, the impulsive limit at the same start.
-    pc_after : ndarray
-    feasible : ndarray of bool
-    designs : tuple of CamDesign
-        The designs themselves. (Added.)
-    """
-
-    lead_time: np.ndarray
-    propellant: np.ndarray
-    delta_v: np.ndarray
-    impulsive_delta_v: np.ndarray
-    pc_after: np.ndarray
-    feasible: np.ndarray
-    designs: Tuple[CamDesign, ...] = ()
-
-    def rows(self) -> List[Dict[str, Any]]:
-        """One dict per lead time, keys with units."""
-        return [{"lead_time_s": float(t), "propellant_kg": float(p), "delta_v_km_s": float(dv),
-                 "impulsive_delta_v_km_s": float(iv), "pc_after": float(pc),
-                 "feasible": bool(f)}
-                for t, p, dv, iv, pc, f in zip(self.lead_time, self.propellant, self.delta_v,
-                                               self.impulsive_delta_v, self.pc_after,
-                                               self.feasible)]
-
-    def to_dict(self) -> Dict[str, Any]:
-        """JSON-able (nan as None)."""
-        return {"rows": [{k: (None if isinstance(v, float) and not math.isfinite(v) else v)
-                          for k, v in row.items()} for row in self.rows()]}
-
-
-def cam_trade(conj: Conjunction, vehicle: Vehicle, lead_times: Sequence[float],
-              pc_max: float = 1e-4, **design_kwargs: Any) -> CamTrade:
-    """The least-propellant CAM for burns starting exactly at each lead time.
-
-    Parameters
-    ----------
-    conj : Conjunction
-    vehicle : Vehicle
-    lead_times : sequence of float
-        Burn starts, s before TCA (each > margin).
-    pc_max : float, optional
-    **design_kwargs
-        As :func:`design_cam` (``lead_time`` excluded).
-
-    Returns
-    -------
-    CamTrade
-    """
-    if "lead_time" in design_kwargs:
-        raise ValueError("lead_time: cam_trade sets it from lead_times")
-    check_conjunction(conj)
-    _check_vehicle(vehicle)
-    leads = _sequence(lead_times, "lead_times", "lead times, s before TCA")
-    pc_max = _num(pc_max, "pc_max")
-    designs = tuple(design_cam(conj, vehicle, pc_max, lead_time=(float(t), float(t)),
-                               **design_kwargs) for t in leads)
-    feas, nan = np.array([d.feasible for d in designs], dtype=bool), math.nan
-    return CamTrade(
-        lead_time=_readonly(leads),
-        propellant=_readonly([d.propellant if d.feasible else nan for d in designs]),
-        delta_v=_readonly([d.delta_v if d.feasible else nan for d in designs]),
-        impulsive_delta_v=_readonly([d.impulsive.delta_v for d in designs]),
-        pc_after=_readonly([d.pc_after for d in designs]), feasible=feas, designs=designs)
+from .cam_trade import CamTrade, cam_trade  # noqa: E402  (re-exported: cwpy.cam.cam_trade)

@@ -252,6 +252,8 @@ def _finish(raw: Mapping[str, Any], x0: FloatArray, n: float, tc: float, m0: flo
     pc_before = pc_after = None
     if P0 is not None:
         P0 = _covariance(P0)
+        if not hbr > 0.0:
+            raise ValueError("hbr: the Pc with P0 needs a hard-body radius > 0 (km)")
         t_cc, _ = closest_approach(x0, w[0], w[1], n=n)
         pc_before = _pc_with_burns(x0, P0, t_cc, n, hbr, [])
         pc_after = _pc_with_burns(x0, P0, t_ca, n, hbr, burns) if burns else pc_before
@@ -397,12 +399,15 @@ def evaluate_burn(x0: ArrayLike, tc: Scalar, *, n: Scalar, m0: Scalar, dry_mass:
                   ve: Scalar, start: Scalar, duration: Scalar, mdot: Scalar,
                   direction: Union[DirectionArg, Vector] = "free", on: ThrusterArg = "chief",
                   window: Optional[Vector] = None, P0: Optional[ArrayLike] = None,
-                  metric: MissMetricArg = DEFAULT_METRIC) -> Design:
+                  metric: MissMetricArg = DEFAULT_METRIC,
+                  hbr: Union[Scalar, Vector] = 0.0) -> Design:
     """Miss of a given burn, the direction chosen by ``direction`` (e.g. the dissertation's
     always-on burn: ``start=0, duration=tc, direction="equal"``): by default the certified
     closest approach over ``window``, with ``metric="tc"`` the distance at ``tc``. Arguments as
-    :func:`min_propellant_burn` (everything after ``tc`` keyword-only)."""
+    :func:`min_propellant_burn` (everything after ``tc`` keyword-only); ``hbr`` (km, a radius or
+    the pair) is the hard-body radius of ``pc_before``/``pc_after``, needed (> 0) with ``P0``."""
     x = _x0(x0)
+    radii = _radii(hbr)
     mode, fixed, name = _mode(direction)
     raw = _core.evaluate_burn(x, _num(n, "n"), _num(tc, "tc"), _num(m0, "m0"),
                               _num(dry_mass, "dry_mass"), _num(ve, "ve"), _thruster(on),
@@ -411,7 +416,7 @@ def evaluate_burn(x0: ArrayLike, tc: Scalar, *, n: Scalar, m0: Scalar, dry_mass:
                               _metric(metric), *_window_arg(window))
     return _finish(raw, x, _num(n, "n"), _num(tc, "tc"), _num(m0, "m0"), _num(dry_mass, "dry_mass"),
                    _num(ve, "ve"), on, None,
-                   (0.0, 0.0), name, window, P0, metric)
+                   radii, name, window, P0, metric)
 
 
 @old_spellings(positional=("x0", "n", "m0", "dry_mass", "ve", "start", "duration", "mdot",

@@ -47,6 +47,14 @@ def _nominal(conj):
     return rel[:3], rel[3:], rel[3:] - np.cross([0.0, 0.0, omega], rel[:3])
 
 
+def _fly_eccentric(x_tca, d, ecc, nu_tca):
+    """The relative state at TCA after the design's burn in the linearized elliptic model."""
+    w = d.window_before_tca
+    x0 = cwpy.propagate_eccentric(x_tca, -w, d.n, ecc, nu_tca)
+    nu0 = float(cwpy.true_anomaly_at(-w, n=d.n, e=ecc, nu0=nu_tca))
+    return cwpy.integrate_eccentric(x0, [w], d.n, ecc, nu0, burns=[d.burn()])[0]
+
+
 @pytest.mark.parametrize("path", CARA + [ALFANO], ids=lambda p: p.name[:24])
 def test_feasible_designs_meet_the_requirement(path):
     conj, d = _design(path)
@@ -62,8 +70,13 @@ def test_feasible_designs_meet_the_requirement(path):
         return
     # The miss after the burn, flown independently: back-map [r, v_rot] by the window, propagate
     # it with the designed burn (cwpy.propagate, on the chief) to TCA, project on the plane.
-    x0 = cwpy.propagate(np.concatenate([r, v_rot]), -d.window_before_tca, n=d.n)
-    x_tca = cwpy.propagate(x0, d.window_before_tca, n=d.n, burns=[d.burn()])
+    if d.model == "YA":  # eccentric object 1 (Alfano 1, e = 0.012): the linearized elliptic
+        # equations, YA-mapped back and integrated by CVODE with the burn (cwpy.integrate_eccentric)
+        _, ecc, nu, _ = cwpy.cam._chief_orbit(conj)
+        x_tca = _fly_eccentric(np.concatenate([r, v_rot]), d, ecc, nu)
+    else:
+        x0 = cwpy.propagate(np.concatenate([r, v_rot]), -d.window_before_tca, n=d.n)
+        x_tca = cwpy.propagate(x0, d.window_before_tca, n=d.n, burns=[d.burn()])
     e = v / np.linalg.norm(v)
     m_ref = x_tca[:3] - e * (e @ x_tca[:3])
     err = np.linalg.norm(m_ref - d.miss_vector_after) / np.linalg.norm(m_ref)

@@ -16,6 +16,7 @@
 #include "cw/collision_probability.hpp"
 #include "cw/detail/maneuver_impl.hpp"
 #include "cw/detail/roots.hpp"
+#include "cw/eccentric_burn.hpp"
 #include "cw/maneuver.hpp"
 #include "cw/status.hpp"
 #include "cw/stm.hpp"
@@ -53,7 +54,7 @@ struct CamEval {
 
 inline CamEncounter<double> to_double(const CamEncounter<float>& e) noexcept {
   return {e.r.cast<double>(), e.v.cast<double>(), e.v_rot.cast<double>(), e.cov.cast<double>(),
-          double(e.hbr), double(e.n)};
+          double(e.hbr), double(e.n), double(e.e), double(e.nu)};
 }
 inline const CamEncounter<double>& to_double(const CamEncounter<double>& e) noexcept { return e; }
 inline CamOptions<double> to_double(const CamOptions<float>& o) noexcept {
@@ -68,6 +69,8 @@ inline CamOptions<double> to_double(const CamOptions<float>& o) noexcept {
   d.start_samples = o.start_samples;
   d.mdot_samples = o.mdot_samples;
   d.duration_samples = o.duration_samples;
+  d.eccentricity_bound = double(o.eccentricity_bound);
+  d.cancel = o.cancel;
   return d;
 }
 inline const CamOptions<double>& to_double(const CamOptions<double>& o) noexcept { return o; }
@@ -80,6 +83,8 @@ inline Error check_cam_encounter(const CamEncounter<double>& e) noexcept {
   if (!(e.v.norm() > 0.0)) return {kBad, "v: the relative velocity at TCA must be non-zero"};
   if (!(std::isfinite(e.hbr) && e.hbr > 0.0)) return {kBad, "hbr: hard-body radius must be finite and > 0 (km)"};
   if (const Error m = check_mean_motion(e.n); !m.ok()) return m;
+  if (!(e.e >= 0.0 && e.e < 1.0)) return {kBad, "e: eccentricity of object 1 must be finite and in [0, 1)"};
+  if (!std::isfinite(e.nu)) return {kBad, "nu: true anomaly of object 1 at TCA must be finite (rad)"};
   return {};
 }
 
@@ -105,7 +110,47 @@ inline Error check_cam_options(const CamOptions<double>& o, double n) noexcept {
       o.start_samples > 100000 || o.mdot_samples > 100000 || o.duration_samples > 100000) {
     return {kBad, "samples: start_samples, mdot_samples and duration_samples must be in [2, 1e5]"};
   }
+  if (!(std::isfinite(o.eccentricity_bound) && o.eccentricity_bound >= 0.0)) {
+    return {kBad, "eccentricity_bound: must be finite and >= 0"};
+  }
   return check_mode(o.mode, o.fixed);
+}
+
+/// Whether object 1's deviation follows Yamanaka-Ankersen (cw/cam.hpp's file comment).
+inline bool uses_yamanaka_ankersen(const CamEncounter<double>& e, const CamOptions<double>& o) noexcept {
+  return e.e > 0.0 && e.e >= o.eccentricity_bound;
+}
+
+/// Object 1's true anomaly `lead` s before TCA.
+inline double anomaly_before_tca(const CamEncounter<double>& e, double lead) noexcept {
+  return true_anomaly_at(e.n, e.e, e.nu, -lead);
+}
+
+/// Response (6x3, chief thrust: sgn = +1) at TCA of a burn starting `lead` s before TCA with
+/// duration d, mass m0 and flow mdot: the CW closed form, or the YA Duhamel integral
+/// (cw/eccentric_burn.hpp; its quadrature meets its tolerance for every admissible burn, the
+/// mass staying above the dry mass, and its best estimate is used if it ever did not).
+inline Mat63d cam_response(const CamEncounter<double>& e, bool ya, double lead, double d, double m0,
+                           double mdot) noexcept {
+  if (!ya) return response(e.n, lead, 0.0, d, m0, mdot, 1.0, false).m;
+  return eccentric_burn_matrix(e.n, e.e, anomaly_before_tca(e, lead), d, m0, mdot, lead).value;
+}
+
+inline Mat3<double> cam_position_response(const CamEncounter<double>& e, bool ya, double lead,
+                                          double d, double m0, double mdot) noexcept {
+  return cam_response(e, ya, lead, d, m0, mdot).topRows<3>();
+}
+
+/// What the search's response hook (Problem::response_hook) needs: s on the axis is lead = tc - s.
+struct CamResponseContext {
+  const CamEncounter<double>* encounter;
+  bool yamanaka_ankersen;
+  double tc, m0;
+};
+
+inline Mat63d cam_response_hook(const void* context, double s, double d, double mdot) noexcept {
+  const CamResponseContext& c = *static_cast<const CamResponseContext*>(context);
+  return cam_response(*c.encounter, true, c.tc - s, d, c.m0, mdot);
 }
 
 inline Result<CamGeometry> cam_geometry(const CamEncounter<double>& e) noexcept {
@@ -151,7 +196,7 @@ inline CamEval cam_evaluate(const CamEncounter<double>& e, const CamGeometry& g,
 /// cw/cam.hpp): x0 = Phi(-t_c) [r; v_rot] on the axis t = 0 at TCA - lead_max.
 inline Result<Problem> cam_problem(const CamEncounter<double>& e, const ManeuverVehicle<double>& v,
                                    const CamOptions<double>& o, const CamGeometry& g,
-                                   const CamAxis& ax) noexcept {
+                                   const CamAxis& ax, const CamResponseContext& context) noexcept {
   Encounter<double> enc;
   Vec6<double> x;
   x << e.r, e.v_rot;
@@ -167,8 +212,13 @@ inline Result<Problem> cam_problem(const CamEncounter<double>& e, const Maneuver
   d.start_samples = o.start_samples;
   d.mdot_samples = o.mdot_samples;
   d.duration_samples = o.duration_samples;
+  d.cancel = o.cancel;
   Result<Problem> p = make_problem(enc, v, d);
   if (!p) return p;
+  if (context.yamanaka_ankersen) {
+    p.value.response_hook = &cam_response_hook;
+    p.value.response_context = &context;
+  }
   p.value.proj = g.w;
   p.value.c = g.w * e.r;
   p.value.start_max = ax.start_max;
@@ -200,7 +250,7 @@ inline CamBurn cam_burn(const CamEncounter<double>& e, const CamGeometry& g,
   b.mdot = mdot;
   const MissEval me = miss_eval(pb, s, d, mdot, false);
   b.u = me.u;
-  const BurnResponse<double> r = response(pb.n, pb.tc, s, d, pb.m0, mdot, pb.sgn, false);
+  const BurnResponse<double> r = problem_response(pb, s, d, mdot, false);
   b.eval = cam_evaluate(e, g, o, e.r + pb.ve * (r.m.topRows<3>() * me.u));
   b.valid = true;
   return b;
@@ -269,11 +319,13 @@ inline double cam_k_guess(const CamEncounter<double>& e, const CamGeometry& g, d
 }
 
 /// The lowest exact Pc found over a grid of starts x durations x {mdot_lo, mdot_hi}, each with
-/// its Mahalanobis-best direction, and whether the propellant (not the time) bounds the
+/// its Mahalanobis-best direction, that burn (the best effort of an infeasible case; invalid when
+/// no admissible burn lowers the Pc), and whether the propellant (not the time) bounds the
 /// longest burn there.
 struct CamBest {
   double pc = 1.0;
   bool by_mass = false;
+  CamBurn burn{};
 };
 
 inline CamBest cam_best_pc(const CamEncounter<double>& e, const CamGeometry& g,
@@ -282,7 +334,7 @@ inline CamBest cam_best_pc(const CamEncounter<double>& e, const CamGeometry& g,
   const int ks = o.start_samples, kd = o.duration_samples;
   const double flows[2] = {pb.mdot_lo, pb.mdot_hi};
   for (double q : flows) {
-    for (int i = 0; i <= ks; ++i) {
+    for (int i = 0; i <= ks && !stop_requested(pb.cancel, true); ++i) {
       const double s = pb.start_min + (pb.start_max - pb.start_min) * double(i) / double(ks);
       const double dmax = max_duration(pb, s, q);
       if (!(dmax > 0.0)) continue;
@@ -292,6 +344,7 @@ inline CamBest cam_best_pc(const CamEncounter<double>& e, const CamGeometry& g,
         if (b.eval.pc < best.pc) {
           best.pc = b.eval.pc;
           best.by_mass = (pb.m0 - pb.dry) / q <= pb.end_max - s;
+          best.burn = b;
         }
       }
     }
@@ -336,9 +389,12 @@ inline Vec3<double> min_norm_impulse(const Vec2<double>& a, const Mat23d& bm, do
 }
 
 /// Position rows of the impulse response of the relative state at TCA to a chief delta-v at
-/// `lead` s before TCA: G = -Phi_rv(lead) (the chief's velocity +dv is the relative's -dv).
-inline Mat3<double> impulse_response(double n, double lead) noexcept {
-  return -stm_blocks(lead, MeanMotion<double>(n)).rv;
+/// `lead` s before TCA: G = -Phi_rv(lead) (the chief's velocity +dv is the relative's -dv), of
+/// the CW or the YA STM.
+inline Mat3<double> impulse_response(const CamEncounter<double>& e, const CamOptions<double>& o,
+                                     double lead) noexcept {
+  if (!uses_yamanaka_ankersen(e, o)) return -stm_blocks(lead, MeanMotion<double>(e.n)).rv;
+  return -ya_stm(e.n, e.e, anomaly_before_tca(e, lead), lead).block<3, 3>(0, 3);
 }
 
 }  // namespace detail

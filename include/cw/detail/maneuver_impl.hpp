@@ -250,7 +250,21 @@ struct Problem {
   Mat3<double> proj;  ///< identity (miss at tc) or the encounter-plane projector
   Vec3<double> c;     ///< projected coast position at tc
   Cancellation* cancel = nullptr;  ///< DesignOptions::cancel
+  /// When set, replaces the CW response M at tc of the burn (s, d, mdot) (no derivatives): the
+  /// Yamanaka-Ankersen one of cw/cam.hpp for an eccentric chief; `response_context` is its data.
+  Mat63d (*response_hook)(const void* context, double s, double d, double mdot) noexcept = nullptr;
+  const void* response_context = nullptr;
 };
+
+/// The burn response of the problem: its hook (derivatives zero) or the CW closed form.
+inline BurnResponse<double> problem_response(const Problem& pb, double s, double d, double mdot,
+                                             bool derivatives) noexcept {
+  if (pb.response_hook == nullptr) return response(pb.n, pb.tc, s, d, pb.m0, mdot, pb.sgn, derivatives);
+  BurnResponse<double> r;
+  r.m = pb.response_hook(pb.response_context, s, d, mdot);
+  r.d_start = r.d_duration = r.d_mdot = Mat63d::Zero();
+  return r;
+}
 
 /// Miss at tc for (s, d, mdot), the chosen direction, and (optionally) its gradient.
 struct MissEval {
@@ -260,7 +274,7 @@ struct MissEval {
 };
 
 inline MissEval miss_eval(const Problem& pb, double s, double d, double mdot, bool grad) noexcept {
-  const BurnResponse<double> r = response(pb.n, pb.tc, s, d, pb.m0, mdot, pb.sgn, grad);
+  const BurnResponse<double> r = problem_response(pb, s, d, mdot, grad);
   const Mat3<double> g = pb.ve * (pb.proj * r.m.topRows<3>());
   const DirectionChoice<double> ch = choose_direction(pb.mode, pb.fixed, pb.c, g);
   MissEval e{ch.miss, ch.u, 0.0, 0.0, 0.0};
