@@ -110,11 +110,7 @@ OVERFLOW_GAPS = {"stm", "propagate", "propagate_covariance", "null_out_of_plane"
                  "worst_case_deviation", "gibbs_coplanarity", "relative_state_from_inertial",
                  "inertial_state_from_relative", "evaluate_burn", "max_min_direction",
                  "optimal_direction", "pareto_front", "ya_stm", "propagate_eccentric",
-                 "true_anomaly_at",
-                 # an HBR of 1e300 km: the design is reported infeasible (finite), but its
-                 # impulsive limit carries delta_v = inf and a NaN miss (no finite impulse clears
-                 # the disk); it should report the budget-limited impulse instead
-                 "design_cam", "cam_trade"}
+                 "true_anomaly_at"}
 
 
 @HOSTILE

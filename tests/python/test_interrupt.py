@@ -32,6 +32,8 @@ import cwpy
 n = cwpy.mean_motion(6378.0 + 220.0)
 x0 = np.array([1.0, -2.0, 0.5, 1e-3, 2e-3, -1e-3])
 """
+_CAM_SETUP = ("from cwpy.cli.cam import sample_text; conj = cwpy.read_cdm(sample_text());"
+              " veh = cwpy.Vehicle(m0=1000.0, dry_mass=900.0, ve=2.2, mdot_range=(0.005, 0.05))")
 LONG_CALLS = {
     # 360 x 180 x 300 = 1.9e7 cases (1.1 GB of output, below max_output_bytes)
     "collision_map": ("", "cwpy.collision_map(3.0, np.arange(0.0, 360.0, 1.0), np.arange(0.0, 180.0, 1.0),"
@@ -51,6 +53,11 @@ LONG_CALLS = {
                                 " start_samples=400, duration_samples=300)"),
     # CVODE over 1e4 rad of phase (1600 orbits, below max_integration_phase)
     "integrate": ("t = np.array([1e4 / n])", "cwpy.integrate(x0, t, n)"),
+    # a CAM design search on the sample conjunction with a fine grid (400 x 7 x 300)
+    "design_cam": (_CAM_SETUP, "cwpy.design_cam(conj, veh, 1e-6, start_samples=400,"
+                               " duration_samples=300)"),
+    # the CAM trade over 400 lead times (one C++ loop)
+    "cam_trade": (_CAM_SETUP, "cwpy.cam_trade(conj, veh, np.linspace(700.0, 5000.0, 400), 1e-6)"),
 }
 
 
