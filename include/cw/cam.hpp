@@ -42,9 +42,7 @@
 /// requirement, e.g. an HBR beyond any reachable miss), the budget-limited impulse is reported,
 /// flagged infeasible: |dv| = dv_max in the direction maximizing |W (r + G dv)| (the sphere
 /// problem of cw::optimal_direction).
-///
-/// Infeasible plans report their best effort: the admissible burn of the lowest exact Pc found
-/// (detail::cam_best_pc's grid), or no burn when none lowers the Pc.
+
 ///
 /// Everything is computed in double for float and double Scalar; noexcept, no heap,
 /// cw::Result for bad input (messages name the parameter).
@@ -259,25 +257,23 @@ inline Result<CamPlan<double>> design_cam_double(const CamEncounter<double>& e,
     return R::failure(Status::kCancelled, "cancelled: the CAM design search was interrupted");
   }
   plan.feasible = burn.valid;
-  if (!burn.valid) {  // report the best effort: the lowest-Pc admissible burn, or none
+  if (burn.valid) {
+    plan.start_before_tca = ax.tc - burn.start;
+    plan.duration = burn.duration;
+    plan.mdot = burn.mdot;
+    plan.propellant = burn.mdot * burn.duration;
+    plan.direction = burn.u;
+    plan.depletes = burn.duration > 0.0 &&
+                    burn.duration >= (pb.m0 - pb.dry) / burn.mdot * (1.0 - 1e-12);
+    plan.best_pc = burn.eval.pc;
+  } else {
     const CamBest best = cam_best_pc(e, g, o, pb);
+    plan.best_pc = std::min(best.pc, coast.pc);
     plan.reason = best.by_mass ? CamInfeasibility::kPropellant : CamInfeasibility::kTime;
-    burn = best.burn;
-    if (!(best.burn.valid && best.pc < coast.pc)) {
-      burn = CamBurn{};
-      burn.start = 0.0;
-      burn.mdot = pb.mdot_hi;
-      burn.eval = coast;
-    }
+    plan.start_before_tca = ax.tc;
+    plan.mdot = pb.mdot_hi;
+    burn.eval = coast;
   }
-  plan.start_before_tca = ax.tc - burn.start;
-  plan.duration = burn.duration;
-  plan.mdot = burn.mdot;
-  plan.propellant = burn.mdot * burn.duration;
-  plan.direction = burn.u;
-  plan.depletes = burn.duration > 0.0 &&
-                  burn.duration >= (pb.m0 - pb.dry) / burn.mdot * (1.0 - 1e-12);
-  plan.best_pc = burn.eval.pc;
   plan.delta_v = veh.ve * -std::log1p(-plan.propellant / veh.m0);
   plan.pc_after = burn.eval.pc;
   plan.miss_after = burn.eval.miss;

@@ -27,8 +27,9 @@ __all__ = ["CamTrade", "cam_trade"]
 class CamTrade:
     """Propellant against burn lead time ("earlier is cheaper"), one design per lead time.
 
-    Infeasible lead times (``feasible`` False) carry their best effort: the admissible burn of the
-    lowest Pc found (its propellant, delta-v and Pc), as :class:`cwpy.CamDesign` reports it.
+    Infeasible lead times (``feasible`` False) carry their design's values: no burn (propellant
+    and delta-v 0, the coast Pc; ``designs[i].best_pc`` is the lowest Pc reachable) and the
+    budget-limited impulse (docs/cam.md). Every number is finite.
 
     Attributes
     ----------

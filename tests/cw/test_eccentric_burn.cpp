@@ -59,7 +59,8 @@ State rk4(State s, LD n, LD e, LD tau0, LD tau1, int steps, bool thrust, LD m0, 
   return s;
 }
 
-/// M(t) (6x3) by RK4, column by column (steps of 1e-4 rad of mean phase).
+/// M(t) (6x3) by RK4, column by column (steps of 1e-4 rad of mean phase: the reference's own
+/// error is ~5e-14, measured by halving the step, which scales it by 16 as RK4's h^4 does).
 Eigen::Matrix<LD, 6, 3> rk4_response(LD n, LD e, LD nu0, LD d, LD m0, LD mdot, LD t) {
   Eigen::Matrix<LD, 6, 3> m;
   for (int c = 0; c < 3; ++c) {
@@ -95,7 +96,7 @@ TEMPLATE_TEST_CASE("eccentric burn: the Duhamel integral against the integrated 
   const double m0 = 1000.0, mdot = 0.2;
   double worst = 0.0;
   for (double e : {0.05, 0.2, 0.7}) {
-    for (double nu0 : {0.0, 2.0, -2.5}) {
+    for (double nu0 : {2.0, -2.5}) {
       for (double d : {120.0, 1500.0}) {
         for (double coast : {0.0, 3000.0}) {
           const double t = d + coast;

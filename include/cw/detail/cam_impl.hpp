@@ -319,13 +319,11 @@ inline double cam_k_guess(const CamEncounter<double>& e, const CamGeometry& g, d
 }
 
 /// The lowest exact Pc found over a grid of starts x durations x {mdot_lo, mdot_hi}, each with
-/// its Mahalanobis-best direction, that burn (the best effort of an infeasible case; invalid when
-/// no admissible burn lowers the Pc), and whether the propellant (not the time) bounds the
+/// its Mahalanobis-best direction, and whether the propellant (not the time) bounds the
 /// longest burn there.
 struct CamBest {
   double pc = 1.0;
   bool by_mass = false;
-  CamBurn burn{};
 };
 
 inline CamBest cam_best_pc(const CamEncounter<double>& e, const CamGeometry& g,
@@ -344,7 +342,6 @@ inline CamBest cam_best_pc(const CamEncounter<double>& e, const CamGeometry& g,
         if (b.eval.pc < best.pc) {
           best.pc = b.eval.pc;
           best.by_mass = (pb.m0 - pb.dry) / q <= pb.end_max - s;
-          best.burn = b;
         }
       }
     }
