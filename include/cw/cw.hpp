@@ -7,11 +7,13 @@
 
 #include "cw/burn.hpp"
 #include "cw/cam.hpp"
+#include "cw/cam_trade.hpp"
 #include "cw/collision.hpp"
 #include "cw/collision_probability.hpp"
 #include "cw/pc_dilution.hpp"
 #include "cw/constant_acceleration.hpp"
 #include "cw/constants.hpp"
+#include "cw/eccentric_burn.hpp"
 #include "cw/exponential_mass.hpp"
 #include "cw/frames.hpp"
 #include "cw/inertial.hpp"
