@@ -181,43 +181,139 @@ struct CollisionCase {
   Scalar t_y_max = Scalar(0);              ///< where (s)
 };
 
-/// Collision velocity and extrema for a debris at r0 (RSW, km) that collides at t_c (s). Fails
-/// (kSingularOutOfPlane / kSingularInPlane / kInvalidArgument, message naming the parameter) where
-/// collision_velocity does. The extrema come from the harmonic form (cancellation ~eps |v0| / n in
-/// absolute terms, far below any r_max).
+namespace detail {
+
+/// Everything of one Strategy II case that depends on the collision time only (the grid engine
+/// builds it once per t_c and shares it across directions): the checks on t_c, the STM terms and
+/// blocks of collision_velocity with its in-plane Cramer factors (the same operations as
+/// targeting_solve, so v0 has the same bits), and the phase table of the r_max scan.
 template <typename Scalar>
-Result<CollisionCase<Scalar>> collision_case(const Vec3<Scalar>& r0, Scalar tc, MeanMotion<Scalar> mean_n,
-                                             const TargetingOptions<Scalar>& opt = {}) noexcept {
-  using R = Result<CollisionCase<Scalar>>;
-  using std::sqrt;
-  const Scalar n = mean_n.value;
+struct CollisionTime {
+  Scalar tc = Scalar(0), n = Scalar(0), tau1 = Scalar(0), min_rcond = Scalar(0);
+  Error pre;              ///< failure before the velocity (t_c, n), in collision_case's order
+  bool phase_ok = false;  ///< n t_c within kMaxArcPhase
+  StmTerms<Scalar> terms{};
+  StmBlocks<Scalar> blk{};
+  bool in_plane_regular = false;
+  Mat2<Scalar> u = Mat2<Scalar>::Zero();  ///< in-plane Phi_rv / scale
+  Scalar scale = Scalar(1), det = Scalar(1);
+  PhaseTable<Scalar> table;
+};
+
+template <typename Scalar>
+void collision_time(CollisionTime<Scalar>& ct, Scalar tc, Scalar n, Scalar min_rcond) noexcept {
+  ct.tc = tc;
+  ct.n = n;
+  ct.min_rcond = min_rcond;
+  ct.table.count = 0;
   if (!(tc > Scalar(0))) {
-    return R::failure(Status::kInvalidArgument, "tc: collision time must be finite and > 0 (s)");
+    ct.pre = {Status::kInvalidArgument, "tc: collision time must be finite and > 0 (s)"};
+    return;
   }
-  const auto v = collision_velocity<Scalar>(r0, tc, mean_n, opt);
+  const Vec3<Scalar> zero = Vec3<Scalar>::Zero();
+  ct.pre = check_targeting_inputs(zero, zero, tc, n);
+  if (!ct.pre.ok()) return;
+  ct.terms = stm_terms(n, tc);
+  ct.blk = blocks_from_terms(ct.terms, n);
+  const Mat2<Scalar> a = ct.blk.rv.template topLeftCorner<2, 2>();
+  ct.in_plane_regular = rcond_2x2(a) >= min_rcond;
+  if (ct.in_plane_regular) {  // solve_in_plane's scaled Cramer factors
+    ct.scale = a.cwiseAbs().maxCoeff();
+    ct.u = a / ct.scale;
+    ct.det = ct.u(0, 0) * ct.u(1, 1) - ct.u(0, 1) * ct.u(1, 0);
+  }
+  ct.tau1 = n * tc;
+  ct.phase_ok = ct.tau1 <= Scalar(kMaxArcPhase);
+  if (ct.phase_ok) fill_phase_table(ct.table, ct.tau1);
+}
+
+/// collision_velocity(r0, t_c) from the shared factors (targeting_solve with rf = 0, same operations).
+template <typename Scalar>
+Result<Vec3<Scalar>> collision_velocity_at(const CollisionTime<Scalar>& ct,
+                                           const Vec3<Scalar>& r0) noexcept {
+  using R = Result<Vec3<Scalar>>;
+  if (!r0.allFinite()) return R::failure(Status::kInvalidArgument, "r0: initial position must be finite (km)");
+  const Vec3<Scalar> b = Vec3<Scalar>::Zero() - ct.blk.rr * r0;
+  const Vec2<Scalar> b_in = b.template head<2>();
+  Vec2<Scalar> v_in = Vec2<Scalar>::Zero();
+  if (!b_in.isZero(Scalar(0))) {
+    if (!ct.in_plane_regular) {  // the failure (and its message) of solve_in_plane itself
+      const auto f = solve_in_plane(ct.blk.rv, b_in, ct.min_rcond);
+      return R::failure(f.status, f.message);
+    }
+    v_in << (ct.u(1, 1) * b_in(0) - ct.u(0, 1) * b_in(1)) / ct.det,
+        (ct.u(0, 0) * b_in(1) - ct.u(1, 0) * b_in(0)) / ct.det;
+    v_in /= ct.scale;
+  }
+  const auto vz = solve_out_of_plane(ct.terms, ct.n, b(2), ct.min_rcond);
+  if (!vz) return R::failure(vz.status, vz.message);
+  const Vec3<Scalar> v(v_in(0), v_in(1), vz.value);
+  if (!v.allFinite()) return R::failure(Status::kInvalidArgument, kVelocityOverflow);
+  return R::success(v);
+}
+
+/// One case from its collision time's shared factors: the body of collision_case, used as is by
+/// the grid engine, so a grid entry and collision_case agree bit for bit. `want_t_y` computes
+/// t_y_max (a closed form with atan2, which the grid does not output).
+template <typename Scalar>
+Result<CollisionCase<Scalar>> collision_case_at(const CollisionTime<Scalar>& ct, const Vec3<Scalar>& r0,
+                                                bool want_t_y) noexcept {
+  using R = Result<CollisionCase<Scalar>>;
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
+  if (!ct.pre.ok()) return R::failure(ct.pre.status, ct.pre.message);
+  const auto v = collision_velocity_at(ct, r0);
   if (!v) return R::failure(v.status, v.message);
-  if (!(n * tc <= Scalar(detail::kMaxArcPhase))) {
+  if (!ct.phase_ok) {
     return R::failure(Status::kInvalidArgument,
                       "tc: collision time too long for the certified scan: n tc must be <= 1e5 rad");
   }
+  const Scalar n = ct.n, tc = ct.tc, tau1 = ct.tau1;
   CollisionCase<Scalar> c;
   c.v0 = v.value;
   c.speed = v.value.norm();
   Vec6<Scalar> x0;
   x0 << r0, v.value;
   const HarmonicArc<Scalar> h = harmonic_arc(x0, n);
-  if (!detail::harmonic_finite(h, n * tc)) {
+  const TableBounds<Scalar> bd = table_bounds(h, tau1);
+  if (!bd.finite && !harmonic_finite(h, tau1)) {
     return R::failure(Status::kInvalidArgument,
                       "r0: position too large for the scan (|r0| + |v0| / n overflows)");
   }
-  const Scalar tau1 = n * tc;
-  const auto m = detail::range_extremum(h, Scalar(0), tau1, true);
+  ArcSample<Scalar> m{};
+  if (bd.finite && ct.table.count > 0) {
+    m = table_range_max(h, ct.table, bd);
+  } else {
+    m = range_extremum(h, Scalar(0), tau1, true);
+  }
   c.r_max = sqrt(m.f);
   c.t_r_max = m.tau == tau1 ? tc : m.tau / n;
-  const Vec2<Scalar> y = detail::component_max(h.p(0), h.q(0), h.a(0), h.b(0), Scalar(0), tau1);
-  c.y_max = y(1);
-  c.t_y_max = y(0) == tau1 ? tc : y(0) / n;
+  const int last = ct.table.count - 1;
+  const Scalar c1 = last >= 0 ? ct.table.c[last] : cos(tau1);
+  const Scalar s1 = last >= 0 ? ct.table.s[last] : sin(tau1);
+  c.y_max = radial_max(h.p(0), h.a(0), h.b(0), tau1, c1, s1);
+  if (want_t_y) {
+    const Vec2<Scalar> y = component_max(h.p(0), h.q(0), h.a(0), h.b(0), Scalar(0), tau1);
+    c.t_y_max = y(0) == tau1 ? tc : y(0) / n;
+  }
   return R::success(c);
+}
+
+}  // namespace detail
+
+/// Collision velocity and extrema for a debris at r0 (RSW, km) that collides at t_c (s). Fails
+/// (kSingularOutOfPlane / kSingularInPlane / kInvalidArgument, message naming the parameter) where
+/// collision_velocity does. v0 is collision_velocity's, bit for bit. r_max is the certified
+/// continuous maximum ("Grids" in the file comment; cancellation ~eps |v0| / n in absolute terms,
+/// far below any r_max); y_max is p_x + |(a_x, b_x)| when that crest lies inside the arc, else
+/// the larger end value.
+template <typename Scalar>
+Result<CollisionCase<Scalar>> collision_case(const Vec3<Scalar>& r0, Scalar tc, MeanMotion<Scalar> mean_n,
+                                             const TargetingOptions<Scalar>& opt = {}) noexcept {
+  detail::CollisionTime<Scalar> ct;
+  detail::collision_time(ct, tc, mean_n.value, opt.min_rcond);
+  return detail::collision_case_at(ct, r0, true);
 }
 
 /// Linearization check (110): (r_max / R)^2, R = R_E + h the chief's orbit radius (km).

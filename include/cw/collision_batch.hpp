@@ -15,6 +15,7 @@
 
 #include <cstddef>
 #include <limits>
+#include <vector>
 
 #include "cw/collision.hpp"
 #include "cw/parallel.hpp"
@@ -53,19 +54,28 @@ inline constexpr std::size_t kCollisionMapGrain = 64;
 
 namespace detail {
 
+/// Most bytes of per-t_c factors (detail::CollisionTime, ~2 KB each) collision_map shares across
+/// its threads; a grid with more collision times builds them per case (the same values, slower).
+inline constexpr std::size_t kCollisionTimeBudget = std::size_t(64) << 20;
+
 template <typename Scalar>
-void collision_map_range(const CollisionGrid<Scalar>& g, const CollisionMapOutput<Scalar>& out,
-                         std::size_t begin, std::size_t end) noexcept {
+void collision_map_range(const CollisionGrid<Scalar>& g, const CollisionTime<Scalar>* times,
+                         const CollisionMapOutput<Scalar>& out, std::size_t begin,
+                         std::size_t end) noexcept {
   const Scalar nan = std::numeric_limits<Scalar>::quiet_NaN();
+  const Scalar min_rcond = TargetingOptions<Scalar>{}.min_rcond;
   std::size_t pair = std::numeric_limits<std::size_t>::max();
   Vec3<Scalar> r0 = Vec3<Scalar>::Zero();
+  CollisionTime<Scalar> local;  // when the shared factors were over budget
   for (std::size_t k = begin; k < end; ++k) {
     const std::size_t this_pair = k / g.n_tc;
     if (this_pair != pair) {
       pair = this_pair;
       r0 = sphere_point_rsw(g.r0, g.theta_deg[pair / g.n_phi], g.phi_deg[pair % g.n_phi]);
     }
-    const auto c = collision_case<Scalar>(r0, g.tc[k % g.n_tc], MeanMotion<Scalar>(g.n));
+    const std::size_t i_tc = k % g.n_tc;
+    if (times == nullptr) collision_time(local, g.tc[i_tc], g.n, min_rcond);
+    const auto c = collision_case_at<Scalar>(times ? times[i_tc] : local, r0, false);
     out.status[k] = static_cast<StatusCode>(c.status);
     const bool ok = c.ok();
     if (out.v0) {
@@ -97,8 +107,18 @@ Error collision_map(const CollisionGrid<Scalar>& grid, const CollisionMapOutput<
   if (!grid.theta_deg || !grid.phi_deg || !grid.tc) {
     return {Status::kInvalidArgument, "grid: theta, phi and tc arrays are required"};
   }
-  parallel_for(total, threads, [&grid, &out](std::size_t begin, std::size_t end) {
-    detail::collision_map_range<Scalar>(grid, out, begin, end);
+  // The factors of each collision time, shared by its n_theta * n_phi directions.
+  std::vector<detail::CollisionTime<Scalar>> times;
+  if (grid.n_tc <= detail::kCollisionTimeBudget / sizeof(detail::CollisionTime<Scalar>)) {
+    times.resize(grid.n_tc);
+    const Scalar min_rcond = TargetingOptions<Scalar>{}.min_rcond;
+    for (std::size_t i = 0; i < grid.n_tc; ++i) {
+      detail::collision_time(times[i], grid.tc[i], grid.n, min_rcond);
+    }
+  }
+  const detail::CollisionTime<Scalar>* shared = times.empty() ? nullptr : times.data();
+  parallel_for(total, threads, [&grid, &out, shared](std::size_t begin, std::size_t end) {
+    detail::collision_map_range<Scalar>(grid, shared, out, begin, end);
     return 0;
   }, cancel, kCollisionMapGrain);
   if (cancel != nullptr && cancel->cancelled()) {

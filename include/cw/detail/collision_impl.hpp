@@ -209,6 +209,257 @@ Vec2<Scalar> component_max(Scalar c0, Scalar c1, Scalar cc, Scalar cs, Scalar ta
   return best;
 }
 
+// --- The shared-table scan (Strategy II grids; method in cw/collision.hpp "Grids") -------------
+
+/// Most uniform samples of the shared phase table: an arc of up to 4 pi rad (two orbits) at the
+/// step of range_extremum; a longer arc is scanned by range_extremum itself.
+inline constexpr int kPhaseTableSamples = 65;
+
+/// The uniform phase samples of the arc [0, tau1], exactly those range_extremum takes (step
+/// tau1 / ceil(tau1 / (pi/16))), with cos and sin of each: they depend on tau1 only, so one table
+/// serves every direction of a grid at one collision time. `count` is 0 when the arc is too long.
+template <typename Scalar>
+struct PhaseTable {
+  int count = 0;
+  Scalar step = Scalar(0);
+  Scalar tau[kPhaseTableSamples];
+  Scalar c[kPhaseTableSamples];
+  Scalar s[kPhaseTableSamples];
+};
+
+template <typename Scalar>
+void fill_phase_table(PhaseTable<Scalar>& t, Scalar tau1) noexcept {
+  using std::ceil;
+  using std::cos;
+  using std::sin;
+  t.count = 0;
+  const Scalar steps_real = ceil(tau1 / Scalar(kPi / 16));
+  if (!(steps_real <= Scalar(kPhaseTableSamples - 1))) return;  // too long (or not finite)
+  const int steps = steps_real < Scalar(1) ? 1 : static_cast<int>(steps_real);
+  t.step = tau1 / static_cast<Scalar>(steps);
+  for (int j = 0; j <= steps; ++j) {
+    const Scalar tau = j == steps ? tau1 : static_cast<Scalar>(j) * t.step;
+    t.tau[j] = tau;
+    t.c[j] = cos(tau);
+    t.s[j] = sin(tau);
+  }
+  t.count = steps + 1;
+}
+
+/// cos d and sin d for |d| <= pi/16 by their Taylor series (remainder below 2e-21), so a refined
+/// phase costs no libm call: cos(tau + d) = c cos d - s sin d from a table sample.
+template <typename Scalar>
+void small_sincos(Scalar d, Scalar& cd, Scalar& sd) noexcept {
+  // (-1)^k / (2k)! and (-1)^k / (2k+1)!, k = 1..6
+  const Scalar c1 = Scalar(-0.5), c2 = Scalar(1.0 / 24), c3 = Scalar(-1.0 / 720), c4 = Scalar(1.0 / 40320),
+               c5 = Scalar(-1.0 / 3628800), c6 = Scalar(1.0 / 479001600);
+  const Scalar s1 = Scalar(-1.0 / 6), s2 = Scalar(1.0 / 120), s3 = Scalar(-1.0 / 5040),
+               s4 = Scalar(1.0 / 362880), s5 = Scalar(-1.0 / 39916800), s6 = Scalar(1.0 / 6227020800.0);
+  const Scalar z = d * d;
+  cd = Scalar(1) + z * (c1 + z * (c2 + z * (c3 + z * (c4 + z * (c5 + z * c6)))));
+  sd = d + d * z * (s1 + z * (s2 + z * (s3 + z * (s4 + z * (s5 + z * s6)))));
+}
+
+/// arc_sample for the arc of a collision case, whose p_z, q_x and q_z are zero (harmonic_arc):
+/// the same quantities from the non-zero coefficients only.
+template <typename Scalar>
+ArcSample<Scalar> case_sample(const HarmonicArc<Scalar>& h, Scalar tau, Scalar c, Scalar s) noexcept {
+  const Scalar ox = h.a(0) * c + h.b(0) * s, oy = h.a(1) * c + h.b(1) * s, oz = h.a(2) * c + h.b(2) * s;
+  const Scalar rx = h.p(0) + ox, ry = h.p(1) + h.q(1) * tau + oy, rz = oz;
+  const Scalar dx = h.b(0) * c - h.a(0) * s, dy = h.q(1) + h.b(1) * c - h.a(1) * s,
+               dz = h.b(2) * c - h.a(2) * s;
+  return {tau, c, s, rx * rx + ry * ry + rz * rz, rx * dx + ry * dy + rz * dz,
+          dx * dx + dy * dy + dz * dz - (rx * ox + ry * oy + rz * oz)};
+}
+
+/// The maximum at g's single root in [u, w] (g(u) > 0 > g(w), g' certified nonzero there):
+/// Newton from the root of the cubic Hermite interpolant of g (one Newton step on it from the
+/// secant point), kept inside the shrinking bracket (bisection when a step leaves it). Newton
+/// converges quadratically, so once a step is below sqrt(eps) of the width the next one is at
+/// rounding level: the iteration takes that step and stops (F is stationary there, so its value
+/// is exact to rounding). Phases are offsets from u, rotated from u's cos and sin (small_sincos).
+template <typename Scalar>
+ArcSample<Scalar> refine_max_in(const HarmonicArc<Scalar>& h, const ArcSample<Scalar>& u,
+                                const ArcSample<Scalar>& w) noexcept {
+  using std::abs;
+  using std::sqrt;
+  const Scalar eps = std::numeric_limits<Scalar>::epsilon();
+  const Scalar width = w.tau - u.tau;
+  const Scalar near = sqrt(eps) * width;
+  auto at = [&](Scalar off) {
+    Scalar cd, sd;
+    small_sincos(off, cd, sd);
+    return case_sample(h, u.tau + off, u.c * cd - u.s * sd, u.s * cd + u.c * sd);
+  };
+  // Hermite cubic of g on [0, width] in x = off / width; one Newton step from the secant root.
+  Scalar lo = Scalar(0), hi = width;
+  Scalar d = width * (u.g / (u.g - w.g));
+  {
+    const Scalar x = d / width, m0 = u.dg * width, m1 = w.dg * width;
+    const Scalar x2 = x * x, x3 = x2 * x;
+    const Scalar hv = (Scalar(2) * x3 - Scalar(3) * x2 + Scalar(1)) * u.g + (x3 - Scalar(2) * x2 + x) * m0 +
+                      (Scalar(3) * x2 - Scalar(2) * x3) * w.g + (x3 - x2) * m1;
+    const Scalar hd = (Scalar(6) * x2 - Scalar(6) * x) * u.g + (Scalar(3) * x2 - Scalar(4) * x + Scalar(1)) * m0 +
+                      (Scalar(6) * x - Scalar(6) * x2) * w.g + (Scalar(3) * x2 - Scalar(2) * x) * m1;
+    const Scalar dn = d - width * hv / hd;
+    if (dn > lo && dn < hi) d = dn;
+  }
+  ArcSample<Scalar> x = at(d);
+  for (int it = 0; it < 16; ++it) {
+    if (x.g > Scalar(0)) lo = d; else if (x.g < Scalar(0)) hi = d; else break;
+    Scalar next = d - x.g / x.dg;
+    const bool last = abs(next - d) <= near;
+    if (!(next >= lo && next <= hi)) next = (lo + hi) / Scalar(2);
+    if (next == d) break;
+    d = next;
+    x = at(d);
+    if (last) break;
+  }
+  return x;
+}
+
+/// Bounds for the table scan over |tau| <= tmax, as ArcBounds but componentwise (Cauchy-Schwarz
+/// per component instead of on the Euclidean norms: tighter, and no square root but the three
+/// amplitudes): with b0_k, b1_k, b2_k the bounds of |r_k|, |r'_k| and of every higher derivative
+/// |r^(j)_k| <= A_k (file comment of cw/collision.hpp),
+///   |g''| <= m2 = sum_k (3 b1_k + b0_k) b2_k,   |g'''| <= m3 = sum_k (b0_k + 4 b1_k + 3 b2_k) b2_k,
+///   |F''| = 2 |r'.r' + r.r''| <= mf = 2 sum_k (b1_k^2 + b0_k b2_k),
+/// and the rounding levels of g, g' and F from the same products (the margins of arc_bounds).
+template <typename Scalar>
+struct TableBounds {
+  Scalar m2, m3, mf, eg, edg, ef;
+  bool finite;
+};
+
+template <typename Scalar>
+TableBounds<Scalar> table_bounds(const HarmonicArc<Scalar>& h, Scalar tmax) noexcept {
+  using std::abs;
+  using std::sqrt;
+  Scalar m2 = Scalar(0), m3 = Scalar(0), mf = Scalar(0), eg = Scalar(0), edg = Scalar(0), ef = Scalar(0);
+  for (int k = 0; k < 3; ++k) {
+    const Scalar b2 = sqrt(h.a(k) * h.a(k) + h.b(k) * h.b(k));
+    const Scalar b0 = abs(h.p(k)) + abs(h.q(k)) * tmax + b2, b1 = abs(h.q(k)) + b2;
+    m2 += (Scalar(3) * b1 + b0) * b2;
+    m3 += (b0 + Scalar(4) * b1 + Scalar(3) * b2) * b2;
+    mf += b1 * b1 + b0 * b2;
+    eg += b0 * b1 + b0 * b2 + b1 * b1;
+    edg += b1 * b1 + b0 * b2 + b1 * b2 + b2 * b2;
+    ef += b0 * b0;
+  }
+  const Scalar eps = std::numeric_limits<Scalar>::epsilon();
+  TableBounds<Scalar> t{m2, m3, Scalar(2) * mf, Scalar(256) * eps * eg, Scalar(256) * eps * edg,
+                        Scalar(16) * eps * ef, false};
+  t.finite = std::isfinite(t.m3) && std::isfinite(t.mf) && std::isfinite(t.eg) &&
+             std::isfinite(t.edg) && std::isfinite(t.ef);
+  return t;
+}
+
+/// Maximum of F = |r|^2 over the table's arc [0, tau1] for a collision case's arc (case_sample;
+/// cw/collision.hpp "Grids"). F at every sample; then, per interval [u, w] of width h:
+///  - skipped when max(F(u), F(w)) + mf h^2 / 8 (the linear interpolant's error) + rounding is
+///    below the best value found, since it cannot hold the maximum;
+///  - skipped when g = F'/2 certainly has no root in it (range_extremum's certificate);
+///  - refined (refine_max_in) when g' certainly does not vanish and g goes from + to -;
+///  - else bisected, each half judged again the same way (as range_extremum, to 40 levels, with
+///    its test for a range constant to rounding).
+/// Returns the sample (tau, F) of the maximum.
+template <typename Scalar>
+ArcSample<Scalar> table_range_max(const HarmonicArc<Scalar>& h, const PhaseTable<Scalar>& t,
+                                  const TableBounds<Scalar>& bd) noexcept {
+  using std::abs;
+  constexpr int kMaxDepth = 40;
+  Scalar f[kPhaseTableSamples];
+  f[0] = Scalar(0);  // (count >= 2 always; this tells the compiler f[0] is set)
+  const Scalar p0 = h.p(0), p1 = h.p(1), q1 = h.q(1);
+  const Scalar a0 = h.a(0), a1 = h.a(1), a2 = h.a(2), b0 = h.b(0), b1 = h.b(1), b2 = h.b(2);
+  const int count = t.count;
+  for (int j = 0; j < count; ++j) {  // independent samples: vectorizes
+    const Scalar c = t.c[j], s = t.s[j];
+    const Scalar rx = p0 + a0 * c + b0 * s;
+    const Scalar ry = p1 + q1 * t.tau[j] + a1 * c + b1 * s;
+    const Scalar rz = a2 * c + b2 * s;
+    f[j] = rx * rx + ry * ry + rz * rz;
+  }
+  int jbest = 0;
+  Scalar fbest = f[0];
+  for (int j = 1; j < count; ++j) {
+    if (f[j] > fbest) {
+      fbest = f[j];
+      jbest = j;
+    }
+  }
+  ArcSample<Scalar> best{t.tau[jbest], t.c[jbest], t.s[jbest], fbest, Scalar(0), Scalar(0)};
+  // (the last interval may be a few ulp wider than the step)
+  const Scalar grow = Scalar(1.0001);
+  const Scalar rounding_f = Scalar(4) * bd.ef;
+  const Scalar slack = bd.mf * (t.step * t.step / Scalar(8)) * grow + rounding_f;
+  struct Node {
+    ArcSample<Scalar> u, w;
+    int depth;
+  };
+  Node stack[kMaxDepth + 2];
+  int have = -1;  // index of the sample held in `w` (adjacent intervals share an end)
+  ArcSample<Scalar> u{}, w{};
+  for (int j = 0; j + 1 < count; ++j) {
+    if ((f[j] > f[j + 1] ? f[j] : f[j + 1]) + slack < best.f) continue;
+    u = have == j ? w : case_sample(h, t.tau[j], t.c[j], t.s[j]);
+    w = case_sample(h, t.tau[j + 1], t.c[j + 1], t.s[j + 1]);
+    have = j + 1;
+    int top = 0;
+    stack[top++] = Node{u, w, 0};
+    while (top > 0) {
+      const Node nd = stack[--top];
+      const Scalar width = nd.w.tau - nd.u.tau;
+      const Scalar w2 = width * width / Scalar(8) * grow;
+      if (nd.depth > 0 && (nd.u.f > nd.w.f ? nd.u.f : nd.w.f) + bd.mf * w2 + rounding_f < best.f) continue;
+      if (certified_nonzero(nd.u.g, nd.w.g, bd.m2 * w2 + bd.eg)) continue;  // no root of g
+      if (certified_nonzero(nd.u.dg, nd.w.dg, bd.m3 * w2 + bd.edg)) {      // a single root
+        if (nd.u.g > Scalar(0) && nd.w.g < Scalar(0)) {
+          const ArcSample<Scalar> m = refine_max_in(h, nd.u, nd.w);
+          if (m.f > best.f) best = m;
+        }
+        continue;
+      }
+      const Scalar gu = abs(nd.u.g), gw = abs(nd.w.g);  // constant to rounding (range_extremum)
+      if (Scalar(2) * ((gu > gw ? gu : gw) + bd.m2 * w2 + bd.eg) * width <= bd.ef) continue;
+      if (nd.depth >= kMaxDepth) continue;
+      if (!(std::isfinite(nd.u.g) && std::isfinite(nd.w.g))) continue;
+      const Scalar half = width / Scalar(2);
+      Scalar cd, sd;
+      small_sincos(half, cd, sd);
+      const ArcSample<Scalar> mid = case_sample(h, nd.u.tau + half, nd.u.c * cd - nd.u.s * sd,
+                                                nd.u.s * cd + nd.u.c * sd);
+      if (mid.f > best.f) best = mid;
+      stack[top++] = Node{mid, nd.w, nd.depth + 1};
+      stack[top++] = Node{nd.u, mid, nd.depth + 1};
+    }
+  }
+  return best;
+}
+
+/// Maximum of x(tau) = p0 + a0 cos tau + b0 sin tau over [0, tau1] (the radial component: q_x = 0),
+/// given c1, s1 = cos, sin tau1: p0 + |(a0, b0)| when the angle psi of (a0, b0) lies in (0, tau1)
+/// (decided by signs and sin(tau1 - psi), no atan2), else the larger end value.
+template <typename Scalar>
+Scalar radial_max(Scalar p0, Scalar a0, Scalar b0, Scalar tau1, Scalar c1, Scalar s1) noexcept {
+  using std::sqrt;
+  const Scalar x0 = p0 + a0, x1 = p0 + a0 * c1 + b0 * s1;
+  const Scalar ends = x0 > x1 ? x0 : x1;
+  const Scalar rho = sqrt(a0 * a0 + b0 * b0);
+  if (!(rho > Scalar(0))) return ends;
+  const bool before_end = s1 * a0 - c1 * b0 > Scalar(0);  // sin(tau1 - psi) > 0
+  bool inside;
+  if (tau1 >= Scalar(2 * kPi)) {
+    inside = true;
+  } else if (tau1 <= Scalar(kPi)) {
+    inside = b0 > Scalar(0) && before_end;
+  } else {
+    inside = b0 > Scalar(0) || (b0 == Scalar(0) && a0 < Scalar(0)) || (b0 < Scalar(0) && before_end);
+  }
+  const Scalar top = p0 + rho;
+  return inside && top > ends ? top : ends;
+}
+
 /// Longest arc the certified scan accepts, in phase n (t1 - t0) (rad): ~1.6e4 orbits, 5e5 uniform
 /// steps. The scan's work grows linearly with the phase span; without a bound a huge span (e.g.
 /// n t = 1e18) was an effectively endless loop and the step count overflowed `long` (UB).
