@@ -170,3 +170,61 @@ TEST_CASE("Strategy II: the dissertation's printed counts", "[collision][full_gr
     if (s.fast) CHECK(cw::count_fast(rm.data(), sp.data(), st.data(), rm.size(), s.limit, 1.0) == s.fast);
   }
 }
+
+// The grid engine shares per-t_c factors and prunes its scan (collision_batch.hpp); every entry is
+// checked against the per-case public engines: collision_velocity (the same bits), max_range (the
+// certified scan over every interval, value from the STM) and max_radial (acos/atan2 closed form).
+// t_c from 600 s to 2.3 orbits (past the shared table's two orbits: the long-arc path) and the
+// singular times (half and whole periods; sin(n t_c) = 0 out of plane).
+TEMPLATE_TEST_CASE("batch: the shared-table scan against the per-case engines", "[collision]",
+                   float, double) {
+  using S = TestType;
+  const S n = cw::mean_motion(S(cw::kEarthRadiusDissertation + 220)).value;
+  const S period = S(2 * cw::kPi) / n;
+  std::vector<S> th, ph;
+  for (int i = 0; i <= 360; i += 20) th.push_back(S(i));
+  for (int i = 0; i <= 180; i += 15) ph.push_back(S(i));
+  const std::vector<S> tc = {S(600), S(1250), S(2400), S(2667), period / 2, S(4000), period,
+                             S(7000), S(1.9) * period, S(2.3) * period};
+  cw::CollisionGrid<S> g{th.data(), th.size(), ph.data(), ph.size(), tc.data(), tc.size(), S(3), n};
+  const std::size_t N = g.size();
+  std::vector<S> v0(3 * N), sp(N), rm(N), tr(N), ym(N);
+  std::vector<cw::StatusCode> st(N);
+  REQUIRE(cw::collision_map(g, {v0.data(), sp.data(), rm.data(), tr.data(), ym.data(), st.data()}, 2).ok());
+  double worst_r = 0, worst_y = 0;
+  std::size_t singular = 0;
+  for (std::size_t k = 0; k < N; ++k) {
+    const std::size_t pair = k / tc.size();
+    const cw::Vec3<S> r0 = cw::sphere_point_rsw(S(3), th[pair / ph.size()], ph[pair % ph.size()]);
+    const S t = tc[k % tc.size()];
+    const auto v = cw::collision_velocity<S>(r0, t, cw::MeanMotion<S>(n));
+    REQUIRE(st[k] == static_cast<cw::StatusCode>(v.status));
+    if (!v) {
+      ++singular;
+      CHECK(std::isnan(rm[k]));
+      continue;
+    }
+    CHECK(v0[3 * k] == v.value(0));
+    CHECK(v0[3 * k + 1] == v.value(1));
+    CHECK(v0[3 * k + 2] == v.value(2));
+    cw::Vec6<S> x0;
+    x0 << r0, v.value;
+    const auto r = cw::max_range<S>(x0, S(0), t, cw::MeanMotion<S>(n));
+    const auto y = cw::max_radial<S>(x0, S(0), t, cw::MeanMotion<S>(n));
+    REQUIRE(r.ok());
+    REQUIRE(y.ok());
+    // the harmonic form's own rounding: eps (|r0| + |v0| / n) in absolute terms (collision_case)
+    const double scale = double(r.value.value + r0.norm() + v.value.norm() / n);
+    worst_r = std::max(worst_r, double(std::abs(rm[k] - r.value.value)) / scale);
+    worst_y = std::max(worst_y, double(std::abs(ym[k] - y.value.value)) / scale);
+  }
+  const double eps = double(std::numeric_limits<S>::epsilon());
+  WARN("shared-table scan vs max_range, max_radial: worst error " << worst_r / eps << " eps and "
+       << worst_y / eps << " eps of r_max + |r0| + |v0| / n; " << singular << " singular cases");
+  // Measured: r_max 19.2 eps (double) and 9.1 eps (float), the same worst case and value as the
+  // per-case engine before the shared table (the harmonic form against the STM); y_max 0.55 and
+  // 0.36 eps (p_x + |(a_x, b_x)| against the value at the atan2 crest).
+  CHECK(singular > 0);
+  CHECK(worst_r <= 24 * eps);
+  CHECK(worst_y <= 2 * eps);
+}
