@@ -351,6 +351,7 @@ def bench_scan():
     cpu1 = best(lambda: cwpy.collision_map(3.0, theta, phi, tc, N, a=RADIUS, threads=1), repeat=2)
     record(f"py.collision_map.grid_{total}.threads1", cpu1, 1, 0.0, "py.numpy.scan_1s.grid",
            "exact continuous r_max, one thread, CPU time per grid")
+    bench_scan_quadform(theta, phi, tc, m)
     # numpy 1-s sampling: every 10th collision time (cost ~ tc, so the subset keeps the mix),
     # extrapolated to the whole grid
     sub = tc[::10]
@@ -370,6 +371,24 @@ def bench_scan():
                             f"{err:.2e} km; {miss} of those cases flip the 610 km count"})
     print(f"  numpy scan subset {cpu:.2f} s CPU -> {cpu / frac:.1f} s per grid, err {rel:.1e}",
           file=sys.stderr)
+
+
+def bench_scan_quadform(theta, phi, tc, exact_map):
+    """The quadratic-form numpy scan (bench/peers_quadform.py), whole grid, one thread."""
+    import peers_quadform
+    r_max, cpu, _ = peers_quadform.measure(theta, phi, tc, N)
+    exact = exact_map.r_max
+    ok = np.isfinite(exact)
+    err = float(np.max(np.abs(r_max[ok] - exact[ok])))
+    rel = float(np.max(np.abs(r_max[ok] - exact[ok]) / exact[ok]))
+    flips = {lim: int(np.sum((r_max[ok] <= lim) != (exact[ok] <= lim))) for lim in (610.0, 2000.0)}
+    RECORDS.append({"name": "py.numpy.quadform_1s.grid", "seconds_per_item": cpu, "items": 1,
+                    "accuracy": rel, "peer": None, "clock": "cpu",
+                    "note": f"|r|^2 = r0^T Q(t) r0, one 3x3 form per (t, t_c), a matrix product over"
+                            f" the 2701 directions, t every 1 s; whole grid, one thread; r_max short"
+                            f" by up to {err:.2e} km; count flips: {flips[610.0]} at 610 km,"
+                            f" {flips[2000.0]} at 2000 km"})
+    print(f"  numpy quadratic-form scan {cpu:.2f} s CPU, err {rel:.1e}", file=sys.stderr)
 
 
 def main():

@@ -45,6 +45,9 @@ CPP = {
                                                    "Strategy II grid 975061 cases, all threads",
                                                    "exact r_max"),
 }
+# Strategy II per-case engines (the grid engine's former path), per case.
+CPP["BM_StrategyIIPerCase/iterations:2"] = (None, "Strategy II per case via collision_velocity + "
+                                            "max_range + max_radial, 1 thread", "exact r_max")
 for tol in ("10", "12"):
     CPP[f"BM_CvodeLinear/{tol}"] = ("BM_LinearMassFinal", f"CVODE Adams, linear burn, rtol 1e-{tol}", None)
     CPP[f"BM_CvodeExponential/{tol}"] = ("BM_ExponentialMassFinal",
@@ -109,7 +112,8 @@ def load(cpp_path, py_path):
     for name, peer_name in (("py.numpy.propagate.batch_1e6", "py.propagate.batch_1e6"),
                             ("py.numpy.linear_mass.batch_1e6", "py.linear_mass.batch_1e6"),
                             ("py.scipy.sici.batch_1e6", "py.sici.batch_1e6"),
-                            ("py.numpy.scan_1s.grid", "py.collision_map.grid_975061.threads1")):
+                            ("py.numpy.scan_1s.grid", "py.collision_map.grid_975061.threads1"),
+                            ("py.numpy.quadform_1s.grid", "py.collision_map.grid_975061.threads1")):
         if name in rows and rows[name]["peer"] is None:
             rows[name]["peer"] = peer_name
     return cpp.get("context", {}), rows
@@ -119,7 +123,7 @@ def accuracy(rows, r):
     if r["err"] is not None:
         if r["name"].startswith(("py.collision_map", "BM_StrategyII")):
             return "exact r_max"
-        if r["name"] == "py.numpy.scan_1s.grid":
+        if r["name"] in ("py.numpy.scan_1s.grid", "py.numpy.quadform_1s.grid"):
             return f"{r['err']:.1e} rel. (sampled)"
         return f"{r['err']:.1e}"
     note = r["acc_note"]
@@ -221,7 +225,27 @@ def targets(rows):
         check(f"Strategy II scan, exact r_max ({label})", t(name), 1.0, "s", False)
     a, b = t("py.numpy.scan_1s.grid"), t("py.collision_map.grid_975061.threads1")
     check("Strategy II: cwpy (1 thread, CPU) vs numpy 1-s sampling (CPU)", a and b and a / b, 20, "x", True)
+    lines.extend(strategy_ii_targets(t))
     return "\n".join(lines)
+
+
+def strategy_ii_targets(t):
+    """Issue 14, Strategy II: the grid engine against the quadratic-form numpy scan."""
+    lines = []
+    wall2 = t("py.collision_map.grid_975061.threads2")
+    quad, cpu1 = t("py.numpy.quadform_1s.grid"), t("py.collision_map.grid_975061.threads1")
+    for label, value, goal, unit, higher in (
+            ("issue 14: Strategy II scan, exact r_max, wall, 2 threads (cwpy)", wall2, 0.15, "s", False),
+            ("issue 14: Strategy II cwpy (1 thread, CPU) vs the quadratic-form numpy scan (1 thread, "
+             "CPU)", quad and cpu1 and quad / cpu1, 40, "x", True)):
+        if value is None:
+            lines.append(f"- {label}: not measured")
+            continue
+        ok = value >= goal if higher else value <= goal
+        factor = goal / value if higher else value / goal
+        lines.append(f"- {label}: {value:,.4g} {unit} (target {'>=' if higher else '<='} {goal:,.4g})"
+                     f" -> {'MET' if ok else f'MISSED by {factor:.2f}x'}")
+    return lines
 
 
 def main(argv):
