@@ -88,13 +88,12 @@ py::tuple collision_counts(const Array& r_max, const Array& speed,
   if (std::size_t(speed.size()) != count || std::size_t(status.size()) != count) {
     throw py::value_error("speed, status: must have as many entries as r_max");
   }
-  std::size_t within = 0, fast = 0;
-  {
-    py::gil_scoped_release release;
-    within = cw::count_within(r_max.data(), status.data(), count, limit);
-    fast = cw::count_fast(r_max.data(), speed.data(), status.data(), count, limit, threshold);
-  }
-  return py::make_tuple(within, fast);
+  cw::CollisionCounts counts;
+  raise_if(run_interruptible([&](cw::Cancellation* cancel) {
+    return cw::collision_counts(r_max.data(), speed.data(), status.data(), count, limit, threshold,
+                                counts, cancel);
+  }));
+  return py::make_tuple(counts.within, counts.fast);
 }
 
 py::array_t<std::int64_t> speed_histogram(

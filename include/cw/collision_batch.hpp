@@ -127,4 +127,32 @@ Error collision_map(const CollisionGrid<Scalar>& grid, const CollisionMapOutput<
   return {};
 }
 
+/// The counts of a batch: count_within and count_fast (cw/collision.hpp) in one pass.
+struct CollisionCounts {
+  std::size_t within = 0;  ///< valid cases with r_max <= limit
+  std::size_t fast = 0;    ///< of those, V0 >= threshold
+};
+
+/// Cases between two cancellation checks of collision_counts (~1 ms of counting).
+inline constexpr std::size_t kCollisionCountGrain = std::size_t(1) << 20;
+
+/// count_within and count_fast over `count` cases (r_max <= limit km; and V0 >= threshold km/s),
+/// on the calling thread, checking `cancel` every kCollisionCountGrain cases: returns
+/// Status::kCancelled (and partial counts) once it is set.
+template <typename Scalar>
+Error collision_counts(const Scalar* r_max, const Scalar* speed, const StatusCode* status,
+                       std::size_t count, Scalar limit, Scalar threshold, CollisionCounts& out,
+                       Cancellation* cancel = nullptr) noexcept {
+  out = {};
+  for (std::size_t b = 0; b < count; b += kCollisionCountGrain) {
+    if (stop_requested(cancel, true)) {
+      return {Status::kCancelled, "cancelled: the collision counts were interrupted"};
+    }
+    const std::size_t n = count - b < kCollisionCountGrain ? count - b : kCollisionCountGrain;
+    out.within += count_within(r_max + b, status + b, n, limit);
+    out.fast += count_fast(r_max + b, speed + b, status + b, n, limit, threshold);
+  }
+  return {};
+}
+
 }  // namespace cw

@@ -228,3 +228,29 @@ TEMPLATE_TEST_CASE("batch: the shared-table scan against the per-case engines", 
   CHECK(worst_r <= 24 * eps);
   CHECK(worst_y <= 2 * eps);
 }
+
+// Issue 13: the counts stop on a cancellation, and otherwise equal count_within / count_fast.
+TEMPLATE_TEST_CASE("collision_counts: one pass, cancellable", "[collision]", float, double) {
+  using S = TestType;
+  const std::size_t N = 3 * cw::kCollisionCountGrain + 17;
+  std::vector<S> rm(N), sp(N);
+  std::vector<cw::StatusCode> st(N, 0);
+  std::size_t within = 0, fast = 0;  // counted here directly, by index arithmetic
+  for (std::size_t i = 0; i < N; ++i) {
+    rm[i] = S(i % 1000);
+    sp[i] = S(i % 7) / S(3);
+    st[i] = i % 11 == 0 ? cw::StatusCode(4) : cw::StatusCode(0);
+    if (i % 11 != 0 && i % 1000 <= 610) {
+      ++within;
+      if (i % 7 >= 3) ++fast;
+    }
+  }
+  cw::CollisionCounts c;
+  REQUIRE(cw::collision_counts(rm.data(), sp.data(), st.data(), N, S(610), S(1), c).ok());
+  CHECK(c.within == within);
+  CHECK(c.fast == fast);
+  cw::Cancellation cancel;
+  cancel.cancel();
+  const cw::Error e = cw::collision_counts(rm.data(), sp.data(), st.data(), N, S(610), S(1), c, &cancel);
+  CHECK(e.status == cw::Status::kCancelled);
+}
