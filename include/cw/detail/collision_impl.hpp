@@ -406,9 +406,9 @@ ArcSample<Scalar> table_range_max(const HarmonicArc<Scalar>& h, const PhaseTable
     w = case_sample(h, t.tau[j + 1], t.c[j + 1], t.s[j + 1]);
     have = j + 1;
     int top = 0;
-    stack[top++] = Node{u, w, 0};
-    while (top > 0) {
-      const Node nd = stack[--top];
+    Node nd{u, w, 0};
+    for (bool first = true; first || top > 0; first = false) {
+      if (!first) nd = stack[--top];
       const Scalar width = nd.w.tau - nd.u.tau;
       const Scalar w2 = width * width / Scalar(8) * grow;
       if (nd.depth > 0 && (nd.u.f > nd.w.f ? nd.u.f : nd.w.f) + bd.mf * w2 + rounding_f < best.f) continue;
