@@ -30,6 +30,21 @@
 /// refined root, so no interior extremum can be missed: every extremum of F is a root of g, and
 /// every root of g lies in a certified interval or in a final (negligible) one.
 ///
+/// Grids (collision_case and the grid engine of cw/collision_batch.hpp). For a collision case the
+/// velocity is linear in r0 (v0 = M(t_c) r0), so r(t) = A(t, t_c) r0 and |r|^2 = r0^T Q(t) r0 is a
+/// quadratic form in the direction whose coefficients, like the phase samples of the scan above,
+/// depend on t_c only. What depends on t_c alone is computed once per t_c
+/// (detail::CollisionTime): the checks on t_c, the STM terms and the in-plane Cramer factors of
+/// collision_velocity (so v0 keeps its bits), and a table of the uniform phases with their cos and
+/// sin (up to two orbits; a longer arc takes the scan above). Per direction the scan then costs
+/// no libm call: F at every table sample (a few multiply-adds each); an interval [u, w] is dropped
+/// at once when max(F(u), F(w)) + mf h^2 / 8 + rounding is below the best sample (mf >= |F''|:
+/// F - its linear interpolant is within mf h^2 / 8), which leaves the one or two intervals next to
+/// the maximum; those get the certificates above (no root of g; a single root, refined by Newton
+/// from the root of g's cubic Hermite interpolant with cos/sin rotated from the table by a Taylor
+/// series; else bisection). So r_max is the same certified continuous maximum, to rounding (the
+/// grid test compares every entry with max_range and max_radial).
+///
 /// The maximum of a single component c(tau) = c0 + c1 tau + cc cos tau + cs sin tau is in closed
 /// form: c' = c1 + rho cos(tau + alpha) with rho = hypot(cc, cs), alpha = atan2(cc, cs), so the
 /// interior maxima are tau = acos(-c1 / rho) - alpha + 2 pi k.

@@ -4,9 +4,10 @@
 /// (109) of radius r0, multi-threaded with std::thread, into caller-provided arrays.
 ///
 /// Layout: case index k = (i_theta * n_phi + i_phi) * n_tc + i_tc (t_c fastest; C order of an
-/// array of shape (n_theta, n_phi, n_tc)). Each case is computed by `collision_case`
-/// (collision.hpp) from its own inputs only, with no shared accumulator, so the results are
-/// bit-identical for any thread count. No heap in the per-case math.
+/// array of shape (n_theta, n_phi, n_tc)). What depends on t_c only (the velocity factors and the
+/// phase table of the r_max scan: "Grids" in collision.hpp) is computed once per t_c before the
+/// threads start, and each case then runs the body of `collision_case` on it, so every entry is
+/// bit-identical to collision_case and to any thread count. No heap in the per-case math.
 ///
 /// A singular case (sin(n t_c) = 0 with z0 != 0, a singular in-plane block, t_c <= 0) gets its
 /// status code (static_cast<StatusCode>(cw::Status)) and NaN in every output; the others 0.
