@@ -4,9 +4,10 @@
 /// (109) of radius r0, multi-threaded with std::thread, into caller-provided arrays.
 ///
 /// Layout: case index k = (i_theta * n_phi + i_phi) * n_tc + i_tc (t_c fastest; C order of an
-/// array of shape (n_theta, n_phi, n_tc)). Each case is computed by `collision_case`
-/// (collision.hpp) from its own inputs only, with no shared accumulator, so the results are
-/// bit-identical for any thread count. No heap in the per-case math.
+/// array of shape (n_theta, n_phi, n_tc)). What depends on t_c only (the velocity factors and the
+/// phase table of the r_max scan: "Grids" in collision.hpp) is computed once per t_c before the
+/// threads start, and each case then runs the body of `collision_case` on it, so every entry is
+/// bit-identical to collision_case and to any thread count. No heap in the per-case math.
 ///
 /// A singular case (sin(n t_c) = 0 with z0 != 0, a singular in-plane block, t_c <= 0) gets its
 /// status code (static_cast<StatusCode>(cw::Status)) and NaN in every output; the others 0.
@@ -15,6 +16,7 @@
 
 #include <cstddef>
 #include <limits>
+#include <vector>
 
 #include "cw/collision.hpp"
 #include "cw/parallel.hpp"
@@ -53,19 +55,28 @@ inline constexpr std::size_t kCollisionMapGrain = 64;
 
 namespace detail {
 
+/// Most bytes of per-t_c factors (detail::CollisionTime, ~2 KB each) collision_map shares across
+/// its threads; a grid with more collision times builds them per case (the same values, slower).
+inline constexpr std::size_t kCollisionTimeBudget = std::size_t(64) << 20;
+
 template <typename Scalar>
-void collision_map_range(const CollisionGrid<Scalar>& g, const CollisionMapOutput<Scalar>& out,
-                         std::size_t begin, std::size_t end) noexcept {
+void collision_map_range(const CollisionGrid<Scalar>& g, const CollisionTime<Scalar>* times,
+                         const CollisionMapOutput<Scalar>& out, std::size_t begin,
+                         std::size_t end) noexcept {
   const Scalar nan = std::numeric_limits<Scalar>::quiet_NaN();
+  const Scalar min_rcond = TargetingOptions<Scalar>{}.min_rcond;
   std::size_t pair = std::numeric_limits<std::size_t>::max();
   Vec3<Scalar> r0 = Vec3<Scalar>::Zero();
+  CollisionTime<Scalar> local;  // when the shared factors were over budget
   for (std::size_t k = begin; k < end; ++k) {
     const std::size_t this_pair = k / g.n_tc;
     if (this_pair != pair) {
       pair = this_pair;
       r0 = sphere_point_rsw(g.r0, g.theta_deg[pair / g.n_phi], g.phi_deg[pair % g.n_phi]);
     }
-    const auto c = collision_case<Scalar>(r0, g.tc[k % g.n_tc], MeanMotion<Scalar>(g.n));
+    const std::size_t i_tc = k % g.n_tc;
+    if (times == nullptr) collision_time(local, g.tc[i_tc], g.n, min_rcond);
+    const auto c = collision_case_at<Scalar>(times ? times[i_tc] : local, r0, false);
     out.status[k] = static_cast<StatusCode>(c.status);
     const bool ok = c.ok();
     if (out.v0) {
@@ -97,12 +108,50 @@ Error collision_map(const CollisionGrid<Scalar>& grid, const CollisionMapOutput<
   if (!grid.theta_deg || !grid.phi_deg || !grid.tc) {
     return {Status::kInvalidArgument, "grid: theta, phi and tc arrays are required"};
   }
-  parallel_for(total, threads, [&grid, &out](std::size_t begin, std::size_t end) {
-    detail::collision_map_range<Scalar>(grid, out, begin, end);
+  // The factors of each collision time, shared by its n_theta * n_phi directions.
+  std::vector<detail::CollisionTime<Scalar>> times;
+  if (grid.n_tc <= detail::kCollisionTimeBudget / sizeof(detail::CollisionTime<Scalar>)) {
+    times.resize(grid.n_tc);
+    const Scalar min_rcond = TargetingOptions<Scalar>{}.min_rcond;
+    for (std::size_t i = 0; i < grid.n_tc; ++i) {
+      detail::collision_time(times[i], grid.tc[i], grid.n, min_rcond);
+    }
+  }
+  const detail::CollisionTime<Scalar>* shared = times.empty() ? nullptr : times.data();
+  parallel_for(total, threads, [&grid, &out, shared](std::size_t begin, std::size_t end) {
+    detail::collision_map_range<Scalar>(grid, shared, out, begin, end);
     return 0;
   }, cancel, kCollisionMapGrain);
   if (cancel != nullptr && cancel->cancelled()) {
     return {Status::kCancelled, "cancelled: the collision map was interrupted"};
+  }
+  return {};
+}
+
+/// The counts of a batch: count_within and count_fast (cw/collision.hpp) in one pass.
+struct CollisionCounts {
+  std::size_t within = 0;  ///< valid cases with r_max <= limit
+  std::size_t fast = 0;    ///< of those, V0 >= threshold
+};
+
+/// Cases between two cancellation checks of collision_counts (~1 ms of counting).
+inline constexpr std::size_t kCollisionCountGrain = std::size_t(1) << 20;
+
+/// count_within and count_fast over `count` cases (r_max <= limit km; and V0 >= threshold km/s),
+/// on the calling thread, checking `cancel` every kCollisionCountGrain cases: returns
+/// Status::kCancelled (and partial counts) once it is set.
+template <typename Scalar>
+Error collision_counts(const Scalar* r_max, const Scalar* speed, const StatusCode* status,
+                       std::size_t count, Scalar limit, Scalar threshold, CollisionCounts& out,
+                       Cancellation* cancel = nullptr) noexcept {
+  out = {};
+  for (std::size_t b = 0; b < count; b += kCollisionCountGrain) {
+    if (stop_requested(cancel, true)) {
+      return {Status::kCancelled, "cancelled: the collision counts were interrupted"};
+    }
+    const std::size_t n = count - b < kCollisionCountGrain ? count - b : kCollisionCountGrain;
+    out.within += count_within(r_max + b, status + b, n, limit);
+    out.fast += count_fast(r_max + b, speed + b, status + b, n, limit, threshold);
   }
   return {};
 }
