@@ -1,0 +1,171 @@
+#pragma once
+/// @file monte_carlo.hpp
+/// Monte Carlo probability of collision (Pc) of a CW encounter: exact per sample, with no
+/// short-encounter assumption. Each sample is an initial relative state drawn from N(x0, P); it is
+/// flown in closed form (CW, cw/stm.hpp; with a burn plan, cw/burn.hpp) and it is a hit when its
+/// certified continuous minimum range over the window [t0, t1] is at most the combined hard-body
+/// radius hbr (cw/collision.hpp). Pc = hits / samples, with its Clopper-Pearson interval in
+/// cw/binomial_interval.hpp.
+///
+/// Frame: RSW (x radial outward, y along-track, z orbit normal); state order [x, y, z, vx, vy, vz]
+/// at t = 0, the axis of the window. Units: km, s, km/s, rad/s; covariance km^2, km^2/s, km^2/s^2;
+/// hbr km.
+///
+/// Random numbers. Sample i (a global index, 0 <= i < 2^64) of seed s uses the Philox4x32-10
+/// blocks (cw/detail/philox.hpp) of counter (j, 0, i mod 2^32, i / 2^32), j = 0, 1, 2, under key
+/// (s mod 2^32, s / 2^32); each block gives two N(0, 1) variates by Box-Muller, z = (z0..z5), and
+/// the sample is x = x0 + F z with F F^T = P (detail::psd_factor: eigen decomposition of the
+/// correlation matrix, so singular covariances are fine). A sample's outcome therefore depends on
+/// (seed, i) alone: any split of [0, N) into chunks, threads or machines gives the same hits, bit
+/// for bit, on the same build.
+///
+/// Hit decision (coast). In phase tau = n t the sample's path is the harmonic arc
+/// r(tau) = p + q tau + a cos tau + b sin tau (cw/collision.hpp). The window is cut into pieces of
+/// at most pi/16; on a piece with centre m and half-width H, Taylor's theorem with
+/// |r''| <= A = sqrt(|a|^2 + |b|^2) gives |r(m + s)| >= min_{|s| <= H} |r(m) + r'(m) s| - A H^2 / 2
+/// (the minimum over the segment in closed form), less a rounding margin. A piece this bound does
+/// not clear of hbr gets the certified minimum of the collision engine (detail::range_extremum),
+/// and the first piece that reaches hbr makes the hit. Both tests are rigorous, so the decision is
+/// the one of the exact continuous minimum (to rounding); the bound only skips the scan where the
+/// sample passes far away, which is nearly always.
+///
+/// With burns the deviation of a sample from the mean is a coast (the CW equations are linear and
+/// the thrust arcs do not depend on the state), so each sample is x0 + F z flown under the same
+/// plan; its minimum comes from plan_extremum (coast pieces certified, thrust pieces sampled at
+/// max_step and refined, cw/collision.hpp).
+///
+/// Work: no heap anywhere in the per-sample path (fixed-size Eigen, the fixed-capacity plan, the
+/// scan's fixed stack).
+
+#include <atomic>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+
+#include "cw/burn.hpp"
+#include "cw/collision.hpp"
+#include "cw/detail/monte_carlo_impl.hpp"
+#include "cw/detail/philox.hpp"
+#include "cw/parallel.hpp"
+#include "cw/status.hpp"
+#include "cw/stm.hpp"
+#include "cw/types.hpp"
+
+namespace cw {
+
+/// A validated Monte Carlo encounter: everything a sample needs, computed once.
+template <typename Scalar>
+struct MonteCarloEncounter {
+  Vec6<Scalar> x0 = Vec6<Scalar>::Zero();      ///< mean state at t = 0 (RSW, km, km/s)
+  Mat6<Scalar> factor = Mat6<Scalar>::Zero();  ///< F, F F^T = covariance
+  Scalar t0 = Scalar(0), t1 = Scalar(0);       ///< window (s)
+  Scalar n = Scalar(0);                        ///< mean motion (rad/s)
+  Scalar hbr = Scalar(0);                      ///< combined hard-body radius (km)
+  BurnPlan<Scalar> plan;                       ///< empty for a coast
+  Scalar max_step = Scalar(1);                 ///< thrust-piece sampling step (s)
+  detail::CoastPieces<Scalar> pieces;          ///< the coast window in phase
+};
+
+inline constexpr const char* kWindowMissesEncounter =
+    "window: the mean trajectory's closest approach over [t0, t1] is at an end of the window; "
+    "widen the window so that it contains the encounter";
+
+/// Sets up the Monte Carlo encounter of mean state x0 (t = 0), covariance P (6x6, symmetric
+/// positive semi-definite), window [t0, t1] (s), mean motion n, hard-body radius hbr (km) and an
+/// optional burn plan. Fails (kInvalidArgument, message naming the parameter) on a bad x0, n or
+/// window (as closest_approach), a covariance that is not PSD (detail::psd_factor), hbr not finite
+/// or < 0, an invalid plan, or a window whose mean closest approach is at one of its ends (the
+/// window does not contain the encounter).
+template <typename Scalar, std::size_t K = 16>
+Result<MonteCarloEncounter<Scalar>> monte_carlo_encounter(
+    const Vec6<Scalar>& x0, const Mat6<Scalar>& covariance, Scalar t0, Scalar t1,
+    MeanMotion<Scalar> n, Scalar hbr, const BurnPlan<Scalar, K>& plan = BurnPlan<Scalar, K>{},
+    Scalar max_step = Scalar(1)) noexcept {
+  static_assert(K <= 16, "the encounter stores the plan in a BurnPlan of the default capacity");
+  using R = Result<MonteCarloEncounter<Scalar>>;
+  if (!(std::isfinite(hbr) && hbr >= Scalar(0))) {
+    return R::failure(Status::kInvalidArgument, "hbr: hard-body radius must be finite and >= 0 (km)");
+  }
+  if (!(t0 < t1)) {
+    return R::failure(Status::kInvalidArgument, "window: must be finite with t0 < t1 (s)");
+  }
+  const auto mean = plan.empty() ? closest_approach(x0, t0, t1, n)
+                                 : closest_approach(x0, t0, t1, n, plan, max_step);
+  if (!mean) return R::failure(mean.status, mean.message);
+  if (!(mean.value.t > t0 && mean.value.t < t1)) {
+    return R::failure(Status::kInvalidArgument, kWindowMissesEncounter);
+  }
+  const auto f = detail::psd_factor(covariance);
+  if (!f) return R::failure(f.status, f.message);
+  MonteCarloEncounter<Scalar> enc;
+  enc.x0 = x0;
+  enc.factor = f.value;
+  enc.t0 = t0;
+  enc.t1 = t1;
+  enc.n = n.value;
+  enc.hbr = hbr;
+  for (const BurnArc<Scalar>& arc : plan) {
+    if (const Error e = enc.plan.add(arc); !e.ok()) return R::failure(e.status, e.message);
+  }
+  enc.max_step = max_step;
+  enc.pieces = detail::coast_pieces(n.value * t0, n.value * t1);
+  return R::success(enc);
+}
+
+/// Initial state of sample `index` of `seed` (file comment, "Random numbers").
+template <typename Scalar>
+Vec6<Scalar> monte_carlo_sample(const MonteCarloEncounter<Scalar>& enc, std::uint64_t seed,
+                                std::uint64_t index) noexcept {
+  const auto k0 = std::uint32_t(seed), k1 = std::uint32_t(seed >> 32);
+  const auto i0 = std::uint32_t(index), i1 = std::uint32_t(index >> 32);
+  Vec6<Scalar> z;
+  for (std::uint32_t j = 0; j < 3; ++j) {
+    const detail::PhiloxBlock b = detail::philox4x32_10(detail::PhiloxBlock{{j, 0u, i0, i1}}, k0, k1);
+    detail::box_muller(b, z(2 * j), z(2 * j + 1));
+  }
+  return enc.x0 + enc.factor * z;
+}
+
+/// Whether the path from initial state x (t = 0) comes within hbr of the origin over the window:
+/// the certified minimum range (file comment, "Hit decision").
+template <typename Scalar>
+bool monte_carlo_hit(const MonteCarloEncounter<Scalar>& enc, const Vec6<Scalar>& x) noexcept {
+  if (enc.plan.empty()) return detail::coast_hit(harmonic_arc(x, enc.n), enc.pieces, enc.hbr);
+  const auto m = detail::plan_extremum(PlanExtremumKind::kMinRange, x, enc.n, enc.plan, enc.t0,
+                                       enc.t1, enc.max_step);
+  return m.ok() && m.value.value <= enc.hbr;
+}
+
+/// Hits among `samples` samples.
+struct MonteCarloCount {
+  std::uint64_t hits = 0;
+  std::uint64_t samples = 0;
+};
+
+/// Samples between two cancellation checks (~0.2 ms of coast work).
+inline constexpr std::size_t kMonteCarloGrain = 4096;
+
+/// Counts the hits of samples [first, first + count) of `seed` on `threads` threads (0: all
+/// cores; cw/parallel.hpp). The count does not depend on the thread count (file comment). With
+/// `cancel` the run stops early once it is set and reports kCancelled.
+template <typename Scalar>
+Result<MonteCarloCount> monte_carlo_count(const MonteCarloEncounter<Scalar>& enc, std::uint64_t seed,
+                                          std::uint64_t first, std::uint64_t count,
+                                          unsigned threads = 1, Cancellation* cancel = nullptr) {
+  using R = Result<MonteCarloCount>;
+  std::atomic<std::uint64_t> hits{0};
+  parallel_for(std::size_t(count), threads, [&](std::size_t b, std::size_t e) {
+    std::uint64_t local = 0;
+    for (std::size_t i = b; i < e; ++i) {
+      local += monte_carlo_hit(enc, monte_carlo_sample(enc, seed, first + i)) ? 1u : 0u;
+    }
+    hits.fetch_add(local, std::memory_order_relaxed);
+    return 0;
+  }, cancel, kMonteCarloGrain);
+  if (cancel != nullptr && cancel->cancelled()) {
+    return R::failure(Status::kCancelled, "monte_carlo_count: cancelled");
+  }
+  return R::success(MonteCarloCount{hits.load(), count});
+}
+
+}  // namespace cw
