@@ -25,7 +25,7 @@ from types import ModuleType
 from typing import List, Optional, Tuple
 
 from .._version import __version__
-from . import cam, demo, design, evade, map as map_command, rendezvous
+from . import cam, demo, design, evade, map as map_command, pc, rendezvous
 from .output import Progress
 from ..diagnostics import CwpyWarning
 from .parser import EXIT_USAGE, build, typed_options
@@ -40,7 +40,7 @@ __all__ = ["main", "COMMANDS", "EXIT_STRICT", "Progress", "homework_rendezvous",
            "maneuver_row", "make_burn", "encounter_window", "geometry"]
 
 #: The subcommands, in the order of ``cwpy --help``.
-COMMANDS: Tuple[ModuleType, ...] = (demo, map_command, evade, design, rendezvous, cam)
+COMMANDS: Tuple[ModuleType, ...] = (demo, map_command, evade, design, rendezvous, cam, pc)
 
 
 #: Exit status of a run stopped by ``--strict`` on a cwpy warning.

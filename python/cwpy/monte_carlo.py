@@ -1,0 +1,371 @@
+"""Monte Carlo probability of collision of a CW encounter, on one core, all cores or a Dask cluster.
+
+Each sample is an initial relative state drawn from N(x0, P) (RSW, km, km/s, at t = 0), flown in
+closed form (CW, with an optional burn plan), and counted as a hit when its certified continuous
+minimum range over the window is at most the hard-body radius (``cw/monte_carlo.hpp``). The
+random numbers are Philox4x32-10 keyed by ``(seed, sample index)``: a sample's outcome depends on
+nothing else, so the hit count of a seed is the same, bit for bit, on 1 thread, N threads or any
+number of Dask workers, and whatever the chunk size. The interval is Clopper-Pearson
+(``cw/binomial_interval.hpp``).
+
+Dask is optional (``pip install cwpy[dask]``): only ``client=`` needs it.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import sys
+import time
+from typing import Any, Callable, Iterable, Optional, Tuple, Union
+
+import numpy as np
+
+from . import _core
+from . import limits as _limits
+
+__all__ = ["MonteCarloPc", "MonteCarloProgress", "monte_carlo_pc", "conjunction_monte_carlo_pc",
+           "clopper_pearson", "samples_for_precision", "DEFAULT_CHUNK"]
+
+#: Samples per chunk (one C++ call, one Dask task): ~0.1 s of coast work on one core. The chunk
+#: size changes nothing in the result (the stream is keyed by the global sample index).
+DEFAULT_CHUNK = 1 << 18
+
+
+@dataclasses.dataclass(frozen=True)
+class MonteCarloProgress:
+    """Where a Monte Carlo run stands, passed to the ``progress`` callback after each chunk.
+
+    Attributes
+    ----------
+    samples_done, samples : int
+        Samples counted so far, and requested.
+    hits : int
+    pc : float
+        Running ``hits / samples_done``.
+    interval : tuple of float
+        Running Clopper-Pearson interval (low, high) at the run's confidence.
+    rate : float
+        Samples per second (wall clock) so far.
+    """
+
+    samples_done: int
+    samples: int
+    hits: int
+    pc: float
+    interval: Tuple[float, float]
+    rate: float
+
+    def __str__(self) -> str:
+        frac = self.samples_done / self.samples if self.samples else 1.0
+        bar = "#" * int(24 * frac)
+        return (f"[{bar:<24}] {self.samples_done:.3g}/{self.samples:.3g} samples, Pc "
+                f"{self.pc:.3e} [{self.interval[0]:.3e}, {self.interval[1]:.3e}], "
+                f"{self.rate:.3g} samples/s")
+
+
+@dataclasses.dataclass(frozen=True)
+class MonteCarloPc:
+    """Monte Carlo Pc of an encounter.
+
+    Attributes
+    ----------
+    pc : float
+        ``hits / samples``.
+    interval : tuple of float
+        Clopper-Pearson interval (low, high) at ``confidence``.
+    hits, samples, seed : int
+    confidence : float
+    window : tuple of float
+        The window (s) on the axis of ``x0`` (t = 0).
+    elapsed : float
+        Wall-clock seconds.
+    states : ndarray or None
+        The sampled initial states, shape (samples, 6), when ``keep_states`` was asked.
+    """
+
+    pc: float
+    interval: Tuple[float, float]
+    hits: int
+    samples: int
+    seed: int
+    confidence: float
+    window: Tuple[float, float]
+    elapsed: float
+    states: Optional[np.ndarray] = None
+
+    @property
+    def samples_per_second(self) -> float:
+        """Throughput of the run (samples / wall-clock s)."""
+        return self.samples / self.elapsed if self.elapsed > 0.0 else math.inf
+
+    def __str__(self) -> str:
+        lo, hi = self.interval
+        return (f"Monte Carlo Pc {self.pc:.4e} ({self.hits} hits / {self.samples} samples, seed "
+                f"{self.seed}); {100 * self.confidence:g} % interval [{lo:.4e}, {hi:.4e}]")
+
+
+def clopper_pearson(hits: int, samples: int, confidence: float = 0.999) -> Tuple[float, float]:
+    """Clopper-Pearson interval (low, high) of ``hits`` successes in ``samples`` trials.
+
+    Raises
+    ------
+    ValueError
+        ``samples`` = 0, ``hits`` > ``samples``, ``confidence`` outside (0, 1).
+    """
+    low, high = _core.clopper_pearson(int(hits), int(samples), float(confidence))
+    return float(low), float(high)
+
+
+def samples_for_precision(pc: float, relative: float, confidence: float = 0.999) -> int:
+    """Fewest samples whose Clopper-Pearson interval around ``pc`` (with the expected ``pc N``
+    hits) lies within ``pc (1 -+ relative)`` at ``confidence``.
+
+    For small Pc it is a little above the normal-theory ``z^2 / (pc relative^2)`` (z = 3.29 at
+    99.9 %): ``samples_for_precision(1e-6, 0.1)`` = 1.17e9 samples.
+    """
+    return int(_core.samples_for_precision(float(pc), float(relative), float(confidence)))
+
+
+def _window(window: Any) -> Tuple[float, float]:
+    try:
+        t0, t1 = (float(w) for w in window)
+    except (TypeError, ValueError):
+        raise ValueError("window: expected (t0, t1) in seconds") from None
+    if not (math.isfinite(t0) and math.isfinite(t1) and t0 < t1):
+        raise ValueError("window: must be finite with t0 < t1 (s)")
+    return t0, t1
+
+
+def _count(samples: Any) -> int:
+    if isinstance(samples, bool) or not float(samples).is_integer() or not int(samples) > 0:
+        raise ValueError("samples: must be a positive integer")
+    return int(samples)
+
+
+def _encounter(x0: Any, covariance: Any, window: Tuple[float, float], n: float, hbr: float,
+               burns: Any, max_step: float) -> Any:
+    x = np.ascontiguousarray(np.asarray(x0, dtype=float))
+    p = np.ascontiguousarray(np.asarray(covariance, dtype=float))
+    if x.shape != (6,):
+        raise ValueError(f"x0: expected shape (6,), got {x.shape}")
+    if p.shape != (6, 6):
+        raise ValueError(f"covariance: expected shape (6, 6), got {p.shape}")
+    plan = None if burns is None or (isinstance(burns, (tuple, list)) and not burns) else burns
+    return _core.monte_carlo_encounter(x, p, window[0], window[1], float(n), float(hbr), plan,
+                                       float(max_step))
+
+
+def _chunk_hits(x0: np.ndarray, covariance: np.ndarray, window: Tuple[float, float], n: float,
+                hbr: float, seed: int, first: int, count: int, threads: int) -> int:
+    """One chunk on a Dask worker: rebuilds the encounter (cheap) and counts its hits."""
+    enc = _encounter(x0, covariance, window, n, hbr, None, 1.0)
+    return int(_core.monte_carlo_count(enc, seed, first, count, threads))
+
+
+ProgressArg = Union[None, bool, Callable[[MonteCarloProgress], Any]]
+
+
+def _reporter(progress: ProgressArg) -> Optional[Callable[[MonteCarloProgress], Any]]:
+    if progress is None or progress is False:
+        return None
+    if progress is True:
+        def bar(p: MonteCarloProgress) -> None:
+            end = "\n" if p.samples_done >= p.samples else ""
+            sys.stderr.write("\r" + str(p) + end)
+            sys.stderr.flush()
+        return bar
+    if not callable(progress):
+        raise TypeError("progress: expected None, a bool or a callable taking MonteCarloProgress")
+    return progress
+
+
+def _chunks(samples: int, chunk: int) -> Iterable[Tuple[int, int]]:
+    for first in range(0, samples, chunk):
+        yield first, min(chunk, samples - first)
+
+
+def monte_carlo_pc(x0: Any, covariance: Any, window: Any, hbr: float, samples: int, *, n: float,
+                   seed: int = 0, burns: Any = (), client: Any = None,
+                   threads: Optional[int] = None, confidence: float = 0.999,
+                   chunk_size: int = DEFAULT_CHUNK, progress: ProgressArg = None,
+                   keep_states: bool = False, max_step: float = 1.0) -> MonteCarloPc:
+    """Monte Carlo Pc: the fraction of initial states drawn from N(x0, covariance) whose certified
+    minimum range over ``window`` is at most ``hbr``.
+
+    Parameters
+    ----------
+    x0 : array_like, shape (6,)
+        Mean relative state at t = 0 (RSW; km, km/s).
+    covariance : array_like, shape (6, 6)
+        Covariance of ``x0`` (km^2, km^2/s, km^2/s^2); symmetric positive semi-definite
+        (singular is fine).
+    window : (float, float)
+        ``(t0, t1)``, s, on the axis of ``x0``; must contain the mean closest approach.
+    hbr : float
+        Combined hard-body radius, km (>= 0).
+    samples : int
+    n : float
+        Mean motion of the circular reference orbit, rad/s (keyword-only).
+    seed : int
+        0 <= seed < 2**64; with the sample index it keys the generator.
+    burns : burn plan, optional
+        Thrust arcs flown by every sample (cwpy burn objects, a ``BurnPlan``); not with ``client``.
+    client : dask.distributed.Client, optional
+        Runs the chunks as tasks on the cluster's workers (each with ``threads`` threads, default
+        1). A lost worker's chunk is rerun by Dask and gives the same count.
+    threads : int, optional
+        Threads per chunk in this process (default all cores; 1 per task with ``client``).
+    confidence : float
+        Of the Clopper-Pearson interval.
+    chunk_size : int
+        Samples per C++ call / Dask task (progress granularity; no effect on the result).
+    progress : None, True or callable
+        True prints a progress line to stderr; a callable receives a :class:`MonteCarloProgress`
+        after each chunk.
+    keep_states : bool
+        Also return the sampled initial states (``samples x 48`` bytes, bounded by
+        ``cwpy.limits`` ``max_output_bytes``). The default streams: memory does not grow with
+        ``samples``.
+    max_step : float
+        Thrust-arc sampling step, s (with burns).
+
+    Returns
+    -------
+    MonteCarloPc
+
+    Raises
+    ------
+    ValueError
+        Naming the parameter: a covariance not positive semi-definite, a negative ``hbr``, a
+        window that does not contain the mean encounter, ``samples`` not a positive integer, or
+        ``keep_states`` with more samples than ``max_output_bytes`` allows.
+    ImportError
+        ``client`` given without dask.distributed installed.
+    KeyboardInterrupt
+        Ctrl-C (within a few ms of a chunk's C++ loop).
+    """
+    total = _count(samples)
+    win = _window(window)
+    seed = int(seed)
+    if not 0 <= seed < 2 ** 64:
+        raise ValueError("seed: must be in [0, 2**64)")
+    chunk = _count(chunk_size)
+    if keep_states:
+        need = 48.0 * total
+        bound = _limits.get()["max_output_bytes"]
+        if not need <= bound:
+            raise ValueError(f"samples: keep_states needs {need:.3g} bytes for {total} states, above "
+                             f"max_output_bytes = {bound:.3g} (stream without keep_states, or "
+                             "raise it with cwpy.limits.set(max_output_bytes=...))")
+    enc = _encounter(x0, covariance, win, n, hbr, burns, max_step)
+    report = _reporter(progress)
+    start = time.perf_counter()
+    hits = done = 0
+
+    def tick() -> None:
+        if report is not None:
+            lo, hi = clopper_pearson(hits, done, confidence)
+            rate = done / max(time.perf_counter() - start, 1e-12)
+            report(MonteCarloProgress(done, total, hits, hits / done, (lo, hi), rate))
+
+    if client is None:
+        t = 0 if threads is None else int(threads)
+        for first, count in _chunks(total, chunk):
+            hits += int(_core.monte_carlo_count(enc, seed, first, count, t))
+            done += count
+            tick()
+    else:
+        if _has_burns(burns):
+            raise ValueError("burns: not supported with client= (run without a client)")
+        try:
+            from distributed import as_completed
+        except ImportError as exc:  # pragma: no cover - exercised only without dask
+            raise ImportError("client: dask.distributed is not installed "
+                              "(pip install cwpy[dask])") from exc
+        t = 1 if threads is None else int(threads)
+        x = np.asarray(x0, dtype=float)
+        p = np.asarray(covariance, dtype=float)
+        futures = {client.submit(_chunk_hits, x, p, win, float(n), float(hbr), seed, first, count,
+                                 t, key=f"cwpy-mc-{seed}-{first}-{count}-{id(enc)}"): count
+                   for first, count in _chunks(total, chunk)}
+        for fut in as_completed(list(futures)):
+            hits += int(fut.result())
+            done += futures[fut]
+            tick()
+    elapsed = time.perf_counter() - start
+    lo, hi = clopper_pearson(hits, total, confidence)
+    states = _core.monte_carlo_states(enc, seed, 0, total) if keep_states else None
+    return MonteCarloPc(pc=hits / total, interval=(lo, hi), hits=hits, samples=total, seed=seed,
+                        confidence=float(confidence), window=win, elapsed=elapsed, states=states)
+
+
+def _has_burns(burns: Any) -> bool:
+    """Whether ``burns`` holds any arc (None and empty sequences do not)."""
+    if burns is None:
+        return False
+    if isinstance(burns, (tuple, list)):
+        return len(burns) > 0
+    return True
+
+
+def conjunction_cw_state(conj: Any) -> Tuple[np.ndarray, np.ndarray, float]:
+    """The CW relative state at TCA, its combined 6x6 covariance, and the mean motion of a
+    :class:`cwpy.Conjunction`.
+
+    The state is object 2 relative to object 1 in object 1's RSW axes, with the rotating-frame
+    velocity ``v_rel - w x rho`` (``w = |r1 x v1| / |r1|^2`` along the orbit normal, also used as
+    the mean motion n); the covariance is the sum of both objects' rotated into those axes and
+    mapped by the same linear velocity change.
+    """
+    from .conjunction import _rotated_covariance, _same_frame, check_conjunction, rtn_basis
+
+    check_conjunction(conj)
+    _same_frame(conj.object1, conj.object2)
+    x1, x2 = conj.object1.inertial_state(), conj.object2.inertial_state()
+    q1 = rtn_basis(x1[:3], x1[3:])
+    g = np.zeros((6, 6))
+    g[:3, :3] = g[3:, 3:] = q1
+    rel = g.T @ (x2 - x1)
+    cov = g.T @ (_rotated_covariance(conj.object1) + _rotated_covariance(conj.object2)) @ g
+    r1 = x1[:3]
+    w = float(np.linalg.norm(np.cross(r1, x1[3:]))) / float(r1 @ r1)
+    # v_cw = v - w e_z x rho = v - w (-rho_y, rho_x, 0)
+    t = np.eye(6)
+    t[3, 1], t[4, 0] = w, -w
+    return t @ rel, t @ cov @ t.T, w
+
+
+def conjunction_monte_carlo_pc(conj: Any, samples: int, *, hbr: Optional[float] = None,
+                               window: Optional[Tuple[float, float]] = None,
+                               **options: Any) -> MonteCarloPc:
+    """Monte Carlo Pc of a :class:`cwpy.Conjunction` (CW about object 1, t = 0 at TCA).
+
+    Parameters
+    ----------
+    conj : Conjunction
+    samples : int
+    hbr : float, optional
+        Combined hard-body radius, km; default the message's.
+    window : (float, float), optional
+        s from TCA; default +- half the encounter duration of
+        :class:`cwpy.ShortEncounterValidity` (at least +- 10 s), capped at half an orbit.
+    **options
+        Those of :func:`monte_carlo_pc` (seed, client, threads, confidence, progress, ...).
+
+    Returns
+    -------
+    MonteCarloPc
+    """
+    from .conjunction import conjunction_pc
+
+    if hbr is None:
+        hbr = conj.hbr
+        if hbr is None:
+            raise ValueError("hbr: the conjunction gives no hard-body radius; pass hbr (km)")
+    x0, cov, n = conjunction_cw_state(conj)
+    if window is None:
+        validity = conjunction_pc(conj, hbr=hbr).validity
+        half = min(max(validity.duration / 2.0, 10.0), math.pi / n)
+        window = (-half, half)
+    return monte_carlo_pc(x0, cov, window, float(hbr), samples, n=n, **options)
