@@ -1,0 +1,54 @@
+// Monte Carlo Pc throughput (cw/monte_carlo.hpp): samples per second per core for a coast
+// encounter (Philox draw, Box-Muller, x0 + F z, certified hit decision over the window), and the
+// pieces on their own. Items/s = samples/s. Issue 15 target: 20 M samples/s per core.
+#include <benchmark/benchmark.h>
+
+#include <cstdint>
+
+#include <cw/collision.hpp>
+#include <cw/monte_carlo.hpp>
+#include <cw/orbit.hpp>
+
+namespace {
+
+// The fast encounter of tests/python/test_monte_carlo.py: at TCA, 30 m / 10 m miss, 0.5 km/s,
+// window +- 10 s; and a slow one: the same geometry at 1 m/s over +- 600 s (20 pieces of pi/16).
+template <typename Scalar>
+cw::MonteCarloEncounter<Scalar> encounter(Scalar speed, Scalar half) {
+  const cw::MeanMotion<Scalar> n(Scalar(cw::mean_motion(7000.0).value));
+  cw::Vec6<Scalar> x0;
+  x0 << Scalar(0.03), Scalar(0), Scalar(0.01), Scalar(0), speed, Scalar(0);
+  cw::Mat6<Scalar> p = cw::Mat6<Scalar>::Zero();
+  p.diagonal() << Scalar(0.0025), Scalar(0.01), Scalar(0.0016), Scalar(1e-12), Scalar(1e-12), Scalar(1e-12);
+  p(0, 1) = p(1, 0) = Scalar(0.3 * 0.05 * 0.1);
+  return cw::monte_carlo_encounter(x0, p, -half, half, n, Scalar(0.02)).value;
+}
+
+template <typename Scalar>
+void BM_MonteCarloCount(benchmark::State& state, Scalar speed, Scalar half) {
+  const auto enc = encounter<Scalar>(speed, half);
+  const std::uint64_t block = 1u << 16;
+  std::uint64_t first = 0, hits = 0;
+  for (auto _ : state) {
+    hits += cw::monte_carlo_count(enc, 1u, first, block, 1u).value.hits;
+    first += block;
+  }
+  benchmark::DoNotOptimize(hits);
+  state.SetItemsProcessed(std::int64_t(first));
+}
+
+void BM_MonteCarloSampleOnly(benchmark::State& state) {
+  const auto enc = encounter<double>(0.5, 10.0);
+  std::uint64_t i = 0;
+  double sink = 0;
+  for (auto _ : state) sink += cw::monte_carlo_sample(enc, 1u, i++)(0);
+  benchmark::DoNotOptimize(sink);
+  state.SetItemsProcessed(std::int64_t(i));
+}
+
+}  // namespace
+
+BENCHMARK_CAPTURE(BM_MonteCarloCount, fast_double, 0.5, 10.0)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_MonteCarloCount, fast_float, 0.5f, 10.0f)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_MonteCarloCount, slow_double, 0.001, 600.0)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MonteCarloSampleOnly);
