@@ -21,7 +21,8 @@
 ///
 /// Hit decision (coast). In phase tau = n t the sample's path is the harmonic arc
 /// r(tau) = p + q tau + a cos tau + b sin tau (cw/collision.hpp). The window is cut into pieces of
-/// at most pi/16; on a piece with centre m and half-width H, Taylor's theorem with
+/// at most pi/16, and short enough that the mean path's remainder below is at most hbr / 2 (a fast
+/// pass curves: 0.5 km/s at n = 1.08e-3 gives A ~ 2000 km, 54 m of bend over 10 s); on a piece with centre m and half-width H, Taylor's theorem with
 /// |r''| <= A = sqrt(|a|^2 + |b|^2) gives |r(m + s)| >= min_{|s| <= H} |r(m) + r'(m) s| - A H^2 / 2
 /// (the minimum over the segment in closed form), less a rounding margin. A piece this bound does
 /// not clear of hbr gets the certified minimum of the collision engine (detail::range_extremum),
@@ -108,7 +109,10 @@ Result<MonteCarloEncounter<Scalar>> monte_carlo_encounter(
     if (const Error e = enc.plan.add(arc); !e.ok()) return R::failure(e.status, e.message);
   }
   enc.max_step = max_step;
-  enc.pieces = detail::coast_pieces(n.value * t0, n.value * t1);
+  const HarmonicArc<Scalar> h = harmonic_arc(x0, n.value);
+  using std::sqrt;
+  const Scalar amplitude = sqrt(h.a.squaredNorm() + h.b.squaredNorm());
+  enc.pieces = detail::coast_pieces(n.value * t0, n.value * t1, amplitude, hbr);
   return R::success(enc);
 }
 

@@ -71,10 +71,15 @@ Result<Mat6<Scalar>> psd_factor(const Mat6<Scalar>& p) noexcept {
   return R::success(d.asDiagonal() * eig.eigenvectors() * root.asDiagonal());
 }
 
-/// Most coast pieces whose mid-point cosine and sine are tabulated (4 pi of phase).
-inline constexpr int kMaxTabulatedPieces = 64;
+/// Most coast pieces whose mid-point cosine and sine are tabulated (beyond: computed per piece).
+inline constexpr int kMaxTabulatedPieces = 256;
+/// Most pieces the window is cut into for the Taylor bound (a speed setting only).
+inline constexpr double kMaxCoastPieces = 1024;
 
-/// The window cut into pieces of at most pi/16 of phase (the certified scan's own step).
+/// The window cut into equal pieces for the Taylor bound: at most pi/16 of phase (the certified
+/// scan's own step), and short enough that the bound's remainder A H^2 / 2 is at most hbr / 2 for
+/// the mean path's amplitude A (file comment of cw/monte_carlo.hpp). Only the speed depends on
+/// the piece count; each sample's bound uses its own amplitude.
 template <typename Scalar>
 struct CoastPieces {
   Scalar tau0 = Scalar(0), tau1 = Scalar(0), step = Scalar(0);
@@ -84,14 +89,23 @@ struct CoastPieces {
 };
 
 template <typename Scalar>
-CoastPieces<Scalar> coast_pieces(Scalar tau0, Scalar tau1) noexcept {
+CoastPieces<Scalar> coast_pieces(Scalar tau0, Scalar tau1, Scalar amplitude, Scalar hbr) noexcept {
   using std::ceil;
   using std::cos;
   using std::sin;
+  using std::sqrt;
   CoastPieces<Scalar> pc;
   pc.tau0 = tau0;
   pc.tau1 = tau1;
-  const Scalar pieces = ceil((tau1 - tau0) / Scalar(kPi / 16));
+  Scalar width = Scalar(kPi / 16);
+  if (amplitude > Scalar(0) && hbr > Scalar(0)) {
+    const Scalar h = Scalar(2) * sqrt(hbr / amplitude);  // A (h/2)^2 / 2 = hbr / 2
+    if (h < width) width = h;
+  }
+  const Scalar wanted = ceil((tau1 - tau0) / width);
+  const Scalar least = ceil((tau1 - tau0) / Scalar(kPi / 16));
+  const Scalar capped = wanted < Scalar(kMaxCoastPieces) ? wanted : Scalar(kMaxCoastPieces);
+  const Scalar pieces = capped > least ? capped : least;
   pc.count = pieces < Scalar(1) ? 1L : static_cast<long>(pieces);
   pc.step = (tau1 - tau0) / static_cast<Scalar>(pc.count);
   for (long i = 0; i < pc.count && i < kMaxTabulatedPieces; ++i) {
