@@ -348,8 +348,11 @@ def conjunction_monte_carlo_pc(conj: Any, samples: int, *, hbr: Optional[float] 
     hbr : float, optional
         Combined hard-body radius, km; default the message's.
     window : (float, float), optional
-        s from TCA; default +- half the encounter duration of
-        :class:`cwpy.ShortEncounterValidity` (at least +- 10 s), capped at half an orbit.
+        s from TCA. Default: when the short-encounter assumption holds, +- half the encounter
+        duration of :class:`cwpy.ShortEncounterValidity` (at least +- 10 s); when it fails, +- half
+        an orbit period (2 pi / n): a slow encounter's samples keep approaching long after the
+        mean's closest approach (Alfano 2009 case 1: 0.149 over +- 1777 s, the validity window;
+        0.216 from +- 14400 s on, where the published Monte Carlo is 0.2169-0.2175).
     **options
         Those of :func:`monte_carlo_pc` (seed, client, threads, confidence, progress, ...).
 
@@ -366,6 +369,6 @@ def conjunction_monte_carlo_pc(conj: Any, samples: int, *, hbr: Optional[float] 
     x0, cov, n = conjunction_cw_state(conj)
     if window is None:
         validity = conjunction_pc(conj, hbr=hbr).validity
-        half = min(max(validity.duration / 2.0, 10.0), math.pi / n)
+        half = min(max(validity.duration / 2.0, 10.0), math.pi / n) if validity.holds else math.pi / n
         window = (-half, half)
     return monte_carlo_pc(x0, cov, window, float(hbr), samples, n=n, **options)

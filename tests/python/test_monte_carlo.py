@@ -134,3 +134,20 @@ def test_cli_pc_monte_carlo_json(capsys):
     out = json.loads(capsys.readouterr().out)
     assert out["samples"] == 20_000 and out["valid_2d"]
     assert out["interval"][0] <= out["pc_monte_carlo"] <= out["interval"][1]
+
+
+def test_alfano_case_1_slow_encounter():
+    # Alfano (2009) case 1 (GEO, 0.014 m/s, HBR 15 m). Published Monte Carlo (NASA CARA Analysis
+    # Tools, Pc3D_Hall_Utils/Output_AlfanoTestCases_Pc3D/A09TestCases_01_12_Distributed.csv):
+    # Alfano's 1e8-sample A09_PcMC1e8 = 0.21746714, CARA's CARA_PcMC = 0.21686537 (95 %
+    # [0.21678460, 0.21694616]) and Hall's 3D-Nc CARA_Pc3D = 0.21680836; the 2D Pc 0.14675 is
+    # flagged invalid.
+    from pathlib import Path
+
+    conj = cwpy.read_cdm(Path(__file__).parent.parent / "data" / "cdm" / "orekit" /
+                         "AlfanoTestCase01.cdm")
+    assert not cwpy.conjunction_pc(conj).valid
+    res = cwpy.conjunction_monte_carlo_pc(conj, 200_000, seed=0)
+    lo, hi = res.interval
+    assert lo <= 0.21686537 <= hi and lo <= 0.21746714 <= hi and lo <= 0.21680836 <= hi
+    assert not lo <= 0.146749549 <= hi
