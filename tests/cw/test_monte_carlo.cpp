@@ -17,6 +17,8 @@
 #include <limits>
 
 #include "cw/binomial_interval.hpp"
+#include "cw/collision_probability.hpp"
+#include "cw/collision_probability_3d.hpp"
 #include "cw/collision.hpp"
 #include "cw/monte_carlo.hpp"
 #include "cw/orbit.hpp"
@@ -241,4 +243,50 @@ TEST_CASE("samples_for_precision is close to the normal-theory count", "[monte_c
   }
   CHECK(!cw::samples_for_precision(0.0, 0.1).ok());
   CHECK(!cw::samples_for_precision(1e-3, 0.0).ok());
+}
+
+// The 3D Pc (cw/collision_probability_3d.hpp) against the Monte Carlo on slow encounters, where
+// the 2D value is off, and against Foster's 2D Pc on a fast one.
+TEST_CASE("3D Nc agrees with the Monte Carlo on slow encounters", "[monte_carlo][pc3d]") {
+  const cw::MeanMotion<double> n(cw::mean_motion(7000.0).value);
+  cw::Mat6<double> p = cw::Mat6<double>::Zero();
+  p.diagonal() << 0.0025, 0.01, 0.0016, 1e-8, 1e-8, 1e-8;  // 50/100/40 m, 0.1 m/s
+  p(0, 1) = p(1, 0) = 0.3 * 0.05 * 0.1;
+  struct Case {
+    double speed, half;
+  };
+  for (const Case c : {Case{0.001, 3000.0}, Case{0.0002, 3000.0}}) {
+    cw::Vec6<double> x0;
+    x0 << 0.03, 0.0, 0.01, 0.0, c.speed, 0.0;
+    const auto pc3 = cw::collision_probability_3d(x0, p, -c.half, c.half, n, 0.02);
+    REQUIRE(pc3.ok());
+    CHECK(pc3.value.converged);
+    const auto enc = cw::monte_carlo_encounter(x0, p, -c.half, c.half, n, 0.02);
+    REQUIRE(enc.ok());
+    const auto count = cw::monte_carlo_count(enc.value, 1u, 0u, 200000u, 0u);
+    REQUIRE(count.ok());
+    const auto ci = cw::clopper_pearson(count.value.hits, count.value.samples, 0.999).value;
+    CHECK(ci.low <= pc3.value.pc);
+    CHECK(pc3.value.pc <= ci.high);
+    // ... and the 2D value (0.07765, rectilinear at TCA) is outside the interval.
+    const auto foster = cw::collision_probability<double>(x0.head<3>(), x0.tail<3>(),
+                                                          p.topLeftCorner<3, 3>(), 0.02);
+    CHECK(!(ci.low <= foster.value && foster.value <= ci.high));
+  }
+  // Fast: 0.5 km/s over +- 10 s, where the 2D assumption holds: 3D within 0.2 % of Foster
+  // (measured 0.15 %: the 0.1 m/s velocity spread and the path's curvature).
+  cw::Vec6<double> fast;
+  fast << 0.03, 0.0, 0.01, 0.0, 0.5, 0.0;
+  const auto pc3 = cw::collision_probability_3d(fast, p, -10.0, 10.0, n, 0.02);
+  const auto foster = cw::collision_probability<double>(fast.head<3>(), fast.tail<3>(),
+                                                        p.topLeftCorner<3, 3>(), 0.02);
+  REQUIRE((pc3.ok() && foster.ok()));
+  CHECK(std::abs(pc3.value.pc - foster.value) <= 2e-3 * foster.value);
+  CHECK(std::string(cw::collision_probability_3d(fast, p, -10.0, 10.0, n, -1.0).message).rfind("hbr:", 0) == 0);
+  cw::Mat6<double> flat = p;
+  for (const int k : {2, 5}) {  // no out-of-plane uncertainty at all: P_rr singular throughout
+    flat.row(k).setZero();
+    flat.col(k).setZero();
+  }
+  CHECK(std::string(cw::collision_probability_3d(fast, flat, -10.0, 10.0, n, 0.02).message).rfind("covariance:", 0) == 0);
 }
