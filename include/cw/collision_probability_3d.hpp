@@ -23,15 +23,22 @@
 /// reported as min(Nc, 1), and Nc itself is the expected number of collisions of repeated
 /// approaches (Hall 2021).
 ///
-/// Quadrature: the sphere by Gauss-Legendre in cos(theta) (16 nodes) times the trapezoid rule in
-/// phi (32 nodes, spectrally accurate for the periodic integrand); the ball of the initial term
-/// adds 8 Gauss-Legendre nodes in the radius; the time integral by adaptive Gauss-Kronrod 7-15
+/// Quadrature: the sphere about the least-variance axis of P_rr(t), composite Gauss-Legendre in
+/// cos(theta) (8 nodes per piece, pieces graded about the density's peak latitude down to
+/// sigma_min / hbr: a hard-body radius many sigmas wide in one direction, as in Alfano's case 1,
+/// puts all the flux in a thin belt) times the trapezoid rule in phi (128 nodes). The entry flux
+/// a Phi(a / s) + s phi(a / s) has a kink where a = -u . m changes sign when the conditional
+/// velocity spread s is small, so the azimuthal rule converges as h^2, not spectrally: on Alfano's
+/// case 1, 32 / 64 / 128 nodes give 0.22297 / 0.21808 / 0.21673 (the Monte Carlo: 0.2167
+/// [0.2157, 0.2176] at 99.9 %, 2e6 samples); the ball of the initial term adds 8 Gauss-Legendre nodes
+/// in the radius; the time integral by adaptive Gauss-Kronrod 7-15
 /// (cw/detail/adaptive_gk15.hpp) on a partition graded geometrically (ratio 2, down to 2^-24 of
 /// the window) about the mean path's closest approach, where the rate peaks for all but the most
 /// correlated covariances. The position covariance P_rr(t) must be positive definite over the
 /// window.
 
 #include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
 
 #include <cmath>
 #include <cstddef>
@@ -57,8 +64,6 @@ struct Pc3d {
 
 namespace detail {
 
-inline constexpr int kSpherePolar = 16;
-inline constexpr int kSphereAzimuth = 32;
 inline constexpr int kBallRadial = 8;
 inline constexpr std::size_t kPc3dIntervals = 512;
 
@@ -85,26 +90,25 @@ void gauss_legendre(double (&x)[N], double (&w)[N]) noexcept {
   }
 }
 
-/// The sphere rule: unit directions and weights (summing to 4 pi).
-template <typename Scalar>
-struct SphereRule {
-  Vec3<Scalar> u[kSpherePolar * kSphereAzimuth];
-  Scalar w[kSpherePolar * kSphereAzimuth];
+/// Gauss-Legendre nodes per polar piece, and the azimuthal trapezoid nodes.
+inline constexpr int kPolarNodes = 8;
+inline constexpr int kAzimuthNodes = 128;
+/// Most polar pieces (graded about the density's peak latitude).
+inline constexpr int kMaxPolarPieces = 48;
+
+/// The fixed nodes of the sphere rule: Gauss-Legendre on [-1, 1] and the azimuths.
+struct SphereNodes {
+  double x[kPolarNodes], w[kPolarNodes];
+  double cos_phi[kAzimuthNodes], sin_phi[kAzimuthNodes];
 };
 
-template <typename Scalar>
-SphereRule<Scalar> sphere_rule() noexcept {
-  double z[kSpherePolar], wz[kSpherePolar];
-  gauss_legendre(z, wz);
-  SphereRule<Scalar> s;
-  for (int i = 0; i < kSpherePolar; ++i) {
-    const double rho = std::sqrt(1.0 - z[i] * z[i]);
-    for (int j = 0; j < kSphereAzimuth; ++j) {
-      const double phi = 2.0 * kPi * (j + 0.5) / kSphereAzimuth;
-      const int k = i * kSphereAzimuth + j;
-      s.u[k] = Vec3<Scalar>(Scalar(rho * std::cos(phi)), Scalar(rho * std::sin(phi)), Scalar(z[i]));
-      s.w[k] = Scalar(wz[i] * 2.0 * kPi / kSphereAzimuth);
-    }
+inline SphereNodes sphere_nodes() noexcept {
+  SphereNodes s;
+  gauss_legendre(s.x, s.w);
+  for (int j = 0; j < kAzimuthNodes; ++j) {
+    const double phi = 2.0 * kPi * (j + 0.5) / kAzimuthNodes;
+    s.cos_phi[j] = std::cos(phi);
+    s.sin_phi[j] = std::sin(phi);
   }
   return s;
 }
@@ -116,6 +120,8 @@ struct GaussianAt {
   Eigen::LLT<Mat3<Scalar>> llt;  ///< of P_rr
   Mat3<Scalar> gain;             ///< P_vr P_rr^-1
   Mat3<Scalar> s;                ///< P_vv - P_vr P_rr^-1 P_rv
+  Mat3<Scalar> axes;             ///< eigenvectors of P_rr, smallest variance first
+  Scalar sigma_min = Scalar(0);  ///< sqrt of P_rr's smallest eigenvalue
   Scalar norm = Scalar(0);       ///< (2 pi)^-3/2 det(P_rr)^-1/2
   bool ok = false;
 };
@@ -139,6 +145,9 @@ GaussianAt<Scalar> gaussian_at(const Vec6<Scalar>& x0, const Mat6<Scalar>& p0, S
   g.gain = g.llt.solve(pvr.transpose()).transpose();
   g.s = p.template bottomRightCorner<3, 3>() - g.gain * pvr.transpose();
   g.norm = Scalar(1) / (Scalar(std::pow(2.0 * kPi, 1.5)) * det_root);
+  const Eigen::SelfAdjointEigenSolver<Mat3<Scalar>> eig(prr);
+  g.axes = eig.eigenvectors();
+  g.sigma_min = std::sqrt(eig.eigenvalues()(0) > Scalar(0) ? eig.eigenvalues()(0) : Scalar(0));
   g.ok = true;
   return g;
 }
@@ -160,35 +169,76 @@ Scalar positive_part_mean(Scalar a, Scalar s) noexcept {
   return a * cdf + s * pdf;
 }
 
+/// Calls f(u, weight) for the sphere rule adapted to g: polar axis along P_rr's least-variance
+/// eigenvector e, where the position density across the sphere is narrowest (width
+/// sigma_min / hbr in cos(theta), 1/10 for Alfano's case 1: 1.5 m against 15 m); the polar
+/// interval [-1, 1] is cut at c +- w 2^k (c = mu_r . e / hbr clipped, w that width, k >= 0) and
+/// each piece gets kPolarNodes Gauss-Legendre nodes; the azimuth the trapezoid rule.
+template <typename Scalar, typename F>
+void for_sphere_nodes(const GaussianAt<Scalar>& g, const SphereNodes& nodes, Scalar hbr,
+                      const F& f) noexcept {
+  const Vec3<Scalar> e3 = g.axes.col(0), e1 = g.axes.col(1), e2 = g.axes.col(2);
+  Scalar c = g.mu_r.dot(e3) / hbr;
+  c = c > Scalar(1) ? Scalar(1) : (c < Scalar(-1) ? Scalar(-1) : c);
+  Scalar w = g.sigma_min / hbr;
+  if (!(w < Scalar(0.5))) w = Scalar(0.5);
+  if (!(w > Scalar(1e-6))) w = Scalar(1e-6);
+  Scalar cuts[kMaxPolarPieces + 1];
+  int count = 0;
+  cuts[count++] = Scalar(-1);
+  for (int k = 20; k >= 0 && count < kMaxPolarPieces / 2; --k) {
+    const Scalar z = c - w * std::ldexp(Scalar(1), k);
+    if (z > cuts[count - 1] && z < Scalar(1)) cuts[count++] = z;
+  }
+  if (c > cuts[count - 1] && c < Scalar(1)) cuts[count++] = c;
+  for (int k = 0; k <= 20 && count < kMaxPolarPieces; ++k) {
+    const Scalar z = c + w * std::ldexp(Scalar(1), k);
+    if (z > cuts[count - 1] && z < Scalar(1)) cuts[count++] = z;
+  }
+  cuts[count++] = Scalar(1);
+  const Scalar dphi = Scalar(2 * kPi / kAzimuthNodes);
+  for (int p = 0; p + 1 < count; ++p) {
+    const Scalar mid = (cuts[p] + cuts[p + 1]) / Scalar(2), half = (cuts[p + 1] - cuts[p]) / Scalar(2);
+    for (int i = 0; i < kPolarNodes; ++i) {
+      const Scalar z = mid + half * Scalar(nodes.x[i]);
+      const Scalar rho = std::sqrt(std::fmax(Scalar(1) - z * z, Scalar(0)));
+      const Scalar wz = half * Scalar(nodes.w[i]) * dphi;
+      for (int j = 0; j < kAzimuthNodes; ++j) {
+        const Vec3<Scalar> u = z * e3 + rho * (Scalar(nodes.cos_phi[j]) * e1 + Scalar(nodes.sin_phi[j]) * e2);
+        f(u, wz);
+      }
+    }
+  }
+}
+
 /// dNc/dt at the Gaussian g (file comment); NaN when P_rr is not positive definite.
 template <typename Scalar>
-Scalar entry_rate(const GaussianAt<Scalar>& g, const SphereRule<Scalar>& rule, Scalar hbr) noexcept {
+Scalar entry_rate(const GaussianAt<Scalar>& g, const SphereNodes& nodes, Scalar hbr) noexcept {
   if (!g.ok) return std::numeric_limits<Scalar>::quiet_NaN();
   Scalar sum = Scalar(0);
-  for (int k = 0; k < kSpherePolar * kSphereAzimuth; ++k) {
-    const Vec3<Scalar>& u = rule.u[k];
+  for_sphere_nodes(g, nodes, hbr, [&](const Vec3<Scalar>& u, Scalar weight) {
     const Vec3<Scalar> r = hbr * u;
     const Scalar dens = position_density(g, r);
-    if (dens == Scalar(0)) continue;
+    if (dens == Scalar(0)) return;
     const Vec3<Scalar> m = g.mu_v + g.gain * (r - g.mu_r);
     const Scalar var = u.dot(g.s * u);
-    sum += rule.w[k] * dens * positive_part_mean(-u.dot(m), var > Scalar(0) ? std::sqrt(var) : Scalar(0));
-  }
+    sum += weight * dens * positive_part_mean(-u.dot(m), var > Scalar(0) ? std::sqrt(var) : Scalar(0));
+  });
   return hbr * hbr * sum;
 }
 
-/// P(|r| <= hbr) under the position density of g (ball quadrature).
+/// P(|r| <= hbr) under the position density of g (the sphere rule times Gauss-Legendre in radius).
 template <typename Scalar>
-Scalar inside_probability(const GaussianAt<Scalar>& g, const SphereRule<Scalar>& rule, Scalar hbr) noexcept {
+Scalar inside_probability(const GaussianAt<Scalar>& g, const SphereNodes& nodes, Scalar hbr) noexcept {
   double x[kBallRadial], w[kBallRadial];
   gauss_legendre(x, w);
   Scalar sum = Scalar(0);
   for (int i = 0; i < kBallRadial; ++i) {
     const Scalar rho = hbr * Scalar((x[i] + 1.0) / 2.0);
     const Scalar wr = Scalar(w[i] / 2.0) * hbr * rho * rho;
-    for (int k = 0; k < kSpherePolar * kSphereAzimuth; ++k) {
-      sum += wr * rule.w[k] * position_density(g, Vec3<Scalar>(rho * rule.u[k]));
-    }
+    for_sphere_nodes(g, nodes, rho, [&](const Vec3<Scalar>& u, Scalar weight) {
+      sum += wr * weight * position_density(g, Vec3<Scalar>(rho * u));
+    });
   }
   return sum;
 }
@@ -211,7 +261,7 @@ Result<Pc3d<Scalar>> collision_probability_3d(const Vec6<Scalar>& x0, const Mat6
   if (!p0.allFinite()) return R::failure(Status::kInvalidArgument, "covariance: must be finite");
   const auto ca = closest_approach(x0, t0, t1, n);
   if (!ca) return R::failure(ca.status, ca.message);
-  const detail::SphereRule<Scalar> rule = detail::sphere_rule<Scalar>();
+  const detail::SphereNodes rule = detail::sphere_nodes();
   const Scalar nv = n.value;
   const detail::GaussianAt<Scalar> g0 = detail::gaussian_at(x0, p0, t0, nv);
   if (!g0.ok) {

@@ -273,15 +273,15 @@ TEST_CASE("3D Nc agrees with the Monte Carlo on slow encounters", "[monte_carlo]
                                                           p.topLeftCorner<3, 3>(), 0.02);
     CHECK(!(ci.low <= foster.value && foster.value <= ci.high));
   }
-  // Fast: 0.5 km/s over +- 10 s, where the 2D assumption holds: 3D within 0.2 % of Foster
-  // (measured 0.15 %: the 0.1 m/s velocity spread and the path's curvature).
+  // Fast: 0.5 km/s over +- 10 s, where the 2D assumption holds: 3D within 5e-5 of Foster
+  // (measured 1.2e-5 relative).
   cw::Vec6<double> fast;
   fast << 0.03, 0.0, 0.01, 0.0, 0.5, 0.0;
   const auto pc3 = cw::collision_probability_3d(fast, p, -10.0, 10.0, n, 0.02);
   const auto foster = cw::collision_probability<double>(fast.head<3>(), fast.tail<3>(),
                                                         p.topLeftCorner<3, 3>(), 0.02);
   REQUIRE((pc3.ok() && foster.ok()));
-  CHECK(std::abs(pc3.value.pc - foster.value) <= 2e-3 * foster.value);
+  CHECK(std::abs(pc3.value.pc - foster.value) <= 5e-5 * foster.value);
   CHECK(std::string(cw::collision_probability_3d(fast, p, -10.0, 10.0, n, -1.0).message).rfind("hbr:", 0) == 0);
   cw::Mat6<double> flat = p;
   for (const int k : {2, 5}) {  // no out-of-plane uncertainty at all: P_rr singular throughout
