@@ -25,7 +25,8 @@ from . import _core
 from . import limits as _limits
 
 __all__ = ["MonteCarloPc", "MonteCarloProgress", "monte_carlo_pc", "conjunction_monte_carlo_pc",
-           "clopper_pearson", "samples_for_precision", "DEFAULT_CHUNK"]
+           "clopper_pearson", "samples_for_precision", "conjunction_cw_state",
+           "default_conjunction_window", "DEFAULT_CHUNK"]
 
 #: Samples per chunk (one C++ call, one Dask task): ~0.1 s of coast work on one core. The chunk
 #: size changes nothing in the result (the stream is keyed by the global sample index).
@@ -336,6 +337,17 @@ def conjunction_cw_state(conj: Any) -> Tuple[np.ndarray, np.ndarray, float]:
     return t @ rel, t @ cov @ t.T, w
 
 
+def default_conjunction_window(conj: Any, hbr: float, n: float) -> Tuple[float, float]:
+    """The window (s from TCA) of :func:`conjunction_monte_carlo_pc` when none is given."""
+    from .conjunction import conjunction_pc
+
+    validity = conjunction_pc(conj, hbr=hbr).validity
+    if not validity.holds:
+        return (-math.pi / n, math.pi / n)
+    half = min(max(validity.duration / 2.0, 10.0), math.pi / n)
+    return (-half, half)
+
+
 def conjunction_monte_carlo_pc(conj: Any, samples: int, *, hbr: Optional[float] = None,
                                window: Optional[Tuple[float, float]] = None,
                                **options: Any) -> MonteCarloPc:
@@ -360,15 +372,11 @@ def conjunction_monte_carlo_pc(conj: Any, samples: int, *, hbr: Optional[float] 
     -------
     MonteCarloPc
     """
-    from .conjunction import conjunction_pc
-
     if hbr is None:
         hbr = conj.hbr
         if hbr is None:
             raise ValueError("hbr: the conjunction gives no hard-body radius; pass hbr (km)")
     x0, cov, n = conjunction_cw_state(conj)
     if window is None:
-        validity = conjunction_pc(conj, hbr=hbr).validity
-        half = min(max(validity.duration / 2.0, 10.0), math.pi / n) if validity.holds else math.pi / n
-        window = (-half, half)
+        window = default_conjunction_window(conj, float(hbr), n)
     return monte_carlo_pc(x0, cov, window, float(hbr), samples, n=n, **options)

@@ -134,6 +134,7 @@ def test_cli_pc_monte_carlo_json(capsys):
     out = json.loads(capsys.readouterr().out)
     assert out["samples"] == 20_000 and out["valid_2d"]
     assert out["interval"][0] <= out["pc_monte_carlo"] <= out["interval"][1]
+    assert out["interval"][0] <= out["pc_3d"] <= out["interval"][1]
 
 
 def test_alfano_case_1_slow_encounter():
@@ -151,3 +152,36 @@ def test_alfano_case_1_slow_encounter():
     lo, hi = res.interval
     assert lo <= 0.21686537 <= hi and lo <= 0.21746714 <= hi and lo <= 0.21680836 <= hi
     assert not lo <= 0.146749549 <= hi
+
+
+def test_pc_3d_matches_monte_carlo_where_2d_fails():
+    # A slow pass (1 m/s, +- 3000 s) with 0.1 m/s of velocity uncertainty: 2D is off by 14 %.
+    x0, p, _, hbr = fast_case()
+    x0 = x0.copy()
+    x0[4] = 0.001
+    p = p.copy()
+    p[3:, 3:] = np.eye(3) * 1e-8
+    res3 = cwpy.pc_3d(x0, p, (-3000.0, 3000.0), hbr, n=N)
+    assert res3.converged and res3.pc == min(res3.nc, 1.0)
+    mc_res = cwpy.monte_carlo_pc(x0, p, (-3000.0, 3000.0), hbr, 200_000, n=N, seed=4)
+    lo, hi = mc_res.interval
+    assert lo <= res3.pc <= hi
+    foster = cwpy.collision_probability(x0[:3], x0[3:], p[:3, :3], hbr)
+    assert not lo <= foster <= hi
+    with pytest.raises(ValueError, match="^hbr:"):
+        cwpy.pc_3d(x0, p, (-3000.0, 3000.0), 0.0, n=N)
+
+
+def test_pc_3d_of_alfano_case_1():
+    # CARA's 3D-Nc for Alfano (2009) case 1 is 0.21680836 (two-body, CARA csv above); ours is CW
+    # about object 1: 0.21673, 3.6e-4 relative off (the azimuthal rule's h^2 error is ~1e-3 of
+    # it, see cw/collision_probability_3d.hpp), and inside the 2e6-sample CW Monte Carlo's
+    # 99.9 % interval [0.2157, 0.2176].
+    from pathlib import Path
+
+    conj = cwpy.read_cdm(Path(__file__).parent.parent / "data" / "cdm" / "orekit" /
+                         "AlfanoTestCase01.cdm")
+    res = cwpy.conjunction_pc_3d(conj)
+    assert res.converged
+    assert res.pc == pytest.approx(0.21680836, rel=1e-3)
+    assert not cwpy.conjunction_pc(conj).valid

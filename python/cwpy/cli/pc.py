@@ -1,5 +1,6 @@
 """`cwpy pc [FILE]`: the collision probability of a conjunction data message: the 2D
-(short-encounter) Pc with its validity check and, with ``--monte-carlo``, the exact Monte Carlo Pc
+(short-encounter) Pc with its validity check; ``--3d`` the 3D Pc
+(:func:`cwpy.conjunction_pc_3d`); ``--monte-carlo`` the 3D Pc and the exact Monte Carlo Pc
 with its Clopper-Pearson interval (issue 15), on this machine's cores, a LocalCluster of
 ``--workers N`` processes, or the Dask scheduler at ``--scheduler ADDRESS``.
 
@@ -13,6 +14,7 @@ import dataclasses
 import sys
 from typing import Any, Dict, Optional
 
+from ..collision_probability_3d import conjunction_pc_3d
 from ..conjunction import conjunction_pc
 from ..monte_carlo import MonteCarloProgress, conjunction_monte_carlo_pc
 from .cam import read_conjunction
@@ -56,6 +58,9 @@ def run(args: argparse.Namespace) -> int:
     two_d = conjunction_pc(conj, hbr=hbr)
     report: Dict[str, Any] = {"source": label, "pc_2d": two_d.pc, "hbr_km": two_d.hbr,
                               "valid_2d": two_d.valid, "validity": str(two_d.validity)}
+    if args.monte_carlo or args.three_d:
+        p3 = conjunction_pc_3d(conj, hbr=two_d.hbr)
+        report.update({"pc_3d": p3.pc, "nc_3d": p3.nc})
     if args.monte_carlo:
         client = _client(args)
         show = not args.quiet and not args.json and sys.stderr.isatty()
@@ -79,6 +84,8 @@ def run(args: argparse.Namespace) -> int:
     print(f"conjunction: {label}")
     print(f"2D Pc {two_d.pc:.4e} (HBR {two_d.hbr * 1e3:.4g} m)"
           f"{'' if two_d.valid else ' (2D NOT VALID)'}; {two_d.validity}")
+    if args.monte_carlo or args.three_d:
+        print(f"3D Pc {p3.pc:.4e} (Hall 3D-Nc / Coppola entry rate in CW; Nc {p3.nc:.4e})")
     if args.monte_carlo:
         print(f"{mc}; window {mc.window[0]:.4g} .. {mc.window[1]:.4g} s from TCA; "
               f"{mc.samples_per_second:.3g} samples/s")
@@ -94,7 +101,10 @@ def add_parser(sub: "argparse._SubParsersAction[argparse.ArgumentParser]") -> No
                    help="the CDM (KVN or XML; '-': standard input; default: the embedded sample)")
     s.add_argument("--hbr", type=positive, default=None, metavar="M",
                    help="combined hard-body radius, m (default the message's)")
-    s.add_argument("--monte-carlo", action="store_true", help="also the Monte Carlo Pc")
+    s.add_argument("--monte-carlo", action="store_true",
+                   help="also the Monte Carlo Pc (and the 3D Pc)")
+    s.add_argument("--3d", dest="three_d", action="store_true",
+                   help="also the 3D Pc (Hall 2021 3D-Nc / Coppola 2012, CW model)")
     s.add_argument("--samples", type=_samples, default=DEFAULT_SAMPLES, metavar="N",
                    help=f"Monte Carlo samples (default {DEFAULT_SAMPLES:.0e})")
     s.add_argument("--seed", type=lambda v: int(nonnegative(v)), default=0, metavar="S",
