@@ -185,3 +185,32 @@ def test_pc_3d_of_alfano_case_1():
     assert res.converged
     assert res.pc == pytest.approx(0.21680836, rel=1e-3)
     assert not cwpy.conjunction_pc(conj).valid
+
+
+@pytest.mark.skipif(__import__("sys").platform == "win32", reason="SIGINT to a subprocess is POSIX")
+def test_ctrl_c_stops_a_single_huge_chunk_within_half_a_second():
+    # One chunk of 1e10 samples (an hour of work): the stop must come from inside the C++ loop.
+    import os
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    code = ("import numpy as np, cwpy\n"
+            "x0 = np.array([0.03, 0.0, 0.01, 0.0, 0.5, 0.0]); p = np.diag([2.5e-3, 1e-2, 1.6e-3, 1e-12, 1e-12, 1e-12])\n"
+            "print('ready', flush=True)\n"
+            "cwpy.monte_carlo_pc(x0, p, (-10.0, 10.0), 0.02, 10**10, n=cwpy.mean_motion(7000.0),"
+            " chunk_size=10**10)\n"
+            "print('done', flush=True)\n")
+    proc = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True, env=dict(os.environ))
+    assert proc.stdout.readline().strip() == "ready"
+    time.sleep(0.5)
+    assert proc.poll() is None
+    sent = time.perf_counter()
+    proc.send_signal(signal.SIGINT)
+    out, err = proc.communicate(timeout=60)
+    latency = time.perf_counter() - sent
+    assert proc.returncode != 0 and "KeyboardInterrupt" in err, err
+    assert "done" not in out
+    assert latency < 0.5, latency
