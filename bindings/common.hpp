@@ -138,5 +138,6 @@ void wrap_collision_probability(py::module_& m);
 void wrap_maneuver(py::module_& m);
 void wrap_cam(py::module_& m);
 void wrap_cam_trade(py::module_& m);
+void wrap_monte_carlo(py::module_& m);
 
 }  // namespace cwpy

@@ -3,8 +3,6 @@
 #include "common.hpp"
 #include "cw/constants.hpp"
 
-namespace cwpy { void wrap_monte_carlo(py::module_& m); }  // bindings/wrap_monte_carlo.cpp
-
 PYBIND11_MODULE(_core, m) {
   m.doc() = "Compiled core of cwpy (C++ library cw). Use the cwpy package, not this module.";
   m.attr("MU_EARTH") = cw::kMuEarth;
