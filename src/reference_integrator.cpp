@@ -34,10 +34,38 @@ constexpr sunindextype kDimCw = 7;   // x y z vx vy vz m
 constexpr sunindextype kDimNl = 13;  // rho (6), m, chief deviation dc (6): Model::kNonlinear
 constexpr sunindextype kDimEl = 9;   // x..vz, m, chief r, r': Model::kEccentricLinear
 constexpr sunindextype kDimEn = 19;  // rho_I (6), m, chief (6), reference chief (6): kEccentricNonlinear
+constexpr sunindextype kDimZn = 13;  // rho_I (6), m, chief (6): Model::kZonal
 constexpr sunindextype kDimMax = kDimEn;
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 
 // ---- the right-hand side ---------------------------------------------------------------------
+
+/// Zonal gravity of degrees 2..4 at P (km/s^2), without the point mass (reference_integrator.hpp):
+/// a_k = -mu J_k R^k / |P|^(k+2) [-((k+1) P_k(u) + u P_k'(u)) P^ + P_k'(u) z^], u = P_z / |P|.
+void zonal_gravity(double mu, double body_radius, const double (&jk)[3], const double p[3],
+                   double out[3]) noexcept {
+  const double r2 = p[0] * p[0] + p[1] * p[1] + p[2] * p[2];
+  const double r = std::sqrt(r2);
+  const double u = p[2] / r, u2 = u * u;
+  // Legendre polynomials P_k(u) and their derivatives, k = 2, 3, 4
+  const double pk[3] = {0.5 * (3.0 * u2 - 1.0), 0.5 * u * (5.0 * u2 - 3.0),
+                        0.125 * ((35.0 * u2 - 30.0) * u2 + 3.0)};
+  const double dpk[3] = {3.0 * u, 0.5 * (15.0 * u2 - 3.0), 0.5 * u * (35.0 * u2 - 15.0)};
+  double radial = 0.0, polar = 0.0;  // coefficients of P^ and z^
+  double scale = mu / r2;            // mu R^k / r^(k+2), k = 0 here
+  const double ratio = body_radius / r;
+  scale *= ratio;
+  for (int k = 2; k <= 4; ++k) {
+    scale *= ratio;
+    const double j = jk[k - 2];
+    if (j == 0.0) continue;
+    radial += j * scale * (double(k + 1) * pk[k - 2] + u * dpk[k - 2]);
+    polar -= j * scale * dpk[k - 2];
+  }
+  out[0] = radial * p[0] / r;
+  out[1] = radial * p[1] / r;
+  out[2] = radial * p[2] / r + polar;
+}
 
 enum class RhsFault { kNone, kForcing, kMass, kCancelled };
 
@@ -50,6 +78,9 @@ struct Problem {
   double ecc = 0.0;     // kEccentric*
   double nu0 = 0.0;     // kEccentric*: true anomaly at t0
   double h = 0.0;       // kEccentric*: specific angular momentum sqrt(mu a (1 - e^2)) (km^2/s)
+  double jk[3] = {0.0, 0.0, 0.0};  // kZonal: J2, J3, J4
+  double body_radius = 0.0;        // kZonal
+  double inc = 0.0, raan = 0.0, u0 = 0.0;  // kZonal: chief orbit at t0
   // The arc being integrated: forcing is evaluated only strictly inside (lo, hi).
   double lo = 0.0;
   double hi = 0.0;
@@ -111,6 +142,7 @@ struct Problem {
       case Model::kNonlinear: return kDimNl;
       case Model::kEccentricLinear: return kDimEl;
       case Model::kEccentricNonlinear: return kDimEn;
+      case Model::kZonal: return kDimZn;
       case Model::kClohessyWiltshire: break;
     }
     return kDimCw;
@@ -130,6 +162,19 @@ struct Problem {
     v[2] = 0.0;
   }
 
+  /// kZonal: the chief's circular Keplerian state at t0 (inertial, body pole along z).
+  void zonal_chief_at_epoch(double r[3], double v[3]) const noexcept {
+    const double cn = std::cos(raan), sn = std::sin(raan), ci = std::cos(inc), si = std::sin(inc);
+    const double node[3] = {cn, sn, 0.0};
+    const double north[3] = {-ci * sn, ci * cn, si};
+    const double cu = std::cos(u0), su = std::sin(u0);
+    const double speed = std::sqrt(mu / radius);
+    for (int k = 0; k < 3; ++k) {
+      r[k] = radius * (cu * node[k] + su * north[k]);
+      v[k] = speed * (-su * node[k] + cu * north[k]);
+    }
+  }
+
   /// Integrated state at t0 from the relative state x0 (RSW) and the mass.
   void initial_state(const Vec6<double>& x0, double mass0, double* y) const noexcept {
     for (int k = 0; k < 6; ++k) y[k] = x0[k];
@@ -139,9 +184,13 @@ struct Problem {
       const double p = radius * (1.0 - ecc) * (1.0 + ecc);
       y[7] = p / (1.0 + ecc * std::cos(nu0));
       y[8] = std::sqrt(mu / p) * ecc * std::sin(nu0);
-    } else if (model == Model::kEccentricNonlinear) {
+    } else if (model == Model::kEccentricNonlinear || model == Model::kZonal) {
       double r[3], v[3], c[9], om[3];
-      chief_at_epoch(r, v);
+      if (model == Model::kZonal) {
+        zonal_chief_at_epoch(r, v);
+      } else {
+        chief_at_epoch(r, v);
+      }
       rsw_frame(r, v, c, om);
       double rho[3];
       for (int i = 0; i < 3; ++i) {
@@ -152,20 +201,25 @@ struct Problem {
       for (int i = 0; i < 3; ++i) {
         y[i] = rho[i];
         y[3 + i] = c[3 * i] * x0[3] + c[3 * i + 1] * x0[4] + c[3 * i + 2] * x0[5] + wr[i];
-        y[7 + i] = y[13 + i] = r[i];
-        y[10 + i] = y[16 + i] = v[i];
+        y[7 + i] = r[i];
+        y[10 + i] = v[i];
+        if (model == Model::kEccentricNonlinear) {
+          y[13 + i] = r[i];
+          y[16 + i] = v[i];
+        }
       }
     }
   }
 
   /// Relative state [x..vz] (RSW) from the integrated state.
   void output_state(const double* y, double out[6]) const noexcept {
-    if (model != Model::kEccentricNonlinear) {
+    if (model != Model::kEccentricNonlinear && model != Model::kZonal) {
       for (int k = 0; k < 6; ++k) out[k] = y[k];
       return;
     }
     double c[9], om[3], wr[3];
-    rsw_frame(y + 13, y + 16, c, om);
+    const int frame = model == Model::kZonal ? 7 : 13;  // the chief itself, or the reference chief
+    rsw_frame(y + frame, y + frame + 3, c, om);
     cross(om, y, wr);
     const double dv[3] = {y[3] - wr[0], y[4] - wr[1], y[5] - wr[2]};
     for (int j = 0; j < 3; ++j) {
@@ -225,6 +279,35 @@ struct Problem {
     return 0;
   }
 
+  // Model::kZonal: y = [rho_I, rho_I', m, R_c, V_c] (inertial), thrust in the chief's RSW axes.
+  int rhs_zonal(double t, const double* y, double* yd) const noexcept {
+    double ac[3], ad[3];
+    double mdot = 0.0;
+    const int rc = object_terms(t, y[6], ac, ad, &mdot);
+    if (rc != 0) return rc;
+    double c[9], om[3];
+    rsw_frame(y + 7, y + 10, c, om);
+    const double pd[3] = {y[7] + y[0], y[8] + y[1], y[9] + y[2]};
+    double gr[3], gc[3], zc[3], zd[3];
+    gravity_difference(mu, y + 7, y, gr);  // point mass: g(R_c + rho) - g(R_c), no cancellation
+    gravity(mu, y + 7, gc);
+    zonal_gravity(mu, body_radius, jk, y + 7, zc);
+    zonal_gravity(mu, body_radius, jk, pd, zd);
+    for (int i = 0; i < 3; ++i) {
+      double arel = 0.0, achief = 0.0;
+      for (int j = 0; j < 3; ++j) {
+        arel += c[3 * i + j] * (ad[j] - ac[j]);
+        achief += c[3 * i + j] * ac[j];
+      }
+      yd[i] = y[3 + i];
+      yd[3 + i] = gr[i] + (zd[i] - zc[i]) + arel;
+      yd[7 + i] = y[10 + i];
+      yd[10 + i] = gc[i] + zc[i] + achief;
+    }
+    yd[6] = mdot;
+    return 0;
+  }
+
   // Model::kNonlinear: y = [rho (6), m, dc (6)], see the header.
   int rhs_nonlinear(double t, const double* y, double* yd) const noexcept {
     double ac[3];
@@ -261,6 +344,7 @@ struct Problem {
     if (model == Model::kNonlinear) return rhs_nonlinear(t, y, yd);
     if (model == Model::kEccentricLinear) return rhs_eccentric_linear(t, y, yd);
     if (model == Model::kEccentricNonlinear) return rhs_eccentric_nonlinear(t, y, yd);
+    if (model == Model::kZonal) return rhs_zonal(t, y, yd);
     double a[3];
     double mdot = 0.0;
     const int rc = forcing_terms(t, y[6], a, &mdot);
@@ -421,6 +505,51 @@ int jac_eccentric_nonlinear(const Problem& p, double t, const double* yv, SUNMat
   return 0;
 }
 
+// Model::kZonal Jacobian (13x13): the point-mass gravity gradients (the zonal terms, ~1e-3 of them,
+// and the thrust's dependence on the chief's frame are left out: they only slow the Newton iteration);
+// the mass column by a forward difference of the forcing.
+int jac_zonal(const Problem& p, double t, const double* yv, SUNMatrix jac) noexcept {
+  const double pd[3] = {yv[7] + yv[0], yv[8] + yv[1], yv[9] + yv[2]};
+  double gd[9], gc[9];
+  gravity_gradient(p.mu, pd, gd);
+  gravity_gradient(p.mu, yv + 7, gc);
+  for (sunindextype i = 0; i < 3; ++i) {
+    SM_ELEMENT_D(jac, i, 3 + i) = 1.0;
+    SM_ELEMENT_D(jac, 7 + i, 10 + i) = 1.0;
+    for (sunindextype j = 0; j < 3; ++j) {
+      const auto ij = static_cast<std::size_t>(3 * i + j);
+      SM_ELEMENT_D(jac, 3 + i, j) = gd[ij];
+      SM_ELEMENT_D(jac, 3 + i, 7 + j) = gd[ij] - gc[ij];
+      SM_ELEMENT_D(jac, 10 + i, 7 + j) = gc[ij];
+    }
+  }
+  if (p.forcing != nullptr) {
+    const double m = yv[6];
+    const double dm = std::sqrt(kEps) * std::max(std::fabs(m), 1.0);
+    double ac0[3], ad0[3], ac1[3], ad1[3];
+    double md0 = 0.0, md1 = 0.0;
+    int rc = p.object_terms(t, m, ac0, ad0, &md0);
+    if (rc != 0) return rc;
+    rc = p.object_terms(t, m + dm, ac1, ad1, &md1);
+    if (rc != 0) return rc;
+    double c[9], om[3];
+    rsw_frame(yv + 7, yv + 10, c, om);
+    const double inv = 1.0 / ((m + dm) - m);
+    for (sunindextype i = 0; i < 3; ++i) {
+      double drel = 0.0, dchief = 0.0;
+      for (sunindextype j = 0; j < 3; ++j) {
+        const double cij = c[3 * i + j];
+        drel += cij * ((ad1[j] - ac1[j]) - (ad0[j] - ac0[j]));
+        dchief += cij * (ac1[j] - ac0[j]);
+      }
+      SM_ELEMENT_D(jac, 3 + i, 6) = drel * inv;
+      SM_ELEMENT_D(jac, 10 + i, 6) = dchief * inv;
+    }
+    SM_ELEMENT_D(jac, 6, 6) = (md1 - md0) * inv;
+  }
+  return 0;
+}
+
 // Jacobian d f / d y (7x7, column-major dense). The CW block is exact; the mass column is a forward
 // difference of the forcing (the mass only enters through the forcing).
 int jac_callback(double t, N_Vector y, N_Vector /*fy*/, SUNMatrix jac, void* user_data,
@@ -432,6 +561,7 @@ int jac_callback(double t, N_Vector y, N_Vector /*fy*/, SUNMatrix jac, void* use
   if (p->model == Model::kNonlinear) return jac_nonlinear(*p, t, yv, jac);
   if (p->model == Model::kEccentricLinear) return jac_eccentric_linear(*p, t, yv, jac);
   if (p->model == Model::kEccentricNonlinear) return jac_eccentric_nonlinear(*p, t, yv, jac);
+  if (p->model == Model::kZonal) return jac_zonal(*p, t, yv, jac);
   SM_ELEMENT_D(jac, 0, 3) = 1.0;
   SM_ELEMENT_D(jac, 1, 4) = 1.0;
   SM_ELEMENT_D(jac, 2, 5) = 1.0;
@@ -470,7 +600,8 @@ const char* validate(const Vec6<double>& x0, double mass0, double t0, const doub
   if (!std::isfinite(t0)) return "t0: must be finite";
   if (const char* e = support::solver_settings_message(o.tol, o.max_step, o.method)) return e;
   if (o.model != Model::kClohessyWiltshire && o.model != Model::kNonlinear &&
-      o.model != Model::kEccentricLinear && o.model != Model::kEccentricNonlinear) {
+      o.model != Model::kEccentricLinear && o.model != Model::kEccentricNonlinear &&
+      o.model != Model::kZonal) {
     return "model: unknown or unimplemented model";
   }
   const bool eccentric = o.model == Model::kEccentricLinear || o.model == Model::kEccentricNonlinear;
@@ -480,7 +611,19 @@ const char* validate(const Vec6<double>& x0, double mass0, double t0, const doub
     }
     if (!std::isfinite(o.true_anomaly)) return "nu0: true anomaly must be finite (rad)";
   }
-  if (o.model == Model::kNonlinear || eccentric) {
+  if (o.model == Model::kZonal) {
+    if (!std::isfinite(o.j2) || !std::isfinite(o.j3) || !std::isfinite(o.j4)) {
+      return "j2: zonal coefficients j2, j3, j4 must be finite";
+    }
+    if (!(std::isfinite(o.body_radius) && o.body_radius >= 0.0)) {
+      return "body_radius: must be finite and >= 0 (km)";
+    }
+    if (!std::isfinite(o.inclination) || !std::isfinite(o.raan) ||
+        !std::isfinite(o.argument_of_latitude)) {
+      return "inclination: inclination, raan and argument_of_latitude must be finite (rad)";
+    }
+  }
+  if (o.model == Model::kNonlinear || eccentric || o.model == Model::kZonal) {
     if (!finite_positive(o.mu)) return "mu: gravitational parameter must be finite and > 0 (km^3/s^2)";
     if (!(std::isfinite(o.radius) && o.radius >= 0.0)) {
       return eccentric ? "a: semi-major axis must be finite and > 0 (km), or 0 to derive it from n and mu"
@@ -538,6 +681,13 @@ class Integrator {
     p_.nu0 = o.true_anomaly;
     p_.h = std::sqrt(o.mu * p_.radius * (1.0 - o.eccentricity) * (1.0 + o.eccentricity));
     p_.cancel = o.cancel;
+    p_.jk[0] = o.j2;
+    p_.jk[1] = o.j3;
+    p_.jk[2] = o.j4;
+    p_.body_radius = o.body_radius;
+    p_.inc = o.inclination;
+    p_.raan = o.raan;
+    p_.u0 = o.argument_of_latitude;
   }
 
   static sunindextype dimension(Model model) noexcept {

@@ -55,6 +55,22 @@
 /// C |rho| / a relative, with C steep in e (measured over two orbits: 19 at e = 0.1, 178 at 0.5,
 /// 1160 at 0.7; tests/reference/test_eccentric_cvode.cpp).
 ///
+/// Model::kZonal ("J2 truth"): both objects under point-mass gravity plus the zonal harmonics J2
+/// (and optionally J3, J4) of the central body, integrated in the body-centred inertial frame whose z
+/// axis is the body's pole: rho_I'' = g(R_c + rho_I) - g(R_c) + C (a_d - a_c), R_c'' = g(R_c) + C a_c,
+/// g = point mass (Battin's difference, above) + zonal terms a_k = -mu J_k R^k / |P|^(k+2)
+/// [-((k+1) P_k(u) + u P_k'(u)) P^ + P_k'(u) z^], u = P_z / |P| (the gradient of
+/// -mu J_k R^k P_k(u) / |P|^(k+1); for k = 2 the familiar -(3/2) mu J2 R^2 / |P|^5 [x (1 - 5 u^2),
+/// y (1 - 5 u^2), z (3 - 5 u^2)]). State [rho_I, rho_I', m, R_c, V_c] (13 components). The chief
+/// starts on the circular Keplerian orbit of radius a (options.radius or (mu / n^2)^(1/3)), speed
+/// sqrt(mu / a), inclination options.inclination, node options.raan and argument of latitude
+/// options.argument_of_latitude; J2 then makes it osculate about that orbit (radius oscillation
+/// ~ J2 R^2 / a). The frame of the input and output states is the chief's own RSW frame (axes from its
+/// inertial position and velocity, C above), the state deputy minus chief, velocities relative to
+/// the frame rotating at omega = R_c x V_c / |R_c|^2 (the map of kEccentricNonlinear). n is only used
+/// to derive a. Checks: tests/reference/test_zonal_cvode.cpp (secular nodal rate, energy and the
+/// polar angular momentum without thrust, the kNonlinear model at J2 = 0).
+///
 /// Compiled, not header-only: link the CMake target `cw::reference` (built only when SUNDIALS >= 6 is
 /// found; CMake variable CW_HAS_CVODE). Everything here is thread-safe: each call owns its own
 /// SUNDIALS context and solver memory. No function throws.
@@ -74,6 +90,7 @@ enum class Model {
   kNonlinear = 1,          ///< two-body motion of both objects, relative state in the rotating frame
   kEccentricLinear = 2,    ///< linearized motion about an eccentric Keplerian chief (see above)
   kEccentricNonlinear = 3, ///< two-body motion of both objects about an eccentric chief orbit
+  kZonal = 4,              ///< point mass + zonal J2 (J3, J4) motion of both objects ("J2 truth")
 };
 
 /// CVODE linear multistep family. Both use a Newton iteration with a dense linear solver and the
@@ -115,6 +132,16 @@ struct Options {
   /// Polled from the right-hand side (cw/parallel.hpp, on the calling thread); once set the
   /// integration stops and fails with Status::kCancelled. Null: never cancelled.
   Cancellation* cancel = nullptr;
+  /// kZonal only: unnormalized zonal coefficients of the central body (finite; 0 = left out) and its
+  /// equatorial radius (km, finite, >= 0). Defaults: Earth (EGM96 J2, J3, J4; WGS-84 radius) with
+  /// J3 = J4 = 0, i.e. point mass + J2.
+  double j2 = 1.08262668e-3;
+  double j3 = 0.0;  ///< Earth: -2.53265649e-6
+  double j4 = 0.0;  ///< Earth: -1.61962159e-6
+  double body_radius = 6378.137;
+  double inclination = 0.0;           ///< kZonal only: chief inclination at t0 (rad), finite
+  double raan = 0.0;                  ///< kZonal only: chief right ascension of the node at t0 (rad), finite
+  double argument_of_latitude = 0.0;  ///< kZonal only: chief argument of latitude at t0 (rad), finite
 };
 
 /// Thrust and mass flow acting on the relative state. Implemented by burn plans.

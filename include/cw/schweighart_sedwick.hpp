@@ -222,17 +222,28 @@ inline void ss_propagate_state(const SchweighartSedwick<double>& m, double t, co
   out[5] = cz * v[2] - q * sz * r[2];
 }
 
-/// The model in double for the double kernels. A float model's derived fields are each rounded to
-/// float, so kappa^2 - 1 and radial_gain differ by ~1e-7, and the closed form (which needs
-/// kappa^2 - 1 = radial_gain exactly) would drift from the ODE by that much per radian; they are
-/// recomputed in double from the float model's r, i, J2 (R/r)^2 and n instead.
+/// The model in double for the double kernels. The closed forms solve the system defined by
+/// (w, kappa, q) exactly when radial_gain = kappa^2 - 1; a float model's fields are each rounded
+/// to float, so that identity fails by ~1e-7 (a drift of that much per radian): the float fields
+/// are widened exactly and radial_gain is recomputed in double as kappa^2 - 1.
 template <typename Scalar>
 SchweighartSedwick<double> ss_in_double(const SchweighartSedwick<Scalar>& m) noexcept {
   if constexpr (std::is_same_v<Scalar, double>) {
     return m;
   } else {
-    return schweighart_sedwick_from_reduced(double(m.radius), double(m.inclination),
-                                            double(m.j2_ratio), double(m.n));
+    const double kappa = double(m.coupling);
+    return SchweighartSedwick<double>{double(m.radius),
+                                      double(m.inclination),
+                                      double(m.j2_ratio),
+                                      double(m.n),
+                                      double(m.s),
+                                      double(m.c),
+                                      double(m.in_plane_frequency),
+                                      kappa,
+                                      kappa * kappa - 1.0,
+                                      double(m.cross_track_frequency),
+                                      double(m.nodal_rate),
+                                      double(m.nodal_rate_per_inclination)};
   }
 }
 

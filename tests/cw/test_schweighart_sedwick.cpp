@@ -46,6 +46,21 @@ Eigen::Matrix<long double, 6, 6> ss_system(const cw::SchweighartSedwick<double>&
   return a;
 }
 
+/// The same system from the fields the double closed forms use, (w, kappa, q) with kappa^2 - 1 in
+/// place of radial_gain (kappa w = 2 n c, (kappa^2 - 1) w^2 = (5 c^2 - 2) n^2): for float models,
+/// whose fields are rounded separately (cw::detail::ss_in_double).
+Eigen::Matrix<long double, 6, 6> ss_system_fields(const cw::SchweighartSedwick<double>& m) {
+  using L = long double;
+  Eigen::Matrix<L, 6, 6> a = Eigen::Matrix<L, 6, 6>::Zero();
+  const L w = m.in_plane_frequency, k = m.coupling, q = m.cross_track_frequency;
+  a(0, 3) = a(1, 4) = a(2, 5) = 1;
+  a(3, 0) = (k * k - 1) * w * w;
+  a(3, 4) = k * w;
+  a(4, 3) = -k * w;
+  a(5, 2) = -q * q;
+  return a;
+}
+
 /// exp(A t) by scaling and squaring of a Taylor series in long double (nondimensional time n t).
 Eigen::Matrix<long double, 6, 6> expm(const Eigen::Matrix<long double, 6, 6>& a, long double n,
                                       long double t) {
@@ -121,7 +136,7 @@ TEMPLATE_TEST_CASE("SS stm: against exp(A t), group property, propagate", "[ss]"
   for (const auto& o : kOrbits) {
     const auto m = model<S>(o[0], o[1]);
     const auto md = cw::detail::ss_in_double(m);  // the model as propagate uses it
-    const auto a = ss_system(md);
+    const auto a = std::is_same_v<S, double> ? ss_system(md) : ss_system_fields(md);
     for (double nt : {1e-6, 0.3, 1.0, 2.0 * cw::kPi, 17.0, 200.0, -3.0}) {
       const double td = nt / md.n;
       const S t = S(td);
