@@ -3,7 +3,7 @@
 find_package(benchmark REQUIRED)
 find_package(Threads REQUIRED)
 add_executable(cw_bench bench_stm.cpp bench_sici.cpp bench_burns.cpp bench_collision.cpp
-                        bench_reference.cpp)
+                        bench_reference.cpp bench_ss.cpp)
 target_link_libraries(cw_bench PRIVATE cw::cw cw_simd cw_warnings benchmark::benchmark_main Threads::Threads)
 
 # Peers: the CVODE reference (when SUNDIALS was found) and Boost.Odeint (header-only, Debian

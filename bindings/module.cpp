@@ -3,6 +3,8 @@
 #include "common.hpp"
 #include "cw/constants.hpp"
 
+namespace cwpy { void wrap_schweighart_sedwick(py::module_& m); }  // wrap_schweighart_sedwick.cpp
+
 PYBIND11_MODULE(_core, m) {
   m.doc() = "Compiled core of cwpy (C++ library cw). Use the cwpy package, not this module.";
   m.attr("MU_EARTH") = cw::kMuEarth;
@@ -26,5 +28,6 @@ PYBIND11_MODULE(_core, m) {
   cwpy::wrap_maneuver(m);
   cwpy::wrap_collision_probability(m);
   cwpy::wrap_cam(m);
+  cwpy::wrap_schweighart_sedwick(m);
   cwpy::bind_limits(m);
 }

@@ -82,6 +82,8 @@ struct SchweighartSedwick {
   Scalar cross_track_frequency;   ///< q = k = n c + (3/2) n J2 (R/r)^2 cos^2 i (rad/s)
   Scalar nodal_rate;              ///< Omega_dot = -(3/2) n J2 (R/r)^2 cos i (rad/s)
   Scalar nodal_rate_per_inclination;  ///< d Omega_dot / d i = (3/2) n J2 (R/r)^2 sin i (rad/s/rad)
+  Scalar inv_in_plane_frequency;      ///< 1 / w, rounded once (s)
+  Scalar inv_cross_track_frequency;   ///< 1 / q, rounded once (s)
 };
 
 namespace detail {
@@ -110,6 +112,8 @@ SchweighartSedwick<Scalar> schweighart_sedwick_from_reduced(Scalar radius, Scala
   m.cross_track_frequency = n * m.c + precession * ci * ci;
   m.nodal_rate = -precession * ci;
   m.nodal_rate_per_inclination = precession * si;
+  m.inv_in_plane_frequency = Scalar(1) / m.in_plane_frequency;
+  m.inv_cross_track_frequency = Scalar(1) / m.cross_track_frequency;
   return m;
 }
 
@@ -190,33 +194,60 @@ Mat6<Scalar> stm(Scalar t, const SchweighartSedwick<Scalar>& m) noexcept {
 
 namespace detail {
 
+/// Below this |(q - w) t|, the cross-track phase's sine and cosine are those of the in-plane
+/// phase rotated by the small angle (Taylor series, terms below 1e-20), which is cheaper than a
+/// second argument reduction.
+inline constexpr double kSsSmallPhaseGap = 0.0625;
+
+/// sin and cos of the exact cross-track phase q t: from {s, c} = sin, cos of fl(w t) (its rounding
+/// error dp) rotated by e = dp + (q - w) t, when |e| <= kSsSmallPhaseGap (q - w is exact: Sterbenz,
+/// q / w is within a factor 2 of 1; (q - w) t carries its product error), else from its own
+/// reduction. Errors: a few ulp of 1.
+inline void ss_cross_track_sincos(double w, double q, double t, double dp, double s, double c,
+                                  double& sz, double& cz) noexcept {
+  const double gap = q - w;
+  const double d = gap * t;
+  const double e = dp + (d + product_error(gap, t, d));
+  if (std::fabs(e) <= kSsSmallPhaseGap) {
+    const double e2 = e * e;
+    // sin e = e (1 - e^2/3! + e^4/5! - ...), 1 - cos e = e^2/2 (1 - e^2/(3 4) + ...), to e^10
+    const double sin_e = e * (1.0 - e2 / 6.0 * (1.0 - e2 / 20.0 * (1.0 - e2 / 42.0 * (1.0 - e2 / 72.0))));
+    const double omc_e = e2 / 2.0 * (1.0 - e2 / 12.0 * (1.0 - e2 / 30.0 * (1.0 - e2 / 56.0 * (1.0 - e2 / 90.0))));
+    sz = s + (c * sin_e - s * omc_e);
+    cz = c - (c * omc_e + s * sin_e);
+    return;
+  }
+  const double pz = q * t;
+  const double dpz = product_error(q, t, pz);
+  const SinCosOmc<double> kz = phase_sincos(pz);
+  sz = kz.s + dpz * kz.c;
+  cz = kz.c - dpz * kz.s;
+}
+
 /// Phi(t) x0 for the SS model in double: the in-plane entries at phase p = w t (fl(w t) plus its
-/// rounding error dp, first-order corrections as cw::detail::propagate_state) from sincos `k`, the
-/// cross-track at phase q t from `kz`.
+/// rounding error dp, first-order corrections as cw::detail::propagate_state), the cross-track at
+/// the phase q t (ss_cross_track_sincos).
 inline void ss_propagate_state(const SchweighartSedwick<double>& m, double t, const double (&r)[3],
                                const double (&v)[3], double (&out)[6]) noexcept {
   const double w = m.in_plane_frequency, q = m.cross_track_frequency;
   const double kap = m.coupling, gain = m.radial_gain;
   const double p = w * t;
   const double dp = product_error(w, t, p);
-  const double pz = q * t;
-  const double dpz = product_error(q, t, pz);
   const SinCosOmc<double> k = phase_sincos(p);
-  const SinCosOmc<double> kz = phase_sincos(pz);
+  double sz = 0.0, cz = 0.0;
+  ss_cross_track_sincos(w, q, t, dp, k.s, k.c, sz, cz);
   const double xms0 = std::fabs(p) < 2.0 ? p * (p * p) * x_minus_sin_over_cube(p) : p - k.s;
   const double s = k.s + dp * k.c;
   const double c = k.c - dp * k.s;
   const double omc = k.omc + dp * k.s;
   const double xms = xms0 + dp * k.omc;
   const double phase = p + dp;
-  const double sz = kz.s + dpz * kz.c;
-  const double cz = kz.c - dpz * kz.s;
-  const double iw = 1.0 / w;
+  const double iw = m.inv_in_plane_frequency;
   const double kap_omc = kap * omc;
   const double kap_s = kap * s;
   out[0] = (1.0 + gain * omc) * r[0] + (s * v[0] + kap_omc * v[1]) * iw;
   out[1] = r[1] - kap * gain * xms * r[0] + ((phase - kap * kap * xms) * v[1] - kap_omc * v[0]) * iw;
-  out[2] = cz * r[2] + sz * v[2] / q;
+  out[2] = cz * r[2] + sz * v[2] * m.inv_cross_track_frequency;
   out[3] = gain * w * s * r[0] + c * v[0] + kap_s * v[1];
   out[4] = (1.0 - kap * kap_omc) * v[1] - kap_s * v[0] - kap * gain * w * omc * r[0];
   out[5] = cz * v[2] - q * sz * r[2];
@@ -243,7 +274,9 @@ SchweighartSedwick<double> ss_in_double(const SchweighartSedwick<Scalar>& m) noe
                                       kappa * kappa - 1.0,
                                       double(m.cross_track_frequency),
                                       double(m.nodal_rate),
-                                      double(m.nodal_rate_per_inclination)};
+                                      double(m.nodal_rate_per_inclination),
+                                      1.0 / double(m.in_plane_frequency),
+                                      1.0 / double(m.cross_track_frequency)};
   }
 }
 

@@ -20,7 +20,7 @@ CvodeMethod = _core.CvodeMethod
 #: "linear" / "nonlinear" for :func:`cwpy.integrate_eccentric`).
 Model = _core.Model
 
-__all__ = ["CvodeMethod", "Model", "integrate"]
+__all__ = ["CvodeMethod", "Model", "integrate", "integrate_j2"]
 
 
 @old_spellings(renamed={"times": "t", "R": "a"})
@@ -99,3 +99,75 @@ def integrate(x0: ArrayLike, t: ArrayLike, n: Scalar, t0: Scalar = 0.0, rtol: Sc
                                           core_model, a_f, mu_f)
         return states
     return _core.integrate(x, tt, nn, t0f, *tol, method)
+
+
+def integrate_j2(x0: ArrayLike, t: ArrayLike, n: Scalar, inclination: Scalar, t0: Scalar = 0.0,
+                 burns: Optional[Burns] = None, mass0: Scalar = 1.0, raan: Scalar = 0.0,
+                 argument_of_latitude: Scalar = 0.0, j2: Scalar = _core.J2_EARTH,
+                 j3: Scalar = 0.0, j4: Scalar = 0.0, body_radius: Scalar = _core.R_EARTH,
+                 a: Optional[Scalar] = None, mu: Scalar = MU_EARTH, rtol: Scalar = 1e-13,
+                 atol_position: Scalar = 1e-15, atol_velocity: Scalar = 1e-18,
+                 atol_mass: Scalar = 1e-12, method: CvodeMethodArg = "adams") -> FloatArray:
+    """J2 truth: both objects under point mass + zonal J2 (J3, J4 optional), integrated by CVODE.
+
+    Both objects are propagated in the body-centred inertial frame (z along the pole); the chief
+    starts on the circular Keplerian orbit of radius ``a`` with the given inclination, node and
+    argument of latitude, and the result is deputy minus chief in the chief's own RSW frame
+    (velocities relative to that rotating frame), the state the CW and Schweighart-Sedwick models
+    approximate (``cw::reference::Model::kZonal``).
+
+    Parameters
+    ----------
+    x0 : array_like, shape (6,)
+        Relative state at ``t0`` (deputy minus chief, chief RSW), km and km/s.
+    t : array_like, shape (N,)
+        Output times, s, sorted in the direction of integration.
+    n : float
+        Mean motion ``sqrt(mu / a^3)`` of the chief's initial orbit, rad/s (gives ``a``).
+    inclination : float
+        Chief inclination at ``t0``, rad.
+    t0 : float, optional
+        Initial time, s, on the burns' time axis.
+    burns : burn or sequence of burns, optional
+        Thrust arcs, as for :func:`integrate` (mass as a state, thrust in the chief's RSW axes).
+    mass0 : float, optional
+        Vehicle mass for a coast, kg (with burns the burns' own mass is used).
+    raan, argument_of_latitude : float, optional
+        Chief node and argument of latitude at ``t0``, rad.
+    j2, j3, j4 : float, optional
+        Zonal coefficients (Earth: ``J2_EARTH``, -2.53265649e-6, -1.61962159e-6); 0 leaves one out.
+    body_radius : float, optional
+        Equatorial radius of the body, km.
+    a, mu : float, optional
+        Chief orbit radius (km; default ``(mu / n^2)^(1/3)``) and gravitational parameter.
+    rtol, atol_position, atol_velocity, atol_mass : float, optional
+        CVODE tolerances.
+    method : {"adams", "bdf"} or CvodeMethod, optional
+        Linear multistep family.
+
+    Returns
+    -------
+    ndarray, shape (N, 6)
+
+    Raises
+    ------
+    RuntimeError
+        When the extension was built without SUNDIALS.
+    ValueError
+        On an invalid parameter (the message names it).
+    """
+    if not HAS_CVODE:
+        raise RuntimeError("integrate_j2: cwpy was built without SUNDIALS CVODE (cwpy.HAS_CVODE is False)")
+    tt = _f64(t, "t")
+    if tt.ndim == 0:
+        tt = tt.reshape(1)
+    _enum(method, "method", CvodeMethod, parse=False)
+    states, _ = _core.integrate_zonal(
+        _f64(x0, "x0"), tt, _scalar(n, "n"), _scalar(t0, "t0"), burns, _scalar(mass0, "mass0"),
+        _scalar(rtol, "rtol"), _scalar(atol_position, "atol_position"),
+        _scalar(atol_velocity, "atol_velocity"), _scalar(atol_mass, "atol_mass"), method,
+        0.0 if a is None else _scalar(a, "a"), _scalar(mu, "mu"), _scalar(j2, "j2"),
+        _scalar(j3, "j3"), _scalar(j4, "j4"), _scalar(body_radius, "body_radius"),
+        _scalar(inclination, "inclination"), _scalar(raan, "raan"),
+        _scalar(argument_of_latitude, "argument_of_latitude"))
+    return states

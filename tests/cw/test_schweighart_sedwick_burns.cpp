@@ -97,6 +97,8 @@ cw::SchweighartSedwick<S> model_of(const SsRow& r) {
   m.coupling = S(r.kappa);
   m.radial_gain = S(r.kappa * r.kappa - 1.0);
   m.cross_track_frequency = S(r.q);
+  m.inv_in_plane_frequency = S(1) / m.in_plane_frequency;
+  m.inv_cross_track_frequency = S(1) / m.cross_track_frequency;
   return m;
 }
 
