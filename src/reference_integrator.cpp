@@ -81,6 +81,7 @@ struct Problem {
   double jk[3] = {0.0, 0.0, 0.0};  // kZonal: J2, J3, J4
   double body_radius = 0.0;        // kZonal
   double inc = 0.0, raan = 0.0, u0 = 0.0;  // kZonal: chief orbit at t0
+  double chief_speed = 0.0;                // kZonal: 0 = sqrt(mu / a)
   // The arc being integrated: forcing is evaluated only strictly inside (lo, hi).
   double lo = 0.0;
   double hi = 0.0;
@@ -168,7 +169,7 @@ struct Problem {
     const double node[3] = {cn, sn, 0.0};
     const double north[3] = {-ci * sn, ci * cn, si};
     const double cu = std::cos(u0), su = std::sin(u0);
-    const double speed = std::sqrt(mu / radius);
+    const double speed = chief_speed > 0.0 ? chief_speed : std::sqrt(mu / radius);
     for (int k = 0; k < 3; ++k) {
       r[k] = radius * (cu * node[k] + su * north[k]);
       v[k] = speed * (-su * node[k] + cu * north[k]);
@@ -622,6 +623,9 @@ const char* validate(const Vec6<double>& x0, double mass0, double t0, const doub
         !std::isfinite(o.argument_of_latitude)) {
       return "inclination: inclination, raan and argument_of_latitude must be finite (rad)";
     }
+    if (!(std::isfinite(o.chief_speed) && o.chief_speed >= 0.0)) {
+      return "chief_speed: must be finite and >= 0 (km/s; 0 = circular Keplerian)";
+    }
   }
   if (o.model == Model::kNonlinear || eccentric || o.model == Model::kZonal) {
     if (!finite_positive(o.mu)) return "mu: gravitational parameter must be finite and > 0 (km^3/s^2)";
@@ -688,6 +692,7 @@ class Integrator {
     p_.inc = o.inclination;
     p_.raan = o.raan;
     p_.u0 = o.argument_of_latitude;
+    p_.chief_speed = o.chief_speed;
   }
 
   static sunindextype dimension(Model model) noexcept {

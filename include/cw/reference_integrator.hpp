@@ -63,7 +63,7 @@
 /// -mu J_k R^k P_k(u) / |P|^(k+1); for k = 2 the familiar -(3/2) mu J2 R^2 / |P|^5 [x (1 - 5 u^2),
 /// y (1 - 5 u^2), z (3 - 5 u^2)]). State [rho_I, rho_I', m, R_c, V_c] (13 components). The chief
 /// starts on the circular Keplerian orbit of radius a (options.radius or (mu / n^2)^(1/3)), speed
-/// sqrt(mu / a), inclination options.inclination, node options.raan and argument of latitude
+/// sqrt(mu / a) (or options.chief_speed), inclination options.inclination, node options.raan and argument of latitude
 /// options.argument_of_latitude; J2 then makes it osculate about that orbit (radius oscillation
 /// ~ J2 R^2 / a). The frame of the input and output states is the chief's own RSW frame (axes from its
 /// inertial position and velocity, C above), the state deputy minus chief, velocities relative to
@@ -142,6 +142,10 @@ struct Options {
   double inclination = 0.0;           ///< kZonal only: chief inclination at t0 (rad), finite
   double raan = 0.0;                  ///< kZonal only: chief right ascension of the node at t0 (rad), finite
   double argument_of_latitude = 0.0;  ///< kZonal only: chief argument of latitude at t0 (rad), finite
+  /// kZonal only: the chief's speed at t0 (km/s, along-track), finite and >= 0; 0 = the Keplerian
+  /// circular speed sqrt(mu / a). E.g. a n c puts it on the Schweighart-Sedwick reference orbit
+  /// (rate n c, cw/schweighart_sedwick.hpp), which stays circular on average under J2.
+  double chief_speed = 0.0;
 };
 
 /// Thrust and mass flow acting on the relative state. Implemented by burn plans.
