@@ -38,7 +38,7 @@ py::tuple integrate_zonal(const Array& x0, const Array& times, double n, double 
                           double mass0, double rtol, double atol_position, double atol_velocity,
                           double atol_mass, py::handle method, double radius, double mu, double j2,
                           double j3, double j4, double body_radius, double inclination, double raan,
-                          double argument_of_latitude) {
+                          double argument_of_latitude, double chief_speed) {
   const cw::Vec6<double> x = vec6(x0, "x0");
   require_shape(times, "times", 1, -1);
   const cw::BurnPlan<double> plan = plan_from(burns);
@@ -53,6 +53,7 @@ py::tuple integrate_zonal(const Array& x0, const Array& times, double n, double 
   opt.inclination = inclination;
   opt.raan = raan;
   opt.argument_of_latitude = argument_of_latitude;
+  opt.chief_speed = chief_speed;
   const auto count = static_cast<std::size_t>(times.shape(0));
   check_integration_span(times, t0, n);
   Array out({static_cast<py::ssize_t>(count), py::ssize_t(6)});
@@ -79,7 +80,7 @@ void wrap_reference(py::module_& m) {
         py::arg("t0"), py::arg("burns"), py::arg("mass0"), py::arg("rtol"), py::arg("atol_position"),
         py::arg("atol_velocity"), py::arg("atol_mass"), py::arg("method"), py::arg("a"), py::arg("mu"),
         py::arg("j2"), py::arg("j3"), py::arg("j4"), py::arg("body_radius"), py::arg("inclination"),
-        py::arg("raan"), py::arg("argument_of_latitude"));
+        py::arg("raan"), py::arg("argument_of_latitude"), py::arg("chief_speed"));
 #else
   (void)m;
 #endif

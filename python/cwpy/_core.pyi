@@ -135,7 +135,7 @@ def integrate_zonal(x0: _A, times: _A, n: float, t0: float, burns: _Burns, mass0
                     rtol: float, atol_position: float, atol_velocity: float, atol_mass: float,
                     method: _CvodeMethodArg, a: float, mu: float, j2: float, j3: float, j4: float,
                     body_radius: float, inclination: float, raan: float,
-                    argument_of_latitude: float) -> Tuple[_A, _A]: ...
+                    argument_of_latitude: float, chief_speed: float) -> Tuple[_A, _A]: ...
 
 # the encounter truth (bindings/wrap_reference_encounter.cpp, cw/reference_encounter.hpp)
 class EncounterBurn:

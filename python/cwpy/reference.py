@@ -107,7 +107,8 @@ def integrate_j2(x0: ArrayLike, t: ArrayLike, n: Scalar, inclination: Scalar, t0
                  j3: Scalar = 0.0, j4: Scalar = 0.0, body_radius: Scalar = _core.R_EARTH,
                  a: Optional[Scalar] = None, mu: Scalar = MU_EARTH, rtol: Scalar = 1e-13,
                  atol_position: Scalar = 1e-15, atol_velocity: Scalar = 1e-18,
-                 atol_mass: Scalar = 1e-12, method: CvodeMethodArg = "adams") -> FloatArray:
+                 atol_mass: Scalar = 1e-12, method: CvodeMethodArg = "adams",
+                 chief_speed: Scalar = 0.0) -> FloatArray:
     """J2 truth: both objects under point mass + zonal J2 (J3, J4 optional), integrated by CVODE.
 
     Both objects are propagated in the body-centred inertial frame (z along the pole); the chief
@@ -144,6 +145,9 @@ def integrate_j2(x0: ArrayLike, t: ArrayLike, n: Scalar, inclination: Scalar, t0
         CVODE tolerances.
     method : {"adams", "bdf"} or CvodeMethod, optional
         Linear multistep family.
+    chief_speed : float, optional
+        Chief speed at ``t0``, km/s (along-track); 0: the Keplerian ``sqrt(mu / a)``. The
+        Schweighart-Sedwick reference orbit is ``a * model.n * model.c``.
 
     Returns
     -------
@@ -169,5 +173,5 @@ def integrate_j2(x0: ArrayLike, t: ArrayLike, n: Scalar, inclination: Scalar, t0
         0.0 if a is None else _scalar(a, "a"), _scalar(mu, "mu"), _scalar(j2, "j2"),
         _scalar(j3, "j3"), _scalar(j4, "j4"), _scalar(body_radius, "body_radius"),
         _scalar(inclination, "inclination"), _scalar(raan, "raan"),
-        _scalar(argument_of_latitude, "argument_of_latitude"))
+        _scalar(argument_of_latitude, "argument_of_latitude"), _scalar(chief_speed, "chief_speed"))
     return states
