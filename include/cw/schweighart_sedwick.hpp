@@ -224,18 +224,14 @@ inline void ss_cross_track_sincos(double w, double q, double t, double dp, doubl
   cz = kz.c - dpz * kz.s;
 }
 
-/// Phi(t) x0 for the SS model in double: the in-plane entries at phase p = w t (fl(w t) plus its
-/// rounding error dp, first-order corrections as cw::detail::propagate_state), the cross-track at
-/// the phase q t (ss_cross_track_sincos).
-inline void ss_propagate_state(const SchweighartSedwick<double>& m, double t, const double (&r)[3],
-                               const double (&v)[3], double (&out)[6]) noexcept {
+/// Phi(t) x0 for the SS model in double from the phases: p = fl(w t) with its rounding error dp and
+/// k = phase_sincos(p) (in-plane entries, first-order corrections as cw::detail::propagate_state),
+/// sz, cz = sin, cos of the exact cross-track phase q t (ss_cross_track_sincos).
+inline void ss_propagate_from_phases(const SchweighartSedwick<double>& m, double p, double dp,
+                                     const SinCosOmc<double>& k, double sz, double cz,
+                                     const double (&r)[3], const double (&v)[3], double (&out)[6]) noexcept {
   const double w = m.in_plane_frequency, q = m.cross_track_frequency;
   const double kap = m.coupling, gain = m.radial_gain;
-  const double p = w * t;
-  const double dp = product_error(w, t, p);
-  const SinCosOmc<double> k = phase_sincos(p);
-  double sz = 0.0, cz = 0.0;
-  ss_cross_track_sincos(w, q, t, dp, k.s, k.c, sz, cz);
   const double xms0 = std::fabs(p) < 2.0 ? p * (p * p) * x_minus_sin_over_cube(p) : p - k.s;
   const double s = k.s + dp * k.c;
   const double c = k.c - dp * k.s;
@@ -251,6 +247,18 @@ inline void ss_propagate_state(const SchweighartSedwick<double>& m, double t, co
   out[3] = gain * w * s * r[0] + c * v[0] + kap_s * v[1];
   out[4] = (1.0 - kap * kap_omc) * v[1] - kap_s * v[0] - kap * gain * w * omc * r[0];
   out[5] = cz * v[2] - q * sz * r[2];
+}
+
+/// Phi(t) x0 for the SS model in double (ss_propagate_from_phases at the phases of t).
+inline void ss_propagate_state(const SchweighartSedwick<double>& m, double t, const double (&r)[3],
+                               const double (&v)[3], double (&out)[6]) noexcept {
+  const double w = m.in_plane_frequency;
+  const double p = w * t;
+  const double dp = product_error(w, t, p);
+  const SinCosOmc<double> k = phase_sincos(p);
+  double sz = 0.0, cz = 0.0;
+  ss_cross_track_sincos(w, m.cross_track_frequency, t, dp, k.s, k.c, sz, cz);
+  ss_propagate_from_phases(m, p, dp, k, sz, cz, r, v, out);
 }
 
 /// The model in double for the double kernels. The closed forms solve the system defined by

@@ -109,14 +109,26 @@ Vec6<Scalar> linear_mass_particular(Scalar t, const SchweighartSedwick<Scalar>& 
 template <typename Scalar>
 Vec6<Scalar> linear_mass_propagate(const Vec6<Scalar>& x0, Scalar t, const SchweighartSedwick<Scalar>& m,
                                    Scalar m0, Scalar mdot, const Vec3<Scalar>& accel_dir_ve) noexcept {
+  // The phases' sines and cosines serve both parts (as in the CW linear_mass_propagate).
   const SchweighartSedwick<double> md = detail::ss_in_double(m);
   const double td = static_cast<double>(t);
+  const double w = md.in_plane_frequency, q = md.cross_track_frequency;
+  const double p = w * td;
+  const double dp = detail::product_error(w, td, p);
+  const detail::SinCosOmc<double> k = detail::phase_sincos(p);
+  double sz = 0.0, cz = 0.0;  // of the exact phase q t
+  detail::ss_cross_track_sincos(w, q, td, dp, k.s, k.c, sz, cz);
+  const double pz = q * td;
+  const double dpz = detail::product_error(q, td, pz);
+  const double sincos_p[2] = {k.s, k.c};
+  const double sincos_pz[2] = {sz - dpz * cz, cz + dpz * sz};  // of fl(q t), as the kernels take it
   const double r[3] = {double(x0(0)), double(x0(1)), double(x0(2))};
   const double v[3] = {double(x0(3)), double(x0(4)), double(x0(5))};
   double out[6];
-  detail::ss_propagate_state(md, td, r, v, out);
+  detail::ss_propagate_from_phases(md, p, dp, k, sz, cz, r, v, out);
   const Vec6<Scalar> homogeneous = Eigen::Map<const Vec6<double>>(out).template cast<Scalar>();
-  return homogeneous + detail::ss_linear_mass_particular_impl(md, t, m0, mdot, accel_dir_ve, nullptr, nullptr);
+  return homogeneous +
+         detail::ss_linear_mass_particular_impl(md, t, m0, mdot, accel_dir_ve, sincos_p, sincos_pz);
 }
 
 /// Thrust part of an exponential-mass thrust arc under the SS model (parameters, preconditions and

@@ -2,7 +2,7 @@
 //
 // References: tests/data/ss_linear_mass_reference.txt, written by tests/data/gen_ss_linear_mass.py
 // (40-digit mpmath quadrature of the SS Duhamel integral, the homogeneous part by mp.expm, and an
-// mpmath Taylor-method integration of the SS ODE on every 12th case); the CW functions at J2 = 0;
+// mpmath Taylor-method integration of the SS ODE on every 10th case); the CW functions at J2 = 0;
 // substitution of each closed form into the SS ODE (fourth-order central difference of the time
 // derivative). Bounds: those of the CW functions (tests/cw/test_linear_mass.cpp). CW_TEST_REPORT=1
 // prints the measured errors per regime of cw/detail/linear_mass_impl.hpp.

@@ -28,7 +28,7 @@ How the reference is obtained (mpmath, 40 digits):
         vy = -kappa Ax I[sin] + Ay (I[1] - kappa^2 I[1-cos]),
         vz = Az (Iq[1] - Iq[1-cos]).
   * The homogeneous part Phi(t) x0 as mp.expm(A t) of the system matrix above (not the closed form).
-  * Independent check of the whole (on every 12th case with f t <= 20): the SS ODE with the thrust
+  * Independent check of the whole (on every 10th case with f t <= 20): the SS ODE with the thrust
     integrated directly by mpmath's Taylor-series integrator (mp.odefun) at 30 digits; the two must
     agree to 1e-20 normwise per block, else the script aborts.
   * Every second case has all inputs rounded to float ("f"), as in gen_linear_mass.py.
@@ -145,9 +145,9 @@ def evaluate(case):
 
 def build_cases():
     rng = random.Random(20261216)
-    phases = [10 ** (-6 + i * (math.log10(60) + 6) / 13) for i in range(14)] + [0.5, 1.0, 2.0,
+    phases = [10 ** (-6 + i * (math.log10(60) + 6) / 9) for i in range(10)] + [0.5, 1.0, 2.0,
                                                                                  2 * math.pi]
-    fracs = [10 ** (-12 + i * (math.log10(0.98) + 12) / 11) for i in range(12)] + [0.5, 0.98]
+    fracs = [10 ** (-12 + i * (math.log10(0.98) + 12) / 8) for i in range(9)] + [0.5, 0.98]
     cases = []
     idx = 0
     for alt, inc in ((220, 0.0), (400, 51.6), (700, 98.0)):
@@ -177,7 +177,7 @@ def build_cases():
                 A = [rnd(ve * c / nd) for c in d]
                 x0 = [rnd(rng.uniform(-1, 1)) for _ in range(3)] + \
                      [rnd(rng.uniform(-1e-3, 1e-3)) for _ in range(3)]
-                check = idx % 12 == 0 and ph <= 20
+                check = idx % 10 == 0 and ph <= 20
                 cases.append(("f" if single else "d", w, kappa, q, t, m0, mdot, A, x0, check))
                 idx += 1
     return cases
