@@ -86,7 +86,9 @@ def test_linear_mass_burn_against_scipy_integration_of_the_ss_equations():
     # constant acceleration: the mdot -> 0 limit of the same arc
     # (burnt fraction 2.7e-6: the acceleration changes by that much over the arc)
     lim = m.linear_mass_propagate(np.zeros(6), t_end, 1e6, 1e-3, ve)
-    np.testing.assert_allclose(lim, m.constant_acceleration_particular(t_end, ve * 1e-9), rtol=1e-5)
+    const = m.constant_acceleration_particular(t_end, ve * 1e-9)
+    for blk in (slice(0, 3), slice(3, 6)):  # normwise per block (a component may nearly vanish)
+        assert np.linalg.norm(lim[blk] - const[blk]) <= 1e-5 * np.linalg.norm(const[blk])
 
 
 @pytest.mark.skipif(not _core.HAS_CVODE, reason="built without SUNDIALS")
