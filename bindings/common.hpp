@@ -139,5 +139,6 @@ void wrap_maneuver(py::module_& m);
 void wrap_cam(py::module_& m);
 void wrap_cam_trade(py::module_& m);
 void wrap_monte_carlo(py::module_& m);
+void wrap_schweighart_sedwick(py::module_& m);
 
 }  // namespace cwpy

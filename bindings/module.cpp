@@ -3,6 +3,7 @@
 #include "common.hpp"
 #include "cw/constants.hpp"
 
+
 PYBIND11_MODULE(_core, m) {
   m.doc() = "Compiled core of cwpy (C++ library cw). Use the cwpy package, not this module.";
   m.attr("MU_EARTH") = cw::kMuEarth;
@@ -28,5 +29,6 @@ PYBIND11_MODULE(_core, m) {
   cwpy::wrap_cam(m);
   cwpy::wrap_cam_trade(m);
   cwpy::wrap_monte_carlo(m);
+  cwpy::wrap_schweighart_sedwick(m);
   cwpy::bind_limits(m);
 }
