@@ -17,6 +17,7 @@
 /// t finite. Any sign of t is valid: Phi(-t) = Phi(t)^-1.
 
 #include <cmath>
+#include <limits>
 #include <type_traits>
 
 #include "cw/detail/phase_kernel.hpp"
@@ -51,14 +52,38 @@ struct StmTerms {
 /// first order in dx (dx^2 ~ eps^2 x^2 is below the working precision for |x| < 1/sqrt(eps)).
 /// Near sin x = 0 this matters: the relative error of 1 / sin x is |x cot x| eps without it.
 template <typename Scalar>
+StmTerms<Scalar> stm_terms_large_phase(Scalar x, Scalar dx, Scalar s, Scalar c) noexcept;
+
+/// The first-order correction in dx is exact to rounding while dx^2 / 2 < eps, i.e. |dx| below
+/// sqrt(eps); dx <= ulp(x) / 2 reaches it only for |n t| > ~1 / sqrt(eps) (~1e7 orbits in double).
+template <typename Scalar>
+bool phase_error_is_first_order(Scalar dx) noexcept {
+  using std::abs;
+  using std::sqrt;
+  return abs(dx) < sqrt(std::numeric_limits<Scalar>::epsilon());
+}
+
+template <typename Scalar>
 StmTerms<Scalar> stm_terms(Scalar n, Scalar t) noexcept {
   using std::cos;
   using std::sin;
   const Scalar x = n * t;
   const Scalar dx = product_error(n, t, x);
   const Scalar s = sin(x), c = cos(x);
+  if (!phase_error_is_first_order(dx)) return stm_terms_large_phase(x, dx, s, c);
   const Scalar omc = one_minus_cos(x);
   return {s + dx * c, c - dx * s, omc + dx * s, x_minus_sin(x) + dx * omc, x + dx};
+}
+
+/// The terms at the exact phase x + dx by the angle-addition formulas, for the phases where dx is
+/// beyond first order (|x| >= 2: x - sin x has no cancellation); s = sin x, c = cos x.
+template <typename Scalar>
+StmTerms<Scalar> stm_terms_large_phase(Scalar x, Scalar dx, Scalar s, Scalar c) noexcept {
+  using std::cos;
+  using std::sin;
+  const Scalar sd = sin(dx), cd = cos(dx);
+  const Scalar se = s * cd + c * sd, ce = c * cd - s * sd;
+  return {se, ce, one_minus_cos_from(se, ce), (x + dx) - se, x + dx};
 }
 
 
@@ -138,7 +163,16 @@ StmTerms<Scalar> stm_terms_fast(Scalar n, Scalar t) noexcept {
   using std::sin;
   const Scalar x = n * t;
   const Scalar dx = product_error(n, t, x);
+  if (!phase_error_is_first_order(dx)) return stm_terms_large_phase(x, dx, sin(x), cos(x));
   return stm_terms_from_sincos(x, dx, sin(x), cos(x));  // one sincos call (GCC, glibc)
+}
+
+/// sin, cos, 1 - cos of the exact phase x + dx where dx is beyond first order (stm_terms), for
+/// the kernels of detail/phase_kernel.hpp, which then take a zero dx: their secular terms x + dx
+/// and x - sin x lose only dx / x <= eps / 2 of relative precision that way.
+inline SinCosOmc<double> phase_sincos_large(double x, double dx) noexcept {
+  const StmTerms<double> k = stm_terms_large_phase(x, dx, std::sin(x), std::cos(x));
+  return {k.s, k.c, k.omc};
 }
 
 /// Phi(t) x0 from the terms of stm_terms_fast (see propagate).
@@ -180,8 +214,12 @@ Vec6<Scalar> propagate(const Vec6<Scalar>& x0, Scalar t, MeanMotion<Scalar> n) n
     const double x = nv * t;
     const double r[3] = {x0(0), x0(1), x0(2)}, v[3] = {x0(3), x0(4), x0(5)};
     double out[6];
-    detail::propagate_state<double>(nv, 1.0 / nv, x, detail::product_error(nv, t, x),
-                                    detail::phase_sincos(x), r, v, out);
+    const double dx = detail::product_error(nv, t, x);
+    if (detail::phase_error_is_first_order(dx)) {
+      detail::propagate_state<double>(nv, 1.0 / nv, x, dx, detail::phase_sincos(x), r, v, out);
+    } else {
+      detail::propagate_state<double>(nv, 1.0 / nv, x, 0.0, detail::phase_sincos_large(x, dx), r, v, out);
+    }
     return Eigen::Map<const Vec6<double>>(out);
   }
 }

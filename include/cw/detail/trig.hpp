@@ -59,6 +59,8 @@ Scalar x_minus_sin(Scalar x) noexcept {
 /// Exact rounding error of a product: a * b = p + e exactly, with p = fl(a * b) (Dekker 1971;
 /// an fma where the hardware has one). Lets the phase n t be carried to twice the working precision,
 /// so results near sin(n t) = 0 are correct for the given n and t, not for fl(n t).
+/// Factors near the overflow threshold (where Veltkamp's split c = (2^k + 1) v would overflow) are
+/// scaled by a power of two first, which is exact; a non-finite p gives a non-finite e.
 template <typename Scalar>
 Scalar product_error(Scalar a, Scalar b, Scalar p) noexcept {
 #if defined(FP_FAST_FMA) && defined(FP_FAST_FMAF)
@@ -67,6 +69,17 @@ Scalar product_error(Scalar a, Scalar b, Scalar p) noexcept {
   // Veltkamp splitting into halves of ceil(digits / 2) bits.
   constexpr int kShift = (std::numeric_limits<Scalar>::digits + 1) / 2;
   static_assert(kShift < 64, "cw::detail::product_error: Scalar has too many digits");
+  constexpr int kScale = kShift + 2;  // 2^kScale (1 + 2^-kShift) |v| stays finite below the cut
+  using std::abs;
+  using std::ldexp;
+  const Scalar cut = ldexp(Scalar(1), std::numeric_limits<Scalar>::max_exponent - kScale);
+  if (abs(a) > cut || abs(b) > cut) {
+    if (!(abs(p) <= std::numeric_limits<Scalar>::max())) return p - p;  // inf or NaN: NaN
+    const bool scale_a = abs(a) >= abs(b);
+    const Scalar as = scale_a ? ldexp(a, -kScale) : a;
+    const Scalar bs = scale_a ? b : ldexp(b, -kScale);
+    return ldexp(product_error(as, bs, ldexp(p, -kScale)), kScale);
+  }
   // 2^kShift + 1 (an unsigned 64-bit shift: long double's kShift = 32 overflows an int's)
   const Scalar split = static_cast<Scalar>((std::uint64_t(1) << kShift) + 1u);
   auto hi = [split](Scalar v) {
