@@ -74,14 +74,61 @@ int batch_for(py::ssize_t count, const Body& body) {
 /// in this order: the same message and precedence as checking t, then x0, before the loop).
 inline constexpr int kBadTime = 1;
 inline constexpr int kBadState = 2;
+/// Finite inputs gave a non-finite output: the true result is beyond float64 (issue 13, class 5).
+inline constexpr int kOverflow = 4;
 
 inline constexpr const char* kTimeFinite = "t: time must be finite (s)";
 inline constexpr const char* kStateFinite = "x0: state must be finite";
 
-/// Raises the message of the first problem in `flags` (kBadTime before kBadState).
-inline void raise_batch_flags(int flags) {
+// ---- the finite-output guard (issue 13, classes 4 and 5) ---------------------------------------
+// A checked function never returns inf or NaN: where a result is representable the core computes
+// it (scaled forms), and where finite inputs still give a non-finite output the true value is
+// beyond float64, which every binding reports through the helpers below with one message,
+// "<the inputs that set the result's scale>: <what> overflows float64 (|value| > 1.8e308)".
+
+/// The ValueError text of an overflow of `what` (e.g. "the propagated state") set by `inputs`.
+inline std::string overflow_message(const char* inputs, const char* what) {
+  return std::string(inputs) + ": " + what + " overflows float64 (|value| > 1.8e308)";
+}
+
+/// True if none of the `count` values is inf or NaN (v * 0 is NaN exactly for those).
+inline bool all_finite(const double* v, std::size_t count) noexcept {
+  double acc = 0.0;
+  for (std::size_t i = 0; i < count; ++i) acc += v[i] * 0.0;
+  return acc == 0.0;
+}
+
+inline bool is_finite(double v) noexcept { return std::isfinite(v); }
+template <typename Derived>
+bool is_finite(const Eigen::DenseBase<Derived>& v) noexcept {
+  return v.allFinite();
+}
+
+/// `v`, or ValueError(overflow_message(inputs, what)) when it is not finite.
+template <typename T>
+const T& finite_or_raise(const T& v, const char* inputs, const char* what) {
+  if (!is_finite(v)) throw py::value_error(overflow_message(inputs, what));
+  return v;
+}
+
+/// The value of a core result: its failure message, or the overflow of a non-finite value.
+template <typename T>
+const T& finite_value_or_raise(const cw::Result<T>& r, const char* inputs, const char* what) {
+  return finite_or_raise(value_or_raise(r), inputs, what);
+}
+
+/// kOverflow unless the `count` outputs at `out` are finite (for the batch kernels' flags).
+inline int overflow_flag(const double* out, std::size_t count) noexcept {
+  return all_finite(out, count) ? 0 : kOverflow;
+}
+
+/// Raises the message of the first problem in `flags` (kBadTime, kBadState, then kOverflow with
+/// overflow_message(inputs, what)).
+inline void raise_batch_flags(int flags, const char* inputs = "x0, t, n",
+                              const char* what = "the result") {
   if (flags & kBadTime) throw py::value_error(kTimeFinite);
   if (flags & kBadState) throw py::value_error(kStateFinite);
+  if (flags & kOverflow) throw py::value_error(overflow_message(inputs, what));
 }
 
 inline cw::Vec3<double> vec3(const Array& a, const char* name) {

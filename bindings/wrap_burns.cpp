@@ -372,10 +372,11 @@ Array propagate_burns_batch(const Array& x0, const Array& t, double n, py::handl
       }
       Eigen::Map<cw::Vec6<double>>(op + 6 * i) =
           coast ? cw::propagate(x, tp[i], cw::MeanMotion(n)) : cw::propagate(x, tp[i], cw::MeanMotion(n), plan);
+      bad |= overflow_flag(op + 6 * i, 6);
     }
     return bad;
   });
-  raise_batch_flags(flags);
+  raise_batch_flags(flags, "x0, t, n, burns", "the propagated state");
   return out;
 }
 

@@ -28,13 +28,14 @@ Array ya_stm_batch(double n, double e, double nu0, const Array& t) {
   Array out({count, py::ssize_t(6), py::ssize_t(6)});
   const double* tp = t.data();
   double* op = out.mutable_data();
-  batch_for(count, [=](py::ssize_t begin, py::ssize_t end) {
+  const int flags = batch_for(count, [=](py::ssize_t begin, py::ssize_t end) {
     for (py::ssize_t i = begin; i < end; ++i) {
       Eigen::Map<Eigen::Matrix<double, 6, 6, Eigen::RowMajor>>(op + 36 * i) =
           cw::detail::ya_stm(n, e, nu0, tp[i]);
     }
-    return 0;
+    return overflow_flag(op + 36 * begin, std::size_t(36 * (end - begin)));
   });
+  raise_batch_flags(flags, "t, n, e, nu0", "the Yamanaka-Ankersen matrix");
   return out;
 }
 
@@ -51,13 +52,14 @@ Array propagate_eccentric_batch(const Array& x0, const Array& t, double n, doubl
   const double* xp = x0.data();
   const double* tp = t.data();
   double* op = out.mutable_data();
-  batch_for(count, [=](py::ssize_t begin, py::ssize_t end) {
+  const int flags = batch_for(count, [=](py::ssize_t begin, py::ssize_t end) {
     for (py::ssize_t i = begin; i < end; ++i) {
       const cw::Vec6<double> x = Eigen::Map<const cw::Vec6<double>>(xp + 6 * i);
       Eigen::Map<cw::Vec6<double>>(op + 6 * i) = cw::detail::ya_stm(n, e, nu0, tp[i]) * x;
     }
-    return 0;
+    return overflow_flag(op + 6 * begin, std::size_t(6 * (end - begin)));
   });
+  raise_batch_flags(flags, "x0, t, n, e, nu0", "the propagated state");
   return out;
 }
 
@@ -70,10 +72,11 @@ Array true_anomaly_at_batch(double n, double e, double nu0, const Array& t) {
   Array out(std::vector<py::ssize_t>{count});
   const double* tp = t.data();
   double* op = out.mutable_data();
-  batch_for(count, [=](py::ssize_t begin, py::ssize_t end) {
+  const int flags = batch_for(count, [=](py::ssize_t begin, py::ssize_t end) {
     for (py::ssize_t i = begin; i < end; ++i) op[i] = cw::detail::true_anomaly_at(n, e, nu0, tp[i]);
-    return 0;
+    return overflow_flag(op + begin, std::size_t(end - begin));
   });
+  raise_batch_flags(flags, "t, n, e, nu0", "the true anomaly (revolutions counted)");
   return out;
 }
 

@@ -39,13 +39,15 @@ Array relative_from_inertial(const Array& deputy, double a, double inc, double r
 }
 
 Array relative_state_from_inertial(const Array& chief, const Array& deputy) {
-  return to_array6(value_or_raise(
-      cw::relative_state_from_inertial<double>(vec6(chief, "chief"), vec6(deputy, "deputy"))));
+  return to_array6(finite_value_or_raise(
+      cw::relative_state_from_inertial<double>(vec6(chief, "chief"), vec6(deputy, "deputy")),
+      "chief, deputy", "the relative state"));
 }
 
 Array inertial_state_from_relative(const Array& chief, const Array& rel) {
-  return to_array6(value_or_raise(
-      cw::inertial_state_from_relative<double>(vec6(chief, "chief"), vec6(rel, "rel"))));
+  return to_array6(finite_value_or_raise(
+      cw::inertial_state_from_relative<double>(vec6(chief, "chief"), vec6(rel, "rel")),
+      "chief, rel", "the deputy state"));
 }
 
 Array gibbs(const Array& r1, const Array& r2, const Array& r3, double mu, double coplanar_tol) {
@@ -56,7 +58,9 @@ Array gibbs(const Array& r1, const Array& r2, const Array& r3, double mu, double
 }
 
 double gibbs_coplanarity(const Array& r1, const Array& r2, const Array& r3) {
-  return value_or_raise(cw::gibbs_coplanarity<double>(vec3(r1, "r1"), vec3(r2, "r2"), vec3(r3, "r3")));
+  return finite_value_or_raise(
+      cw::gibbs_coplanarity<double>(vec3(r1, "r1"), vec3(r2, "r2"), vec3(r3, "r3")), "r1, r2, r3",
+      "the coplanarity");
 }
 
 py::tuple orbital_elements(const Array& r, const Array& v, double mu) {

@@ -36,7 +36,16 @@ cw::Mat3<double> mat3(const Array& a, const char* name) {
   return m;
 }
 
+/// Inputs that set the scale of a design's miss and gradient (the overflow message).
+constexpr const char* kDesignInputs = "x0, n, tc, m0, dry_mass, ve";
+
 py::dict design_dict(const cw::BurnDesign<double>& d) {
+  const bool finite = std::isfinite(d.start) && std::isfinite(d.duration) && std::isfinite(d.mdot) &&
+                      std::isfinite(d.propellant) && d.u.allFinite() && std::isfinite(d.miss) &&
+                      std::isfinite(d.miss_tc) && std::isfinite(d.coast_miss) &&
+                      std::isfinite(d.dmiss_dstart) && std::isfinite(d.dmiss_dduration) &&
+                      std::isfinite(d.dmiss_dmdot);
+  if (!finite) throw py::value_error(overflow_message(kDesignInputs, "the design's miss or gradient"));
   py::dict out;
   out["start"] = d.start;
   out["duration"] = d.duration;
@@ -143,6 +152,9 @@ py::tuple max_min_direction(const Array& x0, double n, double m0, double dry, do
     return cw::max_min_direction<double>(enc, veh, start, duration, mdot, t_a, t_b, starts, cancel);
   });
   const auto& v = value_or_raise(r);
+  if (!(v.u.allFinite() && std::isfinite(v.distance) && std::isfinite(v.t))) {
+    throw py::value_error(overflow_message("x0, n, m0, dry_mass, ve", "the max-min distance"));
+  }
   return py::make_tuple(to_array(v.u), v.distance, v.t);
 }
 

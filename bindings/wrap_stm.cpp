@@ -10,13 +10,6 @@ namespace cwpy {
 
 namespace {
 
-/// True if none of the count values is inf or NaN (v * 0 is NaN exactly for those).
-bool all_finite(const double* v, std::size_t count) noexcept {
-  double acc = 0.0;
-  for (std::size_t i = 0; i < count; ++i) acc += v[i] * 0.0;
-  return acc == 0.0;
-}
-
 /// (N,) times -> (N, 6, 6) matrices.
 Array stm_batch(double n, const Array& t) {
   raise_if(cw::check_mean_motion(n));
@@ -27,14 +20,31 @@ Array stm_batch(double n, const Array& t) {
   Array out({count, py::ssize_t(6), py::ssize_t(6)});
   const double* tp = t.data();
   double* op = out.mutable_data();
-  batch_for(count, [=](py::ssize_t begin, py::ssize_t end) {
+  const int flags = batch_for(count, [=](py::ssize_t begin, py::ssize_t end) {
     for (py::ssize_t i = begin; i < end; ++i) {
       // Eigen is column-major, numpy row-major: write the transpose's storage.
       Eigen::Map<Eigen::Matrix<double, 6, 6, Eigen::RowMajor>>(op + 36 * i) = cw::stm(tp[i], cw::MeanMotion(n));
     }
-    return 0;
+    return overflow_flag(op + 36 * begin, std::size_t(36 * (end - begin)));
   });
+  raise_batch_flags(flags, "t, n", "the state-transition matrix");
   return out;
+}
+
+/// Phases |n t| from which the rounding error of fl(n t) may be beyond the kernels' first-order
+/// correction (cw::detail::phase_error_is_first_order): 2^26 rad, ~1e7 orbits.
+constexpr double kLargePhase = 67108864.0;
+
+/// The states of [begin, end) at such phases again with cw::propagate, which corrects the phase
+/// exactly there (the SIMD kernels serve the phases of real encounters; these are rare).
+void redo_large_phases(const double* xp, const double* tp, double n, double* op, py::ssize_t begin,
+                       py::ssize_t end) noexcept {
+  for (py::ssize_t i = begin; i < end; ++i) {
+    if (!(std::fabs(n * tp[i]) >= kLargePhase)) continue;
+    Eigen::Map<cw::Vec6<double>>(op + 6 * i) =
+        cw::propagate(cw::Vec6<double>(Eigen::Map<const cw::Vec6<double>>(xp + 6 * i)), tp[i],
+                      cw::MeanMotion<double>(n));
+  }
 }
 
 /// (N, 6) states and (N,) times -> (N, 6) states; threaded above kParallelMin states.
@@ -53,15 +63,16 @@ Array propagate_batch(const Array& x0, const Array& t, double n) {
     // output, so the inputs are checked only where an output is not finite.
     const auto m = std::size_t(end - begin);
     cw::simd::propagate_batch(xp + 6 * begin, tp + begin, n, op + 6 * begin, m);
+    redo_large_phases(xp, tp, n, op, begin, end);
     if (all_finite(op + 6 * begin, 6 * m)) return 0;
     int bad = 0;
     for (py::ssize_t i = begin; i < end; ++i) {
       if (!std::isfinite(tp[i])) bad |= kBadTime;
       if (!all_finite(xp + 6 * i, 6)) bad |= kBadState;
     }
-    return bad;
+    return bad != 0 ? bad : kOverflow;  // finite inputs: the state is beyond float64
   });
-  raise_batch_flags(flags);
+  raise_batch_flags(flags, "x0, t, n", "the propagated state");
   return out;
 }
 
@@ -105,6 +116,10 @@ py::object propagate_one(py::handle x0, py::handle t, py::handle n, py::handle b
   Array out(std::vector<py::ssize_t>{6});
   Eigen::Map<cw::Vec6<double>>(out.mutable_data()) =
       plan.empty() ? cw::propagate(x, tv, cw::MeanMotion(nv)) : cw::propagate(x, tv, cw::MeanMotion(nv), plan);
+  if (!all_finite(out.data(), 6)) {
+    throw py::value_error(overflow_message(plan.empty() ? "x0, t, n" : "x0, t, n, burns",
+                                           "the propagated state"));
+  }
   return std::move(out);
 }
 
@@ -123,13 +138,14 @@ Array covariance_batch(const Array& p0, const Array& t, double n) {
   Array out({count, py::ssize_t(6), py::ssize_t(6)});
   const double* tp = t.data();
   double* op = out.mutable_data();
-  batch_for(count, [=, &p](py::ssize_t begin, py::ssize_t end) {
+  const int flags = batch_for(count, [=, &p](py::ssize_t begin, py::ssize_t end) {
     for (py::ssize_t i = begin; i < end; ++i) {
       Eigen::Map<Eigen::Matrix<double, 6, 6, Eigen::RowMajor>>(op + 36 * i) =
           cw::propagate_covariance(p, tp[i], cw::MeanMotion(n));
     }
-    return 0;
+    return overflow_flag(op + 36 * begin, std::size_t(36 * (end - begin)));
   });
+  raise_batch_flags(flags, "P0, t, n", "the propagated covariance");
   return out;
 }
 

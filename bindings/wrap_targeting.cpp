@@ -134,6 +134,8 @@ py::tuple rendezvous_batch(const Array& x0, const Array& target, const Array& t,
 
 py::tuple null_out_of_plane(double z0, double vz0, double n) {
   const auto r = value_or_raise(cw::null_out_of_plane(z0, vz0, cw::MeanMotion<double>(n)));
+  finite_or_raise(r.t, "z0, vz0, n", "the crossing time");
+  finite_or_raise(r.dvz, "z0, vz0, n", "the impulse");
   return py::make_tuple(r.t, r.dvz);
 }
 

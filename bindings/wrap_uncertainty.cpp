@@ -33,14 +33,15 @@ Array worst_case_deviation_batch(const Array& dr, const Array& dv, const Array& 
   const double* vp = dv.data();
   const double* tp = t.data();
   double* op = out.mutable_data();
-  batch_for(count, [=](py::ssize_t begin, py::ssize_t end) {
+  const int flags = batch_for(count, [=](py::ssize_t begin, py::ssize_t end) {
     for (py::ssize_t i = begin; i < end; ++i) {
       Eigen::Map<cw::Vec6<double>>(op + 6 * i) = cw::worst_case_deviation<double>(
           Eigen::Map<const cw::Vec3<double>>(rp + 3 * i), Eigen::Map<const cw::Vec3<double>>(vp + 3 * i),
           tp[i], cw::MeanMotion<double>(n));
     }
-    return 0;
+    return overflow_flag(op + 6 * begin, std::size_t(6 * (end - begin)));
   });
+  raise_batch_flags(flags, "dr, dv, t, n", "the worst-case deviation");
   return out;
 }
 

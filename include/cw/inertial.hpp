@@ -165,9 +165,19 @@ struct ChiefFrame {
   Scalar rate = Scalar(0);
 };
 
+/// r and v are scaled by their largest component first (the axes do not depend on the scale and
+/// rate = (|r' x v'| / |r'|^2) (sv / sr)), so no square overflows or underflows for any finite
+/// state; a rate beyond the range of Scalar is +inf or 0, as the true value rounds.
 template <typename Scalar>
 Result<ChiefFrame<Scalar>> chief_rsw_frame(const Vec6<Scalar>& chief) noexcept {
-  const Vec3<Scalar> rc = chief.template head<3>(), vc = chief.template tail<3>();
+  const Scalar sr = chief.template head<3>().cwiseAbs().maxCoeff();
+  const Scalar sv = chief.template tail<3>().cwiseAbs().maxCoeff();
+  if (!(sr > Scalar(0) && sv > Scalar(0))) {
+    return Result<ChiefFrame<Scalar>>::failure(
+        Status::kInvalidArgument,
+        "chief: position and velocity must be non-zero and not parallel (no RSW frame)");
+  }
+  const Vec3<Scalar> rc = chief.template head<3>() / sr, vc = chief.template tail<3>() / sv;
   const Vec3<Scalar> h = rc.cross(vc);
   const Scalar r2 = rc.squaredNorm(), hn = h.norm();
   if (!(r2 > Scalar(0) && hn > Scalar(0))) {
@@ -179,7 +189,7 @@ Result<ChiefFrame<Scalar>> chief_rsw_frame(const Vec6<Scalar>& chief) noexcept {
   f.axes.col(0) = rc / std::sqrt(r2);
   f.axes.col(2) = h / hn;
   f.axes.col(1) = f.axes.col(2).cross(f.axes.col(0));
-  f.rate = hn / r2;
+  f.rate = hn / r2 * (sv / sr);
   return Result<ChiefFrame<Scalar>>::success(f);
 }
 
@@ -202,6 +212,10 @@ Result<Vec6<Scalar>> relative_state_from_inertial(const Vec6<Scalar>& chief,
   const Vec3<Scalar> dv = c.transpose() * (deputy.template tail<3>() - vc);
   Vec6<Scalar> rel;
   rel << rho, dv(0) + w * rho(1), dv(1) - w * rho(0), dv(2);
+  if (!rel.allFinite()) {
+    return R::failure(Status::kInvalidArgument,
+                      "chief, deputy: the relative state overflows (|value| above the largest Scalar)");
+  }
   return R::success(rel);
 }
 
@@ -222,6 +236,10 @@ Result<Vec6<Scalar>> inertial_state_from_relative(const Vec6<Scalar>& chief,
   const Vec3<Scalar> transport(-w * rho(1), w * rho(0), Scalar(0));
   Vec6<Scalar> out;
   out << rc + c * rho, vc + c * (rel.template tail<3>() + transport);
+  if (!out.allFinite()) {
+    return R::failure(Status::kInvalidArgument,
+                      "chief, rel: the deputy state overflows (|value| above the largest Scalar)");
+  }
   return R::success(out);
 }
 

@@ -40,18 +40,21 @@ struct GibbsOptions {
 
 /// Coplanarity of three positions with the centre: u_r1 . (r2 x r3) / |r2 x r3|, the sine of the
 /// angle between r1 and the plane of r2, r3 (signed; 0 for points of one orbit). Fails when a
-/// position is zero or not finite, or when r2 and r3 are parallel (no plane).
+/// position is zero or not finite, or when r2 and r3 are parallel (no plane). It does not depend on
+/// the length of each position, so each is scaled by its largest component first (no overflow).
 template <typename Scalar>
-Result<Scalar> gibbs_coplanarity(const Vec3<Scalar>& r1, const Vec3<Scalar>& r2,
-                                 const Vec3<Scalar>& r3) noexcept {
+Result<Scalar> gibbs_coplanarity(const Vec3<Scalar>& p1, const Vec3<Scalar>& p2,
+                                 const Vec3<Scalar>& p3) noexcept {
   using R = Result<Scalar>;
-  if (!(r1.allFinite() && r2.allFinite() && r3.allFinite())) {
+  if (!(p1.allFinite() && p2.allFinite() && p3.allFinite())) {
     return R::failure(Status::kInvalidArgument, "r1, r2, r3: positions must be finite (km)");
   }
-  const Scalar n1 = r1.norm();
-  if (!(n1 > Scalar(0) && r2.norm() > Scalar(0) && r3.norm() > Scalar(0))) {
+  const Scalar s1 = p1.cwiseAbs().maxCoeff(), s2 = p2.cwiseAbs().maxCoeff(), s3 = p3.cwiseAbs().maxCoeff();
+  if (!(s1 > Scalar(0) && s2 > Scalar(0) && s3 > Scalar(0))) {
     return R::failure(Status::kInvalidArgument, "r1, r2, r3: positions must be non-zero (km)");
   }
+  const Vec3<Scalar> r1 = p1 / s1, r2 = p2 / s2, r3 = p3 / s3;
+  const Scalar n1 = r1.norm();
   const Vec3<Scalar> c23 = r2.cross(r3);
   const Scalar c23n = c23.norm();
   if (!(c23n > Scalar(0))) {
