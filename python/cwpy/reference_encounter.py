@@ -27,7 +27,7 @@ from numpy.typing import ArrayLike
 
 from . import _core
 from ._core import HAS_CVODE, MU_EARTH
-from ._checks import scalar as _scalar, vec as _vec
+from ._checks import pair as _pair, scalar as _scalar, vec as _vec
 from .collision_probability import collision_probability
 from .conjunction import (Conjunction, ShortEncounterValidity, _period, _rotated_covariance,
                           _same_frame, _validity, check_conjunction)
@@ -80,7 +80,7 @@ def fly_encounter(object1: ArrayLike, object2: ArrayLike, window: Tuple[float, f
         With the core's message naming the parameter (``"window: ..."``, ``"m0: ..."``).
     """
     _require_cvode("fly_encounter")
-    lo, hi = (_scalar(w, "window") for w in window)
+    lo, hi = (_scalar(w, "window") for w in _pair(window, "window", "a pair (begin, end), s"))
     return _core.integrate_encounter(
         _vec(object1, "object1", 6), _vec(object2, "object2", 6), burn, lo, hi,
         _scalar(rtol, "rtol"), _scalar(atol_position, "atol_position"),
@@ -200,7 +200,7 @@ def _window(window: Window, x1: np.ndarray) -> Tuple[float, float]:
         if not (math.isfinite(half) and half > 0.0):
             raise ValueError("window: half-width must be finite and > 0 (s)")
         return -half, half
-    lo, hi = window  # type: ignore[misc]
+    lo, hi = _pair(window, "window", "a half-width or a pair (begin, end), s")
     return _scalar(lo, "window"), _scalar(hi, "window")
 
 

@@ -1,19 +1,22 @@
 """Hypothesis strategies for hostile arguments (issue 13): masked arrays, strings, complex values,
-huge integers and extreme magnitudes, drawn for any parameter of any public entry point (the
+huge integers, oversized arrays and grids, and extreme magnitudes, drawn for any parameter of any public entry point (the
 generated baselines of test_input_contract.py). Each call raises the package's own TypeError /
 ValueError naming a parameter, or returns a finite result; nothing else (no OverflowError, no
 pybind11 signature dump, no silent NaN)."""
 import math
+import time
 
 import numpy as np
 import pytest
+
+import cwpy
 
 hypothesis = pytest.importorskip("hypothesis")
 from hypothesis import HealthCheck, given, settings  # noqa: E402
 from hypothesis import strategies as st  # noqa: E402
 
-from test_input_contract import (BASELINES, ENTRY_POINTS, INTEGER, TOTAL, _call,  # noqa: E402
-                                 _finite)
+from test_input_contract import (BASELINES, ENTRY_POINTS, INTEGER, N, TOTAL, _call,  # noqa: E402
+                                 _finite, _names)
 
 HOSTILE = settings(max_examples=600, deadline=None, derandomize=True, database=None,
                    suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
@@ -102,19 +105,50 @@ def test_huge_integers_are_named_value_errors(target, k):
         _call(fn, dict(BASELINES[fname], **{param: k}))
 
 
-#: Not yet done (issue 13, class 4 beyond the box): these return inf/NaN for magnitudes near
-#: 1e300 (|n t| ~ 1e308, states ~ 1e308, subnormal n) instead of a named error, measured with
-#: every extreme value on every parameter. The fix belongs in the batch kernels' problem flags
-#: (bindings/common.hpp raise_batch_flags), shared with the SIMD and chunking work.
-OVERFLOW_GAPS = {"stm", "propagate", "propagate_covariance", "null_out_of_plane", "worst_case_miss",
-                 "worst_case_deviation", "gibbs_coplanarity", "relative_state_from_inertial",
-                 "inertial_state_from_relative", "evaluate_burn", "max_min_direction",
-                 "optimal_direction", "pareto_front", "ya_stm", "propagate_eccentric",
-                 "true_anomaly_at",
-                 # an HBR of 1e300 km: the design is reported infeasible (finite), but its
-                 # impulsive limit carries delta_v = inf and a NaN miss (no finite impulse clears
-                 # the disk); it should report the budget-limited impulse instead
-                 "design_cam", "cam_trade"}
+#: Lengths of the oversized arrays: zero-stride views (np.broadcast_to) of 2^44 and 2^48 rows,
+#: which cost nothing to make and which no allocation could serve (>= 128 TB), so a call that
+#: tried to copy one would fail at once instead of filling the machine's memory.
+oversized_st = st.sampled_from([2 ** 44, 2 ** 48])
+ARRAY_CALLS = [c for c in CALLS if c[2] not in INTEGER and not isinstance(BASELINES[c[0]][c[2]], str)
+               and np.ndim(BASELINES[c[0]][c[2]]) >= 1
+               and np.asarray(BASELINES[c[0]][c[2]]).dtype.kind in "fiu"]
+OVERSIZED = settings(HOSTILE, max_examples=200)
+
+
+@OVERSIZED
+@given(target=st.sampled_from(ARRAY_CALLS), length=oversized_st)
+def test_oversized_arrays_are_refused_before_anything_is_allocated(target, length):
+    fname, fn, param = target
+    a = np.asarray(BASELINES[fname][param], dtype=float)
+    big = np.broadcast_to(a.reshape(-1)[0], (length,) + a.shape[1:])
+    t0 = time.perf_counter()
+    with pytest.raises((TypeError, ValueError, MemoryError)) as info:
+        _call(fn, dict(BASELINES[fname], **{param: big}))
+    assert time.perf_counter() - t0 < 1.0
+    assert _names(str(info.value), param), str(info.value)
+
+
+@OVERSIZED
+@given(sizes=st.tuples(st.integers(10, 10 ** 5), st.integers(10, 10 ** 5), st.integers(10, 10 ** 4))
+       .filter(lambda s: s[0] * s[1] * s[2] * 57 > 4 * 2 ** 30))
+def test_oversized_collision_grids_are_memory_errors(sizes):
+    th, ph, tc = (np.linspace(lo, hi, k) for (lo, hi), k in
+                  zip([(0.0, 359.0), (0.0, 179.0), (1200.0, 3000.0)], sizes))
+    t0 = time.perf_counter()
+    with pytest.raises(MemoryError, match=r"^theta_deg, phi_deg, tc: \d+ x \d+ x \d+ cases need "):
+        cwpy.collision_map(3.0, th, ph, tc, N, a=6598.0)
+    assert time.perf_counter() - t0 < 1.0
+
+
+#: Not covered by the finite-result test below (issue 13, class 4 beyond the box):
+OVERFLOW_GAPS = {
+    # NaN marks a required miss that no burn reaches, by design (documented; test_design.py
+    # asserts it): a required miss of 1e300 km, or a vehicle of 1e300 kg, is unreachable
+    "pareto_front",
+    # an HBR of 1e300 km: the design is reported infeasible (finite), but its
+    # impulsive limit carries delta_v = inf and a NaN miss (no finite impulse clears
+    # the disk); it should report the budget-limited impulse instead
+    "design_cam", "cam_trade"}
 
 
 @HOSTILE
