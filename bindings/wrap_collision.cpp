@@ -71,14 +71,15 @@ py::tuple plan_extremum(cw::PlanExtremumKind kind, const Array& x0, double n, do
                         py::handle burns, double max_step) {
   const cw::Vec6<double> x = vec6(x0, "x0");
   const cw::BurnPlan<double> plan = plan_from(burns);
-  cw::Result<cw::ArcExtremum<double>> r;
-  {
-    py::gil_scoped_release release;
-    r = cw::plan_extremum(x, t0, t1, cw::MeanMotion(n), plan, kind, max_step);
-  }
+  const auto r = run_interruptible([&](cw::Cancellation* cancel) {
+    return cw::plan_extremum(x, t0, t1, cw::MeanMotion(n), plan, kind, max_step, cancel);
+  });
   const auto& e = value_or_raise(r);
   return py::make_tuple(e.t, e.value);
 }
+
+/// Cases per stop check of the scans over a map's cases (~0.1 ms).
+constexpr std::size_t kScanGrain = 65536;
 
 /// (count r_max <= limit, count also V0 >= threshold) over flattened arrays.
 py::tuple collision_counts(const Array& r_max, const Array& speed,
@@ -89,11 +90,16 @@ py::tuple collision_counts(const Array& r_max, const Array& speed,
     throw py::value_error("speed, status: must have as many entries as r_max");
   }
   std::size_t within = 0, fast = 0;
-  {
-    py::gil_scoped_release release;
-    within = cw::count_within(r_max.data(), status.data(), count, limit);
-    fast = cw::count_fast(r_max.data(), speed.data(), status.data(), count, limit, threshold);
-  }
+  const double* rp = r_max.data();
+  const double* vp = speed.data();
+  const std::uint8_t* sp = status.data();
+  // In blocks on the calling thread (serial_for: the sums are added in order), Ctrl-C between them.
+  serial_for(py::ssize_t(count), [&](py::ssize_t b, py::ssize_t e) {
+    const auto m = std::size_t(e - b);
+    within += cw::count_within(rp + b, sp + b, m, limit);
+    fast += cw::count_fast(rp + b, vp + b, sp + b, m, limit, threshold);
+    return 0;
+  }, kScanGrain);
   return py::make_tuple(within, fast);
 }
 
@@ -108,8 +114,19 @@ py::array_t<std::int64_t> speed_histogram(
   }
   const auto ne = std::size_t(edges.shape(0));
   std::vector<std::size_t> bins(ne > 1 ? ne - 1 : 0);
-  raise_if(cw::speed_histogram(speed.data(), r_max.data(), status.data(), count, limit,
-                               edges.data(), ne, bins.data()));
+  raise_if(cw::speed_histogram(speed.data(), r_max.data(), status.data(), 0, limit, edges.data(), ne,
+                               bins.data()));  // checks the edges and zeroes the bins
+  std::vector<std::size_t> block(bins.size());
+  const double* vp = speed.data();
+  const double* rp = r_max.data();
+  const std::uint8_t* sp = status.data();
+  const double* ep = edges.data();
+  // In blocks on the calling thread (each block's counts added to the bins), Ctrl-C between them.
+  serial_for(py::ssize_t(count), [&](py::ssize_t b, py::ssize_t e) {
+    cw::speed_histogram(vp + b, rp + b, sp + b, std::size_t(e - b), limit, ep, ne, block.data());
+    for (std::size_t j = 0; j < bins.size(); ++j) bins[j] += block[j];
+    return 0;
+  }, kScanGrain);
   py::array_t<std::int64_t> out(std::vector<py::ssize_t>{py::ssize_t(bins.size())});
   for (std::size_t j = 0; j < bins.size(); ++j) out.mutable_data()[j] = std::int64_t(bins[j]);
   return out;

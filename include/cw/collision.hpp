@@ -125,13 +125,14 @@ Result<ArcExtremum<Scalar>> max_radial(const Vec6<Scalar>& x0, Scalar t0, Scalar
 /// (s; at least 64 samples per piece) with every turn of the slope (r . v = (d|r|^2/dt) / 2, or
 /// vx) refined by Brent's method on the arc's closed form (method and its limit in the detail
 /// file). Fails (kInvalidArgument, message naming the parameter) on a bad kind, n, x0, window,
-/// max_step or plan (plan.validate()).
+/// max_step or plan (plan.validate()); with `cancel` (cw/parallel.hpp), Status::kCancelled once it
+/// is set (polled every few hundred thrust samples).
 template <typename Scalar, std::size_t K>
 Result<ArcExtremum<Scalar>> plan_extremum(const Vec6<Scalar>& x0, Scalar t0, Scalar t1,
                                           MeanMotion<Scalar> n, const BurnPlan<Scalar, K>& plan,
-                                          PlanExtremumKind kind,
-                                          Scalar max_step = Scalar(1)) noexcept {
-  return detail::plan_extremum(kind, x0, n.value, plan, t0, t1, max_step);
+                                          PlanExtremumKind kind, Scalar max_step = Scalar(1),
+                                          Cancellation* cancel = nullptr) noexcept {
+  return detail::plan_extremum(kind, x0, n.value, plan, t0, t1, max_step, cancel);
 }
 
 /// Closest approach min |r(t)| over [t0, t1] with a burn plan (plan_extremum, kMinRange).

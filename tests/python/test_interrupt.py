@@ -89,19 +89,45 @@ def test_ctrl_c_stops_a_long_call_within_half_a_second(name):
     assert latency < LATENCY_BOUND_S, f"{name}: {latency:.3f} s"
 
 
+#: Binding functions that release the GIL around a call that does not poll a cw::Cancellation,
+#: with why that is acceptable (or what is missing). bindings/wrap_cam.cpp belongs to the CAM work.
+RELEASE_WITHOUT_POLL = {
+    ("wrap_collision_probability.cpp", "pc_dilution_one"): "one dilution search: bounded (~ms)",
+    ("wrap_reference_encounter.cpp", "integrate_encounter"):
+        "not yet: the encounter truth takes no cw::Cancellation (cw/reference_encounter.hpp)",
+}
+_SKIP_FILES = {"interrupt.hpp", "wrap_cam.cpp"}
+
+
+def _gil_releases(text: str):
+    """(function, offset) of every gil_scoped_release in a binding source: the function is the
+    nearest preceding top-level definition (a line starting in column 0 with a name and "(")."""
+    import re
+    heads = [(m.start(), m.group(1)) for m in
+             re.finditer(r"^[A-Za-z][\w:<>,\s*&]*?\b(\w+)\(", text, re.MULTILINE)]
+    for m in re.finditer(r"gil_scoped_release", text):
+        owner = [name for start, name in heads if start < m.start()]
+        yield (owner[-1] if owner else "?"), m.start()
+
+
 def test_every_batch_binding_is_interruptible():
-    """The shared helpers are the only way the bindings release the GIL for a loop: no binding
-    source has a gil_scoped_release of its own (bindings/interrupt.hpp, common.hpp)."""
+    """The shared helpers (bindings/interrupt.hpp) are the only way the bindings release the GIL
+    for a long call: every gil_scoped_release elsewhere in bindings/ is an offender unless it is
+    listed in RELEASE_WITHOUT_POLL (checked over every occurrence, generated from the sources)."""
     root = os.path.join(os.path.dirname(__file__), "..", "..", "bindings")
     if not os.path.isdir(root):
         pytest.skip("bindings/ is not beside these tests (installed-wheel run)")
-    offenders = []
+    offenders, seen = [], set()
     for f in sorted(os.listdir(root)):
-        if f.endswith(".cpp"):
-            text = open(os.path.join(root, f), encoding="utf-8").read()
-            if "gil_scoped_release" in text and "for (" in text.split("gil_scoped_release", 1)[1][:400]:
-                offenders.append(f)
+        if not f.endswith((".cpp", ".hpp")) or f in _SKIP_FILES:
+            continue
+        text = open(os.path.join(root, f), encoding="utf-8").read()
+        for func, _ in _gil_releases(text):
+            seen.add((f, func))
+            if (f, func) not in RELEASE_WITHOUT_POLL:
+                offenders.append(f"{f}: {func}")
     assert offenders == []
+    assert set(RELEASE_WITHOUT_POLL) <= seen, "stale RELEASE_WITHOUT_POLL entries"
 
 
 # ---- class 2: the output is sized before it is allocated -------------------------------------

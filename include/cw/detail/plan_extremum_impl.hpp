@@ -21,6 +21,7 @@
 #include <cstddef>
 
 #include "cw/burn.hpp"
+#include "cw/parallel.hpp"
 #include "cw/detail/roots.hpp"
 #include "cw/status.hpp"
 #include "cw/stm.hpp"
@@ -97,10 +98,14 @@ Error coast_piece(PlanBest<Scalar>& best, const Vec6<Scalar>& xa, Scalar n, Scal
   return {};
 }
 
+/// Thrust samples between two stop checks of plan_extremum (~0.1 ms of arc propagations).
+inline constexpr long kPlanSamplesPerCheck = 256;
+
 /// Extremum over the thrust piece [a, b] of `arc`, from the state xs at the arc start (file comment).
+/// Returns false when `cancel` stopped it (cw/parallel.hpp; checked every kPlanSamplesPerCheck).
 template <typename Scalar>
-void thrust_piece(PlanBest<Scalar>& best, const Vec6<Scalar>& xs, Scalar n, const BurnArc<Scalar>& arc,
-                  Scalar a, Scalar b, Scalar max_step) noexcept {
+bool thrust_piece(PlanBest<Scalar>& best, const Vec6<Scalar>& xs, Scalar n, const BurnArc<Scalar>& arc,
+                  Scalar a, Scalar b, Scalar max_step, Cancellation* cancel) noexcept {
   const Scalar s0 = arc.start();
   const PlanExtremumKind kind = best.kind;
   auto state = [&](Scalar t) { return arc_propagate(xs, t - s0, MeanMotion<Scalar>(n), arc); };
@@ -114,6 +119,7 @@ void thrust_piece(PlanBest<Scalar>& best, const Vec6<Scalar>& xs, Scalar n, cons
   Scalar g_prev = plan_slope(kind, x_prev);
   best.consider(a, plan_objective(kind, x_prev));
   for (long k = 1; k <= steps; ++k) {
+    if (k % kPlanSamplesPerCheck == 0 && stop_requested(cancel, true)) return false;
     const Scalar t = k == steps ? b : a + static_cast<Scalar>(k) * h;
     const Vec6<Scalar> x = state(t);
     const Scalar g = plan_slope(kind, x);
@@ -127,6 +133,7 @@ void thrust_piece(PlanBest<Scalar>& best, const Vec6<Scalar>& xs, Scalar n, cons
     t_prev = t;
     g_prev = g;
   }
+  return true;
 }
 
 template <typename Scalar, std::size_t K>
@@ -158,11 +165,12 @@ Error check_plan_extremum(PlanExtremumKind kind, const Vec6<Scalar>& x0, Scalar 
   return {};
 }
 
-/// The extremum over [t0, t1] of `kind` with `plan` (file comment). Inputs checked.
+/// The extremum over [t0, t1] of `kind` with `plan` (file comment). Inputs checked. With `cancel`
+/// the thrust sampling stops once it is set (Status::kCancelled).
 template <typename Scalar, std::size_t K>
 Result<ArcExtremum<Scalar>> plan_extremum(PlanExtremumKind kind, const Vec6<Scalar>& x0, Scalar n,
                                           const BurnPlan<Scalar, K>& plan, Scalar t0, Scalar t1,
-                                          Scalar max_step) noexcept {
+                                          Scalar max_step, Cancellation* cancel = nullptr) noexcept {
   using R = Result<ArcExtremum<Scalar>>;
   if (const Error e = check_plan_extremum(kind, x0, n, plan, t0, t1, max_step); !e.ok()) {
     return R::failure(e.status, e.message);
@@ -179,7 +187,10 @@ Result<ArcExtremum<Scalar>> plan_extremum(PlanExtremumKind kind, const Vec6<Scal
       cursor = s;
     }
     const Scalar b = e < t1 ? e : t1;
-    thrust_piece(best, propagate(x0, s, MeanMotion<Scalar>(n), plan), n, arc, cursor, b, max_step);
+    if (!thrust_piece(best, propagate(x0, s, MeanMotion<Scalar>(n), plan), n, arc, cursor, b,
+                      max_step, cancel)) {
+      return R::failure(Status::kCancelled, "plan_extremum: cancelled");
+    }
     cursor = b;
   }
   if (cursor < t1 || !best.found) {
