@@ -40,8 +40,31 @@ def f64(a: object, name: str) -> _F64:
         raise TypeError(f"{name}: expected real numbers, got complex")
     if arr.dtype.kind not in "fiub":
         raise TypeError(f"{name}: expected a real number or array of real numbers")
+    if arr.size > _COPY_BLOCK and not (arr.dtype == np.float64 and arr.flags.c_contiguous):
+        return contiguous_copy(arr, name)
     # order="C" copies only when needed and, unlike ascontiguousarray, keeps 0-d arrays 0-d
     return np.asarray(arr, dtype=np.float64, order="C")
+
+
+#: Elements per block of the copies below (8 MB of float64: ~5 ms, so Ctrl-C answers between two).
+_COPY_BLOCK = 1 << 20
+
+
+def contiguous_copy(a: np.ndarray, name: str) -> _F64:
+    """A C-contiguous float64 copy of a large array (a broadcast view, a strided slice, another
+    dtype), sized first against ``max_output_bytes`` (:class:`MemoryError` naming ``name`` before
+    anything is allocated) and made in blocks of rows, so that Ctrl-C stops it between two blocks
+    (a single numpy copy of gigabytes holds the interpreter until it ends)."""
+    from . import limits  # noqa: PLC0415 (limits imports the extension; _checks must not at import)
+    limits.check_output(f"{name}: a float64 copy of shape {a.shape}", a.size, 8)
+    out = np.empty(a.shape, dtype=np.float64)
+    if a.ndim == 0:
+        out[()] = a
+        return out
+    rows = max(1, _COPY_BLOCK // max(1, a.size // max(1, a.shape[0])))
+    for i in range(0, a.shape[0], rows):
+        out[i:i + rows] = a[i:i + rows]  # a pending SIGINT raises here, between two blocks
+    return out
 
 
 def scalar(v: object, name: str) -> float:
@@ -163,9 +186,16 @@ def broadcast_rows(x: _F64, tt: _F64, tname: str,
         shape = np.broadcast_shapes(x.shape[:-1], tt.shape)
     except ValueError as exc:
         raise ValueError(f"{tname}: shape {tt.shape} does not broadcast with {xname} {x.shape}") from exc
-    xb = np.ascontiguousarray(np.broadcast_to(x, shape + (k,))).reshape(-1, k)
-    tb = np.ascontiguousarray(np.broadcast_to(tt, shape)).reshape(-1)
+    xb = broadcast_copy(np.broadcast_to(x, shape + (k,)), xname).reshape(-1, k)
+    tb = broadcast_copy(np.broadcast_to(tt, shape), tname).reshape(-1)
     return shape, xb, tb
+
+
+def broadcast_copy(view: np.ndarray, name: str) -> _F64:
+    """The contiguous copy of a broadcast view: in blocks (sized, interruptible) when large."""
+    if view.size > _COPY_BLOCK:
+        return contiguous_copy(view, name)
+    return np.ascontiguousarray(view)
 
 
 

@@ -21,7 +21,7 @@ from numpy.typing import ArrayLike
 
 from . import _core
 from ._deprecation import old_spellings
-from ._checks import enum as _enum, f64 as _f64, scalar as _scalar
+from ._checks import broadcast_copy as _broadcast_copy, enum as _enum, f64 as _f64, scalar as _scalar
 from .typing import FloatArray, PcMethodArg, Scalar
 
 #: Evaluation of the encounter-plane integral (``cw::PcMethod``); also "foster" / "chan".
@@ -52,8 +52,8 @@ def _flat(arrays: Sequence[FloatArray], tails: Sequence[Tuple[int, ...]],
             "collision probability: the leading dimensions of "
             + ", ".join(names) + f" do not broadcast ({', '.join(map(str, leads))})") from None
     count = int(np.prod(shape, dtype=np.int64))
-    flat = [np.ascontiguousarray(np.broadcast_to(a, shape + t).reshape((count,) + t))
-            for a, t in zip(arrays, tails)]
+    flat = [_broadcast_copy(np.broadcast_to(a, shape + t), n).reshape((count,) + t)
+            for a, t, n in zip(arrays, tails, names)]
     return flat, shape
 
 

@@ -10,7 +10,8 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from . import _core
-from ._checks import broadcast_rows as _broadcast_rows, f64 as _f64, scalar as _scalar
+from ._checks import (broadcast_copy as _broadcast_copy, broadcast_rows as _broadcast_rows, f64 as _f64,
+                      scalar as _scalar)
 from ._deprecation import old_spellings
 from .diagnostics import check_conditioning
 from .typing import FloatArray, Scalar
@@ -80,8 +81,8 @@ def _broadcast(arrays: Sequence[FloatArray], tails: Sequence[Tuple[int, ...]],
     except ValueError as exc:
         raise ValueError(f"{', '.join(names)}: shapes {[a.shape for a in arrays]} do not "
                          "broadcast") from exc
-    flat = [np.ascontiguousarray(np.broadcast_to(a, shape + t)).reshape((-1,) + t)
-            for a, t in zip(arrays, tails)]
+    flat = [_broadcast_copy(np.broadcast_to(a, shape + t), n).reshape((-1,) + t)
+            for a, t, n in zip(arrays, tails, names)]
     return shape, flat
 
 

@@ -8,7 +8,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from . import _core
-from ._checks import f64 as _f64, scalar as _scalar
+from ._checks import broadcast_copy as _broadcast_copy, f64 as _f64, scalar as _scalar
 from ._deprecation import old_spellings
 from .typing import FloatArray, Scalar
 
@@ -55,9 +55,9 @@ def worst_case_deviation(dr: ArrayLike, dv: ArrayLike, t: ArrayLike, *, n: Scala
     except ValueError as exc:
         raise ValueError(f"t: shape {tt.shape} does not broadcast with dr {r.shape} and dv "
                          f"{v.shape}") from exc
-    rb = np.ascontiguousarray(np.broadcast_to(r, shape + (3,))).reshape(-1, 3)
-    vb = np.ascontiguousarray(np.broadcast_to(v, shape + (3,))).reshape(-1, 3)
-    tb = np.ascontiguousarray(np.broadcast_to(tt, shape)).reshape(-1)
+    rb = _broadcast_copy(np.broadcast_to(r, shape + (3,)), "dr").reshape(-1, 3)
+    vb = _broadcast_copy(np.broadcast_to(v, shape + (3,)), "dv").reshape(-1, 3)
+    tb = _broadcast_copy(np.broadcast_to(tt, shape), "t").reshape(-1)
     out = _core.worst_case_deviation_batch(rb, vb, tb, _scalar(n, "n"))
     return out.reshape(shape + (6,))
 
