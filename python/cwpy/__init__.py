@@ -9,6 +9,7 @@ arrays. Invalid input raises ``ValueError`` (or ``TypeError`` for a wrong shape)
 names the parameter and the rule it broke.
 """
 
+from . import _startup  # noqa: F401 (first: Ctrl-C while the CLI starts exits 130)
 from . import _core  # noqa: F401 (cwpy._core, the extension)
 from . import limits  # noqa: F401 (cwpy.limits: work and memory bounds)
 from ._version import __version__  # noqa: F401

@@ -121,3 +121,42 @@ def test_ctrl_c_exits_130_with_one_line():
     assert p.returncode == EXIT_INTERRUPTED
     assert err.strip() == "cwpy: interrupted" and out == ""
     assert latency < 0.5
+
+
+#: A child that sends itself SIGINT while `module` is being imported (a meta-path finder kills the
+#: process's own pid when the import system looks the module up): a Ctrl-C during start-up, at a
+#: deterministic point. argv[0] "cwpy" is the console script's; "-c" a library user's program.
+_START_UP_CHILD = """
+import os, signal, sys
+sys.argv[0] = {argv0!r}
+class _Trap:
+    def find_spec(self, name, path=None, target=None):
+        if name == {module!r}:
+            os.kill(os.getpid(), signal.SIGINT)
+        return None
+sys.meta_path.insert(0, _Trap())
+import cwpy.cli
+sys.exit(cwpy.cli.main(["map", "--json"]))
+"""
+
+
+def _start_up_interrupted(argv0, module):
+    p = subprocess.run([sys.executable, "-c", _START_UP_CHILD.format(argv0=argv0, module=module)],
+                       capture_output=True, text=True, timeout=120, env=dict(os.environ))
+    return p.returncode, p.stdout, p.stderr
+
+
+@pytest.mark.skipif(sys.platform == "win32", reason="SIGINT is POSIX")
+@pytest.mark.parametrize("module", ["cwpy.burns", "cwpy.cli.map"],
+                         ids=["import cwpy", "cli start-up"])
+def test_ctrl_c_while_the_cli_starts_exits_130_with_one_line(module):
+    rc, out, err = _start_up_interrupted("cwpy", module)
+    assert rc == EXIT_INTERRUPTED, err
+    assert err == "cwpy: interrupted\n" and out == ""
+
+
+@pytest.mark.skipif(sys.platform == "win32", reason="SIGINT is POSIX")
+def test_ctrl_c_while_a_library_user_imports_cwpy_is_theirs():
+    # not a cwpy command: Python's own KeyboardInterrupt, which the user's program may catch
+    rc, _, err = _start_up_interrupted("-c", "cwpy.burns")
+    assert rc == -signal.SIGINT and "KeyboardInterrupt" in err  # Python kills itself with SIGINT

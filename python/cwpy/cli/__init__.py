@@ -24,6 +24,7 @@ import warnings
 from types import ModuleType
 from typing import List, Optional, Tuple
 
+from .. import _startup
 from .._version import __version__
 from . import cam, demo, design, evade, map as map_command, rendezvous
 from .output import Progress
@@ -97,6 +98,7 @@ def main(argv: Optional[List[str]] = None) -> int:
     a command are the demo's. A failure is one line on stderr that names the option the user
     typed (never a traceback)."""
     try:
+        _startup.restore()  # Python's KeyboardInterrupt from here on (caught below)
         return _run(argv)
     except KeyboardInterrupt:
         print("cwpy: interrupted", file=sys.stderr)
