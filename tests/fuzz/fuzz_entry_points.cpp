@@ -9,7 +9,12 @@
 //    starts with the parameter's name ("n: ", "t: ", ...);
 //  - inside the "physical box" of the contract (|n t| <= 1e9, n in [1e-6, 1e-1] rad/s, positions
 //    <= 1e6 km, velocities <= 1e2 km/s, every non-zero magnitude >= 1e-6) every successful result
-//    is finite (and in its documented range).
+//    is finite (and in its documented range);
+//  - hostile integers (fuzz_hostile): any int for an enumeration or a count (a starts of -2^31, a
+//    direction mode of 2^31 - 1) fails with a message naming it, never runs;
+//  - the scaled forms (issue 13, class 5): gibbs_coplanarity, best_direction and the inertial state
+//    conversions succeed with finite values, or fail naming a parameter, for every finite input
+//    (no box), as the Python layer's finite-output guard requires.
 #include <fuzzer/FuzzedDataProvider.h>
 
 #include <cmath>
@@ -25,6 +30,7 @@
 #include "cw/frames.hpp"
 #include "cw/inertial.hpp"
 #include "cw/linear_mass.hpp"
+#include "cw/maneuver.hpp"
 #include "cw/orbit.hpp"
 #include "cw/orbit_determination.hpp"
 #include "cw/rocket.hpp"
@@ -378,9 +384,53 @@ void fuzz_checked_results(FuzzedDataProvider& f) {
 
 }  // namespace
 
+/// A hostile int: the extremes of int, small negatives, or any value.
+int hostile_int(FuzzedDataProvider& f) {
+  switch (f.ConsumeIntegralInRange<int>(0, 2)) {
+    case 0: return f.ConsumeBool() ? std::numeric_limits<int>::max() : std::numeric_limits<int>::min();
+    case 1: return f.ConsumeIntegralInRange<int>(-3, 0);
+    default: return f.ConsumeIntegral<int>();
+  }
+}
+
+void fuzz_hostile(FuzzedDataProvider& f) {
+  // enumerations and counts out of their range
+  const int k = hostile_int(f);
+  const auto mode = static_cast<cw::DirectionMode>(k);
+  const auto d = cw::best_direction(v3(f), cw::Mat3<double>(cw::Mat3<double>::Identity() * dbl(f)), mode, v3(f));
+  check_failure_shape(d);
+  if (k < 0 || k > 5) CHECK(!d.ok() && std::strncmp(d.message, "mode: ", 6) == 0);
+  if (d.ok()) CHECK(d.value.u.allFinite() && std::isfinite(d.value.miss));
+  const int starts = hostile_int(f);
+  if (starts < 1 || starts > 1000000) {
+    cw::Encounter<double> enc;
+    enc.x0 << 1.0, -2.0, 0.5, 1e-3, 2e-3, -1e-3;
+    enc.n = 1.1e-3;
+    const cw::ManeuverVehicle<double> veh{1000.0, 900.0, 0.05, 0.05, 2.2, cw::Thruster::kChief};
+    const auto r = cw::max_min_direction(enc, veh, 0.0, 100.0, 0.05, 1900.0, 2100.0, starts);
+    CHECK(!r.ok() && std::strncmp(r.message, "starts: ", 8) == 0);
+  }
+  // scaled forms: finite for every finite input
+  const V3 r1 = v3(f), r2 = v3(f), r3 = v3(f);
+  const auto c = cw::gibbs_coplanarity(r1, r2, r3);
+  check_failure_shape(c);
+  if (c.ok()) CHECK(std::isfinite(c.value) && std::abs(c.value) <= 1.0 + 1e-12);
+  const cw::Mat3<double> g = (cw::Mat3<double>() << r1, r2, r3).finished();
+  const auto b = cw::best_direction(v3(f), g, cw::DirectionMode::kFree);
+  check_failure_shape(b);
+  if (b.ok()) CHECK(b.value.u.allFinite() && std::isfinite(b.value.miss));
+  const V6 chief = v6(f), x = v6(f);
+  const auto rs = cw::relative_state_from_inertial(chief, x);
+  const auto is = cw::inertial_state_from_relative(chief, x);
+  check_failure_shape(rs);
+  check_failure_shape(is);
+  if (rs.ok()) CHECK(rs.value.allFinite());
+  if (is.ok()) CHECK(is.value.allFinite());
+}
+
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   FuzzedDataProvider f(data, size);
-  switch (f.ConsumeIntegralInRange<int>(0, 7)) {
+  switch (f.ConsumeIntegralInRange<int>(0, 8)) {
     case 0: fuzz_stm(f); break;
     case 1: fuzz_targeting(f); break;
     case 2: fuzz_uncertainty_sici(f); break;
@@ -388,6 +438,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     case 4: fuzz_collision(f); break;
     case 5: fuzz_frames_inertial(f); break;
     case 6: fuzz_checked_results(f); break;
+    case 7: fuzz_hostile(f); break;
     default: fuzz_orbit_determination(f); break;
   }
   return 0;
