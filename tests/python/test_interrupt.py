@@ -53,6 +53,12 @@ LONG_CALLS = {
     "integrate": ("t = np.array([1e4 / n])", "cwpy.integrate(x0, t, n)"),
 }
 
+# the extremum with a burn plan (cw::plan_extremum): 1e7 thrust samples, ~10 s uninterrupted
+LONG_CALLS["plan_extremum"] = (
+    "from cwpy import evasion; burn = cwpy.LinearMassBurn(start=10.0, duration=5000.0, m0=1000.0,"
+    " mdot=0.1, ve=[0.0, 3.0, 0.0], on='chief')",
+    "evasion.closest_approach(x0, 0.0, 6000.0, n=n, burns=[burn], max_step=5e-4)")
+
 
 def _child(setup: str, call: str) -> str:
     return _SETUP + setup + textwrap.dedent(f"""
