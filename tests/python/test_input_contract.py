@@ -335,3 +335,26 @@ def test_pareto_misses_is_a_sequence_of_distances(misses):
     base = dict(BASELINES["pareto_front"], misses=misses)
     with pytest.raises(TypeError, match="^misses: "):
         _call(cwpy.pareto_front, base)
+
+
+# ---- class 5: results beyond the box computed, not overflowed ----------------------------------
+
+@pytest.mark.parametrize("n,t", [(1e300, 100.0), (N, 1e12), (N, 3.3e17), (1.0, 1e300), (N, -7.7e15)])
+def test_the_stm_at_huge_phases_is_that_of_the_exact_phase(n, t):
+    """Phi(t) at phases n t from 1e9 to 1e302 rad against mpmath with the product n t exact and
+    1200-bit trigonometry (the rounding error of fl(n t) is up to 1e286 rad there: a first-order
+    correction in it gave entries of 1e285 and inf). Measured: 1.2e-15 relative."""
+    mp = pytest.importorskip("mpmath")
+    with mp.workprec(1200):
+        x = mp.mpf(n) * mp.mpf(t)
+        s, c, nn = mp.sin(x), mp.cos(x), mp.mpf(n)
+        exact = {(0, 0): 4 - 3 * c, (3, 0): 3 * nn * s, (0, 3): s / nn, (3, 3): c,
+                 (1, 0): 6 * (s - x), (2, 2): c, (5, 2): -nn * s, (1, 4): (4 * s - 3 * x) / nn,
+                 (1, 3): -2 * (1 - c) / nn, (4, 3): -2 * s}
+        exact = {k: float(v) for k, v in exact.items()}
+    phi = cwpy.stm(t, n=n)
+    column = cwpy.propagate(np.eye(6)[3], np.array([t, t]), n)[0]  # the batch path: Phi e_vx
+    for (i, j), v in exact.items():
+        assert phi[i, j] == pytest.approx(v, rel=4e-15, abs=1e-300), (i, j)
+        if j == 3:
+            assert column[i] == pytest.approx(v, rel=4e-15, abs=1e-300), i
