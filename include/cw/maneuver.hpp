@@ -206,8 +206,9 @@ BurnResponse<Scalar> burn_response(Scalar tc, MeanMotion<Scalar> n, Scalar start
 /// The direction u (unit, RSW) that maximizes |c + G u| under `mode` (file comment): c the coast
 /// position at t_c (km), G = |ve| M_r (km per unit direction). `fixed` is used for kFixed only
 /// (normalized here). For a single axis the better sign is taken. u does not depend on the scale
-/// of (c, G), so both are divided by their largest entry first and the miss multiplied back (no
-/// square overflows); fails only when that miss itself is beyond the range of Scalar.
+/// of (c, G), so beyond 2^+-500 both are divided by the power of two of their largest entry and the
+/// miss multiplied back (no square overflows); fails only when that miss itself is beyond the
+/// range of Scalar.
 template <typename Scalar>
 Result<DirectionChoice<Scalar>> best_direction(const Vec3<Scalar>& c, const Mat3<Scalar>& g,
                                                DirectionMode mode,
@@ -218,9 +219,11 @@ Result<DirectionChoice<Scalar>> best_direction(const Vec3<Scalar>& c, const Mat3
   if (!c.allFinite()) return R::failure(Status::kInvalidArgument, "c: coast miss vector must be finite");
   if (!g.allFinite()) return R::failure(Status::kInvalidArgument, "G: response matrix must be finite");
   const Vec3<double> unit = mode == DirectionMode::kFixed ? Vec3<double>(fd.normalized()) : fd;
+  // A power of two (exact scaling), and only far from 1 (the results inside are unchanged bits).
   const double scale = std::max(c.template cast<double>().cwiseAbs().maxCoeff(),
                                 g.template cast<double>().cwiseAbs().maxCoeff());
-  const double s = scale > 0.0 ? scale : 1.0;
+  const bool extreme = scale > 0x1p500 || (scale > 0.0 && scale < 0x1p-500);
+  const double s = extreme ? std::ldexp(1.0, std::ilogb(scale)) : 1.0;
   const DirectionChoice<double> d = detail::choose_direction(
       mode, unit, Vec3<double>(c.template cast<double>() / s), Mat3<double>(g.template cast<double>() / s));
   const Scalar miss = Scalar(d.miss * s);
