@@ -31,22 +31,6 @@ Array stm_batch(double n, const Array& t) {
   return out;
 }
 
-/// Phases |n t| from which the rounding error of fl(n t) may be beyond the kernels' first-order
-/// correction (cw::detail::phase_error_is_first_order): 2^26 rad, ~1e7 orbits.
-constexpr double kLargePhase = 67108864.0;
-
-/// The states of [begin, end) at such phases again with cw::propagate, which corrects the phase
-/// exactly there (the SIMD kernels serve the phases of real encounters; these are rare).
-void redo_large_phases(const double* xp, const double* tp, double n, double* op, py::ssize_t begin,
-                       py::ssize_t end) noexcept {
-  for (py::ssize_t i = begin; i < end; ++i) {
-    if (!(std::fabs(n * tp[i]) >= kLargePhase)) continue;
-    Eigen::Map<cw::Vec6<double>>(op + 6 * i) =
-        cw::propagate(cw::Vec6<double>(Eigen::Map<const cw::Vec6<double>>(xp + 6 * i)), tp[i],
-                      cw::MeanMotion<double>(n));
-  }
-}
-
 /// (N, 6) states and (N,) times -> (N, 6) states; threaded above kParallelMin states.
 Array propagate_batch(const Array& x0, const Array& t, double n) {
   raise_if(cw::check_mean_motion(n));
@@ -63,7 +47,6 @@ Array propagate_batch(const Array& x0, const Array& t, double n) {
     // output, so the inputs are checked only where an output is not finite.
     const auto m = std::size_t(end - begin);
     cw::simd::propagate_batch(xp + 6 * begin, tp + begin, n, op + 6 * begin, m);
-    redo_large_phases(xp, tp, n, op, begin, end);
     if (all_finite(op + 6 * begin, 6 * m)) return 0;
     int bad = 0;
     for (py::ssize_t i = begin; i < end; ++i) {

@@ -2,6 +2,7 @@
 #include "simd_dispatch.hpp"
 
 #include <atomic>
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 
@@ -51,7 +52,7 @@ void scalar_propagate(const T* x0, const T* t, T n, T* out, std::size_t count) n
 }
 
 template <typename T>
-void dispatch_propagate(const T* x0, const T* t, T n, T* out, std::size_t count) noexcept {
+void vector_propagate(const T* x0, const T* t, T n, T* out, std::size_t count) noexcept {
   switch (active_isa()) {
 #if CW_SIMD_X86
     case Isa::kAvx512: return avx512::propagate_batch(x0, t, double(n), out, count);
@@ -60,6 +61,27 @@ void dispatch_propagate(const T* x0, const T* t, T n, T* out, std::size_t count)
 #endif
     default: return scalar_propagate(x0, t, n, out, count);
   }
+}
+
+/// Phases |n t| from which the rounding error of fl(n t) may be beyond the kernels' first-order
+/// correction (cw::detail::phase_error_is_first_order): 2^26 rad, ~1e7 orbits. There cw::propagate
+/// corrects the phase exactly, so those (rare) states are computed again by it: the batch keeps
+/// cw::propagate's bits at every phase.
+constexpr double kLargePhase = 67108864.0;
+
+template <typename T>
+void redo_large_phases(const T* x0, const T* t, T n, T* out, std::size_t count) noexcept {
+  for (std::size_t i = 0; i < count; ++i) {
+    if (!(std::fabs(double(n) * double(t[i])) >= kLargePhase)) continue;
+    const Vec6<T> x = Eigen::Map<const Vec6<T>>(x0 + 6 * i);
+    Eigen::Map<Vec6<T>>(out + 6 * i) = cw::propagate(x, t[i], MeanMotion<T>(n));
+  }
+}
+
+template <typename T>
+void dispatch_propagate(const T* x0, const T* t, T n, T* out, std::size_t count) noexcept {
+  vector_propagate(x0, t, n, out, count);
+  redo_large_phases(x0, t, n, out, count);
 }
 
 }  // namespace

@@ -109,7 +109,7 @@ RELEASE_WITHOUT_POLL = {
     ("wrap_reference_encounter.cpp", "integrate_encounter"):
         "not yet: the encounter truth takes no cw::Cancellation (cw/reference_encounter.hpp)",
 }
-_SKIP_FILES = {"interrupt.hpp", "wrap_cam.cpp"}
+_SKIP_FILES = {"interrupt.hpp"}
 
 
 def _gil_releases(text: str):
