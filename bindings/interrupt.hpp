@@ -39,6 +39,8 @@ struct Limits {
   std::atomic<double> max_output_bytes{4.0 * 1024 * 1024 * 1024};  // 4 GiB
   std::atomic<double> max_design_evaluations{1.0e6};  // ~120 default grids
   std::atomic<double> max_integration_phase{2.0e4};  // rad of n |t - t0|, ~3200 orbits
+  // samples of one Monte Carlo call: 2^31 - 1, ~10 min of one core (a cluster run raises it)
+  std::atomic<double> max_monte_carlo_samples{2147483647.0};
 };
 
 inline Limits& limits() {
@@ -164,6 +166,7 @@ inline void bind_limits(py::module_& m) {
     d["max_output_bytes"] = limits().max_output_bytes.load();
     d["max_design_evaluations"] = limits().max_design_evaluations.load();
     d["max_integration_phase"] = limits().max_integration_phase.load();
+    d["max_monte_carlo_samples"] = limits().max_monte_carlo_samples.load();
     return d;
   });
   m.def("set_limit", [](const std::string& name, double value) {
@@ -174,9 +177,11 @@ inline void bind_limits(py::module_& m) {
       limits().max_design_evaluations = value;
     } else if (name == "max_integration_phase") {
       limits().max_integration_phase = value;
+    } else if (name == "max_monte_carlo_samples") {
+      limits().max_monte_carlo_samples = value;
     } else {
       throw py::value_error(name + ": unknown limit (max_output_bytes, max_design_evaluations, "
-                                   "max_integration_phase)");
+                                   "max_integration_phase, max_monte_carlo_samples)");
     }
   }, py::arg("name"), py::arg("value"));
 }

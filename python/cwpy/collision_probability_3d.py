@@ -10,9 +10,7 @@ from __future__ import annotations
 
 from typing import Any, Optional, Tuple
 
-import numpy as np
-
-from . import _core
+from . import _checks, _core
 from ._core import Pc3d
 
 __all__ = ["Pc3d", "pc_3d", "conjunction_pc_3d"]
@@ -52,13 +50,12 @@ def pc_3d(x0: Any, covariance: Any, window: Any, hbr: float, *, n: float,
     from .monte_carlo import _window
 
     t0, t1 = _window(window)
-    x = np.ascontiguousarray(np.asarray(x0, dtype=float))
-    p = np.ascontiguousarray(np.asarray(covariance, dtype=float))
-    if x.shape != (6,):
-        raise ValueError(f"x0: expected shape (6,), got {x.shape}")
+    x = _checks.vec(x0, "x0", 6)
+    p = _checks.f64(covariance, "covariance")
     if p.shape != (6, 6):
         raise ValueError(f"covariance: expected shape (6, 6), got {p.shape}")
-    return _core.collision_probability_3d(x, p, t0, t1, float(n), float(hbr), float(rtol))
+    return _core.collision_probability_3d(x, p, t0, t1, _checks.scalar(n, "n"),
+                                          _checks.scalar(hbr, "hbr"), _checks.scalar(rtol, "rtol"))
 
 
 def conjunction_pc_3d(conj: Any, *, hbr: Optional[float] = None,
@@ -71,7 +68,8 @@ def conjunction_pc_3d(conj: Any, *, hbr: Optional[float] = None,
         hbr = conj.hbr
         if hbr is None:
             raise ValueError("hbr: the conjunction gives no hard-body radius; pass hbr (km)")
+    hbr = _checks.scalar(hbr, "hbr")
     x0, cov, n = conjunction_cw_state(conj)
     if window is None:
-        window = default_conjunction_window(conj, float(hbr), n)
-    return pc_3d(x0, cov, window, float(hbr), n=n, rtol=rtol)
+        window = default_conjunction_window(conj, hbr, n)
+    return pc_3d(x0, cov, window, hbr, n=n, rtol=rtol)

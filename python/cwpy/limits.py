@@ -27,12 +27,14 @@ from . import _core
 __all__ = ["NAMES", "get", "set", "override", "check_output"]
 
 #: The bounds, as keywords of :func:`set`.
-NAMES = ("max_output_bytes", "max_design_evaluations", "max_integration_phase")
+NAMES = ("max_output_bytes", "max_design_evaluations", "max_integration_phase",
+         "max_monte_carlo_samples")
 
 
 def get() -> Dict[str, float]:
     """The current bounds: ``max_output_bytes`` (bytes), ``max_design_evaluations`` (start x
-    mdot x duration samples of one design search), ``max_integration_phase`` (rad)."""
+    mdot x duration samples of one design search), ``max_integration_phase`` (rad),
+    ``max_monte_carlo_samples`` (samples of one :func:`cwpy.monte_carlo_pc` call)."""
     return dict(_core.get_limits())
 
 

@@ -21,7 +21,7 @@ from typing import Any, Callable, Iterable, Optional, Tuple, Union
 
 import numpy as np
 
-from . import _core
+from . import _checks, _core
 from . import limits as _limits
 
 __all__ = ["MonteCarloPc", "MonteCarloProgress", "monte_carlo_pc", "conjunction_monte_carlo_pc",
@@ -92,8 +92,10 @@ class MonteCarloPc:
     seed: int
     confidence: float
     window: Tuple[float, float]
-    elapsed: float
-    states: Optional[np.ndarray] = None
+    # Two runs of one seed are equal whatever their timing; the states are an array (and follow
+    # from the seed).
+    elapsed: float = dataclasses.field(compare=False)
+    states: Optional[np.ndarray] = dataclasses.field(default=None, compare=False)
 
     @property
     def samples_per_second(self) -> float:
@@ -129,32 +131,45 @@ def samples_for_precision(pc: float, relative: float, confidence: float = 0.999)
 
 
 def _window(window: Any) -> Tuple[float, float]:
-    try:
-        t0, t1 = (float(w) for w in window)
-    except (TypeError, ValueError):
-        raise ValueError("window: expected (t0, t1) in seconds") from None
+    a, b = _checks.pair(window, "window", "(t0, t1) in seconds")
+    t0, t1 = _checks.scalar(a, "window"), _checks.scalar(b, "window")
     if not (math.isfinite(t0) and math.isfinite(t1) and t0 < t1):
         raise ValueError("window: must be finite with t0 < t1 (s)")
     return t0, t1
 
 
-def _count(samples: Any) -> int:
-    if isinstance(samples, bool) or not float(samples).is_integer() or not int(samples) > 0:
-        raise ValueError("samples: must be a positive integer")
-    return int(samples)
+#: Largest chunk: one C++ call counts at most 2^62 samples (its counters are 64-bit).
+MAX_CHUNK = 2 ** 62
 
 
-def _encounter(x0: Any, covariance: Any, window: Tuple[float, float], n: float, hbr: float,
-               burns: Any, max_step: float) -> Any:
-    x = np.ascontiguousarray(np.asarray(x0, dtype=float))
-    p = np.ascontiguousarray(np.asarray(covariance, dtype=float))
-    if x.shape != (6,):
-        raise ValueError(f"x0: expected shape (6,), got {x.shape}")
+def _samples(samples: Any) -> int:
+    """The sample count, bounded by ``cwpy.limits`` ``max_monte_carlo_samples`` (a work bound:
+    2^31 - 1 by default, about ten minutes of one core)."""
+    bound = _limits.get()["max_monte_carlo_samples"]
+    k = _checks.integer(samples, "samples", 1, MAX_CHUNK)
+    if not k <= bound:
+        raise ValueError(f"samples: {k} is above max_monte_carlo_samples = {bound:.6g} (raise it "
+                         "with cwpy.limits.set(max_monte_carlo_samples=...))")
+    return k
+
+
+def _threads(threads: Optional[int], default: int) -> int:
+    if threads is None:
+        return default
+    t = _checks.integer(threads, "threads", 1, _core.MAX_THREADS)
+    return t
+
+
+def _encounter(x0: Any, covariance: Any, window: Tuple[float, float], n: Any, hbr: Any,
+               burns: Any, max_step: Any) -> Any:
+    x = _checks.vec(x0, "x0", 6)
+    p = _checks.f64(covariance, "covariance")
     if p.shape != (6, 6):
         raise ValueError(f"covariance: expected shape (6, 6), got {p.shape}")
     plan = None if burns is None or (isinstance(burns, (tuple, list)) and not burns) else burns
-    return _core.monte_carlo_encounter(x, p, window[0], window[1], float(n), float(hbr), plan,
-                                       float(max_step))
+    return _core.monte_carlo_encounter(x, p, window[0], window[1], _checks.scalar(n, "n"),
+                                       _checks.scalar(hbr, "hbr"), plan,
+                                       _checks.scalar(max_step, "max_step"))
 
 
 def _chunk_hits(x0: np.ndarray, covariance: np.ndarray, window: Tuple[float, float], n: float,
@@ -206,10 +221,11 @@ def monte_carlo_pc(x0: Any, covariance: Any, window: Any, hbr: float, samples: i
     hbr : float
         Combined hard-body radius, km (>= 0).
     samples : int
+        At most ``cwpy.limits`` ``max_monte_carlo_samples`` (2^31 - 1 unless raised).
     n : float
         Mean motion of the circular reference orbit, rad/s (keyword-only).
     seed : int
-        0 <= seed < 2**64; with the sample index it keys the generator.
+        0 <= seed <= 2**31 - 1; with the sample index it keys the generator.
     burns : burn plan, optional
         Thrust arcs flown by every sample (cwpy burn objects, a ``BurnPlan``); not with ``client``.
     client : dask.distributed.Client, optional
@@ -246,12 +262,13 @@ def monte_carlo_pc(x0: Any, covariance: Any, window: Any, hbr: float, samples: i
     KeyboardInterrupt
         Ctrl-C (within a few ms of a chunk's C++ loop).
     """
-    total = _count(samples)
+    total = _samples(samples)
     win = _window(window)
-    seed = int(seed)
-    if not 0 <= seed < 2 ** 64:
-        raise ValueError("seed: must be in [0, 2**64)")
-    chunk = _count(chunk_size)
+    seed = _checks.integer(seed, "seed", 0)
+    chunk = _checks.integer(chunk_size, "chunk_size", 1)
+    confidence = _checks.scalar(confidence, "confidence")
+    if not 0.0 < confidence < 1.0:
+        raise ValueError("confidence: must be in (0, 1)")
     if keep_states:
         need = 48.0 * total
         bound = _limits.get()["max_output_bytes"]
@@ -271,7 +288,7 @@ def monte_carlo_pc(x0: Any, covariance: Any, window: Any, hbr: float, samples: i
             report(MonteCarloProgress(done, total, hits, hits / done, (lo, hi), rate))
 
     if client is None:
-        t = 0 if threads is None else int(threads)
+        t = _threads(threads, 0)  # 0: all cores
         for first, count in _chunks(total, chunk):
             hits += int(_core.monte_carlo_count(enc, seed, first, count, t))
             done += count
@@ -284,10 +301,11 @@ def monte_carlo_pc(x0: Any, covariance: Any, window: Any, hbr: float, samples: i
         except ImportError as exc:  # pragma: no cover - exercised only without dask
             raise ImportError("client: dask.distributed is not installed "
                               "(pip install cwpy[dask])") from exc
-        t = 1 if threads is None else int(threads)
-        x = np.asarray(x0, dtype=float)
-        p = np.asarray(covariance, dtype=float)
-        futures = {client.submit(_chunk_hits, x, p, win, float(n), float(hbr), seed, first, count,
+        t = _threads(threads, 1)
+        x = _checks.vec(x0, "x0", 6)
+        p = _checks.f64(covariance, "covariance")
+        futures = {client.submit(_chunk_hits, x, p, win, _checks.scalar(n, "n"),
+                                 _checks.scalar(hbr, "hbr"), seed, first, count,
                                  t, key=f"cwpy-mc-{seed}-{first}-{count}-{id(enc)}"): count
                    for first, count in _chunks(total, chunk)}
         for fut in as_completed(list(futures)):
@@ -298,7 +316,7 @@ def monte_carlo_pc(x0: Any, covariance: Any, window: Any, hbr: float, samples: i
     lo, hi = clopper_pearson(hits, total, confidence)
     states = _core.monte_carlo_states(enc, seed, 0, total) if keep_states else None
     return MonteCarloPc(pc=hits / total, interval=(lo, hi), hits=hits, samples=total, seed=seed,
-                        confidence=float(confidence), window=win, elapsed=elapsed, states=states)
+                        confidence=confidence, window=win, elapsed=elapsed, states=states)
 
 
 def _has_burns(burns: Any) -> bool:
@@ -376,7 +394,8 @@ def conjunction_monte_carlo_pc(conj: Any, samples: int, *, hbr: Optional[float] 
         hbr = conj.hbr
         if hbr is None:
             raise ValueError("hbr: the conjunction gives no hard-body radius; pass hbr (km)")
+    hbr = _checks.scalar(hbr, "hbr")
     x0, cov, n = conjunction_cw_state(conj)
     if window is None:
-        window = default_conjunction_window(conj, float(hbr), n)
-    return monte_carlo_pc(x0, cov, window, float(hbr), samples, n=n, **options)
+        window = default_conjunction_window(conj, hbr, n)
+    return monte_carlo_pc(x0, cov, window, hbr, samples, n=n, **options)

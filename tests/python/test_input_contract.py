@@ -82,10 +82,16 @@ VALID: Dict[str, List[Any]] = {
     "conj": [CONJ], "vehicle": [VEHICLE], "pc_max": [1e-4], "margin": [60.0], "pc_margin": [0.05],
     "lead_time": [(600.0, 3000.0)], "lead_times": [np.array([900.0, 2700.0])], "tles": [None],
     "design": [DESIGN], "tca_window": [(-600.0, 600.0)],
+    "covariance": [np.diag([1e-2, 1e-2, 1e-2, 1e-8, 1e-8, 1e-8])], "samples": [2000], "seed": [3],
+    "client": [None], "confidence": [0.999], "chunk_size": [512], "progress": [None],
+    "radius": [6778.0], "inclination": [0.9], "j2": [1.08262668e-3], "r_earth": [6378.137],
+    "conj_window": [None, (-1.0, 1.0)],
 }
 #: tc of collision_map is a grid (1-D), everywhere else a time.
 SPECIAL = {("collision_map", "tc"): "tc_grid", ("evaluate_burn", "P0"): "no_P0",
-           ("verify_cam", "window"): "tca_window"}
+           ("verify_cam", "window"): "tca_window",
+           ("conjunction_monte_carlo_pc", "window"): "conj_window",
+           ("conjunction_pc_3d", "window"): "conj_window"}
 #: Callables of cwpy.__all__ that take no numeric arguments of their own (types, result records,
 #: enumerations, warnings) or whose inputs are documents, not numbers (tested in their own files).
 NOT_NUMERIC = {
@@ -97,8 +103,9 @@ NOT_NUMERIC = {
 }
 #: Parameters whose default is kept (options that are flags or objects, not numbers).
 FLAGS = {"full_output", "arccos_principal", "radial_impulse", "out_of_plane", "check_covariance",
-         "names", "coplanar_tol"}
-INTEGER = {"starts", "start_samples", "mdot_samples", "duration_samples", "threads"}
+         "names", "coplanar_tol", "keep_states"}
+INTEGER = {"starts", "start_samples", "mdot_samples", "duration_samples", "threads", "samples",
+           "seed", "chunk_size"}
 ENUM = {"on", "frm", "to", "method", "model", "direction", "metric"}
 
 
@@ -229,7 +236,7 @@ def test_masked_elements_are_rejected(fn, fname, param, bad):
 
 def _same(a, b) -> bool:
     if is_dataclass(a):
-        return all(_same(getattr(a, f.name), getattr(b, f.name)) for f in fields(a))
+        return all(_same(getattr(a, f.name), getattr(b, f.name)) for f in fields(a) if f.compare)
     if isinstance(a, (tuple, list)) and not isinstance(a, str):
         return len(a) == len(b) and all(_same(x, y) for x, y in zip(a, b))
     if isinstance(a, (float, int, np.ndarray, np.generic)) and not isinstance(a, bool):

@@ -53,9 +53,10 @@ LONG_CALLS = {
                                 " start_samples=400, duration_samples=300)"),
     # CVODE over 1e4 rad of phase (1600 orbits, below max_integration_phase)
     "integrate": ("t = np.array([1e4 / n])", "cwpy.integrate(x0, t, n)"),
-    # a CAM design search on the sample conjunction with a fine grid (400 x 7 x 300)
-    "design_cam": (_CAM_SETUP, "cwpy.design_cam(conj, veh, 1e-6, start_samples=400,"
-                               " duration_samples=300)"),
+    # a CAM design search on the sample conjunction with a fine grid (2000 x 7 x 2000, ~8 s on an
+    # idle core: 400 x 7 x 300 took 0.25 s, too short to be interrupted at 0.4 s)
+    "design_cam": (_CAM_SETUP + "; cwpy.limits.set(max_design_evaluations=1e9)",
+                   "cwpy.design_cam(conj, veh, 1e-6, start_samples=2000, duration_samples=2000)"),
     # the CAM trade over 400 lead times (one C++ loop)
     "cam_trade": (_CAM_SETUP, "cwpy.cam_trade(conj, veh, np.linspace(700.0, 5000.0, 400), 1e-6)"),
 }
@@ -106,6 +107,8 @@ def test_ctrl_c_stops_a_long_call_within_half_a_second(name):
 #: with why that is acceptable (or what is missing). bindings/wrap_cam.cpp belongs to the CAM work.
 RELEASE_WITHOUT_POLL = {
     ("wrap_collision_probability.cpp", "pc_dilution_one"): "one dilution search: bounded (~ms)",
+    ("wrap_monte_carlo.cpp", "pc_3d"): "Hall's 3D-Nc: bounded (at most 512 intervals of 15 rate "
+                                       "evaluations, < 0.5 s)",
     ("wrap_reference_encounter.cpp", "integrate_encounter"):
         "not yet: the encounter truth takes no cw::Cancellation (cw/reference_encounter.hpp)",
 }

@@ -189,7 +189,8 @@ def test_pc_3d_of_alfano_case_1():
 
 @pytest.mark.skipif(__import__("sys").platform == "win32", reason="SIGINT to a subprocess is POSIX")
 def test_ctrl_c_stops_a_single_huge_chunk_within_half_a_second():
-    # One chunk of 1e10 samples (an hour of work): the stop must come from inside the C++ loop.
+    # 1e10 samples (an hour of work, above the default max_monte_carlo_samples) in chunks of
+    # 2^31 - 1 (ten minutes each): the stop must come from inside the C++ loop.
     import os
     import signal
     import subprocess
@@ -198,9 +199,10 @@ def test_ctrl_c_stops_a_single_huge_chunk_within_half_a_second():
 
     code = ("import numpy as np, cwpy\n"
             "x0 = np.array([0.03, 0.0, 0.01, 0.0, 0.5, 0.0]); p = np.diag([2.5e-3, 1e-2, 1.6e-3, 1e-12, 1e-12, 1e-12])\n"
+            "cwpy.limits.set(max_monte_carlo_samples=float('inf'))\n"
             "print('ready', flush=True)\n"
             "cwpy.monte_carlo_pc(x0, p, (-10.0, 10.0), 0.02, 10**10, n=cwpy.mean_motion(7000.0),"
-            " chunk_size=10**10)\n"
+            " chunk_size=2**31 - 1)\n"
             "print('done', flush=True)\n")
     proc = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE,
                             stderr=subprocess.PIPE, text=True, env=dict(os.environ))
