@@ -62,14 +62,7 @@ def conjunction_pc_3d(conj: Any, *, hbr: Optional[float] = None,
                       window: Optional[Tuple[float, float]] = None, rtol: float = 1e-6) -> Pc3d:
     """:func:`pc_3d` of a :class:`cwpy.Conjunction` (CW about object 1, t = 0 at TCA; the window
     defaults as in :func:`cwpy.conjunction_monte_carlo_pc`)."""
-    from .monte_carlo import conjunction_cw_state, default_conjunction_window
+    from .monte_carlo import conjunction_encounter
 
-    if hbr is None:
-        hbr = conj.hbr
-        if hbr is None:
-            raise ValueError("hbr: the conjunction gives no hard-body radius; pass hbr (km)")
-    hbr = _checks.scalar(hbr, "hbr")
-    x0, cov, n = conjunction_cw_state(conj)
-    if window is None:
-        window = default_conjunction_window(conj, hbr, n)
+    x0, cov, n, hbr, window = conjunction_encounter(conj, hbr, window)
     return pc_3d(x0, cov, window, hbr, n=n, rtol=rtol)

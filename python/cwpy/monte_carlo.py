@@ -26,7 +26,7 @@ from . import limits as _limits
 
 __all__ = ["MonteCarloPc", "MonteCarloProgress", "monte_carlo_pc", "conjunction_monte_carlo_pc",
            "clopper_pearson", "samples_for_precision", "conjunction_cw_state",
-           "default_conjunction_window", "DEFAULT_CHUNK"]
+           "default_conjunction_window", "conjunction_encounter", "DEFAULT_CHUNK"]
 
 #: Samples per chunk (one C++ call, one Dask task): ~0.1 s of coast work on one core. The chunk
 #: size changes nothing in the result (the stream is keyed by the global sample index).
@@ -366,6 +366,22 @@ def default_conjunction_window(conj: Any, hbr: float, n: float) -> Tuple[float, 
     return (-half, half)
 
 
+def conjunction_encounter(conj: Any, hbr: Any, window: Any
+                          ) -> Tuple[np.ndarray, np.ndarray, float, float, Tuple[float, float]]:
+    """(x0, covariance, n, hbr, window) of a :class:`cwpy.Conjunction` for the Pc of one CW
+    encounter: the state of :func:`conjunction_cw_state`, the message's HBR unless one is given,
+    and :func:`default_conjunction_window` unless a window is given."""
+    if hbr is None:
+        hbr = conj.hbr
+        if hbr is None:
+            raise ValueError("hbr: the conjunction gives no hard-body radius; pass hbr (km)")
+    hbr = _checks.scalar(hbr, "hbr")
+    x0, cov, n = conjunction_cw_state(conj)
+    if window is None:
+        window = default_conjunction_window(conj, hbr, n)
+    return x0, cov, n, hbr, window
+
+
 def conjunction_monte_carlo_pc(conj: Any, samples: int, *, hbr: Optional[float] = None,
                                window: Optional[Tuple[float, float]] = None,
                                **options: Any) -> MonteCarloPc:
@@ -390,12 +406,5 @@ def conjunction_monte_carlo_pc(conj: Any, samples: int, *, hbr: Optional[float] 
     -------
     MonteCarloPc
     """
-    if hbr is None:
-        hbr = conj.hbr
-        if hbr is None:
-            raise ValueError("hbr: the conjunction gives no hard-body radius; pass hbr (km)")
-    hbr = _checks.scalar(hbr, "hbr")
-    x0, cov, n = conjunction_cw_state(conj)
-    if window is None:
-        window = default_conjunction_window(conj, hbr, n)
+    x0, cov, n, hbr, window = conjunction_encounter(conj, hbr, window)
     return monte_carlo_pc(x0, cov, window, hbr, samples, n=n, **options)
