@@ -16,13 +16,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "cw/constant_acceleration.hpp"
 #include "cw/exponential_mass.hpp"
+#include "reference_rows.hpp"
 #include "test_support.hpp"
 
 namespace {
@@ -43,61 +42,26 @@ struct EmTol<float> {
   static constexpr double kTotal = 4e-6;         // measured 1.5e-6
 };
 
-struct EmRow {
-  bool is_float = false;
+struct EmRow : cw_test::ReferenceOutputs {
   double n = 0, t = 0, chi = 0, gamma = 0;
   double a[3] = {0, 0, 0};
   double x0[6] = {0, 0, 0, 0, 0, 0};
-  long double part[6] = {0, 0, 0, 0, 0, 0};
-  long double total[6] = {0, 0, 0, 0, 0, 0};
 };
 
 const std::vector<EmRow>& em_rows() {
-  static const std::vector<EmRow> rows = [] {
-    std::vector<EmRow> out;
-    std::ifstream in(std::string(CW_TEST_DATA_DIR) + "/exponential_mass_reference.txt");
-    std::string line;
-    while (std::getline(in, line)) {
-      if (line.empty() || line[0] == '#') continue;
-      std::istringstream ls(line);
-      std::string kind, tok;
-      ls >> kind;
-      EmRow r;
-      r.is_float = kind == "f";
-      auto next_d = [&ls, &tok]() {
-        ls >> tok;
-        return std::strtod(tok.c_str(), nullptr);
-      };
-      auto next_ld = [&ls, &tok]() {
-        ls >> tok;
-        return std::strtold(tok.c_str(), nullptr);
-      };
-      r.n = next_d();
-      r.t = next_d();
-      r.chi = next_d();
-      r.gamma = next_d();
-      for (double& v : r.a) v = next_d();
-      for (double& v : r.x0) v = next_d();
-      for (long double& v : r.part) v = next_ld();
-      for (long double& v : r.total) v = next_ld();
-      if (ls) out.push_back(r);
-    }
-    return out;
-  }();
+  static const std::vector<EmRow> rows =
+      cw_test::read_reference_rows<EmRow>("exponential_mass_reference.txt", [](EmRow& r, auto next) {
+        r.n = next();
+        r.t = next();
+        r.chi = next();
+        r.gamma = next();
+        for (double& v : r.a) v = next();
+        for (double& v : r.x0) v = next();
+      });
   return rows;
 }
 
-/// Normwise relative error of a 3-block: |got - ref| / |ref|.
-template <typename V>
-double block_err(const V& got, const long double* ref) {
-  long double num = 0, den = 0;
-  for (int i = 0; i < 3; ++i) {
-    const long double d = static_cast<long double>(got(i)) - ref[i];
-    num += d * d;
-    den += ref[i] * ref[i];
-  }
-  return static_cast<double>(std::sqrt(num / den));
-}
+using cw_test::block_err;
 
 int regime_of(const EmRow& r) {
   const int g = cw::detail::em_regime(r.n, r.t, r.chi, r.gamma);

@@ -16,14 +16,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <limits>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "cw/constant_acceleration.hpp"
 #include "cw/linear_mass.hpp"
+#include "reference_rows.hpp"
 #include "test_support.hpp"
 
 namespace {
@@ -52,61 +51,26 @@ struct LmTol<float> {
   static constexpr double kConstVsExpm = 6e-7;  // measured 2.2e-7
 };
 
-struct LmRow {
-  bool is_float = false;
+struct LmRow : cw_test::ReferenceOutputs {
   double n = 0, t = 0, m0 = 0, mdot = 0;
   double a[3] = {0, 0, 0};
   double x0[6] = {0, 0, 0, 0, 0, 0};
-  long double part[6] = {0, 0, 0, 0, 0, 0};
-  long double total[6] = {0, 0, 0, 0, 0, 0};
 };
 
 const std::vector<LmRow>& lm_rows() {
-  static const std::vector<LmRow> rows = [] {
-    std::vector<LmRow> out;
-    std::ifstream in(std::string(CW_TEST_DATA_DIR) + "/linear_mass_reference.txt");
-    std::string line;
-    while (std::getline(in, line)) {
-      if (line.empty() || line[0] == '#') continue;
-      std::istringstream ls(line);
-      std::string kind, tok;
-      ls >> kind;
-      LmRow r;
-      r.is_float = kind == "f";
-      auto next_d = [&ls, &tok]() {
-        ls >> tok;
-        return std::strtod(tok.c_str(), nullptr);
-      };
-      auto next_ld = [&ls, &tok]() {
-        ls >> tok;
-        return std::strtold(tok.c_str(), nullptr);
-      };
-      r.n = next_d();
-      r.t = next_d();
-      r.m0 = next_d();
-      r.mdot = next_d();
-      for (double& v : r.a) v = next_d();
-      for (double& v : r.x0) v = next_d();
-      for (long double& v : r.part) v = next_ld();
-      for (long double& v : r.total) v = next_ld();
-      if (ls) out.push_back(r);
-    }
-    return out;
-  }();
+  static const std::vector<LmRow> rows =
+      cw_test::read_reference_rows<LmRow>("linear_mass_reference.txt", [](LmRow& r, auto next) {
+        r.n = next();
+        r.t = next();
+        r.m0 = next();
+        r.mdot = next();
+        for (double& v : r.a) v = next();
+        for (double& v : r.x0) v = next();
+      });
   return rows;
 }
 
-/// Normwise relative error of a 3-block: |got - ref| / |ref|.
-template <typename V>
-double block_err(const V& got, const long double* ref) {
-  long double num = 0, den = 0;
-  for (int i = 0; i < 3; ++i) {
-    const long double d = static_cast<long double>(got(i)) - ref[i];
-    num += d * d;
-    den += ref[i] * ref[i];
-  }
-  return static_cast<double>(std::sqrt(num / den));
-}
+using cw_test::block_err;
 
 int regime_of(const LmRow& r) {
   const double th = r.n * r.t;

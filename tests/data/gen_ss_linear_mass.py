@@ -28,9 +28,11 @@ How the reference is obtained (mpmath, 40 digits):
         vy = -kappa Ax I[sin] + Ay (I[1] - kappa^2 I[1-cos]),
         vz = Az (Iq[1] - Iq[1-cos]).
   * The homogeneous part Phi(t) x0 as mp.expm(A t) of the system matrix above (not the closed form).
-  * Independent check of the whole (on every 10th case with f t <= 20): the SS ODE with the thrust
-    integrated directly by mpmath's Taylor-series integrator (mp.odefun) at 30 digits; the two must
-    agree to 1e-20 normwise per block, else the script aborts.
+  * Independent check of the whole, on every case: the SS ODE with the thrust integrated directly
+    by a Taylor-series method (gen_common.taylor_ode: the recurrence of the series coefficients,
+    steps of a quarter of the shortest time scale and of the distance to the pole, 60 terms, 40
+    digits); the two must agree to 1e-30 normwise per block, else the script aborts. (mpmath's own
+    mp.odefun, used before, took hours for the cases with f t ~ 1-20.)
   * Every second case has all inputs rounded to float ("f"), as in gen_linear_mass.py.
 
 Grid: three LEO reference orbits with Earth's J2 (altitude 220 km / i 0 deg, 400 km / 51.6 deg,
@@ -43,13 +45,13 @@ import math
 import os
 import random
 import sys
-from multiprocessing import Pool
 
 import mpmath as mp
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
-import gen_linear_mass as lm  # noqa: E402  (kernels_quad, to_float)
+import gen_common as gc  # noqa: E402
+import gen_linear_mass as lm  # noqa: E402  (kernels_quad)
 
 REF_PATH = os.path.join(HERE, "ss_linear_mass_reference.txt")
 DPS = 40
@@ -104,24 +106,13 @@ def particular(w, kappa, q, t, tau, A):
     return out
 
 
-def ode_check(w, kappa, q, t, tau, A, x0, total):
-    with mp.workdps(30):
-        a = system(w, kappa, q)
-
-        def f(s, y):
-            acc = [Ai / (tau - s) for Ai in A]
-            dy = [sum(a[i, j] * y[j] for j in range(6)) for i in range(6)]
-            for k in range(3):
-                dy[3 + k] += acc[k]
-            return dy
-
-        sol = mp.odefun(f, 0, [mp.mpf(v) for v in x0])
-        y = sol(t)
-        for blk in (range(0, 3), range(3, 6)):
-            num = mp.sqrt(sum((y[i] - total[i]) ** 2 for i in blk))
-            den = mp.sqrt(sum(total[i] ** 2 for i in blk))
-            if num > mp.mpf(10) ** -20 * den:
-                raise RuntimeError("odefun mismatch %s" % (num / den))
+def taylor_check(w, kappa, q, t, tau, A, x0, total):
+    """The whole state against the SS ODE integrated by the Taylor-series method of gen_common (the
+    forcing A / (tau - s) has the coefficients A / (tau - s0)^(k+1) and its pole at tau)."""
+    y = gc.taylor_ode(system(w, kappa, q), max(w, q, kappa * w), x0, t,
+                      lambda s0, h, terms: [[Ai / (tau - s0) ** (k + 1) for Ai in A] for k in range(terms)],
+                      lambda s0: tau - s0)
+    gc.check_blocks(y, total, mp.mpf(10) ** -30, "Taylor ODE")
 
 
 def evaluate(case):
@@ -136,11 +127,8 @@ def evaluate(case):
     hom = phi * xv
     total = [hom[i] + part[i] for i in range(6)]
     if check:
-        ode_check(W, K, Q, T, tau, Av, x0, total)
-    ins = [repr(float(v)) for v in (w, kappa, q, t, m0, mdot)] + [repr(float(v)) for v in A] + \
-          [repr(float(v)) for v in x0]
-    outs = [mp.nstr(v, 20, min_fixed=1, max_fixed=0) for v in part + total]
-    return kind + " " + " ".join(ins + outs)
+        taylor_check(W, K, Q, T, tau, Av, x0, total)
+    return gc.output_line(kind, [w, kappa, q, t, m0, mdot] + list(A) + list(x0), part, total)
 
 
 def build_cases():
@@ -157,27 +145,16 @@ def build_cases():
                 if ph / u > 1e13:
                     continue
                 single = idx % 2 == 1
-                rnd = lm.to_float if single else (lambda v: v)
+                rnd = gc.rounding(single)
                 w, kappa, q = rnd(wd), rnd(kd), rnd(qd)
                 t = rnd(ph / w)
                 m0 = rnd(rng.uniform(50.0, 5000.0))
                 mdot = rnd(u * m0 / t)
                 if not (mdot * t < m0):
                     continue
-                while True:
-                    d = [rng.gauss(0, 1) for _ in range(3)]
-                    nd = math.sqrt(sum(c * c for c in d))
-                    if nd > 1e-3:
-                        break
-                if idx % 7 == 3:
-                    d = [0.0, 0.0, 0.0]
-                    d[(idx // 7) % 3] = 1.0
-                    nd = 1.0
-                ve = rng.uniform(0.3, 4.5) * rng.choice((-1.0, 1.0))
-                A = [rnd(ve * c / nd) for c in d]
-                x0 = [rnd(rng.uniform(-1, 1)) for _ in range(3)] + \
-                     [rnd(rng.uniform(-1e-3, 1e-3)) for _ in range(3)]
-                check = idx % 10 == 0 and ph <= 20
+                A = gc.random_exhaust(rng, idx, rnd)
+                x0 = gc.random_initial_state(rng, rnd)
+                check = True
                 cases.append(("f" if single else "d", w, kappa, q, t, m0, mdot, A, x0, check))
                 idx += 1
     return cases
@@ -188,20 +165,9 @@ def main():
     if len(sys.argv) > 1 and sys.argv[1] == "--count":
         print(len(cases))
         return 0
-    procs = int(os.environ.get("GEN_PROCS", "2"))
-    with Pool(procs) as pool:
-        lines = pool.map(evaluate, cases, chunksize=2)
-    with open(REF_PATH, "w") as out:
-        out.write("# cw SS linear-mass reference values, generated by tests/data/gen_ss_linear_mass.py "
-                  "(mpmath %s, %d digits).\n" % (mp.__version__, DPS))
-        out.write("# columns: kind(d|f) w kappa q t m0 mdot Ax Ay Az x0[6] (exact doubles, repr) | "
-                  "particular[6] total[6] (20 significant digits)\n")
-        out.write("# RSW, state [x y z vx vy vz]; km, s, kg, km/s; A = sgn*ve; "
-                  "kind f = all inputs are floats\n")
-        out.write("# count %d\n" % len(lines))
-        for line in lines:
-            out.write(line + "\n")
-    print("wrote %d cases to %s" % (len(lines), REF_PATH))
+    lines = gc.evaluate_all(evaluate, cases)
+    gc.write_reference(REF_PATH, "cw SS linear-mass", "gen_ss_linear_mass.py", DPS,
+                       "w kappa q t m0 mdot Ax Ay Az x0[6]", "km, s, kg, km/s; A = sgn*ve", lines)
     return 0
 
 

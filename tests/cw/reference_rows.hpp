@@ -1,0 +1,76 @@
+#pragma once
+// The reader of the mpmath reference files tests/data/*_reference.txt (written by
+// tests/data/gen_*.py) shared by the thrust-arc tests, and the error measure they use.
+//
+// Line format: `kind input... particular[6] total[6]`, kind "d" (double inputs) or "f" (every input
+// rounded to float first); inputs are exact doubles (Python repr), outputs 20 significant digits
+// (RSW, state [x y z vx vy vz], km, km/s). Lines starting with '#' are comments.
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace cw_test {
+
+/// The reference outputs of one line; a test's row type derives from it and adds its inputs.
+struct ReferenceOutputs {
+  bool is_float = false;
+  long double part[6] = {0, 0, 0, 0, 0, 0};
+  long double total[6] = {0, 0, 0, 0, 0, 0};
+};
+
+/// Every well-formed line of tests/data/`file` as a Row (derived from ReferenceOutputs); the
+/// inputs are read in file order by read_inputs(row, next), where next() returns the next input as
+/// a double. Empty when the file is missing.
+template <class Row, class ReadInputs>
+std::vector<Row> read_reference_rows(const std::string& file, ReadInputs read_inputs) {
+  std::vector<Row> out;
+  std::ifstream in(std::string(CW_TEST_DATA_DIR) + "/" + file);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream ls(line);
+    std::string kind, tok;
+    ls >> kind;
+    Row r;
+    r.is_float = kind == "f";
+    // inputs with strtod (exact: they are repr of doubles), outputs with strtold
+    read_inputs(r, [&ls, &tok]() {
+      ls >> tok;
+      return std::strtod(tok.c_str(), nullptr);
+    });
+    for (long double* block : {r.part, r.total})
+      for (int i = 0; i < 6; ++i) {
+        ls >> tok;
+        block[i] = std::strtold(tok.c_str(), nullptr);
+      }
+    if (ls) out.push_back(r);
+  }
+  return out;
+}
+
+/// Normwise relative error of a 3-block: |got - ref| / |ref| (position and velocity blocks are
+/// measured separately: km and km/s are not commensurable).
+template <typename V>
+double block_err(const V& got, const long double* ref) {
+  long double num = 0, den = 0;
+  for (int i = 0; i < 3; ++i) {
+    const long double d = static_cast<long double>(got(i)) - ref[i];
+    num += d * d;
+    den += ref[i] * ref[i];
+  }
+  return static_cast<double>(std::sqrt(num / den));
+}
+
+/// max of block_err over the position and velocity blocks of a 6-state.
+template <typename V6>
+double state_err(const V6& got, const long double* ref) {
+  const double pos = block_err(got.template head<3>(), ref);
+  const double vel = block_err(got.template tail<3>(), ref + 3);
+  return pos > vel ? pos : vel;
+}
+
+}  // namespace cw_test
