@@ -251,18 +251,19 @@ struct Problem {
     return 0;
   }
 
-  // Model::kEccentricNonlinear: y = [rho_I, rho_I', m, R_c, V_c, R_ref, V_ref] (inertial).
-  int rhs_eccentric_nonlinear(double t, const double* y, double* yd) const noexcept {
+  // The point-mass gravity and thrust part shared by kEccentricNonlinear and kZonal: yd[0..12] of
+  // y = [rho_I, rho_I', m, R_c, V_c, ...] (inertial), the thrust given in the RSW axes of the object
+  // whose state [r, v] starts at y + frame.
+  int two_object_rhs(double t, const double* y, int frame, double* yd) const noexcept {
     double ac[3], ad[3];
     double mdot = 0.0;
     const int rc = object_terms(t, y[6], ac, ad, &mdot);
     if (rc != 0) return rc;
     double c[9], om[3];
-    rsw_frame(y + 13, y + 16, c, om);
-    double gr[3], gc[3], gf[3];
-    gravity_difference(mu, y + 7, y, gr);  // g(R_c + rho) - g(R_c)
+    rsw_frame(y + frame, y + frame + 3, c, om);
+    double gr[3], gc[3];
+    gravity_difference(mu, y + 7, y, gr);  // g(R_c + rho) - g(R_c), no cancellation
     gravity(mu, y + 7, gc);
-    gravity(mu, y + 13, gf);
     for (int i = 0; i < 3; ++i) {
       double arel = 0.0, achief = 0.0;
       for (int j = 0; j < 3; ++j) {
@@ -273,39 +274,38 @@ struct Problem {
       yd[3 + i] = gr[i] + arel;
       yd[7 + i] = y[10 + i];
       yd[10 + i] = gc[i] + achief;
-      yd[13 + i] = y[16 + i];
-      yd[16 + i] = gf[i];
     }
     yd[6] = mdot;
     return 0;
   }
 
-  // Model::kZonal: y = [rho_I, rho_I', m, R_c, V_c] (inertial), thrust in the chief's RSW axes.
-  int rhs_zonal(double t, const double* y, double* yd) const noexcept {
-    double ac[3], ad[3];
-    double mdot = 0.0;
-    const int rc = object_terms(t, y[6], ac, ad, &mdot);
+  // Model::kEccentricNonlinear: y = [rho_I, rho_I', m, R_c, V_c, R_ref, V_ref] (inertial), thrust in
+  // the reference chief's RSW axes.
+  int rhs_eccentric_nonlinear(double t, const double* y, double* yd) const noexcept {
+    const int rc = two_object_rhs(t, y, 13, yd);
     if (rc != 0) return rc;
-    double c[9], om[3];
-    rsw_frame(y + 7, y + 10, c, om);
+    double gf[3];
+    gravity(mu, y + 13, gf);
+    for (int i = 0; i < 3; ++i) {
+      yd[13 + i] = y[16 + i];
+      yd[16 + i] = gf[i];
+    }
+    return 0;
+  }
+
+  // Model::kZonal: y = [rho_I, rho_I', m, R_c, V_c] (inertial), thrust in the chief's RSW axes; the
+  // zonal terms added to the point-mass ones of both objects.
+  int rhs_zonal(double t, const double* y, double* yd) const noexcept {
+    const int rc = two_object_rhs(t, y, 7, yd);
+    if (rc != 0) return rc;
     const double pd[3] = {y[7] + y[0], y[8] + y[1], y[9] + y[2]};
-    double gr[3], gc[3], zc[3], zd[3];
-    gravity_difference(mu, y + 7, y, gr);  // point mass: g(R_c + rho) - g(R_c), no cancellation
-    gravity(mu, y + 7, gc);
+    double zc[3], zd[3];
     zonal_gravity(mu, body_radius, jk, y + 7, zc);
     zonal_gravity(mu, body_radius, jk, pd, zd);
     for (int i = 0; i < 3; ++i) {
-      double arel = 0.0, achief = 0.0;
-      for (int j = 0; j < 3; ++j) {
-        arel += c[3 * i + j] * (ad[j] - ac[j]);
-        achief += c[3 * i + j] * ac[j];
-      }
-      yd[i] = y[3 + i];
-      yd[3 + i] = gr[i] + (zd[i] - zc[i]) + arel;
-      yd[7 + i] = y[10 + i];
-      yd[10 + i] = gc[i] + zc[i] + achief;
+      yd[3 + i] += zd[i] - zc[i];
+      yd[10 + i] += zc[i];
     }
-    yd[6] = mdot;
     return 0;
   }
 
@@ -459,57 +459,10 @@ int jac_eccentric_linear(const Problem& p, double t, const double* yv, SUNMatrix
   return 0;
 }
 
-// Model::kEccentricNonlinear Jacobian (19x19): exact gravity gradients; the thrust's dependence on
-// the reference frame is left out; the mass column by a forward difference of the forcing.
-int jac_eccentric_nonlinear(const Problem& p, double t, const double* yv, SUNMatrix jac) noexcept {
-  const double pd[3] = {yv[7] + yv[0], yv[8] + yv[1], yv[9] + yv[2]};
-  double gd[9], gc[9], gf[9];
-  gravity_gradient(p.mu, pd, gd);
-  gravity_gradient(p.mu, yv + 7, gc);
-  gravity_gradient(p.mu, yv + 13, gf);
-  for (sunindextype i = 0; i < 3; ++i) {
-    SM_ELEMENT_D(jac, i, 3 + i) = 1.0;
-    SM_ELEMENT_D(jac, 7 + i, 10 + i) = 1.0;
-    SM_ELEMENT_D(jac, 13 + i, 16 + i) = 1.0;
-    for (sunindextype j = 0; j < 3; ++j) {
-      const auto ij = static_cast<std::size_t>(3 * i + j);
-      SM_ELEMENT_D(jac, 3 + i, j) = gd[ij];
-      SM_ELEMENT_D(jac, 3 + i, 7 + j) = gd[ij] - gc[ij];
-      SM_ELEMENT_D(jac, 10 + i, 7 + j) = gc[ij];
-      SM_ELEMENT_D(jac, 16 + i, 13 + j) = gf[ij];
-    }
-  }
-  if (p.forcing != nullptr) {
-    const double m = yv[6];
-    const double dm = std::sqrt(kEps) * std::max(std::fabs(m), 1.0);
-    double ac0[3], ad0[3], ac1[3], ad1[3];
-    double md0 = 0.0, md1 = 0.0;
-    int rc = p.object_terms(t, m, ac0, ad0, &md0);
-    if (rc != 0) return rc;
-    rc = p.object_terms(t, m + dm, ac1, ad1, &md1);
-    if (rc != 0) return rc;
-    double c[9], om[3];
-    rsw_frame(yv + 13, yv + 16, c, om);
-    const double inv = 1.0 / ((m + dm) - m);
-    for (sunindextype i = 0; i < 3; ++i) {
-      double drel = 0.0, dchief = 0.0;
-      for (sunindextype j = 0; j < 3; ++j) {
-        const double cij = c[3 * i + j];
-        drel += cij * ((ad1[j] - ac1[j]) - (ad0[j] - ac0[j]));
-        dchief += cij * (ac1[j] - ac0[j]);
-      }
-      SM_ELEMENT_D(jac, 3 + i, 6) = drel * inv;
-      SM_ELEMENT_D(jac, 10 + i, 6) = dchief * inv;
-    }
-    SM_ELEMENT_D(jac, 6, 6) = (md1 - md0) * inv;
-  }
-  return 0;
-}
-
-// Model::kZonal Jacobian (13x13): the point-mass gravity gradients (the zonal terms, ~1e-3 of them,
-// and the thrust's dependence on the chief's frame are left out: they only slow the Newton iteration);
-// the mass column by a forward difference of the forcing.
-int jac_zonal(const Problem& p, double t, const double* yv, SUNMatrix jac) noexcept {
+// The gravity-gradient entries shared by the inertial two-object Jacobians (kEccentricNonlinear,
+// kZonal): the relative block (rows 0-5, the deputy at chief + relative) and the chief block (rows
+// 7-12), from the exact point-mass gradients.
+void two_object_gradients(const Problem& p, const double* yv, SUNMatrix jac) noexcept {
   const double pd[3] = {yv[7] + yv[0], yv[8] + yv[1], yv[9] + yv[2]};
   double gd[9], gc[9];
   gravity_gradient(p.mu, pd, gd);
@@ -524,31 +477,59 @@ int jac_zonal(const Problem& p, double t, const double* yv, SUNMatrix jac) noexc
       SM_ELEMENT_D(jac, 10 + i, 7 + j) = gc[ij];
     }
   }
-  if (p.forcing != nullptr) {
-    const double m = yv[6];
-    const double dm = std::sqrt(kEps) * std::max(std::fabs(m), 1.0);
-    double ac0[3], ad0[3], ac1[3], ad1[3];
-    double md0 = 0.0, md1 = 0.0;
-    int rc = p.object_terms(t, m, ac0, ad0, &md0);
-    if (rc != 0) return rc;
-    rc = p.object_terms(t, m + dm, ac1, ad1, &md1);
-    if (rc != 0) return rc;
-    double c[9], om[3];
-    rsw_frame(yv + 7, yv + 10, c, om);
-    const double inv = 1.0 / ((m + dm) - m);
-    for (sunindextype i = 0; i < 3; ++i) {
-      double drel = 0.0, dchief = 0.0;
-      for (sunindextype j = 0; j < 3; ++j) {
-        const double cij = c[3 * i + j];
-        drel += cij * ((ad1[j] - ac1[j]) - (ad0[j] - ac0[j]));
-        dchief += cij * (ac1[j] - ac0[j]);
-      }
-      SM_ELEMENT_D(jac, 3 + i, 6) = drel * inv;
-      SM_ELEMENT_D(jac, 10 + i, 6) = dchief * inv;
+}
+
+// The mass column of the inertial two-object Jacobians by a forward difference of the thrust of
+// both objects, rotated from the RSW frame of the object whose state [r, v] is at `frame_state`
+// (the thrust's dependence on that frame is left out).
+int two_object_mass_column(const Problem& p, double t, const double* yv, const double* frame_state,
+                           SUNMatrix jac) noexcept {
+  const double m = yv[6];
+  const double dm = std::sqrt(kEps) * std::max(std::fabs(m), 1.0);
+  double ac0[3], ad0[3], ac1[3], ad1[3];
+  double md0 = 0.0, md1 = 0.0;
+  int rc = p.object_terms(t, m, ac0, ad0, &md0);
+  if (rc != 0) return rc;
+  rc = p.object_terms(t, m + dm, ac1, ad1, &md1);
+  if (rc != 0) return rc;
+  double c[9], om[3];
+  rsw_frame(frame_state, frame_state + 3, c, om);
+  const double inv = 1.0 / ((m + dm) - m);
+  for (sunindextype i = 0; i < 3; ++i) {
+    double drel = 0.0, dchief = 0.0;
+    for (sunindextype j = 0; j < 3; ++j) {
+      const double cij = c[3 * i + j];
+      drel += cij * ((ad1[j] - ac1[j]) - (ad0[j] - ac0[j]));
+      dchief += cij * (ac1[j] - ac0[j]);
     }
-    SM_ELEMENT_D(jac, 6, 6) = (md1 - md0) * inv;
+    SM_ELEMENT_D(jac, 3 + i, 6) = drel * inv;
+    SM_ELEMENT_D(jac, 10 + i, 6) = dchief * inv;
   }
+  SM_ELEMENT_D(jac, 6, 6) = (md1 - md0) * inv;
   return 0;
+}
+
+// Model::kEccentricNonlinear Jacobian (19x19): exact gravity gradients (the two objects and the
+// frame object, rows 13-18); the thrust's dependence on the reference frame is left out; the mass
+// column by a forward difference of the forcing.
+int jac_eccentric_nonlinear(const Problem& p, double t, const double* yv, SUNMatrix jac) noexcept {
+  two_object_gradients(p, yv, jac);
+  double gf[9];
+  gravity_gradient(p.mu, yv + 13, gf);
+  for (sunindextype i = 0; i < 3; ++i) {
+    SM_ELEMENT_D(jac, 13 + i, 16 + i) = 1.0;
+    for (sunindextype j = 0; j < 3; ++j)
+      SM_ELEMENT_D(jac, 16 + i, 13 + j) = gf[static_cast<std::size_t>(3 * i + j)];
+  }
+  return p.forcing != nullptr ? two_object_mass_column(p, t, yv, yv + 13, jac) : 0;
+}
+
+// Model::kZonal Jacobian (13x13): the point-mass gravity gradients (the zonal terms, ~1e-3 of them,
+// and the thrust's dependence on the chief's frame are left out: they only slow the Newton iteration);
+// the mass column by a forward difference of the forcing.
+int jac_zonal(const Problem& p, double t, const double* yv, SUNMatrix jac) noexcept {
+  two_object_gradients(p, yv, jac);
+  return p.forcing != nullptr ? two_object_mass_column(p, t, yv, yv + 7, jac) : 0;
 }
 
 // Jacobian d f / d y (7x7, column-major dense). The CW block is exact; the mass column is a forward
