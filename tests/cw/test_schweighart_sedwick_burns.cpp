@@ -12,8 +12,6 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -21,6 +19,7 @@
 #include "cw/exponential_mass.hpp"
 #include "cw/linear_mass.hpp"
 #include "cw/schweighart_sedwick_burns.hpp"
+#include "reference_rows.hpp"
 #include "test_support.hpp"
 
 namespace {
@@ -31,67 +30,99 @@ constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
 template <typename S>
 struct SsTol;
-// The CW bounds of tests/cw/test_linear_mass.cpp (LmTol), which the SS arc must meet.
+// The CW bounds, which the SS arcs must meet: linear mass and constant acceleration those of
+// tests/cw/test_linear_mass.cpp (LmTol: kParticular, kTotal, kConstVsExpm), exponential mass those
+// of tests/cw/test_exponential_mass.cpp (EmTol).
 template <>
 struct SsTol<double> {
   static constexpr double kParticular = 5e-15;
   static constexpr double kTotal = 2e-14;
+  static constexpr double kConstant = 2e-15;
+  static constexpr double kExpParticular = 4e-15;
+  static constexpr double kExpTotal = 1e-14;
 };
 template <>
 struct SsTol<float> {
   static constexpr double kParticular = 2e-7;
   static constexpr double kTotal = 1e-6;
+  static constexpr double kConstant = 6e-7;
+  static constexpr double kExpParticular = 1.5e-7;
+  static constexpr double kExpTotal = 4e-6;
 };
 
-struct SsRow {
-  bool is_float = false;
+struct SsRow : cw_test::ReferenceOutputs {
   double w = 0, kappa = 0, q = 0, t = 0, m0 = 0, mdot = 0;
   double a[3] = {0, 0, 0};
   double x0[6] = {0, 0, 0, 0, 0, 0};
-  long double part[6] = {0, 0, 0, 0, 0, 0};
-  long double total[6] = {0, 0, 0, 0, 0, 0};
 };
 
 const std::vector<SsRow>& ss_rows() {
-  static const std::vector<SsRow> rows = [] {
-    std::vector<SsRow> out;
-    std::ifstream in(std::string(CW_TEST_DATA_DIR) + "/ss_linear_mass_reference.txt");
-    std::string line;
-    while (std::getline(in, line)) {
-      if (line.empty() || line[0] == '#') continue;
-      std::istringstream ls(line);
-      std::string kind, tok;
-      ls >> kind;
-      SsRow r;
-      r.is_float = kind == "f";
-      auto next_d = [&ls, &tok]() {
-        ls >> tok;
-        return std::strtod(tok.c_str(), nullptr);
-      };
-      auto next_ld = [&ls, &tok]() {
-        ls >> tok;
-        return std::strtold(tok.c_str(), nullptr);
-      };
-      r.w = next_d();
-      r.kappa = next_d();
-      r.q = next_d();
-      r.t = next_d();
-      r.m0 = next_d();
-      r.mdot = next_d();
-      for (double& v : r.a) v = next_d();
-      for (double& v : r.x0) v = next_d();
-      for (long double& v : r.part) v = next_ld();
-      for (long double& v : r.total) v = next_ld();
-      if (ls) out.push_back(r);
-    }
-    return out;
-  }();
+  static const std::vector<SsRow> rows =
+      cw_test::read_reference_rows<SsRow>("ss_linear_mass_reference.txt", [](SsRow& r, auto next) {
+        r.w = next();
+        r.kappa = next();
+        r.q = next();
+        r.t = next();
+        r.m0 = next();
+        r.mdot = next();
+        for (double& v : r.a) v = next();
+        for (double& v : r.x0) v = next();
+      });
   return rows;
 }
 
+/// A row of tests/data/ss_exponential_mass_reference.txt (tests/data/gen_ss_burns.py).
+struct SsExpRow : cw_test::ReferenceOutputs {
+  double w = 0, kappa = 0, q = 0, t = 0, chi = 0, gamma = 0;
+  double a[3] = {0, 0, 0};
+  double x0[6] = {0, 0, 0, 0, 0, 0};
+};
+
+const std::vector<SsExpRow>& ss_exp_rows() {
+  static const std::vector<SsExpRow> rows = cw_test::read_reference_rows<SsExpRow>(
+      "ss_exponential_mass_reference.txt", [](SsExpRow& r, auto next) {
+        r.w = next();
+        r.kappa = next();
+        r.q = next();
+        r.t = next();
+        r.chi = next();
+        r.gamma = next();
+        for (double& v : r.a) v = next();
+        for (double& v : r.x0) v = next();
+      });
+  return rows;
+}
+
+/// A row of tests/data/ss_constant_acceleration_reference.txt (tests/data/gen_ss_burns.py).
+struct SsConstRow : cw_test::ReferenceOutputs {
+  double w = 0, kappa = 0, q = 0, t = 0;
+  double a[3] = {0, 0, 0};
+  double x0[6] = {0, 0, 0, 0, 0, 0};
+};
+
+const std::vector<SsConstRow>& ss_const_rows() {
+  static const std::vector<SsConstRow> rows = cw_test::read_reference_rows<SsConstRow>(
+      "ss_constant_acceleration_reference.txt", [](SsConstRow& r, auto next) {
+        r.w = next();
+        r.kappa = next();
+        r.q = next();
+        r.t = next();
+        for (double& v : r.a) v = next();
+        for (double& v : r.x0) v = next();
+      });
+  return rows;
+}
+
+template <typename S, class Row>
+cw::Vec6<S> initial_state_of(const Row& r) {
+  cw::Vec6<S> x0;
+  for (int i = 0; i < 6; ++i) x0(i) = S(r.x0[i]);
+  return x0;
+}
+
 /// The model with exactly the file's (w, kappa, q) (the other fields are not used by the arcs).
-template <typename S>
-cw::SchweighartSedwick<S> model_of(const SsRow& r) {
+template <typename S, class Row>
+cw::SchweighartSedwick<S> model_of(const Row& r) {
   cw::SchweighartSedwick<S> m{};
   m.in_plane_frequency = S(r.w);
   m.coupling = S(r.kappa);
@@ -102,16 +133,7 @@ cw::SchweighartSedwick<S> model_of(const SsRow& r) {
   return m;
 }
 
-template <typename V>
-double block_err(const V& got, const long double* ref) {
-  long double num = 0, den = 0;
-  for (int i = 0; i < 3; ++i) {
-    const long double d = static_cast<long double>(got(i)) - ref[i];
-    num += d * d;
-    den += ref[i] * ref[i];
-  }
-  return static_cast<double>(std::sqrt(num / den));
-}
+using cw_test::block_err;
 
 int regime_of(const SsRow& r) {
   const double th = r.w * r.t;
@@ -150,10 +172,6 @@ double ode_residual(const cw::SchweighartSedwick<double>& m, F&& x_of_t, G&& acc
 TEMPLATE_TEST_CASE("SS linear-mass arc matches the mpmath reference", "[ss][linear_mass]", float, double) {
   using S = TestType;
   const auto& rows = ss_rows();
-  if (rows.empty()) {  // the generator's output is not committed yet (see the report of issue 16)
-    WARN("tests/data/ss_linear_mass_reference.txt missing: run tests/data/gen_ss_linear_mass.py");
-    return;
-  }
   REQUIRE(rows.size() > 300);
   double worst_part[4] = {0, 0, 0, 0}, worst_total[4] = {0, 0, 0, 0};
   std::size_t used = 0;
@@ -183,6 +201,63 @@ TEMPLATE_TEST_CASE("SS linear-mass arc matches the mpmath reference", "[ss][line
       std::printf("SS linear mass %s %s: particular %.2g total %.2g\n", sizeof(S) == 4 ? "float" : "double",
                   kRegimeName[g], worst_part[g], worst_total[g]);
   }
+}
+
+TEMPLATE_TEST_CASE("SS exponential-mass arc matches the mpmath reference", "[ss][exponential_mass]",
+                   float, double) {
+  using S = TestType;
+  const auto& rows = ss_exp_rows();
+  REQUIRE(rows.size() > 150);
+  double worst_part = 0, worst_total = 0;
+  std::size_t used = 0;
+  for (const SsExpRow& r : rows) {
+    if (sizeof(S) == 4 && !r.is_float) continue;
+    ++used;
+    const auto m = model_of<S>(r);
+    const cw::Vec3<S> a(S(r.a[0]), S(r.a[1]), S(r.a[2]));
+    const cw::Vec6<S> p = cw::exponential_mass_particular<S>(S(r.t), m, S(r.chi), S(r.gamma), a);
+    const cw::Vec6<S> x =
+        cw::exponential_mass_propagate<S>(initial_state_of<S>(r), S(r.t), m, S(r.chi), S(r.gamma), a);
+    const double ep = cw_test::state_err(p, r.part), et = cw_test::state_err(x, r.total);
+    worst_part = std::max(worst_part, ep);
+    worst_total = std::max(worst_total, et);
+    if (!(ep <= SsTol<S>::kExpParticular) || !(et <= SsTol<S>::kExpTotal)) {
+      INFO("w t=" << r.w * r.t << " gamma t=" << r.gamma * r.t << " chi=" << r.chi << " err particular " << ep
+                  << " total " << et);
+      CHECK(ep <= SsTol<S>::kExpParticular);
+      CHECK(et <= SsTol<S>::kExpTotal);
+    }
+  }
+  CHECK(used > 80);
+  if (report())
+    std::printf("SS exponential mass %s: particular %.2g total %.2g\n", sizeof(S) == 4 ? "float" : "double",
+                worst_part, worst_total);
+}
+
+TEMPLATE_TEST_CASE("SS constant-acceleration arc matches the augmented mpmath expm", "[ss][constant_acceleration]",
+                   float, double) {
+  using S = TestType;
+  const auto& rows = ss_const_rows();
+  REQUIRE(rows.size() > 50);
+  double worst_part = 0, worst_total = 0;
+  for (const SsConstRow& r : rows) {
+    if (sizeof(S) == 4 && !r.is_float) continue;
+    const auto m = model_of<S>(r);
+    const cw::Vec3<S> a(S(r.a[0]), S(r.a[1]), S(r.a[2]));
+    const cw::Vec6<S> p = cw::constant_acceleration_particular<S>(S(r.t), m, a);
+    const cw::Vec6<S> x = cw::propagate<S>(initial_state_of<S>(r), S(r.t), m) + p;
+    const double ep = cw_test::state_err(p, r.part), et = cw_test::state_err(x, r.total);
+    worst_part = std::max(worst_part, ep);
+    worst_total = std::max(worst_total, et);
+    if (!(ep <= SsTol<S>::kConstant) || !(et <= SsTol<S>::kTotal)) {
+      INFO("w t=" << r.w * r.t << " err particular " << ep << " total " << et);
+      CHECK(ep <= SsTol<S>::kConstant);
+      CHECK(et <= SsTol<S>::kTotal);
+    }
+  }
+  if (report())
+    std::printf("SS constant acceleration %s: particular %.2g total %.2g\n", sizeof(S) == 4 ? "float" : "double",
+                worst_part, worst_total);
 }
 
 TEMPLATE_TEST_CASE("SS burns at J2 = 0 are the CW burns", "[ss]", float, double) {
