@@ -80,13 +80,10 @@ Vec6<Scalar> ss_linear_mass_particular_impl(const SchweighartSedwick<double>& m,
   const double v = (mdd * td) / rem;               // burnt over remaining mass
   const double tau_left = rem / mdd;               // tau - t
   const double az = static_cast<double>(accel_dir_ve(2));
-  const double p = w * td;
-  const LmKernels k = lm_kernels(p, product_error(w, td, p), w * tau_left, v, sincos_p);
-  LmKernels kz{};
-  if (az != 0.0) {  // the cross-track kernels cost as much as the in-plane ones
-    const double pz = q * td;
-    kz = lm_kernels(pz, product_error(q, td, pz), q * tau_left, v, sincos_pz);
-  }
+  const double p = w * td, pz = q * td;
+  LmKernels k{}, kz{};
+  ss_lm_kernels(p, product_error(w, td, p), w * tau_left, pz, product_error(q, td, pz), q * tau_left, v,
+                az != 0.0, sincos_p, sincos_pz, k, kz);
   double out[6];
   ss_thrust_state(k, kz, w, q, m.coupling, static_cast<double>(accel_dir_ve(0)),
                   static_cast<double>(accel_dir_ve(1)), az, out);
