@@ -10,7 +10,8 @@
 /// Model (Schweighart & Sedwick 2002, J. Guid. Control Dyn. 25(6) 1073-1080, "High-fidelity
 /// linearized J2 model for satellite formation flight"; the in-plane equations and the definitions
 /// of s, c and k are the paper's, re-derived here; the equation numbers of the paper are not cited
-/// because its text was not available while this was written):
+/// because its text could not be found: docs/j2_validity.md, "Comparison with the paper", says
+/// where it was searched):
 ///   x'' - 2 (n c) y' - (5 c^2 - 2) n^2 x = ax
 ///   y'' + 2 (n c) x' = ay
 ///   z'' + q^2 z = az                                  (homogeneous cross-track, see below)
