@@ -208,8 +208,10 @@ TEMPLATE_TEST_CASE("SS exponential-mass arc matches the mpmath reference", "[ss]
   using S = TestType;
   const auto& rows = ss_exp_rows();
   REQUIRE(rows.size() > 150);
-  double worst_part = 0, worst_total = 0;
-  std::size_t used = 0;
+  // per regime of cw/detail/exponential_mass_impl.hpp at the in-plane frequency: quadrature (w t < 1,
+  // w t >= 1), geometric series, quadrature + series tail
+  double worst_part[4] = {0, 0, 0, 0}, worst_total[4] = {0, 0, 0, 0};
+  std::size_t used = 0, in_regime[4] = {0, 0, 0, 0};
   for (const SsExpRow& r : rows) {
     if (sizeof(S) == 4 && !r.is_float) continue;
     ++used;
@@ -219,8 +221,11 @@ TEMPLATE_TEST_CASE("SS exponential-mass arc matches the mpmath reference", "[ss]
     const cw::Vec6<S> x =
         cw::exponential_mass_propagate<S>(initial_state_of<S>(r), S(r.t), m, S(r.chi), S(r.gamma), a);
     const double ep = cw_test::state_err(p, r.part), et = cw_test::state_err(x, r.total);
-    worst_part = std::max(worst_part, ep);
-    worst_total = std::max(worst_total, et);
+    const int regime = cw::detail::em_regime(r.w, r.t, r.chi, r.gamma);
+    const int g = regime >= 1 ? regime + 1 : (r.w * r.t < 1.0 ? 0 : 1);
+    ++in_regime[g];
+    worst_part[g] = std::max(worst_part[g], ep);
+    worst_total[g] = std::max(worst_total[g], et);
     if (!(ep <= SsTol<S>::kExpParticular) || !(et <= SsTol<S>::kExpTotal)) {
       INFO("w t=" << r.w * r.t << " gamma t=" << r.gamma * r.t << " chi=" << r.chi << " err particular " << ep
                   << " total " << et);
@@ -229,9 +234,12 @@ TEMPLATE_TEST_CASE("SS exponential-mass arc matches the mpmath reference", "[ss]
     }
   }
   CHECK(used > 80);
-  if (report())
-    std::printf("SS exponential mass %s: particular %.2g total %.2g\n", sizeof(S) == 4 ? "float" : "double",
-                worst_part, worst_total);
+  for (int g = 0; g < 4; ++g) {
+    CHECK(in_regime[g] >= 5);  // the grid reaches every regime
+    if (report())
+      std::printf("SS exponential mass %s regime %d (%zu cases): particular %.2g total %.2g\n",
+                  sizeof(S) == 4 ? "float" : "double", g, in_regime[g], worst_part[g], worst_total[g]);
+  }
 }
 
 TEMPLATE_TEST_CASE("SS constant-acceleration arc matches the augmented mpmath expm", "[ss][constant_acceleration]",
