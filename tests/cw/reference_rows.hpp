@@ -52,6 +52,24 @@ std::vector<Row> read_reference_rows(const std::string& file, ReadInputs read_in
   return out;
 }
 
+/// The inputs every thrust-arc file ends with: the thrust vector a (A = sgn ve in km/s, or the
+/// acceleration in km/s^2) and the initial state x0.
+struct ArcRow : ReferenceOutputs {
+  double a[3] = {0, 0, 0};
+  double x0[6] = {0, 0, 0, 0, 0, 0};
+};
+
+/// read_reference_rows for a Row derived from ArcRow: read_params(row, next) reads the leading
+/// inputs (the model and the arc), then a and x0 are read.
+template <class Row, class ReadParams>
+std::vector<Row> read_arc_rows(const std::string& file, ReadParams read_params) {
+  return read_reference_rows<Row>(file, [&read_params](Row& r, auto next) {
+    read_params(r, next);
+    for (double& v : r.a) v = next();
+    for (double& v : r.x0) v = next();
+  });
+}
+
 /// Normwise relative error of a 3-block: |got - ref| / |ref| (position and velocity blocks are
 /// measured separately: km and km/s are not commensurable).
 template <typename V>

@@ -42,21 +42,17 @@ struct EmTol<float> {
   static constexpr double kTotal = 4e-6;         // measured 1.5e-6
 };
 
-struct EmRow : cw_test::ReferenceOutputs {
+struct EmRow : cw_test::ArcRow {
   double n = 0, t = 0, chi = 0, gamma = 0;
-  double a[3] = {0, 0, 0};
-  double x0[6] = {0, 0, 0, 0, 0, 0};
 };
 
 const std::vector<EmRow>& em_rows() {
   static const std::vector<EmRow> rows =
-      cw_test::read_reference_rows<EmRow>("exponential_mass_reference.txt", [](EmRow& r, auto next) {
+      cw_test::read_arc_rows<EmRow>("exponential_mass_reference.txt", [](EmRow& r, auto next) {
         r.n = next();
         r.t = next();
         r.chi = next();
         r.gamma = next();
-        for (double& v : r.a) v = next();
-        for (double& v : r.x0) v = next();
       });
   return rows;
 }

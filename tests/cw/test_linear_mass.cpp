@@ -51,21 +51,17 @@ struct LmTol<float> {
   static constexpr double kConstVsExpm = 6e-7;  // measured 2.2e-7
 };
 
-struct LmRow : cw_test::ReferenceOutputs {
+struct LmRow : cw_test::ArcRow {
   double n = 0, t = 0, m0 = 0, mdot = 0;
-  double a[3] = {0, 0, 0};
-  double x0[6] = {0, 0, 0, 0, 0, 0};
 };
 
 const std::vector<LmRow>& lm_rows() {
   static const std::vector<LmRow> rows =
-      cw_test::read_reference_rows<LmRow>("linear_mass_reference.txt", [](LmRow& r, auto next) {
+      cw_test::read_arc_rows<LmRow>("linear_mass_reference.txt", [](LmRow& r, auto next) {
         r.n = next();
         r.t = next();
         r.m0 = next();
         r.mdot = next();
-        for (double& v : r.a) v = next();
-        for (double& v : r.x0) v = next();
       });
   return rows;
 }

@@ -50,36 +50,30 @@ struct SsTol<float> {
   static constexpr double kExpTotal = 4e-6;
 };
 
-struct SsRow : cw_test::ReferenceOutputs {
+struct SsRow : cw_test::ArcRow {
   double w = 0, kappa = 0, q = 0, t = 0, m0 = 0, mdot = 0;
-  double a[3] = {0, 0, 0};
-  double x0[6] = {0, 0, 0, 0, 0, 0};
 };
 
 const std::vector<SsRow>& ss_rows() {
   static const std::vector<SsRow> rows =
-      cw_test::read_reference_rows<SsRow>("ss_linear_mass_reference.txt", [](SsRow& r, auto next) {
+      cw_test::read_arc_rows<SsRow>("ss_linear_mass_reference.txt", [](SsRow& r, auto next) {
         r.w = next();
         r.kappa = next();
         r.q = next();
         r.t = next();
         r.m0 = next();
         r.mdot = next();
-        for (double& v : r.a) v = next();
-        for (double& v : r.x0) v = next();
       });
   return rows;
 }
 
 /// A row of tests/data/ss_exponential_mass_reference.txt (tests/data/gen_ss_burns.py).
-struct SsExpRow : cw_test::ReferenceOutputs {
+struct SsExpRow : cw_test::ArcRow {
   double w = 0, kappa = 0, q = 0, t = 0, chi = 0, gamma = 0;
-  double a[3] = {0, 0, 0};
-  double x0[6] = {0, 0, 0, 0, 0, 0};
 };
 
 const std::vector<SsExpRow>& ss_exp_rows() {
-  static const std::vector<SsExpRow> rows = cw_test::read_reference_rows<SsExpRow>(
+  static const std::vector<SsExpRow> rows = cw_test::read_arc_rows<SsExpRow>(
       "ss_exponential_mass_reference.txt", [](SsExpRow& r, auto next) {
         r.w = next();
         r.kappa = next();
@@ -87,28 +81,22 @@ const std::vector<SsExpRow>& ss_exp_rows() {
         r.t = next();
         r.chi = next();
         r.gamma = next();
-        for (double& v : r.a) v = next();
-        for (double& v : r.x0) v = next();
       });
   return rows;
 }
 
 /// A row of tests/data/ss_constant_acceleration_reference.txt (tests/data/gen_ss_burns.py).
-struct SsConstRow : cw_test::ReferenceOutputs {
+struct SsConstRow : cw_test::ArcRow {
   double w = 0, kappa = 0, q = 0, t = 0;
-  double a[3] = {0, 0, 0};
-  double x0[6] = {0, 0, 0, 0, 0, 0};
 };
 
 const std::vector<SsConstRow>& ss_const_rows() {
-  static const std::vector<SsConstRow> rows = cw_test::read_reference_rows<SsConstRow>(
+  static const std::vector<SsConstRow> rows = cw_test::read_arc_rows<SsConstRow>(
       "ss_constant_acceleration_reference.txt", [](SsConstRow& r, auto next) {
         r.w = next();
         r.kappa = next();
         r.q = next();
         r.t = next();
-        for (double& v : r.a) v = next();
-        for (double& v : r.x0) v = next();
       });
   return rows;
 }
