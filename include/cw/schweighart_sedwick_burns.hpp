@@ -15,9 +15,13 @@
 /// integral is the CW kernels at the two frequencies (cw/detail/schweighart_sedwick_impl.hpp), in
 /// every regime of the CW kernels. At J2 = 0 every function returns its CW counterpart's value.
 ///
-/// Accuracy (tests/cw/test_schweighart_sedwick_burns.cpp, against the 40-digit mpmath quadrature of
-/// the SS Duhamel integral tests/data/ss_linear_mass_reference.txt and the SS ODE integrated by
-/// mpmath's Taylor method): the bounds of the CW functions hold.
+/// Accuracy (tests/cw/test_schweighart_sedwick_burns.cpp, against 40-digit mpmath references of the
+/// SS system, each checked against a Taylor-series integration of the SS ODE:
+/// tests/data/ss_linear_mass_reference.txt, ss_exponential_mass_reference.txt,
+/// ss_constant_acceleration_reference.txt): the bounds of the CW functions hold; measured worst
+/// normwise errors (particular / total) linear mass 2.3e-15 / 1.9e-15 (double), 5.7e-8 / 1.7e-7
+/// (float); exponential mass 6.8e-16 / 7.7e-16, 5.2e-8 / 2.3e-7; constant acceleration 7.5e-16,
+/// 3.4e-7 (particular).
 
 #include <cmath>
 #include <type_traits>

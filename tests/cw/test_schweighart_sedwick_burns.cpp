@@ -32,7 +32,12 @@ template <typename S>
 struct SsTol;
 // The CW bounds, which the SS arcs must meet: linear mass and constant acceleration those of
 // tests/cw/test_linear_mass.cpp (LmTol: kParticular, kTotal, kConstVsExpm), exponential mass those
-// of tests/cw/test_exponential_mass.cpp (EmTol).
+// of tests/cw/test_exponential_mass.cpp (EmTol). Measured worst (CW_TEST_REPORT=1, gcc 12 -O2,
+// x86-64; particular / total, max over the position and velocity blocks and the regimes):
+//                        SS double           SS float           CW double           CW float
+//   linear mass          2.3e-15 / 1.9e-15   5.7e-8 / 1.7e-7    1.6e-15 / 1.2e-14   5.7e-8 / 3.5e-7
+//   exponential mass     6.8e-16 / 7.7e-16   5.2e-8 / 2.3e-7    1.7e-15 / 4.2e-15   5.7e-8 / 1.5e-6
+//   constant accel.      7.5e-16 / 8.4e-16   3.4e-7 / 3.2e-7    4.1e-16 (part.)     2.2e-7 (part.)
 template <>
 struct SsTol<double> {
   static constexpr double kParticular = 5e-15;
