@@ -65,12 +65,33 @@ inline bool aux_fg_shift(double x, double h, const AuxFG<double>& at_x, AuxFG<do
   return true;
 }
 
+/// The two cross-track kernels S, C of regime (F) (the z entries need no others), written as in
+/// lm_kernels_fg_aux (cw/detail/linear_mass_impl.hpp) at the phase thz = fl(q t) (rounding error
+/// thz_lo, sin and cos sz, cz), bz = q (tau - t), l0 = ln(1 + v) (common to both frequencies) and
+/// the auxiliary functions f, g of bz + thz (fa) and bz (fb, for bz < kLmAsymptotic).
+inline void ss_cross_track_fg(double thz, double thz_lo, double bz, double l0, double sz, double cz,
+                              const AuxFG<double>& fa, const AuxFG<double>& fb, LmKernels& kz) noexcept {
+  const double sn = sz + thz_lo * cz;
+  const double cs = cz - thz_lo * sz;
+  if (bz >= kLmAsymptotic) {
+    double df = 0.0, dg = 0.0;
+    lm_fg_differences(bz, l0, df, dg);
+    const double omc = one_minus_cos(thz) + thz_lo * sz;
+    kz.s = df + omc * fa.f - sn * fa.g;
+    kz.c = dg + omc * fa.g + sn * fa.f;
+  } else {
+    kz.s = fb.f - cs * fa.f - sn * fa.g;
+    kz.c = fb.g - cs * fa.g + sn * fa.f;
+  }
+}
+
 /// The linear-mass kernels at the in-plane frequency (k: phase th = fl(w t) with its rounding error
 /// th_lo, b = w (tau - t)) and, when `cross_track`, at the cross-track frequency (kz: thz, thz_lo,
 /// bz = q (tau - t)); v = t / (tau - t) is common; `sincos_th`, `sincos_thz` are {sin, cos} of th,
 /// thz or null (cw/detail/linear_mass_impl.hpp for the regimes). When both phases are in the
 /// regime (F), the cross-track f, g come from the in-plane ones by aux_fg_shift (the arguments
-/// differ by the factor q / w) instead of two more Si/Ci evaluations.
+/// differ by the factor q / w) instead of two more Si/Ci evaluations, and only the two kernels the
+/// cross-track entries use are formed (kz's other fields are left zero).
 inline void ss_lm_kernels(double th, double th_lo, double b, double thz, double thz_lo, double bz, double v,
                           bool cross_track, const double* sincos_th, const double* sincos_thz, LmKernels& k,
                           LmKernels& kz) noexcept {
@@ -91,7 +112,7 @@ inline void ss_lm_kernels(double th, double th_lo, double b, double thz, double 
   const double sz = sincos_thz != nullptr ? sincos_thz[0] : std::sin(thz);
   const double cz = sincos_thz != nullptr ? sincos_thz[1] : std::cos(thz);
   k = lm_kernels_fg_aux(th, th_lo, b, v, s0, c0, fa, fb);
-  kz = lm_kernels_fg_aux(thz, thz_lo, bz, v, sz, cz, fa_z, fb_z);
+  ss_cross_track_fg(thz, thz_lo, bz, k.l0, sz, cz, fa_z, fb_z, kz);
 }
 
 /// The thrust part of the state (see the file comment). K is LmKernels or EmKernels.
