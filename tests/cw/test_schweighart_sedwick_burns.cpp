@@ -1,11 +1,17 @@
 // Tests for cw/schweighart_sedwick_burns.hpp: thrust arcs under the SS J2 model.
 //
-// References: tests/data/ss_linear_mass_reference.txt, written by tests/data/gen_ss_linear_mass.py
-// (40-digit mpmath quadrature of the SS Duhamel integral, the homogeneous part by mp.expm, and an
-// mpmath Taylor-method integration of the SS ODE on every 10th case); the CW functions at J2 = 0;
-// substitution of each closed form into the SS ODE (fourth-order central difference of the time
-// derivative). Bounds: those of the CW functions (tests/cw/test_linear_mass.cpp). CW_TEST_REPORT=1
-// prints the measured errors per regime of cw/detail/linear_mass_impl.hpp.
+// References (40-digit mpmath, each case checked by the generator against a Taylor-series
+// integration of the SS ODE with the thrust, tests/data/gen_common.py):
+//  - tests/data/ss_linear_mass_reference.txt (tests/data/gen_ss_linear_mass.py): quadrature of the
+//    SS Duhamel integral, the homogeneous part by mp.expm; the regime grid of the CW linear-mass
+//    test at three LEO orbits;
+//  - tests/data/ss_exponential_mass_reference.txt, ss_constant_acceleration_reference.txt
+//    (tests/data/gen_ss_burns.py): the exponential-mass kernels by quadrature at both frequencies;
+//    the constant-acceleration state by mp.expm of the augmented system;
+// the CW functions at J2 = 0; substitution of each closed form into the SS ODE (fourth-order
+// central difference of the time derivative). Bounds: those of the CW functions
+// (tests/cw/test_linear_mass.cpp, test_exponential_mass.cpp). CW_TEST_REPORT=1 prints the measured
+// errors per regime.
 
 #include <catch2/catch.hpp>
 
