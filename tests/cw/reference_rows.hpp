@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "cw/detail/linear_mass_impl.hpp"
+
 namespace cw_test {
 
 /// The reference outputs of one line; a test's row type derives from it and adds its inputs.
@@ -90,5 +92,18 @@ double state_err(const V6& got, const long double* ref) {
   const double vel = block_err(got.template tail<3>(), ref + 3);
   return pos > vel ? pos : vel;
 }
+
+/// The regime of cw/detail/linear_mass_impl.hpp a linear-mass arc of frequency f (the mean
+/// motion, or an SS frequency), length t and mass m0 - mdot s falls in (index of kLmRegimeName).
+inline int lm_regime(double f, double t, double m0, double mdot) {
+  const double th = f * t;
+  const double v = mdot * t / (m0 - mdot * t);
+  const double b = f * ((m0 - mdot * t) / mdot);
+  if (th >= cw::detail::kLmSmallPhase) return b >= cw::detail::kLmAsymptotic ? 3 : 2;
+  return v >= cw::detail::kLmForwardMoments ? 1 : 0;
+}
+
+inline const char* const kLmRegimeName[4] = {"P- (nt<1, v<1/2)", "P+ (nt<1, v>=1/2)",
+                                             "F- (nt>=1, b<48: f, g)", "F+ (nt>=1, b>=48: df, dg)"};
 
 }  // namespace cw_test

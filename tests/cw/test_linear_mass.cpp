@@ -68,16 +68,9 @@ const std::vector<LmRow>& lm_rows() {
 
 using cw_test::block_err;
 
-int regime_of(const LmRow& r) {
-  const double th = r.n * r.t;
-  const double v = r.mdot * r.t / (r.m0 - r.mdot * r.t);
-  const double b = r.n * ((r.m0 - r.mdot * r.t) / r.mdot);
-  if (th >= cw::detail::kLmSmallPhase) return b >= cw::detail::kLmAsymptotic ? 3 : 2;
-  return v >= cw::detail::kLmForwardMoments ? 1 : 0;
-}
+int regime_of(const LmRow& r) { return cw_test::lm_regime(r.n, r.t, r.m0, r.mdot); }
 
-const char* const kRegimeName[4] = {"P- (nt<1, v<1/2)", "P+ (nt<1, v>=1/2)",
-                                    "F- (nt>=1, b<48: f, g)", "F+ (nt>=1, b>=48: df, dg)"};
+const char* const* const kRegimeName = cw_test::kLmRegimeName;
 
 /// exp of the 9x9 augmented system [r; v; a] (a' = 0) in long double, nondimensional (time n t,
 /// velocity in n km, acceleration in n^2 km): an independent check of the constant-acceleration

@@ -134,15 +134,9 @@ cw::SchweighartSedwick<S> model_of(const Row& r) {
 
 using cw_test::block_err;
 
-int regime_of(const SsRow& r) {
-  const double th = r.w * r.t;
-  const double v = r.mdot * r.t / (r.m0 - r.mdot * r.t);
-  const double b = r.w * ((r.m0 - r.mdot * r.t) / r.mdot);
-  if (th >= cw::detail::kLmSmallPhase) return b >= cw::detail::kLmAsymptotic ? 3 : 2;
-  return v >= cw::detail::kLmForwardMoments ? 1 : 0;
-}
+int regime_of(const SsRow& r) { return cw_test::lm_regime(r.w, r.t, r.m0, r.mdot); }
 
-const char* const kRegimeName[4] = {"P-", "P+", "F-", "F+"};
+const char* const* const kRegimeName = cw_test::kLmRegimeName;
 
 cw::SchweighartSedwick<double> leo(double alt, double inc_deg, double j2 = cw::kJ2Earth) {
   return cw::make_schweighart_sedwick<double>(cw::kEarthRadiusWgs84 + alt, inc_deg * kDeg, j2).value;

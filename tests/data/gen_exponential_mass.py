@@ -100,18 +100,7 @@ def kernels_series(n, t, chi, gamma):
         return e, th
 
 
-def stm_mp(n, t):
-    """CW state-transition matrix in RSW (homework eq. (3)), mpmath."""
-    x = n * t
-    s, c = mp.sin(x), mp.cos(x)
-    return mp.matrix([
-        [4 - 3 * c, 0, 0, s / n, 2 * (1 - c) / n, 0],
-        [6 * (s - x), 1, 0, -2 * (1 - c) / n, (4 * s - 3 * x) / n, 0],
-        [0, 0, c, 0, 0, s / n],
-        [3 * n * s, 0, 0, c, 2 * s, 0],
-        [-6 * n * (1 - c), 0, 0, -2 * s, 4 * c - 3, 0],
-        [0, 0, -n * s, 0, 0, c],
-    ])
+stm_mp = gc.stm_mp
 
 
 def evaluate(case):
