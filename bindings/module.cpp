@@ -3,6 +3,10 @@
 #include "common.hpp"
 #include "cw/constants.hpp"
 
+namespace cwpy {
+void wrap_monte_carlo_eccentric(py::module_& m);  // wrap_monte_carlo_eccentric.cpp (issue 15)
+void wrap_monte_carlo_truth(py::module_& m);      // wrap_monte_carlo_truth.cpp (issue 15)
+}  // namespace cwpy
 
 PYBIND11_MODULE(_core, m) {
   m.doc() = "Compiled core of cwpy (C++ library cw). Use the cwpy package, not this module.";
@@ -29,6 +33,8 @@ PYBIND11_MODULE(_core, m) {
   cwpy::wrap_cam(m);
   cwpy::wrap_cam_trade(m);
   cwpy::wrap_monte_carlo(m);
+  cwpy::wrap_monte_carlo_eccentric(m);
+  cwpy::wrap_monte_carlo_truth(m);
   cwpy::wrap_schweighart_sedwick(m);
   cwpy::bind_limits(m);
 }

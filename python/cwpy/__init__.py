@@ -27,6 +27,7 @@ from .conjunction import (Conjunction, ConjunctionObject, PcResult, ShortEncount
 from .cdm import read_cdm
 from .monte_carlo import MonteCarloPc, conjunction_monte_carlo_pc, monte_carlo_pc
 from .collision_probability_3d import Pc3d, conjunction_pc_3d, pc_3d
+from .monte_carlo_eccentric import conjunction_eccentric_monte_carlo_pc, eccentric_monte_carlo_pc
 from .cam import (CamDesign, CamInfeasibility, CamTrade, ImpulsiveCam, Vehicle, cam_trade,
                   design_cam)
 from .tle import TleApproach, screen_tle
@@ -96,3 +97,5 @@ __all__ = [
 __all__ += ["ya_stm", "propagate_eccentric", "true_anomaly_at", "eccentric_from_mean",
             "mean_from_eccentric", "true_from_eccentric", "eccentric_from_true", "true_from_mean",
             "mean_from_true", "integrate_eccentric"]
+# Monte Carlo Pc about an eccentric chief (cwpy.monte_carlo_eccentric)
+__all__ += ["eccentric_monte_carlo_pc", "conjunction_eccentric_monte_carlo_pc"]

@@ -14,17 +14,19 @@ Dask is optional (``pip install cwpy[dask]``): only ``client=`` needs it.
 from __future__ import annotations
 
 import dataclasses
+import functools
 import math
 import sys
 import time
-from typing import Any, Callable, Iterable, Optional, Tuple, Union
+from typing import Any, Callable, Dict, Iterable, Optional, Tuple, Union
 
 import numpy as np
 
 from . import _checks, _core
 from . import limits as _limits
 
-__all__ = ["MonteCarloPc", "MonteCarloProgress", "monte_carlo_pc", "conjunction_monte_carlo_pc",
+__all__ = ["MonteCarloPc", "MonteCarloProgress", "MonteCarloTruth", "monte_carlo_pc",
+           "conjunction_monte_carlo_pc", "monte_carlo_truth", "circular_chief", "run_chunks",
            "clopper_pearson", "samples_for_precision", "conjunction_cw_state",
            "default_conjunction_window", "conjunction_encounter", "DEFAULT_CHUNK"]
 
@@ -83,6 +85,8 @@ class MonteCarloPc:
         Wall-clock seconds.
     states : ndarray or None
         The sampled initial states, shape (samples, 6), when ``keep_states`` was asked.
+    truth : MonteCarloTruth or None
+        The two-body truth of a subsample (``truth_samples``).
     """
 
     pc: float
@@ -96,6 +100,7 @@ class MonteCarloPc:
     # from the seed).
     elapsed: float = dataclasses.field(compare=False)
     states: Optional[np.ndarray] = dataclasses.field(default=None, compare=False)
+    truth: Optional["MonteCarloTruth"] = dataclasses.field(default=None, compare=False)
 
     @property
     def samples_per_second(self) -> float:
@@ -172,11 +177,51 @@ def _encounter(x0: Any, covariance: Any, window: Tuple[float, float], n: Any, hb
                                        _checks.scalar(max_step, "max_step"))
 
 
-def _chunk_hits(x0: np.ndarray, covariance: np.ndarray, window: Tuple[float, float], n: float,
-                hbr: float, seed: int, first: int, count: int, threads: int) -> int:
-    """One chunk on a Dask worker: rebuilds the encounter (cheap) and counts its hits."""
-    enc = _encounter(x0, covariance, window, n, hbr, None, 1.0)
-    return int(_core.monte_carlo_count(enc, seed, first, count, threads))
+def _chunk_hits(build: Callable[[], Any], count_fn: str, seed: int, first: int,
+                count: int, threads: int) -> int:
+    """One chunk on a Dask worker: rebuilds the encounter (cheap: ``build`` is a picklable
+    partial of the encounter's constructor and its inputs) and counts its hits with the
+    ``_core`` function named ``count_fn``."""
+    return int(getattr(_core, count_fn)(build(), seed, first, count, threads))
+
+
+def run_chunks(enc: Any, build: Callable[[], Any], count_fn: str, total: int,
+               seed: int, chunk: int, confidence: float, client: Any, threads: Optional[int],
+               progress: ProgressArg) -> Tuple[int, float]:
+    """The hits of samples [0, total) of ``seed``, chunk by chunk, here (``enc``, ``threads``
+    threads, default all cores) or as Dask tasks (each rebuilding the encounter with ``build``,
+    ``threads`` threads, default 1); (hits, elapsed s). Shared by the CW and eccentric runs."""
+    report = _reporter(progress)
+    start = time.perf_counter()
+    hits = done = 0
+
+    def tick() -> None:
+        if report is not None:
+            lo, hi = clopper_pearson(hits, done, confidence)
+            rate = done / max(time.perf_counter() - start, 1e-12)
+            report(MonteCarloProgress(done, total, hits, hits / done, (lo, hi), rate))
+
+    if client is None:
+        t = _threads(threads, 0)  # 0: all cores
+        for first, count in _chunks(total, chunk):
+            hits += int(getattr(_core, count_fn)(enc, seed, first, count, t))
+            done += count
+            tick()
+        return hits, time.perf_counter() - start
+    try:
+        from distributed import as_completed
+    except ImportError as exc:  # pragma: no cover - exercised only without dask
+        raise ImportError("client: dask.distributed is not installed "
+                          "(pip install cwpy[dask])") from exc
+    t = _threads(threads, 1)
+    futures = {client.submit(_chunk_hits, build, count_fn, seed, first, count, t,
+                             key=f"cwpy-mc-{seed}-{first}-{count}-{id(enc)}"): count
+               for first, count in _chunks(total, chunk)}
+    for fut in as_completed(list(futures)):
+        hits += int(fut.result())
+        done += futures[fut]
+        tick()
+    return hits, time.perf_counter() - start
 
 
 ProgressArg = Union[None, bool, Callable[[MonteCarloProgress], Any]]
@@ -205,7 +250,8 @@ def monte_carlo_pc(x0: Any, covariance: Any, window: Any, hbr: float, samples: i
                    seed: int = 0, burns: Any = (), client: Any = None,
                    threads: Optional[int] = None, confidence: float = 0.999,
                    chunk_size: int = DEFAULT_CHUNK, progress: ProgressArg = None,
-                   keep_states: bool = False, max_step: float = 1.0) -> MonteCarloPc:
+                   keep_states: bool = False, max_step: float = 1.0, truth_samples: int = 0,
+                   chief: Any = None) -> MonteCarloPc:
     """Monte Carlo Pc: the fraction of initial states drawn from N(x0, covariance) whose certified
     minimum range over ``window`` is at most ``hbr``.
 
@@ -227,7 +273,8 @@ def monte_carlo_pc(x0: Any, covariance: Any, window: Any, hbr: float, samples: i
     seed : int
         0 <= seed <= 2**31 - 1; with the sample index it keys the generator.
     burns : burn plan, optional
-        Thrust arcs flown by every sample (cwpy burn objects, a ``BurnPlan``); not with ``client``.
+        Thrust arcs flown by every sample (cwpy burn objects, a ``BurnPlan``); with ``client`` too
+        (each task rebuilds the plan: the hits are the same as in this process).
     client : dask.distributed.Client, optional
         Runs the chunks as tasks on the cluster's workers (each with ``threads`` threads, default
         1). A lost worker's chunk is rerun by Dask and gives the same count.
@@ -246,6 +293,13 @@ def monte_carlo_pc(x0: Any, covariance: Any, window: Any, hbr: float, samples: i
         ``samples``.
     max_step : float
         Thrust-arc sampling step, s (with burns).
+    truth_samples : int
+        Also fly the first ``truth_samples`` samples in the two-body CVODE truth
+        (:class:`MonteCarloTruth` in ``result.truth``: the flips of the linear hit decision); needs
+        a window containing t = 0 and no burns. About 1-10 ms per sample.
+    chief : array_like, shape (6,), optional
+        Inertial state of the chief (object 1) at t = 0 for the truth, km and km/s; default the
+        circular orbit of mean motion ``n`` (:func:`circular_chief`).
 
     Returns
     -------
@@ -276,47 +330,143 @@ def monte_carlo_pc(x0: Any, covariance: Any, window: Any, hbr: float, samples: i
             raise ValueError(f"samples: keep_states needs {need:.3g} bytes for {total} states, above "
                              f"max_output_bytes = {bound:.3g} (stream without keep_states, or "
                              "raise it with cwpy.limits.set(max_output_bytes=...))")
-    enc = _encounter(x0, covariance, win, n, hbr, burns, max_step)
-    report = _reporter(progress)
-    start = time.perf_counter()
-    hits = done = 0
-
-    def tick() -> None:
-        if report is not None:
-            lo, hi = clopper_pearson(hits, done, confidence)
-            rate = done / max(time.perf_counter() - start, 1e-12)
-            report(MonteCarloProgress(done, total, hits, hits / done, (lo, hi), rate))
-
-    if client is None:
-        t = _threads(threads, 0)  # 0: all cores
-        for first, count in _chunks(total, chunk):
-            hits += int(_core.monte_carlo_count(enc, seed, first, count, t))
-            done += count
-            tick()
-    else:
-        if _has_burns(burns):
-            raise ValueError("burns: not supported with client= (run without a client)")
-        try:
-            from distributed import as_completed
-        except ImportError as exc:  # pragma: no cover - exercised only without dask
-            raise ImportError("client: dask.distributed is not installed "
-                              "(pip install cwpy[dask])") from exc
-        t = _threads(threads, 1)
-        x = _checks.vec(x0, "x0", 6)
-        p = _checks.f64(covariance, "covariance")
-        futures = {client.submit(_chunk_hits, x, p, win, _checks.scalar(n, "n"),
-                                 _checks.scalar(hbr, "hbr"), seed, first, count,
-                                 t, key=f"cwpy-mc-{seed}-{first}-{count}-{id(enc)}"): count
-                   for first, count in _chunks(total, chunk)}
-        for fut in as_completed(list(futures)):
-            hits += int(fut.result())
-            done += futures[fut]
-            tick()
-    elapsed = time.perf_counter() - start
+    x = _checks.vec(x0, "x0", 6)
+    p = _checks.f64(covariance, "covariance")
+    enc = _encounter(x, p, win, n, hbr, _burn_list(burns), max_step)
+    build = functools.partial(_rebuilt_encounter, x, p, win, n, hbr,
+                              _portable_burns(burns) if client is not None else None, max_step)
+    k_truth = _truth_count(truth_samples, total)
+    if k_truth and _has_burns(burns):
+        raise ValueError("truth_samples: the two-body truth flies coasts only (no burns)")
+    hits, elapsed = run_chunks(enc, build, "monte_carlo_count", total, seed, chunk,
+                               confidence, client, threads, progress)
     lo, hi = clopper_pearson(hits, total, confidence)
     states = _core.monte_carlo_states(enc, seed, 0, total) if keep_states else None
+    truth = None
+    if k_truth:
+        truth = monte_carlo_truth(enc, circular_chief(n) if chief is None else chief, seed,
+                                  k_truth, confidence, threads)
     return MonteCarloPc(pc=hits / total, interval=(lo, hi), hits=hits, samples=total, seed=seed,
-                        confidence=confidence, window=win, elapsed=elapsed, states=states)
+                        confidence=confidence, window=win, elapsed=elapsed, states=states,
+                        truth=truth)
+
+
+def _burn_list(burns: Any) -> Any:
+    """The plan as the binding takes it: None for no burns, else the arcs as given (a list, so
+    that the partial sent to Dask pickles it)."""
+    if not _has_burns(burns):
+        return None
+    return list(burns) if isinstance(burns, (tuple, list)) else burns
+
+
+def _portable_burns(burns: Any) -> Optional[Tuple[Tuple[type, Dict[str, Any]], ...]]:
+    """The burns as (class, constructor fields) pairs, which pickle (the bound C++ arcs inside a
+    burn do not), for the Dask tasks to rebuild; None without burns."""
+    from .burns import _Burn
+
+    if not _has_burns(burns):
+        return None
+    arcs = burns if isinstance(burns, (tuple, list)) else [burns]
+    out = []
+    for b in arcs:
+        if not isinstance(b, _Burn):
+            raise TypeError("burns: with client=, give cwpy burn objects (LinearMassBurn, "
+                            f"ExponentialMassBurn, ConstantAccelerationBurn), got {type(b).__name__}")
+        out.append((type(b), {k: v for k, v in vars(b).items() if not k.startswith("_")}))
+    return tuple(out)
+
+
+def _rebuilt_encounter(x0: np.ndarray, covariance: np.ndarray, window: Tuple[float, float],
+                       n: Any, hbr: Any, burns: Optional[Tuple[Tuple[type, Dict[str, Any]], ...]],
+                       max_step: Any) -> Any:
+    """The encounter on a Dask worker, its burns rebuilt from :func:`_portable_burns`."""
+    plan = None if burns is None else [cls(**fields) for cls, fields in burns]
+    return _encounter(x0, covariance, window, n, hbr, plan, max_step)
+
+
+def _truth_count(truth_samples: Any, total: int) -> int:
+    k = _checks.integer(truth_samples, "truth_samples", 0, MAX_CHUNK)
+    if k > total:
+        raise ValueError(f"truth_samples: {k} is more than samples = {total}")
+    if k and not _core.HAS_CVODE:
+        raise RuntimeError("truth_samples: cwpy was built without SUNDIALS CVODE "
+                           "(cwpy.HAS_CVODE is False)")
+    return k
+
+
+def circular_chief(n: float) -> np.ndarray:
+    """Inertial state (km, km/s) at t = 0 of the circular chief of mean motion ``n`` whose RSW
+    axes are the inertial axes at t = 0: radius (mu / n^2)^(1/3) on +x, moving along +y."""
+    n = _checks.scalar(n, "n")
+    a = (_core.MU_EARTH / (n * n)) ** (1.0 / 3.0)
+    return np.array([a, 0.0, 0.0, 0.0, a * n, 0.0])
+
+
+@dataclasses.dataclass(frozen=True)
+class MonteCarloTruth:
+    """The first ``samples`` samples of a Monte Carlo run flown again in the two-body CVODE truth
+    (``cw/monte_carlo_truth.hpp``): how often the linearized hit decision flips.
+
+    Attributes
+    ----------
+    samples : int
+        Subsample size (sample indices 0 .. samples - 1 of the run's seed).
+    linear_hits, truth_hits : int
+        Hits of the run's model (CW or Yamanaka-Ankersen) and of the truth on the subsample.
+    linear_only, truth_only : int
+        Flips: hits of the model that miss in the truth, and the reverse.
+    truth_pc : float
+        ``truth_hits / samples``.
+    truth_interval : tuple of float
+        Its Clopper-Pearson interval at the run's confidence.
+    flip_interval : tuple of float
+        Clopper-Pearson interval of the flip rate ``(linear_only + truth_only) / samples``.
+    truth_miss : ndarray
+        Two-body minimum range of each sample over the window, km.
+    linear_hit : ndarray of bool
+    """
+
+    samples: int
+    linear_hits: int
+    truth_hits: int
+    linear_only: int
+    truth_only: int
+    truth_pc: float
+    truth_interval: Tuple[float, float]
+    flip_interval: Tuple[float, float]
+    truth_miss: np.ndarray = dataclasses.field(compare=False, repr=False)
+    linear_hit: np.ndarray = dataclasses.field(compare=False, repr=False)
+
+    @property
+    def flips(self) -> int:
+        return self.linear_only + self.truth_only
+
+    def __str__(self) -> str:
+        lo, hi = self.truth_interval
+        return (f"truth subsample: {self.truth_hits} two-body hits / {self.samples} "
+                f"(Pc {self.truth_pc:.4e} [{lo:.4e}, {hi:.4e}]), {self.linear_hits} linear; "
+                f"{self.flips} flips ({self.linear_only} linear-only, {self.truth_only} "
+                "truth-only)")
+
+
+def monte_carlo_truth(enc: Any, chief: Any, seed: int, count: int, confidence: float = 0.999,
+                      threads: Optional[int] = None) -> MonteCarloTruth:
+    """Samples 0 .. count - 1 of ``seed`` of a Monte Carlo encounter (``_core``
+    MonteCarloEncounter or EccentricMonteCarloEncounter) flown in the two-body truth from the
+    chief's inertial state ``chief`` (km, km/s at t = 0; the window must contain t = 0)."""
+    c = _checks.vec(chief, "chief", 6)
+    raw, miss, _ = _core.monte_carlo_truth(enc, c, seed, 0, count, _threads(threads, 0))
+    hit = raw.astype(bool)
+    truth = miss <= enc.hbr
+    linear_only = int(np.count_nonzero(hit & ~truth))
+    truth_only = int(np.count_nonzero(truth & ~hit))
+    k = int(np.count_nonzero(truth))
+    return MonteCarloTruth(samples=count, linear_hits=int(np.count_nonzero(hit)), truth_hits=k,
+                           linear_only=linear_only, truth_only=truth_only, truth_pc=k / count,
+                           truth_interval=clopper_pearson(k, count, confidence),
+                           flip_interval=clopper_pearson(linear_only + truth_only, count,
+                                                         confidence),
+                           truth_miss=miss, linear_hit=hit)
 
 
 def _has_burns(burns: Any) -> bool:
@@ -352,7 +502,10 @@ def conjunction_cw_state(conj: Any) -> Tuple[np.ndarray, np.ndarray, float]:
     # v_cw = v - w e_z x rho = v - w (-rho_y, rho_x, 0)
     t = np.eye(6)
     t[3, 1], t[4, 0] = w, -w
-    return t @ rel, t @ cov @ t.T, w
+    cw_cov = t @ cov @ t.T
+    # Symmetric to the last bit: the rotations' rounding leaves |P_ij - P_ji| up to ~1e3 eps
+    # sqrt(P_ii P_jj) on strongly correlated covariances (Alfano case 5), the factorization's limit.
+    return t @ rel, 0.5 * (cw_cov + cw_cov.T), w
 
 
 def default_conjunction_window(conj: Any, hbr: float, n: float) -> Tuple[float, float]:
@@ -407,4 +560,5 @@ def conjunction_monte_carlo_pc(conj: Any, samples: int, *, hbr: Optional[float] 
     MonteCarloPc
     """
     x0, cov, n, hbr, window = conjunction_encounter(conj, hbr, window)
+    options.setdefault("chief", conj.object1.inertial_state())
     return monte_carlo_pc(x0, cov, window, hbr, samples, n=n, **options)

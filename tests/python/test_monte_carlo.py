@@ -48,14 +48,22 @@ def test_hit_counts_are_identical_across_threads_and_chunks():
 
 def test_dask_local_cluster_gives_the_same_hits():
     distributed = pytest.importorskip("distributed")
+    from test_monte_carlo_eccentric import burn_case
+
     x0, p, window, hbr = fast_case()
     one = cwpy.monte_carlo_pc(x0, p, window, hbr, 40_000, n=N, seed=3, threads=1)
+    bx0, bp, bn, bhbr, bwindow, burns = burn_case()
+    burned = cwpy.monte_carlo_pc(bx0, bp, bwindow, bhbr, 4_000, n=bn, seed=9, burns=burns,
+                                 threads=1)
     with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
                                   dashboard_address=None) as cluster, \
             distributed.Client(cluster) as client:
         res = cwpy.monte_carlo_pc(x0, p, window, hbr, 40_000, n=N, seed=3, client=client,
                                   chunk_size=5_000)
+        res_burned = cwpy.monte_carlo_pc(bx0, bp, bwindow, bhbr, 4_000, n=bn, seed=9,
+                                         burns=burns, client=client, chunk_size=1_000)
     assert res.hits == one.hits and res.interval == one.interval
+    assert res_burned.hits == burned.hits  # burns go to the workers too
 
 
 def test_states_have_the_requested_mean_and_covariance():
