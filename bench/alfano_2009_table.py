@@ -67,6 +67,9 @@ def main() -> None:
                                                        seed=args.seed, truth_samples=args.truth)
         truth = ya.truth
         lo, hi = truth.truth_interval
+        if truth.retried:
+            print(f"case {k}: {truth.retried} truth samples flown with the CVODE fallback",
+                  file=sys.stderr)
         print(f"| {k} | {d2} | {valid} | {d3} | {mc_cw} | {interval(ya)} | "
               f"{fmt(truth.truth_pc)} [{fmt(lo)}, {fmt(hi)}], {cw_flips} / {truth.flips} | "
               f"{fmt(c.cara_pc_mc)} | {fmt(c.cara_pc_3d)} | {fmt(c.a09_pc_mc)} |", flush=True)

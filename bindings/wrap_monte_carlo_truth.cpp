@@ -43,12 +43,14 @@ py::tuple truth_samples(const EncounterT& enc, const Array& chief,
   py::array_t<std::uint8_t> hit(std::vector<py::ssize_t>{py::ssize_t(count)});
   Array miss(std::vector<py::ssize_t>{py::ssize_t(count)});
   Array time(std::vector<py::ssize_t>{py::ssize_t(count)});
+  std::uint64_t retried = 0;
   for (std::size_t i = 0; i < count; ++i) {
     hit.mutable_data()[i] = out[i].linear_hit ? 1u : 0u;
     miss.mutable_data()[i] = out[i].truth_miss;
     time.mutable_data()[i] = out[i].truth_time;
+    retried += out[i].retried ? 1u : 0u;
   }
-  return py::make_tuple(hit, miss, time);
+  return py::make_tuple(hit, miss, time, retried);
 }
 
 }  // namespace

@@ -17,6 +17,11 @@
 /// relative-motion model (the part of a two-body Monte Carlo that samples object 1 as well enters
 /// at second order, |delta r1| / |r1|).
 ///
+/// Retry. CVODE at the default tolerances occasionally stops on one sample ("CVODE call failed"; a
+/// 1-ulp change of the state can trigger or avoid it, Alfano case 7, 1 sample in 1000): such a
+/// sample is flown again with BDF, then with Adams at 10x the relative tolerance, and counted in
+/// TruthSample::retried; only a sample failing all three fails the call.
+///
 /// Decision. The truth hit is the two-body minimum range over the window (CVODE's range-rate
 /// roots, and the window's ends) <= hbr; the linear hit is the encounter's own decision. Each sample
 /// is independent of the others: results are bit-identical for any thread count.
@@ -60,7 +65,25 @@ struct TruthSample {
   bool linear_hit = false;
   double truth_miss = 0.0;  ///< two-body minimum range over the window (km)
   double truth_time = 0.0;  ///< where it is reached (s)
+  bool retried = false;     ///< flown with the fallback options (file comment, "Retry")
 };
+
+/// The truth of one sample with the retries of the file comment.
+inline Result<Encounter> fly_truth(const Vec6<double>& chief, const Vec6<double>& deputy, double t0,
+                                   double t1, const EncounterOptions& options,
+                                   bool& retried) noexcept {
+  retried = false;
+  Result<Encounter> r = integrate_encounter(chief, deputy, nullptr, t0, t1, options);
+  if (r || r.status != Status::kIntegratorFailure) return r;
+  retried = true;
+  EncounterOptions bdf = options;
+  bdf.method = Method::kBdf;
+  r = integrate_encounter(chief, deputy, nullptr, t0, t1, bdf);
+  if (r || r.status != Status::kIntegratorFailure) return r;
+  EncounterOptions loose = options;
+  loose.tol.rtol = options.tol.rtol * 10.0;
+  return integrate_encounter(chief, deputy, nullptr, t0, t1, loose);
+}
 
 /// Samples [first, first + count) of `seed` of `enc`, each flown in the truth from `chief` over the
 /// window [t0, t1] (must contain 0) into out[0 .. count). `threads` as cw::parallel_for. Fails with
@@ -82,8 +105,8 @@ Error monte_carlo_truth(const MonteCarloEncounterT& enc, const Vec6<double>& chi
     for (std::size_t i = b; i < e; ++i) {
       const Vec6<double> x = monte_carlo_sample(enc, seed, first + i);
       out[i].linear_hit = monte_carlo_hit(enc, x);
-      const Result<Encounter> r = integrate_encounter(chief, deputy_inertial(chief, x), nullptr,
-                                                      t0, t1, options);
+      const Result<Encounter> r = fly_truth(chief, deputy_inertial(chief, x), t0, t1, options,
+                                            out[i].retried);
       if (!r) {
         std::size_t seen = failed.load();
         while (i < seen && !failed.compare_exchange_weak(seen, i)) {
@@ -100,9 +123,10 @@ Error monte_carlo_truth(const MonteCarloEncounterT& enc, const Vec6<double>& chi
   }
   if (flags != 0) {
     const std::size_t i = failed.load();
-    const Result<Encounter> r = integrate_encounter(
-        chief, deputy_inertial(chief, monte_carlo_sample(enc, seed, first + i)), nullptr, t0, t1,
-        options);
+    bool retried = false;
+    const Result<Encounter> r = fly_truth(
+        chief, deputy_inertial(chief, monte_carlo_sample(enc, seed, first + i)), t0, t1, options,
+        retried);
     return {r.status, r.message};
   }
   return {};

@@ -420,7 +420,7 @@ def eccentric_monte_carlo_count(encounter: EccentricMonteCarloEncounter, seed: i
 def monte_carlo_truth(encounter: Union[MonteCarloEncounter, EccentricMonteCarloEncounter],
                       chief: _A, seed: int, first: int, count: int, threads: int = 0,
                       rtol: float = 1e-12, atol_position: float = 1e-15,
-                      atol_velocity: float = 1e-18) -> Tuple[npt.NDArray[np.uint8], _A, _A]: ...
+                      atol_velocity: float = 1e-18) -> Tuple[npt.NDArray[np.uint8], _A, _A, int]: ...
 # Schweighart-Sedwick J2 relative model (bindings/wrap_schweighart_sedwick.cpp)
 J2_EARTH: float
 class SchweighartSedwick:

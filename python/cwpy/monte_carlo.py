@@ -336,6 +336,7 @@ def monte_carlo_pc(x0: Any, covariance: Any, window: Any, hbr: float, samples: i
     build = functools.partial(_rebuilt_encounter, x, p, win, n, hbr,
                               _portable_burns(burns) if client is not None else None, max_step)
     k_truth = _truth_count(truth_samples, total)
+    chief = None if chief is None else _chief(chief)
     if k_truth and _has_burns(burns):
         raise ValueError("truth_samples: the two-body truth flies coasts only (no burns)")
     hits, elapsed = run_chunks(enc, build, "monte_carlo_count", total, seed, chunk,
@@ -394,6 +395,15 @@ def _truth_count(truth_samples: Any, total: int) -> int:
     return k
 
 
+def _chief(chief: Any) -> np.ndarray:
+    c = _checks.vec(chief, "chief", 6)
+    if not np.all(np.isfinite(c)):
+        raise ValueError("chief: the chief's inertial state must be finite (km, km/s)")
+    if not (np.linalg.norm(np.cross(c[:3], c[3:])) > 0.0):
+        raise ValueError("chief: position and velocity must be non-zero and not parallel")
+    return c
+
+
 def circular_chief(n: float) -> np.ndarray:
     """Inertial state (km, km/s) at t = 0 of the circular chief of mean motion ``n`` whose RSW
     axes are the inertial axes at t = 0: radius (mu / n^2)^(1/3) on +x, moving along +y."""
@@ -421,6 +431,8 @@ class MonteCarloTruth:
         Its Clopper-Pearson interval at the run's confidence.
     flip_interval : tuple of float
         Clopper-Pearson interval of the flip rate ``(linear_only + truth_only) / samples``.
+    retried : int
+        Samples CVODE flew only with its fallback options (BDF, then a 10x looser rtol).
     truth_miss : ndarray
         Two-body minimum range of each sample over the window, km.
     linear_hit : ndarray of bool
@@ -434,6 +446,7 @@ class MonteCarloTruth:
     truth_pc: float
     truth_interval: Tuple[float, float]
     flip_interval: Tuple[float, float]
+    retried: int
     truth_miss: np.ndarray = dataclasses.field(compare=False, repr=False)
     linear_hit: np.ndarray = dataclasses.field(compare=False, repr=False)
 
@@ -455,7 +468,8 @@ def monte_carlo_truth(enc: Any, chief: Any, seed: int, count: int, confidence: f
     MonteCarloEncounter or EccentricMonteCarloEncounter) flown in the two-body truth from the
     chief's inertial state ``chief`` (km, km/s at t = 0; the window must contain t = 0)."""
     c = _checks.vec(chief, "chief", 6)
-    raw, miss, _ = _core.monte_carlo_truth(enc, c, seed, 0, count, _threads(threads, 0))
+    raw, miss, _, retried = _core.monte_carlo_truth(enc, c, seed, 0, count,
+                                                    _threads(threads, 0))
     hit = raw.astype(bool)
     truth = miss <= enc.hbr
     linear_only = int(np.count_nonzero(hit & ~truth))
@@ -466,7 +480,7 @@ def monte_carlo_truth(enc: Any, chief: Any, seed: int, count: int, confidence: f
                            truth_interval=clopper_pearson(k, count, confidence),
                            flip_interval=clopper_pearson(linear_only + truth_only, count,
                                                          confidence),
-                           truth_miss=miss, linear_hit=hit)
+                           retried=int(retried), truth_miss=miss, linear_hit=hit)
 
 
 def _has_burns(burns: Any) -> bool:

@@ -22,7 +22,8 @@ from typing import Any, Optional, Tuple
 import numpy as np
 
 from . import _checks, _core
-from .monte_carlo import (DEFAULT_CHUNK, MonteCarloPc, ProgressArg, _samples, _truth_count,
+from .monte_carlo import (DEFAULT_CHUNK, MonteCarloPc, ProgressArg, _chief, _samples,
+                          _truth_count,
                           _window, clopper_pearson, conjunction_cw_state,
                           default_conjunction_window, monte_carlo_truth, run_chunks)
 
@@ -96,6 +97,7 @@ def eccentric_monte_carlo_pc(x0: Any, covariance: Any, window: Any, hbr: float, 
     build = functools.partial(_encounter, x, p, win, n, e, nu0, hbr)
     enc = build()
     k_truth = _truth_count(truth_samples, total)
+    chief = None if chief is None else _chief(chief)
     if k_truth and chief is None:
         raise ValueError("chief: the truth subsample needs the chief's inertial state at t = 0")
     hits, elapsed = run_chunks(enc, build, "eccentric_monte_carlo_count", total, seed, chunk,

@@ -86,12 +86,15 @@ VALID: Dict[str, List[Any]] = {
     "client": [None], "confidence": [0.999], "chunk_size": [512], "progress": [None],
     "radius": [6778.0], "inclination": [0.9], "j2": [1.08262668e-3], "r_earth": [6378.137],
     "conj_window": [None, (-1.0, 1.0)],
+    "truth_samples": [0], "ecc_window": [(0.0, 3000.0)],
 }
 #: tc of collision_map is a grid (1-D), everywhere else a time.
 SPECIAL = {("collision_map", "tc"): "tc_grid", ("evaluate_burn", "P0"): "no_P0",
            ("verify_cam", "window"): "tca_window",
            ("conjunction_monte_carlo_pc", "window"): "conj_window",
-           ("conjunction_pc_3d", "window"): "conj_window"}
+           ("conjunction_pc_3d", "window"): "conj_window",
+           ("eccentric_monte_carlo_pc", "window"): "ecc_window",
+           ("conjunction_eccentric_monte_carlo_pc", "window"): "conj_window"}
 #: Callables of cwpy.__all__ that take no numeric arguments of their own (types, result records,
 #: enumerations, warnings) or whose inputs are documents, not numbers (tested in their own files).
 NOT_NUMERIC = {
@@ -105,7 +108,7 @@ NOT_NUMERIC = {
 FLAGS = {"full_output", "arccos_principal", "radial_impulse", "out_of_plane", "check_covariance",
          "names", "coplanar_tol", "keep_states"}
 INTEGER = {"starts", "start_samples", "mdot_samples", "duration_samples", "threads", "samples",
-           "seed", "chunk_size"}
+           "seed", "chunk_size", "truth_samples"}
 ENUM = {"on", "frm", "to", "method", "model", "direction", "metric"}
 
 

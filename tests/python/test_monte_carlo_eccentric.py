@@ -20,10 +20,12 @@ def widened(res, margin):
     return lo * (1.0 - margin), hi * (1.0 + margin)
 
 
-# Linearization margins (relative), measured by bench/alfano_2009_table.py at 2e6 samples
-# (docs/monte-carlo.md): |our MC - CARA MC| / CARA MC less our 99.9 % half-width, rounded up.
-CW_MARGIN = 0.03
-YA_MARGIN = 0.02
+# Model margins (relative), measured by bench/alfano_2009_table.py at 1e6 samples
+# (docs/monte-carlo.md): our MC - CARA's two-body MC is -0.1 % to -1.2 % with CW about object 1 on
+# cases 1-8 (case 2, GEO e = 0.012: -1.2 %; case 10, HEO: -1.7 %), and -0.15 % to +0.06 % with
+# Yamanaka-Ankersen on cases 2 and 10 (our 99.9 % half-widths are 0.5-2.7 % there).
+CW_MARGIN = 0.02
+YA_MARGIN = 0.01
 
 
 @pytest.mark.parametrize("k, with_3d", [(2, False), (4, True), (8, False)])
