@@ -18,12 +18,9 @@ Eccentric make_eccentric(const Array& x0, const Array& covariance, double t0, do
                          double e, double nu0, double hbr) {
   const cw::Vec6<double> x = vec6(x0, "x0");
   const cw::Mat6<double> p = mat6(covariance, "covariance");
-  cw::Result<Eccentric> r;
-  {
-    py::gil_scoped_release release;
-    r = cw::eccentric_monte_carlo_encounter(x, p, t0, t1, cw::MeanMotion<double>(n), e, nu0, hbr);
-  }
-  return value_or_raise(r);
+  // Bounded (at most 4097 + 2^14 STM evaluations, ~20 ms): run with the GIL held.
+  return value_or_raise(
+      cw::eccentric_monte_carlo_encounter(x, p, t0, t1, cw::MeanMotion<double>(n), e, nu0, hbr));
 }
 
 std::uint64_t count_eccentric(const Eccentric& enc, std::uint64_t seed, std::uint64_t first,
