@@ -70,7 +70,7 @@ TEMPLATE_TEST_CASE("eccentric hit decision brackets a dense sampling of the YA p
   REQUIRE(enc.ok());
   // Dense grid of 0.25 s: the sampled minimum exceeds the exact one by at most |v| dt / 2 = 0.2 m
   // (|v| < 1.6 m/s), so a sampled minimum below hbr - 0.2 m is a hit and one above hbr + 0.2 m a
-  // miss. Float: 0.02 m more for the STM's rounding at 1500 s. Both pass on 6328 assertions.
+  // miss. Float: 0.02 m more for the STM's rounding at 1500 s.
   const S slack = S(2e-4) + (sizeof(S) == 4 ? S(2e-5) : S(0));
   int checked = 0;
   for (std::uint64_t i = 0; i < 100; ++i) {

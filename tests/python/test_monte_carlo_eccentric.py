@@ -174,3 +174,17 @@ def test_burns_give_the_same_hits_on_1_and_2_threads():
     coast = cwpy.monte_carlo_pc(x0, p, window, hbr, 4_000, n=n, seed=9, threads=1)
     assert one.hits == two.hits
     assert one.hits != coast.hits  # the burn changes the outcome
+
+
+@needs_cvode
+def test_cli_pc_eccentric_with_truth(capsys):
+    import json
+
+    from cwpy.cli import main
+
+    assert main(["pc", "--monte-carlo", "--eccentric", "--samples", "2e4", "--truth", "30",
+                 "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["model"] == "yamanaka-ankersen" and out["truth_samples"] == 30
+    assert out["interval"][0] <= out["pc_monte_carlo"] <= out["interval"][1]
+    assert out["truth_flips"] == 0

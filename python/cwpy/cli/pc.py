@@ -17,6 +17,7 @@ from typing import Any, Dict, Optional
 from ..collision_probability_3d import conjunction_pc_3d
 from ..conjunction import conjunction_pc
 from ..monte_carlo import MonteCarloProgress, conjunction_monte_carlo_pc
+from ..monte_carlo_eccentric import conjunction_eccentric_monte_carlo_pc
 from .cam import read_conjunction
 from .output import dump_json
 from .parser import count, nonnegative, positive
@@ -69,15 +70,24 @@ def run(args: argparse.Namespace) -> int:
             end = "\n" if p.samples_done >= p.samples else ""
             sys.stderr.write("\r" + str(p) + end)
 
+        run = conjunction_eccentric_monte_carlo_pc if args.eccentric else conjunction_monte_carlo_pc
         try:
-            mc = conjunction_monte_carlo_pc(conj, args.samples, hbr=two_d.hbr, seed=args.seed,
-                                            client=client, progress=progress if show else None)
+            mc = run(conj, args.samples, hbr=two_d.hbr, seed=args.seed, client=client,
+                     progress=progress if show else None,
+                     truth_samples=min(args.truth, args.samples))
         finally:
             if client is not None:
                 client.close()
         report.update({"pc_monte_carlo": mc.pc, "interval": list(mc.interval), "hits": mc.hits,
                        "samples": mc.samples, "seed": mc.seed, "confidence": mc.confidence,
-                       "window_s": list(mc.window), "samples_per_second": mc.samples_per_second})
+                       "window_s": list(mc.window), "samples_per_second": mc.samples_per_second,
+                       "model": "yamanaka-ankersen" if args.eccentric else "cw"})
+        if mc.truth is not None:
+            t = mc.truth
+            report.update({"truth_samples": t.samples, "truth_hits": t.truth_hits,
+                           "truth_pc": t.truth_pc, "truth_interval": list(t.truth_interval),
+                           "truth_flips": t.flips, "truth_linear_only": t.linear_only,
+                           "truth_truth_only": t.truth_only})
     if args.json:
         dump_json(report)
         return 0
@@ -88,7 +98,10 @@ def run(args: argparse.Namespace) -> int:
         print(f"3D Pc {p3.pc:.4e} (Hall 3D-Nc / Coppola entry rate in CW; Nc {p3.nc:.4e})")
     if args.monte_carlo:
         print(f"{mc}; window {mc.window[0]:.4g} .. {mc.window[1]:.4g} s from TCA; "
-              f"{mc.samples_per_second:.3g} samples/s")
+              f"{mc.samples_per_second:.3g} samples/s"
+              f"{' (Yamanaka-Ankersen)' if args.eccentric else ''}")
+        if mc.truth is not None:
+            print(mc.truth)
     return 0
 
 
@@ -109,6 +122,10 @@ def add_parser(sub: "argparse._SubParsersAction[argparse.ArgumentParser]") -> No
                    help=f"Monte Carlo samples (default {DEFAULT_SAMPLES:.0e})")
     s.add_argument("--seed", type=lambda v: int(nonnegative(v)), default=0, metavar="S",
                    help="generator seed (default 0)")
+    s.add_argument("--eccentric", action="store_true",
+                   help="Monte Carlo with the Yamanaka-Ankersen model about object 1's ellipse")
+    s.add_argument("--truth", type=lambda v: int(nonnegative(v)), default=0, metavar="K",
+                   help="also fly the first K samples in the two-body CVODE truth (flips)")
     where = s.add_mutually_exclusive_group()
     where.add_argument("--workers", type=count, default=None, metavar="N",
                        help="run on a Dask LocalCluster of N worker processes")
