@@ -372,7 +372,8 @@ def _portable_burns(burns: Any) -> Optional[Tuple[Tuple[type, Dict[str, Any]], .
     for b in arcs:
         if not isinstance(b, _Burn):
             raise TypeError("burns: with client=, give cwpy burn objects (LinearMassBurn, "
-                            f"ExponentialMassBurn, ConstantAccelerationBurn), got {type(b).__name__}")
+                            "ExponentialMassBurn, ConstantAccelerationBurn), got "
+                            f"{type(b).__name__}")
         out.append((type(b), {k: v for k, v in vars(b).items() if not k.startswith("_")}))
     return tuple(out)
 
