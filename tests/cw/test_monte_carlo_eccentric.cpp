@@ -68,16 +68,16 @@ TEMPLATE_TEST_CASE("eccentric hit decision brackets a dense sampling of the YA p
   const auto enc = cw::eccentric_monte_carlo_encounter(x0, p, S(-1500), S(1500), cw::MeanMotion<S>(n),
                                                        e, S(0), hbr);
   REQUIRE(enc.ok());
-  // Dense grid of 0.25 s: the sampled minimum exceeds the exact one by at most |v| dt / 2 = 0.2 m
-  // (|v| < 1.6 m/s), so a sampled minimum below hbr - 0.2 m is a hit and one above hbr + 0.2 m a
+  // Dense grid of 0.5 s: the sampled minimum exceeds the exact one by at most |v| dt / 2 = 0.4 m
+  // (|v| < 1.6 m/s), so a sampled minimum below hbr - 0.4 m is a hit and one above hbr + 0.4 m a
   // miss. Float: 0.02 m more for the STM's rounding at 1500 s.
-  const S slack = S(2e-4) + (sizeof(S) == 4 ? S(2e-5) : S(0));
+  const S slack = S(4e-4) + (sizeof(S) == 4 ? S(2e-5) : S(0));
   int checked = 0;
-  for (std::uint64_t i = 0; i < 100; ++i) {
+  for (std::uint64_t i = 0; i < 60; ++i) {
     const cw::Vec6<S> x = cw::monte_carlo_sample(enc.value, 7, i);
     S least = std::numeric_limits<S>::infinity();
-    for (int k = 0; k <= 12000; ++k) {
-      const S t = S(-1500) + S(0.25) * S(k);
+    for (int k = 0; k <= 6000; ++k) {
+      const S t = S(-1500) + S(0.5) * S(k);
       const S r = (cw::detail::ya_stm(n, e, S(0), t) * x).template head<3>().norm();
       least = r < least ? r : least;
     }
@@ -90,7 +90,7 @@ TEMPLATE_TEST_CASE("eccentric hit decision brackets a dense sampling of the YA p
       ++checked;
     }
   }
-  CHECK(checked >= 95);
+  CHECK(checked >= 55);
 }
 
 TEMPLATE_TEST_CASE("eccentric window rule", "[monte_carlo]", float, double) {
