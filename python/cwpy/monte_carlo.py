@@ -296,7 +296,8 @@ def monte_carlo_pc(x0: Any, covariance: Any, window: Any, hbr: float, samples: i
     truth_samples : int
         Also fly the first ``truth_samples`` samples in the two-body CVODE truth
         (:class:`MonteCarloTruth` in ``result.truth``: the flips of the linear hit decision); needs
-        a window containing t = 0 and no burns. About 1-10 ms per sample.
+        a window containing t = 0 and no burns. Runs in this process (``threads``), not on the
+        Dask cluster; about 5-20 ms of CPU per sample.
     chief : array_like, shape (6,), optional
         Inertial state of the chief (object 1) at t = 0 for the truth, km and km/s; default the
         circular orbit of mean motion ``n`` (:func:`circular_chief`).
