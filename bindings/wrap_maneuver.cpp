@@ -97,7 +97,7 @@ py::tuple burn_response(double n, double tc, double start, double duration, doub
   const auto r = cw::burn_response<double>(tc, cw::MeanMotion<double>(n), start, duration, m0, mdot, who);
   if (!(r.m.allFinite() && r.d_start.allFinite() && r.d_duration.allFinite() &&
         r.d_mdot.allFinite())) {
-    throw py::value_error("tc, n: the burn response overflows (n tc or the masses too large)");
+    throw py::value_error("tc, n, m0: the burn response overflows (n tc or m0 too large)");
   }
   return py::make_tuple(mat63(r.m), mat63(r.d_start), mat63(r.d_duration), mat63(r.d_mdot));
 }

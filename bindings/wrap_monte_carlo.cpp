@@ -53,11 +53,9 @@ cw::Pc3d<double> pc_3d(const Array& x0, const Array& covariance, double t0, doub
                double hbr, double rtol) {
   const cw::Vec6<double> x = vec6(x0, "x0");
   const cw::Mat6<double> p = mat6(covariance, "covariance");
-  cw::Result<cw::Pc3d<double>> r;
-  {
-    py::gil_scoped_release release;  // < 0.5 s: at most 512 intervals of 15 rate evaluations
-    r = cw::collision_probability_3d(x, p, t0, t1, cw::MeanMotion<double>(n), hbr, rtol);
-  }
+  const cw::Result<cw::Pc3d<double>> r = run_interruptible([&](cw::Cancellation* cancel) {
+    return cw::collision_probability_3d(x, p, t0, t1, cw::MeanMotion<double>(n), hbr, rtol, cancel);
+  });
   return value_or_raise(r);
 }
 

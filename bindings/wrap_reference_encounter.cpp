@@ -2,6 +2,7 @@
 #include "common.hpp"
 
 #if CW_HAS_CVODE
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -34,6 +35,36 @@ ref::EncounterBurn make_burn(double start, double duration, double m0, double md
   return b;
 }
 
+/// Object 1's mean motion (rad/s) from its energy; on an open orbit its angular rate |r x v| / r^2.
+double mean_motion_of(const cw::Vec6<double>& x, double mu) {
+  const double r = x.head<3>().norm();
+  const double energy = 0.5 * x.tail<3>().squaredNorm() - mu / r;
+  if (energy < 0.0) {
+    const double a = -mu / (2.0 * energy);
+    return std::sqrt(mu / a) / a;
+  }
+  return x.head<3>().cross(x.tail<3>()).norm() / (r * r);
+}
+
+/// Raises ValueError before integrating when the encounter's span (the backward coast to
+/// t_start = min(burn.start, window_begin), then forward to window_end) is above
+/// max_integration_phase in object 1's mean motion. Non-finite inputs are left to the core.
+void check_encounter_span(const cw::Vec6<double>& x1, const ref::EncounterBurn* burn,
+                          double window_begin, double window_end, double mu) {
+  const double start = burn != nullptr ? std::min(burn->start, window_begin) : window_begin;
+  const double span = std::fabs(start) + (window_end - start);
+  const double phase = mean_motion_of(x1, mu) * span;
+  const double bound = limits().max_integration_phase.load();
+  if (std::isfinite(phase) && phase > bound) {
+    throw py::value_error(std::string(burn != nullptr ? "window, burn.start" : "window") +
+                          ": the encounter integration spans " + format_count(span) + " s = " +
+                          format_count(phase) + " rad of object 1's orbit (" +
+                          format_count(phase / (2.0 * cw::kPi)) +
+                          " orbits), above max_integration_phase = " + format_count(bound) +
+                          " rad (raise it with cwpy.limits.set(max_integration_phase=...))");
+  }
+}
+
 ref::Encounter integrate_encounter(const Array& object1, const Array& object2,
                                    const ref::EncounterBurn* burn, double window_begin,
                                    double window_end, double rtol, double atol_position,
@@ -46,11 +77,11 @@ ref::Encounter integrate_encounter(const Array& object1, const Array& object2,
   opt.tol = common.tol;
   opt.method = common.method;
   opt.mu = mu;
-  cw::Result<ref::Encounter> r;
-  {
-    py::gil_scoped_release release;
-    r = ref::integrate_encounter(x1, x2, burn, window_begin, window_end, opt);
-  }
+  check_encounter_span(x1, burn, window_begin, window_end, mu);
+  const cw::Result<ref::Encounter> r = run_interruptible([&](cw::Cancellation* cancel) {
+    opt.cancel = cancel;
+    return ref::integrate_encounter(x1, x2, burn, window_begin, window_end, opt);
+  });
   return value_or_raise(r);
 }
 

@@ -33,7 +33,7 @@ constexpr int kRho = 13;
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-enum class Fault { kNone, kForcing, kMassExhausted };
+enum class Fault { kNone, kForcing, kMassExhausted, kCancelled };
 
 /// Non-Keplerian part of the gravity field at p (km/s^2): the hook for J2 (a later issue). The
 /// point mass has none. A perturbation enters the equations as its value at r1n and as the
@@ -60,6 +60,7 @@ struct EncounterProblem {
   double mu = 0.0;
   Gravity gravity = Gravity::kPointMass;
   const BurnForcing* forcing = nullptr;  // nullptr: coast
+  Cancellation* cancel = nullptr;        // EncounterOptions::cancel
   double plan_origin = 0.0;              // plan time of the forcing = t - plan_origin
   // The current arc in plan time: the forcing is evaluated only strictly inside (lo, hi).
   double lo = -kInf;
@@ -144,6 +145,10 @@ struct EncounterProblem {
 
 int rhs_callback(double t, N_Vector y, N_Vector ydot, void* user_data) {
   const auto* p = static_cast<const EncounterProblem*>(user_data);
+  if (stop_requested(p->cancel, true)) {
+    p->fault = Fault::kCancelled;
+    return -1;  // unrecoverable: CVode returns at once
+  }
   return p->rhs(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
 }
 
@@ -203,6 +208,7 @@ const char* fault_message(Fault f, int flag) noexcept {
   switch (f) {
     case Fault::kForcing: return "burn: thrust and mass flow must stay finite";
     case Fault::kMassExhausted: return "mass: became <= 0 during integration (mass flow exhausted it)";
+    case Fault::kCancelled: return "cancelled: the encounter integration was interrupted";
     case Fault::kNone: break;
   }
   return support::cvode_message(flag);
@@ -278,6 +284,7 @@ class EncounterIntegrator {
         ls_(y_.v, a_.a, ctx_.ctx), cv_(o.method == Method::kBdf ? CV_BDF : CV_ADAMS, ctx_.ctx) {
     p_.mu = o.mu;
     p_.gravity = o.gravity;
+    p_.cancel = o.cancel;
   }
 
   EncounterProblem& problem() noexcept { return p_; }
@@ -455,6 +462,11 @@ std::vector<Stop> forward_stops(const std::vector<double>& plan_breaks, double t
   return merged(std::move(stops));
 }
 
+/// The status of a failed advance: kCancelled when the options' cancellation stopped it.
+Status advance_failure(const EncounterOptions& o) noexcept {
+  return o.cancel != nullptr && o.cancel->cancelled() ? Status::kCancelled : Status::kIntegratorFailure;
+}
+
 }  // namespace
 
 Result<Encounter> integrate_encounter(const Vec6<double>& object1, const Vec6<double>& object2,
@@ -499,7 +511,7 @@ Result<Encounter> integrate_encounter(const Vec6<double>& object1, const Vec6<do
   out.start_time = t_start;
   // Backward coast to t_start (no forcing: delta stays 0 and m stays m_start).
   const auto no_roots = [](double, const double*, const int*) {};
-  if (const char* e = integ.advance(t_start, no_roots)) return R::failure(Status::kIntegratorFailure, e);
+  if (const char* e = integ.advance(t_start, no_roots)) return R::failure(advance_failure(options), e);
   for (int k = 0; k < 6; ++k) {
     out.object1_start[k] = y[k];
     out.object2_start[k] = y[k] + y[kRho + k];
@@ -535,7 +547,7 @@ Result<Encounter> integrate_encounter(const Vec6<double>& object1, const Vec6<do
   for (const Stop& s : stops) {
     if (s.time < t_start) continue;
     const char* e = in_window ? integ.advance(s.time, on_root) : integ.advance(s.time, no_roots);
-    if (e != nullptr) return R::failure(Status::kIntegratorFailure, e);
+    if (e != nullptr) return R::failure(advance_failure(options), e);
     if (s.epoch) out.deviation_rsw = in_rsw(y, y + kDelta);
     if (s.window_begin || s.window_end) tracker.offer(y, s.time, true, true, false);
     if (s.window_end) break;

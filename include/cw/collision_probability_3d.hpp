@@ -46,6 +46,7 @@
 #include "cw/collision.hpp"
 #include "cw/constants.hpp"
 #include "cw/detail/adaptive_gk15.hpp"
+#include "cw/parallel.hpp"
 #include "cw/status.hpp"
 #include "cw/stm.hpp"
 #include "cw/types.hpp"
@@ -249,10 +250,13 @@ Scalar inside_probability(const GaussianAt<Scalar>& g, const SphereNodes& nodes,
 /// hard-body radius hbr (file comment). rtol: relative tolerance of the time integral. Fails
 /// (kInvalidArgument, message naming the parameter) on a bad x0, n or window, hbr not finite or
 /// <= 0, a non-finite P0, or a position covariance that is not positive definite in the window.
+/// `cancel` (cw/parallel.hpp) is polled before each entry-rate evaluation (up to 512 x 15 of them,
+/// ~10 ms each with a large HBR): once set the call fails with kCancelled.
 template <typename Scalar>
 Result<Pc3d<Scalar>> collision_probability_3d(const Vec6<Scalar>& x0, const Mat6<Scalar>& p0,
                                               Scalar t0, Scalar t1, MeanMotion<Scalar> n, Scalar hbr,
-                                              Scalar rtol = Scalar(1e-6)) noexcept {
+                                              Scalar rtol = Scalar(1e-6),
+                                              Cancellation* cancel = nullptr) noexcept {
   using R = Result<Pc3d<Scalar>>;
   if (!(std::isfinite(hbr) && hbr > Scalar(0))) {
     return R::failure(Status::kInvalidArgument, "hbr: hard-body radius must be finite and > 0 (km)");
@@ -270,6 +274,7 @@ Result<Pc3d<Scalar>> collision_probability_3d(const Vec6<Scalar>& x0, const Mat6
   }
   bool singular = false;
   const auto rate = [&](Scalar t) {
+    if (stop_requested(cancel, true)) return Scalar(0);
     const Scalar v = detail::entry_rate(detail::gaussian_at(x0, p0, t, nv), rule, hbr);
     if (!std::isfinite(v)) {
       singular = true;
@@ -296,6 +301,9 @@ Result<Pc3d<Scalar>> collision_probability_3d(const Vec6<Scalar>& x0, const Mat6
   points[count++] = t1;
   const detail::Quadrature<Scalar> q =
       detail::integrate_adaptive<detail::kPc3dIntervals>(rate, points, count, rtol);
+  if (cancel != nullptr && cancel->cancelled()) {
+    return R::failure(Status::kCancelled, "cancelled: the 3D Pc integral was interrupted");
+  }
   if (singular) {
     return R::failure(Status::kInvalidArgument,
                       "covariance: the position covariance is not positive definite in the window");

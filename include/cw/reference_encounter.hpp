@@ -44,6 +44,7 @@
 #include <limits>
 
 #include "cw/constants.hpp"
+#include "cw/parallel.hpp"
 #include "cw/reference_integrator.hpp"
 #include "cw/status.hpp"
 #include "cw/types.hpp"
@@ -62,6 +63,10 @@ struct EncounterOptions {
   double max_step = 0.0;            ///< largest internal step (s, finite, >= 0; 0 = no limit)
   double mu = kMuEarth;             ///< gravitational parameter (km^3/s^2, finite, > 0)
   Gravity gravity = Gravity::kPointMass;
+  /// Polled from the right-hand side (cw/parallel.hpp, on the calling thread), as
+  /// Options::cancel of the reference integrator; once set the integration stops and
+  /// integrate_encounter fails with Status::kCancelled. Null: never cancelled.
+  Cancellation* cancel = nullptr;
 };
 
 /// Object 1's burn: a linear-mass arc m(s) = m0 - mdot s (cw/burn.hpp, LinearMassArc), placed on
@@ -111,7 +116,8 @@ struct Encounter {
 /// @param burn              object 1's burn, or nullptr for none (burned == nominal)
 /// @param window_begin, window_end  search interval of the closest approach (s, encounter axis,
 ///                          finite, window_begin <= 0 <= window_end, window_begin < window_end)
-/// @return the encounter, or kInvalidArgument (message names the parameter) or kIntegratorFailure.
+/// @return the encounter, or kInvalidArgument (message names the parameter), kIntegratorFailure,
+///         or kCancelled when options.cancel stopped it.
 [[nodiscard]] Result<Encounter> integrate_encounter(const Vec6<double>& object1,
                                                     const Vec6<double>& object2,
                                                     const EncounterBurn* burn, double window_begin,

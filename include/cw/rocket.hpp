@@ -44,6 +44,16 @@ Result<Scalar> representable(Scalar value, const char* why) noexcept {
   return isfinite(value) ? Result<Scalar>::success(value) : rocket_fail<Scalar>(why);
 }
 
+/// Which of two factors an overflowing product a b (or quotient a / (1 / b)) is due to: true for
+/// a when it is the further from 1 in magnitude (|ln a| >= |ln b|), so the message names the input
+/// the user gave out of range.
+template <typename Scalar>
+bool first_dominates(Scalar a, Scalar b) noexcept {
+  using std::abs;
+  using std::log;
+  return abs(log(a)) >= abs(log(b));
+}
+
 }  // namespace detail
 
 /// Checks a propellant mass flow: finite and > 0 (kg/s).
@@ -117,7 +127,8 @@ Result<Vec3<Scalar>> delta_v(const Vec3<Scalar>& ve, Scalar m0, Scalar m1) noexc
   return R::success(ve * f.value);
 }
 
-/// Exhaust speed from the specific impulse (dissertation eq. (7)): ve = Isp g0 (km/s).
+/// Exhaust speed from the specific impulse (dissertation eq. (7)): ve = Isp g0 (km/s). Beyond the
+/// largest Scalar it fails naming isp or g0, whichever is further from 1 (first_dominates).
 template <typename Scalar>
 Result<Scalar> exhaust_velocity_from_isp(Scalar isp, Scalar g0 = Scalar(kStandardGravity)) noexcept {
   if (!detail::finite_positive(isp)) {
@@ -126,10 +137,12 @@ Result<Scalar> exhaust_velocity_from_isp(Scalar isp, Scalar g0 = Scalar(kStandar
   if (!detail::finite_positive(g0)) {
     return detail::rocket_fail<Scalar>("g0: standard gravity must be finite and > 0 (km/s^2)");
   }
-  return detail::representable(isp * g0, "isp: too large: ve = Isp g0 overflows (s)");
+  return detail::representable(isp * g0, detail::first_dominates(isp, g0)
+                                             ? "isp: too large: ve = Isp g0 overflows (s)"
+                                             : "g0: too large: ve = Isp g0 overflows (km/s^2)");
 }
 
-/// Specific impulse from the exhaust speed: Isp = ve / g0 (s).
+/// Specific impulse from the exhaust speed: Isp = ve / g0 (s); an overflow names ve or g0 as above.
 template <typename Scalar>
 Result<Scalar> isp_from_exhaust_velocity(Scalar ve, Scalar g0 = Scalar(kStandardGravity)) noexcept {
   if (!detail::finite_positive(ve)) {
@@ -138,7 +151,9 @@ Result<Scalar> isp_from_exhaust_velocity(Scalar ve, Scalar g0 = Scalar(kStandard
   if (!detail::finite_positive(g0)) {
     return detail::rocket_fail<Scalar>("g0: standard gravity must be finite and > 0 (km/s^2)");
   }
-  return detail::representable(ve / g0, "g0: too small: Isp = ve / g0 overflows (km/s^2)");
+  return detail::representable(ve / g0, detail::first_dominates(ve, g0)
+                                             ? "ve: too large: Isp = ve / g0 overflows (km/s)"
+                                             : "g0: too small: Isp = ve / g0 overflows (km/s^2)");
 }
 
 /// Thrust (dissertation eq. (6)): T = mdot ve, in kN for mdot in kg/s and ve in km/s.
@@ -151,14 +166,18 @@ Result<Scalar> thrust(Scalar mdot, Scalar ve) noexcept {
   return detail::representable(mdot * ve, "mdot, ve: too large: the thrust mdot ve overflows");
 }
 
-/// Time to depletion (burnout) of a linear-mass burn: (m0 - dry_mass) / mdot (s).
+/// Time to depletion (burnout) of a linear-mass burn: (m0 - dry_mass) / mdot (s). Beyond the
+/// largest Scalar (a huge m0 or a tiny mdot) it fails naming the input further out of range.
 /// dry_mass = 0 gives the time at which the linear model's mass (and its log) vanishes.
 template <typename Scalar>
 Result<Scalar> time_to_depletion(Scalar m0, Scalar dry_mass, Scalar mdot) noexcept {
   if (const Error e = check_masses(m0, dry_mass); !e.ok()) return detail::rocket_fail<Scalar>(e.message);
   if (const Error e = check_mass_flow(mdot); !e.ok()) return detail::rocket_fail<Scalar>(e.message);
-  return detail::representable((m0 - dry_mass) / mdot,
-                               "mdot: too small: the time to depletion overflows (kg/s)");
+  const Scalar budget = m0 - dry_mass;
+  return detail::representable(budget / mdot,
+                               detail::first_dominates(budget, mdot)
+                                   ? "m0: too large: the time to depletion (m0 - dry_mass) / mdot overflows (kg)"
+                                   : "mdot: too small: the time to depletion overflows (kg/s)");
 }
 
 /// Propellant used (kg) by a burn of the given duration (s, >= 0, +inf allowed: to depletion),

@@ -40,7 +40,7 @@ from .inertial import (GibbsResult, gibbs, gibbs_coplanarity, inertial_from_rela
 from .maneuver import (DIRECTIONS, METRICS, Design, DirectionMode, MissMetric, burn_response,
                        equal_components_direction,
                        evaluate_burn, max_min_direction, min_propellant_burn, optimal_direction,
-                       pareto_front)
+                       ParetoFront, pareto_front)
 from .orbit import mean_motion, mean_motion_from_period, semi_major_axis_from_period
 from .reference import CvodeMethod, Model, integrate
 from .reference_encounter import CamVerification, verify_cam
@@ -77,6 +77,7 @@ __all__ = [
     "DIRECTIONS", "METRICS", "DirectionMode", "MissMetric", "Design", "burn_response",
     "equal_components_direction",
     "evaluate_burn", "max_min_direction", "min_propellant_burn", "optimal_direction", "pareto_front",
+    "ParetoFront",
     # collision probability (cwpy.collision_probability)
     "PcMethod", "collision_probability", "collision_probability_2d", "pc_at_closest_approach",
     # conjunctions: CDM reader (cwpy.cdm), Pc of a conjunction (cwpy.conjunction), TLEs (cwpy.tle)

@@ -33,7 +33,7 @@ from .typing import (Burns, DirectionArg, DirectionName, FloatArray, MissMetricA
 
 __all__ = ["DirectionMode", "MissMetric", "DIRECTIONS", "METRICS", "Design", "burn_response", "min_propellant_burn",
            "equal_components_direction", "evaluate_burn", "max_min_direction", "optimal_direction",
-           "pareto_front"]
+           "pareto_front", "ParetoFront"]
 
 #: How the thrust direction is chosen (``cw::DirectionMode``); also given by name.
 DirectionMode = _Mode = _core.DirectionMode
@@ -441,17 +441,62 @@ def max_min_direction(x0: ArrayLike, window: Vector, *, n: Scalar, m0: Scalar, d
                                    _num(mdot, "mdot"), t_a, t_b, _integer(starts, "starts", 1))
 
 
+@dataclass(frozen=True)
+class ParetoFront:
+    """Least propellant against required miss (:func:`pareto_front`).
+
+    A required miss that no admissible burn reaches (``feasible`` False) carries the whole
+    propellant budget ``m0 - dry_mass``: every burn within the budget falls short, so the budget
+    is a lower bound of what the miss would need, and the front stays finite and non-decreasing.
+    (Before issue 13 these rows were NaN.)
+
+    Attributes
+    ----------
+    misses : ndarray
+        The required misses, km (as given: radii included by the caller).
+    propellant : ndarray
+        Least propellant reaching each miss, kg; ``m0 - dry_mass`` where infeasible.
+    feasible : ndarray of bool
+        True where a burn within the budget and the burn window reaches the miss.
+    """
+
+    misses: np.ndarray
+    propellant: np.ndarray
+    feasible: np.ndarray
+
+    def rows(self) -> List[Dict[str, Any]]:
+        """One dict per required miss, keys with units."""
+        return [{"miss_km": float(m), "propellant_kg": float(p), "feasible": bool(f)}
+                for m, p, f in zip(self.misses, self.propellant, self.feasible)]
+
+    def to_dict(self) -> Dict[str, Any]:
+        """JSON-able."""
+        return {"rows": self.rows()}
+
+
 @old_spellings(positional=("x0", "n", "tc", "m0", "dry_mass", "ve", "mdot_range", "misses",
                            "direction", "on"),
                new_positional=2, new_call="pareto_front(x0, tc, n=n, m0=..., ..., misses=...)")
 def pareto_front(x0: ArrayLike, tc: Scalar, *, n: Scalar, m0: Scalar, dry_mass: Scalar,
                  ve: Scalar, mdot_range: Union[Scalar, Vector], misses: Vector,
                  direction: Union[DirectionArg, Vector] = "free", on: ThrusterArg = "chief",
-                 **kw: Any) -> FloatArray:
-    """Minimum propellant (kg) for each required miss in ``misses`` (km, radii included by the
-    caller); NaN where unreachable. Arguments as :func:`min_propellant_burn`."""
+                 **kw: Any) -> ParetoFront:
+    """Minimum propellant for each required miss in ``misses`` (km, radii included by the caller).
+
+    Each point is one :func:`min_propellant_burn` search (``max_design_evaluations`` bounds each
+    search; Ctrl-C stops the front). Arguments as :func:`min_propellant_burn`.
+
+    Returns
+    -------
+    ParetoFront
+        ``misses`` (km), ``propellant`` (kg) and ``feasible``: where no admissible burn reaches a
+        miss, ``feasible`` is False and ``propellant`` the whole budget ``m0 - dry_mass`` (a lower
+        bound of the need; every value is finite, docs/contract.md).
+    """
     targets = _sequence(misses, "misses", "required misses (km)")
-    out = np.full(len(targets), np.nan)
+    budget = _num(m0, "m0") - _num(dry_mass, "dry_mass")
+    out = np.empty(len(targets))
+    feasible = np.ones(len(targets), dtype=bool)
     for i, r in enumerate(targets):
         try:
             out[i] = min_propellant_burn(x0, tc, n=n, m0=m0, dry_mass=dry_mass, ve=ve,
@@ -460,4 +505,5 @@ def pareto_front(x0: ArrayLike, tc: Scalar, *, n: Scalar, m0: Scalar, dry_mass: 
         except ValueError as exc:
             if "unreachable" not in str(exc):
                 raise
-    return out
+            out[i], feasible[i] = budget, False
+    return ParetoFront(misses=targets, propellant=out, feasible=feasible)

@@ -356,6 +356,12 @@ void fuzz_checked_results(FuzzedDataProvider& f) {
     check_failure_shape(r);
     if (r.ok()) CHECK(std::isfinite(r.value));
   }
+  // a time to depletion fails only beyond float64, naming the input further out of range
+  const auto td = cw::time_to_depletion(m0, dry, mdot);
+  if (cw::check_masses(m0, dry).ok() && cw::check_mass_flow(mdot).ok() && !td.ok()) {
+    CHECK(std::log(m0 - dry) - std::log(mdot) > 709.7);  // ln(DBL_MAX) = 709.78
+    CHECK(starts_with(td.message, "m0: too large") || starts_with(td.message, "mdot: too small"));
+  }
   const cw::Vec2<double> miss(dbl(f), dbl(f));
   cw::Mat2<double> cov;
   const double sx = dbl(f), sy = dbl(f), hbr = dbl(f);

@@ -93,8 +93,11 @@ def test_max_min_direction():
 
 def test_pareto_front_is_monotone_and_marks_unreachable():
     x0, n = _geometry()
-    p = cwpy.pareto_front(x0, SC.tc, n=n, m0=V.m0, dry_mass=V.dry_mass, ve=SC.ve, mdot_range=0.029, misses=[0.1, 1.0, 10.0, 1e4], metric="tc")
-    assert np.all(np.diff(p[:3]) > 0.0) and math.isnan(p[3])
+    front = cwpy.pareto_front(x0, SC.tc, n=n, m0=V.m0, dry_mass=V.dry_mass, ve=SC.ve, mdot_range=0.029, misses=[0.1, 1.0, 10.0, 1e4], metric="tc")
+    p = front.propellant
+    # contract change of issue 13: an unreachable miss is flagged, and carries the whole budget
+    assert np.all(np.diff(p[:3]) > 0.0) and front.feasible.tolist() == [True, True, True, False]
+    assert p[3] == V.m0 - V.dry_mass and np.all(np.isfinite(p))
 
 
 def test_errors_name_the_parameter():

@@ -365,3 +365,57 @@ def test_the_stm_at_huge_phases_is_that_of_the_exact_phase(n, t):
         assert phi[i, j] == pytest.approx(v, rel=4e-15, abs=1e-300), (i, j)
         if j == 3:
             assert column[i] == pytest.approx(v, rel=4e-15, abs=1e-300), i
+
+
+def _stm_mp(mp, n, t):
+    """Phi(t) in mpmath at the exact phase n t (the CW matrix written out)."""
+    x, nn = mp.mpf(n) * mp.mpf(t), mp.mpf(n)
+    s, c = mp.sin(x), mp.cos(x)
+    phi = mp.zeros(6, 6)
+    phi[0, 0], phi[0, 3], phi[0, 4] = 4 - 3 * c, s / nn, 2 * (1 - c) / nn
+    phi[1, 0], phi[1, 1], phi[1, 3], phi[1, 4] = 6 * (s - x), 1, -2 * (1 - c) / nn, (4 * s - 3 * x) / nn
+    phi[2, 2], phi[2, 5] = c, s / nn
+    phi[3, 0], phi[3, 3], phi[3, 4] = 3 * nn * s, c, 2 * s
+    phi[4, 0], phi[4, 3], phi[4, 4] = -6 * nn * (1 - c), -2 * s, 4 * c - 3
+    phi[5, 2], phi[5, 5] = -nn * s, c
+    return phi
+
+
+@pytest.mark.parametrize("phase", [1e9, 1e12, 1e15])
+def test_a_burn_seen_at_a_huge_phase_is_that_of_the_exact_phase(phase):
+    """The response of a burn over [0, D] at a time T of phase n T up to 1e15 rad against mpmath:
+    the state at the burn's end (an ordinary phase) coasted by the exact Phi(T - D), 2000-bit
+    trigonometry (T a multiple of 4096 s, so T - D is exact). Measured: 5.6e-16 componentwise
+    (1e9), 4.3e-16 (1e12), 2.2e-16 (1e15); the first-order phase correction the burn kernels keep
+    (|n t| > ~1e8 rad) does not show."""
+    mp = pytest.importorskip("mpmath")
+    duration = 2048.0
+    burn = cwpy.LinearMassBurn(start=0.0, duration=duration, m0=1000.0, mdot=0.1,
+                               ve=[0.3, 3.0, -0.2], on="chief")
+    t = float(np.round(phase / N / 4096.0) * 4096.0)
+    at_end = cwpy.propagate(np.zeros(6), duration, N, burns=[burn])
+    with mp.workprec(2000):
+        exact = _stm_mp(mp, N, mp.mpf(t) - mp.mpf(duration)) * mp.matrix(at_end.tolist())
+        exact = np.array([float(v) for v in exact])
+    got = cwpy.propagate(np.zeros(6), t, N, burns=[burn])
+    np.testing.assert_allclose(got, exact, rtol=4e-15, atol=0.0)
+
+
+@pytest.mark.parametrize("call,prefix", [
+    (lambda: cwpy.time_to_depletion(1.7e308, 0.0, 0.5), "m0: too large"),
+    (lambda: cwpy.time_to_depletion(780.0, 700.0, 5e-324), "mdot: too small"),
+    (lambda: cwpy.exhaust_velocity_from_isp(300.0, 1.7e308), "g0: too large"),
+    (lambda: cwpy.exhaust_velocity_from_isp(1.7e308, 2.0), "isp: too large"),
+    (lambda: cwpy.isp_from_exhaust_velocity(1.7e308), "ve: too large"),
+    (lambda: cwpy.isp_from_exhaust_velocity(3.0, 5e-324), "g0: too small"),
+], ids=["ttd-m0", "ttd-mdot", "ve-g0", "ve-isp", "isp-ve", "isp-g0"])
+def test_a_rocket_relation_beyond_float64_names_the_input_out_of_range(call, prefix):
+    with pytest.raises(ValueError, match=f"^{prefix}: "):
+        call()
+
+
+def test_a_rocket_relation_at_huge_masses_is_computed_when_representable():
+    # exact: division and multiplication by powers of two
+    assert cwpy.time_to_depletion(1.7e308, 0.0, 2.0) == 1.7e308 / 2.0
+    assert cwpy.exhaust_velocity_from_isp(1.7e308, 0.5) == 1.7e308 / 2.0
+    assert cwpy.isp_from_exhaust_velocity(1.7e308, 4.0) == 1.7e308 / 4.0

@@ -140,15 +140,8 @@ def test_oversized_collision_grids_are_memory_errors(sizes):
     assert time.perf_counter() - t0 < 1.0
 
 
-#: Not covered by the finite-result test below (issue 13, class 4 beyond the box):
-OVERFLOW_GAPS = {
-    # NaN marks a required miss that no burn reaches, by design (documented; test_design.py
-    # asserts it): a required miss of 1e300 km, or a vehicle of 1e300 kg, is unreachable
-    "pareto_front"}
-
-
 @HOSTILE
-@given(target=st.sampled_from([c for c in CALLS if c[0] not in TOTAL | OVERFLOW_GAPS
+@given(target=st.sampled_from([c for c in CALLS if c[0] not in TOTAL
                                and c[2] not in INTEGER]),
        x=extreme_st, index=st.integers(0, 35))
 def test_extreme_magnitudes_give_a_finite_result_or_a_named_error(target, x, index):

@@ -61,6 +61,29 @@ LONG_CALLS = {
     "cam_trade": (_CAM_SETUP, "cwpy.cam_trade(conj, veh, np.linspace(700.0, 5000.0, 400), 1e-6)"),
 }
 
+# the encounter truth (cw::reference::integrate_encounter, 19 states and CVODE root finding) over
+# a window of 3000 rad (~480 orbits; 1000 rad took 3.9 s on the loaded machine)
+LONG_CALLS["integrate_encounter"] = (
+    "from cwpy.reference_encounter import fly_encounter; x1 = np.array([6778.0, 0.0, 0.0, 0.0,"
+    " 7.6686, 0.0]); x2 = x1 + np.array([0.0, 0.0, 0.1, 0.0, 0.0, 1e-3]);"
+    " w = 3000.0 * 6778.0 ** 1.5 / 398600.4418 ** 0.5",
+    "fly_encounter(x1, x2, (-w / 2, w / 2))")
+# Monte Carlo (issue 15): 1e9 samples of the fast encounter of test_monte_carlo.py on one thread,
+# chunked in Python, each chunk one interruptible C++ count; and the same through a conjunction
+LONG_CALLS["monte_carlo_pc"] = (
+    "xm = np.array([0.03, 0.0, 0.01, 0.0, 0.5, 0.0]);"
+    " pm = np.diag([0.05 ** 2, 0.1 ** 2, 0.04 ** 2, 1e-12, 1e-12, 1e-12])",
+    "cwpy.monte_carlo_pc(xm, pm, (-10.0, 10.0), 0.02, 10 ** 9, n=n, threads=1)")
+LONG_CALLS["conjunction_monte_carlo_pc"] = (_CAM_SETUP, "cwpy.conjunction_monte_carlo_pc(conj, 10 ** 9)")
+# Hall's 3D Pc with a ball far larger than the covariance and a tight rtol: up to 512 x 15 entry
+# rates of ~10 ms (74 s measured uninterrupted on the loaded machine)
+LONG_CALLS["pc_3d"] = (
+    "xp = np.array([0.1, -20.0, 0.05, 0.0, 10.0, 0.001]);"
+    " pp = np.diag([1e-4, 1e-4, 1e-4, 1e-10, 1e-10, 1e-10])",
+    "cwpy.pc_3d(xp, pp, (-10.0, 10.0), 10.0, n=n, rtol=1e-12)")
+#: Calls that need SUNDIALS CVODE.
+_NEEDS_CVODE = {"integrate", "integrate_encounter"}
+
 # the extremum with a burn plan (cw::plan_extremum): 1e7 thrust samples, ~10 s uninterrupted
 LONG_CALLS["plan_extremum"] = (
     "from cwpy import evasion; burn = cwpy.LinearMassBurn(start=10.0, duration=5000.0, m0=1000.0,"
@@ -94,7 +117,7 @@ def _interrupt(name: str, delay: float = 0.4):
 @pytest.mark.skipif(sys.platform == "win32", reason="SIGINT to a subprocess is POSIX")
 @pytest.mark.parametrize("name", sorted(LONG_CALLS))
 def test_ctrl_c_stops_a_long_call_within_half_a_second(name):
-    if name == "integrate" and not cwpy.HAS_CVODE:
+    if name in _NEEDS_CVODE and not cwpy.HAS_CVODE:
         pytest.skip("built without CVODE")
     latency, out, err, rc = _interrupt(name)
     print(f"{name}: SIGINT -> exit in {latency * 1e3:.0f} ms")  # the measured latencies (-s)
@@ -106,11 +129,9 @@ def test_ctrl_c_stops_a_long_call_within_half_a_second(name):
 #: Binding functions that release the GIL around a call that does not poll a cw::Cancellation,
 #: with why that is acceptable (or what is missing). bindings/wrap_cam.cpp belongs to the CAM work.
 RELEASE_WITHOUT_POLL = {
-    ("wrap_collision_probability.cpp", "pc_dilution_one"): "one dilution search: bounded (~ms)",
-    ("wrap_monte_carlo.cpp", "pc_3d"): "Hall's 3D-Nc: bounded (at most 512 intervals of 15 rate "
-                                       "evaluations, < 0.5 s)",
-    ("wrap_reference_encounter.cpp", "integrate_encounter"):
-        "not yet: the encounter truth takes no cw::Cancellation (cw/reference_encounter.hpp)",
+    # a fixed number of Pc evaluations (cw/pc_dilution.hpp); measured worst 61 ms over 486 hostile
+    # cases (HBR 1e-6..1e3 km, sigma 1e-6..1e2 km, aspect 1..1e-8, miss 0..1e3 km, both methods)
+    ("wrap_collision_probability.cpp", "pc_dilution_one"): "one dilution search: bounded (< 0.1 s)",
 }
 _SKIP_FILES = {"interrupt.hpp"}
 
@@ -209,6 +230,30 @@ def test_integration_beyond_the_phase_bound_is_a_named_error(n_leo):
         with pytest.raises(ValueError, match="max_integration_phase = 1 rad"):
             cwpy.integrate(x0, np.array([1000.0]), n_leo)  # 1.18 rad
     assert cwpy.integrate(x0, np.array([1000.0]), n_leo).shape == (1, 6)
+
+
+@pytest.mark.skipif(not cwpy.HAS_CVODE, reason="built without CVODE")
+def test_encounter_beyond_the_phase_bound_is_a_named_error():
+    from cwpy.reference_encounter import fly_encounter
+    x1 = np.array([6778.0, 0.0, 0.0, 0.0, 7.6686, 0.0])  # near circular: n = sqrt(mu / a^3)
+    x2 = x1 + np.array([0.0, 0.0, 0.1, 0.0, 0.0, 1e-3])
+    n = math.sqrt(cwpy.MU_EARTH / 6778.0 ** 3)
+    w = 1e5 / n
+    t0 = time.perf_counter()
+    # the span: back from 0 to -w/2, then forward from -w/2 to w/2: 1.5 w
+    with pytest.raises(ValueError, match=r"^window: the encounter integration spans [\d.e+]+ s = "
+                                         r"1\.5e\+05 rad of object 1's orbit \(2\.39e\+04 orbits\), "
+                                         r"above max_integration_phase = 2e\+04 rad"):
+        fly_encounter(x1, x2, (-w / 2, w / 2))
+    assert time.perf_counter() - t0 < 0.5
+    with cwpy.limits.override(max_integration_phase=1.0):  # 1000 s: 1.13 rad
+        with pytest.raises(ValueError, match="max_integration_phase = 1 rad"):
+            fly_encounter(x1, x2, (-500.0, 500.0))
+    # the planes cross where z = 0.1 cos(n t) + (1e-3 / n) sin(n t) vanishes (CW); measured 6.8e-9 s
+    # from the truth (the nonlinearity of a 0.1 km, 1 m/s separation)
+    nominal = fly_encounter(x1, x2, (-500.0, 500.0)).nominal
+    assert nominal.local_minimum and nominal.time == pytest.approx(math.atan2(-0.1 * n, 1e-3) / n,
+                                                                   abs=1e-7)
 
 
 def test_status_has_the_cancelled_code():

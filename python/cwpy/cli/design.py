@@ -100,8 +100,9 @@ def design_maneuver(sc: Scenario, v: Vehicle, required: float, radii: Sequence[f
         misses = np.geomspace(max(min(need, top) / 50.0, 1e-4), top, pareto)
         fronts = {}
         for name in ("free", "best-axis", "equal"):
-            fronts[name] = maneuver.pareto_front(x0, tc, **vehicle, mdot_range=(lo, hi),
-                                                 misses=misses, direction=name, **common)
+            front = maneuver.pareto_front(x0, tc, **vehicle, mdot_range=(lo, hi),
+                                          misses=misses, direction=name, **common)
+            fronts[name] = np.where(front.feasible, front.propellant, np.nan)  # nan: unreachable
         out["pareto"] = {"miss_km": misses, **{f"propellant_{k}_kg": p for k, p in fronts.items()}}
     return out
 
