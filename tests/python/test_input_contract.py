@@ -1,6 +1,7 @@
 """The input contract, generated from the list of public entry points (issue 13, classes 3, 4, 7).
 
-Every callable in ``cwpy.__all__`` is called once with valid arguments built from its signature
+Every callable in ``cwpy.__all__`` (functions, and the records that check their fields in
+``__post_init__``, such as ``Vehicle``) is called once with valid arguments built from its signature
 (the table ``VALID`` gives candidate values by parameter name; the first combination the function
 accepts is the baseline). Each parameter of the baseline is then replaced by hostile values:
 
@@ -100,10 +101,12 @@ NOT_NUMERIC = {
     "conjunction_pc": "takes a Conjunction record (tests/python/test_conjunction.py)",
     "burn_plan": "takes burns only (covered through every `burns=` argument)",
     "equal_components_direction": "no arguments",
+    "Conjunction": "a record read from a CDM (tests/python/test_cdm.py)",
+    "ConjunctionObject": "a record read from a CDM (tests/python/test_cdm.py)",
 }
 #: Parameters whose default is kept (options that are flags or objects, not numbers).
 FLAGS = {"full_output", "arccos_principal", "radial_impulse", "out_of_plane", "check_covariance",
-         "names", "coplanar_tol", "keep_states"}
+         "names", "coplanar_tol", "keep_states", "name"}
 INTEGER = {"starts", "start_samples", "mdot_samples", "duration_samples", "threads", "samples",
            "seed", "chunk_size"}
 ENUM = {"on", "frm", "to", "method", "model", "direction", "metric"}
@@ -115,7 +118,9 @@ def _entry_points() -> List[Tuple[str, Callable]]:
         obj = getattr(cwpy, name)
         if not callable(obj) or name in NOT_NUMERIC:
             continue
-        if isinstance(obj, type) and (is_dataclass(obj) or issubclass(obj, (Warning, tuple))
+        validated = is_dataclass(obj) and "__post_init__" in vars(obj)  # a checked record
+        if isinstance(obj, type) and ((is_dataclass(obj) and not validated)
+                                      or issubclass(obj, (Warning, tuple))
                                       or not obj.__module__.startswith("cwpy")
                                       or obj.__module__ == "cwpy._core"):
             continue  # result records, warnings, bound enumerations and classes

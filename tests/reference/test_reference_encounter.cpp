@@ -10,6 +10,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -348,4 +349,39 @@ TEST_CASE("encounter: bad input gives named errors", "[reference][encounter]") {
   oo = o;
   oo.gravity = static_cast<ref::Gravity>(7);
   CHECK(message(p.x1, p.x2, nullptr, -1.0, 1.0, oo) == "gravity: unknown or unimplemented gravity model");
+}
+
+namespace {
+/// A poll that asks to stop from its `*context`-th call on (counting down).
+bool stop_after(void* context) noexcept {
+  int* left = static_cast<int*>(context);
+  return --*left < 0;
+}
+}  // namespace
+
+TEST_CASE("encounter: a cancellation stops the integration with kCancelled", "[reference][encounter]") {
+  const Pair p = crossing_pair(0.2, 1.2);
+  const ref::EncounterBurn b = burn(3000.0, 100.0, 0.02, Vec3<double>(-2.0, 0.0, 0.0));
+  ref::EncounterOptions o = options();
+  const auto plain = ref::integrate_encounter(p.x1, p.x2, &b, -300.0, 300.0, o);
+  REQUIRE(plain.ok());
+  // never cancelled: polled at every right-hand side, the same result bit for bit
+  int never = std::numeric_limits<int>::max();
+  cw::Cancellation idle(&stop_after, &never, std::chrono::steady_clock::duration::zero());
+  o.cancel = &idle;
+  const auto polled = ref::integrate_encounter(p.x1, p.x2, &b, -300.0, 300.0, o);
+  REQUIRE(polled.ok());
+  CHECK(polled.value.burned.relative == plain.value.burned.relative);
+  CHECK(polled.value.stats.steps == plain.value.stats.steps);
+  CHECK(never < std::numeric_limits<int>::max());  // it was polled
+  // cancelled in the backward coast (the 10th poll) and in the forward run (after the coast's polls)
+  for (const int polls : {10, std::numeric_limits<int>::max() - never - 10}) {
+    int left = polls;
+    cw::Cancellation stop(&stop_after, &left, std::chrono::steady_clock::duration::zero());
+    o.cancel = &stop;
+    const auto r = ref::integrate_encounter(p.x1, p.x2, &b, -300.0, 300.0, o);
+    CHECK(r.status == cw::Status::kCancelled);
+    CHECK(std::string(r.message).rfind("cancelled: ", 0) == 0);
+    CHECK(left == -1);  // stopped at the first poll that asked
+  }
 }
