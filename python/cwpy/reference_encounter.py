@@ -77,7 +77,12 @@ def fly_encounter(object1: ArrayLike, object2: ArrayLike, window: Tuple[float, f
     Raises
     ------
     ValueError
-        With the core's message naming the parameter (``"window: ..."``, ``"m0: ..."``).
+        With the core's message naming the parameter (``"window: ..."``, ``"m0: ..."``); also
+        before integrating when the span (back to ``min(burn.start, window[0])``, then forward to
+        ``window[1]``) times object 1's mean motion is above ``cwpy.limits``'
+        ``max_integration_phase`` (docs/contract.md).
+    KeyboardInterrupt
+        On Ctrl-C (the CVODE run polls for it; no partial result).
     """
     _require_cvode("fly_encounter")
     lo, hi = (_scalar(w, "window") for w in _pair(window, "window", "a pair (begin, end), s"))
