@@ -46,6 +46,7 @@
 #include "cw/burn.hpp"
 #include "cw/collision.hpp"
 #include "cw/detail/monte_carlo_impl.hpp"
+#include "cw/detail/monte_carlo_simd.hpp"
 #include "cw/detail/philox.hpp"
 #include "cw/parallel.hpp"
 #include "cw/status.hpp"
@@ -116,25 +117,61 @@ Result<MonteCarloEncounter<Scalar>> monte_carlo_encounter(
   return R::success(enc);
 }
 
-/// Initial state of sample `index` of `seed` (file comment, "Random numbers").
+namespace detail {
+
+/// The encounter's coast in the block kernel's plain arrays (detail/monte_carlo_simd.hpp).
+template <typename Scalar>
+CoastKernel<Scalar> coast_kernel(const MonteCarloEncounter<Scalar>& enc, std::uint64_t seed) noexcept {
+  CoastKernel<Scalar> k{};
+  for (int i = 0; i < 6; ++i) {
+    k.x0[i] = enc.x0(i);
+    for (int j = 0; j < 6; ++j) k.factor[6 * i + j] = enc.factor(i, j);
+  }
+  k.n = enc.n;
+  k.hbr = enc.hbr;
+  k.tau0 = enc.pieces.tau0;
+  k.tau1 = enc.pieces.tau1;
+  k.step = enc.pieces.step;
+  k.count = enc.pieces.count;
+  k.cos_mid = enc.pieces.cos_mid;
+  k.sin_mid = enc.pieces.sin_mid;
+  k.tabulated = enc.pieces.count < kMaxTabulatedPieces ? enc.pieces.count : kMaxTabulatedPieces;
+  k.k0 = std::uint32_t(seed);
+  k.k1 = std::uint32_t(seed >> 32);
+  return k;
+}
+
+}  // namespace detail
+
+/// Initial state of sample `index` of `seed` (file comment, "Random numbers"): the block kernel's
+/// draw on one lane, so the same bits as every block and instruction set.
 template <typename Scalar>
 Vec6<Scalar> monte_carlo_sample(const MonteCarloEncounter<Scalar>& enc, std::uint64_t seed,
                                 std::uint64_t index) noexcept {
-  const auto k0 = std::uint32_t(seed), k1 = std::uint32_t(seed >> 32);
-  const auto i0 = std::uint32_t(index), i1 = std::uint32_t(index >> 32);
-  Vec6<Scalar> z;
-  for (std::uint32_t j = 0; j < 3; ++j) {
-    const detail::PhiloxBlock b = detail::philox4x32_10(detail::PhiloxBlock{{j, 0u, i0, i1}}, k0, k1);
-    detail::box_muller(b, z(2 * j), z(2 * j + 1));
-  }
-  return enc.x0 + enc.factor * z;
+  const detail::CoastKernel<Scalar> k = detail::coast_kernel(enc, seed);
+  Scalar x[6][1];
+  detail::mc_draw_lanes<void, Scalar, 1>(k, index, x);
+  Vec6<Scalar> out;
+  for (int i = 0; i < 6; ++i) out(i) = x[i][0];
+  return out;
 }
 
 /// Whether the path from initial state x (t = 0) comes within hbr of the origin over the window:
-/// the certified minimum range (file comment, "Hit decision").
+/// the certified minimum range (file comment, "Hit decision"): the block kernel's screen on one
+/// lane, and the certified scan where it is undecided.
 template <typename Scalar>
 bool monte_carlo_hit(const MonteCarloEncounter<Scalar>& enc, const Vec6<Scalar>& x) noexcept {
-  if (enc.plan.empty()) return detail::coast_hit(harmonic_arc(x, enc.n), enc.pieces, enc.hbr);
+  if (enc.plan.empty()) {
+    const detail::CoastKernel<Scalar> k = detail::coast_kernel(enc, 0u);
+    Scalar lanes[6][1];
+    for (int i = 0; i < 6; ++i) lanes[i][0] = x(i);
+    detail::McArcs<Scalar, 1> h;
+    detail::mc_arcs<void, Scalar, 1>(lanes, enc.n, h);
+    std::uint8_t verdict[1];
+    detail::mc_screen_lanes<void, Scalar, 1>(k, h, verdict);
+    if (verdict[0] != detail::kMcUndecided) return verdict[0] == detail::kMcHit;
+    return detail::coast_hit(harmonic_arc(x, enc.n), enc.pieces, enc.hbr);
+  }
   const auto m = detail::plan_extremum(PlanExtremumKind::kMinRange, x, enc.n, enc.plan, enc.t0,
                                        enc.t1, enc.max_step);
   return m.ok() && m.value.value <= enc.hbr;
@@ -149,19 +186,41 @@ struct MonteCarloCount {
 /// Samples between two cancellation checks (~0.2 ms of coast work).
 inline constexpr std::size_t kMonteCarloGrain = 4096;
 
-/// Counts the hits of samples [first, first + count) of `seed` on `threads` threads (0: all
-/// cores; cw/parallel.hpp). The count does not depend on the thread count (file comment). With
-/// `cancel` the run stops early once it is set and reports kCancelled.
+namespace detail {
+
+/// A block kernel's entry (detail::mc_screen_chunk): certain hits of samples
+/// [first, first + count), count <= kMcChunk, and the offsets of the undecided ones.
 template <typename Scalar>
-Result<MonteCarloCount> monte_carlo_count(const MonteCarloEncounter<Scalar>& enc, std::uint64_t seed,
-                                          std::uint64_t first, std::uint64_t count,
-                                          unsigned threads = 1, Cancellation* cancel = nullptr) {
+using McScreen = std::uint64_t (*)(const CoastKernel<Scalar>&, std::uint64_t, std::size_t,
+                                   std::uint16_t*, std::size_t*) noexcept;
+
+/// monte_carlo_count with the coast screened by `screen` (the header's kernel or a dispatched
+/// one, cw::simd): every sample's verdict is the same whichever kernel screens it.
+template <typename Scalar>
+Result<MonteCarloCount> monte_carlo_count_with(const MonteCarloEncounter<Scalar>& enc,
+                                               std::uint64_t seed, std::uint64_t first,
+                                               std::uint64_t count, unsigned threads,
+                                               Cancellation* cancel, McScreen<Scalar> screen) {
   using R = Result<MonteCarloCount>;
   std::atomic<std::uint64_t> hits{0};
+  const CoastKernel<Scalar> kernel = coast_kernel(enc, seed);
   parallel_for(std::size_t(count), threads, [&](std::size_t b, std::size_t e) {
     std::uint64_t local = 0;
-    for (std::size_t i = b; i < e; ++i) {
-      local += monte_carlo_hit(enc, monte_carlo_sample(enc, seed, first + i)) ? 1u : 0u;
+    if (!enc.plan.empty()) {
+      for (std::size_t i = b; i < e; ++i) {
+        local += monte_carlo_hit(enc, monte_carlo_sample(enc, seed, first + i)) ? 1u : 0u;
+      }
+    } else {
+      std::uint16_t undecided[kMcChunk];
+      for (std::size_t c = b; c < e; c += kMcChunk) {
+        const std::size_t n = e - c < kMcChunk ? e - c : kMcChunk;
+        std::size_t open = 0;
+        local += screen(kernel, first + c, n, undecided, &open);
+        for (std::size_t j = 0; j < open; ++j) {
+          const Vec6<Scalar> x = monte_carlo_sample(enc, seed, first + c + undecided[j]);
+          local += coast_hit(harmonic_arc(x, enc.n), enc.pieces, enc.hbr) ? 1u : 0u;
+        }
+      }
     }
     hits.fetch_add(local, std::memory_order_relaxed);
     return 0;
@@ -170,6 +229,21 @@ Result<MonteCarloCount> monte_carlo_count(const MonteCarloEncounter<Scalar>& enc
     return R::failure(Status::kCancelled, "monte_carlo_count: cancelled");
   }
   return R::success(MonteCarloCount{hits.load(), count});
+}
+
+}  // namespace detail
+
+/// Counts the hits of samples [first, first + count) of `seed` on `threads` threads (0: all
+/// cores; cw/parallel.hpp). The count does not depend on the thread count (file comment). With
+/// `cancel` the run stops early once it is set and reports kCancelled. This is the header's build
+/// of the block kernel; cw::simd::monte_carlo_count (src/simd) runs the same kernel compiled for
+/// the CPU's widest instruction set, with the same counts.
+template <typename Scalar>
+Result<MonteCarloCount> monte_carlo_count(const MonteCarloEncounter<Scalar>& enc, std::uint64_t seed,
+                                          std::uint64_t first, std::uint64_t count,
+                                          unsigned threads = 1, Cancellation* cancel = nullptr) {
+  return detail::monte_carlo_count_with(enc, seed, first, count, threads, cancel,
+                                        &detail::mc_screen_chunk<void, Scalar>);
 }
 
 }  // namespace cw
