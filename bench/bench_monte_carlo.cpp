@@ -1,6 +1,8 @@
-// Monte Carlo Pc throughput (cw/monte_carlo.hpp): samples per second per core for a coast
-// encounter (Philox draw, Box-Muller, x0 + F z, certified hit decision over the window), and the
-// pieces on their own. Items/s = samples/s. Issue 15 target: 20 M samples/s per core.
+// Monte Carlo Pc throughput (cw/monte_carlo.hpp): samples per second per core (CPU time, one
+// thread) for a coast encounter (Philox draw, Box-Muller, x0 + F z, certified hit decision over
+// the window), in the dispatched block kernel at each instruction-set level (cw::simd,
+// src/simd/monte_carlo_dispatch.hpp) and in the header's build; and the draw on its own.
+// Items/s = samples/s. Issue 15 target: 20 M samples/s per core.
 #include <benchmark/benchmark.h>
 
 #include <cstdint>
@@ -9,10 +11,13 @@
 #include <cw/monte_carlo.hpp>
 #include <cw/orbit.hpp>
 
+#include "monte_carlo_dispatch.hpp"
+#include "simd_dispatch.hpp"
+
 namespace {
 
 // The fast encounter of tests/python/test_monte_carlo.py: at TCA, 30 m / 10 m miss, 0.5 km/s,
-// window +- 10 s; and a slow one: the same geometry at 1 m/s over +- 600 s (20 pieces of pi/16).
+// window +- 10 s; and a slow one: the same geometry at 1 m/s over +- 600 s.
 template <typename Scalar>
 cw::MonteCarloEncounter<Scalar> encounter(Scalar speed, Scalar half) {
   const cw::MeanMotion<Scalar> n(Scalar(cw::mean_motion(7000.0).value));
@@ -24,14 +29,36 @@ cw::MonteCarloEncounter<Scalar> encounter(Scalar speed, Scalar half) {
   return cw::monte_carlo_encounter(x0, p, -half, half, n, Scalar(0.02)).value;
 }
 
+constexpr std::uint64_t kBlock = 1u << 16;
+
+// The dispatched kernel at `isa` (skipped where this CPU or build lacks it).
 template <typename Scalar>
-void BM_MonteCarloCount(benchmark::State& state, Scalar speed, Scalar half) {
+void BM_MonteCarloSimd(benchmark::State& state, Scalar speed, Scalar half, cw::simd::Isa isa) {
+  if (!cw::simd::isa_available(isa)) {
+    state.SkipWithError("instruction set not available");
+    return;
+  }
+  const cw::simd::Isa before = cw::simd::active_isa();
+  cw::simd::set_isa(isa);
   const auto enc = encounter<Scalar>(speed, half);
-  const std::uint64_t block = 1u << 16;
   std::uint64_t first = 0, hits = 0;
   for (auto _ : state) {
-    hits += cw::monte_carlo_count(enc, 1u, first, block, 1u).value.hits;
-    first += block;
+    hits += cw::simd::monte_carlo_count(enc, 1u, first, kBlock, 1u).value.hits;
+    first += kBlock;
+  }
+  cw::simd::set_isa(before);
+  benchmark::DoNotOptimize(hits);
+  state.SetItemsProcessed(std::int64_t(first));
+}
+
+// The header's cw::monte_carlo_count, at this file's flags.
+template <typename Scalar>
+void BM_MonteCarloHeader(benchmark::State& state, Scalar speed, Scalar half) {
+  const auto enc = encounter<Scalar>(speed, half);
+  std::uint64_t first = 0, hits = 0;
+  for (auto _ : state) {
+    hits += cw::monte_carlo_count(enc, 1u, first, kBlock, 1u).value.hits;
+    first += kBlock;
   }
   benchmark::DoNotOptimize(hits);
   state.SetItemsProcessed(std::int64_t(first));
@@ -46,9 +73,18 @@ void BM_MonteCarloSampleOnly(benchmark::State& state) {
   state.SetItemsProcessed(std::int64_t(i));
 }
 
+using cw::simd::Isa;
+
 }  // namespace
 
-BENCHMARK_CAPTURE(BM_MonteCarloCount, fast_double, 0.5, 10.0)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_MonteCarloCount, fast_float, 0.5f, 10.0f)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_MonteCarloCount, slow_double, 0.001, 600.0)->Unit(benchmark::kMillisecond);
+#define CW_BENCH_MC_LEVELS(name, speed, half)                                                      \
+  BENCHMARK_CAPTURE(BM_MonteCarloSimd, name##_avx512, speed, half, Isa::kAvx512)->Unit(benchmark::kMillisecond); \
+  BENCHMARK_CAPTURE(BM_MonteCarloSimd, name##_avx2, speed, half, Isa::kAvx2)->Unit(benchmark::kMillisecond);     \
+  BENCHMARK_CAPTURE(BM_MonteCarloSimd, name##_sse2, speed, half, Isa::kSse2)->Unit(benchmark::kMillisecond);     \
+  BENCHMARK_CAPTURE(BM_MonteCarloHeader, name, speed, half)->Unit(benchmark::kMillisecond);
+
+CW_BENCH_MC_LEVELS(fast_double, 0.5, 10.0)
+CW_BENCH_MC_LEVELS(fast_float, 0.5f, 10.0f)
+CW_BENCH_MC_LEVELS(slow_double, 0.001, 600.0)
+CW_BENCH_MC_LEVELS(slow_float, 0.001f, 600.0f)
 BENCHMARK(BM_MonteCarloSampleOnly);

@@ -1,8 +1,8 @@
 // cwpy._core bindings of cw/monte_carlo.hpp, cw/binomial_interval.hpp and
 // cw/collision_probability_3d.hpp: the Monte Carlo
-// encounter as a bound class, the hit count of a block of samples (GIL released, Ctrl-C within a
-// few ms), the sampled initial states (bounded by max_output_bytes) and the Clopper-Pearson
-// interval. The chunking, the progress report and Dask live in python/cwpy/monte_carlo.py.
+// encounter as a bound class, the hit count of a block of samples (the dispatched block kernel of
+// src/simd; GIL released, Ctrl-C within a few ms), the sampled initial states (bounded by
+// max_output_bytes) and the Clopper-Pearson interval. The chunking, the progress report and Dask live in python/cwpy/monte_carlo.py.
 #include <cstdint>
 #include <string>
 
@@ -12,6 +12,7 @@
 #include "cw/collision_probability_3d.hpp"
 #include "cw/monte_carlo.hpp"
 #include "interrupt.hpp"
+#include "monte_carlo_dispatch.hpp"
 
 namespace cwpy {
 
@@ -30,7 +31,7 @@ Encounter make_encounter(const Array& x0, const Array& covariance, double t0, do
 std::uint64_t count_hits(const Encounter& enc, std::uint64_t seed, std::uint64_t first,
                          std::uint64_t count, unsigned threads) {
   const cw::Result<cw::MonteCarloCount> r = run_interruptible([&](cw::Cancellation* cancel) {
-    return cw::monte_carlo_count(enc, seed, first, count, threads, cancel);
+    return cw::simd::monte_carlo_count(enc, seed, first, count, threads, cancel);
   });
   return value_or_raise(r).hits;
 }

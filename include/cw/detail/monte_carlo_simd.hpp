@@ -20,6 +20,9 @@
 #include <cstring>
 #include <limits>
 #include <type_traits>
+#if defined(__AVX2__)
+#include <immintrin.h>
+#endif
 
 namespace cw {
 namespace detail {
@@ -45,6 +48,80 @@ struct CoastKernel {
   std::uint32_t k0, k1;         ///< Philox key: the seed
 };
 
+#if defined(__AVX2__)
+/// The high and low 32-bit halves of m * v on every 32-bit lane (even lanes from one 32 x 32 ->
+/// 64-bit multiply, odd ones from another).
+template <typename Tag>
+inline void mc_mul_hi_lo(__m256i v, __m256i m, __m256i& hi, __m256i& lo) noexcept {
+  const __m256i even = _mm256_mul_epu32(v, m);
+  const __m256i odd = _mm256_mul_epu32(_mm256_srli_epi64(v, 32), m);
+  lo = _mm256_blend_epi32(even, _mm256_slli_epi64(odd, 32), 0xAA);
+  hi = _mm256_blend_epi32(_mm256_srli_epi64(even, 32), odd, 0xAA);
+}
+#endif
+#if defined(__AVX512F__)
+template <typename Tag>
+inline void mc_mul_hi_lo(__m512i v, __m512i m, __m512i& hi, __m512i& lo) noexcept {
+  const __m512i even = _mm512_mul_epu32(v, m);
+  const __m512i odd = _mm512_mul_epu32(_mm512_srli_epi64(v, 32), m);
+  lo = _mm512_mask_blend_epi32(__mmask16(0xAAAA), even, _mm512_slli_epi64(odd, 32));
+  hi = _mm512_mask_blend_epi32(__mmask16(0xAAAA), _mm512_srli_epi64(even, 32), odd);
+}
+#endif
+
+#if defined(__AVX2__)
+/// Philox4x32-10 on vectors of V (an x86 integer vector type) of the lanes' counters: the same
+/// integer operations as the scalar rounds, so the same words.
+template <typename Tag, typename V, int B>
+inline void mc_philox_vectors(std::uint32_t c0, const std::uint32_t* i0, const std::uint32_t* i1,
+                              const std::uint32_t* key0, const std::uint32_t* key1,
+                              std::uint32_t (&w)[4][B]) noexcept {
+  constexpr int kPer = int(sizeof(V) / 4);
+  static_assert(B % kPer == 0, "whole vectors");
+  auto splat = [](std::uint32_t x) {
+    if constexpr (sizeof(V) == 32) return _mm256_set1_epi32(int(x));
+#if defined(__AVX512F__)
+    else return _mm512_set1_epi32(int(x));
+#endif
+  };
+  auto load = [](const std::uint32_t* p) {
+    if constexpr (sizeof(V) == 32) return _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p));
+#if defined(__AVX512F__)
+    else return _mm512_loadu_si512(p);
+#endif
+  };
+  auto store = [](std::uint32_t* p, V v) {
+    if constexpr (sizeof(V) == 32) _mm256_storeu_si256(reinterpret_cast<__m256i*>(p), v);
+#if defined(__AVX512F__)
+    else _mm512_storeu_si512(p, v);
+#endif
+  };
+  auto eor = [](V x, V y) {
+    if constexpr (sizeof(V) == 32) return _mm256_xor_si256(x, y);
+#if defined(__AVX512F__)
+    else return _mm512_xor_si512(x, y);
+#endif
+  };
+  const V m0 = splat(0xD2511F53u), m1 = splat(0xCD9E8D57u);
+  for (int v = 0; v < B; v += kPer) {
+    V a = splat(c0), b = splat(0u), c = load(i0 + v), d = load(i1 + v);
+    for (int r = 0; r < 10; ++r) {
+      V hi0, lo0, hi1, lo1;
+      mc_mul_hi_lo<Tag>(a, m0, hi0, lo0);
+      mc_mul_hi_lo<Tag>(c, m1, hi1, lo1);
+      a = eor(eor(hi1, b), splat(key0[r]));
+      c = eor(eor(hi0, d), splat(key1[r]));
+      b = lo1;
+      d = lo0;
+    }
+    store(w[0] + v, a);
+    store(w[1] + v, b);
+    store(w[2] + v, c);
+    store(w[3] + v, d);
+  }
+}
+#endif
+
 /// Philox4x32-10 (cw/detail/philox.hpp, Salmon et al. 2011) of the counters (c0, 0, i0[l], i1[l])
 /// on every lane; w[k][l] is word k of lane l.
 template <typename Tag, int B>
@@ -59,6 +136,15 @@ inline void mc_philox_lanes(std::uint32_t c0, const std::uint32_t* i0, const std
     k0 += kW0;
     k1 += kW1;
   }
+#if defined(__AVX512F__)
+  if constexpr (B % 16 == 0) {
+    return mc_philox_vectors<Tag, __m512i, B>(c0, i0, i1, key0, key1, w);
+  }
+#elif defined(__AVX2__)
+  if constexpr (B % 8 == 0) {
+    return mc_philox_vectors<Tag, __m256i, B>(c0, i0, i1, key0, key1, w);
+  }
+#endif
   // Rounds inside the lane loop: its body is straight-line code once they are unrolled.
   for (int l = 0; l < B; ++l) {
     std::uint32_t a = c0, b = 0u, c = i0[l], d = i1[l];
@@ -391,6 +477,21 @@ std::uint64_t mc_screen_chunk(const CoastKernel<Scalar>& k, std::uint64_t first,
   }
   *undecided_count = open;
   return hits;
+}
+
+/// The initial states of samples [first, first + count) into out (rows of 6).
+template <typename Tag, typename Scalar>
+void mc_draw_chunk(const CoastKernel<Scalar>& k, std::uint64_t first, std::size_t count,
+                   Scalar* out) noexcept {
+  constexpr int B = kMcLanes;
+  for (std::size_t b = 0; b < count; b += std::size_t(B)) {
+    Scalar x[6][B];
+    mc_draw_lanes<Tag, Scalar, B>(k, first + b, x);
+    const std::size_t lanes = count - b < std::size_t(B) ? count - b : std::size_t(B);
+    for (std::size_t l = 0; l < lanes; ++l) {
+      for (int r = 0; r < 6; ++r) out[6 * (b + l) + std::size_t(r)] = x[r][l];
+    }
+  }
 }
 
 }  // namespace detail
