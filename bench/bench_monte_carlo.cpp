@@ -6,6 +6,7 @@
 #include <benchmark/benchmark.h>
 
 #include <cstdint>
+#include <vector>
 
 #include <cw/collision.hpp>
 #include <cw/monte_carlo.hpp>
@@ -64,6 +65,19 @@ void BM_MonteCarloHeader(benchmark::State& state, Scalar speed, Scalar half) {
   state.SetItemsProcessed(std::int64_t(first));
 }
 
+// The block kernel's draw alone (3 Philox blocks, Box-Muller, x0 + F z per sample), active level.
+void BM_MonteCarloDrawSimd(benchmark::State& state) {
+  const auto enc = encounter<double>(0.5, 10.0);
+  std::vector<double> out(6 * 4096);
+  std::uint64_t first = 0;
+  for (auto _ : state) {
+    cw::simd::monte_carlo_states(enc, 1u, first, 4096, out.data());
+    first += 4096;
+    benchmark::DoNotOptimize(out.data());
+  }
+  state.SetItemsProcessed(std::int64_t(first));
+}
+
 void BM_MonteCarloSampleOnly(benchmark::State& state) {
   const auto enc = encounter<double>(0.5, 10.0);
   std::uint64_t i = 0;
@@ -87,4 +101,5 @@ CW_BENCH_MC_LEVELS(fast_double, 0.5, 10.0)
 CW_BENCH_MC_LEVELS(fast_float, 0.5f, 10.0f)
 CW_BENCH_MC_LEVELS(slow_double, 0.001, 600.0)
 CW_BENCH_MC_LEVELS(slow_float, 0.001f, 600.0f)
+BENCHMARK(BM_MonteCarloDrawSimd);
 BENCHMARK(BM_MonteCarloSampleOnly);

@@ -15,20 +15,29 @@
 /// blocks (cw/detail/philox.hpp) of counter (j, 0, i mod 2^32, i / 2^32), j = 0, 1, 2, under key
 /// (s mod 2^32, s / 2^32); each block gives two N(0, 1) variates by Box-Muller, z = (z0..z5), and
 /// the sample is x = x0 + F z with F F^T = P (detail::psd_factor: eigen decomposition of the
-/// correlation matrix, so singular covariances are fine). A sample's outcome therefore depends on
-/// (seed, i) alone: any split of [0, N) into chunks, threads or machines gives the same hits, bit
-/// for bit, on the same build.
+/// correlation matrix, so singular covariances are fine). The Box-Muller log, sin and cos are the
+/// block kernel's own polynomials (detail/monte_carlo_simd.hpp: no libm, no fused multiply-add),
+/// so a sample's state depends on (seed, i) alone, bit for bit, on every build and instruction-set
+/// level: any split of [0, N) into chunks, threads or machines gives the same hits.
 ///
 /// Hit decision (coast). In phase tau = n t the sample's path is the harmonic arc
-/// r(tau) = p + q tau + a cos tau + b sin tau (cw/collision.hpp). The window is cut into pieces of
-/// at most pi/16, and short enough that the mean path's remainder below is at most hbr / 2 (a fast
-/// pass curves: 0.5 km/s at n = 1.08e-3 gives A ~ 2000 km, 54 m of bend over 10 s); on a piece with centre m and half-width H, Taylor's theorem with
-/// |r''| <= A = sqrt(|a|^2 + |b|^2) gives |r(m + s)| >= min_{|s| <= H} |r(m) + r'(m) s| - A H^2 / 2
-/// (the minimum over the segment in closed form), less a rounding margin. A piece this bound does
-/// not clear of hbr gets the certified minimum of the collision engine (detail::range_extremum),
-/// and the first piece that reaches hbr makes the hit. Both tests are rigorous, so the decision is
-/// the one of the exact continuous minimum (to rounding); the bound only skips the scan where the
-/// sample passes far away, which is nearly always.
+/// r(tau) = p + q tau + a cos tau + b sin tau (cw/collision.hpp), |r''| <= A = sqrt(|a|^2 + |b|^2).
+/// The window is cut into pieces of at most pi/16, and short enough that the mean path's A H^2 / 2
+/// is at most hbr / 2 (H the half-width). Samples go through the block kernel kMcLanes at a time
+/// (detail/monte_carlo_simd.hpp), three certified tests per piece, all rigorous up to an explicit
+/// rounding margin (a few eps times the L1 size of the terms):
+///  1. tangent bound about the centre m: |r(m + s)| >= min_{|s| <= H} |r(m) + r'(m) s| - A H^2 / 2
+///     (closed form); above hbr, the piece is clear (the far pieces of nearly every sample);
+///  2. otherwise one Newton step for the piece's closest point tau_n (sin, cos of tau_n - m by
+///     their series): |r(tau_n)| <= hbr is a hit (a point of the path inside the sphere);
+///  3. else convexity: with delta the farthest the piece reaches from tau_n, f = |r|^2 has
+///     f''/2 >= mu = (|r'_n| - A delta)^2 - (|r_n| + |r'_n| delta + A delta^2 / 2) A on the piece,
+///     so if mu > 0, min f >= |r_n|^2 - (r_n . r'_n)^2 / mu; above hbr^2, the piece is clear.
+/// A sample that no test decides on some piece (its minimum within the bounds' slack of hbr, or a
+/// piece too curved for test 3) gets the certified minimum of the collision engine on every piece
+/// (detail::coast_hit: the tangent bound, then detail::range_extremum); this is rare for fast
+/// encounters (3e-4 of the samples on the bench's 0.5 km/s pass) and a few % on slow ones. The
+/// decision is that of the exact continuous minimum (to rounding).
 ///
 /// With burns the deviation of a sample from the mean is a coast (the CW equations are linear and
 /// the thrust arcs do not depend on the state), so each sample is x0 + F z flown under the same

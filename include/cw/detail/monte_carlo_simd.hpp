@@ -251,25 +251,24 @@ inline void mc_box_muller(Scalar u1, Scalar u2, Scalar& z0, Scalar& z1) noexcept
   using std::sqrt;
   const Scalar radius = sqrt(Scalar(-2) * mc_log<Tag>(u1));
   const Scalar v = Scalar(4) * u2;
-  std::uint32_t quarter;
-  Scalar k;
-  if constexpr (sizeof(Scalar) >= 8) {
-    const double shifted = v + 6755399441055744.0;  // 1.5 2^52: rounds v to an integer
-    quarter = std::uint32_t(mc_bits_as<std::uint64_t>(shifted)) & 3u;
-    k = shifted - 6755399441055744.0;
-  } else {
-    const float shifted = v + 12582912.0f;  // 1.5 2^23
-    quarter = mc_bits_as<std::uint32_t>(shifted) & 3u;
-    k = shifted - 12582912.0f;
-  }
+  // Quarter turn and signs as integer bit operations on the scalar's width (no mixed-width
+  // choice: the lane loop vectorizes at every level); negation by the sign bit is exact.
+  using Bits = std::conditional_t<sizeof(Scalar) >= 8, std::uint64_t, std::uint32_t>;
+  constexpr int kSignShift = int(8 * sizeof(Scalar)) - 2;
+  constexpr Scalar kRound = sizeof(Scalar) >= 8 ? Scalar(6755399441055744.0)  // 1.5 2^52
+                                                : Scalar(12582912.0f);        // 1.5 2^23
+  const Scalar shifted = v + kRound;  // rounds v to an integer
+  const Bits quarter = mc_bits_as<Bits>(shifted) & Bits(3);
+  const Scalar k = shifted - kRound;
   Scalar s, c;
   mc_sincos_octant<Tag>((v - k) * Scalar(1.5707963267948966), s, c);
-  const bool swap = (quarter & 1u) != 0;
-  const Scalar cos_abs = swap ? s : c, sin_abs = swap ? c : s;
-  const Scalar cos_sign = ((quarter + 1u) & 2u) != 0 ? Scalar(-1) : Scalar(1);
-  const Scalar sin_sign = (quarter & 2u) != 0 ? Scalar(-1) : Scalar(1);
-  z0 = radius * (cos_sign * cos_abs);
-  z1 = radius * (sin_sign * sin_abs);
+  const Bits swap = Bits(0) - (quarter & Bits(1));
+  const Bits cos_abs = (mc_bits_as<Bits>(s) & swap) | (mc_bits_as<Bits>(c) & ~swap);
+  const Bits sin_abs = (mc_bits_as<Bits>(c) & swap) | (mc_bits_as<Bits>(s) & ~swap);
+  const Bits cos_sign = ((quarter + Bits(1)) & Bits(2)) << kSignShift;
+  const Bits sin_sign = (quarter & Bits(2)) << kSignShift;
+  z0 = radius * mc_bits_as<Scalar>(cos_abs ^ cos_sign);
+  z1 = radius * mc_bits_as<Scalar>(sin_abs ^ sin_sign);
 }
 
 /// The initial states x[k][l] of samples first + l (l < B): counters (j, 0, i mod 2^32, i / 2^32),
@@ -426,8 +425,8 @@ inline void mc_screen_lanes(const CoastKernel<Scalar>& k, const McArcs<Scalar, B
       const Scalar vn = sqrt(vx * vx + vy * vy + vz * vz);
       // Errors of r(tau) and r'(tau) as computed (cos, sin to a few ulp, sums of the L1 sizes);
       // the phase of the oscillating terms is mid + sd, within eps |sd| of tau.
-      const Scalar err_r = Scalar(32) * eps * (size_pab[l] + size_q[l] * abs(tau));
-      const Scalar err_v = Scalar(32) * eps * (size_pab[l] + size_q[l]);
+      const Scalar err_r = Scalar(16) * eps * (size_pab[l] + size_q[l] * abs(tau));
+      const Scalar err_v = Scalar(16) * eps * (size_pab[l] + size_q[l]);
       const Flag piece_hit = Flag(rn * (Scalar(1) + Scalar(4) * eps) + err_r <= hbr);
       // Over the piece, |tau' - tau| <= delta: |r'| >= vn - err_v - amp delta, and
       // |r| <= rn + err_r + (vn + err_v) delta + amp delta^2 / 2.
