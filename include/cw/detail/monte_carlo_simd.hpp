@@ -327,12 +327,124 @@ inline void mc_arcs(const Scalar (&x)[6][B], Scalar n, McArcs<Scalar, B>& h) noe
 /// or undecided (left to the certified scan).
 enum McVerdict : std::uint8_t { kMcMiss = 0, kMcHit = 1, kMcUndecided = 2 };
 
+/// Lane flags as integers of the scalar's width (0 or 1), so the flag loops vectorize.
+template <typename Scalar>
+using McFlag = std::conditional_t<sizeof(Scalar) >= 8, std::int64_t, std::int32_t>;
+
+/// Per lane: the bound A >= |r''| and the L1 sizes of the rounding margins.
+template <typename Scalar, int B>
+struct McLaneSizes {
+  Scalar amp[B], size_pab[B], size_q[B];
+};
+
+/// The three tests of the file comment of cw/monte_carlo.hpp on the interval of centre `mid`
+/// (cos c, sin s) and half-width `reach` (covering it), for the lanes with active[l]: sets hit[l]
+/// on a certain hit, open[l] where the interval is neither hit nor cleared (0 elsewhere).
+template <typename Tag, typename Scalar, int B>
+inline void mc_interval_lanes(const CoastKernel<Scalar>& k, const McArcs<Scalar, B>& h,
+                              const McLaneSizes<Scalar, B>& ln, Scalar mid, Scalar c, Scalar s,
+                              Scalar reach, const McFlag<Scalar> (&active)[B],
+                              McFlag<Scalar> (&hit)[B], McFlag<Scalar> (&open)[B]) noexcept {
+  using std::abs;
+  using std::sqrt;
+  using Flag = McFlag<Scalar>;
+  constexpr Scalar eps = std::numeric_limits<Scalar>::epsilon();
+  const Scalar hbr = k.hbr;
+  const Scalar hbr2 = hbr * hbr * (Scalar(1) + Scalar(4) * eps);
+  const Scalar lo_reach = mid - reach > k.tau0 ? mid - reach : k.tau0;
+  const Scalar hi_reach = mid + reach < k.tau1 ? mid + reach : k.tau1;
+  for (int l = 0; l < B; ++l) open[l] = 0;
+  Flag clear[B];
+  Flag pending = 0;
+  // The tangent bound (detail::piece_certainly_clear, the same operations).
+  for (int l = 0; l < B; ++l) {
+    const Scalar ox = h.ax[l] * c + h.bx[l] * s, oy = h.ay[l] * c + h.by[l] * s,
+                 oz = h.az[l] * c + h.bz[l] * s;
+    const Scalar rx = h.px[l] + ox, ry = h.py[l] + h.qy[l] * mid + oy, rz = oz;
+    const Scalar dx = -h.ax[l] * s + h.bx[l] * c, dy = h.qy[l] - h.ay[l] * s + h.by[l] * c,
+                 dz = -h.az[l] * s + h.bz[l] * c;
+    const Scalar dd = dx * dx + dy * dy + dz * dz;
+    // (Divisions by a safe denominator, then the choice: no branch in the lane loops.)
+    const Scalar tq = -(rx * dx + ry * dy + rz * dz) / (dd > Scalar(0) ? dd : Scalar(1));
+    Scalar t = dd > Scalar(0) ? tq : Scalar(0);
+    t = t > reach ? reach : (t < -reach ? -reach : t);
+    const Scalar ex = rx + dx * t, ey = ry + dy * t, ez = rz + dz * t;
+    const Scalar dist = sqrt(ex * ex + ey * ey + ez * ez);
+    const Scalar size = ln.size_pab[l] + ln.size_q[l] * abs(mid) + (abs(dx) + abs(dy) + abs(dz)) * reach;
+    const Scalar margin = Scalar(16) * eps * size;
+    clear[l] = (Flag(1) - active[l]) | hit[l] | Flag(dist - ln.amp[l] * reach * reach / Scalar(2) - margin > hbr);
+    pending |= Flag(1) - clear[l];
+  }
+  if (pending == 0) return;
+  for (int l = 0; l < B; ++l) {
+    // Newton step from the centre to the closest point of the arc.
+    const Scalar ox = h.ax[l] * c + h.bx[l] * s, oy = h.ay[l] * c + h.by[l] * s,
+                 oz = h.az[l] * c + h.bz[l] * s;
+    const Scalar rx = h.px[l] + ox, ry = h.py[l] + h.qy[l] * mid + oy, rz = oz;
+    const Scalar dx = -h.ax[l] * s + h.bx[l] * c, dy = h.qy[l] - h.ay[l] * s + h.by[l] * c,
+                 dz = -h.az[l] * s + h.bz[l] * c;
+    const Scalar dd = dx * dx + dy * dy + dz * dz;
+    const Scalar g0 = rx * dx + ry * dy + rz * dz;
+    // Second derivative of |r|^2 / 2 at the centre: |r'|^2 + r.r'', r'' = -osc.
+    const Scalar curv = dd - (rx * ox + ry * oy + rz * oz);
+    const Scalar tn = -g0 / (curv > Scalar(0) ? curv : Scalar(1));
+    Scalar t = curv > Scalar(0) ? tn : Scalar(0);
+    Scalar tau = mid + t;
+    tau = tau < lo_reach ? lo_reach : (tau > hi_reach ? hi_reach : tau);
+    // r and r' at tau: cos, sin of mid + sd from the centre's and sd's series.
+    const Scalar sd = tau - mid, sd2 = sd * sd;
+    Scalar ss, cs;
+    if constexpr (sizeof(Scalar) >= 8) {
+      ss = sd * (Scalar(1) + sd2 * (Scalar(-1.0 / 6) + sd2 * (Scalar(1.0 / 120) +
+           sd2 * (Scalar(-1.0 / 5040) + sd2 * Scalar(1.0 / 362880)))));
+      cs = Scalar(1) + sd2 * (Scalar(-0.5) + sd2 * (Scalar(1.0 / 24) + sd2 * (Scalar(-1.0 / 720) +
+           sd2 * (Scalar(1.0 / 40320) + sd2 * Scalar(-1.0 / 3628800)))));
+    } else {
+      ss = sd * (Scalar(1) + sd2 * (Scalar(-1.0 / 6) + sd2 * Scalar(1.0 / 120)));
+      cs = Scalar(1) + sd2 * (Scalar(-0.5) + sd2 * (Scalar(1.0 / 24) + sd2 * Scalar(-1.0 / 720)));
+    }
+    const Scalar ce = c * cs - s * ss, se = s * cs + c * ss;
+    const Scalar nx = h.px[l] + h.ax[l] * ce + h.bx[l] * se;
+    const Scalar ny = h.py[l] + h.qy[l] * tau + h.ay[l] * ce + h.by[l] * se;
+    const Scalar nz = h.az[l] * ce + h.bz[l] * se;
+    const Scalar vx = -h.ax[l] * se + h.bx[l] * ce, vy = h.qy[l] - h.ay[l] * se + h.by[l] * ce,
+                 vz = -h.az[l] * se + h.bz[l] * ce;
+    const Scalar rn = sqrt(nx * nx + ny * ny + nz * nz);
+    const Scalar vn = sqrt(vx * vx + vy * vy + vz * vz);
+    // Errors of r(tau) and r'(tau) as computed (cos, sin to a few ulp, sums of the L1 sizes);
+    // the phase of the oscillating terms is mid + sd, within eps |sd| of tau.
+    const Scalar err_r = Scalar(16) * eps * (ln.size_pab[l] + ln.size_q[l] * abs(tau));
+    const Scalar err_v = Scalar(16) * eps * (ln.size_pab[l] + ln.size_q[l]);
+    const Flag piece_hit = Flag(rn * (Scalar(1) + Scalar(4) * eps) + err_r <= hbr);
+    // Over the piece, |tau' - tau| <= delta: |r'| >= vn - err_v - amp delta, and
+    // |r| <= rn + err_r + (vn + err_v) delta + amp delta^2 / 2.
+    const Scalar delta = (reach + abs(sd)) * (Scalar(1) + Scalar(4) * eps);
+    const Scalar v_low = (vn - err_v - ln.amp[l] * delta) * (Scalar(1) - Scalar(4) * eps);
+    const Scalar r_high = (rn + err_r + (vn + err_v) * delta + ln.amp[l] * delta * delta / Scalar(2)) *
+                          (Scalar(1) + Scalar(4) * eps);
+    const Scalar mu_raw = v_low * v_low - r_high * ln.amp[l];
+    const Scalar mu = mu_raw - Scalar(8) * eps * (v_low * v_low + r_high * ln.amp[l]);
+    const Scalar g = abs(nx * vx + ny * vy + nz * vz) * (Scalar(1) + Scalar(8) * eps) +
+                     rn * err_v + vn * err_r + err_r * err_v;
+    const Scalar r_low = rn * (Scalar(1) - Scalar(4) * eps) - err_r;
+    const Scalar f_low = r_low > Scalar(0) ? r_low * r_low : Scalar(0);
+    const Scalar drop = g * g / (mu > Scalar(0) ? mu : Scalar(1));
+    const Scalar bound = f_low - drop - Scalar(8) * eps * (f_low + drop);
+    const Flag piece_clear = Flag(v_low > Scalar(0)) & Flag(mu > Scalar(0)) & Flag(bound > hbr2);
+    const Flag tested = Flag(1) - clear[l];
+    hit[l] = hit[l] | (tested & piece_hit);
+    open[l] = tested & (Flag(1) - piece_hit) & (Flag(1) - piece_clear);
+  }
+}
+
+/// Sub-intervals a piece is cut into when some lane is undecided on it (test 3 needs the piece
+/// short against |r'| / A; slow passes).
+inline constexpr int kMcSubpieces = 4;
+
 /// Screens every lane's path over the pieces (cw/monte_carlo.hpp, "Hit decision"): per piece the
-/// tangent bound of detail::piece_certainly_clear; where a lane is not cleared, a Newton step to
-/// the piece's closest point tau_n, and there (a) a hit if |r(tau_n)| + error <= hbr, (b) a miss of
-/// the piece if the convexity bound min |r|^2 >= |r_n|^2 - g^2 / mu clears hbr, with g >= |r.r'|
-/// at tau_n and mu <= |r'|^2 + r.r'' over the piece. A lane neither hit nor cleared on some piece is
-/// undecided.
+/// tests of mc_interval_lanes; where a lane stays undecided, the same tests on kMcSubpieces
+/// sub-intervals of the piece; a lane undecided on one of those is undecided (the certified scan
+/// decides it).
 template <typename Tag, typename Scalar, int B>
 inline void mc_screen_lanes(const CoastKernel<Scalar>& k, const McArcs<Scalar, B>& h,
                             std::uint8_t (&verdict)[B]) noexcept {
@@ -340,22 +452,18 @@ inline void mc_screen_lanes(const CoastKernel<Scalar>& k, const McArcs<Scalar, B
   using std::cos;
   using std::sin;
   using std::sqrt;
+  using Flag = McFlag<Scalar>;
   constexpr Scalar eps = std::numeric_limits<Scalar>::epsilon();
   const Scalar half = k.step / Scalar(2);
   const Scalar reach = half * (Scalar(1) + Scalar(8) * eps);
-  const Scalar hbr = k.hbr;
-  const Scalar hbr2 = hbr * hbr * (Scalar(1) + Scalar(4) * eps);
-  // Per lane: |a|^2 + |b|^2 amplitude (|r''| <= amp), L1 sizes for the rounding margins.
-  // Lane flags as integers of the scalar's width (0 or 1), so the flag loops vectorize.
-  using Flag = std::conditional_t<sizeof(Scalar) >= 8, std::int64_t, std::int32_t>;
-  Scalar amp[B], size_pab[B], size_q[B];
+  McLaneSizes<Scalar, B> ln;
   Flag hit[B], open[B];
   for (int l = 0; l < B; ++l) {
-    amp[l] = sqrt(h.ax[l] * h.ax[l] + h.ay[l] * h.ay[l] + h.az[l] * h.az[l] + h.bx[l] * h.bx[l] +
-                  h.by[l] * h.by[l] + h.bz[l] * h.bz[l]) * (Scalar(1) + Scalar(4) * eps);
-    size_pab[l] = abs(h.px[l]) + abs(h.py[l]) + abs(h.ax[l]) + abs(h.ay[l]) + abs(h.az[l]) +
-                  abs(h.bx[l]) + abs(h.by[l]) + abs(h.bz[l]);
-    size_q[l] = abs(h.qy[l]);
+    ln.amp[l] = sqrt(h.ax[l] * h.ax[l] + h.ay[l] * h.ay[l] + h.az[l] * h.az[l] + h.bx[l] * h.bx[l] +
+                     h.by[l] * h.by[l] + h.bz[l] * h.bz[l]) * (Scalar(1) + Scalar(4) * eps);
+    ln.size_pab[l] = abs(h.px[l]) + abs(h.py[l]) + abs(h.ax[l]) + abs(h.ay[l]) + abs(h.az[l]) +
+                     abs(h.bx[l]) + abs(h.by[l]) + abs(h.bz[l]);
+    ln.size_q[l] = abs(h.qy[l]);
     hit[l] = 0;
     open[l] = 0;
   }
@@ -364,89 +472,27 @@ inline void mc_screen_lanes(const CoastKernel<Scalar>& k, const McArcs<Scalar, B
     const Scalar mid = lo + half;
     const bool tab = i < k.tabulated;
     const Scalar c = tab ? k.cos_mid[i] : cos(mid), s = tab ? k.sin_mid[i] : sin(mid);
-    const Scalar lo_reach = mid - reach > k.tau0 ? mid - reach : k.tau0;
-    const Scalar hi_reach = mid + reach < k.tau1 ? mid + reach : k.tau1;
-    Flag clear[B];
+    Flag active[B], piece_open[B];
+    for (int l = 0; l < B; ++l) active[l] = Flag(1) - hit[l];
+    mc_interval_lanes<Tag, Scalar, B>(k, h, ln, mid, c, s, reach, active, hit, piece_open);
     Flag pending = 0;
-    // The tangent bound (detail::piece_certainly_clear, the same operations).
-    for (int l = 0; l < B; ++l) {
-      const Scalar ox = h.ax[l] * c + h.bx[l] * s, oy = h.ay[l] * c + h.by[l] * s,
-                   oz = h.az[l] * c + h.bz[l] * s;
-      const Scalar rx = h.px[l] + ox, ry = h.py[l] + h.qy[l] * mid + oy, rz = oz;
-      const Scalar dx = -h.ax[l] * s + h.bx[l] * c, dy = h.qy[l] - h.ay[l] * s + h.by[l] * c,
-                   dz = -h.az[l] * s + h.bz[l] * c;
-      const Scalar dd = dx * dx + dy * dy + dz * dz;
-      // (Divisions by a safe denominator, then the choice: no branch in the lane loops.)
-      const Scalar tq = -(rx * dx + ry * dy + rz * dz) / (dd > Scalar(0) ? dd : Scalar(1));
-      Scalar t = dd > Scalar(0) ? tq : Scalar(0);
-      t = t > reach ? reach : (t < -reach ? -reach : t);
-      const Scalar ex = rx + dx * t, ey = ry + dy * t, ez = rz + dz * t;
-      const Scalar dist = sqrt(ex * ex + ey * ey + ez * ez);
-      const Scalar size = size_pab[l] + size_q[l] * abs(mid) + (abs(dx) + abs(dy) + abs(dz)) * reach;
-      const Scalar margin = Scalar(16) * eps * size;
-      clear[l] = hit[l] | Flag(dist - amp[l] * reach * reach / Scalar(2) - margin > hbr);
-      pending |= Flag(1) - clear[l];
-    }
+    for (int l = 0; l < B; ++l) pending |= piece_open[l] & (Flag(1) - hit[l]);
     if (pending == 0) continue;
-    for (int l = 0; l < B; ++l) {
-      // Newton step from the tangent's closest point to the closest point of the arc.
-      const Scalar ox = h.ax[l] * c + h.bx[l] * s, oy = h.ay[l] * c + h.by[l] * s,
-                   oz = h.az[l] * c + h.bz[l] * s;
-      const Scalar rx = h.px[l] + ox, ry = h.py[l] + h.qy[l] * mid + oy, rz = oz;
-      const Scalar dx = -h.ax[l] * s + h.bx[l] * c, dy = h.qy[l] - h.ay[l] * s + h.by[l] * c,
-                   dz = -h.az[l] * s + h.bz[l] * c;
-      const Scalar dd = dx * dx + dy * dy + dz * dz;
-      const Scalar g0 = rx * dx + ry * dy + rz * dz;
-      // Second derivative of |r|^2 / 2 at the centre: |r'|^2 + r.r'', r'' = -osc.
-      const Scalar curv = dd - (rx * ox + ry * oy + rz * oz);
-      const Scalar tn = -g0 / (curv > Scalar(0) ? curv : Scalar(1));
-      Scalar t = curv > Scalar(0) ? tn : Scalar(0);
-      Scalar tau = mid + t;
-      tau = tau < lo_reach ? lo_reach : (tau > hi_reach ? hi_reach : tau);
-      // r and r' at tau: cos, sin of mid + sd from the centre's and sd's series.
-      const Scalar sd = tau - mid, sd2 = sd * sd;
-      Scalar ss, cs;
-      if constexpr (sizeof(Scalar) >= 8) {
-        ss = sd * (Scalar(1) + sd2 * (Scalar(-1.0 / 6) + sd2 * (Scalar(1.0 / 120) +
-             sd2 * (Scalar(-1.0 / 5040) + sd2 * Scalar(1.0 / 362880)))));
-        cs = Scalar(1) + sd2 * (Scalar(-0.5) + sd2 * (Scalar(1.0 / 24) + sd2 * (Scalar(-1.0 / 720) +
-             sd2 * (Scalar(1.0 / 40320) + sd2 * Scalar(-1.0 / 3628800)))));
-      } else {
-        ss = sd * (Scalar(1) + sd2 * (Scalar(-1.0 / 6) + sd2 * Scalar(1.0 / 120)));
-        cs = Scalar(1) + sd2 * (Scalar(-0.5) + sd2 * (Scalar(1.0 / 24) + sd2 * Scalar(-1.0 / 720)));
-      }
-      const Scalar ce = c * cs - s * ss, se = s * cs + c * ss;
-      const Scalar nx = h.px[l] + h.ax[l] * ce + h.bx[l] * se;
-      const Scalar ny = h.py[l] + h.qy[l] * tau + h.ay[l] * ce + h.by[l] * se;
-      const Scalar nz = h.az[l] * ce + h.bz[l] * se;
-      const Scalar vx = -h.ax[l] * se + h.bx[l] * ce, vy = h.qy[l] - h.ay[l] * se + h.by[l] * ce,
-                   vz = -h.az[l] * se + h.bz[l] * ce;
-      const Scalar rn = sqrt(nx * nx + ny * ny + nz * nz);
-      const Scalar vn = sqrt(vx * vx + vy * vy + vz * vz);
-      // Errors of r(tau) and r'(tau) as computed (cos, sin to a few ulp, sums of the L1 sizes);
-      // the phase of the oscillating terms is mid + sd, within eps |sd| of tau.
-      const Scalar err_r = Scalar(16) * eps * (size_pab[l] + size_q[l] * abs(tau));
-      const Scalar err_v = Scalar(16) * eps * (size_pab[l] + size_q[l]);
-      const Flag piece_hit = Flag(rn * (Scalar(1) + Scalar(4) * eps) + err_r <= hbr);
-      // Over the piece, |tau' - tau| <= delta: |r'| >= vn - err_v - amp delta, and
-      // |r| <= rn + err_r + (vn + err_v) delta + amp delta^2 / 2.
-      const Scalar delta = (reach + abs(sd)) * (Scalar(1) + Scalar(4) * eps);
-      const Scalar v_low = (vn - err_v - amp[l] * delta) * (Scalar(1) - Scalar(4) * eps);
-      const Scalar r_high = (rn + err_r + (vn + err_v) * delta + amp[l] * delta * delta / Scalar(2)) *
-                            (Scalar(1) + Scalar(4) * eps);
-      const Scalar mu_raw = v_low * v_low - r_high * amp[l];
-      const Scalar mu = mu_raw - Scalar(8) * eps * (v_low * v_low + r_high * amp[l]);
-      const Scalar g = abs(nx * vx + ny * vy + nz * vz) * (Scalar(1) + Scalar(8) * eps) +
-                       rn * err_v + vn * err_r + err_r * err_v;
-      const Scalar r_low = rn * (Scalar(1) - Scalar(4) * eps) - err_r;
-      const Scalar f_low = r_low > Scalar(0) ? r_low * r_low : Scalar(0);
-      const Scalar drop = g * g / (mu > Scalar(0) ? mu : Scalar(1));
-      const Scalar bound = f_low - drop - Scalar(8) * eps * (f_low + drop);
-      const Flag piece_clear = Flag(v_low > Scalar(0)) & Flag(mu > Scalar(0)) & Flag(bound > hbr2);
-      const Flag tested = Flag(1) - clear[l];
-      hit[l] = hit[l] | (tested & piece_hit);
-      open[l] = open[l] | (tested & (Flag(1) - piece_hit) & (Flag(1) - piece_clear));
+    // Sub-intervals of width 2 reach / kMcSubpieces, each widened by the rounding of its centre.
+    const Scalar width = Scalar(2) * reach / Scalar(kMcSubpieces);
+    const Scalar sub_reach = width / Scalar(2) * (Scalar(1) + Scalar(8) * eps) +
+                             Scalar(4) * eps * (abs(mid) + reach);
+    Flag sub_open[B];
+    Flag still[B];
+    for (int l = 0; l < B; ++l) still[l] = 0;
+    for (int j = 0; j < kMcSubpieces; ++j) {
+      const Scalar sub_mid = mid - reach + (static_cast<Scalar>(j) + Scalar(0.5)) * width;
+      for (int l = 0; l < B; ++l) active[l] = piece_open[l] & (Flag(1) - hit[l]);
+      mc_interval_lanes<Tag, Scalar, B>(k, h, ln, sub_mid, Scalar(cos(sub_mid)), Scalar(sin(sub_mid)),
+                                        sub_reach, active, hit, sub_open);
+      for (int l = 0; l < B; ++l) still[l] = still[l] | sub_open[l];
     }
+    for (int l = 0; l < B; ++l) open[l] = open[l] | still[l];
   }
   for (int l = 0; l < B; ++l) {
     verdict[l] = hit[l] ? kMcHit : (open[l] ? kMcUndecided : kMcMiss);
