@@ -37,11 +37,12 @@ if(CW_HAS_XSIMD)
   # positive of that compiler's headers.)
   set_source_files_properties(${cw_simd_dir}/kernels_avx512.cpp PROPERTIES
     COMPILE_OPTIONS "-mavx512f;-mavx512cd;-mavx512dq;-mavx512bw;-mavx2;-mfma;-ffp-contract=off;-Wno-uninitialized")
-  # The Monte Carlo block kernel (plain loops the compiler vectorizes: -O3, and -fno-math-errno so
-  # that sqrt has no branch; no result changes; detail/monte_carlo_simd.hpp).
+  # The Monte Carlo block kernel (plain loops the compiler vectorizes: -O3; -fno-math-errno and
+  # -fno-trapping-math let it turn sqrt and the lanes' choices into branch-free code; neither
+  # changes a result bit; detail/monte_carlo_simd.hpp).
   target_sources(cw_simd PRIVATE ${cw_simd_dir}/monte_carlo_sse2.cpp ${cw_simd_dir}/monte_carlo_avx2.cpp
                                  ${cw_simd_dir}/monte_carlo_avx512.cpp)
-  set(cw_mc_flags "-O3;-fno-math-errno;-ffp-contract=off")
+  set(cw_mc_flags "-O3;-fno-math-errno;-fno-trapping-math;-ffp-contract=off")
   set_source_files_properties(${cw_simd_dir}/monte_carlo_sse2.cpp PROPERTIES COMPILE_OPTIONS "${cw_mc_flags}")
   set_source_files_properties(${cw_simd_dir}/monte_carlo_avx2.cpp PROPERTIES
                               COMPILE_OPTIONS "${cw_mc_flags};-mavx2;-mfma")
