@@ -2,8 +2,9 @@
 /// @file detail/philox.hpp
 /// Philox4x32-10, the counter-based random number generator of Salmon, Moraes, Dror and Shaw,
 /// "Parallel random numbers: as easy as 1, 2, 3" (SC'11, 2011), sec. 4.2 and Table 2; and the
-/// uniform and Gaussian variates the Monte Carlo Pc draws from it (cw/monte_carlo.hpp). No frame,
-/// state or units (bits and dimensionless variates).
+/// uniform and Gaussian variates the Monte Carlo Pc draws from it (cw/monte_carlo.hpp; its
+/// vectorized lanes are in detail/monte_carlo_simd.hpp). No frame, state or units (bits and
+/// dimensionless variates).
 ///
 /// Philox4x32 maps a 128-bit counter c = (c0, c1, c2, c3) and a 64-bit key k = (k0, k1) to 128
 /// random bits by R = 10 rounds of
@@ -72,6 +73,9 @@ Scalar open_uniform(std::uint32_t hi, std::uint32_t lo) noexcept {
 /// Two independent standard normal variates from one Philox block by the Box-Muller transform
 /// (Box and Muller 1958): z = sqrt(-2 ln u1) (cos 2 pi u2, sin 2 pi u2), u1 from words 0-1, u2
 /// from words 2-3. With 53-bit uniforms the radius reaches sqrt(-2 ln 2^-54) = 8.65 sigma.
+/// This is the libm form, the reference of the tests; the Monte Carlo draws the same transform of
+/// the same uniforms with its own polynomials (detail::mc_box_muller, detail/monte_carlo_simd.hpp),
+/// so that every build and instruction set gives the same bits.
 template <typename Scalar>
 void box_muller(const PhiloxBlock& b, Scalar& z0, Scalar& z1) noexcept {
   using std::cos;
