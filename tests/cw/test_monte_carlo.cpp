@@ -103,8 +103,8 @@ TEMPLATE_TEST_CASE("the kernel's Box-Muller polynomials match the libm formula",
                    float, double) {
   using S = TestType;
   // Reference: sqrt(-2 ln u1) (cos, sin)(2 pi u2) in long double (libm), on the same uniforms.
-  // Measured worst |error| over 2e5 pairs: 2.1e-15 (double), 1.3e-6 (float) of the radius.
-  const double tol = std::is_same<S, float>::value ? 4e-6 : 1e-14;
+  // Measured worst |error| over 1e5 pairs: 3.1e-16 (double), 2.0e-7 (float) of the radius.
+  const double tol = std::is_same<S, float>::value ? 6e-7 : 1e-15;
   double worst = 0;
   for (std::uint32_t i = 0; i < 100000; ++i) {
     const auto b = cw::detail::philox4x32_10(cw::detail::PhiloxBlock{{i, 3u, 0u, 0u}}, 5u, 8u);
