@@ -33,11 +33,13 @@
 ///  3. else convexity: with delta the farthest the piece reaches from tau_n, f = |r|^2 has
 ///     f''/2 >= mu = (|r'_n| - A delta)^2 - (|r_n| + |r'_n| delta + A delta^2 / 2) A on the piece,
 ///     so if mu > 0, min f >= |r_n|^2 - (r_n . r'_n)^2 / mu; above hbr^2, the piece is clear.
-/// A sample that no test decides on some piece (its minimum within the bounds' slack of hbr, or a
-/// piece too curved for test 3) gets the certified minimum of the collision engine on every piece
-/// (detail::coast_hit: the tangent bound, then detail::range_extremum); this is rare for fast
-/// encounters (3e-4 of the samples on the bench's 0.5 km/s pass) and a few % on slow ones. The
-/// decision is that of the exact continuous minimum (to rounding).
+/// A piece some sample leaves undecided is cut into 4 sub-intervals and tested again. A sample
+/// still undecided on some piece (its minimum within the bounds' slack of hbr, or a piece too
+/// curved for test 3) gets the certified minimum of the collision engine on every piece
+/// (detail::coast_hit: the tangent bound, then detail::range_extremum): none of 2.6e5 samples of
+/// the bench's 0.5 km/s pass, 2e-4 of its 1 m/s one (double; 11 % of the fast pass in float, whose
+/// margins are metres on 2000 km harmonic terms). The decision is that of the exact continuous
+/// minimum (to rounding).
 ///
 /// With burns the deviation of a sample from the mean is a coast (the CW equations are linear and
 /// the thrust arcs do not depend on the state), so each sample is x0 + F z flown under the same
