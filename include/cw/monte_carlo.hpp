@@ -15,20 +15,31 @@
 /// blocks (cw/detail/philox.hpp) of counter (j, 0, i mod 2^32, i / 2^32), j = 0, 1, 2, under key
 /// (s mod 2^32, s / 2^32); each block gives two N(0, 1) variates by Box-Muller, z = (z0..z5), and
 /// the sample is x = x0 + F z with F F^T = P (detail::psd_factor: eigen decomposition of the
-/// correlation matrix, so singular covariances are fine). A sample's outcome therefore depends on
-/// (seed, i) alone: any split of [0, N) into chunks, threads or machines gives the same hits, bit
-/// for bit, on the same build.
+/// correlation matrix, so singular covariances are fine). The Box-Muller log, sin and cos are the
+/// block kernel's own polynomials (detail/monte_carlo_simd.hpp: no libm, no fused multiply-add),
+/// so a sample's state depends on (seed, i) alone, bit for bit, on every build and instruction-set
+/// level: any split of [0, N) into chunks, threads or machines gives the same hits.
 ///
 /// Hit decision (coast). In phase tau = n t the sample's path is the harmonic arc
-/// r(tau) = p + q tau + a cos tau + b sin tau (cw/collision.hpp). The window is cut into pieces of
-/// at most pi/16, and short enough that the mean path's remainder below is at most hbr / 2 (a fast
-/// pass curves: 0.5 km/s at n = 1.08e-3 gives A ~ 2000 km, 54 m of bend over 10 s); on a piece with centre m and half-width H, Taylor's theorem with
-/// |r''| <= A = sqrt(|a|^2 + |b|^2) gives |r(m + s)| >= min_{|s| <= H} |r(m) + r'(m) s| - A H^2 / 2
-/// (the minimum over the segment in closed form), less a rounding margin. A piece this bound does
-/// not clear of hbr gets the certified minimum of the collision engine (detail::range_extremum),
-/// and the first piece that reaches hbr makes the hit. Both tests are rigorous, so the decision is
-/// the one of the exact continuous minimum (to rounding); the bound only skips the scan where the
-/// sample passes far away, which is nearly always.
+/// r(tau) = p + q tau + a cos tau + b sin tau (cw/collision.hpp), |r''| <= A = sqrt(|a|^2 + |b|^2).
+/// The window is cut into pieces of at most pi/16, and short enough that the mean path's A H^2 / 2
+/// is at most hbr / 2 (H the half-width). Samples go through the block kernel kMcLanes at a time
+/// (detail/monte_carlo_simd.hpp), three certified tests per piece, all rigorous up to an explicit
+/// rounding margin (a few eps times the L1 size of the terms):
+///  1. tangent bound about the centre m: |r(m + s)| >= min_{|s| <= H} |r(m) + r'(m) s| - A H^2 / 2
+///     (closed form); above hbr, the piece is clear (the far pieces of nearly every sample);
+///  2. otherwise one Newton step for the piece's closest point tau_n (sin, cos of tau_n - m by
+///     their series): |r(tau_n)| <= hbr is a hit (a point of the path inside the sphere);
+///  3. else convexity: with delta the farthest the piece reaches from tau_n, f = |r|^2 has
+///     f''/2 >= mu = (|r'_n| - A delta)^2 - (|r_n| + |r'_n| delta + A delta^2 / 2) A on the piece,
+///     so if mu > 0, min f >= |r_n|^2 - (r_n . r'_n)^2 / mu; above hbr^2, the piece is clear.
+/// A piece some sample leaves undecided is cut into 4 sub-intervals and tested again. A sample
+/// still undecided on some piece (its minimum within the bounds' slack of hbr, or a piece too
+/// curved for test 3) gets the certified minimum of the collision engine on every piece
+/// (detail::coast_hit: the tangent bound, then detail::range_extremum): none of 2.6e5 samples of
+/// the bench's 0.5 km/s pass, 2e-4 of its 1 m/s one (double; 11 % of the fast pass in float, whose
+/// margins are metres on 2000 km harmonic terms). The decision is that of the exact continuous
+/// minimum (to rounding).
 ///
 /// With burns the deviation of a sample from the mean is a coast (the CW equations are linear and
 /// the thrust arcs do not depend on the state), so each sample is x0 + F z flown under the same
@@ -46,6 +57,7 @@
 #include "cw/burn.hpp"
 #include "cw/collision.hpp"
 #include "cw/detail/monte_carlo_impl.hpp"
+#include "cw/detail/monte_carlo_simd.hpp"
 #include "cw/detail/philox.hpp"
 #include "cw/parallel.hpp"
 #include "cw/status.hpp"
@@ -116,25 +128,61 @@ Result<MonteCarloEncounter<Scalar>> monte_carlo_encounter(
   return R::success(enc);
 }
 
-/// Initial state of sample `index` of `seed` (file comment, "Random numbers").
+namespace detail {
+
+/// The encounter's coast in the block kernel's plain arrays (detail/monte_carlo_simd.hpp).
+template <typename Scalar>
+CoastKernel<Scalar> coast_kernel(const MonteCarloEncounter<Scalar>& enc, std::uint64_t seed) noexcept {
+  CoastKernel<Scalar> k{};
+  for (int i = 0; i < 6; ++i) {
+    k.x0[i] = enc.x0(i);
+    for (int j = 0; j < 6; ++j) k.factor[6 * i + j] = enc.factor(i, j);
+  }
+  k.n = enc.n;
+  k.hbr = enc.hbr;
+  k.tau0 = enc.pieces.tau0;
+  k.tau1 = enc.pieces.tau1;
+  k.step = enc.pieces.step;
+  k.count = enc.pieces.count;
+  k.cos_mid = enc.pieces.cos_mid;
+  k.sin_mid = enc.pieces.sin_mid;
+  k.tabulated = enc.pieces.count < kMaxTabulatedPieces ? enc.pieces.count : kMaxTabulatedPieces;
+  k.k0 = std::uint32_t(seed);
+  k.k1 = std::uint32_t(seed >> 32);
+  return k;
+}
+
+}  // namespace detail
+
+/// Initial state of sample `index` of `seed` (file comment, "Random numbers"): the block kernel's
+/// draw on one lane, so the same bits as every block and instruction set.
 template <typename Scalar>
 Vec6<Scalar> monte_carlo_sample(const MonteCarloEncounter<Scalar>& enc, std::uint64_t seed,
                                 std::uint64_t index) noexcept {
-  const auto k0 = std::uint32_t(seed), k1 = std::uint32_t(seed >> 32);
-  const auto i0 = std::uint32_t(index), i1 = std::uint32_t(index >> 32);
-  Vec6<Scalar> z;
-  for (std::uint32_t j = 0; j < 3; ++j) {
-    const detail::PhiloxBlock b = detail::philox4x32_10(detail::PhiloxBlock{{j, 0u, i0, i1}}, k0, k1);
-    detail::box_muller(b, z(2 * j), z(2 * j + 1));
-  }
-  return enc.x0 + enc.factor * z;
+  const detail::CoastKernel<Scalar> k = detail::coast_kernel(enc, seed);
+  Scalar x[6][1];
+  detail::mc_draw_lanes<void, Scalar, 1>(k, index, x);
+  Vec6<Scalar> out;
+  for (int i = 0; i < 6; ++i) out(i) = x[i][0];
+  return out;
 }
 
 /// Whether the path from initial state x (t = 0) comes within hbr of the origin over the window:
-/// the certified minimum range (file comment, "Hit decision").
+/// the certified minimum range (file comment, "Hit decision"): the block kernel's screen on one
+/// lane, and the certified scan where it is undecided.
 template <typename Scalar>
 bool monte_carlo_hit(const MonteCarloEncounter<Scalar>& enc, const Vec6<Scalar>& x) noexcept {
-  if (enc.plan.empty()) return detail::coast_hit(harmonic_arc(x, enc.n), enc.pieces, enc.hbr);
+  if (enc.plan.empty()) {
+    const detail::CoastKernel<Scalar> k = detail::coast_kernel(enc, 0u);
+    Scalar lanes[6][1];
+    for (int i = 0; i < 6; ++i) lanes[i][0] = x(i);
+    detail::McArcs<Scalar, 1> h;
+    detail::mc_arcs<void, Scalar, 1>(lanes, enc.n, h);
+    std::uint8_t verdict[1];
+    detail::mc_screen_lanes<void, Scalar, 1>(k, h, verdict);
+    if (verdict[0] != detail::kMcUndecided) return verdict[0] == detail::kMcHit;
+    return detail::coast_hit(harmonic_arc(x, enc.n), enc.pieces, enc.hbr);
+  }
   const auto m = detail::plan_extremum(PlanExtremumKind::kMinRange, x, enc.n, enc.plan, enc.t0,
                                        enc.t1, enc.max_step);
   return m.ok() && m.value.value <= enc.hbr;
@@ -149,19 +197,41 @@ struct MonteCarloCount {
 /// Samples between two cancellation checks (~0.2 ms of coast work).
 inline constexpr std::size_t kMonteCarloGrain = 4096;
 
-/// Counts the hits of samples [first, first + count) of `seed` on `threads` threads (0: all
-/// cores; cw/parallel.hpp). The count does not depend on the thread count (file comment). With
-/// `cancel` the run stops early once it is set and reports kCancelled.
+namespace detail {
+
+/// A block kernel's entry (detail::mc_screen_chunk): certain hits of samples
+/// [first, first + count), count <= kMcChunk, and the offsets of the undecided ones.
 template <typename Scalar>
-Result<MonteCarloCount> monte_carlo_count(const MonteCarloEncounter<Scalar>& enc, std::uint64_t seed,
-                                          std::uint64_t first, std::uint64_t count,
-                                          unsigned threads = 1, Cancellation* cancel = nullptr) {
+using McScreen = std::uint64_t (*)(const CoastKernel<Scalar>&, std::uint64_t, std::size_t,
+                                   std::uint16_t*, std::size_t*) noexcept;
+
+/// monte_carlo_count with the coast screened by `screen` (the header's kernel or a dispatched
+/// one, cw::simd): every sample's verdict is the same whichever kernel screens it.
+template <typename Scalar>
+Result<MonteCarloCount> monte_carlo_count_with(const MonteCarloEncounter<Scalar>& enc,
+                                               std::uint64_t seed, std::uint64_t first,
+                                               std::uint64_t count, unsigned threads,
+                                               Cancellation* cancel, McScreen<Scalar> screen) {
   using R = Result<MonteCarloCount>;
   std::atomic<std::uint64_t> hits{0};
+  const CoastKernel<Scalar> kernel = coast_kernel(enc, seed);
   parallel_for(std::size_t(count), threads, [&](std::size_t b, std::size_t e) {
     std::uint64_t local = 0;
-    for (std::size_t i = b; i < e; ++i) {
-      local += monte_carlo_hit(enc, monte_carlo_sample(enc, seed, first + i)) ? 1u : 0u;
+    if (!enc.plan.empty()) {
+      for (std::size_t i = b; i < e; ++i) {
+        local += monte_carlo_hit(enc, monte_carlo_sample(enc, seed, first + i)) ? 1u : 0u;
+      }
+    } else {
+      std::uint16_t undecided[kMcChunk];
+      for (std::size_t c = b; c < e; c += kMcChunk) {
+        const std::size_t n = e - c < kMcChunk ? e - c : kMcChunk;
+        std::size_t open = 0;
+        local += screen(kernel, first + c, n, undecided, &open);
+        for (std::size_t j = 0; j < open; ++j) {
+          const Vec6<Scalar> x = monte_carlo_sample(enc, seed, first + c + undecided[j]);
+          local += coast_hit(harmonic_arc(x, enc.n), enc.pieces, enc.hbr) ? 1u : 0u;
+        }
+      }
     }
     hits.fetch_add(local, std::memory_order_relaxed);
     return 0;
@@ -170,6 +240,21 @@ Result<MonteCarloCount> monte_carlo_count(const MonteCarloEncounter<Scalar>& enc
     return R::failure(Status::kCancelled, "monte_carlo_count: cancelled");
   }
   return R::success(MonteCarloCount{hits.load(), count});
+}
+
+}  // namespace detail
+
+/// Counts the hits of samples [first, first + count) of `seed` on `threads` threads (0: all
+/// cores; cw/parallel.hpp). The count does not depend on the thread count (file comment). With
+/// `cancel` the run stops early once it is set and reports kCancelled. This is the header's build
+/// of the block kernel; cw::simd::monte_carlo_count (src/simd) runs the same kernel compiled for
+/// the CPU's widest instruction set, with the same counts.
+template <typename Scalar>
+Result<MonteCarloCount> monte_carlo_count(const MonteCarloEncounter<Scalar>& enc, std::uint64_t seed,
+                                          std::uint64_t first, std::uint64_t count,
+                                          unsigned threads = 1, Cancellation* cancel = nullptr) {
+  return detail::monte_carlo_count_with(enc, seed, first, count, threads, cancel,
+                                        &detail::mc_screen_chunk<void, Scalar>);
 }
 
 }  // namespace cw
