@@ -4,6 +4,8 @@
 
 #include <cstddef>
 
+#include "cw/detail/simd_lm_arrays.hpp"
+
 #define CW_SIMD_DECLARE_KERNELS(ns)                                                              \
   namespace cw::simd::ns {                                                                       \
   void propagate_batch(const double* x0, const double* t, double n, double* out,                \
@@ -11,6 +13,10 @@
   void propagate_batch(const float* x0, const float* t, double n, float* out,                   \
                        std::size_t count) noexcept;                                              \
   void sincos_omc(const double* x, double* s, double* c, double* omc, std::size_t count) noexcept; \
+  void lm_small_phase(const detail::LmSmallPhaseIn& in, const detail::LmKernelArrays& out,       \
+                      std::size_t count) noexcept;                                               \
+  void lm_fg_near(const detail::LmFgNearIn& in, const detail::LmKernelArrays& out,               \
+                  std::size_t count) noexcept;                                                   \
   }
 
 CW_SIMD_DECLARE_KERNELS(sse2)

@@ -73,67 +73,119 @@ inline constexpr double kLmForwardMoments = 0.5;  ///< N_k recursion forward for
 inline constexpr int kLmMoments = 22;             ///< N_0..N_22: Th^22/22! < 1e-21 for Th < 1
 inline constexpr double kLmAsymptotic = 48.0;     ///< (F): differenced asymptotic f, g for b >= this
 
-/// The five kernels (dimensionless), see the file comment.
-struct LmKernels {
-  double l0;  ///< int dth / (b + th) = ln(1 + v)
-  double t;   ///< int th / (b + th)
-  double s;   ///< int sin th / (b + th)
-  double c1;  ///< int (1 - cos th) / (b + th)
-  double x;   ///< int (th - sin th) / (b + th)
-  double c;   ///< int cos th / (b + th)
+/// The five kernels (dimensionless), see the file comment; V is double, or a batch of W states
+/// (src/simd/, detail/simd_linear_mass.hpp) computed by the same templates with the same bits.
+template <class V>
+struct LmKernelsOf {
+  V l0;  ///< int dth / (b + th) = ln(1 + v)
+  V t;   ///< int th / (b + th)
+  V s;   ///< int sin th / (b + th)
+  V c1;  ///< int (1 - cos th) / (b + th)
+  V x;   ///< int (th - sin th) / (b + th)
+  V c;   ///< int cos th / (b + th)
+};
+using LmKernels = LmKernelsOf<double>;
+
+/// Lane operations of the kernel templates below: a value type V, its mask (the type of V < V),
+/// blend, all, any. This is double's; detail/simd_linear_mass.hpp specializes it for xsimd batches.
+template <class V>
+struct LmOps {
+  using Mask = bool;
+  static double select(bool m, double a, double b) noexcept { return m ? a : b; }
+  static bool all(bool m) noexcept { return m; }
+  static bool any(bool m) noexcept { return m; }
+  static bool either(bool a, bool b) noexcept { return a || b; }
 };
 
-/// N_1(v) = 1 - log1p(v) / v = int_0^1 w v / (1 + v w) dw, v >= 0, to a few ulp.
-inline double lm_n1(double v) noexcept {
-  if (v >= kLmForwardMoments) return 1.0 - std::log1p(v) / v;
-  // sum_j (-1)^j v^(j+1) / (j + 2): alternating, terms decreasing (ratio < v < 1/2)
-  double p = v;
-  double sum = v / 2.0;
-  for (int j = 1; j < 200; ++j) {
+/// 1/k for k = 0..kLmMoments + 1 (entry 0 unused): the correctly rounded quotients 1.0 / k, so a
+/// product with an entry has the bits of the division it replaces where the code divides 1 by k.
+inline constexpr double kLmInverse[kLmMoments + 2] = {
+    0.0,        1.0 / 1,  1.0 / 2,  1.0 / 3,  1.0 / 4,  1.0 / 5,  1.0 / 6,  1.0 / 7,
+    1.0 / 8,    1.0 / 9,  1.0 / 10, 1.0 / 11, 1.0 / 12, 1.0 / 13, 1.0 / 14, 1.0 / 15,
+    1.0 / 16,   1.0 / 17, 1.0 / 18, 1.0 / 19, 1.0 / 20, 1.0 / 21, 1.0 / 22, 1.0 / 23};
+
+/// sum_(j >= 0) (-1)^j v^(j+1) / (j + k0) for 0 <= v < 1/2, in the lanes not `done` on entry
+/// (the others return `first`, untouched): alternating with decreasing terms (ratio < v), summed
+/// from `first` = v / k0 until a term no longer changes the sum (per lane: a lane that has converged
+/// keeps its sum while the others go on), at most `limit` terms.
+template <class V>
+V lm_alternating_series(const V& v, const V& first, int k0, int limit,
+                        typename LmOps<V>::Mask done) noexcept {
+  using Ops = LmOps<V>;
+  V p = v;
+  V sum = first;
+  for (int j = 1; j < limit; ++j) {
     p *= -v;
-    const double next = sum + p / double(j + 2);
-    if (next == sum) break;
-    sum = next;
+    const V next = sum + p / V(double(j + k0));
+    done = Ops::either(done, next == sum);
+    if (Ops::all(done)) break;
+    sum = Ops::select(done, sum, next);
   }
   return sum;
 }
 
-/// Moments N_0..N_K (K = kLmMoments) of the file comment; v > 0.
-inline void lm_moments(double v, double (&nk)[kLmMoments + 1]) noexcept {
-  nk[0] = std::log1p(v);
-  if (v >= kLmForwardMoments) {
-    const double iv = 1.0 / v;
-    for (int k = 1; k <= kLmMoments; ++k) nk[k] = 1.0 / double(k) - nk[k - 1] * iv;
-    return;
-  }
-  // N_K by its series, then backward.
-  constexpr int K = kLmMoments;
-  double p = v;
-  double sum = v / double(K + 1);
-  for (int j = 1; j < 400; ++j) {
-    p *= -v;
-    const double next = sum + p / double(K + j + 1);
-    if (next == sum) break;
-    sum = next;
-  }
-  nk[K] = sum;
-  for (int k = K; k >= 2; --k) nk[k - 1] = v * (1.0 / double(k) - nk[k]);
+/// N_1(v) = 1 - log1p(v) / v = int_0^1 w v / (1 + v w) dw, v >= 0, to a few ulp; l0 = log1p(v).
+template <class V>
+V lm_n1_of(const V& v, const V& l0) noexcept {
+  using Ops = LmOps<V>;
+  const typename Ops::Mask forward = v >= V(kLmForwardMoments);
+  const V by_log = V(1.0) - l0 / v;
+  if (Ops::all(forward)) return by_log;
+  // sum_j (-1)^j v^(j+1) / (j + 2): alternating, terms decreasing (ratio < v < 1/2)
+  const V series = lm_alternating_series(v, v / V(2.0), 2, 200, forward);
+  return Ops::select(forward, by_log, series);
 }
 
-/// Regime (P): Th < kLmSmallPhase.
-inline LmKernels lm_kernels_small_phase(double th, double v) noexcept {
-  double nk[kLmMoments + 1];
-  lm_moments(v, nk);
-  LmKernels k{};
+/// N_1(v) with log1p(v) computed here.
+inline double lm_n1(double v) noexcept {
+  return lm_n1_of<double>(v, v >= kLmForwardMoments ? std::log1p(v) : 0.0);
+}
+
+/// Moments N_0..N_K (K = kLmMoments) of the file comment; v > 0, l0 = log1p(v) = N_0.
+template <class V>
+void lm_moments_of(const V& v, const V& l0, V (&nk)[kLmMoments + 1]) noexcept {
+  using Ops = LmOps<V>;
+  constexpr int K = kLmMoments;
+  const typename Ops::Mask forward = v >= V(kLmForwardMoments);
+  nk[0] = l0;
+  if (Ops::all(forward)) {
+    const V iv = V(1.0) / v;
+    for (int k = 1; k <= K; ++k) nk[k] = V(kLmInverse[k]) - nk[k - 1] * iv;
+    return;
+  }
+  // N_K by its series, then backward (the lanes with v >= 1/2 forward, blended in).
+  V back[K + 1];
+  back[0] = l0;
+  back[K] = lm_alternating_series(v, v / V(double(K + 1)), K + 1, 400, forward);
+  for (int k = K; k >= 2; --k) back[k - 1] = v * (V(kLmInverse[k]) - back[k]);
+  if (!Ops::any(forward)) {
+    for (int k = 1; k <= K; ++k) nk[k] = back[k];
+    return;
+  }
+  const V iv = V(1.0) / v;
+  for (int k = 1; k <= K; ++k) nk[k] = Ops::select(forward, V(kLmInverse[k]) - nk[k - 1] * iv, back[k]);
+}
+
+/// Moments with N_0 = log1p(v) computed here.
+inline void lm_moments(double v, double (&nk)[kLmMoments + 1]) noexcept {
+  lm_moments_of<double>(v, std::log1p(v), nk);
+}
+
+/// Regime (P): Th < kLmSmallPhase; l0 = log1p(v).
+template <class V>
+LmKernelsOf<V> lm_kernels_small_phase_of(const V& th, const V& v, const V& l0) noexcept {
+  V nk[kLmMoments + 1];
+  lm_moments_of<V>(v, l0, nk);
+  LmKernelsOf<V> k{};
   k.l0 = nk[0];
   k.t = th * nk[1];
   // term_k = (-1)^.. th^k / k! N_k, accumulated from the small end for the best rounding
-  double pw[kLmMoments + 1];  // th^k / k!
-  pw[0] = 1.0;
-  for (int i = 1; i <= kLmMoments; ++i) pw[i] = pw[i - 1] * th / double(i);
-  double s = 0.0, x = 0.0, c1 = 0.0;
+  V pw[kLmMoments + 1];  // th^k / k!
+  pw[0] = V(1.0);
+  for (int i = 1; i <= kLmMoments; ++i) pw[i] = pw[i - 1] * th / V(double(i));
+  V s(0.0), x(0.0), c1(0.0);
   for (int i = kLmMoments; i >= 1; --i) {
-    const double term = pw[i] * nk[i];
+    const V term = pw[i] * nk[i];
     const bool neg = ((i - 1) / 2) % 2 == 1;  // i = 1,2: +; 3,4: -; 5,6: +; ...
     if (i % 2 == 1) {
       s += neg ? -term : term;
@@ -147,6 +199,11 @@ inline LmKernels lm_kernels_small_phase(double th, double v) noexcept {
   k.c1 = c1;
   k.c = k.l0 - k.c1;
   return k;
+}
+
+/// Regime (P): Th < kLmSmallPhase.
+inline LmKernels lm_kernels_small_phase(double th, double v) noexcept {
+  return lm_kernels_small_phase_of<double>(th, v, std::log1p(v));
 }
 
 /// f(b) - f(a) and g(b) - g(a) for a = b (1 + v), b >= kLmAsymptotic, from the asymptotic series
@@ -173,6 +230,24 @@ inline void lm_fg_differences(double b, double l0, double& df, double& dg) noexc
   }
 }
 
+/// Regime (F-) of lm_kernels_fg_aux (b < kLmAsymptotic), as a template over V: s0, c0 are sin th,
+/// cos th, (fa, ga), (fb, gb) the auxiliary functions of a = b + th and b, l0 = log1p(v).
+template <class V>
+LmKernelsOf<V> lm_kernels_fg_near(const V& th, const V& th_lo, const V& v, const V& s0, const V& c0,
+                                  const V& fa, const V& ga, const V& fb, const V& gb,
+                                  const V& l0) noexcept {
+  const V sn = s0 + th_lo * c0;
+  const V cs = c0 - th_lo * s0;
+  LmKernelsOf<V> k{};
+  k.l0 = l0;
+  k.t = th * lm_n1_of<V>(v, l0);
+  k.s = fb - cs * fa - sn * ga;
+  k.c = gb - cs * ga + sn * fa;
+  k.c1 = k.l0 - k.c;
+  k.x = k.t - k.s;
+  return k;
+}
+
 /// Regime (F): Th >= kLmSmallPhase, through the auxiliary functions f, g.
 /// `th_lo` is the rounding error of th = fl(n t) (th + th_lo = n t exactly, product_error): it is fed
 /// into sin, cos and 1 - cos to first order, so that the phase is exact to ~eps^2 and the kernels
@@ -183,24 +258,20 @@ inline void lm_fg_differences(double b, double l0, double& df, double& dg) noexc
 /// caller (lm_kernels_fg, or the batch of src/simd/linear_mass_batch.cpp across states).
 inline LmKernels lm_kernels_fg_aux(double th, double th_lo, double b, double v, double s0, double c0,
                                    const AuxFG<double>& fa, const AuxFG<double>& fb) noexcept {
+  const double l0 = std::log1p(v);
+  if (!(b >= kLmAsymptotic)) return lm_kernels_fg_near<double>(th, th_lo, v, s0, c0, fa.f, fa.g, fb.f, fb.g, l0);
+  // S = (f(b) - f(a)) + (1 - cos Th) f(a) - sin Th g(a), C = (g(b) - g(a)) + (1 - cos Th) g(a)
+  // + sin Th f(a): every term has full relative precision, so the absolute error is a few ulp of
+  // the terms, which are each at most of the size of the kernel's natural scale Th/b.
   const double sn = s0 + th_lo * c0;
-  const double cs = c0 - th_lo * s0;
   const double omc = one_minus_cos(th) + th_lo * s0;
   LmKernels k{};
-  k.l0 = std::log1p(v);
-  k.t = th * lm_n1(v);
-  if (b >= kLmAsymptotic) {
-    // S = (f(b) - f(a)) + (1 - cos Th) f(a) - sin Th g(a), C = (g(b) - g(a)) + (1 - cos Th) g(a)
-    // + sin Th f(a): every term has full relative precision, so the absolute error is a few ulp of
-    // the terms, which are each at most of the size of the kernel's natural scale Th/b.
-    double df = 0.0, dg = 0.0;
-    lm_fg_differences(b, k.l0, df, dg);
-    k.s = df + omc * fa.f - sn * fa.g;
-    k.c = dg + omc * fa.g + sn * fa.f;
-  } else {
-    k.s = fb.f - cs * fa.f - sn * fa.g;
-    k.c = fb.g - cs * fa.g + sn * fa.f;
-  }
+  k.l0 = l0;
+  k.t = th * lm_n1_of<double>(v, l0);
+  double df = 0.0, dg = 0.0;
+  lm_fg_differences(b, k.l0, df, dg);
+  k.s = df + omc * fa.f - sn * fa.g;
+  k.c = dg + omc * fa.g + sn * fa.f;
   k.c1 = k.l0 - k.c;
   k.x = k.t - k.s;
   return k;
