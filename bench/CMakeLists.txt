@@ -22,3 +22,7 @@ else()
   message(STATUS "cw bench: Boost headers not found; the Boost.Odeint peers are not built")
   target_compile_definitions(cw_bench PRIVATE CW_BENCH_HAS_ODEINT=0)
 endif()
+
+# Instructions per state under callgrind (bench/count_instructions).
+add_executable(instr_count instr_count.cpp)
+target_link_libraries(instr_count PRIVATE cw::cw cw_simd cw_warnings)
