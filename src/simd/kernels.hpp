@@ -13,6 +13,8 @@
   void propagate_batch(const float* x0, const float* t, double n, float* out,                   \
                        std::size_t count) noexcept;                                              \
   void sincos_omc(const double* x, double* s, double* c, double* omc, std::size_t count) noexcept; \
+  void lm_phase(const double* t, double n, double m0, double mdot, const detail::LmPhaseArrays& out, \
+                std::size_t count) noexcept;                                                     \
   void lm_small_phase(const detail::LmSmallPhaseIn& in, const detail::LmKernelArrays& out,       \
                       std::size_t count) noexcept;                                               \
   void lm_fg_near(const detail::LmFgNearIn& in, const detail::LmKernelArrays& out,               \

@@ -1,44 +1,16 @@
 // The batch kernels for avx2 (compiled with that instruction set's flags, cmake/CwSimd.cmake).
-// Only the kernel headers here: nothing inline from the rest of cw is instantiated with these flags.
 #include "cw/detail/simd_linear_mass.hpp"
 #include "cw/detail/simd_propagate.hpp"
 #include "cw/detail/simd_sici.hpp"
 #include "cw/detail/simd_sincos_batch.hpp"
 #include "kernels.hpp"
 
+#define CW_SIMD_KERNELS_SICI 1
+
 namespace cw::simd::avx2 {
 
 using Arch = xsimd::fma3<xsimd::avx2>;
 
-void propagate_batch(const double* x0, const double* t, double n, double* out,
-                     std::size_t count) noexcept {
-  detail::simd::propagate_batch<Arch>(x0, t, n, out, count);
-}
-
-void propagate_batch(const float* x0, const float* t, double n, float* out,
-                     std::size_t count) noexcept {
-  detail::simd::propagate_batch<Arch>(x0, t, n, out, count);
-}
-
-void sincos_omc(const double* x, double* s, double* c, double* omc, std::size_t count) noexcept {
-  detail::simd::sincos_omc_batch<Arch>(x, s, c, omc, count);
-}
-
-void lm_small_phase(const detail::LmSmallPhaseIn& in, const detail::LmKernelArrays& out,
-                    std::size_t count) noexcept {
-  detail::simd::lm_small_phase_batch<Arch>(in, out, count);
-}
-
-void lm_fg_near(const detail::LmFgNearIn& in, const detail::LmKernelArrays& out, std::size_t count) noexcept {
-  detail::simd::lm_fg_near_batch<Arch>(in, out, count);
-}
-
-void sici_batch(const double* x, double* si, double* ci, std::size_t count) noexcept {
-  detail::simd::sici_batch<Arch>(x, si, ci, count, &cw::simd::sici_scalar);
-}
-
-void sici_aux_batch(const double* x, double* f, double* g, std::size_t count) noexcept {
-  detail::simd::sici_aux_batch<Arch>(x, f, g, count, &cw::simd::sici_aux_scalar);
-}
+#include "kernels_body.inc"
 
 }  // namespace cw::simd::avx2

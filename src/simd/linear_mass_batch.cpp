@@ -55,6 +55,31 @@ struct FgBlock {
   double s[kLmBlock], c[kLmBlock], omc[kLmBlock];  ///< sin, cos, 1 - cos of th (phase_sincos)
 };
 
+/// th, th_lo, v, b of one block's states (linear_mass_particular_impl's set-up).
+struct PhaseBlock {
+  double th[kLmBlock], th_lo[kLmBlock], v[kLmBlock], b[kLmBlock];
+};
+
+void phases(const double* t, double n, double m0, double mdot, PhaseBlock& ph, std::size_t count) noexcept {
+  const detail::LmPhaseArrays out{ph.th, ph.th_lo, ph.v, ph.b};
+  switch (active_isa()) {
+#if CW_SIMD_X86
+    case Isa::kAvx512: return avx512::lm_phase(t, n, m0, mdot, out, count);
+    case Isa::kAvx2: return avx2::lm_phase(t, n, m0, mdot, out, count);
+    case Isa::kSse2: return sse2::lm_phase(t, n, m0, mdot, out, count);
+#endif
+    default:
+      for (std::size_t j = 0; j < count; ++j) {
+        const double td = t[j];
+        ph.th[j] = n * td;
+        ph.th_lo[j] = detail::product_error(n, td, ph.th[j]);
+        const double rem = detail::minus_product(m0, mdot, td);
+        ph.v[j] = (mdot * td) / rem;
+        ph.b[j] = n * (rem / mdot);
+      }
+  }
+}
+
 void small_phase_kernels(const RegimeBlock& p, KernelBlock& k) noexcept {
   const detail::LmSmallPhaseIn in{p.th, p.v, p.l0};
   switch (active_isa()) {
@@ -100,16 +125,12 @@ void fg_kernels(const RegimeBlock& f, const FgBlock& g, KernelBlock& k) noexcept
 void add_linear_mass_block(const double* t, double n, double m0, double mdot, const double* ad, double* out,
                            std::size_t count) noexcept {
   const double inv_n = 1.0 / n;
+  PhaseBlock ph;
+  phases(t, n, m0, mdot, ph, count);
   RegimeBlock p, f;  // (P) and (F) states (entries beyond count unused and never read)
   for (std::size_t j = 0; j < count; ++j) {
-    const double td = t[j];
-    if (!(td != 0.0)) continue;  // no thrust yet: the particular solution is 0
-    const double th = n * td;
-    const double th_lo = detail::product_error(n, td, th);
-    const double rem = detail::minus_product(m0, mdot, td);
-    const double v = (mdot * td) / rem;
-    const double b = n * (rem / mdot);
-    (th < detail::kLmSmallPhase ? p : f).add(j, th, th_lo, b, v);
+    if (!(t[j] != 0.0)) continue;  // no thrust yet: the particular solution is 0
+    (ph.th[j] < detail::kLmSmallPhase ? p : f).add(j, ph.th[j], ph.th_lo[j], ph.b[j], ph.v[j]);
   }
   KernelBlock k;
   small_phase_kernels(p, k);

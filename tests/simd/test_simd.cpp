@@ -14,24 +14,11 @@
 #include "cw/detail/phase_kernel.hpp"
 #include "cw/stm.hpp"
 #include "simd_dispatch.hpp"
+#include "simd_levels.hpp"
 
 namespace {
 
 using cw::simd::Isa;
-
-/// The levels to test: the one CW_SIMD forces, else every available one.
-std::vector<Isa> levels() {
-  std::vector<Isa> out;
-  const char* env = std::getenv("CW_SIMD");
-  for (Isa isa : {Isa::kScalar, Isa::kSse2, Isa::kAvx2, Isa::kAvx512}) {
-    if (!cw::simd::isa_available(isa)) continue;
-    if (env == nullptr || std::string(env) == cw::simd::isa_name(isa)) out.push_back(isa);
-  }
-  if (env != nullptr && out.empty()) {
-    std::fprintf(stderr, "CW_SIMD=%s: not available on this machine or build; nothing tested\n", env);
-  }
-  return out;
-}
 
 void report(const char* isa, const char* what, double value) {
   if (std::getenv("CW_TEST_REPORT")) std::fprintf(stderr, "measured [%s] %-50s %.3e\n", isa, what, value);
@@ -67,7 +54,7 @@ TEST_CASE("phase sin, cos, 1 - cos: within 1 ulp (1 - cos 2 ulp) of long double,
           "[simd]") {
   const std::vector<double> x = phases();
   std::vector<double> s(x.size()), c(x.size()), omc(x.size());
-  for (Isa isa : levels()) {
+  for (Isa isa : cw_test::simd_levels()) {
     REQUIRE(cw::simd::set_isa(isa));
     cw::simd::sincos_omc(x.data(), s.data(), c.data(), omc.data(), x.size());
     double worst_s = 0, worst_c = 0, worst_omc = 0;
@@ -175,7 +162,7 @@ TEMPLATE_TEST_CASE("vectorized propagate_batch gives cw::propagate's bits, withi
                    float, double) {
   using S = TestType;
   const double kMeanMotions[] = {1.2e-3, 1.0471975511965976e-3, 7.2921e-5, 1e-6};
-  for (Isa isa : levels()) {
+  for (Isa isa : cw_test::simd_levels()) {
     REQUIRE(cw::simd::set_isa(isa));
     const char* name = cw::simd::isa_name(isa);
     double worst_long = 0;
@@ -216,7 +203,7 @@ TEST_CASE("propagate_batch: each state independent of its neighbours and the chu
   std::vector<double> x0, t;
   corner_cases<double>(1.1e-3, x0, t);
   const std::size_t count = t.size();
-  for (Isa isa : levels()) {
+  for (Isa isa : cw_test::simd_levels()) {
     REQUIRE(cw::simd::set_isa(isa));
     std::vector<double> whole(6 * count), pieces(6 * count);
     cw::simd::propagate_batch(x0.data(), t.data(), 1.1e-3, whole.data(), count);

@@ -12,21 +12,11 @@
 
 #include "cw/linear_mass.hpp"
 #include "simd_dispatch.hpp"
+#include "simd_levels.hpp"
 
 namespace {
 
 using cw::simd::Isa;
-
-std::vector<Isa> lm_levels() {
-  std::vector<Isa> out;
-  const char* env = std::getenv("CW_SIMD");
-  for (Isa isa : {Isa::kScalar, Isa::kSse2, Isa::kAvx2, Isa::kAvx512}) {
-    if (cw::simd::isa_available(isa) && (env == nullptr || std::string(env) == cw::simd::isa_name(isa))) {
-      out.push_back(isa);
-    }
-  }
-  return out;
-}
 
 struct Burn {
   double n, m0, mdot;
@@ -56,7 +46,7 @@ TEST_CASE("linear_mass_propagate_batch gives cw::linear_mass_propagate's results
   const double ve[3] = {0.29, -0.29, 0.29};
   std::mt19937 rng(3);
   std::normal_distribution<double> g(0.0, 1.0);
-  for (Isa isa : lm_levels()) {
+  for (Isa isa : cw_test::simd_levels()) {
     REQUIRE(cw::simd::set_isa(isa));
     const char* name = cw::simd::isa_name(isa);
     double worst = 0.0;

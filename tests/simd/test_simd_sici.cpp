@@ -16,21 +16,11 @@
 
 #include "cw/sici.hpp"
 #include "simd_dispatch.hpp"
+#include "simd_levels.hpp"
 
 namespace {
 
 using cw::simd::Isa;
-
-std::vector<Isa> sici_levels() {
-  std::vector<Isa> out;
-  const char* env = std::getenv("CW_SIMD");
-  for (Isa isa : {Isa::kScalar, Isa::kSse2, Isa::kAvx2, Isa::kAvx512}) {
-    if (cw::simd::isa_available(isa) && (env == nullptr || std::string(env) == cw::simd::isa_name(isa))) {
-      out.push_back(isa);
-    }
-  }
-  return out;
-}
 
 struct Row {
   double x;
@@ -80,7 +70,7 @@ TEST_CASE("sici_batch: within test_sici.cpp's ulp bounds of mpmath, at every lev
   std::vector<double> xs(x.size());
   for (std::size_t i = 0; i < x.size(); ++i) xs[i] = x[order[i]];
   std::vector<double> si(xs.size()), ci(xs.size());
-  for (Isa isa : sici_levels()) {
+  for (Isa isa : cw_test::simd_levels()) {
     REQUIRE(cw::simd::set_isa(isa));
     cw::simd::sici_batch(xs.data(), si.data(), ci.data(), xs.size() - 3);  // an odd tail
     cw::simd::sici_batch(xs.data() + xs.size() - 3, si.data() + xs.size() - 3, ci.data() + xs.size() - 3, 3);
@@ -121,7 +111,7 @@ TEST_CASE("sici_batch: special values and the lanes beyond the vector range as c
                                   5e-324, 0x1p-1000, 0x1p-1001, 0.49999999999999994, 0.5, 1.0, 2.0,
                                   3.9999999999999996, 4.0, 64.0, 63.999999999999993, -7.5};
   std::vector<double> si(xs.size()), ci(xs.size());
-  for (Isa isa : sici_levels()) {
+  for (Isa isa : cw_test::simd_levels()) {
     REQUIRE(cw::simd::set_isa(isa));
     cw::simd::sici_batch(xs.data(), si.data(), ci.data(), xs.size());
     INFO(cw::simd::isa_name(isa));
@@ -159,7 +149,7 @@ TEST_CASE("sici_aux_batch: f, g within test_sici.cpp's ulp bounds of mpmath, at 
   }
   const double specials[] = {0.0, -1.0, std::numeric_limits<double>::infinity(), std::nan(""), 0.4999, 0.5, 2e6};
   std::vector<double> f(x.size()), g(x.size()), fs(7), gs(7);
-  for (Isa isa : sici_levels()) {
+  for (Isa isa : cw_test::simd_levels()) {
     REQUIRE(cw::simd::set_isa(isa));
     cw::simd::sici_aux_batch(x.data(), f.data(), g.data(), x.size());
     long double w_f = 0, w_g = 0;

@@ -10,6 +10,7 @@
 
 #include "cw/detail/linear_mass_impl.hpp"
 #include "cw/detail/simd_lm_arrays.hpp"
+#include "cw/detail/simd_math.hpp"
 
 namespace cw::detail {
 
@@ -58,6 +59,30 @@ void store_kernels(const LmKernelsOf<xsimd::batch<double, A>>& k, const LmKernel
   store_partial<A>(k.c1, out.c1, i, count);
   store_partial<A>(k.x, out.x, i, count);
   store_partial<A>(k.c, out.c, i, count);
+}
+
+/// linear_mass_particular_impl's per-state set-up (th, th_lo, v, b; detail::minus_product for the
+/// mass left) across states: exact products and sums only, so the bits of the scalar lines.
+template <class A>
+void lm_phase_batch(const double* t, double n, double m0, double mdot, const LmPhaseArrays& out,
+                    std::size_t count) noexcept {
+  using B = xsimd::batch<double, A>;
+  using Ops = PhaseOps<B>;
+  const B nb(n), m0b(m0), mdb(mdot);
+  for (std::size_t i = 0; i < count; i += B::size) {
+    const B td = load_padded<A>(t, i, count);
+    const B th = nb * td;
+    const B pq = mdb * td;
+    const B e = Ops::product_error(mdb, td, pq);
+    const B d = m0b - pq;
+    const B z = d - m0b;
+    const B d_err = (m0b - (d - z)) + (-pq - z);  // TwoSum: m0 - pq = d + d_err exactly
+    const B rem = d + (d_err - e);
+    store_partial<A>(th, out.th, i, count);
+    store_partial<A>(Ops::product_error(nb, td, th), out.th_lo, i, count);
+    store_partial<A>((mdb * td) / rem, out.v, i, count);
+    store_partial<A>(nb * (rem / mdb), out.b, i, count);
+  }
 }
 
 /// lm_kernels_small_phase per state (regime (P)), vectorized across states.

@@ -6,6 +6,12 @@
 
 namespace cw::detail {
 
+/// Per-state quantities of a linear-mass arc at times t: th = fl(n t), th_lo its rounding error,
+/// v = mdot t / rem and b = n (rem / mdot), rem = m0 - mdot t (minus_product).
+struct LmPhaseArrays {
+  double *th, *th_lo, *v, *b;
+};
+
 /// Inputs of regime (P): phase th = fl(n t), v = mdot t / (m0 - mdot t), l0 = log1p(v).
 struct LmSmallPhaseIn {
   const double* th;
