@@ -2,7 +2,9 @@
 """Merge the C++ (Google Benchmark JSON) and Python (bench_python.py JSON) results into one table:
 case | time/item | peer | cw speed-up | accuracy, followed by the issue's targets, met or missed.
 
-usage: format_results.py CPP_JSON PY_JSON [--meta KEY=VALUE ...]   (markdown on stdout)
+usage: format_results.py CPP_JSON PY_JSON [KEY=VALUE ...] [--cpp-extra=JSON ...]   (markdown on stdout)
+--cpp-extra: a later Google Benchmark JSON (a re-run subset) whose cases replace those of CPP_JSON
+of the same name (its rows are marked "re-run").
 
 Time per item: C++ single-threaded cases use CPU time (less sensitive to a shared machine), the
 threaded Strategy II scan wall time; Python cases as recorded by bench_python.py.
@@ -90,10 +92,17 @@ def fmt_time(s):
     return f"{s / 1e-9:.3g} ns"
 
 
-def load(cpp_path, py_path):
+def load(cpp_path, py_path, extra_paths=()):
     rows = {}
     with open(cpp_path) as f:
         cpp = json.load(f)
+    for path in extra_paths:
+        with open(path) as f:
+            extra = json.load(f)["benchmarks"]
+        names = {b["name"] for b in extra}
+        for b in extra:
+            b["rerun"] = True
+        cpp["benchmarks"] = [b for b in cpp["benchmarks"] if b["name"] not in names] + extra
     scale = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}
     for b in cpp["benchmarks"]:
         name = b["name"]
@@ -109,6 +118,8 @@ def load(cpp_path, py_path):
         if name.startswith(SCAN_PER_GRID):
             per_item = per_iter  # one item = the whole grid
         peer, desc, acc = CPP.get(name, (None, name, None))
+        if b.get("rerun"):
+            desc += " (re-run)"
         rows[name] = {"name": name, "desc": desc, "t": per_item, "peer": peer,
                       "err": b.get("err"), "acc_note": acc, "extra": b}
     with open(py_path) as f:
@@ -166,12 +177,9 @@ def table(rows):
     return "\n".join(out)
 
 
-def targets(rows):
-    def t(name):
-        return rows[name]["t"] if name in rows else None
-
-    lines = []
-
+def _checker(lines):
+    """check(label, value, goal, unit, higher_is_better, why): appends '- label: value (target) ->
+    MET / MISSED by f x' + why to lines."""
     def check(label, value, goal, unit, higher_is_better, why=""):
         if value is None:
             lines.append(f"- {label}: not measured")
@@ -181,26 +189,82 @@ def targets(rows):
         verdict = "MET" if ok else f"MISSED by {factor:.2f}x"
         lines.append(f"- {label}: {value:,.4g} {unit} (target {'>=' if higher_is_better else '<='} "
                      f"{goal:,.4g}) -> {verdict}{why}")
+    return check
 
+
+def _err(rows, name):
+    e = rows.get(name, {}).get("err")
+    return "n/a" if e is None else f"{e:.1e}"
+
+
+def issue14_targets(rows):
+    """The table of issue 14, in its order: value, ratio to the target, MET/MISSED, and for a miss
+    the floor measured in the same run."""
+    def t(name):
+        return rows[name]["t"] if name in rows else None
+
+    lines = []
+    check = _checker(lines)
+    ns = 1e9
+    best = next((lvl for lvl in (3, 2, 1, 0) if t(f"BM_PropagateBatchSimd<double>/{lvl}/1000000")), None)
+    if best is None:
+        check("homogeneous propagate, batch, double, 1 thread", None, 8, "ns/state", False)
+    else:
+        isa = ("scalar", "sse2", "avx2", "avx512")[best]
+        v, floor = t(f"BM_PropagateBatchSimd<double>/{best}/1000000"), t("BM_StreamBatchFloor")
+        check(f"homogeneous propagate, batch 1e6, double, 1 thread ({isa})", v * ns, 8, "ns/state", False,
+              f"; floor in the same run: streaming the batch's bytes (BM_StreamBatchFloor, no math) "
+              f"{floor * ns:.3g} ns/state" if floor else "")
+        v = t(f"BM_PropagateBatchSimd<double>/{best}/4096")
+        check(f"  same, cache-resident batch of 4096 ({isa})", v and v * ns, 8, "ns/state", False)
+    v = t("BM_LinearMassPropagateBatch")
+    check("linear-mass propagate, batch, double, 1 thread (C++, bench burn, 4096 states)", v and v * ns, 80,
+          "ns/state", False)
+    a, b = t("py.scipy.sici.batch_1e6"), t("py.sici.batch_1e6")
+    check("cwpy.sici batch vs scipy.special.sici (same run, CPU time)", a and b and a / b, 1.5, "x", True,
+          f" (max rel. err: cwpy {_err(rows, 'py.sici.batch_1e6')}, scipy {_err(rows, 'py.scipy.sici.batch_1e6')})")
+    lines.extend(strategy_ii_targets(t, rows))
+    v, vo = t("py.propagate.batch_1e6"), t("py.propagate.batch_1e6.out")
+    copy, fresh = t("py.floor.copy_1e6"), t("py.floor.fresh_output_1e6")
+    floors = []
+    if copy:
+        floors.append(f"np.copyto of the same states {1 / copy / 1e6:.3g} M states/s (1 thread)")
+    if fresh:
+        floors.append(f"allocating + first-touching a fresh output alone {1 / fresh / 1e6:.3g} M states/s")
+    why = f"; floors in the same run: {', '.join(floors)}" if floors else ""
+    check("Python batch homogeneous propagate, 2 threads, fresh output", v and 1 / v / 1e6, 100, "M states/s",
+          True, why)
+    check("  same into a caller's array (out=)", vo and 1 / vo / 1e6, 100, "M states/s", True,
+          f"; {copy / vo:.2f}x the np.copyto floor's time" if vo and copy else "")
+    a = t("py.propagate.scalar")
+    check("scalar Python call, cwpy.propagate(x0, t, n)", a and a * 1e6, 0.4, "us", False)
+    # the numba peers, side by side with their accuracy (CPU time against CPU time)
+    for name in ("py.numba.propagate.batch_1e6", "py.numba.propagate.batch_1e6.parallel",
+                 "py.numba.linear_mass.batch_1e6"):
+        peer = rows.get(name, {}).get("peer")
+        a, b = t(name), t(peer) if peer else None
+        if not (a and b):
+            lines.append(f"- cwpy vs the numba peer {name}: not measured")
+            continue
+        lines.append(f"- cwpy vs the numba peer: `{peer}` {b * ns:.3g} ns/state ({rows[peer]['extra'].get('clock')}"
+                     f", err {_err(rows, peer)}) against `{name}` {a * ns:.3g} ns/state "
+                     f"({rows[name]['extra'].get('clock')}, err {_err(rows, name)}): cwpy "
+                     f"{'faster' if a >= b else 'slower'} by {max(a / b, b / a):.2f}x")
+    return "\n".join(lines)
+
+
+def targets(rows):
+    """The targets of the issues before 14 (kept so their ratios stay visible)."""
+    def t(name):
+        return rows[name]["t"] if name in rows else None
+
+    lines = []
+    check = _checker(lines)
     ns = 1e9
     v = t("BM_Propagate<double>")
     check("homogeneous propagate, double, 1 state (C++)", v and v * ns, 20, "ns/state", False)
     v = t("BM_PropagateBatch<double>")
     check("homogeneous propagate, double, batch 1e6 (C++)", v and v * ns, 20, "ns/state", False)
-    best = None
-    for lvl in (3, 2, 1):
-        if t(f"BM_PropagateBatchSimd<double>/{lvl}/1000000"):
-            best = lvl
-            break
-    if best is not None:
-        isa = ("scalar", "sse2", "avx2", "avx512")[best]
-        v = t(f"BM_PropagateBatchSimd<double>/{best}/1000000")
-        floor = t("BM_StreamBatchFloor")
-        check(f"issue 14: homogeneous propagate, double, batch 1e6, 1 thread ({isa})", v * ns, 8,
-              "ns/state", False, f" (memory floor of that batch in the same run: "
-                                 f"{floor * ns:.3g} ns/state)" if floor else "")
-        v = t(f"BM_PropagateBatchSimd<double>/{best}/4096")
-        check(f"issue 14: same, cache-resident batch of 4096 ({isa})", v and v * ns, 8, "ns/state", False)
     v = t("BM_LinearMassPropagate<double>")
     check("linear-mass burn propagate, double (C++)", v and v * ns, 250, "ns/state", False)
     a, b = t("BM_CvodeLinear/12"), t("BM_LinearMassFinal")
@@ -216,27 +280,8 @@ def targets(rows):
           a and b and a / b, 3, "x", False)
     v = t("py.propagate.batch_1e6")
     check("Python batch homogeneous propagate", v and 1 / v / 1e6, 20, "M states/s", True)
-    check("issue 14: Python batch homogeneous propagate, 2 threads", v and 1 / v / 1e6, 100,
-          "M states/s", True)
     v = t("py.linear_mass.batch_1e6")
     check("Python batch linear-mass propagate", v and 1 / v / 1e6, 3, "M states/s", True)
-    # issue 14's table
-    v = t("BM_LinearMassPropagateBatch")
-    check("issue 14: linear-mass propagate, batch, double, 1 thread (C++)", v and v * ns, 80, "ns/state",
-          False)
-    a, b = t("py.scipy.sici.batch_1e6"), t("py.sici.batch_1e6")
-    check("issue 14: cwpy.sici batch vs scipy.special.sici (same run, CPU time)", a and b and a / b, 1.5,
-          "x", True, f" (Si/Ci max rel. err: cwpy {rows['py.sici.batch_1e6']['err']:.1e}, scipy "
-                     f"{rows['py.scipy.sici.batch_1e6']['err']:.1e})" if a and b else "")
-    a = t("py.propagate.scalar")
-    check("issue 14: scalar Python call, cwpy.propagate(x0, t, n)", a and a * 1e6, 0.4, "us", False)
-    for name in ("py.numba.propagate.batch_1e6", "py.numba.propagate.batch_1e6.parallel",
-                 "py.numba.linear_mass.batch_1e6"):
-        peer = rows.get(name, {}).get("peer")
-        a, b = t(name), t(peer) if peer else None
-        clocks = (f" ({name}: {rows[name]['extra'].get('clock')}, {peer}: {rows[peer]['extra'].get('clock')}"
-                  " time; a wall time on a loaded machine is up to 3x its CPU time)") if a and b else ""
-        check(f"cwpy vs the numba peer {name}", a and b and a / b, 1.0, "x", True, clocks)
     a, b = t("py.solve_ivp.DOP853.rtol1e-10"), t("py.linear_mass.scalar")
     check("cwpy scalar call vs solve_ivp DOP853 rtol 1e-10, per forced trajectory", a and b and a / b,
           1e4, "x", True)
@@ -249,33 +294,45 @@ def targets(rows):
         check(f"Strategy II scan, exact r_max ({label})", t(name), 1.0, "s", False)
     a, b = t("py.numpy.scan_1s.grid"), t("py.collision_map.grid_975061.threads1")
     check("Strategy II: cwpy (1 thread, CPU) vs numpy 1-s sampling (CPU)", a and b and a / b, 20, "x", True)
-    lines.extend(strategy_ii_targets(t))
     return "\n".join(lines)
 
 
-def strategy_ii_targets(t):
+def _scan_cpu(rows):
+    """CPU time (s) of the 1-thread C++ scan: the work that 2 free cores split in half."""
+    b = rows.get("BM_StrategyIIScan/1/iterations:3/real_time", {}).get("extra")
+    if not b:
+        return None
+    return b["cpu_time"] * {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}[b["time_unit"]]
+
+
+def strategy_ii_targets(t, rows):
     """Issue 14, Strategy II: the grid engine against the quadratic-form numpy scan."""
     lines = []
-    wall2 = t("py.collision_map.grid_975061.threads2")
+    cpu = _scan_cpu(rows)
+    wall_why = (f"; the wall time carries the machine's load: the 1-thread C++ scan's CPU time in this run "
+                f"is {cpu:.3g} s, i.e. {cpu / 2:.3g} s on two free cores" if cpu else "")
+    wall2 = t("py.collision_map.grid_975061.threads2")  # (issue 14's table)
     quad, cpu1 = t("py.numpy.quadform_1s.grid"), t("py.collision_map.grid_975061.threads1")
     for label, value, goal, unit, higher in (
-            ("issue 14: Strategy II scan, exact r_max, wall, 2 threads (cwpy)", wall2, 0.15, "s", False),
-            ("issue 14: Strategy II cwpy (1 thread, CPU) vs the quadratic-form numpy scan (1 thread, "
-             "CPU)", quad and cpu1 and quad / cpu1, 40, "x", True)):
+            ("Strategy II scan, 975061 cases, exact r_max, wall, 2 threads (cwpy)", wall2, 0.15, "s", False),
+            ("  same, cwpy (1 thread, CPU) vs the quadratic-form numpy scan (1 thread, CPU)",
+             quad and cpu1 and quad / cpu1, 40, "x", True)):
         if value is None:
             lines.append(f"- {label}: not measured")
             continue
         ok = value >= goal if higher else value <= goal
         factor = goal / value if higher else value / goal
         lines.append(f"- {label}: {value:,.4g} {unit} (target {'>=' if higher else '<='} {goal:,.4g})"
-                     f" -> {'MET' if ok else f'MISSED by {factor:.2f}x'}")
+                     f" -> {'MET' if ok else f'MISSED by {factor:.2f}x'}"
+                     f"{wall_why if unit == 's' and not ok else ''}")
     return lines
 
 
 def main(argv):
     cpp_path, py_path = argv[1], argv[2]
-    meta = dict(a.split("=", 1) for a in argv[3:] if "=" in a)
-    ctx, rows = load(cpp_path, py_path)
+    extra = [a.split("=", 1)[1] for a in argv[3:] if a.startswith("--cpp-extra=")]
+    meta = dict(a.split("=", 1) for a in argv[3:] if "=" in a and not a.startswith("--"))
+    ctx, rows = load(cpp_path, py_path, extra)
     print("# cw benchmark results\n")
     for k, v in meta.items():
         print(f"- {k}: {v}")
@@ -284,7 +341,9 @@ def main(argv):
               f"load average during the C++ run {ctx.get('load_avg')}, "
               f"library_build_type {ctx.get('library_build_type')}")
     print("\n" + table(rows) + "\n")
-    print("Targets:\n")
+    print("Issue 14 targets (its table; a miss names the floor measured in the same run):\n")
+    print(issue14_targets(rows))
+    print("\nEarlier targets:\n")
     print(targets(rows))
     scan = rows.get("BM_StrategyIIScan/0/iterations:3/real_time")
     if scan:
