@@ -196,10 +196,14 @@ def bench_homogeneous():
     record("py.propagate.scalar", per, 1, None, "BM_Propagate<double>",
            "cwpy.propagate(x0, t, n), one state per call: Python call overhead")
     out = cwpy.propagate(x, t, N)
-    per = best(lambda: cwpy.propagate(x, t, N), repeat=3, clock=time.perf_counter) / BATCH
+    per = best(lambda: cwpy.propagate(x, t, N), repeat=5, clock=time.perf_counter) / BATCH
     acc = state_error(out[idx], truth) if mp else None
     record("py.propagate.batch_1e6", per, BATCH, acc, "py.numpy.propagate.batch_1e6",
            f"cwpy.propagate on (1e6, 6) states and 1e6 times; wall, {THREADS} threads", clock="wall")
+    per = best(lambda: cwpy.propagate(x, t, N), repeat=5) / BATCH
+    record("py.propagate.batch_1e6.cpu", per, BATCH, acc, "py.numba.propagate.batch_1e6",
+           f"the same, process CPU time summed over its {THREADS} threads", clock="cpu")
+    bench_batch_floor(x, t, out, acc)
     outn = np_propagate(x, t, N)
     per = best(lambda: np_propagate(x, t, N), repeat=3) / BATCH
     acc = state_error(outn[idx], truth) if mp else None
@@ -216,6 +220,22 @@ def bench_homogeneous():
         RECORDS.append({"name": "acc.propagate.t=1ms", "seconds_per_item": None, "items": 1,
                         "accuracy": e_cw, "peer": None, "clock": "",
                         "note": f"cwpy err at t = 1 ms; textbook numpy err {e_np:.1e}"})
+
+
+def bench_batch_floor(x, t, out, acc):
+    """cwpy.propagate into a caller's array (out=), and what merely moving the same bytes costs."""
+    per = best(lambda: cwpy.propagate(x, t, N, out=out), repeat=7, clock=time.perf_counter) / BATCH
+    record("py.propagate.batch_1e6.out", per, BATCH, acc, "py.floor.copy_1e6",
+           f"cwpy.propagate(x, t, n, out=out) into a preallocated (1e6, 6) array; wall, {THREADS} threads",
+           clock="wall")
+    per = best(lambda: np.copyto(out, x), repeat=7, clock=time.perf_counter) / BATCH
+    record("py.floor.copy_1e6", per, BATCH, None, None,
+           "memory floor: np.copyto of the (1e6, 6) states into the preallocated output (48 B read, "
+           "48 B written per state; the kernel also reads t), wall, 1 thread", clock="wall")
+    per = best(lambda: np.empty_like(x).fill(0.0), repeat=7, clock=time.perf_counter) / BATCH
+    record("py.floor.fresh_output_1e6", per, BATCH, None, None,
+           "allocating and first-touching a fresh (1e6, 6) output (what a call without out= pays "
+           "before any math), wall, 1 thread", clock="wall")
 
 
 def side_by_side(fns, rounds=7, number=5000):
@@ -235,7 +255,9 @@ def side_by_side(fns, rounds=7, number=5000):
 
 def bench_linear_mass():
     t = spread(BATCH, 1.0, T_BURN)
-    x = np.broadcast_to(X0, (BATCH, 6))
+    # a contiguous (N, 6) array, the same for cwpy and the numba peer (a broadcast view would be
+    # copied by cwpy in every call, and not by the peer)
+    x = np.ascontiguousarray(np.broadcast_to(X0, (BATCH, 6)))
     idx = np.linspace(0, BATCH - 1, 32).astype(int)
     truth = np.array([mp_linear_mass(X0, t[i], N, M0, MDOT, VE) for i in idx]) if mp else None
     # side by side: the scalar call with one burn and the homogeneous one at the same time
@@ -254,6 +276,9 @@ def bench_linear_mass():
     record("py.linear_mass.batch_1e6", per, BATCH, acc, "py.numpy.linear_mass.batch_1e6",
            f"cwpy.propagate(burns=[LinearMassBurn]) on 1e6 (state, time) pairs; wall, {THREADS} threads",
            clock="wall")
+    per = best(lambda: cwpy.propagate(x, t, N, burns=[BURN]), repeat=3) / BATCH
+    record("py.linear_mass.batch_1e6.cpu", per, BATCH, acc, "py.numba.linear_mass.batch_1e6",
+           f"the same, process CPU time summed over its {THREADS} threads", clock="cpu")
     if scipy is not None:
         outn = np_linear_mass(x, t, N, M0, MDOT, VE)
         per = best(lambda: np_linear_mass(x, t, N, M0, MDOT, VE), repeat=3) / BATCH

@@ -112,7 +112,7 @@ def bench_homogeneous(h, x, t, n, idx, truth):
     # a fresh output per call, as cwpy.propagate returns one
     per = h.best(lambda: propagate(x, t, n, np.empty_like(x)), repeat=3) / h.BATCH
     acc = h.state_error(out[idx], truth) if truth is not None else None
-    h.record("py.numba.propagate.batch_1e6", per, h.BATCH, acc, "py.propagate.batch_1e6",
+    h.record("py.numba.propagate.batch_1e6", per, h.BATCH, acc, "py.propagate.batch_1e6.cpu",
              f"numba {numba.__version__} @njit loop over states, textbook STM, one thread, fresh output")
     propagate_parallel(x, t, n, out)
     per = h.best(lambda: propagate_parallel(x, t, n, np.empty_like(x)), repeat=3,
@@ -130,6 +130,6 @@ def bench_linear_mass(h, x, t, n, m0, mdot, a, idx, truth):
     linear_mass(x, t, n, m0, mdot, a, out)
     per = h.best(lambda: linear_mass(x, t, n, m0, mdot, a, np.empty_like(x)), repeat=3) / h.BATCH
     acc = h.state_error(out[idx], truth) if truth is not None else None
-    h.record("py.numba.linear_mass.batch_1e6", per, h.BATCH, acc, "py.linear_mass.batch_1e6",
+    h.record("py.numba.linear_mass.batch_1e6", per, h.BATCH, acc, "py.linear_mass.batch_1e6.cpu",
              f"numba {numba.__version__} @njit loop, textbook Si/Ci closed form, scipy's sici "
              "through cython_special; one thread")

@@ -1,3 +1,6 @@
+#include <algorithm>
+#include <cfloat>
+#include <cmath>
 #include <cstring>
 
 #include "burn_plan.hpp"
@@ -31,29 +34,76 @@ Array stm_batch(double n, const Array& t) {
   return out;
 }
 
-/// (N, 6) states and (N,) times -> (N, 6) states; threaded above kParallelMin states.
-Array propagate_batch(const Array& x0, const Array& t, double n) {
+/// States per pass of the batch kernel: each pass's output is checked for inf/NaN while it is still
+/// in cache (48 KB of states), instead of a second pass over the whole output.
+constexpr std::size_t kCheckBlock = 1024;
+
+/// True if none of the count values is inf or NaN: a branch-free OR of |v| > DBL_MAX over the
+/// block, which the compiler vectorizes (bindings/common.hpp's all_finite is a serial sum).
+bool block_finite(const double* v, std::size_t count) noexcept {
+  unsigned bad = 0;
+  for (std::size_t i = 0; i < count; ++i) bad |= unsigned(!(std::fabs(v[i]) <= DBL_MAX));
+  return bad == 0;
+}
+
+/// The problem flags of states [begin, end) whose output is not all finite (see common.hpp).
+int batch_problem(const double* xp, const double* tp, py::ssize_t begin, py::ssize_t end) {
+  int bad = 0;
+  for (py::ssize_t i = begin; i < end; ++i) {
+    if (!std::isfinite(tp[i])) bad |= kBadTime;
+    if (!all_finite(xp + 6 * i, 6)) bad |= kBadState;
+  }
+  return bad != 0 ? bad : kOverflow;  // finite inputs: the state is beyond float64
+}
+
+/// True if the values of the float64 C-contiguous arrays a and b overlap in memory. (Their sizes
+/// are counted in doubles: pybind11 2.10's itemsize() misreads NumPy 2's descriptor.)
+bool overlaps(const py::array& a, const py::array& b) {
+  const auto* pa = static_cast<const double*>(a.data());
+  const auto* pb = static_cast<const double*>(b.data());
+  return pa < pb + b.size() && pb < pa + a.size();
+}
+
+/// The caller's output array of propagate(..., out=): float64, C-contiguous, writeable, count x 6
+/// values (any shape), sharing no memory with the inputs (the kernel reads x0 again for the
+/// rare states it redoes, so even an exact alias is refused).
+Array output_for(const py::object& out, const Array& x0, const Array& t, py::ssize_t count) {
+  if (out.is_none()) return Array({count, py::ssize_t(6)});
+  if (!py::isinstance<py::array>(out)) throw py::type_error("out: expected a numpy.ndarray of float64");
+  const auto a = py::reinterpret_borrow<py::array>(out);
+  if (!a.dtype().is(py::dtype::of<double>())) throw py::type_error("out: expected dtype float64");
+  if (!(a.flags() & py::array::c_style)) throw py::value_error("out: must be C-contiguous");
+  if (!a.writeable()) throw py::value_error("out: must be writeable");
+  if (a.size() != 6 * count) {
+    throw py::value_error("out: must have " + std::to_string(6 * count) + " elements (one state per time), got " +
+                          std::to_string(a.size()));
+  }
+  if (overlaps(a, x0) || overlaps(a, t)) throw py::value_error("out: must not share memory with x0 or t");
+  return py::reinterpret_borrow<Array>(out);
+}
+
+/// (N, 6) states and (N,) times -> (N, 6) states (into `out` when given); threaded above
+/// kParallelMin states.
+Array propagate_batch(const Array& x0, const Array& t, double n, const py::object& out_obj) {
   raise_if(cw::check_mean_motion(n));
   require_shape(x0, "x0", 2, 6);
   require_shape(t, "t", 1, -1);
   const py::ssize_t count = x0.shape(0);
   if (t.shape(0) != count) throw py::value_error("t: must have one time per state in x0");
-  Array out({count, py::ssize_t(6)});
+  Array out = output_for(out_obj, x0, t, count);
   const double* xp = x0.data();
   const double* tp = t.data();
   double* op = out.mutable_data();
   const int flags = batch_for(count, [=](py::ssize_t begin, py::ssize_t end) {
-    // cw::propagate per state, vectorized (src/simd); a non-finite input gives a non-finite
-    // output, so the inputs are checked only where an output is not finite.
-    const auto m = std::size_t(end - begin);
-    cw::simd::propagate_batch(xp + 6 * begin, tp + begin, n, op + 6 * begin, m);
-    if (all_finite(op + 6 * begin, 6 * m)) return 0;
+    // cw::propagate per state, vectorized (src/simd), block by block; a non-finite input gives a
+    // non-finite output, so the inputs are checked only where an output is not finite.
     int bad = 0;
-    for (py::ssize_t i = begin; i < end; ++i) {
-      if (!std::isfinite(tp[i])) bad |= kBadTime;
-      if (!all_finite(xp + 6 * i, 6)) bad |= kBadState;
+    for (py::ssize_t b = begin; b < end; b += py::ssize_t(kCheckBlock)) {
+      const auto m = std::min(std::size_t(end - b), kCheckBlock);
+      cw::simd::propagate_batch(xp + 6 * b, tp + b, n, op + 6 * b, m);
+      if (!block_finite(op + 6 * b, 6 * m)) bad |= batch_problem(xp, tp, b, b + py::ssize_t(m));
     }
-    return bad != 0 ? bad : kOverflow;  // finite inputs: the state is beyond float64
+    return bad;
   });
   raise_batch_flags(flags, "x0, t, n", "the propagated state");
   return out;
@@ -136,7 +186,8 @@ Array covariance_batch(const Array& p0, const Array& t, double n) {
 
 void wrap_stm(py::module_& m) {
   m.def("stm_batch", &stm_batch, py::arg("n"), py::arg("t"));
-  m.def("propagate_batch", &propagate_batch, py::arg("x0"), py::arg("t"), py::arg("n"));
+  m.def("propagate_batch", &propagate_batch, py::arg("x0"), py::arg("t"), py::arg("n"),
+        py::arg("out") = py::none());
   m.def("propagate_one", &propagate_one, py::arg("x0"), py::arg("t"), py::arg("n"),
         py::arg("burns") = py::none());
   m.def("propagate_covariance_batch", &covariance_batch, py::arg("P0"), py::arg("t"),

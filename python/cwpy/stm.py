@@ -39,7 +39,8 @@ def stm(t: ArrayLike, *, n: Scalar) -> FloatArray:
     return out.reshape(tt.shape + (6, 6))
 
 
-def propagate(x0: ArrayLike, t: ArrayLike, n: Scalar, burns: Optional[Burns] = None) -> FloatArray:
+def propagate(x0: ArrayLike, t: ArrayLike, n: Scalar, burns: Optional[Burns] = None, *,
+              out: Optional[FloatArray] = None) -> FloatArray:
     """Propagate relative states in closed form: a coast, or a sequence of thrust arcs.
 
     Parameters
@@ -56,10 +57,15 @@ def propagate(x0: ArrayLike, t: ArrayLike, n: Scalar, burns: Optional[Burns] = N
         objects (any order: sorted by start; they must not overlap), or a plan built once with
         :func:`cwpy.burns.burn_plan`. Between and after them the states coast;
         a time inside a burn gives the state part-way through it. ``None``: coast only.
+    out : ndarray, optional
+        Coast only (``burns=None``): a C-contiguous, writeable float64 array of the result's shape,
+        sharing no memory with ``x0`` or ``t``, that receives the states and is returned (no
+        allocation: the fastest batch call when it is repeated, docs/simd.md).
 
     Returns
     -------
     ndarray, shape (broadcast(...), 6)
+        ``out`` when given.
 
     Examples
     --------
@@ -67,11 +73,13 @@ def propagate(x0: ArrayLike, t: ArrayLike, n: Scalar, burns: Optional[Burns] = N
     ...                            start=100.0, duration=600.0, dry_mass=650.0)
     >>> x = cwpy.propagate(x0, np.linspace(0.0, 3000.0, 301), n, burns=[burn])
     """
+    if out is not None:
+        return _propagate_into(x0, t, n, burns, out)
     # one float64 state, float t and n: converted and checked in C++, the burns read there from
     # their bound arcs (None: any other input, converted below)
-    out = _core.propagate_one(x0, t, n, burns)
-    if out is not None:
-        return out
+    one = _core.propagate_one(x0, t, n, burns)
+    if one is not None:
+        return one
     x = _f64(x0, "x0")
     if x.ndim == 0 or x.shape[-1] != 6:
         raise TypeError("x0: expected an array of shape (..., 6)")
@@ -80,6 +88,21 @@ def propagate(x0: ArrayLike, t: ArrayLike, n: Scalar, burns: Optional[Burns] = N
     if burns is not None:
         return _core.propagate_burns_batch(xb, tb, _scalar(n, "n"), burns).reshape(shape + (6,))
     return _core.propagate_batch(xb, tb, _scalar(n, "n")).reshape(shape + (6,))
+
+
+def _propagate_into(x0: ArrayLike, t: ArrayLike, n: Scalar, burns: Optional[Burns],
+                    out: FloatArray) -> FloatArray:
+    """``propagate(x0, t, n, out=out)``: the coast batch written into ``out`` (checked in C++)."""
+    if burns is not None:
+        raise TypeError("out: supported for a coast only (burns=None)")
+    x = _f64(x0, "x0")
+    if x.ndim == 0 or x.shape[-1] != 6:
+        raise TypeError("x0: expected an array of shape (..., 6)")
+    shape, xb, tb = _broadcast_rows(x, _f64(t, "t"), "t", "x0")
+    if getattr(out, "shape", None) != shape + (6,):
+        raise ValueError(f"out: expected shape {shape + (6,)}, got {getattr(out, 'shape', type(out).__name__)}")
+    _core.propagate_batch(xb, tb, _scalar(n, "n"), out)
+    return out
 
 
 def propagate_covariance(P0: ArrayLike, t: ArrayLike, n: Scalar) -> FloatArray:

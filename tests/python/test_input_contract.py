@@ -87,6 +87,8 @@ VALID: Dict[str, List[Any]] = {
     "radius": [6778.0], "inclination": [0.9], "j2": [1.08262668e-3], "r_earth": [6378.137],
     "conj_window": [None, (-1.0, 1.0)],
 }
+#: propagate(out=) is a caller's output array, not an input (tests/python/test_propagate_out.py).
+VALID["out"] = [None]
 #: tc of collision_map is a grid (1-D), everywhere else a time.
 SPECIAL = {("collision_map", "tc"): "tc_grid", ("evaluate_burn", "P0"): "no_P0",
            ("verify_cam", "window"): "tca_window",
