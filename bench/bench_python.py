@@ -228,6 +228,11 @@ def bench_batch_floor(x, t, out, acc):
     record("py.propagate.batch_1e6.out", per, BATCH, acc, "py.floor.copy_1e6",
            f"cwpy.propagate(x, t, n, out=out) into a preallocated (1e6, 6) array; wall, {THREADS} threads",
            clock="wall")
+    per = best(lambda: cwpy.propagate(x, t, N, out=out), repeat=7) / BATCH
+    record("py.propagate.batch_1e6.out.cpu", per, BATCH, acc, "py.floor.copy_1e6.cpu",
+           f"the same, process CPU time summed over its {THREADS} threads", clock="cpu")
+    per = best(lambda: np.copyto(out, x), repeat=7) / BATCH
+    record("py.floor.copy_1e6.cpu", per, BATCH, None, None, "the np.copyto floor in CPU time", clock="cpu")
     per = best(lambda: np.copyto(out, x), repeat=7, clock=time.perf_counter) / BATCH
     record("py.floor.copy_1e6", per, BATCH, None, None,
            "memory floor: np.copyto of the (1e6, 6) states into the preallocated output (48 B read, "

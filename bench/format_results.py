@@ -80,6 +80,7 @@ CPP["BM_StreamBatchFloor"] = (None, "memory floor of a 1e6 batch: out = t x0 (re
                               "")
 PEER_SIDE = ("BM_Cvode", "BM_Odeint", "py.numpy", "py.scipy", "py.solve_ivp", "py.numba")
 GRID_CASES = 975061
+THREADS_FREE = 2  # the cores of the issue's machine (the projections from CPU time)
 SCAN_PER_GRID = ("BM_StrategyIIScan",)  # reported per grid, not per case
 
 
@@ -234,8 +235,14 @@ def issue14_targets(rows):
     why = f"; floors in the same run: {', '.join(floors)}" if floors else ""
     check("Python batch homogeneous propagate, 2 threads, fresh output", v and 1 / v / 1e6, 100, "M states/s",
           True, why)
+    def on_free_cores(cpu_name):
+        c = t(cpu_name)
+        return (f"; its CPU time summed over the threads is {c * ns:.3g} ns/state, i.e. "
+                f"{THREADS_FREE / c / 1e6:.3g} M states/s on {THREADS_FREE} free cores" if c else "")
+    lines[-1] += on_free_cores("py.propagate.batch_1e6.cpu")
     check("  same into a caller's array (out=)", vo and 1 / vo / 1e6, 100, "M states/s", True,
-          f"; {copy / vo:.2f}x the np.copyto floor's time" if vo and copy else "")
+          (f"; {vo / copy:.2f}x the time of the np.copyto floor (1 thread)" if vo and copy else "")
+          + on_free_cores("py.propagate.batch_1e6.out.cpu"))
     a = t("py.propagate.scalar")
     check("scalar Python call, cwpy.propagate(x0, t, n)", a and a * 1e6, 0.4, "us", False)
     # the numba peers, side by side with their accuracy (CPU time against CPU time)

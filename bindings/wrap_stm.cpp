@@ -1,5 +1,3 @@
-#include <algorithm>
-#include <cfloat>
 #include <cmath>
 #include <cstring>
 
@@ -32,18 +30,6 @@ Array stm_batch(double n, const Array& t) {
   });
   raise_batch_flags(flags, "t, n", "the state-transition matrix");
   return out;
-}
-
-/// States per pass of the batch kernel: each pass's output is checked for inf/NaN while it is still
-/// in cache (48 KB of states), instead of a second pass over the whole output.
-constexpr std::size_t kCheckBlock = 1024;
-
-/// True if none of the count values is inf or NaN: a branch-free OR of |v| > DBL_MAX over the
-/// block, which the compiler vectorizes (bindings/common.hpp's all_finite is a serial sum).
-bool block_finite(const double* v, std::size_t count) noexcept {
-  unsigned bad = 0;
-  for (std::size_t i = 0; i < count; ++i) bad |= unsigned(!(std::fabs(v[i]) <= DBL_MAX));
-  return bad == 0;
 }
 
 /// The problem flags of states [begin, end) whose output is not all finite (see common.hpp).
@@ -95,15 +81,11 @@ Array propagate_batch(const Array& x0, const Array& t, double n, const py::objec
   const double* tp = t.data();
   double* op = out.mutable_data();
   const int flags = batch_for(count, [=](py::ssize_t begin, py::ssize_t end) {
-    // cw::propagate per state, vectorized (src/simd), block by block; a non-finite input gives a
-    // non-finite output, so the inputs are checked only where an output is not finite.
-    int bad = 0;
-    for (py::ssize_t b = begin; b < end; b += py::ssize_t(kCheckBlock)) {
-      const auto m = std::min(std::size_t(end - b), kCheckBlock);
-      cw::simd::propagate_batch(xp + 6 * b, tp + b, n, op + 6 * b, m);
-      if (!block_finite(op + 6 * b, 6 * m)) bad |= batch_problem(xp, tp, b, b + py::ssize_t(m));
-    }
-    return bad;
+    // cw::propagate per state, vectorized (src/simd), which also tells whether every output is
+    // finite; a non-finite input gives a non-finite output, so the inputs are checked only then.
+    const auto m = std::size_t(end - begin);
+    if (cw::simd::propagate_batch(xp + 6 * begin, tp + begin, n, op + 6 * begin, m)) return 0;
+    return batch_problem(xp, tp, begin, end);
   });
   raise_batch_flags(flags, "x0, t, n", "the propagated state");
   return out;

@@ -43,16 +43,25 @@ std::atomic<int>& active() noexcept {
   return level;
 }
 
+/// True if none of the count values is inf or NaN (in T).
 template <typename T>
-void scalar_propagate(const T* x0, const T* t, T n, T* out, std::size_t count) noexcept {
+bool all_finite(const T* v, std::size_t count) noexcept {
+  bool ok = true;
+  for (std::size_t i = 0; i < count; ++i) ok = ok && std::isfinite(v[i]);
+  return ok;
+}
+
+template <typename T>
+bool scalar_propagate(const T* x0, const T* t, T n, T* out, std::size_t count) noexcept {
   for (std::size_t i = 0; i < count; ++i) {
     const Vec6<T> x = Eigen::Map<const Vec6<T>>(x0 + 6 * i);
     Eigen::Map<Vec6<T>>(out + 6 * i) = cw::propagate(x, t[i], MeanMotion<T>(n));
   }
+  return all_finite(out, 6 * count);
 }
 
 template <typename T>
-void vector_propagate(const T* x0, const T* t, T n, T* out, std::size_t count) noexcept {
+bool vector_propagate(const T* x0, const T* t, T n, T* out, std::size_t count) noexcept {
   switch (active_isa()) {
 #if CW_SIMD_X86
     case Isa::kAvx512: return avx512::propagate_batch(x0, t, double(n), out, count);
@@ -69,19 +78,24 @@ void vector_propagate(const T* x0, const T* t, T n, T* out, std::size_t count) n
 /// cw::propagate's bits at every phase.
 constexpr double kLargePhase = 67108864.0;
 
+/// Redoes the large phases; true if any state was redone.
 template <typename T>
-void redo_large_phases(const T* x0, const T* t, T n, T* out, std::size_t count) noexcept {
+bool redo_large_phases(const T* x0, const T* t, T n, T* out, std::size_t count) noexcept {
+  bool any = false;
   for (std::size_t i = 0; i < count; ++i) {
     if (!(std::fabs(double(n) * double(t[i])) >= kLargePhase)) continue;
     const Vec6<T> x = Eigen::Map<const Vec6<T>>(x0 + 6 * i);
     Eigen::Map<Vec6<T>>(out + 6 * i) = cw::propagate(x, t[i], MeanMotion<T>(n));
+    any = true;
   }
+  return any;
 }
 
 template <typename T>
-void dispatch_propagate(const T* x0, const T* t, T n, T* out, std::size_t count) noexcept {
-  vector_propagate(x0, t, n, out, count);
-  redo_large_phases(x0, t, n, out, count);
+bool dispatch_propagate(const T* x0, const T* t, T n, T* out, std::size_t count) noexcept {
+  const bool finite = vector_propagate(x0, t, n, out, count);
+  if (redo_large_phases(x0, t, n, out, count)) return all_finite(out, 6 * count);  // (rare)
+  return finite;
 }
 
 }  // namespace
@@ -107,14 +121,14 @@ bool set_isa(Isa isa) noexcept {
   return true;
 }
 
-void propagate_batch(const double* x0, const double* t, double n, double* out,
+bool propagate_batch(const double* x0, const double* t, double n, double* out,
                      std::size_t count) noexcept {
-  dispatch_propagate(x0, t, n, out, count);
+  return dispatch_propagate(x0, t, n, out, count);
 }
 
-void propagate_batch(const float* x0, const float* t, float n, float* out,
+bool propagate_batch(const float* x0, const float* t, float n, float* out,
                      std::size_t count) noexcept {
-  dispatch_propagate(x0, t, n, out, count);
+  return dispatch_propagate(x0, t, n, out, count);
 }
 
 void sincos_omc(const double* x, double* s, double* c, double* omc, std::size_t count) noexcept {

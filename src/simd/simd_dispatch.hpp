@@ -32,11 +32,12 @@ Isa active_isa() noexcept;
 bool set_isa(Isa isa) noexcept;
 
 /// count states x0 (rows of 6, C order) at times t -> out (rows of 6): cw::propagate per state,
-/// vectorized across states (include/cw/detail/simd_propagate.hpp for the accuracy).
-void propagate_batch(const double* x0, const double* t, double n, double* out,
+/// vectorized across states (include/cw/detail/simd_propagate.hpp for the accuracy). Returns true
+/// if every output is finite (checked inside the kernel pass, not by reading out again).
+bool propagate_batch(const double* x0, const double* t, double n, double* out,
                      std::size_t count) noexcept;
-/// The same in float storage (computed in double, as cw::propagate<float>).
-void propagate_batch(const float* x0, const float* t, float n, float* out,
+/// The same in float storage (computed in double, as cw::propagate<float>; finite in float).
+bool propagate_batch(const float* x0, const float* t, float n, float* out,
                      std::size_t count) noexcept;
 
 /// sin x, cos x, 1 - cos x of count phases (rad): detail::phase_sincos per phase, vectorized

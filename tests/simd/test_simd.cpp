@@ -216,3 +216,20 @@ TEST_CASE("propagate_batch: each state independent of its neighbours and the chu
   }
   cw::simd::set_isa(cw::simd::best_isa());
 }
+
+TEST_CASE("propagate_batch tells whether every output is finite, at every level", "[simd]") {
+  // 37 states (an odd tail at every width): finite, then one NaN time, one infinite velocity.
+  std::vector<double> x0(6 * 37, 1.0), t(37, 100.0), out(6 * 37);
+  for (Isa isa : cw_test::simd_levels()) {
+    REQUIRE(cw::simd::set_isa(isa));
+    INFO(cw::simd::isa_name(isa));
+    CHECK(cw::simd::propagate_batch(x0.data(), t.data(), 1e-3, out.data(), 37));
+    t[36] = std::numeric_limits<double>::quiet_NaN();
+    CHECK_FALSE(cw::simd::propagate_batch(x0.data(), t.data(), 1e-3, out.data(), 37));
+    t[36] = 100.0;
+    x0[6 * 3 + 4] = std::numeric_limits<double>::infinity();
+    CHECK_FALSE(cw::simd::propagate_batch(x0.data(), t.data(), 1e-3, out.data(), 37));
+    x0[6 * 3 + 4] = 1.0;
+  }
+  cw::simd::set_isa(cw::simd::best_isa());
+}

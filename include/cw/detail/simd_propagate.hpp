@@ -14,6 +14,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <xsimd/xsimd.hpp>
 
 #include "cw/detail/simd_math.hpp"
@@ -42,12 +43,23 @@ void propagate_lanes(double n, double inv_n, const double (&in)[7][xsimd::batch<
   for (std::size_t j = 0; j < 6; ++j) res[j].store_aligned(out[j]);
 }
 
+/// ok &= (every lane of the block's outputs is finite in T: |value| <= T's largest; NaN fails).
+template <class A, typename T, std::size_t W>
+void and_finite(const double (&out)[6][W], xsimd::batch_bool<double, A>& ok) noexcept {
+  using B = xsimd::batch<double, A>;
+  const B limit(double(std::numeric_limits<T>::max()));
+  for (std::size_t j = 0; j < 6; ++j) ok = ok && (xsimd::abs(B::load_aligned(out[j])) <= limit);
+}
+
 /// The kernel: count states of x0 (rows of 6) at times t -> out (rows of 6), on instruction set A.
+/// Returns true if every output is finite (checked on the block while it is in registers and L1,
+/// so a caller need not read the output again).
 template <class A, typename T>
-void propagate_batch(const T* x0, const T* t, double n, T* out, std::size_t count) noexcept {
+bool propagate_batch(const T* x0, const T* t, double n, T* out, std::size_t count) noexcept {
   constexpr std::size_t W = xsimd::batch<double, A>::size;
   const double inv_n = 1.0 / n;
   PropagateBlock<W> blk;
+  xsimd::batch_bool<double, A> ok(true);
   std::size_t base = 0;
   for (; base + W <= count; base += W) {
 #pragma GCC unroll 8
@@ -57,13 +69,14 @@ void propagate_batch(const T* x0, const T* t, double n, T* out, std::size_t coun
       blk.in[6][l] = double(t[base + l]);
     }
     propagate_lanes<A>(n, inv_n, blk.in, blk.out);
+    and_finite<A, T>(blk.out, ok);
 #pragma GCC unroll 8
     for (std::size_t l = 0; l < W; ++l) {
 #pragma GCC unroll 6
       for (std::size_t j = 0; j < 6; ++j) out[6 * (base + l) + j] = T(blk.out[j][l]);
     }
   }
-  if (base == count) return;
+  if (base == count) return xsimd::all(ok);
   const std::size_t lanes = count - base;  // the tail, padded with zero states at t = 0
   for (std::size_t l = 0; l < W; ++l) {
     for (std::size_t j = 0; j < 7; ++j) blk.in[j][l] = 0.0;
@@ -73,9 +86,11 @@ void propagate_batch(const T* x0, const T* t, double n, T* out, std::size_t coun
     blk.in[6][l] = double(t[base + l]);
   }
   propagate_lanes<A>(n, inv_n, blk.in, blk.out);
+  and_finite<A, T>(blk.out, ok);  // (the padding lanes are zero states: finite)
   for (std::size_t l = 0; l < lanes; ++l) {
     for (std::size_t j = 0; j < 6; ++j) out[6 * (base + l) + j] = T(blk.out[j][l]);
   }
+  return xsimd::all(ok);
 }
 
 }  // namespace cw::detail::simd
