@@ -136,11 +136,6 @@ V lm_n1_of(const V& v, const V& l0) noexcept {
   return Ops::select(forward, by_log, series);
 }
 
-/// N_1(v) with log1p(v) computed here.
-inline double lm_n1(double v) noexcept {
-  return lm_n1_of<double>(v, v >= kLmForwardMoments ? std::log1p(v) : 0.0);
-}
-
 /// Moments N_0..N_K (K = kLmMoments) of the file comment; v > 0, l0 = log1p(v) = N_0.
 template <class V>
 void lm_moments_of(const V& v, const V& l0, V (&nk)[kLmMoments + 1]) noexcept {
@@ -164,11 +159,6 @@ void lm_moments_of(const V& v, const V& l0, V (&nk)[kLmMoments + 1]) noexcept {
   }
   const V iv = V(1.0) / v;
   for (int k = 1; k <= K; ++k) nk[k] = Ops::select(forward, V(kLmInverse[k]) - nk[k - 1] * iv, back[k]);
-}
-
-/// Moments with N_0 = log1p(v) computed here.
-inline void lm_moments(double v, double (&nk)[kLmMoments + 1]) noexcept {
-  lm_moments_of<double>(v, std::log1p(v), nk);
 }
 
 /// Regime (P): Th < kLmSmallPhase; l0 = log1p(v).
