@@ -415,6 +415,34 @@ Array propagate_burns_batch(const Array& x0, const Array& t, double n, py::handl
   return out;
 }
 
+/// propagate_burns_batch under the Schweighart-Sedwick model (cw::propagate(x0, t, model, plan)).
+Array ss_propagate_burns_batch(const Array& x0, const Array& t, const cw::SchweighartSedwick<double>& model,
+                               py::handle burns) {
+  raise_if(cw::check_model(model));
+  require_shape(x0, "x0", 2, 6);
+  require_shape(t, "t", 1, -1);
+  const py::ssize_t count = x0.shape(0);
+  if (t.shape(0) != count) throw py::value_error("t: must have one time per state in x0");
+  require_finite(t, kTimeFinite);
+  require_finite(x0, kStateFinite);
+  const Plan plan = plan_from(burns);
+  Array out({count, py::ssize_t(6)});
+  const double* xp = x0.data();
+  const double* tp = t.data();
+  double* op = out.mutable_data();
+  const int flags = batch_for(count, [=, &plan, &model](py::ssize_t begin, py::ssize_t end) {
+    int bad = 0;
+    for (py::ssize_t i = begin; i < end; ++i) {
+      const cw::Vec6<double> x = Eigen::Map<const cw::Vec6<double>>(xp + 6 * i);
+      Eigen::Map<cw::Vec6<double>>(op + 6 * i) = cw::propagate(x, tp[i], model, plan);
+      bad |= overflow_flag(op + 6 * i, 6);
+    }
+    return bad;
+  });
+  raise_batch_flags(flags, "x0, t, model, burns", "the propagated state");
+  return out;
+}
+
 #if CW_HAS_CVODE
 /// CVODE reference with a burn plan: (6,) state at t0, (N,) times -> ((N, 6) states, (N,) masses).
 py::tuple integrate_burns(const Array& x0, const Array& times, double n, double t0,
@@ -448,6 +476,8 @@ void wrap_burns(py::module_& m) {
   bind_plan(m);
   m.def("propagate_burns_batch", &propagate_burns_batch, py::arg("x0"), py::arg("t"), py::arg("n"),
         py::arg("burns"));
+  m.def("propagate_burns_batch", &ss_propagate_burns_batch, py::arg("x0"), py::arg("t"),
+        py::arg("model"), py::arg("burns"));
   m.def("vehicle_mass_batch", [](py::handle burns, const Array& t, py::handle on) {
     return vehicle_mass(plan_from(burns), t, on);
   }, py::arg("burns"), py::arg("t"), py::arg("on"));

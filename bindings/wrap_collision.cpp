@@ -78,6 +78,31 @@ py::tuple plan_extremum(cw::PlanExtremumKind kind, const Array& x0, double n, do
   return py::make_tuple(e.t, e.value);
 }
 
+using SsModel = cw::SchweighartSedwick<double>;
+
+py::tuple ss_range_extremum(const Array& x0, const SsModel& model, double t0, double t1, bool want_max) {
+  const cw::Vec6<double> x = vec6(x0, "x0");
+  const auto r = value_or_raise(want_max ? cw::max_range<double>(x, t0, t1, model)
+                                         : cw::closest_approach<double>(x, t0, t1, model));
+  return py::make_tuple(r.t, r.value);
+}
+
+py::tuple ss_max_radial(const Array& x0, const SsModel& model, double t0, double t1) {
+  const auto r = value_or_raise(cw::max_radial<double>(vec6(x0, "x0"), t0, t1, model));
+  return py::make_tuple(r.t, r.value);
+}
+
+py::tuple ss_plan_extremum(cw::PlanExtremumKind kind, const Array& x0, const SsModel& model, double t0,
+                           double t1, py::handle burns, double max_step) {
+  const cw::Vec6<double> x = vec6(x0, "x0");
+  const cw::BurnPlan<double> plan = plan_from(burns);
+  const auto r = run_interruptible([&](cw::Cancellation* cancel) {
+    return cw::plan_extremum(x, t0, t1, model, plan, kind, max_step, cancel);
+  });
+  const auto& e = value_or_raise(r);
+  return py::make_tuple(e.t, e.value);
+}
+
 /// Cases per stop check of the scans over a map's cases (~0.1 ms).
 constexpr std::size_t kScanGrain = 65536;
 
@@ -141,6 +166,11 @@ void wrap_collision(py::module_& m) {
       .value("max_radial", cw::PlanExtremumKind::kMaxRadial, "max of the radial coordinate x");
   m.def("plan_extremum", &plan_extremum, py::arg("kind"), py::arg("x0"), py::arg("n"),
         py::arg("t0"), py::arg("t1"), py::arg("burns"), py::arg("max_step"));
+  m.def("plan_extremum", &ss_plan_extremum, py::arg("kind"), py::arg("x0"), py::arg("model"),
+        py::arg("t0"), py::arg("t1"), py::arg("burns"), py::arg("max_step"));
+  m.def("range_extremum", &ss_range_extremum, py::arg("x0"), py::arg("model"), py::arg("t0"),
+        py::arg("t1"), py::arg("want_max"));
+  m.def("max_radial", &ss_max_radial, py::arg("x0"), py::arg("model"), py::arg("t0"), py::arg("t1"));
   m.def("collision_counts", &collision_counts, py::arg("r_max"), py::arg("speed"),
         py::arg("status"), py::arg("limit"), py::arg("threshold"));
   m.def("speed_histogram", &speed_histogram, py::arg("speed"), py::arg("r_max"), py::arg("status"),

@@ -1,10 +1,12 @@
 // Maneuver design (cw/maneuver.hpp): burn response and derivatives, optimal thrust direction,
 // max-min direction over a window, minimum-propellant burn. The searches release the GIL.
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "common.hpp"
 #include "cw/maneuver.hpp"
+#include "cw/schweighart_sedwick.hpp"
 #include "enums.hpp"
 
 namespace cwpy {
@@ -68,13 +70,20 @@ struct Inputs {
   cw::DesignOptions<double> opt;
 };
 
+/// The J2 model of an encounter: None (CW of the encounter's n) or a bound SchweighartSedwick.
+std::optional<cw::SchweighartSedwick<double>> model_of(py::handle model) {
+  if (model.is_none()) return std::nullopt;
+  return model.cast<cw::SchweighartSedwick<double>>();
+}
+
 Inputs inputs(const Array& x0, double n, double tc, double m0, double dry, double mdot_min,
               double mdot_max, double ve, py::handle on, py::handle mode, const Array& fixed,
-              py::handle metric) {
+              py::handle metric, py::handle model) {
   Inputs in;
   in.enc.x0 = vec6(x0, "x0");
   in.enc.n = n;
   in.enc.tc = tc;
+  in.enc.model = model_of(model);
   in.veh = {m0, dry, mdot_min, mdot_max, ve, parse_thruster(on)};
   in.opt.mode = mode_of(mode);
   in.opt.fixed = vec3(fixed, "fixed");
@@ -110,8 +119,9 @@ py::tuple best_direction(const Array& c, const Array& g, py::handle mode, const 
 
 py::dict evaluate_burn(const Array& x0, double n, double tc, double m0, double dry, double ve,
                        py::handle on, double start, double duration, double mdot, py::handle mode,
-                       const Array& fixed, py::handle metric, double window_start, double window_end) {
-  Inputs in = inputs(x0, n, tc, m0, dry, mdot, mdot, ve, on, mode, fixed, metric);
+                       const Array& fixed, py::handle metric, double window_start, double window_end,
+                       py::handle model) {
+  Inputs in = inputs(x0, n, tc, m0, dry, mdot, mdot, ve, on, mode, fixed, metric, model);
   in.opt.window_start = window_start;
   in.opt.window_end = window_end;
   return design_dict(
@@ -123,8 +133,8 @@ py::dict design_min_propellant(const Array& x0, double n, double tc, double m0, 
                                double required, py::handle mode, const Array& fixed, double start_min,
                                double end_max, int start_samples, int mdot_samples,
                                int duration_samples, py::handle metric, double window_start,
-                               double window_end) {
-  Inputs in = inputs(x0, n, tc, m0, dry, mdot_min, mdot_max, ve, on, mode, fixed, metric);
+                               double window_end, py::handle model) {
+  Inputs in = inputs(x0, n, tc, m0, dry, mdot_min, mdot_max, ve, on, mode, fixed, metric, model);
   in.opt.window_start = window_start;
   in.opt.window_end = window_end;
   in.opt.start_min = start_min;
@@ -142,11 +152,12 @@ py::dict design_min_propellant(const Array& x0, double n, double tc, double m0, 
 
 py::tuple max_min_direction(const Array& x0, double n, double m0, double dry, double ve,
                             py::handle on, double start, double duration, double mdot,
-                            double t_a, double t_b, int starts) {
+                            double t_a, double t_b, int starts, py::handle model) {
   cw::Encounter<double> enc;
   enc.x0 = vec6(x0, "x0");
   enc.n = n;
   enc.tc = t_b;
+  enc.model = model_of(model);
   const cw::ManeuverVehicle<double> veh{m0, dry, mdot, mdot, ve, parse_thruster(on)};
   const auto r = run_interruptible([&](cw::Cancellation* cancel) {
     return cw::max_min_direction<double>(enc, veh, start, duration, mdot, t_a, t_b, starts, cancel);
@@ -169,18 +180,19 @@ void wrap_maneuver(py::module_& m) {
   m.def("evaluate_burn", &evaluate_burn, py::arg("x0"), py::arg("n"), py::arg("tc"), py::arg("m0"),
         py::arg("dry_mass"), py::arg("ve"), py::arg("on"), py::arg("start"), py::arg("duration"),
         py::arg("mdot"), py::arg("mode"), py::arg("fixed"), py::arg("metric"),
-        py::arg("window_start"), py::arg("window_end"),
+        py::arg("window_start"), py::arg("window_end"), py::arg("model") = py::none(),
         "Miss at tc of one burn with the direction chosen by mode, and its gradient (dict).");
   m.def("design_min_propellant", &design_min_propellant, py::arg("x0"), py::arg("n"),
         py::arg("tc"), py::arg("m0"), py::arg("dry_mass"), py::arg("mdot_min"),
         py::arg("mdot_max"), py::arg("ve"), py::arg("on"), py::arg("required"), py::arg("mode"),
         py::arg("fixed"), py::arg("start_min"), py::arg("end_max"), py::arg("start_samples"),
         py::arg("mdot_samples"), py::arg("duration_samples"), py::arg("metric"),
-        py::arg("window_start"), py::arg("window_end"),
+        py::arg("window_start"), py::arg("window_end"), py::arg("model") = py::none(),
         "Minimum-propellant burn-then-coast reaching the metric's miss >= required (dict).");
   m.def("max_min_direction", &max_min_direction, py::arg("x0"), py::arg("n"), py::arg("m0"),
         py::arg("dry_mass"), py::arg("ve"), py::arg("on"), py::arg("start"), py::arg("duration"),
         py::arg("mdot"), py::arg("t_a"), py::arg("t_b"), py::arg("starts"),
+        py::arg("model") = py::none(),
         "(u, distance, t): the direction maximizing min |r(t)| over [t_a, t_b] after the burn.");
 }
 

@@ -3,6 +3,7 @@
 #include "burn_plan.hpp"
 #include "common.hpp"
 #include "cw/orbit.hpp"
+#include "cw/relative_model.hpp"
 #include "cw/stm.hpp"
 #include "simd_dispatch.hpp"
 
@@ -132,6 +133,32 @@ Array covariance_batch(const Array& p0, const Array& t, double n) {
   return out;
 }
 
+/// covariance_batch under the Schweighart-Sedwick model (P0 checked as there).
+Array ss_covariance_batch(const Array& p0, const Array& t, const cw::SchweighartSedwick<double>& model) {
+  raise_if(cw::check_model(model));
+  const cw::Mat6<double> p = mat6(p0, "P0");
+  if (!p.allFinite()) throw py::value_error("P0: covariance must be finite");
+  if (!(p - p.transpose()).isZero(1e-12 * p.cwiseAbs().maxCoeff())) {
+    throw py::value_error("P0: covariance must be symmetric");
+  }
+  require_shape(t, "t", 1, -1);
+  const py::ssize_t count = t.shape(0);
+  require_finite(t, kTimeFinite);
+  check_output_size("t: " + std::to_string(count) + " covariances", double(count), 36.0 * sizeof(double));
+  Array out({count, py::ssize_t(6), py::ssize_t(6)});
+  const double* tp = t.data();
+  double* op = out.mutable_data();
+  const int flags = batch_for(count, [=, &p, &model](py::ssize_t begin, py::ssize_t end) {
+    for (py::ssize_t i = begin; i < end; ++i) {
+      Eigen::Map<Eigen::Matrix<double, 6, 6, Eigen::RowMajor>>(op + 36 * i) =
+          cw::propagate_covariance(p, tp[i], model);
+    }
+    return overflow_flag(op + 36 * begin, std::size_t(36 * (end - begin)));
+  });
+  raise_batch_flags(flags, "P0, t, model", "the propagated covariance");
+  return out;
+}
+
 }  // namespace
 
 void wrap_stm(py::module_& m) {
@@ -141,6 +168,8 @@ void wrap_stm(py::module_& m) {
         py::arg("burns") = py::none());
   m.def("propagate_covariance_batch", &covariance_batch, py::arg("P0"), py::arg("t"),
         py::arg("n"));
+  m.def("propagate_covariance_batch", &ss_covariance_batch, py::arg("P0"), py::arg("t"),
+        py::arg("model"));
 }
 
 }  // namespace cwpy

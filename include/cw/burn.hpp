@@ -43,6 +43,10 @@
 /// ends (burnout included); an arc may start exactly where the previous one ends. Two arcs never
 /// thrust at the same time, whichever vehicle they belong to.
 ///
+/// Model: arc_propagate, propagate and propagate_checked take the relative-dynamics model
+/// (cw/relative_model.hpp): MeanMotion(n) for CW, a SchweighartSedwick for J2 (the arcs' SS closed
+/// forms of cw/schweighart_sedwick_burns.hpp).
+///
 /// Everything is templated on Scalar (float, double), noexcept and heap-free: BurnPlan holds its
 /// arcs in a std::array of fixed capacity kMaxArcs (default 16).
 
@@ -50,11 +54,13 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <type_traits>
 
 #include "cw/constant_acceleration.hpp"
 #include "cw/exponential_mass.hpp"
 #include "cw/linear_mass.hpp"
 #include "cw/orbit.hpp"
+#include "cw/relative_model.hpp"
 #include "cw/status.hpp"
 #include "cw/stm.hpp"
 #include "cw/types.hpp"
@@ -388,8 +394,9 @@ class BurnPlan {
 
 /// State after flying `s` seconds of `arc` (0 <= s <= effective duration) from the relative state
 /// x at the arc start: homogeneous part plus the arc's closed-form particular solution.
-template <typename Scalar>
-Vec6<Scalar> arc_propagate(const Vec6<Scalar>& x, Scalar s, MeanMotion<Scalar> n,
+/// `n` is the model (MeanMotion or SchweighartSedwick, cw/relative_model.hpp).
+template <typename Scalar, class Model, std::enable_if_t<is_relative_model_v<Model>, int> = 0>
+Vec6<Scalar> arc_propagate(const Vec6<Scalar>& x, Scalar s, const Model& n,
                            const BurnArc<Scalar>& arc) noexcept {
   const Scalar sgn = thrust_sign<Scalar>(arc.thruster());
   switch (arc.kind) {
@@ -414,9 +421,10 @@ Vec6<Scalar> arc_propagate(const Vec6<Scalar>& x, Scalar s, MeanMotion<Scalar> n
 /// up to each arc, its closed form across it (a partial arc when t falls inside), coast after.
 /// Times t < 0 (before every arc, since starts are >= 0) coast backward.
 /// Preconditions (unchecked, see propagate_checked): plan.validate() ok, n finite and > 0, t and x0
-/// finite.
-template <typename Scalar, std::size_t K>
-Vec6<Scalar> propagate(const Vec6<Scalar>& x0, Scalar t, MeanMotion<Scalar> n,
+/// finite. `n` is the model (MeanMotion or SchweighartSedwick, cw/relative_model.hpp).
+template <typename Scalar, std::size_t K, class Model,
+          std::enable_if_t<is_relative_model_v<Model>, int> = 0>
+Vec6<Scalar> propagate(const Vec6<Scalar>& x0, Scalar t, const Model& n,
                        const BurnPlan<Scalar, K>& plan) noexcept {
   Vec6<Scalar> x = x0;
   // The state x is at time last_start + last_len (kept unsummed, so the next coast length is
@@ -440,12 +448,13 @@ Vec6<Scalar> propagate(const Vec6<Scalar>& x0, Scalar t, MeanMotion<Scalar> n,
   return x;
 }
 
-/// Checked propagate: validates n, t, x0 and the plan first.
-template <typename Scalar, std::size_t K>
-Result<Vec6<Scalar>> propagate_checked(const Vec6<Scalar>& x0, Scalar t, MeanMotion<Scalar> n,
+/// Checked propagate: validates the model (n), t, x0 and the plan first.
+template <typename Scalar, std::size_t K, class Model,
+          std::enable_if_t<is_relative_model_v<Model>, int> = 0>
+Result<Vec6<Scalar>> propagate_checked(const Vec6<Scalar>& x0, Scalar t, const Model& n,
                                        const BurnPlan<Scalar, K>& plan) noexcept {
   using R = Result<Vec6<Scalar>>;
-  if (const Error e = check_mean_motion(n.value); !e.ok()) return R::failure(e.status, e.message);
+  if (const Error e = check_model(n); !e.ok()) return R::failure(e.status, e.message);
   if (const Error e = check_time(t); !e.ok()) return R::failure(e.status, e.message);
   if (!x0.allFinite()) return R::failure(Status::kInvalidArgument, "x0: state must be finite");
   if (const Error e = plan.validate(); !e.ok()) return R::failure(e.status, e.message);

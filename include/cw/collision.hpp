@@ -57,6 +57,7 @@
 #include "cw/burn.hpp"
 #include "cw/detail/collision_impl.hpp"
 #include "cw/detail/plan_extremum_impl.hpp"
+#include "cw/detail/ss_collision_impl.hpp"
 #include "cw/constants.hpp"
 #include "cw/frames.hpp"
 #include "cw/orbit.hpp"
@@ -131,6 +132,39 @@ Result<ArcExtremum<Scalar>> max_radial(const Vec6<Scalar>& x0, Scalar t0, Scalar
   return R::success(out);
 }
 
+/// max_range under the Schweighart-Sedwick model: the same certified scan on the SS coast arc
+/// (two frequencies, cw/detail/ss_collision_impl.hpp); the value from the SS propagate.
+template <typename Scalar>
+Result<ArcExtremum<Scalar>> max_range(const Vec6<Scalar>& x0, Scalar t0, Scalar t1,
+                                      const SchweighartSedwick<Scalar>& model) noexcept {
+  return detail::ss_range_extremum_checked(x0, model, t0, t1, true);
+}
+
+/// closest_approach under the Schweighart-Sedwick model (as max_range above).
+template <typename Scalar>
+Result<ArcExtremum<Scalar>> closest_approach(const Vec6<Scalar>& x0, Scalar t0, Scalar t1,
+                                             const SchweighartSedwick<Scalar>& model) noexcept {
+  return detail::ss_range_extremum_checked(x0, model, t0, t1, false);
+}
+
+/// max_radial under the Schweighart-Sedwick model: x is the in-plane harmonic
+/// c0 + c cos tau + s sin tau at tau = w t (closed form, as for CW).
+template <typename Scalar>
+Result<ArcExtremum<Scalar>> max_radial(const Vec6<Scalar>& x0, Scalar t0, Scalar t1,
+                                       const SchweighartSedwick<Scalar>& model) noexcept {
+  using R = Result<ArcExtremum<Scalar>>;
+  if (const Error e = detail::check_ss_arc(x0, model, t0, t1); !e.ok()) return R::failure(e.status, e.message);
+  const Scalar w = model.in_plane_frequency;
+  const detail::SsHarmonicArc<Scalar> a = detail::ss_harmonic_arc(x0, model);
+  if (!detail::harmonic_finite(a, Scalar(0))) return R::failure(Status::kInvalidArgument, detail::kArcOverflow);
+  const HarmonicArc<Scalar>& h = a.plane;
+  const Vec2<Scalar> m = detail::component_max(h.p(0), h.q(0), h.a(0), h.b(0), w * t0, w * t1);
+  ArcExtremum<Scalar> out;
+  out.t = m(0) == w * t0 ? t0 : (m(0) == w * t1 ? t1 : m(0) / w);
+  out.value = m(1);
+  return R::success(out);
+}
+
 /// Extremum over the window [t0, t1] (s, on the axis of x0 and of the arcs' `start`) of the motion
 /// from x0 (state at t = 0; RSW, km, km/s) under a burn plan: by `kind` (PlanExtremumKind,
 /// cw/detail/plan_extremum_impl.hpp) the closest approach min |r| (kMinRange), the maximum range
@@ -141,37 +175,42 @@ Result<ArcExtremum<Scalar>> max_radial(const Vec6<Scalar>& x0, Scalar t0, Scalar
 /// vx) refined by Brent's method on the arc's closed form (method and its limit in the detail
 /// file). Fails (kInvalidArgument, message naming the parameter) on a bad kind, n, x0, window,
 /// max_step or plan (plan.validate()); with `cancel` (cw/parallel.hpp), Status::kCancelled once it
-/// is set (polled every few hundred thrust samples).
-template <typename Scalar, std::size_t K>
+/// is set (polled every few hundred thrust samples). `n` is the model: MeanMotion(n) for CW or a
+/// SchweighartSedwick (cw/relative_model.hpp; the coast pieces then take the SS scan above).
+template <typename Scalar, std::size_t K, class Model,
+          std::enable_if_t<is_relative_model_v<Model>, int> = 0>
 Result<ArcExtremum<Scalar>> plan_extremum(const Vec6<Scalar>& x0, Scalar t0, Scalar t1,
-                                          MeanMotion<Scalar> n, const BurnPlan<Scalar, K>& plan,
+                                          const Model& n, const BurnPlan<Scalar, K>& plan,
                                           PlanExtremumKind kind, Scalar max_step = Scalar(1),
                                           Cancellation* cancel = nullptr) noexcept {
-  return detail::plan_extremum(kind, x0, n.value, plan, t0, t1, max_step, cancel);
+  return detail::plan_extremum_in(kind, x0, n, plan, t0, t1, max_step, cancel);
 }
 
 /// Closest approach min |r(t)| over [t0, t1] with a burn plan (plan_extremum, kMinRange).
-template <typename Scalar, std::size_t K>
+template <typename Scalar, std::size_t K, class Model,
+          std::enable_if_t<is_relative_model_v<Model>, int> = 0>
 Result<ArcExtremum<Scalar>> closest_approach(const Vec6<Scalar>& x0, Scalar t0, Scalar t1,
-                                             MeanMotion<Scalar> n, const BurnPlan<Scalar, K>& plan,
+                                             const Model& n, const BurnPlan<Scalar, K>& plan,
                                              Scalar max_step = Scalar(1)) noexcept {
-  return detail::plan_extremum(PlanExtremumKind::kMinRange, x0, n.value, plan, t0, t1, max_step);
+  return detail::plan_extremum_in(PlanExtremumKind::kMinRange, x0, n, plan, t0, t1, max_step);
 }
 
 /// Maximum range max |r(t)| over [t0, t1] with a burn plan (plan_extremum, kMaxRange).
-template <typename Scalar, std::size_t K>
+template <typename Scalar, std::size_t K, class Model,
+          std::enable_if_t<is_relative_model_v<Model>, int> = 0>
 Result<ArcExtremum<Scalar>> max_range(const Vec6<Scalar>& x0, Scalar t0, Scalar t1,
-                                      MeanMotion<Scalar> n, const BurnPlan<Scalar, K>& plan,
+                                      const Model& n, const BurnPlan<Scalar, K>& plan,
                                       Scalar max_step = Scalar(1)) noexcept {
-  return detail::plan_extremum(PlanExtremumKind::kMaxRange, x0, n.value, plan, t0, t1, max_step);
+  return detail::plan_extremum_in(PlanExtremumKind::kMaxRange, x0, n, plan, t0, t1, max_step);
 }
 
 /// Maximum radial coordinate (RSW x) over [t0, t1] with a burn plan (plan_extremum, kMaxRadial).
-template <typename Scalar, std::size_t K>
+template <typename Scalar, std::size_t K, class Model,
+          std::enable_if_t<is_relative_model_v<Model>, int> = 0>
 Result<ArcExtremum<Scalar>> max_radial(const Vec6<Scalar>& x0, Scalar t0, Scalar t1,
-                                       MeanMotion<Scalar> n, const BurnPlan<Scalar, K>& plan,
+                                       const Model& n, const BurnPlan<Scalar, K>& plan,
                                        Scalar max_step = Scalar(1)) noexcept {
-  return detail::plan_extremum(PlanExtremumKind::kMaxRadial, x0, n.value, plan, t0, t1, max_step);
+  return detail::plan_extremum_in(PlanExtremumKind::kMaxRadial, x0, n, plan, t0, t1, max_step);
 }
 
 /// Point of the dissertation's sphere (109) in its CW1960 frame, converted to RSW:

@@ -39,6 +39,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <limits>
 #include <type_traits>
 
@@ -99,6 +100,9 @@ struct Encounter {
   Vec6<Scalar> x0 = Vec6<Scalar>::Zero();  ///< debris relative to the vehicle at t = 0 (km, km/s)
   Scalar n = Scalar(0);                    ///< mean motion (rad/s)
   Scalar tc = Scalar(0);                   ///< time at which the miss is measured (s, > 0)
+  /// The Schweighart-Sedwick J2 model in place of CW (cw/relative_model.hpp, docs/j2.md); empty:
+  /// CW of mean motion n. n still sets the default closest-approach window (a quarter of 2 pi / n).
+  std::optional<SchweighartSedwick<Scalar>> model{};
 };
 
 /// The maneuvering vehicle: a linear-mass engine with a range of mass flows.
@@ -325,7 +329,8 @@ Result<MaxMinDirection<Scalar>> max_min_direction(const Encounter<Scalar>& enc,
                                                   Scalar t_a, Scalar t_b, int starts = 256,
                                                   Cancellation* cancel = nullptr) noexcept {
   using R = Result<MaxMinDirection<Scalar>>;
-  const Encounter<double> e{enc.x0.template cast<double>(), double(enc.n), double(t_b)};
+  Encounter<double> e = detail::to_double(enc);
+  e.tc = double(t_b);
   if (const Error er = detail::check_encounter(e); !er.ok()) return R::failure(er.status, er.message);
   const ManeuverVehicle<double> v = detail::to_double(vehicle);
   if (const Error er = detail::check_vehicle(v); !er.ok()) return R::failure(er.status, er.message);
@@ -343,12 +348,21 @@ Result<MaxMinDirection<Scalar>> max_min_direction(const Encounter<Scalar>& enc,
                       "start + duration <= t_a <= t_b (s)");
   }
   if (starts < 1 || starts > 1000000) return R::failure(Status::kInvalidArgument, "starts: must be in [1, 1e6]");
-  const double n = e.n;
+  // Under the model: CW of mean motion e.n, or e.model (SS; phases of its in-plane frequency).
+  const double n = e.model ? e.model->in_plane_frequency : e.n;
   const double te = s + d;
-  const Vec6<double> xe0 = propagate(e.x0, te, MeanMotion<double>(n));
-  const detail::Mat63d pe = (v.ve * thrust_sign<double>(v.thruster)) * detail::particular_matrix(n, d, v.m0, q);
+  const Vec6<double> xe0 =
+      detail::with_model(e.model, e.n, [&](const auto& m) { return propagate(e.x0, te, m); });
+  const detail::Mat63d pe =
+      (v.ve * thrust_sign<double>(v.thruster)) *
+      detail::with_model(e.model, e.n, [&](const auto& m) { return detail::particular_matrix(m, d, v.m0, q); });
   const double tau0 = n * (ta - te), tau1 = n * (tb - te);
-  auto f = [&](const Vec3<double>& u) { return detail::window_min(xe0, pe, n, tau0, tau1, u).f; };
+  auto window_min = [&](const Vec3<double>& u) {
+    return detail::with_model(e.model, e.n, [&](const auto& m) {
+      return detail::window_min(xe0, pe, m, tau0, tau1, u);
+    });
+  };
+  auto f = [&](const Vec3<double>& u) { return window_min(u).f; };
   // Sphere sampling; keep the best kKeep starts.
   constexpr int kKeep = 6;
   Vec3<double> keep[kKeep];
@@ -404,13 +418,15 @@ Result<MaxMinDirection<Scalar>> max_min_direction(const Encounter<Scalar>& enc,
   if (cancel != nullptr && cancel->cancelled()) {
     return R::failure(Status::kCancelled, "cancelled: the direction search was interrupted");
   }
-  const detail::ArcSample<double> m = detail::window_min(xe0, pe, n, tau0, tau1, best_u);
+  const detail::ArcSample<double> m = window_min(best_u);
   MaxMinDirection<Scalar> out;
   out.u = best_u.cast<Scalar>();
   const double tmin = m.tau == tau0 ? ta : (m.tau == tau1 ? tb : te + m.tau / n);
   out.t = Scalar(tmin);
   const Vec6<double> xe = xe0 + pe * best_u;
-  out.distance = Scalar(propagate(xe, tmin - te, MeanMotion<double>(n)).head<3>().norm());
+  const Vec6<double> x_min =
+      detail::with_model(e.model, e.n, [&](const auto& mm) { return propagate(xe, tmin - te, mm); });
+  out.distance = Scalar(x_min.head<3>().norm());
   return R::success(out);
 }
 

@@ -44,7 +44,7 @@ from .maneuver import (DIRECTIONS, METRICS, Design, DirectionMode, MissMetric, b
 from .orbit import mean_motion, mean_motion_from_period, semi_major_axis_from_period
 from .reference import CvodeMethod, Model, integrate
 from .reference_encounter import CamVerification, verify_cam
-from .schweighart_sedwick import J2_EARTH, SchweighartSedwick
+from .schweighart_sedwick import J2_EARTH, ClohessyWiltshire, SchweighartSedwick
 from .sici import sici
 from .stm import propagate, propagate_covariance, stm
 from .targeting import (collision_velocity, null_out_of_plane, radial_free_transfer_time,
@@ -89,7 +89,7 @@ __all__ = [
     # a CAM flown in the nonlinear truth (cwpy.reference_encounter)
     "CamVerification", "verify_cam",
     # J2: the Schweighart-Sedwick relative model (cwpy.schweighart_sedwick)
-    "SchweighartSedwick", "J2_EARTH",
+    "SchweighartSedwick", "ClohessyWiltshire", "J2_EARTH",
 ]
 # eccentric chief orbits (cwpy.eccentric); listed, not added from eccentric.__all__, so that type
 # checkers see the re-exports

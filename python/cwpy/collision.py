@@ -21,6 +21,7 @@ from . import _core
 from ._checks import INT_MAX, f64 as _f64, integer as _integer, scalar as _scalar, vec as _vec
 from ._deprecation import old_spellings
 from .diagnostics import check_conditioning, check_linearization
+from .schweighart_sedwick import model_argument as _model_argument
 from .typing import Burns, FloatArray, Scalar
 
 #: Why a core operation failed (``cw::Status``): the codes of :attr:`CollisionMap.status`.
@@ -229,7 +230,8 @@ def sphere_point(r0: Scalar, theta_deg: Scalar, phi_deg: Scalar) -> FloatArray:
 
 @old_spellings(positional=("x0", "n", "t0", "t1"), new_positional=3,
                new_call="max_range(x0, t0, t1, n=n)")
-def max_range(x0: ArrayLike, t0: Scalar, t1: Scalar, *, n: Scalar) -> Tuple[float, float]:
+def max_range(x0: ArrayLike, t0: Scalar, t1: Scalar, *, n: Optional[Scalar] = None,
+              model: object = None) -> Tuple[float, float]:
     """True continuous maximum of ``|r(t)|`` on a coast arc.
 
     Parameters
@@ -241,28 +243,33 @@ def max_range(x0: ArrayLike, t0: Scalar, t1: Scalar, *, n: Scalar) -> Tuple[floa
     n : float
         Mean motion, rad/s; keyword-only (the old order ``(x0, n, t0, t1)`` still works, with a
         DeprecationWarning: docs/conventions.md).
+    model : SchweighartSedwick or ClohessyWiltshire, optional
+        The dynamics in place of ``n`` (give one of the two). Under Schweighart-Sedwick the same
+        certified scan runs on the SS coast arc, harmonic at two frequencies (docs/j2.md).
 
     Returns
     -------
     (t, r) : tuple of float
         Time of the maximum (s) and the maximum range (km).
     """
-    return _core.range_extremum(_vec(x0, "x0", 6), _scalar(n, "n"), _scalar(t0, "t0"),
+    return _core.range_extremum(_vec(x0, "x0", 6), _model_argument(n, model), _scalar(t0, "t0"),
                                 _scalar(t1, "t1"), True)
 
 
 @old_spellings(positional=("x0", "n", "t0", "t1"), new_positional=3,
                new_call="max_radial(x0, t0, t1, n=n)")
-def max_radial(x0: ArrayLike, t0: Scalar, t1: Scalar, *, n: Scalar) -> Tuple[float, float]:
+def max_radial(x0: ArrayLike, t0: Scalar, t1: Scalar, *, n: Optional[Scalar] = None,
+               model: object = None) -> Tuple[float, float]:
     """Maximum of the radial coordinate (RSW x) on a coast arc: ``(t, x)`` in s and km
     (arguments as :func:`max_range`)."""
-    return _core.max_radial(_vec(x0, "x0", 6), _scalar(n, "n"), _scalar(t0, "t0"), _scalar(t1, "t1"))
+    return _core.max_radial(_vec(x0, "x0", 6), _model_argument(n, model), _scalar(t0, "t0"),
+                            _scalar(t1, "t1"))
 
 
 @old_spellings(positional=("x0", "n", "t0", "t1", "burns"), new_positional=3,
                new_call="closest_approach(x0, t0, t1, n=n, burns=burns)")
-def closest_approach(x0: ArrayLike, t0: Scalar, t1: Scalar, *, n: Scalar,
-                     burns: Optional[Burns] = ()) -> Tuple[float, float]:
+def closest_approach(x0: ArrayLike, t0: Scalar, t1: Scalar, *, n: Optional[Scalar] = None,
+                     burns: Optional[Burns] = (), model: object = None) -> Tuple[float, float]:
     """Closest approach ``min |r(t)|`` over ``[t0, t1]``.
 
     Exact for a coast arc: the roots of ``d|r|^2/dt`` are bracketed by a certified scan (no
@@ -281,6 +288,8 @@ def closest_approach(x0: ArrayLike, t0: Scalar, t1: Scalar, *, n: Scalar,
         Thrust arcs (times on the axis of ``x0``): the window is split at their starts and ends,
         coast segments solved exactly, thrust segments sampled densely and refined
         (:func:`cwpy.evasion.closest_approach`).
+    model : SchweighartSedwick or ClohessyWiltshire, optional
+        The dynamics in place of ``n`` (give one of the two; :func:`max_range`).
 
     Returns
     -------
@@ -289,6 +298,6 @@ def closest_approach(x0: ArrayLike, t0: Scalar, t1: Scalar, *, n: Scalar,
     """
     if burns is not None and (not hasattr(burns, "__len__") or len(burns) > 0):
         from .evasion import closest_approach as _with_burns
-        return _with_burns(x0, t0, t1, n=n, burns=burns)
-    return _core.range_extremum(_vec(x0, "x0", 6), _scalar(n, "n"), _scalar(t0, "t0"),
+        return _with_burns(x0, t0, t1, n=n, burns=burns, model=model)
+    return _core.range_extremum(_vec(x0, "x0", 6), _model_argument(n, model), _scalar(t0, "t0"),
                                 _scalar(t1, "t1"), False)

@@ -24,6 +24,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from . import _core
+from .schweighart_sedwick import model_argument as _model_argument
 from ._deprecation import old_spellings
 from ._checks import hard_body_radii, scalar as _scalar, vec as _vec
 from .diagnostics import check_linearization
@@ -87,11 +88,12 @@ def segments(burns: Optional[Burns], t0: Scalar, t1: Scalar) -> List[Tuple[float
     return out
 
 
-def _extremum(kind: str, x0, n, t0, t1, burns, max_step: float) -> Tuple[float, float]:
+def _extremum(kind: str, x0, n, t0, t1, burns, max_step: float,
+              model: object = None) -> Tuple[float, float]:
     if kind not in _KINDS:
         raise ValueError(f"kind: expected one of {_KINDS}")
     x = _x0(x0)
-    n = _scalar(n, "n")
+    n = _model_argument(n, model)  # the mean motion (float) or a SchweighartSedwick
     if not (max_step > 0.0):
         raise ValueError("max_step: must be > 0")
     plan = burn_plan(burns)  # validates types, overlap and mass bookkeeping
@@ -103,7 +105,7 @@ def _extremum(kind: str, x0, n, t0, t1, burns, max_step: float) -> Tuple[float, 
     return float(t), float(v)
 
 
-def _coast_extremum(kind: str, x: np.ndarray, n: float, t0: float, t1: float) -> Tuple[float, float]:
+def _coast_extremum(kind: str, x: np.ndarray, n, t0: float, t1: float) -> Tuple[float, float]:
     if kind == "max_radial":
         t, v = _core.max_radial(x, n, t0, t1)
     else:
@@ -113,8 +115,9 @@ def _coast_extremum(kind: str, x: np.ndarray, n: float, t0: float, t1: float) ->
 
 @old_spellings(positional=("x0", "n", "t0", "t1", "burns", "max_step"), new_positional=3,
                new_call="closest_approach(x0, t0, t1, n=n, burns=burns)")
-def closest_approach(x0: ArrayLike, t0: Scalar, t1: Scalar, *, n: Scalar,
-                     burns: Optional[Burns] = None, max_step: Scalar = 1.0) -> Tuple[float, float]:
+def closest_approach(x0: ArrayLike, t0: Scalar, t1: Scalar, *, n: Optional[Scalar] = None,
+                     burns: Optional[Burns] = None, max_step: Scalar = 1.0,
+                     model: object = None) -> Tuple[float, float]:
     """Closest approach ``min |r(t)|`` over ``[t0, t1]``, with or without burns.
 
     Parameters
@@ -132,38 +135,46 @@ def closest_approach(x0: ArrayLike, t0: Scalar, t1: Scalar, *, n: Scalar,
         (step <= ``max_step``) and Brent refinement of ``r . v = 0`` on the closed form.
     max_step : float, optional
         Largest sampling step on thrust segments, s (at least 64 samples per segment).
+    model : SchweighartSedwick or ClohessyWiltshire, optional
+        The dynamics in place of ``n`` (give one of the two); under Schweighart-Sedwick the coast
+        segments take the same certified scan on the two-frequency SS arc (docs/j2.md).
 
     Returns
     -------
     (t, distance) : tuple of float
         Time of closest approach (s) and the distance there (km).
     """
-    return _extremum("min_range", x0, n, t0, t1, burns, max_step)
+    return _extremum("min_range", x0, n, t0, t1, burns, max_step, model)
 
 
 @old_spellings(positional=("x0", "n", "t0", "t1", "burns", "max_step"), new_positional=3,
                new_call="max_range(x0, t0, t1, n=n, burns=burns)")
-def max_range(x0: ArrayLike, t0: Scalar, t1: Scalar, *, n: Scalar, burns: Optional[Burns] = None,
-              max_step: Scalar = 1.0) -> Tuple[float, float]:
-    """Maximum ``|r(t)|`` over ``[t0, t1]`` with burns: ``(t, r_max)`` in s and km."""
-    return _extremum("max_range", x0, n, t0, t1, burns, max_step)
+def max_range(x0: ArrayLike, t0: Scalar, t1: Scalar, *, n: Optional[Scalar] = None,
+              burns: Optional[Burns] = None, max_step: Scalar = 1.0,
+              model: object = None) -> Tuple[float, float]:
+    """Maximum ``|r(t)|`` over ``[t0, t1]`` with burns: ``(t, r_max)`` in s and km (``model=`` as
+    :func:`closest_approach`)."""
+    return _extremum("max_range", x0, n, t0, t1, burns, max_step, model)
 
 
 @old_spellings(positional=("x0", "n", "t0", "t1", "burns", "max_step"), new_positional=3,
                new_call="max_radial(x0, t0, t1, n=n, burns=burns)")
-def max_radial(x0: ArrayLike, t0: Scalar, t1: Scalar, *, n: Scalar, burns: Optional[Burns] = None,
-               max_step: Scalar = 1.0) -> Tuple[float, float]:
+def max_radial(x0: ArrayLike, t0: Scalar, t1: Scalar, *, n: Optional[Scalar] = None,
+               burns: Optional[Burns] = None, max_step: Scalar = 1.0,
+               model: object = None) -> Tuple[float, float]:
     """Maximum of the radial coordinate (RSW x; the dissertation's y) over ``[t0, t1]`` with
-    burns: ``(t, y_max)`` in s and km."""
-    return _extremum("max_radial", x0, n, t0, t1, burns, max_step)
+    burns: ``(t, y_max)`` in s and km (``model=`` as :func:`closest_approach`)."""
+    return _extremum("max_radial", x0, n, t0, t1, burns, max_step, model)
 
 
 @old_spellings(positional=("x0", "n", "t", "burns"), new_positional=2,
                new_call="miss_distance(x0, t, n=n, burns=burns)")
-def miss_distance(x0: ArrayLike, t: Scalar, *, n: Scalar, burns: Optional[Burns] = None) -> float:
-    """``|r(t)|`` (km) at time ``t`` (s) with the burn plan (the dissertation's r(t_c))."""
+def miss_distance(x0: ArrayLike, t: Scalar, *, n: Optional[Scalar] = None,
+                  burns: Optional[Burns] = None, model: object = None) -> float:
+    """``|r(t)|`` (km) at time ``t`` (s) with the burn plan (the dissertation's r(t_c));
+    ``model=`` in place of ``n`` as :func:`cwpy.propagate`."""
     from .stm import propagate
-    return float(np.linalg.norm(propagate(_x0(x0), float(t), n, burns=burns)[:3]))
+    return float(np.linalg.norm(propagate(_x0(x0), float(t), n, burns=burns, model=model)[:3]))
 
 
 def _initial_mass(b) -> Optional[float]:

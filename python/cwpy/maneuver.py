@@ -27,6 +27,9 @@ from ._deprecation import old_spellings
 from .burns import LinearMassBurn
 from .collision_probability import collision_probability
 from .evasion import closest_approach
+from .schweighart_sedwick import (core_model as _core_model, mean_motion_of as _mean_motion_of,
+                                  model_argument as _model_argument,
+                                  model_keywords as _model_keywords)
 from .stm import propagate, propagate_covariance
 from .typing import (Burns, DirectionArg, DirectionName, FloatArray, MissMetricArg, MissMetricName,
                      Scalar, ThrusterArg, ThrusterName, Vector)
@@ -91,6 +94,12 @@ def _mode(direction) -> Tuple["_core.DirectionMode", np.ndarray, str]:
 
 def _thruster(on: ThrusterArg) -> "_core.Thruster":
     return _enum(on, "on", _core.Thruster)
+
+
+def _dynamics(n: Optional[Scalar], model: object):
+    """The resolved model of the n / model pair (schweighart_sedwick.model_argument), with n
+    converted as every other number here (Quantities in rad/s)."""
+    return _model_argument(None if n is None else _num(n, "n"), model)
 
 
 def _x0(x0: ArrayLike) -> FloatArray:
@@ -223,28 +232,28 @@ class Design:
         return d
 
 
-def _pc_with_burns(x0: FloatArray, P0: FloatArray, tc: float, n: float, hbr: float,
+def _pc_with_burns(x0: FloatArray, P0: FloatArray, tc: float, n, hbr: float,
                    burns: Burns) -> float:
     """Short-encounter Pc at the closest approach ``tc`` of the trajectory flown with
     ``burns``: the burns are deterministic, so the covariance evolves with the STM alone,
-    P(t) = Phi(t) P0 Phi(t)^T (exact for the linear dynamics)."""
-    x = propagate(x0, tc, n, burns=burns)
-    P = propagate_covariance(P0, tc, n)
+    P(t) = Phi(t) P0 Phi(t)^T (exact for the linear dynamics). ``n``: a resolved model."""
+    x = propagate(x0, tc, burns=burns, **_model_keywords(n))
+    P = propagate_covariance(P0, tc, **_model_keywords(n))
     return float(collision_probability(x[:3], x[3:], P[:3, :3], hbr))
 
 
-def _finish(raw: Mapping[str, Any], x0: FloatArray, n: float, tc: float, m0: float,
+def _finish(raw: Mapping[str, Any], x0: FloatArray, n, tc: float, m0: float,
             dry_mass: float, ve: float, on: ThrusterArg, required: Optional[float],
             radii: Tuple[float, float], name: _DirectionChoice, window: Optional[Vector],
             P0: Optional[ArrayLike], metric: MissMetricArg) -> Design:
     u = np.asarray(raw["u"], dtype=np.float64)
     vev = float(ve) * u
-    w = encounter_window(tc, n) if window is None else _window_arg(window)
+    w = encounter_window(tc, _mean_motion_of(n)) if window is None else _window_arg(window)
     burns = []
     if raw["duration"] > 0.0:
         burns = [LinearMassBurn(m0=m0, mdot=raw["mdot"], ve=vev, on=on, start=raw["start"],
                                 duration=raw["duration"], dry_mass=dry_mass)]
-    t_ca, d_ca = closest_approach(x0, w[0], w[1], n=n, burns=burns)
+    t_ca, d_ca = closest_approach(x0, w[0], w[1], burns=burns, **_model_keywords(n))
     end = raw["start"] + raw["duration"]
     prop = raw["propellant"]
     dv = float(ve) * math.log(m0 / (m0 - prop)) if prop > 0.0 else 0.0
@@ -254,7 +263,7 @@ def _finish(raw: Mapping[str, Any], x0: FloatArray, n: float, tc: float, m0: flo
         P0 = _covariance(P0)
         if not hbr > 0.0:
             raise ValueError("hbr: the Pc with P0 needs a hard-body radius > 0 (km)")
-        t_cc, _ = closest_approach(x0, w[0], w[1], n=n)
+        t_cc, _ = closest_approach(x0, w[0], w[1], **_model_keywords(n))
         pc_before = _pc_with_burns(x0, P0, t_cc, n, hbr, [])
         pc_after = _pc_with_burns(x0, P0, t_ca, n, hbr, burns) if burns else pc_before
     return Design(required_miss=required, radii=(float(radii[0]), float(radii[1])), direction=name,
@@ -301,7 +310,8 @@ _MIN_PROPELLANT_OLD = ("x0", "n", "tc", "m0", "dry_mass", "ve", "mdot_range", "r
                renamed={"radii": "hbr", "covariance": "P0"},
                new_call="min_propellant_burn(x0, tc, n=n, m0=..., dry_mass=..., ve=..., "
                         "mdot_range=..., required_miss=...)")
-def min_propellant_burn(x0: ArrayLike, tc: Scalar, *, n: Scalar, m0: Scalar, dry_mass: Scalar,
+def min_propellant_burn(x0: ArrayLike, tc: Scalar, *, n: Optional[Scalar] = None, m0: Scalar,
+                        dry_mass: Scalar,
                         ve: Scalar, mdot_range: Union[Scalar, Vector], required_miss: Scalar,
                         hbr: Union[Scalar, Vector] = 0.0,
                         direction: Union[DirectionArg, Vector] = "free",
@@ -309,7 +319,7 @@ def min_propellant_burn(x0: ArrayLike, tc: Scalar, *, n: Scalar, m0: Scalar, dry
                         end_max: Optional[Scalar] = None, window: Optional[Vector] = None,
                         P0: Optional[ArrayLike] = None, start_samples: int = 48,
                         mdot_samples: int = 7, duration_samples: int = 24,
-                        metric: MissMetricArg = DEFAULT_METRIC) -> Design:
+                        metric: MissMetricArg = DEFAULT_METRIC, model: object = None) -> Design:
     """Minimum-propellant burn (then coast) that makes the miss at least
     ``required_miss + hbr``: by default the closest approach over ``window`` (certified),
     or with ``metric="tc"`` the dissertation's ``|r(tc)|``.
@@ -358,6 +368,10 @@ def min_propellant_burn(x0: ArrayLike, tc: Scalar, *, n: Scalar, m0: Scalar, dry
         The miss the requirement constrains (:data:`METRICS`). The default, the closest
         approach, is the safe one; ``"tc"`` reproduces the dissertation (e.g. a normal-axis
         burn for ``|r(tc)| = 1 km`` at 220 km, t_c = 2667 s, passes 0.38 m from the vehicle).
+    model : SchweighartSedwick or ClohessyWiltshire, optional
+        The dynamics in place of ``n`` (give one of the two; docs/j2.md): with a
+        :class:`cwpy.SchweighartSedwick` the burn response, the coast and the certified closest
+        approach are the J2 ones (the default window still spans a quarter of ``2 pi / n``).
 
     Returns
     -------
@@ -370,8 +384,9 @@ def min_propellant_burn(x0: ArrayLike, tc: Scalar, *, n: Scalar, m0: Scalar, dry
         admissible burn reaches the requirement.
     """
     x = _x0(x0)
-    n, tc, m0, dry, ve = (_num(v, k) for v, k in ((n, "n"), (tc, "tc"), (m0, "m0"),
-                                                  (dry_mass, "dry_mass"), (ve, "ve")))
+    dyn = _dynamics(n, model)
+    tc, m0, dry, ve = (_num(v, k) for v, k in ((tc, "tc"), (m0, "m0"),
+                                               (dry_mass, "dry_mass"), (ve, "ve")))
     lo, hi = _flow_range(mdot_range)
     lo, hi = _num(lo, "mdot_range"), _num(hi, "mdot_range")
     rv, rd = _radii(hbr)
@@ -379,14 +394,16 @@ def min_propellant_burn(x0: ArrayLike, tc: Scalar, *, n: Scalar, m0: Scalar, dry
     if not (math.isfinite(req) and req >= 0.0):
         raise ValueError("required_miss: must be finite and >= 0 (km)")
     mode, fixed, name = _mode(direction)
-    raw = _core.design_min_propellant(x, n, tc, m0, dry, lo, hi, ve, _thruster(on), req + rv + rd, mode,
+    raw = _core.design_min_propellant(x, _mean_motion_of(dyn), tc, m0, dry, lo, hi, ve, _thruster(on),
+                                      req + rv + rd, mode,
                                       fixed, _num(start_min, "start_min"),
                                       math.nan if end_max is None else _num(end_max, "end_max"),
                                       _integer(start_samples, "start_samples", 2),
                                       _integer(mdot_samples, "mdot_samples", 2),
                                       _integer(duration_samples, "duration_samples", 2),
-                                      _metric(metric), *_window_arg(window))
-    return _finish(raw, x, n, tc, m0, dry, ve, on, req + rv + rd, (rv, rd), name, window,
+                                      _metric(metric), *_window_arg(window),
+                                      model=_core_model(dyn))
+    return _finish(raw, x, dyn, tc, m0, dry, ve, on, req + rv + rd, (rv, rd), name, window,
                    P0, metric)
 
 
@@ -395,26 +412,29 @@ def min_propellant_burn(x0: ArrayLike, tc: Scalar, *, n: Scalar, m0: Scalar, dry
                new_positional=2, renamed={"covariance": "P0"},
                new_call="evaluate_burn(x0, tc, n=n, m0=..., dry_mass=..., ve=..., start=..., "
                         "duration=..., mdot=...)")
-def evaluate_burn(x0: ArrayLike, tc: Scalar, *, n: Scalar, m0: Scalar, dry_mass: Scalar,
+def evaluate_burn(x0: ArrayLike, tc: Scalar, *, n: Optional[Scalar] = None, m0: Scalar,
+                  dry_mass: Scalar,
                   ve: Scalar, start: Scalar, duration: Scalar, mdot: Scalar,
                   direction: Union[DirectionArg, Vector] = "free", on: ThrusterArg = "chief",
                   window: Optional[Vector] = None, P0: Optional[ArrayLike] = None,
                   metric: MissMetricArg = DEFAULT_METRIC,
-                  hbr: Union[Scalar, Vector] = 0.0) -> Design:
+                  hbr: Union[Scalar, Vector] = 0.0, model: object = None) -> Design:
     """Miss of a given burn, the direction chosen by ``direction`` (e.g. the dissertation's
     always-on burn: ``start=0, duration=tc, direction="equal"``): by default the certified
     closest approach over ``window``, with ``metric="tc"`` the distance at ``tc``. Arguments as
     :func:`min_propellant_burn` (everything after ``tc`` keyword-only); ``hbr`` (km, a radius or
-    the pair) is the hard-body radius of ``pc_before``/``pc_after``, needed (> 0) with ``P0``."""
+    the pair) is the hard-body radius of ``pc_before``/``pc_after``, needed (> 0) with ``P0``;
+    ``model=`` in place of ``n`` as :func:`min_propellant_burn`."""
     x = _x0(x0)
+    dyn = _dynamics(n, model)
     radii = _radii(hbr)
     mode, fixed, name = _mode(direction)
-    raw = _core.evaluate_burn(x, _num(n, "n"), _num(tc, "tc"), _num(m0, "m0"),
+    raw = _core.evaluate_burn(x, _mean_motion_of(dyn), _num(tc, "tc"), _num(m0, "m0"),
                               _num(dry_mass, "dry_mass"), _num(ve, "ve"), _thruster(on),
                               _num(start, "start"),
                               _num(duration, "duration"), _num(mdot, "mdot"), mode, fixed,
-                              _metric(metric), *_window_arg(window))
-    return _finish(raw, x, _num(n, "n"), _num(tc, "tc"), _num(m0, "m0"), _num(dry_mass, "dry_mass"),
+                              _metric(metric), *_window_arg(window), model=_core_model(dyn))
+    return _finish(raw, x, dyn, _num(tc, "tc"), _num(m0, "m0"), _num(dry_mass, "dry_mass"),
                    _num(ve, "ve"), on, None,
                    radii, name, window, P0, metric)
 
@@ -422,23 +442,26 @@ def evaluate_burn(x0: ArrayLike, tc: Scalar, *, n: Scalar, m0: Scalar, dry_mass:
 @old_spellings(positional=("x0", "n", "m0", "dry_mass", "ve", "start", "duration", "mdot",
                            "window", "on", "starts"),
                new_positional=2, new_call="max_min_direction(x0, window, n=n, m0=..., ...)")
-def max_min_direction(x0: ArrayLike, window: Vector, *, n: Scalar, m0: Scalar, dry_mass: Scalar,
-                      ve: Scalar, start: Scalar, duration: Scalar, mdot: Scalar,
-                      on: ThrusterArg = "chief",
-                      starts: int = 256) -> Tuple[FloatArray, float, float]:
+def max_min_direction(x0: ArrayLike, window: Vector, *, n: Optional[Scalar] = None, m0: Scalar,
+                      dry_mass: Scalar, ve: Scalar, start: Scalar, duration: Scalar, mdot: Scalar,
+                      on: ThrusterArg = "chief", starts: int = 256,
+                      model: object = None) -> Tuple[FloatArray, float, float]:
     """The direction maximizing ``min |r(t)|`` over ``window = (t_a, t_b)`` after the burn
     (``start + duration <= t_a``); everything after ``window`` keyword-only (the old order
-    ``(x0, n, m0, ..., window)`` still works, with a DeprecationWarning).
+    ``(x0, n, m0, ..., window)`` still works, with a DeprecationWarning); ``model=`` in place of
+    ``n`` as :func:`min_propellant_burn`.
 
     Returns
     -------
     (u, distance, t) : unit direction (RSW), the max-min distance (km), where it is reached (s).
     """
     t_a, t_b = _window_arg(window)
-    return _core.max_min_direction(_x0(x0), _num(n, "n"), _num(m0, "m0"),
+    dyn = _dynamics(n, model)
+    return _core.max_min_direction(_x0(x0), _mean_motion_of(dyn), _num(m0, "m0"),
                                    _num(dry_mass, "dry_mass"), _num(ve, "ve"), _thruster(on),
                                    _num(start, "start"), _num(duration, "duration"),
-                                   _num(mdot, "mdot"), t_a, t_b, _integer(starts, "starts", 1))
+                                   _num(mdot, "mdot"), t_a, t_b, _integer(starts, "starts", 1),
+                                   model=_core_model(dyn))
 
 
 @old_spellings(positional=("x0", "n", "tc", "m0", "dry_mass", "ve", "mdot_range", "misses",

@@ -7,13 +7,14 @@ km, s, kg, km/s, rad.
 
 The model object carries everything the closed forms need, and its methods have the names and the
 arguments of the CW functions (``stm``, ``propagate``, ``linear_mass_propagate``, ...) without the
-mean motion: a function that takes ``n`` today can take ``model=`` later and call
-``model.propagate(x0, t)`` where it calls ``propagate(x0, t, n)``.
+mean motion. Every cwpy function that takes the mean motion ``n`` also takes ``model=`` (a
+:class:`SchweighartSedwick`, or :class:`ClohessyWiltshire` for symmetry), mutually exclusive with
+``n`` (docs/j2.md, "One model argument"); :func:`model_argument` is the one place that rule lives.
 """
 
 from __future__ import annotations
 
-from typing import Tuple
+from typing import Optional, Tuple, Union
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -23,7 +24,7 @@ from ._checks import f64 as _f64, scalar as _scalar
 from ._core import J2_EARTH, MU_EARTH, R_EARTH
 from .typing import FloatArray, Scalar
 
-__all__ = ["SchweighartSedwick", "J2_EARTH"]
+__all__ = ["SchweighartSedwick", "ClohessyWiltshire", "J2_EARTH", "model_argument"]
 
 
 def _broadcast(arrays, trailing) -> Tuple[Tuple[int, ...], list]:
@@ -128,3 +129,86 @@ class SchweighartSedwick(_core.SchweighartSedwick):
         out = _core.ss_cross_track_batch(self, tt.reshape(-1), _scalar(di, "di"),
                                          _scalar(d_node, "d_node"), _scalar(u0, "u0"))
         return out.reshape(tt.shape + (2,))
+
+
+class ClohessyWiltshire:
+    """The Clohessy-Wiltshire model of mean motion ``n`` (rad/s, finite and > 0): ``model=
+    ClohessyWiltshire(n)`` is the same call as ``n=n``.
+
+    Raises
+    ------
+    ValueError
+        On a non-finite or non-positive ``n``.
+    """
+
+    __slots__ = ("_n",)
+
+    def __init__(self, n: Scalar) -> None:
+        value = _scalar(n, "n")
+        if not (np.isfinite(value) and value > 0.0):
+            raise ValueError("n: mean motion must be finite and > 0 (rad/s)")
+        object.__setattr__(self, "_n", value)
+
+    @property
+    def n(self) -> float:
+        """Mean motion, rad/s."""
+        return self._n
+
+    mean_motion = n
+
+    def __setattr__(self, name: str, value: object) -> None:
+        raise AttributeError("ClohessyWiltshire is immutable")
+
+    def __repr__(self) -> str:
+        return f"ClohessyWiltshire(n={self._n!r})"
+
+
+Model = Union[float, "_core.SchweighartSedwick"]
+
+
+def model_argument(n: Optional[Scalar], model: object) -> Model:
+    """The dynamics selected by the ``n`` / ``model`` pair of a cwpy function.
+
+    Returns the mean motion as a float for CW (``n`` given, or ``model`` a
+    :class:`ClohessyWiltshire`), or the bound :class:`SchweighartSedwick` model.
+
+    Raises
+    ------
+    ValueError
+        When both are given (``n, model: ...``).
+    TypeError
+        When neither is given, or ``model`` is not a model object.
+    """
+    if model is None:
+        if n is None:
+            raise TypeError("n: the mean motion n (rad/s) or model= is required")
+        return _scalar(n, "n")
+    if n is not None:
+        raise ValueError("n, model: give the mean motion n or model=, not both")
+    if isinstance(model, ClohessyWiltshire):
+        return model.n
+    if isinstance(model, _core.SchweighartSedwick):
+        return model
+    raise TypeError("model: expected a cwpy.SchweighartSedwick or cwpy.ClohessyWiltshire, got "
+                    f"{type(model).__name__}")
+
+
+def in_plane_frequency(m: Model) -> float:
+    """The frequency of the in-plane phase of a resolved model (rad/s): n, or the SS w."""
+    return float(m) if isinstance(m, float) else float(m.in_plane_frequency)
+
+
+def model_keywords(m: Model) -> dict:
+    """The keyword that passes a resolved model on to another cwpy function: ``{"n": m}`` for
+    CW, ``{"model": m}`` for SS."""
+    return {"n": m} if isinstance(m, float) else {"model": m}
+
+
+def mean_motion_of(m: Model) -> float:
+    """The Keplerian mean motion of a resolved model (rad/s): the CW ``n``, or the SS model's."""
+    return m if isinstance(m, float) else float(m.n)
+
+
+def core_model(m: Model) -> object:
+    """The ``model`` argument of the core's design functions: None for CW, the bound model."""
+    return None if isinstance(m, float) else m

@@ -10,15 +10,16 @@ from typing import Optional
 from numpy.typing import ArrayLike
 
 from . import _core
-from ._checks import broadcast_rows as _broadcast_rows, f64 as _f64, scalar as _scalar
+from ._checks import broadcast_rows as _broadcast_rows, f64 as _f64
 from ._deprecation import old_spellings
+from .schweighart_sedwick import model_argument as _model_argument
 from .typing import Burns, FloatArray, Scalar
 
 __all__ = ["stm", "propagate", "propagate_covariance"]
 
 
 @old_spellings(positional=("n", "t"), new_positional=1, new_call="stm(t, n=n)")
-def stm(t: ArrayLike, *, n: Scalar) -> FloatArray:
+def stm(t: ArrayLike, *, n: Optional[Scalar] = None, model: object = None) -> FloatArray:
     """Clohessy-Wiltshire state-transition matrix in RSW.
 
     Parameters
@@ -28,18 +29,25 @@ def stm(t: ArrayLike, *, n: Scalar) -> FloatArray:
     n : float
         Mean motion of the circular reference orbit, rad/s (> 0); keyword-only (the old order
         ``stm(n, t)`` still works, with a DeprecationWarning: docs/conventions.md).
+    model : SchweighartSedwick or ClohessyWiltshire, optional
+        The dynamics in place of ``n`` (docs/j2.md, "One model argument"); give one of the two.
 
     Returns
     -------
     ndarray
         ``(6, 6)`` for a scalar ``t``, else ``t.shape + (6, 6)``.
     """
+    m = _model_argument(n, model)
     tt = _f64(t, "t")
-    out = _core.stm_batch(_scalar(n, "n"), tt.reshape(-1))
+    if isinstance(m, float):
+        out = _core.stm_batch(m, tt.reshape(-1))
+    else:
+        out = _core.ss_stm_batch(m, tt.reshape(-1))
     return out.reshape(tt.shape + (6, 6))
 
 
-def propagate(x0: ArrayLike, t: ArrayLike, n: Scalar, burns: Optional[Burns] = None) -> FloatArray:
+def propagate(x0: ArrayLike, t: ArrayLike, n: Optional[Scalar] = None, burns: Optional[Burns] = None,
+              *, model: object = None) -> FloatArray:
     """Propagate relative states in closed form: a coast, or a sequence of thrust arcs.
 
     Parameters
@@ -56,6 +64,9 @@ def propagate(x0: ArrayLike, t: ArrayLike, n: Scalar, burns: Optional[Burns] = N
         objects (any order: sorted by start; they must not overlap), or a plan built once with
         :func:`cwpy.burns.burn_plan`. Between and after them the states coast;
         a time inside a burn gives the state part-way through it. ``None``: coast only.
+    model : SchweighartSedwick or ClohessyWiltshire, optional, keyword-only
+        The dynamics in place of ``n`` (give one of the two): with a
+        :class:`cwpy.SchweighartSedwick` the coasts and the arcs take the J2 closed forms.
 
     Returns
     -------
@@ -69,20 +80,25 @@ def propagate(x0: ArrayLike, t: ArrayLike, n: Scalar, burns: Optional[Burns] = N
     """
     # one float64 state, float t and n: converted and checked in C++, the burns read there from
     # their bound arcs (None: any other input, converted below)
-    out = _core.propagate_one(x0, t, n, burns)
-    if out is not None:
-        return out
+    if model is None:
+        out = _core.propagate_one(x0, t, n, burns)
+        if out is not None:
+            return out
+    m = _model_argument(n, model)
     x = _f64(x0, "x0")
     if x.ndim == 0 or x.shape[-1] != 6:
         raise TypeError("x0: expected an array of shape (..., 6)")
     tt = _f64(t, "t")
     shape, xb, tb = _broadcast_rows(x, tt, "t", "x0")
     if burns is not None:
-        return _core.propagate_burns_batch(xb, tb, _scalar(n, "n"), burns).reshape(shape + (6,))
-    return _core.propagate_batch(xb, tb, _scalar(n, "n")).reshape(shape + (6,))
+        return _core.propagate_burns_batch(xb, tb, m, burns).reshape(shape + (6,))
+    if not isinstance(m, float):
+        return _core.ss_propagate_batch(m, xb, tb).reshape(shape + (6,))
+    return _core.propagate_batch(xb, tb, m).reshape(shape + (6,))
 
 
-def propagate_covariance(P0: ArrayLike, t: ArrayLike, n: Scalar) -> FloatArray:
+def propagate_covariance(P0: ArrayLike, t: ArrayLike, n: Optional[Scalar] = None, *,
+                         model: object = None) -> FloatArray:
     """Covariance at time ``t``: ``P(t) = Phi(t) P0 Phi(t)^T`` (exact for linear dynamics).
 
     Parameters
@@ -93,12 +109,15 @@ def propagate_covariance(P0: ArrayLike, t: ArrayLike, n: Scalar) -> FloatArray:
         Time(s), s.
     n : float
         Mean motion, rad/s.
+    model : SchweighartSedwick or ClohessyWiltshire, optional, keyword-only
+        The dynamics in place of ``n`` (give one of the two).
 
     Returns
     -------
     ndarray
         ``(6, 6)`` for a scalar ``t``, else ``t.shape + (6, 6)``.
     """
+    m = _model_argument(n, model)
     tt = _f64(t, "t")
-    out = _core.propagate_covariance_batch(_f64(P0, "P0"), tt.reshape(-1), _scalar(n, "n"))
+    out = _core.propagate_covariance_batch(_f64(P0, "P0"), tt.reshape(-1), m)
     return out.reshape(tt.shape + (6, 6))

@@ -50,7 +50,11 @@ inline Result<ArcExtremum<double>> design_closest(const Encounter<double>& enc,
                                                   const ManeuverVehicle<double>& v,
                                                   const BurnDesign<double>& d,
                                                   const Vec2<double>& w) noexcept {
-  if (!(d.duration > 0.0)) return closest_approach<double>(enc.x0, w(0), w(1), MeanMotion<double>(enc.n));
+  if (!(d.duration > 0.0)) {
+    return with_model(enc.model, enc.n, [&](const auto& m) {
+      return closest_approach<double>(enc.x0, w(0), w(1), m);
+    });
+  }
   LinearMassArc<double> arc;
   arc.start = d.start;
   arc.duration = d.duration;
@@ -63,7 +67,9 @@ inline Result<ArcExtremum<double>> design_closest(const Encounter<double>& enc,
   if (const Error e = plan.add(arc); !e.ok()) {
     return Result<ArcExtremum<double>>::failure(e.status, e.message);
   }
-  return closest_approach<double>(enc.x0, w(0), w(1), MeanMotion<double>(enc.n), plan);
+  return with_model(enc.model, enc.n, [&](const auto& m) {
+    return closest_approach(enc.x0, w(0), w(1), m, plan);
+  });
 }
 
 inline DesignOptions<double> surrogate_options(const DesignOptions<double>& o) noexcept {

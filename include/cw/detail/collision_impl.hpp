@@ -87,8 +87,8 @@ bool certified_nonzero(Scalar vu, Scalar vw, Scalar bound) noexcept {
 
 /// The single root of g in [lo, hi] (g(lo), g(hi) of opposite signs), by Brent's method
 /// (cw/detail/roots.hpp) to a few ulp of max(|tau|, 1); returns the sample there.
-template <typename Scalar>
-ArcSample<Scalar> refine_root(const HarmonicArc<Scalar>& h, const ArcSample<Scalar>& lo,
+template <typename Scalar, class Arc>
+ArcSample<Scalar> refine_root(const Arc& h, const ArcSample<Scalar>& lo,
                               const ArcSample<Scalar>& hi) noexcept {
   const Scalar eps = std::numeric_limits<Scalar>::epsilon();
   const auto g = [&h](Scalar tau) { return arc_sample(h, tau).g; };
@@ -96,10 +96,11 @@ ArcSample<Scalar> refine_root(const HarmonicArc<Scalar>& h, const ArcSample<Scal
 }
 
 /// Extremum of F = |r|^2 over tau in [tau0, tau1]: the maximum when `want_max`, else the minimum.
-/// Returns the sample (tau, F) of the extremum. Fixed-size work space, no heap.
-template <typename Scalar>
-ArcSample<Scalar> range_extremum(const HarmonicArc<Scalar>& h, Scalar tau0, Scalar tau1,
-                                 bool want_max) noexcept {
+/// Returns the sample (tau, F) of the extremum. Fixed-size work space, no heap. `Arc` is
+/// HarmonicArc (CW) or SsHarmonicArc (cw/detail/ss_collision_impl.hpp): the scan needs only its
+/// arc_sample and arc_bounds.
+template <typename Scalar, class Arc>
+ArcSample<Scalar> range_extremum(const Arc& h, Scalar tau0, Scalar tau1, bool want_max) noexcept {
   using std::abs;
   using std::ceil;
   using std::cos;

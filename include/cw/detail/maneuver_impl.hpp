@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "cw/burn.hpp"
 #include "cw/collision.hpp"
@@ -22,6 +23,7 @@
 #include "cw/linear_mass.hpp"
 #include "cw/orbit.hpp"
 #include "cw/parallel.hpp"
+#include "cw/relative_model.hpp"
 #include "cw/status.hpp"
 #include "cw/stm.hpp"
 #include "cw/types.hpp"
@@ -37,22 +39,40 @@ using Mat63d = Mat63<double>;
 /// at u = 1e-2 against a long-double quadrature.
 inline constexpr double kSmallBurn = 1e-2;
 
-/// Columns of P(d): the thrust part with ve = e_x, e_y, e_z. The z column's entries are those of
-/// the x column's S / n and C kernels (linear_mass.hpp), so two evaluations suffice.
-inline Mat63d particular_matrix(double n, double d, double m0, double mdot) noexcept {
+// The response chain below takes the model (cw/relative_model.hpp): MeanMotion<double> for CW or
+// SchweighartSedwick<double> for J2; the CW instantiation is the CW code it always was.
+
+/// Columns of P(d): the thrust part with ve = e_x, e_y, e_z. For CW the z column's entries are
+/// those of the x column's S / n and C kernels (linear_mass.hpp), so two evaluations suffice.
+inline Mat63d particular_matrix(MeanMotion<double> n, double d, double m0, double mdot) noexcept {
   Mat63d p = Mat63d::Zero();
   if (!(d > 0.0)) return p;
-  const Vec6<double> cx = linear_mass_particular<double>(d, MeanMotion<double>(n), m0, mdot, Vec3<double>(1.0, 0.0, 0.0));
-  const Vec6<double> cy = linear_mass_particular<double>(d, MeanMotion<double>(n), m0, mdot, Vec3<double>(0.0, 1.0, 0.0));
+  const Vec6<double> cx = linear_mass_particular<double>(d, n, m0, mdot, Vec3<double>(1.0, 0.0, 0.0));
+  const Vec6<double> cy = linear_mass_particular<double>(d, n, m0, mdot, Vec3<double>(0.0, 1.0, 0.0));
   p.col(0) = cx;
   p.col(1) = cy;
   p(2, 2) = cx(0);
   p(5, 2) = cx(3);
   return p;
 }
+inline Mat63d particular_matrix(double n, double d, double m0, double mdot) noexcept {
+  return particular_matrix(MeanMotion<double>(n), d, m0, mdot);
+}
+
+/// Columns of P(d) under SS: the cross-track column has its own frequency q, so three evaluations.
+inline Mat63d particular_matrix(const SchweighartSedwick<double>& m, double d, double m0,
+                                double mdot) noexcept {
+  Mat63d p = Mat63d::Zero();
+  if (!(d > 0.0)) return p;
+  for (int k = 0; k < 3; ++k) {
+    p.col(k) = linear_mass_particular<double>(d, m, m0, mdot, Vec3<double>::Unit(k));
+  }
+  return p;
+}
 
 /// A M for the CW system matrix A (RSW): r' = v, v' = [3n^2 x + 2n vy, -2n vx, -n^2 z].
-inline Mat63d apply_system(double n, const Mat63d& m) noexcept {
+inline Mat63d apply_system(MeanMotion<double> mean_n, const Mat63d& m) noexcept {
+  const double n = mean_n.value;
   Mat63d out;
   out.topRows<3>() = m.bottomRows<3>();
   out.row(3) = 3.0 * n * n * m.row(0) + 2.0 * n * m.row(4);
@@ -61,9 +81,22 @@ inline Mat63d apply_system(double n, const Mat63d& m) noexcept {
   return out;
 }
 
+/// A M for the SS system matrix (cw/schweighart_sedwick.hpp): v' = [(5c^2 - 2) n^2 x + 2 n c vy,
+/// -2 n c vx, -q^2 z], written with w^2 (kappa^2 - 1) = (5c^2 - 2) n^2 and w kappa = 2 n c.
+inline Mat63d apply_system(const SchweighartSedwick<double>& ss, const Mat63d& m) noexcept {
+  const double w = ss.in_plane_frequency, q = ss.cross_track_frequency;
+  Mat63d out;
+  out.topRows<3>() = m.bottomRows<3>();
+  out.row(3) = ss.radial_gain * w * w * m.row(0) + ss.coupling * w * m.row(4);
+  out.row(4) = -ss.coupling * w * m.row(3);
+  out.row(5) = -q * q * m.row(2);
+  return out;
+}
+
 /// Phi(t) B: the velocity columns of the STM.
-inline Mat63d stm_velocity_columns(double n, double t) noexcept {
-  const StmBlocks<double> b = stm_blocks(t, MeanMotion<double>(n));
+template <class Model>
+Mat63d stm_velocity_columns(const Model& n, double t) noexcept {
+  const StmBlocks<double> b = stm_blocks(t, n);
   Mat63d out;
   out << b.rv, b.vv;
   return out;
@@ -72,11 +105,13 @@ inline Mat63d stm_velocity_columns(double n, double t) noexcept {
 /// Q = int_0^d Phi(d - sigma) B m0 / (m0 - mdot sigma)^2 dsigma by composite 8-point
 /// Gauss-Legendre, panels of at most 0.5 rad of phase (the integrand is smooth for a small burnt
 /// fraction: the kernel varies by less than 2 %).
-inline Mat63d q_quadrature(double n, double d, double m0, double mdot) noexcept {
+template <class Model>
+Mat63d q_quadrature(const Model& model, double d, double m0, double mdot) noexcept {
   static constexpr double kX[4] = {0.1834346424956498, 0.5255324099163290, 0.7966664774136267,
                                    0.9602898564975363};
   static constexpr double kW[4] = {0.3626837833783620, 0.3137066458778873, 0.2223810344533745,
                                    0.1012285362903763};
+  const double n = max_frequency(model);
   const int panels = static_cast<int>(std::ceil(n * d / 0.5)) > 0
                          ? static_cast<int>(std::ceil(n * d / 0.5)) : 1;
   const double h = d / static_cast<double>(panels);
@@ -87,7 +122,7 @@ inline Mat63d q_quadrature(double n, double d, double m0, double mdot) noexcept 
       for (int side = -1; side <= 1; side += 2) {
         const double sigma = mid + static_cast<double>(side) * 0.5 * h * kX[j];
         const double mass = std::fma(-mdot, sigma, m0);
-        q += (0.5 * h * kW[j] * m0 / (mass * mass)) * stm_velocity_columns(n, d - sigma);
+        q += (0.5 * h * kW[j] * m0 / (mass * mass)) * stm_velocity_columns(model, d - sigma);
       }
     }
   }
@@ -95,8 +130,8 @@ inline Mat63d q_quadrature(double n, double d, double m0, double mdot) noexcept 
 }
 
 /// dP/dmdot (see the file comment).
-inline Mat63d particular_d_mdot(double n, double d, double m0, double mdot,
-                                const Mat63d& p) noexcept {
+template <class Model>
+Mat63d particular_d_mdot(const Model& n, double d, double m0, double mdot, const Mat63d& p) noexcept {
   if (!(d > 0.0)) return Mat63d::Zero();
   if (mdot * d / m0 < kSmallBurn) return q_quadrature(n, d, m0, mdot);
   const double rem = std::fma(-mdot, d, m0);
@@ -107,16 +142,18 @@ inline Mat63d particular_d_mdot(double n, double d, double m0, double mdot,
 }
 
 /// Phi(t) M for a 6x3 M.
-inline Mat63d stm_times(double n, double t, const Mat63d& m) noexcept {
-  const StmBlocks<double> b = stm_blocks(t, MeanMotion<double>(n));
+template <class Model>
+Mat63d stm_times(const Model& n, double t, const Mat63d& m) noexcept {
+  const StmBlocks<double> b = stm_blocks(t, n);
   Mat63d out;
   out.topRows<3>() = b.rr * m.topRows<3>() + b.rv * m.bottomRows<3>();
   out.bottomRows<3>() = b.vr * m.topRows<3>() + b.vv * m.bottomRows<3>();
   return out;
 }
 
-inline BurnResponse<double> response(double n, double tc, double s, double d, double m0,
-                                     double mdot, double sgn, bool derivatives) noexcept {
+template <class Model>
+BurnResponse<double> response(const Model& n, double tc, double s, double d, double m0,
+                              double mdot, double sgn, bool derivatives) noexcept {
   BurnResponse<double> r;
   const double coast = (tc - s) - d;
   const Mat63d p = particular_matrix(n, d, m0, mdot);
@@ -127,6 +164,10 @@ inline BurnResponse<double> response(double n, double tc, double s, double d, do
   r.d_start = -apply_system(n, r.m);
   r.d_mdot = sgn * stm_times(n, coast, particular_d_mdot(n, d, m0, mdot, p));
   return r;
+}
+inline BurnResponse<double> response(double n, double tc, double s, double d, double m0,
+                                     double mdot, double sgn, bool derivatives) noexcept {
+  return response(MeanMotion<double>(n), tc, s, d, m0, mdot, sgn, derivatives);
 }
 
 /// Deterministic sign for a direction defined up to sign: its largest component positive.
@@ -254,12 +295,23 @@ struct Problem {
   /// Yamanaka-Ankersen one of cw/cam.hpp for an eccentric chief; `response_context` is its data.
   Mat63d (*response_hook)(const void* context, double s, double d, double mdot) noexcept = nullptr;
   const void* response_context = nullptr;
+  std::optional<SchweighartSedwick<double>> ss{};  ///< Encounter::model: J2 dynamics (empty: CW)
 };
+
+/// f(model) with the problem's model: its SchweighartSedwick, else MeanMotion(n).
+template <class F>
+auto with_model(const std::optional<SchweighartSedwick<double>>& ss, double n, F&& f) noexcept {
+  return ss ? f(*ss) : f(MeanMotion<double>(n));
+}
 
 /// The burn response of the problem: its hook (derivatives zero) or the CW closed form.
 inline BurnResponse<double> problem_response(const Problem& pb, double s, double d, double mdot,
                                              bool derivatives) noexcept {
-  if (pb.response_hook == nullptr) return response(pb.n, pb.tc, s, d, pb.m0, mdot, pb.sgn, derivatives);
+  if (pb.response_hook == nullptr) {
+    return with_model(pb.ss, pb.n, [&](const auto& m) {
+      return response(m, pb.tc, s, d, pb.m0, mdot, pb.sgn, derivatives);
+    });
+  }
   BurnResponse<double> r;
   r.m = pb.response_hook(pb.response_context, s, d, mdot);
   r.d_start = r.d_duration = r.d_mdot = Mat63d::Zero();
@@ -417,6 +469,9 @@ namespace detail {
 
 inline Error check_encounter(const Encounter<double>& enc) noexcept {
   if (const Error e = check_mean_motion(enc.n); !e.ok()) return e;
+  if (enc.model) {
+    if (const Error e = check_model(*enc.model); !e.ok()) return e;
+  }
   if (!enc.x0.allFinite()) return {Status::kInvalidArgument, "x0: initial state must be finite"};
   if (!(std::isfinite(enc.tc) && enc.tc > 0.0)) {
     return {Status::kInvalidArgument, "tc: miss time must be finite and > 0 (s)"};
@@ -445,7 +500,9 @@ inline Error check_vehicle(const ManeuverVehicle<double>& v) noexcept {
 }
 
 inline Encounter<double> to_double(const Encounter<float>& e) noexcept {
-  return {e.x0.cast<double>(), double(e.n), double(e.tc)};
+  Encounter<double> out{e.x0.cast<double>(), double(e.n), double(e.tc), {}};
+  if (e.model) out.model = ss_in_double(*e.model);
+  return out;
 }
 inline const Encounter<double>& to_double(const Encounter<double>& e) noexcept { return e; }
 inline ManeuverVehicle<double> to_double(const ManeuverVehicle<float>& v) noexcept {
@@ -504,7 +561,9 @@ inline Result<Problem> make_problem(const Encounter<double>& enc, const Maneuver
   p.end_max = end_max;
   p.start_max = end_max;
   p.cancel = opt.cancel;
-  const Vec6<double> xc = propagate(enc.x0, enc.tc, MeanMotion<double>(enc.n));
+  p.ss = enc.model;
+  const Vec6<double> xc =
+      with_model(p.ss, p.n, [&](const auto& m) { return propagate(enc.x0, enc.tc, m); });
   p.proj.setIdentity();
   if (opt.metric == MissMetric::kEncounterPlane || opt.metric == MissMetric::kClosestApproach) {
     const double vn = xc.tail<3>().norm();
@@ -532,8 +591,12 @@ inline BurnDesign<double> finish_design(const Problem& pb, double s, double d, d
   out.u = e.u;
   out.miss = d > 0.0 ? e.miss : out.coast_miss;
   {
-    const BurnResponse<double> r = response(pb.n, pb.tc, s, d, pb.m0, mdot, pb.sgn, false);
-    out.miss_tc = (propagate(pb.x0, pb.tc, MeanMotion<double>(pb.n)).head<3>() + pb.ve * (r.m.topRows<3>() * e.u)).norm();
+    const BurnResponse<double> r = with_model(pb.ss, pb.n, [&](const auto& m) {
+      return response(m, pb.tc, s, d, pb.m0, mdot, pb.sgn, false);
+    });
+    const Vec6<double> xc =
+        with_model(pb.ss, pb.n, [&](const auto& m) { return propagate(pb.x0, pb.tc, m); });
+    out.miss_tc = (xc.head<3>() + pb.ve * (r.m.topRows<3>() * e.u)).norm();
   }
   out.dmiss_dstart = e.d_start;
   out.dmiss_dduration = e.d_duration;
@@ -571,6 +634,18 @@ inline ArcSample<double> window_min(const Vec6<double>& xe0, const Mat63d& pe, d
                                     double tau0, double tau1, const Vec3<double>& u) noexcept {
   const Vec6<double> xe = xe0 + pe * u;
   return range_extremum(harmonic_arc(xe, n), tau0, tau1, false);
+}
+
+/// window_min under SS: tau0, tau1 are phases of the in-plane frequency w.
+inline ArcSample<double> window_min(const Vec6<double>& xe0, const Mat63d& pe,
+                                    const SchweighartSedwick<double>& m, double tau0, double tau1,
+                                    const Vec3<double>& u) noexcept {
+  const Vec6<double> xe = xe0 + pe * u;
+  return range_extremum(ss_harmonic_arc(xe, m), tau0, tau1, false);
+}
+inline ArcSample<double> window_min(const Vec6<double>& xe0, const Mat63d& pe, MeanMotion<double> n,
+                                    double tau0, double tau1, const Vec3<double>& u) noexcept {
+  return window_min(xe0, pe, n.value, tau0, tau1, u);
 }
 
 inline Vec3<double> fibonacci_point(int i, int count) noexcept {

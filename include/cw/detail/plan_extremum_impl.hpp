@@ -22,6 +22,7 @@
 
 #include "cw/burn.hpp"
 #include "cw/parallel.hpp"
+#include "cw/relative_model.hpp"
 #include "cw/detail/roots.hpp"
 #include "cw/status.hpp"
 #include "cw/stm.hpp"
@@ -47,6 +48,15 @@ Result<ArcExtremum<Scalar>> closest_approach(const Vec6<Scalar>& x0, Scalar t0, 
 template <typename Scalar>
 Result<ArcExtremum<Scalar>> max_radial(const Vec6<Scalar>& x0, Scalar t0, Scalar t1,
                                        MeanMotion<Scalar> n) noexcept;
+template <typename Scalar>
+Result<ArcExtremum<Scalar>> max_range(const Vec6<Scalar>& x0, Scalar t0, Scalar t1,
+                                      const SchweighartSedwick<Scalar>& model) noexcept;
+template <typename Scalar>
+Result<ArcExtremum<Scalar>> closest_approach(const Vec6<Scalar>& x0, Scalar t0, Scalar t1,
+                                             const SchweighartSedwick<Scalar>& model) noexcept;
+template <typename Scalar>
+Result<ArcExtremum<Scalar>> max_radial(const Vec6<Scalar>& x0, Scalar t0, Scalar t1,
+                                       const SchweighartSedwick<Scalar>& model) noexcept;
 
 namespace detail {
 
@@ -83,16 +93,17 @@ struct PlanBest {
   }
 };
 
-/// Extremum over the coast piece [a, b] starting from the state xa at time a.
-template <typename Scalar>
-Error coast_piece(PlanBest<Scalar>& best, const Vec6<Scalar>& xa, Scalar n, Scalar a,
+/// Extremum over the coast piece [a, b] starting from the state xa at time a (the model's
+/// certified coast-arc scan, cw/collision.hpp).
+template <typename Scalar, class Model>
+Error coast_piece(PlanBest<Scalar>& best, const Vec6<Scalar>& xa, const Model& model, Scalar a,
                   Scalar b) noexcept {
   const Scalar len = b - a;
   Result<ArcExtremum<Scalar>> r = best.kind == PlanExtremumKind::kMaxRadial
-                                      ? max_radial(xa, Scalar(0), len, MeanMotion<Scalar>(n))
+                                      ? max_radial(xa, Scalar(0), len, model)
                                       : (best.kind == PlanExtremumKind::kMaxRange
-                                             ? max_range(xa, Scalar(0), len, MeanMotion<Scalar>(n))
-                                             : closest_approach(xa, Scalar(0), len, MeanMotion<Scalar>(n)));
+                                             ? max_range(xa, Scalar(0), len, model)
+                                             : closest_approach(xa, Scalar(0), len, model));
   if (!r) return {r.status, r.message};
   best.consider(r.value.t == len ? b : a + r.value.t, r.value.value);
   return {};
@@ -103,12 +114,13 @@ inline constexpr long kPlanSamplesPerCheck = 256;
 
 /// Extremum over the thrust piece [a, b] of `arc`, from the state xs at the arc start (file comment).
 /// Returns false when `cancel` stopped it (cw/parallel.hpp; checked every kPlanSamplesPerCheck).
-template <typename Scalar>
-bool thrust_piece(PlanBest<Scalar>& best, const Vec6<Scalar>& xs, Scalar n, const BurnArc<Scalar>& arc,
-                  Scalar a, Scalar b, Scalar max_step, Cancellation* cancel) noexcept {
+template <typename Scalar, class Model>
+bool thrust_piece(PlanBest<Scalar>& best, const Vec6<Scalar>& xs, const Model& model,
+                  const BurnArc<Scalar>& arc, Scalar a, Scalar b, Scalar max_step,
+                  Cancellation* cancel) noexcept {
   const Scalar s0 = arc.start();
   const PlanExtremumKind kind = best.kind;
-  auto state = [&](Scalar t) { return arc_propagate(xs, t - s0, MeanMotion<Scalar>(n), arc); };
+  auto state = [&](Scalar t) { return arc_propagate(xs, t - s0, model, arc); };
   auto slope = [&](Scalar t) { return plan_slope(kind, state(t)); };
   const bool maximize = kind != PlanExtremumKind::kMinRange;
   const Scalar steps_real = std::ceil((b - a) / max_step);
@@ -136,15 +148,15 @@ bool thrust_piece(PlanBest<Scalar>& best, const Vec6<Scalar>& xs, Scalar n, cons
   return true;
 }
 
-template <typename Scalar, std::size_t K>
-Error check_plan_extremum(PlanExtremumKind kind, const Vec6<Scalar>& x0, Scalar n,
+template <typename Scalar, std::size_t K, class Model>
+Error check_plan_extremum(PlanExtremumKind kind, const Vec6<Scalar>& x0, const Model& model,
                           const BurnPlan<Scalar, K>& plan, Scalar t0, Scalar t1,
                           Scalar max_step) noexcept {
   const int k = static_cast<int>(kind);
   if (k < 0 || k > 2) {
     return {Status::kInvalidArgument, "kind: must be min_range, max_range or max_radial"};
   }
-  if (const Error e = check_mean_motion(n); !e.ok()) return e;
+  if (const Error e = check_model(model); !e.ok()) return e;
   if (!x0.allFinite()) return {Status::kInvalidArgument, "x0: initial state must be finite"};
   if (!(std::isfinite(t0) && std::isfinite(t1) && t0 <= t1)) {
     return {Status::kInvalidArgument, "t0, t1: window bounds must be finite with t0 <= t1 (s)"};
@@ -165,12 +177,14 @@ Error check_plan_extremum(PlanExtremumKind kind, const Vec6<Scalar>& x0, Scalar 
   return {};
 }
 
-/// The extremum over [t0, t1] of `kind` with `plan` (file comment). Inputs checked. With `cancel`
-/// the thrust sampling stops once it is set (Status::kCancelled).
-template <typename Scalar, std::size_t K>
-Result<ArcExtremum<Scalar>> plan_extremum(PlanExtremumKind kind, const Vec6<Scalar>& x0, Scalar n,
-                                          const BurnPlan<Scalar, K>& plan, Scalar t0, Scalar t1,
-                                          Scalar max_step, Cancellation* cancel = nullptr) noexcept {
+/// The extremum over [t0, t1] of `kind` with `plan` under `model` (MeanMotion or
+/// SchweighartSedwick, cw/relative_model.hpp; file comment). Inputs checked. With `cancel` the
+/// thrust sampling stops once it is set (Status::kCancelled).
+template <typename Scalar, std::size_t K, class Model>
+Result<ArcExtremum<Scalar>> plan_extremum_in(PlanExtremumKind kind, const Vec6<Scalar>& x0,
+                                             const Model& n, const BurnPlan<Scalar, K>& plan,
+                                             Scalar t0, Scalar t1, Scalar max_step,
+                                             Cancellation* cancel = nullptr) noexcept {
   using R = Result<ArcExtremum<Scalar>>;
   if (const Error e = check_plan_extremum(kind, x0, n, plan, t0, t1, max_step); !e.ok()) {
     return R::failure(e.status, e.message);
@@ -182,25 +196,33 @@ Result<ArcExtremum<Scalar>> plan_extremum(PlanExtremumKind kind, const Vec6<Scal
     if (!(e > cursor) || !(e > s)) continue;  // before the window (or the cursor), or empty
     if (s >= t1) break;
     if (s > cursor) {
-      const Error err = coast_piece(best, propagate(x0, cursor, MeanMotion<Scalar>(n), plan), n, cursor, s);
+      const Error err = coast_piece(best, propagate(x0, cursor, n, plan), n, cursor, s);
       if (!err.ok()) return R::failure(err.status, err.message);
       cursor = s;
     }
     const Scalar b = e < t1 ? e : t1;
-    if (!thrust_piece(best, propagate(x0, s, MeanMotion<Scalar>(n), plan), n, arc, cursor, b,
+    if (!thrust_piece(best, propagate(x0, s, n, plan), n, arc, cursor, b,
                       max_step, cancel)) {
       return R::failure(Status::kCancelled, "plan_extremum: cancelled");
     }
     cursor = b;
   }
   if (cursor < t1 || !best.found) {
-    const Error err = coast_piece(best, propagate(x0, cursor, MeanMotion<Scalar>(n), plan), n, cursor, t1);
+    const Error err = coast_piece(best, propagate(x0, cursor, n, plan), n, cursor, t1);
     if (!err.ok()) return R::failure(err.status, err.message);
   }
   ArcExtremum<Scalar> out;
   out.t = best.t;
   out.value = best.value;
   return R::success(out);
+}
+
+/// plan_extremum_in for the CW model of mean motion n (rad/s).
+template <typename Scalar, std::size_t K>
+Result<ArcExtremum<Scalar>> plan_extremum(PlanExtremumKind kind, const Vec6<Scalar>& x0, Scalar n,
+                                          const BurnPlan<Scalar, K>& plan, Scalar t0, Scalar t1,
+                                          Scalar max_step, Cancellation* cancel = nullptr) noexcept {
+  return plan_extremum_in(kind, x0, MeanMotion<Scalar>(n), plan, t0, t1, max_step, cancel);
 }
 
 }  // namespace detail
