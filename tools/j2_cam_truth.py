@@ -42,7 +42,7 @@ def main() -> None:
         print(f"{alt:.0f} km, i = {inc_deg:.1f} deg, tc = {tc:.0f} s, required {required} km")
         for name, kw in (("SS", dict(model=ss)), ("CW", dict(n=ss.n))):
             d = cwpy.min_propellant_burn(x0, tc, required_miss=required, **vehicle, **kw)
-            burn = d.burn
+            burn = d.burn()
             w = d.window
             t_ca, d_ca = truth_closest(x0, w[0], w[1], [burn] if burn else [], ss, inc)
             print(f"  designed with {name}: propellant {d.propellant:.3f} kg, start {d.start:.0f} s, "

@@ -96,7 +96,7 @@ TEMPLATE_TEST_CASE("SS closest approach brackets dense sampling", "[relative_mod
   // Dense samples of the SS propagate in double (the float model widened as the kernels do).
   const cw::SchweighartSedwick<double> md = cw::detail::ss_in_double(m);
   const cw::Vec6<double> xd = x0.template cast<double>();
-  const int count = 40000;
+  const int count = 200000;
   double dmin = 1e300, dmax = 0.0, xmax = -1e300;
   for (int k = 0; k <= count; ++k) {
     const double t = double(t1) * k / count;
@@ -112,7 +112,7 @@ TEMPLATE_TEST_CASE("SS closest approach brackets dense sampling", "[relative_mod
                 (double(my.value.value) - xmax) / xmax);
   }
   // certified side (to the rounding of the value), and within the sampling error (measured
-  // 1e-9 relative: a step of 1.3 s at the extremum)
+  // below 1e-9 relative: a step of 0.08 s at the extremum)
   CHECK(double(ca.value.value) <= dmin * (1 + tol));
   CHECK(dmin - double(ca.value.value) < 1e-7 * dmin + tol * dmin);
   CHECK(double(mr.value.value) >= dmax * (1 - tol));

@@ -152,27 +152,29 @@ def _dense_min(m, t0, t1, count, burns=None):
 
 @pytest.mark.parametrize("t1", [600.0, 3 * 5554.0])
 def test_closest_approach_brackets_dense_sampling(t1):
+    count = 100001
     t, d = cwpy.closest_approach(X0, 0.0, t1, model=SS)
-    td, dd, h = _dense_min(SS, 0.0, t1, 20001)
-    # certified: never above the dense minimum, and within its sampling error of it
-    assert d <= dd + 1e-15
-    assert dd - d < 1e-6 * max(dd, 1e-3)
+    td, dd, h = _dense_min(SS, 0.0, t1, count)
+    # certified: never above the dense minimum (to the rounding of the state), and within the
+    # sampling error of it (a step of 0.17 s: ~1e-8 km here)
+    assert d <= dd * (1 + 1e-14)
+    assert dd - d < 1e-6 * dd
     assert abs(t - td) <= h
+    tt = np.linspace(0.0, t1, count)
+    xs = cwpy.propagate(np.broadcast_to(X0, (count, 6)), tt, model=SS)
+    ranges = np.linalg.norm(xs[:, :3], axis=1)
     tm, rm = cwpy.max_range(X0, 0.0, t1, model=SS)
-    tt = np.linspace(0.0, t1, 20001)
-    ranges = np.linalg.norm(cwpy.propagate(np.broadcast_to(X0, (20001, 6)), tt, model=SS)[:, :3], axis=1)
-    assert rm >= ranges.max() - 1e-15 and rm - ranges.max() < 1e-6 * rm
+    assert rm >= ranges.max() * (1 - 1e-14) and rm - ranges.max() < 1e-6 * rm
     ty, ym = cwpy.max_radial(X0, 0.0, t1, model=SS)
-    xs = cwpy.propagate(np.broadcast_to(X0, (20001, 6)), tt, model=SS)[:, 0]
-    assert ym >= xs.max() - 1e-15 and ym - xs.max() < 1e-6 * abs(ym)
+    assert ym >= xs[:, 0].max() - 1e-14 * abs(ym) and ym - xs[:, 0].max() < 1e-6 * abs(ym)
 
 
 def test_closest_approach_with_burns_brackets_dense_sampling():
     burn = cwpy.LinearMassBurn(m0=780.0, mdot=0.05, ve=[0.3, -1.0, 0.9], on="chief",
                                start=500.0, duration=1500.0, dry_mass=700.0)
     t, d = cwpy.closest_approach(X0, 0.0, 6000.0, model=SS, burns=[burn])
-    td, dd, h = _dense_min(SS, 0.0, 6000.0, 30001, burns=[burn])
-    assert d <= dd + 1e-15 and dd - d < 1e-6 * dd
+    td, dd, h = _dense_min(SS, 0.0, 6000.0, 60001, burns=[burn])
+    assert d <= dd * (1 + 1e-14) and dd - d < 1e-6 * dd
     assert abs(t - td) <= h
 
 
@@ -200,16 +202,17 @@ def test_min_propellant_burn_meets_the_requirement_under_ss():
     x0 = _collision_course(SS)
     assert np.linalg.norm(cwpy.propagate(x0, TC, model=SS)[:3]) < 1e-9
     d = cwpy.min_propellant_burn(x0, TC, model=SS, required_miss=0.5, **VEHICLE)
-    assert d.burn is not None and d.d_closest >= 0.5
+    assert d.burn() is not None and d.d_closest >= 0.5
     # independent: fly the burn with the SS burn plan and sample the window densely
     t = np.linspace(d.window[0], d.window[1], 20001)
-    x = cwpy.propagate(np.broadcast_to(x0, (t.size, 6)), t, model=SS, burns=[d.burn])
+    x = cwpy.propagate(np.broadcast_to(x0, (t.size, 6)), t, model=SS, burns=[d.burn()])
     dense = np.linalg.norm(x[:, :3], axis=1).min()
     assert d.d_closest <= dense + 1e-12 and dense - d.d_closest < 1e-6
     assert 0.5 <= dense < 0.5 * (1 + 1e-5)
     # the CW design for the same encounter misses the requirement under SS (not vacuous)
     dc = cwpy.min_propellant_burn(x0, TC, n=SS.n, required_miss=0.5, **VEHICLE)
-    xc = cwpy.propagate(np.broadcast_to(x0, (t.size, 6)), t, model=SS, burns=[dc.burn])
+    xc = cwpy.propagate(np.broadcast_to(x0, (t.size, 6)), t, model=SS,
+                        burns=[dc.burn()] if dc.burn() is not None else None)
     assert abs(np.linalg.norm(xc[:, :3], axis=1).min() - 0.5) > 1e-3
 
 
