@@ -31,8 +31,8 @@ def truth_closest(x0, t0, t1, burns, model, inclination, count=4001):
 def main() -> None:
     required = 0.5  # km, closest approach over the window
     vehicle = dict(m0=1000.0, dry_mass=900.0, ve=2.2, mdot_range=(0.005, 0.05))
-    for alt, inc_deg, tc in ((400.0, 51.6, 2.5 * 5554.0), (400.0, 0.0, 2.5 * 5554.0),
-                             (700.0, 98.0, 2.5 * 5926.0)):
+    for alt, inc_deg, tc in ((400.0, 51.6, 2.3 * 5554.0), (400.0, 0.0, 2.3 * 5554.0),
+                             (700.0, 98.0, 2.3 * 5926.0)):
         inc = np.radians(inc_deg)
         ss = cwpy.SchweighartSedwick(cwpy.R_EARTH + alt, inc)
         r0 = np.array([0.6, -1.8, 0.7])

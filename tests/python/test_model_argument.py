@@ -188,7 +188,7 @@ def test_closest_approach_j2_zero_is_cw():
 # --- maneuver design ----------------------------------------------------------------------------
 
 VEHICLE = dict(m0=1000.0, dry_mass=900.0, ve=2.2, mdot_range=(0.005, 0.05))
-TC = 2.5 * 5554.0
+TC = 2.3 * 5554.0  # not a half orbit: there the cross-track targeting is singular
 
 
 def _collision_course(m):
