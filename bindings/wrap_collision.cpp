@@ -1,5 +1,6 @@
 // Collision conditions (Strategy II grid), extrema of the range on a coast arc, counts/histograms.
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -103,6 +104,59 @@ py::tuple ss_plan_extremum(cw::PlanExtremumKind kind, const Array& x0, const SsM
   return py::make_tuple(e.t, e.value);
 }
 
+py::tuple ss_collision_case(const Array& r0, double tc, const SsModel& model) {
+  const auto c = value_or_raise(cw::collision_case<double>(vec3(r0, "r0"), tc, model));
+  return py::make_tuple(to_array(c.v0), c.speed, c.r_max, c.t_r_max, c.y_max, c.t_y_max);
+}
+
+/// collision_map under the Schweighart-Sedwick model: every case by cw::collision_case(r0, tc,
+/// model) (the certified SS scan per case; the CW grid engine's shared one-frequency phase table
+/// does not apply), threaded with the GIL released, a failed case's status code and NaNs as there.
+py::dict ss_collision_map(double r0, const Array& theta, const Array& phi, const Array& tc,
+                          const SsModel& model, unsigned threads) {
+  require_shape(theta, "theta_deg", 1, -1);
+  require_shape(phi, "phi_deg", 1, -1);
+  require_shape(tc, "tc", 1, -1);
+  raise_if(cw::check_model(model));
+  if (!(std::isfinite(r0) && r0 >= 0.0)) throw py::value_error("r0: sphere radius must be finite and >= 0 (km)");
+  const py::ssize_t nt = theta.shape(0), np_ = phi.shape(0), nc = tc.shape(0);
+  check_output_size("theta_deg, phi_deg, tc: " + std::to_string(nt) + " x " + std::to_string(np_) +
+                        " x " + std::to_string(nc) + " cases",
+                    double(nt) * double(np_) * double(nc), kMapBytesPerCase);
+  Array v0 = empty({nt, np_, nc, 3}), speed = empty({nt, np_, nc}), r_max = empty({nt, np_, nc}),
+        t_r_max = empty({nt, np_, nc}), y_max = empty({nt, np_, nc});
+  py::array_t<std::uint8_t> status(std::vector<py::ssize_t>{nt, np_, nc});
+  const double *th = theta.data(), *ph = phi.data(), *tcp = tc.data();
+  double *vp = v0.mutable_data(), *sp = speed.mutable_data(), *rp = r_max.mutable_data(),
+         *tp = t_r_max.mutable_data(), *yp = y_max.mutable_data();
+  std::uint8_t* stp = status.mutable_data();
+  (void)threads;  // batch_for picks the thread count (cases are independent)
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  batch_for(nt * np_ * nc, [=, &model](py::ssize_t b, py::ssize_t e) {
+    for (py::ssize_t i = b; i < e; ++i) {
+      const py::ssize_t k = i % nc, j = (i / nc) % np_, l = i / (nc * np_);
+      const auto c = cw::collision_case<double>(cw::sphere_point_rsw(r0, th[l], ph[j]), tcp[k], model);
+      stp[i] = static_cast<std::uint8_t>(c.ok() ? cw::Status::kOk : c.status);
+      const cw::CollisionCase<double> v = c.ok() ? c.value : cw::CollisionCase<double>{
+          cw::Vec3<double>::Constant(nan), nan, nan, nan, nan, nan};
+      for (int m = 0; m < 3; ++m) vp[3 * i + m] = v.v0(m);
+      sp[i] = v.speed;
+      rp[i] = v.r_max;
+      tp[i] = v.t_r_max;
+      yp[i] = v.y_max;
+    }
+    return 0;
+  });
+  py::dict d;
+  d["v0"] = v0;
+  d["speed"] = speed;
+  d["r_max"] = r_max;
+  d["t_r_max"] = t_r_max;
+  d["y_max"] = y_max;
+  d["status"] = status;
+  return d;
+}
+
 /// Cases per stop check of the scans over a map's cases (~0.1 ms).
 constexpr std::size_t kScanGrain = 65536;
 
@@ -157,6 +211,9 @@ void wrap_collision(py::module_& m) {
   m.def("collision_map", &collision_map, py::arg("r0"), py::arg("theta_deg"), py::arg("phi_deg"),
         py::arg("tc"), py::arg("n"), py::arg("threads"));
   m.def("collision_case", &collision_case, py::arg("r0"), py::arg("tc"), py::arg("n"));
+  m.def("collision_case", &ss_collision_case, py::arg("r0"), py::arg("tc"), py::arg("model"));
+  m.def("collision_map", &ss_collision_map, py::arg("r0"), py::arg("theta_deg"), py::arg("phi_deg"),
+        py::arg("tc"), py::arg("model"), py::arg("threads"));
   m.def("range_extremum", &range_extremum, py::arg("x0"), py::arg("n"), py::arg("t0"),
         py::arg("t1"), py::arg("want_max"));
   m.def("max_radial", &max_radial, py::arg("x0"), py::arg("n"), py::arg("t0"), py::arg("t1"));

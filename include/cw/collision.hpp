@@ -371,6 +371,45 @@ Result<CollisionCase<Scalar>> collision_case(const Vec3<Scalar>& r0, Scalar tc, 
   return detail::collision_case_at(ct, r0, true);
 }
 
+/// collision_case under the Schweighart-Sedwick model: v0 from the SS blocks of Phi(t_c) (the
+/// in-plane solve of targeting_solve; z from sin(q t_c), kSingularOutOfPlane where it vanishes),
+/// r_max by the certified SS scan and y_max (with t_y_max) in closed form (max_range, max_radial
+/// above). Fails where those fail, with their messages.
+template <typename Scalar>
+Result<CollisionCase<Scalar>> collision_case(const Vec3<Scalar>& r0, Scalar tc,
+                                             const SchweighartSedwick<Scalar>& model,
+                                             const TargetingOptions<Scalar>& opt = {}) noexcept {
+  using R = Result<CollisionCase<Scalar>>;
+  if (!(std::isfinite(tc) && tc > Scalar(0))) {
+    return R::failure(Status::kInvalidArgument, "tc: collision time must be finite and > 0 (s)");
+  }
+  if (const Error e = check_model(model); !e.ok()) return R::failure(e.status, e.message);
+  if (!r0.allFinite()) return R::failure(Status::kInvalidArgument, "r0: initial position must be finite (km)");
+  const StmBlocks<Scalar> blk = stm_blocks(tc, model);
+  const Vec3<Scalar> b = Vec3<Scalar>::Zero() - blk.rr * r0;
+  const auto in_plane = detail::solve_in_plane(blk.rv, Vec2<Scalar>(b.template head<2>()), opt.min_rcond);
+  if (!in_plane) return R::failure(in_plane.status, in_plane.message);
+  const Scalar q = model.cross_track_frequency;
+  const auto vz = detail::solve_out_of_plane(detail::stm_terms(q, tc), q, b(2), opt.min_rcond);
+  if (!vz) return R::failure(vz.status, vz.message);
+  const Vec3<Scalar> v(in_plane.value(0), in_plane.value(1), vz.value);
+  if (!v.allFinite()) return R::failure(Status::kInvalidArgument, detail::kVelocityOverflow);
+  Vec6<Scalar> x0;
+  x0 << r0, v;
+  const auto range = max_range(x0, Scalar(0), tc, model);
+  if (!range) return R::failure(range.status, range.message);
+  const auto radial = max_radial(x0, Scalar(0), tc, model);
+  if (!radial) return R::failure(radial.status, radial.message);
+  CollisionCase<Scalar> c;
+  c.v0 = v;
+  c.speed = v.norm();
+  c.r_max = range.value.value;
+  c.t_r_max = range.value.t;
+  c.y_max = radial.value.value;
+  c.t_y_max = radial.value.t;
+  return R::success(c);
+}
+
 /// Linearization check (110): (r_max / R)^2, R = R_E + h the chief's orbit radius (km).
 template <typename Scalar>
 Scalar range_ratio_squared(Scalar r_max, Scalar R) noexcept {

@@ -140,8 +140,9 @@ class CollisionMap:
 
 
 @old_spellings(renamed={"R": "a"})
-def collision_map(r0: Scalar, theta_deg: ArrayLike, phi_deg: ArrayLike, tc: ArrayLike, n: Scalar,
-                  a: Scalar, threads: Optional[int] = None) -> CollisionMap:
+def collision_map(r0: Scalar, theta_deg: ArrayLike, phi_deg: ArrayLike, tc: ArrayLike,
+                  n: Optional[Scalar] = None, a: Optional[Scalar] = None,
+                  threads: Optional[int] = None, *, model: object = None) -> CollisionMap:
     """Collision conditions (Strategy II, dissertation sec. 6.1) over a grid.
 
     For every ``(theta, phi, tc)``: the debris at ``r0 (sin phi cos theta, sin phi sin theta,
@@ -164,11 +165,17 @@ def collision_map(r0: Scalar, theta_deg: ArrayLike, phi_deg: ArrayLike, tc: Arra
         :attr:`CollisionMap.radial_ratio`.
     threads : int, optional
         Number of threads (default: ``os.cpu_count()``).
+    model : SchweighartSedwick or ClohessyWiltshire, optional, keyword-only
+        The dynamics in place of ``n`` (give one of the two; docs/j2.md). Under
+        Schweighart-Sedwick every case is the SS :func:`collision_case` (the certified SS scan per
+        case, threaded; the CW grid engine's shared phase table is one-frequency).
 
     Returns
     -------
     CollisionMap
     """
+    if a is None:
+        raise TypeError("a: the chief orbit radius (km) is required")
     th, ph, tt = _axis(theta_deg, "theta_deg"), _axis(phi_deg, "phi_deg"), _axis(tc, "tc")
     if threads is None:
         nthreads = os.cpu_count() or 1
@@ -177,7 +184,7 @@ def collision_map(r0: Scalar, theta_deg: ArrayLike, phi_deg: ArrayLike, tc: Arra
     if nthreads < 1:
         raise ValueError("threads: must be >= 1")
     nthreads = min(nthreads, _core.MAX_THREADS)  # the C++ engine's cap (it also caps at the cases)
-    r0f, nf, Rf = _scalar(r0, "r0"), _scalar(n, "n"), _scalar(a, "a")
+    r0f, nf, Rf = _scalar(r0, "r0"), _model_argument(n, model), _scalar(a, "a")
     if not (np.isfinite(Rf) and Rf > 0.0):  # the map's linearization ratios divide by it
         raise ValueError("a: chief orbit radius must be finite and > 0 (km)")
     d = _core.collision_map(r0f, th, ph, tt, nf, nthreads)
@@ -199,7 +206,8 @@ class CollisionCase(NamedTuple):
 
 
 @old_spellings(renamed={"R": "a"})
-def collision_case(r0: ArrayLike, tc: Scalar, n: Scalar, a: Optional[Scalar] = None) -> CollisionCase:
+def collision_case(r0: ArrayLike, tc: Scalar, n: Optional[Scalar] = None, a: Optional[Scalar] = None,
+                   *, model: object = None) -> CollisionCase:
     """Collision velocity and the extrema over ``[0, tc]`` for a debris at ``r0`` (RSW, km).
 
     Raises ``ValueError`` at singular geometry (see :func:`cwpy.collision_velocity`).
@@ -211,11 +219,15 @@ def collision_case(r0: ArrayLike, tc: Scalar, n: Scalar, a: Optional[Scalar] = N
     LinearizationWarning
         With the orbit radius ``a`` (km; formerly ``R``) given: when ``(r_max/R)^2`` or ``2 y_max/R`` cross
         their bounds (:mod:`cwpy.diagnostics`).
+
+    ``model=`` (keyword) in place of ``n``: a :class:`cwpy.SchweighartSedwick` targets and scans
+    under J2 (docs/j2.md); the conditioning warning is the CW targeting's and is not issued then.
     """
-    r, t, nn = _vec(r0, "r0", 3), _scalar(tc, "tc"), _scalar(n, "n")
+    r, t, nn = _vec(r0, "r0", 3), _scalar(tc, "tc"), _model_argument(n, model)
     case = CollisionCase(*_core.collision_case(r, t, nn))
-    _, rcond = _core.collision_solve_batch(r.reshape(1, 3), np.array([t]), nn)
-    check_conditioning(float(rcond[0]), t, "collision geometry")
+    if isinstance(nn, float):
+        _, rcond = _core.collision_solve_batch(r.reshape(1, 3), np.array([t]), nn)
+        check_conditioning(float(rcond[0]), t, "collision geometry")
     if a is not None:
         check_linearization(case.r_max, case.y_max, _scalar(a, "a"),
                             f"collision trajectory over [0, {t:g}] s")

@@ -55,7 +55,9 @@ cw::BurnPlan<S> mixed_plan() {
 template <typename S>
 cw::Vec6<S> state() {
   cw::Vec6<S> x;
-  x << S(0.8), S(-1.5), S(0.4), S(3e-4), S(-1.2e-3), S(6e-4);
+  // closest approach, maximum range and maximum radial coordinate all interior to 3 orbits
+  x << S(0.6), S(-1.8), S(0.7), S(5.73062947696232e-4), S(-1.4884319968891753e-3),
+      S(2.761052757866412e-4);
   return x;
 }
 
@@ -93,6 +95,10 @@ TEMPLATE_TEST_CASE("SS closest approach brackets dense sampling", "[relative_mod
   REQUIRE(ca.ok());
   REQUIRE(mr.ok());
   REQUIRE(my.ok());
+  CHECK(ca.value.t > S(0));
+  CHECK(ca.value.t < t1);
+  CHECK(mr.value.t < t1);
+  CHECK(my.value.t < t1);
   // Dense samples of the SS propagate in double (the float model widened as the kernels do).
   const cw::SchweighartSedwick<double> md = cw::detail::ss_in_double(m);
   const cw::Vec6<double> xd = x0.template cast<double>();

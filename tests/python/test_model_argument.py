@@ -143,17 +143,23 @@ def test_burn_plan_against_integrated_ss_equations():
 
 # --- closest approach ---------------------------------------------------------------------------
 
+#: A state whose closest approach, maximum range and maximum radial coordinate over three orbits
+#: are all interior (the SS collision course of _collision_course below, velocity perturbed).
+X1 = np.array([0.6, -1.8, 0.7, 5.73062947696232e-4, -1.4884319968891753e-3, 2.761052757866412e-4])
+
+
 def _dense_min(m, t0, t1, count, burns=None):
     t = np.linspace(t0, t1, count)
-    x = cwpy.propagate(np.broadcast_to(X0, (count, 6)), t, model=m, burns=burns)
+    x = cwpy.propagate(np.broadcast_to(X1, (count, 6)), t, model=m, burns=burns)
     d = np.linalg.norm(x[:, :3], axis=1)
     return t[np.argmin(d)], float(d.min()), t[1] - t[0]
 
 
-@pytest.mark.parametrize("t1", [600.0, 3 * 5554.0])
+@pytest.mark.parametrize("t1", [14774.0, 3 * 5554.0])
 def test_closest_approach_brackets_dense_sampling(t1):
     count = 100001
-    t, d = cwpy.closest_approach(X0, 0.0, t1, model=SS)
+    t, d = cwpy.closest_approach(X1, 0.0, t1, model=SS)
+    assert 0.0 < t < t1
     td, dd, h = _dense_min(SS, 0.0, t1, count)
     # certified: never above the dense minimum (to the rounding of the state), and within the
     # sampling error of it (a step of 0.17 s: ~1e-8 km here)
@@ -161,27 +167,30 @@ def test_closest_approach_brackets_dense_sampling(t1):
     assert dd - d < 1e-6 * dd
     assert abs(t - td) <= h
     tt = np.linspace(0.0, t1, count)
-    xs = cwpy.propagate(np.broadcast_to(X0, (count, 6)), tt, model=SS)
+    xs = cwpy.propagate(np.broadcast_to(X1, (count, 6)), tt, model=SS)
     ranges = np.linalg.norm(xs[:, :3], axis=1)
-    tm, rm = cwpy.max_range(X0, 0.0, t1, model=SS)
+    tm, rm = cwpy.max_range(X1, 0.0, t1, model=SS)
+    assert 0.0 < tm < t1
     assert rm >= ranges.max() * (1 - 1e-14) and rm - ranges.max() < 1e-6 * rm
-    ty, ym = cwpy.max_radial(X0, 0.0, t1, model=SS)
+    ty, ym = cwpy.max_radial(X1, 0.0, t1, model=SS)
+    assert 0.0 < ty < t1
     assert ym >= xs[:, 0].max() - 1e-14 * abs(ym) and ym - xs[:, 0].max() < 1e-6 * abs(ym)
 
 
 def test_closest_approach_with_burns_brackets_dense_sampling():
     burn = cwpy.LinearMassBurn(m0=780.0, mdot=0.05, ve=[0.3, -1.0, 0.9], on="chief",
                                start=500.0, duration=1500.0, dry_mass=700.0)
-    t, d = cwpy.closest_approach(X0, 0.0, 6000.0, model=SS, burns=[burn])
-    td, dd, h = _dense_min(SS, 0.0, 6000.0, 60001, burns=[burn])
+    t, d = cwpy.closest_approach(X1, 0.0, 16000.0, model=SS, burns=[burn])
+    td, dd, h = _dense_min(SS, 0.0, 16000.0, 100001, burns=[burn])
+    assert 0.0 < t < 16000.0
     assert d <= dd * (1 + 1e-14) and dd - d < 1e-6 * dd
     assert abs(t - td) <= h
 
 
 def test_closest_approach_j2_zero_is_cw():
     for t1 in (700.0, 20000.0):
-        a = cwpy.closest_approach(X0, 0.0, t1, model=CW0)
-        b = cwpy.closest_approach(X0, 0.0, t1, n=N)
+        a = cwpy.closest_approach(X1, 0.0, t1, model=CW0)
+        b = cwpy.closest_approach(X1, 0.0, t1, n=N)
         assert abs(a[0] - b[0]) <= 1e-9 * t1 and abs(a[1] - b[1]) <= 1e-14 * b[1]
 
 
@@ -241,3 +250,32 @@ def test_min_propellant_burn_j2_zero_is_cw():
     b = cwpy.min_propellant_burn(x0, TC, n=N, required_miss=0.5, **VEHICLE)
     assert abs(a.propellant - b.propellant) <= 1e-9 * b.propellant
     assert abs(a.d_closest - b.d_closest) <= 1e-12
+
+
+# --- collision maps -----------------------------------------------------------------------------
+
+def test_collision_case_under_ss_reaches_the_origin_and_brackets_dense_sampling():
+    r0, tc = np.array([1.0, -2.0, 0.5]), 4000.0
+    c = cwpy.collision_case(r0, tc, model=SS)
+    x0 = np.concatenate([r0, c.v0])
+    t = np.linspace(0.0, tc, 40001)
+    x = cwpy.propagate(np.broadcast_to(x0, (t.size, 6)), t, model=SS)
+    assert np.linalg.norm(x[-1, :3]) < 1e-12  # the SS collision course
+    ranges = np.linalg.norm(x[:, :3], axis=1)
+    assert c.r_max >= ranges.max() * (1 - 1e-14) and c.r_max - ranges.max() < 1e-6 * c.r_max
+    assert c.y_max >= x[:, 0].max() - 1e-14 and c.y_max - x[:, 0].max() < 1e-6 * abs(c.y_max)
+
+
+def test_collision_map_under_ss_is_its_cases_and_j2_zero_is_cw():
+    th, ph, tc = np.array([0.0, 120.0]), np.array([30.0, 100.0]), np.array([1500.0, 4000.0])
+    m = cwpy.collision_map(1.0, th, ph, tc, model=SS, a=SS.radius, threads=1)
+    for i, t_ in enumerate(th):
+        for j, p_ in enumerate(ph):
+            for k, c_ in enumerate(tc):
+                case = cwpy.collision_case(cwpy.sphere_point(1.0, t_, p_), c_, model=SS)
+                assert m.r_max[i, j, k] == case.r_max and m.v0[i, j, k] == case.speed
+    m0 = cwpy.collision_map(1.0, th, ph, tc, model=CW0, a=SS.radius, threads=1)
+    mc = cwpy.collision_map(1.0, th, ph, tc, N, SS.radius, threads=1)
+    assert np.array_equal(m0.status, mc.status)
+    assert rel(m0.r_max, mc.r_max) < 1e-13 and rel(m0.v0_vec, mc.v0_vec) < 1e-13
+    assert rel(m0.y_max, mc.y_max) < 1e-13
