@@ -178,11 +178,12 @@ def test_closest_approach_brackets_dense_sampling(t1):
 
 
 def test_closest_approach_with_burns_brackets_dense_sampling():
-    burn = cwpy.LinearMassBurn(m0=780.0, mdot=0.05, ve=[0.3, -1.0, 0.9], on="chief",
-                               start=500.0, duration=1500.0, dry_mass=700.0)
+    # the closest approach falls inside the thrust arc (12799 s): the thrust-piece search
+    burn = cwpy.LinearMassBurn(m0=780.0, mdot=1e-4, ve=[0.3, -1.0, 0.9], on="chief",
+                               start=12000.0, duration=1500.0, dry_mass=700.0)
     t, d = cwpy.closest_approach(X1, 0.0, 16000.0, model=SS, burns=[burn])
     td, dd, h = _dense_min(SS, 0.0, 16000.0, 100001, burns=[burn])
-    assert 0.0 < t < 16000.0
+    assert burn.start < t < burn.end
     assert d <= dd * (1 + 1e-14) and dd - d < 1e-6 * dd
     assert abs(t - td) <= h
 
@@ -256,7 +257,7 @@ def test_min_propellant_burn_j2_zero_is_cw():
 
 def test_collision_case_under_ss_reaches_the_origin_and_brackets_dense_sampling():
     r0, tc = np.array([1.0, -2.0, 0.5]), 4000.0
-    c = cwpy.collision_case(r0, tc, model=SS)
+    c = cwpy.collision.collision_case(r0, tc, model=SS)
     x0 = np.concatenate([r0, c.v0])
     t = np.linspace(0.0, tc, 40001)
     x = cwpy.propagate(np.broadcast_to(x0, (t.size, 6)), t, model=SS)
@@ -272,7 +273,7 @@ def test_collision_map_under_ss_is_its_cases_and_j2_zero_is_cw():
     for i, t_ in enumerate(th):
         for j, p_ in enumerate(ph):
             for k, c_ in enumerate(tc):
-                case = cwpy.collision_case(cwpy.sphere_point(1.0, t_, p_), c_, model=SS)
+                case = cwpy.collision.collision_case(cwpy.collision.sphere_point(1.0, t_, p_), c_, model=SS)
                 assert m.r_max[i, j, k] == case.r_max and m.v0[i, j, k] == case.speed
     m0 = cwpy.collision_map(1.0, th, ph, tc, model=CW0, a=SS.radius, threads=1)
     mc = cwpy.collision_map(1.0, th, ph, tc, N, SS.radius, threads=1)
