@@ -49,8 +49,8 @@ if design.on == "vehicle":  # E: comparison-overlap
 si, ci = cwpy.sici(t)
 si + "s"  # E: operator
 
-# A missing, an unknown or a surplus argument.
-cwpy.propagate(x0, t)  # E: call-arg
+# A missing, an unknown or a surplus argument (propagate: t missing; its n may be given as model=).
+cwpy.propagate(x0)  # E: call-arg
 cwpy.collision_velocity([1.0, -2.0, 0.5], 2667.0)  # E: call-arg
 cwpy.integrate(x0, t, n, methd="bdf")  # E: call-arg
 cwpy.mean_motion(6598.0, 398600.4418, 1.0)  # E: call-arg
