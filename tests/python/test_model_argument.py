@@ -70,9 +70,9 @@ def test_stm_against_expm():
     a = system_matrix(SS)
     for tt, p in zip(t.ravel(), phi.reshape(-1, 6, 6)):
         ref = expm(a * tt)
-        # measured: 2e-13 (expm's own error on these |A t| grows with the phase; the C++ test
-        # checks against a long-double exp(A t) at 8e-16)
-        assert rel(p, ref) < 1e-11, tt
+        # measured 3.2e-15 worst (expm's own error grows with |A t|; the C++ test checks against a
+        # long-double exp(A t) at 8e-16)
+        assert rel(p, ref) < 1e-13, tt
 
 
 def test_propagate_and_covariance_against_expm():
@@ -80,23 +80,24 @@ def test_propagate_and_covariance_against_expm():
     x = cwpy.propagate(np.broadcast_to(X0, (5, 6)), t, model=SS)
     a = system_matrix(SS)
     ref = np.array([expm(a * tt) @ X0 for tt in t])
-    assert rel(x, ref) < 1e-11
+    assert rel(x, ref) < 1e-12  # measured 2.6e-14 (3 orbits; expm's error)
     p0 = np.diag([1e-2, 2e-2, 3e-2, 1e-8, 2e-8, 3e-8])
     cov = cwpy.propagate_covariance(p0, t, model=SS)
     refc = np.array([expm(a * tt) @ p0 @ expm(a * tt).T for tt in t])
-    assert rel(cov, refc) < 1e-11
+    assert rel(cov, refc) < 1e-12  # measured 3.7e-14
 
 
 def test_j2_zero_is_cw():
     t = np.linspace(-2000.0, 20000.0, 33)
     xs = np.broadcast_to(X0, (33, 6))
+    # measured 0 (bit for bit) for the coast, the STM and the burn plan
     assert rel(cwpy.propagate(xs, t, model=CW0), cwpy.propagate(xs, t, N)) < 1e-15
     assert rel(cwpy.stm(t, model=CW0), cwpy.stm(t, n=N)) < 1e-15
     burn = cwpy.LinearMassBurn(m0=780.0, mdot=0.05, ve=[0.3, -1.0, 0.9], on="chief",
                                start=200.0, duration=600.0, dry_mass=700.0)
     x_ss = cwpy.propagate(X0, np.linspace(0.0, 4000.0, 9), model=CW0, burns=[burn])
     x_cw = cwpy.propagate(X0, np.linspace(0.0, 4000.0, 9), N, burns=[burn])
-    assert rel(x_ss, x_cw) < 1e-14  # measured 2e-16
+    assert rel(x_ss, x_cw) < 1e-14
 
 
 # --- burn plans ---------------------------------------------------------------------------------
@@ -134,10 +135,10 @@ def test_burn_plan_against_integrated_ss_equations():
         x = sol.y[:, -1]
         ref[b] = x
     refs = np.array([ref[t] for t in times])
-    # measured 3e-11 (the integrator's tolerance); the closed forms themselves are checked against
-    # mpmath quadrature in tests/cw/test_schweighart_sedwick_burns.cpp
-    assert rel(got, refs) < 1e-9
-    # and the J2 thrust really differs from CW's here (the test is not vacuous)
+    # measured 2.2e-12 (the integrator's tolerance); the closed forms themselves are checked
+    # against mpmath quadrature in tests/cw/test_schweighart_sedwick_burns.cpp
+    assert rel(got, refs) < 1e-10
+    # and the J2 thrust really differs from CW's here (3.6e-4: the test is not vacuous)
     assert rel(cwpy.propagate(X0, times, N, burns=[lm, ex, ca]), refs) > 1e-4
 
 
@@ -162,7 +163,7 @@ def test_closest_approach_brackets_dense_sampling(t1):
     assert 0.0 < t < t1
     td, dd, h = _dense_min(SS, 0.0, t1, count)
     # certified: never above the dense minimum (to the rounding of the state), and within the
-    # sampling error of it (a step of 0.17 s: ~1e-8 km here)
+    # sampling error of it (a step of 0.17 s: measured 7e-8 relative; max range 1e-9)
     assert d <= dd * (1 + 1e-14)
     assert dd - d < 1e-6 * dd
     assert abs(t - td) <= h
@@ -183,7 +184,7 @@ def test_closest_approach_with_burns_brackets_dense_sampling():
                                start=12000.0, duration=1500.0, dry_mass=700.0)
     t, d = cwpy.closest_approach(X1, 0.0, 16000.0, model=SS, burns=[burn])
     td, dd, h = _dense_min(SS, 0.0, 16000.0, 100001, burns=[burn])
-    assert burn.start < t < burn.end
+    assert burn.start < t < burn.end  # dense minimum above it by 2.7e-8 relative (measured)
     assert d <= dd * (1 + 1e-14) and dd - d < 1e-6 * dd
     assert abs(t - td) <= h
 
@@ -242,15 +243,16 @@ def test_evaluate_burn_gradient_under_ss_matches_finite_differences():
                           ("mdot", 1e-7, d.dmiss_dmdot)):
         v = {"start": s, "duration": dur, "mdot": mdot}[name]
         fd = (miss(**{name: v + h}) - miss(**{name: v - h})) / (2 * h)
-        assert abs(fd - grad) <= 1e-6 * abs(grad) + 1e-12, name  # measured < 1e-8 relative
+        assert abs(fd - grad) <= 1e-8 * abs(grad), name  # measured 3e-11 relative
 
 
 def test_min_propellant_burn_j2_zero_is_cw():
     x0 = _collision_course(CW0)
     a = cwpy.min_propellant_burn(x0, TC, model=CW0, required_miss=0.5, **VEHICLE)
     b = cwpy.min_propellant_burn(x0, TC, n=N, required_miss=0.5, **VEHICLE)
-    assert abs(a.propellant - b.propellant) <= 1e-9 * b.propellant
-    assert abs(a.d_closest - b.d_closest) <= 1e-12
+    # measured 0 (the same search on the same responses)
+    assert abs(a.propellant - b.propellant) <= 1e-12 * b.propellant
+    assert abs(a.d_closest - b.d_closest) <= 1e-14
 
 
 # --- collision maps -----------------------------------------------------------------------------
@@ -278,5 +280,6 @@ def test_collision_map_under_ss_is_its_cases_and_j2_zero_is_cw():
     m0 = cwpy.collision_map(1.0, th, ph, tc, model=CW0, a=SS.radius, threads=1)
     mc = cwpy.collision_map(1.0, th, ph, tc, N, SS.radius, threads=1)
     assert np.array_equal(m0.status, mc.status)
-    assert rel(m0.r_max, mc.r_max) < 1e-13 and rel(m0.v0_vec, mc.v0_vec) < 1e-13
-    assert rel(m0.y_max, mc.y_max) < 1e-13
+    # measured 1.4e-16 (the per-case SS scan against the CW grid engine)
+    assert rel(m0.r_max, mc.r_max) < 1e-14 and rel(m0.v0_vec, mc.v0_vec) < 1e-14
+    assert rel(m0.y_max, mc.y_max) < 1e-14
