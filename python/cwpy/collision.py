@@ -21,6 +21,7 @@ from . import _core
 from ._checks import INT_MAX, f64 as _f64, integer as _integer, scalar as _scalar, vec as _vec
 from ._deprecation import old_spellings
 from .diagnostics import check_conditioning, check_linearization
+from .schweighart_sedwick import model_argument as _model_argument
 from .typing import Burns, FloatArray, Scalar
 
 #: Why a core operation failed (``cw::Status``): the codes of :attr:`CollisionMap.status`.
@@ -139,8 +140,9 @@ class CollisionMap:
 
 
 @old_spellings(renamed={"R": "a"})
-def collision_map(r0: Scalar, theta_deg: ArrayLike, phi_deg: ArrayLike, tc: ArrayLike, n: Scalar,
-                  a: Scalar, threads: Optional[int] = None) -> CollisionMap:
+def collision_map(r0: Scalar, theta_deg: ArrayLike, phi_deg: ArrayLike, tc: ArrayLike,
+                  n: Optional[Scalar] = None, a: Optional[Scalar] = None,
+                  threads: Optional[int] = None, *, model: object = None) -> CollisionMap:
     """Collision conditions (Strategy II, dissertation sec. 6.1) over a grid.
 
     For every ``(theta, phi, tc)``: the debris at ``r0 (sin phi cos theta, sin phi sin theta,
@@ -163,11 +165,17 @@ def collision_map(r0: Scalar, theta_deg: ArrayLike, phi_deg: ArrayLike, tc: Arra
         :attr:`CollisionMap.radial_ratio`.
     threads : int, optional
         Number of threads (default: ``os.cpu_count()``).
+    model : SchweighartSedwick or ClohessyWiltshire, optional, keyword-only
+        The dynamics in place of ``n`` (give one of the two; docs/j2.md). Under
+        Schweighart-Sedwick every case is the SS :func:`collision_case` (the certified SS scan per
+        case, threaded; the CW grid engine's shared phase table is one-frequency).
 
     Returns
     -------
     CollisionMap
     """
+    if a is None:
+        raise TypeError("a: the chief orbit radius (km) is required")
     th, ph, tt = _axis(theta_deg, "theta_deg"), _axis(phi_deg, "phi_deg"), _axis(tc, "tc")
     if threads is None:
         nthreads = os.cpu_count() or 1
@@ -176,7 +184,7 @@ def collision_map(r0: Scalar, theta_deg: ArrayLike, phi_deg: ArrayLike, tc: Arra
     if nthreads < 1:
         raise ValueError("threads: must be >= 1")
     nthreads = min(nthreads, _core.MAX_THREADS)  # the C++ engine's cap (it also caps at the cases)
-    r0f, nf, Rf = _scalar(r0, "r0"), _scalar(n, "n"), _scalar(a, "a")
+    r0f, nf, Rf = _scalar(r0, "r0"), _model_argument(n, model), _scalar(a, "a")
     if not (np.isfinite(Rf) and Rf > 0.0):  # the map's linearization ratios divide by it
         raise ValueError("a: chief orbit radius must be finite and > 0 (km)")
     d = _core.collision_map(r0f, th, ph, tt, nf, nthreads)
@@ -198,7 +206,8 @@ class CollisionCase(NamedTuple):
 
 
 @old_spellings(renamed={"R": "a"})
-def collision_case(r0: ArrayLike, tc: Scalar, n: Scalar, a: Optional[Scalar] = None) -> CollisionCase:
+def collision_case(r0: ArrayLike, tc: Scalar, n: Optional[Scalar] = None, a: Optional[Scalar] = None,
+                   *, model: object = None) -> CollisionCase:
     """Collision velocity and the extrema over ``[0, tc]`` for a debris at ``r0`` (RSW, km).
 
     Raises ``ValueError`` at singular geometry (see :func:`cwpy.collision_velocity`).
@@ -210,11 +219,15 @@ def collision_case(r0: ArrayLike, tc: Scalar, n: Scalar, a: Optional[Scalar] = N
     LinearizationWarning
         With the orbit radius ``a`` (km; formerly ``R``) given: when ``(r_max/R)^2`` or ``2 y_max/R`` cross
         their bounds (:mod:`cwpy.diagnostics`).
+
+    ``model=`` (keyword) in place of ``n``: a :class:`cwpy.SchweighartSedwick` targets and scans
+    under J2 (docs/j2.md); the conditioning warning is the CW targeting's and is not issued then.
     """
-    r, t, nn = _vec(r0, "r0", 3), _scalar(tc, "tc"), _scalar(n, "n")
+    r, t, nn = _vec(r0, "r0", 3), _scalar(tc, "tc"), _model_argument(n, model)
     case = CollisionCase(*_core.collision_case(r, t, nn))
-    _, rcond = _core.collision_solve_batch(r.reshape(1, 3), np.array([t]), nn)
-    check_conditioning(float(rcond[0]), t, "collision geometry")
+    if isinstance(nn, float):
+        _, rcond = _core.collision_solve_batch(r.reshape(1, 3), np.array([t]), nn)
+        check_conditioning(float(rcond[0]), t, "collision geometry")
     if a is not None:
         check_linearization(case.r_max, case.y_max, _scalar(a, "a"),
                             f"collision trajectory over [0, {t:g}] s")
@@ -229,7 +242,8 @@ def sphere_point(r0: Scalar, theta_deg: Scalar, phi_deg: Scalar) -> FloatArray:
 
 @old_spellings(positional=("x0", "n", "t0", "t1"), new_positional=3,
                new_call="max_range(x0, t0, t1, n=n)")
-def max_range(x0: ArrayLike, t0: Scalar, t1: Scalar, *, n: Scalar) -> Tuple[float, float]:
+def max_range(x0: ArrayLike, t0: Scalar, t1: Scalar, *, n: Optional[Scalar] = None,
+              model: object = None) -> Tuple[float, float]:
     """True continuous maximum of ``|r(t)|`` on a coast arc.
 
     Parameters
@@ -241,28 +255,33 @@ def max_range(x0: ArrayLike, t0: Scalar, t1: Scalar, *, n: Scalar) -> Tuple[floa
     n : float
         Mean motion, rad/s; keyword-only (the old order ``(x0, n, t0, t1)`` still works, with a
         DeprecationWarning: docs/conventions.md).
+    model : SchweighartSedwick or ClohessyWiltshire, optional
+        The dynamics in place of ``n`` (give one of the two). Under Schweighart-Sedwick the same
+        certified scan runs on the SS coast arc, harmonic at two frequencies (docs/j2.md).
 
     Returns
     -------
     (t, r) : tuple of float
         Time of the maximum (s) and the maximum range (km).
     """
-    return _core.range_extremum(_vec(x0, "x0", 6), _scalar(n, "n"), _scalar(t0, "t0"),
+    return _core.range_extremum(_vec(x0, "x0", 6), _model_argument(n, model), _scalar(t0, "t0"),
                                 _scalar(t1, "t1"), True)
 
 
 @old_spellings(positional=("x0", "n", "t0", "t1"), new_positional=3,
                new_call="max_radial(x0, t0, t1, n=n)")
-def max_radial(x0: ArrayLike, t0: Scalar, t1: Scalar, *, n: Scalar) -> Tuple[float, float]:
+def max_radial(x0: ArrayLike, t0: Scalar, t1: Scalar, *, n: Optional[Scalar] = None,
+               model: object = None) -> Tuple[float, float]:
     """Maximum of the radial coordinate (RSW x) on a coast arc: ``(t, x)`` in s and km
     (arguments as :func:`max_range`)."""
-    return _core.max_radial(_vec(x0, "x0", 6), _scalar(n, "n"), _scalar(t0, "t0"), _scalar(t1, "t1"))
+    return _core.max_radial(_vec(x0, "x0", 6), _model_argument(n, model), _scalar(t0, "t0"),
+                            _scalar(t1, "t1"))
 
 
 @old_spellings(positional=("x0", "n", "t0", "t1", "burns"), new_positional=3,
                new_call="closest_approach(x0, t0, t1, n=n, burns=burns)")
-def closest_approach(x0: ArrayLike, t0: Scalar, t1: Scalar, *, n: Scalar,
-                     burns: Optional[Burns] = ()) -> Tuple[float, float]:
+def closest_approach(x0: ArrayLike, t0: Scalar, t1: Scalar, *, n: Optional[Scalar] = None,
+                     burns: Optional[Burns] = (), model: object = None) -> Tuple[float, float]:
     """Closest approach ``min |r(t)|`` over ``[t0, t1]``.
 
     Exact for a coast arc: the roots of ``d|r|^2/dt`` are bracketed by a certified scan (no
@@ -281,6 +300,8 @@ def closest_approach(x0: ArrayLike, t0: Scalar, t1: Scalar, *, n: Scalar,
         Thrust arcs (times on the axis of ``x0``): the window is split at their starts and ends,
         coast segments solved exactly, thrust segments sampled densely and refined
         (:func:`cwpy.evasion.closest_approach`).
+    model : SchweighartSedwick or ClohessyWiltshire, optional
+        The dynamics in place of ``n`` (give one of the two; :func:`max_range`).
 
     Returns
     -------
@@ -289,6 +310,6 @@ def closest_approach(x0: ArrayLike, t0: Scalar, t1: Scalar, *, n: Scalar,
     """
     if burns is not None and (not hasattr(burns, "__len__") or len(burns) > 0):
         from .evasion import closest_approach as _with_burns
-        return _with_burns(x0, t0, t1, n=n, burns=burns)
-    return _core.range_extremum(_vec(x0, "x0", 6), _scalar(n, "n"), _scalar(t0, "t0"),
+        return _with_burns(x0, t0, t1, n=n, burns=burns, model=model)
+    return _core.range_extremum(_vec(x0, "x0", 6), _model_argument(n, model), _scalar(t0, "t0"),
                                 _scalar(t1, "t1"), False)
