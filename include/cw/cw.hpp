@@ -1,16 +1,18 @@
 #pragma once
 /// @file cw.hpp
 /// Umbrella header of the header-only cw library (link target cw::cw).
-/// Not included: the CVODE reference integrator (cw/reference_integrator.hpp, cw/reference_burn_plan.hpp,
-/// target cw::reference: compiled, needs SUNDIALS), the multi-threaded collision-map engine and
-/// the thread pool it runs on (cw/collision_batch.hpp, cw/parallel.hpp: pull in std::thread).
+/// Not included: the CVODE reference integrator and what is built on it (cw/reference_integrator.hpp,
+/// cw/reference_burn_plan.hpp, cw/reference_encounter.hpp, cw/monte_carlo_truth.hpp; target
+/// cw::reference: compiled, needs SUNDIALS).
 
+#include "cw/binomial_interval.hpp"
 #include "cw/burn.hpp"
 #include "cw/cam.hpp"
 #include "cw/cam_trade.hpp"
 #include "cw/collision.hpp"
+#include "cw/collision_batch.hpp"
 #include "cw/collision_probability.hpp"
-#include "cw/pc_dilution.hpp"
+#include "cw/collision_probability_3d.hpp"
 #include "cw/constant_acceleration.hpp"
 #include "cw/constants.hpp"
 #include "cw/eccentric_burn.hpp"
@@ -20,9 +22,16 @@
 #include "cw/kepler.hpp"
 #include "cw/linear_mass.hpp"
 #include "cw/maneuver.hpp"
+#include "cw/monte_carlo.hpp"
+#include "cw/monte_carlo_eccentric.hpp"
 #include "cw/orbit.hpp"
 #include "cw/orbit_determination.hpp"
+#include "cw/parallel.hpp"
+#include "cw/pc_dilution.hpp"
+#include "cw/relative_model.hpp"
 #include "cw/rocket.hpp"
+#include "cw/schweighart_sedwick.hpp"
+#include "cw/schweighart_sedwick_burns.hpp"
 #include "cw/sici.hpp"
 #include "cw/status.hpp"
 #include "cw/stm.hpp"
