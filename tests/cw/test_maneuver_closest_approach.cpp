@@ -120,7 +120,7 @@ TEMPLATE_TEST_CASE("maneuver: the default design meets the required closest appr
       o.mode = c.mode;
       o.fixed = cw::equal_components_direction<S>();
       const auto d = cw::design_min_propellant<S>(e, vs, S(required), o);
-      INFO("tc " << c.tc << " mode " << int(c.mode) << " required " << required);
+      INFO("tc " << c.tc << " mode " << int(c.mode) << " required " << required << " msg " << d.message);
       if (!d.ok()) {  // only a requirement the vehicle cannot meet may fail, and says so
         CHECK(d.status == cw::Status::kUnreachable);
         ++unreachable;
