@@ -370,10 +370,12 @@ void fuzz_checked_results(FuzzedDataProvider& f) {
     const auto pc = cw::collision_probability_2d(miss, cov, hbr, method);
     check_failure_shape(pc);
     if (pc.ok()) CHECK(pc.value >= 0.0 && pc.value <= 1.0);
-    // a disk far larger than the covariance around the miss: certain (HBR >> sigma, any size)
+    // a disk far larger than the covariance around the miss: certain to rounding (HBR >> sigma,
+    // any size; the issue-13 bug gave 0.34). Foster's quadrature may land one ulp below 1
+    // (measured: 1 - 1.1e-16 at sigma 1e9, HBR 1e15), so a few ulps are allowed.
     const double s = std::max(std::abs(sx), std::abs(sy));
     if (pc.ok() && std::isfinite(s) && s > 0 && hbr > 1e3 * s && miss.norm() < 0.5 * hbr) {
-      CHECK(pc.value == 1.0);
+      CHECK(pc.value >= 1.0 - 2.0 * std::numeric_limits<double>::epsilon());
     }
   }
   cw::CircularOrbit<double> orbit;
