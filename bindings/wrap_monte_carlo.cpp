@@ -1,8 +1,9 @@
 // cwpy._core bindings of cw/monte_carlo.hpp, cw/binomial_interval.hpp and
-// cw/collision_probability_3d.hpp: the Monte Carlo
-// encounter as a bound class, the hit count of a block of samples (the dispatched block kernel of
-// src/simd; GIL released, Ctrl-C within a few ms), the sampled initial states (bounded by
-// max_output_bytes) and the Clopper-Pearson interval. The chunking, the progress report and Dask live in python/cwpy/monte_carlo.py.
+// cw/collision_probability_3d.hpp: the Monte Carlo encounter (CW, or Schweighart-Sedwick through
+// an overload on the bound model) as a bound class, the hit count of a block of samples (the
+// dispatched block kernel of src/simd; GIL released, Ctrl-C within a few ms), the sampled initial
+// states (bounded by max_output_bytes) and the Clopper-Pearson interval. The chunking, the
+// progress report and Dask live in python/cwpy/monte_carlo.py.
 #include <cstdint>
 #include <string>
 
@@ -20,12 +21,18 @@ namespace {
 
 using Encounter = cw::MonteCarloEncounter<double>;
 
-Encounter make_encounter(const Array& x0, const Array& covariance, double t0, double t1, double n,
-                         double hbr, py::handle burns, double max_step) {
+/// The encounter under `model`: cw::MeanMotion (the `n` overload) or a bound SchweighartSedwick.
+template <class Model>
+Encounter make_encounter(const Array& x0, const Array& covariance, double t0, double t1,
+                         const Model& model, double hbr, py::handle burns, double max_step) {
   const cw::BurnPlan<double> plan = plan_from(burns);
   return value_or_raise(cw::monte_carlo_encounter(vec6(x0, "x0"), mat6(covariance, "covariance"),
-                                                  t0, t1, cw::MeanMotion<double>(n), hbr, plan,
-                                                  max_step));
+                                                  t0, t1, model, hbr, plan, max_step));
+}
+
+Encounter make_cw_encounter(const Array& x0, const Array& covariance, double t0, double t1, double n,
+                            double hbr, py::handle burns, double max_step) {
+  return make_encounter(x0, covariance, t0, t1, cw::MeanMotion<double>(n), hbr, burns, max_step);
 }
 
 std::uint64_t count_hits(const Encounter& enc, std::uint64_t seed, std::uint64_t first,
@@ -74,10 +81,17 @@ void wrap_monte_carlo(py::module_& m) {
       .def_property_readonly("factor", [](const Encounter& e) { return to_array(e.factor); })
       .def_property_readonly("window", [](const Encounter& e) { return py::make_tuple(e.t0, e.t1); })
       .def_property_readonly("n", [](const Encounter& e) { return e.n; })
+      .def_property_readonly("model", [](const Encounter& e) -> py::object {
+        if (!e.model) return py::none();
+        return py::cast(*e.model);
+      })
       .def_property_readonly("hbr", [](const Encounter& e) { return e.hbr; });
-  m.def("monte_carlo_encounter", &make_encounter, py::arg("x0"), py::arg("covariance"),
+  m.def("monte_carlo_encounter", &make_cw_encounter, py::arg("x0"), py::arg("covariance"),
         py::arg("t0"), py::arg("t1"), py::arg("n"), py::arg("hbr"), py::arg("burns") = py::none(),
         py::arg("max_step") = 1.0);
+  m.def("monte_carlo_encounter", &make_encounter<cw::SchweighartSedwick<double>>, py::arg("x0"),
+        py::arg("covariance"), py::arg("t0"), py::arg("t1"), py::arg("model"), py::arg("hbr"),
+        py::arg("burns") = py::none(), py::arg("max_step") = 1.0);
   m.def("monte_carlo_count", &count_hits, py::arg("encounter"), py::arg("seed"), py::arg("first"),
         py::arg("count"), py::arg("threads") = 1u);
   m.def("monte_carlo_states", &initial_states, py::arg("encounter"), py::arg("seed"),

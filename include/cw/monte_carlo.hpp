@@ -1,10 +1,10 @@
 #pragma once
 /// @file monte_carlo.hpp
-/// Monte Carlo probability of collision (Pc) of a CW encounter: exact per sample, with no
-/// short-encounter assumption. Each sample is an initial relative state drawn from N(x0, P); it is
-/// flown in closed form (CW, cw/stm.hpp; with a burn plan, cw/burn.hpp) and it is a hit when its
-/// certified continuous minimum range over the window [t0, t1] is at most the combined hard-body
-/// radius hbr (cw/collision.hpp). Pc = hits / samples, with its Clopper-Pearson interval in
+/// Monte Carlo probability of collision (Pc) of a CW or Schweighart-Sedwick encounter: exact per
+/// sample, with no short-encounter assumption. Each sample is an initial relative state drawn from
+/// N(x0, P); it is flown in closed form (CW, cw/stm.hpp, or SS; with a burn plan, cw/burn.hpp)
+/// and it is a hit when its certified continuous minimum range over the window [t0, t1] is at
+/// most the combined hard-body radius hbr (cw/collision.hpp). Pc = hits / samples, with its Clopper-Pearson interval in
 /// cw/binomial_interval.hpp.
 ///
 /// Frame: RSW (x radial outward, y along-track, z orbit normal); state order [x, y, z, vx, vy, vz]
@@ -46,6 +46,16 @@
 /// plan; its minimum comes from plan_extremum (coast pieces certified, thrust pieces sampled at
 /// max_step and refined, cw/collision.hpp).
 ///
+/// Under Schweighart-Sedwick (monte_carlo_encounter with a SchweighartSedwick model; docs/j2.md,
+/// "One model argument"). The samples are the same draw (same seed, same bits: the draw does not
+/// depend on the model). The coast arc is the SS two-frequency harmonic arc
+/// (cw/detail/ss_collision_impl.hpp) in the phase tau = w t, w the SS in-plane frequency, and the
+/// pieces are cut in that phase. The block kernel assumes one frequency, so every sample takes the
+/// scalar certified decision (detail::coast_hit on the SS arc: the tangent bound with
+/// A = sqrt(|a|^2 + |b|^2 + rho^4 A_z^2) >= |r''|, then the certified SS scan); with burns,
+/// plan_extremum under the model. At J2 = 0 the SS arc is the CW arc to the bit, so the hit count
+/// of a seed is the CW one.
+///
 /// Work: no heap anywhere in the per-sample path (fixed-size Eigen, the fixed-capacity plan, the
 /// scan's fixed stack).
 
@@ -53,6 +63,8 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <optional>
+#include <type_traits>
 
 #include "cw/burn.hpp"
 #include "cw/collision.hpp"
@@ -60,6 +72,7 @@
 #include "cw/detail/monte_carlo_simd.hpp"
 #include "cw/detail/philox.hpp"
 #include "cw/parallel.hpp"
+#include "cw/relative_model.hpp"
 #include "cw/status.hpp"
 #include "cw/stm.hpp"
 #include "cw/types.hpp"
@@ -72,27 +85,68 @@ struct MonteCarloEncounter {
   Vec6<Scalar> x0 = Vec6<Scalar>::Zero();      ///< mean state at t = 0 (RSW, km, km/s)
   Mat6<Scalar> factor = Mat6<Scalar>::Zero();  ///< F, F F^T = covariance
   Scalar t0 = Scalar(0), t1 = Scalar(0);       ///< window (s)
-  Scalar n = Scalar(0);                        ///< mean motion (rad/s)
+  Scalar n = Scalar(0);                        ///< Keplerian mean motion (rad/s)
+  /// The Schweighart-Sedwick dynamics; empty for CW of mean motion n.
+  std::optional<SchweighartSedwick<Scalar>> model;
   Scalar hbr = Scalar(0);                      ///< combined hard-body radius (km)
   BurnPlan<Scalar> plan;                       ///< empty for a coast
   Scalar max_step = Scalar(1);                 ///< thrust-piece sampling step (s)
-  detail::CoastPieces<Scalar> pieces;          ///< the coast window in phase
+  detail::CoastPieces<Scalar> pieces;          ///< the coast window in phase (n t, or w t under SS)
 };
 
 inline constexpr const char* kWindowMissesEncounter =
     "window: the mean trajectory's closest approach over [t0, t1] is at an end of the window; "
     "widen the window so that it contains the encounter";
 
+namespace detail {
+
+/// The Keplerian mean motion of the model's reference orbit (rad/s): n for CW, the SS model's n
+/// (the circular chief of the two-body truth, MonteCarloEncounter::n).
+template <typename Scalar>
+Scalar keplerian_mean_motion(MeanMotion<Scalar> n) noexcept {
+  return n.value;
+}
+template <typename Scalar>
+Scalar keplerian_mean_motion(const SchweighartSedwick<Scalar>& m) noexcept {
+  return m.n;
+}
+
+/// The bound A >= |r''(tau)| (in phase) of the mean path that sizes the coast pieces.
+template <typename Scalar>
+Scalar coast_amplitude(const Vec6<Scalar>& x0, MeanMotion<Scalar> n) noexcept {
+  using std::sqrt;
+  const HarmonicArc<Scalar> h = harmonic_arc(x0, n.value);
+  return sqrt(h.a.squaredNorm() + h.b.squaredNorm());
+}
+template <typename Scalar>
+Scalar coast_amplitude(const Vec6<Scalar>& x0, const SchweighartSedwick<Scalar>& m) noexcept {
+  return curvature_bound(ss_harmonic_arc(x0, m));
+}
+
+/// Stores an SS model in the encounter (a CW encounter keeps none).
+template <typename Scalar>
+void set_model(MonteCarloEncounter<Scalar>&, MeanMotion<Scalar>) noexcept {}
+template <typename Scalar>
+void set_model(MonteCarloEncounter<Scalar>& enc, const SchweighartSedwick<Scalar>& m) noexcept {
+  enc.model = m;
+}
+
+}  // namespace detail
+
 /// Sets up the Monte Carlo encounter of mean state x0 (t = 0), covariance P (6x6, symmetric
-/// positive semi-definite), window [t0, t1] (s), mean motion n, hard-body radius hbr (km) and an
-/// optional burn plan. Fails (kInvalidArgument, message naming the parameter) on a bad x0, n or
-/// window (as closest_approach), a covariance that is not PSD (detail::psd_factor), hbr not finite
-/// or < 0, an invalid plan, or a window whose mean closest approach is at one of its ends (the
-/// window does not contain the encounter).
-template <typename Scalar, std::size_t K = 16>
+/// positive semi-definite), window [t0, t1] (s), relative-dynamics model (MeanMotion(n) for CW or
+/// a SchweighartSedwick, cw/relative_model.hpp), hard-body radius hbr (km) and an optional burn
+/// plan. Fails (kInvalidArgument, message naming the parameter) on a bad x0, model or window (as
+/// closest_approach), a covariance that is not PSD (detail::psd_factor), hbr not finite or < 0, an
+/// invalid plan, or a window whose mean closest approach is at one of its ends (the window does
+/// not contain the encounter). Under SS the coast pieces are in the phase w t (w the SS in-plane
+/// frequency) and every sample takes the scalar certified decision (file comment, "Under
+/// Schweighart-Sedwick").
+template <typename Scalar, std::size_t K = 16, class Model,
+          std::enable_if_t<is_relative_model_v<Model>, int> = 0>
 Result<MonteCarloEncounter<Scalar>> monte_carlo_encounter(
     const Vec6<Scalar>& x0, const Mat6<Scalar>& covariance, Scalar t0, Scalar t1,
-    MeanMotion<Scalar> n, Scalar hbr, const BurnPlan<Scalar, K>& plan = BurnPlan<Scalar, K>{},
+    const Model& model, Scalar hbr, const BurnPlan<Scalar, K>& plan = BurnPlan<Scalar, K>{},
     Scalar max_step = Scalar(1)) noexcept {
   static_assert(K <= 16, "the encounter stores the plan in a BurnPlan of the default capacity");
   using R = Result<MonteCarloEncounter<Scalar>>;
@@ -102,8 +156,8 @@ Result<MonteCarloEncounter<Scalar>> monte_carlo_encounter(
   if (!(t0 < t1)) {
     return R::failure(Status::kInvalidArgument, "window: must be finite with t0 < t1 (s)");
   }
-  const auto mean = plan.empty() ? closest_approach(x0, t0, t1, n)
-                                 : closest_approach(x0, t0, t1, n, plan, max_step);
+  const auto mean = plan.empty() ? closest_approach(x0, t0, t1, model)
+                                 : closest_approach(x0, t0, t1, model, plan, max_step);
   if (!mean) return R::failure(mean.status, mean.message);
   if (!(mean.value.t > t0 && mean.value.t < t1)) {
     return R::failure(Status::kInvalidArgument, kWindowMissesEncounter);
@@ -115,16 +169,15 @@ Result<MonteCarloEncounter<Scalar>> monte_carlo_encounter(
   enc.factor = f.value;
   enc.t0 = t0;
   enc.t1 = t1;
-  enc.n = n.value;
+  enc.n = detail::keplerian_mean_motion(model);
+  detail::set_model(enc, model);
   enc.hbr = hbr;
   for (const BurnArc<Scalar>& arc : plan) {
     if (const Error e = enc.plan.add(arc); !e.ok()) return R::failure(e.status, e.message);
   }
   enc.max_step = max_step;
-  const HarmonicArc<Scalar> h = harmonic_arc(x0, n.value);
-  using std::sqrt;
-  const Scalar amplitude = sqrt(h.a.squaredNorm() + h.b.squaredNorm());
-  enc.pieces = detail::coast_pieces(n.value * t0, n.value * t1, amplitude, hbr);
+  const Scalar w = in_plane_frequency(model);
+  enc.pieces = detail::coast_pieces(w * t0, w * t1, detail::coast_amplitude(x0, model), hbr);
   return R::success(enc);
 }
 
@@ -172,6 +225,12 @@ Vec6<Scalar> monte_carlo_sample(const MonteCarloEncounter<Scalar>& enc, std::uin
 /// lane, and the certified scan where it is undecided.
 template <typename Scalar>
 bool monte_carlo_hit(const MonteCarloEncounter<Scalar>& enc, const Vec6<Scalar>& x) noexcept {
+  if (enc.model) {
+    if (enc.plan.empty()) return detail::coast_hit(detail::ss_harmonic_arc(x, *enc.model), enc.pieces, enc.hbr);
+    const auto m = detail::plan_extremum_in(PlanExtremumKind::kMinRange, x, *enc.model, enc.plan,
+                                            enc.t0, enc.t1, enc.max_step);
+    return m.ok() && m.value.value <= enc.hbr;
+  }
   if (enc.plan.empty()) {
     const detail::CoastKernel<Scalar> k = detail::coast_kernel(enc, 0u);
     Scalar lanes[6][1];
@@ -217,7 +276,7 @@ Result<MonteCarloCount> monte_carlo_count_with(const MonteCarloEncounter<Scalar>
   const CoastKernel<Scalar> kernel = coast_kernel(enc, seed);
   parallel_for(std::size_t(count), threads, [&](std::size_t b, std::size_t e) {
     std::uint64_t local = 0;
-    if (!enc.plan.empty()) {
+    if (!enc.plan.empty() || enc.model) {  // the scalar certified decision per sample
       for (std::size_t i = b; i < e; ++i) {
         local += monte_carlo_hit(enc, monte_carlo_sample(enc, seed, first + i)) ? 1u : 0u;
       }

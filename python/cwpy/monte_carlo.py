@@ -1,7 +1,8 @@
-"""Monte Carlo probability of collision of a CW encounter, on one core, all cores or a Dask cluster.
+"""Monte Carlo probability of collision of a CW or Schweighart-Sedwick encounter, on one core, all
+cores or a Dask cluster.
 
 Each sample is an initial relative state drawn from N(x0, P) (RSW, km, km/s, at t = 0), flown in
-closed form (CW, with an optional burn plan), and counted as a hit when its certified continuous
+closed form (CW, or Schweighart-Sedwick with ``model=``; with an optional burn plan), and counted as a hit when its certified continuous
 minimum range over the window is at most the hard-body radius (``cw/monte_carlo.hpp``). The
 random numbers are Philox4x32-10 keyed by ``(seed, sample index)``: a sample's outcome depends on
 nothing else, so the hit count of a seed is the same, bit for bit, on 1 thread, N threads or any
@@ -24,6 +25,7 @@ import numpy as np
 
 from . import _checks, _core
 from . import limits as _limits
+from .schweighart_sedwick import model_argument
 
 __all__ = ["MonteCarloPc", "MonteCarloProgress", "MonteCarloTruth", "monte_carlo_pc",
            "conjunction_monte_carlo_pc", "monte_carlo_truth", "circular_chief", "run_chunks",
@@ -167,12 +169,15 @@ def _threads(threads: Optional[int], default: int) -> int:
 
 def _encounter(x0: Any, covariance: Any, window: Tuple[float, float], n: Any, hbr: Any,
                burns: Any, max_step: Any) -> Any:
+    """The ``_core`` encounter; ``n`` is a resolved model (:func:`model_argument`): the mean motion
+    (float) or the bound Schweighart-Sedwick model (the binding's overload)."""
     x = _checks.vec(x0, "x0", 6)
     p = _checks.f64(covariance, "covariance")
     if p.shape != (6, 6):
         raise ValueError(f"covariance: expected shape (6, 6), got {p.shape}")
     plan = None if burns is None or (isinstance(burns, (tuple, list)) and not burns) else burns
-    return _core.monte_carlo_encounter(x, p, window[0], window[1], _checks.scalar(n, "n"),
+    model = n if isinstance(n, _core.SchweighartSedwick) else _checks.scalar(n, "n")
+    return _core.monte_carlo_encounter(x, p, window[0], window[1], model,
                                        _checks.scalar(hbr, "hbr"), plan,
                                        _checks.scalar(max_step, "max_step"))
 
@@ -246,8 +251,8 @@ def _chunks(samples: int, chunk: int) -> Iterable[Tuple[int, int]]:
         yield first, min(chunk, samples - first)
 
 
-def monte_carlo_pc(x0: Any, covariance: Any, window: Any, hbr: float, samples: int, *, n: float,
-                   seed: int = 0, burns: Any = (), client: Any = None,
+def monte_carlo_pc(x0: Any, covariance: Any, window: Any, hbr: float, samples: int, *,
+                   n: Optional[float] = None, model: Any = None, seed: int = 0, burns: Any = (), client: Any = None,
                    threads: Optional[int] = None, confidence: float = 0.999,
                    chunk_size: int = DEFAULT_CHUNK, progress: ProgressArg = None,
                    keep_states: bool = False, max_step: float = 1.0, truth_samples: int = 0,
@@ -268,8 +273,13 @@ def monte_carlo_pc(x0: Any, covariance: Any, window: Any, hbr: float, samples: i
         Combined hard-body radius, km (>= 0).
     samples : int
         At most ``cwpy.limits`` ``max_monte_carlo_samples`` (2^31 - 1 unless raised).
-    n : float
-        Mean motion of the circular reference orbit, rad/s (keyword-only).
+    n : float, optional
+        Mean motion of the circular reference orbit, rad/s (keyword-only): the CW dynamics.
+    model : SchweighartSedwick or ClohessyWiltshire, optional
+        The relative dynamics instead of ``n`` (give one of the two; docs/j2.md, "One model
+        argument"). Under Schweighart-Sedwick the samples are the same draw as under CW (same
+        seed, same states); each is decided by the certified minimum of its SS path (scalar, about
+        6x slower per sample than the CW block kernel). Not with ``truth_samples``.
     seed : int
         0 <= seed <= 2**31 - 1; with the sample index it keys the generator.
     burns : burn plan, optional
@@ -296,7 +306,7 @@ def monte_carlo_pc(x0: Any, covariance: Any, window: Any, hbr: float, samples: i
     truth_samples : int
         Also fly the first ``truth_samples`` samples in the two-body CVODE truth
         (:class:`MonteCarloTruth` in ``result.truth``: the flips of the linear hit decision); needs
-        a window containing t = 0 and no burns. Runs in this process (``threads``), not on the
+        a window containing t = 0, no burns and the CW model. Runs in this process (``threads``), not on the
         Dask cluster; about 5-20 ms of CPU per sample.
     chief : array_like, shape (6,), optional
         Inertial state of the chief (object 1) at t = 0 for the truth, km and km/s; default the
@@ -310,13 +320,17 @@ def monte_carlo_pc(x0: Any, covariance: Any, window: Any, hbr: float, samples: i
     ------
     ValueError
         Naming the parameter: a covariance not positive semi-definite, a negative ``hbr``, a
-        window that does not contain the mean encounter, ``samples`` not a positive integer, or
-        ``keep_states`` with more samples than ``max_output_bytes`` allows.
+        window that does not contain the mean encounter, ``samples`` not a positive integer,
+        ``keep_states`` with more samples than ``max_output_bytes`` allows, both ``n`` and
+        ``model``, or ``truth_samples`` under Schweighart-Sedwick.
+    TypeError
+        Neither ``n`` nor ``model``, or ``model`` not a model object.
     ImportError
         ``client`` given without dask.distributed installed.
     KeyboardInterrupt
         Ctrl-C (within a few ms of a chunk's C++ loop).
     """
+    dynamics = model_argument(n, model)
     total = _samples(samples)
     win = _window(window)
     seed = _checks.integer(seed, "seed", 0)
@@ -333,20 +347,25 @@ def monte_carlo_pc(x0: Any, covariance: Any, window: Any, hbr: float, samples: i
                              "raise it with cwpy.limits.set(max_output_bytes=...))")
     x = _checks.vec(x0, "x0", 6)
     p = _checks.f64(covariance, "covariance")
-    enc = _encounter(x, p, win, n, hbr, _burn_list(burns), max_step)
-    build = functools.partial(_rebuilt_encounter, x, p, win, n, hbr,
-                              _portable_burns(burns) if client is not None else None, max_step)
+    enc = _encounter(x, p, win, dynamics, hbr, _burn_list(burns), max_step)
+    portable = client is not None
+    build = functools.partial(_rebuilt_encounter, x, p, win,
+                              _portable_model(dynamics) if portable else dynamics, hbr,
+                              _portable_burns(burns) if portable else None, max_step)
     k_truth = _truth_count(truth_samples, total)
     chief = None if chief is None else _chief(chief)
     if k_truth and _has_burns(burns):
         raise ValueError("truth_samples: the two-body truth flies coasts only (no burns)")
+    if k_truth and not isinstance(dynamics, float):
+        raise ValueError("truth_samples: the two-body truth has no J2; it checks the CW model "
+                         "only (use n= or model=ClohessyWiltshire(n))")
     hits, elapsed = run_chunks(enc, build, "monte_carlo_count", total, seed, chunk,
                                confidence, client, threads, progress)
     lo, hi = clopper_pearson(hits, total, confidence)
     states = _core.monte_carlo_states(enc, seed, 0, total) if keep_states else None
     truth = None
     if k_truth:
-        truth = monte_carlo_truth(enc, circular_chief(n) if chief is None else chief, seed,
+        truth = monte_carlo_truth(enc, circular_chief(dynamics) if chief is None else chief, seed,
                                   k_truth, confidence, threads)
     return MonteCarloPc(pc=hits / total, interval=(lo, hi), hits=hits, samples=total, seed=seed,
                         confidence=confidence, window=win, elapsed=elapsed, states=states,
@@ -379,12 +398,34 @@ def _portable_burns(burns: Any) -> Optional[Tuple[Tuple[type, Dict[str, Any]], .
     return tuple(out)
 
 
+def _portable_model(dynamics: Any) -> Any:
+    """A resolved model in a form that pickles for the Dask tasks: the mean motion as is, a
+    Schweighart-Sedwick model as its constructor arguments (:func:`_rebuilt_model`)."""
+    if isinstance(dynamics, float):
+        return dynamics
+    args = getattr(dynamics, "_arguments", None)
+    if args is None:
+        raise TypeError("model: with client=, give a cwpy.SchweighartSedwick (its constructor "
+                        "arguments travel to the workers), got the bare _core model")
+    return ("SchweighartSedwick", args)
+
+
+def _rebuilt_model(portable: Any) -> Any:
+    """The model on a Dask worker from :func:`_portable_model`."""
+    if isinstance(portable, tuple):
+        from .schweighart_sedwick import SchweighartSedwick
+
+        return SchweighartSedwick(*portable[1])
+    return portable
+
+
 def _rebuilt_encounter(x0: np.ndarray, covariance: np.ndarray, window: Tuple[float, float],
                        n: Any, hbr: Any, burns: Optional[Tuple[Tuple[type, Dict[str, Any]], ...]],
                        max_step: Any) -> Any:
-    """The encounter on a Dask worker, its burns rebuilt from :func:`_portable_burns`."""
+    """The encounter on a Dask worker, its model and burns rebuilt from :func:`_portable_model`
+    and :func:`_portable_burns`."""
     plan = None if burns is None else [cls(**fields) for cls, fields in burns]
-    return _encounter(x0, covariance, window, n, hbr, plan, max_step)
+    return _encounter(x0, covariance, window, _rebuilt_model(n), hbr, plan, max_step)
 
 
 def _truth_count(truth_samples: Any, total: int) -> int:
@@ -553,7 +594,7 @@ def conjunction_encounter(conj: Any, hbr: Any, window: Any
 
 def conjunction_monte_carlo_pc(conj: Any, samples: int, *, hbr: Optional[float] = None,
                                window: Optional[Tuple[float, float]] = None,
-                               **options: Any) -> MonteCarloPc:
+                               model: Any = None, **options: Any) -> MonteCarloPc:
     """Monte Carlo Pc of a :class:`cwpy.Conjunction` (CW about object 1, t = 0 at TCA).
 
     Parameters
@@ -568,6 +609,10 @@ def conjunction_monte_carlo_pc(conj: Any, samples: int, *, hbr: Optional[float] 
         an orbit period (2 pi / n): a slow encounter's samples keep approaching long after the
         mean's closest approach (Alfano 2009 case 1: 0.149 over +- 1777 s, the validity window;
         0.216 from +- 14400 s on, where the published Monte Carlo is 0.2169-0.2175).
+    model : SchweighartSedwick, optional
+        Fly the samples under Schweighart-Sedwick instead of CW of the chief's rate (typically
+        ``cwpy.SchweighartSedwick(|r1|, inclination of object 1)``). The state and covariance are
+        the same (:func:`conjunction_cw_state`); the truth subsample is CW-only.
     **options
         Those of :func:`monte_carlo_pc` (seed, client, threads, confidence, progress, ...).
 
@@ -577,4 +622,6 @@ def conjunction_monte_carlo_pc(conj: Any, samples: int, *, hbr: Optional[float] 
     """
     x0, cov, n, hbr, window = conjunction_encounter(conj, hbr, window)
     options.setdefault("chief", conj.object1.inertial_state())
+    if model is not None:
+        return monte_carlo_pc(x0, cov, window, hbr, samples, model=model, **options)
     return monte_carlo_pc(x0, cov, window, hbr, samples, n=n, **options)

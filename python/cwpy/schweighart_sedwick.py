@@ -77,8 +77,14 @@ class SchweighartSedwick(_core.SchweighartSedwick):
 
     def __init__(self, radius: Scalar, inclination: Scalar, j2: Scalar = J2_EARTH,
                  r_earth: Scalar = R_EARTH, mu: Scalar = MU_EARTH) -> None:
-        super().__init__(_scalar(radius, "radius"), _scalar(inclination, "inclination"),
-                         _scalar(j2, "j2"), _scalar(r_earth, "r_earth"), _scalar(mu, "mu"))
+        args = (_scalar(radius, "radius"), _scalar(inclination, "inclination"), _scalar(j2, "j2"),
+                _scalar(r_earth, "r_earth"), _scalar(mu, "mu"))
+        super().__init__(*args)
+        # The constructor arguments, for pickling (Dask tasks of cwpy.monte_carlo_pc).
+        self._arguments = args
+
+    def __reduce__(self):
+        return (type(self), self._arguments)
 
     @property
     def mean_motion(self) -> float:

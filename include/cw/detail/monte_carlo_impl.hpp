@@ -139,11 +139,54 @@ bool piece_certainly_clear(const HarmonicArc<Scalar>& h, Scalar mid, Scalar c, S
   return dist - amp * half * half / Scalar(2) - margin > hbr;
 }
 
-/// Hit decision on a coast arc: does min |r| over the pieces' window reach hbr? Each piece is
-/// first tested by the Taylor bound; a piece it cannot clear gets the certified minimum of
-/// cw/collision.hpp (range_extremum). Stops at the first hit. No heap.
+/// A >= |r''(tau)| on the Schweighart-Sedwick arc (cw/detail/ss_collision_impl.hpp): in plane
+/// |a cos + b sin| <= sqrt(|a|^2 + |b|^2), and |z''| <= rho^2 A_z, A_z = sqrt(za^2 + zb^2).
 template <typename Scalar>
-bool coast_hit(const HarmonicArc<Scalar>& h, const CoastPieces<Scalar>& pc, Scalar hbr) noexcept {
+Scalar curvature_bound(const SsHarmonicArc<Scalar>& h) noexcept {
+  using std::sqrt;
+  const Scalar rho2 = h.rho * h.rho;
+  return sqrt(h.plane.a.squaredNorm() + h.plane.b.squaredNorm() +
+              rho2 * rho2 * (h.za * h.za + h.zb * h.zb));
+}
+
+/// piece_certainly_clear on the Schweighart-Sedwick arc: the same tangent bound, with z and z'
+/// at the cross-track phase rho mid and A the bound of curvature_bound. The margin adds the
+/// rounding of the separately formed phase rho mid (eps |rho mid| on the phase, times z's and
+/// z''s amplitudes).
+template <typename Scalar>
+bool piece_certainly_clear(const SsHarmonicArc<Scalar>& h, Scalar mid, Scalar c, Scalar s,
+                           Scalar half, Scalar hbr) noexcept {
+  using std::abs;
+  using std::cos;
+  using std::sin;
+  const HarmonicArc<Scalar>& p = h.plane;
+  const Scalar pz = h.rho * mid;
+  const Scalar cz = cos(pz), sz = sin(pz);
+  Vec3<Scalar> r = p.p + p.q * mid + p.a * c + p.b * s;
+  Vec3<Scalar> dr = p.q - p.a * s + p.b * c;
+  r(2) = h.za * cz + h.zb * sz;
+  dr(2) = h.rho * (h.zb * cz - h.za * sz);
+  const Scalar dd = dr.squaredNorm();
+  Scalar t = dd > Scalar(0) ? -r.dot(dr) / dd : Scalar(0);
+  t = t > half ? half : (t < -half ? -half : t);
+  const Scalar dist = (r + dr * t).norm();
+  const Scalar amp = curvature_bound(h);
+  const Scalar eps = std::numeric_limits<Scalar>::epsilon();
+  const Scalar z_size = abs(h.za) + abs(h.zb);
+  const Scalar size = p.p.template lpNorm<1>() + p.q.template lpNorm<1>() * abs(mid) +
+                      p.a.template lpNorm<1>() + p.b.template lpNorm<1>() + z_size +
+                      dr.template lpNorm<1>() * half;
+  const Scalar phase = Scalar(4) * eps * abs(pz) * z_size * (Scalar(1) + abs(h.rho) * half);
+  const Scalar margin = Scalar(16) * eps * size + phase;
+  return dist - amp * half * half / Scalar(2) - margin > hbr;
+}
+
+/// Hit decision on a coast arc (HarmonicArc for CW, SsHarmonicArc for Schweighart-Sedwick, in
+/// the pieces' phase): does min |r| over the pieces' window reach hbr? Each piece is first tested
+/// by the Taylor bound; a piece it cannot clear gets the certified minimum of cw/collision.hpp
+/// (range_extremum). Stops at the first hit. No heap.
+template <class Arc, typename Scalar>
+bool coast_hit(const Arc& h, const CoastPieces<Scalar>& pc, Scalar hbr) noexcept {
   using std::cos;
   using std::sin;
   const Scalar half = pc.step / Scalar(2);
