@@ -115,3 +115,23 @@ def test_model_argument_rules():
     enc = _core.monte_carlo_encounter(X0, P, WINDOW[0], WINDOW[1], SS, HBR)
     assert enc.model.cross_track_frequency == SS.cross_track_frequency and enc.n == N
     assert _core.monte_carlo_encounter(X0, P, WINDOW[0], WINDOW[1], N, HBR).model is None
+
+
+def test_conjunction_path_takes_the_model():
+    """conjunction_monte_carlo_pc(model=): the CW state of the conjunction flown under SS; at
+    J2 = 0 with the radius of the chief's rate w (mu / r^3 = w^2, n equal to w within 1 ulp) it
+    gives the CW hits."""
+    import pathlib
+
+    conj = cwpy.read_cdm(pathlib.Path(__file__).parents[1] / "data" / "cdm" / "cara"
+                         / "000025994_conj_000037558_20210324_151047_20210323_154356.cdm")
+    _, _, w = cwpy.monte_carlo.conjunction_cw_state(conj)
+    x1 = conj.object1.inertial_state()
+    h = np.cross(x1[:3], x1[3:])
+    inclination = float(np.arccos(h[2] / np.linalg.norm(h)))
+    flat = cwpy.SchweighartSedwick((_core.MU_EARTH / w ** 2) ** (1.0 / 3.0), inclination, j2=0.0)
+    cw = cwpy.conjunction_monte_carlo_pc(conj, 20000, seed=1, threads=1)
+    ss0 = cwpy.conjunction_monte_carlo_pc(conj, 20000, seed=1, threads=1, model=flat)
+    assert ss0.hits == cw.hits > 100
+    with pytest.raises(ValueError, match="^n, model:"):
+        cwpy.monte_carlo_pc(X0, P, WINDOW, HBR, 10, n=N, model=flat)
