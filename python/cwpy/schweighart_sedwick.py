@@ -83,7 +83,7 @@ class SchweighartSedwick(_core.SchweighartSedwick):
         # The constructor arguments, for pickling (Dask tasks of cwpy.monte_carlo_pc).
         self._arguments = args
 
-    def __reduce__(self):
+    def __reduce__(self) -> Tuple[type, Tuple[float, ...]]:
         return (type(self), self._arguments)
 
     @property
