@@ -30,8 +30,8 @@ Encounter make_encounter(const Array& x0, const Array& covariance, double t0, do
                                                   t0, t1, model, hbr, plan, max_step));
 }
 
-Encounter make_cw_encounter(const Array& x0, const Array& covariance, double t0, double t1, double n,
-                            double hbr, py::handle burns, double max_step) {
+Encounter make_cw_encounter(const Array& x0, const Array& covariance, double t0, double t1,
+                            double n, double hbr, py::handle burns, double max_step) {
   return make_encounter(x0, covariance, t0, t1, cw::MeanMotion<double>(n), hbr, burns, max_step);
 }
 

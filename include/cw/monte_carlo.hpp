@@ -4,8 +4,8 @@
 /// sample, with no short-encounter assumption. Each sample is an initial relative state drawn from
 /// N(x0, P); it is flown in closed form (CW, cw/stm.hpp, or SS; with a burn plan, cw/burn.hpp)
 /// and it is a hit when its certified continuous minimum range over the window [t0, t1] is at
-/// most the combined hard-body radius hbr (cw/collision.hpp). Pc = hits / samples, with its Clopper-Pearson interval in
-/// cw/binomial_interval.hpp.
+/// most the combined hard-body radius hbr (cw/collision.hpp). Pc = hits / samples, with its
+/// Clopper-Pearson interval in cw/binomial_interval.hpp.
 ///
 /// Frame: RSW (x radial outward, y along-track, z orbit normal); state order [x, y, z, vx, vy, vz]
 /// at t = 0, the axis of the window. Units: km, s, km/s, rad/s; covariance km^2, km^2/s, km^2/s^2;
@@ -226,7 +226,9 @@ Vec6<Scalar> monte_carlo_sample(const MonteCarloEncounter<Scalar>& enc, std::uin
 template <typename Scalar>
 bool monte_carlo_hit(const MonteCarloEncounter<Scalar>& enc, const Vec6<Scalar>& x) noexcept {
   if (enc.model) {
-    if (enc.plan.empty()) return detail::coast_hit(detail::ss_harmonic_arc(x, *enc.model), enc.pieces, enc.hbr);
+    if (enc.plan.empty()) {
+      return detail::coast_hit(detail::ss_harmonic_arc(x, *enc.model), enc.pieces, enc.hbr);
+    }
     const auto m = detail::plan_extremum_in(PlanExtremumKind::kMinRange, x, *enc.model, enc.plan,
                                             enc.t0, enc.t1, enc.max_step);
     return m.ok() && m.value.value <= enc.hbr;

@@ -2,11 +2,11 @@
 cores or a Dask cluster.
 
 Each sample is an initial relative state drawn from N(x0, P) (RSW, km, km/s, at t = 0), flown in
-closed form (CW, or Schweighart-Sedwick with ``model=``; with an optional burn plan), and counted as a hit when its certified continuous
-minimum range over the window is at most the hard-body radius (``cw/monte_carlo.hpp``). The
-random numbers are Philox4x32-10 keyed by ``(seed, sample index)``: a sample's outcome depends on
-nothing else, so the hit count of a seed is the same, bit for bit, on 1 thread, N threads or any
-number of Dask workers, and whatever the chunk size. The interval is Clopper-Pearson
+closed form (CW, or Schweighart-Sedwick with ``model=``; with an optional burn plan), and counted
+as a hit when its certified continuous minimum range over the window is at most the hard-body
+radius (``cw/monte_carlo.hpp``). The random numbers are Philox4x32-10 keyed by ``(seed, sample
+index)``: a sample's outcome depends on nothing else, so the hit count of a seed is the same, bit
+for bit, on 1 thread, N threads or any number of Dask workers, and whatever the chunk size. The interval is Clopper-Pearson
 (``cw/binomial_interval.hpp``).
 
 Dask is optional (``pip install cwpy[dask]``): only ``client=`` needs it.
@@ -252,7 +252,8 @@ def _chunks(samples: int, chunk: int) -> Iterable[Tuple[int, int]]:
 
 
 def monte_carlo_pc(x0: Any, covariance: Any, window: Any, hbr: float, samples: int, *,
-                   n: Optional[float] = None, model: Any = None, seed: int = 0, burns: Any = (), client: Any = None,
+                   n: Optional[float] = None, model: Any = None, seed: int = 0,
+                   burns: Any = (), client: Any = None,
                    threads: Optional[int] = None, confidence: float = 0.999,
                    chunk_size: int = DEFAULT_CHUNK, progress: ProgressArg = None,
                    keep_states: bool = False, max_step: float = 1.0, truth_samples: int = 0,
@@ -306,8 +307,8 @@ def monte_carlo_pc(x0: Any, covariance: Any, window: Any, hbr: float, samples: i
     truth_samples : int
         Also fly the first ``truth_samples`` samples in the two-body CVODE truth
         (:class:`MonteCarloTruth` in ``result.truth``: the flips of the linear hit decision); needs
-        a window containing t = 0, no burns and the CW model. Runs in this process (``threads``), not on the
-        Dask cluster; about 5-20 ms of CPU per sample.
+        a window containing t = 0, no burns and the CW model. Runs in this process
+        (``threads``), not on the Dask cluster; about 5-20 ms of CPU per sample.
     chief : array_like, shape (6,), optional
         Inertial state of the chief (object 1) at t = 0 for the truth, km and km/s; default the
         circular orbit of mean motion ``n`` (:func:`circular_chief`).
