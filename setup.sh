@@ -16,6 +16,14 @@ case "$mode" in demo | test) ;; *) echo "usage: bash setup.sh demo|test" >&2; ex
 cd "$(dirname "$0")"
 root=$PWD
 jobs=$(nproc)
+# Each leg prints its wall time (the CI budget is 45 min on 2 cores).
+leg_start=$(date +%s)
+leg_done() {
+  local now
+  now=$(date +%s)
+  echo "setup: $1 took $((now - leg_start)) s" >&2
+  leg_start=$now
+}
 
 # --- system packages ---------------------------------------------------------------------------
 packages=(g++ cmake ninja-build libeigen3-dev libsundials-dev pybind11-dev catch2 libbenchmark-dev libxsimd-dev
@@ -48,6 +56,8 @@ extras=test,plot
 "$venv_python" -m pip install -q --no-build-isolation --config-settings=build-dir=build/wheel \
   ".[$extras]"
 
+leg_done "install (system packages, venv, cwpy)"
+
 if [ "$mode" = demo ]; then
   # the main job (the dissertation's study), then the README's default example: the embedded
   # sample conjunction message to the avoidance burn (figures in ./cwpy-cam)
@@ -60,17 +70,22 @@ fi
 cmake -S . -B build/test -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g" -DCW_PYTEST_PYTHON="$venv_python" >/dev/null
 cmake --build build/test -j "$jobs"
 (cd build/test && ctest --output-on-failure -j "$jobs")
+leg_done "build + ctest"
 
 cmake -S . -B build/sanitize -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g" -DCW_SANITIZE=ON >/dev/null
 cmake --build build/sanitize -j "$jobs"
 (cd build/sanitize && ctest --output-on-failure -j "$jobs" -E "^consumer:")
+leg_done "ASan + UBSan build + ctest"
 
 # libFuzzer over the header-only entry points (ASan + UBSan), bounded; non-zero exit on any finding.
 FUZZ_BUILD_DIR="$root/build/fuzz" bash tests/fuzz/run.sh 60
+leg_done "fuzz"
 
 # The binary wheel users install without compiling: build (incremental, from build/wheel),
 # auditwheel repair, then a fresh venv installs it and runs tests/python against it.
 bash tools/release.sh
+leg_done "release wheel"
 
 # The package on a machine with only a compiler: fresh venv, Eigen from cmeel-eigen, no SUNDIALS.
 bash tests/packaging/check_fresh_venv.sh
+leg_done "fresh venv"
