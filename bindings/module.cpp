@@ -6,6 +6,7 @@
 namespace cwpy {
 void wrap_monte_carlo_eccentric(py::module_& m);  // wrap_monte_carlo_eccentric.cpp (issue 15)
 void wrap_monte_carlo_truth(py::module_& m);      // wrap_monte_carlo_truth.cpp (issue 15)
+void wrap_collision_probability_3d(py::module_& m);  // wrap_collision_probability_3d.cpp (issue 15)
 }  // namespace cwpy
 
 PYBIND11_MODULE(_core, m) {
@@ -33,6 +34,7 @@ PYBIND11_MODULE(_core, m) {
   cwpy::wrap_cam(m);
   cwpy::wrap_cam_trade(m);
   cwpy::wrap_monte_carlo(m);
+  cwpy::wrap_collision_probability_3d(m);
   cwpy::wrap_monte_carlo_eccentric(m);
   cwpy::wrap_monte_carlo_truth(m);
   cwpy::wrap_schweighart_sedwick(m);

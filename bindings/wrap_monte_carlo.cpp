@@ -1,16 +1,15 @@
-// cwpy._core bindings of cw/monte_carlo.hpp, cw/binomial_interval.hpp and
-// cw/collision_probability_3d.hpp: the Monte Carlo encounter (CW, or Schweighart-Sedwick through
-// an overload on the bound model) as a bound class, the hit count of a block of samples (the
-// dispatched block kernel of src/simd; GIL released, Ctrl-C within a few ms), the sampled initial
-// states (bounded by max_output_bytes) and the Clopper-Pearson interval. The chunking, the
-// progress report and Dask live in python/cwpy/monte_carlo.py.
+// cwpy._core bindings of cw/monte_carlo.hpp and cw/binomial_interval.hpp: the Monte Carlo
+// encounter (CW, or Schweighart-Sedwick through an overload on the bound model) as a bound class,
+// the hit count of a block of samples (the dispatched block kernel of src/simd; GIL released,
+// Ctrl-C within a few ms), the sampled initial states (bounded by max_output_bytes) and the
+// Clopper-Pearson interval. The chunking, the progress report and Dask live in
+// python/cwpy/monte_carlo.py. (The 3D Pc: wrap_collision_probability_3d.cpp.)
 #include <cstdint>
 #include <string>
 
 #include "burn_plan.hpp"
 #include "common.hpp"
 #include "cw/binomial_interval.hpp"
-#include "cw/collision_probability_3d.hpp"
 #include "cw/monte_carlo.hpp"
 #include "interrupt.hpp"
 #include "monte_carlo_dispatch.hpp"
@@ -57,16 +56,6 @@ Array initial_states(const Encounter& enc, std::uint64_t seed, std::uint64_t fir
   return out;
 }
 
-cw::Pc3d<double> pc_3d(const Array& x0, const Array& covariance, double t0, double t1, double n,
-               double hbr, double rtol) {
-  const cw::Vec6<double> x = vec6(x0, "x0");
-  const cw::Mat6<double> p = mat6(covariance, "covariance");
-  const cw::Result<cw::Pc3d<double>> r = run_interruptible([&](cw::Cancellation* cancel) {
-    return cw::collision_probability_3d(x, p, t0, t1, cw::MeanMotion<double>(n), hbr, rtol, cancel);
-  });
-  return value_or_raise(r);
-}
-
 }  // namespace
 
 void wrap_monte_carlo(py::module_& m) {
@@ -96,14 +85,6 @@ void wrap_monte_carlo(py::module_& m) {
         py::arg("count"), py::arg("threads") = 1u);
   m.def("monte_carlo_states", &initial_states, py::arg("encounter"), py::arg("seed"),
         py::arg("first"), py::arg("count"));
-  py::class_<cw::Pc3d<double>>(m, "Pc3d", "3D Pc of a CW encounter (cw/collision_probability_3d.hpp).")
-      .def_readonly("pc", &cw::Pc3d<double>::pc)
-      .def_readonly("nc", &cw::Pc3d<double>::nc)
-      .def_readonly("initial", &cw::Pc3d<double>::initial)
-      .def_readonly("error", &cw::Pc3d<double>::error)
-      .def_readonly("converged", &cw::Pc3d<double>::converged);
-  m.def("collision_probability_3d", &pc_3d, py::arg("x0"), py::arg("covariance"), py::arg("t0"),
-        py::arg("t1"), py::arg("n"), py::arg("hbr"), py::arg("rtol") = 1e-6);
   m.def("clopper_pearson", [](std::uint64_t hits, std::uint64_t samples, double confidence) {
     const cw::BinomialInterval ci = value_or_raise(cw::clopper_pearson(hits, samples, confidence));
     return py::make_tuple(ci.low, ci.high);

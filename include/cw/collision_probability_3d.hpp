@@ -1,17 +1,21 @@
 #pragma once
 /// @file collision_probability_3d.hpp
-/// Pc of a slow or long CW encounter without the short-encounter assumption: the expected number
+/// Pc of a slow or long encounter without the short-encounter assumption: the expected number
 /// of entries of the relative position into the hard-body sphere over a window (the "3D-Nc" of
 /// Hall 2021, "Expected Collision Rates for Tracked Satellites", J. Spacecraft Rockets 58(3);
 /// the rate integral of Coppola 2012, "Including Velocity Uncertainty in the Probability of
-/// Collision between Space Objects", AAS 12-247), evaluated for the CW model, in which the
-/// propagated relative state is exactly Gaussian.
+/// Collision between Space Objects", AAS 12-247), evaluated for a linear relative-motion model, in
+/// which the propagated relative state is exactly Gaussian. Models: Clohessy-Wiltshire
+/// (MeanMotion, cw/stm.hpp), Schweighart-Sedwick (cw/schweighart_sedwick.hpp), and
+/// Yamanaka-Ankersen about an eccentric chief (EccentricChief below, cw/yamanaka_ankersen.hpp).
 ///
-/// Frame: RSW; state [x, y, z, vx, vy, vz] at t = 0, the axis of the window. Units: km, s, km/s,
-/// rad/s; covariance km^2, km^2/s, km^2/s^2; hbr km.
+/// Frame: RSW of the reference orbit (the chief's for Yamanaka-Ankersen, rotating with its true
+/// anomaly); state [x, y, z, vx, vy, vz] at t = 0, the axis of the window, velocities relative to
+/// the rotating frame. Units: km, s, km/s, rad/s; covariance km^2, km^2/s, km^2/s^2; hbr km.
 ///
-/// Method. Under CW the relative state at t is N(mu(t), P(t)), mu = Phi(t) x0, P = Phi P0 Phi^T
-/// (cw/stm.hpp). Coppola's rate of entry into the sphere |r| = R is
+/// Method. Under a linear model the relative state at t is N(mu(t), P(t)), mu = Phi(t) x0,
+/// P = Phi P0 Phi^T, Phi the model's state-transition matrix. Coppola's rate of entry into the
+/// sphere |r| = R is
 ///   dNc/dt = R^2 Int_{S^2} p_r(R u) E[max(0, -u . v) | r = R u] dOmega(u),
 /// p_r the position density N(mu_r, P_rr); given r the velocity is N(m, S) with
 /// m = mu_v + P_vr P_rr^-1 (r - mu_r) and S = P_vv - P_vr P_rr^-1 P_rv, so with
@@ -21,7 +25,10 @@
 /// Every sample that reaches the sphere either starts inside or enters it at least once, so the
 /// Monte Carlo Pc (cw/monte_carlo.hpp) is <= Nc, with equality when no sample enters twice; Pc is
 /// reported as min(Nc, 1), and Nc itself is the expected number of collisions of repeated
-/// approaches (Hall 2021).
+/// approaches (Hall 2021). The two terms are reported apart (Pc3d::initial, Pc3d::entries):
+/// NASA CARA's Pc3D_Hall and its two-body Monte Carlo count the entries only (Hall's Nc is the
+/// rate integral alone; the Monte Carlo drops samples inside at t0), which matters when the window
+/// starts in dense probability (Alfano 2009 cases 9, 11, 12: docs/monte-carlo.md).
 ///
 /// Quadrature: the sphere about the least-variance axis of P_rr(t), composite Gauss-Legendre in
 /// cos(theta) (8 nodes per piece, pieces graded about the density's peak latitude down to
@@ -33,23 +40,29 @@
 /// [0.2157, 0.2176] at 99.9 %, 2e6 samples); the ball of the initial term adds 8 Gauss-Legendre nodes
 /// in the radius; the time integral by adaptive Gauss-Kronrod 7-15
 /// (cw/detail/adaptive_gk15.hpp) on a partition graded geometrically (ratio 2, down to 2^-24 of
-/// the window) about the mean path's closest approach, where the rate peaks for all but the most
-/// correlated covariances. The position covariance P_rr(t) must be positive definite over the
-/// window.
+/// the window) about the mean path's closest approach (CW and SS: the certified closest_approach
+/// of cw/collision.hpp; Yamanaka-Ankersen: the least of kChiefPathSamples ranges of the mean path,
+/// refined by golden section), where the rate peaks for all but the most correlated covariances.
+/// The position covariance P_rr(t) must be positive definite over the window.
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 
 #include <cmath>
 #include <cstddef>
+#include <limits>
+#include <type_traits>
 
 #include "cw/collision.hpp"
 #include "cw/constants.hpp"
 #include "cw/detail/adaptive_gk15.hpp"
+#include "cw/orbit.hpp"
 #include "cw/parallel.hpp"
+#include "cw/relative_model.hpp"
 #include "cw/status.hpp"
 #include "cw/stm.hpp"
 #include "cw/types.hpp"
+#include "cw/yamanaka_ankersen.hpp"
 
 namespace cw {
 
@@ -57,11 +70,30 @@ namespace cw {
 template <typename Scalar>
 struct Pc3d {
   Scalar pc = Scalar(0);        ///< min(nc, 1)
-  Scalar nc = Scalar(0);        ///< expected number of entries (+ starting inside)
+  Scalar nc = Scalar(0);        ///< initial + entries
   Scalar initial = Scalar(0);   ///< P(|r(t0)| <= hbr)
+  Scalar entries = Scalar(0);   ///< expected number of entries over the window (CARA's "3D-Nc")
   Scalar error = Scalar(0);     ///< quadrature error estimate of the time integral
   bool converged = false;       ///< the time integral met its tolerance
 };
+
+/// The chief of the Yamanaka-Ankersen model (cw/yamanaka_ankersen.hpp): mean motion n (rad/s),
+/// eccentricity e in [0, 1) and true anomaly nu0 (rad) at t = 0.
+template <typename Scalar>
+struct EccentricChief {
+  Scalar n = Scalar(0), e = Scalar(0), nu0 = Scalar(0);
+};
+
+/// The models collision_probability_3d accepts: those of cw/relative_model.hpp and EccentricChief.
+template <class Model>
+struct is_pc3d_model : is_relative_model<Model> {};
+template <typename Scalar>
+struct is_pc3d_model<EccentricChief<Scalar>> : std::true_type {};
+template <class Model>
+inline constexpr bool is_pc3d_model_v = is_pc3d_model<Model>::value;
+
+/// Ranges of the mean path sampled to find its closest approach about an eccentric chief.
+inline constexpr int kChiefPathSamples = 4096;
 
 namespace detail {
 
@@ -127,11 +159,81 @@ struct GaussianAt {
   bool ok = false;
 };
 
+/// The state-transition matrix of each model at t (unchecked: the model was checked before).
 template <typename Scalar>
-GaussianAt<Scalar> gaussian_at(const Vec6<Scalar>& x0, const Mat6<Scalar>& p0, Scalar t,
-                               Scalar n) noexcept {
+Mat6<Scalar> model_stm(Scalar t, MeanMotion<Scalar> n) noexcept {
+  return stm(t, n);
+}
+template <typename Scalar>
+Mat6<Scalar> model_stm(Scalar t, const SchweighartSedwick<Scalar>& m) noexcept {
+  return stm(t, m);
+}
+template <typename Scalar>
+Mat6<Scalar> model_stm(Scalar t, const EccentricChief<Scalar>& c) noexcept {
+  return ya_stm(c.n, c.e, c.nu0, t);
+}
+
+template <typename Scalar>
+Error check_pc3d_model(const EccentricChief<Scalar>& c) noexcept {
+  return check_eccentric_chief(c.n, c.e, c.nu0);
+}
+template <class Model>
+Error check_pc3d_model(const Model& m) noexcept {
+  return check_model(m);
+}
+
+/// Time of the mean path's closest approach in [t0, t1]: the certified one of cw/collision.hpp
+/// (which also checks x0 and the window) for CW and SS.
+template <typename Scalar, class Model>
+Result<Scalar> mean_closest_time(const Vec6<Scalar>& x0, Scalar t0, Scalar t1,
+                                 const Model& model) noexcept {
+  const auto ca = closest_approach(x0, t0, t1, model);
+  if (!ca) return Result<Scalar>::failure(ca.status, ca.message);
+  return Result<Scalar>::success(ca.value.t);
+}
+
+/// About an eccentric chief: the least of kChiefPathSamples + 1 equally spaced ranges, refined by
+/// golden section on the two samples about it (the rate's peak only steers the partition, so a
+/// local minimum there is enough).
+template <typename Scalar>
+Result<Scalar> mean_closest_time(const Vec6<Scalar>& x0, Scalar t0, Scalar t1,
+                                 const EccentricChief<Scalar>& c) noexcept {
+  using R = Result<Scalar>;
+  if (!x0.allFinite()) return R::failure(Status::kInvalidArgument, "x0: relative state must be finite");
+  if (!(std::isfinite(t0) && std::isfinite(t1))) {
+    return R::failure(Status::kInvalidArgument, "window: must be finite with t0 < t1 (s)");
+  }
+  const auto range = [&](Scalar t) {
+    return (ya_stm(c.n, c.e, c.nu0, t) * x0).template head<3>().norm();
+  };
+  const Scalar step = (t1 - t0) / Scalar(kChiefPathSamples);
+  int at = 0;
+  Scalar least = range(t0);
+  for (int k = 1; k <= kChiefPathSamples; ++k) {
+    const Scalar r = range(t0 + step * Scalar(k));
+    if (r < least) {
+      least = r;
+      at = k;
+    }
+  }
+  Scalar a = t0 + step * Scalar(at > 0 ? at - 1 : 0);
+  Scalar b = t0 + step * Scalar(at < kChiefPathSamples ? at + 1 : at);
+  const Scalar golden = Scalar(0.6180339887498949);
+  for (int it = 0; it < 60 && b - a > step * Scalar(1e-9); ++it) {
+    const Scalar u = b - golden * (b - a), v = a + golden * (b - a);
+    if (range(u) < range(v)) {
+      b = v;
+    } else {
+      a = u;
+    }
+  }
+  return R::success((a + b) / Scalar(2));
+}
+
+template <typename Scalar>
+GaussianAt<Scalar> gaussian_at(const Mat6<Scalar>& phi, const Vec6<Scalar>& x0,
+                               const Mat6<Scalar>& p0) noexcept {
   GaussianAt<Scalar> g;
-  const Mat6<Scalar> phi = stm(t, MeanMotion<Scalar>(n));
   const Vec6<Scalar> mu = phi * x0;
   const Mat6<Scalar> p = phi * p0 * phi.transpose();
   g.mu_r = mu.template head<3>();
@@ -246,15 +348,16 @@ Scalar inside_probability(const GaussianAt<Scalar>& g, const SphereNodes& nodes,
 
 }  // namespace detail
 
-/// 3D Pc (Nc) of the CW encounter of mean state x0 (t = 0) and covariance P0 over [t0, t1] with
-/// hard-body radius hbr (file comment). rtol: relative tolerance of the time integral. Fails
-/// (kInvalidArgument, message naming the parameter) on a bad x0, n or window, hbr not finite or
-/// <= 0, a non-finite P0, or a position covariance that is not positive definite in the window.
+/// 3D Pc (Nc) of the encounter of mean state x0 (t = 0) and covariance P0 over [t0, t1] with
+/// hard-body radius hbr (file comment), under `model`: MeanMotion (CW), SchweighartSedwick or
+/// EccentricChief (Yamanaka-Ankersen). rtol: relative tolerance of the time integral. Fails
+/// (kInvalidArgument, message naming the parameter) on a bad x0, model or window, hbr not finite
+/// or <= 0, a non-finite P0, or a position covariance that is not positive definite in the window.
 /// `cancel` (cw/parallel.hpp) is polled before each entry-rate evaluation (up to 512 x 15 of them,
 /// ~10 ms each with a large HBR): once set the call fails with kCancelled.
-template <typename Scalar>
+template <typename Scalar, class Model, std::enable_if_t<is_pc3d_model_v<Model>, int> = 0>
 Result<Pc3d<Scalar>> collision_probability_3d(const Vec6<Scalar>& x0, const Mat6<Scalar>& p0,
-                                              Scalar t0, Scalar t1, MeanMotion<Scalar> n, Scalar hbr,
+                                              Scalar t0, Scalar t1, const Model& model, Scalar hbr,
                                               Scalar rtol = Scalar(1e-6),
                                               Cancellation* cancel = nullptr) noexcept {
   using R = Result<Pc3d<Scalar>>;
@@ -263,11 +366,13 @@ Result<Pc3d<Scalar>> collision_probability_3d(const Vec6<Scalar>& x0, const Mat6
   }
   if (!(t0 < t1)) return R::failure(Status::kInvalidArgument, "window: must be finite with t0 < t1 (s)");
   if (!p0.allFinite()) return R::failure(Status::kInvalidArgument, "covariance: must be finite");
-  const auto ca = closest_approach(x0, t0, t1, n);
-  if (!ca) return R::failure(ca.status, ca.message);
+  if (const Error err = detail::check_pc3d_model(model); !err.ok()) {
+    return R::failure(err.status, err.message);
+  }
+  const Result<Scalar> closest = detail::mean_closest_time(x0, t0, t1, model);
+  if (!closest) return R::failure(closest.status, closest.message);
   const detail::SphereNodes rule = detail::sphere_nodes();
-  const Scalar nv = n.value;
-  const detail::GaussianAt<Scalar> g0 = detail::gaussian_at(x0, p0, t0, nv);
+  const detail::GaussianAt<Scalar> g0 = detail::gaussian_at(detail::model_stm(t0, model), x0, p0);
   if (!g0.ok) {
     return R::failure(Status::kInvalidArgument,
                       "covariance: the position covariance is not positive definite at t0");
@@ -275,7 +380,8 @@ Result<Pc3d<Scalar>> collision_probability_3d(const Vec6<Scalar>& x0, const Mat6
   bool singular = false;
   const auto rate = [&](Scalar t) {
     if (stop_requested(cancel, true)) return Scalar(0);
-    const Scalar v = detail::entry_rate(detail::gaussian_at(x0, p0, t, nv), rule, hbr);
+    const Scalar v =
+        detail::entry_rate(detail::gaussian_at(detail::model_stm(t, model), x0, p0), rule, hbr);
     if (!std::isfinite(v)) {
       singular = true;
       return Scalar(0);
@@ -287,7 +393,7 @@ Result<Pc3d<Scalar>> collision_probability_3d(const Vec6<Scalar>& x0, const Mat6
   constexpr int kGrades = 24;
   Scalar points[2 * kGrades + 4];
   std::size_t count = 0;
-  const Scalar tc = ca.value.t, span = t1 - t0;
+  const Scalar tc = closest.value, span = t1 - t0;
   points[count++] = t0;
   for (int k = 0; k <= kGrades; ++k) {
     const Scalar t = tc - span * std::ldexp(Scalar(1), -k);
@@ -310,7 +416,8 @@ Result<Pc3d<Scalar>> collision_probability_3d(const Vec6<Scalar>& x0, const Mat6
   }
   Pc3d<Scalar> out;
   out.initial = detail::inside_probability(g0, rule, hbr);
-  out.nc = out.initial + q.value;
+  out.entries = q.value;
+  out.nc = out.initial + out.entries;
   out.pc = out.nc < Scalar(1) ? out.nc : Scalar(1);
   out.error = q.error;
   out.converged = q.converged;

@@ -26,7 +26,8 @@ from .conjunction import (Conjunction, ConjunctionObject, PcResult, ShortEncount
                           conjunction_pc)
 from .cdm import read_cdm
 from .monte_carlo import MonteCarloPc, conjunction_monte_carlo_pc, monte_carlo_pc
-from .collision_probability_3d import Pc3d, conjunction_pc_3d, pc_3d
+from .collision_probability_3d import (Pc3d, conjunction_eccentric_pc_3d, conjunction_pc_3d,
+                                       eccentric_pc_3d, pc_3d)
 from .monte_carlo_eccentric import conjunction_eccentric_monte_carlo_pc, eccentric_monte_carlo_pc
 from .cam import (CamDesign, CamInfeasibility, CamTrade, ImpulsiveCam, Vehicle, cam_trade,
                   design_cam)
@@ -84,6 +85,7 @@ __all__ = [
     # conjunctions: CDM reader (cwpy.cdm), Pc of a conjunction (cwpy.conjunction), TLEs (cwpy.tle)
     "Conjunction", "ConjunctionObject", "PcResult", "ShortEncounterValidity", "conjunction_pc",
     "MonteCarloPc", "monte_carlo_pc", "conjunction_monte_carlo_pc", "Pc3d", "pc_3d", "conjunction_pc_3d",
+    "eccentric_pc_3d", "conjunction_eccentric_pc_3d",
     "read_cdm", "TleApproach", "screen_tle",
     # collision-avoidance maneuver (cwpy.cam)
     "design_cam", "cam_trade", "Vehicle", "CamDesign", "ImpulsiveCam", "CamTrade",

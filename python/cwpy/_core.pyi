@@ -399,16 +399,23 @@ def monte_carlo_encounter(x0: _A, covariance: _A, t0: float, t1: float,
 def monte_carlo_count(encounter: MonteCarloEncounter, seed: int, first: int, count: int,
                       threads: int = 1) -> int: ...
 def monte_carlo_states(encounter: MonteCarloEncounter, seed: int, first: int, count: int) -> _A: ...
+def clopper_pearson(hits: int, samples: int, confidence: float = 0.999) -> Tuple[float, float]: ...
+def samples_for_precision(pc: float, relative: float, confidence: float = 0.999) -> int: ...
+# bindings/wrap_collision_probability_3d.cpp
 class Pc3d:
     pc: float
     nc: float
     initial: float
+    entries: float
     error: float
     converged: bool
-def collision_probability_3d(x0: _A, covariance: _A, t0: float, t1: float, n: float, hbr: float,
+# n: the mean motion, or (overload `model`) a SchweighartSedwick
+def collision_probability_3d(x0: _A, covariance: _A, t0: float, t1: float,
+                             n: float | SchweighartSedwick, hbr: float,
                              rtol: float = 1e-6) -> Pc3d: ...
-def clopper_pearson(hits: int, samples: int, confidence: float = 0.999) -> Tuple[float, float]: ...
-def samples_for_precision(pc: float, relative: float, confidence: float = 0.999) -> int: ...
+def eccentric_collision_probability_3d(x0: _A, covariance: _A, t0: float, t1: float, n: float,
+                                       e: float, nu0: float, hbr: float,
+                                       rtol: float = 1e-6) -> Pc3d: ...
 # bindings/wrap_monte_carlo_eccentric.cpp
 class EccentricMonteCarloEncounter:
     @property
