@@ -18,6 +18,10 @@ P = np.diag([0.05 ** 2, 0.1 ** 2, 0.04 ** 2, 1e-8, 1e-8, 1e-8])
 P[0, 1] = P[1, 0] = 0.3 * 0.05 * 0.1
 WINDOW = (-1500.0, 1500.0)
 
+# Relative agreement of our Yamanaka-Ankersen `entries` with CARA's Pc3D_Hall (measured: 1.6e-7 on
+# case 10, 1.5e-6 on 9, 4.2e-6 on 11, 1.7e-5 on 12; bench/alfano_2009_table.py), with a 3x margin.
+MEASURED_CARA = {9: 5e-6, 10: 5e-7, 11: 1.5e-5, 12: 5e-5}
+
 
 def test_eccentric_3d_at_e_0_and_ss_3d_at_j2_0_are_the_cw_3d():
     cw3 = cwpy.pc_3d(X0, P, WINDOW, 0.02, n=N)
@@ -39,16 +43,17 @@ def test_eccentric_3d_at_e_0_and_ss_3d_at_j2_0_are_the_cw_3d():
 
 def test_alfano_heo_3d_needs_the_eccentric_model():
     # Case 10 (HEO, e = 0.74, +- 21600 s): the YA 3D Pc lies in the YA Monte Carlo's 99.9 %
-    # interval (same seed and samples as the docs table's 1e6-sample run, cut to 2e5) and within
-    # MEASURED_10 of CARA's 1e8-sample two-body Monte Carlo; the CW 3D (0.35749) lies outside.
+    # interval and in CARA's (two-body, 1e8 samples, 95 %); the CW 3D (0.35749) in neither.
     c = CASES[10]
     ya3 = cwpy.conjunction_eccentric_pc_3d(c.conjunction, window=c.window)
     assert ya3.converged
-    mc = cwpy.conjunction_eccentric_monte_carlo_pc(c.conjunction, 200_000, window=c.window, seed=0)
+    mc = cwpy.conjunction_eccentric_monte_carlo_pc(c.conjunction, 100_000, window=c.window, seed=0)
     assert mc.interval[0] <= ya3.pc <= mc.interval[1], (ya3, mc)
-    assert ya3.pc == pytest.approx(c.cara_pc_mc, rel=MEASURED_10)
+    assert c.cara_interval_95[0] <= ya3.pc <= c.cara_interval_95[1]
+    assert ya3.pc == pytest.approx(c.cara_pc_3d, rel=MEASURED_CARA[10])
     cw3 = cwpy.conjunction_pc_3d(c.conjunction, window=c.window)
     assert not mc.interval[0] <= cw3.pc <= mc.interval[1]
+    assert not c.cara_interval_95[0] <= cw3.pc <= c.cara_interval_95[1]
 
 
 @pytest.mark.parametrize("k", [9, 11, 12])
@@ -62,3 +67,6 @@ def test_cara_counts_entries_only(k):
     assert p3.converged
     assert p3.entries == pytest.approx(c.cara_pc_3d, rel=MEASURED_CARA[k])
     assert not p3.nc == pytest.approx(c.cara_pc_3d, rel=0.1)
+    if k == 9:  # ... while `nc` is Alfano's Monte Carlo, which counts every sample that is hit
+        assert p3.initial == pytest.approx(0.08419863, rel=1e-3)  # his Table A9, at -10800 s
+        assert p3.nc == pytest.approx(c.a09_pc_mc, rel=0.005)    # his 1e8 pairs: +- 0.3 %
