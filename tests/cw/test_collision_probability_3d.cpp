@@ -89,9 +89,10 @@ TEMPLATE_TEST_CASE("3D Pc: Yamanaka-Ankersen at e = 0 and Schweighart-Sedwick at
 TEMPLATE_TEST_CASE("3D Pc about an eccentric chief lies in the Yamanaka-Ankersen Monte Carlo interval",
                    "[pc3d]", float, double) {
   using S = TestType;
-  // Chief: a = 10000 km, e = 0.3, at true anomaly 2 (past perigee); the slow pass above.
-  const cw::MeanMotion<S> n(cw::mean_motion(S(10000)).value);
-  const S e = S(0.3), nu0 = S(2);
+  // Chief: a = 25000 km, e = 0.7, at perigee (7500 km, angular rate 7.9 n); the slow pass above.
+  // Measured (double): YA 3D 0.06665, YA Monte Carlo 0.06715 [0.06457, 0.06979], CW 3D 0.07466.
+  const cw::MeanMotion<S> n(cw::mean_motion(S(25000)).value);
+  const S e = S(0.7), nu0 = S(0);
   const cw::Vec6<S> x0 = slow_state<S>();
   const cw::Mat6<S> p = slow_covariance<S>();
   const S hbr = S(0.02), t0 = S(-1500), t1 = S(1500);
@@ -104,13 +105,13 @@ TEMPLATE_TEST_CASE("3D Pc about an eccentric chief lies in the Yamanaka-Ankersen
   const auto count = cw::monte_carlo_count(enc.value, 7u, 0u, 100000u, 0u);
   REQUIRE(count.ok());
   const auto ci = cw::clopper_pearson(count.value.hits, count.value.samples, 0.999).value;
-  INFO("3D " << pc3.value.pc << ", Monte Carlo " << count.value.hits << " / " << count.value.samples
+  const auto pc_cw = cw::collision_probability_3d(x0, p, t0, t1, n, hbr, rtol_of<S>());
+  REQUIRE(pc_cw.ok());
+  INFO("3D " << pc3.value.pc << " (CW " << pc_cw.value.pc << "), Monte Carlo " << count.value.hits << " / " << count.value.samples
              << " [" << ci.low << ", " << ci.high << "]");
   CHECK(S(ci.low) <= pc3.value.pc);
   CHECK(pc3.value.pc <= S(ci.high));
   // ... and CW about a circle of the same mean motion is a different encounter.
-  const auto pc_cw = cw::collision_probability_3d(x0, p, t0, t1, n, hbr, rtol_of<S>());
-  REQUIRE(pc_cw.ok());
   CHECK(!(S(ci.low) <= pc_cw.value.pc && pc_cw.value.pc <= S(ci.high)));
 }
 
