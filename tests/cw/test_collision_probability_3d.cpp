@@ -33,9 +33,11 @@ cw::Vec6<S> slow_state() {
   return x0;
 }
 
+// Tolerance of the time integral: 1e-4 is far inside what the checks resolve (their quadrature
+// error estimates, a Monte Carlo interval of +- 4 %) and keeps the sanitizer leg short.
 template <typename S>
 S rtol_of() {
-  return std::is_same_v<S, float> ? S(1e-4) : S(1e-6);
+  return S(1e-4);
 }
 
 }  // namespace
