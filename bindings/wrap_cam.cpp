@@ -1,6 +1,7 @@
 // Collision-avoidance maneuver (cw/cam.hpp): the least-propellant burn that brings the Pc of a
 // conjunction under a threshold, its impulsive limit, and a batch evaluation of given burns (for
 // brute-force checks). The searches release the GIL.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,10 +21,18 @@ inline constexpr std::array<Spelling<cw::CamInfeasibility>, 3> kCamInfeasibility
     {cw::CamInfeasibility::kTime, "TIME", "time"},
 }};
 
-inline constexpr std::array<Spelling<cw::CamModel>, 2> kCamModelNames{{
+inline constexpr std::array<Spelling<cw::CamModel>, 3> kCamModelNames{{
     {cw::CamModel::kCw, "CW", "CW"},
     {cw::CamModel::kYamanakaAnkersen, "YAMANAKA_ANKERSEN", "YA"},
+    {cw::CamModel::kSchweighartSedwick, "SCHWEIGHART_SEDWICK", "SS"},
 }};
+
+/// CamOptions::model from the Python argument: None (the eccentricity rule) or a bound
+/// SchweighartSedwick.
+std::optional<cw::SchweighartSedwick<double>> deviation_model(py::handle model) {
+  if (model.is_none()) return std::nullopt;
+  return model.cast<cw::SchweighartSedwick<double>>();
+}
 
 cw::Mat3<double> mat3(const Array& a, const char* name) {
   if (a.ndim() != 2 || a.shape(0) != 3 || a.shape(1) != 3) {
@@ -113,13 +122,14 @@ py::dict design_cam(const Array& r, const Array& v, const Array& v_rot, const Ar
                     double mdot_max, double ve, double pc_max, double lead_min, double lead_max,
                     double margin, py::handle method, py::handle direction, const Array& fixed,
                     int start_samples, int mdot_samples, int duration_samples, double e, double nu,
-                    double eccentricity_bound) {
+                    double eccentricity_bound, py::handle model) {
   CamInputs in = cam_inputs(r, v, v_rot, cov, hbr, n, m0, dry_mass, mdot_min, mdot_max, ve,
                             pc_max, lead_min, lead_max, margin, method, direction, fixed, e, nu);
   in.opt.start_samples = start_samples;
   in.opt.mdot_samples = mdot_samples;
   in.opt.duration_samples = duration_samples;
   in.opt.eccentricity_bound = eccentricity_bound;
+  in.opt.model = deviation_model(model);
   check_design_work(start_samples, mdot_min < mdot_max ? mdot_samples : 1, duration_samples);
   const cw::Result<cw::CamPlan<double>> res = run_interruptible([&](cw::Cancellation* cancel) {
     cw::CamOptions<double> opt = in.opt;
@@ -132,11 +142,12 @@ py::dict design_cam(const Array& r, const Array& v, const Array& v_rot, const Ar
 py::dict impulsive_cam(const Array& r, const Array& v, const Array& v_rot, const Array& cov,
                        double hbr, double n, double m0, double dry_mass, double ve, double pc_max,
                        double lead, double margin, py::handle method, double e, double nu,
-                       double eccentricity_bound) {
+                       double eccentricity_bound, py::handle model) {
   CamInputs in = cam_inputs(r, v, v_rot, cov, hbr, n, m0, dry_mass, 1.0, 1.0, ve, pc_max,
                             lead, lead, margin, method, py::str("free"),
                             Array(std::vector<py::ssize_t>{3}), e, nu);
   in.opt.eccentricity_bound = eccentricity_bound;
+  in.opt.model = deviation_model(model);
   return impulse_dict(value_or_raise(cw::impulsive_cam(in.enc, in.veh, lead, in.opt)));
 }
 
@@ -146,7 +157,7 @@ py::tuple evaluate_cam_burns(const Array& r, const Array& v, const Array& v_rot,
                              double pc_max, double margin, py::handle method,
                              const Array& start_before_tca, const Array& duration,
                              const Array& mdot, const Array& u, double e, double nu,
-                             double eccentricity_bound) {
+                             double eccentricity_bound, py::handle model) {
   const py::ssize_t count = start_before_tca.size();
   if (duration.size() != count || mdot.size() != count || u.ndim() != 2 || u.shape(0) != count ||
       u.shape(1) != 3) {
@@ -156,6 +167,7 @@ py::tuple evaluate_cam_burns(const Array& r, const Array& v, const Array& v_rot,
                             margin + 1.0, margin + 1.0, margin, method, py::str("free"),
                             Array(std::vector<py::ssize_t>{3}), e, nu);
   in.opt.eccentricity_bound = eccentricity_bound;
+  in.opt.model = deviation_model(model);
   Array pc(std::vector<py::ssize_t>{count});
   Array miss(std::vector<py::ssize_t>{count});
   const char* failure = nullptr;
@@ -193,25 +205,28 @@ void wrap_cam(py::module_& m) {
   for (const Spelling<cw::CamModel>& s : kCamModelNames) model.value(s.member, s.value);
   model.def_property_readonly(
       "label", [](cw::CamModel v) { return label_of(v, kCamModelNames); },
-      "The short spelling (\"CW\", \"YA\").");
+      "The short spelling (\"CW\", \"YA\", \"SS\").");
   m.def("design_cam", &design_cam, py::arg("r"), py::arg("v"), py::arg("v_rot"), py::arg("cov"),
         py::arg("hbr"), py::arg("n"), py::arg("m0"), py::arg("dry_mass"), py::arg("mdot_min"),
         py::arg("mdot_max"), py::arg("ve"), py::arg("pc_max"), py::arg("lead_min"),
         py::arg("lead_max"), py::arg("margin"), py::arg("method"), py::arg("direction"),
         py::arg("fixed"), py::arg("start_samples") = 48, py::arg("mdot_samples") = 7,
         py::arg("duration_samples") = 24, py::arg("e") = 0.0, py::arg("nu") = 0.0,
-        py::arg("eccentricity_bound") = 0.01,
-        "Least-propellant CAM (cw::design_cam): a dict of the plan's fields.");
+        py::arg("eccentricity_bound") = 0.01, py::arg("model") = py::none(),
+        "Least-propellant CAM (cw::design_cam): a dict of the plan's fields; model: None (CW or "
+        "Yamanaka-Ankersen by the eccentricity) or a SchweighartSedwick.");
   m.def("impulsive_cam", &impulsive_cam, py::arg("r"), py::arg("v"), py::arg("v_rot"),
         py::arg("cov"), py::arg("hbr"), py::arg("n"), py::arg("m0"), py::arg("dry_mass"),
         py::arg("ve"), py::arg("pc_max"), py::arg("lead"), py::arg("margin"), py::arg("method"),
         py::arg("e") = 0.0, py::arg("nu") = 0.0, py::arg("eccentricity_bound") = 0.01,
+        py::arg("model") = py::none(),
         "Impulsive limit of the CAM at `lead` s before TCA (cw::impulsive_cam): a dict.");
   m.def("evaluate_cam_burns", &evaluate_cam_burns, py::arg("r"), py::arg("v"), py::arg("v_rot"),
         py::arg("cov"), py::arg("hbr"), py::arg("n"), py::arg("m0"), py::arg("dry_mass"),
         py::arg("ve"), py::arg("pc_max"), py::arg("margin"), py::arg("method"),
         py::arg("start_before_tca"), py::arg("duration"), py::arg("mdot"), py::arg("u"),
         py::arg("e") = 0.0, py::arg("nu") = 0.0, py::arg("eccentricity_bound") = 0.01,
+        py::arg("model") = py::none(),
         "(pc, miss) of N given burns (cw::evaluate_cam_burn), one pass in C++.");
 }
 

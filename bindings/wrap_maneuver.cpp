@@ -91,10 +91,12 @@ Inputs inputs(const Array& x0, double n, double tc, double m0, double dry, doubl
   return in;
 }
 
-py::tuple burn_response(double n, double tc, double start, double duration, double m0, double mdot,
-                        py::handle on) {
+/// burn_response of either model (n: cw::MeanMotion or cw::SchweighartSedwick), checked.
+template <class Model>
+py::tuple checked_burn_response(const Model& n, double tc, double start, double duration,
+                                double m0, double mdot, py::handle on) {
   const cw::Thruster who = parse_thruster(on);
-  raise_if(cw::check_mean_motion(n));
+  raise_if(cw::check_model(n));
   const bool finite = std::isfinite(tc) && std::isfinite(start) && std::isfinite(duration) &&
                       std::isfinite(m0) && std::isfinite(mdot);
   if (!finite || !(start >= 0.0) || !(duration >= 0.0) || !(start + duration <= tc) ||
@@ -103,12 +105,22 @@ py::tuple burn_response(double n, double tc, double start, double duration, doub
         "tc, start, duration, m0, mdot: burn_response needs finite values with start >= 0, "
         "duration >= 0, start + duration <= tc, m0 > 0, mdot > 0 and m0 - mdot duration > 0");
   }
-  const auto r = cw::burn_response<double>(tc, cw::MeanMotion<double>(n), start, duration, m0, mdot, who);
+  const auto r = cw::burn_response<double>(tc, n, start, duration, m0, mdot, who);
   if (!(r.m.allFinite() && r.d_start.allFinite() && r.d_duration.allFinite() &&
         r.d_mdot.allFinite())) {
     throw py::value_error("tc, n, m0: the burn response overflows (n tc or m0 too large)");
   }
   return py::make_tuple(mat63(r.m), mat63(r.d_start), mat63(r.d_duration), mat63(r.d_mdot));
+}
+
+py::tuple burn_response(double n, double tc, double start, double duration, double m0, double mdot,
+                        py::handle on) {
+  return checked_burn_response(cw::MeanMotion<double>(n), tc, start, duration, m0, mdot, on);
+}
+
+py::tuple ss_burn_response(const cw::SchweighartSedwick<double>& model, double tc, double start,
+                           double duration, double m0, double mdot, py::handle on) {
+  return checked_burn_response(model, tc, start, duration, m0, mdot, on);
 }
 
 py::tuple best_direction(const Array& c, const Array& g, py::handle mode, const Array& fixed) {
@@ -175,6 +187,9 @@ void wrap_maneuver(py::module_& m) {
   m.def("burn_response", &burn_response, py::arg("n"), py::arg("tc"), py::arg("start"),
         py::arg("duration"), py::arg("m0"), py::arg("mdot"), py::arg("on"),
         "(M, dM/dstart, dM/dduration, dM/dmdot), each (6, 3): x(tc) = Phi(tc) x0 + M ve.");
+  m.def("burn_response", &ss_burn_response, py::arg("model"), py::arg("tc"), py::arg("start"),
+        py::arg("duration"), py::arg("m0"), py::arg("mdot"), py::arg("on"),
+        "The same under a SchweighartSedwick model.");
   m.def("best_direction", &best_direction, py::arg("c"), py::arg("G"), py::arg("mode"),
         py::arg("fixed"), "(u, miss): the unit u maximizing |c + G u| under mode.");
   m.def("evaluate_burn", &evaluate_burn, py::arg("x0"), py::arg("n"), py::arg("tc"), py::arg("m0"),

@@ -3,6 +3,7 @@
 
 #if CW_HAS_CVODE
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <string>
 
@@ -16,6 +17,11 @@ namespace cwpy {
 namespace {
 
 namespace ref = cw::reference;
+
+inline constexpr std::array<Spelling<ref::Gravity>, 2> kGravityNames{{
+    {ref::Gravity::kPointMass, "POINT_MASS", "two-body"},
+    {ref::Gravity::kZonal, "ZONAL", "zonal"},
+}};
 
 Array to_array6(const cw::Vec6<double>& v) {
   Array a(std::vector<py::ssize_t>{6});
@@ -69,7 +75,8 @@ ref::Encounter integrate_encounter(const Array& object1, const Array& object2,
                                    const ref::EncounterBurn* burn, double window_begin,
                                    double window_end, double rtol, double atol_position,
                                    double atol_velocity, double atol_mass, py::handle method,
-                                   double mu) {
+                                   double mu, py::handle gravity, double j2, double j3, double j4,
+                                   double body_radius) {
   const cw::Vec6<double> x1 = vec6(object1, "object1");
   const cw::Vec6<double> x2 = vec6(object2, "object2");
   const ref::Options common = reference_options(rtol, atol_position, atol_velocity, atol_mass, method);
@@ -77,6 +84,12 @@ ref::Encounter integrate_encounter(const Array& object1, const Array& object2,
   opt.tol = common.tol;
   opt.method = common.method;
   opt.mu = mu;
+  opt.gravity = parse_enum(gravity, kGravityNames, "gravity", "gravity model",
+                           "must be 'two-body' or 'zonal'");
+  opt.j2 = j2;
+  opt.j3 = j3;
+  opt.j4 = j4;
+  opt.body_radius = body_radius;
   check_encounter_span(x1, burn, window_begin, window_end, mu);
   const cw::Result<ref::Encounter> r = run_interruptible([&](cw::Cancellation* cancel) {
     opt.cancel = cancel;
@@ -95,6 +108,12 @@ std::string approach_repr(const ref::EncounterApproach& a) {
 
 void wrap_reference_encounter(py::module_& m) {
 #if CW_HAS_CVODE
+  py::enum_<ref::Gravity> gravity(m, "EncounterGravity",
+                                  "Gravity field of the encounter truth (cw::reference::Gravity).");
+  for (const Spelling<ref::Gravity>& s : kGravityNames) gravity.value(s.member, s.value);
+  gravity.def_property_readonly(
+      "label", [](ref::Gravity g) { return label_of(g, kGravityNames); },
+      "The string spelling (\"two-body\", \"zonal\").");
   py::class_<ref::EncounterBurn>(m, "EncounterBurn",
                                  "Object 1's linear-mass burn on the encounter axis "
                                  "(cw::reference::EncounterBurn): s, kg, kg/s, km/s (RSW).")
@@ -131,7 +150,9 @@ void wrap_reference_encounter(py::module_& m) {
   m.def("integrate_encounter", &integrate_encounter, py::arg("object1"), py::arg("object2"),
         py::arg("burn").none(true), py::arg("window_begin"), py::arg("window_end"),
         py::arg("rtol"), py::arg("atol_position"), py::arg("atol_velocity"), py::arg("atol_mass"),
-        py::arg("method"), py::arg("mu"));
+        py::arg("method"), py::arg("mu"), py::arg("gravity") = "two-body",
+        py::arg("j2") = 1.08262668e-3, py::arg("j3") = 0.0, py::arg("j4") = 0.0,
+        py::arg("body_radius") = cw::kEarthRadiusWgs84);
 #else
   (void)m;
 #endif

@@ -110,6 +110,36 @@ inline void gravity(double mu, const double p[3], double out[3]) noexcept {
   for (int i = 0; i < 3; ++i) out[i] = k * p[i];
 }
 
+// ---- zonal harmonics (the J2 truth of both drivers) -------------------------------------------
+
+/// Zonal gravity of degrees 2..4 at P (km/s^2), without the point mass (reference_integrator.hpp,
+/// Model::kZonal; the pole along the frame's z axis; a zero coefficient is left out):
+/// a_k = -mu J_k R^k / |P|^(k+2) [-((k+1) P_k(u) + u P_k'(u)) P^ + P_k'(u) z^], u = P_z / |P|.
+inline void zonal_gravity(double mu, double body_radius, const double (&jk)[3], const double p[3],
+                          double out[3]) noexcept {
+  const double r2 = p[0] * p[0] + p[1] * p[1] + p[2] * p[2];
+  const double r = std::sqrt(r2);
+  const double u = p[2] / r, u2 = u * u;
+  // Legendre polynomials P_k(u) and their derivatives, k = 2, 3, 4
+  const double pk[3] = {0.5 * (3.0 * u2 - 1.0), 0.5 * u * (5.0 * u2 - 3.0),
+                        0.125 * ((35.0 * u2 - 30.0) * u2 + 3.0)};
+  const double dpk[3] = {3.0 * u, 0.5 * (15.0 * u2 - 3.0), 0.5 * u * (35.0 * u2 - 15.0)};
+  double radial = 0.0, polar = 0.0;  // coefficients of P^ and z^
+  double scale = mu / r2;            // mu R^k / r^(k+2), k = 0 here
+  const double ratio = body_radius / r;
+  scale *= ratio;
+  for (int k = 2; k <= 4; ++k) {
+    scale *= ratio;
+    const double j = jk[k - 2];
+    if (j == 0.0) continue;
+    radial += j * scale * (double(k + 1) * pk[k - 2] + u * dpk[k - 2]);
+    polar -= j * scale * dpk[k - 2];
+  }
+  out[0] = radial * p[0] / r;
+  out[1] = radial * p[1] / r;
+  out[2] = radial * p[2] / r + polar;
+}
+
 inline void cross(const double a[3], const double b[3], double out[3]) noexcept {
   out[0] = a[1] * b[2] - a[2] * b[1];
   out[1] = a[2] * b[0] - a[0] * b[2];

@@ -35,30 +35,11 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 enum class Fault { kNone, kForcing, kMassExhausted, kCancelled };
 
-/// Non-Keplerian part of the gravity field at p (km/s^2): the hook for J2 (a later issue). The
-/// point mass has none. A perturbation enters the equations as its value at r1n and as the
-/// differences p(r1n + delta) - p(r1n), p(r1n + rho_n) - p(r1n) (small terms, formed directly).
-void perturbation(Gravity model, const double p[3], double out[3]) noexcept {
-  (void)p;
-  switch (model) {
-    case Gravity::kPointMass: break;
-  }
-  out[0] = out[1] = out[2] = 0.0;
-}
-
-/// Adds perturbation(base + d) - perturbation(base) to out.
-void add_perturbation_difference(Gravity model, const double base[3], const double d[3],
-                                 double out[3]) noexcept {
-  const double p[3] = {base[0] + d[0], base[1] + d[1], base[2] + d[2]};
-  double a[3], b[3];
-  perturbation(model, p, a);
-  perturbation(model, base, b);
-  for (int i = 0; i < 3; ++i) out[i] += a[i] - b[i];
-}
-
 struct EncounterProblem {
   double mu = 0.0;
   Gravity gravity = Gravity::kPointMass;
+  double jk[3] = {0.0, 0.0, 0.0};  // kZonal: J2, J3, J4
+  double body_radius = 0.0;        // kZonal
   const BurnForcing* forcing = nullptr;  // nullptr: coast
   Cancellation* cancel = nullptr;        // EncounterOptions::cancel
   double plan_origin = 0.0;              // plan time of the forcing = t - plan_origin
@@ -97,6 +78,27 @@ struct EncounterProblem {
     return 0;
   }
 
+  /// Non-Keplerian part of the gravity field at p (km/s^2): none for the point mass, the zonal
+  /// terms for kZonal (the header's file comment).
+  void perturbation(const double p[3], double out[3]) const noexcept {
+    if (gravity == Gravity::kZonal) {
+      support::zonal_gravity(mu, body_radius, jk, p, out);
+      return;
+    }
+    out[0] = out[1] = out[2] = 0.0;
+  }
+
+  /// Adds perturbation(base + d) - perturbation(base) to out.
+  void add_perturbation_difference(const double base[3], const double d[3],
+                                   double out[3]) const noexcept {
+    if (gravity == Gravity::kPointMass) return;
+    const double p[3] = {base[0] + d[0], base[1] + d[1], base[2] + d[2]};
+    double a[3], b[3];
+    perturbation(p, a);
+    perturbation(base, b);
+    for (int i = 0; i < 3; ++i) out[i] += a[i] - b[i];
+  }
+
   int rhs(double t, const double* y, double* yd) const noexcept {
     double own[3], mdot = 0.0;
     if (const int rc = thrust(t, y[kMassIndex], own, &mdot); rc != 0) return rc;
@@ -113,9 +115,9 @@ struct EncounterProblem {
     support::gravity_difference(mu, r1n, delta, gd);  // g(r1n + delta) - g(r1n)
     support::gravity_difference(mu, r1n, rho, gr);    // g(r1n + rho_n) - g(r1n)
     double p1[3];
-    perturbation(gravity, r1n, p1);
-    add_perturbation_difference(gravity, r1n, delta, gd);
-    add_perturbation_difference(gravity, r1n, rho, gr);
+    perturbation(r1n, p1);
+    add_perturbation_difference(r1n, delta, gd);
+    add_perturbation_difference(r1n, rho, gr);
     for (int i = 0; i < 3; ++i) {
       const double thrust_i = q[3 * i] * own[0] + q[3 * i + 1] * own[1] + q[3 * i + 2] * own[2];
       yd[i] = r1n[3 + i];
@@ -157,9 +159,10 @@ int root_callback(double /*t*/, N_Vector y, double* g, void* /*user_data*/) {
   return 0;
 }
 
-// Jacobian (19x19): exact gravity gradients G(P) = mu / |P|^3 (3 P^ P^T - I) at r1n, r1n + delta,
-// r1n + rho_n; the thrust's dependence on the RSW axes is left out (it only drives the Newton
-// iteration, never the accuracy); the mass column by a forward difference of the thrust.
+// Jacobian (19x19): exact point-mass gravity gradients G(P) = mu / |P|^3 (3 P^ P^T - I) at r1n,
+// r1n + delta, r1n + rho_n; the zonal terms' gradients (~1e-3 of them) and the thrust's dependence
+// on the RSW axes are left out (they only drive the Newton iteration, never the accuracy); the
+// mass column by a forward difference of the thrust.
 int jac_callback(double t, N_Vector y, N_Vector /*fy*/, SUNMatrix jac, void* user_data,
                  N_Vector /*t1*/, N_Vector /*t2*/, N_Vector /*t3*/) {
   const auto* p = static_cast<const EncounterProblem*>(user_data);
@@ -284,6 +287,10 @@ class EncounterIntegrator {
         ls_(y_.v, a_.a, ctx_.ctx), cv_(o.method == Method::kBdf ? CV_BDF : CV_ADAMS, ctx_.ctx) {
     p_.mu = o.mu;
     p_.gravity = o.gravity;
+    p_.jk[0] = o.j2;
+    p_.jk[1] = o.j3;
+    p_.jk[2] = o.j4;
+    p_.body_radius = o.body_radius;
     p_.cancel = o.cancel;
   }
 
@@ -399,7 +406,17 @@ const char* validate(const Vec6<double>& x1, const Vec6<double>& x2, double begi
   if (!support::finite_positive(o.mu)) {
     return "mu: gravitational parameter must be finite and > 0 (km^3/s^2)";
   }
-  if (o.gravity != Gravity::kPointMass) return "gravity: unknown or unimplemented gravity model";
+  if (o.gravity != Gravity::kPointMass && o.gravity != Gravity::kZonal) {
+    return "gravity: unknown gravity model (kPointMass or kZonal)";
+  }
+  if (o.gravity == Gravity::kZonal) {
+    if (!std::isfinite(o.j2) || !std::isfinite(o.j3) || !std::isfinite(o.j4)) {
+      return "j2: zonal coefficients j2, j3, j4 must be finite";
+    }
+    if (!(std::isfinite(o.body_radius) && o.body_radius >= 0.0)) {
+      return "body_radius: the body's equatorial radius must be finite and >= 0 (km)";
+    }
+  }
   return nullptr;
 }
 

@@ -13,8 +13,13 @@
 /// at least opt.eccentricity_bound, delta follows the Yamanaka-Ankersen model about its ellipse
 /// instead: M_r of (1) is the position block of cw::eccentric_burn_response (the Duhamel integral
 /// of the YA STM, chief true anomaly from its value nu at TCA), and the impulsive G below is
-/// -Phi_rv of the YA STM (CamPlan::model says which). With the package's chief-thrust
-/// convention this is the relative-state response of cw/maneuver.hpp,
+/// -Phi_rv of the YA STM. When opt.model holds a Schweighart-Sedwick model (the user's choice,
+/// built from object 1's orbit radius and inclination, cw/schweighart_sedwick.hpp), delta follows
+/// SS instead: M_r of (1) is the SS closed-form linear-mass response (the same search, its
+/// derivatives included: Encounter::model of cw/maneuver.hpp) and G = -Phi_rv of the SS STM; SS
+/// is refused (kInvalidArgument, "model: ...") when e >= opt.eccentricity_bound, where it does
+/// not describe object 1's orbit. CamPlan::model says which model was used. With the package's
+/// chief-thrust convention this is the relative-state response of cw/maneuver.hpp,
 ///   r_after = r + |ve| M_r(s, d, mdot) u,                                              (1)
 /// on the axis t = 0 at TCA - lead_max with x0 = Phi(-t_c) [r; v_rot] (t_c = lead_max): the
 /// formal back-mapping by the STM, Phi(t_c) Phi(-t_c) = I, which only the TCA quantities use. For
@@ -49,12 +54,14 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <type_traits>
 
 #include "cw/collision_probability.hpp"
 #include "cw/eccentric_burn.hpp"
 #include "cw/maneuver.hpp"
 #include "cw/parallel.hpp"
+#include "cw/relative_model.hpp"
 #include "cw/status.hpp"
 #include "cw/types.hpp"
 
@@ -79,6 +86,7 @@ struct CamEncounter {
 enum class CamModel {
   kCw = 0,                ///< Clohessy-Wiltshire about object 1 (e < eccentricity_bound)
   kYamanakaAnkersen = 1,  ///< Yamanaka-Ankersen about object 1's ellipse (cw/eccentric_burn.hpp)
+  kSchweighartSedwick = 2,  ///< Schweighart-Sedwick J2 about object 1's orbit (CamOptions::model)
 };
 
 /// The requirement and the burn window.
@@ -96,6 +104,10 @@ struct CamOptions {
   int duration_samples = 24;
   /// Object 1's eccentricity from which the Yamanaka-Ankersen model replaces CW (>= 0).
   Scalar eccentricity_bound = Scalar(0.01);
+  /// The Schweighart-Sedwick J2 model of object 1's orbit (make_schweighart_sedwick of its radius
+  /// and inclination) for the deviation in place of CW; requires e < eccentricity_bound. Empty:
+  /// CW or Yamanaka-Ankersen by the eccentricity (file comment).
+  std::optional<SchweighartSedwick<Scalar>> model{};
   /// Stops the search (design_cam returns Status::kCancelled). Null: never cancelled.
   Cancellation* cancel = nullptr;
 };
@@ -142,7 +154,7 @@ struct CamPlan {
   Mat2<Scalar> encounter_covariance = Mat2<Scalar>::Zero();            ///< C2 (km^2)
   Eigen::Matrix<Scalar, 2, 3> encounter_basis = Eigen::Matrix<Scalar, 2, 3>::Zero();  ///< E^T
   Scalar window_before_tca = Scalar(0); ///< lead_max: the axis origin t = 0 is TCA - this (s)
-  CamModel model = CamModel::kCw;       ///< the deviation model used (by e vs eccentricity_bound)
+  CamModel model = CamModel::kCw;       ///< the deviation model used (CamOptions::model, else by e)
   CamImpulse<Scalar> impulsive;
 };
 
@@ -206,8 +218,7 @@ inline Result<CamPlan<double>> design_cam_double(const CamEncounter<double>& e,
                                                  const ManeuverVehicle<double>& veh,
                                                  const CamOptions<double>& o) noexcept {
   using R = Result<CamPlan<double>>;
-  if (const Error er = check_cam_encounter(e); !er.ok()) return R::failure(er.status, er.message);
-  if (const Error er = check_cam_options(o, e.n); !er.ok()) return R::failure(er.status, er.message);
+  if (const Error er = check_cam_inputs(e, o); !er.ok()) return R::failure(er.status, er.message);
   if (veh.thruster != Thruster::kChief) {
     return R::failure(Status::kInvalidArgument, "on: the CAM burn is object 1's (the chief's)");
   }
@@ -215,7 +226,7 @@ inline Result<CamPlan<double>> design_cam_double(const CamEncounter<double>& e,
   if (!gr) return R::failure(gr.status, gr.message);
   const CamGeometry& g = gr.value;
   const CamAxis ax = cam_axis(o, e.n);
-  const CamResponseContext context{&e, uses_yamanaka_ankersen(e, o), ax.tc, veh.m0};
+  const CamResponseContext context{&e, ax.tc, veh.m0};
   const Result<Problem> pr = cam_problem(e, veh, o, g, ax, context);
   if (!pr) return R::failure(pr.status, pr.message);
   const Problem& pb = pr.value;
@@ -223,7 +234,7 @@ inline Result<CamPlan<double>> design_cam_double(const CamEncounter<double>& e,
 
   CamPlan<double> plan;
   plan.window_before_tca = ax.tc;
-  plan.model = context.yamanaka_ankersen ? CamModel::kYamanakaAnkersen : CamModel::kCw;
+  plan.model = cam_model(e, o);
   plan.encounter_covariance = g.cov2;
   plan.encounter_basis = g.basis.transpose();
   const CamEval coast = cam_evaluate(e, g, o, e.r);
@@ -363,8 +374,7 @@ Result<CamImpulse<Scalar>> impulsive_cam(const CamEncounter<Scalar>& enc,
   const CamOptions<double> o = detail::to_double(opt);
   const ManeuverVehicle<double> v = detail::to_double(vehicle);
   if (const Error er = detail::check_vehicle(v); !er.ok()) return R::failure(er.status, er.message);
-  if (const Error er = detail::check_cam_encounter(e); !er.ok()) return R::failure(er.status, er.message);
-  if (const Error er = detail::check_cam_options(o, e.n); !er.ok()) return R::failure(er.status, er.message);
+  if (const Error er = detail::check_cam_inputs(e, o); !er.ok()) return R::failure(er.status, er.message);
   if (!(std::isfinite(double(lead)) && lead > Scalar(0))) {
     return R::failure(Status::kInvalidArgument, "lead: impulse time before TCA must be finite and > 0 (s)");
   }
@@ -389,8 +399,7 @@ Result<CamImpulse<Scalar>> evaluate_cam_burn(const CamEncounter<Scalar>& enc,
   const CamOptions<double> o = detail::to_double(opt);
   const ManeuverVehicle<double> v = detail::to_double(vehicle);
   if (const Error er = detail::check_vehicle(v); !er.ok()) return R::failure(er.status, er.message);
-  if (const Error er = detail::check_cam_encounter(e); !er.ok()) return R::failure(er.status, er.message);
-  if (const Error er = detail::check_cam_options(o, e.n); !er.ok()) return R::failure(er.status, er.message);
+  if (const Error er = detail::check_cam_inputs(e, o); !er.ok()) return R::failure(er.status, er.message);
   const double lead = double(start_before_tca), d = double(duration), q = double(mdot);
   if (!(std::isfinite(lead) && std::isfinite(d) && d >= 0.0 && lead - d >= o.margin)) {
     return R::failure(Status::kInvalidArgument,
@@ -403,8 +412,7 @@ Result<CamImpulse<Scalar>> evaluate_cam_burn(const CamEncounter<Scalar>& enc,
   if (!(ud.allFinite() && ud.norm() > 0.0)) return R::failure(Status::kInvalidArgument, "u: direction must be finite and non-zero");
   const Result<detail::CamGeometry> g = detail::cam_geometry(e);
   if (!g) return R::failure(g.status, g.message);
-  const Mat3<double> mr = detail::cam_position_response(e, detail::uses_yamanaka_ankersen(e, o),
-                                                        lead, d, v.m0, q);
+  const Mat3<double> mr = detail::cam_position_response(e, o, lead, d, v.m0, q);
   const detail::CamEval ev = detail::cam_evaluate(e, g.value, o, e.r + v.ve * (mr * ud.normalized()));
   CamImpulse<double> out;
   out.feasible = ev.h <= 0.0;

@@ -207,6 +207,21 @@ BurnResponse<Scalar> burn_response(Scalar tc, MeanMotion<Scalar> n, Scalar start
           r.d_mdot.cast<Scalar>()};
 }
 
+/// burn_response under the Schweighart-Sedwick model (docs/j2.md, "Maneuver design under SS"):
+/// Phi and A of the SS system, P(d) from the SS linear-mass closed forms. Preconditions as above,
+/// with a valid model (check_model).
+template <typename Scalar>
+BurnResponse<Scalar> burn_response(Scalar tc, const SchweighartSedwick<Scalar>& model, Scalar start,
+                                   Scalar duration, Scalar m0, Scalar mdot, Thruster who) noexcept {
+  static_assert(std::is_same_v<Scalar, float> || std::is_same_v<Scalar, double>,
+                "cw::burn_response: Scalar must be float or double");
+  const BurnResponse<double> r = detail::response(
+      detail::ss_in_double(model), double(tc), double(start), double(duration), double(m0),
+      double(mdot), thrust_sign<double>(who), true);
+  return {r.m.cast<Scalar>(), r.d_start.cast<Scalar>(), r.d_duration.cast<Scalar>(),
+          r.d_mdot.cast<Scalar>()};
+}
+
 /// The direction u (unit, RSW) that maximizes |c + G u| under `mode` (file comment): c the coast
 /// position at t_c (km), G = |ve| M_r (km per unit direction). `fixed` is used for kFixed only
 /// (normalized here). For a single axis the better sign is taken. u does not depend on the scale

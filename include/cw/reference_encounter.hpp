@@ -34,9 +34,15 @@
 /// the range). The closest approach of each pair is the smallest range over the window: the least
 /// local minimum, or the window's edge when the range is smaller there (local_minimum = false).
 ///
-/// Not modelled (yet): J2 and other perturbations, drag. Hook: Gravity selects the field; the only
-/// model is the point mass, and every gravity evaluation goes through one function in
-/// src/reference_encounter.cpp (perturbation()) where a J2 term and its differences belong.
+/// Gravity (EncounterOptions::gravity): the point mass g above, or g plus the zonal harmonics J2
+/// (J3, J4 optional: EncounterOptions::j2, j3, j4, body_radius), the accelerations of the J2 truth
+/// of the reference integrator (cw/reference_integrator.hpp, Model::kZonal; one implementation,
+/// src/cvode_support.hpp), with the pole along the frame's z axis (EME2000, GCRF and TEME have it
+/// within a fraction of a degree of the true pole). Both objects, the nominal and the burned object
+/// 1, feel the same field; the zonal part p enters as p(r1n) and the differences
+/// p(r1n + delta) - p(r1n), p(r1n + rho_n) - p(r1n) (formed directly: p is ~1e-3 of g, so their
+/// rounding is ~1e-3 of the point-mass difference's). The backward coast to the burn start is
+/// flown in the same field. Not modelled: higher harmonics, drag, third bodies.
 ///
 /// Compiled (target cw::reference, needs SUNDIALS). Thread-safe (each call owns its SUNDIALS
 /// context and memory). No function throws.
@@ -51,9 +57,10 @@
 
 namespace cw::reference {
 
-/// Gravity field of the encounter truth. J2 is a later issue (see the file comment).
+/// Gravity field of the encounter truth (file comment).
 enum class Gravity {
   kPointMass = 0,  ///< Keplerian two-body gravity mu / r^2
+  kZonal = 1,      ///< point mass + zonal J2 (J3, J4): EncounterOptions::j2, j3, j4, body_radius
 };
 
 /// How the encounter is integrated.
@@ -63,6 +70,13 @@ struct EncounterOptions {
   double max_step = 0.0;            ///< largest internal step (s, finite, >= 0; 0 = no limit)
   double mu = kMuEarth;             ///< gravitational parameter (km^3/s^2, finite, > 0)
   Gravity gravity = Gravity::kPointMass;
+  /// kZonal only: unnormalized zonal coefficients (finite; 0 = left out) and the body's equatorial
+  /// radius (km, finite, >= 0), as Options of the reference integrator. Defaults: Earth's J2
+  /// (EGM96) alone, WGS-84 radius; Earth's J3 = -2.53265649e-6, J4 = -1.61962159e-6.
+  double j2 = 1.08262668e-3;
+  double j3 = 0.0;
+  double j4 = 0.0;
+  double body_radius = kEarthRadiusWgs84;
   /// Polled from the right-hand side (cw/parallel.hpp, on the calling thread), as
   /// Options::cancel of the reference integrator; once set the integration stops and
   /// integrate_encounter fails with Status::kCancelled. Null: never cancelled.

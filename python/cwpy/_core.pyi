@@ -140,6 +140,9 @@ def integrate_zonal(x0: _A, times: _A, n: float, t0: float, burns: _Burns, mass0
                     argument_of_latitude: float, chief_speed: float) -> Tuple[_A, _A]: ...
 
 # the encounter truth (bindings/wrap_reference_encounter.cpp, cw/reference_encounter.hpp)
+class EncounterGravity(_CoreEnum):
+    POINT_MASS = 0
+    ZONAL = 1
 class EncounterBurn:
     def __init__(self, start: float, duration: float, m0: float, mdot: float, dry_mass: float,
                  ve: _V3) -> None: ...
@@ -190,7 +193,9 @@ class Encounter:
 def integrate_encounter(object1: _A, object2: _A, burn: Optional[EncounterBurn],
                         window_begin: float, window_end: float, rtol: float,
                         atol_position: float, atol_velocity: float, atol_mass: float,
-                        method: _CvodeMethodArg, mu: float) -> Encounter: ...
+                        method: _CvodeMethodArg, mu: float,
+                        gravity: Union[EncounterGravity, str] = ..., j2: float = ...,
+                        j3: float = ..., j4: float = ..., body_radius: float = ...) -> Encounter: ...
 
 # burn plans (bindings/wrap_burns.cpp): the arc types and cw::BurnPlan
 class _ArcCommon:
@@ -313,8 +318,9 @@ def integrate_eccentric(x0: _A, times: _A, n: float, e: float, nu0: float, t0: f
 # maneuver design (bindings/wrap_maneuver.cpp)
 _ModeArg = Union[DirectionMode, str]
 _MetricArg = Union[MissMetric, str]
-def burn_response(n: float, tc: float, start: float, duration: float, m0: float, mdot: float,
-                  on: _On) -> Tuple[_A, _A, _A, _A]: ...
+# n: the mean motion, or (overload `model`) a SchweighartSedwick
+def burn_response(n: float | SchweighartSedwick, tc: float, start: float, duration: float,
+                  m0: float, mdot: float, on: _On) -> Tuple[_A, _A, _A, _A]: ...
 def best_direction(c: _A, G: _A, mode: _ModeArg, fixed: _A) -> Tuple[_A, float]: ...
 def evaluate_burn(x0: _A, n: float, tc: float, m0: float, dry_mass: float, ve: float, on: _On,
                   start: float, duration: float, mdot: float, mode: _ModeArg,
@@ -352,28 +358,33 @@ class CamInfeasibility(_CoreEnum):
 class CamModel(_CoreEnum):
     CW = 0
     YAMANAKA_ANKERSEN = 1
+    SCHWEIGHART_SEDWICK = 2
 def design_cam(r: _A, v: _A, v_rot: _A, cov: _A, hbr: float, n: float, m0: float,
                dry_mass: float, mdot_min: float, mdot_max: float, ve: float, pc_max: float,
                lead_min: float, lead_max: float, margin: float, method: _PcMethodArg,
                direction: _ModeArg, fixed: _A, start_samples: int = ..., mdot_samples: int = ...,
                duration_samples: int = ..., e: float = ..., nu: float = ...,
-               eccentricity_bound: float = ...) -> Dict[str, Any]: ...
+               eccentricity_bound: float = ...,
+               model: Optional[SchweighartSedwick] = None) -> Dict[str, Any]: ...
 def impulsive_cam(r: _A, v: _A, v_rot: _A, cov: _A, hbr: float, n: float, m0: float,
                   dry_mass: float, ve: float, pc_max: float, lead: float, margin: float,
                   method: _PcMethodArg, e: float = ..., nu: float = ...,
-                  eccentricity_bound: float = ...) -> Dict[str, Any]: ...
+                  eccentricity_bound: float = ...,
+                  model: Optional[SchweighartSedwick] = None) -> Dict[str, Any]: ...
 def evaluate_cam_burns(r: _A, v: _A, v_rot: _A, cov: _A, hbr: float, n: float, m0: float,
                        dry_mass: float, ve: float, pc_max: float, margin: float,
                        method: _PcMethodArg, start_before_tca: _A, duration: _A, mdot: _A,
                        u: _A, e: float = ..., nu: float = ...,
-                       eccentricity_bound: float = ...) -> Tuple[_A, _A]: ...
+                       eccentricity_bound: float = ...,
+                       model: Optional[SchweighartSedwick] = None) -> Tuple[_A, _A]: ...
 # CAM lead-time trade (bindings/wrap_cam_trade.cpp)
 def cam_trade(r: _A, v: _A, v_rot: _A, cov: _A, hbr: float, n: float, m0: float,
               dry_mass: float, mdot_min: float, mdot_max: float, ve: float, pc_max: float,
               lead_times: _A, margin: float, method: _PcMethodArg, direction: _ModeArg, fixed: _A,
               start_samples: int = ..., mdot_samples: int = ..., duration_samples: int = ...,
               e: float = ..., nu: float = ...,
-              eccentricity_bound: float = ...) -> List[Dict[str, Any]]: ...
+              eccentricity_bound: float = ...,
+              model: Optional[SchweighartSedwick] = None) -> List[Dict[str, Any]]: ...
 # work and memory bounds (bindings/interrupt.hpp; public interface cwpy.limits)
 def get_limits() -> Dict[str, float]: ...
 def set_limit(name: str, value: float) -> None: ...

@@ -12,10 +12,13 @@ CDM's, and the Pc is the 2D short-encounter one (:func:`cwpy.conjunction_pc`). T
 Pc requirement (Mahalanobis form, then the exact Pc) and the impulsive limit (secular equation)
 are in C++: ``include/cw/cam.hpp``.
 
-Model choice: CW about object 1 for eccentricity ``e < ECCENTRICITY_BOUND``; from it on the
-Yamanaka-Ankersen model about object 1's ellipse (the Duhamel integral of its STM with the falling
-mass, ``include/cw/eccentric_burn.hpp``); ``model`` and ``model_reason`` say which and why. A pass
-where the short-encounter (2D) Pc assumption fails gets a :class:`cwpy.LinearizationWarning`.
+Model choice (``model="auto"``): CW about object 1 for eccentricity ``e < ECCENTRICITY_BOUND``;
+from it on the Yamanaka-Ankersen model about object 1's ellipse (the Duhamel integral of its STM
+with the falling mass, ``include/cw/eccentric_burn.hpp``). ``model="schweighart-sedwick"`` (or a
+:class:`cwpy.SchweighartSedwick`) designs with the Schweighart-Sedwick J2 model of object 1's orbit
+instead, for a near-circular object 1; ``"cw"`` and ``"yamanaka-ankersen"`` force those. The
+design's ``model`` and ``model_reason`` say which and why. A pass where the short-encounter (2D) Pc
+assumption fails gets a :class:`cwpy.LinearizationWarning`.
 """
 
 from __future__ import annotations
@@ -34,9 +37,10 @@ from .burns import LinearMassBurn
 from .cam_vehicle import Vehicle
 from .conjunction import Conjunction, check_conjunction, conjunction_pc, relative_state_rtn
 from .diagnostics import LinearizationWarning
+from .schweighart_sedwick import ClohessyWiltshire, SchweighartSedwick
 
 __all__ = ["Vehicle", "CamDesign", "ImpulsiveCam", "CamTrade", "CamInfeasibility", "design_cam",
-           "cam_trade", "ECCENTRICITY_BOUND"]
+           "cam_trade", "ECCENTRICITY_BOUND", "CAM_MODELS"]
 
 #: Why a CAM is infeasible (``cw::CamInfeasibility``): NONE, PROPELLANT, TIME.
 CamInfeasibility = _core.CamInfeasibility
@@ -52,6 +56,13 @@ ECCENTRICITY_BOUND = 0.01
 PC_MARGIN = 0.05
 
 _AXES = ("free", "radial", "along-track", "normal", "best-axis")
+
+#: The deviation models :func:`design_cam` takes by name: ``"auto"`` (CW below
+#: :data:`ECCENTRICITY_BOUND`, Yamanaka-Ankersen from it on), or the one named.
+CAM_MODELS = ("auto", "cw", "yamanaka-ankersen", "schweighart-sedwick")
+#: The core's eccentricity bound that makes "cw" never switch to Yamanaka-Ankersen (e < 1 always).
+_NEVER_ECCENTRIC = 1.0
+CamModelArg = Union[str, SchweighartSedwick, ClohessyWiltshire]
 
 
 @dataclasses.dataclass(frozen=True)
@@ -136,7 +147,8 @@ class CamDesign:
     encounter_basis : ndarray, shape (2, 3)
         Rows: the encounter-plane axes in RSW (first along the nominal miss).
     model : str
-        ``"CW"`` or ``"YA"`` (Yamanaka-Ankersen, for e >= ECCENTRICITY_BOUND).
+        ``"CW"``, ``"YA"`` (Yamanaka-Ankersen, for e >= ECCENTRICITY_BOUND) or ``"SS"``
+        (Schweighart-Sedwick J2, when requested).
     model_reason : str
     n : float
         Mean motion used, rad/s.
@@ -244,13 +256,60 @@ def _chief_orbit(conj: Conjunction) -> Tuple[float, float, float, float]:
     return math.sqrt(MU_EARTH / a ** 3), ecc, nu, a
 
 
-def _model_reason(ecc: float, a: float, model: str) -> str:
-    """Why the deviation model was chosen (CamDesign.model_reason)."""
+def _model_reason(enc: Dict[str, Any], model: str, requested: str) -> str:
+    """Why the deviation model was chosen (CamDesign.model_reason): the eccentricity rule, or the
+    request."""
+    ecc, a = enc["e"], enc["a"]
+    cw_error = f"CW would err by ~{2.4 * ecc:.0%} in the designed miss"
+    if model == "SS":
+        ss = enc["ss"]
+        return (f"requested: schweighart-sedwick J2 about object 1's orbit (r = "
+                f"{float(ss.radius):.1f} km, i = {math.degrees(float(ss.inclination)):.2f} deg"
+                f"{'' if requested == 'schweighart-sedwick' else ', the given model'}; "
+                f"e = {ecc:.3g} < {ECCENTRICITY_BOUND})")
+    if requested == "auto":
+        if model == "CW":
+            return (f"e = {ecc:.3g} < {ECCENTRICITY_BOUND}: circular CW about object 1 "
+                    f"(a = {a:.1f} km)")
+        return (f"e = {ecc:.3g} >= {ECCENTRICITY_BOUND}: yamanaka-ankersen about object 1's "
+                f"ellipse (a = {a:.1f} km; {cw_error})")
     if model == "CW":
-        return (f"e = {ecc:.3g} < {ECCENTRICITY_BOUND}: circular CW about object 1 "
-                f"(a = {a:.1f} km)")
-    return (f"e = {ecc:.3g} >= {ECCENTRICITY_BOUND}: yamanaka-ankersen about object 1's ellipse "
-            f"(a = {a:.1f} km; CW would err by ~{2.4 * ecc:.0%} in the designed miss)")
+        warning = f"; {cw_error}" if ecc >= ECCENTRICITY_BOUND else ""
+        return (f"requested: circular CW about object 1 (n = {enc['n']:.6g} rad/s, "
+                f"e = {ecc:.3g}{warning})")
+    return (f"requested: yamanaka-ankersen about object 1's ellipse (e = {ecc:.3g}, "
+            f"a = {a:.1f} km)")
+
+
+def _deviation_model(model: object, enc: Dict[str, Any]) -> Tuple[str, float]:
+    """The requested deviation model: its name and the core's eccentricity bound; the SS model
+    (or the given CW mean motion) goes into ``enc``. SS is refused for an eccentric object 1."""
+    if isinstance(model, ClohessyWiltshire):
+        enc["n"] = model.n
+        return "cw", _NEVER_ECCENTRIC
+    if isinstance(model, _core.SchweighartSedwick):
+        requested, enc["ss"] = "schweighart-sedwick (given)", model
+    elif not isinstance(model, str):
+        raise TypeError(f"model: expected one of {', '.join(CAM_MODELS)}, a "
+                        f"cwpy.SchweighartSedwick or a cwpy.ClohessyWiltshire, got "
+                        f"{type(model).__name__}")
+    elif model not in CAM_MODELS:
+        raise ValueError(f"model: {model!r} is not one of {', '.join(CAM_MODELS)}")
+    elif model == "cw":
+        return model, _NEVER_ECCENTRIC
+    elif model == "yamanaka-ankersen":
+        return model, 0.0
+    elif model == "auto":
+        return model, ECCENTRICITY_BOUND
+    else:
+        requested = model
+    if enc["e"] >= ECCENTRICITY_BOUND:
+        raise ValueError(f"model: schweighart-sedwick linearizes about a circular orbit, and object "
+                         f"1's e = {enc['e']:.3g} >= ECCENTRICITY_BOUND = {ECCENTRICITY_BOUND} (use "
+                         "model='auto' or 'yamanaka-ankersen')")
+    if "ss" not in enc:
+        enc["ss"] = SchweighartSedwick(enc["a"], enc["inclination"])
+    return requested, ECCENTRICITY_BOUND
 
 
 def _direction(direction: Union[str, Sequence[float], np.ndarray]) -> Tuple[str, np.ndarray]:
@@ -285,18 +344,21 @@ def _encounter(conj: Conjunction, hbr: Optional[float], method: str) -> Dict[str
     omega = float(np.linalg.norm(np.cross(x1[:3], x1[3:]))) / float(x1[:3] @ x1[:3])
     v_rot = rel[3:] - np.cross([0.0, 0.0, omega], rel[:3])
     n, ecc, nu, a = _chief_orbit(conj)
+    h = np.cross(x1[:3], x1[3:])
+    inclination = math.acos(max(-1.0, min(1.0, float(h[2]) / float(np.linalg.norm(h)))))
     if not pcr.valid:
         warnings.warn("design_cam: the short-encounter (2D) Pc assumption fails for this pass",
                       LinearizationWarning, stacklevel=3)
     return {"r": rel[:3], "v": rel[3:], "v_rot": v_rot,
             "cov": np.ascontiguousarray(pcr.covariance), "hbr": pcr.hbr, "n": n, "e": ecc,
-            "nu": nu, "a": a, "valid": pcr.valid}
+            "nu": nu, "a": a, "inclination": inclination, "valid": pcr.valid}
 
 
-def _reason_for(enc: Dict[str, Any], model: Any) -> Tuple[str, str]:
+def _reason_for(req: "_Request", model: Any) -> Tuple[str, str]:
     """(model, model_reason) of a design from the C++ model used."""
+    enc = req.enc
     name = model.label
-    reason = _model_reason(enc["e"], enc["a"], name)
+    reason = _model_reason(enc, name, req.requested_model)
     if not enc["valid"]:
         reason += "; the short-encounter (2D) Pc assumption fails for this pass"
     return name, reason
@@ -324,7 +386,7 @@ def design_cam(conj: Conjunction, vehicle: Vehicle, pc_max: float = 1e-4, *,
                lead_time: Tuple[float, Optional[float]] = (600.0, None), margin: float = 60.0,
                direction: Union[str, Sequence[float], np.ndarray] = "free",
                method: str = "foster", pc_margin: float = PC_MARGIN,
-               **search: int) -> CamDesign:
+               model: CamModelArg = "auto", **search: int) -> CamDesign:
     """Least-propellant finite burn of object 1 with Pc <= pc_max and miss >= HBR at TCA.
 
     Parameters
@@ -350,6 +412,14 @@ def design_cam(conj: Conjunction, vehicle: Vehicle, pc_max: float = 1e-4, *,
         at ``pc_max (1 - pc_margin)`` so that the plan flown in the nonlinear truth
         (:func:`cwpy.verify_cam`) stays under ``pc_max``. The default (:data:`PC_MARGIN`, 5 %)
         covers the largest truth/linear Pc ratio measured on the test conjunctions, 1.029.
+    model : {"auto", "cw", "yamanaka-ankersen", "schweighart-sedwick"} or model object, optional
+        The linear model of object 1's deviation under the burn. ``"auto"``: CW below
+        :data:`ECCENTRICITY_BOUND`, Yamanaka-Ankersen from it on. ``"schweighart-sedwick"``: the
+        Schweighart-Sedwick J2 model of object 1's osculating orbit (radius its semi-major axis,
+        its inclination in the conjunction's inertial frame), or the given
+        :class:`cwpy.SchweighartSedwick`; refused (ValueError) when object 1's eccentricity is
+        at least :data:`ECCENTRICITY_BOUND`. ``"cw"`` / a :class:`cwpy.ClohessyWiltshire` (its
+        mean motion) and ``"yamanaka-ankersen"`` force those models (docs/j2.md).
     **search : int
         ``start_samples`` (48), ``mdot_samples`` (7), ``duration_samples`` (24): the grids of the
         search (cw::DesignOptions).
@@ -364,14 +434,15 @@ def design_cam(conj: Conjunction, vehicle: Vehicle, pc_max: float = 1e-4, *,
         Naming the parameter: pc_max outside (0, 1), margin < 0, a lead time ending after
         TCA - margin, dry_mass >= m0, no HBR, a bad direction, ...
     """
-    req = _request(conj, vehicle, pc_max, hbr, margin, direction, method, pc_margin, search)
+    req = _request(conj, vehicle, pc_max, hbr, margin, direction, method, pc_margin, search,
+                   model)
     lo, hi = _pair(lead_time, "lead_time", "a pair (latest, earliest) of burn starts, s before TCA")
     lo = _num(lo, "lead_time")
     hi_f = math.nan if hi is None else _num(hi, "lead_time")
     _check_number(lo, "lead_time", "the latest start lead_time[0] must be finite and more than "
                   f"margin = {req.margin} s before TCA", lo > req.margin)
     d = _core.design_cam(*_core_problem(req), lo, hi_f, *_core_options(req),
-                         **_core_keywords(req))
+                         **_core_keywords(req), model=req.enc.get("ss"))
     return _design_from(d, req)
 
 
@@ -389,11 +460,13 @@ class _Request:
     fixed: np.ndarray
     search: Dict[str, int]
     enc: Dict[str, Any]
+    requested_model: str = "auto"
+    eccentricity_bound: float = ECCENTRICITY_BOUND
 
 
 def _request(conj: Conjunction, vehicle: Vehicle, pc_max: float, hbr: Optional[float],
              margin: float, direction: Union[str, Sequence[float], np.ndarray], method: str,
-             pc_margin: float, search: Dict[str, int]) -> _Request:
+             pc_margin: float, search: Dict[str, int], model: object = "auto") -> _Request:
     check_conjunction(conj)
     _check_vehicle(vehicle)
     pc_max, margin = _num(pc_max, "pc_max"), _num(margin, "margin")
@@ -409,8 +482,10 @@ def _request(conj: Conjunction, vehicle: Vehicle, pc_max: float, hbr: Optional[f
     unknown = set(search) - {"start_samples", "mdot_samples", "duration_samples"}
     if unknown:
         raise ValueError(f"search: unknown option(s) {', '.join(sorted(unknown))}")
+    enc = _encounter(conj, hbr, method)
+    requested, bound = _deviation_model(model, enc)
     return _Request(conj, vehicle, pc_max, pc_max * (1.0 - pc_margin), margin, method, mode,
-                    fixed, dict(search), _encounter(conj, hbr, method))
+                    fixed, dict(search), enc, requested, bound)
 
 
 def _core_problem(req: _Request) -> Tuple[Any, ...]:
@@ -427,13 +502,13 @@ def _core_options(req: _Request) -> Tuple[Any, ...]:
 
 def _core_keywords(req: _Request) -> Dict[str, Any]:
     return dict(req.search, e=req.enc["e"], nu=req.enc["nu"],
-                eccentricity_bound=ECCENTRICITY_BOUND)
+                eccentricity_bound=req.eccentricity_bound)
 
 
 def _design_from(d: Dict[str, Any], req: _Request) -> CamDesign:
     """A CamDesign from the C++ plan dict."""
     enc, target = req.enc, req.target
-    model, model_reason = _reason_for(enc, d["model"])
+    model, model_reason = _reason_for(req, d["model"])
     return CamDesign(
         feasible=bool(d["feasible"]), reason=_reason(d, target),
         start_before_tca=float(d["start_before_tca"]), duration=float(d["duration"]),

@@ -73,7 +73,7 @@ class CamTrade:
 def cam_trade(conj: Conjunction, vehicle: Vehicle, lead_times: Sequence[float],
               pc_max: float = 1e-4, *, hbr: Any = None, margin: float = 60.0,
               direction: Any = "free", method: str = "foster", pc_margin: float = PC_MARGIN,
-              **search: int) -> CamTrade:
+              model: Any = "auto", **search: int) -> CamTrade:
     """The least-propellant CAM for burns starting exactly at each lead time.
 
     Parameters
@@ -83,7 +83,7 @@ def cam_trade(conj: Conjunction, vehicle: Vehicle, lead_times: Sequence[float],
     lead_times : sequence of float
         Burn starts, s before TCA (each > margin).
     pc_max : float, optional
-    hbr, margin, direction, method, pc_margin, **search
+    hbr, margin, direction, method, pc_margin, model, **search
         As :func:`cwpy.design_cam` (``lead_time`` is set from ``lead_times``).
 
     Returns
@@ -100,11 +100,12 @@ def cam_trade(conj: Conjunction, vehicle: Vehicle, lead_times: Sequence[float],
     """
     if "lead_time" in search:
         raise ValueError("lead_time: cam_trade sets it from lead_times")
-    req = _request(conj, vehicle, pc_max, hbr, margin, direction, method, pc_margin, search)
+    req = _request(conj, vehicle, pc_max, hbr, margin, direction, method, pc_margin, search,
+                   model)
     leads = np.ascontiguousarray(_sequence(lead_times, "lead_times", "lead times, s before TCA"),
                                  dtype=float)
     plans = _core.cam_trade(*_core_problem(req), leads, *_core_options(req),
-                            **_core_keywords(req))
+                            **_core_keywords(req), model=req.enc.get("ss"))
     designs = tuple(_design_from(d, req) for d in plans)
     return CamTrade(
         lead_time=_readonly(leads),

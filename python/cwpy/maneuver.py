@@ -108,21 +108,23 @@ def _x0(x0: ArrayLike) -> FloatArray:
 
 @old_spellings(positional=("n", "tc", "start", "duration", "m0", "mdot", "on"), new_positional=1,
                new_call="burn_response(tc, n=n, start=..., duration=..., m0=..., mdot=...)")
-def burn_response(tc: Scalar, *, n: Scalar, start: Scalar, duration: Scalar, m0: Scalar,
-                  mdot: Scalar, on: ThrusterArg = "chief"
+def burn_response(tc: Scalar, *, n: Optional[Scalar] = None, start: Scalar, duration: Scalar,
+                  m0: Scalar, mdot: Scalar, on: ThrusterArg = "chief", model: object = None
                   ) -> Tuple[FloatArray, FloatArray, FloatArray, FloatArray]:
     """Response of the state at ``tc`` to the exhaust-velocity vector, and its derivatives.
 
     ``x(tc) = Phi(tc) x0 + M ve`` for one linear-mass burn over ``[start, start + duration]``
     (times s, ``n`` rad/s, ``m0`` kg, ``mdot`` kg/s; everything after ``tc`` keyword-only, the
     old order ``(n, tc, start, duration, m0, mdot)`` still works with a DeprecationWarning).
+    ``model=`` (a :class:`cwpy.SchweighartSedwick`, in place of ``n``): the same under the
+    Schweighart-Sedwick J2 model (Phi, A and the thrust kernels of the SS system, docs/j2.md).
 
     Returns
     -------
     (M, dM_dstart, dM_dduration, dM_dmdot) : tuple of ndarray, each (6, 3)
         Position rows in km per km/s, velocity rows dimensionless; derivatives per s, s, kg/s.
     """
-    return _core.burn_response(_num(n, "n"), _num(tc, "tc"), _num(start, "start"),
+    return _core.burn_response(_dynamics(n, model), _num(tc, "tc"), _num(start, "start"),
                                _num(duration, "duration"), _num(m0, "m0"), _num(mdot, "mdot"),
                                _thruster(on))
 
@@ -500,14 +502,15 @@ class ParetoFront:
 @old_spellings(positional=("x0", "n", "tc", "m0", "dry_mass", "ve", "mdot_range", "misses",
                            "direction", "on"),
                new_positional=2, new_call="pareto_front(x0, tc, n=n, m0=..., ..., misses=...)")
-def pareto_front(x0: ArrayLike, tc: Scalar, *, n: Scalar, m0: Scalar, dry_mass: Scalar,
-                 ve: Scalar, mdot_range: Union[Scalar, Vector], misses: Vector,
+def pareto_front(x0: ArrayLike, tc: Scalar, *, n: Optional[Scalar] = None, m0: Scalar,
+                 dry_mass: Scalar, ve: Scalar, mdot_range: Union[Scalar, Vector], misses: Vector,
                  direction: Union[DirectionArg, Vector] = "free", on: ThrusterArg = "chief",
-                 **kw: Any) -> ParetoFront:
+                 model: object = None, **kw: Any) -> ParetoFront:
     """Minimum propellant for each required miss in ``misses`` (km, radii included by the caller).
 
     Each point is one :func:`min_propellant_burn` search (``max_design_evaluations`` bounds each
-    search; Ctrl-C stops the front). Arguments as :func:`min_propellant_burn`.
+    search; Ctrl-C stops the front). Arguments as :func:`min_propellant_burn`, ``model=`` (a
+    :class:`cwpy.SchweighartSedwick`, in place of ``n``) included.
 
     Returns
     -------
@@ -517,14 +520,16 @@ def pareto_front(x0: ArrayLike, tc: Scalar, *, n: Scalar, m0: Scalar, dry_mass: 
         bound of the need; every value is finite, docs/contract.md).
     """
     targets = _sequence(misses, "misses", "required misses (km)")
+    dynamics = _model_keywords(_dynamics(n, model))
     budget = _num(m0, "m0") - _num(dry_mass, "dry_mass")
     out = np.empty(len(targets))
     feasible = np.ones(len(targets), dtype=bool)
     for i, r in enumerate(targets):
         try:
-            out[i] = min_propellant_burn(x0, tc, n=n, m0=m0, dry_mass=dry_mass, ve=ve,
+            out[i] = min_propellant_burn(x0, tc, m0=m0, dry_mass=dry_mass, ve=ve,
                                          mdot_range=mdot_range, required_miss=float(r),
-                                         direction=direction, on=on, **kw).propellant
+                                         direction=direction, on=on, **dynamics,
+                                         **kw).propellant
         except ValueError as exc:
             if "unreachable" not in str(exc):
                 raise

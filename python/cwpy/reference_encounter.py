@@ -2,7 +2,8 @@
 ``wrap_reference_encounter.cpp``, header ``cw/reference_encounter.hpp``).
 
 :func:`verify_cam` takes a conjunction and a designed burn (a ``cwpy.cam.CamDesign``) and flies
-both objects under two-body gravity with SUNDIALS CVODE: back from the CDM's states at TCA to the
+both objects under two-body gravity, or with ``gravity="j2"`` (``"j2-j4"``) two-body plus the
+zonal harmonics, with SUNDIALS CVODE: back from the CDM's states at TCA to the
 burn start, then forward with object 1 thrusting the linear-mass burn (its mass integrated, the
 exhaust direction fixed in object 1's *actual* RSW frame) through a window about the TCA, where
 CVODE's root finding locates the closest approach (the root of the range rate). It reports the new
@@ -11,8 +12,8 @@ and, as a check of the back-propagation, the unburned pair's miss in the same tr
 
 Frames: the conjunction's inertial frame (EME2000, GCRF, TEME; ITRF states are turned inertial
 by :meth:`cwpy.ConjunctionObject.inertial_state`) for the integration; miss vectors in object 1's
-RSW (= RTN) at the truth TCA. Units: km, s, kg, km/s; times UTC. Not modelled: J2, drag (a later
-issue; the C++ header names the hook).
+RSW (= RTN) at the truth TCA. Units: km, s, kg, km/s; times UTC. The zonal field has its pole along
+the frame's z axis. Not modelled: higher harmonics, drag, third bodies.
 """
 
 from __future__ import annotations
@@ -26,16 +27,41 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from . import _core
-from ._core import HAS_CVODE, MU_EARTH
+from ._core import HAS_CVODE, J2_EARTH, MU_EARTH, R_EARTH
 from ._checks import pair as _pair, scalar as _scalar, vec as _vec
 from .collision_probability import collision_probability
 from .conjunction import (Conjunction, ShortEncounterValidity, _period, _rotated_covariance,
                           _same_frame, _validity, check_conjunction)
 from .typing import CvodeMethodArg
 
-__all__ = ["CamVerification", "verify_cam", "fly_encounter", "encounter_burn"]
+__all__ = ["CamVerification", "verify_cam", "fly_encounter", "encounter_burn", "GRAVITY_MODELS"]
 
 Window = Union[None, float, Tuple[float, float]]
+
+#: Earth's unnormalized zonal coefficients J3, J4 (EGM96), as cw/reference_integrator.hpp's.
+J3_EARTH, J4_EARTH = -2.53265649e-6, -1.61962159e-6
+#: The truth's gravity fields by name: the zonal coefficients (J2, J3, J4), None for the point mass.
+GRAVITY_MODELS: Dict[str, Optional[Tuple[float, float, float]]] = {
+    "two-body": None, "j2": (J2_EARTH, 0.0, 0.0), "j2-j4": (J2_EARTH, J3_EARTH, J4_EARTH)}
+
+
+def _gravity(gravity: object, j2: Optional[float], j3: Optional[float],
+             j4: Optional[float]) -> Tuple[str, Tuple[float, float, float]]:
+    """(core gravity spelling, (J2, J3, J4)) of a gravity name and its coefficient overrides."""
+    if not isinstance(gravity, str):
+        raise TypeError(f"gravity: expected a name (str), got {type(gravity).__name__}")
+    if gravity not in GRAVITY_MODELS:
+        raise ValueError(f"gravity: {gravity!r} is not one of {', '.join(GRAVITY_MODELS)}")
+    zonal = GRAVITY_MODELS[gravity]
+    given = {"j2": j2, "j3": j3, "j4": j4}
+    if zonal is None:
+        extra = [k for k, v in given.items() if v is not None]
+        if extra:
+            raise ValueError(f"{extra[0]}: zonal coefficients need gravity='j2' or 'j2-j4'")
+        return "two-body", (0.0, 0.0, 0.0)
+    coefficients = tuple(zonal[i] if v is None else _scalar(v, k)
+                         for i, (k, v) in enumerate(given.items()))
+    return "zonal", coefficients  # type: ignore[return-value]
 
 
 def _require_cvode(what: str) -> None:
@@ -47,8 +73,10 @@ def fly_encounter(object1: ArrayLike, object2: ArrayLike, window: Tuple[float, f
                   burn: Optional["_core.EncounterBurn"] = None, rtol: float = 1e-12,
                   atol_position: float = 1e-15, atol_velocity: float = 1e-18,
                   atol_mass: float = 1e-12, method: CvodeMethodArg = "adams",
-                  mu: float = MU_EARTH) -> "_core.Encounter":
-    """Both objects in the two-body truth, object 1 flying ``burn``; closest approach by CVODE.
+                  mu: float = MU_EARTH, gravity: str = "two-body", j2: Optional[float] = None,
+                  j3: Optional[float] = None, j4: Optional[float] = None,
+                  body_radius: float = R_EARTH) -> "_core.Encounter":
+    """Both objects in the truth, object 1 flying ``burn``; closest approach by CVODE.
 
     Parameters
     ----------
@@ -63,6 +91,14 @@ def fly_encounter(object1: ArrayLike, object2: ArrayLike, window: Tuple[float, f
     method : {"adams", "bdf"} or CvodeMethod
     mu : float
         Gravitational parameter, km^3/s^2.
+    gravity : {"two-body", "j2", "j2-j4"}
+        The field both objects fly in: the point mass, or with Earth's zonal J2 (J2 to J4), the
+        accelerations of :func:`cwpy.reference.integrate_j2`, pole along the frame's z axis.
+    j2, j3, j4 : float, optional
+        Zonal coefficients in place of the ``gravity`` model's (dimensionless; 0 leaves one
+        out); only with ``"j2"`` or ``"j2-j4"``.
+    body_radius : float
+        Equatorial radius of the zonal field, km.
 
     Returns
     -------
@@ -86,11 +122,12 @@ def fly_encounter(object1: ArrayLike, object2: ArrayLike, window: Tuple[float, f
     """
     _require_cvode("fly_encounter")
     lo, hi = (_scalar(w, "window") for w in _pair(window, "window", "a pair (begin, end), s"))
+    field, (c2, c3, c4) = _gravity(gravity, j2, j3, j4)
     return _core.integrate_encounter(
         _vec(object1, "object1", 6), _vec(object2, "object2", 6), burn, lo, hi,
         _scalar(rtol, "rtol"), _scalar(atol_position, "atol_position"),
         _scalar(atol_velocity, "atol_velocity"), _scalar(atol_mass, "atol_mass"), method,
-        _scalar(mu, "mu"))
+        _scalar(mu, "mu"), field, c2, c3, c4, _scalar(body_radius, "body_radius"))
 
 
 def encounter_burn(design: Any) -> Optional["_core.EncounterBurn"]:
@@ -116,7 +153,8 @@ def encounter_burn(design: Any) -> Optional["_core.EncounterBurn"]:
 
 @dataclasses.dataclass(frozen=True)
 class CamVerification:
-    """The designed burn flown in the CVODE nonlinear two-body model of both objects.
+    """The designed burn flown in the CVODE nonlinear model of both objects (two-body, or with
+    the zonal harmonics: ``gravity``).
 
     Attributes
     ----------
@@ -158,6 +196,8 @@ class CamVerification:
     local_minimum : bool
         False when the smallest range over the window is at its edge (no root of the range
         rate there: widen ``window``).
+    gravity : str
+        The truth's field: ``"two-body"``, ``"j2"`` or ``"j2-j4"``.
     """
 
     tca: _dt.datetime
@@ -176,6 +216,7 @@ class CamVerification:
     final_mass: float
     validity: ShortEncounterValidity
     local_minimum: bool
+    gravity: str = "two-body"
 
     def to_dict(self) -> Dict[str, Any]:
         """JSON-able dictionary; keys carry their units."""
@@ -189,7 +230,7 @@ class CamVerification:
             "nominal_tca_shift_s": self.nominal_tca_shift,
             "deviation_rsw_km_kms": [float(x) for x in self.deviation],
             "final_mass_kg": self.final_mass, "short_encounter_valid": self.validity.holds,
-            "local_minimum": self.local_minimum,
+            "local_minimum": self.local_minimum, "gravity": self.gravity,
         }
 
 
@@ -248,11 +289,12 @@ def _sgp4_miss(conj: Conjunction, tles: Sequence[Any], enc: "_core.Encounter") -
 
 
 def verify_cam(conj: Conjunction, design: Any, *, rtol: float = 1e-12, window: Window = None,
-               tles: Optional[Sequence[Any]] = None,
-               method: CvodeMethodArg = "adams") -> CamVerification:
-    """Fly a CAM design in the nonlinear two-body truth; the miss and Pc at the new TCA.
+               tles: Optional[Sequence[Any]] = None, method: CvodeMethodArg = "adams",
+               gravity: str = "two-body") -> CamVerification:
+    """Fly a CAM design in the nonlinear truth; the miss and Pc at the new TCA.
 
-    Both objects' CDM states at TCA are propagated back (two-body, CVODE) to the burn start, then
+    Both objects' CDM states at TCA are propagated back (CVODE, in the ``gravity`` field) to the
+    burn start, then
     forward with object 1 flying the design's linear-mass burn, its mass a state and its exhaust
     direction fixed in object 1's actual RSW frame; the closest approach near TCA is the root of
     the range rate found by CVODE. The unburned pair is flown alongside (``miss_nominal_truth``).
@@ -278,6 +320,10 @@ def verify_cam(conj: Conjunction, design: Any, *, rtol: float = 1e-12, window: W
         the perturbations SGP4 adds barely change over a few orbits); the closest approach is
         the root of that pair's range rate.
     method : {"adams", "bdf"} or CvodeMethod
+    gravity : {"two-body", "j2", "j2-j4"}
+        The truth's field for both objects, the backward coast included: the point mass, or with
+        Earth's zonal J2 (J2, J3 and J4), pole along the frame's z axis (:func:`fly_encounter`).
+        A design of any deviation model (``design.model``: CW, YA or SS) can be flown in either.
 
     Returns
     -------
@@ -300,7 +346,7 @@ def verify_cam(conj: Conjunction, design: Any, *, rtol: float = 1e-12, window: W
     _same_frame(conj.object1, conj.object2)
     x1, x2 = conj.object1.inertial_state(), conj.object2.inertial_state()
     enc = fly_encounter(x1, x2, _window(window, x1), burn=encounter_burn(design), rtol=rtol,
-                        method=method)
+                        method=method, gravity=gravity)
     burned = enc.burned
     r, v = np.asarray(burned.relative[:3]), np.asarray(burned.relative[3:])
     cov6 = _rotated_covariance(conj.object1) + _rotated_covariance(conj.object2)
@@ -324,4 +370,4 @@ def verify_cam(conj: Conjunction, design: Any, *, rtol: float = 1e-12, window: W
         sgp4_miss=None if tles is None else _sgp4_miss(conj, tles, enc),
         nominal_tca_shift=float(enc.nominal.time), deviation=deviation,
         final_mass=float(enc.final_mass), validity=validity,
-        local_minimum=bool(burned.local_minimum))
+        local_minimum=bool(burned.local_minimum), gravity=gravity)

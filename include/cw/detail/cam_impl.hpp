@@ -1,8 +1,9 @@
 #pragma once
 /// @file detail/cam_impl.hpp
 /// Internals of cw/cam.hpp (equations in its file comment): the encounter-plane geometry and its
-/// whitening W, the exact evaluation of a burn, the outer iteration on the required Mahalanobis
-/// distance k, the impulsive limit (secular equation) and the best Pc of an infeasible case.
+/// whitening W, the deviation model (CW, Yamanaka-Ankersen or Schweighart-Sedwick), the exact
+/// evaluation of a burn, the outer iteration on the required Mahalanobis distance k, the impulsive
+/// limit (secular equation) and the best Pc of an infeasible case.
 ///
 /// Not self-contained: cw/cam.hpp includes it after defining CamEncounter, CamOptions, CamPlan.
 
@@ -12,12 +13,14 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "cw/collision_probability.hpp"
 #include "cw/detail/maneuver_impl.hpp"
 #include "cw/detail/roots.hpp"
 #include "cw/eccentric_burn.hpp"
 #include "cw/maneuver.hpp"
+#include "cw/relative_model.hpp"
 #include "cw/status.hpp"
 #include "cw/stm.hpp"
 #include "cw/types.hpp"
@@ -70,6 +73,7 @@ inline CamOptions<double> to_double(const CamOptions<float>& o) noexcept {
   d.mdot_samples = o.mdot_samples;
   d.duration_samples = o.duration_samples;
   d.eccentricity_bound = double(o.eccentricity_bound);
+  if (o.model) d.model = ss_in_double(*o.model);
   d.cancel = o.cancel;
   return d;
 }
@@ -116,9 +120,37 @@ inline Error check_cam_options(const CamOptions<double>& o, double n) noexcept {
   return check_mode(o.mode, o.fixed);
 }
 
-/// Whether object 1's deviation follows Yamanaka-Ankersen (cw/cam.hpp's file comment).
-inline bool uses_yamanaka_ankersen(const CamEncounter<double>& e, const CamOptions<double>& o) noexcept {
+/// Whether object 1's orbit counts as eccentric: e at or above the bound (cw/cam.hpp's file
+/// comment).
+inline bool is_eccentric(const CamEncounter<double>& e, const CamOptions<double>& o) noexcept {
   return e.e > 0.0 && e.e >= o.eccentricity_bound;
+}
+
+/// The model of object 1's deviation: SS when the options carry one, else YA for an eccentric
+/// object 1, else CW.
+inline CamModel cam_model(const CamEncounter<double>& e, const CamOptions<double>& o) noexcept {
+  if (o.model) return CamModel::kSchweighartSedwick;
+  return is_eccentric(e, o) ? CamModel::kYamanakaAnkersen : CamModel::kCw;
+}
+
+/// The SS model, when given, must be a valid one and object 1 near-circular: SS linearizes
+/// about a circular reference orbit.
+inline Error check_cam_model(const CamEncounter<double>& e, const CamOptions<double>& o) noexcept {
+  if (!o.model) return {};
+  if (const Error m = check_model(*o.model); !m.ok()) return m;
+  if (is_eccentric(e, o)) {
+    return {Status::kInvalidArgument,
+            "model: Schweighart-Sedwick linearizes about a circular orbit, and object 1's "
+            "eccentricity e is >= eccentricity_bound (use Yamanaka-Ankersen: no model)"};
+  }
+  return {};
+}
+
+/// The checks every CAM entry point makes on the encounter and the options.
+inline Error check_cam_inputs(const CamEncounter<double>& e, const CamOptions<double>& o) noexcept {
+  if (const Error er = check_cam_encounter(e); !er.ok()) return er;
+  if (const Error er = check_cam_options(o, e.n); !er.ok()) return er;
+  return check_cam_model(e, o);
 }
 
 /// Object 1's true anomaly `lead` s before TCA.
@@ -126,31 +158,45 @@ inline double anomaly_before_tca(const CamEncounter<double>& e, double lead) noe
   return true_anomaly_at(e.n, e.e, e.nu, -lead);
 }
 
-/// Response (6x3, chief thrust: sgn = +1) at TCA of a burn starting `lead` s before TCA with
-/// duration d, mass m0 and flow mdot: the CW closed form, or the YA Duhamel integral
-/// (cw/eccentric_burn.hpp; its quadrature meets its tolerance for every admissible burn, the
-/// mass staying above the dry mass, and its best estimate is used if it ever did not).
-inline Mat63d cam_response(const CamEncounter<double>& e, bool ya, double lead, double d, double m0,
-                           double mdot) noexcept {
-  if (!ya) return response(e.n, lead, 0.0, d, m0, mdot, 1.0, false).m;
+/// The YA response (6x3, chief thrust) at TCA of a burn starting `lead` s before TCA: the
+/// Duhamel integral of cw/eccentric_burn.hpp (its quadrature meets its tolerance for every
+/// admissible burn, the mass staying above the dry mass, and its best estimate is used if it
+/// ever did not).
+inline Mat63d ya_cam_response(const CamEncounter<double>& e, double lead, double d, double m0,
+                              double mdot) noexcept {
   return eccentric_burn_matrix(e.n, e.e, anomaly_before_tca(e, lead), d, m0, mdot, lead).value;
 }
 
-inline Mat3<double> cam_position_response(const CamEncounter<double>& e, bool ya, double lead,
-                                          double d, double m0, double mdot) noexcept {
-  return cam_response(e, ya, lead, d, m0, mdot).topRows<3>();
+/// Response (6x3, chief thrust: sgn = +1) at TCA of a burn starting `lead` s before TCA with
+/// duration d, mass m0 and flow mdot, in the deviation model of the design (cam_model): the CW
+/// or SS closed form, or the YA Duhamel integral.
+inline Mat63d cam_response(const CamEncounter<double>& e, const CamOptions<double>& o, double lead,
+                           double d, double m0, double mdot) noexcept {
+  switch (cam_model(e, o)) {
+    case CamModel::kYamanakaAnkersen: return ya_cam_response(e, lead, d, m0, mdot);
+    case CamModel::kSchweighartSedwick:
+      return response(*o.model, lead, 0.0, d, m0, mdot, 1.0, false).m;
+    case CamModel::kCw: break;
+  }
+  return response(e.n, lead, 0.0, d, m0, mdot, 1.0, false).m;
 }
 
-/// What the search's response hook (Problem::response_hook) needs: s on the axis is lead = tc - s.
+inline Mat3<double> cam_position_response(const CamEncounter<double>& e,
+                                          const CamOptions<double>& o, double lead, double d,
+                                          double m0, double mdot) noexcept {
+  return cam_response(e, o, lead, d, m0, mdot).topRows<3>();
+}
+
+/// What the search's YA response hook (Problem::response_hook) needs: s on the axis is
+/// lead = tc - s.
 struct CamResponseContext {
   const CamEncounter<double>* encounter;
-  bool yamanaka_ankersen;
   double tc, m0;
 };
 
 inline Mat63d cam_response_hook(const void* context, double s, double d, double mdot) noexcept {
   const CamResponseContext& c = *static_cast<const CamResponseContext*>(context);
-  return cam_response(*c.encounter, true, c.tc - s, d, c.m0, mdot);
+  return ya_cam_response(*c.encounter, c.tc - s, d, c.m0, mdot);
 }
 
 inline Result<CamGeometry> cam_geometry(const CamEncounter<double>& e) noexcept {
@@ -193,14 +239,16 @@ inline CamEval cam_evaluate(const CamEncounter<double>& e, const CamGeometry& g,
 }
 
 /// The search problem of cw/maneuver.hpp with the Mahalanobis miss |W r(t_c)| (file comment of
-/// cw/cam.hpp): x0 = Phi(-t_c) [r; v_rot] on the axis t = 0 at TCA - lead_max.
+/// cw/cam.hpp): x0 = Phi(-t_c) [r; v_rot] on the axis t = 0 at TCA - lead_max, Phi of the
+/// deviation model (the SS one through Encounter::model, the YA one through the response hook).
 inline Result<Problem> cam_problem(const CamEncounter<double>& e, const ManeuverVehicle<double>& v,
                                    const CamOptions<double>& o, const CamGeometry& g,
                                    const CamAxis& ax, const CamResponseContext& context) noexcept {
   Encounter<double> enc;
   Vec6<double> x;
   x << e.r, e.v_rot;
-  enc.x0 = propagate(x, -ax.tc, MeanMotion<double>(e.n));
+  enc.model = o.model;
+  enc.x0 = with_model(enc.model, e.n, [&](const auto& m) { return propagate(x, -ax.tc, m); });
   enc.n = e.n;
   enc.tc = ax.tc;
   DesignOptions<double> d;
@@ -215,7 +263,7 @@ inline Result<Problem> cam_problem(const CamEncounter<double>& e, const Maneuver
   d.cancel = o.cancel;
   Result<Problem> p = make_problem(enc, v, d);
   if (!p) return p;
-  if (context.yamanaka_ankersen) {
+  if (cam_model(e, o) == CamModel::kYamanakaAnkersen) {
     p.value.response_hook = &cam_response_hook;
     p.value.response_context = &context;
   }
@@ -387,11 +435,16 @@ inline Vec3<double> min_norm_impulse(const Vec2<double>& a, const Mat23d& bm, do
 
 /// Position rows of the impulse response of the relative state at TCA to a chief delta-v at
 /// `lead` s before TCA: G = -Phi_rv(lead) (the chief's velocity +dv is the relative's -dv), of
-/// the CW or the YA STM.
+/// the CW, SS or YA STM.
 inline Mat3<double> impulse_response(const CamEncounter<double>& e, const CamOptions<double>& o,
                                      double lead) noexcept {
-  if (!uses_yamanaka_ankersen(e, o)) return -stm_blocks(lead, MeanMotion<double>(e.n)).rv;
-  return -ya_stm(e.n, e.e, anomaly_before_tca(e, lead), lead).block<3, 3>(0, 3);
+  switch (cam_model(e, o)) {
+    case CamModel::kYamanakaAnkersen:
+      return -ya_stm(e.n, e.e, anomaly_before_tca(e, lead), lead).block<3, 3>(0, 3);
+    case CamModel::kSchweighartSedwick: return -stm_blocks(lead, *o.model).rv;
+    case CamModel::kCw: break;
+  }
+  return -stm_blocks(lead, MeanMotion<double>(e.n)).rv;
 }
 
 }  // namespace detail

@@ -5,8 +5,9 @@ It reads a CCSDS CDM (KVN or XML, :func:`cwpy.read_cdm`; ``-`` reads standard in
 embedded sample message ``cwpy/data/sample_cdm.kvn``, made by ``tools/gen_sample_cdm.py``) and
 prints the conjunction, its 2D Pc and whether the short-encounter assumption holds
 (:func:`cwpy.conjunction_pc`), the designed maneuver of object 1 and its impulsive limit
-(``cwpy.cam.design_cam``), the design flown in the nonlinear two-body truth
-(``cwpy.reference_encounter.verify_cam``) and the trade of propellant against lead time
+(``cwpy.cam.design_cam``; ``--model``: its deviation model, e.g. Schweighart-Sedwick J2), the
+design flown in the nonlinear truth (``cwpy.reference_encounter.verify_cam``; ``--truth``:
+two-body, or with the zonal J2 / J2-J4) and the trade of propellant against lead time
 (``cwpy.cam.cam_trade``). ``--json``: the same as one report; ``--csv``: the trade table;
 ``--out DIR``: the encounter-plane and trade figures.
 
@@ -38,8 +39,9 @@ from .cam_report import print_report, report
 from .output import Progress, dump_json, outdir, write_csv
 from .parser import nonnegative, output_args, positive, vehicle_arg
 
-__all__ = ["SAMPLE_RESOURCE", "DEFAULT_VEHICLE", "CAM_DIRECTIONS", "Backend", "load_backend",
-           "sample_text", "read_conjunction", "resolve_vehicle", "report", "run", "add_parser"]
+__all__ = ["SAMPLE_RESOURCE", "DEFAULT_VEHICLE", "CAM_DIRECTIONS", "CAM_MODELS", "TRUTH_GRAVITY",
+           "Backend", "load_backend", "sample_text", "read_conjunction", "resolve_vehicle",
+           "report", "run", "add_parser"]
 
 #: The embedded sample message, inside the package (shipped by the wheel).
 SAMPLE_RESOURCE: Tuple[str, ...] = ("data", "sample_cdm.kvn")
@@ -48,6 +50,10 @@ DEFAULT_VEHICLE: VehicleName = "Marte 1M"
 #: The catalog vehicles' exhaust speed (km/s) and mass flows: the 220-km study's (Tables 5, 8).
 CATALOG_SCENARIO = "leo220"
 CAM_DIRECTIONS = ("free", "radial", "along-track", "normal", "best-axis")
+#: ``--model``: design_cam's deviation models by name (cwpy.cam.CAM_MODELS).
+CAM_MODELS = ("auto", "cw", "yamanaka-ankersen", "schweighart-sedwick")
+#: ``--truth``: verify_cam's gravity fields (cwpy.reference_encounter.GRAVITY_MODELS).
+TRUTH_GRAVITY = ("two-body", "j2", "j2-j4")
 #: Earliest default burn start, s before TCA (the contract's default); latest: one orbit period.
 DEFAULT_EARLIEST = 600.0
 
@@ -237,13 +243,13 @@ def run(args: argparse.Namespace) -> int:
     pc = conjunction_pc(conj, hbr=args.hbr, method=args.method)
     _warn_untrusted_pc(pc)
     common: Dict[str, Any] = dict(hbr=args.hbr, margin=args.margin, direction=args.direction,
-                                  method=args.method)
+                                  method=args.method, model=args.model)
     with Progress("cam: design, truth, trade", 3, args.quiet) as bar:
         design = backend.design_cam(conj, vehicle, args.pc_max, lead_time=lead, **common)
         bar.step()
         skipped = ("--no-verify" if args.no_verify else "cwpy built without CVODE"
                    if not HAS_CVODE else "no feasible design" if not design.feasible else None)
-        verification = (backend.verify_cam(conj, design)
+        verification = (backend.verify_cam(conj, design, gravity=args.truth)
                         if skipped is None and backend.verify_cam is not None else None)
         _warn_truth_miss(verification)
         bar.step()
@@ -256,7 +262,7 @@ def run(args: argparse.Namespace) -> int:
     direction = args.direction if isinstance(args.direction, str) else list(args.direction)
     settings = {"pc_max": args.pc_max, "lead_time_s": list(lead), "margin_s": args.margin,
                 "direction": direction, "method": args.method, "hbr_km": pc.hbr,
-                "verification_skipped": skipped}
+                "model": args.model, "truth": args.truth, "verification_skipped": skipped}
     r = report(conj, source, pc, vehicle, design, verification, trade, settings)
     r["figures"] = _figures(out, r, design, trade) if out is not None else []
     if args.json:
@@ -281,8 +287,8 @@ def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None
                     "sample, a fast LEO conjunction with Pc ~ 2.5e-3), assess its 2D Pc and "
                     "whether the short-encounter assumption holds, design the least-propellant "
                     "finite burn of object 1 (the maneuverable one) that brings the Pc under "
-                    "--pc-max, fly it in the nonlinear two-body truth, and tabulate propellant "
-                    "against lead time.")
+                    "--pc-max, fly it in the nonlinear truth (two-body, or with J2: --truth), "
+                    "and tabulate propellant against lead time.")
     s.add_argument("file", nargs="?", default=None, metavar="FILE",
                    help="the CDM (KVN or XML; '-': standard input; default: the embedded sample)")
     output_args(s, None, "write the encounter-plane and trade figures (PNG) to DIR")
@@ -317,7 +323,14 @@ def add_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None
                    help="2D Pc method (default foster)")
     d.add_argument("--trade-points", type=_points, default=12, metavar="N",
                    help="lead times in the trade table (0: no trade; default 12)")
+    d.add_argument("--model", choices=CAM_MODELS, default="auto",
+                   help="the linear model of object 1's deviation (default auto: CW, or "
+                        "Yamanaka-Ankersen from e = 0.01 on; schweighart-sedwick: the J2 model "
+                        "of object 1's orbit, for e < 0.01)")
+    d.add_argument("--truth", choices=TRUTH_GRAVITY, default="two-body",
+                   help="the gravity of the CVODE truth both objects fly in (default two-body; "
+                        "j2: with Earth's zonal J2; j2-j4: J2, J3, J4)")
     d.add_argument("--no-verify", action="store_true",
-                   help="skip the verification in the CVODE two-body truth")
+                   help="skip the verification in the CVODE truth")
     s.set_defaults(func=run)
 

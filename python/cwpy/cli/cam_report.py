@@ -187,7 +187,8 @@ def _print_verification(r: Dict[str, Any], skipped: Optional[str]) -> None:
         print(f"Verification in truth: skipped ({skipped})")
         return
     sgp4 = "" if v["sgp4_miss_km"] is None else f"; SGP4 miss {v['sgp4_miss_km'] * 1e3:.1f} m"
-    print(f"Verification in truth (CVODE, two-body, both objects): "
+    gravity = r["settings"].get("truth", "two-body")
+    print(f"Verification in truth (CVODE, {gravity}, both objects): "
           f"{'meets' if v['meets'] else 'DOES NOT MEET'} Pc <= {v['pc_max']:g}")
     print(f"  TCA {v['tca_utc']} (shift {v['tca_shift_s'] * 1e3:.3f} ms), miss "
           f"{v['miss_km'] * 1e3:.2f} m, Pc {v['pc']:.3e}")
