@@ -407,7 +407,7 @@ const char* validate(const Vec6<double>& x1, const Vec6<double>& x2, double begi
     return "mu: gravitational parameter must be finite and > 0 (km^3/s^2)";
   }
   if (o.gravity != Gravity::kPointMass && o.gravity != Gravity::kZonal) {
-    return "gravity: unknown gravity model (kPointMass or kZonal)";
+    return "gravity: unknown or unimplemented gravity model";
   }
   if (o.gravity == Gravity::kZonal) {
     if (!std::isfinite(o.j2) || !std::isfinite(o.j3) || !std::isfinite(o.j4)) {

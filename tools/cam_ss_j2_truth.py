@@ -3,7 +3,8 @@ truth (cwpy.verify_cam(gravity=...)): the Pc and miss each reaches against pc_ma
 "The CAM under SS, flown in the J2 truth").
 
 Conjunctions: the embedded sample message (object 1 at 713 km, 98 deg) and two built ones (400 km
-at 51.6 deg, 550 km at 97.6 deg; object 2 crossing at ~10 km/s, 60 m away in the encounter plane).
+at 51.6 deg, 550 km at 97.6 deg; object 2 crossing at 80 deg, ~10 km/s, 60 m away in the encounter
+plane).
 Usage:
 
     PYTHONPATH=build/dev/python python tools/cam_ss_j2_truth.py
@@ -12,6 +13,7 @@ from __future__ import annotations
 
 import datetime
 import math
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -32,14 +34,16 @@ def circular(radius, inc, raan, u):
                            v * (-math.sin(u) * node + math.cos(u) * along)])
 
 
-def built(alt, inc_deg):
-    """Object 1 circular at alt km, inc; object 2 crossing at 80 deg, 60 m off at TCA."""
+def built(alt, inc_deg, crossing=1.4):
+    """Object 1 circular at alt km, inc; object 2 at the same place with its velocity turned by
+    `crossing` rad about the radius, 60 m off in the encounter plane at TCA."""
     r = cwpy.R_EARTH + alt
     x1 = circular(r, math.radians(inc_deg), 0.4, 1.0)
-    x2 = circular(r, math.radians(inc_deg) + 1.4, 0.4, 1.0)
-    dv = x2[3:] - x1[3:]
-    off = np.cross(dv, x1[:3])
-    x2[:3] += 0.06 * off / np.linalg.norm(off)
+    rh = x1[:3] / np.linalg.norm(x1[:3])
+    v1 = x1[3:]
+    v2 = math.cos(crossing) * v1 + math.sin(crossing) * np.cross(rh, v1)
+    off = np.cross(v2 - v1, rh)
+    x2 = np.concatenate([x1[:3] + 0.06 * off / np.linalg.norm(off), v2])
     o1 = ConjunctionObject("SAT", "1", "EME2000", x1, COV, "CALCULATED")
     o2 = ConjunctionObject("DEB", "2", "EME2000", x2, COV, "CALCULATED")
     rel = relative_state_rtn(o1, o2)
@@ -53,7 +57,10 @@ def main() -> None:
     cases = {"sample CDM (713 km, 98 deg)": cwpy.read_cdm(sample),
              "built 400 km, 51.6 deg": built(400.0, 51.6),
              "built 550 km, 97.6 deg": built(550.0, 97.6)}
+    only = sys.argv[1:]
     for label, conj in cases.items():
+        if only and not any(o in label for o in only):
+            continue
         for pc_max in (1e-4, 1e-6):
             print(f"{label}, pc_max {pc_max:g}:")
             for model in ("schweighart-sedwick", "cw"):

@@ -374,7 +374,9 @@ Result<CamImpulse<Scalar>> impulsive_cam(const CamEncounter<Scalar>& enc,
   const CamOptions<double> o = detail::to_double(opt);
   const ManeuverVehicle<double> v = detail::to_double(vehicle);
   if (const Error er = detail::check_vehicle(v); !er.ok()) return R::failure(er.status, er.message);
-  if (const Error er = detail::check_cam_inputs(e, o); !er.ok()) return R::failure(er.status, er.message);
+  if (const Error er = detail::check_cam_inputs(e, o); !er.ok()) {
+    return R::failure(er.status, er.message);
+  }
   if (!(std::isfinite(double(lead)) && lead > Scalar(0))) {
     return R::failure(Status::kInvalidArgument, "lead: impulse time before TCA must be finite and > 0 (s)");
   }
@@ -399,7 +401,9 @@ Result<CamImpulse<Scalar>> evaluate_cam_burn(const CamEncounter<Scalar>& enc,
   const CamOptions<double> o = detail::to_double(opt);
   const ManeuverVehicle<double> v = detail::to_double(vehicle);
   if (const Error er = detail::check_vehicle(v); !er.ok()) return R::failure(er.status, er.message);
-  if (const Error er = detail::check_cam_inputs(e, o); !er.ok()) return R::failure(er.status, er.message);
+  if (const Error er = detail::check_cam_inputs(e, o); !er.ok()) {
+    return R::failure(er.status, er.message);
+  }
   const double lead = double(start_before_tca), d = double(duration), q = double(mdot);
   if (!(std::isfinite(lead) && std::isfinite(d) && d >= 0.0 && lead - d >= o.margin)) {
     return R::failure(Status::kInvalidArgument,

@@ -304,9 +304,9 @@ def _deviation_model(model: object, enc: Dict[str, Any]) -> Tuple[str, float]:
     else:
         requested = model
     if enc["e"] >= ECCENTRICITY_BOUND:
-        raise ValueError(f"model: schweighart-sedwick linearizes about a circular orbit, and object "
-                         f"1's e = {enc['e']:.3g} >= ECCENTRICITY_BOUND = {ECCENTRICITY_BOUND} (use "
-                         "model='auto' or 'yamanaka-ankersen')")
+        raise ValueError("model: schweighart-sedwick linearizes about a circular orbit, and "
+                         f"object 1's e = {enc['e']:.3g} >= ECCENTRICITY_BOUND = "
+                         f"{ECCENTRICITY_BOUND} (use model='auto' or 'yamanaka-ankersen')")
     if "ss" not in enc:
         enc["ss"] = SchweighartSedwick(enc["a"], enc["inclination"])
     return requested, ECCENTRICITY_BOUND

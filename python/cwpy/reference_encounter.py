@@ -3,11 +3,11 @@
 
 :func:`verify_cam` takes a conjunction and a designed burn (a ``cwpy.cam.CamDesign``) and flies
 both objects under two-body gravity, or with ``gravity="j2"`` (``"j2-j4"``) two-body plus the
-zonal harmonics, with SUNDIALS CVODE: back from the CDM's states at TCA to the
-burn start, then forward with object 1 thrusting the linear-mass burn (its mass integrated, the
-exhaust direction fixed in object 1's *actual* RSW frame) through a window about the TCA, where
-CVODE's root finding locates the closest approach (the root of the range rate). It reports the new
-TCA, miss and Pc, the linearization error of the design's CW (or Yamanaka-Ankersen) prediction
+zonal harmonics, with SUNDIALS CVODE: back from the CDM's states at TCA to the burn start, then
+forward with object 1 thrusting the linear-mass burn (its mass integrated, the exhaust direction
+fixed in object 1's *actual* RSW frame) through a window about the TCA, where CVODE's root finding
+locates the closest approach (the root of the range rate). It reports the new TCA, miss and Pc,
+the linearization error of the design's CW (Yamanaka-Ankersen, Schweighart-Sedwick) prediction
 and, as a check of the back-propagation, the unburned pair's miss in the same truth.
 
 Frames: the conjunction's inertial frame (EME2000, GCRF, TEME; ITRF states are turned inertial

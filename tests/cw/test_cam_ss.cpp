@@ -100,15 +100,15 @@ TEMPLATE_TEST_CASE("design_cam under SS: at J2 = 0 it is the CW design", "[cam][
     std::printf("SS(J2=0) vs CW design: propellant %.3g, start %.3g, direction %.3g, position "
                 "%.3g, impulse %.3g\n", e_prop, e_start, e_dir, e_pos, e_imp);
   }
-  // Measured in double: all 0 (the SS kernels at J2 = 0 reproduce CW's to the last bit on this
-  // case); the bound allows the searches' own tolerance (Brent, 1e-10 of the start window) in case
-  // a rounding difference moves a search step.
-  const double tol = std::is_same_v<S, float> ? 1e-6 : 1e-9;
-  CHECK(e_prop <= tol);
-  CHECK(e_start <= tol);
-  CHECK(e_dir <= tol);
-  CHECK(e_pos <= tol);
-  CHECK(e_imp <= tol);
+  // Measured: all 0, float and double (the SS kernels at J2 = 0 reproduce CW's to the last bit on
+  // this case). The bounds allow a rounding difference: the propellant and the impulse then move
+  // by rounding, the start (and with it the direction and the position) sits on a flat minimum
+  // and moves by ~sqrt of it (measured 2.2e-8 with an ulp change of n, tests/python/test_cam_ss.py).
+  CHECK(e_prop <= 1e-10);
+  CHECK(e_imp <= 1e-10);
+  CHECK(e_start <= 1e-7);
+  CHECK(e_dir <= 1e-7);
+  CHECK(e_pos <= 1e-7);
   CHECK(a.pc_after <= S(ss_opt.pc_max));
 }
 

@@ -87,7 +87,7 @@ VALID: Dict[str, List[Any]] = {
     "client": [None], "confidence": [0.999], "chunk_size": [512], "progress": [None],
     "radius": [6778.0], "inclination": [0.9], "j2": [1.08262668e-3], "r_earth": [6378.137],
     "conj_window": [None, (-1.0, 1.0)],
-    "truth_samples": [0], "ecc_window": [(0.0, 3000.0)],
+    "truth_samples": [0], "ecc_window": [(0.0, 3000.0)], "gravity": ["two-body"],
 }
 #: propagate(out=) is a caller's output array, not an input (tests/python/test_propagate_out.py).
 VALID["out"] = [None]
@@ -114,7 +114,7 @@ FLAGS = {"full_output", "arccos_principal", "radial_impulse", "out_of_plane", "c
          "names", "coplanar_tol", "keep_states", "name"}
 INTEGER = {"starts", "start_samples", "mdot_samples", "duration_samples", "threads", "samples",
            "seed", "chunk_size", "truth_samples"}
-ENUM = {"on", "frm", "to", "method", "model", "direction", "metric"}
+ENUM = {"on", "frm", "to", "method", "model", "direction", "metric", "gravity"}
 
 
 def _entry_points() -> List[Tuple[str, Callable]]:

@@ -91,3 +91,16 @@ def test_gravity_names_and_errors(sample):
         fly_encounter(x1, x2, (-10.0, 10.0), j2=1e-3)
     with pytest.raises(ValueError, match="^body_radius: "):
         fly_encounter(x1, x2, (-10.0, 10.0), gravity="j2", body_radius=-1.0)
+
+
+def test_cli_model_and_truth(capsys):
+    """`cwpy cam --model schweighart-sedwick --truth j2` on the sample: the SS design, its J2
+    verification."""
+    import json
+
+    from cwpy.cli import main
+    assert main(["cam", "--json", "-q", "--trade-points", "0", "--model", "schweighart-sedwick",
+                 "--truth", "j2", "--lead-time", "600", "2000"]) == 0
+    r = json.loads(capsys.readouterr().out)
+    assert r["design"]["model"] == "SS" and r["settings"]["model"] == "schweighart-sedwick"
+    assert r["settings"]["truth"] == "j2" and r["verification"]["meets"]

@@ -84,14 +84,15 @@ TEST_CASE("zonal encounter: J2 = J3 = J4 = 0 is the point-mass truth", "[referen
   CHECK(z.value.nominal.relative == a.value.nominal.relative);
   CHECK(z.value.deviation_rsw == a.value.deviation_rsw);
   CHECK(z.value.object1_start == a.value.object1_start);
-  // With J2 the truth moves: the deviation differs by O(J2) of itself.
+  // With J2 the truth moves: the deviation differs by O(J2 (R/r)^2 (n t)^2) of itself, 1e-3 to
+  // 1e-2 over half an orbit (measured 3.2e-3).
   const auto j = ref::integrate_encounter(x1, x2, &b, -60.0, 60.0, zonal(kJ2));
   REQUIRE(j.ok());
   const double change = (j.value.deviation_rsw.head<3>() - a.value.deviation_rsw.head<3>()).norm() /
                         a.value.deviation_rsw.head<3>().norm();
   report("J2 vs point mass: relative change of the burn's deviation at TCA", change);
-  CHECK(change > 1e-5);
-  CHECK(change < 1e-1);
+  CHECK(change > 1e-3);
+  CHECK(change < 1e-2);
 }
 
 TEST_CASE("zonal encounter: object 1's node regresses at the secular J2 rate", "[reference][encounter][zonal]") {

@@ -243,13 +243,16 @@ def run(args: argparse.Namespace) -> int:
     pc = conjunction_pc(conj, hbr=args.hbr, method=args.method)
     _warn_untrusted_pc(pc)
     common: Dict[str, Any] = dict(hbr=args.hbr, margin=args.margin, direction=args.direction,
-                                  method=args.method, model=args.model)
+                                  method=args.method)
+    if args.model != "auto":  # the library's defaults are not repeated
+        common["model"] = args.model
+    truth: Dict[str, Any] = {} if args.truth == "two-body" else {"gravity": args.truth}
     with Progress("cam: design, truth, trade", 3, args.quiet) as bar:
         design = backend.design_cam(conj, vehicle, args.pc_max, lead_time=lead, **common)
         bar.step()
         skipped = ("--no-verify" if args.no_verify else "cwpy built without CVODE"
                    if not HAS_CVODE else "no feasible design" if not design.feasible else None)
-        verification = (backend.verify_cam(conj, design, gravity=args.truth)
+        verification = (backend.verify_cam(conj, design, **truth)
                         if skipped is None and backend.verify_cam is not None else None)
         _warn_truth_miss(verification)
         bar.step()
