@@ -95,6 +95,9 @@ def test_model_names_and_errors():
     assert CAM_MODELS == cli_cam.CAM_MODELS
     ya = _design(conj, model="yamanaka-ankersen", lead_time=(600.0, 2000.0))
     assert ya.model == "YA" and ya.model_reason.startswith("requested: yamanaka-ankersen")
+    cw = _design(conj, model="cw", lead_time=(600.0, 2000.0))
+    given = _design(conj, model=cwpy.ClohessyWiltshire(cw.n), lead_time=(600.0, 2000.0))
+    assert given.model == "CW" and given.n == cw.n and given.propellant == cw.propellant
     with pytest.raises(ValueError, match="^model: 'j2' is not one of auto, cw"):
         _design(conj, model="j2")
     with pytest.raises(TypeError, match="^model: expected"):
