@@ -100,44 +100,88 @@ bool exact_ndarray(py::handle x) {
   return Py_TYPE(x.ptr()) == ndarray;
 }
 
-/// Fast path of cwpy.propagate for one state: x0 a float64 ndarray of shape (6,) (any strides) or
-/// a list of 6 floats, t and n floats (np.float64 included), all finite, n > 0; `burns` anything
-/// plan_from() takes (None: coast). Any other x0, t, n returns None, and the general Python path
-/// converts the input and raises the documented errors; so this changes only the cost of a call,
-/// never its result or error (with valid x0, t, n a bad plan is the only error left to report).
+/// The one state of propagate_one: x0 a float64 ndarray of shape (6,) (any strides) or a list of
+/// 6 floats, all finite. False for any other x0 (the Python path converts it and raises).
+bool read_one_state(py::handle x0, cw::Vec6<double>& x) {
+  if (PyList_CheckExact(x0.ptr())) {
+    if (PyList_GET_SIZE(x0.ptr()) != 6) return false;
+    for (Py_ssize_t i = 0; i < 6; ++i) {
+      PyObject* item = PyList_GET_ITEM(x0.ptr(), i);
+      if (!PyFloat_Check(item)) return false;
+      x(i) = PyFloat_AS_DOUBLE(item);
+    }
+  } else if (exact_ndarray(x0) && py::array_t<double>::check_(x0)) {
+    const auto a = py::reinterpret_borrow<py::array_t<double>>(x0);
+    if (a.ndim() != 1 || a.shape(0) != 6) return false;
+    const char* base = reinterpret_cast<const char*>(a.data());
+    const py::ssize_t stride = a.strides(0);
+    for (int i = 0; i < 6; ++i) std::memcpy(&x(i), base + stride * i, sizeof(double));
+  } else {
+    return false;
+  }
+  return x.allFinite();
+}
+
+/// A new (6,) float64 array holding x, made straight through the numpy C API: py::array's
+/// constructor builds shape and stride vectors on the heap, a third of a scalar call's budget.
+py::object state_array(const cw::Vec6<double>& x) {
+  auto& api = py::detail::npy_api::get();
+  Py_intptr_t size = 6;
+  PyObject* a = api.PyArray_NewFromDescr_(api.PyArray_Type_, api.PyArray_DescrFromType_(py::detail::npy_api::NPY_DOUBLE_),
+                                          1, &size, nullptr, nullptr, 0, nullptr);
+  if (a == nullptr) throw py::error_already_set();
+  auto out = py::reinterpret_steal<py::array_t<double>>(a);
+  Eigen::Map<cw::Vec6<double>>(out.mutable_data()) = x;
+  return std::move(out);
+}
+
+/// Fast path of cwpy.propagate for one state: x0 as read_one_state takes it, t and n floats
+/// (np.float64 included), t finite, n > 0; `burns` anything plan_from() takes (None: coast). Any
+/// other x0, t, n returns None, and the general Python path converts the input and raises the
+/// documented errors; so this changes only the cost of a call, never its result or error (with
+/// valid x0, t, n a bad plan is the only error left to report).
 py::object propagate_one(py::handle x0, py::handle t, py::handle n, py::handle burns) {
   if (!PyFloat_Check(t.ptr()) || !PyFloat_Check(n.ptr())) return py::none();
   const double tv = PyFloat_AS_DOUBLE(t.ptr());
   const double nv = PyFloat_AS_DOUBLE(n.ptr());
   if (!std::isfinite(tv) || !cw::check_mean_motion(nv).ok()) return py::none();
   cw::Vec6<double> x;
-  if (PyList_CheckExact(x0.ptr())) {
-    if (PyList_GET_SIZE(x0.ptr()) != 6) return py::none();
-    for (Py_ssize_t i = 0; i < 6; ++i) {
-      PyObject* item = PyList_GET_ITEM(x0.ptr(), i);
-      if (!PyFloat_Check(item)) return py::none();
-      x(i) = PyFloat_AS_DOUBLE(item);
-    }
-  } else if (exact_ndarray(x0) && py::array_t<double>::check_(x0)) {
-    const auto a = py::reinterpret_borrow<py::array_t<double>>(x0);
-    if (a.ndim() != 1 || a.shape(0) != 6) return py::none();
-    const char* base = reinterpret_cast<const char*>(a.data());
-    const py::ssize_t stride = a.strides(0);
-    for (int i = 0; i < 6; ++i) std::memcpy(&x(i), base + stride * i, sizeof(double));
-  } else {
-    return py::none();
+  if (!read_one_state(x0, x)) return py::none();
+  const bool coast = burns.is_none();
+  const cw::Vec6<double> xt = coast ? cw::propagate(x, tv, cw::MeanMotion(nv))
+                                    : cw::propagate(x, tv, cw::MeanMotion(nv), plan_from(burns));
+  if (!xt.allFinite()) {
+    throw py::value_error(overflow_message(coast ? "x0, t, n" : "x0, t, n, burns", "the propagated state"));
   }
-  if (!x.allFinite()) return py::none();
-  const cw::BurnPlan<double> plan = plan_from(burns);
-  Array out(std::vector<py::ssize_t>{6});
-  Eigen::Map<cw::Vec6<double>>(out.mutable_data()) =
-      plan.empty() ? cw::propagate(x, tv, cw::MeanMotion(nv)) : cw::propagate(x, tv, cw::MeanMotion(nv), plan);
-  if (!all_finite(out.data(), 6)) {
-    throw py::value_error(overflow_message(plan.empty() ? "x0, t, n" : "x0, t, n, burns",
-                                           "the propagated state"));
-  }
-  return std::move(out);
+  return state_array(xt);
 }
+
+/// propagate_one(x0, t, n[, burns]) as a METH_FASTCALL function: pybind11's dispatcher (argument
+/// vectors, overload and keyword handling) costs about 0.1 us a call, a quarter of the scalar
+/// call's 0.4 us budget (issue 14). C++ exceptions become the Python error they stand for.
+PyObject* propagate_one_fastcall(PyObject* /*self*/, PyObject* const* args, Py_ssize_t nargs) noexcept {
+  if (nargs != 3 && nargs != 4) {
+    PyErr_SetString(PyExc_TypeError, "propagate_one: expected (x0, t, n[, burns]) positionally");
+    return nullptr;
+  }
+  try {
+    return propagate_one(args[0], args[1], args[2], nargs == 4 ? args[3] : Py_None).release().ptr();
+  } catch (py::error_already_set& e) {
+    e.restore();
+  } catch (const py::builtin_exception& e) {
+    e.set_error();
+  } catch (const std::bad_alloc&) {
+    PyErr_NoMemory();
+  } catch (const std::exception& e) {
+    PyErr_SetString(PyExc_RuntimeError, e.what());
+  }
+  return nullptr;
+}
+
+/// The first line is the signature in pybind11's form (tests/python/test_core_stub.py reads it).
+constexpr const char* kPropagateOneDoc =
+    "propagate_one(x0: handle, t: handle, n: handle, burns: handle = None) -> object\n\n"
+    "One state of cwpy.propagate in C++, or None when the input needs the general path.";
 
 /// (6, 6) covariance, (N,) times -> (N, 6, 6).
 Array covariance_batch(const Array& p0, const Array& t, double n) {
@@ -197,8 +241,11 @@ void wrap_stm(py::module_& m) {
   m.def("stm_batch", &stm_batch, py::arg("n"), py::arg("t"));
   m.def("propagate_batch", &propagate_batch, py::arg("x0"), py::arg("t"), py::arg("n"),
         py::arg("out") = py::none());
-  m.def("propagate_one", &propagate_one, py::arg("x0"), py::arg("t"), py::arg("n"),
-        py::arg("burns") = py::none());
+  static PyMethodDef propagate_one_def = {
+      "propagate_one", reinterpret_cast<PyCFunction>(reinterpret_cast<void (*)()>(&propagate_one_fastcall)),
+      METH_FASTCALL, kPropagateOneDoc};
+  m.add_object("propagate_one",
+               py::reinterpret_steal<py::object>(PyCFunction_NewEx(&propagate_one_def, nullptr, m.attr("__name__").ptr())));
   m.def("propagate_covariance_batch", &covariance_batch, py::arg("P0"), py::arg("t"),
         py::arg("n"));
   m.def("propagate_covariance_batch", &ss_covariance_batch, py::arg("P0"), py::arg("t"),
