@@ -14,7 +14,9 @@
 
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <limits>
+#include <type_traits>
 #include <xsimd/xsimd.hpp>
 
 #include "cw/detail/simd_math.hpp"
@@ -43,6 +45,170 @@ void propagate_lanes(double n, double inv_n, const double (&in)[7][xsimd::batch<
   for (std::size_t j = 0; j < 6; ++j) res[j].store_aligned(out[j]);
 }
 
+// ---- rows <-> lanes in registers (double storage) -----------------------------------------------
+// W states' rows are 6W consecutive doubles, i.e. 6 registers V[0..5]. The first three hold the
+// first W/2 states, the last three the others. Component c of state l is element 6l + c; within a
+// half, the lanes of one parity carry each of the W/2 states once (6 l' mod W runs over the even
+// residues), so one register P per half and component pair (2p, 2p + 1) gathers both components
+// by blends, and a swizzle per half puts them in state order. Moves only: the bits are unchanged.
+
+/// The state l' (< W/2) of a half whose component c sits at lane i of that half's P register:
+/// 6 l' + c = i (mod W); 0 for the lanes of the other parity.
+constexpr std::size_t half_state(std::size_t i, std::size_t c, std::size_t w) noexcept {
+  for (std::size_t l = 0; l < w / 2; ++l) {
+    if ((6 * l + c) % w == i % w) return l;
+  }
+  return 0;
+}
+/// Register (0, 1, 2 within the half) holding lane i of the half's P register of pair p.
+constexpr std::size_t pair_register(std::size_t i, std::size_t p, std::size_t w) noexcept {
+  const std::size_t c = 2 * p + i % 2;
+  return (6 * half_state(i, c, w) + c) / w;
+}
+
+template <std::size_t W, std::size_t P, std::size_t K>
+struct FromRegister {  ///< lanes of pair P's register taken from the half's register K
+  static constexpr bool get(std::size_t i, std::size_t) noexcept { return pair_register(i, P, W) == K; }
+};
+template <std::size_t W, std::size_t K, std::size_t P>
+struct FromPair {  ///< lanes of the half's register K taken from pair P's register
+  static constexpr bool get(std::size_t i, std::size_t) noexcept { return (W * K + i) % 6 / 2 == P; }
+};
+template <std::size_t W>
+struct LowHalf {
+  static constexpr bool get(std::size_t l, std::size_t) noexcept { return l < W / 2; }
+};
+struct OddLane {
+  static constexpr bool get(std::size_t i, std::size_t) noexcept { return i % 2 == 1; }
+};
+template <std::size_t W, std::size_t C>
+struct StateOrder {  ///< lane l of component C <- lane (6 l' + C) mod W of its pair register
+  static constexpr std::uint64_t get(std::size_t l, std::size_t) noexcept { return (6 * (l % (W / 2)) + C) % W; }
+};
+template <std::size_t W, std::size_t H, std::size_t C>
+struct PairOrder {  ///< lane i of half H's pair register <- lane (state) of component C
+  static constexpr std::uint64_t get(std::size_t i, std::size_t) noexcept {
+    return i % 2 == C % 2 ? half_state(i, C, W) + H * (W / 2) : 0;
+  }
+};
+
+template <class A, class G>
+constexpr auto lanes_where() noexcept {
+  return xsimd::make_batch_bool_constant<xsimd::batch<double, A>, G>();
+}
+template <class A, class G>
+constexpr auto lane_order() noexcept {
+  return xsimd::make_batch_constant<xsimd::batch<std::uint64_t, A>, G>();
+}
+
+/// c[j] = component j of the W rows at `rows` (6W doubles, any alignment).
+template <class A>
+inline void load_rows(const double* rows, xsimd::batch<double, A> (&c)[6]) noexcept {
+  using B = xsimd::batch<double, A>;
+  constexpr std::size_t W = B::size;
+  B v[6];
+  for (std::size_t k = 0; k < 6; ++k) v[k] = B::load_unaligned(rows + W * k);
+  if constexpr (W == 2) {
+    for (std::size_t p = 0; p < 3; ++p) {
+      c[2 * p] = xsimd::zip_lo(v[p], v[3 + p]);
+      c[2 * p + 1] = xsimd::zip_hi(v[p], v[3 + p]);
+    }
+  } else {
+    B pr[2][3];
+    for (std::size_t h = 0; h < 2; ++h) {
+      const B* u = v + 3 * h;
+      pr[h][0] = xsimd::select(lanes_where<A, FromRegister<W, 0, 1>>(), u[1],
+                               xsimd::select(lanes_where<A, FromRegister<W, 0, 2>>(), u[2], u[0]));
+      pr[h][1] = xsimd::select(lanes_where<A, FromRegister<W, 1, 1>>(), u[1],
+                               xsimd::select(lanes_where<A, FromRegister<W, 1, 2>>(), u[2], u[0]));
+      pr[h][2] = xsimd::select(lanes_where<A, FromRegister<W, 2, 1>>(), u[1],
+                               xsimd::select(lanes_where<A, FromRegister<W, 2, 2>>(), u[2], u[0]));
+    }
+    constexpr auto low = lanes_where<A, LowHalf<W>>();
+    c[0] = xsimd::select(low, xsimd::swizzle(pr[0][0], lane_order<A, StateOrder<W, 0>>()),
+                         xsimd::swizzle(pr[1][0], lane_order<A, StateOrder<W, 0>>()));
+    c[1] = xsimd::select(low, xsimd::swizzle(pr[0][0], lane_order<A, StateOrder<W, 1>>()),
+                         xsimd::swizzle(pr[1][0], lane_order<A, StateOrder<W, 1>>()));
+    c[2] = xsimd::select(low, xsimd::swizzle(pr[0][1], lane_order<A, StateOrder<W, 2>>()),
+                         xsimd::swizzle(pr[1][1], lane_order<A, StateOrder<W, 2>>()));
+    c[3] = xsimd::select(low, xsimd::swizzle(pr[0][1], lane_order<A, StateOrder<W, 3>>()),
+                         xsimd::swizzle(pr[1][1], lane_order<A, StateOrder<W, 3>>()));
+    c[4] = xsimd::select(low, xsimd::swizzle(pr[0][2], lane_order<A, StateOrder<W, 4>>()),
+                         xsimd::swizzle(pr[1][2], lane_order<A, StateOrder<W, 4>>()));
+    c[5] = xsimd::select(low, xsimd::swizzle(pr[0][2], lane_order<A, StateOrder<W, 5>>()),
+                         xsimd::swizzle(pr[1][2], lane_order<A, StateOrder<W, 5>>()));
+  }
+}
+
+/// Half H's register of pair P (components 2P, 2P + 1) from the component registers.
+template <class A, std::size_t H, std::size_t P>
+inline xsimd::batch<double, A> pair_from_components(const xsimd::batch<double, A> (&c)[6]) noexcept {
+  constexpr std::size_t W = xsimd::batch<double, A>::size;
+  return xsimd::select(lanes_where<A, OddLane>(), xsimd::swizzle(c[2 * P + 1], lane_order<A, PairOrder<W, H, 2 * P + 1>>()),
+                       xsimd::swizzle(c[2 * P], lane_order<A, PairOrder<W, H, 2 * P>>()));
+}
+
+/// Half H's register K of rows from its three pair registers.
+template <class A, std::size_t K>
+inline xsimd::batch<double, A> row_register(const xsimd::batch<double, A> (&pr)[3]) noexcept {
+  constexpr std::size_t W = xsimd::batch<double, A>::size;
+  return xsimd::select(lanes_where<A, FromPair<W, K, 1>>(), pr[1],
+                       xsimd::select(lanes_where<A, FromPair<W, K, 2>>(), pr[2], pr[0]));
+}
+
+/// The inverse of load_rows: v[k] = the k-th register of the W rows of components c.
+template <class A>
+inline void rows_of(const xsimd::batch<double, A> (&c)[6], xsimd::batch<double, A> (&v)[6]) noexcept {
+  using B = xsimd::batch<double, A>;
+  constexpr std::size_t W = B::size;
+  if constexpr (W == 2) {
+    for (std::size_t p = 0; p < 3; ++p) {
+      v[p] = xsimd::zip_lo(c[2 * p], c[2 * p + 1]);
+      v[3 + p] = xsimd::zip_hi(c[2 * p], c[2 * p + 1]);
+    }
+  } else {
+    const B lo[3] = {pair_from_components<A, 0, 0>(c), pair_from_components<A, 0, 1>(c),
+                     pair_from_components<A, 0, 2>(c)};
+    const B hi[3] = {pair_from_components<A, 1, 0>(c), pair_from_components<A, 1, 1>(c),
+                     pair_from_components<A, 1, 2>(c)};
+    v[0] = row_register<A, 0>(lo);
+    v[1] = row_register<A, 1>(lo);
+    v[2] = row_register<A, 2>(lo);
+    v[3] = row_register<A, 0>(hi);
+    v[4] = row_register<A, 1>(hi);
+    v[5] = row_register<A, 2>(hi);
+  }
+}
+
+/// The W rows of components c stored at `rows` (any alignment).
+template <class A>
+inline void store_rows(const xsimd::batch<double, A> (&c)[6], double* rows) noexcept {
+  using B = xsimd::batch<double, A>;
+  B v[6];
+  rows_of<A>(c, v);
+  for (std::size_t k = 0; k < 6; ++k) v[k].store_unaligned(rows + B::size * k);
+}
+
+/// One block of W double states in registers: rows in, rows out; ok &= all outputs finite.
+template <class A>
+inline void propagate_rows_block(const double* x0, const double* t, double n, double inv_n, double* out,
+                                 xsimd::batch_bool<double, A>& ok) noexcept {
+  using B = xsimd::batch<double, A>;
+  B c[6];
+  load_rows<A>(x0, c);
+  const B nb(n);
+  const B tb = B::load_unaligned(t);
+  const B x = nb * tb;
+  const B dx = PhaseOps<B>::product_error(nb, tb, x);
+  const B r[3] = {c[0], c[1], c[2]};
+  const B v[3] = {c[3], c[4], c[5]};
+  B res[6];
+  propagate_state<B>(nb, B(inv_n), x, dx, phase_sincos<A>(x), r, v, res);
+  const B limit(std::numeric_limits<double>::max());
+  for (std::size_t j = 0; j < 6; ++j) ok = ok && (xsimd::abs(res[j]) <= limit);
+  store_rows<A>(res, out);
+}
+
 /// ok &= (every lane of the block's outputs is finite in T: |value| <= T's largest; NaN fails).
 template <class A, typename T, std::size_t W>
 void and_finite(const double (&out)[6][W], xsimd::batch_bool<double, A>& ok) noexcept {
@@ -61,6 +227,9 @@ bool propagate_batch(const T* x0, const T* t, double n, T* out, std::size_t coun
   PropagateBlock<W> blk;
   xsimd::batch_bool<double, A> ok(true);
   std::size_t base = 0;
+  if constexpr (std::is_same<T, double>::value) {
+    for (; base + W <= count; base += W) propagate_rows_block<A>(x0 + 6 * base, t + base, n, inv_n, out + 6 * base, ok);
+  }
   for (; base + W <= count; base += W) {
 #pragma GCC unroll 8
     for (std::size_t l = 0; l < W; ++l) {
