@@ -81,11 +81,14 @@ Array propagate_batch(const Array& x0, const Array& t, double n, const py::objec
   const double* xp = x0.data();
   const double* tp = t.data();
   double* op = out.mutable_data();
+  // the chunks of a batch too large for the caches stream their rows to memory (no read for ownership)
+  const auto stores = std::size_t(count) * 6 * sizeof(double) >= cw::simd::kStreamingBytes ? cw::simd::Stores::kStreaming
+                                                                                           : cw::simd::Stores::kCached;
   const int flags = batch_for(count, [=](py::ssize_t begin, py::ssize_t end) {
     // cw::propagate per state, vectorized (src/simd), which also tells whether every output is
     // finite; a non-finite input gives a non-finite output, so the inputs are checked only then.
     const auto m = std::size_t(end - begin);
-    if (cw::simd::propagate_batch(xp + 6 * begin, tp + begin, n, op + 6 * begin, m)) return 0;
+    if (cw::simd::propagate_batch(xp + 6 * begin, tp + begin, n, op + 6 * begin, m, stores)) return 0;
     return batch_problem(xp, tp, begin, end);
   });
   raise_batch_flags(flags, "x0, t, n", "the propagated state");

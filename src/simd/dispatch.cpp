@@ -61,12 +61,12 @@ bool scalar_propagate(const T* x0, const T* t, T n, T* out, std::size_t count) n
 }
 
 template <typename T>
-bool vector_propagate(const T* x0, const T* t, T n, T* out, std::size_t count) noexcept {
+bool vector_propagate(const T* x0, const T* t, T n, T* out, std::size_t count, bool stream) noexcept {
   switch (active_isa()) {
 #if CW_SIMD_X86
-    case Isa::kAvx512: return avx512::propagate_batch(x0, t, double(n), out, count);
-    case Isa::kAvx2: return avx2::propagate_batch(x0, t, double(n), out, count);
-    case Isa::kSse2: return sse2::propagate_batch(x0, t, double(n), out, count);
+    case Isa::kAvx512: return avx512::propagate_batch(x0, t, double(n), out, count, stream);
+    case Isa::kAvx2: return avx2::propagate_batch(x0, t, double(n), out, count, stream);
+    case Isa::kSse2: return sse2::propagate_batch(x0, t, double(n), out, count, stream);
 #endif
     default: return scalar_propagate(x0, t, n, out, count);
   }
@@ -92,8 +92,8 @@ bool redo_large_phases(const T* x0, const T* t, T n, T* out, std::size_t count) 
 }
 
 template <typename T>
-bool dispatch_propagate(const T* x0, const T* t, T n, T* out, std::size_t count) noexcept {
-  const bool finite = vector_propagate(x0, t, n, out, count);
+bool dispatch_propagate(const T* x0, const T* t, T n, T* out, std::size_t count, bool stream = false) noexcept {
+  const bool finite = vector_propagate(x0, t, n, out, count, stream);
   if (redo_large_phases(x0, t, n, out, count)) return all_finite(out, 6 * count);  // (rare)
   return finite;
 }
@@ -121,9 +121,11 @@ bool set_isa(Isa isa) noexcept {
   return true;
 }
 
-bool propagate_batch(const double* x0, const double* t, double n, double* out,
-                     std::size_t count) noexcept {
-  return dispatch_propagate(x0, t, n, out, count);
+bool propagate_batch(const double* x0, const double* t, double n, double* out, std::size_t count,
+                     Stores stores) noexcept {
+  const bool stream = stores == Stores::kStreaming ||
+                      (stores == Stores::kBySize && count >= kStreamingBytes / (6 * sizeof(double)));
+  return dispatch_propagate(x0, t, n, out, count, stream);
 }
 
 bool propagate_batch(const float* x0, const float* t, float n, float* out,

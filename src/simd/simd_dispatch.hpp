@@ -31,11 +31,18 @@ Isa active_isa() noexcept;
 /// Makes the batch calls use `isa`; false (and nothing changed) if it is not available.
 bool set_isa(Isa isa) noexcept;
 
+/// How a batch call writes its output: ordinary (cached) stores, or non-temporal ones that send
+/// the lines to memory without first reading them in (for outputs far beyond the caches); kBySize
+/// streams from kStreamingBytes of output on.
+enum class Stores { kBySize, kCached, kStreaming };
+inline constexpr std::size_t kStreamingBytes = std::size_t(8) << 20;
+
 /// count states x0 (rows of 6, C order) at times t -> out (rows of 6): cw::propagate per state,
 /// vectorized across states (include/cw/detail/simd_propagate.hpp for the accuracy). Returns true
-/// if every output is finite (checked inside the kernel pass, not by reading out again).
-bool propagate_batch(const double* x0, const double* t, double n, double* out,
-                     std::size_t count) noexcept;
+/// if every output is finite (checked inside the kernel pass, not by reading out again). `stores`
+/// changes only how the output is written, never its bits (a chunk of a large batch: kStreaming).
+bool propagate_batch(const double* x0, const double* t, double n, double* out, std::size_t count,
+                     Stores stores = Stores::kBySize) noexcept;
 /// The same in float storage (computed in double, as cw::propagate<float>; finite in float).
 bool propagate_batch(const float* x0, const float* t, float n, float* out,
                      std::size_t count) noexcept;

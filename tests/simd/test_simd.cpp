@@ -233,3 +233,26 @@ TEST_CASE("propagate_batch tells whether every output is finite, at every level"
   }
   cw::simd::set_isa(cw::simd::best_isa());
 }
+
+TEST_CASE("propagate_batch: streaming stores write the same bits, at every output alignment", "[simd]") {
+  std::vector<double> x0, t;
+  corner_cases<double>(1.1e-3, x0, t);
+  const std::size_t count = t.size();
+  for (Isa isa : cw_test::simd_levels()) {
+    REQUIRE(cw::simd::set_isa(isa));
+    INFO(cw::simd::isa_name(isa));
+    std::vector<double> cached(6 * count);
+    const bool finite = cw::simd::propagate_batch(x0.data(), t.data(), 1.1e-3, cached.data(), count,
+                                                  cw::simd::Stores::kCached);
+    // every 8-byte offset of the output within a 64-byte line (the head before the first aligned row)
+    std::vector<double> buffer(6 * count + 8, -1.0);
+    for (std::size_t offset = 0; offset < 8; ++offset) {
+      INFO("offset " << offset);
+      double* out = buffer.data() + offset;
+      CHECK(cw::simd::propagate_batch(x0.data(), t.data(), 1.1e-3, out, count, cw::simd::Stores::kStreaming) ==
+            finite);
+      CHECK(std::equal(cached.begin(), cached.end(), out));
+    }
+  }
+  cw::simd::set_isa(cw::simd::best_isa());
+}

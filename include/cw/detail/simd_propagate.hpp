@@ -180,17 +180,36 @@ inline void rows_of(const xsimd::batch<double, A> (&c)[6], xsimd::batch<double, 
   }
 }
 
-/// The W rows of components c stored at `rows` (any alignment).
+/// A non-temporal (streaming) store of one register at `p` (aligned to the register's size):
+/// the line goes to memory without being read first and without displacing the cache.
 template <class A>
+inline void stream_store(const xsimd::batch<double, A>& v, double* p) noexcept {
+  if constexpr (kAvx512<A>) {
+    _mm512_stream_pd(p, v);
+  } else if constexpr (xsimd::batch<double, A>::size == 4) {
+    _mm256_stream_pd(p, v);
+  } else {
+    _mm_stream_pd(p, v);
+  }
+}
+
+/// The W rows of components c stored at `rows` (any alignment; Stream: aligned to W doubles).
+template <class A, bool Stream>
 inline void store_rows(const xsimd::batch<double, A> (&c)[6], double* rows) noexcept {
   using B = xsimd::batch<double, A>;
   B v[6];
   rows_of<A>(c, v);
-  for (std::size_t k = 0; k < 6; ++k) v[k].store_unaligned(rows + B::size * k);
+  for (std::size_t k = 0; k < 6; ++k) {
+    if constexpr (Stream) {
+      stream_store<A>(v[k], rows + B::size * k);
+    } else {
+      v[k].store_unaligned(rows + B::size * k);
+    }
+  }
 }
 
 /// One block of W double states in registers: rows in, rows out; ok &= all outputs finite.
-template <class A>
+template <class A, bool Stream>
 inline void propagate_rows_block(const double* x0, const double* t, double n, double inv_n, double* out,
                                  xsimd::batch_bool<double, A>& ok) noexcept {
   using B = xsimd::batch<double, A>;
@@ -206,7 +225,7 @@ inline void propagate_rows_block(const double* x0, const double* t, double n, do
   propagate_state<B>(nb, B(inv_n), x, dx, phase_sincos<A>(x), r, v, res);
   const B limit(std::numeric_limits<double>::max());
   for (std::size_t j = 0; j < 6; ++j) ok = ok && (xsimd::abs(res[j]) <= limit);
-  store_rows<A>(res, out);
+  store_rows<A, Stream>(res, out);
 }
 
 /// ok &= (every lane of the block's outputs is finite in T: |value| <= T's largest; NaN fails).
@@ -217,48 +236,79 @@ void and_finite(const double (&out)[6][W], xsimd::batch_bool<double, A>& ok) noe
   for (std::size_t j = 0; j < 6; ++j) ok = ok && (xsimd::abs(B::load_aligned(out[j])) <= limit);
 }
 
-/// The kernel: count states of x0 (rows of 6) at times t -> out (rows of 6), on instruction set A.
-/// Returns true if every output is finite (checked on the block while it is in registers and L1,
-/// so a caller need not read the output again).
+/// The states count - lanes.. of a call (lanes < W), as one block padded with zero states at t = 0.
 template <class A, typename T>
-bool propagate_batch(const T* x0, const T* t, double n, T* out, std::size_t count) noexcept {
+void propagate_tail(const T* x0, const T* t, double n, double inv_n, T* out, std::size_t lanes,
+                    xsimd::batch_bool<double, A>& ok) noexcept {
   constexpr std::size_t W = xsimd::batch<double, A>::size;
-  const double inv_n = 1.0 / n;
   PropagateBlock<W> blk;
-  xsimd::batch_bool<double, A> ok(true);
-  std::size_t base = 0;
-  if constexpr (std::is_same<T, double>::value) {
-    for (; base + W <= count; base += W) propagate_rows_block<A>(x0 + 6 * base, t + base, n, inv_n, out + 6 * base, ok);
-  }
-  for (; base + W <= count; base += W) {
-#pragma GCC unroll 8
-    for (std::size_t l = 0; l < W; ++l) {
-#pragma GCC unroll 6
-      for (std::size_t j = 0; j < 6; ++j) blk.in[j][l] = double(x0[6 * (base + l) + j]);
-      blk.in[6][l] = double(t[base + l]);
-    }
-    propagate_lanes<A>(n, inv_n, blk.in, blk.out);
-    and_finite<A, T>(blk.out, ok);
-#pragma GCC unroll 8
-    for (std::size_t l = 0; l < W; ++l) {
-#pragma GCC unroll 6
-      for (std::size_t j = 0; j < 6; ++j) out[6 * (base + l) + j] = T(blk.out[j][l]);
-    }
-  }
-  if (base == count) return xsimd::all(ok);
-  const std::size_t lanes = count - base;  // the tail, padded with zero states at t = 0
   for (std::size_t l = 0; l < W; ++l) {
     for (std::size_t j = 0; j < 7; ++j) blk.in[j][l] = 0.0;
   }
   for (std::size_t l = 0; l < lanes; ++l) {
-    for (std::size_t j = 0; j < 6; ++j) blk.in[j][l] = double(x0[6 * (base + l) + j]);
-    blk.in[6][l] = double(t[base + l]);
+    for (std::size_t j = 0; j < 6; ++j) blk.in[j][l] = double(x0[6 * l + j]);
+    blk.in[6][l] = double(t[l]);
   }
   propagate_lanes<A>(n, inv_n, blk.in, blk.out);
   and_finite<A, T>(blk.out, ok);  // (the padding lanes are zero states: finite)
   for (std::size_t l = 0; l < lanes; ++l) {
-    for (std::size_t j = 0; j < 6; ++j) out[6 * (base + l) + j] = T(blk.out[j][l]);
+    for (std::size_t j = 0; j < 6; ++j) out[6 * l + j] = T(blk.out[j][l]);
   }
+}
+
+/// The first state whose output row starts on a whole register (W doubles) of `out`; SIZE_MAX if
+/// none does (rows of 48 bytes reach every 16-byte offset, so only for an output not 16-aligned).
+inline std::size_t streams_after(const double* out, std::size_t w) noexcept {
+  const auto address = reinterpret_cast<std::uintptr_t>(out);
+  for (std::size_t i = 0; i < w; ++i) {
+    if ((address + 48 * i) % (8 * w) == 0) return i;
+  }
+  return std::numeric_limits<std::size_t>::max();
+}
+
+/// The kernel: count states of x0 (rows of 6) at times t -> out (rows of 6), on instruction set A.
+/// Returns true if every output is finite (checked on the block while it is in registers and L1,
+/// so a caller need not read the output again). stream: the double rows go out by non-temporal
+/// stores (an output far larger than the caches, that would otherwise be read in before each write);
+/// float rows always take ordinary stores.
+template <class A, typename T>
+bool propagate_batch(const T* x0, const T* t, double n, T* out, std::size_t count, bool stream) noexcept {
+  constexpr std::size_t W = xsimd::batch<double, A>::size;
+  const double inv_n = 1.0 / n;
+  xsimd::batch_bool<double, A> ok(true);
+  std::size_t base = 0;
+  if constexpr (std::is_same<T, double>::value) {
+    const std::size_t head = stream ? streams_after(out, W) : count;
+    if (head < count) {
+      // up to the first state whose row starts a whole register of output, then streaming blocks
+      propagate_tail<A, T>(x0, t, n, inv_n, out, head, ok);
+      for (base = head; base + W <= count; base += W) {
+        propagate_rows_block<A, true>(x0 + 6 * base, t + base, n, inv_n, out + 6 * base, ok);
+      }
+      _mm_sfence();  // the streamed lines are visible before the caller (or a joining thread) reads
+    }
+    for (; base + W <= count; base += W) {
+      propagate_rows_block<A, false>(x0 + 6 * base, t + base, n, inv_n, out + 6 * base, ok);
+    }
+  } else {
+    PropagateBlock<W> blk;
+    for (; base + W <= count; base += W) {
+#pragma GCC unroll 8
+      for (std::size_t l = 0; l < W; ++l) {
+#pragma GCC unroll 6
+        for (std::size_t j = 0; j < 6; ++j) blk.in[j][l] = double(x0[6 * (base + l) + j]);
+        blk.in[6][l] = double(t[base + l]);
+      }
+      propagate_lanes<A>(n, inv_n, blk.in, blk.out);
+      and_finite<A, T>(blk.out, ok);
+#pragma GCC unroll 8
+      for (std::size_t l = 0; l < W; ++l) {
+#pragma GCC unroll 6
+        for (std::size_t j = 0; j < 6; ++j) out[6 * (base + l) + j] = T(blk.out[j][l]);
+      }
+    }
+  }
+  if (base < count) propagate_tail<A, T>(x0 + 6 * base, t + base, n, inv_n, out + 6 * base, count - base, ok);
   return xsimd::all(ok);
 }
 
