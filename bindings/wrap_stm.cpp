@@ -186,34 +186,15 @@ constexpr const char* kPropagateOneDoc =
     "propagate_one(x0: handle, t: handle, n: handle, burns: handle = None) -> object\n\n"
     "One state of cwpy.propagate in C++, or None when the input needs the general path.";
 
-/// (6, 6) covariance, (N,) times -> (N, 6, 6).
-Array covariance_batch(const Array& p0, const Array& t, double n) {
-  raise_if(cw::check_mean_motion(n));
-  const cw::Mat6<double> p = mat6(p0, "P0");
-  if (!p.allFinite()) throw py::value_error("P0: covariance must be finite");
-  if (!(p - p.transpose()).isZero(1e-12 * p.cwiseAbs().maxCoeff())) {
-    throw py::value_error("P0: covariance must be symmetric");
-  }
-  require_shape(t, "t", 1, -1);
-  const py::ssize_t count = t.shape(0);
-  require_finite(t, kTimeFinite);
-  check_output_size("t: " + std::to_string(count) + " covariances", double(count), 36.0 * sizeof(double));
-  Array out({count, py::ssize_t(6), py::ssize_t(6)});
-  const double* tp = t.data();
-  double* op = out.mutable_data();
-  const int flags = batch_for(count, [=, &p](py::ssize_t begin, py::ssize_t end) {
-    for (py::ssize_t i = begin; i < end; ++i) {
-      Eigen::Map<Eigen::Matrix<double, 6, 6, Eigen::RowMajor>>(op + 36 * i) =
-          cw::propagate_covariance(p, tp[i], cw::MeanMotion(n));
-    }
-    return overflow_flag(op + 36 * begin, std::size_t(36 * (end - begin)));
-  });
-  raise_batch_flags(flags, "P0, t, n", "the propagated covariance");
-  return out;
-}
+/// The core's model argument: the CW mean motion as cw::MeanMotion, a bound model as it is.
+cw::MeanMotion<double> core_model(double n) { return cw::MeanMotion(n); }
+const cw::SchweighartSedwick<double>& core_model(const cw::SchweighartSedwick<double>& model) { return model; }
 
-/// covariance_batch under the Schweighart-Sedwick model (P0 checked as there).
-Array ss_covariance_batch(const Array& p0, const Array& t, const cw::SchweighartSedwick<double>& model) {
+/// (6, 6) covariance, (N,) times -> (N, 6, 6) under the CW mean motion n or a Schweighart-Sedwick
+/// model; `inputs` names them in the overflow message ("P0, t, n" or "P0, t, model").
+template <typename Model>
+Array covariance_batch(const Array& p0, const Array& t, const Model& model_argument, const char* inputs) {
+  const auto model = core_model(model_argument);
   raise_if(cw::check_model(model));
   const cw::Mat6<double> p = mat6(p0, "P0");
   if (!p.allFinite()) throw py::value_error("P0: covariance must be finite");
@@ -229,12 +210,11 @@ Array ss_covariance_batch(const Array& p0, const Array& t, const cw::Schweighart
   double* op = out.mutable_data();
   const int flags = batch_for(count, [=, &p, &model](py::ssize_t begin, py::ssize_t end) {
     for (py::ssize_t i = begin; i < end; ++i) {
-      Eigen::Map<Eigen::Matrix<double, 6, 6, Eigen::RowMajor>>(op + 36 * i) =
-          cw::propagate_covariance(p, tp[i], model);
+      Eigen::Map<Eigen::Matrix<double, 6, 6, Eigen::RowMajor>>(op + 36 * i) = cw::propagate_covariance(p, tp[i], model);
     }
     return overflow_flag(op + 36 * begin, std::size_t(36 * (end - begin)));
   });
-  raise_batch_flags(flags, "P0, t, model", "the propagated covariance");
+  raise_batch_flags(flags, inputs, "the propagated covariance");
   return out;
 }
 
@@ -249,10 +229,16 @@ void wrap_stm(py::module_& m) {
       METH_FASTCALL, kPropagateOneDoc};
   m.add_object("propagate_one",
                py::reinterpret_steal<py::object>(PyCFunction_NewEx(&propagate_one_def, nullptr, m.attr("__name__").ptr())));
-  m.def("propagate_covariance_batch", &covariance_batch, py::arg("P0"), py::arg("t"),
-        py::arg("n"));
-  m.def("propagate_covariance_batch", &ss_covariance_batch, py::arg("P0"), py::arg("t"),
-        py::arg("model"));
+  m.def(
+      "propagate_covariance_batch",
+      [](const Array& p0, const Array& t, double n) { return covariance_batch(p0, t, n, "P0, t, n"); },
+      py::arg("P0"), py::arg("t"), py::arg("n"));
+  m.def(
+      "propagate_covariance_batch",
+      [](const Array& p0, const Array& t, const cw::SchweighartSedwick<double>& model) {
+        return covariance_batch(p0, t, model, "P0, t, model");
+      },
+      py::arg("P0"), py::arg("t"), py::arg("model"));
 }
 
 }  // namespace cwpy

@@ -93,16 +93,20 @@ def propagate(x0: ArrayLike, t: ArrayLike, n: Optional[Scalar] = None, burns: Op
         if one is not None:
             return one
     m = _model_argument(n, model)
-    x = _f64(x0, "x0")
-    if x.ndim == 0 or x.shape[-1] != 6:
-        raise TypeError("x0: expected an array of shape (..., 6)")
-    tt = _f64(t, "t")
-    shape, xb, tb = _broadcast_rows(x, tt, "t", "x0")
+    shape, xb, tb = _state_rows(x0, t)
     if burns is not None:
         return _core.propagate_burns_batch(xb, tb, m, burns).reshape(shape + (6,))
     if not isinstance(m, float):
         return _core.ss_propagate_batch(m, xb, tb).reshape(shape + (6,))
     return _core.propagate_batch(xb, tb, m).reshape(shape + (6,))
+
+
+def _state_rows(x0: ArrayLike, t: ArrayLike):
+    """``x0`` (..., 6) and ``t`` (...) as float64, broadcast: (shape, rows (N, 6), times (N,))."""
+    x = _f64(x0, "x0")
+    if x.ndim == 0 or x.shape[-1] != 6:
+        raise TypeError("x0: expected an array of shape (..., 6)")
+    return _broadcast_rows(x, _f64(t, "t"), "t", "x0")
 
 
 def _propagate_into(x0: ArrayLike, t: ArrayLike, n: Optional[Scalar], model: object,
@@ -113,10 +117,7 @@ def _propagate_into(x0: ArrayLike, t: ArrayLike, n: Optional[Scalar], model: obj
     m = _model_argument(n, model)
     if not isinstance(m, float):
         raise TypeError("out: supported for the CW model only (no Schweighart-Sedwick model)")
-    x = _f64(x0, "x0")
-    if x.ndim == 0 or x.shape[-1] != 6:
-        raise TypeError("x0: expected an array of shape (..., 6)")
-    shape, xb, tb = _broadcast_rows(x, _f64(t, "t"), "t", "x0")
+    shape, xb, tb = _state_rows(x0, t)
     if getattr(out, "shape", None) != shape + (6,):
         raise ValueError(f"out: expected shape {shape + (6,)}, got {getattr(out, 'shape', type(out).__name__)}")
     _core.propagate_batch(xb, tb, m, out)
