@@ -5,6 +5,9 @@
 #include <cw/stm.hpp>
 #include <simd_dispatch.hpp>
 #include <vector>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "bench_common.hpp"
 
@@ -110,3 +113,25 @@ static void BM_StreamBatchFloor(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * std::int64_t(count));
 }
 BENCHMARK(BM_StreamBatchFloor)->Unit(benchmark::kMillisecond);
+
+#if defined(__SSE2__)
+// The same floor with non-temporal stores, as cw::simd::propagate_batch writes outputs of >= 8 MiB
+// (cw::simd::Stores): the output lines are not read before they are written (read 56 B, write 48 B).
+static void BM_StreamBatchFloorNT(benchmark::State& state) {
+  const std::size_t count = 1'000'000;
+  std::vector<double> t = bench::spread(count, 0.0, 6000.0), x(6 * count, 1.5), out(6 * count);
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < count; ++i) {
+      const __m128d ti = _mm_set1_pd(t[i]);
+      for (std::size_t j = 0; j < 6; j += 2) {  // (rows of 48 B: 16-aligned in a 16-aligned vector)
+        _mm_stream_pd(out.data() + 6 * i + j, _mm_mul_pd(_mm_loadu_pd(x.data() + 6 * i + j), ti));
+      }
+    }
+    _mm_sfence();
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * std::int64_t(count));
+}
+BENCHMARK(BM_StreamBatchFloorNT)->Unit(benchmark::kMillisecond);
+#endif

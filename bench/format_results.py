@@ -78,6 +78,8 @@ for lvl, isa in enumerate(("scalar", "sse2", "avx2", "avx512")):
         "bits of cw::propagate")
 CPP["BM_StreamBatchFloor"] = (None, "memory floor of a 1e6 batch: out = t x0 (read 56 B, write 48 B)",
                               "")
+CPP["BM_StreamBatchFloorNT"] = (None, "the same floor with non-temporal stores, as propagate_batch writes "
+                                "outputs of >= 8 MiB", "")
 PEER_SIDE = ("BM_Cvode", "BM_Odeint", "py.numpy", "py.scipy", "py.solve_ivp", "py.numba")
 GRID_CASES = 975061
 THREADS_FREE = 2  # the cores of the issue's machine (the projections from CPU time)
@@ -213,7 +215,13 @@ def issue14_targets(rows):
     else:
         isa = ("scalar", "sse2", "avx2", "avx512")[best]
         v, floor = t(f"BM_PropagateBatchSimd<double>/{best}/1000000"), t("BM_StreamBatchFloor")
-        check(f"homogeneous propagate, batch 1e6, double, 1 thread ({isa})", v * ns, 8, "ns/state", False,
+        floor_nt = t("BM_StreamBatchFloorNT")
+        check(f"homogeneous propagate, batch 1e6, double, 1 thread ({isa}, non-temporal stores)", v * ns, 8,
+              "ns/state", False,
+              (f"; floors in the same run: streaming the batch's bytes (no math) with non-temporal stores "
+               f"(BM_StreamBatchFloorNT, the kernel's store kind) {floor_nt * ns:.3g} ns/state, with "
+               f"ordinary stores (BM_StreamBatchFloor) {floor * ns:.3g} ns/state")
+              if floor and floor_nt else
               f"; floor in the same run: streaming the batch's bytes (BM_StreamBatchFloor, no math) "
               f"{floor * ns:.3g} ns/state" if floor else "")
         v = t(f"BM_PropagateBatchSimd<double>/{best}/4096")

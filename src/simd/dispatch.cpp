@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <cstring>
 
+#include "cw/detail/phase_kernel.hpp"
 #include "cw/sici.hpp"
 #include "cw/stm.hpp"
 #include "kernels.hpp"
@@ -60,42 +61,36 @@ bool scalar_propagate(const T* x0, const T* t, T n, T* out, std::size_t count) n
   return all_finite(out, 6 * count);
 }
 
+/// The kernel of the active level: detail::kBatchFinite | detail::kBatchLargePhase bits.
 template <typename T>
-bool vector_propagate(const T* x0, const T* t, T n, T* out, std::size_t count, bool stream) noexcept {
+unsigned vector_propagate(const T* x0, const T* t, T n, T* out, std::size_t count, bool stream) noexcept {
   switch (active_isa()) {
 #if CW_SIMD_X86
     case Isa::kAvx512: return avx512::propagate_batch(x0, t, double(n), out, count, stream);
     case Isa::kAvx2: return avx2::propagate_batch(x0, t, double(n), out, count, stream);
     case Isa::kSse2: return sse2::propagate_batch(x0, t, double(n), out, count, stream);
 #endif
-    default: return scalar_propagate(x0, t, n, out, count);
+    default: return scalar_propagate(x0, t, n, out, count) ? detail::kBatchFinite : 0u;  // cw::propagate itself
   }
 }
 
-/// Phases |n t| from which the rounding error of fl(n t) may be beyond the kernels' first-order
-/// correction (cw::detail::phase_error_is_first_order): 2^26 rad, ~1e7 orbits. There cw::propagate
-/// corrects the phase exactly, so those (rare) states are computed again by it: the batch keeps
-/// cw::propagate's bits at every phase.
-constexpr double kLargePhase = 67108864.0;
-
-/// Redoes the large phases; true if any state was redone.
+/// Redoes the large phases (detail::kRedoPhase) with cw::propagate, which corrects them exactly.
 template <typename T>
-bool redo_large_phases(const T* x0, const T* t, T n, T* out, std::size_t count) noexcept {
-  bool any = false;
+void redo_large_phases(const T* x0, const T* t, T n, T* out, std::size_t count) noexcept {
   for (std::size_t i = 0; i < count; ++i) {
-    if (!(std::fabs(double(n) * double(t[i])) >= kLargePhase)) continue;
+    if (!(std::fabs(double(n) * double(t[i])) >= detail::kRedoPhase)) continue;
     const Vec6<T> x = Eigen::Map<const Vec6<T>>(x0 + 6 * i);
     Eigen::Map<Vec6<T>>(out + 6 * i) = cw::propagate(x, t[i], MeanMotion<T>(n));
-    any = true;
   }
-  return any;
 }
 
+/// The kernel, then (only when it saw one, rarely) the large phases again: cw::propagate's bits.
 template <typename T>
 bool dispatch_propagate(const T* x0, const T* t, T n, T* out, std::size_t count, bool stream = false) noexcept {
-  const bool finite = vector_propagate(x0, t, n, out, count, stream);
-  if (redo_large_phases(x0, t, n, out, count)) return all_finite(out, 6 * count);  // (rare)
-  return finite;
+  const unsigned flags = vector_propagate(x0, t, n, out, count, stream);
+  if ((flags & detail::kBatchLargePhase) == 0) return (flags & detail::kBatchFinite) != 0;
+  redo_large_phases(x0, t, n, out, count);
+  return all_finite(out, 6 * count);
 }
 
 }  // namespace

@@ -8,10 +8,10 @@
 
 #define CW_SIMD_DECLARE_KERNELS(ns)                                                              \
   namespace cw::simd::ns {                                                                       \
-  bool propagate_batch(const double* x0, const double* t, double n, double* out,                \
-                       std::size_t count, bool stream) noexcept;                                 \
-  bool propagate_batch(const float* x0, const float* t, double n, float* out,                   \
-                       std::size_t count, bool stream) noexcept;                                 \
+  unsigned propagate_batch(const double* x0, const double* t, double n, double* out,            \
+                           std::size_t count, bool stream) noexcept;                             \
+  unsigned propagate_batch(const float* x0, const float* t, double n, float* out,               \
+                           std::size_t count, bool stream) noexcept;                             \
   void sincos_omc(const double* x, double* s, double* c, double* omc, std::size_t count) noexcept; \
   void lm_phase(const double* t, double n, double m0, double mdot, const detail::LmPhaseArrays& out, \
                 std::size_t count) noexcept;                                                     \

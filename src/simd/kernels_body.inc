@@ -3,13 +3,13 @@
 // kernels.hpp's). CW_SIMD_KERNELS_SICI: also the Si/Ci kernels (they need fused multiply-adds).
 // Only the kernel headers: nothing inline from the rest of cw is instantiated with these flags.
 
-bool propagate_batch(const double* x0, const double* t, double n, double* out, std::size_t count,
-                     bool stream) noexcept {
+unsigned propagate_batch(const double* x0, const double* t, double n, double* out, std::size_t count,
+                         bool stream) noexcept {
   return detail::simd::propagate_batch<Arch>(x0, t, n, out, count, stream);
 }
 
-bool propagate_batch(const float* x0, const float* t, double n, float* out, std::size_t count,
-                     bool stream) noexcept {
+unsigned propagate_batch(const float* x0, const float* t, double n, float* out, std::size_t count,
+                         bool stream) noexcept {
   return detail::simd::propagate_batch<Arch>(x0, t, n, out, count, stream);
 }
 

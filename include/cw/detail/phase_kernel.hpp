@@ -32,6 +32,17 @@ namespace cw::detail {
 /// Largest |phase| (rad) the reduction serves: |k| <= |x| 2/pi + 1/2 < 2^20.
 inline constexpr double kPhaseMax = 1.0e6;
 
+/// Phases |n t| from which the rounding error of fl(n t) may be beyond the kernels' first-order
+/// correction (cw::detail::phase_error_is_first_order): 2^26 rad, ~1e7 orbits. There cw::propagate
+/// corrects the phase exactly, so the dispatcher (src/simd/dispatch.cpp) redoes those (rare) states
+/// with it: the batch keeps cw::propagate's bits at every phase.
+inline constexpr double kRedoPhase = 67108864.0;
+
+/// The batch kernels' return value (detail/simd_propagate.hpp): bits kBatchFinite (every output
+/// finite in its storage type) and kBatchLargePhase (some state has |n t| >= kRedoPhase).
+inline constexpr unsigned kBatchFinite = 1;
+inline constexpr unsigned kBatchLargePhase = 2;
+
 /// The operations of the kernels that are not arithmetic operators, per value type.
 template <class V>
 struct PhaseOps;

@@ -30,13 +30,23 @@ struct alignas(64) PropagateBlock {
   double out[6][kLanes];  ///< the propagated components
 };
 
+/// What a kernel call found, per lane: every output finite (ok), a phase |n t| >= kRedoPhase (large;
+/// detail/phase_kernel.hpp).
+template <class A>
+struct BatchCheck {
+  // (parentheses: braces would pick batch_bool's per-lane list constructor)
+  xsimd::batch_bool<double, A> ok = xsimd::batch_bool<double, A>(true);
+  xsimd::batch_bool<double, A> large = xsimd::batch_bool<double, A>(false);
+};
+
 template <class A>
 void propagate_lanes(double n, double inv_n, const double (&in)[7][xsimd::batch<double, A>::size],
-                     double (&out)[6][xsimd::batch<double, A>::size]) noexcept {
+                     double (&out)[6][xsimd::batch<double, A>::size], BatchCheck<A>& check) noexcept {
   using B = xsimd::batch<double, A>;
   const B nb(n);
   const B t = B::load_aligned(in[6]);
   const B x = nb * t;
+  check.large = check.large || (xsimd::abs(x) >= B(kRedoPhase));
   const B dx = PhaseOps<B>::product_error(nb, t, x);
   const B r[3] = {B::load_aligned(in[0]), B::load_aligned(in[1]), B::load_aligned(in[2])};
   const B v[3] = {B::load_aligned(in[3]), B::load_aligned(in[4]), B::load_aligned(in[5])};
@@ -52,23 +62,28 @@ void propagate_lanes(double n, double inv_n, const double (&in)[7][xsimd::batch<
 // residues), so one register P per half and component pair (2p, 2p + 1) gathers both components
 // by blends, and a swizzle per half puts them in state order. Moves only: the bits are unchanged.
 
-/// The state l' (< W/2) of a half whose component c sits at lane i of that half's P register:
-/// 6 l' + c = i (mod W); 0 for the lanes of the other parity.
-constexpr std::size_t half_state(std::size_t i, std::size_t c, std::size_t w) noexcept {
-  for (std::size_t l = 0; l < w / 2; ++l) {
-    if ((6 * l + c) % w == i % w) return l;
+/// Where the rows' components sit (the comment above), for W lanes. (Members of a template on W,
+/// so each instruction set's kernel file has its own: no inline function compiled under two sets.)
+template <std::size_t W>
+struct RowLayout {
+  /// The state l' (< W/2) of a half whose component c sits at lane i of that half's P register:
+  /// 6 l' + c = i (mod W); 0 for the lanes of the other parity.
+  static constexpr std::size_t half_state(std::size_t i, std::size_t c) noexcept {
+    for (std::size_t l = 0; l < W / 2; ++l) {
+      if ((6 * l + c) % W == i % W) return l;
+    }
+    return 0;
   }
-  return 0;
-}
-/// Register (0, 1, 2 within the half) holding lane i of the half's P register of pair p.
-constexpr std::size_t pair_register(std::size_t i, std::size_t p, std::size_t w) noexcept {
-  const std::size_t c = 2 * p + i % 2;
-  return (6 * half_state(i, c, w) + c) / w;
-}
+  /// Register (0, 1, 2 within the half) holding lane i of the half's P register of pair p.
+  static constexpr std::size_t pair_register(std::size_t i, std::size_t p) noexcept {
+    const std::size_t c = 2 * p + i % 2;
+    return (6 * half_state(i, c) + c) / W;
+  }
+};
 
 template <std::size_t W, std::size_t P, std::size_t K>
 struct FromRegister {  ///< lanes of pair P's register taken from the half's register K
-  static constexpr bool get(std::size_t i, std::size_t) noexcept { return pair_register(i, P, W) == K; }
+  static constexpr bool get(std::size_t i, std::size_t) noexcept { return RowLayout<W>::pair_register(i, P) == K; }
 };
 template <std::size_t W, std::size_t K, std::size_t P>
 struct FromPair {  ///< lanes of the half's register K taken from pair P's register
@@ -88,7 +103,7 @@ struct StateOrder {  ///< lane l of component C <- lane (6 l' + C) mod W of its 
 template <std::size_t W, std::size_t H, std::size_t C>
 struct PairOrder {  ///< lane i of half H's pair register <- lane (state) of component C
   static constexpr std::uint64_t get(std::size_t i, std::size_t) noexcept {
-    return i % 2 == C % 2 ? half_state(i, C, W) + H * (W / 2) : 0;
+    return i % 2 == C % 2 ? RowLayout<W>::half_state(i, C) + H * (W / 2) : 0;
   }
 };
 
@@ -208,23 +223,24 @@ inline void store_rows(const xsimd::batch<double, A> (&c)[6], double* rows) noex
   }
 }
 
-/// One block of W double states in registers: rows in, rows out; ok &= all outputs finite.
+/// One block of W double states in registers: rows in, rows out; check updated.
 template <class A, bool Stream>
 inline void propagate_rows_block(const double* x0, const double* t, double n, double inv_n, double* out,
-                                 xsimd::batch_bool<double, A>& ok) noexcept {
+                                 BatchCheck<A>& check) noexcept {
   using B = xsimd::batch<double, A>;
   B c[6];
   load_rows<A>(x0, c);
   const B nb(n);
   const B tb = B::load_unaligned(t);
   const B x = nb * tb;
+  check.large = check.large || (xsimd::abs(x) >= B(kRedoPhase));
   const B dx = PhaseOps<B>::product_error(nb, tb, x);
   const B r[3] = {c[0], c[1], c[2]};
   const B v[3] = {c[3], c[4], c[5]};
   B res[6];
   propagate_state<B>(nb, B(inv_n), x, dx, phase_sincos<A>(x), r, v, res);
   const B limit(std::numeric_limits<double>::max());
-  for (std::size_t j = 0; j < 6; ++j) ok = ok && (xsimd::abs(res[j]) <= limit);
+  for (std::size_t j = 0; j < 6; ++j) check.ok = check.ok && (xsimd::abs(res[j]) <= limit);
   store_rows<A, Stream>(res, out);
 }
 
@@ -239,7 +255,7 @@ void and_finite(const double (&out)[6][W], xsimd::batch_bool<double, A>& ok) noe
 /// The states count - lanes.. of a call (lanes < W), as one block padded with zero states at t = 0.
 template <class A, typename T>
 void propagate_tail(const T* x0, const T* t, double n, double inv_n, T* out, std::size_t lanes,
-                    xsimd::batch_bool<double, A>& ok) noexcept {
+                    BatchCheck<A>& check) noexcept {
   constexpr std::size_t W = xsimd::batch<double, A>::size;
   PropagateBlock<W> blk;
   for (std::size_t l = 0; l < W; ++l) {
@@ -249,8 +265,8 @@ void propagate_tail(const T* x0, const T* t, double n, double inv_n, T* out, std
     for (std::size_t j = 0; j < 6; ++j) blk.in[j][l] = double(x0[6 * l + j]);
     blk.in[6][l] = double(t[l]);
   }
-  propagate_lanes<A>(n, inv_n, blk.in, blk.out);
-  and_finite<A, T>(blk.out, ok);  // (the padding lanes are zero states: finite)
+  propagate_lanes<A>(n, inv_n, blk.in, blk.out, check);
+  and_finite<A, T>(blk.out, check.ok);  // (the padding lanes are zero states at t = 0: finite, phase 0)
   for (std::size_t l = 0; l < lanes; ++l) {
     for (std::size_t j = 0; j < 6; ++j) out[6 * l + j] = T(blk.out[j][l]);
   }
@@ -258,37 +274,40 @@ void propagate_tail(const T* x0, const T* t, double n, double inv_n, T* out, std
 
 /// The first state whose output row starts on a whole register (W doubles) of `out`; SIZE_MAX if
 /// none does (rows of 48 bytes reach every 16-byte offset, so only for an output not 16-aligned).
-inline std::size_t streams_after(const double* out, std::size_t w) noexcept {
+template <class A>
+std::size_t streams_after(const double* out) noexcept {
+  constexpr std::size_t W = xsimd::batch<double, A>::size;
   const auto address = reinterpret_cast<std::uintptr_t>(out);
-  for (std::size_t i = 0; i < w; ++i) {
-    if ((address + 48 * i) % (8 * w) == 0) return i;
+  for (std::size_t i = 0; i < W; ++i) {
+    if ((address + 48 * i) % (8 * W) == 0) return i;
   }
   return std::numeric_limits<std::size_t>::max();
 }
 
 /// The kernel: count states of x0 (rows of 6) at times t -> out (rows of 6), on instruction set A.
-/// Returns true if every output is finite (checked on the block while it is in registers and L1,
-/// so a caller need not read the output again). stream: the double rows go out by non-temporal
-/// stores (an output far larger than the caches, that would otherwise be read in before each write);
-/// float rows always take ordinary stores.
+/// Returns kBatchFinite if every output is finite (checked on the block while it is in registers,
+/// so a caller need not read the output again), | kBatchLargePhase if some |n t| >= kRedoPhase
+/// (detail/phase_kernel.hpp; the dispatcher redoes those states). stream: the double rows go out
+/// by non-temporal stores (an output far larger than the caches, that would otherwise be read in
+/// before each write); float rows always take ordinary stores.
 template <class A, typename T>
-bool propagate_batch(const T* x0, const T* t, double n, T* out, std::size_t count, bool stream) noexcept {
+unsigned propagate_batch(const T* x0, const T* t, double n, T* out, std::size_t count, bool stream) noexcept {
   constexpr std::size_t W = xsimd::batch<double, A>::size;
   const double inv_n = 1.0 / n;
-  xsimd::batch_bool<double, A> ok(true);
+  BatchCheck<A> check;
   std::size_t base = 0;
   if constexpr (std::is_same<T, double>::value) {
-    const std::size_t head = stream ? streams_after(out, W) : count;
+    const std::size_t head = stream ? streams_after<A>(out) : count;
     if (head < count) {
       // up to the first state whose row starts a whole register of output, then streaming blocks
-      propagate_tail<A, T>(x0, t, n, inv_n, out, head, ok);
+      propagate_tail<A, T>(x0, t, n, inv_n, out, head, check);
       for (base = head; base + W <= count; base += W) {
-        propagate_rows_block<A, true>(x0 + 6 * base, t + base, n, inv_n, out + 6 * base, ok);
+        propagate_rows_block<A, true>(x0 + 6 * base, t + base, n, inv_n, out + 6 * base, check);
       }
       _mm_sfence();  // the streamed lines are visible before the caller (or a joining thread) reads
     }
     for (; base + W <= count; base += W) {
-      propagate_rows_block<A, false>(x0 + 6 * base, t + base, n, inv_n, out + 6 * base, ok);
+      propagate_rows_block<A, false>(x0 + 6 * base, t + base, n, inv_n, out + 6 * base, check);
     }
   } else {
     PropagateBlock<W> blk;
@@ -299,8 +318,8 @@ bool propagate_batch(const T* x0, const T* t, double n, T* out, std::size_t coun
         for (std::size_t j = 0; j < 6; ++j) blk.in[j][l] = double(x0[6 * (base + l) + j]);
         blk.in[6][l] = double(t[base + l]);
       }
-      propagate_lanes<A>(n, inv_n, blk.in, blk.out);
-      and_finite<A, T>(blk.out, ok);
+      propagate_lanes<A>(n, inv_n, blk.in, blk.out, check);
+      and_finite<A, T>(blk.out, check.ok);
 #pragma GCC unroll 8
       for (std::size_t l = 0; l < W; ++l) {
 #pragma GCC unroll 6
@@ -308,8 +327,8 @@ bool propagate_batch(const T* x0, const T* t, double n, T* out, std::size_t coun
       }
     }
   }
-  if (base < count) propagate_tail<A, T>(x0 + 6 * base, t + base, n, inv_n, out + 6 * base, count - base, ok);
-  return xsimd::all(ok);
+  if (base < count) propagate_tail<A, T>(x0 + 6 * base, t + base, n, inv_n, out + 6 * base, count - base, check);
+  return (xsimd::all(check.ok) ? kBatchFinite : 0u) | (xsimd::any(check.large) ? kBatchLargePhase : 0u);
 }
 
 }  // namespace cw::detail::simd
