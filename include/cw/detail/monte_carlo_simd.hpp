@@ -356,37 +356,36 @@ inline void mc_interval_lanes(const CoastKernel<Scalar>& k, const McArcs<Scalar,
   for (int l = 0; l < B; ++l) open[l] = 0;
   Flag clear[B];
   Flag pending = 0;
+  // r, r' and the oscillating part o (r'' = -o) at the centre, kept for the Newton step.
+  Scalar ox[B], oy[B], oz[B], rx[B], ry[B], dx[B], dy[B], dz[B], dd[B];
   // The tangent bound (detail::piece_certainly_clear, the same operations).
   for (int l = 0; l < B; ++l) {
-    const Scalar ox = h.ax[l] * c + h.bx[l] * s, oy = h.ay[l] * c + h.by[l] * s,
-                 oz = h.az[l] * c + h.bz[l] * s;
-    const Scalar rx = h.px[l] + ox, ry = h.py[l] + h.qy[l] * mid + oy, rz = oz;
-    const Scalar dx = -h.ax[l] * s + h.bx[l] * c, dy = h.qy[l] - h.ay[l] * s + h.by[l] * c,
-                 dz = -h.az[l] * s + h.bz[l] * c;
-    const Scalar dd = dx * dx + dy * dy + dz * dz;
+    ox[l] = h.ax[l] * c + h.bx[l] * s;
+    oy[l] = h.ay[l] * c + h.by[l] * s;
+    oz[l] = h.az[l] * c + h.bz[l] * s;
+    rx[l] = h.px[l] + ox[l];
+    ry[l] = h.py[l] + h.qy[l] * mid + oy[l];
+    dx[l] = -h.ax[l] * s + h.bx[l] * c;
+    dy[l] = h.qy[l] - h.ay[l] * s + h.by[l] * c;
+    dz[l] = -h.az[l] * s + h.bz[l] * c;
+    dd[l] = dx[l] * dx[l] + dy[l] * dy[l] + dz[l] * dz[l];
     // (Divisions by a safe denominator, then the choice: no branch in the lane loops.)
-    const Scalar tq = -(rx * dx + ry * dy + rz * dz) / (dd > Scalar(0) ? dd : Scalar(1));
-    Scalar t = dd > Scalar(0) ? tq : Scalar(0);
+    const Scalar tq = -(rx[l] * dx[l] + ry[l] * dy[l] + oz[l] * dz[l]) / (dd[l] > Scalar(0) ? dd[l] : Scalar(1));
+    Scalar t = dd[l] > Scalar(0) ? tq : Scalar(0);
     t = t > reach ? reach : (t < -reach ? -reach : t);
-    const Scalar ex = rx + dx * t, ey = ry + dy * t, ez = rz + dz * t;
+    const Scalar ex = rx[l] + dx[l] * t, ey = ry[l] + dy[l] * t, ez = oz[l] + dz[l] * t;
     const Scalar dist = sqrt(ex * ex + ey * ey + ez * ez);
-    const Scalar size = ln.size_pab[l] + ln.size_q[l] * abs(mid) + (abs(dx) + abs(dy) + abs(dz)) * reach;
+    const Scalar size = ln.size_pab[l] + ln.size_q[l] * abs(mid) + (abs(dx[l]) + abs(dy[l]) + abs(dz[l])) * reach;
     const Scalar margin = Scalar(16) * eps * size;
     clear[l] = (Flag(1) - active[l]) | hit[l] | Flag(dist - ln.amp[l] * reach * reach / Scalar(2) - margin > hbr);
     pending |= Flag(1) - clear[l];
   }
   if (pending == 0) return;
   for (int l = 0; l < B; ++l) {
-    // Newton step from the centre to the closest point of the arc.
-    const Scalar ox = h.ax[l] * c + h.bx[l] * s, oy = h.ay[l] * c + h.by[l] * s,
-                 oz = h.az[l] * c + h.bz[l] * s;
-    const Scalar rx = h.px[l] + ox, ry = h.py[l] + h.qy[l] * mid + oy, rz = oz;
-    const Scalar dx = -h.ax[l] * s + h.bx[l] * c, dy = h.qy[l] - h.ay[l] * s + h.by[l] * c,
-                 dz = -h.az[l] * s + h.bz[l] * c;
-    const Scalar dd = dx * dx + dy * dy + dz * dz;
-    const Scalar g0 = rx * dx + ry * dy + rz * dz;
+    // Newton step from the centre to the closest point of the arc (r_z = o_z).
+    const Scalar g0 = rx[l] * dx[l] + ry[l] * dy[l] + oz[l] * dz[l];
     // Second derivative of |r|^2 / 2 at the centre: |r'|^2 + r.r'', r'' = -osc.
-    const Scalar curv = dd - (rx * ox + ry * oy + rz * oz);
+    const Scalar curv = dd[l] - (rx[l] * ox[l] + ry[l] * oy[l] + oz[l] * oz[l]);
     const Scalar tn = -g0 / (curv > Scalar(0) ? curv : Scalar(1));
     Scalar t = curv > Scalar(0) ? tn : Scalar(0);
     Scalar tau = mid + t;
