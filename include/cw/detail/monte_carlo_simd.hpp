@@ -281,15 +281,18 @@ inline void mc_draw_lanes(const CoastKernel<Scalar>& k, std::uint64_t first, Sca
     i0[l] = std::uint32_t(i);
     i1[l] = std::uint32_t(i >> 32);
   }
+  std::uint32_t w[3][4][B];
+  for (std::uint32_t j = 0; j < 3; ++j) mc_philox_lanes<Tag, B>(j, i0, i1, k.k0, k.k1, w[j]);
+  // The three Box-Muller pairs in one lane loop: three independent chains of polynomial steps
+  // to interleave (one pair per loop leaves the vector units waiting on each step's latency).
   Scalar z[6][B];
-  for (std::uint32_t j = 0; j < 3; ++j) {
-    std::uint32_t w[4][B];
-    mc_philox_lanes<Tag, B>(j, i0, i1, k.k0, k.k1, w);
-    for (int l = 0; l < B; ++l) {
-      const Scalar u1 = mc_uniform<Tag, Scalar>(w[0][l], w[1][l]);
-      const Scalar u2 = mc_uniform<Tag, Scalar>(w[2][l], w[3][l]);
-      mc_box_muller<Tag>(u1, u2, z[2 * j][l], z[2 * j + 1][l]);
-    }
+  for (int l = 0; l < B; ++l) {
+    mc_box_muller<Tag>(mc_uniform<Tag, Scalar>(w[0][0][l], w[0][1][l]),
+                       mc_uniform<Tag, Scalar>(w[0][2][l], w[0][3][l]), z[0][l], z[1][l]);
+    mc_box_muller<Tag>(mc_uniform<Tag, Scalar>(w[1][0][l], w[1][1][l]),
+                       mc_uniform<Tag, Scalar>(w[1][2][l], w[1][3][l]), z[2][l], z[3][l]);
+    mc_box_muller<Tag>(mc_uniform<Tag, Scalar>(w[2][0][l], w[2][1][l]),
+                       mc_uniform<Tag, Scalar>(w[2][2][l], w[2][3][l]), z[4][l], z[5][l]);
   }
   for (int r = 0; r < 6; ++r) {
     for (int l = 0; l < B; ++l) {
@@ -358,7 +361,14 @@ inline void mc_interval_lanes(const CoastKernel<Scalar>& k, const McArcs<Scalar,
   Flag pending = 0;
   // r, r' and the oscillating part o (r'' = -o) at the centre, kept for the Newton step.
   Scalar ox[B], oy[B], oz[B], rx[B], ry[B], dx[B], dy[B], dz[B], dd[B];
-  // The tangent bound (detail::piece_certainly_clear, the same operations).
+  // The tangent bound (detail::piece_certainly_clear) in squares, without a division or a root:
+  // the line r + r' t, |t| <= reach, stays farther than thr = hbr + A reach^2 / 2 + margin iff
+  // |r|^2 - (r.r')^2 / |r'|^2 > thr^2 (closest point inside: times |r'|^2) or, when
+  // |r.r'| > reach |r'|^2, |r|^2 - 2 reach |r.r'| + reach^2 |r'|^2 > thr^2 (the nearer end). The
+  // first is a lower bound in every case; the second is used only where the rounded test says
+  // the closest point is outside by more than its rounding. Each side is a handful of products
+  // and sums of non-negative terms, so 8 eps of their sum covers the rounding.
+  const Scalar reach2 = reach * reach;
   for (int l = 0; l < B; ++l) {
     ox[l] = h.ax[l] * c + h.bx[l] * s;
     oy[l] = h.ay[l] * c + h.by[l] * s;
@@ -369,15 +379,22 @@ inline void mc_interval_lanes(const CoastKernel<Scalar>& k, const McArcs<Scalar,
     dy[l] = h.qy[l] - h.ay[l] * s + h.by[l] * c;
     dz[l] = -h.az[l] * s + h.bz[l] * c;
     dd[l] = dx[l] * dx[l] + dy[l] * dy[l] + dz[l] * dz[l];
-    // (Divisions by a safe denominator, then the choice: no branch in the lane loops.)
-    const Scalar tq = -(rx[l] * dx[l] + ry[l] * dy[l] + oz[l] * dz[l]) / (dd[l] > Scalar(0) ? dd[l] : Scalar(1));
-    Scalar t = dd[l] > Scalar(0) ? tq : Scalar(0);
-    t = t > reach ? reach : (t < -reach ? -reach : t);
-    const Scalar ex = rx[l] + dx[l] * t, ey = ry[l] + dy[l] * t, ez = oz[l] + dz[l] * t;
-    const Scalar dist = sqrt(ex * ex + ey * ey + ez * ez);
     const Scalar size = ln.size_pab[l] + ln.size_q[l] * abs(mid) + (abs(dx[l]) + abs(dy[l]) + abs(dz[l])) * reach;
     const Scalar margin = Scalar(16) * eps * size;
-    clear[l] = (Flag(1) - active[l]) | hit[l] | Flag(dist - ln.amp[l] * reach * reach / Scalar(2) - margin > hbr);
+    const Scalar thr = (hbr + ln.amp[l] * reach2 / Scalar(2) + margin) * (Scalar(1) + Scalar(8) * eps);
+    const Scalar thr2 = thr * thr;
+    const Scalar rr = rx[l] * rx[l] + ry[l] * ry[l] + oz[l] * oz[l];
+    const Scalar g = abs(rx[l] * dx[l] + ry[l] * dy[l] + oz[l] * dz[l]);
+    const Scalar gg = g * g;
+    const Scalar inside_gap = rr * dd[l] - thr2 * dd[l] - gg;
+    const Scalar inside_size = rr * dd[l] + thr2 * dd[l] + gg;
+    const Scalar end2 = reach2 * dd[l];
+    const Scalar end_gap = rr - Scalar(2) * reach * g + end2 - thr2;
+    const Scalar end_size = rr + Scalar(2) * reach * g + end2 + thr2;
+    const Flag outside = Flag(g > reach * dd[l] * (Scalar(1) + Scalar(8) * eps));
+    const Flag far = (outside & Flag(end_gap > Scalar(8) * eps * end_size)) |
+                     Flag(inside_gap > Scalar(8) * eps * inside_size);
+    clear[l] = (Flag(1) - active[l]) | hit[l] | far;
     pending |= Flag(1) - clear[l];
   }
   if (pending == 0) return;
