@@ -6,6 +6,7 @@
 #include <benchmark/benchmark.h>
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include <cw/collision.hpp>
@@ -32,6 +33,14 @@ cw::MonteCarloEncounter<Scalar> encounter(Scalar speed, Scalar half) {
 
 constexpr std::uint64_t kBlock = 1u << 16;
 
+// The `what` of a case: the encounter (fast or slow), the scalar, the kernel's build.
+template <typename Scalar>
+std::string label(Scalar speed, const char* build) {
+  const char* pass = speed > Scalar(0.01) ? "fast (0.5 km/s, +-10 s)" : "slow (1 m/s, +-600 s)";
+  const char* scalar = sizeof(Scalar) == sizeof(double) ? "double" : "float";
+  return std::string("Monte Carlo sample (draw + certified hit), ") + pass + ", " + scalar + ", " + build;
+}
+
 // The dispatched kernel at `isa` (skipped where this CPU or build lacks it).
 template <typename Scalar>
 void BM_MonteCarloSimd(benchmark::State& state, Scalar speed, Scalar half, cw::simd::Isa isa) {
@@ -50,6 +59,7 @@ void BM_MonteCarloSimd(benchmark::State& state, Scalar speed, Scalar half, cw::s
   cw::simd::set_isa(before);
   benchmark::DoNotOptimize(hits);
   state.SetItemsProcessed(std::int64_t(first));
+  state.SetLabel(label(speed, cw::simd::isa_name(isa)));
 }
 
 // The header's cw::monte_carlo_count, at this file's flags.
@@ -63,6 +73,7 @@ void BM_MonteCarloHeader(benchmark::State& state, Scalar speed, Scalar half) {
   }
   benchmark::DoNotOptimize(hits);
   state.SetItemsProcessed(std::int64_t(first));
+  state.SetLabel(label(speed, "header at the bench's flags"));
 }
 
 // The block kernel's draw alone (3 Philox blocks, Box-Muller, x0 + F z per sample), active level.
@@ -76,8 +87,11 @@ void BM_MonteCarloDrawSimd(benchmark::State& state) {
     benchmark::DoNotOptimize(out.data());
   }
   state.SetItemsProcessed(std::int64_t(first));
+  state.SetLabel(std::string("Monte Carlo draw alone (Philox, Box-Muller, x0 + F z), double, ") +
+                 cw::simd::isa_name(cw::simd::active_isa()));
 }
 
+// One sample at a time through monte_carlo_sample (the draw on one lane, the header's build).
 void BM_MonteCarloSampleOnly(benchmark::State& state) {
   const auto enc = encounter<double>(0.5, 10.0);
   std::uint64_t i = 0;
@@ -85,6 +99,7 @@ void BM_MonteCarloSampleOnly(benchmark::State& state) {
   for (auto _ : state) sink += cw::monte_carlo_sample(enc, 1u, i++)(0);
   benchmark::DoNotOptimize(sink);
   state.SetItemsProcessed(std::int64_t(i));
+  state.SetLabel("Monte Carlo draw of one sample (monte_carlo_sample), double");
 }
 
 using cw::simd::Isa;

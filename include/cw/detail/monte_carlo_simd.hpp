@@ -72,10 +72,12 @@ inline void mc_mul_hi_lo(__m512i v, __m512i m, __m512i& hi, __m512i& lo) noexcep
 #if defined(__AVX2__)
 /// Philox4x32-10 on vectors of V (an x86 integer vector type) of the lanes' counters: the same
 /// integer operations as the scalar rounds, so the same words.
+/// The three blocks j = 0, 1, 2 (first counter word j) are interleaved: three independent chains
+/// of multiplies, so the rounds do not wait on each other's latency.
 template <typename Tag, typename V, int B>
-inline void mc_philox_vectors(std::uint32_t c0, const std::uint32_t* i0, const std::uint32_t* i1,
+inline void mc_philox_vectors(const std::uint32_t* i0, const std::uint32_t* i1,
                               const std::uint32_t* key0, const std::uint32_t* key1,
-                              std::uint32_t (&w)[4][B]) noexcept {
+                              std::uint32_t (&w)[3][4][B]) noexcept {
   constexpr int kPer = int(sizeof(V) / 4);
   static_assert(B % kPer == 0, "whole vectors");
   auto splat = [](std::uint32_t x) {
@@ -104,29 +106,40 @@ inline void mc_philox_vectors(std::uint32_t c0, const std::uint32_t* i0, const s
   };
   const V m0 = splat(0xD2511F53u), m1 = splat(0xCD9E8D57u);
   for (int v = 0; v < B; v += kPer) {
-    V a = splat(c0), b = splat(0u), c = load(i0 + v), d = load(i1 + v);
-    for (int r = 0; r < 10; ++r) {
-      V hi0, lo0, hi1, lo1;
-      mc_mul_hi_lo<Tag>(a, m0, hi0, lo0);
-      mc_mul_hi_lo<Tag>(c, m1, hi1, lo1);
-      a = eor(eor(hi1, b), splat(key0[r]));
-      c = eor(eor(hi0, d), splat(key1[r]));
-      b = lo1;
-      d = lo0;
+    V a[3], b[3], c[3], d[3];
+    for (int j = 0; j < 3; ++j) {
+      a[j] = splat(std::uint32_t(j));
+      b[j] = splat(0u);
+      c[j] = load(i0 + v);
+      d[j] = load(i1 + v);
     }
-    store(w[0] + v, a);
-    store(w[1] + v, b);
-    store(w[2] + v, c);
-    store(w[3] + v, d);
+    for (int r = 0; r < 10; ++r) {
+      const V k0 = splat(key0[r]), k1 = splat(key1[r]);
+      for (int j = 0; j < 3; ++j) {
+        V hi0, lo0, hi1, lo1;
+        mc_mul_hi_lo<Tag>(a[j], m0, hi0, lo0);
+        mc_mul_hi_lo<Tag>(c[j], m1, hi1, lo1);
+        a[j] = eor(eor(hi1, b[j]), k0);
+        c[j] = eor(eor(hi0, d[j]), k1);
+        b[j] = lo1;
+        d[j] = lo0;
+      }
+    }
+    for (int j = 0; j < 3; ++j) {
+      store(w[j][0] + v, a[j]);
+      store(w[j][1] + v, b[j]);
+      store(w[j][2] + v, c[j]);
+      store(w[j][3] + v, d[j]);
+    }
   }
 }
 #endif
 
-/// Philox4x32-10 (cw/detail/philox.hpp, Salmon et al. 2011) of the counters (c0, 0, i0[l], i1[l])
-/// on every lane; w[k][l] is word k of lane l.
+/// Philox4x32-10 (cw/detail/philox.hpp, Salmon et al. 2011) of the counters (j, 0, i0[l], i1[l]),
+/// j = 0, 1, 2, on every lane; w[j][k][l] is word k of block j of lane l.
 template <typename Tag, int B>
-inline void mc_philox_lanes(std::uint32_t c0, const std::uint32_t* i0, const std::uint32_t* i1,
-                            std::uint32_t k0, std::uint32_t k1, std::uint32_t (&w)[4][B]) noexcept {
+inline void mc_philox_lanes(const std::uint32_t* i0, const std::uint32_t* i1, std::uint32_t k0,
+                            std::uint32_t k1, std::uint32_t (&w)[3][4][B]) noexcept {
   constexpr std::uint32_t kM0 = 0xD2511F53u, kM1 = 0xCD9E8D57u;
   constexpr std::uint32_t kW0 = 0x9E3779B9u, kW1 = 0xBB67AE85u;
   std::uint32_t key0[10], key1[10];  // the round keys
@@ -138,28 +151,30 @@ inline void mc_philox_lanes(std::uint32_t c0, const std::uint32_t* i0, const std
   }
 #if defined(__AVX512F__)
   if constexpr (B % 16 == 0) {
-    return mc_philox_vectors<Tag, __m512i, B>(c0, i0, i1, key0, key1, w);
+    return mc_philox_vectors<Tag, __m512i, B>(i0, i1, key0, key1, w);
   }
 #elif defined(__AVX2__)
   if constexpr (B % 8 == 0) {
-    return mc_philox_vectors<Tag, __m256i, B>(c0, i0, i1, key0, key1, w);
+    return mc_philox_vectors<Tag, __m256i, B>(i0, i1, key0, key1, w);
   }
 #endif
   // Rounds inside the lane loop: its body is straight-line code once they are unrolled.
-  for (int l = 0; l < B; ++l) {
-    std::uint32_t a = c0, b = 0u, c = i0[l], d = i1[l];
-    for (int r = 0; r < 10; ++r) {
-      const std::uint64_t p0 = std::uint64_t(kM0) * a;
-      const std::uint64_t p1 = std::uint64_t(kM1) * c;
-      a = std::uint32_t(p1 >> 32) ^ b ^ key0[r];
-      c = std::uint32_t(p0 >> 32) ^ d ^ key1[r];
-      b = std::uint32_t(p1);
-      d = std::uint32_t(p0);
+  for (int j = 0; j < 3; ++j) {
+    for (int l = 0; l < B; ++l) {
+      std::uint32_t a = std::uint32_t(j), b = 0u, c = i0[l], d = i1[l];
+      for (int r = 0; r < 10; ++r) {
+        const std::uint64_t p0 = std::uint64_t(kM0) * a;
+        const std::uint64_t p1 = std::uint64_t(kM1) * c;
+        a = std::uint32_t(p1 >> 32) ^ b ^ key0[r];
+        c = std::uint32_t(p0 >> 32) ^ d ^ key1[r];
+        b = std::uint32_t(p1);
+        d = std::uint32_t(p0);
+      }
+      w[j][0][l] = a;
+      w[j][1][l] = b;
+      w[j][2][l] = c;
+      w[j][3][l] = d;
     }
-    w[0][l] = a;
-    w[1][l] = b;
-    w[2][l] = c;
-    w[3][l] = d;
   }
 }
 
@@ -282,7 +297,7 @@ inline void mc_draw_lanes(const CoastKernel<Scalar>& k, std::uint64_t first, Sca
     i1[l] = std::uint32_t(i >> 32);
   }
   std::uint32_t w[3][4][B];
-  for (std::uint32_t j = 0; j < 3; ++j) mc_philox_lanes<Tag, B>(j, i0, i1, k.k0, k.k1, w[j]);
+  mc_philox_lanes<Tag, B>(i0, i1, k.k0, k.k1, w);
   // The three Box-Muller pairs in one lane loop: three independent chains of polynomial steps
   // to interleave (one pair per loop leaves the vector units waiting on each step's latency).
   Scalar z[6][B];
@@ -515,14 +530,65 @@ inline void mc_screen_lanes(const CoastKernel<Scalar>& k, const McArcs<Scalar, B
   }
 }
 
+/// The encounter's window and HBR for screening float samples again in double: the same pieces
+/// (exact conversions), cos and sin of their centres computed in double (no table).
+template <typename Scalar>
+CoastKernel<double> mc_double_kernel(const CoastKernel<Scalar>& k) noexcept {
+  CoastKernel<double> d{};
+  d.n = double(k.n);
+  d.hbr = double(k.hbr);
+  d.tau0 = double(k.tau0);
+  d.tau1 = double(k.tau1);
+  d.step = double(k.step);
+  d.count = k.count;
+  d.tabulated = 0;
+  return d;
+}
+
+/// Screens again in double the float samples the float screen left undecided (states[i], the
+/// sample at offset offsets[i]), kMcLanes at a time: 16 eps of the km-sized harmonic terms is
+/// metres in float, so ~10 % of a 20 m HBR's samples are undecided there, and nearly none in
+/// double. The decision is the certified one of the sample's own arc (computed in double from
+/// its float state). Returns the hits; the still undecided offsets go to undecided.
+template <typename Tag, typename Scalar>
+std::uint64_t mc_rescreen_double(const CoastKernel<Scalar>& k, const Scalar (*states)[6],
+                                 const std::uint16_t* offsets, std::size_t held,
+                                 std::uint16_t* undecided, std::size_t* undecided_count) noexcept {
+  constexpr int B = kMcLanes;
+  const CoastKernel<double> kd = mc_double_kernel(k);
+  std::uint64_t hits = 0;
+  std::size_t open = 0;
+  for (std::size_t b = 0; b < held; b += std::size_t(B)) {
+    const std::size_t lanes = held - b < std::size_t(B) ? held - b : std::size_t(B);
+    double x[6][B];
+    for (int l = 0; l < B; ++l) {  // (unused lanes repeat the first sample)
+      const std::size_t i = b + (std::size_t(l) < lanes ? std::size_t(l) : 0u);
+      for (int r = 0; r < 6; ++r) x[r][l] = double(states[i][r]);
+    }
+    McArcs<double, B> h;
+    mc_arcs<Tag, double, B>(x, kd.n, h);
+    std::uint8_t verdict[B];
+    mc_screen_lanes<Tag, double, B>(kd, h, verdict);
+    for (std::size_t l = 0; l < lanes; ++l) {
+      hits += verdict[l] == kMcHit ? 1u : 0u;
+      if (verdict[l] == kMcUndecided) undecided[open++] = offsets[b + l];
+    }
+  }
+  *undecided_count = open;
+  return hits;
+}
+
 /// Draws and screens samples [first, first + count) (count <= kMcChunk): returns the certain
-/// hits and lists the offsets (from first) of the undecided samples in `undecided`.
+/// hits and lists the offsets (from first) of the undecided samples in `undecided`. Float
+/// samples undecided in float are screened again in double (mc_rescreen_double) first.
 template <typename Tag, typename Scalar>
 std::uint64_t mc_screen_chunk(const CoastKernel<Scalar>& k, std::uint64_t first, std::size_t count,
                               std::uint16_t* undecided, std::size_t* undecided_count) noexcept {
   constexpr int B = kMcLanes;
+  constexpr bool kRescreen = sizeof(Scalar) < sizeof(double);
   std::uint64_t hits = 0;
   std::size_t open = 0;
+  Scalar held[kRescreen ? kMcChunk : 1][6];
   for (std::size_t b = 0; b < count; b += std::size_t(B)) {
     Scalar x[6][B];
     mc_draw_lanes<Tag, Scalar, B>(k, first + b, x);
@@ -533,8 +599,17 @@ std::uint64_t mc_screen_chunk(const CoastKernel<Scalar>& k, std::uint64_t first,
     const std::size_t lanes = count - b < std::size_t(B) ? count - b : std::size_t(B);
     for (std::size_t l = 0; l < lanes; ++l) {
       hits += verdict[l] == kMcHit ? 1u : 0u;
-      if (verdict[l] == kMcUndecided) undecided[open++] = std::uint16_t(b + l);
+      if (verdict[l] != kMcUndecided) continue;
+      if constexpr (kRescreen) {
+        for (int r = 0; r < 6; ++r) held[open][r] = x[r][l];
+      }
+      undecided[open++] = std::uint16_t(b + l);
     }
+  }
+  if constexpr (kRescreen) {
+    std::uint16_t offsets[kMcChunk];
+    for (std::size_t i = 0; i < open; ++i) offsets[i] = undecided[i];
+    return hits + mc_rescreen_double<Tag>(k, held, offsets, open, undecided, undecided_count);
   }
   *undecided_count = open;
   return hits;
