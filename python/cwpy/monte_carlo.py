@@ -19,7 +19,7 @@ import functools
 import math
 import sys
 import time
-from typing import Any, Callable, Dict, Iterable, Optional, Tuple, Union
+from typing import Any, Callable, Dict, Iterable, NamedTuple, Optional, Tuple, Union
 
 import numpy as np
 
@@ -160,6 +160,49 @@ def _samples(samples: Any) -> int:
     return k
 
 
+class _RunOptions(NamedTuple):
+    """The checked arguments every Monte Carlo run shares (CW, SS and eccentric)."""
+
+    samples: int
+    window: Tuple[float, float]
+    seed: int
+    chunk: int
+    confidence: float
+
+
+def _run_options(samples: Any, window: Any, seed: Any, chunk_size: Any,
+                 confidence: Any) -> _RunOptions:
+    """``samples``, ``window``, ``seed``, ``chunk_size`` and ``confidence`` checked, in that order
+    (ValueError / TypeError naming the first bad one)."""
+    total = _samples(samples)
+    win = _window(window)
+    seed = _checks.integer(seed, "seed", 0)
+    chunk = _checks.integer(chunk_size, "chunk_size", 1)
+    confidence = _checks.scalar(confidence, "confidence")
+    if not 0.0 < confidence < 1.0:
+        raise ValueError("confidence: must be in (0, 1)")
+    return _RunOptions(total, win, seed, chunk, confidence)
+
+
+def _state_and_covariance(x0: Any, covariance: Any) -> Tuple[np.ndarray, np.ndarray]:
+    """The mean state (6,) and its covariance (6, 6) as float64 arrays (ValueError on a covariance
+    of another shape)."""
+    x = _checks.vec(x0, "x0", 6)
+    p = _checks.f64(covariance, "covariance")
+    if p.shape != (6, 6):
+        raise ValueError(f"covariance: expected shape (6, 6), got {p.shape}")
+    return x, p
+
+
+def _conjunction_hbr(conj: Any, hbr: Any) -> float:
+    """The hard-body radius of a run on a conjunction: ``hbr`` (km) if given, else the message's."""
+    if hbr is None:
+        hbr = conj.hbr
+        if hbr is None:
+            raise ValueError("hbr: the conjunction gives no hard-body radius; pass hbr (km)")
+    return _checks.scalar(hbr, "hbr")
+
+
 def _threads(threads: Optional[int], default: int) -> int:
     if threads is None:
         return default
@@ -171,10 +214,7 @@ def _encounter(x0: Any, covariance: Any, window: Tuple[float, float], n: Any, hb
                burns: Any, max_step: Any) -> Any:
     """The ``_core`` encounter; ``n`` is a resolved model (:func:`model_argument`): the mean motion
     (float) or the bound Schweighart-Sedwick model (the binding's overload)."""
-    x = _checks.vec(x0, "x0", 6)
-    p = _checks.f64(covariance, "covariance")
-    if p.shape != (6, 6):
-        raise ValueError(f"covariance: expected shape (6, 6), got {p.shape}")
+    x, p = _state_and_covariance(x0, covariance)
     plan = None if burns is None or (isinstance(burns, (tuple, list)) and not burns) else burns
     model = n if isinstance(n, _core.SchweighartSedwick) else _checks.scalar(n, "n")
     return _core.monte_carlo_encounter(x, p, window[0], window[1], model,
@@ -332,13 +372,7 @@ def monte_carlo_pc(x0: Any, covariance: Any, window: Any, hbr: float, samples: i
         Ctrl-C (within a few ms of a chunk's C++ loop).
     """
     dynamics = model_argument(n, model)
-    total = _samples(samples)
-    win = _window(window)
-    seed = _checks.integer(seed, "seed", 0)
-    chunk = _checks.integer(chunk_size, "chunk_size", 1)
-    confidence = _checks.scalar(confidence, "confidence")
-    if not 0.0 < confidence < 1.0:
-        raise ValueError("confidence: must be in (0, 1)")
+    total, win, seed, chunk, confidence = _run_options(samples, window, seed, chunk_size, confidence)
     if keep_states:
         need = 48.0 * total
         bound = _limits.get()["max_output_bytes"]
@@ -346,8 +380,7 @@ def monte_carlo_pc(x0: Any, covariance: Any, window: Any, hbr: float, samples: i
             raise ValueError(f"samples: keep_states needs {need:.3g} bytes for {total} states, above "
                              f"max_output_bytes = {bound:.3g} (stream without keep_states, or "
                              "raise it with cwpy.limits.set(max_output_bytes=...))")
-    x = _checks.vec(x0, "x0", 6)
-    p = _checks.f64(covariance, "covariance")
+    x, p = _state_and_covariance(x0, covariance)
     enc = _encounter(x, p, win, dynamics, hbr, _burn_list(burns), max_step)
     portable = client is not None
     build = functools.partial(_rebuilt_encounter, x, p, win,
@@ -582,11 +615,7 @@ def conjunction_encounter(conj: Any, hbr: Any, window: Any
     """(x0, covariance, n, hbr, window) of a :class:`cwpy.Conjunction` for the Pc of one CW
     encounter: the state of :func:`conjunction_cw_state`, the message's HBR unless one is given,
     and :func:`default_conjunction_window` unless a window is given."""
-    if hbr is None:
-        hbr = conj.hbr
-        if hbr is None:
-            raise ValueError("hbr: the conjunction gives no hard-body radius; pass hbr (km)")
-    hbr = _checks.scalar(hbr, "hbr")
+    hbr = _conjunction_hbr(conj, hbr)
     x0, cov, n = conjunction_cw_state(conj)
     if window is None:
         window = default_conjunction_window(conj, hbr, n)

@@ -22,20 +22,17 @@ from typing import Any, Optional, Tuple
 import numpy as np
 
 from . import _checks, _core
-from .monte_carlo import (DEFAULT_CHUNK, MonteCarloPc, ProgressArg, _chief, _samples,
-                          _truth_count,
-                          _window, clopper_pearson, conjunction_cw_state,
-                          default_conjunction_window, monte_carlo_truth, run_chunks)
+from .monte_carlo import (DEFAULT_CHUNK, MonteCarloPc, ProgressArg, _chief, _conjunction_hbr,
+                          _run_options, _state_and_covariance, _truth_count, clopper_pearson,
+                          conjunction_cw_state, default_conjunction_window, monte_carlo_truth,
+                          run_chunks)
 
 __all__ = ["eccentric_monte_carlo_pc", "conjunction_eccentric_monte_carlo_pc", "chief_elements"]
 
 
 def _encounter(x0: Any, covariance: Any, window: Tuple[float, float], n: Any, e: Any, nu0: Any,
                hbr: Any) -> Any:
-    x = _checks.vec(x0, "x0", 6)
-    p = _checks.f64(covariance, "covariance")
-    if p.shape != (6, 6):
-        raise ValueError(f"covariance: expected shape (6, 6), got {p.shape}")
+    x, p = _state_and_covariance(x0, covariance)
     return _core.eccentric_monte_carlo_encounter(x, p, window[0], window[1],
                                                  _checks.scalar(n, "n"), _checks.scalar(e, "e"),
                                                  _checks.scalar(nu0, "nu0"),
@@ -85,15 +82,8 @@ def eccentric_monte_carlo_pc(x0: Any, covariance: Any, window: Any, hbr: float, 
         Naming the parameter (``covariance``, ``hbr``, ``window``, ``e``, ``n``, ``nu0``,
         ``samples``, ``truth_samples``, ``chief``).
     """
-    total = _samples(samples)
-    win = _window(window)
-    seed = _checks.integer(seed, "seed", 0)
-    chunk = _checks.integer(chunk_size, "chunk_size", 1)
-    confidence = _checks.scalar(confidence, "confidence")
-    if not 0.0 < confidence < 1.0:
-        raise ValueError("confidence: must be in (0, 1)")
-    x = _checks.vec(x0, "x0", 6)
-    p = _checks.f64(covariance, "covariance")
+    total, win, seed, chunk, confidence = _run_options(samples, window, seed, chunk_size, confidence)
+    x, p = _state_and_covariance(x0, covariance)
     build = functools.partial(_encounter, x, p, win, n, e, nu0, hbr)
     enc = build()
     k_truth = _truth_count(truth_samples, total)
@@ -153,11 +143,7 @@ def conjunction_eccentric_monte_carlo_pc(conj: Any, samples: int, *, hbr: Option
     from .conjunction import check_conjunction
 
     check_conjunction(conj)
-    if hbr is None:
-        hbr = conj.hbr
-        if hbr is None:
-            raise ValueError("hbr: the conjunction gives no hard-body radius; pass hbr (km)")
-    hbr = _checks.scalar(hbr, "hbr")
+    hbr = _conjunction_hbr(conj, hbr)
     x0, cov, _ = conjunction_cw_state(conj)
     chief = conj.object1.inertial_state()
     n, e, nu0 = chief_elements(chief)
