@@ -1,6 +1,8 @@
 """Thread safety: the batch calls release the GIL; the same batch run from several Python threads,
 and the C++ collision engine with 1 and N threads, give bit-identical results."""
+import sys
 import threading
+import time
 
 import numpy as np
 import pytest
@@ -44,28 +46,50 @@ def _bytes(a):
 
 @pytest.mark.parametrize("name", sorted(BATCHES))
 def test_batch_releases_the_gil(name):
-    """While a long batch runs in a worker thread, the main thread keeps executing Python."""
+    """While a batch's C++ loop runs in a worker thread, the main thread gets the GIL.
+
+    A property, not a race: the switch interval is set far longer than the test, so the
+    interpreter never takes the GIL from the worker, and the main thread can run only where the
+    worker gives it up. A profile hook on the worker marks its calls into ``cwpy._core``; the main
+    thread, each time it runs, looks whether the worker is inside one (then the C++ side released
+    the GIL), else sleeps, handing the GIL back. The worker repeats the batch until the main thread
+    has seen it inside (a loaded machine may not schedule the main thread within one short batch;
+    it is seen within the first few). Held for the whole loop, the main thread would run only
+    outside the ``_core`` calls (numpy's own releases), and the worker would give up at the deadline.
+    """
     x0, t = _inputs()
     call = BATCHES[name]
-    started = threading.Event()
+    in_core = [False]  # the worker is inside a cwpy._core function
+    seen_inside = [False]
     done = threading.Event()
 
-    def worker():
-        started.set()
-        for _ in range(3):
-            call(x0, t)
-        done.set()
+    def mark_core_calls(frame, event, arg):
+        if event.startswith("c_") and getattr(arg, "__module__", None) == "cwpy._core":
+            in_core[0] = event == "c_call"  # c_return / c_exception: out again
 
-    th = threading.Thread(target=worker)
-    th.start()
-    started.wait()
-    ticks = 0
-    while not done.is_set():
-        ticks += 1  # pure Python: needs the GIL
-    th.join()
-    # With the GIL held for the whole C++ loop the main thread would only run at the switch
-    # points between calls (a handful of ticks per switch interval); released, it spins freely.
-    assert ticks > 10_000, f"{name}: only {ticks} Python iterations ran during the batch"
+    def worker():
+        deadline = time.monotonic() + 20.0
+        sys.setprofile(mark_core_calls)
+        try:
+            while not seen_inside[0] and time.monotonic() < deadline:
+                call(x0, t)
+        finally:
+            sys.setprofile(None)
+            done.set()
+
+    interval = sys.getswitchinterval()
+    sys.setswitchinterval(100.0)
+    try:
+        th = threading.Thread(target=worker)
+        th.start()
+        while not (seen_inside[0] or done.is_set()):
+            seen_inside[0] = in_core[0]
+            if not seen_inside[0]:
+                time.sleep(1e-4)  # hands the GIL back to the worker
+        th.join()
+    finally:
+        sys.setswitchinterval(interval)
+    assert seen_inside[0], f"{name}: the main thread never ran during the batch's C++ loop (GIL held)"
 
 
 @pytest.mark.parametrize("name", sorted(BATCHES))
