@@ -28,7 +28,9 @@
 /// (detail/adaptive_gk15.hpp) refines it to a relative error estimate eps^(3/4) (1.8e-12 double,
 /// 6.4e-6 float). The inner probability avoids the erf cancellation of short intervals (see
 /// detail::normal_interval). Where Pc underflows (miss of ~38 sigma in double, ~13 in float) the
-/// result is 0, cleanly.
+/// result is 0, cleanly; where the disk swallows the distribution, hbr - |m| >= k s_x with the
+/// 2D tail exp(-k^2/2) = eps/8 (k = 8.73 double, 6.00 float; detail::disk_swallows), it is
+/// exactly 1, the true value rounded (1 - Pc <= exp(-(hbr - |m|)^2 / (2 s_x^2)) <= eps/8).
 ///
 /// Chan's method (Chan 1997, AAS 97-173; Chan 2008 ch. 5) replaces the ellipse by the circle of
 /// equal area (the "equivalent area" transformation), after which (F) is a Rician integral with

@@ -358,6 +358,85 @@ TEMPLATE_TEST_CASE("Corners: underflow returns 0, tiny sigma gives 0 or 1, huge 
         Approx(expected).epsilon(sizeof(S) == 4 ? 1e-4 : 1e-11));
 }
 
+/// 1 - Pc <= exp(-d^2 / (2 sx^2)), d = hbr - |miss|, sx the major standard deviation (the Gaussian
+/// mass outside the disk of radius d about the mean, bounded by P(sx^2 chi2_2 > d^2)); in long
+/// double from the inputs, independent of the integrator.
+long double swallow_tail_bound(long double xm, long double ym, long double sx, long double hbr) {
+  const long double d = hbr - std::hypot(xm, ym);
+  return std::exp(-d * d / (2.0L * sx * sx));
+}
+
+TEMPLATE_TEST_CASE("Pc is exactly 1 where the disk swallows the distribution",
+                   "[collision_probability]", float, double) {
+  using S = TestType;
+  // The tail bound below eps/4 (the half-spacing of the numbers below 1): the true Pc rounds to 1.
+  // Foster's quadrature alone landed an ulp or two low (the fuzzer: 1 - 1.1e-16 at sigma 1e9, HBR
+  // 1e15; measured on the cases marked below, and 84 of 270 of a scan of HBR/sigma 10..1e16).
+  const long double half_spacing = std::numeric_limits<S>::epsilon() / 4.0L;
+  struct Swallow {
+    double xm, ym, sx, sy, hbr;
+  };
+  const Swallow cases[] = {
+      {3e14, -2e14, 1e9, 1e9, 1e15},       // the fuzzer's scale
+      {0, 0, 1e9, 1e9, 1e15},              // quadrature alone: 1 ulp low in float
+      {0, 0, 1e9, 5e8, 1e11},              // 1 ulp low in double
+      {7e10, 0, 1e9, 1e9, 1e11},           // 2 ulps low in double
+      {0, 0, 1, 1, sizeof(S) == 4 ? 6.1 : 8.8},  // isotropic, just past the bound
+      {0.2, 0, 0.1, 0.1, 1.2},             // d = 10 sx
+      {5, 3, 1, 1e-4, 30},                 // elongated, miss off both axes
+      {0, 40, 2, 1e-3, 100},               // miss along the minor axis, d = 30 sx
+      {1e-73, 0, 1e-75, 1e-76, 2e-73}      // tiny scale (double; float: 0, skipped)
+  };
+  for (const Swallow& c : cases) {
+    if (!(S(c.sy) > S(0)) || !(S(c.hbr) > S(0))) continue;  // outside the type's range
+    CAPTURE(c.xm, c.ym, c.sx, c.sy, c.hbr);
+    REQUIRE(swallow_tail_bound(c.xm, c.ym, c.sx, c.hbr) <= half_spacing);
+    cw::Mat2<S> cov;
+    cov << S(c.sx) * S(c.sx), S(0), S(0), S(c.sy) * S(c.sy);
+    const auto pc = cw::collision_probability_2d<S>(cw::Vec2<S>(S(c.xm), S(c.ym)), cov, S(c.hbr));
+    REQUIRE(pc.ok());
+    CHECK(pc.value == S(1));
+    // Rotated basis: the same encounter, the same exact 1 (where the rotated covariance keeps
+    // its minor axis in the type's precision).
+    if (c.sy < 1e-2 * c.sx) continue;
+    const Eigen::Rotation2D<S> rot{S(0.7)};
+    const cw::Mat2<S> q = rot.toRotationMatrix();
+    const auto turned = cw::collision_probability_2d<S>(q * cw::Vec2<S>(S(c.xm), S(c.ym)),
+                                                        q * cov * q.transpose(), S(c.hbr));
+    REQUIRE(turned.ok());
+    CHECK(turned.value == S(1));
+  }
+  // Chan's series is 1 where its equivalent circle swallows its Rician (isotropic, or the miss on
+  // the major axis). With a miss off the major axis of an elongated covariance it is not (1 - 1 in
+  // both elongated cases above: Pc ~ 0): its equivalent-area approximation fails for R >> sigma_y
+  // (file comment).
+  for (const Swallow& c : cases) {
+    if (!(S(c.sy) > S(0)) || !(c.sx == c.sy || c.ym == 0.0)) continue;
+    cw::Mat2<S> cov;
+    cov << S(c.sx) * S(c.sx), S(0), S(0), S(c.sy) * S(c.sy);
+    const auto chan = cw::collision_probability_2d<S>(cw::Vec2<S>(S(c.xm), S(c.ym)), cov, S(c.hbr),
+                                                      cw::PcMethod::kChan);
+    REQUIRE(chan.ok());
+    CHECK(chan.value == S(1));
+  }
+}
+
+TEMPLATE_TEST_CASE("Pc just short of the swallowing bound is the Rayleigh value, not 1",
+                   "[collision_probability]", float, double) {
+  using S = TestType;
+  // Zero miss, isotropic sigma: Pc = 1 - exp(-R^2 / (2 sigma^2)) (Rayleigh), below the bound's
+  // d = 8.73 sigma (double) / 6.00 sigma (float), where the quadrature still does the work.
+  for (const double r : sizeof(S) == 4 ? std::vector<double>{3.0, 4.0, 5.0}
+                                       : std::vector<double>{5.0, 7.0, 8.5}) {
+    const double expected = -std::expm1(-r * r / 2.0);
+    const auto pc = cw::collision_probability_2d<S>(cw::Vec2<S>::Zero(), cw::Mat2<S>::Identity(), S(r));
+    REQUIRE(pc.ok());
+    CAPTURE(r, double(pc.value) - expected);
+    // measured: 1 eps (double, R = 8.5 sigma), 0.57 eps (float, R = 4 sigma)
+    CHECK(std::abs(double(pc.value) - expected) <= 2.0 * double(std::numeric_limits<S>::epsilon()));
+  }
+}
+
 TEST_CASE("Aspect ratio 1e5: the minor axis is a step, Pc is the chord fraction of the major axis",
           "[collision_probability]") {
   // sigma_y -> 0: Pc -> Int over the chord at y = 0 of the major-axis density, i.e.

@@ -179,7 +179,24 @@ Scalar asin_difference(const EdgeSine<Scalar>& a, const EdgeSine<Scalar>& b, Sca
   return std::atan2(sin_d, ca * cb + a.s * b.s);
 }
 
-/// Foster's integral in principal axes, with the quadrature's error estimate.
+/// True when the disk certainly holds all of the distribution but a mass that rounds away:
+/// 1 - Pc is the Gaussian mass outside the disk, which contains the disk of radius
+/// d = hbr - |miss| about the mean; with |p|^2 <= sx^2 (z1^2 + z2^2) in principal axes that mass is
+/// at most P(sx^2 chi2_2 > d^2) = exp(-d^2 / (2 sx^2)). The floating-point numbers below 1 are
+/// eps/2 apart, so 1 - c rounds to 1 for c <= eps/4; the test asks for c <= eps/8, i.e.
+///     d >= k sx,   k = sqrt(2 ln(8 / eps)) = 8.7319 (double), 6.0036 (float),
+/// the factor 2 a margin for the rounding of k sx (a few ulps: exp(-k^2/2) moves by 1e-13
+/// relative). d is lowered by 2 eps hbr, the most that forming hbr - |miss| can round it up.
+template <typename Scalar>
+bool disk_swallows(const PrincipalMiss<Scalar>& p, Scalar hbr) noexcept {
+  const Scalar eps = std::numeric_limits<Scalar>::epsilon();
+  const Scalar k = std::sqrt(Scalar(2) * std::log(Scalar(8) / eps));
+  const Scalar d = hbr - std::hypot(p.xm, p.ym) - Scalar(2) * eps * hbr;
+  return d >= k * p.sx;
+}
+
+/// Foster's integral in principal axes, with the quadrature's error estimate (exactly 1, with a
+/// zero estimate, where disk_swallows: the quadrature's rounding would leave it an ulp or two low).
 ///
 /// Pc = Int h(t) phi(X(t) / sx) / sx P(|Z - ym/sy| <= h(t)/sy) dt over t in [-pi/2, pi/2], with
 /// the disk's boundary X(t) = xm + r sin t, chord half-height h(t) = r cos t (dX = h dt). The
@@ -193,6 +210,7 @@ Scalar asin_difference(const EdgeSine<Scalar>& a, const EdgeSine<Scalar>& b, Sca
 template <typename Scalar>
 Quadrature<Scalar> foster_principal(const PrincipalMiss<Scalar>& p, Scalar hbr) noexcept {
   constexpr Scalar kInvSqrt2Pi = Scalar(0.398942280401432677939946059934382L);
+  if (disk_swallows(p, hbr)) return {Scalar(1), Scalar(0), true};
   const Scalar eps = std::numeric_limits<Scalar>::epsilon();
   const Scalar r = hbr;
   const Scalar u = -p.xm;  // r sin t0 before clamping
