@@ -33,17 +33,32 @@ struct ArcSample {
   Scalar tau, c, s, f, g, dg;
 };
 
+/// r, r' and the oscillating part osc = -r'' of a harmonic arc at phase tau (c, s = cos, sin tau).
 template <typename Scalar>
-ArcSample<Scalar> arc_sample(const HarmonicArc<Scalar>& h, Scalar tau, Scalar c, Scalar s) noexcept {
+struct ArcPoint {
+  Vec3<Scalar> r, r1, osc;
+};
+
+template <typename Scalar>
+ArcPoint<Scalar> arc_point(const HarmonicArc<Scalar>& h, Scalar tau, Scalar c, Scalar s) noexcept {
   const Vec3<Scalar> osc = h.a * c + h.b * s;
-  const Vec3<Scalar> r = h.p + h.q * tau + osc;
-  const Vec3<Scalar> r1 = h.q - h.a * s + h.b * c;
-  // r'' = -osc
-  return {tau, c, s, r.squaredNorm(), r.dot(r1), r1.squaredNorm() - r.dot(osc)};
+  return {h.p + h.q * tau + osc, h.q - h.a * s + h.b * c, osc};
+}
+
+/// F, g, g' from r, r', r'' = -osc.
+template <typename Scalar>
+ArcSample<Scalar> arc_sample(const ArcPoint<Scalar>& p, Scalar tau, Scalar c, Scalar s) noexcept {
+  return {tau, c, s, p.r.squaredNorm(), p.r.dot(p.r1), p.r1.squaredNorm() - p.r.dot(p.osc)};
 }
 
 template <typename Scalar>
-ArcSample<Scalar> arc_sample(const HarmonicArc<Scalar>& h, Scalar tau) noexcept {
+ArcSample<Scalar> arc_sample(const HarmonicArc<Scalar>& h, Scalar tau, Scalar c, Scalar s) noexcept {
+  return arc_sample(arc_point(h, tau, c, s), tau, c, s);
+}
+
+/// The sample at tau of any arc (HarmonicArc, SsHarmonicArc) from the cos and sin of tau.
+template <typename Scalar, class Arc>
+ArcSample<Scalar> arc_sample(const Arc& h, Scalar tau) noexcept {
   using std::cos;
   using std::sin;
   return arc_sample(h, tau, cos(tau), sin(tau));
@@ -55,6 +70,12 @@ struct ArcBounds {
   Scalar m2, m3, eg, edg;
   Scalar ef;  ///< rounding level of F = |r|^2 over the arc
 };
+
+template <typename Scalar>
+bool bounds_finite(const ArcBounds<Scalar>& bd) noexcept {
+  return std::isfinite(bd.m2) && std::isfinite(bd.m3) && std::isfinite(bd.eg) &&
+         std::isfinite(bd.edg) && std::isfinite(bd.ef);
+}
 
 template <typename Scalar>
 ArcBounds<Scalar> arc_bounds(const HarmonicArc<Scalar>& h, Scalar tmax) noexcept {
@@ -111,8 +132,7 @@ ArcSample<Scalar> range_extremum(const Arc& h, Scalar tau0, Scalar tau1, bool wa
   const ArcBounds<Scalar> bd = arc_bounds(h, tmax);
   // Non-finite bounds (an overflowing arc; the checked entry points reject those first) would
   // make every certificate fail and the bisection run to full depth: sample uniformly only.
-  const bool can_bisect = std::isfinite(bd.m2) && std::isfinite(bd.m3) && std::isfinite(bd.eg) &&
-                          std::isfinite(bd.edg) && std::isfinite(bd.ef);
+  const bool can_bisect = bounds_finite(bd);
   const Scalar span = tau1 - tau0;
   const Scalar target_step = Scalar(kPi / 16);
   const Scalar steps_real = ceil(span / target_step);
@@ -480,39 +500,56 @@ Error check_arc_phase(Scalar n, Scalar t0, Scalar t1) noexcept {
 template <typename Scalar>
 bool harmonic_finite(const HarmonicArc<Scalar>& h, Scalar tmax) noexcept {
   if (!(h.p.allFinite() && h.q.allFinite() && h.a.allFinite() && h.b.allFinite())) return false;
-  const ArcBounds<Scalar> bd = arc_bounds(h, tmax);
-  return std::isfinite(bd.m2) && std::isfinite(bd.m3) && std::isfinite(bd.eg) &&
-         std::isfinite(bd.edg) && std::isfinite(bd.ef);
+  return bounds_finite(arc_bounds(h, tmax));
 }
 
 inline constexpr const char* kArcOverflow =
     "x0: state too large for the scan (|r| + |v| / n overflows the working precision)";
 
+/// The checks every coast arc shares, after the model's: x0 finite, t0 <= t1 finite, and the
+/// phase span at the arc's fastest frequency `w` within the scan's bound.
 template <typename Scalar>
-Error check_arc(const Vec6<Scalar>& x0, Scalar n, Scalar t0, Scalar t1) noexcept {
-  if (const Error e = check_mean_motion(n); !e.ok()) return e;
+Error check_arc_span(const Vec6<Scalar>& x0, Scalar w, Scalar t0, Scalar t1) noexcept {
   if (!x0.allFinite()) return {Status::kInvalidArgument, "x0: initial state must be finite"};
   if (!(std::isfinite(t0) && std::isfinite(t1) && t0 <= t1)) {
     return {Status::kInvalidArgument, "t0, t1: arc bounds must be finite with t0 <= t1 (s)"};
   }
-  return check_arc_phase(n, t0, t1);
+  return check_arc_phase(w, t0, t1);
+}
+
+template <typename Scalar>
+Error check_arc(const Vec6<Scalar>& x0, Scalar n, Scalar t0, Scalar t1) noexcept {
+  if (const Error e = check_mean_motion(n); !e.ok()) return e;
+  return check_arc_span(x0, n, t0, t1);
+}
+
+/// The extremum over [t0, t1] of an arc `h` in the phase tau = w t (range_extremum), in time: t0
+/// and t1 exactly when it is an end point, the value |r(t)| from `position(t)` (the model's
+/// propagate: no cancellation in 1 - cos, x - sin), not from the harmonic form.
+template <typename Scalar, class Arc, class Position>
+Result<ArcExtremum<Scalar>> arc_extremum(const Arc& h, Scalar w, Scalar t0, Scalar t1,
+                                         bool want_max, const Position& position) noexcept {
+  using R = Result<ArcExtremum<Scalar>>;
+  using std::abs;
+  const Scalar tau0 = w * t0, tau1 = w * t1;
+  if (!harmonic_finite(h, abs(tau0) > abs(tau1) ? abs(tau0) : abs(tau1))) {
+    return R::failure(Status::kInvalidArgument, kArcOverflow);
+  }
+  const ArcSample<Scalar> best = range_extremum(h, tau0, tau1, want_max);
+  ArcExtremum<Scalar> out;
+  out.t = best.tau == tau0 ? t0 : (best.tau == tau1 ? t1 : best.tau / w);
+  out.value = position(out.t).norm();
+  return R::success(out);
 }
 
 template <typename Scalar>
 Result<ArcExtremum<Scalar>> range_extremum_checked(const Vec6<Scalar>& x0, Scalar n, Scalar t0,
                                                    Scalar t1, bool want_max) noexcept {
-  using std::sqrt;
   using R = Result<ArcExtremum<Scalar>>;
   if (const Error e = check_arc(x0, n, t0, t1); !e.ok()) return R::failure(e.status, e.message);
-  const HarmonicArc<Scalar> h = harmonic_arc(x0, n);
-  if (!harmonic_finite(h, std::abs(n * t0) > std::abs(n * t1) ? std::abs(n * t0) : std::abs(n * t1))) return R::failure(Status::kInvalidArgument, kArcOverflow);
-  const ArcSample<Scalar> best = range_extremum(h, n * t0, n * t1, want_max);
-  ArcExtremum<Scalar> out;
-  // t0 and t1 exactly when the extremum is an end point.
-  out.t = best.tau == n * t0 ? t0 : (best.tau == n * t1 ? t1 : best.tau / n);
-  // The value from the STM (stm.hpp: no cancellation in 1 - cos, x - sin), not the harmonic form.
-  out.value = propagate(x0, out.t, MeanMotion<Scalar>(n)).template head<3>().norm();
-  return R::success(out);
+  return arc_extremum(harmonic_arc(x0, n), n, t0, t1, want_max, [&](Scalar t) {
+    return Vec3<Scalar>(propagate(x0, t, MeanMotion<Scalar>(n)).template head<3>());
+  });
 }
 
 }  // namespace detail

@@ -337,6 +337,30 @@ struct McLaneSizes {
   Scalar amp[B], size_pab[B], size_q[B];
 };
 
+/// A lane's arc at the phase `mid` (c, s = cos, sin mid): the oscillating part o (r'' = -o), the
+/// position r = p + q mid + o, the velocity d = r' and |d|^2 (the same operations for every test).
+template <typename Scalar>
+struct McPoint {
+  Scalar ox, oy, oz, rx, ry, rz, dx, dy, dz, dd;
+};
+
+template <typename Tag, typename Scalar, int B>
+inline McPoint<Scalar> mc_point(const McArcs<Scalar, B>& h, int l, Scalar mid, Scalar c,
+                                Scalar s) noexcept {
+  McPoint<Scalar> p;
+  p.ox = h.ax[l] * c + h.bx[l] * s;
+  p.oy = h.ay[l] * c + h.by[l] * s;
+  p.oz = h.az[l] * c + h.bz[l] * s;
+  p.rx = h.px[l] + p.ox;
+  p.ry = h.py[l] + h.qy[l] * mid + p.oy;
+  p.rz = p.oz;
+  p.dx = -h.ax[l] * s + h.bx[l] * c;
+  p.dy = h.qy[l] - h.ay[l] * s + h.by[l] * c;
+  p.dz = -h.az[l] * s + h.bz[l] * c;
+  p.dd = p.dx * p.dx + p.dy * p.dy + p.dz * p.dz;
+  return p;
+}
+
 /// The three tests of the file comment of cw/monte_carlo.hpp on the interval of centre `mid`
 /// (cos c, sin s) and half-width `reach` (covering it), for the lanes with active[l]: sets hit[l]
 /// on a certain hit, open[l] where the interval is neither hit nor cleared (0 elsewhere).
@@ -358,12 +382,7 @@ inline void mc_interval_lanes(const CoastKernel<Scalar>& k, const McArcs<Scalar,
   Flag pending = 0;
   // The tangent bound (detail::piece_certainly_clear, the same operations).
   for (int l = 0; l < B; ++l) {
-    const Scalar ox = h.ax[l] * c + h.bx[l] * s, oy = h.ay[l] * c + h.by[l] * s,
-                 oz = h.az[l] * c + h.bz[l] * s;
-    const Scalar rx = h.px[l] + ox, ry = h.py[l] + h.qy[l] * mid + oy, rz = oz;
-    const Scalar dx = -h.ax[l] * s + h.bx[l] * c, dy = h.qy[l] - h.ay[l] * s + h.by[l] * c,
-                 dz = -h.az[l] * s + h.bz[l] * c;
-    const Scalar dd = dx * dx + dy * dy + dz * dz;
+    const auto [ox, oy, oz, rx, ry, rz, dx, dy, dz, dd] = mc_point<Tag>(h, l, mid, c, s);
     // (Divisions by a safe denominator, then the choice: no branch in the lane loops.)
     const Scalar tq = -(rx * dx + ry * dy + rz * dz) / (dd > Scalar(0) ? dd : Scalar(1));
     Scalar t = dd > Scalar(0) ? tq : Scalar(0);
@@ -378,12 +397,7 @@ inline void mc_interval_lanes(const CoastKernel<Scalar>& k, const McArcs<Scalar,
   if (pending == 0) return;
   for (int l = 0; l < B; ++l) {
     // Newton step from the centre to the closest point of the arc.
-    const Scalar ox = h.ax[l] * c + h.bx[l] * s, oy = h.ay[l] * c + h.by[l] * s,
-                 oz = h.az[l] * c + h.bz[l] * s;
-    const Scalar rx = h.px[l] + ox, ry = h.py[l] + h.qy[l] * mid + oy, rz = oz;
-    const Scalar dx = -h.ax[l] * s + h.bx[l] * c, dy = h.qy[l] - h.ay[l] * s + h.by[l] * c,
-                 dz = -h.az[l] * s + h.bz[l] * c;
-    const Scalar dd = dx * dx + dy * dy + dz * dz;
+    const auto [ox, oy, oz, rx, ry, rz, dx, dy, dz, dd] = mc_point<Tag>(h, l, mid, c, s);
     const Scalar g0 = rx * dx + ry * dy + rz * dz;
     // Second derivative of |r|^2 / 2 at the centre: |r'|^2 + r.r'', r'' = -osc.
     const Scalar curv = dd - (rx * ox + ry * oy + rz * oz);

@@ -63,24 +63,14 @@ template <typename Scalar>
 ArcSample<Scalar> arc_sample(const SsHarmonicArc<Scalar>& h, Scalar tau, Scalar c, Scalar s) noexcept {
   using std::cos;
   using std::sin;
-  const HarmonicArc<Scalar>& p = h.plane;
   const Scalar pz = h.rho * tau;
   const Scalar cz = cos(pz), sz = sin(pz);
-  Vec3<Scalar> osc = p.a * c + p.b * s;  // minus the second derivative, in plane
-  Vec3<Scalar> r = p.p + p.q * tau + osc;
-  Vec3<Scalar> r1 = p.q - p.a * s + p.b * c;
+  ArcPoint<Scalar> p = arc_point(h.plane, tau, c, s);  // in plane; z at its own phase
   const Scalar z = h.za * cz + h.zb * sz;
-  r(2) = z;
-  r1(2) = h.rho * (h.zb * cz - h.za * sz);
-  osc(2) = h.rho * h.rho * z;
-  return {tau, c, s, r.squaredNorm(), r.dot(r1), r1.squaredNorm() - r.dot(osc)};
-}
-
-template <typename Scalar>
-ArcSample<Scalar> arc_sample(const SsHarmonicArc<Scalar>& h, Scalar tau) noexcept {
-  using std::cos;
-  using std::sin;
-  return arc_sample(h, tau, cos(tau), sin(tau));
+  p.r(2) = z;
+  p.r1(2) = h.rho * (h.zb * cz - h.za * sz);
+  p.osc(2) = h.rho * h.rho * z;
+  return arc_sample(p, tau, c, s);
 }
 
 /// Derivative bounds of g over |tau| <= tmax and rounding margins (file comment).
@@ -119,9 +109,7 @@ bool harmonic_finite(const SsHarmonicArc<Scalar>& h, Scalar tmax) noexcept {
   if (!(isfinite(h.za) && isfinite(h.zb) && isfinite(h.rho))) return false;
   const HarmonicArc<Scalar>& p = h.plane;
   if (!(p.p.allFinite() && p.q.allFinite() && p.a.allFinite() && p.b.allFinite())) return false;
-  const ArcBounds<Scalar> bd = arc_bounds(h, tmax);
-  return isfinite(bd.m2) && isfinite(bd.m3) && isfinite(bd.eg) && isfinite(bd.edg) &&
-         isfinite(bd.ef);
+  return bounds_finite(arc_bounds(h, tmax));
 }
 
 /// check_arc for an SS model: the model, x0, t0 <= t1 and the phase span w (t1 - t0).
@@ -129,11 +117,7 @@ template <typename Scalar>
 Error check_ss_arc(const Vec6<Scalar>& x0, const SchweighartSedwick<Scalar>& m, Scalar t0,
                    Scalar t1) noexcept {
   if (const Error e = check_model(m); !e.ok()) return e;
-  if (!x0.allFinite()) return {Status::kInvalidArgument, "x0: initial state must be finite"};
-  if (!(std::isfinite(t0) && std::isfinite(t1) && t0 <= t1)) {
-    return {Status::kInvalidArgument, "t0, t1: arc bounds must be finite with t0 <= t1 (s)"};
-  }
-  return check_arc_phase(max_frequency(m), t0, t1);
+  return check_arc_span(x0, max_frequency(m), t0, t1);
 }
 
 /// range_extremum_checked for an SS model: the certified scan on the SS arc, the value from the
@@ -143,19 +127,9 @@ Result<ArcExtremum<Scalar>> ss_range_extremum_checked(const Vec6<Scalar>& x0,
                                                       const SchweighartSedwick<Scalar>& m, Scalar t0,
                                                       Scalar t1, bool want_max) noexcept {
   using R = Result<ArcExtremum<Scalar>>;
-  using std::abs;
   if (const Error e = check_ss_arc(x0, m, t0, t1); !e.ok()) return R::failure(e.status, e.message);
-  const Scalar w = m.in_plane_frequency;
-  const SsHarmonicArc<Scalar> h = ss_harmonic_arc(x0, m);
-  const Scalar tau0 = w * t0, tau1 = w * t1;
-  if (!harmonic_finite(h, abs(tau0) > abs(tau1) ? abs(tau0) : abs(tau1))) {
-    return R::failure(Status::kInvalidArgument, kArcOverflow);
-  }
-  const ArcSample<Scalar> best = range_extremum(h, tau0, tau1, want_max);
-  ArcExtremum<Scalar> out;
-  out.t = best.tau == tau0 ? t0 : (best.tau == tau1 ? t1 : best.tau / w);
-  out.value = propagate(x0, out.t, m).template head<3>().norm();
-  return R::success(out);
+  return arc_extremum(ss_harmonic_arc(x0, m), m.in_plane_frequency, t0, t1, want_max,
+                      [&](Scalar t) { return Vec3<Scalar>(propagate(x0, t, m).template head<3>()); });
 }
 
 }  // namespace detail
