@@ -1,4 +1,5 @@
 // Collision conditions (Strategy II grid), extrema of the range on a coast arc, counts/histograms.
+#include <algorithm>
 #include <cstdint>
 #include <limits>
 #include <string>
@@ -13,41 +14,76 @@ namespace cwpy {
 
 namespace {
 
-Array empty(std::vector<py::ssize_t> shape) { return Array(shape); }
-
 /// Output bytes of one case of collision_map: v0 (3), speed, r_max, t_r_max, y_max, status.
 constexpr double kMapBytesPerCase = 7 * sizeof(double) + sizeof(std::uint8_t);
+
+/// The case counts of a collision_map grid (its three 1-D axes, checked).
+struct MapShape {
+  py::ssize_t theta, phi, tc;
+};
+
+MapShape map_shape(const Array& theta, const Array& phi, const Array& tc) {
+  require_shape(theta, "theta_deg", 1, -1);
+  require_shape(phi, "phi_deg", 1, -1);
+  require_shape(tc, "tc", 1, -1);
+  return {theta.shape(0), phi.shape(0), tc.shape(0)};
+}
+
+/// The output arrays of collision_map, shape (n_theta, n_phi, n_tc) (v0: + (3,)), allocated after
+/// the max_output_bytes check; `dict()` is the binding's result.
+struct MapArrays {
+  Array v0, speed, r_max, t_r_max, y_max;
+  py::array_t<std::uint8_t> status;
+
+  explicit MapArrays(const MapShape& g)  // (v0 is initialized first: the check precedes every allocation)
+      : v0(shape(checked(g), {3})), speed(shape(g)), r_max(shape(g)), t_r_max(shape(g)),
+        y_max(shape(g)), status(shape(g)) {}
+
+  cw::CollisionMapOutput<double> output() {
+    return {v0.mutable_data(),      speed.mutable_data(), r_max.mutable_data(),
+            t_r_max.mutable_data(), y_max.mutable_data(), status.mutable_data()};
+  }
+
+  py::dict dict() const {
+    py::dict d;
+    d["v0"] = v0;
+    d["speed"] = speed;
+    d["r_max"] = r_max;
+    d["t_r_max"] = t_r_max;
+    d["y_max"] = y_max;
+    d["status"] = status;
+    return d;
+  }
+
+ private:
+  /// `g`, unless its output is above max_output_bytes (MemoryError naming the three axes).
+  static const MapShape& checked(const MapShape& g) {
+    check_output_size("theta_deg, phi_deg, tc: " + std::to_string(g.theta) + " x " +
+                          std::to_string(g.phi) + " x " + std::to_string(g.tc) + " cases",
+                      double(g.theta) * double(g.phi) * double(g.tc), kMapBytesPerCase);
+    return g;
+  }
+
+  static std::vector<py::ssize_t> shape(const MapShape& g, std::vector<py::ssize_t> tail = {}) {
+    std::vector<py::ssize_t> out{g.theta, g.phi, g.tc};
+    out.insert(out.end(), tail.begin(), tail.end());
+    return out;
+  }
+};
 
 /// Grid (theta_deg, phi_deg, tc) -> dict of arrays of shape (n_theta, n_phi, n_tc) (v0: + (3,)).
 /// The GIL is released during the scan.
 py::dict collision_map(double r0, const Array& theta, const Array& phi, const Array& tc, double n,
                        unsigned threads) {
-  require_shape(theta, "theta_deg", 1, -1);
-  require_shape(phi, "phi_deg", 1, -1);
-  require_shape(tc, "tc", 1, -1);
-  const py::ssize_t nt = theta.shape(0), np_ = phi.shape(0), nc = tc.shape(0);
-  check_output_size("theta_deg, phi_deg, tc: " + std::to_string(nt) + " x " + std::to_string(np_) +
-                        " x " + std::to_string(nc) + " cases",
-                    double(nt) * double(np_) * double(nc), kMapBytesPerCase);
-  Array v0 = empty({nt, np_, nc, 3}), speed = empty({nt, np_, nc}), r_max = empty({nt, np_, nc}),
-        t_r_max = empty({nt, np_, nc}), y_max = empty({nt, np_, nc});
-  py::array_t<std::uint8_t> status(std::vector<py::ssize_t>{nt, np_, nc});
-  cw::CollisionGrid<double> grid{theta.data(), std::size_t(nt), phi.data(), std::size_t(np_),
-                                 tc.data(),    std::size_t(nc), r0,          n};
-  cw::CollisionMapOutput<double> out{v0.mutable_data(),  speed.mutable_data(),
-                                     r_max.mutable_data(), t_r_max.mutable_data(),
-                                     y_max.mutable_data(), status.mutable_data()};
+  const MapShape g = map_shape(theta, phi, tc);
+  MapArrays arrays(g);
+  cw::CollisionGrid<double> grid{theta.data(), std::size_t(g.theta), phi.data(), std::size_t(g.phi),
+                                 tc.data(),    std::size_t(g.tc),    r0,         n};
+  cw::CollisionMapOutput<double> out = arrays.output();
   raise_if(run_interruptible([&](cw::Cancellation* cancel) {
     return cw::collision_map(grid, out, threads, cancel);
   }));
-  py::dict d;
-  d["v0"] = v0;
-  d["speed"] = speed;
-  d["r_max"] = r_max;
-  d["t_r_max"] = t_r_max;
-  d["y_max"] = y_max;
-  d["status"] = status;
-  return d;
+  return arrays.dict();
 }
 
 py::tuple collision_case(const Array& r0, double tc, double n) {
@@ -114,60 +150,61 @@ py::tuple ss_collision_case(const Array& r0, double tc, const SsModel& model) {
 /// does not apply), threaded with the GIL released, a failed case's status code and NaNs as there.
 py::dict ss_collision_map(double r0, const Array& theta, const Array& phi, const Array& tc,
                           const SsModel& model, unsigned threads) {
-  require_shape(theta, "theta_deg", 1, -1);
-  require_shape(phi, "phi_deg", 1, -1);
-  require_shape(tc, "tc", 1, -1);
+  const MapShape g = map_shape(theta, phi, tc);
   raise_if(cw::check_model(model));
   if (!(std::isfinite(r0) && r0 >= 0.0)) throw py::value_error("r0: sphere radius must be finite and >= 0 (km)");
-  const py::ssize_t nt = theta.shape(0), np_ = phi.shape(0), nc = tc.shape(0);
-  check_output_size("theta_deg, phi_deg, tc: " + std::to_string(nt) + " x " + std::to_string(np_) +
-                        " x " + std::to_string(nc) + " cases",
-                    double(nt) * double(np_) * double(nc), kMapBytesPerCase);
-  Array v0 = empty({nt, np_, nc, 3}), speed = empty({nt, np_, nc}), r_max = empty({nt, np_, nc}),
-        t_r_max = empty({nt, np_, nc}), y_max = empty({nt, np_, nc});
-  py::array_t<std::uint8_t> status(std::vector<py::ssize_t>{nt, np_, nc});
+  MapArrays arrays(g);
   const double *th = theta.data(), *ph = phi.data(), *tcp = tc.data();
-  double *vp = v0.mutable_data(), *sp = speed.mutable_data(), *rp = r_max.mutable_data(),
-         *tp = t_r_max.mutable_data(), *yp = y_max.mutable_data();
-  std::uint8_t* stp = status.mutable_data();
+  const cw::CollisionMapOutput<double> out = arrays.output();
+  const py::ssize_t np_ = g.phi, nc = g.tc;
   (void)threads;  // batch_for picks the thread count (cases are independent)
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  batch_for(nt * np_ * nc, [=, &model](py::ssize_t b, py::ssize_t e) {
+  batch_for(g.theta * np_ * nc, [=, &model](py::ssize_t b, py::ssize_t e) {
     for (py::ssize_t i = b; i < e; ++i) {
       const py::ssize_t k = i % nc, j = (i / nc) % np_, l = i / (nc * np_);
       const auto c = cw::collision_case<double>(cw::sphere_point_rsw(r0, th[l], ph[j]), tcp[k], model);
-      stp[i] = static_cast<std::uint8_t>(c.ok() ? cw::Status::kOk : c.status);
+      out.status[i] = static_cast<std::uint8_t>(c.ok() ? cw::Status::kOk : c.status);
       const cw::CollisionCase<double> v = c.ok() ? c.value : cw::CollisionCase<double>{
           cw::Vec3<double>::Constant(nan), nan, nan, nan, nan, nan};
-      for (int m = 0; m < 3; ++m) vp[3 * i + m] = v.v0(m);
-      sp[i] = v.speed;
-      rp[i] = v.r_max;
-      tp[i] = v.t_r_max;
-      yp[i] = v.y_max;
+      for (int m = 0; m < 3; ++m) out.v0[3 * i + m] = v.v0(m);
+      out.speed[i] = v.speed;
+      out.r_max[i] = v.r_max;
+      out.t_r_max[i] = v.t_r_max;
+      out.y_max[i] = v.y_max;
     }
     return 0;
   });
-  py::dict d;
-  d["v0"] = v0;
-  d["speed"] = speed;
-  d["r_max"] = r_max;
-  d["t_r_max"] = t_r_max;
-  d["y_max"] = y_max;
-  d["status"] = status;
-  return d;
+  return arrays.dict();
 }
 
 /// Cases per stop check of the scans over a map's cases (~0.1 ms).
 constexpr std::size_t kScanGrain = 65536;
 
-/// (count r_max <= limit, count also V0 >= threshold) over flattened arrays.
-py::tuple collision_counts(const Array& r_max, const Array& speed,
-                           const py::array_t<std::uint8_t, py::array::c_style | py::array::forcecast>& status,
+using StatusArray = py::array_t<std::uint8_t, py::array::c_style | py::array::forcecast>;
+
+/// "(a, b, c)", the Python spelling of an array's shape ("(n,)" in 1-D).
+std::string shape_text(const py::array& a) {
+  std::string out = "(";
+  for (py::ssize_t k = 0; k < a.ndim(); ++k) out += (k ? ", " : "") + std::to_string(a.shape(k));
+  return out + (a.ndim() == 1 ? ",)" : ")");
+}
+
+/// The counts and the histogram pair the entries of speed and status with those of r_max by
+/// position, so each must have r_max's shape (TypeError naming it, as require_shape).
+void require_map_shapes(const Array& r_max, const Array& speed, const StatusArray& status) {
+  const auto same = [&r_max](const py::array& a) {
+    return a.ndim() == r_max.ndim() && std::equal(a.shape(), a.shape() + a.ndim(), r_max.shape());
+  };
+  const std::string want = shape_text(r_max) + " (that of r_max)";
+  if (!same(speed)) throw py::type_error("speed: expected an array of shape " + want);
+  if (!same(status)) throw py::type_error("status: expected an array of shape " + want);
+}
+
+/// (count r_max <= limit, count also V0 >= threshold) over arrays of one shape.
+py::tuple collision_counts(const Array& r_max, const Array& speed, const StatusArray& status,
                            double limit, double threshold) {
+  require_map_shapes(r_max, speed, status);
   const auto count = std::size_t(r_max.size());
-  if (std::size_t(speed.size()) != count || std::size_t(status.size()) != count) {
-    throw py::value_error("speed, status: must have as many entries as r_max");
-  }
   cw::CollisionCounts counts;
   raise_if(run_interruptible([&](cw::Cancellation* cancel) {
     return cw::collision_counts(r_max.data(), speed.data(), status.data(), count, limit, threshold,
@@ -176,15 +213,12 @@ py::tuple collision_counts(const Array& r_max, const Array& speed,
   return py::make_tuple(counts.within, counts.fast);
 }
 
-py::array_t<std::int64_t> speed_histogram(
-    const Array& speed, const Array& r_max,
-    const py::array_t<std::uint8_t, py::array::c_style | py::array::forcecast>& status, double limit,
-    const Array& edges) {
+py::array_t<std::int64_t> speed_histogram(const Array& speed, const Array& r_max,
+                                          const StatusArray& status, double limit,
+                                          const Array& edges) {
   require_shape(edges, "edges", 1, -1);
+  require_map_shapes(r_max, speed, status);
   const auto count = std::size_t(r_max.size());
-  if (std::size_t(speed.size()) != count || std::size_t(status.size()) != count) {
-    throw py::value_error("speed, status: must have as many entries as r_max");
-  }
   const auto ne = std::size_t(edges.shape(0));
   std::vector<std::size_t> bins(ne > 1 ? ne - 1 : 0);
   raise_if(cw::speed_histogram(speed.data(), r_max.data(), status.data(), 0, limit, edges.data(), ne,

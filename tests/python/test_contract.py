@@ -322,6 +322,30 @@ def test_histogram_edges():
         m.histogram([1.0])
 
 
+def test_map_counts_need_arrays_of_one_shape():
+    """The private scans behind CollisionMap.count / count_fast / histogram pair speed and status
+    with r_max by position: a shape other than r_max's (even of the same size) is a TypeError."""
+    from cwpy import _core
+
+    m = cwpy.collision_map(1.0, [0.0, 90.0, 180.0], [90.0], [600.0, 1200.0], N, 7000.0)
+    r, v, st = m.r_max, m.v0, m.status
+    assert r.shape == (3, 1, 2)
+    ok = st == 0
+    # numpy's counts of the same arrays: the scans agree where the shapes do
+    assert _core.collision_counts(r, v, st, 2000.0, 1e-3) == (
+        int(np.count_nonzero(ok & (r <= 2000.0))), int(np.count_nonzero(ok & (r <= 2000.0) & (v >= 1e-3))))
+    edges = np.array([0.0, 1e-3, 1.0])
+    assert _core.speed_histogram(v, r, st, 2000.0, edges).tolist() == \
+        np.histogram(v[ok & (r <= 2000.0)], edges)[0].tolist()
+    want = "expected an array of shape (3, 1, 2) (that of r_max)"
+    for speed, status, name in ((v.reshape(6), st, "speed"), (v, st.reshape(3, 2), "status"),
+                                (v[:2], st, "speed"), (v, st[..., :1], "status")):
+        with raises(TypeError, f"{name}: {want}"):
+            _core.collision_counts(r, speed, status, 2000.0, 0.0)
+        with raises(TypeError, f"{name}: {want}"):
+            _core.speed_histogram(speed, r, status, 2000.0, edges)
+
+
 def test_non_positive_collision_times_are_per_case_status():
     m = cwpy.collision_map(1.0, [0.0], [90.0], [-10.0, 0.0, 600.0], N, 7000.0)
     assert m.status[0, 0].tolist() == [1, 1, 0]
