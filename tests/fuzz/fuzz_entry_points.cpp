@@ -366,16 +366,22 @@ void fuzz_checked_results(FuzzedDataProvider& f) {
   cw::Mat2<double> cov;
   const double sx = dbl(f), sy = dbl(f), hbr = dbl(f);
   cov << sx * sx, 0.0, 0.0, sy * sy;
+  // A disk far larger than the covariance around the miss: Pc is exactly 1, the true value
+  // rounded (HBR >> sigma, any size; the issue-13 bug gave 0.34). Foster: in the plane's units
+  // (1 - Pc <= exp(-(hbr - |m|)^2 / (2 sigma_max^2))); Chan: in its equivalent circle's (radius
+  // hbr / sqrt(sx sy), miss |(mx / sx, my / sy)|), where its Rician is the same bound; a miss
+  // along the minor axis of an elongated covariance is beyond Chan's approximation.
+  const double s = std::max(std::abs(sx), std::abs(sy));
+  const bool swallowed = std::isfinite(s) && s > 0 && hbr > 1e3 * s && miss.norm() < 0.5 * hbr;
+  const double root = std::sqrt(std::abs(sx)) * std::sqrt(std::abs(sy));
+  const double hbr_c = hbr / root, miss_c = std::hypot(miss(0) / sx, miss(1) / sy);
+  const bool chan_swallowed = root > 0 && hbr_c > 1e3 && miss_c < 0.5 * hbr_c;
   for (const auto method : {cw::PcMethod::kFoster, cw::PcMethod::kChan}) {
     const auto pc = cw::collision_probability_2d(miss, cov, hbr, method);
     check_failure_shape(pc);
     if (pc.ok()) CHECK(pc.value >= 0.0 && pc.value <= 1.0);
-    // a disk far larger than the covariance around the miss: certain to rounding (HBR >> sigma,
-    // any size; the issue-13 bug gave 0.34). Foster's quadrature may land one ulp below 1
-    // (measured: 1 - 1.1e-16 at sigma 1e9, HBR 1e15), so a few ulps are allowed.
-    const double s = std::max(std::abs(sx), std::abs(sy));
-    if (pc.ok() && std::isfinite(s) && s > 0 && hbr > 1e3 * s && miss.norm() < 0.5 * hbr) {
-      CHECK(pc.value >= 1.0 - 2.0 * std::numeric_limits<double>::epsilon());
+    if (pc.ok() && (method == cw::PcMethod::kFoster ? swallowed : chan_swallowed)) {
+      CHECK(pc.value == 1.0);
     }
   }
   cw::CircularOrbit<double> orbit;
