@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 #include "cw/eccentric_burn.hpp"
 #include "cw/linear_mass.hpp"
@@ -15,67 +16,108 @@
 namespace {
 
 using LD = long double;
-using State = Eigen::Matrix<LD, 7, 1>;  // [x, y, z, vx, vy, vz, nu]
-
 constexpr double kN = 1.1e-3;  // rad/s
 
-/// d/dt of the relative state about a Keplerian chief (cw/yamanaka_ankersen.hpp's equations of
-/// motion) plus the thrust acceleration a, and of the chief's true anomaly.
-State rhs(const State& s, LD n, LD e, const Eigen::Matrix<LD, 3, 1>& a) {
+// The reference: d/dt of the relative state about a Keplerian chief (cw/yamanaka_ankersen.hpp's
+// equations of motion) plus the thrust acceleration, and of the chief's true anomaly, nu' = h/r^2.
+
+/// States [x, y, z, vx, vy, vz] side by side (up to three: one per thrust direction), with the
+/// chief's true anomaly once (it does not depend on the state): each column's arithmetic is that
+/// of its own 7-state RK4, the anomaly's terms evaluated once per stage for all of them.
+using Columns = Eigen::Matrix<LD, 6, Eigen::Dynamic, 0, 6, 3>;
+using Directions = Eigen::Matrix<LD, 3, Eigen::Dynamic, 0, 3, 3>;
+
+struct Anomaly {
+  LD w, wdot, mu_r3;  ///< nu' = w, its rate, mu / r^3
+};
+
+Anomaly anomaly_terms(LD nu, LD n, LD e) {
   const LD ome2 = (1.0L - e) * (1.0L + e);
   const LD k2 = n / (ome2 * std::sqrt(ome2));
-  const LD rho = 1.0L + e * std::cos(s(6));
+  const LD rho = 1.0L + e * std::cos(nu);
   const LD w = k2 * rho * rho;
-  const LD wdot = -2.0L * k2 * k2 * rho * rho * rho * e * std::sin(s(6));
   const LD q = rho / ome2;
-  const LD mu_r3 = n * n * q * q * q;
-  State d;
-  d(0) = s(3);
-  d(1) = s(4);
-  d(2) = s(5);
-  d(3) = (w * w + 2.0L * mu_r3) * s(0) + wdot * s(1) + 2.0L * w * s(4) + a(0);
-  d(4) = -wdot * s(0) + (w * w - mu_r3) * s(1) - 2.0L * w * s(3) + a(1);
-  d(5) = -mu_r3 * s(2) + a(2);
-  d(6) = w;
+  return {w, -2.0L * k2 * k2 * rho * rho * rho * e * std::sin(nu), n * n * q * q * q};
+}
+
+/// d/dt of each column, with the thrust acceleration ve_c a (ve_c column c of `ve`).
+Columns rhs_columns(const Columns& s, const Anomaly& k, const Directions& ve, LD a) {
+  Columns d(6, s.cols());
+  for (Eigen::Index c = 0; c < s.cols(); ++c) {
+    d(0, c) = s(3, c);
+    d(1, c) = s(4, c);
+    d(2, c) = s(5, c);
+    d(3, c) = (k.w * k.w + 2.0L * k.mu_r3) * s(0, c) + k.wdot * s(1, c) + 2.0L * k.w * s(4, c) +
+              ve(0, c) * a;
+    d(4, c) = -k.wdot * s(0, c) + (k.w * k.w - k.mu_r3) * s(1, c) - 2.0L * k.w * s(3, c) +
+              ve(1, c) * a;
+    d(5, c) = -k.mu_r3 * s(2, c) + ve(2, c) * a;
+  }
   return d;
 }
 
-/// RK4 from tau0 to tau1 in `steps` steps; thrust ve mdot / (m0 - mdot tau) when `thrust`.
-State rk4(State s, LD n, LD e, LD tau0, LD tau1, int steps, bool thrust, LD m0, LD mdot,
-          const Eigen::Matrix<LD, 3, 1>& ve) {
+/// RK4 from tau0 to tau1 in `steps` steps of the columns and the anomaly nu; thrust acceleration
+/// ve mdot / (m0 - mdot tau) when `thrust`.
+void rk4(Columns& s, LD& nu, LD n, LD e, LD tau0, LD tau1, int steps, bool thrust, LD m0, LD mdot,
+         const Directions& ve) {
   const LD h = (tau1 - tau0) / steps;
-  auto acc = [&](LD tau) -> Eigen::Matrix<LD, 3, 1> {
-    if (!thrust) return Eigen::Matrix<LD, 3, 1>::Zero();
-    return ve * (mdot / (m0 - mdot * tau));
-  };
+  auto acc = [&](LD tau) -> LD { return thrust ? mdot / (m0 - mdot * tau) : 0.0L; };
   for (int i = 0; i < steps; ++i) {
     const LD t = tau0 + h * i;
-    const State k1 = rhs(s, n, e, acc(t));
-    const State k2 = rhs(s + 0.5L * h * k1, n, e, acc(t + 0.5L * h));
-    const State k3 = rhs(s + 0.5L * h * k2, n, e, acc(t + 0.5L * h));
-    const State k4 = rhs(s + h * k3, n, e, acc(t + h));
+    const Anomaly a1 = anomaly_terms(nu, n, e);
+    const Columns k1 = rhs_columns(s, a1, ve, acc(t));
+    const Anomaly a2 = anomaly_terms(nu + 0.5L * h * a1.w, n, e);
+    const Columns k2 = rhs_columns(s + 0.5L * h * k1, a2, ve, acc(t + 0.5L * h));
+    const Anomaly a3 = anomaly_terms(nu + 0.5L * h * a2.w, n, e);
+    const Columns k3 = rhs_columns(s + 0.5L * h * k2, a3, ve, acc(t + 0.5L * h));
+    const Anomaly a4 = anomaly_terms(nu + h * a3.w, n, e);
+    const Columns k4 = rhs_columns(s + h * k3, a4, ve, acc(t + h));
     s += h / 6.0L * (k1 + 2.0L * k2 + 2.0L * k3 + k4);
+    nu += h / 6.0L * (a1.w + 2.0L * a2.w + 2.0L * a3.w + a4.w);
   }
-  return s;
 }
 
-/// M(t) (6x3) by RK4, column by column (steps of 1e-4 rad of mean phase: the reference's own
-/// error is ~5e-14, measured by halving the step, which scales it by 16 as RK4's h^4 does).
-Eigen::Matrix<LD, 6, 3> rk4_response(LD n, LD e, LD nu0, LD d, LD m0, LD mdot, LD t) {
-  Eigen::Matrix<LD, 6, 3> m;
-  for (int c = 0; c < 3; ++c) {
-    Eigen::Matrix<LD, 3, 1> ve = Eigen::Matrix<LD, 3, 1>::Zero();
-    ve(c) = 1.0L;
-    State s = State::Zero();
-    s(6) = nu0;
-    const LD burn_end = std::min(d, t);
-    s = rk4(s, n, e, 0.0L, burn_end, std::max(8, int(n * burn_end / 1e-4L)), true, m0, mdot, ve);
-    if (t > burn_end) {
-      s = rk4(s, n, e, burn_end, t, std::max(8, int(n * (t - burn_end) / 1e-4L)), false, m0, mdot, ve);
+/// M(t) (6x3, the response to a unit ve along each axis) by RK4 at t = d + coast for each coast
+/// (steps of 1e-4 rad of mean phase: the reference's own error is ~5e-14, measured by halving the
+/// step, which scales it by 16 as RK4's h^4 does). The burn is integrated once for all coasts.
+std::vector<Columns> rk4_responses(LD n, LD e, LD nu0, LD d, LD m0, LD mdot,
+                                   const std::vector<LD>& coasts) {
+  const Directions axes = Eigen::Matrix<LD, 3, 3>::Identity();
+  Columns burnt = Columns::Zero(6, 3);
+  LD nu_end = nu0;
+  rk4(burnt, nu_end, n, e, 0.0L, d, std::max(8, int(n * d / 1e-4L)), true, m0, mdot, axes);
+  std::vector<Columns> out;
+  for (const LD coast : coasts) {
+    Columns s = burnt;
+    LD nu = nu_end;
+    if (coast > 0.0L) {
+      rk4(s, nu, n, e, d, d + coast, std::max(8, int(n * coast / 1e-4L)), false, m0, mdot, axes);
     }
-    m.col(c) = s.head<6>();
+    out.push_back(s);
   }
-  return m;
+  return out;
+}
+
+/// The cases of the Duhamel test: e in {0.05, 0.2, 0.7}, nu0 in {2, -2.5}, burn d in {120, 1500} s,
+/// each seen at the burn's end and after a coast.
+constexpr double kDuhamelM0 = 1000.0, kDuhamelMdot = 0.2;
+const std::vector<LD> kDuhamelCoasts{0.0L, 3000.0L};
+
+/// The RK4 references of those cases in that order (the test's set-up, most of its time), once per
+/// process: for both types when one run has both (ctest runs each in its own process).
+const std::vector<std::vector<Columns>>& duhamel_references() {
+  static const std::vector<std::vector<Columns>> refs = [] {
+    std::vector<std::vector<Columns>> r;
+    for (double e : {0.05, 0.2, 0.7}) {
+      for (double nu0 : {2.0, -2.5}) {
+        for (double d : {120.0, 1500.0}) {
+          r.push_back(rk4_responses(kN, e, nu0, d, kDuhamelM0, kDuhamelMdot, kDuhamelCoasts));
+        }
+      }
+    }
+    return r;
+  }();
+  return refs;
 }
 
 /// Largest entry error in scaled units (position rows times n), over the largest scaled entry.
@@ -93,18 +135,20 @@ double scaled_err(const A& a, const B& b, double n) {
 TEMPLATE_TEST_CASE("eccentric burn: the Duhamel integral against the integrated ODE", "[eccentric_burn]",
                    float, double) {
   using S = TestType;
-  const double m0 = 1000.0, mdot = 0.2;
+  const double m0 = kDuhamelM0, mdot = kDuhamelMdot;
+  const std::vector<std::vector<Columns>>& refs = duhamel_references();
   double worst = 0.0;
+  std::size_t k = 0;
   for (double e : {0.05, 0.2, 0.7}) {
     for (double nu0 : {2.0, -2.5}) {
       for (double d : {120.0, 1500.0}) {
-        for (double coast : {0.0, 3000.0}) {
-          const double t = d + coast;
+        const std::vector<Columns>& ref = refs[k++];
+        for (std::size_t j = 0; j < kDuhamelCoasts.size(); ++j) {
+          const double t = d + double(kDuhamelCoasts[j]);
           const auto m = cw::eccentric_burn_response<S>(S(t), cw::MeanMotion<S>(S(kN)), S(e), S(nu0),
                                                         S(d), S(m0), S(mdot));
           REQUIRE(m.ok());
-          const auto ref = rk4_response(kN, e, nu0, d, m0, mdot, t);
-          worst = std::max(worst, scaled_err(m.value, ref, kN));
+          worst = std::max(worst, scaled_err(m.value, ref[j], kN));
         }
       }
     }
@@ -155,12 +199,12 @@ TEST_CASE("eccentric burn: mid-burn evaluation and the propagated state", "[ecce
                                                            nu0, d, m0, mdot, ve);
   REQUIRE(x.ok());
   // Reference: RK4 of the same ODE with the initial state.
-  State s = State::Zero();
-  s.head<6>() = x0.cast<LD>();
-  s(6) = nu0;
-  s = rk4(s, kN, e, 0.0L, d, 20000, true, m0, mdot, ve.cast<LD>());
-  s = rk4(s, kN, e, d, 2000.0L, 20000, false, m0, mdot, ve.cast<LD>());
-  const double err = (x.value - s.head<6>().cast<double>()).head<3>().norm() / x.value.head<3>().norm();
+  Columns s = x0.cast<LD>();
+  LD nu = nu0;
+  const Directions dir = ve.cast<LD>();
+  rk4(s, nu, kN, e, 0.0L, d, 20000, true, m0, mdot, dir);
+  rk4(s, nu, kN, e, d, 2000.0L, 20000, false, m0, mdot, dir);
+  const double err = (x.value - s.col(0).cast<double>()).head<3>().norm() / x.value.head<3>().norm();
   std::printf("eccentric propagate vs RK4: %.3g\n", err);
   CHECK(err < 1e-14);  // measured 3.6e-16
 }
