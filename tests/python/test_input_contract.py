@@ -254,12 +254,19 @@ def _same(a, b) -> bool:
     return type(a) is type(b)
 
 
+#: The plain-array result of each entry point at its baseline, computed once for all its
+#: parameters (the entry points are deterministic; the 3D Pc ones take seconds a call).
+_PLAIN_RESULTS: dict = {}
+
+
 @pytest.mark.parametrize("fn,fname,param", NUMERIC_CASES)
 def test_unmasked_masked_arrays_equal_plain_arrays(fn, fname, param):
     base = BASELINES[fname]
     v = base[param]
     kwargs = dict(base, **{param: np.ma.array(np.asarray(v, dtype=float), mask=False)})
-    assert _same(_call(fn, kwargs), _call(fn, base))
+    if fname not in _PLAIN_RESULTS:
+        _PLAIN_RESULTS[fname] = _call(fn, base)
+    assert _same(_call(fn, kwargs), _PLAIN_RESULTS[fname])
 
 
 def _finite(r) -> bool:
