@@ -120,7 +120,7 @@ def load(cpp_path, py_path, extra_paths=()):
         per_item = per_iter / items_per_iter
         if name.startswith(SCAN_PER_GRID):
             per_item = per_iter  # one item = the whole grid
-        peer, desc, acc = CPP.get(name, (None, name, None))
+        peer, desc, acc = CPP.get(name, (None, b.get("label") or name, None))
         if b.get("rerun"):
             desc += " (re-run)"
         rows[name] = {"name": name, "desc": desc, "t": per_item, "peer": peer,
