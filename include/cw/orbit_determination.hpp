@@ -88,17 +88,25 @@ Result<Vec3<Scalar>> gibbs(const Vec3<Scalar>& r1, const Vec3<Scalar>& r2, const
     return R::failure(Status::kInvalidArgument,
                       "r1, r2, r3: positions are not coplanar with the centre (not one orbit)");
   }
-  const Scalar n1 = r1.norm(), n2 = r2.norm(), n3 = r3.norm();
+  // stableNorm: |r|^2 underflows for a subnormal position (|(5e-324, 0, 0)| would be 0).
+  const Scalar n1 = r1.stableNorm(), n2 = r2.stableNorm(), n3 = r3.stableNorm();
   const Vec3<Scalar> c12 = r1.cross(r2), c23 = r2.cross(r3), c31 = r3.cross(r1);
   const Vec3<Scalar> nvec = n1 * c23 + n2 * c31 + n3 * c12;
   const Vec3<Scalar> dvec = c12 + c23 + c31;
-  const Scalar nd = nvec.norm() * dvec.norm();
   if (!(dvec.norm() > Scalar(0)) || !(nvec.dot(dvec) > Scalar(0))) {
     return R::failure(Status::kInvalidArgument,
                       "r1, r2, r3: positions are collinear or do not lie on one conic about the centre");
   }
   const Vec3<Scalar> svec = r1 * (n2 - n3) + r2 * (n3 - n1) + r3 * (n1 - n2);
-  const Vec3<Scalar> v2 = sqrt(mu / nd) * (dvec.cross(r2) / n2 + svec);
+  // sqrt(mu / (N D)) as a quotient of square roots of stable norms: N D (and |N|^2) under- or
+  // overflow for a position near the centre (r3 = 5e-324 km: |N| ~ 5e-316, N D ~ 2e-308,
+  // mu / (N D) = inf) while v2 fits.
+  const Scalar scale = sqrt(mu) / (sqrt(nvec.stableNorm()) * sqrt(dvec.stableNorm()));
+  const Vec3<Scalar> v2 = scale * (dvec.cross(r2) / n2 + svec);
+  if (!v2.allFinite()) {
+    return R::failure(Status::kInvalidArgument,
+                      "r1, r2, r3: the velocity at r2 overflows (a position too close to the centre)");
+  }
   return R::success(v2);
 }
 

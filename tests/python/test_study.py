@@ -146,3 +146,10 @@ def test_inertial_round_trip():
 def test_gibbs_errors():
     with pytest.raises(ValueError, match="coplanar"):
         cwpy.gibbs([7000, 0, 0], [0, 7000, 0], [-7000, 0, 10])
+
+
+def test_gibbs_with_a_subnormal_position_matches_mpmath():
+    # r3 = (-5e-324, 0, 0) km: |r3|^2 and N.D underflow in double while v2 fits (the hypothesis
+    # contract test found inf). Reference: the Gibbs formula in 50-digit mpmath, -2.0084524837497e164.
+    v2 = cwpy.gibbs([7000.0, 0, 0], [0, 7000.0, 0], [-5e-324, 0, 0])
+    np.testing.assert_allclose(v2, [0.0, -2.008452483749734e164, 0.0], rtol=1e-14, atol=0)
