@@ -12,8 +12,6 @@
 
 #include <chrono>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <limits>
 #include <string>
 #include <thread>
@@ -23,6 +21,7 @@
 #include "cw/burn.hpp"
 #include "cw/kepler.hpp"
 #include "cw/reference_encounter.hpp"
+#include "encounter_fixture.hpp"
 
 namespace {
 
@@ -30,24 +29,9 @@ using cw::Vec3;
 using cw::Vec6;
 namespace ref = cw::reference;
 
-constexpr double kMu = 398600.4418;
-
-void report(const char* what, double value) {
-  if (std::getenv("CW_TEST_REPORT")) std::fprintf(stderr, "measured %-64s %.3e\n", what, value);
-}
-
-/// Circular orbit of radius a, inclination inc (rad), ascending node raan (rad), argument of
-/// latitude u (rad), inertial state.
-Vec6<double> circular(double a, double inc, double raan, double u) {
-  const double v = std::sqrt(kMu / a);
-  const Vec3<double> node(std::cos(raan), std::sin(raan), 0.0);
-  const Vec3<double> w(std::sin(raan) * std::sin(inc), -std::cos(raan) * std::sin(inc), std::cos(inc));
-  const Vec3<double> along = w.cross(node);
-  Vec6<double> x;
-  x.head<3>() = a * (std::cos(u) * node + std::sin(u) * along);
-  x.tail<3>() = v * (-std::sin(u) * node + std::cos(u) * along);
-  return x;
-}
+using encounter_fixture::circular;
+using encounter_fixture::kMu;
+using encounter_fixture::report;
 
 /// Kepler's closed form: the state x0 propagated by dt (elliptic orbits), with the Lagrange
 /// coefficients in the eccentric-anomaly change (Vallado, 4th ed., sec. 2.3 and Algorithm 8's f, g).

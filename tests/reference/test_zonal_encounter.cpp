@@ -9,13 +9,12 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <cstring>
 
 #include <Eigen/Geometry>
 
 #include "cw/reference_encounter.hpp"
+#include "encounter_fixture.hpp"
 
 namespace {
 
@@ -23,26 +22,12 @@ using cw::Vec3;
 using cw::Vec6;
 namespace ref = cw::reference;
 
-constexpr double kMu = 398600.4418;
+using encounter_fixture::circular;
+using encounter_fixture::kMu;
+using encounter_fixture::report;
 constexpr double kRe = 6378.137;
 constexpr double kJ2 = 1.08262668e-3;
 constexpr double kPi = 3.14159265358979323846;
-
-void report(const char* what, double value) {
-  if (std::getenv("CW_TEST_REPORT")) std::fprintf(stderr, "measured %-64s %.3e\n", what, value);
-}
-
-/// Circular orbit of radius a, inclination inc, node raan, argument of latitude u (rad).
-Vec6<double> circular(double a, double inc, double raan, double u) {
-  const double v = std::sqrt(kMu / a);
-  const Vec3<double> node(std::cos(raan), std::sin(raan), 0.0);
-  const Vec3<double> w(std::sin(raan) * std::sin(inc), -std::cos(raan) * std::sin(inc), std::cos(inc));
-  const Vec3<double> along = w.cross(node);
-  Vec6<double> x;
-  x.head<3>() = a * (std::cos(u) * node + std::sin(u) * along);
-  x.tail<3>() = v * (-std::sin(u) * node + std::cos(u) * along);
-  return x;
-}
 
 ref::EncounterOptions zonal(double j2, double j3 = 0.0, double j4 = 0.0) {
   ref::EncounterOptions o;
