@@ -12,7 +12,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <cstring>
 
 #include "cw/cam.hpp"
@@ -21,47 +20,20 @@
 #include "cw/stm.hpp"
 #include "cw/targeting.hpp"
 
+#include "cam_fixture.hpp"
+
 namespace {
 
-bool report() { return std::getenv("CW_TEST_REPORT") != nullptr; }
+using cam_fixture::options;
+using cam_fixture::report;
+using cam_fixture::vehicle;
 
 /// A fast LEO conjunction (700 km, 10.8 km/s crossing, 60 m miss), sigmas 50-300 m, HBR 20 m.
 template <typename Scalar>
 cw::CamEncounter<Scalar> fast_encounter() {
-  cw::CamEncounter<double> e;
   const double a = 6378.137 + 700.0;
-  e.n = std::sqrt(398600.4418 / (a * a * a));
-  e.v = cw::Vec3<double>(0.2, -7.5, 7.8);
-  cw::Vec3<double> r(0.04, 0.03, 0.035);
-  e.r = r - e.v * (e.v.dot(r) / e.v.squaredNorm());
-  e.v_rot = e.v - cw::Vec3<double>(0.0, 0.0, e.n).cross(e.r);
-  cw::Mat3<double> c;
-  c << 0.05 * 0.05, 0.001, 0.0, 0.001, 0.3 * 0.3, 0.002, 0.0, 0.002, 0.1 * 0.1;
-  e.cov = c;
-  e.hbr = 0.02;
-  cw::CamEncounter<Scalar> out;
-  out.r = e.r.cast<Scalar>();
-  out.v = e.v.cast<Scalar>();
-  out.v_rot = e.v_rot.cast<Scalar>();
-  out.cov = e.cov.cast<Scalar>();
-  out.hbr = Scalar(e.hbr);
-  out.n = Scalar(e.n);
-  return out;
-}
-
-template <typename Scalar>
-cw::ManeuverVehicle<Scalar> vehicle(Scalar dry = Scalar(900)) {
-  return {Scalar(1000), dry, Scalar(0.005), Scalar(0.05), Scalar(2.2), cw::Thruster::kChief};
-}
-
-template <typename Scalar>
-cw::CamOptions<Scalar> options() {
-  cw::CamOptions<Scalar> o;
-  o.pc_max = Scalar(1e-6);
-  o.lead_min = Scalar(600);
-  o.lead_max = Scalar(5400);
-  o.margin = Scalar(60);
-  return o;
+  const double n = std::sqrt(398600.4418 / (a * a * a));
+  return cam_fixture::encounter<Scalar>(n, n, cw::Vec3<double>(0.2, -7.5, 7.8));
 }
 
 /// r_after by coast, linear-mass arc, coast from the back-mapped state (independent of

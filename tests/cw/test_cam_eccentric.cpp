@@ -15,44 +15,29 @@
 #include "cw/eccentric_burn.hpp"
 #include "cw/yamanaka_ankersen.hpp"
 
+#include "cam_fixture.hpp"
+
 namespace {
+
+using cam_fixture::vehicle;
 
 /// A fast conjunction at 7200 km semi-major axis, object 1 at e = 0.2, nu = 1 rad at TCA.
 template <typename Scalar>
 cw::CamEncounter<Scalar> eccentric_encounter(double hbr = 0.02) {
   const double a = 7200.0;
   const double n = std::sqrt(398600.4418 / (a * a * a));
-  const cw::Vec3<double> v(0.3, -6.9, 7.4);
-  const cw::Vec3<double> r0(0.04, 0.03, 0.035);
-  const cw::Vec3<double> r = r0 - v * (v.dot(r0) / v.squaredNorm());
   const double e = 0.2, nu = 1.0;
+  // the RSW frame turns at the true-anomaly rate n (1 + e cos nu)^2 / (1 - e^2)^(3/2)
   const double omega = n * std::pow(1.0 + e * std::cos(nu), 2) / std::pow(1.0 - e * e, 1.5);
-  cw::Mat3<double> c;
-  c << 0.05 * 0.05, 0.001, 0.0, 0.001, 0.3 * 0.3, 0.002, 0.0, 0.002, 0.1 * 0.1;
-  cw::CamEncounter<Scalar> out;
-  out.r = r.cast<Scalar>();
-  out.v = v.cast<Scalar>();
-  out.v_rot = (v - cw::Vec3<double>(0.0, 0.0, omega).cross(r)).cast<Scalar>();
-  out.cov = c.cast<Scalar>();
-  out.hbr = Scalar(hbr);
-  out.n = Scalar(n);
+  auto out = cam_fixture::encounter<Scalar>(n, omega, cw::Vec3<double>(0.3, -6.9, 7.4), hbr);
   out.e = Scalar(e);
   out.nu = Scalar(nu);
   return out;
 }
 
 template <typename Scalar>
-cw::ManeuverVehicle<Scalar> vehicle(Scalar dry = Scalar(900)) {
-  return {Scalar(1000), dry, Scalar(0.005), Scalar(0.05), Scalar(2.2), cw::Thruster::kChief};
-}
-
-template <typename Scalar>
 cw::CamOptions<Scalar> options() {
-  cw::CamOptions<Scalar> o;
-  o.pc_max = Scalar(1e-6);
-  o.lead_min = Scalar(600);
-  o.lead_max = Scalar(4000);
-  o.margin = Scalar(60);
+  cw::CamOptions<Scalar> o = cam_fixture::options<Scalar>(Scalar(4000));
   o.start_samples = 16;
   o.duration_samples = 12;
   return o;

@@ -13,7 +13,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <cstring>
 #include <limits>
 
@@ -21,9 +20,12 @@
 #include "cw/schweighart_sedwick.hpp"
 #include "cw/schweighart_sedwick_burns.hpp"
 
+#include "cam_fixture.hpp"
+
 namespace {
 
-bool report() { return std::getenv("CW_TEST_REPORT") != nullptr; }
+using cam_fixture::report;
+using cam_fixture::vehicle;
 
 constexpr double kMu = 398600.4418;
 constexpr double kRadius = 6378.137 + 700.0;
@@ -33,34 +35,12 @@ constexpr double kInclination = 98.2 * 3.14159265358979323846 / 180.0;
 template <typename Scalar>
 cw::CamEncounter<Scalar> encounter() {
   const double n = std::sqrt(kMu / kRadius) / kRadius;  // the SS model's n, rounded the same way
-  const cw::Vec3<double> v(0.2, -7.5, 7.8);
-  const cw::Vec3<double> r0(0.04, 0.03, 0.035);
-  const cw::Vec3<double> r = r0 - v * (v.dot(r0) / v.squaredNorm());
-  cw::Mat3<double> c;
-  c << 0.05 * 0.05, 0.001, 0.0, 0.001, 0.3 * 0.3, 0.002, 0.0, 0.002, 0.1 * 0.1;
-  cw::CamEncounter<Scalar> out;
-  out.r = r.cast<Scalar>();
-  out.v = v.cast<Scalar>();
-  out.v_rot = (v - cw::Vec3<double>(0.0, 0.0, n).cross(r)).cast<Scalar>();
-  out.cov = c.cast<Scalar>();
-  out.hbr = Scalar(0.02);
-  out.n = Scalar(n);
-  return out;
-}
-
-template <typename Scalar>
-cw::ManeuverVehicle<Scalar> vehicle() {
-  return {Scalar(1000), Scalar(900), Scalar(0.005), Scalar(0.05), Scalar(2.2),
-          cw::Thruster::kChief};
+  return cam_fixture::encounter<Scalar>(n, n, cw::Vec3<double>(0.2, -7.5, 7.8));
 }
 
 template <typename Scalar>
 cw::CamOptions<Scalar> options(double j2) {
-  cw::CamOptions<Scalar> o;
-  o.pc_max = Scalar(1e-6);
-  o.lead_min = Scalar(600);
-  o.lead_max = Scalar(5400);
-  o.margin = Scalar(60);
+  cw::CamOptions<Scalar> o = cam_fixture::options<Scalar>();
   o.start_samples = 16;
   o.duration_samples = 12;
   const auto m = cw::make_schweighart_sedwick<Scalar>(Scalar(kRadius), Scalar(kInclination),
