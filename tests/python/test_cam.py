@@ -181,18 +181,24 @@ def test_design_beats_a_brute_force_grid():
     lo = np.zeros(len(s_all))
     hi = np.full(len(s_all), 20.0 * d.duration)
 
-    def ok(dur):
-        pc, miss = _core.evaluate_cam_burns(r, v, v_rot, np.ascontiguousarray(cov), d.hbr, d.n,
-                                            1000.0, 900.0, 2.2, PC_MAX, 60.0, "foster", s_all,
-                                            dur, np.full(len(s_all), mdot), u_all)
+    def ok(pairs, dur):
+        pc, miss = _core.evaluate_cam_burns(r, v, v_rot, cov, d.hbr, d.n, 1000.0, 900.0, 2.2,
+                                            PC_MAX, 60.0, "foster", s_all[pairs], dur,
+                                            np.full(len(pairs), mdot), u_all[pairs])
         return (pc <= PC_MAX) & (miss >= d.hbr)
 
-    reach = ok(hi)
+    every = np.arange(len(s_all))
+    reach = ok(every, hi)
+    # 40 bisection steps per pair (hi: shortest duration found that meets the requirement). A pair
+    # whose lower end already exceeds the best hi cannot hold the grid's minimum (its hi stays
+    # above its lo), so it is dropped: the minimum is the one of bisecting every pair, bit for bit.
+    live = every[reach]
     for _ in range(40):
-        mid = 0.5 * (lo + hi)
-        good = ok(mid)
-        hi = np.where(good, mid, hi)
-        lo = np.where(good, lo, mid)
+        live = live[lo[live] < hi[reach].min()]
+        mid = 0.5 * (lo[live] + hi[live])
+        good = ok(live, mid)
+        hi[live] = np.where(good, mid, hi[live])
+        lo[live] = np.where(good, lo[live], mid)
     grid_best = mdot * float(hi[reach].min())
     print(f"design {d.propellant:.6g} kg at {d.start_before_tca:.0f} s; grid best "
           f"{grid_best:.6g} kg at {s_all[reach][np.argmin(hi[reach])]:.0f} s "
