@@ -18,10 +18,13 @@
 #include "cw/reference_integrator.hpp"
 #include "cw/linear_mass.hpp"
 
+#include "mass_arc_fixture.hpp"
+
 namespace {
 
 using cw::Vec3;
 using cw::Vec6;
+using mass_arc_fixture::block_err;
 
 class LinearMassBurn final : public cw::reference::Forcing {
  public:
@@ -44,20 +47,10 @@ struct Burn {
   Vec6<double> x0;
 };
 
-double block_err(const Vec6<double>& got, const Vec6<double>& want, int off) {
-  return (got.segment<3>(off) - want.segment<3>(off)).norm() / want.segment<3>(off).norm();
-}
-
 }  // namespace
 
 TEST_CASE("linear-mass closed form matches CVODE", "[linear_mass][cvode]") {
-  const double leo = 1.1e-3;
-  const double mu = 398600.4418, re = 6378.0;
-  const double n220 = std::sqrt(mu / std::pow(re + 220.0, 3));  // dissertation scenario, h = 220 km
-  const double ve3 = 1.7 / std::sqrt(3.0);                       // equal components, v_e = 1.7 km/s
-  Vec6<double> x0a, x0b;
-  x0a << 0.4, -2.1, 1.3, 2e-4, -1.5e-3, 7e-4;
-  x0b << 3.0 * std::sin(0.1), -1.0, 0.5, -3e-3, 1e-3, 2e-3;
+  const auto [leo, n220, ve3, x0a, x0b] = mass_arc_fixture::cases();
   const Burn burns[] = {
       // Marte 1M: M_V = 650 kg, chi = 5 -> M0 = 1.2 M_V = 780 kg, thrust over t_c = 2667 s
       {"h=220 km, Marte 1M-like, t_c = 2667 s", n220, 780.0, 0.05, 2667.0,

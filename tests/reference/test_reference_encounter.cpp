@@ -29,9 +29,7 @@ using cw::Vec3;
 using cw::Vec6;
 namespace ref = cw::reference;
 
-using encounter_fixture::circular;
-using encounter_fixture::kMu;
-using encounter_fixture::report;
+using namespace encounter_fixture;  // kMu, report, circular
 
 /// Kepler's closed form: the state x0 propagated by dt (elliptic orbits), with the Lagrange
 /// coefficients in the eccentric-anomaly change (Vallado, 4th ed., sec. 2.3 and Algorithm 8's f, g).

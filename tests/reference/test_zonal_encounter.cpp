@@ -22,9 +22,7 @@ using cw::Vec3;
 using cw::Vec6;
 namespace ref = cw::reference;
 
-using encounter_fixture::circular;
-using encounter_fixture::kMu;
-using encounter_fixture::report;
+using namespace encounter_fixture;  // kMu, report, circular
 constexpr double kRe = 6378.137;
 constexpr double kJ2 = 1.08262668e-3;
 constexpr double kPi = 3.14159265358979323846;
