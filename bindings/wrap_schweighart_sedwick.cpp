@@ -5,6 +5,7 @@
 #include <string>
 
 #include "common.hpp"
+#include "propagate_rows.hpp"
 #include "cw/schweighart_sedwick.hpp"
 #include "cw/schweighart_sedwick_burns.hpp"
 
@@ -42,22 +43,20 @@ Array ss_stm_batch(const Model& m, const Array& t) {
   return out;
 }
 
+/// (N, 6) states and (N,) times -> (N, 6) states under the model: the output path of
+/// propagate_batch (propagate_rows.hpp), cw::propagate per state.
 Array ss_propagate_batch(const Model& m, const Array& x0, const Array& t) {
   const py::ssize_t count = rows_of(t, "t", 1, -1);
   require_rows(rows_of(x0, "x0", 2, 6), count, "x0");
   require_finite(t, kTimeFinite);
   require_finite(x0, kStateFinite);
-  Array out = new_rows(count, 6);
-  const double* xp = x0.data();
-  const double* tp = t.data();
-  double* op = out.mutable_data();
-  batch_for(count, [=, &m](py::ssize_t b, py::ssize_t e) {
-    for (py::ssize_t i = b; i < e; ++i)
-      Eigen::Map<cw::Vec6<double>>(op + 6 * i) =
-          cw::propagate(cw::Vec6<double>(Eigen::Map<const cw::Vec6<double>>(xp + 6 * i)), tp[i], m);
-    return 0;
-  });
-  return out;
+  auto kernel = [&m](const double* x, const double* tt, double* o, std::size_t rows, cw::simd::Stores) {
+    for (std::size_t i = 0; i < rows; ++i)
+      Eigen::Map<cw::Vec6<double>>(o + 6 * i) =
+          cw::propagate(cw::Vec6<double>(Eigen::Map<const cw::Vec6<double>>(x + 6 * i)), tt[i], m);
+    return all_finite(o, 6 * rows);
+  };
+  return propagate_rows(x0, t, count, std::nullopt, "x0, t, model", kernel);
 }
 
 Array ss_cross_track_batch(const Model& m, const Array& t, double di, double d_node, double u0) {

@@ -1,11 +1,13 @@
 #include <cmath>
 #include <cstring>
+#include <optional>
 
 #include "burn_plan.hpp"
 #include "common.hpp"
 #include "cw/orbit.hpp"
 #include "cw/relative_model.hpp"
 #include "cw/stm.hpp"
+#include "propagate_rows.hpp"
 #include "simd_dispatch.hpp"
 
 namespace cwpy {
@@ -33,16 +35,6 @@ Array stm_batch(double n, const Array& t) {
   return out;
 }
 
-/// The problem flags of states [begin, end) whose output is not all finite (see common.hpp).
-int batch_problem(const double* xp, const double* tp, py::ssize_t begin, py::ssize_t end) {
-  int bad = 0;
-  for (py::ssize_t i = begin; i < end; ++i) {
-    if (!std::isfinite(tp[i])) bad |= kBadTime;
-    if (!all_finite(xp + 6 * i, 6)) bad |= kBadState;
-  }
-  return bad != 0 ? bad : kOverflow;  // finite inputs: the state is beyond float64
-}
-
 /// True if the values of the float64 C-contiguous arrays a and b overlap in memory. (Their sizes
 /// are counted in doubles: pybind11 2.10's itemsize() misreads NumPy 2's descriptor.)
 bool overlaps(const py::array& a, const py::array& b) {
@@ -53,9 +45,9 @@ bool overlaps(const py::array& a, const py::array& b) {
 
 /// The caller's output array of propagate(..., out=): float64, C-contiguous, writeable, count x 6
 /// values (any shape), sharing no memory with the inputs (the kernel reads x0 again for the
-/// rare states it redoes, so even an exact alias is refused).
-Array output_for(const py::object& out, const Array& x0, const Array& t, py::ssize_t count) {
-  if (out.is_none()) return Array({count, py::ssize_t(6)});
+/// rare states it redoes, so even an exact alias is refused). None: nullopt (a fresh output).
+std::optional<Array> output_for(const py::object& out, const Array& x0, const Array& t, py::ssize_t count) {
+  if (out.is_none()) return std::nullopt;
   if (!py::isinstance<py::array>(out)) throw py::type_error("out: expected a numpy.ndarray of float64");
   const auto a = py::reinterpret_borrow<py::array>(out);
   if (!a.dtype().is(py::dtype::of<double>())) throw py::type_error("out: expected dtype float64");
@@ -77,22 +69,11 @@ Array propagate_batch(const Array& x0, const Array& t, double n, const py::objec
   require_shape(t, "t", 1, -1);
   const py::ssize_t count = x0.shape(0);
   if (t.shape(0) != count) throw py::value_error("t: must have one time per state in x0");
-  Array out = output_for(out_obj, x0, t, count);
-  const double* xp = x0.data();
-  const double* tp = t.data();
-  double* op = out.mutable_data();
-  // the chunks of a batch too large for the caches stream their rows to memory (no read for ownership)
-  const auto stores = std::size_t(count) * 6 * sizeof(double) >= cw::simd::kStreamingBytes ? cw::simd::Stores::kStreaming
-                                                                                           : cw::simd::Stores::kCached;
-  const int flags = batch_for(count, [=](py::ssize_t begin, py::ssize_t end) {
-    // cw::propagate per state, vectorized (src/simd), which also tells whether every output is
-    // finite; a non-finite input gives a non-finite output, so the inputs are checked only then.
-    const auto m = std::size_t(end - begin);
-    if (cw::simd::propagate_batch(xp + 6 * begin, tp + begin, n, op + 6 * begin, m, stores)) return 0;
-    return batch_problem(xp, tp, begin, end);
-  });
-  raise_batch_flags(flags, "x0, t, n", "the propagated state");
-  return out;
+  auto kernel = [n](const double* x, const double* tt, double* o, std::size_t m, cw::simd::Stores stores) {
+    // cw::propagate per state, vectorized (src/simd), which also tells whether every output is finite
+    return cw::simd::propagate_batch(x, tt, n, o, m, stores);
+  };
+  return propagate_rows(x0, t, count, output_for(out_obj, x0, t, count), "x0, t, n", kernel);
 }
 
 /// True for a plain numpy.ndarray, not a subclass: an astropy Quantity (an ndarray subclass that
@@ -224,6 +205,8 @@ void wrap_stm(py::module_& m) {
   m.def("stm_batch", &stm_batch, py::arg("n"), py::arg("t"));
   m.def("propagate_batch", &propagate_batch, py::arg("x0"), py::arg("t"), py::arg("n"),
         py::arg("out") = py::none());
+  m.def("release_output_slot", &release_output_slot,
+        "Unmaps the freed batch output kept for reuse (docs/performance.md); returns its bytes (0: none).");
   static PyMethodDef propagate_one_def = {
       "propagate_one", reinterpret_cast<PyCFunction>(reinterpret_cast<void (*)()>(&propagate_one_fastcall)),
       METH_FASTCALL, kPropagateOneDoc};
