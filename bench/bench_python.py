@@ -22,6 +22,7 @@ import math
 import os
 import sys
 import time
+from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 
@@ -196,13 +197,8 @@ def bench_homogeneous():
     record("py.propagate.scalar", per, 1, None, "BM_Propagate<double>",
            "cwpy.propagate(x0, t, n), one state per call: Python call overhead")
     out = cwpy.propagate(x, t, N)
-    per = best(lambda: cwpy.propagate(x, t, N), repeat=5, clock=time.perf_counter) / BATCH
     acc = state_error(out[idx], truth) if mp else None
-    record("py.propagate.batch_1e6", per, BATCH, acc, "py.numpy.propagate.batch_1e6",
-           f"cwpy.propagate on (1e6, 6) states and 1e6 times; wall, {THREADS} threads", clock="wall")
-    per = best(lambda: cwpy.propagate(x, t, N), repeat=5) / BATCH
-    record("py.propagate.batch_1e6.cpu", per, BATCH, acc, "py.numba.propagate.batch_1e6",
-           f"the same, process CPU time summed over its {THREADS} threads", clock="cpu")
+    bench_fresh_output(x, t, acc)
     bench_batch_floor(x, t, out, acc)
     outn = np_propagate(x, t, N)
     per = best(lambda: np_propagate(x, t, N), repeat=3) / BATCH
@@ -222,8 +218,46 @@ def bench_homogeneous():
                         "note": f"cwpy err at t = 1 ms; textbook numpy err {e_np:.1e}"})
 
 
+def bench_fresh_output(x, t, acc):
+    """cwpy.propagate returning a fresh (1e6, 6) output, in the two cases of its reuse slot
+    (docs/performance.md): the caller keeps every output (so each call's memory is new pages), or
+    drops each before the next call (so the slot hands its memory back, already faulted in)."""
+    kept = []
+
+    def fresh_kept():
+        cwpy._core.release_output_slot()  # (untimed: a no-op but for the first call)
+        t0 = time.perf_counter(), time.process_time()
+        kept.append(cwpy.propagate(x, t, N))
+        return time.perf_counter() - t0[0], time.process_time() - t0[1]
+    fresh_kept()  # warm-up
+    wall, cpu = (min(v) for v in zip(*(fresh_kept() for _ in range(7))))
+    kept.clear()
+    per = wall / BATCH
+    record("py.propagate.batch_1e6", per, BATCH, acc, "py.numpy.propagate.batch_1e6",
+           f"cwpy.propagate on (1e6, 6) states and 1e6 times, fresh output, every output kept (new "
+           f"pages each call, no reuse); wall, {THREADS} threads", clock="wall")
+    per = cpu / BATCH
+    record("py.propagate.batch_1e6.cpu", per, BATCH, acc, "py.numba.propagate.batch_1e6",
+           f"the same, process CPU time summed over its {THREADS} threads", clock="cpu")
+    per = best(lambda: cwpy.propagate(x, t, N), repeat=7, clock=time.perf_counter) / BATCH
+    record("py.propagate.batch_1e6.reuse", per, BATCH, acc, "py.propagate.batch_1e6",
+           f"the same, each output dropped before the next call (the reuse slot serves it); wall, "
+           f"{THREADS} threads", clock="wall")
+    per = best(lambda: cwpy.propagate(x, t, N), repeat=7) / BATCH
+    record("py.propagate.batch_1e6.reuse.cpu", per, BATCH, acc, "py.propagate.batch_1e6.cpu",
+           f"the same, process CPU time summed over its {THREADS} threads", clock="cpu")
+
+
+def _copy_halves(dst, src, pool):
+    """np.copyto of src into dst by two threads, one contiguous half each (numpy releases the GIL)."""
+    h = len(src) // 2
+    list(pool.map(lambda s: np.copyto(dst[s], src[s]), (slice(0, h), slice(h, None))))
+    return dst
+
+
 def bench_batch_floor(x, t, out, acc):
-    """cwpy.propagate into a caller's array (out=), and what merely moving the same bytes costs."""
+    """cwpy.propagate into a caller's array (out=), and what merely moving the same bytes costs,
+    into that array and into fresh pages (the floor of a call with a fresh output)."""
     per = best(lambda: cwpy.propagate(x, t, N, out=out), repeat=7, clock=time.perf_counter) / BATCH
     record("py.propagate.batch_1e6.out", per, BATCH, acc, "py.floor.copy_1e6",
            f"cwpy.propagate(x, t, n, out=out) into a preallocated (1e6, 6) array; wall, {THREADS} threads",
@@ -241,6 +275,12 @@ def bench_batch_floor(x, t, out, acc):
     record("py.floor.fresh_output_1e6", per, BATCH, None, None,
            "allocating and first-touching a fresh (1e6, 6) output (what a call without out= pays "
            "before any math), wall, 1 thread", clock="wall")
+    with ThreadPoolExecutor(2) as pool:
+        per = best(lambda: _copy_halves(np.empty_like(x), x, pool), repeat=7, clock=time.perf_counter) / BATCH
+    record("py.floor.fresh_copy_1e6.2t", per, BATCH, None, None,
+           "floor of a fresh-output call: np.copyto of the states into a fresh (1e6, 6) array (numpy's "
+           "huge-page advised allocation), 2 threads, one half each, so each faults its own pages in; wall",
+           clock="wall")
 
 
 def side_by_side(fns, rounds=7, number=5000):

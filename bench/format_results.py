@@ -233,21 +233,26 @@ def issue14_targets(rows):
     check("cwpy.sici batch vs scipy.special.sici (same run, CPU time)", a and b and a / b, 1.5, "x", True,
           f" (max rel. err: cwpy {_err(rows, 'py.sici.batch_1e6')}, scipy {_err(rows, 'py.scipy.sici.batch_1e6')})")
     lines.extend(strategy_ii_targets(t, rows))
-    v, vo = t("py.propagate.batch_1e6"), t("py.propagate.batch_1e6.out")
+    v, vo, vr = t("py.propagate.batch_1e6"), t("py.propagate.batch_1e6.out"), t("py.propagate.batch_1e6.reuse")
     copy, fresh = t("py.floor.copy_1e6"), t("py.floor.fresh_output_1e6")
+    fresh2 = t("py.floor.fresh_copy_1e6.2t")
     floors = []
+    if fresh2:
+        floors.append(f"np.copyto of the same states into a fresh array, 2 threads {1 / fresh2 / 1e6:.3g} M states/s")
     if copy:
         floors.append(f"np.copyto of the same states {1 / copy / 1e6:.3g} M states/s (1 thread)")
     if fresh:
-        floors.append(f"allocating + first-touching a fresh output alone {1 / fresh / 1e6:.3g} M states/s")
+        floors.append(f"allocating + first-touching a fresh output alone {1 / fresh / 1e6:.3g} M states/s (1 thread)")
     why = f"; floors in the same run: {', '.join(floors)}" if floors else ""
-    check("Python batch homogeneous propagate, 2 threads, fresh output", v and 1 / v / 1e6, 100, "M states/s",
-          True, why)
+    check("Python batch homogeneous propagate, 2 threads, fresh output, every output kept (new pages)",
+          v and 1 / v / 1e6, 100, "M states/s", True, why)
     def on_free_cores(cpu_name):
         c = t(cpu_name)
         return (f"; its CPU time summed over the threads is {c * ns:.3g} ns/state, i.e. "
                 f"{THREADS_FREE / c / 1e6:.3g} M states/s on {THREADS_FREE} free cores" if c else "")
     lines[-1] += on_free_cores("py.propagate.batch_1e6.cpu")
+    check("  same, each output dropped before the next call (its memory reused)", vr and 1 / vr / 1e6, 100,
+          "M states/s", True, on_free_cores("py.propagate.batch_1e6.reuse.cpu"))
     check("  same into a caller's array (out=)", vo and 1 / vo / 1e6, 100, "M states/s", True,
           (f"; {vo / copy:.2f}x the time of the np.copyto floor (1 thread)" if vo and copy else "")
           + on_free_cores("py.propagate.batch_1e6.out.cpu"))
