@@ -218,26 +218,46 @@ def bench_homogeneous():
                         "note": f"cwpy err at t = 1 ms; textbook numpy err {e_np:.1e}"})
 
 
-def bench_fresh_output(x, t, acc):
-    """cwpy.propagate returning a fresh (1e6, 6) output, in the two cases of its reuse slot
-    (docs/performance.md): the caller keeps every output (so each call's memory is new pages), or
-    drops each before the next call (so the slot hands its memory back, already faulted in)."""
-    kept = []
-
-    def fresh_kept():
-        cwpy._core.release_output_slot()  # (untimed: a no-op but for the first call)
+def _kept_calls(x, t, kept, count):
+    """(wall, CPU) best of `count` calls of cwpy.propagate(x, t, N), each output kept in `kept`
+    (so no call reuses memory: the slot is emptied before each, untimed)."""
+    def one():
+        cwpy._core.release_output_slot()
         t0 = time.perf_counter(), time.process_time()
         kept.append(cwpy.propagate(x, t, N))
         return time.perf_counter() - t0[0], time.process_time() - t0[1]
-    fresh_kept()  # warm-up
-    wall, cpu = (min(v) for v in zip(*(fresh_kept() for _ in range(7))))
+    return tuple(min(v) for v in zip(*(one() for _ in range(count))))
+
+
+def _recycle_guest_pages(nbytes):
+    """Touch and free nbytes: the guest kernel then hands out pages the host still backs. (This VM's
+    virtio-balloon reports free 2 MiB blocks to the host, which discards them; a page taken from
+    such a block costs a host fault on its first touch, about 10x the guest's own fault.)"""
+    np.ones(nbytes // 8).sum()
+
+
+def bench_fresh_output(x, t, acc):
+    """cwpy.propagate returning a fresh (1e6, 6) output, in the cases of its reuse slot
+    (docs/performance.md): the caller keeps every output (each call's memory is new pages), or
+    drops each before the next call (the slot hands its memory back, already faulted in). New
+    pages are measured twice: taken from memory the guest has just freed (host-backed: the floor
+    of the allocation itself), and as the machine has them (after the mpmath reference above, its
+    free memory may have gone back to the host)."""
+    kept = []
+    wall, cpu = _kept_calls(x, t, kept, 4)
     kept.clear()
-    per = wall / BATCH
-    record("py.propagate.batch_1e6", per, BATCH, acc, "py.numpy.propagate.batch_1e6",
+    record("py.propagate.batch_1e6.cold", wall / BATCH, BATCH, acc, "py.propagate.batch_1e6",
+           f"cwpy.propagate, fresh output, every output kept, new pages as the machine has them (may "
+           f"be host-reclaimed guest memory: docs/performance.md); wall, {THREADS} threads", clock="wall")
+    record("py.propagate.batch_1e6.cold.cpu", cpu / BATCH, BATCH, acc, "py.propagate.batch_1e6.cpu",
+           f"the same, process CPU time summed over its {THREADS} threads", clock="cpu")
+    _recycle_guest_pages(8 * x.nbytes)
+    wall, cpu = _kept_calls(x, t, kept, 7)
+    kept.clear()
+    record("py.propagate.batch_1e6", wall / BATCH, BATCH, acc, "py.numpy.propagate.batch_1e6",
            f"cwpy.propagate on (1e6, 6) states and 1e6 times, fresh output, every output kept (new "
-           f"pages each call, no reuse); wall, {THREADS} threads", clock="wall")
-    per = cpu / BATCH
-    record("py.propagate.batch_1e6.cpu", per, BATCH, acc, "py.numba.propagate.batch_1e6",
+           f"pages each call, no reuse; host-backed guest pages); wall, {THREADS} threads", clock="wall")
+    record("py.propagate.batch_1e6.cpu", cpu / BATCH, BATCH, acc, "py.numba.propagate.batch_1e6",
            f"the same, process CPU time summed over its {THREADS} threads", clock="cpu")
     per = best(lambda: cwpy.propagate(x, t, N), repeat=7, clock=time.perf_counter) / BATCH
     record("py.propagate.batch_1e6.reuse", per, BATCH, acc, "py.propagate.batch_1e6",

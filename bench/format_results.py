@@ -246,6 +246,10 @@ def issue14_targets(rows):
     why = f"; floors in the same run: {', '.join(floors)}" if floors else ""
     check("Python batch homogeneous propagate, 2 threads, fresh output, every output kept (new pages)",
           v and 1 / v / 1e6, 100, "M states/s", True, why)
+    cold = t("py.propagate.batch_1e6.cold")
+    if cold:
+        lines[-1] += (f"; on new pages as the machine had them (guest memory the host may have reclaimed, "
+                      f"docs/performance.md) {1 / cold / 1e6:.3g} M states/s")
     def on_free_cores(cpu_name):
         c = t(cpu_name)
         return (f"; its CPU time summed over the threads is {c * ns:.3g} ns/state, i.e. "
