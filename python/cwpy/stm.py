@@ -76,7 +76,9 @@ def propagate(x0: ArrayLike, t: ArrayLike, n: Optional[Scalar] = None, burns: Op
     Returns
     -------
     ndarray, shape (broadcast(...), 6)
-        ``out`` when given.
+        ``out`` when given. Otherwise a new C-contiguous float64 array; a coast batch of 4 MiB or
+        more gets its memory from the extension (huge pages, reused once freed: docs/performance.md),
+        held alive by its ``base``.
 
     Examples
     --------
