@@ -134,3 +134,15 @@ def test_schweighart_sedwick_messages_unchanged(rng):
     t[9] = np.nan
     with pytest.raises(ValueError, match=r"^t: time must be finite \(s\)$"):
         cwpy.propagate(x, t, model=model)
+
+
+def test_schweighart_sedwick_overflow_is_named():
+    # the shared output path checks the outputs as the CW batch does: x0 = 1e307 km radial drifts
+    # along-track by about 6 (sin nt - nt) x0 ~ -38 x0 (CW; J2 changes it by 4e-4), beyond float64
+    model = cwpy.SchweighartSedwick(radius=6878.0, inclination=np.radians(51.6))
+    t = np.array([6000.0])
+    nt = np.sqrt(398600.4418 / 6878.0**3) * 6000.0
+    y = cwpy.propagate(np.array([[1e300, 0, 0, 0, 0, 0]]), t, model=model)[0, 1]
+    assert y / 1e300 == pytest.approx(6.0 * (np.sin(nt) - nt), rel=1e-3)  # measured 4.0e-4 (the J2 terms)
+    with pytest.raises(ValueError, match=r"^x0, t, model: the propagated state overflows float64"):
+        cwpy.propagate(np.array([[1e307, 0, 0, 0, 0, 0]]), t, model=model)
