@@ -35,7 +35,7 @@ Mapping map_aligned(std::size_t bytes) {
   if (start > lo) munmap(lo, std::size_t(start - lo));
   char* end = start + bytes;
   if (lo + bytes + kHugePage > end) munmap(end, std::size_t(lo + bytes + kHugePage - end));
-  // advice only: without it (THP "never") the buffer is an ordinary one of 4 KiB pages
+  // advice only: where THP is "never" it is ignored, and the buffer is 4 KiB pages
   madvise(start, bytes, MADV_HUGEPAGE);
   return {start, bytes};
 }
