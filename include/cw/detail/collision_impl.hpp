@@ -235,17 +235,23 @@ Vec2<Scalar> component_max(Scalar c0, Scalar c1, Scalar cc, Scalar cs, Scalar ta
 /// Most uniform samples of the shared phase table: an arc of up to 4 pi rad (two orbits) at the
 /// step of range_extremum; a longer arc is scanned by range_extremum itself.
 inline constexpr int kPhaseTableSamples = 65;
+/// The sample loop of the table scan runs over whole blocks of this many samples (so it vectorizes
+/// without a remainder loop); the table repeats its last sample up to the next whole block.
+inline constexpr int kPhaseBlock = 4;
+inline constexpr int kPhaseTableSlots = (kPhaseTableSamples + kPhaseBlock - 1) / kPhaseBlock * kPhaseBlock;
 
 /// The uniform phase samples of the arc [0, tau1], exactly those range_extremum takes (step
 /// tau1 / ceil(tau1 / (pi/16))), with cos and sin of each: they depend on tau1 only, so one table
-/// serves every direction of a grid at one collision time. `count` is 0 when the arc is too long.
+/// serves every direction of a grid at one collision time. `count` is 0 when the arc is too long;
+/// slots count..padded-1 repeat the last sample (F there is F(tau1): never a new maximum).
 template <typename Scalar>
 struct PhaseTable {
   int count = 0;
+  int padded = 0;  ///< count rounded up to a whole kPhaseBlock
   Scalar step = Scalar(0);
-  Scalar tau[kPhaseTableSamples];
-  Scalar c[kPhaseTableSamples];
-  Scalar s[kPhaseTableSamples];
+  Scalar tau[kPhaseTableSlots];
+  Scalar c[kPhaseTableSlots];
+  Scalar s[kPhaseTableSlots];
 };
 
 template <typename Scalar>
@@ -254,6 +260,7 @@ void fill_phase_table(PhaseTable<Scalar>& t, Scalar tau1) noexcept {
   using std::cos;
   using std::sin;
   t.count = 0;
+  t.padded = 0;
   const Scalar steps_real = ceil(tau1 / Scalar(kPi / 16));
   if (!(steps_real <= Scalar(kPhaseTableSamples - 1))) return;  // too long (or not finite)
   const int steps = steps_real < Scalar(1) ? 1 : static_cast<int>(steps_real);
@@ -265,6 +272,12 @@ void fill_phase_table(PhaseTable<Scalar>& t, Scalar tau1) noexcept {
     t.s[j] = sin(tau);
   }
   t.count = steps + 1;
+  t.padded = (t.count + kPhaseBlock - 1) / kPhaseBlock * kPhaseBlock;
+  for (int j = t.count; j < t.padded; ++j) {
+    t.tau[j] = t.tau[steps];
+    t.c[j] = t.c[steps];
+    t.s[j] = t.s[steps];
+  }
 }
 
 /// cos d and sin d for |d| <= pi/16 by their Taylor series (remainder below 2e-21), so a refined
@@ -295,10 +308,15 @@ ArcSample<Scalar> case_sample(const HarmonicArc<Scalar>& h, Scalar tau, Scalar c
 
 /// The maximum at g's single root in [u, w] (g(u) > 0 > g(w), g' certified nonzero there):
 /// Newton from the root of the cubic Hermite interpolant of g (one Newton step on it from the
-/// secant point), kept inside the shrinking bracket (bisection when a step leaves it). Newton
-/// converges quadratically, so once a step is below sqrt(eps) of the width the next one is at
-/// rounding level: the iteration takes that step and stops (F is stationary there, so its value
-/// is exact to rounding). Phases are offsets from u, rotated from u's cos and sin (small_sincos).
+/// secant point), kept inside the shrinking bracket (bisection when a step leaves it). Phases are
+/// offsets from u, rotated from u's cos and sin (small_sincos).
+/// Stop: near the root tau*, F(tau*) - F(d) = g(d)^2 / g'(xi) to first order (F' = 2 g, the
+/// Newton error e = -g / g'), so once g(d)^2 <= eps F(d) |g'(d)| / 16 the sample's F is the maximum
+/// to well below its own rounding (the second-order term, of relative size |g'' e / g'|, is
+/// ~1e-9 there): the iteration returns that F with the phase of one more Newton step (no
+/// evaluation; its error is second order in e, i.e. at rounding). From the Hermite start
+/// (|e| ~ 1e-4 of the step) that is one Newton evaluation. Otherwise, once a step is below sqrt(eps)
+/// of the width the next one is at rounding level: the iteration takes that step and stops.
 template <typename Scalar>
 ArcSample<Scalar> refine_max_in(const HarmonicArc<Scalar>& h, const ArcSample<Scalar>& u,
                                 const ArcSample<Scalar>& w) noexcept {
@@ -307,6 +325,7 @@ ArcSample<Scalar> refine_max_in(const HarmonicArc<Scalar>& h, const ArcSample<Sc
   const Scalar eps = std::numeric_limits<Scalar>::epsilon();
   const Scalar width = w.tau - u.tau;
   const Scalar near = sqrt(eps) * width;
+  const Scalar stationary = eps / Scalar(16);
   auto at = [&](Scalar off) {
     Scalar cd, sd;
     small_sincos(off, cd, sd);
@@ -329,6 +348,10 @@ ArcSample<Scalar> refine_max_in(const HarmonicArc<Scalar>& h, const ArcSample<Sc
   for (int it = 0; it < 16; ++it) {
     if (x.g > Scalar(0)) lo = d; else if (x.g < Scalar(0)) hi = d; else break;
     Scalar next = d - x.g / x.dg;
+    if (x.g * x.g <= stationary * x.f * abs(x.dg)) {  // F(d) is the maximum to rounding
+      if (next >= lo && next <= hi) x.tau = u.tau + next;
+      break;
+    }
     const bool last = abs(next - d) <= near;
     if (!(next >= lo && next <= hi)) next = (lo + hi) / Scalar(2);
     if (next == d) break;
@@ -375,6 +398,31 @@ TableBounds<Scalar> table_bounds(const HarmonicArc<Scalar>& h, Scalar tmax) noex
   return t;
 }
 
+/// F = |r|^2 of a collision case's arc at every slot of the table, a block of kPhaseBlock slots at
+/// a time in Eigen arrays (packet math: the loop is vectorized whatever the compiler makes of
+/// scalar code), and the index of the first largest sample (F is finite: table_bounds).
+template <typename Scalar>
+int table_samples(const HarmonicArc<Scalar>& h, const PhaseTable<Scalar>& t, Scalar* f) noexcept {
+  using Block = Eigen::Array<Scalar, kPhaseBlock, 1>;
+  using In = Eigen::Map<const Block>;
+  const Scalar p0 = h.p(0), p1 = h.p(1), q1 = h.q(1);
+  const Scalar a0 = h.a(0), a1 = h.a(1), a2 = h.a(2), b0 = h.b(0), b1 = h.b(1), b2 = h.b(2);
+  Block top = Block::Zero();  // F >= 0
+  for (int j0 = 0; j0 < t.padded; j0 += kPhaseBlock) {
+    const In c(t.c + j0), s(t.s + j0), tau(t.tau + j0);
+    const Block rx = p0 + a0 * c + b0 * s;
+    const Block ry = p1 + q1 * tau + a1 * c + b1 * s;
+    const Block rz = a2 * c + b2 * s;
+    const Block fj = rx * rx + ry * ry + rz * rz;
+    Eigen::Map<Block>(f + j0) = fj;
+    top = top.max(fj);
+  }
+  const Scalar m = top.maxCoeff();
+  int j = 0;
+  while (j + 1 < t.count && f[j] != m) ++j;
+  return j;
+}
+
 /// Maximum of F = |r|^2 over the table's arc [0, tau1] for a collision case's arc (case_sample;
 /// cw/collision.hpp "Grids"). F at every sample; then, per interval [u, w] of width h:
 ///  - skipped when max(F(u), F(w)) + mf h^2 / 8 (the linear interpolant's error) + rounding is
@@ -389,26 +437,10 @@ ArcSample<Scalar> table_range_max(const HarmonicArc<Scalar>& h, const PhaseTable
                                   const TableBounds<Scalar>& bd) noexcept {
   using std::abs;
   constexpr int kMaxDepth = 40;
-  Scalar f[kPhaseTableSamples];
-  f[0] = Scalar(0);  // (count >= 2 always; this tells the compiler f[0] is set)
-  const Scalar p0 = h.p(0), p1 = h.p(1), q1 = h.q(1);
-  const Scalar a0 = h.a(0), a1 = h.a(1), a2 = h.a(2), b0 = h.b(0), b1 = h.b(1), b2 = h.b(2);
+  Scalar f[kPhaseTableSlots];
   const int count = t.count;
-  for (int j = 0; j < count; ++j) {  // independent samples: vectorizes
-    const Scalar c = t.c[j], s = t.s[j];
-    const Scalar rx = p0 + a0 * c + b0 * s;
-    const Scalar ry = p1 + q1 * t.tau[j] + a1 * c + b1 * s;
-    const Scalar rz = a2 * c + b2 * s;
-    f[j] = rx * rx + ry * ry + rz * rz;
-  }
-  int jbest = 0;
-  Scalar fbest = f[0];
-  for (int j = 1; j < count; ++j) {
-    if (f[j] > fbest) {
-      fbest = f[j];
-      jbest = j;
-    }
-  }
+  const int jbest = table_samples(h, t, f);
+  const Scalar fbest = f[jbest];
   ArcSample<Scalar> best{t.tau[jbest], t.c[jbest], t.s[jbest], fbest, Scalar(0), Scalar(0)};
   // (the last interval may be a few ulp wider than the step)
   const Scalar grow = Scalar(1.0001);
