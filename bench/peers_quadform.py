@@ -10,6 +10,11 @@ product (directions x 6 monomials) @ (6 x samples) evaluates every direction at 
 r(t) is sampled every second on [0, t_c] (the plain numpy peer's step); r_max is the largest
 sample, so it is short of the continuous maximum by up to ~|r''| (0.5 s)^2 / 2.
 
+The product is taken a block of `DIRECTION_BLOCK` directions at a time: the whole (2701, k)
+product of one t_c is ~45 MB, which goes to memory and back before its max is taken, while a
+block's (32, k) product stays in cache (7x less CPU time on this machine, same r_max bits; 16-128
+directions per block were measured, 32 was the fastest).
+
 Run as a script it times the scan on one thread (OPENBLAS_NUM_THREADS=1 etc. are set before
 numpy is imported) and writes r_max to a .npy file: bench_python.py calls `measure`, which runs it
 in a child process so that the BLAS of the parent keeps its own thread setting.
@@ -47,6 +52,9 @@ def sphere_rsw(theta_deg, phi_deg, r0):
     return np.stack([d[..., 1], -d[..., 0], d[..., 2]], -1).reshape(-1, 3)
 
 
+DIRECTION_BLOCK = 32
+
+
 def quadform_scan(theta_deg, phi_deg, tc, n, r0=3.0, step=1.0):
     """r_max (km), shape (n_theta, n_phi, n_tc): max over t = 0, step, ..., <= t_c of |r(t)|."""
     rp = sphere_rsw(theta_deg, phi_deg, r0)
@@ -62,8 +70,10 @@ def quadform_scan(theta_deg, phi_deg, tc, n, r0=3.0, step=1.0):
         k = int(np.floor(t_c / step)) + 1
         a = rr_t[:k] + rv_t[:k] @ m  # r(t_k) = A_k r0
         q = np.einsum("kji,kjl->kil", a, a)  # Q_k = A_k^T A_k
-        f = mono @ q[:, iu[0], iu[1]].T  # (P, k): |r(t_k)|^2 for every direction
-        out[:, j] = np.sqrt(f.max(axis=1))
+        q6 = np.ascontiguousarray(q[:, iu[0], iu[1]].T)  # (6, k)
+        for p0 in range(0, mono.shape[0], DIRECTION_BLOCK):  # |r(t_k)|^2, a block of directions
+            out[p0:p0 + DIRECTION_BLOCK, j] = (mono[p0:p0 + DIRECTION_BLOCK] @ q6).max(axis=1)
+    np.sqrt(out, out=out)
     return out.reshape(len(theta_deg), len(phi_deg), len(tc))
 
 
