@@ -382,10 +382,17 @@ def bench_scan():
     record(f"py.collision_map.grid_{total}.threads{threads}", wall, 1, 0.0,
            "py.numpy.scan_1s.grid", f"exact continuous r_max, wall time per grid; count(610 km) = "
            f"{count} (README: 971849)", clock="wall")
-    cpu1 = best(lambda: cwpy.collision_map(3.0, theta, phi, tc, N, a=RADIUS, threads=1), repeat=2)
+    # cwpy on one thread and the quadratic-form numpy peer alternately, the best of each (the
+    # machine may be shared: alternating spreads its load over both)
+    cpu1, peer = float("inf"), None
+    for _ in range(SCAN_ROUNDS):
+        cpu1 = min(cpu1, best(lambda: cwpy.collision_map(3.0, theta, phi, tc, N, a=RADIUS,
+                                                         threads=1), repeat=1))
+        peer = quadform_round(theta, phi, tc, peer)
     record(f"py.collision_map.grid_{total}.threads1", cpu1, 1, 0.0, "py.numpy.scan_1s.grid",
-           "exact continuous r_max, one thread, CPU time per grid")
-    bench_scan_quadform(theta, phi, tc, m)
+           f"exact continuous r_max, one thread, CPU time per grid (best of {SCAN_ROUNDS}, "
+           f"alternating with the quadratic-form peer)")
+    record_quadform(peer, m)
     # numpy 1-s sampling: every 10th collision time (cost ~ tc, so the subset keeps the mix),
     # extrapolated to the whole grid
     sub = tc[::10]
@@ -407,10 +414,19 @@ def bench_scan():
           file=sys.stderr)
 
 
-def bench_scan_quadform(theta, phi, tc, exact_map):
-    """The quadratic-form numpy scan (bench/peers_quadform.py), whole grid, one thread."""
+SCAN_ROUNDS = 3
+
+
+def quadform_round(theta, phi, tc, kept):
+    """One run of the quadratic-form numpy scan (bench/peers_quadform.py), whole grid, one thread;
+    returns (r_max, CPU s) of the faster of this run and `kept`."""
     import peers_quadform
     r_max, cpu, _ = peers_quadform.measure(theta, phi, tc, N)
+    return (r_max, cpu) if kept is None or cpu < kept[1] else kept
+
+
+def record_quadform(peer, exact_map):
+    r_max, cpu = peer
     exact = exact_map.r_max
     ok = np.isfinite(exact)
     err = float(np.max(np.abs(r_max[ok] - exact[ok])))
@@ -419,9 +435,9 @@ def bench_scan_quadform(theta, phi, tc, exact_map):
     RECORDS.append({"name": "py.numpy.quadform_1s.grid", "seconds_per_item": cpu, "items": 1,
                     "accuracy": rel, "peer": None, "clock": "cpu",
                     "note": f"|r|^2 = r0^T Q(t) r0, one 3x3 form per (t, t_c), a matrix product over"
-                            f" the 2701 directions, t every 1 s; whole grid, one thread; r_max short"
-                            f" by up to {err:.2e} km; count flips: {flips[610.0]} at 610 km,"
-                            f" {flips[2000.0]} at 2000 km"})
+                            f" the 2701 directions in blocks of 32, t every 1 s; whole grid, one"
+                            f" thread, best of {SCAN_ROUNDS}; r_max short by up to {err:.2e} km;"
+                            f" count flips: {flips[610.0]} at 610 km, {flips[2000.0]} at 2000 km"})
     print(f"  numpy quadratic-form scan {cpu:.2f} s CPU, err {rel:.1e}", file=sys.stderr)
 
 
