@@ -451,6 +451,25 @@ ArcSample<Scalar> table_range_max(const HarmonicArc<Scalar>& h, const PhaseTable
     int depth;
   };
   Node stack[kMaxDepth + 2];
+  // Whether [u0, w0] (at bisection depth `depth`) needs no halving: it cannot hold the maximum,
+  // g has no root in it, g has a certified single root (refined when a maximum), F is constant to
+  // rounding on it, or the depth limit or an overflowed sample ends the search.
+  auto settled = [&](const ArcSample<Scalar>& u0, const ArcSample<Scalar>& w0, int depth) {
+    const Scalar width = w0.tau - u0.tau;
+    const Scalar w2 = width * width / Scalar(8) * grow;
+    if (depth > 0 && (u0.f > w0.f ? u0.f : w0.f) + bd.mf * w2 + rounding_f < best.f) return true;
+    if (certified_nonzero(u0.g, w0.g, bd.m2 * w2 + bd.eg)) return true;  // no root of g
+    if (certified_nonzero(u0.dg, w0.dg, bd.m3 * w2 + bd.edg)) {        // a single root
+      if (u0.g > Scalar(0) && w0.g < Scalar(0)) {
+        const ArcSample<Scalar> m = refine_max_in(h, u0, w0);
+        if (m.f > best.f) best = m;
+      }
+      return true;
+    }
+    const Scalar gu = abs(u0.g), gw = abs(w0.g);  // constant to rounding (range_extremum)
+    if (Scalar(2) * ((gu > gw ? gu : gw) + bd.m2 * w2 + bd.eg) * width <= bd.ef) return true;
+    return depth >= kMaxDepth || !(std::isfinite(u0.g) && std::isfinite(w0.g));
+  };
   int have = -1;  // index of the sample held in `w` (adjacent intervals share an end)
   ArcSample<Scalar> u{}, w{};
   for (int j = 0; j + 1 < count; ++j) {
@@ -458,26 +477,13 @@ ArcSample<Scalar> table_range_max(const HarmonicArc<Scalar>& h, const PhaseTable
     u = have == j ? w : case_sample(h, t.tau[j], t.c[j], t.s[j]);
     w = case_sample(h, t.tau[j + 1], t.c[j + 1], t.s[j + 1]);
     have = j + 1;
+    if (settled(u, w, 0)) continue;
     int top = 0;
-    Node nd{u, w, 0};
-    for (bool first = true; first || top > 0; first = false) {
-      if (!first) nd = stack[--top];
-      const Scalar width = nd.w.tau - nd.u.tau;
-      const Scalar w2 = width * width / Scalar(8) * grow;
-      if (nd.depth > 0 && (nd.u.f > nd.w.f ? nd.u.f : nd.w.f) + bd.mf * w2 + rounding_f < best.f) continue;
-      if (certified_nonzero(nd.u.g, nd.w.g, bd.m2 * w2 + bd.eg)) continue;  // no root of g
-      if (certified_nonzero(nd.u.dg, nd.w.dg, bd.m3 * w2 + bd.edg)) {      // a single root
-        if (nd.u.g > Scalar(0) && nd.w.g < Scalar(0)) {
-          const ArcSample<Scalar> m = refine_max_in(h, nd.u, nd.w);
-          if (m.f > best.f) best = m;
-        }
-        continue;
-      }
-      const Scalar gu = abs(nd.u.g), gw = abs(nd.w.g);  // constant to rounding (range_extremum)
-      if (Scalar(2) * ((gu > gw ? gu : gw) + bd.m2 * w2 + bd.eg) * width <= bd.ef) continue;
-      if (nd.depth >= kMaxDepth) continue;
-      if (!(std::isfinite(nd.u.g) && std::isfinite(nd.w.g))) continue;
-      const Scalar half = width / Scalar(2);
+    stack[top++] = Node{u, w, 0};
+    while (top > 0) {  // bisection (rare: neither certificate holds at the table step)
+      const Node nd = stack[--top];
+      if (nd.depth > 0 && settled(nd.u, nd.w, nd.depth)) continue;
+      const Scalar half = (nd.w.tau - nd.u.tau) / Scalar(2);
       Scalar cd, sd;
       small_sincos(half, cd, sd);
       const ArcSample<Scalar> mid = case_sample(h, nd.u.tau + half, nd.u.c * cd - nd.u.s * sd,
