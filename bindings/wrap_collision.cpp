@@ -91,50 +91,39 @@ py::tuple collision_case(const Array& r0, double tc, double n) {
   return py::make_tuple(to_array(c.v0), c.speed, c.r_max, c.t_r_max, c.y_max, c.t_y_max);
 }
 
-py::tuple range_extremum(const Array& x0, double n, double t0, double t1, bool want_max) {
+using SsModel = cw::SchweighartSedwick<double>;
+
+/// The Python model argument as the C++ model: the mean motion n (rad/s) for CW, the
+/// Schweighart-Sedwick model as it is.
+cw::MeanMotion<double> model_of(double n) { return cw::MeanMotion<double>(n); }
+const SsModel& model_of(const SsModel& model) { return model; }
+
+/// (t, value) of max |r| (want_max) or min |r| over [t0, t1] on the coast arc from x0.
+template <class ModelArg>
+py::tuple range_extremum(const Array& x0, const ModelArg& model, double t0, double t1, bool want_max) {
   const cw::Vec6<double> x = vec6(x0, "x0");
-  const auto r = value_or_raise(want_max ? cw::max_range<double>(x, t0, t1, cw::MeanMotion<double>(n))
-                                         : cw::closest_approach<double>(x, t0, t1, cw::MeanMotion<double>(n)));
+  const auto& m = model_of(model);
+  const auto r = value_or_raise(want_max ? cw::max_range<double>(x, t0, t1, m)
+                                         : cw::closest_approach<double>(x, t0, t1, m));
   return py::make_tuple(r.t, r.value);
 }
 
-py::tuple max_radial(const Array& x0, double n, double t0, double t1) {
-  const auto r = value_or_raise(cw::max_radial<double>(vec6(x0, "x0"), t0, t1, cw::MeanMotion<double>(n)));
+/// (t, value) of the largest radial coordinate over [t0, t1] on the coast arc from x0.
+template <class ModelArg>
+py::tuple max_radial(const Array& x0, const ModelArg& model, double t0, double t1) {
+  const auto r = value_or_raise(cw::max_radial<double>(vec6(x0, "x0"), t0, t1, model_of(model)));
   return py::make_tuple(r.t, r.value);
 }
 
 /// (t, value) of the extremum `kind` over [t0, t1] with the burn plan (cw::plan_extremum).
-py::tuple plan_extremum(cw::PlanExtremumKind kind, const Array& x0, double n, double t0, double t1,
-                        py::handle burns, double max_step) {
+template <class ModelArg>
+py::tuple plan_extremum(cw::PlanExtremumKind kind, const Array& x0, const ModelArg& model, double t0,
+                        double t1, py::handle burns, double max_step) {
   const cw::Vec6<double> x = vec6(x0, "x0");
   const cw::BurnPlan<double> plan = plan_from(burns);
+  const auto& m = model_of(model);
   const auto r = run_interruptible([&](cw::Cancellation* cancel) {
-    return cw::plan_extremum(x, t0, t1, cw::MeanMotion(n), plan, kind, max_step, cancel);
-  });
-  const auto& e = value_or_raise(r);
-  return py::make_tuple(e.t, e.value);
-}
-
-using SsModel = cw::SchweighartSedwick<double>;
-
-py::tuple ss_range_extremum(const Array& x0, const SsModel& model, double t0, double t1, bool want_max) {
-  const cw::Vec6<double> x = vec6(x0, "x0");
-  const auto r = value_or_raise(want_max ? cw::max_range<double>(x, t0, t1, model)
-                                         : cw::closest_approach<double>(x, t0, t1, model));
-  return py::make_tuple(r.t, r.value);
-}
-
-py::tuple ss_max_radial(const Array& x0, const SsModel& model, double t0, double t1) {
-  const auto r = value_or_raise(cw::max_radial<double>(vec6(x0, "x0"), t0, t1, model));
-  return py::make_tuple(r.t, r.value);
-}
-
-py::tuple ss_plan_extremum(cw::PlanExtremumKind kind, const Array& x0, const SsModel& model, double t0,
-                           double t1, py::handle burns, double max_step) {
-  const cw::Vec6<double> x = vec6(x0, "x0");
-  const cw::BurnPlan<double> plan = plan_from(burns);
-  const auto r = run_interruptible([&](cw::Cancellation* cancel) {
-    return cw::plan_extremum(x, t0, t1, model, plan, kind, max_step, cancel);
+    return cw::plan_extremum(x, t0, t1, m, plan, kind, max_step, cancel);
   });
   const auto& e = value_or_raise(r);
   return py::make_tuple(e.t, e.value);
@@ -248,20 +237,20 @@ void wrap_collision(py::module_& m) {
   m.def("collision_case", &ss_collision_case, py::arg("r0"), py::arg("tc"), py::arg("model"));
   m.def("collision_map", &ss_collision_map, py::arg("r0"), py::arg("theta_deg"), py::arg("phi_deg"),
         py::arg("tc"), py::arg("model"), py::arg("threads"));
-  m.def("range_extremum", &range_extremum, py::arg("x0"), py::arg("n"), py::arg("t0"),
+  m.def("range_extremum", &range_extremum<double>, py::arg("x0"), py::arg("n"), py::arg("t0"),
         py::arg("t1"), py::arg("want_max"));
-  m.def("max_radial", &max_radial, py::arg("x0"), py::arg("n"), py::arg("t0"), py::arg("t1"));
+  m.def("max_radial", &max_radial<double>, py::arg("x0"), py::arg("n"), py::arg("t0"), py::arg("t1"));
   py::enum_<cw::PlanExtremumKind>(m, "PlanExtremumKind", "Which extremum over a burn plan.")
       .value("min_range", cw::PlanExtremumKind::kMinRange, "closest approach, min |r|")
       .value("max_range", cw::PlanExtremumKind::kMaxRange, "max |r|")
       .value("max_radial", cw::PlanExtremumKind::kMaxRadial, "max of the radial coordinate x");
-  m.def("plan_extremum", &plan_extremum, py::arg("kind"), py::arg("x0"), py::arg("n"),
+  m.def("plan_extremum", &plan_extremum<double>, py::arg("kind"), py::arg("x0"), py::arg("n"),
         py::arg("t0"), py::arg("t1"), py::arg("burns"), py::arg("max_step"));
-  m.def("plan_extremum", &ss_plan_extremum, py::arg("kind"), py::arg("x0"), py::arg("model"),
+  m.def("plan_extremum", &plan_extremum<SsModel>, py::arg("kind"), py::arg("x0"), py::arg("model"),
         py::arg("t0"), py::arg("t1"), py::arg("burns"), py::arg("max_step"));
-  m.def("range_extremum", &ss_range_extremum, py::arg("x0"), py::arg("model"), py::arg("t0"),
+  m.def("range_extremum", &range_extremum<SsModel>, py::arg("x0"), py::arg("model"), py::arg("t0"),
         py::arg("t1"), py::arg("want_max"));
-  m.def("max_radial", &ss_max_radial, py::arg("x0"), py::arg("model"), py::arg("t0"), py::arg("t1"));
+  m.def("max_radial", &max_radial<SsModel>, py::arg("x0"), py::arg("model"), py::arg("t0"), py::arg("t1"));
   m.def("collision_counts", &collision_counts, py::arg("r_max"), py::arg("speed"),
         py::arg("status"), py::arg("limit"), py::arg("threshold"));
   m.def("speed_histogram", &speed_histogram, py::arg("speed"), py::arg("r_max"), py::arg("status"),
