@@ -314,7 +314,8 @@ ArcSample<Scalar> case_sample(const HarmonicArc<Scalar>& h, Scalar tau, Scalar c
 /// Newton error e = -g / g'), so once g(d)^2 <= eps F(d) |g'(d)| / 16 the sample's F is the maximum
 /// to well below its own rounding (the second-order term, of relative size |g'' e / g'|, is
 /// ~1e-9 there): the iteration returns that F with the phase of one more Newton step (no
-/// evaluation; its error is second order in e, i.e. at rounding). From the Hermite start
+/// evaluation; its error is second order in e, i.e. at rounding; c, s, g, dg of the result are
+/// then those of the evaluated phase: callers use its tau and f only). From the Hermite start
 /// (|e| ~ 1e-4 of the step) that is one Newton evaluation. Otherwise, once a step is below sqrt(eps)
 /// of the width the next one is at rounding level: the iteration takes that step and stops.
 template <typename Scalar>
