@@ -10,6 +10,10 @@
 
 #include "cw/detail/phase_kernel.hpp"
 
+/// Inlined whatever the compiler's size heuristics say: a kernel's per-block helpers (transposes,
+/// phase_sincos) left out of line pass their registers through the stack (and vzeroupper) per call.
+#define CW_SIMD_INLINE inline __attribute__((always_inline))
+
 namespace cw::detail {
 
 /// True for instruction sets whose xsimd::fms is one fused operation (FMA3 on AVX2; xsimd 8.1's
@@ -52,14 +56,12 @@ xsimd::batch_bool<double, A> needs_libm(const xsimd::batch<double, A>& x) noexce
   return !(xsimd::abs(x) <= xsimd::batch<double, A>(kPhaseMax));
 }
 
-/// phase_sincos per lane: sincos_omc, and sincos_omc_libm in the lanes beyond it, so each lane's
-/// result depends on its own phase only.
+/// The lanes of k whose phase needs std::sin, std::cos (needs_libm) redone with sincos_omc_libm.
+/// Out of line: rare, and its stack round trip must not be part of the kernels' inner loops.
 template <class A>
-SinCosOmc<xsimd::batch<double, A>> phase_sincos(const xsimd::batch<double, A>& x) noexcept {
+[[gnu::noinline]] void patch_libm_lanes(const xsimd::batch<double, A>& x, SinCosOmc<xsimd::batch<double, A>>& k) noexcept {
   using B = xsimd::batch<double, A>;
   constexpr std::size_t W = B::size;
-  SinCosOmc<B> k = sincos_omc<B>(x);
-  if (!xsimd::any(needs_libm<A>(x))) return k;
   alignas(64) double xs[W], ss[W], cs[W], os[W];
   x.store_aligned(xs);
   k.s.store_aligned(ss);
@@ -72,7 +74,16 @@ SinCosOmc<xsimd::batch<double, A>> phase_sincos(const xsimd::batch<double, A>& x
     cs[l] = m.c;
     os[l] = m.omc;
   }
-  return {B::load_aligned(ss), B::load_aligned(cs), B::load_aligned(os)};
+  k = {B::load_aligned(ss), B::load_aligned(cs), B::load_aligned(os)};
+}
+
+/// phase_sincos per lane: sincos_omc, and sincos_omc_libm in the lanes beyond it, so each lane's
+/// result depends on its own phase only.
+template <class A>
+CW_SIMD_INLINE SinCosOmc<xsimd::batch<double, A>> phase_sincos(const xsimd::batch<double, A>& x) noexcept {
+  SinCosOmc<xsimd::batch<double, A>> k = sincos_omc<xsimd::batch<double, A>>(x);
+  if (xsimd::any(needs_libm<A>(x))) patch_libm_lanes<A>(x, k);
+  return k;
 }
 
 }  // namespace simd

@@ -118,7 +118,7 @@ constexpr auto lane_order() noexcept {
 
 /// c[j] = component j of the W rows at `rows` (6W doubles, any alignment).
 template <class A>
-inline void load_rows(const double* rows, xsimd::batch<double, A> (&c)[6]) noexcept {
+CW_SIMD_INLINE void load_rows(const double* rows, xsimd::batch<double, A> (&c)[6]) noexcept {
   using B = xsimd::batch<double, A>;
   constexpr std::size_t W = B::size;
   B v[6];
@@ -157,7 +157,7 @@ inline void load_rows(const double* rows, xsimd::batch<double, A> (&c)[6]) noexc
 
 /// Half H's register of pair P (components 2P, 2P + 1) from the component registers.
 template <class A, std::size_t H, std::size_t P>
-inline xsimd::batch<double, A> pair_from_components(const xsimd::batch<double, A> (&c)[6]) noexcept {
+CW_SIMD_INLINE xsimd::batch<double, A> pair_from_components(const xsimd::batch<double, A> (&c)[6]) noexcept {
   constexpr std::size_t W = xsimd::batch<double, A>::size;
   return xsimd::select(lanes_where<A, OddLane>(), xsimd::swizzle(c[2 * P + 1], lane_order<A, PairOrder<W, H, 2 * P + 1>>()),
                        xsimd::swizzle(c[2 * P], lane_order<A, PairOrder<W, H, 2 * P>>()));
@@ -165,7 +165,7 @@ inline xsimd::batch<double, A> pair_from_components(const xsimd::batch<double, A
 
 /// Half H's register K of rows from its three pair registers.
 template <class A, std::size_t K>
-inline xsimd::batch<double, A> row_register(const xsimd::batch<double, A> (&pr)[3]) noexcept {
+CW_SIMD_INLINE xsimd::batch<double, A> row_register(const xsimd::batch<double, A> (&pr)[3]) noexcept {
   constexpr std::size_t W = xsimd::batch<double, A>::size;
   return xsimd::select(lanes_where<A, FromPair<W, K, 1>>(), pr[1],
                        xsimd::select(lanes_where<A, FromPair<W, K, 2>>(), pr[2], pr[0]));
@@ -173,7 +173,7 @@ inline xsimd::batch<double, A> row_register(const xsimd::batch<double, A> (&pr)[
 
 /// The inverse of load_rows: v[k] = the k-th register of the W rows of components c.
 template <class A>
-inline void rows_of(const xsimd::batch<double, A> (&c)[6], xsimd::batch<double, A> (&v)[6]) noexcept {
+CW_SIMD_INLINE void rows_of(const xsimd::batch<double, A> (&c)[6], xsimd::batch<double, A> (&v)[6]) noexcept {
   using B = xsimd::batch<double, A>;
   constexpr std::size_t W = B::size;
   if constexpr (W == 2) {
@@ -198,7 +198,7 @@ inline void rows_of(const xsimd::batch<double, A> (&c)[6], xsimd::batch<double, 
 /// A non-temporal (streaming) store of one register at `p` (aligned to the register's size):
 /// the line goes to memory without being read first and without displacing the cache.
 template <class A>
-inline void stream_store(const xsimd::batch<double, A>& v, double* p) noexcept {
+CW_SIMD_INLINE void stream_store(const xsimd::batch<double, A>& v, double* p) noexcept {
   if constexpr (kAvx512<A>) {
     _mm512_stream_pd(p, v);
   } else if constexpr (xsimd::batch<double, A>::size == 4) {
@@ -210,7 +210,7 @@ inline void stream_store(const xsimd::batch<double, A>& v, double* p) noexcept {
 
 /// The W rows of components c stored at `rows` (any alignment; Stream: aligned to W doubles).
 template <class A, bool Stream>
-inline void store_rows(const xsimd::batch<double, A> (&c)[6], double* rows) noexcept {
+CW_SIMD_INLINE void store_rows(const xsimd::batch<double, A> (&c)[6], double* rows) noexcept {
   using B = xsimd::batch<double, A>;
   B v[6];
   rows_of<A>(c, v);
@@ -225,7 +225,7 @@ inline void store_rows(const xsimd::batch<double, A> (&c)[6], double* rows) noex
 
 /// One block of W double states in registers: rows in, rows out; check updated.
 template <class A, bool Stream>
-inline void propagate_rows_block(const double* x0, const double* t, double n, double inv_n, double* out,
+CW_SIMD_INLINE void propagate_rows_block(const double* x0, const double* t, double n, double inv_n, double* out,
                                  BatchCheck<A>& check) noexcept {
   using B = xsimd::batch<double, A>;
   B c[6];
@@ -291,7 +291,7 @@ std::size_t streams_after(const double* out) noexcept {
 /// by non-temporal stores (an output far larger than the caches, that would otherwise be read in
 /// before each write); float rows always take ordinary stores.
 template <class A, typename T>
-unsigned propagate_batch(const T* x0, const T* t, double n, T* out, std::size_t count, bool stream) noexcept {
+[[gnu::flatten]] unsigned propagate_batch(const T* x0, const T* t, double n, T* out, std::size_t count, bool stream) noexcept {
   constexpr std::size_t W = xsimd::batch<double, A>::size;
   const double inv_n = 1.0 / n;
   BatchCheck<A> check;
