@@ -223,6 +223,28 @@ CW_SIMD_INLINE void store_rows(const xsimd::batch<double, A> (&c)[6], double* ro
   }
 }
 
+/// How many states ahead of the block being computed the kernel prefetches rows and times. On a
+/// batch far beyond the caches the hardware prefetchers alone left the loads waiting on memory
+/// while the arithmetic idled: avx512, 1e6 states, 10.8 -> 7.9 ns/state (bench, same run); any
+/// distance from 24 to 64 states measured the same, 48 is in the middle.
+inline constexpr std::size_t kPrefetchStates = 48;
+
+/// Prefetches (into L1) the rows and times of the W states from `first` on.
+template <std::size_t W, typename T>
+CW_SIMD_INLINE void prefetch_states(const T* x0, const T* t, std::size_t first) noexcept {
+  const char* rows = reinterpret_cast<const char*>(x0 + 6 * first);
+  for (std::size_t b = 0; b < 6 * W * sizeof(T); b += 64) _mm_prefetch(rows + b, _MM_HINT_T0);
+  _mm_prefetch(reinterpret_cast<const char*>(t + first), _MM_HINT_T0);
+}
+
+/// The block kernels' prefetch: the states kPrefetchStates after `base`, or (near the end) the last
+/// whole block, so no address beyond the arrays is formed. (count >= W.)
+template <std::size_t W, typename T>
+CW_SIMD_INLINE void prefetch_ahead(const T* x0, const T* t, std::size_t base, std::size_t count) noexcept {
+  const std::size_t ahead = base + kPrefetchStates;
+  prefetch_states<W>(x0, t, ahead + W <= count ? ahead : count - W);
+}
+
 /// One block of W double states in registers: rows in, rows out; check updated.
 template <class A, bool Stream>
 CW_SIMD_INLINE void propagate_rows_block(const double* x0, const double* t, double n, double inv_n, double* out,
@@ -302,16 +324,19 @@ template <class A, typename T>
       // up to the first state whose row starts a whole register of output, then streaming blocks
       propagate_tail<A, T>(x0, t, n, inv_n, out, head, check);
       for (base = head; base + W <= count; base += W) {
+        prefetch_ahead<W>(x0, t, base, count);
         propagate_rows_block<A, true>(x0 + 6 * base, t + base, n, inv_n, out + 6 * base, check);
       }
       _mm_sfence();  // the streamed lines are visible before the caller (or a joining thread) reads
     }
     for (; base + W <= count; base += W) {
+      prefetch_ahead<W>(x0, t, base, count);
       propagate_rows_block<A, false>(x0 + 6 * base, t + base, n, inv_n, out + 6 * base, check);
     }
   } else {
     PropagateBlock<W> blk;
     for (; base + W <= count; base += W) {
+      prefetch_ahead<W>(x0, t, base, count);
 #pragma GCC unroll 8
       for (std::size_t l = 0; l < W; ++l) {
 #pragma GCC unroll 6
