@@ -81,9 +81,11 @@ template <class A>
 /// result depends on its own phase only.
 template <class A>
 CW_SIMD_INLINE SinCosOmc<xsimd::batch<double, A>> phase_sincos(const xsimd::batch<double, A>& x) noexcept {
-  SinCosOmc<xsimd::batch<double, A>> k = sincos_omc<xsimd::batch<double, A>>(x);
-  if (xsimd::any(needs_libm<A>(x))) patch_libm_lanes<A>(x, k);
-  return k;
+  const SinCosOmc<xsimd::batch<double, A>> k = sincos_omc<xsimd::batch<double, A>>(x);
+  if (!xsimd::any(needs_libm<A>(x))) return k;
+  SinCosOmc<xsimd::batch<double, A>> patched = k;  // (a copy: k's address is not taken, it stays in registers)
+  patch_libm_lanes<A>(x, patched);
+  return patched;
 }
 
 }  // namespace simd
