@@ -17,6 +17,7 @@
 #include <cstdint>
 #include <limits>
 #include <type_traits>
+#include <utility>
 #include <xsimd/xsimd.hpp>
 
 #include "cw/detail/simd_math.hpp"
@@ -107,6 +108,13 @@ struct PairOrder {  ///< lane i of half H's pair register <- lane (state) of com
   }
 };
 
+template <std::size_t W, class M, class Oa, class Ob>
+struct TwoSourceOrder {  ///< a two-source permute's index: lanes in M <- a[Oa], the others <- b[Ob]
+  static constexpr std::uint64_t get(std::size_t i, std::size_t n) noexcept {
+    return M::get(i, n) ? Oa::get(i, n) : W + Ob::get(i, n);
+  }
+};
+
 template <class A, class G>
 constexpr auto lanes_where() noexcept {
   return xsimd::make_batch_bool_constant<xsimd::batch<double, A>, G>();
@@ -114,6 +122,47 @@ constexpr auto lanes_where() noexcept {
 template <class A, class G>
 constexpr auto lane_order() noexcept {
   return xsimd::make_batch_constant<xsimd::batch<std::uint64_t, A>, G>();
+}
+
+/// select(M, swizzle(a, Oa), swizzle(b, Ob)): on AVX-512 one two-source permute (vpermt2pd), else
+/// two swizzles and a blend. Moves only.
+template <class A, class M, class Oa, class Ob>
+CW_SIMD_INLINE xsimd::batch<double, A> permute_select(const xsimd::batch<double, A>& a,
+                                                      const xsimd::batch<double, A>& b) noexcept {
+  constexpr std::size_t W = xsimd::batch<double, A>::size;
+  if constexpr (kAvx512<A>) {
+    const xsimd::batch<std::uint64_t, A> index = lane_order<A, TwoSourceOrder<W, M, Oa, Ob>>();
+    return _mm512_permutex2var_pd(a, index, b);
+  } else {
+    return xsimd::select(lanes_where<A, M>(), xsimd::swizzle(a, lane_order<A, Oa>()),
+                         xsimd::swizzle(b, lane_order<A, Ob>()));
+  }
+}
+
+/// A half's register of pair P (components 2P, 2P + 1 of its W/2 states) from the half's three
+/// row registers u[0..2].
+template <class A, std::size_t P>
+CW_SIMD_INLINE xsimd::batch<double, A> pair_register(const xsimd::batch<double, A>* u) noexcept {
+  constexpr std::size_t W = xsimd::batch<double, A>::size;
+  return xsimd::select(lanes_where<A, FromRegister<W, P, 1>>(), u[1],
+                       xsimd::select(lanes_where<A, FromRegister<W, P, 2>>(), u[2], u[0]));
+}
+
+/// Component C of the W states from the two halves' pair registers pr[h][C / 2].
+template <class A, std::size_t C>
+CW_SIMD_INLINE xsimd::batch<double, A> component(const xsimd::batch<double, A> (&pr)[2][3]) noexcept {
+  constexpr std::size_t W = xsimd::batch<double, A>::size;
+  using Order = StateOrder<W, C>;
+  return permute_select<A, LowHalf<W>, Order, Order>(pr[0][C / 2], pr[1][C / 2]);
+}
+
+/// The W rows' components from their registers v[0..5] (the comment above; W > 2).
+template <class A, std::size_t... P>
+CW_SIMD_INLINE void components_of_rows(const xsimd::batch<double, A> (&v)[6], xsimd::batch<double, A> (&c)[6],
+                                       std::index_sequence<P...>) noexcept {
+  using B = xsimd::batch<double, A>;
+  const B pr[2][3] = {{pair_register<A, P>(v)...}, {pair_register<A, P>(v + 3)...}};
+  ((c[2 * P] = component<A, 2 * P>(pr), c[2 * P + 1] = component<A, 2 * P + 1>(pr)), ...);
 }
 
 /// c[j] = component j of the W rows at `rows` (6W doubles, any alignment).
@@ -129,29 +178,7 @@ CW_SIMD_INLINE void load_rows(const double* rows, xsimd::batch<double, A> (&c)[6
       c[2 * p + 1] = xsimd::zip_hi(v[p], v[3 + p]);
     }
   } else {
-    B pr[2][3];
-    for (std::size_t h = 0; h < 2; ++h) {
-      const B* u = v + 3 * h;
-      pr[h][0] = xsimd::select(lanes_where<A, FromRegister<W, 0, 1>>(), u[1],
-                               xsimd::select(lanes_where<A, FromRegister<W, 0, 2>>(), u[2], u[0]));
-      pr[h][1] = xsimd::select(lanes_where<A, FromRegister<W, 1, 1>>(), u[1],
-                               xsimd::select(lanes_where<A, FromRegister<W, 1, 2>>(), u[2], u[0]));
-      pr[h][2] = xsimd::select(lanes_where<A, FromRegister<W, 2, 1>>(), u[1],
-                               xsimd::select(lanes_where<A, FromRegister<W, 2, 2>>(), u[2], u[0]));
-    }
-    constexpr auto low = lanes_where<A, LowHalf<W>>();
-    c[0] = xsimd::select(low, xsimd::swizzle(pr[0][0], lane_order<A, StateOrder<W, 0>>()),
-                         xsimd::swizzle(pr[1][0], lane_order<A, StateOrder<W, 0>>()));
-    c[1] = xsimd::select(low, xsimd::swizzle(pr[0][0], lane_order<A, StateOrder<W, 1>>()),
-                         xsimd::swizzle(pr[1][0], lane_order<A, StateOrder<W, 1>>()));
-    c[2] = xsimd::select(low, xsimd::swizzle(pr[0][1], lane_order<A, StateOrder<W, 2>>()),
-                         xsimd::swizzle(pr[1][1], lane_order<A, StateOrder<W, 2>>()));
-    c[3] = xsimd::select(low, xsimd::swizzle(pr[0][1], lane_order<A, StateOrder<W, 3>>()),
-                         xsimd::swizzle(pr[1][1], lane_order<A, StateOrder<W, 3>>()));
-    c[4] = xsimd::select(low, xsimd::swizzle(pr[0][2], lane_order<A, StateOrder<W, 4>>()),
-                         xsimd::swizzle(pr[1][2], lane_order<A, StateOrder<W, 4>>()));
-    c[5] = xsimd::select(low, xsimd::swizzle(pr[0][2], lane_order<A, StateOrder<W, 5>>()),
-                         xsimd::swizzle(pr[1][2], lane_order<A, StateOrder<W, 5>>()));
+    components_of_rows<A>(v, c, std::make_index_sequence<3>());
   }
 }
 
@@ -159,8 +186,7 @@ CW_SIMD_INLINE void load_rows(const double* rows, xsimd::batch<double, A> (&c)[6
 template <class A, std::size_t H, std::size_t P>
 CW_SIMD_INLINE xsimd::batch<double, A> pair_from_components(const xsimd::batch<double, A> (&c)[6]) noexcept {
   constexpr std::size_t W = xsimd::batch<double, A>::size;
-  return xsimd::select(lanes_where<A, OddLane>(), xsimd::swizzle(c[2 * P + 1], lane_order<A, PairOrder<W, H, 2 * P + 1>>()),
-                       xsimd::swizzle(c[2 * P], lane_order<A, PairOrder<W, H, 2 * P>>()));
+  return permute_select<A, OddLane, PairOrder<W, H, 2 * P + 1>, PairOrder<W, H, 2 * P>>(c[2 * P + 1], c[2 * P]);
 }
 
 /// Half H's register K of rows from its three pair registers.
@@ -169,6 +195,16 @@ CW_SIMD_INLINE xsimd::batch<double, A> row_register(const xsimd::batch<double, A
   constexpr std::size_t W = xsimd::batch<double, A>::size;
   return xsimd::select(lanes_where<A, FromPair<W, K, 1>>(), pr[1],
                        xsimd::select(lanes_where<A, FromPair<W, K, 2>>(), pr[2], pr[0]));
+}
+
+/// The W rows' registers v[0..5] from their components (the inverse of components_of_rows).
+template <class A, std::size_t... K>
+CW_SIMD_INLINE void rows_of_components(const xsimd::batch<double, A> (&c)[6], xsimd::batch<double, A> (&v)[6],
+                                       std::index_sequence<K...>) noexcept {
+  using B = xsimd::batch<double, A>;
+  const B lo[3] = {pair_from_components<A, 0, K>(c)...};
+  const B hi[3] = {pair_from_components<A, 1, K>(c)...};
+  ((v[K] = row_register<A, K>(lo), v[3 + K] = row_register<A, K>(hi)), ...);
 }
 
 /// The inverse of load_rows: v[k] = the k-th register of the W rows of components c.
@@ -182,16 +218,7 @@ CW_SIMD_INLINE void rows_of(const xsimd::batch<double, A> (&c)[6], xsimd::batch<
       v[3 + p] = xsimd::zip_hi(c[2 * p], c[2 * p + 1]);
     }
   } else {
-    const B lo[3] = {pair_from_components<A, 0, 0>(c), pair_from_components<A, 0, 1>(c),
-                     pair_from_components<A, 0, 2>(c)};
-    const B hi[3] = {pair_from_components<A, 1, 0>(c), pair_from_components<A, 1, 1>(c),
-                     pair_from_components<A, 1, 2>(c)};
-    v[0] = row_register<A, 0>(lo);
-    v[1] = row_register<A, 1>(lo);
-    v[2] = row_register<A, 2>(lo);
-    v[3] = row_register<A, 0>(hi);
-    v[4] = row_register<A, 1>(hi);
-    v[5] = row_register<A, 2>(hi);
+    rows_of_components<A>(c, v, std::make_index_sequence<3>());
   }
 }
 
