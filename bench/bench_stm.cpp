@@ -94,6 +94,8 @@ static void BM_PropagateBatchSimd(benchmark::State& state) {
 BENCHMARK_TEMPLATE(BM_PropagateBatchSimd, double)
     ->ArgsProduct({{0, 1, 2, 3}, {1'000'000, 4096}})
     ->Unit(benchmark::kNanosecond);
+// The kernel's compute alone: avx512 on 256 states, whose inputs and outputs (26 KiB) stay in L1.
+BENCHMARK_TEMPLATE(BM_PropagateBatchSimd, double)->Args({3, 256})->Unit(benchmark::kNanosecond);
 BENCHMARK_TEMPLATE(BM_PropagateBatchSimd, float)
     ->ArgsProduct({{1, 2, 3}, {1'000'000}})
     ->Unit(benchmark::kNanosecond);
@@ -134,4 +136,22 @@ static void BM_StreamBatchFloorNT(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * std::int64_t(count));
 }
 BENCHMARK(BM_StreamBatchFloorNT)->Unit(benchmark::kMillisecond);
+
+// The read half of the floor: the 1e6 states' rows and times read once (56 B), OR-ed together (no
+// arithmetic, no dependency chain longer than one cycle per register), nothing stored.
+static void BM_LoadBatchFloor(benchmark::State& state) {
+  const std::size_t count = 1'000'000;
+  std::vector<double> t = bench::spread(count, 0.0, 6000.0), x(6 * count, 1.5);
+  for (auto _ : state) {
+    __m128d rows[3] = {_mm_setzero_pd(), _mm_setzero_pd(), _mm_setzero_pd()}, times = _mm_setzero_pd();
+    for (std::size_t i = 0; i < count; i += 2) {  // (count is even)
+      for (std::size_t j = 0; j < 6; ++j) rows[j % 3] = _mm_or_pd(rows[j % 3], _mm_loadu_pd(x.data() + 6 * i + 2 * j));
+      times = _mm_or_pd(times, _mm_loadu_pd(t.data() + i));
+    }
+    benchmark::DoNotOptimize(_mm_or_pd(_mm_or_pd(rows[0], rows[1]), _mm_or_pd(rows[2], times)));
+  }
+  state.SetItemsProcessed(state.iterations() * std::int64_t(count));
+  state.SetLabel("loads-only floor of a 1e6 batch: its rows and times read (56 B), nothing computed or stored");
+}
+BENCHMARK(BM_LoadBatchFloor)->Unit(benchmark::kMillisecond);
 #endif
