@@ -48,6 +48,60 @@ struct PhaseOps<xsimd::batch<double, A>> {
   }
 };
 
+/// Two registers computed in lockstep. phase_kernel.hpp's templates on Twin<B> run two blocks' identical
+/// operations side by side, so their long dependency chains (the Horner polynomials, ~150 cycles a
+/// block) overlap in the out-of-order window instead of one block's chain waiting on the previous
+/// one's. Element by element these are B's operations: the same bits.
+template <class B>
+struct Twin {
+  B a, b;
+  Twin() = default;
+  Twin(const B& first, const B& second) noexcept : a(first), b(second) {}
+  template <class S, class = std::enable_if_t<std::is_arithmetic<S>::value>>
+  Twin(S v) noexcept : a(v), b(v) {}  // NOLINT: a broadcast, as B(v)
+};
+
+#define CW_SIMD_TWIN_OPERATOR(op)                                                          \
+  template <class B>                                                                       \
+  CW_SIMD_INLINE Twin<B> operator op(const Twin<B>& x, const Twin<B>& y) noexcept {        \
+    return {x.a op y.a, x.b op y.b};                                                       \
+  }
+CW_SIMD_TWIN_OPERATOR(+)
+CW_SIMD_TWIN_OPERATOR(-)
+CW_SIMD_TWIN_OPERATOR(*)
+CW_SIMD_TWIN_OPERATOR(&)
+CW_SIMD_TWIN_OPERATOR(|)
+CW_SIMD_TWIN_OPERATOR(^)
+#undef CW_SIMD_TWIN_OPERATOR
+template <class B>
+CW_SIMD_INLINE Twin<B> operator~(const Twin<B>& x) noexcept {
+  return {~x.a, ~x.b};
+}
+template <class B>
+CW_SIMD_INLINE Twin<B> operator<<(const Twin<B>& x, int bits) noexcept {
+  return {x.a << bits, x.b << bits};
+}
+template <class B>
+CW_SIMD_INLINE Twin<B> operator>>(const Twin<B>& x, int bits) noexcept {
+  return {x.a >> bits, x.b >> bits};
+}
+
+template <class A>
+struct PhaseOps<Twin<xsimd::batch<double, A>>> {
+  using B = xsimd::batch<double, A>;
+  using V = Twin<B>;
+  using Bits = Twin<xsimd::batch<std::uint64_t, A>>;
+  using Half = PhaseOps<B>;
+  static Bits to_bits(const V& v) noexcept { return {Half::to_bits(v.a), Half::to_bits(v.b)}; }
+  static V from_bits(const Bits& v) noexcept { return {Half::from_bits(v.a), Half::from_bits(v.b)}; }
+  static V if_abs_below(const V& x, double limit, const V& a, const V& b) noexcept {
+    return {Half::if_abs_below(x.a, limit, a.a, b.a), Half::if_abs_below(x.b, limit, a.b, b.b)};
+  }
+  static V product_error(const V& a, const V& b, const V& p) noexcept {
+    return {Half::product_error(a.a, b.a, p.a), Half::product_error(a.b, b.b, p.b)};
+  }
+};
+
 namespace simd {
 
 /// True in the lanes sincos_omc does not serve (phase_needs_libm per lane).

@@ -252,8 +252,8 @@ CW_SIMD_INLINE void store_rows(const xsimd::batch<double, A> (&c)[6], double* ro
 
 /// How many states ahead of the block being computed the kernel prefetches rows and times. On a
 /// batch far beyond the caches the hardware prefetchers alone left the loads waiting on memory
-/// while the arithmetic idled: avx512, 1e6 states, 10.8 -> 7.9 ns/state (bench, same run); any
-/// distance from 24 to 64 states measured the same, 48 is in the middle.
+/// while the arithmetic idled: avx512, 1e6 states, 10.8 -> 7.9 ns/state (bench, same run, one
+/// block per step); 24 to 64 states measured the same, and with the lockstep pairs 32 to 160 did.
 inline constexpr std::size_t kPrefetchStates = 48;
 
 /// Prefetches (into L1) the rows and times of the W states from `first` on.
@@ -261,7 +261,8 @@ template <std::size_t W, typename T>
 CW_SIMD_INLINE void prefetch_states(const T* x0, const T* t, std::size_t first) noexcept {
   const char* rows = reinterpret_cast<const char*>(x0 + 6 * first);
   for (std::size_t b = 0; b < 6 * W * sizeof(T); b += 64) _mm_prefetch(rows + b, _MM_HINT_T0);
-  _mm_prefetch(reinterpret_cast<const char*>(t + first), _MM_HINT_T0);
+  const char* times = reinterpret_cast<const char*>(t + first);
+  for (std::size_t b = 0; b < W * sizeof(T); b += 64) _mm_prefetch(times + b, _MM_HINT_T0);
 }
 
 /// The block kernels' prefetch: the states kPrefetchStates after `base`, or (near the end) the last
@@ -291,6 +292,60 @@ CW_SIMD_INLINE void propagate_rows_block(const double* x0, const double* t, doub
   const B limit(std::numeric_limits<double>::max());
   for (std::size_t j = 0; j < 6; ++j) check.ok = check.ok && (xsimd::abs(res[j]) <= limit);
   store_rows<A, Stream>(res, out);
+}
+
+/// Two blocks of W double states (rows at x0, 2W times at t) in lockstep (Twin): rows in, rows out.
+template <class A, bool Stream>
+CW_SIMD_INLINE void propagate_rows_twin(const double* x0, const double* t, double n, double inv_n, double* out,
+                                        BatchCheck<A>& check) noexcept {
+  using B = xsimd::batch<double, A>;
+  using V = Twin<B>;
+  constexpr std::size_t W = B::size;
+  B c[2][6];
+  load_rows<A>(x0, c[0]);
+  load_rows<A>(x0 + 6 * W, c[1]);
+  const V nb(n);
+  const V tb(B::load_unaligned(t), B::load_unaligned(t + W));
+  const V x = nb * tb;
+  const V dx = PhaseOps<V>::product_error(nb, tb, x);
+  SinCosOmc<V> k = sincos_omc<V>(x);
+  if (xsimd::any(needs_libm<A>(x.a) || needs_libm<A>(x.b))) {  // (rare; large phases are a subset)
+    check.large = check.large || (xsimd::abs(x.a) >= B(kRedoPhase)) || (xsimd::abs(x.b) >= B(kRedoPhase));
+    SinCosOmc<B> first{k.s.a, k.c.a, k.omc.a}, second{k.s.b, k.c.b, k.omc.b};
+    patch_libm_lanes<A>(x.a, first);
+    patch_libm_lanes<A>(x.b, second);
+    k = {V(first.s, second.s), V(first.c, second.c), V(first.omc, second.omc)};
+  }
+  const V r[3] = {V(c[0][0], c[1][0]), V(c[0][1], c[1][1]), V(c[0][2], c[1][2])};
+  const V v[3] = {V(c[0][3], c[1][3]), V(c[0][4], c[1][4]), V(c[0][5], c[1][5])};
+  V res[6];
+  propagate_state<V>(nb, V(inv_n), x, dx, k, r, v, res);
+  const B limit(std::numeric_limits<double>::max());
+  B first[6], second[6];
+  for (std::size_t j = 0; j < 6; ++j) {
+    first[j] = res[j].a;
+    second[j] = res[j].b;
+    check.ok = check.ok && (xsimd::abs(first[j]) <= limit) && (xsimd::abs(second[j]) <= limit);
+  }
+  store_rows<A, Stream>(first, out);
+  store_rows<A, Stream>(second, out + 6 * W);
+}
+
+/// The whole blocks of states [base, count): pairs in lockstep, then a last single block.
+/// Returns the first state not done (count - base mod W are left for the tail).
+template <class A, bool Stream>
+CW_SIMD_INLINE std::size_t propagate_blocks(const double* x0, const double* t, double n, double inv_n, double* out,
+                                            std::size_t base, std::size_t count, BatchCheck<A>& check) noexcept {
+  constexpr std::size_t W = xsimd::batch<double, A>::size;
+  for (; base + 2 * W <= count; base += 2 * W) {
+    prefetch_ahead<2 * W>(x0, t, base, count);
+    propagate_rows_twin<A, Stream>(x0 + 6 * base, t + base, n, inv_n, out + 6 * base, check);
+  }
+  if (base + W <= count) {
+    propagate_rows_block<A, Stream>(x0 + 6 * base, t + base, n, inv_n, out + 6 * base, check);
+    base += W;
+  }
+  return base;
 }
 
 /// ok &= (every lane of the block's outputs is finite in T: |value| <= T's largest; NaN fails).
@@ -350,16 +405,10 @@ template <class A, typename T>
     if (head < count) {
       // up to the first state whose row starts a whole register of output, then streaming blocks
       propagate_tail<A, T>(x0, t, n, inv_n, out, head, check);
-      for (base = head; base + W <= count; base += W) {
-        prefetch_ahead<W>(x0, t, base, count);
-        propagate_rows_block<A, true>(x0 + 6 * base, t + base, n, inv_n, out + 6 * base, check);
-      }
+      base = propagate_blocks<A, true>(x0, t, n, inv_n, out, head, count, check);
       _mm_sfence();  // the streamed lines are visible before the caller (or a joining thread) reads
     }
-    for (; base + W <= count; base += W) {
-      prefetch_ahead<W>(x0, t, base, count);
-      propagate_rows_block<A, false>(x0 + 6 * base, t + base, n, inv_n, out + 6 * base, check);
-    }
+    if (base < count) base = propagate_blocks<A, false>(x0, t, n, inv_n, out, base, count, check);
   } else {
     PropagateBlock<W> blk;
     for (; base + W <= count; base += W) {
