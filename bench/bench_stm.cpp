@@ -137,6 +137,23 @@ static void BM_StreamBatchFloorNT(benchmark::State& state) {
 }
 BENCHMARK(BM_StreamBatchFloorNT)->Unit(benchmark::kMillisecond);
 
+// The write half of the floor: the 1e6 states' output rows (48 B) written by non-temporal stores, as
+// the kernel writes them, from a register (nothing read, nothing computed).
+static void BM_StoreBatchFloorNT(benchmark::State& state) {
+  const std::size_t count = 1'000'000;
+  std::vector<double> out(6 * count);
+  const __m128d value = _mm_set1_pd(1.5);
+  for (auto _ : state) {
+    for (std::size_t j = 0; j < 6 * count; j += 2) _mm_stream_pd(out.data() + j, value);
+    _mm_sfence();
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * std::int64_t(count));
+  state.SetLabel("stores-only floor of a 1e6 batch: its output rows (48 B) by non-temporal stores, nothing read");
+}
+BENCHMARK(BM_StoreBatchFloorNT)->Unit(benchmark::kMillisecond);
+
 // The read half of the floor: the 1e6 states' rows and times read once (56 B), OR-ed together (no
 // arithmetic, no dependency chain longer than one cycle per register), nothing stored.
 static void BM_LoadBatchFloor(benchmark::State& state) {
