@@ -10,7 +10,9 @@
 /// its own inputs only (tails are padded, phases beyond the vector reduction are patched per lane),
 /// so it is the same for any chunking of the batch.
 /// The arithmetic is detail/phase_kernel.hpp's, as in cw::propagate: the same bits on every
-/// instruction set (tests/simd/test_simd.cpp checks it).
+/// instruction set (tests/simd/test_simd.cpp checks it). Double rows go two blocks of W states at a
+/// time in lockstep (Twin, detail/simd_math.hpp), with the rows and times kPrefetchStates ahead
+/// prefetched, so the arithmetic overlaps the memory traffic (docs/simd.md).
 
 #include <cmath>
 #include <cstddef>
