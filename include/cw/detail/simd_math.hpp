@@ -13,6 +13,14 @@
 /// Inlined whatever the compiler's size heuristics say: a kernel's per-block helpers (transposes,
 /// phase_sincos) left out of line pass their registers through the stack (and vzeroupper) per call.
 #define CW_SIMD_INLINE inline __attribute__((always_inline))
+/// A kernel entry point with everything it calls inlined (but the noinline cold paths). Not in
+/// sanitized builds: there inlining every instrumented xsimd call takes minutes and GBs to compile
+/// (kernels_avx512.cpp: 188 s, 1.8 GB), and their speed is not the point.
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#define CW_SIMD_FLATTEN
+#else
+#define CW_SIMD_FLATTEN [[gnu::flatten]]
+#endif
 
 namespace cw::detail {
 

@@ -397,7 +397,7 @@ std::size_t streams_after(const double* out) noexcept {
 /// by non-temporal stores (an output far larger than the caches, that would otherwise be read in
 /// before each write); float rows always take ordinary stores.
 template <class A, typename T>
-[[gnu::flatten]] unsigned propagate_batch(const T* x0, const T* t, double n, T* out, std::size_t count, bool stream) noexcept {
+CW_SIMD_FLATTEN unsigned propagate_batch(const T* x0, const T* t, double n, T* out, std::size_t count, bool stream) noexcept {
   constexpr std::size_t W = xsimd::batch<double, A>::size;
   const double inv_n = 1.0 / n;
   BatchCheck<A> check;
