@@ -278,7 +278,7 @@ CW_SIMD_INLINE void prefetch_ahead(const T* x0, const T* t, std::size_t base, st
 /// One block of W double states in registers: rows in, rows out; check updated.
 template <class A, bool Stream>
 CW_SIMD_INLINE void propagate_rows_block(const double* x0, const double* t, double n, double inv_n, double* out,
-                                 BatchCheck<A>& check) noexcept {
+                                         BatchCheck<A>& check) noexcept {
   using B = xsimd::batch<double, A>;
   B c[6];
   load_rows<A>(x0, c);
