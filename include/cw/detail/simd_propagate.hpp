@@ -10,13 +10,16 @@
 /// its own inputs only (tails are padded, phases beyond the vector reduction are patched per lane),
 /// so it is the same for any chunking of the batch.
 /// The arithmetic is detail/phase_kernel.hpp's, as in cw::propagate: the same bits on every
-/// instruction set (tests/simd/test_simd.cpp checks it).
+/// instruction set (tests/simd/test_simd.cpp checks it). Double rows go two blocks of W states at a
+/// time in lockstep (Twin, detail/simd_math.hpp), with the rows and times kPrefetchStates ahead
+/// prefetched, so the arithmetic overlaps the memory traffic (docs/simd.md).
 
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <type_traits>
+#include <utility>
 #include <xsimd/xsimd.hpp>
 
 #include "cw/detail/simd_math.hpp"
@@ -107,6 +110,13 @@ struct PairOrder {  ///< lane i of half H's pair register <- lane (state) of com
   }
 };
 
+template <std::size_t W, class M, class Oa, class Ob>
+struct TwoSourceOrder {  ///< a two-source permute's index: lanes in M <- a[Oa], the others <- b[Ob]
+  static constexpr std::uint64_t get(std::size_t i, std::size_t n) noexcept {
+    return M::get(i, n) ? Oa::get(i, n) : W + Ob::get(i, n);
+  }
+};
+
 template <class A, class G>
 constexpr auto lanes_where() noexcept {
   return xsimd::make_batch_bool_constant<xsimd::batch<double, A>, G>();
@@ -116,9 +126,50 @@ constexpr auto lane_order() noexcept {
   return xsimd::make_batch_constant<xsimd::batch<std::uint64_t, A>, G>();
 }
 
+/// select(M, swizzle(a, Oa), swizzle(b, Ob)): on AVX-512 one two-source permute (vpermt2pd), else
+/// two swizzles and a blend. Moves only.
+template <class A, class M, class Oa, class Ob>
+CW_SIMD_INLINE xsimd::batch<double, A> permute_select(const xsimd::batch<double, A>& a,
+                                                      const xsimd::batch<double, A>& b) noexcept {
+  constexpr std::size_t W = xsimd::batch<double, A>::size;
+  if constexpr (kAvx512<A>) {
+    const xsimd::batch<std::uint64_t, A> index = lane_order<A, TwoSourceOrder<W, M, Oa, Ob>>();
+    return _mm512_permutex2var_pd(a, index, b);
+  } else {
+    return xsimd::select(lanes_where<A, M>(), xsimd::swizzle(a, lane_order<A, Oa>()),
+                         xsimd::swizzle(b, lane_order<A, Ob>()));
+  }
+}
+
+/// A half's register of pair P (components 2P, 2P + 1 of its W/2 states) from the half's three
+/// row registers u[0..2].
+template <class A, std::size_t P>
+CW_SIMD_INLINE xsimd::batch<double, A> pair_register(const xsimd::batch<double, A>* u) noexcept {
+  constexpr std::size_t W = xsimd::batch<double, A>::size;
+  return xsimd::select(lanes_where<A, FromRegister<W, P, 1>>(), u[1],
+                       xsimd::select(lanes_where<A, FromRegister<W, P, 2>>(), u[2], u[0]));
+}
+
+/// Component C of the W states from the two halves' pair registers pr[h][C / 2].
+template <class A, std::size_t C>
+CW_SIMD_INLINE xsimd::batch<double, A> component(const xsimd::batch<double, A> (&pr)[2][3]) noexcept {
+  constexpr std::size_t W = xsimd::batch<double, A>::size;
+  using Order = StateOrder<W, C>;
+  return permute_select<A, LowHalf<W>, Order, Order>(pr[0][C / 2], pr[1][C / 2]);
+}
+
+/// The W rows' components from their registers v[0..5] (the comment above; W > 2).
+template <class A, std::size_t... P>
+CW_SIMD_INLINE void components_of_rows(const xsimd::batch<double, A> (&v)[6], xsimd::batch<double, A> (&c)[6],
+                                       std::index_sequence<P...>) noexcept {
+  using B = xsimd::batch<double, A>;
+  const B pr[2][3] = {{pair_register<A, P>(v)...}, {pair_register<A, P>(v + 3)...}};
+  ((c[2 * P] = component<A, 2 * P>(pr), c[2 * P + 1] = component<A, 2 * P + 1>(pr)), ...);
+}
+
 /// c[j] = component j of the W rows at `rows` (6W doubles, any alignment).
 template <class A>
-inline void load_rows(const double* rows, xsimd::batch<double, A> (&c)[6]) noexcept {
+CW_SIMD_INLINE void load_rows(const double* rows, xsimd::batch<double, A> (&c)[6]) noexcept {
   using B = xsimd::batch<double, A>;
   constexpr std::size_t W = B::size;
   B v[6];
@@ -129,51 +180,38 @@ inline void load_rows(const double* rows, xsimd::batch<double, A> (&c)[6]) noexc
       c[2 * p + 1] = xsimd::zip_hi(v[p], v[3 + p]);
     }
   } else {
-    B pr[2][3];
-    for (std::size_t h = 0; h < 2; ++h) {
-      const B* u = v + 3 * h;
-      pr[h][0] = xsimd::select(lanes_where<A, FromRegister<W, 0, 1>>(), u[1],
-                               xsimd::select(lanes_where<A, FromRegister<W, 0, 2>>(), u[2], u[0]));
-      pr[h][1] = xsimd::select(lanes_where<A, FromRegister<W, 1, 1>>(), u[1],
-                               xsimd::select(lanes_where<A, FromRegister<W, 1, 2>>(), u[2], u[0]));
-      pr[h][2] = xsimd::select(lanes_where<A, FromRegister<W, 2, 1>>(), u[1],
-                               xsimd::select(lanes_where<A, FromRegister<W, 2, 2>>(), u[2], u[0]));
-    }
-    constexpr auto low = lanes_where<A, LowHalf<W>>();
-    c[0] = xsimd::select(low, xsimd::swizzle(pr[0][0], lane_order<A, StateOrder<W, 0>>()),
-                         xsimd::swizzle(pr[1][0], lane_order<A, StateOrder<W, 0>>()));
-    c[1] = xsimd::select(low, xsimd::swizzle(pr[0][0], lane_order<A, StateOrder<W, 1>>()),
-                         xsimd::swizzle(pr[1][0], lane_order<A, StateOrder<W, 1>>()));
-    c[2] = xsimd::select(low, xsimd::swizzle(pr[0][1], lane_order<A, StateOrder<W, 2>>()),
-                         xsimd::swizzle(pr[1][1], lane_order<A, StateOrder<W, 2>>()));
-    c[3] = xsimd::select(low, xsimd::swizzle(pr[0][1], lane_order<A, StateOrder<W, 3>>()),
-                         xsimd::swizzle(pr[1][1], lane_order<A, StateOrder<W, 3>>()));
-    c[4] = xsimd::select(low, xsimd::swizzle(pr[0][2], lane_order<A, StateOrder<W, 4>>()),
-                         xsimd::swizzle(pr[1][2], lane_order<A, StateOrder<W, 4>>()));
-    c[5] = xsimd::select(low, xsimd::swizzle(pr[0][2], lane_order<A, StateOrder<W, 5>>()),
-                         xsimd::swizzle(pr[1][2], lane_order<A, StateOrder<W, 5>>()));
+    components_of_rows<A>(v, c, std::make_index_sequence<3>());
   }
 }
 
 /// Half H's register of pair P (components 2P, 2P + 1) from the component registers.
 template <class A, std::size_t H, std::size_t P>
-inline xsimd::batch<double, A> pair_from_components(const xsimd::batch<double, A> (&c)[6]) noexcept {
+CW_SIMD_INLINE xsimd::batch<double, A> pair_from_components(const xsimd::batch<double, A> (&c)[6]) noexcept {
   constexpr std::size_t W = xsimd::batch<double, A>::size;
-  return xsimd::select(lanes_where<A, OddLane>(), xsimd::swizzle(c[2 * P + 1], lane_order<A, PairOrder<W, H, 2 * P + 1>>()),
-                       xsimd::swizzle(c[2 * P], lane_order<A, PairOrder<W, H, 2 * P>>()));
+  return permute_select<A, OddLane, PairOrder<W, H, 2 * P + 1>, PairOrder<W, H, 2 * P>>(c[2 * P + 1], c[2 * P]);
 }
 
 /// Half H's register K of rows from its three pair registers.
 template <class A, std::size_t K>
-inline xsimd::batch<double, A> row_register(const xsimd::batch<double, A> (&pr)[3]) noexcept {
+CW_SIMD_INLINE xsimd::batch<double, A> row_register(const xsimd::batch<double, A> (&pr)[3]) noexcept {
   constexpr std::size_t W = xsimd::batch<double, A>::size;
   return xsimd::select(lanes_where<A, FromPair<W, K, 1>>(), pr[1],
                        xsimd::select(lanes_where<A, FromPair<W, K, 2>>(), pr[2], pr[0]));
 }
 
+/// The W rows' registers v[0..5] from their components (the inverse of components_of_rows).
+template <class A, std::size_t... K>
+CW_SIMD_INLINE void rows_of_components(const xsimd::batch<double, A> (&c)[6], xsimd::batch<double, A> (&v)[6],
+                                       std::index_sequence<K...>) noexcept {
+  using B = xsimd::batch<double, A>;
+  const B lo[3] = {pair_from_components<A, 0, K>(c)...};
+  const B hi[3] = {pair_from_components<A, 1, K>(c)...};
+  ((v[K] = row_register<A, K>(lo), v[3 + K] = row_register<A, K>(hi)), ...);
+}
+
 /// The inverse of load_rows: v[k] = the k-th register of the W rows of components c.
 template <class A>
-inline void rows_of(const xsimd::batch<double, A> (&c)[6], xsimd::batch<double, A> (&v)[6]) noexcept {
+CW_SIMD_INLINE void rows_of(const xsimd::batch<double, A> (&c)[6], xsimd::batch<double, A> (&v)[6]) noexcept {
   using B = xsimd::batch<double, A>;
   constexpr std::size_t W = B::size;
   if constexpr (W == 2) {
@@ -182,23 +220,14 @@ inline void rows_of(const xsimd::batch<double, A> (&c)[6], xsimd::batch<double, 
       v[3 + p] = xsimd::zip_hi(c[2 * p], c[2 * p + 1]);
     }
   } else {
-    const B lo[3] = {pair_from_components<A, 0, 0>(c), pair_from_components<A, 0, 1>(c),
-                     pair_from_components<A, 0, 2>(c)};
-    const B hi[3] = {pair_from_components<A, 1, 0>(c), pair_from_components<A, 1, 1>(c),
-                     pair_from_components<A, 1, 2>(c)};
-    v[0] = row_register<A, 0>(lo);
-    v[1] = row_register<A, 1>(lo);
-    v[2] = row_register<A, 2>(lo);
-    v[3] = row_register<A, 0>(hi);
-    v[4] = row_register<A, 1>(hi);
-    v[5] = row_register<A, 2>(hi);
+    rows_of_components<A>(c, v, std::make_index_sequence<3>());
   }
 }
 
 /// A non-temporal (streaming) store of one register at `p` (aligned to the register's size):
 /// the line goes to memory without being read first and without displacing the cache.
 template <class A>
-inline void stream_store(const xsimd::batch<double, A>& v, double* p) noexcept {
+CW_SIMD_INLINE void stream_store(const xsimd::batch<double, A>& v, double* p) noexcept {
   if constexpr (kAvx512<A>) {
     _mm512_stream_pd(p, v);
   } else if constexpr (xsimd::batch<double, A>::size == 4) {
@@ -210,7 +239,7 @@ inline void stream_store(const xsimd::batch<double, A>& v, double* p) noexcept {
 
 /// The W rows of components c stored at `rows` (any alignment; Stream: aligned to W doubles).
 template <class A, bool Stream>
-inline void store_rows(const xsimd::batch<double, A> (&c)[6], double* rows) noexcept {
+CW_SIMD_INLINE void store_rows(const xsimd::batch<double, A> (&c)[6], double* rows) noexcept {
   using B = xsimd::batch<double, A>;
   B v[6];
   rows_of<A>(c, v);
@@ -223,10 +252,33 @@ inline void store_rows(const xsimd::batch<double, A> (&c)[6], double* rows) noex
   }
 }
 
+/// How many states ahead of the block being computed the kernel prefetches rows and times. On a
+/// batch far beyond the caches the hardware prefetchers alone left the loads waiting on memory
+/// while the arithmetic idled: avx512, 1e6 states, 10.8 -> 7.9 ns/state (bench, same run, one
+/// block per step); 24 to 64 states measured the same, and with the lockstep pairs 32 to 160 did.
+inline constexpr std::size_t kPrefetchStates = 48;
+
+/// Prefetches (into L1) the rows and times of the W states from `first` on.
+template <std::size_t W, typename T>
+CW_SIMD_INLINE void prefetch_states(const T* x0, const T* t, std::size_t first) noexcept {
+  const char* rows = reinterpret_cast<const char*>(x0 + 6 * first);
+  for (std::size_t b = 0; b < 6 * W * sizeof(T); b += 64) _mm_prefetch(rows + b, _MM_HINT_T0);
+  const char* times = reinterpret_cast<const char*>(t + first);
+  for (std::size_t b = 0; b < W * sizeof(T); b += 64) _mm_prefetch(times + b, _MM_HINT_T0);
+}
+
+/// The block kernels' prefetch: the states kPrefetchStates after `base`, or (near the end) the last
+/// whole block, so no address beyond the arrays is formed. (count >= W.)
+template <std::size_t W, typename T>
+CW_SIMD_INLINE void prefetch_ahead(const T* x0, const T* t, std::size_t base, std::size_t count) noexcept {
+  const std::size_t ahead = base + kPrefetchStates;
+  prefetch_states<W>(x0, t, ahead + W <= count ? ahead : count - W);
+}
+
 /// One block of W double states in registers: rows in, rows out; check updated.
 template <class A, bool Stream>
-inline void propagate_rows_block(const double* x0, const double* t, double n, double inv_n, double* out,
-                                 BatchCheck<A>& check) noexcept {
+CW_SIMD_INLINE void propagate_rows_block(const double* x0, const double* t, double n, double inv_n, double* out,
+                                         BatchCheck<A>& check) noexcept {
   using B = xsimd::batch<double, A>;
   B c[6];
   load_rows<A>(x0, c);
@@ -242,6 +294,60 @@ inline void propagate_rows_block(const double* x0, const double* t, double n, do
   const B limit(std::numeric_limits<double>::max());
   for (std::size_t j = 0; j < 6; ++j) check.ok = check.ok && (xsimd::abs(res[j]) <= limit);
   store_rows<A, Stream>(res, out);
+}
+
+/// Two blocks of W double states (rows at x0, 2W times at t) in lockstep (Twin): rows in, rows out.
+template <class A, bool Stream>
+CW_SIMD_INLINE void propagate_rows_twin(const double* x0, const double* t, double n, double inv_n, double* out,
+                                        BatchCheck<A>& check) noexcept {
+  using B = xsimd::batch<double, A>;
+  using V = Twin<B>;
+  constexpr std::size_t W = B::size;
+  B c[2][6];
+  load_rows<A>(x0, c[0]);
+  load_rows<A>(x0 + 6 * W, c[1]);
+  const V nb(n);
+  const V tb(B::load_unaligned(t), B::load_unaligned(t + W));
+  const V x = nb * tb;
+  const V dx = PhaseOps<V>::product_error(nb, tb, x);
+  SinCosOmc<V> k = sincos_omc<V>(x);
+  if (xsimd::any(needs_libm<A>(x.a) || needs_libm<A>(x.b))) {  // (rare; large phases are a subset)
+    check.large = check.large || (xsimd::abs(x.a) >= B(kRedoPhase)) || (xsimd::abs(x.b) >= B(kRedoPhase));
+    SinCosOmc<B> first{k.s.a, k.c.a, k.omc.a}, second{k.s.b, k.c.b, k.omc.b};
+    patch_libm_lanes<A>(x.a, first);
+    patch_libm_lanes<A>(x.b, second);
+    k = {V(first.s, second.s), V(first.c, second.c), V(first.omc, second.omc)};
+  }
+  const V r[3] = {V(c[0][0], c[1][0]), V(c[0][1], c[1][1]), V(c[0][2], c[1][2])};
+  const V v[3] = {V(c[0][3], c[1][3]), V(c[0][4], c[1][4]), V(c[0][5], c[1][5])};
+  V res[6];
+  propagate_state<V>(nb, V(inv_n), x, dx, k, r, v, res);
+  const B limit(std::numeric_limits<double>::max());
+  B first[6], second[6];
+  for (std::size_t j = 0; j < 6; ++j) {
+    first[j] = res[j].a;
+    second[j] = res[j].b;
+    check.ok = check.ok && (xsimd::abs(first[j]) <= limit) && (xsimd::abs(second[j]) <= limit);
+  }
+  store_rows<A, Stream>(first, out);
+  store_rows<A, Stream>(second, out + 6 * W);
+}
+
+/// The whole blocks of states [base, count): pairs in lockstep, then a last single block.
+/// Returns the first state not done (count - base mod W are left for the tail).
+template <class A, bool Stream>
+CW_SIMD_INLINE std::size_t propagate_blocks(const double* x0, const double* t, double n, double inv_n, double* out,
+                                            std::size_t base, std::size_t count, BatchCheck<A>& check) noexcept {
+  constexpr std::size_t W = xsimd::batch<double, A>::size;
+  for (; base + 2 * W <= count; base += 2 * W) {
+    prefetch_ahead<2 * W>(x0, t, base, count);
+    propagate_rows_twin<A, Stream>(x0 + 6 * base, t + base, n, inv_n, out + 6 * base, check);
+  }
+  if (base + W <= count) {
+    propagate_rows_block<A, Stream>(x0 + 6 * base, t + base, n, inv_n, out + 6 * base, check);
+    base += W;
+  }
+  return base;
 }
 
 /// ok &= (every lane of the block's outputs is finite in T: |value| <= T's largest; NaN fails).
@@ -291,7 +397,7 @@ std::size_t streams_after(const double* out) noexcept {
 /// by non-temporal stores (an output far larger than the caches, that would otherwise be read in
 /// before each write); float rows always take ordinary stores.
 template <class A, typename T>
-unsigned propagate_batch(const T* x0, const T* t, double n, T* out, std::size_t count, bool stream) noexcept {
+CW_SIMD_FLATTEN unsigned propagate_batch(const T* x0, const T* t, double n, T* out, std::size_t count, bool stream) noexcept {
   constexpr std::size_t W = xsimd::batch<double, A>::size;
   const double inv_n = 1.0 / n;
   BatchCheck<A> check;
@@ -301,17 +407,14 @@ unsigned propagate_batch(const T* x0, const T* t, double n, T* out, std::size_t 
     if (head < count) {
       // up to the first state whose row starts a whole register of output, then streaming blocks
       propagate_tail<A, T>(x0, t, n, inv_n, out, head, check);
-      for (base = head; base + W <= count; base += W) {
-        propagate_rows_block<A, true>(x0 + 6 * base, t + base, n, inv_n, out + 6 * base, check);
-      }
+      base = propagate_blocks<A, true>(x0, t, n, inv_n, out, head, count, check);
       _mm_sfence();  // the streamed lines are visible before the caller (or a joining thread) reads
     }
-    for (; base + W <= count; base += W) {
-      propagate_rows_block<A, false>(x0 + 6 * base, t + base, n, inv_n, out + 6 * base, check);
-    }
+    if (base < count) base = propagate_blocks<A, false>(x0, t, n, inv_n, out, base, count, check);
   } else {
     PropagateBlock<W> blk;
     for (; base + W <= count; base += W) {
+      prefetch_ahead<W>(x0, t, base, count);
 #pragma GCC unroll 8
       for (std::size_t l = 0; l < W; ++l) {
 #pragma GCC unroll 6
