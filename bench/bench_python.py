@@ -82,6 +82,14 @@ def record(name, seconds_per_item, items, accuracy=None, peer=None, note="", clo
     print(f"  {name:<40s} {seconds_per_item * 1e9:14.1f} ns/item{acc}", file=sys.stderr)
 
 
+def record_wall_cpu(name, wall, cpu, accuracy, peer, cpu_peer, note):
+    """Two records of one measurement over the threads: `name` its wall time per item (note: what
+    was timed), `name`.cpu its process CPU time summed over the threads."""
+    record(name, wall, BATCH, accuracy, peer, f"{note}; wall, {THREADS} threads", clock="wall")
+    record(f"{name}.cpu", cpu, BATCH, accuracy, cpu_peer,
+           f"the same, process CPU time summed over its {THREADS} threads", clock="cpu")
+
+
 def state_error(x, ref):
     """max over states of max(|dr|/|r|, |dv|/|v|) (x, ref: (..., 6))."""
     x, ref = np.asarray(x, float).reshape(-1, 6), np.asarray(ref, float).reshape(-1, 6)
@@ -246,26 +254,22 @@ def bench_fresh_output(x, t, acc):
     kept = []
     wall, cpu = _kept_calls(x, t, kept, 4)
     kept.clear()
-    record("py.propagate.batch_1e6.cold", wall / BATCH, BATCH, acc, "py.propagate.batch_1e6",
-           f"cwpy.propagate, fresh output, every output kept, new pages as the machine has them (may "
-           f"be host-reclaimed guest memory: docs/performance.md); wall, {THREADS} threads", clock="wall")
-    record("py.propagate.batch_1e6.cold.cpu", cpu / BATCH, BATCH, acc, "py.propagate.batch_1e6.cpu",
-           f"the same, process CPU time summed over its {THREADS} threads", clock="cpu")
+    record_wall_cpu("py.propagate.batch_1e6.cold", wall / BATCH, cpu / BATCH, acc, "py.propagate.batch_1e6",
+                    "py.propagate.batch_1e6.cpu",
+                    "cwpy.propagate, fresh output, every output kept, new pages as the machine has them "
+                    "(may be host-reclaimed guest memory: docs/performance.md)")
     _recycle_guest_pages(8 * x.nbytes)
     wall, cpu = _kept_calls(x, t, kept, 7)
     kept.clear()
-    record("py.propagate.batch_1e6", wall / BATCH, BATCH, acc, "py.numpy.propagate.batch_1e6",
-           f"cwpy.propagate on (1e6, 6) states and 1e6 times, fresh output, every output kept (new "
-           f"pages each call, no reuse; host-backed guest pages); wall, {THREADS} threads", clock="wall")
-    record("py.propagate.batch_1e6.cpu", cpu / BATCH, BATCH, acc, "py.numba.propagate.batch_1e6",
-           f"the same, process CPU time summed over its {THREADS} threads", clock="cpu")
-    per = best(lambda: cwpy.propagate(x, t, N), repeat=7, clock=time.perf_counter) / BATCH
-    record("py.propagate.batch_1e6.reuse", per, BATCH, acc, "py.propagate.batch_1e6",
-           f"the same, each output dropped before the next call (the reuse slot serves it); wall, "
-           f"{THREADS} threads", clock="wall")
-    per = best(lambda: cwpy.propagate(x, t, N), repeat=7) / BATCH
-    record("py.propagate.batch_1e6.reuse.cpu", per, BATCH, acc, "py.propagate.batch_1e6.cpu",
-           f"the same, process CPU time summed over its {THREADS} threads", clock="cpu")
+    record_wall_cpu("py.propagate.batch_1e6", wall / BATCH, cpu / BATCH, acc, "py.numpy.propagate.batch_1e6",
+                    "py.numba.propagate.batch_1e6",
+                    "cwpy.propagate on (1e6, 6) states and 1e6 times, fresh output, every output kept "
+                    "(new pages each call, no reuse; host-backed guest pages)")
+    wall = best(lambda: cwpy.propagate(x, t, N), repeat=7, clock=time.perf_counter) / BATCH
+    cpu = best(lambda: cwpy.propagate(x, t, N), repeat=7) / BATCH
+    record_wall_cpu("py.propagate.batch_1e6.reuse", wall, cpu, acc, "py.propagate.batch_1e6",
+                    "py.propagate.batch_1e6.cpu",
+                    "the same, each output dropped before the next call (the reuse slot serves it)")
 
 
 def _copy_halves(dst, src, pool):
@@ -278,13 +282,10 @@ def _copy_halves(dst, src, pool):
 def bench_batch_floor(x, t, out, acc):
     """cwpy.propagate into a caller's array (out=), and what merely moving the same bytes costs,
     into that array and into fresh pages (the floor of a call with a fresh output)."""
-    per = best(lambda: cwpy.propagate(x, t, N, out=out), repeat=7, clock=time.perf_counter) / BATCH
-    record("py.propagate.batch_1e6.out", per, BATCH, acc, "py.floor.copy_1e6",
-           f"cwpy.propagate(x, t, n, out=out) into a preallocated (1e6, 6) array; wall, {THREADS} threads",
-           clock="wall")
-    per = best(lambda: cwpy.propagate(x, t, N, out=out), repeat=7) / BATCH
-    record("py.propagate.batch_1e6.out.cpu", per, BATCH, acc, "py.floor.copy_1e6.cpu",
-           f"the same, process CPU time summed over its {THREADS} threads", clock="cpu")
+    wall = best(lambda: cwpy.propagate(x, t, N, out=out), repeat=7, clock=time.perf_counter) / BATCH
+    cpu = best(lambda: cwpy.propagate(x, t, N, out=out), repeat=7) / BATCH
+    record_wall_cpu("py.propagate.batch_1e6.out", wall, cpu, acc, "py.floor.copy_1e6", "py.floor.copy_1e6.cpu",
+                    "cwpy.propagate(x, t, n, out=out) into a preallocated (1e6, 6) array")
     per = best(lambda: np.copyto(out, x), repeat=7) / BATCH
     record("py.floor.copy_1e6.cpu", per, BATCH, None, None, "the np.copyto floor in CPU time", clock="cpu")
     per = best(lambda: np.copyto(out, x), repeat=7, clock=time.perf_counter) / BATCH
@@ -336,14 +337,12 @@ def bench_linear_mass():
            f"cwpy.propagate(x0, 2667, n), measured alternately with py.linear_mass.scalar: the "
            f"burn call costs {burn_call / coast_call:.2f}x the homogeneous one")
     out = cwpy.propagate(x, t, N, burns=[BURN])
-    per = best(lambda: cwpy.propagate(x, t, N, burns=[BURN]), repeat=3, clock=time.perf_counter) / BATCH
+    wall = best(lambda: cwpy.propagate(x, t, N, burns=[BURN]), repeat=3, clock=time.perf_counter) / BATCH
+    cpu = best(lambda: cwpy.propagate(x, t, N, burns=[BURN]), repeat=3) / BATCH
     acc = state_error(out[idx], truth) if mp else None
-    record("py.linear_mass.batch_1e6", per, BATCH, acc, "py.numpy.linear_mass.batch_1e6",
-           f"cwpy.propagate(burns=[LinearMassBurn]) on 1e6 (state, time) pairs; wall, {THREADS} threads",
-           clock="wall")
-    per = best(lambda: cwpy.propagate(x, t, N, burns=[BURN]), repeat=3) / BATCH
-    record("py.linear_mass.batch_1e6.cpu", per, BATCH, acc, "py.numba.linear_mass.batch_1e6",
-           f"the same, process CPU time summed over its {THREADS} threads", clock="cpu")
+    record_wall_cpu("py.linear_mass.batch_1e6", wall, cpu, acc, "py.numpy.linear_mass.batch_1e6",
+                    "py.numba.linear_mass.batch_1e6",
+                    "cwpy.propagate(burns=[LinearMassBurn]) on 1e6 (state, time) pairs")
     if scipy is not None:
         outn = np_linear_mass(x, t, N, M0, MDOT, VE)
         per = best(lambda: np_linear_mass(x, t, N, M0, MDOT, VE), repeat=3) / BATCH
