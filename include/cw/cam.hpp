@@ -51,6 +51,9 @@
 ///
 /// Everything is computed in double for float and double Scalar; noexcept, no heap,
 /// cw::Result for bad input (messages name the parameter).
+/// The double-only internals are function templates on Scalar = double so that only a translation
+/// unit calling design_cam, impulsive_cam or evaluate_cam_burn instantiates them (compile time,
+/// docs/compile-time.md).
 
 #include <cmath>
 #include <limits>
@@ -166,10 +169,11 @@ namespace cw {
 
 namespace detail {
 
-inline CamImpulse<double> impulsive_at(const CamEncounter<double>& e, const CamGeometry& g,
-                                       const CamOptions<double>& o,
-                                       const ManeuverVehicle<double>& veh, double lead,
-                                       double k_lo) noexcept {
+template <typename Scalar = double>
+CamImpulse<double> impulsive_at(const CamEncounter<double>& e, const CamGeometry& g,
+                                const CamOptions<double>& o,
+                                const ManeuverVehicle<double>& veh, double lead,
+                                double k_lo) noexcept {
   const Mat3<double> gm = impulse_response(e, o, lead);
   const Vec2<double> a = (g.w * e.r).head<2>();
   const Mat23d bm = (g.w * gm).topRows<2>();
@@ -214,9 +218,10 @@ inline CamImpulse<double> impulsive_at(const CamEncounter<double>& e, const CamG
   return out;
 }
 
-inline Result<CamPlan<double>> design_cam_double(const CamEncounter<double>& e,
-                                                 const ManeuverVehicle<double>& veh,
-                                                 const CamOptions<double>& o) noexcept {
+template <typename Scalar = double>
+Result<CamPlan<double>> design_cam_double(const CamEncounter<double>& e,
+                                          const ManeuverVehicle<double>& veh,
+                                          const CamOptions<double>& o) noexcept {
   using R = Result<CamPlan<double>>;
   if (const Error er = check_cam_inputs(e, o); !er.ok()) return R::failure(er.status, er.message);
   if (veh.thruster != Thruster::kChief) {

@@ -6,6 +6,11 @@
 /// limit (secular equation) and the best Pc of an infeasible case.
 ///
 /// Not self-contained: cw/cam.hpp includes it after defining CamEncounter, CamOptions, CamPlan.
+///
+/// Compile time: the helpers here are function templates on Scalar = double, the working precision
+/// of every call (the public functions convert to double), so that a translation unit instantiates
+/// their Eigen code (JacobiSVD, LLT, SelfAdjointEigenSolver, the expression templates) only when it
+/// calls one, not by merely including the header (docs/compile-time.md).
 
 #include <Eigen/Cholesky>
 #include <Eigen/SVD>
@@ -55,12 +60,14 @@ struct CamEval {
   double h;
 };
 
-inline CamEncounter<double> to_double(const CamEncounter<float>& e) noexcept {
+template <typename Scalar = double>
+CamEncounter<double> to_double(const CamEncounter<float>& e) noexcept {
   return {e.r.cast<double>(), e.v.cast<double>(), e.v_rot.cast<double>(), e.cov.cast<double>(),
           double(e.hbr), double(e.n), double(e.e), double(e.nu)};
 }
 inline const CamEncounter<double>& to_double(const CamEncounter<double>& e) noexcept { return e; }
-inline CamOptions<double> to_double(const CamOptions<float>& o) noexcept {
+template <typename Scalar = double>
+CamOptions<double> to_double(const CamOptions<float>& o) noexcept {
   CamOptions<double> d;
   d.pc_max = double(o.pc_max);
   d.lead_min = double(o.lead_min);
@@ -79,7 +86,8 @@ inline CamOptions<double> to_double(const CamOptions<float>& o) noexcept {
 }
 inline const CamOptions<double>& to_double(const CamOptions<double>& o) noexcept { return o; }
 
-inline Error check_cam_encounter(const CamEncounter<double>& e) noexcept {
+template <typename Scalar = double>
+Error check_cam_encounter(const CamEncounter<double>& e) noexcept {
   constexpr Status kBad = Status::kInvalidArgument;
   if (!(e.r.allFinite() && e.v.allFinite() && e.v_rot.allFinite())) {
     return {kBad, "r, v, v_rot: the relative state at TCA must be finite"};
@@ -92,7 +100,8 @@ inline Error check_cam_encounter(const CamEncounter<double>& e) noexcept {
   return {};
 }
 
-inline Error check_cam_options(const CamOptions<double>& o, double n) noexcept {
+template <typename Scalar = double>
+Error check_cam_options(const CamOptions<double>& o, double n) noexcept {
   constexpr Status kBad = Status::kInvalidArgument;
   if (!(std::isfinite(o.pc_max) && o.pc_max > 0.0 && o.pc_max < 1.0)) {
     return {kBad, "pc_max: the Pc threshold must satisfy 0 < pc_max < 1"};
@@ -135,7 +144,8 @@ inline CamModel cam_model(const CamEncounter<double>& e, const CamOptions<double
 
 /// The SS model, when given, must be a valid one and object 1 near-circular: SS linearizes
 /// about a circular reference orbit.
-inline Error check_cam_model(const CamEncounter<double>& e, const CamOptions<double>& o) noexcept {
+template <typename Scalar = double>
+Error check_cam_model(const CamEncounter<double>& e, const CamOptions<double>& o) noexcept {
   if (!o.model) return {};
   if (const Error m = check_model(*o.model); !m.ok()) return m;
   if (is_eccentric(e, o)) {
@@ -147,7 +157,8 @@ inline Error check_cam_model(const CamEncounter<double>& e, const CamOptions<dou
 }
 
 /// The checks every CAM entry point makes on the encounter and the options.
-inline Error check_cam_inputs(const CamEncounter<double>& e, const CamOptions<double>& o) noexcept {
+template <typename Scalar = double>
+Error check_cam_inputs(const CamEncounter<double>& e, const CamOptions<double>& o) noexcept {
   if (const Error er = check_cam_encounter(e); !er.ok()) return er;
   if (const Error er = check_cam_options(o, e.n); !er.ok()) return er;
   return check_cam_model(e, o);
@@ -162,16 +173,18 @@ inline double anomaly_before_tca(const CamEncounter<double>& e, double lead) noe
 /// Duhamel integral of cw/eccentric_burn.hpp (its quadrature meets its tolerance for every
 /// admissible burn, the mass staying above the dry mass, and its best estimate is used if it
 /// ever did not).
-inline Mat63d ya_cam_response(const CamEncounter<double>& e, double lead, double d, double m0,
-                              double mdot) noexcept {
+template <typename Scalar = double>
+Mat63d ya_cam_response(const CamEncounter<double>& e, double lead, double d, double m0,
+                       double mdot) noexcept {
   return eccentric_burn_matrix(e.n, e.e, anomaly_before_tca(e, lead), d, m0, mdot, lead).value;
 }
 
 /// Response (6x3, chief thrust: sgn = +1) at TCA of a burn starting `lead` s before TCA with
 /// duration d, mass m0 and flow mdot, in the deviation model of the design (cam_model): the CW
 /// or SS closed form, or the YA Duhamel integral.
-inline Mat63d cam_response(const CamEncounter<double>& e, const CamOptions<double>& o, double lead,
-                           double d, double m0, double mdot) noexcept {
+template <typename Scalar = double>
+Mat63d cam_response(const CamEncounter<double>& e, const CamOptions<double>& o, double lead,
+                    double d, double m0, double mdot) noexcept {
   switch (cam_model(e, o)) {
     case CamModel::kYamanakaAnkersen: return ya_cam_response(e, lead, d, m0, mdot);
     case CamModel::kSchweighartSedwick:
@@ -181,9 +194,10 @@ inline Mat63d cam_response(const CamEncounter<double>& e, const CamOptions<doubl
   return response(e.n, lead, 0.0, d, m0, mdot, 1.0, false).m;
 }
 
-inline Mat3<double> cam_position_response(const CamEncounter<double>& e,
-                                          const CamOptions<double>& o, double lead, double d,
-                                          double m0, double mdot) noexcept {
+template <typename Scalar = double>
+Mat3<double> cam_position_response(const CamEncounter<double>& e,
+                                   const CamOptions<double>& o, double lead, double d,
+                                   double m0, double mdot) noexcept {
   return cam_response(e, o, lead, d, m0, mdot).topRows<3>();
 }
 
@@ -194,12 +208,14 @@ struct CamResponseContext {
   double tc, m0;
 };
 
-inline Mat63d cam_response_hook(const void* context, double s, double d, double mdot) noexcept {
+template <typename Scalar = double>
+Mat63d cam_response_hook(const void* context, double s, double d, double mdot) noexcept {
   const CamResponseContext& c = *static_cast<const CamResponseContext*>(context);
   return ya_cam_response(*c.encounter, c.tc - s, d, c.m0, mdot);
 }
 
-inline Result<CamGeometry> cam_geometry(const CamEncounter<double>& e) noexcept {
+template <typename Scalar = double>
+Result<CamGeometry> cam_geometry(const CamEncounter<double>& e) noexcept {
   using R = Result<CamGeometry>;
   const Result<EncounterPlane<double>> ep = encounter_plane(e.r, e.v, e.cov);
   if (!ep) return R::failure(ep.status, ep.message);
@@ -223,8 +239,9 @@ inline CamAxis cam_axis(const CamOptions<double>& o, double n) noexcept {
   return {hi, hi - o.lead_min, hi - o.margin};
 }
 
-inline CamEval cam_evaluate(const CamEncounter<double>& e, const CamGeometry& g,
-                            const CamOptions<double>& o, const Vec3<double>& r_after) noexcept {
+template <typename Scalar = double>
+CamEval cam_evaluate(const CamEncounter<double>& e, const CamGeometry& g,
+                     const CamOptions<double>& o, const Vec3<double>& r_after) noexcept {
   CamEval ev;
   ev.r_after = r_after;
   ev.m2 = g.basis.transpose() * r_after;
@@ -241,9 +258,10 @@ inline CamEval cam_evaluate(const CamEncounter<double>& e, const CamGeometry& g,
 /// The search problem of cw/maneuver.hpp with the Mahalanobis miss |W r(t_c)| (file comment of
 /// cw/cam.hpp): x0 = Phi(-t_c) [r; v_rot] on the axis t = 0 at TCA - lead_max, Phi of the
 /// deviation model (the SS one through Encounter::model, the YA one through the response hook).
-inline Result<Problem> cam_problem(const CamEncounter<double>& e, const ManeuverVehicle<double>& v,
-                                   const CamOptions<double>& o, const CamGeometry& g,
-                                   const CamAxis& ax, const CamResponseContext& context) noexcept {
+template <typename Scalar = double>
+Result<Problem> cam_problem(const CamEncounter<double>& e, const ManeuverVehicle<double>& v,
+                            const CamOptions<double>& o, const CamGeometry& g,
+                            const CamAxis& ax, const CamResponseContext& context) noexcept {
   Encounter<double> enc;
   Vec6<double> x;
   x << e.r, e.v_rot;
@@ -264,7 +282,7 @@ inline Result<Problem> cam_problem(const CamEncounter<double>& e, const Maneuver
   Result<Problem> p = make_problem(enc, v, d);
   if (!p) return p;
   if (cam_model(e, o) == CamModel::kYamanakaAnkersen) {
-    p.value.response_hook = &cam_response_hook;
+    p.value.response_hook = &cam_response_hook<double>;
     p.value.response_context = &context;
   }
   p.value.proj = g.w;
@@ -273,7 +291,8 @@ inline Result<Problem> cam_problem(const CamEncounter<double>& e, const Maneuver
   return p;
 }
 
-inline DesignOptions<double> cam_search_options(const CamOptions<double>& o) noexcept {
+template <typename Scalar = double>
+DesignOptions<double> cam_search_options(const CamOptions<double>& o) noexcept {
   DesignOptions<double> d;
   d.start_samples = o.start_samples;
   d.mdot_samples = o.mdot_samples;
@@ -289,9 +308,10 @@ struct CamBurn {
   bool valid = false;
 };
 
-inline CamBurn cam_burn(const CamEncounter<double>& e, const CamGeometry& g,
-                        const CamOptions<double>& o, const Problem& pb, double s, double d,
-                        double mdot) noexcept {
+template <typename Scalar = double>
+CamBurn cam_burn(const CamEncounter<double>& e, const CamGeometry& g,
+                 const CamOptions<double>& o, const Problem& pb, double s, double d,
+                 double mdot) noexcept {
   CamBurn b;
   b.start = s;
   b.duration = d;
@@ -308,9 +328,10 @@ inline CamBurn cam_burn(const CamEncounter<double>& e, const CamGeometry& g,
 /// the smallest required Mahalanobis distance k (first_crossing of |W r| = k) whose burn meets it:
 /// a bracket grown from k_lo (h > 0 there), then Brent's root of h(k). Invalid when no duration
 /// within the window and the propellant reaches.
-inline CamBurn cam_fixed_start(const CamEncounter<double>& e, const CamGeometry& g,
-                               const CamOptions<double>& o, const Problem& pb, double s,
-                               double mdot, double k_lo, double k_guess) noexcept {
+template <typename Scalar = double>
+CamBurn cam_fixed_start(const CamEncounter<double>& e, const CamGeometry& g,
+                        const CamOptions<double>& o, const Problem& pb, double s,
+                        double mdot, double k_lo, double k_guess) noexcept {
   auto burn_at = [&](double k) {
     const double d = first_crossing(pb, s, mdot, k, o.duration_samples);
     if (!std::isfinite(d)) return CamBurn{};
@@ -358,7 +379,8 @@ inline CamBurn cam_fixed_start(const CamEncounter<double>& e, const CamGeometry&
 
 /// Small-HBR estimate of the required Mahalanobis distance: Pc ~ R^2 / (2 sqrt det C2)
 /// exp(-k^2 / 2) = pc_max; and k >= R / sigma_max for the miss >= R.
-inline double cam_k_guess(const CamEncounter<double>& e, const CamGeometry& g, double pc_max) noexcept {
+template <typename Scalar = double>
+double cam_k_guess(const CamEncounter<double>& e, const CamGeometry& g, double pc_max) noexcept {
   const double det = g.cov2.determinant();
   const double arg = e.hbr * e.hbr / (2.0 * std::sqrt(det) * pc_max);
   const double k_pc = arg > 1.0 ? std::sqrt(2.0 * std::log(arg)) : 0.0;
@@ -374,8 +396,9 @@ struct CamBest {
   bool by_mass = false;
 };
 
-inline CamBest cam_best_pc(const CamEncounter<double>& e, const CamGeometry& g,
-                           const CamOptions<double>& o, const Problem& pb) noexcept {
+template <typename Scalar = double>
+CamBest cam_best_pc(const CamEncounter<double>& e, const CamGeometry& g,
+                    const CamOptions<double>& o, const Problem& pb) noexcept {
   CamBest best;
   const int ks = o.start_samples, kd = o.duration_samples;
   const double flows[2] = {pb.mdot_lo, pb.mdot_hi};
@@ -402,7 +425,8 @@ inline CamBest cam_best_pc(const CamEncounter<double>& e, const CamGeometry& g,
 /// metric sum (z_i - alpha_i)^2 / s_i^2 is z_i = alpha_i / (1 - mu s_i^2) with mu in
 /// (0, 1 / s_1^2) the root of the secular equation sum alpha_i^2 / (1 - mu s_i^2)^2 = k^2
 /// (increasing in mu); the hard case alpha_1 = 0 puts the rest of |z| on the top axis.
-inline Vec3<double> min_norm_impulse(const Vec2<double>& a, const Mat23d& bm, double k) noexcept {
+template <typename Scalar = double>
+Vec3<double> min_norm_impulse(const Vec2<double>& a, const Mat23d& bm, double k) noexcept {
   if (!(a.norm() < k)) return Vec3<double>::Zero();
   const Eigen::JacobiSVD<Mat23d> svd(bm, Eigen::ComputeFullU | Eigen::ComputeFullV);
   const Vec2<double> s = svd.singularValues();
@@ -436,8 +460,9 @@ inline Vec3<double> min_norm_impulse(const Vec2<double>& a, const Mat23d& bm, do
 /// Position rows of the impulse response of the relative state at TCA to a chief delta-v at
 /// `lead` s before TCA: G = -Phi_rv(lead) (the chief's velocity +dv is the relative's -dv), of
 /// the CW, SS or YA STM.
-inline Mat3<double> impulse_response(const CamEncounter<double>& e, const CamOptions<double>& o,
-                                     double lead) noexcept {
+template <typename Scalar = double>
+Mat3<double> impulse_response(const CamEncounter<double>& e, const CamOptions<double>& o,
+                              double lead) noexcept {
   switch (cam_model(e, o)) {
     case CamModel::kYamanakaAnkersen:
       return -ya_stm(e.n, e.e, anomaly_before_tca(e, lead), lead).block<3, 3>(0, 3);

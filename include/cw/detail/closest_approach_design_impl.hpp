@@ -16,6 +16,11 @@
 /// needed, the two agree to ~1e-7 relative for short burns far from t_c). The design returned
 /// always has closest >= required (within 1e-6 relative above it when the search converges), or
 /// the search fails with kUnreachable.
+///
+/// Compile time: the helpers here are function templates on Scalar = double, the working precision
+/// of every call (the public functions convert to double), so that a translation unit instantiates
+/// their Eigen code (JacobiSVD, LLT, SelfAdjointEigenSolver, the expression templates) only when it
+/// calls one, not by merely including the header (docs/compile-time.md).
 
 #include <cmath>
 #include <limits>
@@ -46,10 +51,11 @@ inline Result<Vec2<double>> approach_window(double tc, double n, double start, d
 }
 
 /// Certified closest approach over the window of the coast (duration 0) or of the designed burn.
-inline Result<ArcExtremum<double>> design_closest(const Encounter<double>& enc,
-                                                  const ManeuverVehicle<double>& v,
-                                                  const BurnDesign<double>& d,
-                                                  const Vec2<double>& w) noexcept {
+template <typename Scalar = double>
+Result<ArcExtremum<double>> design_closest(const Encounter<double>& enc,
+                                           const ManeuverVehicle<double>& v,
+                                           const BurnDesign<double>& d,
+                                           const Vec2<double>& w) noexcept {
   if (!(d.duration > 0.0)) {
     return with_model(enc.model, enc.n, [&](const auto& m) {
       return closest_approach<double>(enc.x0, w(0), w(1), m);
@@ -79,9 +85,10 @@ inline DesignOptions<double> surrogate_options(const DesignOptions<double>& o) n
 }
 
 /// The surrogate design's miss fields replaced by the closest approaches (with and without it).
-inline Result<BurnDesign<double>> with_closest(const Encounter<double>& enc,
-                                               const ManeuverVehicle<double>& v,
-                                               BurnDesign<double> d, const Vec2<double>& w) noexcept {
+template <typename Scalar = double>
+Result<BurnDesign<double>> with_closest(const Encounter<double>& enc,
+                                        const ManeuverVehicle<double>& v,
+                                        BurnDesign<double> d, const Vec2<double>& w) noexcept {
   using R = Result<BurnDesign<double>>;
   const auto with = design_closest(enc, v, d, w);
   if (!with) return R::failure(with.status, with.message);

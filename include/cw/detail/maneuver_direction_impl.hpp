@@ -10,6 +10,11 @@
 ///
 /// Not self-contained: cw/maneuver.hpp (through detail/maneuver_impl.hpp) includes it after
 /// defining DirectionMode and DirectionChoice.
+///
+/// Compile time: the helpers here are function templates on Scalar = double, the working precision
+/// of every call (the public functions convert to double), so that a translation unit instantiates
+/// their Eigen code (JacobiSVD, LLT, SelfAdjointEigenSolver, the expression templates) only when it
+/// calls one, not by merely including the header (docs/compile-time.md).
 
 #include <Eigen/Eigenvalues>
 
@@ -25,7 +30,8 @@ namespace cw {
 namespace detail {
 
 /// Deterministic sign for a direction defined up to sign: its largest component positive.
-inline Vec3<double> canonical_sign(const Vec3<double>& u) noexcept {
+template <typename Scalar = double>
+Vec3<double> canonical_sign(const Vec3<double>& u) noexcept {
   Eigen::Index k = 0;
   u.cwiseAbs().maxCoeff(&k);
   return u(k) < 0.0 ? Vec3<double>(-u) : u;
@@ -40,7 +46,8 @@ inline Vec3<double> canonical_sign(const Vec3<double>& u) noexcept {
 /// monotonically from +inf; the root lies in (mu_max, mu_max + |beta|]. In the "hard case"
 /// (beta_max = 0, e.g. c = 0 on an exact collision trajectory) lambda = mu_max and the remaining
 /// length of u goes along the top eigenvector.
-inline DirectionChoice<double> free_direction(const Vec3<double>& c, const Mat3<double>& g) noexcept {
+template <typename Scalar = double>
+DirectionChoice<double> free_direction(const Vec3<double>& c, const Mat3<double>& g) noexcept {
   const Mat3<double> h = g.transpose() * g;
   Eigen::SelfAdjointEigenSolver<Mat3<double>> es(h);
   const Vec3<double> mu = es.eigenvalues();  // ascending
@@ -98,8 +105,9 @@ inline DirectionChoice<double> free_direction(const Vec3<double>& c, const Mat3<
   return {u, (c + g * u).norm()};
 }
 
-inline DirectionChoice<double> axis_direction(const Vec3<double>& c, const Mat3<double>& g,
-                                              int first, int last) noexcept {
+template <typename Scalar = double>
+DirectionChoice<double> axis_direction(const Vec3<double>& c, const Mat3<double>& g,
+                                       int first, int last) noexcept {
   DirectionChoice<double> best{Vec3<double>::Unit(first), -1.0};
   for (int k = first; k <= last; ++k) {
     for (int sgn = 1; sgn >= -1; sgn -= 2) {
@@ -111,9 +119,10 @@ inline DirectionChoice<double> axis_direction(const Vec3<double>& c, const Mat3<
   return best;
 }
 
-inline DirectionChoice<double> choose_direction(DirectionMode mode, const Vec3<double>& fixed,
-                                                const Vec3<double>& c,
-                                                const Mat3<double>& g) noexcept {
+template <typename Scalar = double>
+DirectionChoice<double> choose_direction(DirectionMode mode, const Vec3<double>& fixed,
+                                         const Vec3<double>& c,
+                                         const Mat3<double>& g) noexcept {
   switch (mode) {
     case DirectionMode::kFree: return free_direction(c, g);
     case DirectionMode::kRadial: return axis_direction(c, g, 0, 0);
@@ -125,7 +134,8 @@ inline DirectionChoice<double> choose_direction(DirectionMode mode, const Vec3<d
   return {fixed, (c + g * fixed).norm()};
 }
 
-inline Error check_mode(DirectionMode mode, const Vec3<double>& fixed) noexcept {
+template <typename Scalar = double>
+Error check_mode(DirectionMode mode, const Vec3<double>& fixed) noexcept {
   const int k = static_cast<int>(mode);
   if (k < 0 || k > 5) return {Status::kInvalidArgument, "mode: unknown direction mode"};
   if (mode == DirectionMode::kFixed && !(fixed.allFinite() && fixed.norm() > 0.0)) {

@@ -10,7 +10,12 @@
 /// rounds the double results, cw/maneuver.hpp).
 ///
 /// Not self-contained: cw/maneuver.hpp includes it after defining the vocabulary types (Encounter,
-/// ManeuverVehicle, DesignOptions, BurnDesign, ...) that these non-template functions take.
+/// ManeuverVehicle, DesignOptions, BurnDesign, ...) that these functions take.
+///
+/// Compile time: the helpers here are function templates on Scalar = double, the working precision
+/// of every call (the public functions convert to double), so that a translation unit instantiates
+/// their Eigen code (JacobiSVD, LLT, SelfAdjointEigenSolver, the expression templates) only when it
+/// calls one, not by merely including the header (docs/compile-time.md).
 
 #include <cmath>
 #include <optional>
@@ -31,7 +36,8 @@ namespace cw {
 
 namespace detail {
 
-inline Error check_encounter(const Encounter<double>& enc) noexcept {
+template <typename Scalar = double>
+Error check_encounter(const Encounter<double>& enc) noexcept {
   if (const Error e = check_mean_motion(enc.n); !e.ok()) return e;
   if (enc.model) {
     if (const Error e = check_model(*enc.model); !e.ok()) return e;
@@ -46,7 +52,8 @@ inline Error check_encounter(const Encounter<double>& enc) noexcept {
   return {};
 }
 
-inline Error check_vehicle(const ManeuverVehicle<double>& v) noexcept {
+template <typename Scalar = double>
+Error check_vehicle(const ManeuverVehicle<double>& v) noexcept {
   constexpr Status kBad = Status::kInvalidArgument;
   if (!(std::isfinite(v.m0) && v.m0 > 0.0)) return {kBad, "m0: vehicle mass must be finite and > 0 (kg)"};
   if (!(std::isfinite(v.dry_mass) && v.dry_mass > 0.0 && v.dry_mass < v.m0)) {
@@ -63,18 +70,21 @@ inline Error check_vehicle(const ManeuverVehicle<double>& v) noexcept {
   return {};
 }
 
-inline Encounter<double> to_double(const Encounter<float>& e) noexcept {
+template <typename Scalar = double>
+Encounter<double> to_double(const Encounter<float>& e) noexcept {
   Encounter<double> out{e.x0.cast<double>(), double(e.n), double(e.tc), {}};
   if (e.model) out.model = ss_in_double(*e.model);
   return out;
 }
 inline const Encounter<double>& to_double(const Encounter<double>& e) noexcept { return e; }
-inline ManeuverVehicle<double> to_double(const ManeuverVehicle<float>& v) noexcept {
+template <typename Scalar = double>
+ManeuverVehicle<double> to_double(const ManeuverVehicle<float>& v) noexcept {
   return {double(v.m0), double(v.dry_mass), double(v.mdot_min), double(v.mdot_max), double(v.ve),
           v.thruster};
 }
 inline const ManeuverVehicle<double>& to_double(const ManeuverVehicle<double>& v) noexcept { return v; }
-inline DesignOptions<double> to_double(const DesignOptions<float>& o) noexcept {
+template <typename Scalar = double>
+DesignOptions<double> to_double(const DesignOptions<float>& o) noexcept {
   DesignOptions<double> d;
   d.mode = o.mode;
   d.fixed = o.fixed.cast<double>();
@@ -91,8 +101,9 @@ inline DesignOptions<double> to_double(const DesignOptions<float>& o) noexcept {
 }
 inline const DesignOptions<double>& to_double(const DesignOptions<double>& o) noexcept { return o; }
 
-inline Result<Problem> make_problem(const Encounter<double>& enc, const ManeuverVehicle<double>& v,
-                                    const DesignOptions<double>& opt) noexcept {
+template <typename Scalar = double>
+Result<Problem> make_problem(const Encounter<double>& enc, const ManeuverVehicle<double>& v,
+                             const DesignOptions<double>& opt) noexcept {
   using R = Result<Problem>;
   if (const Error e = check_encounter(enc); !e.ok()) return R::failure(e.status, e.message);
   if (const Error e = check_vehicle(v); !e.ok()) return R::failure(e.status, e.message);
@@ -144,7 +155,8 @@ inline Result<Problem> make_problem(const Encounter<double>& enc, const Maneuver
   return R::success(p);
 }
 
-inline BurnDesign<double> finish_design(const Problem& pb, double s, double d, double mdot) noexcept {
+template <typename Scalar = double>
+BurnDesign<double> finish_design(const Problem& pb, double s, double d, double mdot) noexcept {
   BurnDesign<double> out;
   out.start = s;
   out.duration = d;
@@ -194,25 +206,29 @@ namespace detail {
 /// min over the window of |r(t)| for direction u: exact minimum of the coast arc after the burn
 /// (certified scan of cw/collision.hpp). xe0 = state at the burn end without thrust, pe = thrust
 /// part per unit direction at the burn end (|ve| included).
-inline ArcSample<double> window_min(const Vec6<double>& xe0, const Mat63d& pe, double n,
-                                    double tau0, double tau1, const Vec3<double>& u) noexcept {
+template <typename Scalar = double>
+ArcSample<double> window_min(const Vec6<double>& xe0, const Mat63d& pe, double n,
+                             double tau0, double tau1, const Vec3<double>& u) noexcept {
   const Vec6<double> xe = xe0 + pe * u;
   return range_extremum(harmonic_arc(xe, n), tau0, tau1, false);
 }
 
 /// window_min under SS: tau0, tau1 are phases of the in-plane frequency w.
-inline ArcSample<double> window_min(const Vec6<double>& xe0, const Mat63d& pe,
-                                    const SchweighartSedwick<double>& m, double tau0, double tau1,
-                                    const Vec3<double>& u) noexcept {
+template <typename Scalar = double>
+ArcSample<double> window_min(const Vec6<double>& xe0, const Mat63d& pe,
+                             const SchweighartSedwick<double>& m, double tau0, double tau1,
+                             const Vec3<double>& u) noexcept {
   const Vec6<double> xe = xe0 + pe * u;
   return range_extremum(ss_harmonic_arc(xe, m), tau0, tau1, false);
 }
-inline ArcSample<double> window_min(const Vec6<double>& xe0, const Mat63d& pe, MeanMotion<double> n,
-                                    double tau0, double tau1, const Vec3<double>& u) noexcept {
+template <typename Scalar = double>
+ArcSample<double> window_min(const Vec6<double>& xe0, const Mat63d& pe, MeanMotion<double> n,
+                             double tau0, double tau1, const Vec3<double>& u) noexcept {
   return window_min(xe0, pe, n.value, tau0, tau1, u);
 }
 
-inline Vec3<double> fibonacci_point(int i, int count) noexcept {
+template <typename Scalar = double>
+Vec3<double> fibonacci_point(int i, int count) noexcept {
   const double golden = kPi * (3.0 - std::sqrt(5.0));
   const double z = 1.0 - (2.0 * i + 1.0) / count;
   const double r = std::sqrt(1.0 - z * z);

@@ -11,6 +11,11 @@
 ///
 /// Not self-contained: cw/maneuver.hpp (through detail/maneuver_impl.hpp) includes it after
 /// defining Mat63 and BurnResponse.
+///
+/// Compile time: the helpers here are function templates on Scalar = double, the working precision
+/// of every call (the public functions convert to double), so that a translation unit instantiates
+/// their Eigen code (JacobiSVD, LLT, SelfAdjointEigenSolver, the expression templates) only when it
+/// calls one, not by merely including the header (docs/compile-time.md).
 
 #include <cmath>
 
@@ -35,7 +40,8 @@ inline constexpr double kSmallBurn = 1e-2;
 
 /// Columns of P(d): the thrust part with ve = e_x, e_y, e_z. For CW the z column's entries are
 /// those of the x column's S / n and C kernels (linear_mass.hpp), so two evaluations suffice.
-inline Mat63d particular_matrix(MeanMotion<double> n, double d, double m0, double mdot) noexcept {
+template <typename Scalar = double>
+Mat63d particular_matrix(MeanMotion<double> n, double d, double m0, double mdot) noexcept {
   Mat63d p = Mat63d::Zero();
   if (!(d > 0.0)) return p;
   const Vec6<double> cx = linear_mass_particular<double>(d, n, m0, mdot, Vec3<double>(1.0, 0.0, 0.0));
@@ -46,13 +52,15 @@ inline Mat63d particular_matrix(MeanMotion<double> n, double d, double m0, doubl
   p(5, 2) = cx(3);
   return p;
 }
-inline Mat63d particular_matrix(double n, double d, double m0, double mdot) noexcept {
+template <typename Scalar = double>
+Mat63d particular_matrix(double n, double d, double m0, double mdot) noexcept {
   return particular_matrix(MeanMotion<double>(n), d, m0, mdot);
 }
 
 /// Columns of P(d) under SS: the cross-track column has its own frequency q, so three evaluations.
-inline Mat63d particular_matrix(const SchweighartSedwick<double>& m, double d, double m0,
-                                double mdot) noexcept {
+template <typename Scalar = double>
+Mat63d particular_matrix(const SchweighartSedwick<double>& m, double d, double m0,
+                         double mdot) noexcept {
   Mat63d p = Mat63d::Zero();
   if (!(d > 0.0)) return p;
   for (int k = 0; k < 3; ++k) {
@@ -62,7 +70,8 @@ inline Mat63d particular_matrix(const SchweighartSedwick<double>& m, double d, d
 }
 
 /// A M for the CW system matrix A (RSW): r' = v, v' = [3n^2 x + 2n vy, -2n vx, -n^2 z].
-inline Mat63d apply_system(MeanMotion<double> mean_n, const Mat63d& m) noexcept {
+template <typename Scalar = double>
+Mat63d apply_system(MeanMotion<double> mean_n, const Mat63d& m) noexcept {
   const double n = mean_n.value;
   Mat63d out;
   out.topRows<3>() = m.bottomRows<3>();
@@ -74,7 +83,8 @@ inline Mat63d apply_system(MeanMotion<double> mean_n, const Mat63d& m) noexcept 
 
 /// A M for the SS system matrix (cw/schweighart_sedwick.hpp): v' = [(5c^2 - 2) n^2 x + 2 n c vy,
 /// -2 n c vx, -q^2 z], written with w^2 (kappa^2 - 1) = (5c^2 - 2) n^2 and w kappa = 2 n c.
-inline Mat63d apply_system(const SchweighartSedwick<double>& ss, const Mat63d& m) noexcept {
+template <typename Scalar = double>
+Mat63d apply_system(const SchweighartSedwick<double>& ss, const Mat63d& m) noexcept {
   const double w = ss.in_plane_frequency, q = ss.cross_track_frequency;
   Mat63d out;
   out.topRows<3>() = m.bottomRows<3>();
@@ -156,8 +166,9 @@ BurnResponse<double> response(const Model& n, double tc, double s, double d, dou
   r.d_mdot = sgn * stm_times(n, coast, particular_d_mdot(n, d, m0, mdot, p));
   return r;
 }
-inline BurnResponse<double> response(double n, double tc, double s, double d, double m0,
-                                     double mdot, double sgn, bool derivatives) noexcept {
+template <typename Scalar = double>
+BurnResponse<double> response(double n, double tc, double s, double d, double m0,
+                              double mdot, double sgn, bool derivatives) noexcept {
   return response(MeanMotion<double>(n), tc, s, d, m0, mdot, sgn, derivatives);
 }
 

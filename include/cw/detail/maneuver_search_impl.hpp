@@ -11,6 +11,11 @@
 ///
 /// Not self-contained: cw/maneuver.hpp (through detail/maneuver_impl.hpp) includes it after
 /// defining the vocabulary types (DesignOptions, BurnResponse, ...).
+///
+/// Compile time: the helpers here are function templates on Scalar = double, the working precision
+/// of every call (the public functions convert to double), so that a translation unit instantiates
+/// their Eigen code (JacobiSVD, LLT, SelfAdjointEigenSolver, the expression templates) only when it
+/// calls one, not by merely including the header (docs/compile-time.md).
 
 #include <algorithm>
 #include <cmath>
@@ -54,8 +59,9 @@ auto with_model(const std::optional<SchweighartSedwick<double>>& ss, double n, F
 }
 
 /// The burn response of the problem: its hook (derivatives zero) or the CW closed form.
-inline BurnResponse<double> problem_response(const Problem& pb, double s, double d, double mdot,
-                                             bool derivatives) noexcept {
+template <typename Scalar = double>
+BurnResponse<double> problem_response(const Problem& pb, double s, double d, double mdot,
+                                      bool derivatives) noexcept {
   if (pb.response_hook == nullptr) {
     return with_model(pb.ss, pb.n, [&](const auto& m) {
       return response(m, pb.tc, s, d, pb.m0, mdot, pb.sgn, derivatives);
@@ -74,7 +80,8 @@ struct MissEval {
   double d_start, d_duration, d_mdot;
 };
 
-inline MissEval miss_eval(const Problem& pb, double s, double d, double mdot, bool grad) noexcept {
+template <typename Scalar = double>
+MissEval miss_eval(const Problem& pb, double s, double d, double mdot, bool grad) noexcept {
   const BurnResponse<double> r = problem_response(pb, s, d, mdot, grad);
   const Mat3<double> g = pb.ve * (pb.proj * r.m.topRows<3>());
   const DirectionChoice<double> ch = choose_direction(pb.mode, pb.fixed, pb.c, g);
@@ -100,8 +107,9 @@ inline double max_duration(const Problem& pb, double s, double mdot) noexcept {
 
 /// Smallest duration d in (0, dmax] with miss(d) >= required: a scan for the first crossing, then
 /// Brent's root of miss(d) - required in the bracket found. Returns +inf when there is none.
-inline double first_crossing(const Problem& pb, double s, double mdot, double required,
-                             int samples) noexcept {
+template <typename Scalar = double>
+double first_crossing(const Problem& pb, double s, double mdot, double required,
+                      int samples) noexcept {
   const double inf = std::numeric_limits<double>::infinity();
   const double dmax = max_duration(pb, s, mdot);
   if (!(dmax > 0.0)) return inf;
@@ -132,8 +140,9 @@ double minimize_or(F&& f, double a, double b, double fallback, double tol) noexc
 
 /// Best start for a fixed mdot: grid, then a Brent minimization around the best grid point.
 /// Returns (start, propellant) with propellant +inf when infeasible at every start.
-inline Vec2<double> best_start(const Problem& pb, double mdot, double required,
-                               const DesignOptions<double>& opt) noexcept {
+template <typename Scalar = double>
+Vec2<double> best_start(const Problem& pb, double mdot, double required,
+                        const DesignOptions<double>& opt) noexcept {
   const double inf = std::numeric_limits<double>::infinity();
   const double a = pb.start_min;
   const double b = pb.start_max;
@@ -167,8 +176,9 @@ struct SearchBest {
 /// included) of the best start's propellant (best_start): the search of design_min_propellant,
 /// for any miss the Problem defines (proj: identity, encounter-plane projector, or a weight such
 /// as the Mahalanobis C^-1/2 P of cw/cam.hpp).
-inline SearchBest search_min_propellant(const Problem& pb, double req,
-                                        const DesignOptions<double>& o) noexcept {
+template <typename Scalar = double>
+SearchBest search_min_propellant(const Problem& pb, double req,
+                                 const DesignOptions<double>& o) noexcept {
   const double inf = std::numeric_limits<double>::infinity();
   double best_mdot = pb.mdot_hi, best_s = pb.start_min, best_p = inf;
   auto over_start = [&](double q) {
