@@ -7,7 +7,7 @@ option(CW_WITH_XSIMD "Vectorize the batch kernels with xsimd when it is found" O
 
 set(cw_simd_dir ${PROJECT_SOURCE_DIR}/src/simd)
 add_library(cw_simd OBJECT EXCLUDE_FROM_ALL ${cw_simd_dir}/dispatch.cpp ${cw_simd_dir}/linear_mass_batch.cpp
-                                      ${cw_simd_dir}/monte_carlo_batch.cpp)
+                                      ${cw_simd_dir}/monte_carlo_batch.cpp ${cw_simd_dir}/collision_lanes.cpp)
 set_target_properties(cw_simd PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(cw_simd PUBLIC ${cw_simd_dir})
 target_link_libraries(cw_simd PUBLIC cw::cw PRIVATE cw::warnings)
@@ -47,6 +47,15 @@ if(CW_HAS_XSIMD)
   set_source_files_properties(${cw_simd_dir}/monte_carlo_avx2.cpp PROPERTIES
                               COMPILE_OPTIONS "${cw_mc_flags};-mavx2;-mfma")
   set_source_files_properties(${cw_simd_dir}/monte_carlo_avx512.cpp PROPERTIES
+    COMPILE_OPTIONS "${cw_mc_flags};-mavx512f;-mavx512cd;-mavx512dq;-mavx512bw;-mavx2;-mfma;-mprefer-vector-width=512;-Wno-uninitialized;-Wno-maybe-uninitialized")
+  # The Strategy II lanes' sample and skip steps (prototype, detail/collision_lanes.hpp): plain
+  # loops like the Monte Carlo kernel, so the same flags.
+  target_sources(cw_simd PRIVATE ${cw_simd_dir}/collision_lanes_sse2.cpp ${cw_simd_dir}/collision_lanes_avx2.cpp
+                                 ${cw_simd_dir}/collision_lanes_avx512.cpp)
+  set_source_files_properties(${cw_simd_dir}/collision_lanes_sse2.cpp PROPERTIES COMPILE_OPTIONS "${cw_mc_flags}")
+  set_source_files_properties(${cw_simd_dir}/collision_lanes_avx2.cpp PROPERTIES
+                              COMPILE_OPTIONS "${cw_mc_flags};-mavx2;-mfma")
+  set_source_files_properties(${cw_simd_dir}/collision_lanes_avx512.cpp PROPERTIES
     COMPILE_OPTIONS "${cw_mc_flags};-mavx512f;-mavx512cd;-mavx512dq;-mavx512bw;-mavx2;-mfma;-mprefer-vector-width=512;-Wno-uninitialized;-Wno-maybe-uninitialized")
   # Its headers only: Debian's xsimd target also asks for an xtl library that is not needed here.
   target_include_directories(cw_simd SYSTEM PRIVATE $<TARGET_PROPERTY:xsimd,INTERFACE_INCLUDE_DIRECTORIES>)

@@ -1,0 +1,178 @@
+#pragma once
+/// @file detail/collision_lanes.hpp
+/// Prototype (issue 14, not wired into collision_map): the shared-table r_max scan of
+/// collision_impl.hpp (table_samples + table_range_max) for W directions at one collision time at
+/// once, lanes = directions. Frame RSW, arc in harmonic form of the phase tau = n t (rad), F = |r|^2
+/// in km^2; state order of the arcs as cw::HarmonicArc (p, q, a, b per RSW component).
+///
+/// Every direction of a t_c shares the phase table (tau_j, cos tau_j, sin tau_j) and the skip
+/// test's structure; only the nine non-zero coefficients of the arc (p_x, p_y, q_y, a, b) and the
+/// bounds differ. So:
+///  1. F(tau_j) = r_x^2 + r_y^2 + r_z^2 (case_sample's first output, the same operations in the
+///     same order) for the W lanes of one sample at a time, the running max per lane;
+///  2. the skip test of table_range_max per interval and lane against that max,
+///     max(F_j, F_j+1) + slack < F_best, as one bit per interval (at most 64 intervals) per lane;
+///  3. per lane, the surviving intervals (1-2 of the 40-64) run table_range_max's loop body
+///     unchanged in scalar code (settled: certificates, refine_max_in, bisection), re-testing the
+///     skip against the lane's best so far (best only grows, so the lanes' mask of step 2 keeps a
+///     superset of the intervals the scalar loop keeps: the same intervals are refined).
+/// Compiled with -ffp-contract=off (no fused multiply-add), every lane gives the bits of
+/// table_range_max (tests/simd/test_collision_lanes.cpp). Plain loops over a fixed lane count, for
+/// the compiler to vectorize at each instruction set (src/simd/collision_lanes_<isa>.cpp).
+
+#include <cstdint>
+#include <type_traits>
+
+#include "cw/collision.hpp"
+
+namespace cw::detail {
+
+/// Directions per call: one AVX-512 register (8 doubles, 16 floats; two AVX2, four SSE2 ones).
+template <typename Scalar>
+inline constexpr int kCollisionLanes = int(64 / sizeof(Scalar));
+
+/// The arc coefficients of W collision cases, lane-major (structure of arrays).
+template <typename Scalar, int W>
+struct ArcLanes {
+  alignas(64) Scalar p0[W], p1[W], q1[W], a0[W], a1[W], a2[W], b0[W], b1[W], b2[W];
+  alignas(64) Scalar slack[W];  ///< table_range_max's skip margin of each lane
+};
+
+/// Gathers the coefficients of h[0..W) and each lane's slack (table_range_max's expression).
+template <typename Scalar, int W>
+void arc_lanes(const HarmonicArc<Scalar>* h, const TableBounds<Scalar>* bd, const PhaseTable<Scalar>& t,
+               ArcLanes<Scalar, W>& out) noexcept {
+  const Scalar grow = Scalar(1.0001);
+  for (int l = 0; l < W; ++l) {
+    out.p0[l] = h[l].p(0);
+    out.p1[l] = h[l].p(1);
+    out.q1[l] = h[l].q(1);
+    out.a0[l] = h[l].a(0);
+    out.a1[l] = h[l].a(1);
+    out.a2[l] = h[l].a(2);
+    out.b0[l] = h[l].b(0);
+    out.b1[l] = h[l].b(1);
+    out.b2[l] = h[l].b(2);
+    out.slack[l] = bd[l].mf * (t.step * t.step / Scalar(8)) * grow + Scalar(4) * bd[l].ef;
+  }
+}
+
+/// Steps 1 and 2 of the file comment: f[j * W + l] = F of lane l at sample j (j < t.count),
+/// top[l] = the largest, keep[l] = bit j set when interval [j, j + 1] survives the skip test
+/// against top[l]. (The table's padding slots repeat F(tau1) and are not needed here.)
+/// A template on a tag local to each instruction set's file (src/simd/collision_lanes_<isa>.cpp),
+/// so no instantiation is shared between levels; it calls no other function.
+template <typename Tag, typename Scalar, int W>
+void lanes_samples(const ArcLanes<Scalar, W>& h, const PhaseTable<Scalar>& t, Scalar* f, Scalar* top,
+                   std::uint64_t* keep) noexcept {
+  for (int l = 0; l < W; ++l) top[l] = Scalar(0);  // F >= 0
+  for (int j = 0; j < t.count; ++j) {
+    const Scalar c = t.c[j], s = t.s[j], tau = t.tau[j];
+    Scalar* fj = f + j * W;
+    for (int l = 0; l < W; ++l) {
+      const Scalar rx = h.p0[l] + h.a0[l] * c + h.b0[l] * s;
+      const Scalar ry = h.p1[l] + h.q1[l] * tau + h.a1[l] * c + h.b1[l] * s;
+      const Scalar rz = h.a2[l] * c + h.b2[l] * s;
+      const Scalar v = rx * rx + ry * ry + rz * rz;
+      fj[l] = v;
+      top[l] = top[l] > v ? top[l] : v;
+    }
+  }
+  // Integer lanes as wide as the Scalar lanes, so the mask loop vectorizes like the one above.
+  using Bits = std::conditional_t<sizeof(Scalar) == 8, std::uint64_t, std::uint32_t>;
+  Bits bits[W][2] = {};
+  for (int j = 0; j + 1 < t.count; ++j) {
+    const Scalar* fa = f + j * W;
+    const Scalar* fb = fa + W;
+    const int word = j >= 32 ? 1 : 0;
+    const int shift = j - 32 * word;
+    for (int l = 0; l < W; ++l) {
+      const Scalar m = (fa[l] > fb[l] ? fa[l] : fb[l]) + h.slack[l];
+      bits[l][word] |= Bits(!(m < top[l])) << shift;
+    }
+  }
+  for (int l = 0; l < W; ++l) {
+    keep[l] = std::uint64_t(bits[l][0] & 0xffffffffu) | (std::uint64_t(bits[l][1] & 0xffffffffu) << 32);
+  }
+}
+
+/// Step 3 for one lane: table_range_max's interval loop on the kept intervals, from the lane's
+/// samples f (stride W) and its first largest sample. Returns the sample (tau, F) of the maximum.
+template <typename Scalar, int W>
+ArcSample<Scalar> lane_range_max(const HarmonicArc<Scalar>& h, const PhaseTable<Scalar>& t,
+                                 const TableBounds<Scalar>& bd, Scalar slack, const Scalar* f,
+                                 Scalar fbest, std::uint64_t keep) noexcept {
+  using std::abs;
+  constexpr int kMaxDepth = 40;
+  int jbest = 0;
+  while (jbest + 1 < t.count && f[jbest * W] != fbest) ++jbest;
+  ArcSample<Scalar> best{t.tau[jbest], t.c[jbest], t.s[jbest], fbest, Scalar(0), Scalar(0)};
+  const Scalar grow = Scalar(1.0001);
+  const Scalar rounding_f = Scalar(4) * bd.ef;
+  struct Node {
+    ArcSample<Scalar> u, w;
+    int depth;
+  };
+  Node stack[kMaxDepth + 2];
+  // table_range_max's `settled`, the same tests in the same order.
+  auto settled = [&](const ArcSample<Scalar>& u0, const ArcSample<Scalar>& w0, int depth) {
+    const Scalar width = w0.tau - u0.tau;
+    const Scalar w2 = width * width / Scalar(8) * grow;
+    if (depth > 0 && (u0.f > w0.f ? u0.f : w0.f) + bd.mf * w2 + rounding_f < best.f) return true;
+    if (certified_nonzero(u0.g, w0.g, bd.m2 * w2 + bd.eg)) return true;
+    if (certified_nonzero(u0.dg, w0.dg, bd.m3 * w2 + bd.edg)) {
+      if (u0.g > Scalar(0) && w0.g < Scalar(0)) {
+        const ArcSample<Scalar> m = refine_max_in(h, u0, w0);
+        if (m.f > best.f) best = m;
+      }
+      return true;
+    }
+    const Scalar gu = abs(u0.g), gw = abs(w0.g);
+    if (Scalar(2) * ((gu > gw ? gu : gw) + bd.m2 * w2 + bd.eg) * width <= bd.ef) return true;
+    return depth >= kMaxDepth || !(std::isfinite(u0.g) && std::isfinite(w0.g));
+  };
+  while (keep != 0) {
+    const int j = __builtin_ctzll(keep);
+    keep &= keep - 1;
+    const Scalar fu = f[j * W], fw = f[(j + 1) * W];
+    if ((fu > fw ? fu : fw) + slack < best.f) continue;  // best grew since the lanes' test
+    const ArcSample<Scalar> u = case_sample(h, t.tau[j], t.c[j], t.s[j]);
+    const ArcSample<Scalar> w = case_sample(h, t.tau[j + 1], t.c[j + 1], t.s[j + 1]);
+    if (settled(u, w, 0)) continue;
+    int top = 0;
+    stack[top++] = Node{u, w, 0};
+    while (top > 0) {
+      const Node nd = stack[--top];
+      if (nd.depth > 0 && settled(nd.u, nd.w, nd.depth)) continue;
+      const Scalar half = (nd.w.tau - nd.u.tau) / Scalar(2);
+      Scalar cd, sd;
+      small_sincos(half, cd, sd);
+      const ArcSample<Scalar> mid = case_sample(h, nd.u.tau + half, nd.u.c * cd - nd.u.s * sd,
+                                                nd.u.s * cd + nd.u.c * sd);
+      if (mid.f > best.f) best = mid;
+      stack[top++] = Node{mid, nd.w, nd.depth + 1};
+      stack[top++] = Node{nd.u, mid, nd.depth + 1};
+    }
+  }
+  return best;
+}
+
+/// table_range_max(h[l], t, bd[l]) for the W lanes l (every bd[l].finite, t.count > 0: the
+/// caller sends the other cases to the scalar engine) into out[l], with its bits. `samples` is
+/// steps 1-2 (lanes_samples of one instruction set); step 3 runs in the caller's build.
+template <typename Scalar, int W, class Samples>
+void lanes_range_max(const HarmonicArc<Scalar>* h, const TableBounds<Scalar>* bd,
+                     const PhaseTable<Scalar>& t, const Samples& samples,
+                     ArcSample<Scalar>* out) noexcept {
+  ArcLanes<Scalar, W> lanes;
+  arc_lanes<Scalar, W>(h, bd, t, lanes);
+  alignas(64) Scalar f[kPhaseTableSamples * W];
+  alignas(64) Scalar top[W];
+  std::uint64_t keep[W];
+  samples(lanes, t, f, top, keep);
+  for (int l = 0; l < W; ++l) {
+    out[l] = lane_range_max<Scalar, W>(h[l], t, bd[l], lanes.slack[l], f + l, top[l], keep[l]);
+  }
+}
+
+}  // namespace cw::detail

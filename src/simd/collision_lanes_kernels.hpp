@@ -1,0 +1,20 @@
+#pragma once
+// The per-level entry points of the lanes' sample and skip steps (collision_lanes_body.inc,
+// compiled in collision_lanes_<level>.cpp with that level's flags).
+#include <cstdint>
+
+#include "cw/detail/collision_lanes.hpp"
+
+#define CW_COLLISION_LANES_DECLARE(level)                                                          \
+  namespace cw::simd::level {                                                                      \
+  void collision_lanes_samples(const detail::ArcLanes<double, detail::kCollisionLanes<double>>& h, \
+                               const detail::PhaseTable<double>& t, double* f, double* top,        \
+                               std::uint64_t* keep) noexcept;                                      \
+  void collision_lanes_samples(const detail::ArcLanes<float, detail::kCollisionLanes<float>>& h,   \
+                               const detail::PhaseTable<float>& t, float* f, float* top,           \
+                               std::uint64_t* keep) noexcept;                                      \
+  }
+
+CW_COLLISION_LANES_DECLARE(sse2)
+CW_COLLISION_LANES_DECLARE(avx2)
+CW_COLLISION_LANES_DECLARE(avx512)
