@@ -5,10 +5,12 @@
 #include <cw/collision.hpp>
 #include <cw/collision_batch.hpp>
 #include <cw/targeting.hpp>
+#include <cstdint>
 #include <thread>
 #include <vector>
 
 #include "bench_common.hpp"
+#include "collision_lanes.hpp"
 
 static void BM_CollisionVelocity(benchmark::State& state) {
   const cw::Vec3<double> r0(1.0, -2.0, 0.5);
@@ -103,3 +105,148 @@ static void BM_StrategyIIPerCase(benchmark::State& state) {
   state.counters["cases"] = double(cases);
 }
 BENCHMARK(BM_StrategyIIPerCase)->Unit(benchmark::kMillisecond)->Iterations(2);
+
+// --- The lanes prototype (issue 14; src/simd/collision_lanes.hpp) --------------------------------
+// The README grid's directions at every 19th t_c (19 times x 2701 directions = 51319 cases: the
+// per-case cost does not depend on the subset), arcs and bounds built outside the timing. Each
+// benchmark reports ns per case (items/s inverted by bench/format_results.py or by hand).
+
+struct StrategyIIArcs {
+  std::vector<cw::detail::CollisionTime<double>> times;
+  std::vector<std::vector<cw::HarmonicArc<double>>> h;  // per t_c, the regular directions
+  std::vector<std::vector<cw::detail::TableBounds<double>>> bd;
+  std::size_t cases = 0;
+  StrategyIIArcs() {
+    const StrategyIIGrid grid;
+    const double min_rcond = cw::TargetingOptions<double>{}.min_rcond;
+    for (std::size_t i = 0; i < grid.tc.size(); i += 19) {
+      times.emplace_back();
+      cw::detail::collision_time(times.back(), grid.tc[i], bench::kN, min_rcond);
+      h.emplace_back();
+      bd.emplace_back();
+      for (const double th : grid.th) {
+        for (const double ph : grid.ph) {
+          const cw::Vec3<double> r0 = cw::sphere_point_rsw(3.0, th, ph);
+          const auto v = cw::detail::collision_velocity_at(times.back(), r0);
+          if (!v) continue;
+          cw::Vec6<double> x0;
+          x0 << r0, v.value;
+          h.back().push_back(cw::harmonic_arc(x0, bench::kN));
+          bd.back().push_back(cw::detail::table_bounds(h.back().back(), times.back().tau1));
+        }
+      }
+      cases += h.back().size();
+    }
+  }
+};
+
+const StrategyIIArcs& strategy_ii_arcs() {
+  static const StrategyIIArcs arcs;
+  return arcs;
+}
+
+// Steps 1-2 of the scalar engine: table_samples and table_range_max's first skip test per
+// interval (the kept count stands for the work after it).
+static void BM_StrategyIISamplesScalar(benchmark::State& state) {
+  const StrategyIIArcs& a = strategy_ii_arcs();
+  double f[cw::detail::kPhaseTableSlots];
+  for (auto _ : state) {
+    long kept = 0;
+    for (std::size_t i = 0; i < a.times.size(); ++i) {
+      const cw::detail::PhaseTable<double>& t = a.times[i].table;
+      for (std::size_t k = 0; k < a.h[i].size(); ++k) {
+        const int jb = cw::detail::table_samples(a.h[i][k], t, f);
+        const double slack = a.bd[i][k].mf * (t.step * t.step / 8.0) * 1.0001 + 4.0 * a.bd[i][k].ef;
+        for (int j = 0; j + 1 < t.count; ++j) kept += !((f[j] > f[j + 1] ? f[j] : f[j + 1]) + slack < f[jb]);
+      }
+    }
+    benchmark::DoNotOptimize(kept);
+    state.counters["kept_per_case"] = double(kept) / double(a.cases);
+  }
+  state.SetItemsProcessed(state.iterations() * std::int64_t(a.cases));
+}
+BENCHMARK(BM_StrategyIISamplesScalar)->Unit(benchmark::kMicrosecond);
+
+// The same steps in lanes (8 directions per call) at the level given as the argument (1 sse2,
+// 2 avx2, 3 avx512), the arcs gathered into lanes inside the timing.
+static void BM_StrategyIISamplesLanes(benchmark::State& state) {
+  constexpr int kW = cw::detail::kCollisionLanes<double>;
+  const auto isa = static_cast<cw::simd::Isa>(state.range(0));
+  if (!cw::simd::isa_available(isa)) {
+    state.SkipWithError("level not available");
+    return;
+  }
+  const StrategyIIArcs& a = strategy_ii_arcs();
+  alignas(64) double f[cw::detail::kPhaseTableSamples * kW];
+  alignas(64) double top[kW];
+  std::uint64_t keep[kW];
+  cw::detail::ArcLanes<double, kW> lanes;
+  for (auto _ : state) {
+    long kept = 0;
+    for (std::size_t i = 0; i < a.times.size(); ++i) {
+      const cw::detail::PhaseTable<double>& t = a.times[i].table;
+      for (std::size_t k = 0; k + kW <= a.h[i].size(); k += kW) {  // (the tail of < 8: left out)
+        cw::detail::arc_lanes<double, kW>(a.h[i].data() + k, a.bd[i].data() + k, t, lanes);
+        cw::simd::collision_lanes_samples(isa, lanes, t, f, top, keep);
+        for (int l = 0; l < kW; ++l) kept += __builtin_popcountll(keep[l]);
+      }
+    }
+    benchmark::DoNotOptimize(kept);
+    state.counters["kept_per_case"] = double(kept) / double(a.cases);
+  }
+  state.SetItemsProcessed(state.iterations() * std::int64_t(a.cases));
+  state.SetLabel(cw::simd::isa_name(isa));
+  // The shape of the work left for step 3 (one more pass, untimed): the share of lanes whose kept
+  // intervals are at most the two next to the largest sample (what a lanes refinement would take
+  // without falling back to scalar code), and of lanes with 0-1, 2, 3 or more kept intervals.
+  double near = 0, lanes_seen = 0, by_count[4] = {0, 0, 0, 0};
+  for (std::size_t i = 0; i < a.times.size(); ++i) {
+    const cw::detail::PhaseTable<double>& t = a.times[i].table;
+    for (std::size_t k = 0; k + kW <= a.h[i].size(); k += kW) {
+      cw::detail::arc_lanes<double, kW>(a.h[i].data() + k, a.bd[i].data() + k, t, lanes);
+      cw::simd::collision_lanes_samples(isa, lanes, t, f, top, keep);
+      for (int l = 0; l < kW; ++l) {
+        int jb = 0;
+        while (jb + 1 < t.count && f[jb * kW + l] != top[l]) ++jb;
+        const std::uint64_t around = jb > 0 ? std::uint64_t(3) << (jb - 1) : std::uint64_t(1);
+        near += (keep[l] & ~around) == 0 ? 1 : 0;
+        const int c = __builtin_popcountll(keep[l]);
+        by_count[c <= 1 ? 0 : (c > 3 ? 3 : c - 1)] += 1;
+        lanes_seen += 1;
+      }
+    }
+  }
+  state.counters["near_max_share"] = near / lanes_seen;
+  state.counters["kept0or1_share"] = by_count[0] / lanes_seen;
+  state.counters["kept2_share"] = by_count[1] / lanes_seen;
+  state.counters["kept3_share"] = by_count[2] / lanes_seen;
+  state.counters["kept4plus_share"] = by_count[3] / lanes_seen;
+}
+BENCHMARK(BM_StrategyIISamplesLanes)->DenseRange(1, 3)->Unit(benchmark::kMicrosecond);
+
+// The whole r_max scan (steps 1-3): table_range_max per case (level 0) or the lanes at a level.
+static void BM_StrategyIIRangeMax(benchmark::State& state) {
+  const auto isa = static_cast<cw::simd::Isa>(state.range(0));
+  if (!cw::simd::isa_available(isa)) {
+    state.SkipWithError("level not available");
+    return;
+  }
+  const StrategyIIArcs& a = strategy_ii_arcs();
+  std::vector<cw::detail::ArcSample<double>> out(2701);
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < a.times.size(); ++i) {
+      if (isa == cw::simd::Isa::kScalar) {
+        for (std::size_t k = 0; k < a.h[i].size(); ++k) {
+          out[k] = cw::detail::table_range_max(a.h[i][k], a.times[i].table, a.bd[i][k]);
+        }
+      } else {
+        cw::simd::collision_lanes_range_max(isa, a.h[i].data(), a.bd[i].data(), a.times[i].table,
+                                            a.h[i].size(), out.data());
+      }
+      benchmark::DoNotOptimize(out.data());
+    }
+  }
+  state.SetItemsProcessed(state.iterations() * std::int64_t(a.cases));
+  state.SetLabel(cw::simd::isa_name(isa));
+}
+BENCHMARK(BM_StrategyIIRangeMax)->DenseRange(0, 3)->Unit(benchmark::kMicrosecond);

@@ -4,6 +4,8 @@
 
 namespace cw::simd::avx2 {
 
+constexpr int kVectorBytes = 32;
+
 #include "collision_lanes_body.inc"
 
 }  // namespace cw::simd::avx2

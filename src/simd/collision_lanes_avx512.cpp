@@ -4,6 +4,8 @@
 
 namespace cw::simd::avx512 {
 
+constexpr int kVectorBytes = 64;
+
 #include "collision_lanes_body.inc"
 
 }  // namespace cw::simd::avx512

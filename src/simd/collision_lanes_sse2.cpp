@@ -4,6 +4,8 @@
 
 namespace cw::simd::sse2 {
 
+constexpr int kVectorBytes = 16;
+
 #include "collision_lanes_body.inc"
 
 }  // namespace cw::simd::sse2

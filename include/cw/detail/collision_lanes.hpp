@@ -21,6 +21,7 @@
 /// the compiler to vectorize at each instruction set (src/simd/collision_lanes_<isa>.cpp).
 
 #include <cstdint>
+#include <cstring>
 #include <type_traits>
 
 #include "cw/collision.hpp"
@@ -61,38 +62,53 @@ void arc_lanes(const HarmonicArc<Scalar>* h, const TableBounds<Scalar>* bd, cons
 /// top[l] = the largest, keep[l] = bit j set when interval [j, j + 1] survives the skip test
 /// against top[l]. (The table's padding slots repeat F(tau1) and are not needed here.)
 /// A template on a tag local to each instruction set's file (src/simd/collision_lanes_<isa>.cpp),
-/// so no instantiation is shared between levels; it calls no other function.
-template <typename Tag, typename Scalar, int W>
+/// so no instantiation is shared between levels; it calls no other function. The lanes are GCC
+/// vector types of the level's register width, kBytes (16 SSE2, 32 AVX2, 64 AVX-512), W lanes
+/// in W * sizeof(Scalar) / kBytes registers: plain loops over the W lanes were not vectorized (the
+/// compiler cannot rule out aliasing), and a 64-byte vector type on a narrower level is lowered
+/// through memory (2.5-4x slower than scalar code, measured).
+template <typename Tag, typename Scalar, int W, int kBytes>
 void lanes_samples(const ArcLanes<Scalar, W>& h, const PhaseTable<Scalar>& t, Scalar* f, Scalar* top,
                    std::uint64_t* keep) noexcept {
-  for (int l = 0; l < W; ++l) top[l] = Scalar(0);  // F >= 0
-  for (int j = 0; j < t.count; ++j) {
-    const Scalar c = t.c[j], s = t.s[j], tau = t.tau[j];
-    Scalar* fj = f + j * W;
-    for (int l = 0; l < W; ++l) {
-      const Scalar rx = h.p0[l] + h.a0[l] * c + h.b0[l] * s;
-      const Scalar ry = h.p1[l] + h.q1[l] * tau + h.a1[l] * c + h.b1[l] * s;
-      const Scalar rz = h.a2[l] * c + h.b2[l] * s;
-      const Scalar v = rx * rx + ry * ry + rz * rz;
-      fj[l] = v;
-      top[l] = top[l] > v ? top[l] : v;
-    }
-  }
-  // Integer lanes as wide as the Scalar lanes, so the mask loop vectorizes like the one above.
   using Bits = std::conditional_t<sizeof(Scalar) == 8, std::uint64_t, std::uint32_t>;
-  Bits bits[W][2] = {};
-  for (int j = 0; j + 1 < t.count; ++j) {
-    const Scalar* fa = f + j * W;
-    const Scalar* fb = fa + W;
-    const int word = j >= 32 ? 1 : 0;
-    const int shift = j - 32 * word;
-    for (int l = 0; l < W; ++l) {
-      const Scalar m = (fa[l] > fb[l] ? fa[l] : fb[l]) + h.slack[l];
-      bits[l][word] |= Bits(!(m < top[l])) << shift;
+  using V [[gnu::vector_size(kBytes)]] = Scalar;
+  using U [[gnu::vector_size(kBytes)]] = Bits;
+  constexpr int kL = kBytes / int(sizeof(Scalar));  // lanes per register
+  static_assert(W % kL == 0, "whole registers of lanes");
+  // (by reference: a vector returned by value has a level-dependent ABI)
+  const auto load = [](V& v, const Scalar* p) { std::memcpy(&v, p, sizeof v); };
+  constexpr int kBitsPerWord = int(8 * sizeof(Bits));  // intervals per word of bits
+  const int intervals = t.count - 1;
+  for (int l = 0; l < W; ++l) keep[l] = 0;
+  for (int q = 0; q < W; q += kL) {  // one register of lanes at a time
+    V p0, p1, q1, a0, a1, a2, b0, b1, b2, slack;
+    load(p0, h.p0 + q), load(p1, h.p1 + q), load(q1, h.q1 + q), load(a0, h.a0 + q);
+    load(a1, h.a1 + q), load(a2, h.a2 + q), load(b0, h.b0 + q), load(b1, h.b1 + q);
+    load(b2, h.b2 + q), load(slack, h.slack + q);
+    V best = p0 - p0;  // 0 (F >= 0)
+    for (int j = 0; j < t.count; ++j) {
+      const Scalar c = t.c[j], s = t.s[j], tau = t.tau[j];
+      // case_sample's F, the same operations in the same order
+      const V rx = p0 + a0 * c + b0 * s;
+      const V ry = p1 + q1 * tau + a1 * c + b1 * s;
+      const V rz = a2 * c + b2 * s;
+      const V v = rx * rx + ry * ry + rz * rz;
+      std::memcpy(f + j * W + q, &v, sizeof v);
+      best = best > v ? best : v;
     }
-  }
-  for (int l = 0; l < W; ++l) {
-    keep[l] = std::uint64_t(bits[l][0] & 0xffffffffu) | (std::uint64_t(bits[l][1] & 0xffffffffu) << 32);
+    std::memcpy(top + q, &best, sizeof best);
+    for (int base = 0; base < intervals; base += kBitsPerWord) {
+      const int end = intervals - base < kBitsPerWord ? intervals : base + kBitsPerWord;
+      U acc = U{};
+      for (int j = base; j < end; ++j) {
+        V fa, fb;
+        load(fa, f + j * W + q), load(fb, f + (j + 1) * W + q);
+        const V m = (fa > fb ? fa : fb) + slack;
+        const U below = (U)(m < best);  // all ones where the interval is skipped
+        acc |= (~below & Bits(1)) << Bits(j - base);
+      }
+      for (int l = 0; l < kL; ++l) keep[q + l] |= std::uint64_t(acc[l]) << base;
+    }
   }
 }
 
