@@ -5,6 +5,8 @@
 #include <cw/collision.hpp>
 #include <cw/collision_batch.hpp>
 #include <cw/targeting.hpp>
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <thread>
 #include <vector>
@@ -167,6 +169,33 @@ static void BM_StrategyIISamplesScalar(benchmark::State& state) {
 }
 BENCHMARK(BM_StrategyIISamplesScalar)->Unit(benchmark::kMicrosecond);
 
+// Experiment for the plan (docs/strategy-ii-simd.md; not yet a proven test): how many of the kept
+// intervals a skip test from the quadratic interpolant p through three neighbouring samples would
+// keep. |F - p| <= max|F'''| / 6 * max|w|, with F''' = 2 g'', |g''| <= m2 and, for nodes one step h
+// apart, max|w| = 2 / (3 sqrt 3) h^3 on the interval between two of them.
+static int kept_by_quadratic(const double* f, int stride, const cw::detail::PhaseTable<double>& t,
+                             const cw::detail::TableBounds<double>& bd, double best, std::uint64_t keep) {
+  if (t.count < 3) return __builtin_popcountll(keep);
+  const double h = t.step * 1.0001;
+  const double err = 2.0 * bd.m2 / 6.0 * (2.0 / (3.0 * std::sqrt(3.0))) * h * h * h + 4.0 * bd.ef;
+  int kept = 0;
+  for (; keep != 0; keep &= keep - 1) {
+    const int j = __builtin_ctzll(keep);
+    const int mid = j == 0 ? 1 : j;  // nodes mid - 1, mid, mid + 1; the interval [j, j + 1]
+    const double f0 = f[(mid - 1) * stride], f1 = f[mid * stride], f2 = f[(mid + 1) * stride];
+    const double lo = double(j - mid), hi = lo + 1.0;  // in steps from mid: [0, 1] or [-1, 0]
+    const double b = (f2 - f0) / 2.0, c2 = (f2 - 2.0 * f1 + f0) / 2.0;
+    const auto p = [&](double x) { return f1 + b * x + c2 * x * x; };
+    double q = std::max(p(lo), p(hi));
+    if (c2 < 0.0) {
+      const double x = -b / (2.0 * c2);
+      if (x > lo && x < hi) q = std::max(q, p(x));
+    }
+    kept += q + err < best ? 0 : 1;
+  }
+  return kept;
+}
+
 // The same steps in lanes (8 directions per call) at the level given as the argument (1 sse2,
 // 2 avx2, 3 avx512), the arcs gathered into lanes inside the timing.
 static void BM_StrategyIISamplesLanes(benchmark::State& state) {
@@ -199,7 +228,7 @@ static void BM_StrategyIISamplesLanes(benchmark::State& state) {
   // The shape of the work left for step 3 (one more pass, untimed): the share of lanes whose kept
   // intervals are at most the two next to the largest sample (what a lanes refinement would take
   // without falling back to scalar code), and of lanes with 0-1, 2, 3 or more kept intervals.
-  double near = 0, lanes_seen = 0, by_count[4] = {0, 0, 0, 0};
+  double near = 0, lanes_seen = 0, by_count[4] = {0, 0, 0, 0}, kept_quadratic = 0;
   for (std::size_t i = 0; i < a.times.size(); ++i) {
     const cw::detail::PhaseTable<double>& t = a.times[i].table;
     for (std::size_t k = 0; k + kW <= a.h[i].size(); k += kW) {
@@ -210,6 +239,7 @@ static void BM_StrategyIISamplesLanes(benchmark::State& state) {
         while (jb + 1 < t.count && f[jb * kW + l] != top[l]) ++jb;
         const std::uint64_t around = jb > 0 ? std::uint64_t(3) << (jb - 1) : std::uint64_t(1);
         near += (keep[l] & ~around) == 0 ? 1 : 0;
+        kept_quadratic += kept_by_quadratic(f + l, kW, t, a.bd[i][k + std::size_t(l)], top[l], keep[l]);
         const int c = __builtin_popcountll(keep[l]);
         by_count[c <= 1 ? 0 : (c > 3 ? 3 : c - 1)] += 1;
         lanes_seen += 1;
@@ -217,6 +247,7 @@ static void BM_StrategyIISamplesLanes(benchmark::State& state) {
     }
   }
   state.counters["near_max_share"] = near / lanes_seen;
+  state.counters["kept_quadratic_per_case"] = kept_quadratic / lanes_seen;
   state.counters["kept0or1_share"] = by_count[0] / lanes_seen;
   state.counters["kept2_share"] = by_count[1] / lanes_seen;
   state.counters["kept3_share"] = by_count[2] / lanes_seen;
