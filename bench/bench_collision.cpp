@@ -208,6 +208,7 @@ static void BM_StrategyIISamplesLanes(benchmark::State& state) {
   const StrategyIIArcs& a = strategy_ii_arcs();
   alignas(64) double f[cw::detail::kPhaseTableSamples * kW];
   alignas(64) double top[kW];
+  int first[kW];
   std::uint64_t keep[kW];
   cw::detail::ArcLanes<double, kW> lanes;
   for (auto _ : state) {
@@ -216,7 +217,7 @@ static void BM_StrategyIISamplesLanes(benchmark::State& state) {
       const cw::detail::PhaseTable<double>& t = a.times[i].table;
       for (std::size_t k = 0; k + kW <= a.h[i].size(); k += kW) {  // (the tail of < 8: left out)
         cw::detail::arc_lanes<double, kW>(a.h[i].data() + k, a.bd[i].data() + k, t, lanes);
-        cw::simd::collision_lanes_samples(isa, lanes, t, f, top, keep);
+        cw::simd::collision_lanes_samples(isa, lanes, t, f, top, first, keep);
         for (int l = 0; l < kW; ++l) kept += __builtin_popcountll(keep[l]);
       }
     }
@@ -225,18 +226,36 @@ static void BM_StrategyIISamplesLanes(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations() * std::int64_t(a.cases));
   state.SetLabel(cw::simd::isa_name(isa));
-  // The shape of the work left for step 3 (one more pass, untimed): the share of lanes whose kept
-  // intervals are at most the two next to the largest sample (what a lanes refinement would take
-  // without falling back to scalar code), and of lanes with 0-1, 2, 3 or more kept intervals.
+}
+BENCHMARK(BM_StrategyIISamplesLanes)->DenseRange(1, 3)->Unit(benchmark::kMicrosecond);
+
+// The shape of the work left for step 3 (counters only, one pass at the best level): the share of
+// lanes whose kept intervals are at most the two next to the largest sample (what a lanes
+// refinement would take without falling back to scalar code), of lanes with 0-1, 2, 3 or more
+// kept intervals, and the kept intervals under the quadratic bound (kept_by_quadratic).
+static void BM_StrategyIIKeptShape(benchmark::State& state) {
+  constexpr int kW = cw::detail::kCollisionLanes<double>;
+  const cw::simd::Isa isa = cw::simd::best_isa();
+  if (isa == cw::simd::Isa::kScalar) {
+    state.SkipWithError("no lanes level in this build");
+    return;
+  }
+  const StrategyIIArcs& a = strategy_ii_arcs();
+  alignas(64) double f[cw::detail::kPhaseTableSamples * kW];
+  alignas(64) double top[kW];
+  int first[kW];
+  std::uint64_t keep[kW];
+  cw::detail::ArcLanes<double, kW> lanes;
+  for (auto _ : state) {
+  }
   double near = 0, lanes_seen = 0, by_count[4] = {0, 0, 0, 0}, kept_quadratic = 0;
   for (std::size_t i = 0; i < a.times.size(); ++i) {
     const cw::detail::PhaseTable<double>& t = a.times[i].table;
     for (std::size_t k = 0; k + kW <= a.h[i].size(); k += kW) {
       cw::detail::arc_lanes<double, kW>(a.h[i].data() + k, a.bd[i].data() + k, t, lanes);
-      cw::simd::collision_lanes_samples(isa, lanes, t, f, top, keep);
+      cw::simd::collision_lanes_samples(isa, lanes, t, f, top, first, keep);
       for (int l = 0; l < kW; ++l) {
-        int jb = 0;
-        while (jb + 1 < t.count && f[jb * kW + l] != top[l]) ++jb;
+        const int jb = first[l];
         const std::uint64_t around = jb > 0 ? std::uint64_t(3) << (jb - 1) : std::uint64_t(1);
         near += (keep[l] & ~around) == 0 ? 1 : 0;
         kept_quadratic += kept_by_quadratic(f + l, kW, t, a.bd[i][k + std::size_t(l)], top[l], keep[l]);
@@ -253,7 +272,7 @@ static void BM_StrategyIISamplesLanes(benchmark::State& state) {
   state.counters["kept3_share"] = by_count[2] / lanes_seen;
   state.counters["kept4plus_share"] = by_count[3] / lanes_seen;
 }
-BENCHMARK(BM_StrategyIISamplesLanes)->DenseRange(1, 3)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_StrategyIIKeptShape)->Iterations(1);
 
 // The whole r_max scan (steps 1-3): table_range_max per case (level 0) or the lanes at a level.
 static void BM_StrategyIIRangeMax(benchmark::State& state) {

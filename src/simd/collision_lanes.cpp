@@ -14,7 +14,7 @@ using Lanes = detail::ArcLanes<Scalar, detail::kCollisionLanes<Scalar>>;
 
 template <typename Scalar>
 using SamplesFn = void (*)(const Lanes<Scalar>&, const detail::PhaseTable<Scalar>&, Scalar*, Scalar*,
-                           std::uint64_t*) noexcept;
+                           int*, std::uint64_t*) noexcept;
 
 /// The level's steps 1-2, or null when this build or CPU lacks it (kScalar has none).
 template <typename Scalar>
@@ -51,7 +51,9 @@ bool range_max(Isa isa, const HarmonicArc<Scalar>* h, const detail::TableBounds<
   const SamplesFn<Scalar> fn = samples_at<Scalar>(isa);
   if (fn == nullptr) return false;
   const auto samples = [fn](const Lanes<Scalar>& l, const detail::PhaseTable<Scalar>& tt, Scalar* f,
-                            Scalar* top, std::uint64_t* keep) { fn(l, tt, f, top, keep); };
+                            Scalar* top, int* first, std::uint64_t* keep) {
+    fn(l, tt, f, top, first, keep);
+  };
   for (std::size_t k0 = 0; k0 < count; k0 += kW) {
     const std::size_t n = count - k0 < std::size_t(kW) ? count - k0 : std::size_t(kW);
     if (n == std::size_t(kW)) {
@@ -90,10 +92,10 @@ bool collision_lanes_range_max(Isa isa, const HarmonicArc<float>* h,
 }
 
 bool collision_lanes_samples(Isa isa, const Lanes<double>& h, const detail::PhaseTable<double>& t,
-                             double* f, double* top, std::uint64_t* keep) noexcept {
+                             double* f, double* top, int* first, std::uint64_t* keep) noexcept {
   const SamplesFn<double> fn = samples_at<double>(isa);
   if (fn == nullptr) return false;
-  fn(h, t, f, top, keep);
+  fn(h, t, f, top, first, keep);
   return true;
 }
 

@@ -27,10 +27,11 @@ bool collision_lanes_range_max(Isa isa, const HarmonicArc<float>* h,
                                const detail::PhaseTable<float>& t, std::size_t count,
                                detail::ArcSample<float>* out) noexcept;
 
-/// Steps 1-2 only (F at the samples, the max and the kept intervals per lane) for one lane block
+/// Steps 1-2 only (F at the samples, the max, where it is first reached and the kept intervals
+/// per lane) for one lane block
 /// at `isa` (not kScalar): for the micro benchmark. False if the level is not available.
 bool collision_lanes_samples(Isa isa, const detail::ArcLanes<double, detail::kCollisionLanes<double>>& h,
                              const detail::PhaseTable<double>& t, double* f, double* top,
-                             std::uint64_t* keep) noexcept;
+                             int* first, std::uint64_t* keep) noexcept;
 
 }  // namespace cw::simd

@@ -8,12 +8,12 @@ struct Tag {};
 
 void collision_lanes_samples(const detail::ArcLanes<double, detail::kCollisionLanes<double>>& h,
                              const detail::PhaseTable<double>& t, double* f, double* top,
-                             std::uint64_t* keep) noexcept {
-  detail::lanes_samples<Tag, double, detail::kCollisionLanes<double>, kVectorBytes>(h, t, f, top, keep);
+                             int* first, std::uint64_t* keep) noexcept {
+  detail::lanes_samples<Tag, double, detail::kCollisionLanes<double>, kVectorBytes>(h, t, f, top, first, keep);
 }
 
 void collision_lanes_samples(const detail::ArcLanes<float, detail::kCollisionLanes<float>>& h,
                              const detail::PhaseTable<float>& t, float* f, float* top,
-                             std::uint64_t* keep) noexcept {
-  detail::lanes_samples<Tag, float, detail::kCollisionLanes<float>, kVectorBytes>(h, t, f, top, keep);
+                             int* first, std::uint64_t* keep) noexcept {
+  detail::lanes_samples<Tag, float, detail::kCollisionLanes<float>, kVectorBytes>(h, t, f, top, first, keep);
 }

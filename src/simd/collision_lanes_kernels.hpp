@@ -9,10 +9,10 @@
   namespace cw::simd::level {                                                                      \
   void collision_lanes_samples(const detail::ArcLanes<double, detail::kCollisionLanes<double>>& h, \
                                const detail::PhaseTable<double>& t, double* f, double* top,        \
-                               std::uint64_t* keep) noexcept;                                      \
+                               int* first, std::uint64_t* keep) noexcept;                                      \
   void collision_lanes_samples(const detail::ArcLanes<float, detail::kCollisionLanes<float>>& h,   \
                                const detail::PhaseTable<float>& t, float* f, float* top,           \
-                               std::uint64_t* keep) noexcept;                                      \
+                               int* first, std::uint64_t* keep) noexcept;                                      \
   }
 
 CW_COLLISION_LANES_DECLARE(sse2)

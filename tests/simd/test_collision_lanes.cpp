@@ -6,12 +6,51 @@
 #include <catch2/catch.hpp>
 
 #include <cstddef>
+#include <cstdint>
+#include <type_traits>
 #include <vector>
 
 #include "collision_lanes.hpp"
 #include "cw/collision.hpp"
 #include "cw/orbit.hpp"
 #include "simd_levels.hpp"
+
+namespace {
+
+// Steps 1-2 alone on the first block of directions, at every lanes level: F at every sample, its
+// largest value and first index as table_samples has them, and the kept intervals as
+// table_range_max's first skip test against that largest value.
+void check_steps_1_2(const std::vector<cw::HarmonicArc<double>>& h,
+                     const std::vector<cw::detail::TableBounds<double>>& bd,
+                     const cw::detail::PhaseTable<double>& t) {
+  constexpr int kW = cw::detail::kCollisionLanes<double>;
+  if (h.size() < std::size_t(kW)) return;  // a singular t_c (e.g. a whole period: in-plane)
+  cw::detail::ArcLanes<double, kW> lanes;
+  cw::detail::arc_lanes<double, kW>(h.data(), bd.data(), t, lanes);
+  for (const cw::simd::Isa isa : cw_test::simd_levels()) {
+    if (isa == cw::simd::Isa::kScalar) continue;
+    INFO("level " << cw::simd::isa_name(isa));
+    double f[cw::detail::kPhaseTableSamples * kW], top[kW];
+    int first[kW];
+    std::uint64_t keep[kW];
+    REQUIRE(cw::simd::collision_lanes_samples(isa, lanes, t, f, top, first, keep));
+    int differ = 0;
+    for (int l = 0; l < kW; ++l) {
+      double fs[cw::detail::kPhaseTableSlots];
+      const int j = cw::detail::table_samples(h[std::size_t(l)], t, fs);
+      const double slack = bd[std::size_t(l)].mf * (t.step * t.step / 8.0) * 1.0001 + 4.0 * bd[std::size_t(l)].ef;
+      std::uint64_t want = 0;
+      for (int i = 0; i + 1 < t.count; ++i) {
+        if (!((fs[i] > fs[i + 1] ? fs[i] : fs[i + 1]) + slack < fs[j])) want |= std::uint64_t(1) << i;
+        if (f[i * kW + l] != fs[i]) ++differ;
+      }
+      if (first[l] != j || top[l] != fs[j] || keep[l] != want) ++differ;
+    }
+    CHECK(differ == 0);
+  }
+}
+
+}  // namespace
 
 TEMPLATE_TEST_CASE("collision lanes: the scalar engine's r_max samples, bit for bit",
                    "[simd][collision]", float, double) {
@@ -43,6 +82,7 @@ TEMPLATE_TEST_CASE("collision lanes: the scalar engine's r_max samples, bit for 
     }
     std::vector<cw::detail::ArcSample<S>> want(h.size());
     for (std::size_t k = 0; k < h.size(); ++k) want[k] = cw::detail::table_range_max(h[k], ct.table, bd[k]);
+    if constexpr (std::is_same_v<S, double>) check_steps_1_2(h, bd, ct.table);
     for (const cw::simd::Isa isa : cw_test::simd_levels()) {
       INFO("level " << cw::simd::isa_name(isa) << ", tc " << t);
       std::vector<cw::detail::ArcSample<S>> got(h.size());

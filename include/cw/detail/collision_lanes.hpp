@@ -59,7 +59,7 @@ void arc_lanes(const HarmonicArc<Scalar>* h, const TableBounds<Scalar>* bd, cons
 }
 
 /// Steps 1 and 2 of the file comment: f[j * W + l] = F of lane l at sample j (j < t.count),
-/// top[l] = the largest, keep[l] = bit j set when interval [j, j + 1] survives the skip test
+/// top[l] = the largest, first[l] = the first sample holding it (table_samples' index), keep[l] = bit j set when interval [j, j + 1] survives the skip test
 /// against top[l]. (The table's padding slots repeat F(tau1) and are not needed here.)
 /// A template on a tag local to each instruction set's file (src/simd/collision_lanes_<isa>.cpp),
 /// so no instantiation is shared between levels; it calls no other function. The lanes are GCC
@@ -69,7 +69,7 @@ void arc_lanes(const HarmonicArc<Scalar>* h, const TableBounds<Scalar>* bd, cons
 /// through memory (2.5-4x slower than scalar code, measured).
 template <typename Tag, typename Scalar, int W, int kBytes>
 void lanes_samples(const ArcLanes<Scalar, W>& h, const PhaseTable<Scalar>& t, Scalar* f, Scalar* top,
-                   std::uint64_t* keep) noexcept {
+                   int* first, std::uint64_t* keep) noexcept {
   using Bits = std::conditional_t<sizeof(Scalar) == 8, std::uint64_t, std::uint32_t>;
   using V [[gnu::vector_size(kBytes)]] = Scalar;
   using U [[gnu::vector_size(kBytes)]] = Bits;
@@ -86,6 +86,7 @@ void lanes_samples(const ArcLanes<Scalar, W>& h, const PhaseTable<Scalar>& t, Sc
     load(a1, h.a1 + q), load(a2, h.a2 + q), load(b0, h.b0 + q), load(b1, h.b1 + q);
     load(b2, h.b2 + q), load(slack, h.slack + q);
     V best = p0 - p0;  // 0 (F >= 0)
+    U at = U{};        // where best was first reached (strictly larger only: the first maximum)
     for (int j = 0; j < t.count; ++j) {
       const Scalar c = t.c[j], s = t.s[j], tau = t.tau[j];
       // case_sample's F, the same operations in the same order
@@ -94,9 +95,12 @@ void lanes_samples(const ArcLanes<Scalar, W>& h, const PhaseTable<Scalar>& t, Sc
       const V rz = a2 * c + b2 * s;
       const V v = rx * rx + ry * ry + rz * rz;
       std::memcpy(f + j * W + q, &v, sizeof v);
+      const U larger = (U)(v > best);
+      at = (at & ~larger) | (larger & Bits(j));
       best = best > v ? best : v;
     }
     std::memcpy(top + q, &best, sizeof best);
+    for (int l = 0; l < kL; ++l) first[q + l] = int(at[l]);
     for (int base = 0; base < intervals; base += kBitsPerWord) {
       const int end = intervals - base < kBitsPerWord ? intervals : base + kBitsPerWord;
       U acc = U{};
@@ -113,15 +117,13 @@ void lanes_samples(const ArcLanes<Scalar, W>& h, const PhaseTable<Scalar>& t, Sc
 }
 
 /// Step 3 for one lane: table_range_max's interval loop on the kept intervals, from the lane's
-/// samples f (stride W) and its first largest sample. Returns the sample (tau, F) of the maximum.
+/// samples f (stride W) and its first largest sample jbest (value fbest). Returns the sample (tau, F) of the maximum.
 template <typename Scalar, int W>
 ArcSample<Scalar> lane_range_max(const HarmonicArc<Scalar>& h, const PhaseTable<Scalar>& t,
                                  const TableBounds<Scalar>& bd, Scalar slack, const Scalar* f,
-                                 Scalar fbest, std::uint64_t keep) noexcept {
+                                 int jbest, Scalar fbest, std::uint64_t keep) noexcept {
   using std::abs;
   constexpr int kMaxDepth = 40;
-  int jbest = 0;
-  while (jbest + 1 < t.count && f[jbest * W] != fbest) ++jbest;
   ArcSample<Scalar> best{t.tau[jbest], t.c[jbest], t.s[jbest], fbest, Scalar(0), Scalar(0)};
   const Scalar grow = Scalar(1.0001);
   const Scalar rounding_f = Scalar(4) * bd.ef;
@@ -184,10 +186,12 @@ void lanes_range_max(const HarmonicArc<Scalar>* h, const TableBounds<Scalar>* bd
   arc_lanes<Scalar, W>(h, bd, t, lanes);
   alignas(64) Scalar f[kPhaseTableSamples * W];
   alignas(64) Scalar top[W];
+  int first[W];
   std::uint64_t keep[W];
-  samples(lanes, t, f, top, keep);
+  samples(lanes, t, f, top, first, keep);
   for (int l = 0; l < W; ++l) {
-    out[l] = lane_range_max<Scalar, W>(h[l], t, bd[l], lanes.slack[l], f + l, top[l], keep[l]);
+    out[l] = lane_range_max<Scalar, W>(h[l], t, bd[l], lanes.slack[l], f + l, first[l], top[l],
+                                       keep[l]);
   }
 }
 
