@@ -12,13 +12,14 @@
 ///     same order) for the W lanes of one sample at a time, the running max per lane;
 ///  2. the skip test of table_range_max per interval and lane against that max,
 ///     max(F_j, F_j+1) + slack < F_best, as one bit per interval (at most 64 intervals) per lane;
-///  3. per lane, the surviving intervals (1-2 of the 40-64) run table_range_max's loop body
+///  3. per lane, the surviving intervals (2.6 of the ~40 on the README grid) run table_range_max's loop body
 ///     unchanged in scalar code (settled: certificates, refine_max_in, bisection), re-testing the
 ///     skip against the lane's best so far (best only grows, so the lanes' mask of step 2 keeps a
 ///     superset of the intervals the scalar loop keeps: the same intervals are refined).
 /// Compiled with -ffp-contract=off (no fused multiply-add), every lane gives the bits of
-/// table_range_max (tests/simd/test_collision_lanes.cpp). Plain loops over a fixed lane count, for
-/// the compiler to vectorize at each instruction set (src/simd/collision_lanes_<isa>.cpp).
+/// table_range_max (tests/simd/test_collision_lanes.cpp). Steps 1-2 (lanes_samples) are compiled
+/// per instruction set (src/simd/collision_lanes_<isa>.cpp), step 3 in the caller's baseline build.
+/// Measurements and the plan: docs/strategy-ii-simd.md.
 
 #include <cstdint>
 #include <cstring>
