@@ -3,6 +3,8 @@
 // own code, so its bits).
 #include "collision_lanes.hpp"
 
+#include <limits>
+
 #include "collision_lanes_kernels.hpp"
 
 namespace cw::simd {
@@ -75,7 +77,38 @@ bool range_max(Isa isa, const HarmonicArc<Scalar>* h, const detail::TableBounds<
   return true;
 }
 
+/// Placeholder until the lanes version: collision_case_at per lane, at every level.
+template <typename Scalar>
+bool lanes_cases(Isa isa, const detail::CollisionTime<Scalar>& ct, const Vec3<Scalar>* r0,
+                 std::size_t count, CollisionLaneCases<Scalar>& out) noexcept {
+  if (!isa_available(isa) || count > std::size_t(CollisionLaneCases<Scalar>::kLanes)) return false;
+  const Scalar nan = std::numeric_limits<Scalar>::quiet_NaN();
+  for (std::size_t l = 0; l < count; ++l) {
+    const auto c = detail::collision_case_at<Scalar>(ct, r0[l], false);
+    const bool ok = c.ok();
+    out.status[l] = static_cast<StatusCode>(c.status);
+    out.v0x[l] = ok ? c.value.v0(0) : nan;
+    out.v0y[l] = ok ? c.value.v0(1) : nan;
+    out.v0z[l] = ok ? c.value.v0(2) : nan;
+    out.speed[l] = ok ? c.value.speed : nan;
+    out.r_max[l] = ok ? c.value.r_max : nan;
+    out.t_r_max[l] = ok ? c.value.t_r_max : nan;
+    out.y_max[l] = ok ? c.value.y_max : nan;
+  }
+  return true;
+}
+
 }  // namespace
+
+bool collision_lanes_cases(Isa isa, const detail::CollisionTime<double>& ct, const Vec3<double>* r0,
+                           std::size_t count, CollisionLaneCases<double>& out) noexcept {
+  return lanes_cases(isa, ct, r0, count, out);
+}
+
+bool collision_lanes_cases(Isa isa, const detail::CollisionTime<float>& ct, const Vec3<float>* r0,
+                           std::size_t count, CollisionLaneCases<float>& out) noexcept {
+  return lanes_cases(isa, ct, r0, count, out);
+}
 
 bool collision_lanes_range_max(Isa isa, const HarmonicArc<double>* h,
                                const detail::TableBounds<double>* bd,

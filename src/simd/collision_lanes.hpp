@@ -14,6 +14,30 @@
 
 namespace cw::simd {
 
+/// Every output of detail::collision_case_at(ct, r0[l], false) for the lanes l < count of one
+/// block (count <= detail::kCollisionLanes<Scalar>): collision_map's per-case outputs, NaN in
+/// every value of a case whose status is not ok (as collision_map). Lane-major arrays.
+template <typename Scalar>
+struct CollisionLaneCases {
+  static constexpr int kLanes = detail::kCollisionLanes<Scalar>;
+  alignas(64) Scalar v0x[kLanes], v0y[kLanes], v0z[kLanes];  ///< collision velocity (km/s, RSW)
+  alignas(64) Scalar speed[kLanes];                          ///< V0 (km/s)
+  alignas(64) Scalar r_max[kLanes];                          ///< max |r| on [0, t_c] (km)
+  alignas(64) Scalar t_r_max[kLanes];                        ///< where (s)
+  alignas(64) Scalar y_max[kLanes];                          ///< max radial coordinate (km)
+  StatusCode status[kLanes];
+};
+
+/// The cases of `count` directions r0[0..count) (RSW, km; count <= kCollisionLanes) at the
+/// collision time `ct`, with the lanes of `isa` (kScalar: collision_case_at per case). Bit for bit
+/// collision_case_at's results at every level (lanes that leave the common path, e.g. a singular
+/// t_c, an arc beyond the table or a failed certificate, run the scalar code for that lane).
+/// Returns false, writing nothing, when `isa` is not available in this build or on this CPU.
+bool collision_lanes_cases(Isa isa, const detail::CollisionTime<double>& ct, const Vec3<double>* r0,
+                           std::size_t count, CollisionLaneCases<double>& out) noexcept;
+bool collision_lanes_cases(Isa isa, const detail::CollisionTime<float>& ct, const Vec3<float>* r0,
+                           std::size_t count, CollisionLaneCases<float>& out) noexcept;
+
 /// out[k] = detail::table_range_max(h[k], t, bd[k]) for k < count, with the lanes of `isa`
 /// (kScalar: table_range_max itself, per case). Cases whose bounds are not finite, or a table with
 /// count 0, are not the grid's: the call then returns false and writes nothing (as it does for
