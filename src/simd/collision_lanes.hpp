@@ -38,6 +38,12 @@ bool collision_lanes_cases(Isa isa, const detail::CollisionTime<double>& ct, con
 bool collision_lanes_cases(Isa isa, const detail::CollisionTime<float>& ct, const Vec3<float>* r0,
                            std::size_t count, CollisionLaneCases<float>& out) noexcept;
 
+/// collision_lanes_cases (double), and which lanes the scalar code computed and why (`time`: the
+/// whole block, at kScalar or a t_c the lanes do not take): for the tests and the benchmark.
+bool collision_lanes_cases_exits(Isa isa, const detail::CollisionTime<double>& ct,
+                                 const Vec3<double>* r0, std::size_t count,
+                                 CollisionLaneCases<double>& out, detail::CaseLanesExits& exits) noexcept;
+
 /// out[k] = detail::table_range_max(h[k], t, bd[k]) for k < count, with the lanes of `isa`
 /// (kScalar: table_range_max itself, per case). Cases whose bounds are not finite, or a table with
 /// count 0, are not the grid's: the call then returns false and writes nothing (as it does for

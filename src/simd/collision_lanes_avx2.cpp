@@ -1,5 +1,7 @@
-// The Strategy II lanes' sample and skip steps for avx2 (its flags in cmake/CwSimd.cmake; body in
+// The Strategy II lanes' kernels (steps 1-2; the whole case) for avx2 (its flags in cmake/CwSimd.cmake; body in
 // collision_lanes_body.inc).
+#include <immintrin.h>
+
 #include "collision_lanes_kernels.hpp"
 
 namespace cw::simd::avx2 {

@@ -1,9 +1,25 @@
-// The lanes' sample and skip steps (include/cw/detail/collision_lanes.hpp), included inside
-// namespace cw::simd::<level> by collision_lanes_<level>.cpp. The kernel is a template on a tag
-// local to that file (kVectorBytes: the level's register width), so none of its code is shared with another level's build.
+// The lanes' Strategy II kernels (include/cw/detail/collision_lanes.hpp), included inside
+// namespace cw::simd::<level> by collision_lanes_<level>.cpp. The kernels are templates on a tag
+// local to that file (kVectorBytes: the level's register width), so none of their code is shared
+// with another level's build.
 
 namespace {
 struct Tag {};
+
+/// The level's vector square root (IEEE correctly rounded, so every lane has std::sqrt's bits).
+struct LaneSqrt {
+  template <typename Scalar, class V>
+  static V apply(const V& v) noexcept {
+    constexpr bool kDouble = sizeof(Scalar) == 8;
+    if constexpr (kVectorBytes == 16) {
+      if constexpr (kDouble) return (V)_mm_sqrt_pd((__m128d)v); else return (V)_mm_sqrt_ps((__m128)v);
+    } else if constexpr (kVectorBytes == 32) {
+      if constexpr (kDouble) return (V)_mm256_sqrt_pd((__m256d)v); else return (V)_mm256_sqrt_ps((__m256)v);
+    } else {
+      if constexpr (kDouble) return (V)_mm512_sqrt_pd((__m512d)v); else return (V)_mm512_sqrt_ps((__m512)v);
+    }
+  }
+};
 }  // namespace
 
 void collision_lanes_samples(const detail::ArcLanes<double, detail::kCollisionLanes<double>>& h,
@@ -16,4 +32,14 @@ void collision_lanes_samples(const detail::ArcLanes<float, detail::kCollisionLan
                              const detail::PhaseTable<float>& t, float* f, float* top,
                              int* first, std::uint64_t* keep) noexcept {
   detail::lanes_samples<Tag, float, detail::kCollisionLanes<float>, kVectorBytes>(h, t, f, top, first, keep);
+}
+
+detail::CaseLanesExits collision_lanes_cases(const detail::CaseTime<double>& ct,
+                                             detail::CaseLanes<double, detail::kCollisionLanes<double>>& io) noexcept {
+  return detail::lanes_cases<Tag, double, detail::kCollisionLanes<double>, kVectorBytes, LaneSqrt>(ct, io);
+}
+
+detail::CaseLanesExits collision_lanes_cases(const detail::CaseTime<float>& ct,
+                                             detail::CaseLanes<float, detail::kCollisionLanes<float>>& io) noexcept {
+  return detail::lanes_cases<Tag, float, detail::kCollisionLanes<float>, kVectorBytes, LaneSqrt>(ct, io);
 }

@@ -1,6 +1,6 @@
 #pragma once
-// The per-level entry points of the lanes' sample and skip steps (collision_lanes_body.inc,
-// compiled in collision_lanes_<level>.cpp with that level's flags).
+// The per-level entry points of the lanes' Strategy II kernels (collision_lanes_body.inc, compiled
+// in collision_lanes_<level>.cpp with that level's flags): steps 1-2 alone, and the whole case.
 #include <cstdint>
 
 #include "cw/detail/collision_lanes.hpp"
@@ -9,10 +9,16 @@
   namespace cw::simd::level {                                                                      \
   void collision_lanes_samples(const detail::ArcLanes<double, detail::kCollisionLanes<double>>& h, \
                                const detail::PhaseTable<double>& t, double* f, double* top,        \
-                               int* first, std::uint64_t* keep) noexcept;                                      \
+                               int* first, std::uint64_t* keep) noexcept;                          \
   void collision_lanes_samples(const detail::ArcLanes<float, detail::kCollisionLanes<float>>& h,   \
                                const detail::PhaseTable<float>& t, float* f, float* top,           \
-                               int* first, std::uint64_t* keep) noexcept;                                      \
+                               int* first, std::uint64_t* keep) noexcept;                          \
+  detail::CaseLanesExits collision_lanes_cases(                                                    \
+      const detail::CaseTime<double>& ct,                                                          \
+      detail::CaseLanes<double, detail::kCollisionLanes<double>>& io) noexcept;                    \
+  detail::CaseLanesExits collision_lanes_cases(                                                    \
+      const detail::CaseTime<float>& ct,                                                           \
+      detail::CaseLanes<float, detail::kCollisionLanes<float>>& io) noexcept;                      \
   }
 
 CW_COLLISION_LANES_DECLARE(sse2)

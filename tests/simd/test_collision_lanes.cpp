@@ -7,6 +7,8 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
+#include <limits>
 #include <type_traits>
 #include <vector>
 
@@ -16,6 +18,48 @@
 #include "simd_levels.hpp"
 
 namespace {
+
+// Bit equality of two values (NaN payloads included).
+template <typename S>
+bool same_bits(S a, S b) {
+  return std::memcmp(&a, &b, sizeof a) == 0;
+}
+
+// collision_lanes_cases at `isa` on r0 in blocks of W (the last one a tail when r0.size() % W)
+// against detail::collision_case_at per direction: the number of outputs (of 8 per case, the
+// status included) whose bits differ. `lanes` counts the directions the lanes' path kept (double).
+template <typename S>
+std::size_t cases_differ(cw::simd::Isa isa, const cw::detail::CollisionTime<S>& ct,
+                         const std::vector<cw::Vec3<S>>& r0, std::size_t* lanes = nullptr) {
+  constexpr std::size_t kW = std::size_t(cw::detail::kCollisionLanes<S>);
+  const S nan = std::numeric_limits<S>::quiet_NaN();
+  std::size_t differ = 0;
+  for (std::size_t k0 = 0; k0 < r0.size(); k0 += kW) {
+    const std::size_t count = r0.size() - k0 < kW ? r0.size() - k0 : kW;
+    cw::simd::CollisionLaneCases<S> got;
+    bool called = false;
+    if constexpr (std::is_same_v<S, double>) {
+      cw::detail::CaseLanesExits exits;
+      called = cw::simd::collision_lanes_cases_exits(isa, ct, r0.data() + k0, count, got, exits);
+      for (std::size_t l = 0; l < count && lanes != nullptr; ++l) *lanes += (exits.all() >> l) & 1 ? 0 : 1;
+    } else {
+      called = cw::simd::collision_lanes_cases(isa, ct, r0.data() + k0, count, got);
+    }
+    if (!called) return r0.size() * 8;
+    for (std::size_t l = 0; l < count; ++l) {
+      const auto c = cw::detail::collision_case_at<S>(ct, r0[k0 + l], false);
+      const bool ok = c.ok();
+      const S want[7] = {ok ? c.value.v0(0) : nan, ok ? c.value.v0(1) : nan, ok ? c.value.v0(2) : nan,
+                         ok ? c.value.speed : nan, ok ? c.value.r_max : nan, ok ? c.value.t_r_max : nan,
+                         ok ? c.value.y_max : nan};
+      const S have[7] = {got.v0x[l], got.v0y[l], got.v0z[l], got.speed[l], got.r_max[l], got.t_r_max[l],
+                         got.y_max[l]};
+      for (int i = 0; i < 7; ++i) differ += same_bits(want[i], have[i]) ? 0 : 1;
+      differ += got.status[l] == static_cast<cw::StatusCode>(c.status) ? 0 : 1;
+    }
+  }
+  return differ;
+}
 
 // Steps 1-2 alone on the first block of directions, at every lanes level: F at every sample, its
 // largest value and first index as table_samples has them, and the kept intervals as
@@ -96,4 +140,45 @@ TEMPLATE_TEST_CASE("collision lanes: the scalar engine's r_max samples, bit for 
     }
   }
   CHECK(compared > 0);
+}
+
+TEMPLATE_TEST_CASE("collision lanes: every output of collision_case_at, bit for bit",
+                   "[simd][collision]", float, double) {
+  using S = TestType;
+  const S n = cw::mean_motion(S(cw::kEarthRadiusDissertation + 220)).value;
+  const S period = S(2 * cw::kPi) / n;
+  const S two_orbits = S(4 * cw::kPi) / n;  // the table's limit (n t_c <= 4 pi)
+  const auto sphere = [](S r) {
+    std::vector<cw::Vec3<S>> r0;
+    for (int i = 0; i <= 360; i += 20) {
+      for (int j = 0; j <= 180; j += 15) r0.push_back(cw::sphere_point_rsw(r, S(i), S(j)));
+    }
+    return r0;
+  };
+  const std::vector<cw::Vec3<S>> grid = sphere(S(3));  // 247 directions: 15 (30) blocks and a tail
+  const std::vector<S> tc = {S(600), S(1250), S(2400), S(2667), period / 2, S(4000), period,
+                             S(7000), S(1.9) * period, two_orbits * S(0.9999), two_orbits * S(1.0001)};
+  const S min_rcond = cw::TargetingOptions<S>{}.min_rcond;
+  std::vector<cw::Vec3<S>> corners = {cw::Vec3<S>::Zero(), cw::Vec3<S>(S(0), S(-0.0), S(0))};
+  for (const S r : {S(1e-9), S(1e6)}) {
+    const auto more = sphere(r);
+    corners.insert(corners.end(), more.begin(), more.begin() + 40);
+  }
+  for (const cw::simd::Isa isa : cw_test::simd_levels()) {
+    std::size_t lanes = 0, cases = 0;
+    for (const S t : tc) {
+      INFO("level " << cw::simd::isa_name(isa) << ", tc " << t);
+      cw::detail::CollisionTime<S> ct;
+      cw::detail::collision_time(ct, t, n, min_rcond);
+      CHECK(cases_differ(isa, ct, grid, &lanes) == 0);
+      CHECK(cases_differ(isa, ct, corners) == 0);
+      const std::vector<cw::Vec3<S>> tail(grid.begin(), grid.begin() + 3);  // count < W
+      CHECK(cases_differ(isa, ct, tail) == 0);
+      const std::vector<cw::Vec3<S>> same(grid.size() / 4, grid[5]);  // every lane one direction
+      CHECK(cases_differ(isa, ct, same) == 0);
+      cases += grid.size();
+    }
+    // The lanes' path is the common one (not every lane redone by the scalar code).
+    if (std::is_same_v<S, double> && isa != cw::simd::Isa::kScalar) CHECK(lanes > cases / 2);
+  }
 }

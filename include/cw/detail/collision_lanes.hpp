@@ -23,6 +23,7 @@
 
 #include <cstdint>
 #include <cstring>
+#include <limits>
 #include <type_traits>
 
 #include "cw/collision.hpp"
@@ -194,6 +195,326 @@ void lanes_range_max(const HarmonicArc<Scalar>* h, const TableBounds<Scalar>* bd
     out[l] = lane_range_max<Scalar, W>(h[l], t, bd[l], lanes.slack[l], f + l, first[l], top[l],
                                        keep[l]);
   }
+}
+
+
+// --- The whole case in lanes (collision_case_at for W directions at one t_c) -------------------
+
+/// The input and the outputs of lanes_cases: W directions (lane-major), every output of
+/// collision_case_at for the lanes that stay on the common path (bit l of `fallback` clear).
+template <typename Scalar, int W>
+struct CaseLanes {
+  alignas(64) Scalar rx[W], ry[W], rz[W];                  ///< r0 (km, RSW)
+  alignas(64) Scalar v0x[W], v0y[W], v0z[W], speed[W];     ///< v0 (km/s), V0
+  alignas(64) Scalar r_max[W], t_r_max[W], y_max[W];       ///< km, s, km
+  // work space between the passes
+  ArcLanes<Scalar, W> arc;
+  alignas(64) Scalar m2[W], m3[W], eg[W], edg[W], ef[W];   ///< table_bounds per lane
+  alignas(64) Scalar f[kPhaseTableSamples * W];            ///< F at the samples (lanes_samples)
+  alignas(64) Scalar top[W];
+  int first[W];
+  std::uint64_t keep[W];
+};
+
+/// What lanes_cases needs of a CollisionTime, in plain scalars: the level's build must not read
+/// CollisionTime itself (its Eigen members are aligned per instruction set: Mat2<double> is 32-byte
+/// aligned with AVX, so the layout differs between the baseline and the AVX builds).
+template <typename Scalar>
+struct CaseTime {
+  Scalar tc, n, tau1, sin_tau1;   ///< t_c (s), n (rad/s), n t_c, ct.terms.s
+  Scalar rr[3][3];                ///< ct.blk.rr (row, column)
+  Scalar u00, u01, u10, u11, det, scale;  ///< the in-plane Cramer factors
+  const PhaseTable<Scalar>* table;
+};
+
+template <typename Scalar>
+CaseTime<Scalar> case_time(const CollisionTime<Scalar>& ct) noexcept {
+  CaseTime<Scalar> k{};
+  k.tc = ct.tc, k.n = ct.n, k.tau1 = ct.tau1, k.sin_tau1 = ct.terms.s;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) k.rr[i][j] = ct.blk.rr(i, j);
+  }
+  k.u00 = ct.u(0, 0), k.u01 = ct.u(0, 1), k.u10 = ct.u(1, 0), k.u11 = ct.u(1, 1);
+  k.det = ct.det, k.scale = ct.scale;
+  k.table = &ct.table;
+  return k;
+}
+
+/// Why lanes left the common path (one bit per lane in each; their union is the scalar redo).
+struct CaseLanesExits {
+  std::uint64_t time = 0;      ///< the whole block: kScalar, or a t_c the lanes do not take (its caller's)
+  std::uint64_t prologue = 0;  ///< r0 or v0 not finite, or table_bounds not finite
+  std::uint64_t window = 0;    ///< a kept interval outside the four around the largest sample
+  std::uint64_t bisect = 0;    ///< a kept interval whose certificates fail (bisection)
+  std::uint64_t refines = 0;   ///< more than one interval to refine
+  std::uint64_t all() const noexcept { return time | prologue | window | bisect | refines; }
+};
+
+/// Eigen's order of the sums of a 3x3 matrix times a 3-vector and of a 3-vector's squaredNorm in
+/// the baseline (SSE2) build, which collision_velocity_at and V0 = v0.norm() use (measured on
+/// every element, Eigen 3.4): double sums rows 0 and 1 left to right, ((t0 + t1) + t2), and row 2
+/// and the norm as a tree, t0 + (t1 + t2) for the row and left to right for the norm; float sums
+/// everything as the tree. tests/simd/test_collision_lanes.cpp checks the bits.
+template <typename Scalar>
+struct EigenSumOrder {
+  static constexpr bool kDouble = sizeof(Scalar) == 8;
+  static constexpr bool kRowTree[3] = {!kDouble, !kDouble, true};
+  static constexpr bool kNormTree = !kDouble;
+};
+
+/// The whole of collision_case_at(ct, r0[l], false) for the W lanes of `io` (lanes = directions),
+/// at one level: the prologue (collision_velocity_at, V0, harmonic_arc, table_bounds,
+/// radial_max), steps 1-2 (lanes_samples) and step 3 on the window of the four intervals around
+/// each lane's largest sample (certificates as masks, refine_max_in in lanes until every lane
+/// stops), every operation as the scalar code's, in its order (-ffp-contract=off). The caller has
+/// checked the t_c (ct.pre ok, phase_ok, table.count > 0, both velocity solves regular) and
+/// redoes by the scalar code every lane of the returned exits. `Sqrt` is the level's correctly
+/// rounded vector square root (Sqrt::template apply<Scalar>(v)).
+template <typename Tag, typename Scalar, int W, int kBytes, class Sqrt>
+CaseLanesExits lanes_cases(const CaseTime<Scalar>& ct, CaseLanes<Scalar, W>& io) noexcept {
+  using Bits = std::conditional_t<sizeof(Scalar) == 8, std::uint64_t, std::uint32_t>;
+  using V [[gnu::vector_size(kBytes)]] = Scalar;
+  using U [[gnu::vector_size(kBytes)]] = Bits;
+  constexpr int kL = kBytes / int(sizeof(Scalar));
+  static_assert(W % kL == 0 && W <= 64, "whole registers of lanes, one bit per lane");
+  using Order = EigenSumOrder<Scalar>;
+  const PhaseTable<Scalar>& t = *ct.table;
+  const Scalar eps = std::numeric_limits<Scalar>::epsilon();
+  const Scalar grow = Scalar(1.0001);
+  const Bits sign = Bits(1) << (8 * sizeof(Scalar) - 1);
+  const auto load = [](V& v, const Scalar* p) { std::memcpy(&v, p, sizeof v); };
+  const auto store = [](Scalar* p, const V& v) { std::memcpy(p, &v, sizeof v); };
+  const auto vabs = [sign](const V& v) -> V { return (V)((U)v & ~sign); };
+  const auto finite = [](const V& v) -> U { return (U)(v - v == V{}); };
+  const auto pick = [](const U& m, const V& a, const V& b) -> V { return (V)((m & (U)a) | (~m & (U)b)); };
+  const auto larger = [](const V& a, const V& b) -> V { return a > b ? a : b; };
+  const auto any = [](const U& m) {
+    Bits r = 0;
+    for (int l = 0; l < kL; ++l) r |= m[l];
+    return r != 0;
+  };
+  const auto lane_bits = [](const U& m, int q) {
+    std::uint64_t r = 0;
+    for (int l = 0; l < kL; ++l) r |= std::uint64_t(m[l] & 1) << (q + l);
+    return r;
+  };
+  const auto sum3 = [](bool tree, const V& t0, const V& t1, const V& t2) -> V {
+    return tree ? t0 + (t1 + t2) : (t0 + t1) + t2;
+  };
+  CaseLanesExits exits;
+
+  // The prologue, one register of lanes at a time.
+  const auto& rr = ct.rr;
+  const Scalar n = ct.n, tau1 = ct.tau1, s_tc = ct.sin_tau1;
+  const Scalar u00 = ct.u00, u01 = ct.u01, u10 = ct.u10, u11 = ct.u11;
+  const Scalar det = ct.det, scale = ct.scale;
+  const Scalar slack_h = t.step * t.step / Scalar(8);
+  const int last = t.count - 1;
+  const Scalar c1 = t.c[last], s1 = t.s[last];
+  const bool whole_turn = tau1 >= Scalar(2 * kPi), half_turn = tau1 <= Scalar(kPi);
+  for (int q = 0; q < W; q += kL) {
+    V x, y, z;
+    load(x, io.rx + q), load(y, io.ry + q), load(z, io.rz + q);
+    U bad = ~(finite(x) & finite(y) & finite(z));
+    // collision_velocity_at: b = 0 - rr r0, the in-plane Cramer solve, vz = b_z n / sin(n t_c)
+    const V bx = Scalar(0) - sum3(Order::kRowTree[0], rr[0][0] * x, rr[0][1] * y, rr[0][2] * z);
+    const V by = Scalar(0) - sum3(Order::kRowTree[1], rr[1][0] * x, rr[1][1] * y, rr[1][2] * z);
+    const V bz = Scalar(0) - sum3(Order::kRowTree[2], rr[2][0] * x, rr[2][1] * y, rr[2][2] * z);
+    const U in_zero = (U)(bx == Scalar(0)) & (U)(by == Scalar(0));
+    const V vx = pick(in_zero, V{}, (u11 * bx - u01 * by) / det / scale);
+    const V vy = pick(in_zero, V{}, (u00 * by - u10 * bx) / det / scale);
+    const V vz = pick((U)(bz == Scalar(0)), V{}, bz * n / s_tc);
+    bad |= ~(finite(vx) & finite(vy) & finite(vz));
+    store(io.v0x + q, vx), store(io.v0y + q, vy), store(io.v0z + q, vz);
+    store(io.speed + q, Sqrt::template apply<Scalar>(sum3(Order::kNormTree, vx * vx, vy * vy, vz * vz)));
+    // harmonic_arc
+    const V ux = vx / n, uy = vy / n, uz = vz / n;
+    const V p0 = Scalar(4) * x + Scalar(2) * uy, p1 = y - Scalar(2) * ux;
+    const V q1 = -(Scalar(6) * x + Scalar(3) * uy);
+    const V a0 = -(Scalar(3) * x + Scalar(2) * uy), a1 = Scalar(2) * ux, a2 = z;
+    const V b0 = ux, b1 = Scalar(6) * x + Scalar(4) * uy, b2 = uz;
+    // table_bounds(h, tau1); p_z = q_x = q_z = 0, so |p_k| + |q_k| tau1 is |p_0|, |p_1| + |q_1| tau1, 0
+    V m2 = V{}, m3 = V{}, mf = V{}, eg = V{}, edg = V{}, ef = V{};
+    const V amp0 = Sqrt::template apply<Scalar>(a0 * a0 + b0 * b0);
+    const V amp[3] = {amp0, Sqrt::template apply<Scalar>(a1 * a1 + b1 * b1),
+                      Sqrt::template apply<Scalar>(a2 * a2 + b2 * b2)};
+    const V zero = V{};
+    const V lin[3] = {vabs(p0) + zero * tau1, vabs(p1) + vabs(q1) * tau1, zero + zero * tau1};
+    const V drift[3] = {zero, vabs(q1), zero};
+    for (int k = 0; k < 3; ++k) {
+      const V bb2 = amp[k];
+      const V bb0 = lin[k] + bb2, bb1 = drift[k] + bb2;
+      m2 += (Scalar(3) * bb1 + bb0) * bb2;
+      m3 += (bb0 + Scalar(4) * bb1 + Scalar(3) * bb2) * bb2;
+      mf += bb1 * bb1 + bb0 * bb2;
+      eg += bb0 * bb1 + bb0 * bb2 + bb1 * bb1;
+      edg += bb1 * bb1 + bb0 * bb2 + bb1 * bb2 + bb2 * bb2;
+      ef += bb0 * bb0;
+    }
+    mf = Scalar(2) * mf;
+    eg = Scalar(256) * eps * eg;
+    edg = Scalar(256) * eps * edg;
+    ef = Scalar(16) * eps * ef;
+    bad |= ~(finite(m3) & finite(mf) & finite(eg) & finite(edg) & finite(ef));
+    exits.prologue |= lane_bits(bad, q);
+    store(io.m2 + q, m2), store(io.m3 + q, m3), store(io.eg + q, eg), store(io.edg + q, edg);
+    store(io.ef + q, ef);
+    store(io.arc.p0 + q, p0), store(io.arc.p1 + q, p1), store(io.arc.q1 + q, q1);
+    store(io.arc.a0 + q, a0), store(io.arc.a1 + q, a1), store(io.arc.a2 + q, a2);
+    store(io.arc.b0 + q, b0), store(io.arc.b1 + q, b1), store(io.arc.b2 + q, b2);
+    store(io.arc.slack + q, mf * slack_h * grow + Scalar(4) * ef);
+    // radial_max(p_x, a_x, b_x, tau1, c1, s1); its rho is table_bounds' amplitude of x
+    const V x0 = p0 + a0, x1 = p0 + a0 * c1 + b0 * s1;
+    const V ends = larger(x0, x1);
+    const U before_end = (U)(s1 * a0 - c1 * b0 > Scalar(0));
+    U inside;
+    if (whole_turn) {
+      inside = ~U{};
+    } else if (half_turn) {
+      inside = (U)(b0 > Scalar(0)) & before_end;
+    } else {
+      inside = (U)(b0 > Scalar(0)) | ((U)(b0 == Scalar(0)) & (U)(a0 < Scalar(0))) |
+               ((U)(b0 < Scalar(0)) & before_end);
+    }
+    const V crest = p0 + amp0;
+    store(io.y_max + q, pick((U)(amp0 > Scalar(0)) & inside & (U)(crest > ends), crest, ends));
+  }
+
+  // Steps 1-2
+  lanes_samples<Tag, Scalar, W, kBytes>(io.arc, t, io.f, io.top, io.first, io.keep);
+
+  // Step 3 on the window [j0, j0 + K] of each lane (K intervals around its largest sample).
+  const int kK = t.count - 1 < 4 ? t.count - 1 : 4;
+  struct Sample {
+    V tau, c, s, f, g, dg;
+  };
+  for (int q = 0; q < W; q += kL) {
+    V p0, p1, q1, a0, a1, a2, b0, b1, b2, m2, m3, eg, edg, ef;
+    load(p0, io.arc.p0 + q), load(p1, io.arc.p1 + q), load(q1, io.arc.q1 + q);
+    load(a0, io.arc.a0 + q), load(a1, io.arc.a1 + q), load(a2, io.arc.a2 + q);
+    load(b0, io.arc.b0 + q), load(b1, io.arc.b1 + q), load(b2, io.arc.b2 + q);
+    load(m2, io.m2 + q), load(m3, io.m3 + q), load(eg, io.eg + q), load(edg, io.edg + q);
+    load(ef, io.ef + q);
+    // case_sample, its operations in its order
+    const auto sample = [&](const V& tau, const V& c, const V& s) -> Sample {
+      const V ox = a0 * c + b0 * s, oy = a1 * c + b1 * s, oz = a2 * c + b2 * s;
+      const V rx = p0 + ox, ry = p1 + q1 * tau + oy, rz = oz;
+      const V dx = b0 * c - a0 * s, dy = q1 + b1 * c - a1 * s, dz = b2 * c - a2 * s;
+      return {tau, c, s, rx * rx + ry * ry + rz * rz, rx * dx + ry * dy + rz * dz,
+              dx * dx + dy * dy + dz * dz - (rx * ox + ry * oy + rz * oz)};
+    };
+    int j0[kL];
+    V btau, bf;  // the best so far: the first largest table sample
+    std::uint64_t outside = 0;
+    for (int l = 0; l < kL; ++l) {
+      const int jb = io.first[q + l];
+      int j = jb - 2 < 0 ? 0 : jb - 2;
+      if (j > t.count - 1 - kK) j = t.count - 1 - kK;
+      j0[l] = j;
+      btau[l] = t.tau[jb];
+      bf[l] = io.top[q + l];
+      const std::uint64_t window = ((std::uint64_t(1) << kK) - 1) << j;
+      if ((io.keep[q + l] & ~window) != 0) outside |= std::uint64_t(1) << (q + l);
+    }
+    exits.window |= outside;
+    Sample at[5];
+    for (int k = 0; k <= kK; ++k) {
+      V tau, c, s;
+      for (int l = 0; l < kL; ++l) {
+        tau[l] = t.tau[j0[l] + k], c[l] = t.c[j0[l] + k], s[l] = t.s[j0[l] + k];
+      }
+      at[k] = sample(tau, c, s);
+    }
+    // certified_nonzero(vu, vw, bound) as a mask
+    const auto nonzero = [](const V& vu, const V& vw, const V& bound) -> U {
+      const U pos = (U)(vu > Scalar(0)) & (U)(vw > Scalar(0));
+      const U neg = (U)(vu < Scalar(0)) & (U)(vw < Scalar(0));
+      const V lo = vu < vw ? vu : vw;
+      const V hi = vu > vw ? -vu : -vw;
+      return (pos & (U)(lo > bound)) | (neg & (U)(hi > bound));
+    };
+    U refine = U{}, bisect = U{}, twice = U{};
+    Sample ru{}, rw{};
+    for (int k = 0; k < kK; ++k) {
+      U kept;
+      for (int l = 0; l < kL; ++l) kept[l] = Bits(0) - Bits((io.keep[q + l] >> (j0[l] + k)) & 1);
+      const Sample& u = at[k];
+      const Sample& w = at[k + 1];
+      const V width = w.tau - u.tau;
+      const V w2 = width * width / Scalar(8) * grow;
+      const U no_root = nonzero(u.g, w.g, m2 * w2 + eg);
+      const U single = ~no_root & nonzero(u.dg, w.dg, m3 * w2 + edg);
+      const U here = kept & single & (U)(u.g > Scalar(0)) & (U)(w.g < Scalar(0));
+      const V gu = vabs(u.g), gw = vabs(w.g);
+      const U flat = (U)(Scalar(2) * (larger(gu, gw) + m2 * w2 + eg) * width <= ef);
+      const U overflow = ~(finite(u.g) & finite(w.g));
+      bisect |= kept & ~no_root & ~single & ~flat & ~overflow;
+      twice |= refine & here;
+      refine |= here;
+      ru = {pick(here, u.tau, ru.tau), pick(here, u.c, ru.c), pick(here, u.s, ru.s),
+            pick(here, u.f, ru.f), pick(here, u.g, ru.g), pick(here, u.dg, ru.dg)};
+      rw = {pick(here, w.tau, rw.tau), pick(here, w.c, rw.c), pick(here, w.s, rw.s),
+            pick(here, w.f, rw.f), pick(here, w.g, rw.g), pick(here, w.dg, rw.dg)};
+    }
+    exits.bisect |= lane_bits(bisect, q);
+    exits.refines |= lane_bits(twice, q);
+    if (any(refine)) {
+      // refine_max_in(h, ru, rw) in the lanes of `refine`, its iterations in lockstep
+      const Sample& u = ru;
+      const Sample& w = rw;
+      using std::sqrt;
+      const V width = w.tau - u.tau;
+      const V near = sqrt(eps) * width;
+      const Scalar stationary = eps / Scalar(16);
+      const auto eval = [&](const V& off) -> Sample {
+        const V z2 = off * off;
+        const V cd = Scalar(1) + z2 * (Scalar(-0.5) + z2 * (Scalar(1.0 / 24) + z2 * (Scalar(-1.0 / 720) +
+                     z2 * (Scalar(1.0 / 40320) + z2 * (Scalar(-1.0 / 3628800) + z2 * Scalar(1.0 / 479001600))))));
+        const V sd = off + off * z2 * (Scalar(-1.0 / 6) + z2 * (Scalar(1.0 / 120) + z2 * (Scalar(-1.0 / 5040) +
+                     z2 * (Scalar(1.0 / 362880) + z2 * (Scalar(-1.0 / 39916800) + z2 * Scalar(1.0 / 6227020800.0))))));
+        return sample(u.tau + off, u.c * cd - u.s * sd, u.s * cd + u.c * sd);
+      };
+      V lo = V{}, hi = width;
+      V d = width * (u.g / (u.g - w.g));
+      {
+        const V xx = d / width, m0 = u.dg * width, m1 = w.dg * width;
+        const V x2 = xx * xx, x3 = x2 * xx;
+        const V hv = (Scalar(2) * x3 - Scalar(3) * x2 + Scalar(1)) * u.g + (x3 - Scalar(2) * x2 + xx) * m0 +
+                     (Scalar(3) * x2 - Scalar(2) * x3) * w.g + (x3 - x2) * m1;
+        const V hd = (Scalar(6) * x2 - Scalar(6) * xx) * u.g + (Scalar(3) * x2 - Scalar(4) * xx + Scalar(1)) * m0 +
+                     (Scalar(6) * xx - Scalar(6) * x2) * w.g + (Scalar(3) * x2 - Scalar(2) * xx) * m1;
+        const V dn = d - width * hv / hd;
+        d = pick((U)(dn > lo) & (U)(dn < hi), dn, d);
+      }
+      Sample xs = eval(d);
+      U live = refine;
+      for (int it = 0; it < 16 && any(live); ++it) {
+        const U up = (U)(xs.g > Scalar(0)), down = (U)(xs.g < Scalar(0));
+        lo = pick(live & up, d, lo);
+        hi = pick(live & ~up & down, d, hi);
+        live &= up | down;
+        V next = d - xs.g / xs.dg;
+        const U stop = live & (U)(xs.g * xs.g <= stationary * xs.f * vabs(xs.dg));
+        xs.tau = pick(stop & (U)(next >= lo) & (U)(next <= hi), u.tau + next, xs.tau);
+        live &= ~stop;
+        const U last_step = (U)(vabs(next - d) <= near);
+        next = pick((U)(next >= lo) & (U)(next <= hi), next, (lo + hi) / Scalar(2));
+        live &= ~(U)(next == d);
+        if (!any(live)) break;
+        d = pick(live, next, d);
+        const Sample nx = eval(d);
+        xs = {pick(live, nx.tau, xs.tau), pick(live, nx.c, xs.c), pick(live, nx.s, xs.s),
+              pick(live, nx.f, xs.f), pick(live, nx.g, xs.g), pick(live, nx.dg, xs.dg)};
+        live &= ~last_step;
+      }
+      const U better = refine & (U)(xs.f > bf);
+      btau = pick(better, xs.tau, btau);
+      bf = pick(better, xs.f, bf);
+    }
+    store(io.r_max + q, Sqrt::template apply<Scalar>(bf));
+    store(io.t_r_max + q, pick((U)(btau == tau1), V{} + ct.tc, btau / n));
+  }
+  return exits;
 }
 
 }  // namespace cw::detail
