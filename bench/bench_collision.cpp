@@ -300,3 +300,54 @@ static void BM_StrategyIIRangeMax(benchmark::State& state) {
   state.SetLabel(cw::simd::isa_name(isa));
 }
 BENCHMARK(BM_StrategyIIRangeMax)->DenseRange(0, 3)->Unit(benchmark::kMicrosecond);
+
+// The whole case (collision_case_at's every output) on the same 51319 cases: collision_case_at
+// per direction (level 0) or collision_lanes_cases in blocks of W directions at a level. Counters:
+// the share of the lanes the scalar code redid, by reason (detail::CaseLanesExits).
+static void BM_StrategyIICases(benchmark::State& state) {
+  const auto isa = static_cast<cw::simd::Isa>(state.range(0));
+  if (!cw::simd::isa_available(isa)) {
+    state.SkipWithError("level not available");
+    return;
+  }
+  const StrategyIIArcs& a = strategy_ii_arcs();
+  const StrategyIIGrid grid;
+  std::vector<cw::Vec3<double>> r0;
+  for (const double th : grid.th) {
+    for (const double ph : grid.ph) r0.push_back(cw::sphere_point_rsw(3.0, th, ph));
+  }
+  constexpr std::size_t kW = std::size_t(cw::detail::kCollisionLanes<double>);
+  cw::simd::CollisionLaneCases<double> out;
+  double redo[5] = {0, 0, 0, 0, 0};  // time, prologue, window, bisect, refines
+  for (auto _ : state) {
+    for (const auto& ct : a.times) {
+      for (std::size_t k0 = 0; k0 < r0.size(); k0 += kW) {
+        const std::size_t count = std::min(kW, r0.size() - k0);
+        if (isa == cw::simd::Isa::kScalar) {
+          for (std::size_t l = 0; l < count; ++l) {
+            const auto c = cw::detail::collision_case_at<double>(ct, r0[k0 + l], false);
+            out.r_max[l] = c.value.r_max;
+          }
+        } else {
+          cw::simd::collision_lanes_cases(isa, ct, r0.data() + k0, count, out);
+        }
+        benchmark::DoNotOptimize(out.r_max);
+      }
+    }
+  }
+  std::size_t cases = 0;
+  for (const auto& ct : a.times) {  // the counters, untimed
+    for (std::size_t k0 = 0; k0 < r0.size(); k0 += kW, cases += std::min(kW, r0.size() - k0)) {
+      cw::detail::CaseLanesExits e;
+      const std::size_t count = std::min(kW, r0.size() - k0);
+      cw::simd::collision_lanes_cases_exits(isa, ct, r0.data() + k0, count, out, e);
+      const std::uint64_t m[5] = {e.time, e.prologue, e.window, e.bisect, e.refines};
+      for (int i = 0; i < 5; ++i) redo[i] += double(__builtin_popcountll(m[i]));
+    }
+  }
+  state.SetItemsProcessed(state.iterations() * std::int64_t(cases));
+  state.SetLabel(cw::simd::isa_name(isa));
+  const char* names[5] = {"redo_time", "redo_prologue", "redo_window", "redo_bisect", "redo_refines"};
+  for (int i = 0; i < 5; ++i) state.counters[names[i]] = redo[i] / double(cases);
+}
+BENCHMARK(BM_StrategyIICases)->DenseRange(0, 3)->Unit(benchmark::kMicrosecond);
