@@ -244,7 +244,7 @@ CaseTime<Scalar> case_time(const CollisionTime<Scalar>& ct) noexcept {
 struct CaseLanesExits {
   std::uint64_t time = 0;      ///< the whole block: kScalar, or a t_c the lanes do not take (its caller's)
   std::uint64_t prologue = 0;  ///< r0 or v0 not finite, or table_bounds not finite
-  std::uint64_t window = 0;    ///< a kept interval outside the four around the largest sample
+  std::uint64_t window = 0;    ///< more than six kept intervals
   std::uint64_t bisect = 0;    ///< a kept interval whose certificates fail (bisection)
   std::uint64_t refines = 0;   ///< more than one interval to refine
   std::uint64_t all() const noexcept { return time | prologue | window | bisect | refines; }
@@ -383,8 +383,8 @@ CaseLanesExits lanes_cases(const CaseTime<Scalar>& ct, CaseLanes<Scalar, W>& io)
   // Steps 1-2
   lanes_samples<Tag, Scalar, W, kBytes>(io.arc, t, io.f, io.top, io.first, io.keep);
 
-  // Step 3 on the window [j0, j0 + K] of each lane (K intervals around its largest sample).
-  const int kK = t.count - 1 < 4 ? t.count - 1 : 4;
+  // Step 3 on each lane's kept intervals, at most kSlots of them (more: the scalar code).
+  constexpr int kSlots = 6;
   struct Sample {
     V tau, c, s, f, g, dg;
   };
@@ -403,28 +403,35 @@ CaseLanesExits lanes_cases(const CaseTime<Scalar>& ct, CaseLanes<Scalar, W>& io)
       return {tau, c, s, rx * rx + ry * ry + rz * rz, rx * dx + ry * dy + rz * dz,
               dx * dx + dy * dy + dz * dz - (rx * ox + ry * oy + rz * oz)};
     };
-    int j0[kL];
+    // Slot k holds each lane's k-th kept interval (in table order: the scalar loop's order).
+    int js[kSlots][kL];
+    U in_slot[kSlots];
+    int slots = 0;
     V btau, bf;  // the best so far: the first largest table sample
     std::uint64_t outside = 0;
     for (int l = 0; l < kL; ++l) {
       const int jb = io.first[q + l];
-      int j = jb - 2 < 0 ? 0 : jb - 2;
-      if (j > t.count - 1 - kK) j = t.count - 1 - kK;
-      j0[l] = j;
       btau[l] = t.tau[jb];
       bf[l] = io.top[q + l];
-      const std::uint64_t window = ((std::uint64_t(1) << kK) - 1) << j;
-      if ((io.keep[q + l] & ~window) != 0) outside |= std::uint64_t(1) << (q + l);
+      std::uint64_t kept = io.keep[q + l];
+      int used = 0;  // slots this lane fills
+      for (int k = 0; k < kSlots; ++k) {
+        in_slot[k][l] = kept != 0 ? ~Bits(0) : Bits(0);
+        js[k][l] = kept != 0 ? __builtin_ctzll(kept) : 0;
+        used += kept != 0 ? 1 : 0;
+        kept &= kept - 1;
+      }
+      if (kept != 0) outside |= std::uint64_t(1) << (q + l);
+      if (used > slots) slots = used;
     }
     exits.window |= outside;
-    Sample at[5];
-    for (int k = 0; k <= kK; ++k) {
+    const auto gather = [&](const int* j, int plus) {
       V tau, c, s;
       for (int l = 0; l < kL; ++l) {
-        tau[l] = t.tau[j0[l] + k], c[l] = t.c[j0[l] + k], s[l] = t.s[j0[l] + k];
+        tau[l] = t.tau[j[l] + plus], c[l] = t.c[j[l] + plus], s[l] = t.s[j[l] + plus];
       }
-      at[k] = sample(tau, c, s);
-    }
+      return sample(tau, c, s);
+    };
     // certified_nonzero(vu, vw, bound) as a mask
     const auto nonzero = [](const V& vu, const V& vw, const V& bound) -> U {
       const U pos = (U)(vu > Scalar(0)) & (U)(vw > Scalar(0));
@@ -435,11 +442,10 @@ CaseLanesExits lanes_cases(const CaseTime<Scalar>& ct, CaseLanes<Scalar, W>& io)
     };
     U refine = U{}, bisect = U{}, twice = U{};
     Sample ru{}, rw{};
-    for (int k = 0; k < kK; ++k) {
-      U kept;
-      for (int l = 0; l < kL; ++l) kept[l] = Bits(0) - Bits((io.keep[q + l] >> (j0[l] + k)) & 1);
-      const Sample& u = at[k];
-      const Sample& w = at[k + 1];
+    for (int k = 0; k < slots; ++k) {
+      const U kept = in_slot[k];
+      const Sample u = gather(js[k], 0);
+      const Sample w = gather(js[k], 1);
       const V width = w.tau - u.tau;
       const V w2 = width * width / Scalar(8) * grow;
       const U no_root = nonzero(u.g, w.g, m2 * w2 + eg);
