@@ -209,7 +209,7 @@ struct CaseLanes {
   alignas(64) Scalar r_max[W], t_r_max[W], y_max[W];       ///< km, s, km
   // work space between the passes
   ArcLanes<Scalar, W> arc;
-  alignas(64) Scalar m2[W], m3[W], eg[W], edg[W], ef[W];   ///< table_bounds per lane
+  alignas(64) Scalar m2[W], m3[W], mf[W], eg[W], edg[W], ef[W];  ///< table_bounds per lane
   alignas(64) Scalar f[kPhaseTableSamples * W];            ///< F at the samples (lanes_samples)
   alignas(64) Scalar top[W];
   int first[W];
@@ -245,8 +245,8 @@ struct CaseLanesExits {
   std::uint64_t time = 0;      ///< the whole block: kScalar, or a t_c the lanes do not take (its caller's)
   std::uint64_t prologue = 0;  ///< r0 or v0 not finite, or table_bounds not finite
   std::uint64_t window = 0;    ///< more than six kept intervals
-  std::uint64_t bisect = 0;    ///< a kept interval whose certificates fail (bisection)
-  std::uint64_t refines = 0;   ///< more than one interval to refine
+  std::uint64_t bisect = 0;    ///< a bisection deeper than one level
+  std::uint64_t refines = 0;   ///< more than two kept intervals to refine or bisect
   std::uint64_t all() const noexcept { return time | prologue | window | bisect | refines; }
 };
 
@@ -357,7 +357,7 @@ CaseLanesExits lanes_cases(const CaseTime<Scalar>& ct, CaseLanes<Scalar, W>& io)
     ef = Scalar(16) * eps * ef;
     bad |= ~(finite(m3) & finite(mf) & finite(eg) & finite(edg) & finite(ef));
     exits.prologue |= lane_bits(bad, q);
-    store(io.m2 + q, m2), store(io.m3 + q, m3), store(io.eg + q, eg), store(io.edg + q, edg);
+    store(io.m2 + q, m2), store(io.m3 + q, m3), store(io.mf + q, mf), store(io.eg + q, eg), store(io.edg + q, edg);
     store(io.ef + q, ef);
     store(io.arc.p0 + q, p0), store(io.arc.p1 + q, p1), store(io.arc.q1 + q, q1);
     store(io.arc.a0 + q, a0), store(io.arc.a1 + q, a1), store(io.arc.a2 + q, a2);
@@ -389,11 +389,11 @@ CaseLanesExits lanes_cases(const CaseTime<Scalar>& ct, CaseLanes<Scalar, W>& io)
     V tau, c, s, f, g, dg;
   };
   for (int q = 0; q < W; q += kL) {
-    V p0, p1, q1, a0, a1, a2, b0, b1, b2, m2, m3, eg, edg, ef;
+    V p0, p1, q1, a0, a1, a2, b0, b1, b2, m2, m3, mf, eg, edg, ef;
     load(p0, io.arc.p0 + q), load(p1, io.arc.p1 + q), load(q1, io.arc.q1 + q);
     load(a0, io.arc.a0 + q), load(a1, io.arc.a1 + q), load(a2, io.arc.a2 + q);
     load(b0, io.arc.b0 + q), load(b1, io.arc.b1 + q), load(b2, io.arc.b2 + q);
-    load(m2, io.m2 + q), load(m3, io.m3 + q), load(eg, io.eg + q), load(edg, io.edg + q);
+    load(m2, io.m2 + q), load(m3, io.m3 + q), load(mf, io.mf + q), load(eg, io.eg + q), load(edg, io.edg + q);
     load(ef, io.ef + q);
     // case_sample, its operations in its order
     const auto sample = [&](const V& tau, const V& c, const V& s) -> Sample {
@@ -440,46 +440,45 @@ CaseLanesExits lanes_cases(const CaseTime<Scalar>& ct, CaseLanes<Scalar, W>& io)
       const V hi = vu > vw ? -vu : -vw;
       return (pos & (U)(lo > bound)) | (neg & (U)(hi > bound));
     };
-    U refine = U{}, bisect = U{}, twice = U{};
-    Sample ru{}, rw{};
-    for (int k = 0; k < slots; ++k) {
-      const U kept = in_slot[k];
-      const Sample u = gather(js[k], 0);
-      const Sample w = gather(js[k], 1);
+    // small_sincos and the sample at offset `off` from u (cos, sin rotated from u's)
+    const auto offset_sample = [&](const Sample& u, const V& off) -> Sample {
+      const V z2 = off * off;
+      const V cd = Scalar(1) + z2 * (Scalar(-0.5) + z2 * (Scalar(1.0 / 24) + z2 * (Scalar(-1.0 / 720) +
+                   z2 * (Scalar(1.0 / 40320) + z2 * (Scalar(-1.0 / 3628800) + z2 * Scalar(1.0 / 479001600))))));
+      const V sd = off + off * z2 * (Scalar(-1.0 / 6) + z2 * (Scalar(1.0 / 120) + z2 * (Scalar(-1.0 / 5040) +
+                   z2 * (Scalar(1.0 / 362880) + z2 * (Scalar(-1.0 / 39916800) + z2 * Scalar(1.0 / 6227020800.0))))));
+      return sample(u.tau + off, u.c * cd - u.s * sd, u.s * cd + u.c * sd);
+    };
+    const auto choose = [&](const U& m, const Sample& a, const Sample& b) -> Sample {
+      return {pick(m, a.tau, b.tau), pick(m, a.c, b.c), pick(m, a.s, b.s),
+              pick(m, a.f, b.f),     pick(m, a.g, b.g), pick(m, a.dg, b.dg)};
+    };
+    // table_range_max's `settled` on [u, w] for the lanes `live`: the lanes where it refines and
+    // those where it bisects (`deep`: a bisection half, with the skip test against best_f).
+    struct Verdict {
+      U refine, bisect;
+    };
+    const V rounding_f = Scalar(4) * ef;
+    const auto judge = [&](const Sample& u, const Sample& w, const U& live, bool deep,
+                           const V& best_f) -> Verdict {
       const V width = w.tau - u.tau;
       const V w2 = width * width / Scalar(8) * grow;
+      U alive = live;
+      if (deep) alive &= ~(U)(larger(u.f, w.f) + mf * w2 + rounding_f < best_f);
       const U no_root = nonzero(u.g, w.g, m2 * w2 + eg);
       const U single = ~no_root & nonzero(u.dg, w.dg, m3 * w2 + edg);
-      const U here = kept & single & (U)(u.g > Scalar(0)) & (U)(w.g < Scalar(0));
       const V gu = vabs(u.g), gw = vabs(w.g);
       const U flat = (U)(Scalar(2) * (larger(gu, gw) + m2 * w2 + eg) * width <= ef);
       const U overflow = ~(finite(u.g) & finite(w.g));
-      bisect |= kept & ~no_root & ~single & ~flat & ~overflow;
-      twice |= refine & here;
-      refine |= here;
-      ru = {pick(here, u.tau, ru.tau), pick(here, u.c, ru.c), pick(here, u.s, ru.s),
-            pick(here, u.f, ru.f), pick(here, u.g, ru.g), pick(here, u.dg, ru.dg)};
-      rw = {pick(here, w.tau, rw.tau), pick(here, w.c, rw.c), pick(here, w.s, rw.s),
-            pick(here, w.f, rw.f), pick(here, w.g, rw.g), pick(here, w.dg, rw.dg)};
-    }
-    exits.bisect |= lane_bits(bisect, q);
-    exits.refines |= lane_bits(twice, q);
-    if (any(refine)) {
-      // refine_max_in(h, ru, rw) in the lanes of `refine`, its iterations in lockstep
-      const Sample& u = ru;
-      const Sample& w = rw;
+      return {alive & single & (U)(u.g > Scalar(0)) & (U)(w.g < Scalar(0)),
+              alive & ~no_root & ~single & ~flat & ~overflow};
+    };
+    // refine_max_in(h, u, w) in the lanes of `mask`, its iterations in lockstep; then the best.
+    const auto refine_into_best = [&](const Sample& u, const Sample& w, const U& mask) {
       using std::sqrt;
       const V width = w.tau - u.tau;
       const V near = sqrt(eps) * width;
       const Scalar stationary = eps / Scalar(16);
-      const auto eval = [&](const V& off) -> Sample {
-        const V z2 = off * off;
-        const V cd = Scalar(1) + z2 * (Scalar(-0.5) + z2 * (Scalar(1.0 / 24) + z2 * (Scalar(-1.0 / 720) +
-                     z2 * (Scalar(1.0 / 40320) + z2 * (Scalar(-1.0 / 3628800) + z2 * Scalar(1.0 / 479001600))))));
-        const V sd = off + off * z2 * (Scalar(-1.0 / 6) + z2 * (Scalar(1.0 / 120) + z2 * (Scalar(-1.0 / 5040) +
-                     z2 * (Scalar(1.0 / 362880) + z2 * (Scalar(-1.0 / 39916800) + z2 * Scalar(1.0 / 6227020800.0))))));
-        return sample(u.tau + off, u.c * cd - u.s * sd, u.s * cd + u.c * sd);
-      };
       V lo = V{}, hi = width;
       V d = width * (u.g / (u.g - w.g));
       {
@@ -492,8 +491,8 @@ CaseLanesExits lanes_cases(const CaseTime<Scalar>& ct, CaseLanes<Scalar, W>& io)
         const V dn = d - width * hv / hd;
         d = pick((U)(dn > lo) & (U)(dn < hi), dn, d);
       }
-      Sample xs = eval(d);
-      U live = refine;
+      Sample xs = offset_sample(u, d);
+      U live = mask;
       for (int it = 0; it < 16 && any(live); ++it) {
         const U up = (U)(xs.g > Scalar(0)), down = (U)(xs.g < Scalar(0));
         lo = pick(live & up, d, lo);
@@ -508,15 +507,63 @@ CaseLanesExits lanes_cases(const CaseTime<Scalar>& ct, CaseLanes<Scalar, W>& io)
         live &= ~(U)(next == d);
         if (!any(live)) break;
         d = pick(live, next, d);
-        const Sample nx = eval(d);
-        xs = {pick(live, nx.tau, xs.tau), pick(live, nx.c, xs.c), pick(live, nx.s, xs.s),
-              pick(live, nx.f, xs.f), pick(live, nx.g, xs.g), pick(live, nx.dg, xs.dg)};
+        xs = choose(live, offset_sample(u, d), xs);
         live &= ~last_step;
       }
-      const U better = refine & (U)(xs.f > bf);
+      const U better = mask & (U)(xs.f > bf);
       btau = pick(better, xs.tau, btau);
       bf = pick(better, xs.f, bf);
+    };
+    // The work of one interval [u, w] that yields a candidate, in the lanes `refine` (a
+    // certified single root) and `split` (one bisection level, as table_range_max's stack: the
+    // midpoint, then [u, mid], then [mid, w]; a half that bisects again, or both halves
+    // refining, leave the lane to the scalar code: `deeper`).
+    U deeper = U{};
+    const auto candidate = [&](const Sample& u, const Sample& w, U refine, const U& split) {
+      Sample ru = u, rw = w;
+      if (any(split)) {
+        const Sample mid = offset_sample(u, (w.tau - u.tau) / Scalar(2));
+        const U up = split & (U)(mid.f > bf);
+        btau = pick(up, mid.tau, btau);
+        bf = pick(up, mid.f, bf);
+        const Verdict vl = judge(u, mid, split, true, bf);
+        const Verdict vr = judge(mid, w, split, true, bf);  // (bf: a lower bound of the best there)
+        deeper |= split & (vl.bisect | vr.bisect | (vl.refine & vr.refine));
+        refine |= vl.refine | vr.refine;
+        ru = choose(vr.refine, mid, u);
+        rw = choose(vl.refine, mid, w);
+      }
+      if (any(refine)) refine_into_best(ru, rw, refine);
+    };
+    // The kept intervals in table order: the first two that yield a candidate (a third: the
+    // scalar code), the second re-tested against the best after the first, as the scalar loop.
+    U refine1 = U{}, split1 = U{}, refine2 = U{}, split2 = U{}, crowded = U{};
+    int j1[kL] = {}, j2[kL] = {};  // their intervals (samples regathered: cheaper than keeping them)
+    for (int k = 0; k < slots; ++k) {
+      const Verdict v = judge(gather(js[k], 0), gather(js[k], 1), in_slot[k], false, bf);
+      const U cand = v.refine | v.bisect;
+      const U had1 = refine1 | split1, had2 = refine2 | split2;
+      crowded |= had2 & cand;
+      const U first_one = cand & ~had1, second = cand & had1 & ~had2;
+      refine1 |= first_one & v.refine, split1 |= first_one & v.bisect;
+      refine2 |= second & v.refine, split2 |= second & v.bisect;
+      if (!any(cand)) continue;
+      for (int l = 0; l < kL; ++l) {
+        j1[l] = first_one[l] ? js[k][l] : j1[l];
+        j2[l] = second[l] ? js[k][l] : j2[l];
+      }
     }
+    candidate(gather(j1, 0), gather(j1, 1), refine1, split1);
+    const U more = (refine2 | split2) & ~crowded;
+    if (any(more)) {
+      V fu, fw, slack;
+      load(slack, io.arc.slack + q);
+      for (int l = 0; l < kL; ++l) fu[l] = io.f[j2[l] * W + q + l], fw[l] = io.f[(j2[l] + 1) * W + q + l];
+      const U again = more & ~(U)(larger(fu, fw) + slack < bf);  // table_range_max's skip test
+      candidate(gather(j2, 0), gather(j2, 1), refine2 & again, split2 & again);
+    }
+    exits.bisect |= lane_bits(deeper, q);
+    exits.refines |= lane_bits(crowded, q);
     store(io.r_max + q, Sqrt::template apply<Scalar>(bf));
     store(io.t_r_max + q, pick((U)(btau == tau1), V{} + ct.tc, btau / n));
   }
