@@ -48,13 +48,13 @@ if(CW_HAS_XSIMD)
                               COMPILE_OPTIONS "${cw_mc_flags};-mavx2;-mfma")
   set_source_files_properties(${cw_simd_dir}/monte_carlo_avx512.cpp PROPERTIES
     COMPILE_OPTIONS "${cw_mc_flags};-mavx512f;-mavx512cd;-mavx512dq;-mavx512bw;-mavx2;-mfma;-mprefer-vector-width=512;-Wno-uninitialized;-Wno-maybe-uninitialized")
-  # The Strategy II lanes' sample and skip steps (prototype, detail/collision_lanes.hpp): plain
-  # loops like the Monte Carlo kernel, so the same flags.
+  # The Strategy II lanes (detail/collision_lanes.hpp): the Monte Carlo kernel's flags (GCC 12's
+  # gather intrinsics trip its own -Wmaybe-uninitialized, as _mm512_undefined_* above).
   target_sources(cw_simd PRIVATE ${cw_simd_dir}/collision_lanes_sse2.cpp ${cw_simd_dir}/collision_lanes_avx2.cpp
                                  ${cw_simd_dir}/collision_lanes_avx512.cpp)
   set_source_files_properties(${cw_simd_dir}/collision_lanes_sse2.cpp PROPERTIES COMPILE_OPTIONS "${cw_mc_flags}")
   set_source_files_properties(${cw_simd_dir}/collision_lanes_avx2.cpp PROPERTIES
-                              COMPILE_OPTIONS "${cw_mc_flags};-mavx2;-mfma")
+                              COMPILE_OPTIONS "${cw_mc_flags};-mavx2;-mfma;-Wno-uninitialized;-Wno-maybe-uninitialized")
   set_source_files_properties(${cw_simd_dir}/collision_lanes_avx512.cpp PROPERTIES
     COMPILE_OPTIONS "${cw_mc_flags};-mavx512f;-mavx512cd;-mavx512dq;-mavx512bw;-mavx2;-mfma;-mprefer-vector-width=512;-Wno-uninitialized;-Wno-maybe-uninitialized")
   # Its headers only: Debian's xsimd target also asks for an xtl library that is not needed here.

@@ -20,6 +20,28 @@ struct LaneSqrt {
     }
   }
 };
+
+/// The level's gather: v[l] = base[idx[l]] for the register's lanes (AVX2 and AVX-512 gather
+/// instructions; element loads at SSE2).
+struct LaneGather {
+  template <typename Scalar, class V>
+  static V apply(const Scalar* base, const int* idx) noexcept {
+    constexpr bool kDouble = sizeof(Scalar) == 8;
+    if constexpr (kVectorBytes == 32 && kDouble) {
+      return (V)_mm256_i32gather_pd(base, _mm_loadu_si128(reinterpret_cast<const __m128i*>(idx)), 8);
+    } else if constexpr (kVectorBytes == 32) {
+      return (V)_mm256_i32gather_ps(base, _mm256_loadu_si256(reinterpret_cast<const __m256i*>(idx)), 4);
+    } else if constexpr (kVectorBytes == 64 && kDouble) {
+      return (V)_mm512_i32gather_pd(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(idx)), base, 8);
+    } else if constexpr (kVectorBytes == 64) {
+      return (V)_mm512_i32gather_ps(_mm512_loadu_si512(idx), base, 4);
+    } else {
+      V v;
+      for (int l = 0; l < int(sizeof(V) / sizeof(Scalar)); ++l) v[l] = base[idx[l]];
+      return v;
+    }
+  }
+};
 }  // namespace
 
 void collision_lanes_samples(const detail::ArcLanes<double, detail::kCollisionLanes<double>>& h,
@@ -36,10 +58,10 @@ void collision_lanes_samples(const detail::ArcLanes<float, detail::kCollisionLan
 
 detail::CaseLanesExits collision_lanes_cases(const detail::CaseTime<double>& ct,
                                              detail::CaseLanes<double, detail::kCollisionLanes<double>>& io) noexcept {
-  return detail::lanes_cases<Tag, double, detail::kCollisionLanes<double>, kVectorBytes, LaneSqrt>(ct, io);
+  return detail::lanes_cases<Tag, double, detail::kCollisionLanes<double>, kVectorBytes, LaneSqrt, LaneGather>(ct, io);
 }
 
 detail::CaseLanesExits collision_lanes_cases(const detail::CaseTime<float>& ct,
                                              detail::CaseLanes<float, detail::kCollisionLanes<float>>& io) noexcept {
-  return detail::lanes_cases<Tag, float, detail::kCollisionLanes<float>, kVectorBytes, LaneSqrt>(ct, io);
+  return detail::lanes_cases<Tag, float, detail::kCollisionLanes<float>, kVectorBytes, LaneSqrt, LaneGather>(ct, io);
 }

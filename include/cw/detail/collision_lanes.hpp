@@ -269,8 +269,9 @@ struct EigenSumOrder {
 /// stops), every operation as the scalar code's, in its order (-ffp-contract=off). The caller has
 /// checked the t_c (ct.pre ok, phase_ok, table.count > 0, both velocity solves regular) and
 /// redoes by the scalar code every lane of the returned exits. `Sqrt` is the level's correctly
-/// rounded vector square root (Sqrt::template apply<Scalar>(v)).
-template <typename Tag, typename Scalar, int W, int kBytes, class Sqrt>
+/// rounded vector square root (Sqrt::template apply<Scalar>(v)), `Gather` its indexed load
+/// (Gather::template apply<Scalar, V>(base, idx)).
+template <typename Tag, typename Scalar, int W, int kBytes, class Sqrt, class Gather>
 CaseLanesExits lanes_cases(const CaseTime<Scalar>& ct, CaseLanes<Scalar, W>& io) noexcept {
   using Bits = std::conditional_t<sizeof(Scalar) == 8, std::uint64_t, std::uint32_t>;
   using V [[gnu::vector_size(kBytes)]] = Scalar;
@@ -426,11 +427,9 @@ CaseLanesExits lanes_cases(const CaseTime<Scalar>& ct, CaseLanes<Scalar, W>& io)
     }
     exits.window |= outside;
     const auto gather = [&](const int* j, int plus) {
-      V tau, c, s;
-      for (int l = 0; l < kL; ++l) {
-        tau[l] = t.tau[j[l] + plus], c[l] = t.c[j[l] + plus], s[l] = t.s[j[l] + plus];
-      }
-      return sample(tau, c, s);
+      return sample(Gather::template apply<Scalar, V>(t.tau + plus, j),
+                    Gather::template apply<Scalar, V>(t.c + plus, j),
+                    Gather::template apply<Scalar, V>(t.s + plus, j));
     };
     // certified_nonzero(vu, vw, bound) as a mask
     const auto nonzero = [](const V& vu, const V& vw, const V& bound) -> U {
