@@ -538,8 +538,14 @@ CaseLanesExits lanes_cases(const CaseTime<Scalar>& ct, CaseLanes<Scalar, W>& io)
     // scalar code), the second re-tested against the best after the first, as the scalar loop.
     U refine1 = U{}, split1 = U{}, refine2 = U{}, split2 = U{}, crowded = U{};
     int j1[kL] = {}, j2[kL] = {};  // their intervals (samples regathered: cheaper than keeping them)
+    Sample w_prev{};
     for (int k = 0; k < slots; ++k) {
-      const Verdict v = judge(gather(js[k], 0), gather(js[k], 1), in_slot[k], false, bf);
+      // u is the previous slot's w when every lane's interval follows its previous one
+      bool follows = k > 0;
+      for (int l = 0; l < kL && follows; ++l) follows = !in_slot[k][l] || js[k][l] == js[k - 1][l] + 1;
+      const Sample u = follows ? w_prev : gather(js[k], 0);
+      w_prev = gather(js[k], 1);
+      const Verdict v = judge(u, w_prev, in_slot[k], false, bf);
       const U cand = v.refine | v.bisect;
       const U had1 = refine1 | split1, had2 = refine2 | split2;
       crowded |= had2 & cand;
