@@ -518,7 +518,7 @@ CaseLanesExits lanes_cases(const CaseTime<Scalar>& ct, CaseLanes<Scalar, W>& io)
     // midpoint, then [u, mid], then [mid, w]; a half that bisects again, or both halves
     // refining, leave the lane to the scalar code: `deeper`).
     U deeper = U{};
-    const auto candidate = [&](const Sample& u, const Sample& w, U refine, const U& split) {
+    const auto candidate = [&](const Sample& u, const Sample& w, U refine, const U& split) __attribute__((always_inline)) {
       Sample ru = u, rw = w;
       if (any(split)) {
         const Sample mid = offset_sample(u, (w.tau - u.tau) / Scalar(2));
