@@ -1,11 +1,12 @@
 #pragma once
 /// @file collision_lanes.hpp
-/// Prototype (issue 14; not wired into cw::collision_map): the Strategy II r_max scan of many
-/// directions at one collision time with the sample and skip steps in SIMD lanes
+/// The Strategy II cases of many directions at one collision time in SIMD lanes (issue 14):
+/// collision_lanes_cases, every output of detail::collision_case_at for up to W directions
 /// (include/cw/detail/collision_lanes.hpp), compiled per instruction set
-/// (collision_lanes_<isa>.cpp) like the other batch kernels. Frame RSW, arcs in the phase
-/// tau = n t (rad), F = |r|^2 in km^2. Every level returns detail::table_range_max's samples
-/// (tau, F) bit for bit.
+/// (collision_lanes_<isa>.cpp) like the other batch kernels; and the r_max scan alone with steps
+/// 1-2 in lanes (collision_lanes_range_max, the prototype, for the benchmark). Frame RSW, km, s,
+/// km/s; arcs in the phase tau = n t (rad), F = |r|^2 in km^2. Every level returns the scalar
+/// engine's bits.
 
 #include <cstddef>
 

@@ -1,8 +1,10 @@
-// The Strategy II lanes prototype (src/simd/collision_lanes.hpp) against the scalar engine
-// (detail::table_range_max, the one collision_map runs): on the grid of test_collision.cpp's
-// shared-table test (r0 = 3 km, 19 x 13 directions, t_c from 600 s to 1.9 orbits and the singular
-// times), every level this machine has (or CW_SIMD's) must return the same (tau, F) bits per
-// case. Frame RSW, km, s; phases in rad.
+// The Strategy II lanes (src/simd/collision_lanes.hpp) against the scalar engine: on the grid of
+// test_collision.cpp's shared-table test (r0 = 3 km, 19 x 13 directions, t_c from 600 s to 1.9
+// orbits and the singular times) and corners (r0 = 0 and -0, 1e-9 km, 1e6 km; a tail of 3
+// directions; every lane one direction; t_c just below and above the table's two orbits), float
+// and double, at every level this machine has (or CW_SIMD's): collision_lanes_cases gives every
+// output of detail::collision_case_at bit for bit (status included), and the r_max scan
+// prototype gives table_range_max's (tau, F). Frame RSW, km, s; phases in rad.
 #include <catch2/catch.hpp>
 
 #include <cstddef>

@@ -1,25 +1,33 @@
 #pragma once
 /// @file detail/collision_lanes.hpp
-/// Prototype (issue 14, not wired into collision_map): the shared-table r_max scan of
-/// collision_impl.hpp (table_samples + table_range_max) for W directions at one collision time at
-/// once, lanes = directions. Frame RSW, arc in harmonic form of the phase tau = n t (rad), F = |r|^2
-/// in km^2; state order of the arcs as cw::HarmonicArc (p, q, a, b per RSW component).
+/// The Strategy II case for W directions at one collision time at once, lanes = directions
+/// (issue 14; wired into collision_map by the caller of src/simd/collision_lanes.hpp). Frame RSW,
+/// arc in harmonic form of the phase tau = n t (rad), F = |r|^2 in km^2; state order of the arcs
+/// as cw::HarmonicArc (p, q, a, b per RSW component); km, s, km/s.
 ///
-/// Every direction of a t_c shares the phase table (tau_j, cos tau_j, sin tau_j) and the skip
-/// test's structure; only the nine non-zero coefficients of the arc (p_x, p_y, q_y, a, b) and the
-/// bounds differ. So:
-///  1. F(tau_j) = r_x^2 + r_y^2 + r_z^2 (case_sample's first output, the same operations in the
-///     same order) for the W lanes of one sample at a time, the running max per lane;
-///  2. the skip test of table_range_max per interval and lane against that max,
+/// Every direction of a t_c shares the t_c's factors (STM terms, Cramer factors) and the phase
+/// table (tau_j, cos tau_j, sin tau_j); only the direction and what follows from it differ. So
+/// lanes_cases runs collision_case_at's operations, in its order, on W lanes:
+///  0. the prologue: collision_velocity_at (b = -Phi_rr r0 in Eigen's summation order, the
+///     Cramer solve, v_z = b_z n / sin(n t_c)), V0, harmonic_arc, table_bounds (sqrt is correctly
+///     rounded, so a vector sqrt keeps its bits), radial_max (its sign tests as masks);
+///  1. F(tau_j) = r_x^2 + r_y^2 + r_z^2 at every table sample (table_samples' operations), the
+///     largest per lane and the first sample holding it (lanes_samples);
+///  2. the skip test of table_range_max per interval and lane against that largest sample,
 ///     max(F_j, F_j+1) + slack < F_best, as one bit per interval (at most 64 intervals) per lane;
-///  3. per lane, the surviving intervals (2.6 of the ~40 on the README grid) run table_range_max's loop body
-///     unchanged in scalar code (settled: certificates, refine_max_in, bisection), re-testing the
-///     skip against the lane's best so far (best only grows, so the lanes' mask of step 2 keeps a
-///     superset of the intervals the scalar loop keeps: the same intervals are refined).
-/// Compiled with -ffp-contract=off (no fused multiply-add), every lane gives the bits of
-/// table_range_max (tests/simd/test_collision_lanes.cpp). Steps 1-2 (lanes_samples) are compiled
-/// per instruction set (src/simd/collision_lanes_<isa>.cpp), step 3 in the caller's baseline build.
-/// Measurements and the plan: docs/strategy-ii-simd.md.
+///  3. the kept intervals (2.6 per case on the README grid) in table order, slot k holding each
+///     lane's k-th: table_range_max's certificates as masks; the first two intervals that yield a
+///     candidate (a certified single root: refine_max_in in lanes, its iterations in lockstep
+///     until every lane stops; or one bisection level), the second re-tested against the best
+///     after the first, as the scalar loop does.
+/// A lane that leaves this path (r0, v0 or the bounds not finite, more than six kept intervals,
+/// a third candidate, a bisection deeper than one level) is reported in CaseLanesExits and redone
+/// by the scalar code; a t_c with a singular solve or an arc beyond the table is the caller's.
+/// Since the best only grows, a kept bit against the largest sample keeps a superset of the
+/// intervals the scalar loop refines, and an interval that yields no candidate changes nothing:
+/// so every output has collision_case_at's bits (tests/simd/test_collision_lanes.cpp).
+/// Compiled per instruction set (src/simd/collision_lanes_<isa>.cpp) with -ffp-contract=off (no
+/// fused multiply-add). Measurements: docs/strategy-ii-simd.md.
 
 #include <cstdint>
 #include <cstring>
