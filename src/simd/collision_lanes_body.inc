@@ -6,10 +6,12 @@
 namespace {
 struct Tag {};
 
-/// The level's vector square root (IEEE correctly rounded, so every lane has std::sqrt's bits).
-struct LaneSqrt {
+/// The level's operations the generic vector code lacks: sqrt (IEEE correctly rounded, so every
+/// lane has std::sqrt's bits), gather v[l] = base[idx[l]] (AVX2 and AVX-512 gather instructions;
+/// element loads at SSE2), and the lanes of a mask (all ones / zero per lane) as bits.
+struct LaneOps {
   template <typename Scalar, class V>
-  static V apply(const V& v) noexcept {
+  static V sqrt(const V& v) noexcept {
     constexpr bool kDouble = sizeof(Scalar) == 8;
     if constexpr (kVectorBytes == 16) {
       if constexpr (kDouble) return (V)_mm_sqrt_pd((__m128d)v); else return (V)_mm_sqrt_ps((__m128)v);
@@ -19,13 +21,8 @@ struct LaneSqrt {
       if constexpr (kDouble) return (V)_mm512_sqrt_pd((__m512d)v); else return (V)_mm512_sqrt_ps((__m512)v);
     }
   }
-};
-
-/// The level's gather: v[l] = base[idx[l]] for the register's lanes (AVX2 and AVX-512 gather
-/// instructions; element loads at SSE2).
-struct LaneGather {
   template <typename Scalar, class V>
-  static V apply(const Scalar* base, const int* idx) noexcept {
+  static V gather(const Scalar* base, const int* idx) noexcept {
     constexpr bool kDouble = sizeof(Scalar) == 8;
     if constexpr (kVectorBytes == 32 && kDouble) {
       return (V)_mm256_i32gather_pd(base, _mm_loadu_si128(reinterpret_cast<const __m128i*>(idx)), 8);
@@ -39,6 +36,18 @@ struct LaneGather {
       V v;
       for (int l = 0; l < int(sizeof(V) / sizeof(Scalar)); ++l) v[l] = base[idx[l]];
       return v;
+    }
+  }
+  template <typename Scalar, class U>
+  static unsigned bits(const U& m) noexcept {
+    constexpr bool kDouble = sizeof(Scalar) == 8;
+    if constexpr (kVectorBytes == 16) {
+      return unsigned(kDouble ? _mm_movemask_pd((__m128d)m) : _mm_movemask_ps((__m128)m));
+    } else if constexpr (kVectorBytes == 32) {
+      return unsigned(kDouble ? _mm256_movemask_pd((__m256d)m) : _mm256_movemask_ps((__m256)m));
+    } else {
+      if constexpr (kDouble) return unsigned(_mm512_movepi64_mask((__m512i)m));
+      else return unsigned(_mm512_movepi32_mask((__m512i)m));
     }
   }
 };
@@ -58,10 +67,10 @@ void collision_lanes_samples(const detail::ArcLanes<float, detail::kCollisionLan
 
 detail::CaseLanesExits collision_lanes_cases(const detail::CaseTime<double>& ct,
                                              detail::CaseLanes<double, detail::kCollisionLanes<double>>& io) noexcept {
-  return detail::lanes_cases<Tag, double, detail::kCollisionLanes<double>, kVectorBytes, LaneSqrt, LaneGather>(ct, io);
+  return detail::lanes_cases<Tag, double, detail::kCollisionLanes<double>, kVectorBytes, LaneOps>(ct, io);
 }
 
 detail::CaseLanesExits collision_lanes_cases(const detail::CaseTime<float>& ct,
                                              detail::CaseLanes<float, detail::kCollisionLanes<float>>& io) noexcept {
-  return detail::lanes_cases<Tag, float, detail::kCollisionLanes<float>, kVectorBytes, LaneSqrt, LaneGather>(ct, io);
+  return detail::lanes_cases<Tag, float, detail::kCollisionLanes<float>, kVectorBytes, LaneOps>(ct, io);
 }

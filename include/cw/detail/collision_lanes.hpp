@@ -277,9 +277,10 @@ struct EigenSumOrder {
 /// stops), every operation as the scalar code's, in its order (-ffp-contract=off). The caller has
 /// checked the t_c (ct.pre ok, phase_ok, table.count > 0, both velocity solves regular) and
 /// redoes by the scalar code every lane of the returned exits. `Sqrt` is the level's correctly
-/// rounded vector square root (Sqrt::template apply<Scalar>(v)), `Gather` its indexed load
-/// (Gather::template apply<Scalar, V>(base, idx)).
-template <typename Tag, typename Scalar, int W, int kBytes, class Sqrt, class Gather>
+/// rounded vector square root (Ops::template sqrt<Scalar>(v)), its indexed load
+/// (Ops::template gather<Scalar, V>(base, idx)) and a mask's lanes as bits (Ops::template
+/// bits<Scalar>(m)).
+template <typename Tag, typename Scalar, int W, int kBytes, class Ops>
 CaseLanesExits lanes_cases(const CaseTime<Scalar>& ct, CaseLanes<Scalar, W>& io) noexcept {
   using Bits = std::conditional_t<sizeof(Scalar) == 8, std::uint64_t, std::uint32_t>;
   using V [[gnu::vector_size(kBytes)]] = Scalar;
@@ -297,15 +298,9 @@ CaseLanesExits lanes_cases(const CaseTime<Scalar>& ct, CaseLanes<Scalar, W>& io)
   const auto finite = [](const V& v) -> U { return (U)(v - v == V{}); };
   const auto pick = [](const U& m, const V& a, const V& b) -> V { return (V)((m & (U)a) | (~m & (U)b)); };
   const auto larger = [](const V& a, const V& b) -> V { return a > b ? a : b; };
-  const auto any = [](const U& m) {
-    Bits r = 0;
-    for (int l = 0; l < kL; ++l) r |= m[l];
-    return r != 0;
-  };
+  const auto any = [](const U& m) { return Ops::template bits<Scalar>(m) != 0; };
   const auto lane_bits = [](const U& m, int q) {
-    std::uint64_t r = 0;
-    for (int l = 0; l < kL; ++l) r |= std::uint64_t(m[l] & 1) << (q + l);
-    return r;
+    return std::uint64_t(Ops::template bits<Scalar>(m)) << q;
   };
   const auto sum3 = [](bool tree, const V& t0, const V& t1, const V& t2) -> V {
     return tree ? t0 + (t1 + t2) : (t0 + t1) + t2;
@@ -335,7 +330,7 @@ CaseLanesExits lanes_cases(const CaseTime<Scalar>& ct, CaseLanes<Scalar, W>& io)
     const V vz = pick((U)(bz == Scalar(0)), V{}, bz * n / s_tc);
     bad |= ~(finite(vx) & finite(vy) & finite(vz));
     store(io.v0x + q, vx), store(io.v0y + q, vy), store(io.v0z + q, vz);
-    store(io.speed + q, Sqrt::template apply<Scalar>(sum3(Order::kNormTree, vx * vx, vy * vy, vz * vz)));
+    store(io.speed + q, Ops::template sqrt<Scalar>(sum3(Order::kNormTree, vx * vx, vy * vy, vz * vz)));
     // harmonic_arc
     const V ux = vx / n, uy = vy / n, uz = vz / n;
     const V p0 = Scalar(4) * x + Scalar(2) * uy, p1 = y - Scalar(2) * ux;
@@ -344,9 +339,9 @@ CaseLanesExits lanes_cases(const CaseTime<Scalar>& ct, CaseLanes<Scalar, W>& io)
     const V b0 = ux, b1 = Scalar(6) * x + Scalar(4) * uy, b2 = uz;
     // table_bounds(h, tau1); p_z = q_x = q_z = 0, so |p_k| + |q_k| tau1 is |p_0|, |p_1| + |q_1| tau1, 0
     V m2 = V{}, m3 = V{}, mf = V{}, eg = V{}, edg = V{}, ef = V{};
-    const V amp0 = Sqrt::template apply<Scalar>(a0 * a0 + b0 * b0);
-    const V amp[3] = {amp0, Sqrt::template apply<Scalar>(a1 * a1 + b1 * b1),
-                      Sqrt::template apply<Scalar>(a2 * a2 + b2 * b2)};
+    const V amp0 = Ops::template sqrt<Scalar>(a0 * a0 + b0 * b0);
+    const V amp[3] = {amp0, Ops::template sqrt<Scalar>(a1 * a1 + b1 * b1),
+                      Ops::template sqrt<Scalar>(a2 * a2 + b2 * b2)};
     const V zero = V{};
     const V lin[3] = {vabs(p0) + zero * tau1, vabs(p1) + vabs(q1) * tau1, zero + zero * tau1};
     const V drift[3] = {zero, vabs(q1), zero};
@@ -413,31 +408,31 @@ CaseLanesExits lanes_cases(const CaseTime<Scalar>& ct, CaseLanes<Scalar, W>& io)
               dx * dx + dy * dy + dz * dz - (rx * ox + ry * oy + rz * oz)};
     };
     // Slot k holds each lane's k-th kept interval (in table order: the scalar loop's order).
-    int js[kSlots][kL];
-    U in_slot[kSlots];
+    int js[kSlots][kL] = {};
+    Bits slot_bits[kSlots][kL] = {};
     int slots = 0;
-    V btau, bf;  // the best so far: the first largest table sample
+    // the best so far: the first largest table sample
+    V btau = Ops::template gather<Scalar, V>(t.tau, io.first + q), bf;
+    load(bf, io.top + q);
     std::uint64_t outside = 0;
     for (int l = 0; l < kL; ++l) {
-      const int jb = io.first[q + l];
-      btau[l] = t.tau[jb];
-      bf[l] = io.top[q + l];
       std::uint64_t kept = io.keep[q + l];
-      int used = 0;  // slots this lane fills
-      for (int k = 0; k < kSlots; ++k) {
-        in_slot[k][l] = kept != 0 ? ~Bits(0) : Bits(0);
-        js[k][l] = kept != 0 ? __builtin_ctzll(kept) : 0;
-        used += kept != 0 ? 1 : 0;
+      int k = 0;  // slots this lane fills
+      for (; kept != 0 && k < kSlots; ++k) {
+        slot_bits[k][l] = ~Bits(0);
+        js[k][l] = __builtin_ctzll(kept);
         kept &= kept - 1;
       }
       if (kept != 0) outside |= std::uint64_t(1) << (q + l);
-      if (used > slots) slots = used;
+      if (k > slots) slots = k;
     }
     exits.window |= outside;
+    U in_slot[kSlots];
+    for (int k = 0; k < slots; ++k) std::memcpy(&in_slot[k], slot_bits[k], sizeof(U));
     const auto gather = [&](const int* j, int plus) {
-      return sample(Gather::template apply<Scalar, V>(t.tau + plus, j),
-                    Gather::template apply<Scalar, V>(t.c + plus, j),
-                    Gather::template apply<Scalar, V>(t.s + plus, j));
+      return sample(Ops::template gather<Scalar, V>(t.tau + plus, j),
+                    Ops::template gather<Scalar, V>(t.c + plus, j),
+                    Ops::template gather<Scalar, V>(t.s + plus, j));
     };
     // certified_nonzero(vu, vw, bound) as a mask
     const auto nonzero = [](const V& vu, const V& vw, const V& bound) -> U {
@@ -577,7 +572,7 @@ CaseLanesExits lanes_cases(const CaseTime<Scalar>& ct, CaseLanes<Scalar, W>& io)
     }
     exits.bisect |= lane_bits(deeper, q);
     exits.refines |= lane_bits(crowded, q);
-    store(io.r_max + q, Sqrt::template apply<Scalar>(bf));
+    store(io.r_max + q, Ops::template sqrt<Scalar>(bf));
     store(io.t_r_max + q, pick((U)(btau == tau1), V{} + ct.tc, btau / n));
   }
   return exits;
