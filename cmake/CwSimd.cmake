@@ -7,7 +7,8 @@ option(CW_WITH_XSIMD "Vectorize the batch kernels with xsimd when it is found" O
 
 set(cw_simd_dir ${PROJECT_SOURCE_DIR}/src/simd)
 add_library(cw_simd OBJECT EXCLUDE_FROM_ALL ${cw_simd_dir}/dispatch.cpp ${cw_simd_dir}/linear_mass_batch.cpp
-                                      ${cw_simd_dir}/monte_carlo_batch.cpp ${cw_simd_dir}/collision_lanes.cpp)
+                                      ${cw_simd_dir}/monte_carlo_batch.cpp ${cw_simd_dir}/collision_lanes.cpp
+                                      ${cw_simd_dir}/collision_map.cpp)
 set_target_properties(cw_simd PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(cw_simd PUBLIC ${cw_simd_dir})
 target_link_libraries(cw_simd PUBLIC cw::cw PRIVATE cw::warnings)

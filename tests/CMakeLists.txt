@@ -121,7 +121,8 @@ endif()
 # The vectorized batch kernels against the scalar paths, each instruction-set level forced in turn
 # (CW_SIMD; a level this machine lacks is reported and not tested).
 add_executable(cw_simd_tests simd/test_simd.cpp simd/test_simd_sici.cpp simd/test_simd_linear_mass.cpp
-                             simd/test_simd_monte_carlo.cpp simd/test_collision_lanes.cpp)
+                             simd/test_simd_monte_carlo.cpp simd/test_collision_lanes.cpp
+                             simd/test_collision_map.cpp)
 target_compile_definitions(cw_simd_tests PRIVATE CW_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 target_link_libraries(cw_simd_tests PRIVATE cw_simd cw::cw cw::warnings Catch2::Catch2WithMain)
 foreach(level scalar sse2 avx2 avx512)

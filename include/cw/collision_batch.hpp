@@ -59,6 +59,44 @@ namespace detail {
 /// its threads; a grid with more collision times builds them per case (the same values, slower).
 inline constexpr std::size_t kCollisionTimeBudget = std::size_t(64) << 20;
 
+/// collision_map's argument checks, in its order (shared with the compiled
+/// cw::simd::collision_map, src/simd/collision_map.hpp): n, r0, the status array, then the grid's
+/// axes unless it is empty.
+template <typename Scalar>
+Error check_collision_map(const CollisionGrid<Scalar>& grid, const CollisionMapOutput<Scalar>& out) noexcept {
+  if (const Error e = check_mean_motion(grid.n); !e.ok()) return e;
+  if (!(std::isfinite(grid.r0) && grid.r0 >= Scalar(0))) {
+    return {Status::kInvalidArgument, "r0: sphere radius must be finite and >= 0 (km)"};
+  }
+  if (out.status == nullptr) return {Status::kInvalidArgument, "status: output array is required"};
+  if (grid.size() == 0) return {};
+  if (!grid.theta_deg || !grid.phi_deg || !grid.tc) {
+    return {Status::kInvalidArgument, "grid: theta, phi and tc arrays are required"};
+  }
+  return {};
+}
+
+/// The factors of each collision time of `grid`, shared by its n_theta * n_phi directions; empty
+/// when they would exceed kCollisionTimeBudget (the caller then builds them per case or block).
+template <typename Scalar>
+std::vector<CollisionTime<Scalar>> collision_times(const CollisionGrid<Scalar>& grid) {
+  std::vector<CollisionTime<Scalar>> times;
+  if (grid.n_tc <= kCollisionTimeBudget / sizeof(CollisionTime<Scalar>)) {
+    times.resize(grid.n_tc);
+    const Scalar min_rcond = TargetingOptions<Scalar>{}.min_rcond;
+    for (std::size_t i = 0; i < grid.n_tc; ++i) collision_time(times[i], grid.tc[i], grid.n, min_rcond);
+  }
+  return times;
+}
+
+/// collision_map's result once its threads are done: kCancelled if `cancel` was set, else ok.
+inline Error collision_map_end(const Cancellation* cancel) noexcept {
+  if (cancel != nullptr && cancel->cancelled()) {
+    return {Status::kCancelled, "cancelled: the collision map was interrupted"};
+  }
+  return {};
+}
+
 template <typename Scalar>
 void collision_map_range(const CollisionGrid<Scalar>& g, const CollisionTime<Scalar>* times,
                          const CollisionMapOutput<Scalar>& out, std::size_t begin,
@@ -98,34 +136,16 @@ void collision_map_range(const CollisionGrid<Scalar>& g, const CollisionTime<Sca
 template <typename Scalar>
 Error collision_map(const CollisionGrid<Scalar>& grid, const CollisionMapOutput<Scalar>& out,
                     unsigned threads = 1, Cancellation* cancel = nullptr) {
-  if (const Error e = check_mean_motion(grid.n); !e.ok()) return e;
-  if (!(std::isfinite(grid.r0) && grid.r0 >= Scalar(0))) {
-    return {Status::kInvalidArgument, "r0: sphere radius must be finite and >= 0 (km)"};
-  }
-  if (out.status == nullptr) return {Status::kInvalidArgument, "status: output array is required"};
+  if (const Error e = detail::check_collision_map(grid, out); !e.ok()) return e;
   const std::size_t total = grid.size();
   if (total == 0) return {};
-  if (!grid.theta_deg || !grid.phi_deg || !grid.tc) {
-    return {Status::kInvalidArgument, "grid: theta, phi and tc arrays are required"};
-  }
-  // The factors of each collision time, shared by its n_theta * n_phi directions.
-  std::vector<detail::CollisionTime<Scalar>> times;
-  if (grid.n_tc <= detail::kCollisionTimeBudget / sizeof(detail::CollisionTime<Scalar>)) {
-    times.resize(grid.n_tc);
-    const Scalar min_rcond = TargetingOptions<Scalar>{}.min_rcond;
-    for (std::size_t i = 0; i < grid.n_tc; ++i) {
-      detail::collision_time(times[i], grid.tc[i], grid.n, min_rcond);
-    }
-  }
+  const std::vector<detail::CollisionTime<Scalar>> times = detail::collision_times(grid);
   const detail::CollisionTime<Scalar>* shared = times.empty() ? nullptr : times.data();
   parallel_for(total, threads, [&grid, &out, shared](std::size_t begin, std::size_t end) {
     detail::collision_map_range<Scalar>(grid, shared, out, begin, end);
     return 0;
   }, cancel, kCollisionMapGrain);
-  if (cancel != nullptr && cancel->cancelled()) {
-    return {Status::kCancelled, "cancelled: the collision map was interrupted"};
-  }
-  return {};
+  return detail::collision_map_end(cancel);
 }
 
 /// The counts of a batch: count_within and count_fast (cw/collision.hpp) in one pass.

@@ -1,0 +1,44 @@
+#pragma once
+/// @file collision_map.hpp
+/// The Strategy II grid (dissertation sec. 6.1) through the SIMD-lanes block of
+/// collision_lanes.hpp: cw::collision_map (include/cw/collision_batch.hpp) compiled in cw_simd,
+/// with blocks of W consecutive directions (kCollisionLanes: 8 doubles, 16 floats) at one
+/// collision time as the unit of work. Frame RSW; r0 in km, angles in degrees, t_c in s, n in
+/// rad/s; outputs in km, km/s, s, with cw::collision_map's layout (case k = (i_theta * n_phi +
+/// i_phi) * n_tc + i_tc, t_c fastest).
+///
+/// Same contract as cw::collision_map: the same argument checks and error messages (the shared
+/// detail::check_collision_map), the same outputs bit for bit at any thread count and level (each
+/// lane's case is detail::collision_case_at's; NaN and the status code in a singular case), and
+/// the same cancellation (polled every ~kCollisionMapGrain cases per thread, kCancelled).
+///
+/// Order of work: tiles of kCollisionMapTile consecutive t_c; in each, every direction block runs
+/// the tile's t_c in turn, so each block fills its directions' output cache lines (consecutive
+/// t_c) at once while the tile's shared t_c factors stay in the cache. The threads
+/// (cw::parallel_for) split these (block, t_c) items, at most one thread per item.
+
+#include <cstddef>
+
+#include "cw/collision_batch.hpp"
+#include "simd_dispatch.hpp"
+
+namespace cw::simd {
+
+/// Consecutive collision times run for a direction block before the next block (one output cache
+/// line of doubles per direction).
+inline constexpr std::size_t kCollisionMapTile = 8;
+
+/// cw::collision_map(grid, out, threads, cancel) with the lanes of active_isa().
+Error collision_map(const CollisionGrid<double>& grid, const CollisionMapOutput<double>& out,
+                    unsigned threads = 1, Cancellation* cancel = nullptr);
+Error collision_map(const CollisionGrid<float>& grid, const CollisionMapOutput<float>& out,
+                    unsigned threads = 1, Cancellation* cancel = nullptr);
+
+/// The same with the lanes of `isa` (for the tests and benchmarks); after the argument checks,
+/// kInvalidArgument ("isa: ...") if this build or CPU lacks that level.
+Error collision_map(Isa isa, const CollisionGrid<double>& grid, const CollisionMapOutput<double>& out,
+                    unsigned threads = 1, Cancellation* cancel = nullptr);
+Error collision_map(Isa isa, const CollisionGrid<float>& grid, const CollisionMapOutput<float>& out,
+                    unsigned threads = 1, Cancellation* cancel = nullptr);
+
+}  // namespace cw::simd
