@@ -13,6 +13,7 @@
 
 #include "bench_common.hpp"
 #include "collision_lanes.hpp"
+#include "collision_map.hpp"
 
 static void BM_CollisionVelocity(benchmark::State& state) {
   const cw::Vec3<double> r0(1.0, -2.0, 0.5);
@@ -46,8 +47,10 @@ struct StrategyIIGrid {
   }
 };
 
-// The grid engine (collision_batch.hpp): per-t_c shared factors and the pruned table scan.
-static void BM_StrategyIIScan(benchmark::State& state) {
+// The grid engine (collision_batch.hpp): per-t_c shared factors and the pruned table scan;
+// `map` is cw::collision_map or the compiled cw::simd::collision_map (the same contract).
+template <typename Map>
+static void strategy_ii_scan(benchmark::State& state, const Map& map) {
   const StrategyIIGrid grid;
   const cw::CollisionGrid<double>& g = grid.g;
   const std::size_t total = g.size();
@@ -57,7 +60,7 @@ static void BM_StrategyIIScan(benchmark::State& state) {
                                            y_max.data(), status.data()};
   const auto threads = static_cast<unsigned>(state.range(0));
   for (auto _ : state) {
-    const cw::Error e = cw::collision_map(g, out, threads);
+    const cw::Error e = map(g, out, threads);
     if (!e.ok()) state.SkipWithError(e.message);
     benchmark::DoNotOptimize(r_max.data());
     benchmark::ClobberMemory();
@@ -72,7 +75,23 @@ static void BM_StrategyIIScan(benchmark::State& state) {
       double(cw::count_fast(r_max.data(), speed.data(), status.data(), total, 2000.0, 1.0));
   state.counters["threads"] = double(threads == 0 ? std::thread::hardware_concurrency() : threads);
 }
+
+static void BM_StrategyIIScan(benchmark::State& state) {
+  strategy_ii_scan(state, [](const cw::CollisionGrid<double>& g, const cw::CollisionMapOutput<double>& out,
+                             unsigned threads) { return cw::collision_map(g, out, threads); });
+}
 BENCHMARK(BM_StrategyIIScan)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime()
+    ->Iterations(3);
+
+// The same grid through the compiled entry point (src/simd/collision_map.hpp: blocks of W
+// directions at one t_c through collision_lanes_cases, at cw::simd::active_isa(); CW_SIMD=<level>
+// forces one), what cwpy.collision_map runs.
+static void BM_StrategyIIScanSimd(benchmark::State& state) {
+  state.SetLabel(cw::simd::isa_name(cw::simd::active_isa()));
+  strategy_ii_scan(state, [](const cw::CollisionGrid<double>& g, const cw::CollisionMapOutput<double>& out,
+                             unsigned threads) { return cw::simd::collision_map(g, out, threads); });
+}
+BENCHMARK(BM_StrategyIIScanSimd)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime()
     ->Iterations(3);
 
 // The same outputs from the per-case public engines (collision_velocity, then max_range and

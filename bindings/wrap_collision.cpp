@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "burn_plan.hpp"
+#include "collision_map.hpp"
 #include "common.hpp"
 #include "cw/collision.hpp"
 #include "cw/collision_batch.hpp"
@@ -71,8 +72,9 @@ struct MapArrays {
   }
 };
 
-/// Grid (theta_deg, phi_deg, tc) -> dict of arrays of shape (n_theta, n_phi, n_tc) (v0: + (3,)).
-/// The GIL is released during the scan.
+/// Grid (theta_deg, phi_deg, tc) -> dict of arrays of shape (n_theta, n_phi, n_tc) (v0: + (3,)):
+/// the compiled grid of cw_simd (src/simd/collision_map.hpp, cw::collision_map's bits, at
+/// cw::simd::active_isa()). The GIL is released during the scan.
 py::dict collision_map(double r0, const Array& theta, const Array& phi, const Array& tc, double n,
                        unsigned threads) {
   const MapShape g = map_shape(theta, phi, tc);
@@ -81,7 +83,7 @@ py::dict collision_map(double r0, const Array& theta, const Array& phi, const Ar
                                  tc.data(),    std::size_t(g.tc),    r0,         n};
   cw::CollisionMapOutput<double> out = arrays.output();
   raise_if(run_interruptible([&](cw::Cancellation* cancel) {
-    return cw::collision_map(grid, out, threads, cancel);
+    return cw::simd::collision_map(grid, out, threads, cancel);
   }));
   return arrays.dict();
 }
