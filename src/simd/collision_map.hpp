@@ -14,7 +14,7 @@
 ///
 /// Order of work: tiles of kCollisionMapTile consecutive t_c; in each, every direction block runs
 /// the tile's t_c in turn, so each block fills its directions' output cache lines (consecutive
-/// t_c) at once while the tile's shared t_c factors stay in the cache. The threads
+/// t_c) in turn while the tile's shared t_c factors (~2 KB each) stay in L2. The threads
 /// (cw::parallel_for) split these (block, t_c) items, at most one thread per item.
 
 #include <cstddef>
@@ -24,9 +24,12 @@
 
 namespace cw::simd {
 
-/// Consecutive collision times run for a direction block before the next block (one output cache
-/// line of doubles per direction).
-inline constexpr std::size_t kCollisionMapTile = 8;
+/// Consecutive collision times run for a direction block before the next block. Measured on the
+/// README grid (1 thread, the per-lane placeholder of collision_lanes_cases): tiles of 8, 32, 128
+/// and all 361 t_c took 188, 178, 170 and 169 ms (cw::collision_map: 164 ms); short tiles leave
+/// the lines that straddle two tiles to be fetched again, and software prefetch of the next
+/// block's lines did not help. 128 keeps the tile's t_c factors (~260 KB) in L2 for any n_tc.
+inline constexpr std::size_t kCollisionMapTile = 128;
 
 /// cw::collision_map(grid, out, threads, cancel) with the lanes of active_isa().
 Error collision_map(const CollisionGrid<double>& grid, const CollisionMapOutput<double>& out,

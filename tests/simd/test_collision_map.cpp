@@ -88,11 +88,18 @@ TEMPLATE_TEST_CASE("simd collision_map: cw::collision_map's bytes on its test gr
     const cw::CollisionGrid<S> g{th, 2, ph, 2, tc, 2, S(10), n};
     CHECK(check_grid(g) > 0);
   }
-  SECTION("13 x 7 directions (not a whole number of blocks) x 37 t_c (tiles and a tail)") {
+  SECTION("13 x 7 directions (not a whole number of blocks) x 37 t_c (test_collision.cpp)") {
     const auto th = axis(S(0), S(30), 13), ph = axis(S(0), S(30), 7), tc = axis(S(1200), S(50), 37);
     const S n = cw::mean_motion(S(6378 + 700)).value;
     const cw::CollisionGrid<S> g{th.data(), th.size(), ph.data(), ph.size(), tc.data(), tc.size(), S(300), n};
     REQUIRE(th.size() * ph.size() % kW != 0);
+    check_grid(g);
+  }
+  SECTION("3 x 3 directions x 300 t_c: whole tiles of t_c, then a shorter one") {
+    const auto th = axis(S(0), S(120), 3), ph = axis(S(30), S(60), 3), tc = axis(S(600), S(10), 300);
+    const S n = cw::mean_motion(S(6378 + 700)).value;
+    const cw::CollisionGrid<S> g{th.data(), th.size(), ph.data(), ph.size(), tc.data(), tc.size(), S(300), n};
+    REQUIRE(tc.size() > 2 * cw::simd::kCollisionMapTile);
     REQUIRE(tc.size() % cw::simd::kCollisionMapTile != 0);
     check_grid(g);
   }
