@@ -11,10 +11,6 @@ namespace cw::simd {
 
 namespace {
 
-/// Most bytes of precomputed sphere points (24 per direction in double) shared by the threads; a
-/// grid with more directions builds each block's points per item (the same values, slower).
-constexpr std::size_t kDirectionBudget = std::size_t(64) << 20;
-
 /// The work items, item j -> (direction block, t_c index): whole tiles of kCollisionMapTile t_c
 /// first (tile-major, then block, then t_c within the tile), then the remaining t_c the same way.
 struct ItemOrder {
@@ -124,7 +120,7 @@ Error map(Isa isa, const CollisionGrid<Scalar>& grid, const CollisionMapOutput<S
   const std::vector<detail::CollisionTime<Scalar>> times = detail::collision_times(grid);
   const std::size_t directions = grid.n_theta * grid.n_phi;
   std::vector<Vec3<Scalar>> r0;
-  if (directions <= kDirectionBudget / sizeof(Vec3<Scalar>)) {
+  if (directions <= kCollisionMapPointBudget / sizeof(Vec3<Scalar>)) {
     r0.resize(directions);
     for (std::size_t d = 0; d < directions; ++d) r0[d] = direction(grid, d);
   }

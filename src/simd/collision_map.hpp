@@ -31,6 +31,10 @@ namespace cw::simd {
 /// block's lines did not help. 128 keeps the tile's t_c factors (~260 KB) in L2 for any n_tc.
 inline constexpr std::size_t kCollisionMapTile = 128;
 
+/// Most bytes of sphere points (one Vec3 per direction) computed once and shared by the threads;
+/// a grid with more directions builds each block's points per item (the same values, slower).
+inline constexpr std::size_t kCollisionMapPointBudget = std::size_t(64) << 20;
+
 /// cw::collision_map(grid, out, threads, cancel) with the lanes of active_isa().
 Error collision_map(const CollisionGrid<double>& grid, const CollisionMapOutput<double>& out,
                     unsigned threads = 1, Cancellation* cancel = nullptr);

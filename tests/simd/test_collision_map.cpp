@@ -206,3 +206,19 @@ TEST_CASE("simd collision_map: the dissertation's printed counts", "[simd][colli
     }
   }
 }
+
+// The paths beyond the shared budgets: more collision times than kCollisionTimeBudget holds (their
+// factors built per block) and more directions than kCollisionMapPointBudget holds (their sphere
+// points built per block). Hidden (~1-2 s: the grids must be that large); run by name.
+TEST_CASE("simd collision_map: over the shared budgets", "[simd][collision][budget][.]") {
+  const double n = cw::mean_motion(cw::kEarthRadiusDissertation + 220).value;
+  const std::size_t many_tc = cw::detail::kCollisionTimeBudget / sizeof(cw::detail::CollisionTime<double>) + 3;
+  const auto tc = axis(1200.0, 1800.0 / double(many_tc), int(many_tc));
+  const double th1[] = {35.0}, ph1[] = {60.0};
+  check_grid(cw::CollisionGrid<double>{th1, 1, ph1, 1, tc.data(), tc.size(), 3.0, n});
+  const std::size_t many_dirs = cw::simd::kCollisionMapPointBudget / sizeof(cw::Vec3<double>) + 5;
+  const auto th = axis(0.0, 360.0 / 2000.0, 2000);
+  const auto ph = axis(0.0, 180.0 / double(many_dirs / 2000 + 1), int(many_dirs / 2000 + 1));
+  const double tc1[] = {2667.0};
+  check_grid(cw::CollisionGrid<double>{th.data(), th.size(), ph.data(), ph.size(), tc1, 1, 3.0, n});
+}
