@@ -1,5 +1,5 @@
 // The compiled Strategy II grid (collision_map.hpp): cw::collision_map's checks and shared t_c
-// factors, then (direction block, t_c) items through collision_lanes_cases, in tiles of t_c.
+// factors, then (direction block, t_c) items through collision_lanes_cases.
 #include "collision_map.hpp"
 
 #include <limits>
@@ -11,32 +11,13 @@ namespace cw::simd {
 
 namespace {
 
-/// The work items, item j -> (direction block, t_c index): whole tiles of kCollisionMapTile t_c
-/// first (tile-major, then block, then t_c within the tile), then the remaining t_c the same way.
+/// The work items, item j -> (direction block j / n_tc, t_c index j % n_tc): each block runs every
+/// t_c in turn (collision_map.hpp, "Order of work").
 struct ItemOrder {
   std::size_t blocks = 0;  ///< direction blocks, ceil(n_theta n_phi / W)
   std::size_t n_tc = 0;
-  std::size_t tiled = 0;  ///< t_c in whole tiles
-
-  ItemOrder(std::size_t directions, std::size_t lanes, std::size_t times) noexcept
-      : blocks((directions + lanes - 1) / lanes), n_tc(times),
-        tiled(times / kCollisionMapTile * kCollisionMapTile) {}
 
   [[nodiscard]] std::size_t count() const noexcept { return blocks * n_tc; }
-
-  void at(std::size_t j, std::size_t& block, std::size_t& i_tc) const noexcept {
-    const std::size_t in_tiles = blocks * tiled;
-    if (j < in_tiles) {
-      const std::size_t per_tile = blocks * kCollisionMapTile;
-      const std::size_t tile = j / per_tile, r = j % per_tile;
-      block = r / kCollisionMapTile;
-      i_tc = tile * kCollisionMapTile + r % kCollisionMapTile;
-      return;
-    }
-    const std::size_t rest = n_tc - tiled, r = j - in_tiles;
-    block = r / rest;
-    i_tc = tiled + r % rest;
-  }
 };
 
 /// What every thread reads: the grid, its outputs, the shared factors (null when over budget).
@@ -89,8 +70,7 @@ void map_items(const MapWork<Scalar>& w, std::size_t begin, std::size_t end) noe
   std::size_t local_tc = kNone, local_block = kNone;
   CollisionLaneCases<Scalar> cases;
   for (std::size_t j = begin; j < end; ++j) {
-    std::size_t block = 0, i_tc = 0;
-    w.order.at(j, block, i_tc);
+    const std::size_t block = j / g.n_tc, i_tc = j % g.n_tc;
     const std::size_t d0 = block * kW;
     const std::size_t count = directions - d0 < kW ? directions - d0 : kW;
     const Vec3<Scalar>* r0 = w.r0 ? w.r0 + d0 : local_r0;
@@ -124,7 +104,7 @@ Error map(Isa isa, const CollisionGrid<Scalar>& grid, const CollisionMapOutput<S
     r0.resize(directions);
     for (std::size_t d = 0; d < directions; ++d) r0[d] = direction(grid, d);
   }
-  const MapWork<Scalar> work{grid, out, isa, ItemOrder(directions, kW, grid.n_tc),
+  const MapWork<Scalar> work{grid, out, isa, ItemOrder{(directions + kW - 1) / kW, grid.n_tc},
                              times.empty() ? nullptr : times.data(), r0.empty() ? nullptr : r0.data()};
   // A cancellation check every ~kCollisionMapGrain cases, as collision_map.
   const std::size_t grain = kCollisionMapGrain / kW > 0 ? kCollisionMapGrain / kW : 1;

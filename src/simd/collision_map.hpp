@@ -12,10 +12,15 @@
 /// lane's case is detail::collision_case_at's; NaN and the status code in a singular case), and
 /// the same cancellation (polled every ~kCollisionMapGrain cases per thread, kCancelled).
 ///
-/// Order of work: tiles of kCollisionMapTile consecutive t_c; in each, every direction block runs
-/// the tile's t_c in turn, so each block fills its directions' output cache lines (consecutive
-/// t_c) in turn while the tile's shared t_c factors (~2 KB each) stay in L2. The threads
-/// (cw::parallel_for) split these (block, t_c) items, at most one thread per item.
+/// Order of work: (block, t_c) items, each block running every t_c in turn, so each direction's
+/// outputs (t_c is fastest in the layout) are written in sequence, whole cache lines at a time,
+/// and the threads (cw::parallel_for, contiguous item ranges; at most one thread per item) split
+/// the directions, as cw::collision_map does. Measured on the README grid (1 thread, the per-lane
+/// placeholder of collision_lanes_cases): tiles of 8, 32 and 128 t_c run for every block before
+/// the next tile took 188, 178 and 170 ms, this order 169 ms (cw::collision_map: 164 ms): short
+/// tiles leave the lines that straddle two of them to be fetched twice (a software prefetch of
+/// the next block's lines did not help), and tiles split the threads by t_c, whose cases cost
+/// unequal time (46% / 54% of the work with two threads).
 
 #include <cstddef>
 
@@ -23,13 +28,6 @@
 #include "simd_dispatch.hpp"
 
 namespace cw::simd {
-
-/// Consecutive collision times run for a direction block before the next block. Measured on the
-/// README grid (1 thread, the per-lane placeholder of collision_lanes_cases): tiles of 8, 32, 128
-/// and all 361 t_c took 188, 178, 170 and 169 ms (cw::collision_map: 164 ms); short tiles leave
-/// the lines that straddle two tiles to be fetched again, and software prefetch of the next
-/// block's lines did not help. 128 keeps the tile's t_c factors (~260 KB) in L2 for any n_tc.
-inline constexpr std::size_t kCollisionMapTile = 128;
 
 /// Most bytes of sphere points (one Vec3 per direction) computed once and shared by the threads;
 /// a grid with more directions builds each block's points per item (the same values, slower).

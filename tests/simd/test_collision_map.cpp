@@ -95,12 +95,10 @@ TEMPLATE_TEST_CASE("simd collision_map: cw::collision_map's bytes on its test gr
     REQUIRE(th.size() * ph.size() % kW != 0);
     check_grid(g);
   }
-  SECTION("3 x 3 directions x 300 t_c: whole tiles of t_c, then a shorter one") {
-    const auto th = axis(S(0), S(120), 3), ph = axis(S(30), S(60), 3), tc = axis(S(600), S(10), 300);
+  SECTION("3 x 3 directions x 301 t_c: the two threads split inside a block's run of t_c") {
+    const auto th = axis(S(0), S(120), 3), ph = axis(S(30), S(60), 3), tc = axis(S(600), S(10), 301);
     const S n = cw::mean_motion(S(6378 + 700)).value;
     const cw::CollisionGrid<S> g{th.data(), th.size(), ph.data(), ph.size(), tc.data(), tc.size(), S(300), n};
-    REQUIRE(tc.size() > 2 * cw::simd::kCollisionMapTile);
-    REQUIRE(tc.size() % cw::simd::kCollisionMapTile != 0);
     check_grid(g);
   }
   SECTION("the shared-table grid: singular times and arcs past the table (2.3 orbits)") {
