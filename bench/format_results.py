@@ -53,6 +53,14 @@ CPP = {
     "BM_StrategyIIScan/0/iterations:3/real_time": ("py.numpy.scan_1s.grid",
                                                    "Strategy II grid 975061 cases, all threads",
                                                    "exact r_max"),
+    "BM_StrategyIIScanSimd/1/iterations:3/real_time": (
+        "BM_StrategyIIScan/1/iterations:3/real_time",
+        "Strategy II grid 975061 cases, 1 thread, compiled SIMD lanes (cw::simd::collision_map)",
+        "bits of cw::collision_map"),
+    "BM_StrategyIIScanSimd/0/iterations:3/real_time": (
+        "BM_StrategyIIScan/0/iterations:3/real_time",
+        "Strategy II grid 975061 cases, all threads, compiled SIMD lanes (cw::simd::collision_map)",
+        "bits of cw::collision_map"),
 }
 # Strategy II per-case engines (the grid engine's former path), per case.
 CPP["BM_StrategyIIPerCase/iterations:2"] = (None, "Strategy II per case via collision_velocity + "
@@ -314,7 +322,9 @@ def targets(rows):
           True)
     for name, label in (("py.collision_map.grid_975061.threads2", "wall, 2 threads, via cwpy"),
                         ("BM_StrategyIIScan/0/iterations:3/real_time", "wall, all threads, C++"),
-                        ("BM_StrategyIIScan/1/iterations:3/real_time", "wall, 1 thread, C++")):
+                        ("BM_StrategyIIScan/1/iterations:3/real_time", "wall, 1 thread, C++"),
+                        ("BM_StrategyIIScanSimd/1/iterations:3/real_time",
+                         "wall, 1 thread, C++ SIMD lanes")):
         check(f"Strategy II scan, exact r_max ({label})", t(name), 1.0, "s", False)
     a, b = t("py.numpy.scan_1s.grid"), t("py.collision_map.grid_975061.threads1")
     check("Strategy II: cwpy (1 thread, CPU) vs numpy 1-s sampling (CPU)", a and b and a / b, 20, "x", True)
