@@ -21,17 +21,18 @@ struct LaneOps {
       if constexpr (kDouble) return (V)_mm512_sqrt_pd((__m512d)v); else return (V)_mm512_sqrt_ps((__m512)v);
     }
   }
-  template <typename Scalar, class V>
-  static V gather(const Scalar* base, const int* idx) noexcept {
+  template <typename Scalar, class V, class I>
+  static V gather(const Scalar* base, const I& idx) noexcept {
     constexpr bool kDouble = sizeof(Scalar) == 8;
+    static_assert(sizeof(idx[0]) == sizeof(Scalar), "indices as wide as the lanes");
     if constexpr (kVectorBytes == 32 && kDouble) {
-      return (V)_mm256_i32gather_pd(base, _mm_loadu_si128(reinterpret_cast<const __m128i*>(idx)), 8);
+      return (V)_mm256_i64gather_pd(base, (__m256i)idx, 8);
     } else if constexpr (kVectorBytes == 32) {
-      return (V)_mm256_i32gather_ps(base, _mm256_loadu_si256(reinterpret_cast<const __m256i*>(idx)), 4);
+      return (V)_mm256_i32gather_ps(base, (__m256i)idx, 4);
     } else if constexpr (kVectorBytes == 64 && kDouble) {
-      return (V)_mm512_i32gather_pd(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(idx)), base, 8);
+      return (V)_mm512_i64gather_pd((__m512i)idx, base, 8);
     } else if constexpr (kVectorBytes == 64) {
-      return (V)_mm512_i32gather_ps(_mm512_loadu_si512(idx), base, 4);
+      return (V)_mm512_i32gather_ps((__m512i)idx, base, 4);
     } else {
       V v;
       for (int l = 0; l < int(sizeof(V) / sizeof(Scalar)); ++l) v[l] = base[idx[l]];

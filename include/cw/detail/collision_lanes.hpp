@@ -278,7 +278,7 @@ struct EigenSumOrder {
 /// checked the t_c (ct.pre ok, phase_ok, table.count > 0, both velocity solves regular) and
 /// redoes by the scalar code every lane of the returned exits. `Sqrt` is the level's correctly
 /// rounded vector square root (Ops::template sqrt<Scalar>(v)), its indexed load
-/// (Ops::template gather<Scalar, V>(base, idx)) and a mask's lanes as bits (Ops::template
+/// (Ops::template gather<Scalar, V>(base, idx), idx a U of indices) and a mask's lanes as bits (Ops::template
 /// bits<Scalar>(m)).
 template <typename Tag, typename Scalar, int W, int kBytes, class Ops>
 CaseLanesExits lanes_cases(const CaseTime<Scalar>& ct, CaseLanes<Scalar, W>& io) noexcept {
@@ -408,28 +408,37 @@ CaseLanesExits lanes_cases(const CaseTime<Scalar>& ct, CaseLanes<Scalar, W>& io)
               dx * dx + dy * dy + dz * dz - (rx * ox + ry * oy + rz * oz)};
     };
     // Slot k holds each lane's k-th kept interval (in table order: the scalar loop's order).
-    int js[kSlots][kL] = {};
+    // (indices as lanes of U: slot tests, candidate picks and gathers stay in registers)
+    Bits slot_js[kSlots][kL] = {};
     Bits slot_bits[kSlots][kL] = {};
+    Bits first_bits[kL], lane_index_bits[kL];
     int slots = 0;
-    // the best so far: the first largest table sample
-    V btau = Ops::template gather<Scalar, V>(t.tau, io.first + q), bf;
-    load(bf, io.top + q);
     std::uint64_t outside = 0;
     for (int l = 0; l < kL; ++l) {
+      first_bits[l] = Bits(io.first[q + l]);
+      lane_index_bits[l] = Bits(q + l);
       std::uint64_t kept = io.keep[q + l];
       int k = 0;  // slots this lane fills
       for (; kept != 0 && k < kSlots; ++k) {
         slot_bits[k][l] = ~Bits(0);
-        js[k][l] = __builtin_ctzll(kept);
+        slot_js[k][l] = Bits(__builtin_ctzll(kept));
         kept &= kept - 1;
       }
       if (kept != 0) outside |= std::uint64_t(1) << (q + l);
       if (k > slots) slots = k;
     }
     exits.window |= outside;
-    U in_slot[kSlots];
-    for (int k = 0; k < slots; ++k) std::memcpy(&in_slot[k], slot_bits[k], sizeof(U));
-    const auto gather = [&](const int* j, int plus) {
+    U in_slot[kSlots], js[kSlots], first_j, lane;
+    for (int k = 0; k < slots; ++k) {
+      std::memcpy(&in_slot[k], slot_bits[k], sizeof(U));
+      std::memcpy(&js[k], slot_js[k], sizeof(U));
+    }
+    std::memcpy(&first_j, first_bits, sizeof(U));
+    std::memcpy(&lane, lane_index_bits, sizeof(U));
+    // the best so far: the first largest table sample
+    V btau = Ops::template gather<Scalar, V>(t.tau, first_j), bf;
+    load(bf, io.top + q);
+    const auto gather = [&](const U& j, int plus) {
       return sample(Ops::template gather<Scalar, V>(t.tau + plus, j),
                     Ops::template gather<Scalar, V>(t.c + plus, j),
                     Ops::template gather<Scalar, V>(t.s + plus, j));
@@ -540,12 +549,11 @@ CaseLanesExits lanes_cases(const CaseTime<Scalar>& ct, CaseLanes<Scalar, W>& io)
     // The kept intervals in table order: the first two that yield a candidate (a third: the
     // scalar code), the second re-tested against the best after the first, as the scalar loop.
     U refine1 = U{}, split1 = U{}, refine2 = U{}, split2 = U{}, crowded = U{};
-    int j1[kL] = {}, j2[kL] = {};  // their intervals (samples regathered: cheaper than keeping them)
+    U j1 = U{}, j2 = U{};  // their intervals (samples regathered: cheaper than keeping them)
     Sample w_prev{};
     for (int k = 0; k < slots; ++k) {
       // u is the previous slot's w when every lane's interval follows its previous one
-      bool follows = k > 0;
-      for (int l = 0; l < kL && follows; ++l) follows = !in_slot[k][l] || js[k][l] == js[k - 1][l] + 1;
+      const bool follows = k > 0 && !any(in_slot[k] & (U)(js[k] != js[k - 1] + Bits(1)));
       const Sample u = follows ? w_prev : gather(js[k], 0);
       w_prev = gather(js[k], 1);
       const Verdict v = judge(u, w_prev, in_slot[k], false, bf);
@@ -555,18 +563,16 @@ CaseLanesExits lanes_cases(const CaseTime<Scalar>& ct, CaseLanes<Scalar, W>& io)
       const U first_one = cand & ~had1, second = cand & had1 & ~had2;
       refine1 |= first_one & v.refine, split1 |= first_one & v.bisect;
       refine2 |= second & v.refine, split2 |= second & v.bisect;
-      if (!any(cand)) continue;
-      for (int l = 0; l < kL; ++l) {
-        j1[l] = first_one[l] ? js[k][l] : j1[l];
-        j2[l] = second[l] ? js[k][l] : j2[l];
-      }
+      j1 = (first_one & js[k]) | (~first_one & j1);
+      j2 = (second & js[k]) | (~second & j2);
     }
     candidate(gather(j1, 0), gather(j1, 1), refine1, split1);
     const U more = (refine2 | split2) & ~crowded;
     if (any(more)) {
       V fu, fw, slack;
       load(slack, io.arc.slack + q);
-      for (int l = 0; l < kL; ++l) fu[l] = io.f[j2[l] * W + q + l], fw[l] = io.f[(j2[l] + 1) * W + q + l];
+      const U at = j2 * Bits(W) + lane;  // F of lane l at sample j: f[j * W + l]
+      fu = Ops::template gather<Scalar, V>(io.f, at), fw = Ops::template gather<Scalar, V>(io.f + W, at);
       const U again = more & ~(U)(larger(fu, fw) + slack < bf);  // table_range_max's skip test
       candidate(gather(j2, 0), gather(j2, 1), refine2 & again, split2 & again);
     }
