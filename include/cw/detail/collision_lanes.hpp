@@ -549,7 +549,10 @@ CaseLanesExits lanes_cases(const CaseTime<Scalar>& ct, CaseLanes<Scalar, W>& io)
     // The kept intervals in table order: the first two that yield a candidate (a third: the
     // scalar code), the second re-tested against the best after the first, as the scalar loop.
     U refine1 = U{}, split1 = U{}, refine2 = U{}, split2 = U{}, crowded = U{};
-    U j1 = U{}, j2 = U{};  // their intervals (samples regathered: cheaper than keeping them)
+    // The first one's end samples are kept from the slots (most registers have one); the second's
+    // intervals are kept and their samples regathered (rare: cheaper than keeping them).
+    Sample u1{}, w1{};
+    U j2 = U{};
     Sample w_prev{};
     for (int k = 0; k < slots; ++k) {
       // u is the previous slot's w when every lane's interval follows its previous one
@@ -563,10 +566,10 @@ CaseLanesExits lanes_cases(const CaseTime<Scalar>& ct, CaseLanes<Scalar, W>& io)
       const U first_one = cand & ~had1, second = cand & had1 & ~had2;
       refine1 |= first_one & v.refine, split1 |= first_one & v.bisect;
       refine2 |= second & v.refine, split2 |= second & v.bisect;
-      j1 = (first_one & js[k]) | (~first_one & j1);
+      if (any(first_one)) u1 = choose(first_one, u, u1), w1 = choose(first_one, w_prev, w1);
       j2 = (second & js[k]) | (~second & j2);
     }
-    candidate(gather(j1, 0), gather(j1, 1), refine1, split1);
+    candidate(u1, w1, refine1, split1);
     const U more = (refine2 | split2) & ~crowded;
     if (any(more)) {
       V fu, fw, slack;
