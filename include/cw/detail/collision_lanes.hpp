@@ -409,29 +409,43 @@ CaseLanesExits lanes_cases(const CaseTime<Scalar>& ct, CaseLanes<Scalar, W>& io)
     };
     // Slot k holds each lane's k-th kept interval (in table order: the scalar loop's order).
     // (indices as lanes of U: slot tests, candidate picks and gathers stay in registers)
-    Bits slot_js[kSlots][kL] = {};
-    Bits slot_bits[kSlots][kL] = {};
-    Bits first_bits[kL], lane_index_bits[kL];
-    int slots = 0;
-    std::uint64_t outside = 0;
-    for (int l = 0; l < kL; ++l) {
-      first_bits[l] = Bits(io.first[q + l]);
-      lane_index_bits[l] = Bits(q + l);
-      std::uint64_t kept = io.keep[q + l];
-      int k = 0;  // slots this lane fills
-      for (; kept != 0 && k < kSlots; ++k) {
-        slot_bits[k][l] = ~Bits(0);
-        slot_js[k][l] = Bits(__builtin_ctzll(kept));
-        kept &= kept - 1;
-      }
-      if (kept != 0) outside |= std::uint64_t(1) << (q + l);
-      if (k > slots) slots = k;
-    }
-    exits.window |= outside;
     U in_slot[kSlots], js[kSlots], first_j, lane;
-    for (int k = 0; k < slots; ++k) {
-      std::memcpy(&in_slot[k], slot_bits[k], sizeof(U));
-      std::memcpy(&js[k], slot_js[k], sizeof(U));
+    int slots = 0;
+    Bits first_bits[kL], lane_index_bits[kL];
+    for (int l = 0; l < kL; ++l) first_bits[l] = Bits(io.first[q + l]), lane_index_bits[l] = Bits(q + l);
+    if constexpr (sizeof(Bits) == sizeof(std::uint64_t)) {
+      // a lane's word of kept bits fits its lane: the k-th lowest set bit of every lane at once
+      U kept;
+      std::memcpy(&kept, io.keep + q, sizeof kept);
+      for (; slots < kSlots; ++slots) {
+        const U has = (U)(kept != Bits(0));
+        if (!any(has)) break;
+        const V lowest = __builtin_convertvector(kept & (Bits(0) - kept), V);  // 2^j: exact
+        constexpr int kMantissa = std::numeric_limits<Scalar>::digits - 1;
+        constexpr Bits kBias = Bits(std::numeric_limits<Scalar>::max_exponent - 1);
+        in_slot[slots] = has;
+        js[slots] = has & (((U)lowest >> kMantissa) - kBias);
+        kept &= kept - Bits(1);
+      }
+      exits.window |= lane_bits((U)(kept != Bits(0)), q);
+    } else {
+      Bits slot_js[kSlots][kL] = {};
+      Bits slot_bits[kSlots][kL] = {};
+      for (int l = 0; l < kL; ++l) {
+        std::uint64_t kept = io.keep[q + l];
+        int k = 0;  // slots this lane fills
+        for (; kept != 0 && k < kSlots; ++k) {
+          slot_bits[k][l] = ~Bits(0);
+          slot_js[k][l] = Bits(__builtin_ctzll(kept));
+          kept &= kept - 1;
+        }
+        if (kept != 0) exits.window |= std::uint64_t(1) << (q + l);
+        if (k > slots) slots = k;
+      }
+      for (int k = 0; k < slots; ++k) {
+        std::memcpy(&in_slot[k], slot_bits[k], sizeof(U));
+        std::memcpy(&js[k], slot_js[k], sizeof(U));
+      }
     }
     std::memcpy(&first_j, first_bits, sizeof(U));
     std::memcpy(&lane, lane_index_bits, sizeof(U));
