@@ -105,8 +105,7 @@ void lanes_samples(const ArcLanes<Scalar, W>& h, const PhaseTable<Scalar>& t, Sc
       const V rz = a2 * c + b2 * s;
       const V v = rx * rx + ry * ry + rz * rz;
       std::memcpy(f + j * W + q, &v, sizeof v);
-      const U larger = (U)(v > best);
-      at = (at & ~larger) | (larger & Bits(j));
+      at = v > best ? U{} + Bits(j) : at;  // (a select on the compare: no mask materialized)
       best = best > v ? best : v;
     }
     std::memcpy(top + q, &best, sizeof best);
