@@ -3,6 +3,7 @@
 // own code, so its bits).
 #include "collision_lanes.hpp"
 
+#include <cstring>
 #include <limits>
 
 #include "collision_lanes_kernels.hpp"
@@ -126,6 +127,11 @@ bool lanes_time(const detail::CollisionTime<Scalar>& ct) noexcept {
          abs(ct.terms.s) >= ct.min_rcond * abs(ct.terms.x);
 }
 
+template <typename Scalar, std::size_t kN>
+void copy_lanes(const Scalar (&from)[kN], Scalar (&to)[kN]) noexcept {
+  std::memcpy(to, from, sizeof to);
+}
+
 template <typename Scalar>
 bool lanes_cases(Isa isa, const detail::CollisionTime<Scalar>& ct, const Vec3<Scalar>* r0,
                  std::size_t count, CollisionLaneCases<Scalar>& out,
@@ -147,6 +153,13 @@ bool lanes_cases(Isa isa, const detail::CollisionTime<Scalar>& ct, const Vec3<Sc
   const detail::CaseLanesExits e = fn(detail::case_time(ct), io);
   if (exits != nullptr) *exits = e;
   const std::uint64_t redo = e.all();
+  if (redo == 0 && count == std::size_t(kW)) {  // the common block: whole arrays
+    copy_lanes(io.v0x, out.v0x), copy_lanes(io.v0y, out.v0y), copy_lanes(io.v0z, out.v0z);
+    copy_lanes(io.speed, out.speed), copy_lanes(io.r_max, out.r_max);
+    copy_lanes(io.t_r_max, out.t_r_max), copy_lanes(io.y_max, out.y_max);
+    for (std::size_t l = 0; l < count; ++l) out.status[l] = static_cast<StatusCode>(Status::kOk);
+    return true;
+  }
   for (std::size_t l = 0; l < count; ++l) {
     if ((redo >> l) & 1) {
       scalar_case(ct, r0[l], l, out);
