@@ -20,7 +20,7 @@
 ///     candidate (a certified single root: refine_max_in in lanes, its iterations in lockstep
 ///     until every lane stops; or one bisection level), the second re-tested against the best
 ///     after the first, as the scalar loop does.
-/// A lane that leaves this path (r0, v0 or the bounds not finite, more than six kept intervals,
+/// A lane that leaves this path (r0, v0 or the bounds not finite, more than eight kept intervals,
 /// a third candidate, a bisection deeper than one level) is reported in CaseLanesExits and redone
 /// by the scalar code; a t_c with a singular solve or an arc beyond the table is the caller's.
 /// Since the best only grows, a kept bit against the largest sample keeps a superset of the
@@ -251,7 +251,7 @@ CaseTime<Scalar> case_time(const CollisionTime<Scalar>& ct) noexcept {
 struct CaseLanesExits {
   std::uint64_t time = 0;      ///< the whole block: kScalar, or a t_c the lanes do not take (its caller's)
   std::uint64_t prologue = 0;  ///< r0 or v0 not finite, or table_bounds not finite
-  std::uint64_t window = 0;    ///< more than six kept intervals
+  std::uint64_t window = 0;    ///< more than eight kept intervals
   std::uint64_t bisect = 0;    ///< a bisection deeper than one level
   std::uint64_t refines = 0;   ///< more than two kept intervals to refine or bisect
   std::uint64_t all() const noexcept { return time | prologue | window | bisect | refines; }
@@ -387,7 +387,7 @@ CaseLanesExits lanes_cases(const CaseTime<Scalar>& ct, CaseLanes<Scalar, W>& io)
   lanes_samples<Tag, Scalar, W, kBytes>(io.arc, t, io.f, io.top, io.first, io.keep);
 
   // Step 3 on each lane's kept intervals, at most kSlots of them (more: the scalar code).
-  constexpr int kSlots = 6;
+  constexpr int kSlots = 8;
   struct Sample {
     V tau, c, s, f, g, dg;
   };
