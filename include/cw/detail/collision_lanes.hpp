@@ -299,7 +299,11 @@ CaseLanesExits lanes_cases(const CaseTime<Scalar>& ct, CaseLanes<Scalar, W>& io)
   const auto larger = [](const V& a, const V& b) -> V { return a > b ? a : b; };
   const auto any = [](const U& m) { return Ops::template bits<Scalar>(m) != 0; };
   const auto lane_bits = [](const U& m, int q) {
-    return std::uint64_t(Ops::template bits<Scalar>(m)) << q;
+    std::uint64_t b = std::uint64_t(Ops::template bits<Scalar>(m)) << q;
+    // kept in a general register: else GCC packs two exit words into one vector store through
+    // the stack (a narrow store reloaded wide: a store-forwarding stall, ~2% of the case, perf)
+    __asm__("" : "+r"(b));
+    return b;
   };
   const auto sum3 = [](bool tree, const V& t0, const V& t1, const V& t2) -> V {
     return tree ? t0 + (t1 + t2) : (t0 + t1) + t2;
