@@ -20,7 +20,7 @@
 ///     candidate (a certified single root: refine_max_in in lanes, its iterations in lockstep
 ///     until every lane stops; or one bisection level), the second re-tested against the best
 ///     after the first, as the scalar loop does.
-/// A lane that leaves this path (r0, v0 or the bounds not finite, more than six kept intervals,
+/// A lane that leaves this path (r0, v0 or the bounds not finite, more than eight kept intervals,
 /// a third candidate, a bisection deeper than one level) is reported in CaseLanesExits and redone
 /// by the scalar code; a t_c with a singular solve or an arc beyond the table is the caller's.
 /// Since the best only grows, a kept bit against the largest sample keeps a superset of the
@@ -105,8 +105,7 @@ void lanes_samples(const ArcLanes<Scalar, W>& h, const PhaseTable<Scalar>& t, Sc
       const V rz = a2 * c + b2 * s;
       const V v = rx * rx + ry * ry + rz * rz;
       std::memcpy(f + j * W + q, &v, sizeof v);
-      const U larger = (U)(v > best);
-      at = (at & ~larger) | (larger & Bits(j));
+      at = v > best ? U{} + Bits(j) : at;  // (a select on the compare: no mask materialized)
       best = best > v ? best : v;
     }
     std::memcpy(top + q, &best, sizeof best);
@@ -252,7 +251,7 @@ CaseTime<Scalar> case_time(const CollisionTime<Scalar>& ct) noexcept {
 struct CaseLanesExits {
   std::uint64_t time = 0;      ///< the whole block: kScalar, or a t_c the lanes do not take (its caller's)
   std::uint64_t prologue = 0;  ///< r0 or v0 not finite, or table_bounds not finite
-  std::uint64_t window = 0;    ///< more than six kept intervals
+  std::uint64_t window = 0;    ///< more than eight kept intervals
   std::uint64_t bisect = 0;    ///< a bisection deeper than one level
   std::uint64_t refines = 0;   ///< more than two kept intervals to refine or bisect
   std::uint64_t all() const noexcept { return time | prologue | window | bisect | refines; }
@@ -278,7 +277,7 @@ struct EigenSumOrder {
 /// checked the t_c (ct.pre ok, phase_ok, table.count > 0, both velocity solves regular) and
 /// redoes by the scalar code every lane of the returned exits. `Sqrt` is the level's correctly
 /// rounded vector square root (Ops::template sqrt<Scalar>(v)), its indexed load
-/// (Ops::template gather<Scalar, V>(base, idx)) and a mask's lanes as bits (Ops::template
+/// (Ops::template gather<Scalar, V>(base, idx), idx a U of indices) and a mask's lanes as bits (Ops::template
 /// bits<Scalar>(m)).
 template <typename Tag, typename Scalar, int W, int kBytes, class Ops>
 CaseLanesExits lanes_cases(const CaseTime<Scalar>& ct, CaseLanes<Scalar, W>& io) noexcept {
@@ -300,7 +299,11 @@ CaseLanesExits lanes_cases(const CaseTime<Scalar>& ct, CaseLanes<Scalar, W>& io)
   const auto larger = [](const V& a, const V& b) -> V { return a > b ? a : b; };
   const auto any = [](const U& m) { return Ops::template bits<Scalar>(m) != 0; };
   const auto lane_bits = [](const U& m, int q) {
-    return std::uint64_t(Ops::template bits<Scalar>(m)) << q;
+    std::uint64_t b = std::uint64_t(Ops::template bits<Scalar>(m)) << q;
+    // kept in a general register: else GCC packs two exit words into one vector store through
+    // the stack (a narrow store reloaded wide: a store-forwarding stall, ~2% of the case, perf)
+    __asm__("" : "+r"(b));
+    return b;
   };
   const auto sum3 = [](bool tree, const V& t0, const V& t1, const V& t2) -> V {
     return tree ? t0 + (t1 + t2) : (t0 + t1) + t2;
@@ -388,7 +391,7 @@ CaseLanesExits lanes_cases(const CaseTime<Scalar>& ct, CaseLanes<Scalar, W>& io)
   lanes_samples<Tag, Scalar, W, kBytes>(io.arc, t, io.f, io.top, io.first, io.keep);
 
   // Step 3 on each lane's kept intervals, at most kSlots of them (more: the scalar code).
-  constexpr int kSlots = 6;
+  constexpr int kSlots = 8;
   struct Sample {
     V tau, c, s, f, g, dg;
   };
@@ -408,28 +411,51 @@ CaseLanesExits lanes_cases(const CaseTime<Scalar>& ct, CaseLanes<Scalar, W>& io)
               dx * dx + dy * dy + dz * dz - (rx * ox + ry * oy + rz * oz)};
     };
     // Slot k holds each lane's k-th kept interval (in table order: the scalar loop's order).
-    int js[kSlots][kL] = {};
-    Bits slot_bits[kSlots][kL] = {};
+    // (indices as lanes of U: slot tests, candidate picks and gathers stay in registers)
+    U in_slot[kSlots], js[kSlots], first_j, lane;
     int slots = 0;
-    // the best so far: the first largest table sample
-    V btau = Ops::template gather<Scalar, V>(t.tau, io.first + q), bf;
-    load(bf, io.top + q);
-    std::uint64_t outside = 0;
-    for (int l = 0; l < kL; ++l) {
-      std::uint64_t kept = io.keep[q + l];
-      int k = 0;  // slots this lane fills
-      for (; kept != 0 && k < kSlots; ++k) {
-        slot_bits[k][l] = ~Bits(0);
-        js[k][l] = __builtin_ctzll(kept);
-        kept &= kept - 1;
+    Bits first_bits[kL], lane_index_bits[kL];
+    for (int l = 0; l < kL; ++l) first_bits[l] = Bits(io.first[q + l]), lane_index_bits[l] = Bits(q + l);
+    if constexpr (sizeof(Bits) == sizeof(std::uint64_t)) {
+      // a lane's word of kept bits fits its lane: the k-th lowest set bit of every lane at once
+      U kept;
+      std::memcpy(&kept, io.keep + q, sizeof kept);
+      for (; slots < kSlots; ++slots) {
+        const U has = (U)(kept != Bits(0));
+        if (!any(has)) break;
+        const V lowest = __builtin_convertvector(kept & (Bits(0) - kept), V);  // 2^j: exact
+        constexpr int kMantissa = std::numeric_limits<Scalar>::digits - 1;
+        constexpr Bits kBias = Bits(std::numeric_limits<Scalar>::max_exponent - 1);
+        in_slot[slots] = has;
+        js[slots] = has & (((U)lowest >> kMantissa) - kBias);
+        kept &= kept - Bits(1);
       }
-      if (kept != 0) outside |= std::uint64_t(1) << (q + l);
-      if (k > slots) slots = k;
+      exits.window |= lane_bits((U)(kept != Bits(0)), q);
+    } else {
+      Bits slot_js[kSlots][kL] = {};
+      Bits slot_bits[kSlots][kL] = {};
+      for (int l = 0; l < kL; ++l) {
+        std::uint64_t kept = io.keep[q + l];
+        int k = 0;  // slots this lane fills
+        for (; kept != 0 && k < kSlots; ++k) {
+          slot_bits[k][l] = ~Bits(0);
+          slot_js[k][l] = Bits(__builtin_ctzll(kept));
+          kept &= kept - 1;
+        }
+        if (kept != 0) exits.window |= std::uint64_t(1) << (q + l);
+        if (k > slots) slots = k;
+      }
+      for (int k = 0; k < slots; ++k) {
+        std::memcpy(&in_slot[k], slot_bits[k], sizeof(U));
+        std::memcpy(&js[k], slot_js[k], sizeof(U));
+      }
     }
-    exits.window |= outside;
-    U in_slot[kSlots];
-    for (int k = 0; k < slots; ++k) std::memcpy(&in_slot[k], slot_bits[k], sizeof(U));
-    const auto gather = [&](const int* j, int plus) {
+    std::memcpy(&first_j, first_bits, sizeof(U));
+    std::memcpy(&lane, lane_index_bits, sizeof(U));
+    // the best so far: the first largest table sample
+    V btau = Ops::template gather<Scalar, V>(t.tau, first_j), bf;
+    load(bf, io.top + q);
+    const auto gather = [&](const U& j, int plus) {
       return sample(Ops::template gather<Scalar, V>(t.tau + plus, j),
                     Ops::template gather<Scalar, V>(t.c + plus, j),
                     Ops::template gather<Scalar, V>(t.s + plus, j));
@@ -540,12 +566,14 @@ CaseLanesExits lanes_cases(const CaseTime<Scalar>& ct, CaseLanes<Scalar, W>& io)
     // The kept intervals in table order: the first two that yield a candidate (a third: the
     // scalar code), the second re-tested against the best after the first, as the scalar loop.
     U refine1 = U{}, split1 = U{}, refine2 = U{}, split2 = U{}, crowded = U{};
-    int j1[kL] = {}, j2[kL] = {};  // their intervals (samples regathered: cheaper than keeping them)
+    // The first one's end samples are kept from the slots (most registers have one); the second's
+    // intervals are kept and their samples regathered (rare: cheaper than keeping them).
+    Sample u1{}, w1{};
+    U j2 = U{};
     Sample w_prev{};
     for (int k = 0; k < slots; ++k) {
       // u is the previous slot's w when every lane's interval follows its previous one
-      bool follows = k > 0;
-      for (int l = 0; l < kL && follows; ++l) follows = !in_slot[k][l] || js[k][l] == js[k - 1][l] + 1;
+      const bool follows = k > 0 && !any(in_slot[k] & (U)(js[k] != js[k - 1] + Bits(1)));
       const Sample u = follows ? w_prev : gather(js[k], 0);
       w_prev = gather(js[k], 1);
       const Verdict v = judge(u, w_prev, in_slot[k], false, bf);
@@ -555,18 +583,16 @@ CaseLanesExits lanes_cases(const CaseTime<Scalar>& ct, CaseLanes<Scalar, W>& io)
       const U first_one = cand & ~had1, second = cand & had1 & ~had2;
       refine1 |= first_one & v.refine, split1 |= first_one & v.bisect;
       refine2 |= second & v.refine, split2 |= second & v.bisect;
-      if (!any(cand)) continue;
-      for (int l = 0; l < kL; ++l) {
-        j1[l] = first_one[l] ? js[k][l] : j1[l];
-        j2[l] = second[l] ? js[k][l] : j2[l];
-      }
+      if (any(first_one)) u1 = choose(first_one, u, u1), w1 = choose(first_one, w_prev, w1);
+      j2 = (second & js[k]) | (~second & j2);
     }
-    candidate(gather(j1, 0), gather(j1, 1), refine1, split1);
+    candidate(u1, w1, refine1, split1);
     const U more = (refine2 | split2) & ~crowded;
     if (any(more)) {
       V fu, fw, slack;
       load(slack, io.arc.slack + q);
-      for (int l = 0; l < kL; ++l) fu[l] = io.f[j2[l] * W + q + l], fw[l] = io.f[(j2[l] + 1) * W + q + l];
+      const U at = j2 * Bits(W) + lane;  // F of lane l at sample j: f[j * W + l]
+      fu = Ops::template gather<Scalar, V>(io.f, at), fw = Ops::template gather<Scalar, V>(io.f + W, at);
       const U again = more & ~(U)(larger(fu, fw) + slack < bf);  // table_range_max's skip test
       candidate(gather(j2, 0), gather(j2, 1), refine2 & again, split2 & again);
     }
