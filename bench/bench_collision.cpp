@@ -293,33 +293,6 @@ static void BM_StrategyIIKeptShape(benchmark::State& state) {
 }
 BENCHMARK(BM_StrategyIIKeptShape)->Iterations(1);
 
-// The whole r_max scan (steps 1-3): table_range_max per case (level 0) or the lanes at a level.
-static void BM_StrategyIIRangeMax(benchmark::State& state) {
-  const auto isa = static_cast<cw::simd::Isa>(state.range(0));
-  if (!cw::simd::isa_available(isa)) {
-    state.SkipWithError("level not available");
-    return;
-  }
-  const StrategyIIArcs& a = strategy_ii_arcs();
-  std::vector<cw::detail::ArcSample<double>> out(2701);
-  for (auto _ : state) {
-    for (std::size_t i = 0; i < a.times.size(); ++i) {
-      if (isa == cw::simd::Isa::kScalar) {
-        for (std::size_t k = 0; k < a.h[i].size(); ++k) {
-          out[k] = cw::detail::table_range_max(a.h[i][k], a.times[i].table, a.bd[i][k]);
-        }
-      } else {
-        cw::simd::collision_lanes_range_max(isa, a.h[i].data(), a.bd[i].data(), a.times[i].table,
-                                            a.h[i].size(), out.data());
-      }
-      benchmark::DoNotOptimize(out.data());
-    }
-  }
-  state.SetItemsProcessed(state.iterations() * std::int64_t(a.cases));
-  state.SetLabel(cw::simd::isa_name(isa));
-}
-BENCHMARK(BM_StrategyIIRangeMax)->DenseRange(0, 3)->Unit(benchmark::kMicrosecond);
-
 // The whole case (collision_case_at's every output) on the same 51319 cases: collision_case_at
 // per direction (level 0) or collision_lanes_cases in blocks of W directions at a level. Counters:
 // the share of the lanes the scalar code redid, by reason (detail::CaseLanesExits).

@@ -1,6 +1,5 @@
-// The lanes' Strategy II r_max scan (collision_lanes.hpp): the sample and skip steps at the chosen
-// level, the refinement of the kept intervals here, in the baseline build (the scalar engine's
-// own code, so its bits).
+// The lanes' Strategy II cases (collision_lanes.hpp): the level's kernel, and the scalar code
+// (collision_case_at, in the baseline build: its bits) for the lanes and t_c it leaves.
 #include "collision_lanes.hpp"
 
 #include <cstring>
@@ -36,46 +35,6 @@ SamplesFn<Scalar> samples_at(Isa isa) noexcept {
   }
 #endif
   return nullptr;
-}
-
-template <typename Scalar>
-bool range_max(Isa isa, const HarmonicArc<Scalar>* h, const detail::TableBounds<Scalar>* bd,
-               const detail::PhaseTable<Scalar>& t, std::size_t count,
-               detail::ArcSample<Scalar>* out) noexcept {
-  constexpr int kW = detail::kCollisionLanes<Scalar>;
-  if (t.count <= 0 || !isa_available(isa)) return false;
-  for (std::size_t k = 0; k < count; ++k) {
-    if (!bd[k].finite) return false;
-  }
-  if (isa == Isa::kScalar) {
-    for (std::size_t k = 0; k < count; ++k) out[k] = detail::table_range_max(h[k], t, bd[k]);
-    return true;
-  }
-  const SamplesFn<Scalar> fn = samples_at<Scalar>(isa);
-  if (fn == nullptr) return false;
-  const auto samples = [fn](const Lanes<Scalar>& l, const detail::PhaseTable<Scalar>& tt, Scalar* f,
-                            Scalar* top, int* first, std::uint64_t* keep) {
-    fn(l, tt, f, top, first, keep);
-  };
-  for (std::size_t k0 = 0; k0 < count; k0 += kW) {
-    const std::size_t n = count - k0 < std::size_t(kW) ? count - k0 : std::size_t(kW);
-    if (n == std::size_t(kW)) {
-      detail::lanes_range_max<Scalar, kW>(h + k0, bd + k0, t, samples, out + k0);
-      continue;
-    }
-    // The tail: its cases, then copies of its last one in the unused lanes.
-    HarmonicArc<Scalar> hh[kW];
-    detail::TableBounds<Scalar> bb[kW];
-    detail::ArcSample<Scalar> oo[kW];
-    for (int l = 0; l < kW; ++l) {
-      const std::size_t k = k0 + (std::size_t(l) < n ? std::size_t(l) : n - 1);
-      hh[l] = h[k];
-      bb[l] = bd[k];
-    }
-    detail::lanes_range_max<Scalar, kW>(hh, bb, t, samples, oo);
-    for (std::size_t l = 0; l < n; ++l) out[k0 + l] = oo[l];
-  }
-  return true;
 }
 
 template <typename Scalar>
@@ -190,20 +149,6 @@ bool collision_lanes_cases_exits(Isa isa, const detail::CollisionTime<double>& c
                                  CollisionLaneCases<double>& out, detail::CaseLanesExits& exits) noexcept {
   exits = {};
   return lanes_cases(isa, ct, r0, count, out, &exits);
-}
-
-bool collision_lanes_range_max(Isa isa, const HarmonicArc<double>* h,
-                               const detail::TableBounds<double>* bd,
-                               const detail::PhaseTable<double>& t, std::size_t count,
-                               detail::ArcSample<double>* out) noexcept {
-  return range_max(isa, h, bd, t, count, out);
-}
-
-bool collision_lanes_range_max(Isa isa, const HarmonicArc<float>* h,
-                               const detail::TableBounds<float>* bd,
-                               const detail::PhaseTable<float>& t, std::size_t count,
-                               detail::ArcSample<float>* out) noexcept {
-  return range_max(isa, h, bd, t, count, out);
 }
 
 bool collision_lanes_samples(Isa isa, const Lanes<double>& h, const detail::PhaseTable<double>& t,

@@ -3,8 +3,8 @@
 /// The Strategy II cases of many directions at one collision time in SIMD lanes (issue 14):
 /// collision_lanes_cases, every output of detail::collision_case_at for up to W directions
 /// (include/cw/detail/collision_lanes.hpp), compiled per instruction set
-/// (collision_lanes_<isa>.cpp) like the other batch kernels; and the r_max scan alone with steps
-/// 1-2 in lanes (collision_lanes_range_max, the prototype, for the benchmark). Frame RSW, km, s,
+/// (collision_lanes_<isa>.cpp) like the other batch kernels; and its steps 1-2 alone
+/// (collision_lanes_samples, for the micro benchmark and the test). Frame RSW, km, s,
 /// km/s; arcs in the phase tau = n t (rad), F = |r|^2 in km^2. Every level returns the scalar
 /// engine's bits.
 
@@ -44,19 +44,6 @@ bool collision_lanes_cases(Isa isa, const detail::CollisionTime<float>& ct, cons
 bool collision_lanes_cases_exits(Isa isa, const detail::CollisionTime<double>& ct,
                                  const Vec3<double>* r0, std::size_t count,
                                  CollisionLaneCases<double>& out, detail::CaseLanesExits& exits) noexcept;
-
-/// out[k] = detail::table_range_max(h[k], t, bd[k]) for k < count, with the lanes of `isa`
-/// (kScalar: table_range_max itself, per case). Cases whose bounds are not finite, or a table with
-/// count 0, are not the grid's: the call then returns false and writes nothing (as it does for
-/// a level this build or CPU lacks).
-bool collision_lanes_range_max(Isa isa, const HarmonicArc<double>* h,
-                               const detail::TableBounds<double>* bd,
-                               const detail::PhaseTable<double>& t, std::size_t count,
-                               detail::ArcSample<double>* out) noexcept;
-bool collision_lanes_range_max(Isa isa, const HarmonicArc<float>* h,
-                               const detail::TableBounds<float>* bd,
-                               const detail::PhaseTable<float>& t, std::size_t count,
-                               detail::ArcSample<float>* out) noexcept;
 
 /// Steps 1-2 only (F at the samples, the max, where it is first reached and the kept intervals
 /// per lane) for one lane block

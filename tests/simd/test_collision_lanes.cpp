@@ -3,8 +3,8 @@
 // orbits and the singular times) and corners (r0 = 0 and -0, 1e-9 km, 1e6 km; a tail of 3
 // directions; every lane one direction; t_c just below and above the table's two orbits), float
 // and double, at every level this machine has (or CW_SIMD's): collision_lanes_cases gives every
-// output of detail::collision_case_at bit for bit (status included), and the r_max scan
-// prototype gives table_range_max's (tau, F). Frame RSW, km, s; phases in rad.
+// output of detail::collision_case_at bit for bit (status included), and (double) its steps 1-2
+// alone give table_samples' F, largest sample and kept intervals. Frame RSW, km, s; phases in rad.
 #include <catch2/catch.hpp>
 
 #include <cstddef>
@@ -98,9 +98,9 @@ void check_steps_1_2(const std::vector<cw::HarmonicArc<double>>& h,
 
 }  // namespace
 
-TEMPLATE_TEST_CASE("collision lanes: the scalar engine's r_max samples, bit for bit",
-                   "[simd][collision]", float, double) {
-  using S = TestType;
+TEST_CASE("collision lanes: the scalar engine's samples and kept intervals, bit for bit",
+          "[simd][collision]") {
+  using S = double;  // (collision_lanes_samples, the micro benchmark's entry, is double only)
   const S n = cw::mean_motion(S(cw::kEarthRadiusDissertation + 220)).value;
   const S period = S(2 * cw::kPi) / n;
   std::vector<cw::Vec3<S>> r0;
@@ -126,20 +126,8 @@ TEMPLATE_TEST_CASE("collision lanes: the scalar engine's r_max samples, bit for 
       bd.push_back(cw::detail::table_bounds(h.back(), ct.tau1));
       REQUIRE(bd.back().finite);
     }
-    std::vector<cw::detail::ArcSample<S>> want(h.size());
-    for (std::size_t k = 0; k < h.size(); ++k) want[k] = cw::detail::table_range_max(h[k], ct.table, bd[k]);
-    if constexpr (std::is_same_v<S, double>) check_steps_1_2(h, bd, ct.table);
-    for (const cw::simd::Isa isa : cw_test::simd_levels()) {
-      INFO("level " << cw::simd::isa_name(isa) << ", tc " << t);
-      std::vector<cw::detail::ArcSample<S>> got(h.size());
-      REQUIRE(cw::simd::collision_lanes_range_max(isa, h.data(), bd.data(), ct.table, h.size(), got.data()));
-      std::size_t differ = 0;
-      for (std::size_t k = 0; k < h.size(); ++k) {
-        if (!(got[k].f == want[k].f && got[k].tau == want[k].tau)) ++differ;
-      }
-      CHECK(differ == 0);
-      compared += h.size();
-    }
+    check_steps_1_2(h, bd, ct.table);
+    compared += h.size();
   }
   CHECK(compared > 0);
 }
