@@ -12,6 +12,7 @@ import sys
 import time
 
 import pytest
+from sigint_child import sigint_default
 
 from cwpy.cli import COMMANDS, EXIT_INTERRUPTED, __version__, main
 from cwpy.cli import parser as cli_parser
@@ -110,7 +111,8 @@ def test_ctrl_c_exits_130_with_one_line():
     # 361 x 181 x 601 = 3.9e7 cases: tens of seconds when not interrupted
     p = subprocess.Popen([sys.executable, "-m", "cwpy", "map", "--theta-step", "1", "--phi-step",
                           "1", "--tc-step", "3", "--json"], stdout=subprocess.PIPE,
-                         stderr=subprocess.PIPE, text=True, env=dict(os.environ))
+                         stderr=subprocess.PIPE, text=True, env=dict(os.environ),
+                         preexec_fn=sigint_default)
     time.sleep(4.0)  # past the imports (a Ctrl-C before main() runs is Python's own traceback)
     assert p.poll() is None
     sent = time.perf_counter()
@@ -142,7 +144,8 @@ sys.exit(cwpy.cli.main(["map", "--json"]))
 
 def _start_up_interrupted(argv0, module):
     p = subprocess.run([sys.executable, "-c", _START_UP_CHILD.format(argv0=argv0, module=module)],
-                       capture_output=True, text=True, timeout=120, env=dict(os.environ))
+                       capture_output=True, text=True, timeout=120, env=dict(os.environ),
+                       preexec_fn=sigint_default)
     return p.returncode, p.stdout, p.stderr
 
 

@@ -16,6 +16,7 @@ import time
 
 import numpy as np
 import pytest
+from sigint_child import sigint_default
 
 import cwpy
 from cwpy import _core
@@ -104,7 +105,7 @@ def _interrupt(name: str, delay: float = 0.4):
     setup, call = LONG_CALLS[name]
     env = dict(os.environ)
     p = subprocess.Popen([sys.executable, "-c", _child(setup, call)], stdout=subprocess.PIPE,
-                         stderr=subprocess.PIPE, text=True, env=env)
+                         stderr=subprocess.PIPE, text=True, env=env, preexec_fn=sigint_default)
     assert p.stdout.readline().strip() == "ready"
     time.sleep(delay)
     assert p.poll() is None, f"{name} ended before the signal: not a long call"

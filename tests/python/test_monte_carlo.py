@@ -7,6 +7,7 @@ import math
 
 import numpy as np
 import pytest
+from sigint_child import sigint_default
 
 import cwpy
 from cwpy import monte_carlo as mc
@@ -213,7 +214,8 @@ def test_ctrl_c_stops_a_single_huge_chunk_within_half_a_second():
             " chunk_size=2**31 - 1)\n"
             "print('done', flush=True)\n")
     proc = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE,
-                            stderr=subprocess.PIPE, text=True, env=dict(os.environ))
+                            stderr=subprocess.PIPE, text=True, env=dict(os.environ),
+                            preexec_fn=sigint_default)
     assert proc.stdout.readline().strip() == "ready"
     time.sleep(0.5)
     assert proc.poll() is None
