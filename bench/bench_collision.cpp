@@ -215,29 +215,41 @@ static int kept_by_quadratic(const double* f, int stride, const cw::detail::Phas
   return kept;
 }
 
+// Steps 1-2 in lanes for one block of W directions at one t_c (collision_lanes_samples), with
+// their outputs: the arcs of directions k .. k + W - 1 of t_c index i gathered into lanes, F at
+// every sample (f[j * W + l]), the largest per lane, where it is first reached, the kept bits.
+struct LaneBlockSamples {
+  static constexpr int kW = cw::detail::kCollisionLanes<double>;
+  alignas(64) double f[cw::detail::kPhaseTableSamples * kW];
+  alignas(64) double top[kW];
+  int first[kW];
+  std::uint64_t keep[kW];
+  cw::detail::ArcLanes<double, kW> lanes;
+
+  void run(cw::simd::Isa isa, const StrategyIIArcs& a, std::size_t i, std::size_t k) noexcept {
+    const cw::detail::PhaseTable<double>& t = a.times[i].table;
+    cw::detail::arc_lanes<double, kW>(a.h[i].data() + k, a.bd[i].data() + k, t, lanes);
+    cw::simd::collision_lanes_samples(isa, lanes, t, f, top, first, keep);
+  }
+};
+
 // The same steps in lanes (8 directions per call) at the level given as the argument (1 sse2,
 // 2 avx2, 3 avx512), the arcs gathered into lanes inside the timing.
 static void BM_StrategyIISamplesLanes(benchmark::State& state) {
-  constexpr int kW = cw::detail::kCollisionLanes<double>;
+  constexpr int kW = LaneBlockSamples::kW;
   const auto isa = static_cast<cw::simd::Isa>(state.range(0));
   if (!cw::simd::isa_available(isa)) {
     state.SkipWithError("level not available");
     return;
   }
   const StrategyIIArcs& a = strategy_ii_arcs();
-  alignas(64) double f[cw::detail::kPhaseTableSamples * kW];
-  alignas(64) double top[kW];
-  int first[kW];
-  std::uint64_t keep[kW];
-  cw::detail::ArcLanes<double, kW> lanes;
+  LaneBlockSamples b;
   for (auto _ : state) {
     long kept = 0;
     for (std::size_t i = 0; i < a.times.size(); ++i) {
-      const cw::detail::PhaseTable<double>& t = a.times[i].table;
       for (std::size_t k = 0; k + kW <= a.h[i].size(); k += kW) {  // (the tail of < 8: left out)
-        cw::detail::arc_lanes<double, kW>(a.h[i].data() + k, a.bd[i].data() + k, t, lanes);
-        cw::simd::collision_lanes_samples(isa, lanes, t, f, top, first, keep);
-        for (int l = 0; l < kW; ++l) kept += __builtin_popcountll(keep[l]);
+        b.run(isa, a, i, k);
+        for (int l = 0; l < kW; ++l) kept += __builtin_popcountll(b.keep[l]);
       }
     }
     benchmark::DoNotOptimize(kept);
@@ -253,32 +265,27 @@ BENCHMARK(BM_StrategyIISamplesLanes)->DenseRange(1, 3)->Unit(benchmark::kMicrose
 // refinement would take without falling back to scalar code), of lanes with 0-1, 2, 3 or more
 // kept intervals, and the kept intervals under the quadratic bound (kept_by_quadratic).
 static void BM_StrategyIIKeptShape(benchmark::State& state) {
-  constexpr int kW = cw::detail::kCollisionLanes<double>;
+  constexpr int kW = LaneBlockSamples::kW;
   const cw::simd::Isa isa = cw::simd::best_isa();
   if (isa == cw::simd::Isa::kScalar) {
     state.SkipWithError("no lanes level in this build");
     return;
   }
   const StrategyIIArcs& a = strategy_ii_arcs();
-  alignas(64) double f[cw::detail::kPhaseTableSamples * kW];
-  alignas(64) double top[kW];
-  int first[kW];
-  std::uint64_t keep[kW];
-  cw::detail::ArcLanes<double, kW> lanes;
+  LaneBlockSamples b;
   for (auto _ : state) {
   }
   double near = 0, lanes_seen = 0, by_count[4] = {0, 0, 0, 0}, kept_quadratic = 0;
   for (std::size_t i = 0; i < a.times.size(); ++i) {
-    const cw::detail::PhaseTable<double>& t = a.times[i].table;
     for (std::size_t k = 0; k + kW <= a.h[i].size(); k += kW) {
-      cw::detail::arc_lanes<double, kW>(a.h[i].data() + k, a.bd[i].data() + k, t, lanes);
-      cw::simd::collision_lanes_samples(isa, lanes, t, f, top, first, keep);
+      b.run(isa, a, i, k);
       for (int l = 0; l < kW; ++l) {
-        const int jb = first[l];
+        const int jb = b.first[l];
         const std::uint64_t around = jb > 0 ? std::uint64_t(3) << (jb - 1) : std::uint64_t(1);
-        near += (keep[l] & ~around) == 0 ? 1 : 0;
-        kept_quadratic += kept_by_quadratic(f + l, kW, t, a.bd[i][k + std::size_t(l)], top[l], keep[l]);
-        const int c = __builtin_popcountll(keep[l]);
+        near += (b.keep[l] & ~around) == 0 ? 1 : 0;
+        kept_quadratic += kept_by_quadratic(b.f + l, kW, a.times[i].table, a.bd[i][k + std::size_t(l)],
+                                            b.top[l], b.keep[l]);
+        const int c = __builtin_popcountll(b.keep[l]);
         by_count[c <= 1 ? 0 : (c > 3 ? 3 : c - 1)] += 1;
         lanes_seen += 1;
       }

@@ -44,20 +44,19 @@ if(CW_HAS_XSIMD)
   target_sources(cw_simd PRIVATE ${cw_simd_dir}/monte_carlo_sse2.cpp ${cw_simd_dir}/monte_carlo_avx2.cpp
                                  ${cw_simd_dir}/monte_carlo_avx512.cpp)
   set(cw_mc_flags "-O3;-fno-math-errno;-fno-trapping-math;-ffp-contract=off")
+  set(cw_mc_avx2_flags "${cw_mc_flags};-mavx2;-mfma")
+  set(cw_mc_avx512_flags "${cw_mc_flags};-mavx512f;-mavx512cd;-mavx512dq;-mavx512bw;-mavx2;-mfma;-mprefer-vector-width=512;-Wno-uninitialized;-Wno-maybe-uninitialized")
   set_source_files_properties(${cw_simd_dir}/monte_carlo_sse2.cpp PROPERTIES COMPILE_OPTIONS "${cw_mc_flags}")
-  set_source_files_properties(${cw_simd_dir}/monte_carlo_avx2.cpp PROPERTIES
-                              COMPILE_OPTIONS "${cw_mc_flags};-mavx2;-mfma")
-  set_source_files_properties(${cw_simd_dir}/monte_carlo_avx512.cpp PROPERTIES
-    COMPILE_OPTIONS "${cw_mc_flags};-mavx512f;-mavx512cd;-mavx512dq;-mavx512bw;-mavx2;-mfma;-mprefer-vector-width=512;-Wno-uninitialized;-Wno-maybe-uninitialized")
+  set_source_files_properties(${cw_simd_dir}/monte_carlo_avx2.cpp PROPERTIES COMPILE_OPTIONS "${cw_mc_avx2_flags}")
+  set_source_files_properties(${cw_simd_dir}/monte_carlo_avx512.cpp PROPERTIES COMPILE_OPTIONS "${cw_mc_avx512_flags}")
   # The Strategy II lanes (detail/collision_lanes.hpp): the Monte Carlo kernel's flags (GCC 12's
   # gather intrinsics trip its own -Wmaybe-uninitialized, as _mm512_undefined_* above).
   target_sources(cw_simd PRIVATE ${cw_simd_dir}/collision_lanes_sse2.cpp ${cw_simd_dir}/collision_lanes_avx2.cpp
                                  ${cw_simd_dir}/collision_lanes_avx512.cpp)
   set_source_files_properties(${cw_simd_dir}/collision_lanes_sse2.cpp PROPERTIES COMPILE_OPTIONS "${cw_mc_flags}")
   set_source_files_properties(${cw_simd_dir}/collision_lanes_avx2.cpp PROPERTIES
-                              COMPILE_OPTIONS "${cw_mc_flags};-mavx2;-mfma;-Wno-uninitialized;-Wno-maybe-uninitialized")
-  set_source_files_properties(${cw_simd_dir}/collision_lanes_avx512.cpp PROPERTIES
-    COMPILE_OPTIONS "${cw_mc_flags};-mavx512f;-mavx512cd;-mavx512dq;-mavx512bw;-mavx2;-mfma;-mprefer-vector-width=512;-Wno-uninitialized;-Wno-maybe-uninitialized")
+                              COMPILE_OPTIONS "${cw_mc_avx2_flags};-Wno-uninitialized;-Wno-maybe-uninitialized")
+  set_source_files_properties(${cw_simd_dir}/collision_lanes_avx512.cpp PROPERTIES COMPILE_OPTIONS "${cw_mc_avx512_flags}")
   # Its headers only: Debian's xsimd target also asks for an xtl library that is not needed here.
   target_include_directories(cw_simd SYSTEM PRIVATE $<TARGET_PROPERTY:xsimd,INTERFACE_INCLUDE_DIRECTORIES>)
   target_compile_definitions(cw_simd PRIVATE CW_SIMD_X86=1)
