@@ -365,24 +365,28 @@ static void BM_StrategyIICases(benchmark::State& state) {
 }
 BENCHMARK(BM_StrategyIICases)->DenseRange(0, 3)->Unit(benchmark::kMicrosecond);
 
-// The floor of this method (docs/strategy-ii-simd.md): the level's kernel called directly (no
-// dispatcher, no scalar redo) on the t_c the lanes take, whole (mode 1) or without step 3 (mode 0:
-// the prologue, steps 1-2 and the output stores, what any certified exact scan of the table pays).
-// Arguments: level (2 avx2, 3 avx512), mode. ns per case = CPU time / the cases counter.
+// The floors of this method (docs/strategy-ii-simd.md, "The floors"): the level's kernel called
+// directly (no dispatcher, no scalar redo) on the t_c the lanes take: mode 0, without step 3 (the
+// prologue, steps 1-2 and the output stores, what any certified exact scan of the table pays);
+// mode 1, the whole kernel; mode 2, one refinement per lane (the interval next to its largest
+// sample, refined as the engine does) without any certificate, second interval or bisection: the
+// least a refined maximum costs with this method. Arguments: level (2 avx2, 3 avx512), mode.
+// ns per case = CPU time / the cases counter.
 static void BM_StrategyIICasesFloor(benchmark::State& state) {
   const auto isa = static_cast<cw::simd::Isa>(state.range(0));
-  const bool whole = state.range(1) != 0;
+  const int mode = int(state.range(1));
   if (!cw::simd::isa_available(isa) || isa == cw::simd::Isa::kScalar || isa == cw::simd::Isa::kSse2) {
     state.SkipWithError("level not available");
     return;
   }
   using Kernel = cw::simd::LanesKernel<double>;
-  Kernel kernel = &cw::simd::avx512::collision_lanes_floor;
-  if (isa == cw::simd::Isa::kAvx2) {
-    kernel = whole ? Kernel(&cw::simd::avx2::collision_lanes_cases) : &cw::simd::avx2::collision_lanes_floor;
-  } else if (whole) {
-    kernel = &cw::simd::avx512::collision_lanes_cases;
-  }
+  const bool avx2 = isa == cw::simd::Isa::kAvx2;
+  const Kernel kernels[3] = {
+      avx2 ? Kernel(&cw::simd::avx2::collision_lanes_floor) : Kernel(&cw::simd::avx512::collision_lanes_floor),
+      avx2 ? Kernel(&cw::simd::avx2::collision_lanes_cases) : Kernel(&cw::simd::avx512::collision_lanes_cases),
+      avx2 ? Kernel(&cw::simd::avx2::collision_lanes_floor_refine)
+           : Kernel(&cw::simd::avx512::collision_lanes_floor_refine)};
+  const Kernel kernel = kernels[mode];
   const StrategyIIArcs& a = strategy_ii_arcs();
   const std::vector<cw::Vec3<double>> r0 = StrategyIIGrid{}.directions();
   constexpr std::size_t kW = std::size_t(cw::detail::kCollisionLanes<double>);
@@ -405,6 +409,7 @@ static void BM_StrategyIICasesFloor(benchmark::State& state) {
   }
   state.counters["cases"] = cases;
   state.SetItemsProcessed(state.iterations() * std::int64_t(cases));
-  state.SetLabel(std::string(cw::simd::isa_name(isa)) + (whole ? " whole kernel" : " floor: no step 3"));
+  const char* labels[3] = {" floor: no step 3", " whole kernel", " floor: one refinement, no certificate"};
+  state.SetLabel(std::string(cw::simd::isa_name(isa)) + labels[mode]);
 }
-BENCHMARK(BM_StrategyIICasesFloor)->ArgsProduct({{2, 3}, {0, 1}})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_StrategyIICasesFloor)->ArgsProduct({{2, 3}, {0, 1, 2}})->Unit(benchmark::kMicrosecond);

@@ -373,19 +373,23 @@ def strategy_ii_targets(t, rows):
 
 
 def _lanes_floor(t, quad):
-    """The floor of a Strategy II miss: the lanes kernel called directly on its benchmark cases,
-    whole and without step 3 (the refinement and its certificates), as a time per grid and a
-    ratio to the peer."""
+    """The floors of a Strategy II miss: the lanes kernel called directly on its benchmark cases,
+    without step 3 (the refinement and its certificates), with one refinement per case and no
+    certificate (the least a refined maximum costs with this method), and whole; each as a time
+    per case and a ratio to the peer."""
     level = next((lv for lv in (3, 2) if t(f"BM_StrategyIICasesFloor/{lv}/0")), None)
     if level is None or not quad:
         return ""
     cases = 975061
-    floor, whole = t(f"BM_StrategyIICasesFloor/{level}/0"), t(f"BM_StrategyIICasesFloor/{level}/1")
     isa = {3: "avx512", 2: "avx2"}[level]
-    return (f"; floors in the same run ({isa}, the kernel called directly, one thread): without step 3 "
-            f"(prologue, samples, stores; no refinement) {floor * 1e9:.3g} ns/case = "
-            f"{quad / (floor * cases):.3g}x the peer, the whole kernel {whole * 1e9:.3g} ns/case = "
-            f"{quad / (whole * cases):.3g}x")
+    parts = []
+    for mode, what in ((0, "without step 3 (prologue, samples, stores; no refinement)"),
+                       (2, "one refinement per case, no certificate, no second interval"),
+                       (1, "the whole kernel")):
+        per_case = t(f"BM_StrategyIICasesFloor/{level}/{mode}")
+        if per_case:
+            parts.append(f"{what} {per_case * 1e9:.3g} ns/case = {quad / (per_case * cases):.3g}x the peer")
+    return f"; floors in the same run ({isa}, the kernel called directly, one thread): " + ", ".join(parts)
 
 
 def main(argv):

@@ -128,7 +128,12 @@ add_executable(cw_simd_tests simd/test_simd.cpp simd/test_simd_sici.cpp simd/tes
                              simd/test_collision_map.cpp)
 target_compile_definitions(cw_simd_tests PRIVATE CW_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 target_link_libraries(cw_simd_tests PRIVATE cw_simd cw::cw cw::warnings Catch2::Catch2WithMain)
+# simd:counts:<level>: the nine counts the dissertation prints, from its five 975061-case grids
+# through cw::simd::collision_map at that level (the hidden [full_grid] case; 0.2-0.6 s per level
+# in this -O2 build).
 foreach(level scalar sse2 avx2 avx512)
   add_test(NAME simd:${level} COMMAND cw_simd_tests)
   set_tests_properties(simd:${level} PROPERTIES ENVIRONMENT "CW_SIMD=${level}")
+  add_test(NAME simd:counts:${level} COMMAND cw_simd_tests "[full_grid]")
+  set_tests_properties(simd:counts:${level} PROPERTIES ENVIRONMENT "CW_SIMD=${level}")
 endforeach()

@@ -95,7 +95,14 @@ detail::CaseLanesExits collision_lanes_cases(const detail::CaseTime<float>& ct,
 
 detail::CaseLanesExits collision_lanes_floor(const detail::CaseTime<double>& ct,
                                              detail::CaseLanes<double, detail::kCollisionLanes<double>>& io) noexcept {
-  return detail::lanes_cases<Tag, double, detail::kCollisionLanes<double>, kVectorBytes, LaneOps, false>(ct, io);
+  return detail::lanes_cases<Tag, double, detail::kCollisionLanes<double>, kVectorBytes, LaneOps,
+                             detail::LanesStep3::kNone>(ct, io);
+}
+
+detail::CaseLanesExits collision_lanes_floor_refine(const detail::CaseTime<double>& ct,
+                                                    detail::CaseLanes<double, detail::kCollisionLanes<double>>& io) noexcept {
+  return detail::lanes_cases<Tag, double, detail::kCollisionLanes<double>, kVectorBytes, LaneOps,
+                             detail::LanesStep3::kOneRefinement>(ct, io);
 }
 
 namespace {

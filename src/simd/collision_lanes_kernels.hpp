@@ -22,8 +22,12 @@
   detail::CaseLanesExits collision_lanes_cases(                                                    \
       const detail::CaseTime<float>& ct,                                                           \
       detail::CaseLanes<float, detail::kCollisionLanes<float>>& io) noexcept;                      \
-  /* the floor benchmark's variant: no step 3 (bench only, not collision_case_at's outputs) */     \
+  /* the floor benchmark's variants (bench only, not collision_case_at's outputs): no step 3, */   \
+  /* and one refinement per lane without certificates (detail::LanesStep3) */                     \
   detail::CaseLanesExits collision_lanes_floor(                                                    \
+      const detail::CaseTime<double>& ct,                                                          \
+      detail::CaseLanes<double, detail::kCollisionLanes<double>>& io) noexcept;                    \
+  detail::CaseLanesExits collision_lanes_floor_refine(                                             \
       const detail::CaseTime<double>& ct,                                                          \
       detail::CaseLanes<double, detail::kCollisionLanes<double>>& io) noexcept;                    \
   void collision_lanes_quotients(const double* a, std::size_t count, double b, double* q) noexcept; \

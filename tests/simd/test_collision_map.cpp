@@ -179,9 +179,10 @@ TEMPLATE_TEST_CASE("simd collision_map: cw::collision_map's errors and cancellat
 }
 
 // The five 975061-case grids of the dissertation through the compiled entry point at every level
-// (or CW_SIMD's): the nine printed counts. Hidden like test_collision.cpp's full-grid test (about
-// 0.2 s per grid and level in Release); tests/python/test_study.py checks the same counts through
-// cwpy.collision_map, i.e. this entry point at the best level, in every CI run.
+// (or CW_SIMD's): the nine printed counts. Hidden from the plain run (about 0.05-0.1 s per grid
+// and level, 2 threads, -O2): ctest runs it per level as simd:counts:<level>
+// (tests/CMakeLists.txt); tests/python/test_study.py checks the same counts through
+// cwpy.collision_map, i.e. this entry point at the best level.
 TEST_CASE("simd collision_map: the dissertation's printed counts", "[simd][collision][full_grid][.]") {
   const auto th = axis(0.0, 5.0, 73), ph = axis(0.0, 5.0, 37), tc = axis(1200.0, 5.0, 361);
   struct Sc { double h, r0, limit; std::size_t within, fast; };

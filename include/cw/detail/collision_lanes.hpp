@@ -307,6 +307,15 @@ struct EigenSumOrder {
   static constexpr bool kNormTree = !kDouble;
 };
 
+/// What lanes_cases runs of step 3: kWhole, the engine; the floor benchmark's variants (bench
+/// only; docs/strategy-ii-simd.md, "The floors"): kNone, step 3 left out (r_max and t_r_max from
+/// the largest table sample); kOneRefinement, each lane's one interval next to its largest sample
+/// (on the side of the larger neighbouring sample) refined by refine_into_best as the engine
+/// does where g changes sign from + to - across it, with no certificate, no other interval and no
+/// bisection: the least a refined maximum costs with this start and stop, below what an exact,
+/// certified r_max needs.
+enum class LanesStep3 { kNone, kOneRefinement, kWhole };
+
 /// The whole of collision_case_at(ct, r0[l], false) for the W lanes of `io` (lanes = directions),
 /// at one level: the prologue (collision_velocity_at, V0, harmonic_arc, table_bounds,
 /// radial_max), steps 1-2 (lanes_samples) and step 3 on the window of the four intervals around
@@ -316,9 +325,9 @@ struct EigenSumOrder {
 /// redoes by the scalar code every lane of the returned exits. `Sqrt` is the level's correctly
 /// rounded vector square root (Ops::template sqrt<Scalar>(v)), its indexed load
 /// (Ops::template gather<Scalar, V>(base, idx), idx a U of indices) and a mask's lanes as bits (Ops::template
-/// bits<Scalar>(m)). kStep3 = false is the floor benchmark's variant: step 3 left out, r_max and
-/// t_r_max from the largest table sample (not collision_case_at's outputs; bench only).
-template <typename Tag, typename Scalar, int W, int kBytes, class Ops, bool kStep3 = true>
+/// bits<Scalar>(m)). kStep3 other than kWhole: the floor benchmark's variants (LanesStep3; their
+/// r_max and t_r_max are not collision_case_at's outputs; bench only).
+template <typename Tag, typename Scalar, int W, int kBytes, class Ops, LanesStep3 kStep3 = LanesStep3::kWhole>
 CaseLanesExits lanes_cases(const CaseTime<Scalar>& ct, CaseLanes<Scalar, W>& io) noexcept {
   using Bits = std::conditional_t<sizeof(Scalar) == 8, std::uint64_t, std::uint32_t>;
   using V [[gnu::vector_size(kBytes)]] = Scalar;
@@ -463,7 +472,7 @@ CaseLanesExits lanes_cases(const CaseTime<Scalar>& ct, CaseLanes<Scalar, W>& io)
     V tau, c, s, f, g, dg;
   };
   for (int q = 0; q < W; q += kL) {
-    if constexpr (!kStep3) {  // the floor: the outputs from the largest sample
+    if constexpr (kStep3 == LanesStep3::kNone) {  // the floor: the outputs from the largest sample
       U first_j;
       Bits first_bits[kL];
       for (int l = 0; l < kL; ++l) first_bits[l] = Bits(io.first[q + l]);
@@ -498,7 +507,8 @@ CaseLanesExits lanes_cases(const CaseTime<Scalar>& ct, CaseLanes<Scalar, W>& io)
     int slots = 0;
     Bits first_bits[kL], lane_index_bits[kL];
     for (int l = 0; l < kL; ++l) first_bits[l] = Bits(io.first[q + l]), lane_index_bits[l] = Bits(q + l);
-    if constexpr (sizeof(Bits) == sizeof(std::uint64_t)) {
+    if constexpr (kStep3 != LanesStep3::kWhole) {
+    } else if constexpr (sizeof(Bits) == sizeof(std::uint64_t)) {
       // a lane's word of kept bits fits its lane: the k-th lowest set bit of every lane at once
       U kept;
       std::memcpy(&kept, io.keep + q, sizeof kept);
@@ -645,6 +655,18 @@ CaseLanesExits lanes_cases(const CaseTime<Scalar>& ct, CaseLanes<Scalar, W>& io)
       }
       if (any(refine)) refine_into_best(ru, rw, refine);
     };
+    if constexpr (kStep3 == LanesStep3::kOneRefinement) {
+      // [j, j + 1] with j the largest sample or its neighbour on the side of the larger F
+      const Bits end = Bits(t.count - 1);
+      const U has_left = (U)(first_j > Bits(0)), has_right = (U)(first_j < end);
+      const U left = first_j + has_left, right = first_j - has_right;  // (a mask is -1)
+      const V fl = Ops::template gather<Scalar, V>(io.f, left * Bits(W) + lane);
+      const V fr = Ops::template gather<Scalar, V>(io.f, right * Bits(W) + lane);
+      const U go_left = has_left & ((U)(fl > fr) | ~has_right);
+      const U j = (go_left & left) | (~go_left & first_j);
+      const Sample u = gather(j, 0), w = gather(j, 1);
+      refine_into_best(u, w, (U)(u.g > Scalar(0)) & (U)(w.g < Scalar(0)));  // (a crest inside)
+    } else {
     // The kept intervals in table order: the first two that yield a candidate (a third: the
     // scalar code), the second re-tested against the best after the first, as the scalar loop.
     U refine1 = U{}, split1 = U{}, refine2 = U{}, split2 = U{}, crowded = U{};
@@ -680,6 +702,7 @@ CaseLanesExits lanes_cases(const CaseTime<Scalar>& ct, CaseLanes<Scalar, W>& io)
     }
     exits.bisect |= lane_bits(deeper, q);
     exits.refines |= lane_bits(crowded, q);
+    }
     store(io.r_max + q, Ops::template sqrt<Scalar>(bf));
     U slow_t = U{};
     V t_best = lanes_quotient<Scalar, V, U, Ops>(btau, ct.by_n, slow_t);
