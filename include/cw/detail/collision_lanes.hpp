@@ -508,6 +508,7 @@ CaseLanesExits lanes_cases(const CaseTime<Scalar>& ct, CaseLanes<Scalar, W>& io)
     Bits first_bits[kL], lane_index_bits[kL];
     for (int l = 0; l < kL; ++l) first_bits[l] = Bits(io.first[q + l]), lane_index_bits[l] = Bits(q + l);
     if constexpr (kStep3 != LanesStep3::kWhole) {
+      // (the floor variants take no slots)
     } else if constexpr (sizeof(Bits) == sizeof(std::uint64_t)) {
       // a lane's word of kept bits fits its lane: the k-th lowest set bit of every lane at once
       U kept;
@@ -667,41 +668,41 @@ CaseLanesExits lanes_cases(const CaseTime<Scalar>& ct, CaseLanes<Scalar, W>& io)
       const Sample u = gather(j, 0), w = gather(j, 1);
       refine_into_best(u, w, (U)(u.g > Scalar(0)) & (U)(w.g < Scalar(0)));  // (a crest inside)
     } else {
-    // The kept intervals in table order: the first two that yield a candidate (a third: the
-    // scalar code), the second re-tested against the best after the first, as the scalar loop.
-    U refine1 = U{}, split1 = U{}, refine2 = U{}, split2 = U{}, crowded = U{};
-    // The first one's end samples are kept from the slots (most registers have one); the second's
-    // intervals are kept and their samples regathered (rare: cheaper than keeping them).
-    Sample u1{}, w1{};
-    U j2 = U{};
-    Sample w_prev{};
-    for (int k = 0; k < slots; ++k) {
-      // u is the previous slot's w when every lane's interval follows its previous one
-      const bool follows = k > 0 && !any(in_slot[k] & (U)(js[k] != js[k - 1] + Bits(1)));
-      const Sample u = follows ? w_prev : gather(js[k], 0);
-      w_prev = gather(js[k], 1);
-      const Verdict v = judge(u, w_prev, in_slot[k], false, bf);
-      const U cand = v.refine | v.bisect;
-      const U had1 = refine1 | split1, had2 = refine2 | split2;
-      crowded |= had2 & cand;
-      const U first_one = cand & ~had1, second = cand & had1 & ~had2;
-      refine1 |= first_one & v.refine, split1 |= first_one & v.bisect;
-      refine2 |= second & v.refine, split2 |= second & v.bisect;
-      if (any(first_one)) u1 = choose(first_one, u, u1), w1 = choose(first_one, w_prev, w1);
-      j2 = (second & js[k]) | (~second & j2);
-    }
-    candidate(u1, w1, refine1, split1);
-    const U more = (refine2 | split2) & ~crowded;
-    if (any(more)) {
-      V fu, fw, slack;
-      load(slack, io.arc.slack + q);
-      const U at = j2 * Bits(W) + lane;  // F of lane l at sample j: f[j * W + l]
-      fu = Ops::template gather<Scalar, V>(io.f, at), fw = Ops::template gather<Scalar, V>(io.f + W, at);
-      const U again = more & ~(U)(larger(fu, fw) + slack < bf);  // table_range_max's skip test
-      candidate(gather(j2, 0), gather(j2, 1), refine2 & again, split2 & again);
-    }
-    exits.bisect |= lane_bits(deeper, q);
-    exits.refines |= lane_bits(crowded, q);
+      // The kept intervals in table order: the first two that yield a candidate (a third: the
+      // scalar code), the second re-tested against the best after the first, as the scalar loop.
+      U refine1 = U{}, split1 = U{}, refine2 = U{}, split2 = U{}, crowded = U{};
+      // The first one's end samples are kept from the slots (most registers have one); the second's
+      // intervals are kept and their samples regathered (rare: cheaper than keeping them).
+      Sample u1{}, w1{};
+      U j2 = U{};
+      Sample w_prev{};
+      for (int k = 0; k < slots; ++k) {
+        // u is the previous slot's w when every lane's interval follows its previous one
+        const bool follows = k > 0 && !any(in_slot[k] & (U)(js[k] != js[k - 1] + Bits(1)));
+        const Sample u = follows ? w_prev : gather(js[k], 0);
+        w_prev = gather(js[k], 1);
+        const Verdict v = judge(u, w_prev, in_slot[k], false, bf);
+        const U cand = v.refine | v.bisect;
+        const U had1 = refine1 | split1, had2 = refine2 | split2;
+        crowded |= had2 & cand;
+        const U first_one = cand & ~had1, second = cand & had1 & ~had2;
+        refine1 |= first_one & v.refine, split1 |= first_one & v.bisect;
+        refine2 |= second & v.refine, split2 |= second & v.bisect;
+        if (any(first_one)) u1 = choose(first_one, u, u1), w1 = choose(first_one, w_prev, w1);
+        j2 = (second & js[k]) | (~second & j2);
+      }
+      candidate(u1, w1, refine1, split1);
+      const U more = (refine2 | split2) & ~crowded;
+      if (any(more)) {
+        V fu, fw, slack;
+        load(slack, io.arc.slack + q);
+        const U at = j2 * Bits(W) + lane;  // F of lane l at sample j: f[j * W + l]
+        fu = Ops::template gather<Scalar, V>(io.f, at), fw = Ops::template gather<Scalar, V>(io.f + W, at);
+        const U again = more & ~(U)(larger(fu, fw) + slack < bf);  // table_range_max's skip test
+        candidate(gather(j2, 0), gather(j2, 1), refine2 & again, split2 & again);
+      }
+      exits.bisect |= lane_bits(deeper, q);
+      exits.refines |= lane_bits(crowded, q);
     }
     store(io.r_max + q, Ops::template sqrt<Scalar>(bf));
     U slow_t = U{};
