@@ -22,6 +22,7 @@
 #include "collision_lanes_kernels.hpp"
 #include "cw/collision.hpp"
 #include "cw/orbit.hpp"
+#include "../cw/arc_reference.hpp"
 #include "simd_levels.hpp"
 
 namespace {
@@ -68,16 +69,7 @@ std::size_t cases_differ(cw::simd::Isa isa, const cw::detail::CollisionTime<S>& 
   return differ;
 }
 
-// F = |r|^2 of the arc at tau in long double, from the arc's coefficients (not case_sample's).
-long double arc_f_long(const cw::HarmonicArc<double>& h, long double tau) {
-  long double f = 0;
-  for (int k = 0; k < 3; ++k) {
-    const long double r = (long double)h.p(k) + (long double)h.q(k) * tau + (long double)h.a(k) * cosl(tau) +
-                          (long double)h.b(k) * sinl(tau);
-    f += r * r;
-  }
-  return f;
-}
+using cw_test::arc_f_long;
 
 // Steps 1-2 alone on the first block of directions, at every lanes level: F at every sample, its
 // largest value and first index as table_samples has them, and the kept intervals as

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "cw/collision.hpp"
+#include "../arc_reference.hpp"
 
 // The rounding hypotheses of the shared-table scan's skip tests (docs/strategy-ii-simd.md, "The
 // quadratic skip bound": the linear test of table_range_max and the quadratic one of the lanes
@@ -18,23 +19,6 @@
 // arc's own coefficients (cosl, sinl: an evaluation independent of the engine's).
 
 namespace {
-
-// F = |r|^2 of the arc at tau, in long double.
-long double f_long(const cw::HarmonicArc<double>& h, long double tau) {
-  long double f = 0;
-  for (int k = 0; k < 3; ++k) {
-    const long double r = (long double)h.p(k) + (long double)h.q(k) * tau + (long double)h.a(k) * cosl(tau) +
-                          (long double)h.b(k) * sinl(tau);
-    f += r * r;
-  }
-  return f;
-}
-
-template <typename S>
-cw::HarmonicArc<double> widen(const cw::HarmonicArc<S>& h) {
-  return {h.p.template cast<double>(), h.q.template cast<double>(), h.a.template cast<double>(),
-          h.b.template cast<double>()};
-}
 
 // The engine's F at u.tau + off, rotated from u (refine_max_in's and the bisection's evaluation).
 template <typename S>
@@ -56,19 +40,18 @@ void measure(const cw::HarmonicArc<S>& h, S tau1, Worst& worst) {
   if (t.count < 2) return;
   const cw::detail::TableBounds<S> bd = cw::detail::table_bounds(h, tau1);
   if (!bd.finite || !(bd.ef > S(0))) return;
-  const cw::HarmonicArc<double> hw = widen(h);
   const long double ef = bd.ef;
   S f[cw::detail::kPhaseTableSlots];
   cw::detail::table_samples(h, t, f);
   ++worst.cases;
   for (int i = 0; i < t.count; ++i, ++worst.samples) {
-    worst.h1 = std::max(worst.h1, double(fabsl((long double)f[i] - f_long(hw, t.tau[i])) / ef));
+    worst.h1 = std::max(worst.h1, double(fabsl((long double)f[i] - cw_test::arc_f_long(h, t.tau[i])) / ef));
   }
   const auto h2 = [&](const cw::detail::ArcSample<S>& u, S off) {
     const cw::detail::ArcSample<S> x = rotated(h, u, off);
     // the phase the engine means: u's plus the offset, exactly (its tau is that sum rounded)
     const long double tau = (long double)u.tau + (long double)off;
-    worst.h2 = std::max(worst.h2, double(((long double)x.f - f_long(hw, tau)) / ef));
+    worst.h2 = std::max(worst.h2, double(((long double)x.f - cw_test::arc_f_long(h, tau)) / ef));
     ++worst.evaluations;
     return x;
   };
