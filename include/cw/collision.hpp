@@ -116,7 +116,7 @@ Result<ArcExtremum<Scalar>> closest_approach(const Vec6<Scalar>& x0, Scalar t0, 
 }
 
 /// Maximum of the radial coordinate (RSW x; the dissertation's y, eq. (29)) over [t0, t1] on the
-/// coast arc from x0 (closed form, file comment).
+/// coast arc from x0 (closed form, file comment; the end values from the STM, as max_range's).
 template <typename Scalar>
 Result<ArcExtremum<Scalar>> max_radial(const Vec6<Scalar>& x0, Scalar t0, Scalar t1,
                                        MeanMotion<Scalar> mean_n) noexcept {
@@ -125,7 +125,8 @@ Result<ArcExtremum<Scalar>> max_radial(const Vec6<Scalar>& x0, Scalar t0, Scalar
   if (const Error e = detail::check_arc(x0, n, t0, t1); !e.ok()) return R::failure(e.status, e.message);
   const HarmonicArc<Scalar> h = harmonic_arc(x0, n);
   if (!detail::harmonic_finite(h, Scalar(0))) return R::failure(Status::kInvalidArgument, detail::kArcOverflow);
-  const Vec2<Scalar> m = detail::component_max(h.p(0), h.q(0), h.a(0), h.b(0), n * t0, n * t1);
+  const Vec2<Scalar> m = detail::component_max(h.p(0), h.q(0), h.a(0), h.b(0), n * t0, n * t1,
+                                               propagate(x0, t0, mean_n)(0), propagate(x0, t1, mean_n)(0));
   ArcExtremum<Scalar> out;
   out.t = m(0) == n * t0 ? t0 : (m(0) == n * t1 ? t1 : m(0) / n);
   out.value = m(1);
@@ -148,7 +149,8 @@ Result<ArcExtremum<Scalar>> closest_approach(const Vec6<Scalar>& x0, Scalar t0, 
 }
 
 /// max_radial under the Schweighart-Sedwick model: x is the in-plane harmonic
-/// c0 + c cos tau + s sin tau at tau = w t (closed form, as for CW).
+/// c0 + c cos tau + s sin tau at tau = w t (closed form, as for CW; the end values from the SS
+/// propagate).
 template <typename Scalar>
 Result<ArcExtremum<Scalar>> max_radial(const Vec6<Scalar>& x0, Scalar t0, Scalar t1,
                                        const SchweighartSedwick<Scalar>& model) noexcept {
@@ -158,7 +160,8 @@ Result<ArcExtremum<Scalar>> max_radial(const Vec6<Scalar>& x0, Scalar t0, Scalar
   const detail::SsHarmonicArc<Scalar> a = detail::ss_harmonic_arc(x0, model);
   if (!detail::harmonic_finite(a, Scalar(0))) return R::failure(Status::kInvalidArgument, detail::kArcOverflow);
   const HarmonicArc<Scalar>& h = a.plane;
-  const Vec2<Scalar> m = detail::component_max(h.p(0), h.q(0), h.a(0), h.b(0), w * t0, w * t1);
+  const Vec2<Scalar> m = detail::component_max(h.p(0), h.q(0), h.a(0), h.b(0), w * t0, w * t1,
+                                               propagate(x0, t0, model)(0), propagate(x0, t1, model)(0));
   ArcExtremum<Scalar> out;
   out.t = m(0) == w * t0 ? t0 : (m(0) == w * t1 ? t1 : m(0) / w);
   out.value = m(1);
@@ -342,14 +345,23 @@ Result<CollisionCase<Scalar>> collision_case_at(const CollisionTime<Scalar>& ct,
   } else {
     m = range_extremum(h, Scalar(0), tau1, true);
   }
+  // The start is exact: |r(0)|^2 from r0 itself. The harmonic form's p + a cancels to
+  // ~eps |v0| / n, a relative ~eps / (n t_c) of |r0| when n t_c << 1, where the maximum is the
+  // start: its sample's value would be that far off (below or above |r0|).
+  const Scalar f0 = r0.squaredNorm();
+  if (m.tau == Scalar(0) || f0 > m.f) {
+    m.f = f0;
+    m.tau = Scalar(0);
+  }
   c.r_max = sqrt(m.f);
   c.t_r_max = m.tau == tau1 ? tc : m.tau / n;
   const int last = ct.table.count - 1;
   const Scalar c1 = last >= 0 ? ct.table.c[last] : cos(tau1);
   const Scalar s1 = last >= 0 ? ct.table.s[last] : sin(tau1);
-  c.y_max = radial_max(h.p(0), h.a(0), h.b(0), tau1, c1, s1);
+  const Scalar x_end = radial_end(h.p(0), h.a(0), h.b(0), c1, s1);
+  c.y_max = radial_max(r0(0), x_end, h.p(0), h.a(0), h.b(0), tau1, c1, s1);
   if (want_t_y) {
-    const Vec2<Scalar> y = component_max(h.p(0), h.q(0), h.a(0), h.b(0), Scalar(0), tau1);
+    const Vec2<Scalar> y = component_max(h.p(0), h.q(0), h.a(0), h.b(0), Scalar(0), tau1, r0(0), x_end);
     c.t_y_max = y(0) == tau1 ? tc : y(0) / n;
   }
   return R::success(c);
@@ -360,9 +372,11 @@ Result<CollisionCase<Scalar>> collision_case_at(const CollisionTime<Scalar>& ct,
 /// Collision velocity and extrema for a debris at r0 (RSW, km) that collides at t_c (s). Fails
 /// (kSingularOutOfPlane / kSingularInPlane / kInvalidArgument, message naming the parameter) where
 /// collision_velocity does. v0 is collision_velocity's, bit for bit. r_max is the certified
-/// continuous maximum ("Grids" in the file comment; cancellation ~eps |v0| / n in absolute terms,
-/// far below any r_max); y_max is p_x + |(a_x, b_x)| when that crest lies inside the arc, else
-/// the larger end value.
+/// continuous maximum ("Grids" in the file comment), to the harmonic form's cancellation
+/// ~eps |v0| / n in absolute terms: a relative ~eps / (n t_c), ~2e-10 at n t_c = 1e-6, ~2e-16 at
+/// n t_c = 1 (docs/strategy-ii-scan.md), except at the start, which is exact: r_max >= |r0|, and
+/// r_max = |r0| where the start is the maximum. y_max is p_x + |(a_x, b_x)| when that crest lies
+/// inside the arc, else the larger end value, the start's being r0_x (exact; so y_max >= r0_x).
 template <typename Scalar>
 Result<CollisionCase<Scalar>> collision_case(const Vec3<Scalar>& r0, Scalar tc, MeanMotion<Scalar> mean_n,
                                              const TargetingOptions<Scalar>& opt = {}) noexcept {
@@ -374,7 +388,8 @@ Result<CollisionCase<Scalar>> collision_case(const Vec3<Scalar>& r0, Scalar tc, 
 /// collision_case under the Schweighart-Sedwick model: v0 from the SS blocks of Phi(t_c) (the
 /// in-plane solve of targeting_solve; z from sin(q t_c), kSingularOutOfPlane where it vanishes),
 /// r_max by the certified SS scan and y_max (with t_y_max) in closed form (max_range, max_radial
-/// above). Fails where those fail, with their messages.
+/// above), with the exact start of the CW collision_case (r_max >= |r0|, y_max >= r0_x). Fails
+/// where those fail, with their messages.
 template <typename Scalar>
 Result<CollisionCase<Scalar>> collision_case(const Vec3<Scalar>& r0, Scalar tc,
                                              const SchweighartSedwick<Scalar>& model,
@@ -405,8 +420,17 @@ Result<CollisionCase<Scalar>> collision_case(const Vec3<Scalar>& r0, Scalar tc,
   c.speed = v.norm();
   c.r_max = range.value.value;
   c.t_r_max = range.value.t;
+  const Scalar r0_norm = r0.norm();  // the exact start, as for CW (collision_case_at)
+  if (c.t_r_max == Scalar(0) || r0_norm > c.r_max) {
+    c.r_max = r0_norm;
+    c.t_r_max = Scalar(0);
+  }
   c.y_max = radial.value.value;
   c.t_y_max = radial.value.t;
+  if (c.t_y_max == Scalar(0) || r0(0) > c.y_max) {
+    c.y_max = r0(0);
+    c.t_y_max = Scalar(0);
+  }
   return R::success(c);
 }
 

@@ -89,6 +89,84 @@ TEST_CASE("collision case: r_max, y_max on random sphere points", "[collision]")
   }
 }
 
+// The fuzz finding of CI (2026-12-17): at n t_c = 1e-6 r_max was 1.4e-10 below |r0|, the harmonic
+// form's cancellation ~eps |v0| / n at the start. The start is now exact; the truth for n t_c <= 0.1
+// is the start itself (F decreases: the dense long-double propagate below finds its maximum there),
+// so r_max is |r0| with its bits.
+TEMPLATE_TEST_CASE("collision case: short collision times, n t_c << 1, the exact start", "[collision]",
+                   float, double) {
+  using S = TestType;
+  using L = long double;
+  {
+    const cw::Vec3<double> r0(8.8387428441520406, 8.8387428441520406, 0.001);
+    const auto c = cw::collision_case(r0, 1e-3, cw::MeanMotion(1e-3));
+    REQUIRE(c.ok());
+    CHECK(c.value.r_max == r0.norm());
+    CHECK(c.value.t_r_max == 0.0);
+    CHECK(c.value.y_max == r0(0));
+  }
+  std::mt19937_64 gen(17);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const S n = cw::mean_motion(S(6378 + 220)).value;
+  const double eps = double(std::numeric_limits<S>::epsilon());
+  double worst = 0;  // |r_max - |r0|| / |r0| in units of eps / (n t_c)
+  for (const S tc : {S(1e-3), S(1e-2), S(0.1), S(1), S(10), S(86)}) {
+    for (const S radius : {S(1e-3), S(3), S(1e3)}) {
+      for (int trial = 0; trial < 20; ++trial) {
+        const cw::Vec3<S> r0 = cw::sphere_point_rsw(radius, S(360 * u(gen)), S(180 * u(gen)));
+        const auto c = cw::collision_case(r0, tc, cw::MeanMotion<S>(n));
+        REQUIRE(c.ok());
+        CHECK(c.value.r_max >= r0.norm());
+        CHECK(c.value.y_max >= r0(0));
+        CHECK(c.value.t_r_max == S(0));
+        cw::Vec6<L> x0;
+        x0 << r0.template cast<L>(), c.value.v0.template cast<L>();
+        const L start = x0.template head<3>().norm();
+        for (int k = 1; k <= 200; ++k) {  // the truth's maximum is the start
+          const L t = L(tc) * L(k) / L(200);
+          REQUIRE(cw::propagate<L>(x0, t, cw::MeanMotion<L>(L(n))).template head<3>().norm() < start);
+        }
+        CHECK(c.value.r_max == r0.norm());
+        worst = std::max(worst, double(std::abs(L(c.value.r_max) - start) / start) / eps);
+      }
+    }
+  }
+  WARN("short collision times: worst |r_max - |r0|| / |r0| = " << worst << " eps");
+  // the SS collision_case's exact start, the same (max_range's value from the SS propagate and
+  // max_radial's closed form were an ulp and 2e-10 relative below at 1 ms)
+  const auto ss = cw::make_schweighart_sedwick<S>(S(6378 + 220), S(0.9), S(cw::kJ2Earth));
+  REQUIRE(ss.ok());
+  for (const S tc : {S(1e-3), S(1)}) {
+    for (int trial = 0; trial < 20; ++trial) {
+      const cw::Vec3<S> r0 = cw::sphere_point_rsw(S(3), S(360 * u(gen)), S(180 * u(gen)));
+      const auto c = cw::collision_case(r0, tc, ss.value);
+      REQUIRE(c.ok());
+      CHECK(c.value.r_max == r0.norm());
+      CHECK(c.value.t_r_max == S(0));
+      CHECK(c.value.y_max >= r0(0));
+    }
+  }
+  // max_radial on the same kind of arc: its end values are the STM's, so never below them
+  for (const S tc : {S(1e-3), S(1)}) {
+    const cw::Vec3<S> r0(S(-2), S(1), S(0.5));
+    const auto c = cw::collision_case(r0, tc, cw::MeanMotion<S>(n));
+    REQUIRE(c.ok());
+    cw::Vec6<S> x0;
+    x0 << r0, c.value.v0;
+    const S t0 = tc / S(4), t1 = tc / S(2);  // x increases from -2 toward 0 over the arc
+    const auto y = cw::max_radial(x0, t0, t1, cw::MeanMotion<S>(n));
+    REQUIRE(y.ok());
+    CHECK(y.value.t == t1);
+    CHECK(y.value.value == cw::propagate(x0, t1, cw::MeanMotion<S>(n))(0));
+    CHECK(c.value.y_max >= S(0) - S(64) * std::numeric_limits<S>::epsilon() * c.value.speed / n);
+  }
+  // Measured: 0.79 eps (double), 0.91 eps (float): the rounding of |r0| itself, whose bound is
+  // 1.25 eps (3 u for the sum of squares, halved by the root, plus u for the root; u = eps / 2).
+  // Before the exact start: 0.59 (double) and 0.88 (float) eps / (n t_c), 0.1 relative in float
+  // at n t_c = 1e-6.
+  CHECK(worst <= 1.25);
+}
+
 TEST_CASE("Tables 3 and 4: y_max and 2 y_max / R", "[collision]") {
   struct Row { double h, r0, th, ph, tc, y_printed; };
   // The printed y_max are per-second samples or truncations: agree to 2e-5 km.

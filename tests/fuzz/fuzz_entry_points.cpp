@@ -231,7 +231,8 @@ void fuzz_collision(FuzzedDataProvider& f) {
     CHECK(c.value.v0.allFinite() && std::isfinite(c.value.speed) && std::isfinite(c.value.r_max) &&
           std::isfinite(c.value.t_r_max) && std::isfinite(c.value.y_max) &&
           std::isfinite(c.value.t_y_max));
-    CHECK(c.value.r_max >= r0.norm() * (1 - 1e-12));
+    CHECK(c.value.r_max >= r0.norm());  // the exact start (found at n t_c = 1e-6: 1.4e-10 below)
+    CHECK(c.value.y_max >= r0(0));
     CHECK(c.value.t_r_max >= 0.0 && c.value.t_r_max <= tc);
   }
   const V6 x0 = v6(f);
@@ -253,6 +254,9 @@ void fuzz_collision(FuzzedDataProvider& f) {
     CHECK(mx.value.t >= t0 && mx.value.t <= t1 && mn.value.t >= t0 && mn.value.t <= t1);
     CHECK(mn.value.value <= mx.value.value * (1 + 1e-9) + 1e-12);
     CHECK(mr.ok() && std::isfinite(mr.value.value));
+    // its end values from the STM (the harmonic form's cancel on a short arc)
+    CHECK(mr.value.value >= cw::propagate(x0, t0, cw::MeanMotion(n))(0));
+    CHECK(mr.value.value >= cw::propagate(x0, t1, cw::MeanMotion(n))(0));
   }
   const V3 p = cw::sphere_point_rsw(dbl(f), dbl(f), dbl(f));
   (void)p;

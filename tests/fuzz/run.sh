@@ -18,6 +18,9 @@ eigen=${EIGEN_INCLUDE:-/usr/include/eigen3}
   "$here/fuzz_entry_points.cpp" -o "$out/fuzz_entry_points"
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 export ASAN_OPTIONS=abort_on_error=1:detect_leaks=1
+# Every input a run has found (tests/fuzz/regressions/, one file per finding) runs first, each CI
+# run: libFuzzer explores by time, so a finding is not otherwise sure to come back.
+"$out/fuzz_entry_points" "$here"/regressions/*
 # Fixed seed: the same inputs each CI run (plus the saved corpus, when the build dir persists).
 exec "$out/fuzz_entry_points" -seed=20261214 -max_total_time="$seconds" -timeout=10 \
   -max_len=512 -rss_limit_mb=2048 -print_final_stats=1 \

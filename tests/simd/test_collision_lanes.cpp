@@ -286,7 +286,8 @@ TEMPLATE_TEST_CASE("collision lanes: every output of collision_case_at, bit for 
     return r0;
   };
   const std::vector<cw::Vec3<S>> grid = sphere(S(3));  // 247 directions: 15 (30) blocks and a tail
-  const std::vector<S> tc = {S(600), S(1250), S(2400), S(2667), period / 2, S(4000), period,
+  // (1e-3 s and 1 s: n t_c << 1, where collision_case_at's exact start decides r_max)
+  const std::vector<S> tc = {S(1e-3), S(1), S(600), S(1250), S(2400), S(2667), period / 2, S(4000), period,
                              S(7000), S(1.9) * period, two_orbits * S(0.9999), two_orbits * S(1.0001)};
   const S min_rcond = cw::TargetingOptions<S>{}.min_rcond;
   std::vector<cw::Vec3<S>> corners = {cw::Vec3<S>::Zero(), cw::Vec3<S>(S(0), S(-0.0), S(0))};

@@ -200,10 +200,12 @@ ArcSample<Scalar> range_extremum(const Arc& h, Scalar tau0, Scalar tau1, bool wa
 }
 
 /// Maximum of c(tau) = c0 + c1 tau + cc cos tau + cs sin tau over [tau0, tau1] (closed form).
-/// Returns (tau, c).
+/// Returns (tau, c). c_start, c_end are c(tau0), c(tau1) from the caller's exact evaluation (the
+/// STM, or r0 itself): the harmonic form cancels to ~eps (|c0| + |c1 tau| + |(cc, cs)|) there,
+/// a relative ~eps / (n t) when the arc is short (collision_case).
 template <typename Scalar>
-Vec2<Scalar> component_max(Scalar c0, Scalar c1, Scalar cc, Scalar cs, Scalar tau0,
-                           Scalar tau1) noexcept {
+Vec2<Scalar> component_max(Scalar c0, Scalar c1, Scalar cc, Scalar cs, Scalar tau0, Scalar tau1,
+                           Scalar c_start, Scalar c_end) noexcept {
   using std::acos;
   using std::atan2;
   using std::ceil;
@@ -212,9 +214,8 @@ Vec2<Scalar> component_max(Scalar c0, Scalar c1, Scalar cc, Scalar cs, Scalar ta
   using std::hypot;
   using std::sin;
   auto value = [&](Scalar tau) { return c0 + c1 * tau + cc * cos(tau) + cs * sin(tau); };
-  Vec2<Scalar> best(tau0, value(tau0));
-  const Scalar v1 = value(tau1);
-  if (v1 > best(1)) best << tau1, v1;
+  Vec2<Scalar> best(tau0, c_start);
+  if (c_end > best(1)) best << tau1, c_end;
   const Scalar rho = hypot(cc, cs);
   if (!(rho > Scalar(0)) || !(std::abs(c1) <= rho)) return best;  // monotone
   const Scalar beta = acos(-c1 / rho);
@@ -497,13 +498,21 @@ ArcSample<Scalar> table_range_max(const HarmonicArc<Scalar>& h, const PhaseTable
   return best;
 }
 
+/// x(tau1) = p0 + a0 c1 + b0 s1 of the radial component (c1, s1 = cos, sin tau1; q_x = 0).
+template <typename Scalar>
+Scalar radial_end(Scalar p0, Scalar a0, Scalar b0, Scalar c1, Scalar s1) noexcept {
+  return p0 + a0 * c1 + b0 * s1;
+}
+
 /// Maximum of x(tau) = p0 + a0 cos tau + b0 sin tau over [0, tau1] (the radial component: q_x = 0),
 /// given c1, s1 = cos, sin tau1: p0 + |(a0, b0)| when the angle psi of (a0, b0) lies in (0, tau1)
-/// (decided by signs and sin(tau1 - psi), no atan2), else the larger end value.
+/// (decided by signs and sin(tau1 - psi), no atan2), else the larger end value. x0 = x(0) is the
+/// caller's exact start (r0_x): p0 + a0 would cancel to ~eps |v0| / n (collision_case); x1 =
+/// x(tau1) is p0 + a0 c1 + b0 s1 (radial_end).
 template <typename Scalar>
-Scalar radial_max(Scalar p0, Scalar a0, Scalar b0, Scalar tau1, Scalar c1, Scalar s1) noexcept {
+Scalar radial_max(Scalar x0, Scalar x1, Scalar p0, Scalar a0, Scalar b0, Scalar tau1, Scalar c1,
+                  Scalar s1) noexcept {
   using std::sqrt;
-  const Scalar x0 = p0 + a0, x1 = p0 + a0 * c1 + b0 * s1;
   const Scalar ends = x0 > x1 ? x0 : x1;
   const Scalar rho = sqrt(a0 * a0 + b0 * b0);
   if (!(rho > Scalar(0))) return ends;

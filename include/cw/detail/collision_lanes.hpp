@@ -21,7 +21,9 @@
 ///     lane's k-th: table_range_max's certificates as masks; the first two intervals that yield a
 ///     candidate (a certified single root: refine_max_in in lanes, its iterations in lockstep
 ///     until every lane stops; or one bisection level), the second re-tested against the best
-///     after the first, as the scalar loop does.
+///     after the first, as the scalar loop does;
+///  4. the exact start, as collision_case_at's: F(0) = |r0|^2 from r0 where the best is the start
+///     or below it (and radial_max's start value is r0_x).
 /// A lane that leaves this path (r0, v0 or the bounds not finite, more than eight kept intervals,
 /// a third candidate, a bisection deeper than one level) is reported in CaseLanesExits and redone
 /// by the scalar code; a t_c with a singular solve or an arc beyond the table is the caller's.
@@ -446,8 +448,9 @@ CaseLanesExits lanes_cases(const CaseTime<Scalar>& ct, CaseLanes<Scalar, W>& io)
     const V quad = m2 * kq + (Scalar(6) * ef + eg * tq);  // quadratic_margin, the same operations
     store(io.arc.quad + q, pick((U)(ef >= std::numeric_limits<Scalar>::min()), quad,
                                 V{} + std::numeric_limits<Scalar>::infinity()));
-    // radial_max(p_x, a_x, b_x, tau1, c1, s1); its rho is table_bounds' amplitude of x
-    const V x0 = p0 + a0, x1 = p0 + a0 * c1 + b0 * s1;
+    // radial_max(x, radial_end(p_x, a_x, b_x, c1, s1), p_x, a_x, b_x, tau1, c1, s1); its rho is
+    // table_bounds' amplitude of x
+    const V x0 = x, x1 = p0 + a0 * c1 + b0 * s1;
     const V ends = larger(x0, x1);
     const U before_end = (U)(s1 * a0 - c1 * b0 > Scalar(0));
     U inside;
@@ -466,6 +469,17 @@ CaseLanesExits lanes_cases(const CaseTime<Scalar>& ct, CaseLanes<Scalar, W>& io)
   // Steps 1-2
   lanes_samples<Tag, Scalar, W, kBytes>(io.arc, t, io.f, io.top, io.first, io.keep);
 
+  // collision_case_at's exact start: F(0) = |r0|^2 (Eigen's squaredNorm order) when the best is
+  // the start or below that.
+  const auto start_is_exact = [&](int q, V& best_f, V& best_tau) {
+    V x, y, z;
+    load(x, io.rx + q), load(y, io.ry + q), load(z, io.rz + q);
+    const V f0 = sum3(Order::kNormTree, x * x, y * y, z * z);
+    const U start = (U)(best_tau == Scalar(0)) | (U)(f0 > best_f);
+    best_f = pick(start, f0, best_f);
+    best_tau = pick(start, V{}, best_tau);
+  };
+
   // Step 3 on each lane's kept intervals, at most kSlots of them (more: the scalar code).
   constexpr int kSlots = 8;
   struct Sample {
@@ -479,9 +493,10 @@ CaseLanesExits lanes_cases(const CaseTime<Scalar>& ct, CaseLanes<Scalar, W>& io)
       std::memcpy(&first_j, first_bits, sizeof(U));
       V top;
       load(top, io.top + q);
+      V tau = Ops::template gather<Scalar, V>(t.tau, first_j);
+      start_is_exact(q, top, tau);
       store(io.r_max + q, Ops::template sqrt<Scalar>(top));
       U slow_t = U{};
-      const V tau = Ops::template gather<Scalar, V>(t.tau, first_j);
       V t_best = lanes_quotient<Scalar, V, U, Ops>(tau, ct.by_n, slow_t);
       if (Ops::kFma && any(slow_t)) t_best = pick(slow_t, tau / n, t_best);
       store(io.t_r_max + q, t_best);
@@ -704,6 +719,7 @@ CaseLanesExits lanes_cases(const CaseTime<Scalar>& ct, CaseLanes<Scalar, W>& io)
       exits.bisect |= lane_bits(deeper, q);
       exits.refines |= lane_bits(crowded, q);
     }
+    start_is_exact(q, bf, btau);
     store(io.r_max + q, Ops::template sqrt<Scalar>(bf));
     U slow_t = U{};
     V t_best = lanes_quotient<Scalar, V, U, Ops>(btau, ct.by_n, slow_t);
