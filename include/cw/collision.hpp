@@ -348,11 +348,7 @@ Result<CollisionCase<Scalar>> collision_case_at(const CollisionTime<Scalar>& ct,
   // The start is exact: |r(0)|^2 from r0 itself. The harmonic form's p + a cancels to
   // ~eps |v0| / n, a relative ~eps / (n t_c) of |r0| when n t_c << 1, where the maximum is the
   // start: its sample's value would be that far off (below or above |r0|).
-  const Scalar f0 = r0.squaredNorm();
-  if (m.tau == Scalar(0) || f0 > m.f) {
-    m.f = f0;
-    m.tau = Scalar(0);
-  }
+  take_exact_start(r0.squaredNorm(), m.f, m.tau);
   c.r_max = sqrt(m.f);
   c.t_r_max = m.tau == tau1 ? tc : m.tau / n;
   const int last = ct.table.count - 1;
@@ -420,17 +416,10 @@ Result<CollisionCase<Scalar>> collision_case(const Vec3<Scalar>& r0, Scalar tc,
   c.speed = v.norm();
   c.r_max = range.value.value;
   c.t_r_max = range.value.t;
-  const Scalar r0_norm = r0.norm();  // the exact start, as for CW (collision_case_at)
-  if (c.t_r_max == Scalar(0) || r0_norm > c.r_max) {
-    c.r_max = r0_norm;
-    c.t_r_max = Scalar(0);
-  }
   c.y_max = radial.value.value;
   c.t_y_max = radial.value.t;
-  if (c.t_y_max == Scalar(0) || r0(0) > c.y_max) {
-    c.y_max = r0(0);
-    c.t_y_max = Scalar(0);
-  }
+  detail::take_exact_start(r0.norm(), c.r_max, c.t_r_max);  // as collision_case_at
+  detail::take_exact_start(r0(0), c.y_max, c.t_y_max);
   return R::success(c);
 }
 

@@ -116,7 +116,6 @@ TEMPLATE_TEST_CASE("collision case: short collision times, n t_c << 1, the exact
         const cw::Vec3<S> r0 = cw::sphere_point_rsw(radius, S(360 * u(gen)), S(180 * u(gen)));
         const auto c = cw::collision_case(r0, tc, cw::MeanMotion<S>(n));
         REQUIRE(c.ok());
-        CHECK(c.value.r_max >= r0.norm());
         CHECK(c.value.y_max >= r0(0));
         CHECK(c.value.t_r_max == S(0));
         cw::Vec6<L> x0;
@@ -132,6 +131,11 @@ TEMPLATE_TEST_CASE("collision case: short collision times, n t_c << 1, the exact
     }
   }
   WARN("short collision times: worst |r_max - |r0|| / |r0| = " << worst << " eps");
+  // Measured: 0.79 eps (double), 0.91 eps (float): the rounding of |r0| itself, whose bound is
+  // 1.25 eps (3 u for the sum of squares, halved by the root, plus u for the root; u = eps / 2).
+  // Before the exact start: 0.59 (double) and 0.88 (float) eps / (n t_c), 0.1 relative in float
+  // at n t_c = 1e-6.
+  CHECK(worst <= 1.25);
   // the SS collision_case's exact start, the same (max_range's value from the SS propagate and
   // max_radial's closed form were an ulp and 2e-10 relative below at 1 ms)
   const auto ss = cw::make_schweighart_sedwick<S>(S(6378 + 220), S(0.9), S(cw::kJ2Earth));
@@ -158,13 +162,23 @@ TEMPLATE_TEST_CASE("collision case: short collision times, n t_c << 1, the exact
     REQUIRE(y.ok());
     CHECK(y.value.t == t1);
     CHECK(y.value.value == cw::propagate(x0, t1, cw::MeanMotion<S>(n))(0));
-    CHECK(c.value.y_max >= S(0) - S(64) * std::numeric_limits<S>::epsilon() * c.value.speed / n);
   }
-  // Measured: 0.79 eps (double), 0.91 eps (float): the rounding of |r0| itself, whose bound is
-  // 1.25 eps (3 u for the sum of squares, halved by the root, plus u for the root; u = eps / 2).
-  // Before the exact start: 0.59 (double) and 0.88 (float) eps / (n t_c), 0.1 relative in float
-  // at n t_c = 1e-6.
-  CHECK(worst <= 1.25);
+  // y_max where x rises from r0_x < 0 to the collision: the end value x(t_c) = 0, from the
+  // harmonic form, so to its cancellation ~eps |v0| / n around 0
+  double worst_end = 0;  // -y_max in units of eps |v0| / n
+  for (const S tc : {S(1e-3), S(1e-2), S(1), S(10)}) {
+    for (int trial = 0; trial < 200; ++trial) {
+      const cw::Vec3<S> r0 = cw::sphere_point_rsw(S(3), S(90 + 180 * u(gen)), S(180 * u(gen)));
+      if (!(r0(0) < S(0))) continue;
+      const auto c = cw::collision_case(r0, tc, cw::MeanMotion<S>(n));
+      REQUIRE(c.ok());
+      worst_end = std::max(worst_end, double(-c.value.y_max) / (eps * double(c.value.speed / n)));
+    }
+  }
+  WARN("short collision times: y_max down to " << worst_end << " eps |v0| / n below x(t_c) = 0");
+  // Measured: 1.40 on this set (float and double); 1.62 (float) and 2.03 (double) over 8000 such
+  // cases (t_c = 1 ms to 10 s, r0 = 3 km, another seed)
+  CHECK(worst_end <= 2.5);
 }
 
 TEST_CASE("Tables 3 and 4: y_max and 2 y_max / R", "[collision]") {

@@ -498,6 +498,16 @@ ArcSample<Scalar> table_range_max(const HarmonicArc<Scalar>& h, const PhaseTable
   return best;
 }
 
+/// A collision arc's exact start (collision_case): `start` (|r0|^2, |r0| or r0_x, from r0 itself)
+/// replaces the scan's `value` where its best is the start (`at` == 0) or below the start.
+template <typename Scalar>
+void take_exact_start(Scalar start, Scalar& value, Scalar& at) noexcept {
+  if (at == Scalar(0) || start > value) {
+    value = start;
+    at = Scalar(0);
+  }
+}
+
 /// x(tau1) = p0 + a0 c1 + b0 s1 of the radial component (c1, s1 = cos, sin tau1; q_x = 0).
 template <typename Scalar>
 Scalar radial_end(Scalar p0, Scalar a0, Scalar b0, Scalar c1, Scalar s1) noexcept {

@@ -81,8 +81,10 @@ Worst measure_all() {
         for (const S tc : {S(600), S(1250), S(2400), S(2667), S(4000), S(7000), S(1.9) * period}) {
           const auto v = cw::collision_velocity<S>(r, tc, cw::MeanMotion<S>(n));
           if (!v) continue;
-          cw::Vec6<S> x0;  // (fixed-size halves: GCC 12 flags the comma initializer's packet
-          x0.template head<3>() = r;  // load of a Vec3<float> with -Warray-bounds)
+          // (fixed-size halves: GCC 12 flags the comma initializer's packet load of a
+          // Vec3<float> with -Warray-bounds)
+          cw::Vec6<S> x0;
+          x0.template head<3>() = r;
           x0.template tail<3>() = v.value;
           measure(cw::harmonic_arc(x0, n), n * tc, worst);
         }
